@@ -1,0 +1,4 @@
+"""``python -m dtcalc``."""
+from .cli import run
+
+run()

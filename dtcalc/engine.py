@@ -1,0 +1,346 @@
+"""The head-on two-body collision the paper's formulas were fitted to (SPEC §2).
+
+The relative coordinate is integrated: δ is the overlap (m, positive in
+contact), u = δ̇ (m/s), and m*·δ̈ = −Fⁿ(δ, u) with
+
+- linear:        Fⁿ = k·δ + c·u            (eqs 6, 8, 9)
+- Hertz–Mindlin: Fⁿ = k·δ^{3/2} + c·δ^{1/4}·u   (eqs 6, 13, 14)
+
+while δ > 0, and no force otherwise. Many collisions ("lanes") run at once as
+numpy arrays: each lane may have its own step, onset phase, impact velocity and
+contact law; lanes that have ended are dropped as they end.
+
+Integrators (a(δ, u) = −Fⁿ/m*):
+
+- ``euler``: δ ← δ + u·Δt, u ← u + a(δ_old, u_old)·Δt (the paper's eqs 1–4);
+- ``symplectic-euler``: u ← u + a(δ, u)·Δt, then δ ← δ + u·Δt;
+- ``verlet``: velocity Verlet as LAMMPS/LIGGGHTS ``fix nve/sphere``: u ← u + a·Δt/2,
+  δ ← δ + u·Δt, a ← a(δ, u) with the half-step u, u ← u + a·Δt/2.
+
+Start: δ = −φ·v·Δt, u = v (φ = 0: surfaces touching). End (``overlap``): the
+first step after which δ ≤ 0; (``force``): as soon as the total force would be
+attractive the contact ends and no force acts any more.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .bodies import Pair
+from .contact import (
+    damping_ratio,
+    hertz_coefficients,
+    linear_contact_duration,
+    linear_damping,
+    linear_stiffness_for_contact_time,
+)
+from .errors import InvalidInput, NonFiniteState, StepBudgetExceeded
+from .relations import pair_rayleigh_time, textbook_hertz_contact_time
+from .units import check_range
+
+INTEGRATORS = ("euler", "symplectic-euler", "verlet")
+CONTACT_ENDS = ("overlap", "force")
+MODELS = ("linear", "hertz")
+DEFAULT_MAX_STEPS = 1_000_000
+
+
+@dataclass(frozen=True)
+class ContactLaw:
+    """Fⁿ = stiffness·δ^p + damping·δ^q·u, p = 1, q = 0 (linear) or p = 3/2, q = 1/4 (Hertz).
+
+    Fields may be floats or arrays (one value per lane). ``stiffness`` is in N/m
+    (linear) or N/m^{3/2} (Hertz); ``damping`` in N·s/m or N·s/m^{5/4};
+    ``effective_mass`` in kg; ``restitution`` the target ζ.
+    """
+
+    model: str
+    stiffness: object
+    damping: object
+    effective_mass: object
+    restitution: object
+
+
+def contact_law(model: str, pair: Pair, restitution: float, *, stiffness: float | None = None) -> ContactLaw:
+    """The contact law of ``model`` for ``pair``.
+
+    Linear: ``stiffness`` is the effective Kⁿ (N/m, eq 8) if given, else the Kⁿ whose
+    damped contact lasts the eq 12 contact time (SPEC §1 reading notes); damping eq 9.
+    Hertz–Mindlin: eqs 13 and 14.
+    """
+    check_range("restitution", restitution, above=0, at_most=1)
+    m = pair.effective_mass
+    if model == "linear":
+        if stiffness is None:
+            stiffness = linear_stiffness_for_contact_time(m, pair_rayleigh_time(pair), restitution)
+        else:
+            check_range("stiffness", stiffness, above=0, unit="N/m")
+        return ContactLaw("linear", stiffness, linear_damping(stiffness, m, restitution), m, restitution)
+    if model == "hertz":
+        if stiffness is not None:
+            raise InvalidInput("stiffness", stiffness, "it applies to the linear model only")
+        k, c = hertz_coefficients(pair.effective_modulus, pair.effective_radius, m, restitution)
+        return ContactLaw("hertz", k, c, m, restitution)
+    raise InvalidInput("model", model, "it must be 'linear' or 'hertz'")
+
+
+def estimated_duration(law: ContactLaw, velocity):
+    """An estimate (s) of the contact duration, for the step budget and progress."""
+    k = np.asarray(law.stiffness, dtype=float)
+    m = np.asarray(law.effective_mass, dtype=float)
+    if law.model == "linear":
+        xi = damping_ratio(float(np.max(law.restitution)))
+        return math.pi / np.sqrt(k / m) / math.sqrt(1 - xi * xi) if xi < 1 else math.pi * np.sqrt(m / k)
+    # undamped Hertz: 2.9432·δ_max/v with k·δ_max^{5/2}·(2/5) = m·v²/2
+    v = np.asarray(velocity, dtype=float)
+    d_max = (1.25 * m * v * v / k) ** 0.4
+    return 2.9432 * d_max / v
+
+
+@dataclass(frozen=True)
+class Collisions:
+    """Results per lane (arrays).
+
+    ``restitution_sim`` ζ_sim = −u_end/v (eq 19); ``alpha`` α = |ζ − ζ_sim|/ζ·100 (eq 20, %);
+    ``steps_in_contact``: steps whose end state was in contact (δ > 0 and force not ended);
+    ``contact_duration``: from the moment the surfaces meet (φ·Δt) to the end of the
+    step at which contact ended, s; ``velocity_after``: u_end (m/s, negative = separating).
+    """
+
+    restitution_sim: np.ndarray
+    alpha: np.ndarray
+    steps_in_contact: np.ndarray
+    contact_duration: np.ndarray
+    velocity_after: np.ndarray
+    dt: np.ndarray
+    onset_phase: np.ndarray
+
+
+def collide(
+    law: ContactLaw,
+    velocity,
+    dt,
+    *,
+    integrator: str = "verlet",
+    onset_phase=0.0,
+    contact_end: str = "overlap",
+    max_steps: int = DEFAULT_MAX_STEPS,
+    progress=None,
+) -> Collisions:
+    """Run one collision per lane; ``velocity``, ``dt``, ``onset_phase`` and the law's fields
+    broadcast to a common lane count.
+
+    ``progress``, if given, is called as ``progress(done_fraction)`` now and then.
+    Raises :class:`StepBudgetExceeded` before simulating when the estimated duration
+    needs more than ``max_steps`` steps (or when a lane has not ended by then), and
+    :class:`NonFiniteState` when the state overflows.
+    """
+    if integrator not in INTEGRATORS:
+        raise InvalidInput("integrator", integrator, f"it must be one of {', '.join(INTEGRATORS)}")
+    if contact_end not in CONTACT_ENDS:
+        raise InvalidInput("contact-end", contact_end, "it must be 'overlap' or 'force'")
+    if law.model not in MODELS:
+        raise InvalidInput("model", law.model, "it must be 'linear' or 'hertz'")
+    if not (isinstance(max_steps, int) and max_steps >= 1):
+        raise InvalidInput("max-steps", max_steps, "it must be a whole number >= 1")
+
+    arrays = np.broadcast_arrays(
+        np.asarray(velocity, dtype=float),
+        np.asarray(dt, dtype=float),
+        np.asarray(onset_phase, dtype=float),
+        np.asarray(law.stiffness, dtype=float),
+        np.asarray(law.damping, dtype=float),
+        np.asarray(law.effective_mass, dtype=float),
+        np.asarray(law.restitution, dtype=float),
+    )
+    v, dt, phase, k, c, m, zeta = (np.array(a, dtype=float).reshape(-1) for a in arrays)
+    if not (np.all(np.isfinite(v)) and np.all(v > 0)):
+        raise InvalidInput("velocity", v[~(np.isfinite(v) & (v > 0))][0], "it must be > 0 m/s")
+    if not (np.all(np.isfinite(dt)) and np.all(dt > 0)):
+        raise InvalidInput("dt", dt[~(np.isfinite(dt) & (dt > 0))][0], "it must be > 0 s")
+    if not np.all((phase >= 0) & (phase < 1)):
+        raise InvalidInput("onset-phase", phase[~((phase >= 0) & (phase < 1))][0], "it must be in [0, 1)")
+
+    duration = estimated_duration(law, v) * np.ones_like(dt)
+    steps_needed = duration / dt + 2
+    worst = float(np.max(steps_needed))
+    if worst > max_steps:
+        raise StepBudgetExceeded(worst, max_steps)
+
+    n = v.size
+    delta = -phase * v * dt  # the gap φ·v·Δt before the surfaces meet
+    u = v.copy()
+    end_step = np.zeros(n, dtype=np.int64)
+    u_end = np.zeros(n)
+    ended_in_contact = np.zeros(n, dtype=np.int64)  # 1 where the force end stopped a lane with δ > 0
+
+    # Per-lane coefficients of the acceleration a = -(k·δ^p + c·δ^q·u)/m.
+    k_over_m = k / m
+    c_over_m = c / m
+    hertz = law.model == "hertz"
+    force_end = contact_end == "force"
+    lanes = np.arange(n)
+    total_work = float(np.sum(steps_needed))
+    done_work = 0.0
+    last_report = 0.0
+
+    state = _Integrator(integrator, hertz, force_end, delta, u, dt, k_over_m, c_over_m)
+    step = 0
+    while lanes.size:
+        step += 1
+        if step > max_steps:
+            raise StepBudgetExceeded(step, max_steps, during_run=True)
+        ended = state.advance()
+        if step == 1:
+            continue  # every lane is in contact after the first step (δ = (1 − φ)·v·Δt > 0)
+        if ended is not None:
+            idx = lanes[ended]
+            end_step[idx] = step
+            u_end[idx] = state.u[ended]
+            if force_end:
+                ended_in_contact[idx] = state.delta[ended] > 0
+            keep = ~ended
+            lanes = lanes[keep]
+            state.keep(keep)
+        if step % 256 == 0:
+            if not np.all(np.isfinite(state.u)):
+                bad = lanes[~np.isfinite(state.u)][0]
+                raise NonFiniteState(float(dt[bad]), step)
+            if progress is not None:
+                done_work = total_work - float(np.sum(np.maximum(steps_needed[lanes] - step, 0)))
+                if done_work - last_report > 0.01 * total_work:
+                    progress(done_work / total_work)
+                    last_report = done_work
+    if progress is not None:
+        progress(1.0)
+
+    if not np.all(np.isfinite(u_end)):
+        bad = int(np.flatnonzero(~np.isfinite(u_end))[0])
+        raise NonFiniteState(float(dt[bad]), int(end_step[bad]))
+    restitution_sim = -u_end / v
+    alpha = np.abs(zeta - restitution_sim) / zeta * 100.0  # eq 20
+    # Steps whose end state was in contact: 1 … end_step−1, plus the last if the force end
+    # stopped it with δ > 0.
+    steps_in_contact = end_step - 1 + ended_in_contact
+    contact_duration = (end_step - phase) * dt
+    return Collisions(restitution_sim, alpha, steps_in_contact, contact_duration, u_end, dt, phase)
+
+
+class _Integrator:
+    """The lanes' state and one step of the chosen scheme, in place on numpy arrays."""
+
+    def __init__(self, scheme, hertz, force_end, delta, u, dt, k_over_m, c_over_m):
+        self.scheme = scheme
+        self.hertz = hertz
+        self.force_end = force_end
+        self.delta = delta
+        self.u = u
+        self.dt = dt
+        n = delta.size
+        self._a = np.zeros(n)  # last acceleration times the kick factor (verlet: Δt/2; others: Δt)
+        kick = 0.5 * dt if scheme == "verlet" else dt
+        # acceleration times the kick factor: a·kick = −(k/m·kick)·δ^p − (c/m·kick)·δ^q·u
+        self._kk = -k_over_m * kick
+        self._ck = -c_over_m * kick
+        self._t1 = np.empty(n)
+        self._t2 = np.empty(n)
+        self._mask = np.empty(n, dtype=bool)
+
+    def keep(self, keep):
+        for name in ("delta", "u", "dt", "_a", "_kk", "_ck"):
+            setattr(self, name, getattr(self, name)[keep])
+        n = self.delta.size
+        self._t1 = np.empty(n)
+        self._t2 = np.empty(n)
+        self._mask = np.empty(n, dtype=bool)
+
+    def _kicked_acceleration(self, delta, u, out):
+        """out ← a(δ, u)·kick, zero where δ ≤ 0 (and, with the force end, where attractive)."""
+        t1, t2 = self._t1, self._t2
+        np.maximum(delta, 0.0, out=t1)
+        if self.hertz:
+            np.sqrt(t1, out=t1)  # δ^{1/2}
+            np.sqrt(t1, out=t2)  # δ^{1/4}
+            np.multiply(t1, delta, out=t1)  # δ^{3/2}
+            np.multiply(t1, self._kk, out=t1)
+            np.multiply(t2, u, out=t2)
+            np.multiply(t2, self._ck, out=t2)
+            np.add(t1, t2, out=out)
+        else:
+            np.multiply(t1, self._kk, out=t2)
+            np.multiply(u, self._ck, out=out)
+            np.greater(delta, 0.0, out=self._mask)
+            np.multiply(out, self._mask, out=out)  # the dashpot acts only in contact
+            np.add(out, t2, out=out)
+        # Hertz: δ^{1/4} = 0 out of contact, so both terms vanish there.
+
+    def advance(self):
+        """One step for every lane; returns the mask of lanes that ended, or None."""
+        delta, u, dt, a = self.delta, self.u, self.dt, self._a
+        if self.scheme == "verlet":
+            np.add(u, a, out=u)  # half kick with the last acceleration
+            np.multiply(u, dt, out=self._t1)
+            np.add(delta, self._t1, out=delta)  # drift
+            self._kicked_acceleration(delta, u, a)  # new force: new overlap, half-step velocity
+            attractive = self._clamp_attractive(a)
+            np.add(u, a, out=u)  # half kick
+        elif self.scheme == "symplectic-euler":
+            self._kicked_acceleration(delta, u, a)
+            attractive = self._clamp_attractive(a)
+            np.add(u, a, out=u)
+            np.multiply(u, dt, out=self._t1)
+            np.add(delta, self._t1, out=delta)
+        else:  # explicit Euler: both updates from the old state
+            self._kicked_acceleration(delta, u, a)
+            attractive = self._clamp_attractive(a)
+            np.multiply(u, dt, out=self._t1)
+            np.add(delta, self._t1, out=delta)
+            np.add(u, a, out=u)
+        if delta.min() <= 0.0:
+            ended = delta <= 0.0
+            if attractive is not None:
+                ended |= attractive
+            return ended
+        return attractive
+
+    def _clamp_attractive(self, a):
+        """With the force end: zero an attractive force and return where it was, else None."""
+        if not self.force_end or a.max() <= 0.0:
+            return None
+        attractive = a > 0.0  # a > 0 pulls the bodies together: Fⁿ < 0
+        a[attractive] = 0.0
+        return attractive
+
+
+def body_velocities_after(pair: Pair, velocity_a, velocity_b, collisions: Collisions):
+    """The bodies' velocities (m/s, along the line from a to b) after the collision.
+
+    a moves towards b at ``velocity_a``, b at ``velocity_b`` (v = velocity_a − velocity_b);
+    the relative velocity changes from v to u_end, momentum is shared by the mass ratio.
+    """
+    m_a, m_b = pair.a.mass, pair.b.mass
+    dv = collisions.velocity_after - (velocity_a - velocity_b)  # change of the approach velocity
+    if pair.is_wall:
+        return velocity_a + dv, np.full_like(dv, velocity_b)
+    return velocity_a + m_b / (m_a + m_b) * dv, velocity_b - m_a / (m_a + m_b) * dv
+
+
+def reference_contact_duration(law: ContactLaw, velocity):
+    """The analytic contact duration (s): linear t_c; Hertz: textbook undamped time."""
+    return estimated_duration(law, velocity)
+
+
+__all__ = [
+    "CONTACT_ENDS",
+    "INTEGRATORS",
+    "Collisions",
+    "ContactLaw",
+    "collide",
+    "contact_law",
+    "body_velocities_after",
+    "estimated_duration",
+    "linear_contact_duration",
+    "textbook_hertz_contact_time",
+]

@@ -1,0 +1,84 @@
+"""What every output field is: its label, symbol, SI unit and the unit a table shows it in.
+
+One home for names and units, used by every output format.
+"""
+
+from __future__ import annotations
+
+# key: (label, symbol, SI unit, (display unit, factor from SI) or None)
+FIELDS: dict[str, tuple[str, str, str, tuple[str, float] | None]] = {
+    "model": ("contact model", "", "", None),
+    "radius": ("radius of body a", "R", "m", ("mm", 1e3)),
+    "density": ("density of body a", "ρ", "kg/m3", ("kg/m³", 1.0)),
+    "youngs": ("Young's modulus of body a", "E", "Pa", ("GPa", 1e-9)),
+    "poisson": ("Poisson's ratio of body a", "ν", "", None),
+    "wall": ("body b is a flat wall", "", "", None),
+    "radius_b": ("radius of body b", "R_b", "m", ("mm", 1e3)),
+    "density_b": ("density of body b", "ρ_b", "kg/m3", ("kg/m³", 1.0)),
+    "youngs_b": ("Young's modulus of body b", "E_b", "Pa", ("GPa", 1e-9)),
+    "poisson_b": ("Poisson's ratio of body b", "ν_b", "", None),
+    "restitution": ("coefficient of restitution", "ζ", "", None),
+    "velocity": ("relative impact velocity", "v", "m/s", ("m/s", 1.0)),
+    "error": ("accepted error in ζ", "α", "%", ("%", 1.0)),
+    "shear_modulus": ("shear modulus of body a", "G", "Pa", ("GPa", 1e-9)),
+    "mass": ("mass of body a", "m", "kg", ("kg", 1.0)),
+    "effective_mass": ("effective mass (eq 11)", "m*", "kg", ("kg", 1.0)),
+    "effective_radius": ("effective radius (eq 16)", "R*", "m", ("mm", 1e3)),
+    "effective_modulus": ("effective modulus (eq 15)", "E*", "Pa", ("GPa", 1e-9)),
+    "damping_ratio": ("damping ratio (eq 10)", "ξ", "", None),
+    "contact_time": ("contact time", "ΔT", "s", ("µs", 1e6)),
+    "contact_time_equation": ("contact time from", "", "", None),
+    "c_dt": ("contact time fraction Δt/ΔT", "C_ΔT", "", None),
+    "steps_per_contact": ("steps per contact ΔT/Δt", "", "", None),
+    "dt": ("time step", "Δt", "s", ("µs", 1e6)),
+    "equation": ("time step from", "", "", None),
+    # verify / solve
+    "integrator": ("integrator", "", "", None),
+    "contact_end": ("contact end", "", "", None),
+    "stiffness": ("normal stiffness (linear, effective)", "Kⁿ", "N/m", ("N/m", 1.0)),
+    "hertz_stiffness": ("Hertz coefficient (4/3)E*√R*", "k", "N/m^1.5", ("N/m^1.5", 1.0)),
+    "damping": ("normal damping coefficient", "Cⁿ", "N·s/m", ("N·s/m", 1.0)),
+    "onset_phases": ("onset phases simulated", "N_φ", "", None),
+    "onset_phase": ("onset phase", "φ", "", None),
+    "restitution_sim": ("simulated restitution (eq 19)", "ζ_sim", "", None),
+    "alpha_sim": ("simulated error (eq 20), worst phase", "α_sim", "%", ("%", 1.0)),
+    "alpha_sim_mean": ("simulated error, mean over phases", "", "%", ("%", 1.0)),
+    "alpha_sim_max": ("simulated error, worst phase", "", "%", ("%", 1.0)),
+    "alpha_target": ("error target", "α", "%", ("%", 1.0)),
+    "alpha_predicted": ("error the paper predicts at this step", "", "%", ("%", 1.0)),
+    "steps_in_contact": ("steps in contact", "", "", None),
+    "contact_duration": ("simulated contact duration", "", "s", ("µs", 1e6)),
+    "tolerance": ("tolerance on the prediction", "T", "%", ("%", 1.0)),
+    "passed": ("α_sim within the target", "", "", None),
+    "confirmed": ("prediction confirmed |α_sim − predicted| ≤ T", "", "", None),
+    "dt_exceeds": ("nearest larger step that exceeds the target", "", "s", ("µs", 1e6)),
+    "dt_paper": ("the paper's step (eq 22/23)", "", "s", ("µs", 1e6)),
+    "ratio_to_paper": ("Δt / paper's step", "", "", None),
+    "alpha_paper_step": ("simulated error at the paper's step", "", "%", ("%", 1.0)),
+}
+
+
+def label(key: str) -> str:
+    return FIELDS.get(key, (key.replace("_", " "), "", "", None))[0]
+
+
+def si_unit(key: str) -> str:
+    return FIELDS.get(key, ("", "", "", None))[2]
+
+
+def display(key: str, value) -> tuple[str, str]:
+    """(text, unit) of ``value`` as a table shows it: a human unit, 6 significant digits."""
+    info = FIELDS.get(key)
+    if value is None:
+        return "∞" if key.endswith("_b") or key in ("radius_b",) else "—", ""
+    if isinstance(value, bool):
+        return ("yes" if value else "no"), ""
+    if isinstance(value, str):
+        return value, ""
+    if isinstance(value, int):
+        return f"{value:,}", ""
+    if info is None or info[3] is None:
+        unit = info[2] if info else ""
+        return f"{value:.6g}", unit
+    unit, factor = info[3]
+    return f"{value * factor:.6g}", unit

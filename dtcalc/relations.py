@@ -1,0 +1,250 @@
+"""Contact times and error-targeted time steps of the paper (eqs 12, 17–23).
+
+All times are in seconds; ``error`` is α in percent (5 means 5 %).
+
+>>> from dtcalc.bodies import Body, Pair
+>>> pair = Pair(Body(radius=0.03))
+>>> f"{hertz_step(pair, velocity=0.5, error=5).dt:.5g}"
+'2.3426e-06'
+>>> f"{linear_step(pair, error=5).dt:.5g}"
+'2.0486e-07'
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .bodies import DEFAULT_RESTITUTION, Body, Pair, shear_modulus
+from .contact import damping_ratio
+from .units import check_range
+
+# Fitted constants of eqs 22 and 23: α = slope·C_ΔT − offset, read off eqs 22/23.
+LINEAR_FIT = (841.25, 0.3776)  # eq 22: C_ΔT = (0.3776 + α)/841.25
+HERTZ_FIT = (142.049, 0.3854)  # eq 23: Δt = B·(0.3854 + α)/142.049
+HERTZ_TIME_FACTOR = 2.9432  # eq 17: ΔT = 2.9432·B
+# The ranges the paper studied (SPEC §4): warn outside them.
+STUDIED_RADIUS = (0.03, 1.0)  # m
+STUDIED_VELOCITY = (0.5, 10.0)  # m/s
+FITTED_C_DT = (0.001, 0.05)  # the C_ΔT sweep of the fit (`fit` defaults)
+
+
+def rayleigh_time(radius, density, youngs, poisson):
+    """T_R = πR√(ρ/G)/(0.1631ν + 0.8766), s (eq 12): the linear model's contact time."""
+    g = shear_modulus(youngs, poisson)
+    return math.pi * radius * (density / g) ** 0.5 / (0.1631 * poisson + 0.8766)  # eq 12
+
+
+def body_rayleigh_time(body: Body):
+    """Eq 12 for one body."""
+    return rayleigh_time(body.radius, body.density, body.youngs, body.poisson)
+
+
+def pair_rayleigh_time(pair: Pair):
+    """Eq 12 for a pair: the smaller of the two particles' values (a wall: body a only)."""
+    t_a = body_rayleigh_time(pair.a)
+    if pair.is_wall or pair.b is pair.a:
+        return t_a
+    return min(t_a, body_rayleigh_time(pair.b))
+
+
+def hertz_base(effective_mass, effective_radius, effective_modulus, velocity):
+    """B = ((225/512)·m*²/(R*·E*²·v))^{1/5}, s (SPEC §1 reading notes).
+
+    For two equal spheres B equals the paper's (25γm²/(64·V_rel))^{1/5} (eqs 17, 18).
+    """
+    return (225.0 / 512.0 * effective_mass**2 / (effective_radius * effective_modulus**2 * velocity)) ** 0.2
+
+
+def paper_hertz_base(radius, density, youngs, poisson, velocity):
+    """(25γm²/(64·V_rel))^{1/5} as printed (eqs 17, 18), two equal spheres, s.
+
+    γ = 9/(16R)·((1 − ν)/G)² (eq 18); the fifth root, not the printed √ (SPEC §1).
+    """
+    g = shear_modulus(youngs, poisson)
+    gamma = 9.0 / (16.0 * radius) * ((1.0 - poisson) / g) ** 2  # eq 18
+    mass = 4.0 / 3.0 * math.pi * radius**3 * density
+    return (25.0 * gamma * mass**2 / (64.0 * velocity)) ** 0.2  # eq 17 (fifth root)
+
+
+def pair_hertz_base(pair: Pair, velocity):
+    return hertz_base(pair.effective_mass, pair.effective_radius, pair.effective_modulus, velocity)
+
+
+def hertz_contact_time(pair: Pair, velocity):
+    """ΔT = 2.9432·B, s (eq 17 as published; 2^{-1/5} shorter than the textbook time)."""
+    return HERTZ_TIME_FACTOR * pair_hertz_base(pair, velocity)  # eq 17
+
+
+def hertz_max_overlap(effective_mass, effective_radius, effective_modulus, velocity):
+    """δ_max = (15 m* v²/(16 E* √R*))^{2/5}, m: the peak overlap of an undamped Hertz contact."""
+    return (15.0 * effective_mass * velocity**2 / (16.0 * effective_modulus * effective_radius**0.5)) ** 0.4
+
+
+def textbook_hertz_contact_time(pair: Pair, velocity):
+    """2.9432·δ_max/v = 2.8683·(m*²/(R*·E*²·v))^{1/5}, s: the textbook Hertz contact time."""
+    d = hertz_max_overlap(pair.effective_mass, pair.effective_radius, pair.effective_modulus, velocity)
+    return HERTZ_TIME_FACTOR * d / velocity
+
+
+def linear_c_dt(error):
+    """C_ΔT of eq 22 for the error α (%): (0.3776 + α)/841.25."""
+    slope, offset = LINEAR_FIT
+    return (offset + error) / slope  # eq 22 / eq 21
+
+
+def hertz_c_dt(error):
+    """C_ΔT of eq 23 for the error α (%): (0.3854 + α)/(142.049·2.9432)."""
+    slope, offset = HERTZ_FIT
+    return (offset + error) / (slope * HERTZ_TIME_FACTOR)  # eq 23 / eq 21
+
+
+def linear_error(c_dt):
+    """α (%) that eq 22 predicts at the fraction C_ΔT: 841.25·C_ΔT − 0.3776."""
+    slope, offset = LINEAR_FIT
+    return slope * c_dt - offset
+
+
+def hertz_error(c_dt):
+    """α (%) that eq 23 predicts at the fraction C_ΔT: 142.049·2.9432·C_ΔT − 0.3854."""
+    slope, offset = HERTZ_FIT
+    return slope * HERTZ_TIME_FACTOR * c_dt - offset
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """The step the paper gives for a pair, a model and an accepted error.
+
+    ``dt`` and ``contact_time`` in s; ``error`` α in %; ``c_dt`` = Δt/ΔT (eq 21).
+    """
+
+    model: str  # "linear" or "hertz"
+    pair: Pair
+    error: float
+    contact_time: float
+    dt: float
+    restitution: float
+    velocity: float | None
+    equation: str
+    contact_time_equation: str
+
+    @property
+    def c_dt(self) -> float:
+        return self.dt / self.contact_time
+
+    @property
+    def steps_per_contact(self) -> float:
+        return self.contact_time / self.dt
+
+    @property
+    def damping_ratio(self) -> float:
+        return damping_ratio(self.restitution)
+
+    def as_dict(self) -> dict:
+        """Every field, SI units, snake_case keys (``None`` for an infinite wall quantity)."""
+        return {
+            "model": self.model,
+            **pair_fields(self.pair),
+            "restitution": self.restitution,
+            "velocity": self.velocity,
+            "error": self.error,
+            "shear_modulus": self.pair.a.shear_modulus,
+            "mass": self.pair.a.mass,
+            "effective_mass": self.pair.effective_mass,
+            "effective_radius": self.pair.effective_radius,
+            "effective_modulus": self.pair.effective_modulus,
+            "damping_ratio": self.damping_ratio,
+            "contact_time": self.contact_time,
+            "contact_time_equation": self.contact_time_equation,
+            "c_dt": self.c_dt,
+            "steps_per_contact": self.steps_per_contact,
+            "dt": self.dt,
+            "equation": self.equation,
+        }
+
+
+def _finite_or_none(x):
+    return None if isinstance(x, float) and math.isinf(x) else x
+
+
+def pair_fields(pair: Pair) -> dict:
+    """The input quantities of a pair, keyed as the CLI options are."""
+    a, b = pair.a, pair.b
+    fields = {"radius": a.radius, "density": a.density, "youngs": a.youngs, "poisson": a.poisson}
+    if pair.is_wall:
+        fields.update(wall=True, youngs_b=_finite_or_none(b.youngs), poisson_b=b.poisson)
+    else:
+        fields.update(
+            wall=False, radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson
+        )
+    return fields
+
+
+def _check_common(error, restitution):
+    check_range("error", error, above=0, unit="%")
+    check_range("restitution", restitution, above=0, at_most=1)
+
+
+def linear_step(pair: Pair, error: float = 5.0, restitution: float = DEFAULT_RESTITUTION) -> StepResult:
+    """Δt = πR√(ρ/G)·(0.3776 + α)/((0.1631ν + 0.8766)·841.25) (eq 22), for ``pair``.
+
+    The contact time is eq 12 (the smaller particle's for an unequal pair).
+    """
+    _check_common(error, restitution)
+    contact_time = pair_rayleigh_time(pair)
+    dt = contact_time * linear_c_dt(error)  # eq 22
+    return StepResult("linear", pair, error, contact_time, dt, restitution, None, "eq 22", "eq 12")
+
+
+def hertz_step(
+    pair: Pair, velocity: float, error: float = 5.0, restitution: float = DEFAULT_RESTITUTION
+) -> StepResult:
+    """Δt = B·(0.3854 + α)/142.049 (eq 23), B = (25γm²/(64·V_rel))^{1/5}, for ``pair``.
+
+    The contact time is eq 17, ΔT = 2.9432·B.
+    """
+    _check_common(error, restitution)
+    check_range("velocity", velocity, above=0, unit="m/s")
+    slope, offset = HERTZ_FIT
+    base = pair_hertz_base(pair, velocity)
+    dt = base * (offset + error) / slope  # eq 23
+    contact_time = HERTZ_TIME_FACTOR * base  # eq 17
+    return StepResult("hertz", pair, error, contact_time, dt, restitution, velocity, "eq 23", "eq 17")
+
+
+def step(model: str, pair: Pair, *, error=5.0, velocity=None, restitution=DEFAULT_RESTITUTION) -> StepResult:
+    """The paper's step for ``model`` ("linear" or "hertz")."""
+    if model == "linear":
+        return linear_step(pair, error, restitution)
+    if model == "hertz":
+        if velocity is None:
+            from .errors import InvalidInput
+
+            raise InvalidInput("velocity", "missing", "the Hertz–Mindlin step needs the impact velocity (> 0 m/s)")
+        return hertz_step(pair, velocity, error, restitution)
+    from .errors import InvalidInput
+
+    raise InvalidInput("model", model, "it must be 'linear' or 'hertz'")
+
+
+def out_of_study_warnings(result: StepResult) -> list[str]:
+    """Warnings for inputs outside what the paper studied (SPEC §4)."""
+    warnings = []
+    r = result.pair.a.radius
+    lo, hi = STUDIED_RADIUS
+    if not lo <= r <= hi:
+        warnings.append(f"radius {r:g} m is outside the range the paper studied ({lo:g}–{hi:g} m)")
+    v = result.velocity
+    lo, hi = STUDIED_VELOCITY
+    if v is not None and not lo <= v <= hi:
+        warnings.append(f"velocity {v:g} m/s is outside the range the paper studied ({lo:g}–{hi:g} m/s)")
+    c = result.c_dt
+    lo, hi = FITTED_C_DT
+    if not lo <= c <= hi:
+        warnings.append(
+            f"error {result.error:g} % gives C_dt = {c:.4g}, outside the fitted range "
+            f"C_dt {lo:g}–{hi:g}; the {result.equation} line is extrapolated"
+        )
+    if c >= 0.2:
+        warnings.append(f"C_dt = {c:.3g} >= 0.2: fewer than 5 steps per contact")
+    return warnings
