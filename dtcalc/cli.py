@@ -237,6 +237,247 @@ def hertz(fmt, velocity, error, **opts):
     _show_step(result, fmt)
 
 
+# ---------------------------------------------------------------- simulation commands
+
+MODEL = click.Choice(["linear", "hertz"])
+INTEGRATOR = click.Choice(["euler", "symplectic-euler", "verlet"])
+
+
+def simulation_options(default_integrator: str, phases: bool = True):
+    """Options shared by the commands that run the collision engine."""
+
+    decorators = [
+        click.option("--velocity", "-v", type=VELOCITY, default=None,
+                     help="Relative impact velocity (m/s); required for hertz, default 1 m/s for linear."),
+        click.option("--integrator", "-i", type=INTEGRATOR, default=default_integrator, show_default=True,
+                     help="Integrator of the simulation: euler (the paper's scheme), symplectic-euler, or verlet "
+                          "(velocity Verlet, as LAMMPS/LIGGGHTS fix nve/sphere)."),
+        click.option("--contact-end", type=click.Choice(["overlap", "force"]), default="overlap", show_default=True,
+                     help="End of contact: when the overlap returns to 0 (the paper), or as soon as the normal "
+                          "force would be attractive (LIGGGHTS limitForce)."),
+        click.option("--stiffness", "-k", type=STIFFNESS, default=None,
+                     help="Linear model only: effective normal stiffness Kⁿ (N/m, eq 8); default: the stiffness "
+                          "whose damped contact lasts the eq 12 contact time."),
+        click.option("--max-steps", type=click.IntRange(min=1), default=1_000_000, show_default=True,
+                     help="Budget of steps per collision; refused up front when the contact would need more."),
+    ]
+    return _options(*decorators)
+
+
+def _velocity_for(model: str, velocity):
+    if velocity is None:
+        if model == "hertz":
+            raise click.UsageError("Missing option '--velocity' / '-v' (the Hertz–Mindlin model needs the impact "
+                                   "velocity, > 0 m/s).")
+        return 1.0
+    return velocity
+
+
+class _ProgressBar:
+    """A rich progress bar on stderr, shown only when stderr is a terminal and the run is long."""
+
+    LANE_STEPS_PER_SECOND = 5e7  # a rough rate of the engine on one core
+
+    def __init__(self, description: str, lane_steps: float):
+        self.enabled = sys.stderr.isatty() and lane_steps / self.LANE_STEPS_PER_SECOND > 1.0
+        self.description = description
+        self._progress = None
+
+    def __enter__(self):
+        if self.enabled:
+            from rich.console import Console
+            from rich.progress import Progress
+
+            self._progress = Progress(console=Console(stderr=True), transient=True)
+            self._progress.start()
+            self._task = self._progress.add_task(self.description, total=1.0)
+        return self
+
+    def __call__(self, fraction: float) -> None:
+        if self._progress is not None:
+            self._progress.update(self._task, completed=fraction)
+
+    @property
+    def callback(self):
+        return self if self.enabled else None
+
+    def __exit__(self, *exc):
+        if self._progress is not None:
+            self._progress.stop()
+        return False
+
+
+def _integrator_rows(result: dict, integrator: str):
+    from .output import field_rows
+
+    tag = f" [{integrator}]"
+    return field_rows(["restitution_sim", "alpha_sim", "alpha_sim_mean", "steps_in_contact", "contact_duration"],
+                      result, suffix=tag)
+
+
+VERIFY_INPUTS = ["model", "radius", "density", "youngs", "poisson", "wall", "radius_b", "density_b", "youngs_b",
+                 "poisson_b", "restitution", "velocity"]
+
+
+@cli.command()
+@click.argument("model", type=MODEL)
+@material_options
+@second_body_options
+@error_option
+@click.option("--dt", type=TIME, default=None, help="The step to check (s; e.g. 2.3us); default: the eq 22/23 step for --error.")
+@simulation_options("euler")
+@click.option("--onset-phase", type=Quantity("number", at_least=0, below=1), default=None,
+              help="Start the bodies a gap φ·v·Δt apart, φ in [0, 1) (default 0: touching).")
+@click.option("--onset-phases", type=click.IntRange(min=1, max=100_000), default=None,
+              help="Run φ = k/N, k = 0…N−1, at once; report the mean and the worst α (the verdict uses the worst).")
+@click.option("--tolerance", type=TOLERANCE, default=0.5, show_default=True,
+              help="The prediction is confirmed when |α_sim − predicted| ≤ T (percentage points).")
+@format_option(("table", "json", "csv", "value"))
+def verify(model, fmt, error, dt, velocity, integrator, contact_end, stiffness, max_steps, onset_phase,
+           onset_phases, tolerance, **opts):
+    """Simulate the collision and check the error of a step.
+
+    Without --dt the step of eq 22/23 for --error is checked against its predicted error; with
+    --dt that step is checked against --error. Prints ζ_sim, α_sim, the target, the steps in
+    contact and the simulated contact duration for the chosen integrator, and α_sim of all three
+    integrators at that step. Exit 0 when α_sim ≤ --error for the chosen integrator, 1 when not.
+    `--format value` prints α_sim (%) alone.
+    """
+    from .output import csv_text, table_text, to_json
+    from .studies import verify as run_verify
+
+    if onset_phase is not None and onset_phases is not None:
+        raise click.UsageError("--onset-phase and --onset-phases cannot be used together")
+    velocity = _velocity_for(model, velocity)
+    pair = make_pair(opts)
+    with _ProgressBar("simulating", (onset_phases or 1) * 3 * 2000) as bar:
+        result = run_verify(model, pair, error=error, dt=dt, velocity=velocity, restitution=opts["restitution"],
+                            integrator=integrator, contact_end=contact_end, onset_phase=onset_phase,
+                            phase_count=onset_phases, stiffness=stiffness, tolerance=tolerance,
+                            max_steps=max_steps, progress=bar.callback)
+    data = result.as_dict()
+    if data["c_dt"] >= 0.2:
+        warn(f"C_dt = {data['c_dt']:.3g} >= 0.2: fewer than 5 steps per contact")
+    if fmt == "value":
+        emit(f"{result.alpha_sim!r}\n")
+    elif fmt == "json":
+        emit(to_json(data))
+    elif fmt == "csv":
+        emit(csv_text([data]))
+    else:
+        tag = f" [{integrator}]"
+        source = "given (--dt)" if result.dt_given else f"the paper's {result.paper.equation} for α = {error:g} %"
+        sections = [
+            ("Inputs", [*VERIFY_INPUTS, ("time step", "Δt", f"{result.dt * 1e6:.6g}", "µs"),
+                        ("time step from", "", source, "")]),
+            ("Contact law", ["stiffness", "hertz_stiffness", "damping", "contact_time", "c_dt",
+                             ("steps per contact ΔT/Δt", "", f"{1 / data['c_dt']:.6g}", ""),
+                             "contact_end", "onset_phases"]),
+            (f"Simulation, {integrator}", _integrator_rows(data, integrator)),
+            ("All integrators at this step (worst phase)", [
+                (f"simulated error [{name}]", "α_sim", f"{data['alpha_' + name.replace('-', '_')]:.6g}", "%")
+                for name in ("euler", "symplectic-euler", "verlet")]),
+            ("Verdict", [
+                ("error target", "α", f"{error:g}", "%"),
+                ("error the paper predicts at this step", "", f"{result.alpha_predicted:.6g}", "%"),
+                (f"α_sim within the target{tag}", "", "yes" if result.passed else "NO", ""),
+                (f"prediction confirmed |α_sim − predicted| ≤ {tolerance:g}{tag}", "",
+                 "yes" if result.confirmed else "NO", ""),
+            ]),
+        ]
+        notes = []
+        if integrator == "euler":
+            notes.append("The paper's steps were fitted with explicit Euler. Codes that use velocity Verlet "
+                         "(LAMMPS, LIGGGHTS, MercuryDPM) have errors "
+                         f"{result.alpha_by_integrator['verlet']:.3g} % here; `dtcalc solve` finds the largest "
+                         "step for the integrator you run.")
+        emit(table_text(f"verify {model}: is the error of this step within {error:g} %?", sections, data, notes))
+    return ExitStatus.SUCCESS if result.passed else ExitStatus.CHECK_FAILED
+
+
+@cli.command()
+@click.argument("model", type=MODEL)
+@material_options
+@second_body_options
+@error_option
+@simulation_options("verlet")
+@click.option("--onset-phases", type=click.IntRange(min=1, max=4096), default=64, show_default=True,
+              help="Onset phases φ = k/N whose worst error must stay within the target (1: touching start only).")
+@click.option("--c-min", type=Quantity("number", above=0, below=1), default=1e-3, show_default=True,
+              help="Smallest C_ΔT of the scan.")
+@click.option("--c-max", type=Quantity("number", above=0, at_most=2), default=0.5, show_default=True,
+              help="Largest C_ΔT of the scan.")
+@format_option()
+def solve(model, fmt, error, velocity, integrator, contact_end, stiffness, max_steps, onset_phases, c_min, c_max,
+          **opts):
+    """The largest step whose simulated error stays within --error, for your integrator.
+
+    α(C_ΔT) is rugged (one step more or less in contact changes it abruptly), so C_ΔT is scanned
+    upward on a geometric grid 1 % apart from --c-min to the first point that exceeds the target,
+    every point below staying within it, and that bracket is bisected to 0.1 % in Δt. The error is
+    the worst over --onset-phases contact onsets. Exit 1 when even --c-min exceeds the target.
+    """
+    from .output import csv_text, lammps_text, table_text, to_json, value_text
+    from .studies import solve as run_solve
+    from .studies import solve_work
+
+    if c_max <= c_min:
+        raise click.UsageError(f"--c-max ({c_max:g}) must be larger than --c-min ({c_min:g})")
+    velocity = _velocity_for(model, velocity)
+    pair = make_pair(opts)
+    work = solve_work(model, pair, phase_count=onset_phases, c_min=c_min, c_max=c_max)
+    with _ProgressBar("scanning C_ΔT", work) as bar:
+        result = run_solve(model, pair, error=error, velocity=velocity, restitution=opts["restitution"],
+                           integrator=integrator, contact_end=contact_end, phase_count=onset_phases,
+                           stiffness=stiffness, c_min=c_min, c_max=c_max, max_steps=max_steps,
+                           progress=bar.callback)
+    data = result.as_dict()
+    if not result.found:
+        warn(f"even the smallest step of the scan (C_dt = {c_min:g}, {result.dt_exceeds:.6g} s) gives "
+             f"α = {result.alpha_at_dt_exceeds:.4g} % [{integrator}] > {error:g} %; lower --c-min")
+    elif result.dt_exceeds is None:
+        warn(f"no step up to C_dt = {c_max:g} exceeded {error:g} % [{integrator}]; the step shown is the end of "
+             "the scan (raise --c-max to look further)")
+    if fmt == "value":
+        if result.found:
+            emit(value_text(result.dt))
+    elif fmt == "lammps":
+        if result.found:
+            emit(lammps_text(result.dt, f"dtcalc solve {model}, {integrator}, worst of {onset_phases} onset "
+                                        f"phases, error {error:g} %"))
+    elif fmt == "json":
+        emit(to_json(data))
+    elif fmt == "csv":
+        emit(csv_text([data]))
+    else:
+        tag = f" [{integrator}]"
+
+        def us(x):
+            return "—" if x is None else f"{x * 1e6:.6g}"
+
+        def pct(x):
+            return "—" if x is None else f"{x:.6g}"
+
+        sections = [
+            ("Inputs", [*VERIFY_INPUTS, "alpha_target", "integrator", "contact_end", "onset_phases"]),
+            ("Contact law", ["stiffness", "hertz_stiffness", "damping", "contact_time"]),
+            (f"Largest step within {error:g} %{tag}", [
+                (f"time step{tag}", "Δt", us(result.dt), "µs"),
+                (f"simulated error at Δt, worst phase{tag}", "α_sim", pct(result.alpha_at_dt), "%"),
+                (f"contact time fraction{tag}", "C_ΔT", pct(result.c_dt), ""),
+                (f"steps per contact{tag}", "", pct(None if result.c_dt is None else 1 / result.c_dt), ""),
+                (f"nearest larger step that exceeds{tag}", "", us(result.dt_exceeds), "µs"),
+                (f"simulated error there{tag}", "", pct(result.alpha_at_dt_exceeds), "%"),
+            ]),
+            ("The paper's step", [
+                (f"time step ({result.paper.equation})", "", us(result.paper.dt), "µs"),
+                (f"Δt / paper's step{tag}", "", pct(result.ratio_to_paper), ""),
+            ]),
+        ]
+        emit(table_text(f"solve {model}: the largest step within {error:g} % for {integrator}", sections, data))
+    return ExitStatus.SUCCESS if result.found else ExitStatus.CHECK_FAILED
+
+
 # ---------------------------------------------------------------- entry point
 
 

@@ -169,52 +169,56 @@ def collide(
     if worst > max_steps:
         raise StepBudgetExceeded(worst, max_steps)
 
-    n = v.size
-    delta = -phase * v * dt  # the gap φ·v·Δt before the surfaces meet
-    u = v.copy()
-    end_step = np.zeros(n, dtype=np.int64)
-    u_end = np.zeros(n)
-    ended_in_contact = np.zeros(n, dtype=np.int64)  # 1 where the force end stopped a lane with δ > 0
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        n = v.size
+        delta = -phase * v * dt  # the gap φ·v·Δt before the surfaces meet
+        u = v.copy()
+        end_step = np.zeros(n, dtype=np.int64)
+        u_end = np.zeros(n)
+        ended_in_contact = np.zeros(n, dtype=np.int64)  # 1 where the force end stopped a lane with δ > 0
 
-    # Per-lane coefficients of the acceleration a = -(k·δ^p + c·δ^q·u)/m.
-    k_over_m = k / m
-    c_over_m = c / m
-    hertz = law.model == "hertz"
-    force_end = contact_end == "force"
-    lanes = np.arange(n)
-    total_work = float(np.sum(steps_needed))
-    done_work = 0.0
-    last_report = 0.0
+        # Per-lane coefficients of the acceleration a = -(k·δ^p + c·δ^q·u)/m.
+        k_over_m = k / m
+        c_over_m = c / m
+        hertz = law.model == "hertz"
+        force_end = contact_end == "force"
+        lanes = np.arange(n)
+        total_work = float(np.sum(steps_needed))
+        done_work = 0.0
+        last_report = 0.0
 
-    state = _Integrator(integrator, hertz, force_end, delta, u, dt, k_over_m, c_over_m)
-    step = 0
-    while lanes.size:
-        step += 1
-        if step > max_steps:
-            raise StepBudgetExceeded(step, max_steps, during_run=True)
-        ended = state.advance()
-        if step == 1:
-            continue  # every lane is in contact after the first step (δ = (1 − φ)·v·Δt > 0)
-        if ended is not None:
-            idx = lanes[ended]
-            end_step[idx] = step
-            u_end[idx] = state.u[ended]
-            if force_end:
-                ended_in_contact[idx] = state.delta[ended] > 0
-            keep = ~ended
-            lanes = lanes[keep]
-            state.keep(keep)
-        if step % 256 == 0:
-            if not np.all(np.isfinite(state.u)):
-                bad = lanes[~np.isfinite(state.u)][0]
+        state = _Integrator(integrator, hertz, force_end, delta, u, dt, k_over_m, c_over_m)
+        step = 0
+        while lanes.size:
+            step += 1
+            if step > max_steps:
+                raise StepBudgetExceeded(step, max_steps, during_run=True)
+            ended = state.advance()
+            if step == 1:
+                continue  # every lane is in contact after the first step (δ = (1 − φ)·v·Δt > 0)
+            if ended is not None:
+                idx = lanes[ended]
+                end_step[idx] = step
+                u_end[idx] = state.u[ended]
+                if force_end:
+                    ended_in_contact[idx] = state.delta[ended] > 0
+                keep = ~ended
+                lanes = lanes[keep]
+                state.keep(keep)
+            if state.non_finite:
+                bad = lanes[~(np.isfinite(state.u) & np.isfinite(state.delta))][0]
                 raise NonFiniteState(float(dt[bad]), step)
-            if progress is not None:
-                done_work = total_work - float(np.sum(np.maximum(steps_needed[lanes] - step, 0)))
-                if done_work - last_report > 0.01 * total_work:
-                    progress(done_work / total_work)
-                    last_report = done_work
-    if progress is not None:
-        progress(1.0)
+            if step % 256 == 0:
+                if not np.all(np.isfinite(state.u)):
+                    bad = lanes[~np.isfinite(state.u)][0]
+                    raise NonFiniteState(float(dt[bad]), step)
+                if progress is not None:
+                    done_work = total_work - float(np.sum(np.maximum(steps_needed[lanes] - step, 0)))
+                    if done_work - last_report > 0.01 * total_work:
+                        progress(done_work / total_work)
+                        last_report = done_work
+        if progress is not None:
+            progress(1.0)
 
     if not np.all(np.isfinite(u_end)):
         bad = int(np.flatnonzero(~np.isfinite(u_end))[0])
@@ -247,6 +251,7 @@ class _Integrator:
         self._t1 = np.empty(n)
         self._t2 = np.empty(n)
         self._mask = np.empty(n, dtype=bool)
+        self.non_finite = False
 
     def keep(self, keep):
         for name in ("delta", "u", "dt", "_a", "_kk", "_ck"):
@@ -298,7 +303,11 @@ class _Integrator:
             np.multiply(u, dt, out=self._t1)
             np.add(delta, self._t1, out=delta)
             np.add(u, a, out=u)
-        if delta.min() <= 0.0:
+        lowest = delta.min()
+        if not lowest > 0.0:
+            if lowest != lowest:  # NaN: the state overflowed
+                self.non_finite = True
+                return None
             ended = delta <= 0.0
             if attractive is not None:
                 ended |= attractive

@@ -7,6 +7,7 @@ into one line on stderr and the exit status named here.
 from __future__ import annotations
 
 import enum
+import math
 
 
 class ExitStatus(enum.IntEnum):
@@ -62,12 +63,12 @@ class StepBudgetExceeded(SimulationError):
         if self.during_run:
             return (
                 f"the collision did not end within {self.max_steps:,} steps; "
-                "allow more with --max-steps (max_steps=) or use a larger step"
+                "raise the budget (--max-steps, or max_steps= in Python) or use a larger step"
             )
         return (
             f"the collision would take about {self.steps_needed:,.0f} steps, more than the "
-            f"budget of {self.max_steps:,}; allow them with --max-steps {int(self.steps_needed * 1.5) + 1} "
-            "(max_steps=) or use a larger step"
+            f"budget of {self.max_steps:,}; raise the budget (--max-steps, or max_steps= in Python) to at least "
+            f"{math.ceil(self.steps_needed)} or use a larger step"
         )
 
 

@@ -72,12 +72,26 @@ def lammps_text(dt: float, comment: str) -> str:
     return f"timestep {dt!r}  # s; {comment}\n"
 
 
-def table_text(title: str, sections: list[tuple[str, list[str]]], data: dict, notes=(), width=None) -> str:
-    """A rich table of the given keys of ``data``, grouped in sections, as text.
+def field_rows(keys, data: dict, suffix: str = "") -> list[tuple[str, str, str, str]]:
+    """(label, symbol, value, unit) rows for the keys of ``data`` that are present."""
+    rows = []
+    for key in keys:
+        if key not in data:
+            continue
+        text, unit = display(key, data[key])
+        symbol = FIELDS.get(key, ("", "", "", None))[1]
+        rows.append((label(key) + suffix, symbol, text, unit))
+    return rows
 
-    Colour codes only when stdout is a terminal.
+
+def table_text(title: str, sections, data: dict | None = None, notes=(), width=None) -> str:
+    """A rich table grouped in sections, as text; colour codes only when stdout is a terminal.
+
+    ``sections`` is a list of (heading, rows); a row is a key of ``data`` or a
+    (label, symbol, value, unit) tuple.
     """
     from rich.console import Console
+    from rich.markup import escape
     from rich.table import Table
 
     table = Table(title=title, title_justify="left", show_header=True, header_style="bold")
@@ -86,31 +100,34 @@ def table_text(title: str, sections: list[tuple[str, list[str]]], data: dict, no
     table.add_column("value", justify="right")
     table.add_column("unit")
     first = True
-    for heading, keys in sections:
-        present = [k for k in keys if k in data]
-        if not present:
+    for heading, entries in sections:
+        rows = []
+        for entry in entries:
+            if isinstance(entry, str):
+                rows.extend(field_rows([entry], data or {}))
+            else:
+                rows.append(entry)
+        if not rows:
             continue
         if not first:
             table.add_section()
         first = False
-        table.add_row(f"[bold]{heading}[/bold]", "", "", "")
-        for key in present:
-            text, unit = display(key, data[key])
-            symbol = FIELDS.get(key, ("", "", "", None))[1]
-            table.add_row(label(key), symbol, text, unit)
+        table.add_row(f"[bold]{escape(heading)}[/bold]", "", "", "")
+        for row in rows:
+            table.add_row(*(escape(str(cell)) for cell in row))
     tty = sys.stdout.isatty()
     buf = io.StringIO()
     console = Console(
         file=buf,
         force_terminal=tty,
         no_color=not tty,
-        width=width or (None if tty else 100),
+        width=width or (None if tty else 110),
         highlight=False,
         soft_wrap=False,
     )
     console.print(table)
     for note in notes:
-        console.print(note, highlight=False)
+        console.print(escape(note), highlight=False)
     return buf.getvalue()
 
 

@@ -1,0 +1,29 @@
+"""Shared fixtures: run the CLI in-process and capture what it prints."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import pytest
+
+from dtcalc.cli import main
+
+
+@dataclass
+class Run:
+    exit_code: int
+    stdout: str
+    stderr: str
+
+
+@pytest.fixture
+def dtcalc(capsys):
+    """Call as ``dtcalc("hertz", "--radius", "0.03", ...)``; returns exit code, stdout, stderr."""
+
+    def run(*args: str) -> Run:
+        capsys.readouterr()
+        code = main([str(a) for a in args])
+        out = capsys.readouterr()
+        return Run(int(code), out.out, out.err)
+
+    return run

@@ -1,0 +1,181 @@
+"""The collision engine (SPEC §2): reference values, limits, phases, guard rails."""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from dtcalc import Body, NonFiniteState, Pair, StepBudgetExceeded, hertz_step, linear_step
+from dtcalc.engine import INTEGRATORS, body_velocities_after, collide, contact_law
+from dtcalc.errors import InvalidInput
+
+STEEL = Pair(Body(radius=0.03))
+V = 0.5
+
+
+def paper_dt(model):
+    return hertz_step(STEEL, velocity=V).dt if model == "hertz" else linear_step(STEEL).dt
+
+
+def contact_time(model):
+    return hertz_step(STEEL, velocity=V).contact_time if model == "hertz" else linear_step(STEEL).contact_time
+
+
+# SPEC §2 reference table: α (%) at the paper's 5 % steps, touching start, overlap end.
+REFERENCE = [
+    ("hertz", "euler", 6.387),
+    ("hertz", "symplectic-euler", 0.1492),
+    ("hertz", "verlet", 0.1492),
+    ("linear", "euler", 3.301),
+    ("linear", "symplectic-euler", 0.0850),
+    ("linear", "verlet", 0.0850),
+]
+
+
+@pytest.mark.parametrize(("model", "integrator", "alpha"), REFERENCE)
+def test_reference_values(model, integrator, alpha):
+    law = contact_law(model, STEEL, 0.75)
+    result = collide(law, V, paper_dt(model), integrator=integrator)
+    digits = 3 if alpha > 1 else 4
+    assert round(float(result.alpha[0]), digits) == alpha
+
+
+@pytest.mark.parametrize("model", ["linear", "hertz"])
+@pytest.mark.parametrize("zeta", [0.05, 0.1, 0.3, 0.5, 0.75, 0.9, 0.99])
+def test_small_step_returns_the_restitution(model, zeta):
+    law = contact_law(model, STEEL, zeta)
+    result = collide(law, V, contact_time(model) * 1e-4, integrator="verlet")
+    assert float(result.alpha[0]) < 0.04
+    assert float(result.restitution_sim[0]) == pytest.approx(zeta, abs=0.04 * zeta / 100 + 1e-12)
+
+
+@pytest.mark.parametrize("model", ["linear", "hertz"])
+def test_explicit_euler_converges_at_first_order(model):
+    law = contact_law(model, STEEL, 0.75)
+    steps = contact_time(model) * np.array([1e-2, 5e-3, 2.5e-3, 1.25e-3])
+    alpha = collide(law, V, steps, integrator="euler").alpha
+    assert_allclose(alpha[1:] / alpha[:-1], 0.5, atol=0.02)
+
+
+def test_verlet_errors_are_far_below_eulers():
+    for model, bound in (("linear", 0.5), ("hertz", 0.05)):
+        law = contact_law(model, STEEL, 0.75)
+        steps = contact_time(model) * np.array([1e-2, 5e-3, 2.5e-3, 1.25e-3])
+        verlet = collide(law, V, steps, integrator="verlet").alpha
+        euler = collide(law, V, steps, integrator="euler").alpha
+        assert np.all(verlet < bound)
+        assert np.all(verlet < euler / 10)
+
+
+@pytest.mark.parametrize(("zeta", "expected"), [(0.5, 0.5503), (0.3, 0.3971)])
+def test_force_end_of_the_linear_model(zeta, expected):
+    law = contact_law("linear", STEEL, zeta)
+    result = collide(law, V, contact_time("linear") * 2e-5, integrator="verlet", contact_end="force")
+    assert float(result.restitution_sim[0]) == pytest.approx(expected, abs=1e-4)
+
+
+def test_force_end_changes_nothing_for_an_undamped_contact():
+    for model in ("linear", "hertz"):
+        law = contact_law(model, STEEL, 1.0)
+        a = collide(law, V, contact_time(model) / 500, contact_end="overlap")
+        b = collide(law, V, contact_time(model) / 500, contact_end="force")
+        assert_allclose(a.restitution_sim, b.restitution_sim, rtol=1e-12)
+
+
+@pytest.mark.parametrize("model", ["linear", "hertz"])
+@pytest.mark.parametrize("integrator", INTEGRATORS)
+def test_onset_phase_lanes_equal_single_runs(model, integrator):
+    law = contact_law(model, STEEL, 0.75)
+    n = 8
+    phases = np.arange(n) / n
+    together = collide(law, V, paper_dt(model), integrator=integrator, onset_phase=phases)
+    for k in range(n):
+        alone = collide(law, V, paper_dt(model), integrator=integrator, onset_phase=k / n)
+        assert together.alpha[k] == alone.alpha[0]
+        assert together.steps_in_contact[k] == alone.steps_in_contact[0]
+
+
+def test_lanes_with_different_steps_equal_single_runs():
+    law = contact_law("hertz", STEEL, 0.75)
+    steps = paper_dt("hertz") * np.array([0.1, 1.0, 3.0, 0.5])
+    together = collide(law, V, steps, integrator="verlet")
+    for i, dt in enumerate(steps):
+        assert together.alpha[i] == collide(law, V, dt, integrator="verlet").alpha[0]
+
+
+def test_onset_changes_the_error():
+    law = contact_law("hertz", STEEL, 0.75)
+    result = collide(law, V, paper_dt("hertz") * 5, integrator="verlet", onset_phase=np.arange(16) / 16)
+    assert np.ptp(result.alpha) > 0
+
+
+@pytest.mark.parametrize("model", ["linear", "hertz"])
+@pytest.mark.parametrize("integrator", INTEGRATORS)
+def test_momentum_is_conserved_in_every_lane(model, integrator):
+    a, b = Body(radius=0.03), Body(radius=0.02, density=2500, youngs=70e9, poisson=0.22)
+    pair = Pair(a, b)
+    law = contact_law(model, pair, 0.6)
+    va, vb = 0.7, -0.3
+    dt = (hertz_step(pair, velocity=1.0) if model == "hertz" else linear_step(pair)).dt * np.array([0.5, 1, 2, 4])
+    result = collide(law, va - vb, dt, integrator=integrator, onset_phase=np.array([0.0, 0.25, 0.5, 0.75]))
+    ua, ub = body_velocities_after(pair, va, vb, result)
+    before = a.mass * va + b.mass * vb
+    assert_allclose(a.mass * ua + b.mass * ub, before, rtol=1e-12)
+    # and the relative velocity after is −ζ_sim·v
+    assert_allclose(ub - ua, result.restitution_sim * (va - vb), rtol=1e-12)
+
+
+def test_contact_duration_near_the_analytic_one():
+    law = contact_law("linear", STEEL, 0.75)
+    result = collide(law, V, contact_time("linear") * 1e-4)
+    # the stiffness is chosen so that the damped contact lasts exactly the eq 12 time
+    assert float(result.contact_duration[0]) == pytest.approx(contact_time("linear"), rel=2e-4)
+
+
+def test_step_budget_is_refused_up_front():
+    law = contact_law("linear", STEEL, 0.75)
+    with pytest.raises(StepBudgetExceeded) as info:
+        collide(law, V, 1e-13)
+    assert info.value.steps_needed > 1e6
+    assert "steps" in str(info.value)
+    with pytest.raises(StepBudgetExceeded):
+        collide(law, V, contact_time("linear") / 1000, max_steps=500)
+
+
+def test_step_far_above_stability_stops_cleanly():
+    for model in ("linear", "hertz"):
+        law = contact_law(model, STEEL, 0.75)
+        with pytest.raises(NonFiniteState, match="non-finite"):
+            collide(law, V, 1e100, integrator="euler")
+
+
+def test_bad_arguments():
+    law = contact_law("hertz", STEEL, 0.75)
+    with pytest.raises(InvalidInput):
+        collide(law, V, 1e-6, integrator="rk4")
+    with pytest.raises(InvalidInput):
+        collide(law, V, 1e-6, contact_end="never")
+    with pytest.raises(InvalidInput):
+        collide(law, V, 1e-6, onset_phase=1.0)
+    with pytest.raises(InvalidInput):
+        collide(law, V, -1e-6)
+    with pytest.raises(InvalidInput):
+        collide(law, -V, 1e-6)
+    with pytest.raises(InvalidInput):
+        contact_law("hertz", STEEL, 0.75, stiffness=1e6)
+
+
+def test_given_stiffness_is_used():
+    law = contact_law("linear", STEEL, 0.75, stiffness=1e7)
+    assert law.stiffness == 1e7
+    omega = np.sqrt(1e7 / STEEL.effective_mass)
+    xi = 2 * 0.0911905  # 2ξ√(mK) = ξ·2mω
+    assert law.damping == pytest.approx(xi * STEEL.effective_mass * omega, rel=1e-5)
+
+
+def test_wall_collision_bounces_the_sphere():
+    pair = Pair.with_wall(Body(radius=0.03))
+    law = contact_law("hertz", pair, 0.8)
+    result = collide(law, 1.0, hertz_step(pair, velocity=1.0).contact_time * 1e-3)
+    ua, ub = body_velocities_after(pair, 1.0, 0.0, result)
+    assert float(ua[0]) == pytest.approx(-0.8, abs=1e-3)
+    assert float(ub[0]) == 0.0

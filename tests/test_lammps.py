@@ -1,0 +1,125 @@
+"""Cross-check of the engine against LAMMPS, a real DEM engine.
+
+Two spheres, ``atom_style sphere``, ``fix nve/sphere`` (velocity Verlet) and
+``pair_style granular`` with ``hooke K η ... damping velocity`` (the linear
+spring–dashpot with η = Cⁿ) or ``hertz/material E 0 ν ... damping velocity``
+(undamped Hertz), surfaces touching at t = 0. dtcalc's ``verlet`` lanes must give
+LAMMPS' velocities after the collision to 1e-9 relative.
+
+Installed by ``.ci/run`` (``apt-get install lammps``); skipped, loudly, only
+where the ``lmp`` binary is missing outside CI.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from dtcalc import Body, Pair, hertz_step, linear_step
+from dtcalc.engine import body_velocities_after, collide, contact_law, estimated_duration
+
+LMP = shutil.which("lmp") or shutil.which("lmp_serial")
+
+if LMP is None:
+    if os.environ.get("CI"):
+        raise RuntimeError("LAMMPS (lmp) is not installed, but CI must run the LAMMPS cross-checks")
+    pytestmark = pytest.mark.skip(
+        reason="LAMMPS NOT INSTALLED: the cross-check against a real DEM engine did not run "
+        "(apt-get install lammps)")
+else:
+    pytestmark = pytest.mark.lammps
+
+DECK = """\
+units si
+atom_style sphere
+atom_modify map array
+dimension 3
+boundary f f f
+region box block -2 2 -2 2 -2 2
+create_box 1 box
+create_atoms 1 single {xa!r} 0 0
+create_atoms 1 single {xb!r} 0 0
+set atom 1 diameter {da!r} density {rhoa!r}
+set atom 2 diameter {db!r} density {rhob!r}
+set atom 1 vx {va!r}
+set atom 2 vx {vb!r}
+pair_style granular
+pair_coeff * * {coeff}
+comm_modify vel yes
+neighbor {skin!r} bin
+neigh_modify delay 0 every 1 check yes
+fix move all nve/sphere
+timestep {dt!r}
+thermo_style custom step
+thermo 0
+run {steps}
+print "RESULT $(vx[1]:%.17g) $(vx[2]:%.17g)" file {out}
+"""
+
+
+def run_lammps(tmp_path, pair: Pair, coeff: str, va: float, vb: float, dt: float, steps: int):
+    out = tmp_path / f"result-{dt!r}.txt"
+    deck = DECK.format(
+        xa=-pair.a.radius, xb=pair.b.radius, da=2 * pair.a.radius, db=2 * pair.b.radius,
+        rhoa=pair.a.density, rhob=pair.b.density, va=va, vb=vb, coeff=coeff,
+        skin=0.5 * min(pair.a.radius, pair.b.radius), dt=dt, steps=steps, out=out,
+    )
+    path = tmp_path / "in.collision"
+    path.write_text(deck)
+    proc = subprocess.run([LMP, "-in", str(path), "-log", "none", "-screen", "none"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    words = out.read_text().split()
+    assert words[0] == "RESULT"
+    return float(words[1]), float(words[2])
+
+
+CASES = [
+    ("equal steel spheres", Body(0.03), Body(0.03), 0.25, -0.25),
+    ("unequal spheres", Body(0.03), Body(0.015, density=2500, youngs=70e9, poisson=0.22), 0.6, -0.2),
+]
+FRACTIONS = [1e-3, 5e-3, 0.02, 0.05, 0.1]  # C_ΔT from fine to coarse
+
+
+def check(tmp_path, model, pair, law, va, vb, base_time):
+    v = va - vb
+    steps = base_time * np.array(FRACTIONS)
+    ours = collide(law, v, steps, integrator="verlet")
+    ua, ub = body_velocities_after(pair, va, vb, ours)
+    for i, dt in enumerate(steps):
+        n = int(2.5 * float(np.max(estimated_duration(law, v))) / dt) + 20
+        if model == "linear":
+            coeff = f"hooke {law.stiffness!r} {law.damping!r} tangential linear_nohistory 0 0 damping velocity"
+        else:
+            coeff = (f"hertz/material {pair.a.youngs!r} 0 {pair.a.poisson!r} tangential linear_nohistory 0 0 "
+                     "damping velocity")
+        la, lb = run_lammps(tmp_path, pair, coeff, va, vb, float(dt), n)
+        assert ua[i] == pytest.approx(la, rel=1e-9), f"body a at C_dt = {FRACTIONS[i]}"
+        assert ub[i] == pytest.approx(lb, rel=1e-9), f"body b at C_dt = {FRACTIONS[i]}"
+        assert -ours.velocity_after[i] == pytest.approx(lb - la, rel=1e-9), "rebound velocity"
+
+
+@pytest.mark.parametrize(("name", "a", "b", "va", "vb"), CASES, ids=[c[0] for c in CASES])
+@pytest.mark.parametrize("restitution", [0.75, 0.3])
+def test_linear_spring_dashpot_matches_lammps(tmp_path, name, a, b, va, vb, restitution):
+    pair = Pair(a, b)
+    law = contact_law("linear", pair, restitution)
+    check(tmp_path, "linear", pair, law, va, vb, linear_step(pair).contact_time)
+
+
+@pytest.mark.parametrize(("name", "a", "b", "va", "vb"), CASES[:1], ids=[CASES[0][0]])
+def test_undamped_hertz_matches_lammps(tmp_path, name, a, b, va, vb):
+    # hertz/material takes one E and ν per type: the pair is of one material.
+    pair = Pair(a, b)
+    law = contact_law("hertz", pair, 1.0)
+    check(tmp_path, "hertz", pair, law, va, vb, hertz_step(pair, velocity=va - vb).contact_time)
+
+
+def test_undamped_hertz_unequal_radii_matches_lammps(tmp_path):
+    pair = Pair(Body(0.03), Body(0.012))
+    law = contact_law("hertz", pair, 1.0)
+    check(tmp_path, "hertz", pair, law, 0.8, -0.1, hertz_step(pair, velocity=0.9).contact_time)
