@@ -14,8 +14,7 @@ arrays); :class:`Body` checks its inputs only when they are plain numbers.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-
+from ._record import Record
 from .units import check_range
 
 # Table 1 of the paper: the defaults.
@@ -55,16 +54,14 @@ def _is_number(x) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
 
-@dataclass(frozen=True)
-class Body:
+class Body(Record):
     """A sphere: radius R (m), density ρ (kg/m³), Young's modulus E (Pa), Poisson's ratio ν."""
 
-    radius: float
-    density: float = DEFAULT_DENSITY
-    youngs: float = DEFAULT_YOUNGS
-    poisson: float = DEFAULT_POISSON
+    __slots__ = ("density", "poisson", "radius", "youngs")
+    _fields = ("radius", "density", "youngs", "poisson")
 
-    def __post_init__(self):
+    def __init__(self, radius, density=DEFAULT_DENSITY, youngs=DEFAULT_YOUNGS, poisson=DEFAULT_POISSON):
+        self._init(radius=radius, density=density, youngs=youngs, poisson=poisson)
         if _is_number(self.radius):
             check_range("radius", self.radius, above=0, unit="m")
         if _is_number(self.density):
@@ -90,20 +87,20 @@ class Body:
         return plane_strain_modulus(self.youngs, self.poisson)
 
 
-@dataclass(frozen=True)
-class Wall:
+class Wall(Record):
     """A flat wall: infinite radius and mass; rigid unless ``youngs`` is given.
 
     With ``youngs`` (Pa) and ``poisson`` the wall deforms, and its K = E/(1−ν²)
     enters E* (eq 15).
     """
 
-    youngs: float = math.inf
-    poisson: float = DEFAULT_POISSON
-    radius: float = field(default=math.inf, init=False)
-    mass: float = field(default=math.inf, init=False)
+    __slots__ = ("poisson", "youngs")
+    _fields = ("youngs", "poisson")
+    radius = math.inf
+    mass = math.inf
 
-    def __post_init__(self):
+    def __init__(self, youngs=math.inf, poisson=DEFAULT_POISSON):
+        self._init(youngs=youngs, poisson=poisson)
         if not math.isinf(self.youngs):
             check_range("youngs-b", self.youngs, above=0, unit="Pa")
         check_range("poisson-b", self.poisson, above=-1, below=0.5)
@@ -115,16 +112,14 @@ class Wall:
         return plane_strain_modulus(self.youngs, self.poisson)
 
 
-@dataclass(frozen=True)
-class Pair:
-    """Two colliding bodies ``a`` and ``b``; ``b`` defaults to a copy of ``a``."""
+class Pair(Record):
+    """Two colliding bodies ``a`` and ``b``; ``b`` defaults to ``a`` (two equal spheres)."""
 
-    a: Body
-    b: Body | Wall | None = None
+    __slots__ = ("a", "b")
+    _fields = ("a", "b")
 
-    def __post_init__(self):
-        if self.b is None:
-            object.__setattr__(self, "b", self.a)
+    def __init__(self, a: Body, b: Body | Wall | None = None):
+        self._init(a=a, b=a if b is None else b)
 
     @classmethod
     def with_wall(cls, a: Body, youngs: float = math.inf, poisson: float = DEFAULT_POISSON) -> Pair:

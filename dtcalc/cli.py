@@ -145,6 +145,13 @@ def emit(text: str) -> None:
 # ---------------------------------------------------------------- the group
 
 
+def _print_version(ctx, param, value):
+    # click.version_option looks up gettext catalogues at import time (2 ms of every start-up)
+    if value and not ctx.resilient_parsing:
+        click.echo(f"{PROG}, version {__version__}")
+        ctx.exit(0)
+
+
 class Group(click.Group):
     def list_commands(self, ctx):
         order = ["linear", "hertz", "verify", "solve", "fit", "compare", "scale", "figure", "batch"]
@@ -153,7 +160,8 @@ class Group(click.Group):
 
 
 @click.group(cls=Group, context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100})
-@click.version_option(__version__, "--version", "-V", prog_name=PROG)
+@click.option("--version", "-V", is_flag=True, expose_value=False, is_eager=True, callback=_print_version,
+              help="Show the version and exit.")
 def cli():
     """Time steps for DEM simulations, from the accepted error in the coefficient of restitution.
 
@@ -172,6 +180,23 @@ STEP_SECTIONS = [
 ]
 
 
+B_KEYS = ("radius_b", "density_b", "youngs_b", "poisson_b")
+
+
+def input_rows(keys, pair: Pair) -> list:
+    """The input keys for a table; body b's rows collapse to one when it is a copy of body a."""
+    if pair.b is not pair.a:
+        return list(keys)
+    rows = []
+    for key in keys:
+        if key in B_KEYS:
+            if key == "radius_b":
+                rows.append(("body b", "", "same as body a", ""))
+            continue
+        rows.append(key)
+    return rows
+
+
 def _show_step(result, fmt: str) -> None:
     from .output import csv_text, lammps_text, table_text, to_json, value_text
 
@@ -187,7 +212,8 @@ def _show_step(result, fmt: str) -> None:
     else:
         title = "Linear spring–dashpot time step (eq 22)" if result.model == "linear" else \
             "Hertz–Mindlin time step (eq 23)"
-        emit(table_text(title, STEP_SECTIONS, data))
+        sections = [(STEP_SECTIONS[0][0], input_rows(STEP_SECTIONS[0][1], result.pair)), *STEP_SECTIONS[1:]]
+        emit(table_text(title, sections, data))
 
 
 def _warn_step(result) -> None:
@@ -368,7 +394,7 @@ def verify(model, fmt, error, dt, velocity, integrator, contact_end, stiffness, 
         tag = f" [{integrator}]"
         source = "given (--dt)" if result.dt_given else f"the paper's {result.paper.equation} for α = {error:g} %"
         sections = [
-            ("Inputs", [*VERIFY_INPUTS, ("time step", "Δt", f"{result.dt * 1e6:.6g}", "µs"),
+            ("Inputs", [*input_rows(VERIFY_INPUTS, pair), ("time step", "Δt", f"{result.dt * 1e6:.6g}", "µs"),
                         ("time step from", "", source, "")]),
             ("Contact law", ["stiffness", "hertz_stiffness", "damping", "contact_time", "c_dt",
                              ("steps per contact ΔT/Δt", "", f"{1 / data['c_dt']:.6g}", ""),
@@ -459,7 +485,7 @@ def solve(model, fmt, error, velocity, integrator, contact_end, stiffness, max_s
             return "—" if x is None else f"{x:.6g}"
 
         sections = [
-            ("Inputs", [*VERIFY_INPUTS, "alpha_target", "integrator", "contact_end", "onset_phases"]),
+            ("Inputs", [*input_rows(VERIFY_INPUTS, pair), "alpha_target", "integrator", "contact_end", "onset_phases"]),
             ("Contact law", ["stiffness", "hertz_stiffness", "damping", "contact_time"]),
             (f"Largest step within {error:g} %{tag}", [
                 (f"time step{tag}", "Δt", us(result.dt), "µs"),

@@ -84,70 +84,71 @@ def field_rows(keys, data: dict, suffix: str = "") -> list[tuple[str, str, str, 
     return rows
 
 
-def table_text(title: str, sections, data: dict | None = None, notes=(), width=None) -> str:
-    """A rich table grouped in sections, as text; colour codes only when stdout is a terminal.
+def _bold(text: str, tty: bool) -> str:
+    return f"\x1b[1m{text}\x1b[0m" if tty else text
 
-    ``sections`` is a list of (heading, rows); a row is a key of ``data`` or a
+
+def grid_text(title: str, headers, justify, sections, notes=(), tty: bool | None = None) -> str:
+    """A box-drawn table (the look of rich's default table), as text.
+
+    ``sections`` is a list of row lists, separated by rules; a row is a list of
+    cells (text); a row whose only non-empty cell is the first is a bold heading.
+    Drawn here rather than by rich: importing rich costs more than the whole
+    calculation, and shell scripts call dtcalc in loops. Bold only on a terminal.
+    """
+    if tty is None:
+        tty = sys.stdout.isatty()
+    widths = [len(h) for h in headers]
+    for rows in sections:
+        for row in rows:
+            for i, cell in enumerate(row):
+                widths[i] = max(widths[i], len(cell))
+
+    def line(left, fill, mid, right):
+        return left + mid.join(fill * (w + 2) for w in widths) + right
+
+    def cells(row, bar, bold=False):
+        parts = []
+        for i, (cell, w) in enumerate(zip(row, widths, strict=True)):
+            text = cell.rjust(w) if justify[i] == "right" else cell.ljust(w)
+            parts.append(" " + (_bold(text, tty) if bold and cell else text) + " ")
+        return bar + bar.join(parts) + bar
+
+    out = [title, line("┏", "━", "┳", "┓"), cells(headers, "┃", bold=True), line("┡", "━", "╇", "┩")]
+    for k, rows in enumerate(sections):
+        if k:
+            out.append(line("├", "─", "┼", "┤"))
+        for row in rows:
+            heading = bool(row[0]) and not any(row[1:])
+            out.append(cells(row, "│", bold=heading))
+    out.append(line("└", "─", "┴", "┘"))
+    out.extend(notes)
+    return "\n".join(out) + "\n"
+
+
+def table_text(title: str, sections, data: dict | None = None, notes=()) -> str:
+    """A quantity/symbol/value/unit table grouped in sections.
+
+    ``sections`` is a list of (heading, entries); an entry is a key of ``data`` or a
     (label, symbol, value, unit) tuple.
     """
-    from rich.console import Console
-    from rich.markup import escape
-    from rich.table import Table
-
-    table = Table(title=title, title_justify="left", show_header=True, header_style="bold")
-    table.add_column("quantity")
-    table.add_column("symbol")
-    table.add_column("value", justify="right")
-    table.add_column("unit")
-    first = True
+    groups = []
     for heading, entries in sections:
         rows = []
         for entry in entries:
             if isinstance(entry, str):
                 rows.extend(field_rows([entry], data or {}))
             else:
-                rows.append(entry)
-        if not rows:
-            continue
-        if not first:
-            table.add_section()
-        first = False
-        table.add_row(f"[bold]{escape(heading)}[/bold]", "", "", "")
-        for row in rows:
-            table.add_row(*(escape(str(cell)) for cell in row))
-    tty = sys.stdout.isatty()
-    buf = io.StringIO()
-    console = Console(
-        file=buf,
-        force_terminal=tty,
-        no_color=not tty,
-        width=width or (None if tty else 110),
-        highlight=False,
-        soft_wrap=False,
-    )
-    console.print(table)
-    for note in notes:
-        console.print(escape(note), highlight=False)
-    return buf.getvalue()
+                rows.append(tuple(str(cell) for cell in entry))
+        if rows:
+            groups.append([[heading, "", "", ""], *[list(r) for r in rows]])
+    return grid_text(title, ["quantity", "symbol", "value", "unit"], ["left", "left", "right", "left"], groups,
+                     notes)
 
 
 def rows_table_text(title: str, columns: list[tuple[str, str]], rows: list[list[str]], notes=()) -> str:
-    """A rich table with the given (header, justify) columns and rows of text."""
-    from rich.console import Console
-    from rich.table import Table
-
-    table = Table(title=title, title_justify="left", header_style="bold")
-    for header, justify in columns:
-        table.add_column(header, justify=justify)
-    for row in rows:
-        table.add_row(*row)
-    tty = sys.stdout.isatty()
-    buf = io.StringIO()
-    console = Console(file=buf, force_terminal=tty, no_color=not tty, width=None if tty else 140, highlight=False)
-    console.print(table)
-    for note in notes:
-        console.print(note, highlight=False)
-    return buf.getvalue()
+    """A table with the given (header, justify) columns and rows of text."""
+    return grid_text(title, [c[0] for c in columns], [c[1] for c in columns], [rows], notes)
 
 
 def unit_of(key: str) -> str:

@@ -13,8 +13,7 @@ All times are in seconds; ``error`` is α in percent (5 means 5 %).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
+from ._record import Record
 from .bodies import DEFAULT_RESTITUTION, Body, Pair, shear_modulus
 from .contact import damping_ratio
 from .units import check_range
@@ -111,22 +110,23 @@ def hertz_error(c_dt):
     return slope * HERTZ_TIME_FACTOR * c_dt - offset
 
 
-@dataclass(frozen=True)
-class StepResult:
+class StepResult(Record):
     """The step the paper gives for a pair, a model and an accepted error.
 
-    ``dt`` and ``contact_time`` in s; ``error`` α in %; ``c_dt`` = Δt/ΔT (eq 21).
+    ``model`` "linear" or "hertz"; ``dt`` and ``contact_time`` in s; ``error`` α in %;
+    ``velocity`` m/s (None for linear); ``c_dt`` = Δt/ΔT (eq 21); ``equation`` and
+    ``contact_time_equation`` name the paper's equations used.
     """
 
-    model: str  # "linear" or "hertz"
-    pair: Pair
-    error: float
-    contact_time: float
-    dt: float
-    restitution: float
-    velocity: float | None
-    equation: str
-    contact_time_equation: str
+    _fields = ("model", "pair", "error", "contact_time", "dt", "restitution", "velocity", "equation",
+               "contact_time_equation")
+    __slots__ = _fields
+
+    def __init__(self, model, pair, error, contact_time, dt, restitution, velocity, equation,
+                 contact_time_equation):
+        self._init(model=model, pair=pair, error=error, contact_time=contact_time, dt=dt,
+                   restitution=restitution, velocity=velocity, equation=equation,
+                   contact_time_equation=contact_time_equation)
 
     @property
     def c_dt(self) -> float:

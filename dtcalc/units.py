@@ -64,8 +64,7 @@ SI_UNIT = {
     "number": "",
 }
 
-_NUMBER = re.compile(r"^\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|[+-]?(?:nan|inf|infinity))\s*(.*?)\s*$",
-                     re.IGNORECASE)
+_NUMBER = r"^\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|[+-]?(?:nan|inf|infinity))\s*(.*?)\s*$"
 
 
 def parse_quantity(text: str | float | int, kind: str, name: str | None = None) -> float:
@@ -80,11 +79,14 @@ def parse_quantity(text: str | float | int, kind: str, name: str | None = None) 
         value = float(text)
         suffix = ""
     else:
-        match = _NUMBER.match(str(text))
-        if not match:
-            raise InvalidInput(name, repr(str(text)), _expect(kind))
-        value = float(match.group(1))
-        suffix = match.group(2)
+        try:  # the common case: a plain number, no regex needed
+            value, suffix = float(text), ""
+        except ValueError:
+            match = re.match(_NUMBER, str(text), re.IGNORECASE)
+            if not match:
+                raise InvalidInput(name, repr(str(text)), _expect(kind)) from None
+            value = float(match.group(1))
+            suffix = match.group(2)
     if not math.isfinite(value):
         raise InvalidInput(name, text, _expect(kind))
     if suffix:

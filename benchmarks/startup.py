@@ -1,0 +1,95 @@
+"""Start-up cost of `dtcalc hertz ... --format value` and of the default table,
+against the floor of a bare click command that evaluates eq 23.
+
+    python benchmarks/startup.py [--runs 40]
+
+Runs are paired (floor, value, table, floor, value, table, ...) and repeated; the
+medians of each and their ratios are printed. Targets (issue: foundation):
+value ≤ 1.15 × floor, table ≤ 1.6 × floor.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+FLOOR = '''
+import click
+
+@click.command()
+@click.option("--radius", type=float, required=True)
+@click.option("--velocity", type=float, required=True)
+@click.option("--error", type=float, default=5.0)
+@click.option("--format", "fmt", default="value")
+def main(radius, velocity, error, fmt):
+    import math
+    rho, e, nu = 8000.0, 210e9, 0.3
+    g = e / (2 * (1 + nu))
+    gamma = 9 / (16 * radius) * ((1 - nu) / g) ** 2
+    m = 4 / 3 * math.pi * radius**3 * rho
+    click.echo(repr((25 * gamma * m**2 / (64 * velocity)) ** 0.2 * (0.3854 + error) / 142.049))
+
+main()
+'''
+
+LAUNCHER = '''
+from dtcalc.cli import run
+run()
+'''
+
+ARGS = ["hertz", "--radius", "0.03", "--velocity", "0.5", "--error", "5"]
+
+
+def timed(cmd: list[str]) -> float:
+    start = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - start
+
+
+def compile_package() -> None:
+    """Byte-compile dtcalc where it is imported from, as `pip install .` does.
+
+    (An editable install with PYTHONDONTWRITEBYTECODE set would otherwise compile
+    every module on every call, which no installed copy does.)"""
+    import compileall
+
+    import dtcalc
+
+    compileall.compile_dir(str(Path(dtcalc.__file__).parent), quiet=1)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=int, default=40)
+    args = parser.parse_args()
+    compile_package()
+    with tempfile.TemporaryDirectory() as tmp:
+        floor = Path(tmp, "floor.py")
+        floor.write_text(FLOOR)
+        launcher = Path(tmp, "dtcalc_launcher.py")
+        launcher.write_text(LAUNCHER)
+        commands = {
+            "floor (bare click, eq 23)": [sys.executable, str(floor), "--radius", "0.03", "--velocity", "0.5"],
+            "dtcalc hertz --format value": [sys.executable, str(launcher), *ARGS, "--format", "value"],
+            "dtcalc hertz (table)": [sys.executable, str(launcher), *ARGS],
+        }
+        for cmd in commands.values():  # warm the file cache
+            timed(cmd)
+        times: dict[str, list[float]] = {name: [] for name in commands}
+        for _ in range(args.runs):
+            for name, cmd in commands.items():
+                times[name].append(timed(cmd))
+    medians = {name: statistics.median(t) for name, t in times.items()}
+    floor_time = medians["floor (bare click, eq 23)"]
+    print(f"{'command':32} {'median ms':>10} {'ratio':>7}")
+    for name, median in medians.items():
+        print(f"{name:32} {median * 1e3:10.1f} {median / floor_time:7.2f}")
+
+
+if __name__ == "__main__":
+    main()

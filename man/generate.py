@@ -1,0 +1,246 @@
+"""Generate man/dtcalc.1 from the click command tree plus the written sections below.
+
+    python man/generate.py > man/dtcalc.1
+
+tests/test_docs.py regenerates the page and compares it byte for byte, so the
+committed page cannot drift from the commands.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from dtcalc import __version__  # noqa: E402
+from dtcalc.cli import cli  # noqa: E402
+from dtcalc.errors import ExitStatus  # noqa: E402
+
+# Non-ASCII characters used in help texts, as groff escapes; any other one is an error.
+ROFF_CHARS = {
+    "α": r"\(*a", "β": r"\(*b", "γ": r"\(*g", "δ": r"\(*d", "Δ": r"\(*D", "ζ": r"\(*z", "ξ": r"\(*c",
+    "ν": r"\(*n", "ρ": r"\(*r", "φ": r"\(*f", "π": r"\(*p", "ω": r"\(*w", "η": r"\(*y", "µ": r"\(mc",
+    "√": r"\(sr", "·": r"\(md", "−": r"\-", "×": r"\(mu", "≤": r"\(<=", "≥": r"\(>=", "²": r"\(S2",
+    "³": r"\(S3", "ⁿ": r"\u[207F]", "∞": r"\(if", "…": r"\&...", "–": r"\(en", "—": r"\(em", "≈": r"\(~~",
+    "³": r"\(S3", "‘": r"\(oq", "’": r"\(cq", "→": r"\(->", "±": r"\(+-", "∝": r"\(pt",
+}
+
+EXIT_TEXT = {
+    ExitStatus.SUCCESS: "Success (verify: the simulated error is within the target).",
+    ExitStatus.CHECK_FAILED: "A check failed: verify found the simulated error above the target, or solve found "
+                             "no step that meets it.",
+    ExitStatus.BAD_INPUT: "Bad usage or input: one line on stderr names the option and the allowed range; "
+                          "nothing on stdout.",
+    ExitStatus.SIMULATION_FAILED: "The simulation could not finish: the step budget (--max-steps) would be "
+                                  "exceeded, or the state became non-finite (a step far above stability).",
+}
+
+DESCRIPTION = r"""
+dtcalc tells a DEM engineer which time step to run for an accepted error
+\(*a (percent) in the coefficient of restitution, and proves it by simulating
+the two-particle collision the formulas were fitted to.
+It implements Ghasemi, Mousavi and Banisi (in Persian),
+\fIEffect of the time step on the accuracy of DEM simulations of particle motion\fR.
+.PP
+Equations (numbers as in the paper; SI units):
+.IP "eq 10" 8
+\(*c = \-ln \(*z / \(sr(\(*p\(S2 + ln\(S2 \(*z), the damping ratio from the restitution \(*z.
+.IP "eq 11, 15, 16"
+m* = m\da\u m\db\u/(m\da\u + m\db\u); E* = K\da\u K\db\u/(K\da\u + K\db\u) with K = E/(1 \- \(*n\(S2); R* = R\da\u R\db\u/(R\da\u + R\db\u).
+.IP "eq 12"
+linear contact time (the Rayleigh time) \(*DT = \(*pR\(sr(\(*r/G)/(0.1631\(*n + 0.8766), G = E/(2(1 + \(*n)).
+.IP "eq 13, 14"
+Hertz\(enMindlin: K = (4/3)E*\(sr(R*\(*d), C = \(*c\(sr(5m*K).
+.IP "eq 17, 18"
+Hertz contact time \(*DT = 2.9432\(mdB, B = (25\(*gm\(S2/(64v))\(ha(1/5), \(*g = 9/(16R)((1 \- \(*n)/G)\(S2 (a fifth root; the paper prints \(sr by mistake).
+.IP "eq 21"
+\(*Dt = C\d\(*DT\u\(md\(*DT.
+.IP "eq 22"
+linear: \(*Dt = \(*pR\(sr(\(*r/G)(0.3776 + \(*a)/((0.1631\(*n + 0.8766)\(md841.25).
+.IP "eq 23"
+Hertz\(enMindlin: \(*Dt = B(0.3854 + \(*a)/142.049.
+.PP
+How the paper is read (decided in the specification):
+for unequal pairs and walls B = ((225/512)m*\(S2/(R*E*\(S2v))\(ha(1/5), equal to the printed
+base for two equal spheres; the paper's Hertz time is 2\(ha(\-1/5) \(~~ 0.871 of the textbook time
+2.9432\(*d\dmax\u/v because eq 18 uses R where the textbook uses R*; eq 12 for an unequal pair takes the
+smaller particle's value; the linear stiffness of the simulation is the one whose damped contact lasts the
+eq 12 time, K = m*(\(*p\(S2 + ln\(S2\(*z)/\(*DT\(S2, unless \-\-stiffness is given; a wall is a body of infinite
+radius and mass, rigid unless \-\-youngs\-b is given.
+.PP
+The paper's errors are those of explicit Euler (and its fit is off even there: 6.4 % instead of 5 % for
+Hertz\(enMindlin, 3.3 % instead of 5 % for linear). Velocity Verlet, which LAMMPS, LIGGGHTS and MercuryDPM
+use, has errors 30\(en40 times smaller at the same step: \fBverify\fR shows all three integrators,
+\fBsolve\fR finds the largest step for yours.
+"""
+
+SIMULATION = r"""
+Two bodies approach head-on at relative speed v: no rotation, no tangential force, no gravity. The overlap
+\(*d of the relative motion is integrated, m*\(*d'' = \-F(\(*d, \(*d'), with a fixed step.
+\fBeuler\fR updates \(*d and \(*d' from the old state (the paper's scheme); \fBsymplectic\-euler\fR updates
+\(*d' first; \fBverlet\fR is velocity Verlet as LAMMPS/LIGGGHTS fix nve/sphere (the force uses the
+half-step velocity). The bodies start touching, or with \-\-onset\-phase \(*f a gap \(*f\(mdv\(md\(*Dt apart.
+Contact ends at the first step with \(*d \(<= 0 (\-\-contact\-end overlap) or as soon as the force would be
+attractive (\-\-contact\-end force). \(*z\dsim\u = \-\(*d'\dend\u/v (eq 19); \(*a = |\(*z \- \(*z\dsim\u|/\(*z\(mu100 (eq 20).
+"""
+
+UNITS = r"""
+Numbers are SI. A unit suffix is accepted: lengths m, cm, mm, um, km; moduli Pa, kPa, MPa, GPa;
+densities kg/m3, g/cm3, t/m3; velocities m/s, cm/s, mm/s, km/h; times s, ms, us, ns; stiffness N/m, kN/m,
+MN/m; the error 5 or 5%.
+"""
+
+FORMATS = r"""
+.TP
+.B table
+(default) a table of inputs, derived quantities (G, m*, R*, E*, \(*c), the contact time, C\d\(*DT\u,
+steps per contact and \(*Dt in \(mcs, with the equation used. No colour codes when stdout is not a terminal.
+.TP
+.B json
+every field in SI units under snake_case keys (dt, contact_time, c_dt, ...).
+.TP
+.B csv
+a header line and one row of the same fields.
+.TP
+.B value
+the step in seconds alone, every digit, for DT=$(dtcalc ... \-\-format value); verify prints \(*a\dsim\u (%).
+.TP
+.B lammps
+a "timestep" line for a LAMMPS or LIGGGHTS input deck.
+"""
+
+# (what it shows, the command) — tests/test_docs.py runs every one of them.
+EXAMPLES = [
+    ("The Hertz\u2013Mindlin step for 3 cm steel balls at 0.5 m/s and 5 % error (the paper's 2.3426 \u00b5s):",
+     "dtcalc hertz --radius 3cm --velocity 0.5 --error 5"),
+    ("The same step in seconds alone, for a shell variable:",
+     "dtcalc hertz -r 0.03 -v 0.5 --format value"),
+    ("The linear spring\u2013dashpot step as a LAMMPS input line:",
+     "dtcalc linear --radius 0.03 --error 5 --format lammps"),
+    ("A 3 cm ball against a rigid wall:",
+     "dtcalc hertz -r 3cm -v 2 --wall --format json"),
+    ("Check the paper's step by simulating the collision (explicit Euler: 6.39 %, exit status 1):",
+     "dtcalc verify hertz -r 3cm -v 0.5 --error 5"),
+    ("The same step for velocity Verlet over 64 contact onsets:",
+     "dtcalc verify hertz -r 3cm -v 0.5 --integrator verlet --onset-phases 64"),
+    ("The largest step that keeps velocity Verlet within 5 %:",
+     "dtcalc solve hertz -r 3cm -v 0.5 --error 5 --format value"),
+]
+
+SEE_ALSO = r"""
+A. Ghasemi, S. O. Mousavi, S. Banisi, \fIEffect of the time step on the accuracy of DEM simulations of
+particle motion\fR (in Persian).
+.PP
+.BR lmp (1)
+(LAMMPS: pair_style granular, fix nve/sphere); LIGGGHTS, fix check/timestep/gran; EDEM, the Rayleigh time
+step; MercuryDPM, Yade PWaveTimeStep.
+.PP
+The README of dtcalc, and its SPEC.md.
+"""
+
+
+def esc(text: str) -> str:
+    r"""Escape plain text for roff: backslashes, hyphens, leading dots, and the non-ASCII characters above."""
+    out = []
+    for ch in text.replace("\\", r"\e"):
+        if ch == "-":
+            out.append(r"\-")
+        elif ord(ch) < 128:
+            out.append(ch)
+        elif ch in ROFF_CHARS:
+            out.append(ROFF_CHARS[ch])
+        else:
+            raise ValueError(f"no roff escape for {ch!r} (U+{ord(ch):04X}); add it to ROFF_CHARS")
+    line = "".join(out)
+    return "\n".join((r"\&" + part if part[:1] in (".", "'") else part) for part in line.split("\n"))
+
+
+def paragraphs(text: str) -> list[str]:
+    return [" ".join(p.split()) for p in text.strip().split("\n\n") if p.strip()]
+
+
+def option_lines(command: click.Command, ctx: click.Context) -> list[str]:
+    lines = []
+    for param in command.get_params(ctx):
+        if param.hidden if hasattr(param, "hidden") else False:
+            continue
+        if isinstance(param, click.Argument):
+            continue
+        names = ", ".join(rf"\fB{esc(n)}\fR" for n in param.opts + param.secondary_opts)
+        metavar = ""
+        if not getattr(param, "is_flag", False):
+            if isinstance(param.type, click.Choice):
+                metavar = "[" + "|".join(param.type.choices) + "]"
+            else:
+                metavar = param.make_metavar(ctx) if _takes_ctx(param) else param.make_metavar()
+            metavar = rf" \fI{esc(metavar)}\fR"
+        lines.append(".TP")
+        lines.append(names + metavar)
+        text = getattr(param, "help", "") or ""
+        if getattr(param, "show_default", False) and param.default is not None and not getattr(param, "is_flag",
+                                                                                                 False):
+            text += f" Default: {param.default:g}." if isinstance(param.default, float) else \
+                f" Default: {param.default}."
+        if getattr(param, "required", False):
+            text += " Required."
+        lines.append(esc(text))
+    return lines
+
+
+def _takes_ctx(param) -> bool:
+    import inspect
+
+    return "ctx" in inspect.signature(param.make_metavar).parameters
+
+
+def command_section(name: str, command: click.Command, parent: click.Context) -> list[str]:
+    ctx = click.Context(command, info_name=name, parent=parent)
+    usage = " ".join(command.collect_usage_pieces(ctx))
+    lines = [f".SS dtcalc {esc(name)} {esc(usage)}"]
+    for i, para in enumerate(paragraphs(command.help or "")):
+        if i:
+            lines.append(".PP")
+        lines.append(esc(para))
+    lines.extend(option_lines(command, ctx))
+    return lines
+
+
+def manpage() -> str:
+    root = click.Context(cli, info_name="dtcalc", **cli.context_settings)
+    names = cli.list_commands(root)
+    lines = [
+        r'.\" Generated by man/generate.py from the dtcalc command tree; do not edit by hand.',
+        rf'.TH DTCALC 1 "" "dtcalc {__version__}" "User Commands"',
+        ".SH NAME",
+        r"dtcalc \- DEM time steps from the accepted error in the coefficient of restitution",
+        ".SH SYNOPSIS",
+    ]
+    for name in names:
+        ctx = click.Context(cli.commands[name], info_name=name, parent=root)
+        lines.append(rf"\fBdtcalc {esc(name)}\fR {esc(' '.join(cli.commands[name].collect_usage_pieces(ctx)))}")
+        lines.append(".br")
+    lines.append(r"\fBdtcalc\fR [\fB\-\-version\fR] [\fB\-\-help\fR]")
+    lines += [".SH DESCRIPTION", DESCRIPTION.strip()]
+    lines += [".SH COMMANDS"]
+    for name in names:
+        lines += command_section(name, cli.commands[name], root)
+    lines += [".SH THE COLLISION SIMULATION", SIMULATION.strip()]
+    lines += [".SH UNITS", UNITS.strip()]
+    lines += [".SH OUTPUT FORMATS", FORMATS.strip()]
+    lines += [".SH EXIT STATUS"]
+    for status in ExitStatus:
+        lines += [".TP", f".B {int(status)}", esc(EXIT_TEXT[status])]
+    lines += [".SH ENVIRONMENT", esc("Shell completion through click: add eval \"$(_DTCALC_COMPLETE=bash_source "
+                                     "dtcalc)\" to ~/.bashrc (zsh_source, fish_source for the other shells).")]
+    lines += [".SH EXAMPLES"]
+    for text, command in EXAMPLES:
+        lines += [".PP", esc(text), ".RS", ".nf", rf"\fB{esc(command)}\fR", ".fi", ".RE"]
+    lines += [".SH SEE ALSO", SEE_ALSO.strip()]
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    sys.stdout.write(manpage())

@@ -1,0 +1,278 @@
+"""The command line: formats, errors and exit codes (SPEC §3, §4)."""
+
+import csv
+import io
+import json
+import subprocess
+import sys
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from dtcalc.cli import cli
+
+HERTZ = ["hertz", "--radius", "0.03", "--velocity", "0.5", "--error", "5"]
+LINEAR = ["linear", "--radius", "0.03", "--error", "5"]
+
+
+class TestHeadlineThroughTheCli:
+    def test_hertz_value(self, dtcalc):
+        run = dtcalc(*HERTZ, "--format", "value")
+        assert run.exit_code == 0
+        assert float(run.stdout) == pytest.approx(2.3426e-6, abs=0.00005e-6)
+        assert run.stdout.count("\n") == 1
+
+    def test_linear_value(self, dtcalc):
+        run = dtcalc(*LINEAR, "--format", "value")
+        assert float(run.stdout) == pytest.approx(0.20486e-6, abs=0.000005e-6)
+
+    def test_units_give_the_same_step(self, dtcalc):
+        plain = dtcalc(*HERTZ, "--format", "value").stdout
+        suffixed = dtcalc("hertz", "--radius", "3cm", "--velocity", "50cm/s", "--error", "5%", "--youngs",
+                          "210GPa", "--density", "8g/cm3", "--format", "value").stdout
+        assert float(plain) == pytest.approx(float(suffixed), rel=1e-15)
+
+    def test_ratios(self, dtcalc):
+        def step(model, radius, velocity):
+            args = [model, "--radius", radius, "--velocity", velocity, "--format", "value"]
+            return float(dtcalc(*args).stdout)
+
+        assert step("hertz", "0.03", "0.5") / step("linear", "0.03", "0.5") == pytest.approx(11.43, abs=0.005)
+        assert step("hertz", "0.05", "5") / step("linear", "0.05", "5") == pytest.approx(7.21, abs=0.005)
+        assert step("hertz", "0.03", "10") / step("linear", "0.03", "10") == pytest.approx(6.28, abs=0.005)
+        for model in ("linear", "hertz"):
+            assert step(model, "1", "0.5") / step(model, "0.05", "0.5") == pytest.approx(20, abs=0.01)
+            assert step(model, "1", "0.5") / step(model, "0.03", "0.5") == pytest.approx(33.3, abs=0.05)
+
+    def test_softer_material(self, dtcalc):
+        def step(model, youngs):
+            return float(dtcalc(model, "-r", "0.03", "-v", "0.5", "--youngs", youngs, "-f", "value").stdout)
+
+        assert step("linear", "2.1MPa") / step("linear", "210GPa") == pytest.approx(316.2, abs=0.05)
+        assert step("hertz", "2.1MPa") / step("hertz", "210GPa") == pytest.approx(100, abs=0.05)
+
+    def test_rayleigh_time_in_json(self, dtcalc):
+        data = json.loads(dtcalc(*LINEAR, "--format", "json").stdout)
+        assert data["contact_time"] == pytest.approx(32.048e-6, abs=0.0005e-6)
+
+
+class TestFormats:
+    def test_json_fields(self, dtcalc):
+        data = json.loads(dtcalc(*HERTZ, "--format", "json").stdout)
+        for key in ("dt", "contact_time", "c_dt", "steps_per_contact", "effective_mass", "effective_radius",
+                    "effective_modulus", "shear_modulus", "damping_ratio", "equation", "velocity", "error"):
+            assert key in data, key
+        assert data["equation"] == "eq 23"
+        assert data["contact_time_equation"] == "eq 17"
+        assert data["c_dt"] == pytest.approx(data["dt"] / data["contact_time"], rel=1e-14)
+        assert all(k == k.lower() and " " not in k for k in data)
+
+    def test_csv_has_header_and_one_row(self, dtcalc):
+        rows = list(csv.DictReader(io.StringIO(dtcalc(*HERTZ, "--format", "csv").stdout)))
+        assert len(rows) == 1
+        assert float(rows[0]["dt"]) == pytest.approx(2.3426e-6, abs=0.00005e-6)
+
+    def test_lammps_line(self, dtcalc):
+        out = dtcalc(*HERTZ, "--format", "lammps").stdout
+        assert out.startswith("timestep ")
+        assert float(out.split()[1]) == pytest.approx(2.3426e-6, abs=0.00005e-6)
+        assert out.count("\n") == 1
+
+    def test_table_says_what_and_which_unit(self, dtcalc):
+        out = dtcalc(*HERTZ).stdout
+        assert "2.34259" in out and "µs" in out and "eq 23" in out
+        assert "\x1b[" not in out  # no colour codes when stdout is not a terminal
+        for name in ("G", "m*", "R*", "E*", "ξ", "C_ΔT"):
+            assert name in out
+
+    def test_wall_in_json(self, dtcalc):
+        data = json.loads(dtcalc(*HERTZ, "--wall", "--format", "json").stdout)
+        assert data["wall"] is True
+        assert data["effective_radius"] == 0.03
+        assert data["youngs_b"] is None  # a rigid wall: infinite modulus
+
+    def test_unequal_pair(self, dtcalc):
+        data = json.loads(dtcalc(*LINEAR, "--radius-b", "1cm", "--format", "json").stdout)
+        assert data["radius_b"] == pytest.approx(0.01)
+        small = json.loads(dtcalc("linear", "--radius", "1cm", "--format", "json").stdout)
+        assert data["dt"] == small["dt"]  # the smaller particle's Rayleigh time governs
+
+    def test_warning_outside_the_studied_range(self, dtcalc):
+        run = dtcalc("hertz", "--radius", "1mm", "--velocity", "20", "--format", "value")
+        assert run.exit_code == 0
+        assert "outside the range the paper studied" in run.stderr
+        assert float(run.stdout) > 0
+
+    def test_version(self, dtcalc):
+        run = dtcalc("--version")
+        assert run.exit_code == 0
+        assert run.stdout.startswith("dtcalc, version ")
+
+
+BAD_INPUTS = [
+    (["linear", "--radius", "abc"], "--radius"),
+    (["linear", "--radius", "nan"], "--radius"),
+    (["linear", "--radius", "inf"], "--radius"),
+    (["linear", "--radius", "-inf"], "--radius"),
+    (["linear", "--radius", "0"], "--radius"),
+    (["linear", "--radius", "-0.03"], "--radius"),
+    (["linear", "--radius", "3furlong"], "--radius"),
+    (["linear", "--radius", "0.03", "--density", "0"], "--density"),
+    (["linear", "--radius", "0.03", "--youngs", "-1GPa"], "--youngs"),
+    (["hertz", "--radius", "0.03", "--velocity", "0"], "--velocity"),
+    (["hertz", "--radius", "0.03", "--velocity", "-1m/s"], "--velocity"),
+    (["linear", "--radius", "0.03", "--poisson", "0.5"], "--poisson"),
+    (["linear", "--radius", "0.03", "--poisson", "-1"], "--poisson"),
+    (["linear", "--radius", "0.03", "--restitution", "0"], "--restitution"),
+    (["linear", "--radius", "0.03", "--restitution", "1.01"], "--restitution"),
+    (["linear", "--radius", "0.03", "--error", "0"], "--error"),
+    (["linear", "--radius", "0.03", "--error", "-5%"], "--error"),
+    (["linear", "--radius", "0.03", "--format", "xml"], "--format"),
+    (["linear"], "--radius"),
+    (["hertz", "--radius", "0.03"], "--velocity"),
+    (["linear", "--radius", "0.03", "--radius-b", "0"], "--radius-b"),
+    (["linear", "--radius", "0.03", "--wall", "--radius-b", "1"], "--radius-b"),
+    (["verify", "linear", "--radius", "0.03", "--dt", "0"], "--dt"),
+    (["verify", "linear", "--radius", "0.03", "--dt", "-1us"], "--dt"),
+    (["verify", "hertz", "--radius", "0.03"], "--velocity"),
+    (["verify", "linear", "--radius", "0.03", "--onset-phase", "1"], "--onset-phase"),
+    (["verify", "linear", "--radius", "0.03", "--onset-phase", "0.5", "--onset-phases", "4"], "--onset-phase"),
+    (["verify", "linear", "--radius", "0.03", "--integrator", "rk4"], "--integrator"),
+    (["verify", "hertz", "--radius", "0.03", "-v", "1", "--stiffness", "1e6"], "--stiffness"),
+    (["solve", "linear", "--radius", "0.03", "--onset-phases", "0"], "--onset-phases"),
+    (["solve", "linear", "--radius", "0.03", "--c-min", "0.1", "--c-max", "0.01"], "--c-max"),
+    (["nonsense"], "nonsense"),
+]
+
+
+@pytest.mark.parametrize(("args", "named"), BAD_INPUTS, ids=[" ".join(a) for a, _ in BAD_INPUTS])
+def test_bad_input_is_one_line_exit_2(dtcalc, args, named):
+    run = dtcalc(*args)
+    assert run.exit_code == 2
+    assert run.stdout == ""
+    assert run.stderr.count("\n") == 1, run.stderr
+    assert named in run.stderr
+    assert "Traceback" not in run.stderr
+
+
+@pytest.mark.parametrize(("args", "allowed"), [
+    (["linear", "--radius", "-1"], "> 0 m"),
+    (["linear", "--radius", "0.03", "--poisson", "0.7"], "(-1, 0.5)"),
+    (["linear", "--radius", "0.03", "--restitution", "2"], "(0, 1]"),
+    (["linear", "--radius", "0.03", "--error", "0"], "> 0 %"),
+    (["hertz", "--radius", "0.03", "--velocity", "0"], "> 0 m/s"),
+])
+def test_error_names_the_allowed_range(dtcalc, args, allowed):
+    assert allowed in dtcalc(*args).stderr
+
+
+class TestVerifyAndSolveCli:
+    def test_verify_exit_1_when_the_target_is_missed(self, dtcalc):
+        run = dtcalc("verify", *HERTZ, "--format", "json")
+        assert run.exit_code == 1
+        data = json.loads(run.stdout)
+        assert round(data["alpha_sim"], 3) == 6.387
+        assert data["passed"] is False
+
+    def test_verify_exit_0_when_within(self, dtcalc):
+        run = dtcalc("verify", *LINEAR, "--format", "value")
+        assert run.exit_code == 0
+        assert round(float(run.stdout), 3) == 3.301
+
+    def test_verify_table_names_the_integrator_on_dependent_lines(self, dtcalc):
+        out = dtcalc("verify", *HERTZ, "--integrator", "verlet").stdout
+        for line in out.splitlines():
+            if "simulated restitution" in line or "steps in contact" in line or "within the target" in line:
+                assert "[verlet]" in line, line
+        assert "[euler]" in out and "[symplectic-euler]" in out
+
+    def test_verify_onset_phases_lane_equals_single_phase(self, dtcalc):
+        many = json.loads(dtcalc("verify", *HERTZ, "--onset-phases", "8", "-i", "verlet", "-f", "json").stdout)
+        worst = many["onset_phase"]
+        one = json.loads(dtcalc("verify", *HERTZ, "--onset-phase", str(worst), "-i", "verlet", "-f",
+                                "json").stdout)
+        assert one["alpha_sim"] == many["alpha_sim"]
+
+    def test_verify_step_budget_exit_3(self, dtcalc):
+        run = dtcalc("verify", "linear", "--radius", "0.03", "--dt", "1e-13")
+        assert run.exit_code == 3
+        assert "steps" in run.stderr and "--max-steps" in run.stderr
+        assert run.stdout == ""
+
+    def test_verify_far_above_stability_exit_3(self, dtcalc):
+        run = dtcalc("verify", "hertz", "--radius", "0.03", "-v", "0.5", "--dt", "1e100")
+        assert run.exit_code == 3
+        assert "non-finite" in run.stderr
+        assert run.stderr.count("\n") == 1
+
+    def test_solve_json(self, dtcalc):
+        run = dtcalc("solve", *HERTZ, "--format", "json")
+        assert run.exit_code == 0
+        data = json.loads(run.stdout)
+        for key in ("dt", "dt_exceeds", "c_dt", "onset_phases", "integrator", "dt_paper", "ratio_to_paper"):
+            assert key in data
+        assert data["integrator"] == "verlet"
+        assert data["onset_phases"] == 64
+        assert data["dt"] < data["dt_exceeds"] <= data["dt"] * 1.0011
+
+    def test_solve_lammps_line(self, dtcalc):
+        run = dtcalc("solve", *LINEAR, "--format", "lammps")
+        assert run.stdout.startswith("timestep ")
+
+    def test_solve_exit_1_when_nothing_meets(self, dtcalc):
+        run = dtcalc("solve", "linear", "--radius", "0.03", "--error", "0.01", "-i", "euler", "--onset-phases",
+                     "2", "--format", "value")
+        assert run.exit_code == 1
+        assert run.stdout == ""
+        assert "smallest step" in run.stderr
+
+
+@pytest.mark.parametrize("command", sorted(cli.commands))
+def test_every_command_has_help(dtcalc, command):
+    assert cli.commands[command].help
+    run = dtcalc(command, "--help")
+    assert run.exit_code == 0
+    assert "Usage: dtcalc " + command in run.stdout
+
+
+def test_python_dash_m():
+    proc = subprocess.run([sys.executable, "-m", "dtcalc", *HERTZ, "--format", "value"], capture_output=True,
+                          text=True, check=False)
+    assert proc.returncode == 0
+    assert float(proc.stdout) == pytest.approx(2.3426e-6, abs=0.00005e-6)
+
+
+def test_value_format_does_not_import_numpy_or_rich():
+    code = ("import sys; from dtcalc.cli import main; main(['hertz','-r','0.03','-v','0.5','-f','value']);"
+            "print(sorted(m for m in ('numpy','rich','scipy') if m in sys.modules))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert proc.stdout.splitlines()[-1] == "[]"
+
+
+# ---------------------------------------------------------------- fuzz
+
+TOKENS = [
+    "linear", "hertz", "verify", "solve", "--radius", "-r", "--velocity", "-v", "--error", "--density",
+    "--youngs", "--poisson", "--restitution", "--radius-b", "--density-b", "--youngs-b", "--poisson-b", "--wall",
+    "--format", "json", "csv", "value", "lammps", "table", "--dt", "--integrator", "euler", "verlet",
+    "symplectic-euler", "--contact-end", "force", "overlap", "--onset-phase", "--onset-phases", "--stiffness",
+    "--tolerance", "--max-steps", "0.03", "3cm", "0.5", "5", "5%", "-1", "0", "nan", "inf", "1e300", "1e-300",
+    "0.3", "0.75", "1", "2", "3furlong", "", "--", "-x", "210GPa", "2.3us", "1e-13", "100", "8", "0.99",
+]
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.sampled_from(TOKENS), max_size=12))
+def test_fuzz_never_tracebacks(dtcalc, argv):
+    run = dtcalc(*argv)
+    assert 0 <= run.exit_code <= 3
+    assert "Traceback" not in run.stderr
+    if run.exit_code == 2:
+        assert run.stdout == ""
+
+
+def test_no_colour_in_pipes():
+    proc = subprocess.run([sys.executable, "-m", "dtcalc", *HERTZ], capture_output=True, text=True, check=True)
+    assert "\x1b[" not in proc.stdout
+    assert "2.34259" in proc.stdout

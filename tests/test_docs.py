@@ -1,0 +1,86 @@
+"""Docs that cannot drift: the man page is generated, complete, renders, and its examples run."""
+
+import doctest
+import re
+import runpy
+import shlex
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from dtcalc.cli import cli
+
+ROOT = Path(__file__).resolve().parent.parent
+MAN = ROOT / "man" / "dtcalc.1"
+
+
+@pytest.fixture(scope="module")
+def generator():
+    return runpy.run_path(str(ROOT / "man" / "generate.py"))
+
+
+def test_manpage_matches_the_command_tree(generator):
+    assert MAN.read_text() == generator["manpage"](), "regenerate: python man/generate.py > man/dtcalc.1"
+
+
+def test_manpage_sections():
+    sections = re.findall(r"^\.SH (.+)$", MAN.read_text(), flags=re.M)
+    assert sections == ["NAME", "SYNOPSIS", "DESCRIPTION", "COMMANDS", "THE COLLISION SIMULATION", "UNITS",
+                        "OUTPUT FORMATS", "EXIT STATUS", "ENVIRONMENT", "EXAMPLES", "SEE ALSO"]
+
+
+def test_every_command_and_option_is_in_the_manpage():
+    text = MAN.read_text().replace(r"\-", "-")
+    for name, command in cli.commands.items():
+        assert f".SS dtcalc {name} " in text, name
+        for param in command.params:
+            for opt in param.opts:
+                if opt.startswith("-"):
+                    assert opt in text, f"{name} {opt}"
+
+
+def test_exit_statuses_are_listed():
+    text = MAN.read_text()
+    block = text.split(".SH EXIT STATUS", 1)[1].split(".SH", 1)[0]
+    assert re.findall(r"^\.B (\d)$", block, flags=re.M) == ["0", "1", "2", "3"]
+
+
+@pytest.mark.skipif(shutil.which("groff") is None, reason="groff is not installed")
+def test_groff_renders_without_warnings():
+    proc = subprocess.run(["groff", "-man", "-ww", "-z", str(MAN)], capture_output=True, text=True, check=False)
+    assert proc.returncode == 0
+    assert proc.stderr == ""
+
+
+@pytest.mark.skipif(shutil.which("man") is None, reason="man is not installed")
+def test_man_renders():
+    proc = subprocess.run(["man", "-l", str(MAN)], capture_output=True, text=True, check=False,
+                          env={"MANPAGER": "cat", "PATH": "/usr/bin:/bin", "MANWIDTH": "100"})
+    assert proc.returncode == 0
+    assert "EXIT STATUS" in proc.stdout
+
+
+def test_examples_really_run(generator, dtcalc):
+    for _text, command in generator["EXAMPLES"]:
+        argv = shlex.split(command)
+        assert argv[0] == "dtcalc"
+        run = dtcalc(*argv[1:])
+        assert run.exit_code in (0, 1), (command, run.stderr)  # verify of Euler at 5 % exits 1 by design
+        assert run.stdout, command
+        assert "Traceback" not in run.stderr
+
+
+def test_readme_examples_show_real_output():
+    update = runpy.run_path(str(ROOT / "man" / "update_readme.py"))
+    text = (ROOT / "README.md").read_text()
+    assert len(update["BLOCK"].findall(text)) >= 5
+    assert update["updated"](text) == text, "README.md is stale: run python man/update_readme.py"
+
+
+def test_readme_python_examples():
+    failures, tried = doctest.testfile(str(ROOT / "README.md"), module_relative=False,
+                                       optionflags=doctest.ELLIPSIS)
+    assert tried >= 8
+    assert failures == 0

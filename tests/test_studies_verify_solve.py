@@ -1,0 +1,98 @@
+"""verify and solve (SPEC §2, §3) through the Python API."""
+
+import numpy as np
+import pytest
+
+from dtcalc import Body, InvalidInput, Pair, hertz_step, linear_step
+from dtcalc.engine import collide, contact_law
+from dtcalc.studies import onset_phases, solve, verify
+
+STEEL = Pair(Body(radius=0.03))
+
+
+def test_verify_at_the_papers_hertz_step():
+    result = verify("hertz", STEEL, error=5, velocity=0.5)
+    assert result.dt == hertz_step(STEEL, velocity=0.5).dt
+    assert round(result.alpha_sim, 3) == 6.387
+    assert not result.passed  # 6.387 % > 5 %
+    assert not result.confirmed  # |6.387 − 5| > 0.5
+    assert round(result.alpha_by_integrator["verlet"], 4) == 0.1492
+    data = result.as_dict()
+    for key in ("dt", "integrator", "restitution_sim", "alpha_sim", "alpha_sim_mean", "alpha_sim_max",
+                "alpha_target", "steps_in_contact", "contact_duration", "passed", "confirmed",
+                "alpha_euler", "alpha_symplectic_euler", "alpha_verlet"):
+        assert key in data
+    assert data["integrator"] == "euler"
+
+
+def test_verify_linear_passes_and_tolerance_decides_confirmation():
+    result = verify("linear", STEEL, error=5)
+    assert round(result.alpha_sim, 3) == 3.301
+    assert result.passed
+    assert not result.confirmed
+    assert verify("linear", STEEL, error=5, tolerance=2.0).confirmed
+
+
+def test_verify_with_dt_predicts_from_the_papers_line():
+    dt = linear_step(STEEL, error=2).dt
+    result = verify("linear", STEEL, error=5, dt=dt)
+    assert result.dt_given
+    assert result.alpha_predicted == pytest.approx(2.0, rel=1e-12)
+    assert result.alpha_target == 5
+
+
+def test_verify_phases_report_mean_and_worst():
+    result = verify("hertz", STEEL, velocity=0.5, phase_count=16, integrator="verlet")
+    alphas = result.collisions.alpha
+    assert result.alpha_sim == alphas.max()
+    assert result.alpha_sim_mean == pytest.approx(alphas.mean())
+    assert result.as_dict()["onset_phases"] == 16
+    # lane k of N phases equals a single run at φ = k/N
+    k = 5
+    single = verify("hertz", STEEL, velocity=0.5, onset_phase=k / 16, integrator="verlet")
+    assert single.alpha_sim == alphas[k]
+
+
+def test_verify_rejects_both_phase_options():
+    with pytest.raises(InvalidInput):
+        verify("hertz", STEEL, velocity=0.5, onset_phase=0.5, phase_count=4)
+
+
+def worst_alpha(model, dt, integrator="verlet", phases=64):
+    law = contact_law(model, STEEL, 0.75)
+    return float(collide(law, 0.5, dt, integrator=integrator, onset_phase=onset_phases(phases)).alpha.max())
+
+
+@pytest.mark.parametrize(("model", "integrator", "target"),
+                         [("hertz", "verlet", 5.0), ("linear", "verlet", 1.0), ("hertz", "euler", 5.0),
+                          ("linear", "symplectic-euler", 0.5)])
+def test_solve_brackets_the_target(model, integrator, target):
+    result = solve(model, STEEL, error=target, velocity=0.5, integrator=integrator)
+    assert result.found
+    assert worst_alpha(model, result.dt, integrator) <= target
+    assert worst_alpha(model, result.dt_exceeds, integrator) > target
+    assert result.dt_exceeds / result.dt - 1 <= 0.0011
+    assert result.ratio_to_paper == pytest.approx(result.dt / result.paper.dt)
+    # every point of the 1 % grid below the step stays within the target
+    grid = result.c_min * 1.01 ** np.arange(int(np.log(result.c_dt / result.c_min) / np.log(1.01)) + 1)
+    law = contact_law(model, STEEL, 0.75)
+    lanes = collide(law, 0.5, np.repeat(grid * result.paper.contact_time, 64), integrator=integrator,
+                    onset_phase=np.tile(onset_phases(64), grid.size))
+    assert lanes.alpha.max() <= target
+
+
+def test_solve_for_euler_is_close_to_but_not_the_papers_step():
+    result = solve("hertz", STEEL, error=5, velocity=0.5, integrator="euler", phase_count=1)
+    # the paper's fit is off for Euler too: 6.4 % at its 5 % step, so the real step is smaller
+    assert 0.7 < result.ratio_to_paper < 0.9
+
+
+def test_solve_verlet_allows_a_much_larger_step():
+    assert solve("linear", STEEL, error=5).ratio_to_paper > 5
+
+
+def test_solve_reports_when_even_the_smallest_step_exceeds():
+    result = solve("linear", STEEL, error=0.01, integrator="euler", phase_count=4)
+    assert not result.found
+    assert result.dt is None
+    assert result.alpha_at_dt_exceeds > 0.01
