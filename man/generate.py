@@ -164,10 +164,8 @@ def paragraphs(text: str) -> list[str]:
 
 def option_lines(command: click.Command, ctx: click.Context) -> list[str]:
     lines = []
-    for param in command.get_params(ctx):
-        if param.hidden if hasattr(param, "hidden") else False:
-            continue
-        if isinstance(param, click.Argument):
+    for param in command.params:  # not get_params(): click caches the help option per context
+        if getattr(param, "hidden", False) or isinstance(param, click.Argument):
             continue
         names = ", ".join(rf"\fB{esc(n)}\fR" for n in param.opts + param.secondary_opts)
         metavar = ""
@@ -187,6 +185,7 @@ def option_lines(command: click.Command, ctx: click.Context) -> list[str]:
         if getattr(param, "required", False):
             text += " Required."
         lines.append(esc(text))
+    lines += [".TP", r"\fB\-h\fR, \fB\-\-help\fR", "Show this message and exit."]
     return lines
 
 
