@@ -504,6 +504,304 @@ def solve(model, fmt, error, velocity, integrator, contact_end, stiffness, max_s
     return ExitStatus.SUCCESS if result.found else ExitStatus.CHECK_FAILED
 
 
+# ---------------------------------------------------------------- studies
+
+
+def _us(x) -> str:
+    return "—" if x is None else f"{x * 1e6:.6g}"
+
+
+def _num(x, fmt=".6g") -> str:
+    return "—" if x is None else format(x, fmt)
+
+
+@cli.command()
+@click.argument("model", type=MODEL)
+@material_options
+@second_body_options
+@simulation_options("euler")
+@click.option("--c-min", type=Quantity("number", above=0), default=0.001, show_default=True,
+              help="Smallest C_ΔT of the sweep.")
+@click.option("--c-max", type=Quantity("number", above=0), default=0.05, show_default=True,
+              help="Largest C_ΔT of the sweep.")
+@click.option("--points", type=click.IntRange(min=3, max=100_000), default=25, show_default=True,
+              help="Number of C_ΔT values, evenly spaced.")
+@format_option(("table", "json", "csv"))
+def fit(model, fmt, velocity, integrator, contact_end, stiffness, max_steps, c_min, c_max, points, **opts):
+    """Redo the paper's fit: sweep C_ΔT, simulate, fit α = a·C_ΔT + b.
+
+    The sweep runs as one batch of collisions (touching start). Prints a, b, R², the resulting
+    Δt(α) relation in the form of eq 22 (linear) or eq 23 (Hertz–Mindlin) and the paper's constants
+    beside it. Warns when the straight line fits badly (R² < 0.95): velocity Verlet's α is not a
+    straight line in C_ΔT. `--format csv` prints the simulated points.
+    """
+    from .output import csv_text, rows_table_text, table_text, to_json
+    from .studies import FIT_R2_WARNING, paper_error
+    from .studies import fit as run_fit
+
+    if c_max <= c_min:
+        raise click.UsageError(f"--c-max ({c_max:g}) must be larger than --c-min ({c_min:g})")
+    velocity = _velocity_for(model, velocity)
+    pair = make_pair(opts)
+    with _ProgressBar("simulating the sweep", points * 1.2 / c_min) as bar:
+        result = run_fit(model, pair, velocity=velocity, restitution=opts["restitution"], integrator=integrator,
+                         contact_end=contact_end, stiffness=stiffness, c_min=c_min, c_max=c_max, points=points,
+                         max_steps=max_steps, progress=bar.callback)
+    if result.r2 < FIT_R2_WARNING:
+        warn(f"the straight line fits badly (R² = {result.r2:.3f} < {FIT_R2_WARNING}) [{integrator}]: α is not "
+             "linear in C_dt for this integrator; use `dtcalc solve` for the step")
+    data = result.as_dict()
+    if fmt == "json":
+        emit(to_json(data))
+        return ExitStatus.SUCCESS
+    points_rows = [{"c_dt": float(c), "alpha_sim": float(a), "alpha_fit": result.slope * float(c) + result.intercept,
+                    "alpha_paper": float(paper_error(model, c))}
+                   for c, a in zip(result.c_dt, result.alpha, strict=True)]
+    if fmt == "csv":
+        emit(csv_text(points_rows))
+        return ExitStatus.SUCCESS
+    tag = f" [{integrator}]"
+    offset, divisor = result.paper_constants
+    sections = [
+        ("Sweep", [("contact model", "", model, ""), ("integrator", "", integrator, ""),
+                   ("contact end", "", contact_end, ""),
+                   ("C_ΔT range", "", f"{c_min:g} – {c_max:g}", ""), ("points", "", str(points), "")]),
+        (f"Least squares α = a·C_ΔT + b{tag}", [
+            (f"slope{tag}", "a", f"{result.slope:.6g}", "%"),
+            (f"intercept{tag}", "b", f"{result.intercept:.6g}", "%"),
+            (f"coefficient of determination{tag}", "R²", f"{result.r2:.6f}", ""),
+            (f"relation{tag}", "", result.relation(), ""),
+        ]),
+        ("The paper", [
+            ("slope", "a", f"{result.paper_slope:.6g}", "%"),
+            ("intercept", "b", f"{result.paper_intercept:.6g}", "%"),
+            ("relation", "", result.paper_relation(), ""),
+            ("constants (offset, divisor)", "", f"{offset}, {divisor}", ""),
+        ]),
+    ]
+    emit(table_text(f"fit {model}: the paper's method with {integrator}", sections))
+    emit(rows_table_text(f"Simulated points{tag}", [("C_ΔT", "right"), (f"α_sim{tag} (%)", "right"),
+                                                    ("α_fit (%)", "right"), ("α_paper (%)", "right")],
+                         [[f"{r['c_dt']:.6g}", f"{r['alpha_sim']:.6g}", f"{r['alpha_fit']:.6g}",
+                           f"{r['alpha_paper']:.6g}"] for r in points_rows]))
+    return ExitStatus.SUCCESS
+
+
+@cli.command()
+@click.argument("number", type=click.IntRange(3, 7), metavar="{3|4|5|6|7}")
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False, writable=True), default=None,
+              help="Write the figure's data to this CSV file.")
+@click.option("--png", "png_path", type=click.Path(dir_okay=False, writable=True), default=None,
+              help="Draw the figure to this PNG file (needs the plot extra: pip install 'dtcalc[plot]').")
+@click.option("--error", "-e", type=ERROR, default=5.0, show_default=True,
+              help="Accepted error α for the step figures 5–7 (%).")
+@click.option("--integrator", "-i", type=INTEGRATOR, default="euler", show_default=True,
+              help="Integrator of the simulated points of figures 3 and 4.")
+@click.option("--points", type=click.IntRange(min=3, max=10_000), default=25, show_default=True,
+              help="Simulated points of figures 3 and 4.")
+def figure(number, csv_path, png_path, error, integrator, points):
+    """The data of the paper's figure 3, 4, 5, 6 or 7, as CSV and as a PNG.
+
+    3 and 4: α against C_ΔT (linear, Hertz–Mindlin; simulated, fitted and the paper's line); 5: Δt
+    against R (linear; 3–10 cm real and 20 cm–1 m scaled); 6: Δt against v for several R
+    (Hertz–Mindlin, 0.5–10 m/s); 7: the ratio of the Hertz–Mindlin to the linear step against v.
+    Table 1 material, R = 3 cm, v = 0.5 m/s where not varied. Without --csv or --png the CSV goes
+    to stdout. Files are written whole or not at all.
+    """
+    from .files import write_atomically
+    from .output import csv_text
+    from .studies import figure as figure_data
+
+    if png_path is not None:
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise click.UsageError("--png needs matplotlib: pip install 'dtcalc[plot]'") from None
+    data = figure_data(number, error=error, integrator=integrator, points=points)
+    text = csv_text([dict(zip(data.columns, row, strict=True)) for row in data.rows], list(data.columns))
+    if png_path is not None:
+        from .plotting import draw_figure
+
+        fig = draw_figure(data)
+        import io
+
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=150)
+        write_atomically(png_path, buf.getvalue())
+    if csv_path is not None:
+        write_atomically(csv_path, text)
+    if csv_path is None and png_path is None:
+        emit(text)
+    return ExitStatus.SUCCESS
+
+
+@cli.command()
+@material_options
+@second_body_options
+@error_option
+@click.option("--velocity", "-v", type=VELOCITY, required=True, help="Relative impact velocity (m/s).")
+@click.option("--dt", type=TIME, default=None,
+              help="A step (s) to judge: its fraction of every criterion's time and its simulated α.")
+@click.option("--stiffness", "-k", type=STIFFNESS, default=None,
+              help="Linear normal stiffness Kⁿ (N/m) for the criteria that need one; default: the one whose "
+                   "damped contact lasts the eq 12 time.")
+@format_option(("table", "json", "csv"))
+def compare(fmt, velocity, error, dt, stiffness, **opts):
+    """Every time-step criterion of the DEM codes for the same particles, side by side.
+
+    The paper's eq 22 and 23 steps, the Rayleigh time and the fractions of it that EDEM, LIGGGHTS,
+    Lethe, MUSEN and COMSOL users apply, the textbook Hertz time (and LIGGGHTS' as coded: the full
+    particle mass and v = 2·v_max make it 4^(1/5) = 1.32 × the textbook value for equal spheres),
+    Yade's P-wave and global-stiffness steps, MercuryDPM's and MFiX's t_c/50, Kratos', PyGran's, and
+    the stability limit of the damped linear spring. With --dt: that step as a fraction of each
+    criterion's time, and its simulated α for each integrator and both models.
+    """
+    from .output import csv_text, rows_table_text, to_json
+    from .relations import criteria, edem_linear_stiffness
+
+    pair = make_pair(opts)
+    rows = criteria(pair, velocity, error=error, restitution=opts["restitution"], stiffness=stiffness)
+    k_edem = edem_linear_stiffness(pair, velocity)
+    data = {"rows": [r.as_dict() for r in rows], "edem_linear_stiffness": k_edem, "velocity": velocity,
+            "error": error}
+    alphas = None
+    if dt is not None:
+        from .studies import verify as run_verify
+
+        alphas = {}
+        for model in ("linear", "hertz"):
+            check = run_verify(model, pair, error=error, dt=dt, velocity=velocity, restitution=opts["restitution"],
+                               stiffness=stiffness if model == "linear" else None)
+            alphas[model] = check.alpha_by_integrator
+        data["dt"] = dt
+        for row in data["rows"]:
+            row["dt_fraction_of_time"] = dt / row["time"]
+        data["alpha_sim"] = alphas
+    if fmt == "json":
+        emit(to_json(data))
+    elif fmt == "csv":
+        emit(csv_text(data["rows"]))
+    else:
+        columns = [("criterion", "left"), ("formula", "left"), ("time (µs)", "right"), ("fraction", "right"),
+                   ("step (µs)", "right")]
+        if dt is not None:
+            columns.append(("--dt / time", "right"))
+        columns.append(("source", "left"))
+        table_rows = []
+        for r in data["rows"]:
+            cells = [r["criterion"], r["formula"], _us(r["time"]), _num(r["fraction"], ".4g"), _us(r["step"])]
+            if dt is not None:
+                cells.append(f"{r['dt_fraction_of_time']:.4g}")
+            cells.append(r["source"])
+            table_rows.append(cells)
+        notes = [f"EDEM's equivalent linear stiffness (16/15)√R*·E*·(15m*V²/(16√R*E*))^(1/5) = {k_edem:.4g} N/m.",
+                 "The paper's Hertz time (eq 17) is 2^(-1/5) = 0.871 of the textbook time: eq 18 uses R where "
+                 "Hertz theory uses R* = R/2."]
+        emit(rows_table_text(f"compare: time-step criteria for R = {pair.a.radius:g} m, v = {velocity:g} m/s, "
+                             f"α = {error:g} %", columns, table_rows, notes))
+        if alphas is not None:
+            emit(rows_table_text(f"Simulated error at --dt = {dt * 1e6:.6g} µs (touching start)",
+                                 [("integrator", "left"), ("α_sim linear (%)", "right"),
+                                  ("α_sim Hertz–Mindlin (%)", "right")],
+                                 [[name, f"{alphas['linear'][name]:.6g}", f"{alphas['hertz'][name]:.6g}"]
+                                  for name in ("euler", "symplectic-euler", "verlet")]))
+    return ExitStatus.SUCCESS
+
+
+@cli.command()
+@click.option("--radius", "-r", type=LENGTH, required=True, help="Radius now (m).")
+@click.option("--to-radius", type=LENGTH, default=None, help="Radius after scaling (m).")
+@click.option("--youngs", type=MODULUS, default=DEFAULT_YOUNGS, show_default=True, help="Young's modulus now (Pa).")
+@click.option("--to-youngs", type=MODULUS, default=None, help="Young's modulus after (Pa).")
+@click.option("--density", type=DENSITY, default=DEFAULT_DENSITY, show_default=True, help="Density now (kg/m3).")
+@click.option("--to-density", type=DENSITY, default=None, help="Density after (kg/m3).")
+@click.option("--velocity", "-v", type=VELOCITY, default=0.5, show_default=True, help="Impact velocity now (m/s).")
+@click.option("--to-velocity", type=VELOCITY, default=None, help="Impact velocity after (m/s).")
+@click.option("--poisson", type=POISSON, default=DEFAULT_POISSON, show_default=True, help="Poisson's ratio ν.")
+@error_option
+@format_option(("table", "json"))
+def scale(fmt, radius, to_radius, youngs, to_youngs, density, to_density, velocity, to_velocity, poisson, error):
+    """How much larger the step becomes when R, E, ρ or v change, for both models.
+
+    Δt ∝ R for both models; ∝ E^(-1/2)·ρ^(1/2) for the linear model (eq 22); ∝ E^(-2/5)·ρ^(2/5)·v^(-1/5)
+    for Hertz–Mindlin (eq 23). The paper's cases: R 5 cm → 1 m ×20, 3 cm → 1 m ×33.3; E 210 GPa →
+    2.1 MPa ×316.2 (linear) and ×100 (Hertz–Mindlin).
+    """
+    from .output import rows_table_text, to_json
+    from .studies import scale as run_scale
+
+    if all(x is None for x in (to_radius, to_youngs, to_density, to_velocity)):
+        raise click.UsageError("give at least one of --to-radius, --to-youngs, --to-density, --to-velocity")
+    body = Body(radius, density, youngs, poisson)
+    result = run_scale(body, velocity, error=error, to_radius=to_radius, to_youngs=to_youngs,
+                       to_density=to_density, to_velocity=to_velocity)
+    if fmt == "json":
+        emit(to_json(result.as_dict()))
+        return ExitStatus.SUCCESS
+    units = {"radius": "m", "youngs": "Pa", "density": "kg/m3", "velocity": "m/s"}
+    change = ", ".join(f"{q} {a:g} → {b:g} {units[q]}" for q, (a, b) in result.changes.items())
+    rows = []
+    for model, label in (("linear", "linear (eq 22)"), ("hertz", "Hertz–Mindlin (eq 23)")):
+        old, new = result.steps[model]
+        exps = ", ".join(f"{q}^{e:g}" for q, e in result.exponents[model].items())
+        rows.append([label, _us(old), _us(new), f"×{result.factors[model]:.6g}", f"Δt ∝ {exps}"])
+    emit(rows_table_text(f"scale: {change} (α = {error:g} %)",
+                         [("model", "left"), ("Δt before (µs)", "right"), ("Δt after (µs)", "right"),
+                          ("factor", "right"), ("exponents", "left")], rows))
+    return ExitStatus.SUCCESS
+
+
+@cli.command()
+@click.argument("file", type=click.Path(allow_dash=True, dir_okay=False), metavar="FILE|-")
+@click.option("--output", "-o", type=click.Path(dir_okay=False, writable=True), default=None,
+              help="Write the CSV here (whole or not at all); default: stdout.")
+@click.option("--model", "-m", type=MODEL, default=None,
+              help="Contact model for every row (overrides a model column; default per row: hertz).")
+@error_option
+@click.option("--verify", "verify_rows", is_flag=True,
+              help="Add alpha_sim: the simulated error of each row at its step (one batch of collisions).")
+@click.option("--integrator", "-i", type=INTEGRATOR, default="euler", show_default=True,
+              help="Integrator for --verify.")
+def batch(file, output, model, error, verify_rows, integrator):
+    """Steps for a CSV of particle classes, and the one that governs.
+
+    Columns: radius,velocity (required); density,youngs,poisson,restitution,model (optional; Table 1
+    defaults, model hertz). Values may have unit suffixes. The output has every input column plus
+    contact_time,dt,c_dt (SI); a summary on stderr names the governing row (the smallest Δt). A
+    malformed row or an unknown column fails the whole run with its line number (the header is
+    line 1), and nothing is written.
+    """
+    from .batch import compute, read_classes
+    from .files import write_atomically
+
+    source = "stdin" if file == "-" else file
+    try:
+        if file == "-":
+            text = sys.stdin.read()
+        else:
+            with open(file, encoding="utf-8", newline="") as handle:
+                text = handle.read()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise click.BadParameter(f"cannot read {file}: {getattr(exc, 'strerror', None) or exc}",
+                                 param_hint="FILE") from None
+    classes = read_classes(text, model=model, source=source)
+    with _ProgressBar("simulating the classes", len(classes) * 100 if verify_rows else 0) as bar:
+        result = compute(classes, error=error, verify=verify_rows, integrator=integrator, progress=bar.callback)
+    if output is None:
+        out = sys.stdout
+        result.write_csv(out)
+    else:
+        write_atomically(output, writer=result.write_csv)
+    g = result.governing
+    row = ", ".join(f"{name}={classes.values[name][g]:g}" for name in classes.header if name in classes.values)
+    if "model" not in classes.header or model is not None:
+        row += f", model={'hertz' if classes.is_hertz[g] else 'linear'}"
+    warn_text = (f"{len(classes):,} classes; the smallest step is dt = {result.dt[g]!r} s "
+                 f"({result.dt[g] * 1e6:.6g} µs) at line {result.governing_line} ({row}): it governs")
+    click.echo(f"{PROG}: {warn_text}", err=True)
+    return ExitStatus.SUCCESS
+
+
 # ---------------------------------------------------------------- entry point
 
 

@@ -9,10 +9,24 @@ from __future__ import annotations
 import math
 
 
+def _log(x):
+    """ln x for a float, or elementwise for a numpy array (numpy only imported then)."""
+    try:
+        return math.log(x)
+    except TypeError:
+        import numpy
+
+        return numpy.log(x)
+
+
+def _sqrt(x):
+    return x**0.5
+
+
 def damping_ratio(restitution):
     """ξ = −ln ζ / √(π² + ln² ζ) (eq 10); ζ ∈ (0, 1]."""
-    log = math.log(restitution)
-    return -log / math.sqrt(math.pi**2 + log * log)
+    log = _log(restitution)
+    return -log / _sqrt(math.pi**2 + log * log)
 
 
 def linear_pair_stiffness(stiffness_a, stiffness_b):
@@ -22,7 +36,7 @@ def linear_pair_stiffness(stiffness_a, stiffness_b):
 
 def linear_damping(stiffness, effective_mass, restitution):
     """Cⁿ = 2ξ√(m*·Kⁿ), N·s/m (eq 9)."""
-    return 2.0 * damping_ratio(restitution) * math.sqrt(effective_mass * stiffness)
+    return 2.0 * damping_ratio(restitution) * _sqrt(effective_mass * stiffness)
 
 
 def linear_stiffness_for_contact_time(effective_mass, contact_time, restitution):
@@ -31,14 +45,14 @@ def linear_stiffness_for_contact_time(effective_mass, contact_time, restitution)
     Kⁿ = m*·(π² + ln²ζ)/ΔT², MercuryDPM's relation; the paper does not say how
     its linear stiffness was chosen (SPEC §1 reading notes).
     """
-    log = math.log(restitution)
+    log = _log(restitution)
     return effective_mass * (math.pi**2 + log * log) / contact_time**2
 
 
 def linear_contact_duration(stiffness, effective_mass, restitution):
     """t_c = π/√(K/m* − (C/2m*)²), s: the duration of a damped linear contact."""
     damping = linear_damping(stiffness, effective_mass, restitution)
-    return math.pi / math.sqrt(stiffness / effective_mass - (damping / (2 * effective_mass)) ** 2)
+    return math.pi / _sqrt(stiffness / effective_mass - (damping / (2 * effective_mass)) ** 2)
 
 
 def hertz_stiffness(effective_modulus, effective_radius, overlap):
@@ -48,7 +62,7 @@ def hertz_stiffness(effective_modulus, effective_radius, overlap):
 
 def hertz_damping(stiffness, effective_mass, restitution):
     """Cⁿ = ξ·√(5·m*·Kⁿ), N·s/m (eq 14), with Kⁿ of eq 13."""
-    return damping_ratio(restitution) * math.sqrt(5.0 * effective_mass * stiffness)
+    return damping_ratio(restitution) * _sqrt(5.0 * effective_mass * stiffness)
 
 
 def hertz_coefficients(effective_modulus, effective_radius, effective_mass, restitution):
@@ -56,5 +70,5 @@ def hertz_coefficients(effective_modulus, effective_radius, effective_mass, rest
 
     k = (4/3)K*√R* (N/m^{3/2}); c = ξ√(5 m* k) (N·s/m^{5/4}).
     """
-    k = 4.0 / 3.0 * effective_modulus * math.sqrt(effective_radius)
-    return k, damping_ratio(restitution) * math.sqrt(5.0 * effective_mass * k)
+    k = 4.0 / 3.0 * effective_modulus * _sqrt(effective_radius)
+    return k, damping_ratio(restitution) * _sqrt(5.0 * effective_mass * k)

@@ -14,7 +14,11 @@ import numpy as np
 from . import engine
 from .bodies import DEFAULT_RESTITUTION, Pair
 from .errors import InvalidInput
+from .bodies import Body
 from .relations import (
+    HERTZ_FIT,
+    HERTZ_TIME_FACTOR,
+    LINEAR_FIT,
     StepResult,
     hertz_error,
     linear_error,
@@ -322,11 +326,251 @@ def solve_work(model, pair, *, velocity=None, restitution=DEFAULT_RESTITUTION, s
     return float(np.sum(1.2 / grid)) * phase_count
 
 
+
+
+# ---------------------------------------------------------------- fit (the paper's method)
+
+FIT_C_MIN, FIT_C_MAX, FIT_POINTS = 0.001, 0.05, 25
+FIT_R2_WARNING = 0.95
+
+
+@dataclass(frozen=True)
+class Fit:
+    """α = slope·C_ΔT + intercept fitted to simulated points (%), and the Δt(α) relation it gives.
+
+    In the form of eqs 22/23: Δt = base·(offset + α)/divisor with offset = −intercept and
+    divisor = slope (linear, base = the eq 12 contact time's numerator over (0.1631ν + 0.8766))
+    or slope/2.9432 (Hertz–Mindlin, base = B).
+    """
+
+    model: str
+    integrator: str
+    c_dt: np.ndarray
+    alpha: np.ndarray
+    slope: float
+    intercept: float
+    r2: float
+    paper: StepResult
+
+    @property
+    def offset(self) -> float:
+        return -self.intercept
+
+    @property
+    def divisor(self) -> float:
+        return self.slope if self.model == "linear" else self.slope / HERTZ_TIME_FACTOR
+
+    @property
+    def paper_constants(self) -> tuple[float, float]:
+        slope, offset = LINEAR_FIT if self.model == "linear" else HERTZ_FIT
+        return offset, slope
+
+    @property
+    def paper_slope(self) -> float:
+        return LINEAR_FIT[0] if self.model == "linear" else HERTZ_FIT[0] * HERTZ_TIME_FACTOR
+
+    @property
+    def paper_intercept(self) -> float:
+        return -(LINEAR_FIT[1] if self.model == "linear" else HERTZ_FIT[1])
+
+    def relation(self) -> str:
+        if self.model == "linear":
+            return (f"Δt = πR√(ρ/G)·({self.offset:+.4f} + α)/((0.1631ν + 0.8766)·{self.divisor:.2f})"
+                    .replace("(+", "(").replace("(-", "(−"))
+        return f"Δt = B·({self.offset:+.4f} + α)/{self.divisor:.3f}".replace("(+", "(").replace("(-", "(−")
+
+    def paper_relation(self) -> str:
+        offset, divisor = self.paper_constants
+        if self.model == "linear":
+            return f"Δt = πR√(ρ/G)·({offset} + α)/((0.1631ν + 0.8766)·{divisor})"
+        return f"Δt = B·({offset} + α)/{divisor}"
+
+    def as_dict(self) -> dict:
+        offset, divisor = self.paper_constants
+        return {
+            "model": self.model,
+            "integrator": self.integrator,
+            "slope": self.slope,
+            "intercept": self.intercept,
+            "r2": self.r2,
+            "offset": self.offset,
+            "divisor": self.divisor,
+            "relation": self.relation(),
+            "paper_slope": self.paper_slope,
+            "paper_intercept": self.paper_intercept,
+            "paper_offset": offset,
+            "paper_divisor": divisor,
+            "paper_relation": self.paper_relation(),
+            "contact_time": self.paper.contact_time,
+            "points": [{"c_dt": float(c), "alpha_sim": float(a)} for c, a in zip(self.c_dt, self.alpha, strict=True)],
+        }
+
+
+def fit(
+    model: str,
+    pair: Pair,
+    *,
+    velocity: float | None = None,
+    restitution: float = DEFAULT_RESTITUTION,
+    integrator: str = "euler",
+    contact_end: str = "overlap",
+    stiffness: float | None = None,
+    c_min: float = FIT_C_MIN,
+    c_max: float = FIT_C_MAX,
+    points: int = FIT_POINTS,
+    max_steps: int = engine.DEFAULT_MAX_STEPS,
+    progress=None,
+) -> Fit:
+    """The paper's method: simulate ``points`` values of C_ΔT evenly from ``c_min`` to ``c_max`` (one
+    batch of collisions, touching start) and fit α = a·C_ΔT + b by least squares."""
+    from scipy.stats import linregress
+
+    law, velocity = _setup(model, pair, restitution, velocity, stiffness)
+    check_range("c-min", c_min, above=0)
+    check_range("c-max", c_max, above=c_min)
+    if not (isinstance(points, int) and points >= 3):
+        raise InvalidInput("points", points, "it must be a whole number >= 3")
+    paper = step(model, pair, velocity=velocity, restitution=restitution)
+    c_dt = np.linspace(c_min, c_max, points)
+    result = engine.collide(law, velocity, c_dt * paper.contact_time, integrator=integrator,
+                            contact_end=contact_end, max_steps=max_steps, progress=progress)
+    line = linregress(c_dt, result.alpha)
+    return Fit(model, integrator, c_dt, result.alpha, float(line.slope), float(line.intercept),
+               float(line.rvalue**2), paper)
+
+
+# ---------------------------------------------------------------- scale
+
+
+@dataclass(frozen=True)
+class Scaling:
+    """How the step of each model changes from one state of the particles to another."""
+
+    changes: dict  # quantity -> (from, to)
+    factors: dict  # model -> Δt_new/Δt_old
+    exponents: dict  # model -> {quantity: exponent of Δt in it}
+    steps: dict  # model -> (Δt_old, Δt_new)
+
+    def as_dict(self) -> dict:
+        return {
+            "changes": {q: {"from": a, "to": b} for q, (a, b) in self.changes.items()},
+            "models": {
+                model: {"factor": self.factors[model], "dt_from": self.steps[model][0], "dt_to": self.steps[model][1],
+                        "exponents": self.exponents[model]}
+                for model in self.factors
+            },
+        }
+
+
+# Δt ∝ R (both), ∝ G^{-1/2} (linear, eq 22), ∝ G^{-2/5}·v^{-1/5}·ρ^{2/5} (Hertz, eq 23), ρ^{1/2} (linear)
+EXPONENTS = {
+    "linear": {"radius": 1.0, "youngs": -0.5, "density": 0.5, "velocity": 0.0},
+    "hertz": {"radius": 1.0, "youngs": -0.4, "density": 0.4, "velocity": -0.2},
+}
+
+
+def scale(body: Body, velocity: float, *, error: float = 5.0, to_radius=None, to_youngs=None, to_density=None,
+          to_velocity=None) -> Scaling:
+    """The factors Δt_new/Δt_old for both models when R, E, ρ or v change (equal spheres)."""
+    changes = {}
+    for name, new in (("radius", to_radius), ("youngs", to_youngs), ("density", to_density),
+                      ("velocity", to_velocity)):
+        if new is not None:
+            old = velocity if name == "velocity" else getattr(body, name)
+            changes[name] = (old, new)
+    if not changes:
+        raise InvalidInput("to-radius", "missing", "give at least one of --to-radius, --to-youngs, --to-density, "
+                           "--to-velocity")
+    new_body = Body(changes.get("radius", (0, body.radius))[1], changes.get("density", (0, body.density))[1],
+                    changes.get("youngs", (0, body.youngs))[1], body.poisson)
+    new_velocity = changes.get("velocity", (0, velocity))[1]
+    steps = {
+        "linear": (step("linear", Pair(body), error=error).dt, step("linear", Pair(new_body), error=error).dt),
+        "hertz": (step("hertz", Pair(body), error=error, velocity=velocity).dt,
+                  step("hertz", Pair(new_body), error=error, velocity=new_velocity).dt),
+    }
+    factors = {model: new / old for model, (old, new) in steps.items()}
+    exponents = {model: {q: EXPONENTS[model][q] for q in changes} for model in steps}
+    return Scaling(changes, factors, exponents, steps)
+
+
+# ---------------------------------------------------------------- the paper's figures
+
+FIGURE_COLUMNS = {
+    3: ("c_dt", "alpha_sim", "alpha_fit", "alpha_paper"),
+    4: ("c_dt", "alpha_sim", "alpha_fit", "alpha_paper"),
+    5: ("radius", "dt"),
+    6: ("velocity", "radius", "dt"),
+    7: ("velocity", "ratio"),
+}
+FIGURE_TITLES = {
+    3: "Fig. 3: error against the contact time fraction, linear model",
+    4: "Fig. 4: error against the contact time fraction, Hertz–Mindlin",
+    5: "Fig. 5: time step against radius, linear model",
+    6: "Fig. 6: time step against impact velocity for several radii, Hertz–Mindlin",
+    7: "Fig. 7: ratio of the Hertz–Mindlin to the linear step against impact velocity",
+}
+FIGURE5_REAL = tuple(r / 100 for r in range(3, 11))  # 3–10 cm
+FIGURE5_SCALED = tuple(r / 10 for r in range(2, 11))  # 20 cm – 1 m
+FIGURE6_RADII = (0.03, 0.05, 0.07, 0.1)
+FIGURE_VELOCITIES = tuple(0.5 * k for k in range(1, 21))  # 0.5 … 10 m/s
+
+
+@dataclass(frozen=True)
+class FigureData:
+    number: int
+    columns: tuple
+    rows: list  # list of tuples of floats
+    fit: Fit | None = None
+    error: float = 5.0
+
+    def column(self, name: str) -> np.ndarray:
+        i = self.columns.index(name)
+        return np.array([row[i] for row in self.rows])
+
+
+def figure(number: int, *, body: Body | None = None, error: float = 5.0, velocity: float = 0.5,
+           restitution: float = DEFAULT_RESTITUTION, integrator: str = "euler", points: int = FIT_POINTS,
+           progress=None) -> FigureData:
+    """The data of the paper's figure ``number`` (Table 1 material unless ``body`` is given)."""
+    if number not in FIGURE_COLUMNS:
+        raise InvalidInput("figure", number, "it must be 3, 4, 5, 6 or 7")
+    body = body or Body(radius=0.03)
+    columns = FIGURE_COLUMNS[number]
+    if number in (3, 4):
+        model = "linear" if number == 3 else "hertz"
+        result = fit(model, Pair(body), velocity=velocity, restitution=restitution, integrator=integrator,
+                     points=points, progress=progress)
+        rows = [(float(c), float(a), result.slope * float(c) + result.intercept, float(paper_error(model, c)))
+                for c, a in zip(result.c_dt, result.alpha, strict=True)]
+        return FigureData(number, columns, rows, result, error)
+
+    def with_radius(r):
+        return Body(r, body.density, body.youngs, body.poisson)
+
+    if number == 5:
+        rows = [(r, step("linear", Pair(with_radius(r)), error=error).dt) for r in FIGURE5_REAL + FIGURE5_SCALED]
+    elif number == 6:
+        rows = [(v, r, step("hertz", Pair(with_radius(r)), error=error, velocity=v).dt)
+                for r in FIGURE6_RADII for v in FIGURE_VELOCITIES]
+    else:
+        pair = Pair(body)
+        linear_dt = step("linear", pair, error=error).dt
+        rows = [(v, step("hertz", pair, error=error, velocity=v).dt / linear_dt) for v in FIGURE_VELOCITIES]
+    return FigureData(number, columns, rows, None, error)
+
+
 __all__ = [
+    "Fit",
+    "FigureData",
+    "Scaling",
     "Solution",
     "Verification",
+    "figure",
+    "fit",
     "onset_phases",
     "paper_error",
+    "scale",
     "solve",
     "verify",
 ]

@@ -1,0 +1,38 @@
+"""Files written whole or not at all: a temporary file in the same folder, renamed into place."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+
+def write_atomically(path: str | os.PathLike, data: str | bytes | None = None, *, writer=None) -> None:
+    """Write ``data`` (or call ``writer(file)``) to a temporary file beside ``path``, then rename it
+    over ``path``. On any error or interruption the temporary file is removed and ``path`` is
+    untouched, so no run leaves a truncated file."""
+    path = Path(path)
+    binary = isinstance(data, bytes)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    try:
+        with os.fdopen(fd, "wb" if binary else "w", encoding=None if binary else "utf-8",
+                       newline=None if binary else "") as handle:
+            if writer is not None:
+                writer(handle)
+            else:
+                handle.write(data)
+        # mkstemp makes the file private; give it the mode a plain open() would (or the old file's)
+        try:
+            mode = os.stat(path).st_mode & 0o777
+        except FileNotFoundError:
+            umask = os.umask(0)
+            os.umask(umask)
+            mode = 0o666 & ~umask
+        os.chmod(tmp, mode)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise

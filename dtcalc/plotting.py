@@ -1,0 +1,63 @@
+"""The paper's figures drawn with matplotlib (the optional ``plot`` extra).
+
+Imported only by ``dtcalc figure --png``; :func:`draw_figure` returns a matplotlib
+Figure so tests can check its axes and labels without looking at pixels.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+from matplotlib.figure import Figure  # noqa: E402
+
+from .studies import FIGURE5_REAL, FIGURE_TITLES, FigureData  # noqa: E402
+
+
+def _line(slope: float, intercept: float, digits: int) -> str:
+    sign = "+" if intercept >= 0 else "−"
+    return f"α = {slope:.1f}·C_ΔT {sign} {abs(intercept):.{digits}f}"
+
+
+def draw_figure(data: FigureData) -> Figure:
+    """A report-ready figure for the data of figure 3, 4, 5, 6 or 7."""
+    fig = Figure(figsize=(7.0, 4.6), layout="constrained")
+    ax = fig.add_subplot()
+    n = data.number
+    if n in (3, 4):
+        c = data.column("c_dt")
+        integrator = data.fit.integrator if data.fit is not None else "euler"
+        ax.plot(c, data.column("alpha_sim"), "o", color="C0", label=f"simulated ({integrator})")
+        ax.plot(c, data.column("alpha_fit"), "-", color="C0",
+                label=f"least squares: {_line(data.fit.slope, data.fit.intercept, 3)}")
+        slope, intercept = data.fit.paper_slope, data.fit.paper_intercept
+        ax.plot(c, data.column("alpha_paper"), "--", color="C3",
+                label=f"paper (eq {22 if n == 3 else 23}): {_line(slope, intercept, 4)}")
+        ax.set_xlabel("contact time fraction C_ΔT = Δt/ΔT (–)")
+        ax.set_ylabel("error in the restitution α (%)")
+    elif n == 5:
+        r = data.column("radius")
+        dt = data.column("dt") * 1e6
+        real = r <= max(FIGURE5_REAL) + 1e-12
+        ax.plot(r[real] * 100, dt[real], "o-", color="C0", label="real radii 3–10 cm")
+        ax.plot(r[~real] * 100, dt[~real], "s-", color="C1", label="scaled radii 20 cm – 1 m")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("particle radius R (cm)")
+        ax.set_ylabel(f"time step Δt (µs), eq 22, α = {data.error:g} %")
+    elif n == 6:
+        v, r, dt = data.column("velocity"), data.column("radius"), data.column("dt") * 1e6
+        for k, radius in enumerate(sorted(set(r.tolist()))):
+            sel = r == radius
+            ax.plot(v[sel], dt[sel], "o-", color=f"C{k}", label=f"R = {radius * 100:g} cm")
+        ax.set_xlabel("relative impact velocity v (m/s)")
+        ax.set_ylabel(f"time step Δt (µs), eq 23, α = {data.error:g} %")
+    else:
+        ax.plot(data.column("velocity"), data.column("ratio"), "o-", color="C0", label="Δt(eq 23) / Δt(eq 22)")
+        ax.set_xlabel("relative impact velocity v (m/s)")
+        ax.set_ylabel("ratio of the Hertz–Mindlin to the linear step (–)")
+    ax.set_title(FIGURE_TITLES[n], fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig
