@@ -66,7 +66,7 @@ class Classes:
     def __init__(self, header, rows_text, values, is_hertz, quoted_rows=None):
         self.header = header
         self.rows_text = rows_text  # the input lines, echoed in the output (None when quoted)
-        self.values = values  # column -> float array (SI)
+        self.values = values  # column -> float array (SI), or a float where the column was absent
         self.is_hertz = is_hertz  # bool array
         self.quoted_rows = quoted_rows  # list of lists of cells when the input needed the csv module
 
@@ -120,7 +120,7 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
         columns = {"model": [line.split(",")[header.index("model")] for line in body]} if "model" in header else {}
     for name in KINDS:
         if name not in values:
-            values[name] = np.full(n, DEFAULTS[name])
+            values[name] = DEFAULTS[name]  # a scalar: broadcasts, and costs nothing for a million rows
     if model is not None:
         if model not in MODELS:
             raise InvalidInput("model", model, "it must be 'hertz' or 'linear'")
@@ -221,24 +221,35 @@ class BatchResult:
         extra = list(OUTPUT_COLUMNS) + (["alpha_sim"] if self.alpha_sim is not None else [])
         return list(self.classes.header) + extra
 
-    def write_csv(self, handle, chunk: int = 65536) -> None:
-        """Every input column (as written) plus contact_time, dt, c_dt (and alpha_sim), full precision."""
-        handle.write(",".join(self.columns()) + "\n")
+    def write_csv(self, handle, chunk: int = 131072) -> None:
+        """Write every input column (as written) plus contact_time, dt, c_dt (and alpha_sim), full
+        precision, as UTF-8 to the binary file ``handle``."""
+        handle.write((",".join(self.columns()) + "\n").encode())
         n = len(self.classes)
-        for start in range(0, n, chunk):
-            stop = min(start + chunk, n)
-            cells = [list(map(repr, self.contact_time[start:stop].tolist())),
-                     list(map(repr, self.dt[start:stop].tolist())),
-                     self._c_dt_text(start, stop)]
-            if self.alpha_sim is not None:
-                cells.append(list(map(repr, self.alpha_sim[start:stop].tolist())))
-            if self.classes.rows_text is not None:
-                lines = map(",".join, zip(self.classes.rows_text[start:stop], *cells, strict=True))
-                handle.write("\n".join(lines) + "\n")
-            else:
-                writer = csv.writer(handle, lineterminator="\n")
-                for row, *extra in zip(self.classes.quoted_rows[start:stop], *cells, strict=True):
+        ranges = [(start, min(start + chunk, n)) for start in range(0, n, chunk)]
+        if self.classes.rows_text is None:  # quoted input: the csv module writes it back
+            for start, stop in ranges:
+                buf = io.StringIO()
+                writer = csv.writer(buf, lineterminator="\n")
+                for row, *extra in zip(self.classes.quoted_rows[start:stop], *self._cells(start, stop), strict=True):
                     writer.writerow([*row, *extra])
+                handle.write(buf.getvalue().encode())
+            return
+        for data in _map_chunks(self, ranges):
+            handle.write(data)
+
+    def _cells(self, start, stop) -> list[list[str]]:
+        cells = [list(map(repr, self.contact_time[start:stop].tolist())),
+                 list(map(repr, self.dt[start:stop].tolist())),
+                 self._c_dt_text(start, stop)]
+        if self.alpha_sim is not None:
+            cells.append(list(map(repr, self.alpha_sim[start:stop].tolist())))
+        return cells
+
+    def chunk_bytes(self, start, stop) -> bytes:
+        """Output lines ``start`` … ``stop − 1``, UTF-8."""
+        lines = map(",".join, zip(self.classes.rows_text[start:stop], *self._cells(start, stop), strict=True))
+        return ("\n".join(lines) + "\n").encode()
 
     def _c_dt_text(self, start, stop) -> list[str]:
         # C_ΔT is one constant per model (eqs 22, 23): format each distinct value once
@@ -247,9 +258,47 @@ class BatchResult:
         return [text[v] for v in values]
 
     def csv_text(self) -> str:
-        buf = io.StringIO()
+        buf = io.BytesIO()
         self.write_csv(buf)
-        return buf.getvalue()
+        return buf.getvalue().decode()
+
+
+PARALLEL_ROWS = 300_000  # below this, one process is quicker than starting workers
+_JOB: BatchResult | None = None  # the result being written, inherited by forked workers
+
+
+def _chunk_of_job(bounds) -> bytes:
+    return _JOB.chunk_bytes(*bounds)
+
+
+def _map_chunks(result: BatchResult, ranges):
+    """The output text of each range, in order. Formatting floats is most of the cost of a large
+    batch, so large ones are formatted by forked workers (which share the result, copy-on-write)
+    on the machine's cores; elsewhere, and for small batches, in this process."""
+    import os
+
+    cores = os.cpu_count() or 1
+    if len(result.classes) < PARALLEL_ROWS or cores < 2:
+        return (result.chunk_bytes(*bounds) for bounds in ranges)
+    import multiprocessing
+    import threading
+
+    if threading.active_count() != 1 or "fork" not in multiprocessing.get_all_start_methods():
+        return (result.chunk_bytes(*bounds) for bounds in ranges)  # fork is only safe single-threaded
+    return _forked_chunks(result, ranges, min(cores, 4))
+
+
+def _forked_chunks(result, ranges, workers):
+    global _JOB
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    _JOB = result
+    try:
+        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork")) as pool:
+            yield from pool.map(_chunk_of_job, ranges)
+    finally:
+        _JOB = None
 
 
 def compute(classes: Classes, *, error: float = 5.0, verify: bool = False, integrator: str = "euler",
@@ -259,19 +308,31 @@ def compute(classes: Classes, *, error: float = 5.0, verify: bool = False, integ
     v = classes.values
     pair = Pair(Body(v["radius"], v["density"], v["youngs"], v["poisson"]))
     hertz = classes.is_hertz
-    base = pair_hertz_base(pair, v["velocity"])
-    rayleigh = pair_rayleigh_time(pair)
-    contact_time = np.where(hertz, HERTZ_TIME_FACTOR * base, rayleigh)  # eq 17 / eq 12
-    dt = np.where(hertz, hertz_dt(base, error), linear_dt(rayleigh, error))  # eq 23 / eq 22
+    n = len(classes)
+    any_hertz, all_hertz = bool(hertz.any()), bool(hertz.all())
+    if any_hertz:
+        base = pair_hertz_base(pair, v["velocity"])
+    if not all_hertz:
+        rayleigh = np.broadcast_to(pair_rayleigh_time(pair), (n,))
+    if all_hertz:  # most tables are of one model: compute only that one
+        contact_time, dt = HERTZ_TIME_FACTOR * base, hertz_dt(base, error)  # eq 17, eq 23
+    elif not any_hertz:
+        contact_time, dt = rayleigh.copy(), linear_dt(rayleigh, error)  # eq 12, eq 22
+    else:
+        contact_time = np.where(hertz, HERTZ_TIME_FACTOR * base, rayleigh)  # eq 17 / eq 12
+        dt = np.where(hertz, hertz_dt(base, error), linear_dt(rayleigh, error))  # eq 23 / eq 22
     c_dt = np.where(hertz, hertz_c_dt(error), linear_c_dt(error))  # eq 21
     alpha = None
     if verify:
         from . import engine
         from .contact import hertz_coefficients, linear_damping, linear_stiffness_for_contact_time
 
-        alpha = np.empty(len(classes))
-        m, r, e = pair.effective_mass, pair.effective_radius, pair.effective_modulus
-        zeta = v["restitution"]
+        alpha = np.empty(n)
+        m, r, e = (np.broadcast_to(x, (n,)) for x in (pair.effective_mass, pair.effective_radius,
+                                                       pair.effective_modulus))
+        zeta = np.broadcast_to(v["restitution"], (n,))
+        if not any_hertz or not all_hertz:
+            rayleigh = np.broadcast_to(pair_rayleigh_time(pair), (n,))
         for is_hertz in (True, False):
             rows = np.flatnonzero(hertz == is_hertz)
             if not rows.size:
@@ -282,6 +343,7 @@ def compute(classes: Classes, *, error: float = 5.0, verify: bool = False, integ
             else:
                 k = linear_stiffness_for_contact_time(m[rows], rayleigh[rows], zeta[rows])
                 law = engine.ContactLaw("linear", k, linear_damping(k, m[rows], zeta[rows]), m[rows], zeta[rows])
-            result = engine.collide(law, v["velocity"][rows], dt[rows], integrator=integrator, progress=progress)
+            velocity = np.broadcast_to(v["velocity"], (n,))
+            result = engine.collide(law, velocity[rows], dt[rows], integrator=integrator, progress=progress)
             alpha[rows] = result.alpha
     return BatchResult(classes, error, contact_time, dt, c_dt, alpha, integrator if verify else None)

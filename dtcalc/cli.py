@@ -771,6 +771,8 @@ def batch(file, output, model, error, verify_rows, integrator):
     malformed row or an unknown column fails the whole run with its line number (the header is
     line 1), and nothing is written.
     """
+    import numpy as np
+
     from .batch import compute, read_classes
     from .files import write_atomically
 
@@ -788,12 +790,14 @@ def batch(file, output, model, error, verify_rows, integrator):
     with _ProgressBar("simulating the classes", len(classes) * 100 if verify_rows else 0) as bar:
         result = compute(classes, error=error, verify=verify_rows, integrator=integrator, progress=bar.callback)
     if output is None:
-        out = sys.stdout
-        result.write_csv(out)
+        sys.stdout.flush()
+        result.write_csv(sys.stdout.buffer)
+        sys.stdout.buffer.flush()
     else:
-        write_atomically(output, writer=result.write_csv)
+        write_atomically(output, writer=result.write_csv, binary=True)
     g = result.governing
-    row = ", ".join(f"{name}={classes.values[name][g]:g}" for name in classes.header if name in classes.values)
+    row = ", ".join(f"{name}={np.broadcast_to(classes.values[name], (len(classes),))[g]:g}"
+                    for name in classes.header if name in classes.values)
     if "model" not in classes.header or model is not None:
         row += f", model={'hertz' if classes.is_hertz[g] else 'linear'}"
     warn_text = (f"{len(classes):,} classes; the smallest step is dt = {result.dt[g]!r} s "

@@ -7,12 +7,13 @@ import tempfile
 from pathlib import Path
 
 
-def write_atomically(path: str | os.PathLike, data: str | bytes | None = None, *, writer=None) -> None:
-    """Write ``data`` (or call ``writer(file)``) to a temporary file beside ``path``, then rename it
-    over ``path``. On any error or interruption the temporary file is removed and ``path`` is
-    untouched, so no run leaves a truncated file."""
+def write_atomically(path: str | os.PathLike, data: str | bytes | None = None, *, writer=None,
+                     binary: bool = False) -> None:
+    """Write ``data`` (or call ``writer(file)``; a binary file if ``binary``) to a temporary file
+    beside ``path``, then rename it over ``path``. On any error or interruption the temporary file
+    is removed and ``path`` is untouched, so no run leaves a truncated file."""
     path = Path(path)
-    binary = isinstance(data, bytes)
+    binary = binary or isinstance(data, bytes)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
     try:
         with os.fdopen(fd, "wb" if binary else "w", encoding=None if binary else "utf-8",

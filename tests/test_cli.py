@@ -259,6 +259,8 @@ TOKENS = [
     "symplectic-euler", "--contact-end", "force", "overlap", "--onset-phase", "--onset-phases", "--stiffness",
     "--tolerance", "--max-steps", "0.03", "3cm", "0.5", "5", "5%", "-1", "0", "nan", "inf", "1e300", "1e-300",
     "0.3", "0.75", "1", "2", "3furlong", "", "--", "-x", "210GPa", "2.3us", "1e-13", "100", "8", "0.99",
+    "fit", "compare", "scale", "figure", "batch", "--to-radius", "--to-youngs", "--to-velocity", "--points",
+    "--c-min", "--c-max", "3", "4", "7", "--model", "linear", "--verify", "--help", "--version",
 ]
 
 

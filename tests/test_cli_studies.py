@@ -1,0 +1,119 @@
+"""The study commands through the CLI: fit, figure, compare, scale."""
+
+import csv
+import io
+import json
+import sys
+
+import pytest
+
+
+def test_fit_json(dtcalc):
+    run = dtcalc("fit", "hertz", "-r", "3cm", "-v", "0.5", "--format", "json")
+    assert run.exit_code == 0
+    data = json.loads(run.stdout)
+    for key in ("slope", "intercept", "r2", "points", "relation", "paper_relation"):
+        assert key in data
+    assert len(data["points"]) == 25
+    assert data["points"][0]["c_dt"] == 0.001 and data["points"][-1]["c_dt"] == 0.05
+    assert run.stderr == ""  # euler fits well: no warning
+
+
+def test_fit_warns_for_verlet(dtcalc):
+    run = dtcalc("fit", "hertz", "-r", "3cm", "-v", "0.5", "--integrator", "verlet")
+    assert run.exit_code == 0
+    assert "fits badly" in run.stderr and "[verlet]" in run.stderr
+    assert "142.049" in run.stdout  # the paper's constants beside the fit
+
+
+def test_fit_csv_points(dtcalc):
+    rows = list(csv.DictReader(io.StringIO(dtcalc("fit", "linear", "-r", "3cm", "--points", "5", "-f",
+                                                  "csv").stdout)))
+    assert len(rows) == 5
+    assert list(rows[0]) == ["c_dt", "alpha_sim", "alpha_fit", "alpha_paper"]
+
+
+@pytest.mark.parametrize("number", ["3", "4", "5", "6", "7"])
+def test_figure_csv_to_stdout_and_file(dtcalc, tmp_path, number):
+    run = dtcalc("figure", number)
+    assert run.exit_code == 0
+    header = run.stdout.splitlines()[0]
+    expected = {"3": "c_dt,alpha_sim,alpha_fit,alpha_paper", "4": "c_dt,alpha_sim,alpha_fit,alpha_paper",
+                "5": "radius,dt", "6": "velocity,radius,dt", "7": "velocity,ratio"}[number]
+    assert header == expected
+    path = tmp_path / "fig.csv"
+    assert dtcalc("figure", number, "--csv", str(path)).exit_code == 0
+    assert path.read_text() == run.stdout
+
+
+def test_figure_png(dtcalc, tmp_path):
+    pytest.importorskip("matplotlib")
+    path = tmp_path / "fig4.png"
+    run = dtcalc("figure", "4", "--png", str(path))
+    assert run.exit_code == 0
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert run.stdout == ""
+
+
+def test_figure_png_without_matplotlib(dtcalc, tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib raises ImportError
+    png, data = tmp_path / "f.png", tmp_path / "f.csv"
+    run = dtcalc("figure", "4", "--png", str(png), "--csv", str(data))
+    assert run.exit_code == 2
+    assert "pip install 'dtcalc[plot]'" in run.stderr
+    assert run.stderr.count("\n") == 1
+    assert not png.exists() and not data.exists()  # nothing half-written
+
+
+def test_figure_rejects_other_numbers(dtcalc):
+    run = dtcalc("figure", "8")
+    assert run.exit_code == 2 and "3<=x<=7" in run.stderr.replace(" ", "")
+
+
+def test_compare_json_rows(dtcalc):
+    run = dtcalc("compare", "-r", "1mm", "--density", "2400", "--youngs", "30GPa", "-v", "1", "-f", "json")
+    assert run.exit_code == 0
+    data = json.loads(run.stdout)
+    rows = {r["criterion"]: r for r in data["rows"]}
+    assert rows["Yade PWaveTimeStep"]["time"] == 2.8284271247461903e-07
+    for row in data["rows"]:
+        assert set(row) >= {"criterion", "formula", "time", "fraction", "step", "source"}
+
+
+def test_compare_with_dt(dtcalc):
+    run = dtcalc("compare", "-r", "3cm", "-v", "0.5", "--dt", "2.3426us", "-f", "json")
+    data = json.loads(run.stdout)
+    assert data["dt"] == pytest.approx(2.3426e-6)
+    rows = {r["criterion"]: r for r in data["rows"]}
+    assert rows["paper, Hertz–Mindlin (eq 23)"]["dt_fraction_of_time"] == pytest.approx(0.01288, abs=1e-4)
+    assert round(data["alpha_sim"]["hertz"]["euler"], 2) == 6.39
+    assert set(data["alpha_sim"]["linear"]) == {"euler", "symplectic-euler", "verlet"}
+
+
+def test_compare_table(dtcalc):
+    out = dtcalc("compare", "-r", "3cm", "-v", "0.5").stdout
+    for text in ("EDEM", "LIGGGHTS", "Lethe", "MUSEN", "COMSOL", "Yade", "MercuryDPM", "MFiX", "Kratos", "PyGran",
+                 "textbook Hertz", "µs"):
+        assert text in out
+
+
+def test_scale_the_papers_factors(dtcalc):
+    def factors(*args):
+        data = json.loads(dtcalc("scale", *args, "-f", "json").stdout)["models"]
+        return data["linear"]["factor"], data["hertz"]["factor"]
+
+    assert factors("-r", "5cm", "--to-radius", "1m") == pytest.approx((20, 20), abs=1e-9)
+    assert factors("-r", "3cm", "--to-radius", "1m") == pytest.approx((33.33, 33.33), abs=0.01)
+    assert factors("-r", "3cm", "--youngs", "210GPa", "--to-youngs", "2.1MPa") == pytest.approx((316.2, 100),
+                                                                                                  abs=0.05)
+
+
+def test_scale_needs_a_target(dtcalc):
+    run = dtcalc("scale", "-r", "3cm")
+    assert run.exit_code == 2 and "--to-radius" in run.stderr
+
+
+def test_batch_missing_file(dtcalc, tmp_path):
+    run = dtcalc("batch", str(tmp_path / "nope.csv"))
+    assert run.exit_code == 2
+    assert "cannot read" in run.stderr and run.stderr.count("\n") == 1
