@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-LOOP = '''
+LOOP = """
 import csv, math, sys
 with open(sys.argv[1], newline="") as f, open(sys.argv[2], "w", newline="") as out:
     reader = csv.reader(f)
@@ -38,7 +38,7 @@ with open(sys.argv[1], newline="") as f, open(sys.argv[2], "w", newline="") as o
         dt = base * (0.3854 + alpha) / 142.049               # eq 23
         ct = 2.9432 * base
         writer.writerow(row + [repr(ct), repr(dt), repr(dt / ct)])
-'''
+"""
 
 
 def timed(cmd) -> float:
@@ -57,7 +57,9 @@ def main() -> None:
     velocity = rng.uniform(0.5, 10.0, args.rows).tolist()
     with tempfile.TemporaryDirectory() as tmp:
         classes = Path(tmp, "classes.csv")
-        classes.write_text("radius,velocity\n" + "".join(f"{r!r},{v!r}\n" for r, v in zip(radius, velocity)))
+        classes.write_text(
+            "radius,velocity\n" + "".join(f"{r!r},{v!r}\n" for r, v in zip(radius, velocity, strict=True))
+        )
         loop = Path(tmp, "loop.py")
         loop.write_text(LOOP)
         ours, theirs = Path(tmp, "dtcalc.csv"), Path(tmp, "loop.csv")

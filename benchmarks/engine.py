@@ -24,8 +24,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from dtcalc import Body, Pair, hertz_step  # noqa: E402
-from dtcalc.engine import collide, contact_law  # noqa: E402
+from dtcalc import Body, Pair, hertz_step
+from dtcalc.engine import collide, contact_law
 
 C_SOURCE = r"""
 #include <math.h>
@@ -88,8 +88,9 @@ def command_time(args, repeat):
     times = []
     for _ in range(repeat):
         start = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "dtcalc", *args], check=False, stdout=subprocess.DEVNULL,
-                       stderr=subprocess.DEVNULL)
+        subprocess.run(
+            [sys.executable, "-m", "dtcalc", *args], check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+        )
         times.append(time.perf_counter() - start)
     return float(np.median(times))
 
@@ -113,6 +114,7 @@ def main() -> None:
     if gcc is None:
         print("gcc not found: no compiled baseline")
         return
+
     def run_c(flags):
         with tempfile.TemporaryDirectory() as tmp:
             src, exe = Path(tmp, "loop.c"), Path(tmp, "loop")
@@ -120,9 +122,20 @@ def main() -> None:
             subprocess.run([gcc, *flags, "-o", str(exe), str(src), "-lm"], check=True)
             best, mean, steps = float("inf"), None, None
             for _ in range(args.repeat):
-                out = subprocess.run([str(exe), str(args.lanes), "0.5", repr(dt), repr(float(law.stiffness)),
-                                      repr(float(law.damping)), repr(float(law.effective_mass))],
-                                     check=True, capture_output=True, text=True).stdout.split()
+                out = subprocess.run(
+                    [
+                        str(exe),
+                        str(args.lanes),
+                        "0.5",
+                        repr(dt),
+                        repr(float(law.stiffness)),
+                        repr(float(law.damping)),
+                        repr(float(law.effective_mass)),
+                    ],
+                    check=True,
+                    capture_output=True,
+                    text=True,
+                ).stdout.split()
                 mean, steps, best = float(out[0]), int(out[1]), min(best, float(out[2]))
         return best, mean, steps
 
@@ -138,8 +151,10 @@ def main() -> None:
     base = ["-r", "0.03", "-v", "0.5", "--error", "5"]
     t_value = command_time(["hertz", *base, "--format", "value"], 10)
     t_verify = command_time(["verify", "hertz", *base, "--format", "value"], 10)
-    print(f"verify at the paper's step: {t_verify * 1e3:.0f} ms, hertz --format value: {t_value * 1e3:.0f} ms, "
-          f"ratio {t_verify / t_value:.2f}   (target <= 2)")
+    print(
+        f"verify at the paper's step: {t_verify * 1e3:.0f} ms, hertz --format value: {t_value * 1e3:.0f} ms, "
+        f"ratio {t_verify / t_value:.2f}   (target <= 2)"
+    )
     t_solve = command_time(["solve", "hertz", *base, "--format", "value"], 3)
     print(f"solve hertz at its defaults (64 phases, verlet): {t_solve:.2f} s")
 

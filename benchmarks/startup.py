@@ -18,7 +18,7 @@ import tempfile
 import time
 from pathlib import Path
 
-FLOOR = '''
+FLOOR = """
 import click
 
 @click.command()
@@ -35,12 +35,12 @@ def main(radius, velocity, error, fmt):
     click.echo(repr((25 * gamma * m**2 / (64 * velocity)) ** 0.2 * (0.3854 + error) / 142.049))
 
 main()
-'''
+"""
 
-LAUNCHER = '''
+LAUNCHER = """
 from dtcalc.cli import run
 run()
-'''
+"""
 
 ARGS = ["hertz", "--radius", "0.03", "--velocity", "0.5", "--error", "5"]
 

@@ -1,4 +1,5 @@
 """``python -m dtcalc``."""
+
 from .cli import run
 
 run()

@@ -3,12 +3,31 @@
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 
 class Record:
     """Immutable fields named in ``_fields``; repr, equality and hashing from them."""
 
     __slots__ = ()
     _fields: tuple[str, ...] = ()
+    _defaults: ClassVar[dict] = {}
+
+    def __init__(self, *args, **kwargs):
+        """Fields by position or name, in the order of ``_fields``; missing ones from ``_defaults``."""
+        if len(args) > len(self._fields):
+            raise TypeError(f"{type(self).__name__} takes {len(self._fields)} fields, got {len(args)}")
+        values = dict(zip(self._fields, args, strict=False))
+        for name, value in kwargs.items():
+            if name not in self._fields or name in values:
+                raise TypeError(f"{type(self).__name__}: unexpected or repeated field {name!r}")
+            values[name] = value
+        for name in self._fields:
+            if name not in values:
+                if name not in self._defaults:
+                    raise TypeError(f"{type(self).__name__}: missing field {name!r}")
+                values[name] = self._defaults[name]
+        self._init(**values)
 
     def _init(self, **values) -> None:
         for name, value in values.items():

@@ -28,10 +28,20 @@ from .units import parse_quantity
 
 REQUIRED = ("radius", "velocity")
 OPTIONAL = ("density", "youngs", "poisson", "restitution", "model")
-KINDS = {"radius": "length", "velocity": "velocity", "density": "density", "youngs": "pressure",
-         "poisson": "number", "restitution": "number"}
-DEFAULTS = {"density": DEFAULT_DENSITY, "youngs": DEFAULT_YOUNGS, "poisson": DEFAULT_POISSON,
-            "restitution": DEFAULT_RESTITUTION}
+KINDS = {
+    "radius": "length",
+    "velocity": "velocity",
+    "density": "density",
+    "youngs": "pressure",
+    "poisson": "number",
+    "restitution": "number",
+}
+DEFAULTS = {
+    "density": DEFAULT_DENSITY,
+    "youngs": DEFAULT_YOUNGS,
+    "poisson": DEFAULT_POISSON,
+    "restitution": DEFAULT_RESTITUTION,
+}
 # allowed ranges: (lower, lower inclusive, upper, upper inclusive, text)
 RANGES = {
     "radius": (0.0, False, np.inf, False, "it must be > 0 m"),
@@ -130,8 +140,9 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
         wrong = [i for i, m in enumerate(names) if m not in MODELS]
         if wrong:
             i = wrong[0]
-            raise BadInputFile(i + 2, f"model: {columns['model'][i].strip()!r} is not allowed; it must be 'hertz' "
-                               "or 'linear'", source)
+            raise BadInputFile(
+                i + 2, f"model: {columns['model'][i].strip()!r} is not allowed; it must be 'hertz' or 'linear'", source
+            )
         is_hertz = np.array([m == "hertz" for m in names], dtype=bool)
     else:
         is_hertz = np.ones(n, dtype=bool)
@@ -158,8 +169,7 @@ def _check_field_counts(body: list[str], header: list[str], source: str) -> None
     counts = [line.count(",") for line in body]
     if counts.count(commas) != len(counts):
         i = next(i for i, c in enumerate(counts) if c != commas)
-        raise BadInputFile(i + 2, f"expected {len(header)} fields ({','.join(header)}), found {counts[i] + 1}",
-                           source)
+        raise BadInputFile(i + 2, f"expected {len(header)} fields ({','.join(header)}), found {counts[i] + 1}", source)
 
 
 def _fast_numeric(body: list[str], header: list[str], numeric: list[str]) -> dict | None:
@@ -193,8 +203,11 @@ def _check_column(name: str, values: np.ndarray, cell_of, source: str) -> None:
     """Raise for the first value outside the allowed range, naming its line."""
     lo, lo_in, hi, hi_in, text = RANGES[name]
     with np.errstate(invalid="ignore"):
-        ok = np.isfinite(values) & ((values >= lo) if lo_in else (values > lo)) & \
-            ((values <= hi) if hi_in else (values < hi))
+        ok = (
+            np.isfinite(values)
+            & ((values >= lo) if lo_in else (values > lo))
+            & ((values <= hi) if hi_in else (values < hi))
+        )
     if not ok.all():
         i = int(np.flatnonzero(~ok)[0])
         raise BadInputFile(i + 2, f"{name}: {cell_of(i).strip()} is not allowed; {text}", source)
@@ -239,9 +252,11 @@ class BatchResult:
             handle.write(data)
 
     def _cells(self, start, stop) -> list[list[str]]:
-        cells = [list(map(repr, self.contact_time[start:stop].tolist())),
-                 list(map(repr, self.dt[start:stop].tolist())),
-                 self._c_dt_text(start, stop)]
+        cells = [
+            list(map(repr, self.contact_time[start:stop].tolist())),
+            list(map(repr, self.dt[start:stop].tolist())),
+            self._c_dt_text(start, stop),
+        ]
         if self.alpha_sim is not None:
             cells.append(list(map(repr, self.alpha_sim[start:stop].tolist())))
         return cells
@@ -301,8 +316,9 @@ def _forked_chunks(result, ranges, workers):
         _JOB = None
 
 
-def compute(classes: Classes, *, error: float = 5.0, verify: bool = False, integrator: str = "euler",
-            progress=None) -> BatchResult:
+def compute(
+    classes: Classes, *, error: float = 5.0, verify: bool = False, integrator: str = "euler", progress=None
+) -> BatchResult:
     """Eq 22 (linear rows) or eq 23 (Hertz rows) for every class, as one array computation; with
     ``verify`` also the simulated α of each row at its step (one batch of collisions per model)."""
     v = classes.values
@@ -328,8 +344,9 @@ def compute(classes: Classes, *, error: float = 5.0, verify: bool = False, integ
         from .contact import hertz_coefficients, linear_damping, linear_stiffness_for_contact_time
 
         alpha = np.empty(n)
-        m, r, e = (np.broadcast_to(x, (n,)) for x in (pair.effective_mass, pair.effective_radius,
-                                                       pair.effective_modulus))
+        m, r, e = (
+            np.broadcast_to(x, (n,)) for x in (pair.effective_mass, pair.effective_radius, pair.effective_modulus)
+        )
         zeta = np.broadcast_to(v["restitution"], (n,))
         if not any_hertz or not all_hertz:
             rayleigh = np.broadcast_to(pair_rayleigh_time(pair), (n,))

@@ -14,6 +14,7 @@ arrays); :class:`Body` checks its inputs only when they are plain numbers.
 from __future__ import annotations
 
 import math
+
 from ._record import Record
 from .units import check_range
 

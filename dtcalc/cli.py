@@ -76,15 +76,37 @@ def _options(*decorators):
 
 def material_options(f):
     return _options(
-        click.option("--radius", "-r", type=LENGTH, required=True, help="Radius R of body a (m; e.g. 0.03, 3cm, 30mm)."),
-        click.option("--density", type=DENSITY, default=DEFAULT_DENSITY, show_default=True,
-                     help="Density ρ (kg/m3; e.g. 7.8g/cm3)."),
-        click.option("--youngs", type=MODULUS, default=DEFAULT_YOUNGS, show_default=True,
-                     help="Young's modulus E (Pa; e.g. 210GPa)."),
-        click.option("--poisson", type=POISSON, default=DEFAULT_POISSON, show_default=True,
-                     help="Poisson's ratio ν, in (-1, 0.5)."),
-        click.option("--restitution", type=RESTITUTION, default=DEFAULT_RESTITUTION, show_default=True,
-                     help="Coefficient of restitution ζ, in (0, 1]."),
+        click.option(
+            "--radius", "-r", type=LENGTH, required=True, help="Radius R of body a (m; e.g. 0.03, 3cm, 30mm)."
+        ),
+        click.option(
+            "--density",
+            type=DENSITY,
+            default=DEFAULT_DENSITY,
+            show_default=True,
+            help="Density ρ (kg/m3; e.g. 7.8g/cm3).",
+        ),
+        click.option(
+            "--youngs",
+            type=MODULUS,
+            default=DEFAULT_YOUNGS,
+            show_default=True,
+            help="Young's modulus E (Pa; e.g. 210GPa).",
+        ),
+        click.option(
+            "--poisson",
+            type=POISSON,
+            default=DEFAULT_POISSON,
+            show_default=True,
+            help="Poisson's ratio ν, in (-1, 0.5).",
+        ),
+        click.option(
+            "--restitution",
+            type=RESTITUTION,
+            default=DEFAULT_RESTITUTION,
+            show_default=True,
+            help="Coefficient of restitution ζ, in (0, 1].",
+        ),
     )(f)
 
 
@@ -92,21 +114,34 @@ def second_body_options(f):
     return _options(
         click.option("--radius-b", type=LENGTH, default=None, help="Radius of body b (m); default: --radius."),
         click.option("--density-b", type=DENSITY, default=None, help="Density of body b (kg/m3); default: --density."),
-        click.option("--youngs-b", type=MODULUS, default=None,
-                     help="Young's modulus of body b (Pa); default: --youngs (with --wall: rigid)."),
+        click.option(
+            "--youngs-b",
+            type=MODULUS,
+            default=None,
+            help="Young's modulus of body b (Pa); default: --youngs (with --wall: rigid).",
+        ),
         click.option("--poisson-b", type=POISSON, default=None, help="Poisson's ratio of body b; default: --poisson."),
-        click.option("--wall", is_flag=True, help="Body b is a flat wall (infinite radius and mass; rigid unless --youngs-b)."),
+        click.option(
+            "--wall", is_flag=True, help="Body b is a flat wall (infinite radius and mass; rigid unless --youngs-b)."
+        ),
     )(f)
 
 
 def error_option(f):
-    return click.option("--error", "-e", type=ERROR, default=5.0, show_default=True,
-                        help="Accepted error α in the restitution, percent (5 or 5%).")(f)
+    return click.option(
+        "--error",
+        "-e",
+        type=ERROR,
+        default=5.0,
+        show_default=True,
+        help="Accepted error α in the restitution, percent (5 or 5%).",
+    )(f)
 
 
 def format_option(formats=("table", "json", "csv", "value", "lammps")):
-    return click.option("--format", "-f", "fmt", type=click.Choice(formats), default="table", show_default=True,
-                        help="Output format.")
+    return click.option(
+        "--format", "-f", "fmt", type=click.Choice(formats), default="table", show_default=True, help="Output format."
+    )
 
 
 def make_pair(opts: dict) -> Pair:
@@ -115,7 +150,9 @@ def make_pair(opts: dict) -> Pair:
     if opts.get("wall"):
         for name in ("radius_b", "density_b"):
             if opts.get(name) is not None:
-                raise click.UsageError(f"--{name.replace('_', '-')} cannot be used with --wall (a wall has no size or mass)")
+                raise click.UsageError(
+                    f"--{name.replace('_', '-')} cannot be used with --wall (a wall has no size or mass)"
+                )
         youngs = opts.get("youngs_b")
         return Pair.with_wall(
             a,
@@ -160,8 +197,15 @@ class Group(click.Group):
 
 
 @click.group(cls=Group, context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100})
-@click.option("--version", "-V", is_flag=True, expose_value=False, is_eager=True, callback=_print_version,
-              help="Show the version and exit.")
+@click.option(
+    "--version",
+    "-V",
+    is_flag=True,
+    expose_value=False,
+    is_eager=True,
+    callback=_print_version,
+    help="Show the version and exit.",
+)
 def cli():
     """Time steps for DEM simulations, from the accepted error in the coefficient of restitution.
 
@@ -173,8 +217,24 @@ def cli():
 
 
 STEP_SECTIONS = [
-    ("Inputs", ["model", "radius", "density", "youngs", "poisson", "wall", "radius_b", "density_b", "youngs_b",
-                "poisson_b", "restitution", "velocity", "error"]),
+    (
+        "Inputs",
+        [
+            "model",
+            "radius",
+            "density",
+            "youngs",
+            "poisson",
+            "wall",
+            "radius_b",
+            "density_b",
+            "youngs_b",
+            "poisson_b",
+            "restitution",
+            "velocity",
+            "error",
+        ],
+    ),
     ("Derived", ["shear_modulus", "mass", "effective_mass", "effective_radius", "effective_modulus", "damping_ratio"]),
     ("Result", ["contact_time", "contact_time_equation", "c_dt", "steps_per_contact", "dt", "equation"]),
 ]
@@ -210,8 +270,9 @@ def _show_step(result, fmt: str) -> None:
     elif fmt == "csv":
         emit(csv_text([data]))
     else:
-        title = "Linear spring–dashpot time step (eq 22)" if result.model == "linear" else \
-            "Hertz–Mindlin time step (eq 23)"
+        title = (
+            "Linear spring–dashpot time step (eq 22)" if result.model == "linear" else "Hertz–Mindlin time step (eq 23)"
+        )
         sections = [(STEP_SECTIONS[0][0], input_rows(STEP_SECTIONS[0][1], result.pair)), *STEP_SECTIONS[1:]]
         emit(table_text(title, sections, data))
 
@@ -227,8 +288,14 @@ def _warn_step(result) -> None:
 @material_options
 @second_body_options
 @error_option
-@click.option("--velocity", "-v", type=VELOCITY, default=1.0, show_default=True,
-              help="Impact speed (m/s); the linear step does not depend on it (used by the simulation only).")
+@click.option(
+    "--velocity",
+    "-v",
+    type=VELOCITY,
+    default=1.0,
+    show_default=True,
+    help="Impact speed (m/s); the linear step does not depend on it (used by the simulation only).",
+)
 @format_option()
 def linear(fmt, velocity, error, **opts):
     """The linear spring–dashpot step of eq 22 for an accepted error.
@@ -247,7 +314,9 @@ def linear(fmt, velocity, error, **opts):
 @material_options
 @second_body_options
 @error_option
-@click.option("--velocity", "-v", type=VELOCITY, required=True, help="Relative impact velocity V_rel (m/s; e.g. 0.5, 50cm/s).")
+@click.option(
+    "--velocity", "-v", type=VELOCITY, required=True, help="Relative impact velocity V_rel (m/s; e.g. 0.5, 50cm/s)."
+)
 @format_option()
 def hertz(fmt, velocity, error, **opts):
     """The Hertz–Mindlin step of eq 23 for an accepted error.
@@ -273,19 +342,45 @@ def simulation_options(default_integrator: str, phases: bool = True):
     """Options shared by the commands that run the collision engine."""
 
     decorators = [
-        click.option("--velocity", "-v", type=VELOCITY, default=None,
-                     help="Relative impact velocity (m/s); required for hertz, default 1 m/s for linear."),
-        click.option("--integrator", "-i", type=INTEGRATOR, default=default_integrator, show_default=True,
-                     help="Integrator of the simulation: euler (the paper's scheme), symplectic-euler, or verlet "
-                          "(velocity Verlet, as LAMMPS/LIGGGHTS fix nve/sphere)."),
-        click.option("--contact-end", type=click.Choice(["overlap", "force"]), default="overlap", show_default=True,
-                     help="End of contact: when the overlap returns to 0 (the paper), or as soon as the normal "
-                          "force would be attractive (LIGGGHTS limitForce)."),
-        click.option("--stiffness", "-k", type=STIFFNESS, default=None,
-                     help="Linear model only: effective normal stiffness Kⁿ (N/m, eq 8); default: the stiffness "
-                          "whose damped contact lasts the eq 12 contact time."),
-        click.option("--max-steps", type=click.IntRange(min=1), default=1_000_000, show_default=True,
-                     help="Budget of steps per collision; refused up front when the contact would need more."),
+        click.option(
+            "--velocity",
+            "-v",
+            type=VELOCITY,
+            default=None,
+            help="Relative impact velocity (m/s); required for hertz, default 1 m/s for linear.",
+        ),
+        click.option(
+            "--integrator",
+            "-i",
+            type=INTEGRATOR,
+            default=default_integrator,
+            show_default=True,
+            help="Integrator of the simulation: euler (the paper's scheme), symplectic-euler, or verlet "
+            "(velocity Verlet, as LAMMPS/LIGGGHTS fix nve/sphere).",
+        ),
+        click.option(
+            "--contact-end",
+            type=click.Choice(["overlap", "force"]),
+            default="overlap",
+            show_default=True,
+            help="End of contact: when the overlap returns to 0 (the paper), or as soon as the normal "
+            "force would be attractive (LIGGGHTS limitForce).",
+        ),
+        click.option(
+            "--stiffness",
+            "-k",
+            type=STIFFNESS,
+            default=None,
+            help="Linear model only: effective normal stiffness Kⁿ (N/m, eq 8); default: the stiffness "
+            "whose damped contact lasts the eq 12 contact time.",
+        ),
+        click.option(
+            "--max-steps",
+            type=click.IntRange(min=1),
+            default=1_000_000,
+            show_default=True,
+            help="Budget of steps per collision; refused up front when the contact would need more.",
+        ),
     ]
     return _options(*decorators)
 
@@ -293,8 +388,9 @@ def simulation_options(default_integrator: str, phases: bool = True):
 def _velocity_for(model: str, velocity):
     if velocity is None:
         if model == "hertz":
-            raise click.UsageError("Missing option '--velocity' / '-v' (the Hertz–Mindlin model needs the impact "
-                                   "velocity, > 0 m/s).")
+            raise click.UsageError(
+                "Missing option '--velocity' / '-v' (the Hertz–Mindlin model needs the impact velocity, > 0 m/s)."
+            )
         return 1.0
     return velocity
 
@@ -337,12 +433,25 @@ def _integrator_rows(result: dict, integrator: str):
     from .output import field_rows
 
     tag = f" [{integrator}]"
-    return field_rows(["restitution_sim", "alpha_sim", "alpha_sim_mean", "steps_in_contact", "contact_duration"],
-                      result, suffix=tag)
+    return field_rows(
+        ["restitution_sim", "alpha_sim", "alpha_sim_mean", "steps_in_contact", "contact_duration"], result, suffix=tag
+    )
 
 
-VERIFY_INPUTS = ["model", "radius", "density", "youngs", "poisson", "wall", "radius_b", "density_b", "youngs_b",
-                 "poisson_b", "restitution", "velocity"]
+VERIFY_INPUTS = [
+    "model",
+    "radius",
+    "density",
+    "youngs",
+    "poisson",
+    "wall",
+    "radius_b",
+    "density_b",
+    "youngs_b",
+    "poisson_b",
+    "restitution",
+    "velocity",
+]
 
 
 @cli.command()
@@ -350,17 +459,45 @@ VERIFY_INPUTS = ["model", "radius", "density", "youngs", "poisson", "wall", "rad
 @material_options
 @second_body_options
 @error_option
-@click.option("--dt", type=TIME, default=None, help="The step to check (s; e.g. 2.3us); default: the eq 22/23 step for --error.")
+@click.option(
+    "--dt", type=TIME, default=None, help="The step to check (s; e.g. 2.3us); default: the eq 22/23 step for --error."
+)
 @simulation_options("euler")
-@click.option("--onset-phase", type=Quantity("number", at_least=0, below=1), default=None,
-              help="Start the bodies a gap φ·v·Δt apart, φ in [0, 1) (default 0: touching).")
-@click.option("--onset-phases", type=click.IntRange(min=1, max=100_000), default=None,
-              help="Run φ = k/N, k = 0…N−1, at once; report the mean and the worst α (the verdict uses the worst).")
-@click.option("--tolerance", type=TOLERANCE, default=0.5, show_default=True,
-              help="The prediction is confirmed when |α_sim − predicted| ≤ T (percentage points).")
+@click.option(
+    "--onset-phase",
+    type=Quantity("number", at_least=0, below=1),
+    default=None,
+    help="Start the bodies a gap φ·v·Δt apart, φ in [0, 1) (default 0: touching).",
+)
+@click.option(
+    "--onset-phases",
+    type=click.IntRange(min=1, max=100_000),
+    default=None,
+    help="Run φ = k/N, k = 0…N−1, at once; report the mean and the worst α (the verdict uses the worst).",
+)
+@click.option(
+    "--tolerance",
+    type=TOLERANCE,
+    default=0.5,
+    show_default=True,
+    help="The prediction is confirmed when |α_sim − predicted| ≤ T (percentage points).",
+)
 @format_option(("table", "json", "csv", "value"))
-def verify(model, fmt, error, dt, velocity, integrator, contact_end, stiffness, max_steps, onset_phase,
-           onset_phases, tolerance, **opts):
+def verify(
+    model,
+    fmt,
+    error,
+    dt,
+    velocity,
+    integrator,
+    contact_end,
+    stiffness,
+    max_steps,
+    onset_phase,
+    onset_phases,
+    tolerance,
+    **opts,
+):
     """Simulate the collision and check the error of a step.
 
     Without --dt the step of eq 22/23 for --error is checked against its predicted error; with
@@ -377,10 +514,22 @@ def verify(model, fmt, error, dt, velocity, integrator, contact_end, stiffness, 
     velocity = _velocity_for(model, velocity)
     pair = make_pair(opts)
     with _ProgressBar("simulating", (onset_phases or 1) * 3 * 2000) as bar:
-        result = run_verify(model, pair, error=error, dt=dt, velocity=velocity, restitution=opts["restitution"],
-                            integrator=integrator, contact_end=contact_end, onset_phase=onset_phase,
-                            phase_count=onset_phases, stiffness=stiffness, tolerance=tolerance,
-                            max_steps=max_steps, progress=bar.callback)
+        result = run_verify(
+            model,
+            pair,
+            error=error,
+            dt=dt,
+            velocity=velocity,
+            restitution=opts["restitution"],
+            integrator=integrator,
+            contact_end=contact_end,
+            onset_phase=onset_phase,
+            phase_count=onset_phases,
+            stiffness=stiffness,
+            tolerance=tolerance,
+            max_steps=max_steps,
+            progress=bar.callback,
+        )
     data = result.as_dict()
     if data["c_dt"] >= 0.2:
         warn(f"C_dt = {data['c_dt']:.3g} >= 0.2: fewer than 5 steps per contact")
@@ -394,29 +543,58 @@ def verify(model, fmt, error, dt, velocity, integrator, contact_end, stiffness, 
         tag = f" [{integrator}]"
         source = "given (--dt)" if result.dt_given else f"the paper's {result.paper.equation} for α = {error:g} %"
         sections = [
-            ("Inputs", [*input_rows(VERIFY_INPUTS, pair), ("time step", "Δt", f"{result.dt * 1e6:.6g}", "µs"),
-                        ("time step from", "", source, "")]),
-            ("Contact law", ["stiffness", "hertz_stiffness", "damping", "contact_time", "c_dt",
-                             ("steps per contact ΔT/Δt", "", f"{1 / data['c_dt']:.6g}", ""),
-                             "contact_end", "onset_phases"]),
+            (
+                "Inputs",
+                [
+                    *input_rows(VERIFY_INPUTS, pair),
+                    ("time step", "Δt", f"{result.dt * 1e6:.6g}", "µs"),
+                    ("time step from", "", source, ""),
+                ],
+            ),
+            (
+                "Contact law",
+                [
+                    "stiffness",
+                    "hertz_stiffness",
+                    "damping",
+                    "contact_time",
+                    "c_dt",
+                    ("steps per contact ΔT/Δt", "", f"{1 / data['c_dt']:.6g}", ""),
+                    "contact_end",
+                    "onset_phases",
+                ],
+            ),
             (f"Simulation, {integrator}", _integrator_rows(data, integrator)),
-            ("All integrators at this step (worst phase)", [
-                (f"simulated error [{name}]", "α_sim", f"{data['alpha_' + name.replace('-', '_')]:.6g}", "%")
-                for name in ("euler", "symplectic-euler", "verlet")]),
-            ("Verdict", [
-                ("error target", "α", f"{error:g}", "%"),
-                ("error the paper predicts at this step", "", f"{result.alpha_predicted:.6g}", "%"),
-                (f"α_sim within the target{tag}", "", "yes" if result.passed else "NO", ""),
-                (f"prediction confirmed |α_sim − predicted| ≤ {tolerance:g}{tag}", "",
-                 "yes" if result.confirmed else "NO", ""),
-            ]),
+            (
+                "All integrators at this step (worst phase)",
+                [
+                    (f"simulated error [{name}]", "α_sim", f"{data['alpha_' + name.replace('-', '_')]:.6g}", "%")
+                    for name in ("euler", "symplectic-euler", "verlet")
+                ],
+            ),
+            (
+                "Verdict",
+                [
+                    ("error target", "α", f"{error:g}", "%"),
+                    ("error the paper predicts at this step", "", f"{result.alpha_predicted:.6g}", "%"),
+                    (f"α_sim within the target{tag}", "", "yes" if result.passed else "NO", ""),
+                    (
+                        f"prediction confirmed |α_sim − predicted| ≤ {tolerance:g}{tag}",
+                        "",
+                        "yes" if result.confirmed else "NO",
+                        "",
+                    ),
+                ],
+            ),
         ]
         notes = []
         if integrator == "euler":
-            notes.append("The paper's steps were fitted with explicit Euler. Codes that use velocity Verlet "
-                         "(LAMMPS, LIGGGHTS, MercuryDPM) have errors "
-                         f"{result.alpha_by_integrator['verlet']:.3g} % here; `dtcalc solve` finds the largest "
-                         "step for the integrator you run.")
+            notes.append(
+                "The paper's steps were fitted with explicit Euler. Codes that use velocity Verlet "
+                "(LAMMPS, LIGGGHTS, MercuryDPM) have errors "
+                f"{result.alpha_by_integrator['verlet']:.3g} % here; `dtcalc solve` finds the largest "
+                "step for the integrator you run."
+            )
         emit(table_text(f"verify {model}: is the error of this step within {error:g} %?", sections, data, notes))
     return ExitStatus.SUCCESS if result.passed else ExitStatus.CHECK_FAILED
 
@@ -427,15 +605,31 @@ def verify(model, fmt, error, dt, velocity, integrator, contact_end, stiffness, 
 @second_body_options
 @error_option
 @simulation_options("verlet")
-@click.option("--onset-phases", type=click.IntRange(min=1, max=4096), default=64, show_default=True,
-              help="Onset phases φ = k/N whose worst error must stay within the target (1: touching start only).")
-@click.option("--c-min", type=Quantity("number", above=0, below=1), default=1e-3, show_default=True,
-              help="Smallest C_ΔT of the scan.")
-@click.option("--c-max", type=Quantity("number", above=0, at_most=2), default=0.5, show_default=True,
-              help="Largest C_ΔT of the scan.")
+@click.option(
+    "--onset-phases",
+    type=click.IntRange(min=1, max=4096),
+    default=64,
+    show_default=True,
+    help="Onset phases φ = k/N whose worst error must stay within the target (1: touching start only).",
+)
+@click.option(
+    "--c-min",
+    type=Quantity("number", above=0, below=1),
+    default=1e-3,
+    show_default=True,
+    help="Smallest C_ΔT of the scan.",
+)
+@click.option(
+    "--c-max",
+    type=Quantity("number", above=0, at_most=2),
+    default=0.5,
+    show_default=True,
+    help="Largest C_ΔT of the scan.",
+)
 @format_option()
-def solve(model, fmt, error, velocity, integrator, contact_end, stiffness, max_steps, onset_phases, c_min, c_max,
-          **opts):
+def solve(
+    model, fmt, error, velocity, integrator, contact_end, stiffness, max_steps, onset_phases, c_min, c_max, **opts
+):
     """The largest step whose simulated error stays within --error, for your integrator.
 
     α(C_ΔT) is rugged (one step more or less in contact changes it abruptly), so C_ΔT is scanned
@@ -453,24 +647,43 @@ def solve(model, fmt, error, velocity, integrator, contact_end, stiffness, max_s
     pair = make_pair(opts)
     work = solve_work(model, pair, phase_count=onset_phases, c_min=c_min, c_max=c_max)
     with _ProgressBar("scanning C_ΔT", work) as bar:
-        result = run_solve(model, pair, error=error, velocity=velocity, restitution=opts["restitution"],
-                           integrator=integrator, contact_end=contact_end, phase_count=onset_phases,
-                           stiffness=stiffness, c_min=c_min, c_max=c_max, max_steps=max_steps,
-                           progress=bar.callback)
+        result = run_solve(
+            model,
+            pair,
+            error=error,
+            velocity=velocity,
+            restitution=opts["restitution"],
+            integrator=integrator,
+            contact_end=contact_end,
+            phase_count=onset_phases,
+            stiffness=stiffness,
+            c_min=c_min,
+            c_max=c_max,
+            max_steps=max_steps,
+            progress=bar.callback,
+        )
     data = result.as_dict()
     if not result.found:
-        warn(f"even the smallest step of the scan (C_dt = {c_min:g}, {result.dt_exceeds:.6g} s) gives "
-             f"α = {result.alpha_at_dt_exceeds:.4g} % [{integrator}] > {error:g} %; lower --c-min")
+        warn(
+            f"even the smallest step of the scan (C_dt = {c_min:g}, {result.dt_exceeds:.6g} s) gives "
+            f"α = {result.alpha_at_dt_exceeds:.4g} % [{integrator}] > {error:g} %; lower --c-min"
+        )
     elif result.dt_exceeds is None:
-        warn(f"no step up to C_dt = {c_max:g} exceeded {error:g} % [{integrator}]; the step shown is the end of "
-             "the scan (raise --c-max to look further)")
+        warn(
+            f"no step up to C_dt = {c_max:g} exceeded {error:g} % [{integrator}]; the step shown is the end of "
+            "the scan (raise --c-max to look further)"
+        )
     if fmt == "value":
         if result.found:
             emit(value_text(result.dt))
     elif fmt == "lammps":
         if result.found:
-            emit(lammps_text(result.dt, f"dtcalc solve {model}, {integrator}, worst of {onset_phases} onset "
-                                        f"phases, error {error:g} %"))
+            emit(
+                lammps_text(
+                    result.dt,
+                    f"dtcalc solve {model}, {integrator}, worst of {onset_phases} onset phases, error {error:g} %",
+                )
+            )
     elif fmt == "json":
         emit(to_json(data))
     elif fmt == "csv":
@@ -487,18 +700,24 @@ def solve(model, fmt, error, velocity, integrator, contact_end, stiffness, max_s
         sections = [
             ("Inputs", [*input_rows(VERIFY_INPUTS, pair), "alpha_target", "integrator", "contact_end", "onset_phases"]),
             ("Contact law", ["stiffness", "hertz_stiffness", "damping", "contact_time"]),
-            (f"Largest step within {error:g} %{tag}", [
-                (f"time step{tag}", "Δt", us(result.dt), "µs"),
-                (f"simulated error at Δt, worst phase{tag}", "α_sim", pct(result.alpha_at_dt), "%"),
-                (f"contact time fraction{tag}", "C_ΔT", pct(result.c_dt), ""),
-                (f"steps per contact{tag}", "", pct(None if result.c_dt is None else 1 / result.c_dt), ""),
-                (f"nearest larger step that exceeds{tag}", "", us(result.dt_exceeds), "µs"),
-                (f"simulated error there{tag}", "", pct(result.alpha_at_dt_exceeds), "%"),
-            ]),
-            ("The paper's step", [
-                (f"time step ({result.paper.equation})", "", us(result.paper.dt), "µs"),
-                (f"Δt / paper's step{tag}", "", pct(result.ratio_to_paper), ""),
-            ]),
+            (
+                f"Largest step within {error:g} %{tag}",
+                [
+                    (f"time step{tag}", "Δt", us(result.dt), "µs"),
+                    (f"simulated error at Δt, worst phase{tag}", "α_sim", pct(result.alpha_at_dt), "%"),
+                    (f"contact time fraction{tag}", "C_ΔT", pct(result.c_dt), ""),
+                    (f"steps per contact{tag}", "", pct(None if result.c_dt is None else 1 / result.c_dt), ""),
+                    (f"nearest larger step that exceeds{tag}", "", us(result.dt_exceeds), "µs"),
+                    (f"simulated error there{tag}", "", pct(result.alpha_at_dt_exceeds), "%"),
+                ],
+            ),
+            (
+                "The paper's step",
+                [
+                    (f"time step ({result.paper.equation})", "", us(result.paper.dt), "µs"),
+                    (f"Δt / paper's step{tag}", "", pct(result.ratio_to_paper), ""),
+                ],
+            ),
         ]
         emit(table_text(f"solve {model}: the largest step within {error:g} % for {integrator}", sections, data))
     return ExitStatus.SUCCESS if result.found else ExitStatus.CHECK_FAILED
@@ -520,12 +739,19 @@ def _num(x, fmt=".6g") -> str:
 @material_options
 @second_body_options
 @simulation_options("euler")
-@click.option("--c-min", type=Quantity("number", above=0), default=0.001, show_default=True,
-              help="Smallest C_ΔT of the sweep.")
-@click.option("--c-max", type=Quantity("number", above=0), default=0.05, show_default=True,
-              help="Largest C_ΔT of the sweep.")
-@click.option("--points", type=click.IntRange(min=3, max=100_000), default=25, show_default=True,
-              help="Number of C_ΔT values, evenly spaced.")
+@click.option(
+    "--c-min", type=Quantity("number", above=0), default=0.001, show_default=True, help="Smallest C_ΔT of the sweep."
+)
+@click.option(
+    "--c-max", type=Quantity("number", above=0), default=0.05, show_default=True, help="Largest C_ΔT of the sweep."
+)
+@click.option(
+    "--points",
+    type=click.IntRange(min=3, max=100_000),
+    default=25,
+    show_default=True,
+    help="Number of C_ΔT values, evenly spaced.",
+)
 @format_option(("table", "json", "csv"))
 def fit(model, fmt, velocity, integrator, contact_end, stiffness, max_steps, c_min, c_max, points, **opts):
     """Redo the paper's fit: sweep C_ΔT, simulate, fit α = a·C_ΔT + b.
@@ -544,61 +770,121 @@ def fit(model, fmt, velocity, integrator, contact_end, stiffness, max_steps, c_m
     velocity = _velocity_for(model, velocity)
     pair = make_pair(opts)
     with _ProgressBar("simulating the sweep", points * 1.2 / c_min) as bar:
-        result = run_fit(model, pair, velocity=velocity, restitution=opts["restitution"], integrator=integrator,
-                         contact_end=contact_end, stiffness=stiffness, c_min=c_min, c_max=c_max, points=points,
-                         max_steps=max_steps, progress=bar.callback)
+        result = run_fit(
+            model,
+            pair,
+            velocity=velocity,
+            restitution=opts["restitution"],
+            integrator=integrator,
+            contact_end=contact_end,
+            stiffness=stiffness,
+            c_min=c_min,
+            c_max=c_max,
+            points=points,
+            max_steps=max_steps,
+            progress=bar.callback,
+        )
     if result.r2 < FIT_R2_WARNING:
-        warn(f"the straight line fits badly (R² = {result.r2:.3f} < {FIT_R2_WARNING}) [{integrator}]: α is not "
-             "linear in C_dt for this integrator; use `dtcalc solve` for the step")
+        warn(
+            f"the straight line fits badly (R² = {result.r2:.3f} < {FIT_R2_WARNING}) [{integrator}]: α is not "
+            "linear in C_dt for this integrator; use `dtcalc solve` for the step"
+        )
     data = result.as_dict()
     if fmt == "json":
         emit(to_json(data))
         return ExitStatus.SUCCESS
-    points_rows = [{"c_dt": float(c), "alpha_sim": float(a), "alpha_fit": result.slope * float(c) + result.intercept,
-                    "alpha_paper": float(paper_error(model, c))}
-                   for c, a in zip(result.c_dt, result.alpha, strict=True)]
+    points_rows = [
+        {
+            "c_dt": float(c),
+            "alpha_sim": float(a),
+            "alpha_fit": result.slope * float(c) + result.intercept,
+            "alpha_paper": float(paper_error(model, c)),
+        }
+        for c, a in zip(result.c_dt, result.alpha, strict=True)
+    ]
     if fmt == "csv":
         emit(csv_text(points_rows))
         return ExitStatus.SUCCESS
     tag = f" [{integrator}]"
     offset, divisor = result.paper_constants
     sections = [
-        ("Sweep", [("contact model", "", model, ""), ("integrator", "", integrator, ""),
-                   ("contact end", "", contact_end, ""),
-                   ("C_ΔT range", "", f"{c_min:g} – {c_max:g}", ""), ("points", "", str(points), "")]),
-        (f"Least squares α = a·C_ΔT + b{tag}", [
-            (f"slope{tag}", "a", f"{result.slope:.6g}", "%"),
-            (f"intercept{tag}", "b", f"{result.intercept:.6g}", "%"),
-            (f"coefficient of determination{tag}", "R²", f"{result.r2:.6f}", ""),
-            (f"relation{tag}", "", result.relation(), ""),
-        ]),
-        ("The paper", [
-            ("slope", "a", f"{result.paper_slope:.6g}", "%"),
-            ("intercept", "b", f"{result.paper_intercept:.6g}", "%"),
-            ("relation", "", result.paper_relation(), ""),
-            ("constants (offset, divisor)", "", f"{offset}, {divisor}", ""),
-        ]),
+        (
+            "Sweep",
+            [
+                ("contact model", "", model, ""),
+                ("integrator", "", integrator, ""),
+                ("contact end", "", contact_end, ""),
+                ("C_ΔT range", "", f"{c_min:g} – {c_max:g}", ""),
+                ("points", "", str(points), ""),
+            ],
+        ),
+        (
+            f"Least squares α = a·C_ΔT + b{tag}",
+            [
+                (f"slope{tag}", "a", f"{result.slope:.6g}", "%"),
+                (f"intercept{tag}", "b", f"{result.intercept:.6g}", "%"),
+                (f"coefficient of determination{tag}", "R²", f"{result.r2:.6f}", ""),
+                (f"relation{tag}", "", result.relation(), ""),
+            ],
+        ),
+        (
+            "The paper",
+            [
+                ("slope", "a", f"{result.paper_slope:.6g}", "%"),
+                ("intercept", "b", f"{result.paper_intercept:.6g}", "%"),
+                ("relation", "", result.paper_relation(), ""),
+                ("constants (offset, divisor)", "", f"{offset}, {divisor}", ""),
+            ],
+        ),
     ]
     emit(table_text(f"fit {model}: the paper's method with {integrator}", sections))
-    emit(rows_table_text(f"Simulated points{tag}", [("C_ΔT", "right"), (f"α_sim{tag} (%)", "right"),
-                                                    ("α_fit (%)", "right"), ("α_paper (%)", "right")],
-                         [[f"{r['c_dt']:.6g}", f"{r['alpha_sim']:.6g}", f"{r['alpha_fit']:.6g}",
-                           f"{r['alpha_paper']:.6g}"] for r in points_rows]))
+    emit(
+        rows_table_text(
+            f"Simulated points{tag}",
+            [("C_ΔT", "right"), (f"α_sim{tag} (%)", "right"), ("α_fit (%)", "right"), ("α_paper (%)", "right")],
+            [
+                [f"{r['c_dt']:.6g}", f"{r['alpha_sim']:.6g}", f"{r['alpha_fit']:.6g}", f"{r['alpha_paper']:.6g}"]
+                for r in points_rows
+            ],
+        )
+    )
     return ExitStatus.SUCCESS
 
 
 @cli.command()
 @click.argument("number", type=click.IntRange(3, 7), metavar="{3|4|5|6|7}")
-@click.option("--csv", "csv_path", type=click.Path(dir_okay=False, writable=True), default=None,
-              help="Write the figure's data to this CSV file.")
-@click.option("--png", "png_path", type=click.Path(dir_okay=False, writable=True), default=None,
-              help="Draw the figure to this PNG file (needs the plot extra: pip install 'dtcalc[plot]').")
-@click.option("--error", "-e", type=ERROR, default=5.0, show_default=True,
-              help="Accepted error α for the step figures 5–7 (%).")
-@click.option("--integrator", "-i", type=INTEGRATOR, default="euler", show_default=True,
-              help="Integrator of the simulated points of figures 3 and 4.")
-@click.option("--points", type=click.IntRange(min=3, max=10_000), default=25, show_default=True,
-              help="Simulated points of figures 3 and 4.")
+@click.option(
+    "--csv",
+    "csv_path",
+    type=click.Path(dir_okay=False, writable=True),
+    default=None,
+    help="Write the figure's data to this CSV file.",
+)
+@click.option(
+    "--png",
+    "png_path",
+    type=click.Path(dir_okay=False, writable=True),
+    default=None,
+    help="Draw the figure to this PNG file (needs the plot extra: pip install 'dtcalc[plot]').",
+)
+@click.option(
+    "--error", "-e", type=ERROR, default=5.0, show_default=True, help="Accepted error α for the step figures 5–7 (%)."
+)
+@click.option(
+    "--integrator",
+    "-i",
+    type=INTEGRATOR,
+    default="euler",
+    show_default=True,
+    help="Integrator of the simulated points of figures 3 and 4.",
+)
+@click.option(
+    "--points",
+    type=click.IntRange(min=3, max=10_000),
+    default=25,
+    show_default=True,
+    help="Simulated points of figures 3 and 4.",
+)
 def figure(number, csv_path, png_path, error, integrator, points):
     """The data of the paper's figure 3, 4, 5, 6 or 7, as CSV and as a PNG.
 
@@ -640,11 +926,20 @@ def figure(number, csv_path, png_path, error, integrator, points):
 @second_body_options
 @error_option
 @click.option("--velocity", "-v", type=VELOCITY, required=True, help="Relative impact velocity (m/s).")
-@click.option("--dt", type=TIME, default=None,
-              help="A step (s) to judge: its fraction of every criterion's time and its simulated α.")
-@click.option("--stiffness", "-k", type=STIFFNESS, default=None,
-              help="Linear normal stiffness Kⁿ (N/m) for the criteria that need one; default: the one whose "
-                   "damped contact lasts the eq 12 time.")
+@click.option(
+    "--dt",
+    type=TIME,
+    default=None,
+    help="A step (s) to judge: its fraction of every criterion's time and its simulated α.",
+)
+@click.option(
+    "--stiffness",
+    "-k",
+    type=STIFFNESS,
+    default=None,
+    help="Linear normal stiffness Kⁿ (N/m) for the criteria that need one; default: the one whose "
+    "damped contact lasts the eq 12 time.",
+)
 @format_option(("table", "json", "csv"))
 def compare(fmt, velocity, error, dt, stiffness, **opts):
     """Every time-step criterion of the DEM codes for the same particles, side by side.
@@ -662,16 +957,22 @@ def compare(fmt, velocity, error, dt, stiffness, **opts):
     pair = make_pair(opts)
     rows = criteria(pair, velocity, error=error, restitution=opts["restitution"], stiffness=stiffness)
     k_edem = edem_linear_stiffness(pair, velocity)
-    data = {"rows": [r.as_dict() for r in rows], "edem_linear_stiffness": k_edem, "velocity": velocity,
-            "error": error}
+    data = {"rows": [r.as_dict() for r in rows], "edem_linear_stiffness": k_edem, "velocity": velocity, "error": error}
     alphas = None
     if dt is not None:
         from .studies import verify as run_verify
 
         alphas = {}
         for model in ("linear", "hertz"):
-            check = run_verify(model, pair, error=error, dt=dt, velocity=velocity, restitution=opts["restitution"],
-                               stiffness=stiffness if model == "linear" else None)
+            check = run_verify(
+                model,
+                pair,
+                error=error,
+                dt=dt,
+                velocity=velocity,
+                restitution=opts["restitution"],
+                stiffness=stiffness if model == "linear" else None,
+            )
             alphas[model] = check.alpha_by_integrator
         data["dt"] = dt
         for row in data["rows"]:
@@ -682,8 +983,13 @@ def compare(fmt, velocity, error, dt, stiffness, **opts):
     elif fmt == "csv":
         emit(csv_text(data["rows"]))
     else:
-        columns = [("criterion", "left"), ("formula", "left"), ("time (µs)", "right"), ("fraction", "right"),
-                   ("step (µs)", "right")]
+        columns = [
+            ("criterion", "left"),
+            ("formula", "left"),
+            ("time (µs)", "right"),
+            ("fraction", "right"),
+            ("step (µs)", "right"),
+        ]
         if dt is not None:
             columns.append(("--dt / time", "right"))
         columns.append(("source", "left"))
@@ -694,17 +1000,30 @@ def compare(fmt, velocity, error, dt, stiffness, **opts):
                 cells.append(f"{r['dt_fraction_of_time']:.4g}")
             cells.append(r["source"])
             table_rows.append(cells)
-        notes = [f"EDEM's equivalent linear stiffness (16/15)√R*·E*·(15m*V²/(16√R*E*))^(1/5) = {k_edem:.4g} N/m.",
-                 "The paper's Hertz time (eq 17) is 2^(-1/5) = 0.871 of the textbook time: eq 18 uses R where "
-                 "Hertz theory uses R* = R/2."]
-        emit(rows_table_text(f"compare: time-step criteria for R = {pair.a.radius:g} m, v = {velocity:g} m/s, "
-                             f"α = {error:g} %", columns, table_rows, notes))
+        notes = [
+            f"EDEM's equivalent linear stiffness (16/15)√R*·E*·(15m*V²/(16√R*E*))^(1/5) = {k_edem:.4g} N/m.",
+            "The paper's Hertz time (eq 17) is 2^(-1/5) = 0.871 of the textbook time: eq 18 uses R where "
+            "Hertz theory uses R* = R/2.",
+        ]
+        emit(
+            rows_table_text(
+                f"compare: time-step criteria for R = {pair.a.radius:g} m, v = {velocity:g} m/s, α = {error:g} %",
+                columns,
+                table_rows,
+                notes,
+            )
+        )
         if alphas is not None:
-            emit(rows_table_text(f"Simulated error at --dt = {dt * 1e6:.6g} µs (touching start)",
-                                 [("integrator", "left"), ("α_sim linear (%)", "right"),
-                                  ("α_sim Hertz–Mindlin (%)", "right")],
-                                 [[name, f"{alphas['linear'][name]:.6g}", f"{alphas['hertz'][name]:.6g}"]
-                                  for name in ("euler", "symplectic-euler", "verlet")]))
+            emit(
+                rows_table_text(
+                    f"Simulated error at --dt = {dt * 1e6:.6g} µs (touching start)",
+                    [("integrator", "left"), ("α_sim linear (%)", "right"), ("α_sim Hertz–Mindlin (%)", "right")],
+                    [
+                        [name, f"{alphas['linear'][name]:.6g}", f"{alphas['hertz'][name]:.6g}"]
+                        for name in ("euler", "symplectic-euler", "verlet")
+                    ],
+                )
+            )
     return ExitStatus.SUCCESS
 
 
@@ -733,8 +1052,15 @@ def scale(fmt, radius, to_radius, youngs, to_youngs, density, to_density, veloci
     if all(x is None for x in (to_radius, to_youngs, to_density, to_velocity)):
         raise click.UsageError("give at least one of --to-radius, --to-youngs, --to-density, --to-velocity")
     body = Body(radius, density, youngs, poisson)
-    result = run_scale(body, velocity, error=error, to_radius=to_radius, to_youngs=to_youngs,
-                       to_density=to_density, to_velocity=to_velocity)
+    result = run_scale(
+        body,
+        velocity,
+        error=error,
+        to_radius=to_radius,
+        to_youngs=to_youngs,
+        to_density=to_density,
+        to_velocity=to_velocity,
+    )
     if fmt == "json":
         emit(to_json(result.as_dict()))
         return ExitStatus.SUCCESS
@@ -745,23 +1071,48 @@ def scale(fmt, radius, to_radius, youngs, to_youngs, density, to_density, veloci
         old, new = result.steps[model]
         exps = ", ".join(f"{q}^{e:g}" for q, e in result.exponents[model].items())
         rows.append([label, _us(old), _us(new), f"×{result.factors[model]:.6g}", f"Δt ∝ {exps}"])
-    emit(rows_table_text(f"scale: {change} (α = {error:g} %)",
-                         [("model", "left"), ("Δt before (µs)", "right"), ("Δt after (µs)", "right"),
-                          ("factor", "right"), ("exponents", "left")], rows))
+    emit(
+        rows_table_text(
+            f"scale: {change} (α = {error:g} %)",
+            [
+                ("model", "left"),
+                ("Δt before (µs)", "right"),
+                ("Δt after (µs)", "right"),
+                ("factor", "right"),
+                ("exponents", "left"),
+            ],
+            rows,
+        )
+    )
     return ExitStatus.SUCCESS
 
 
 @cli.command()
 @click.argument("file", type=click.Path(allow_dash=True, dir_okay=False), metavar="FILE|-")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, writable=True), default=None,
-              help="Write the CSV here (whole or not at all); default: stdout.")
-@click.option("--model", "-m", type=MODEL, default=None,
-              help="Contact model for every row (overrides a model column; default per row: hertz).")
+@click.option(
+    "--output",
+    "-o",
+    type=click.Path(dir_okay=False, writable=True),
+    default=None,
+    help="Write the CSV here (whole or not at all); default: stdout.",
+)
+@click.option(
+    "--model",
+    "-m",
+    type=MODEL,
+    default=None,
+    help="Contact model for every row (overrides a model column; default per row: hertz).",
+)
 @error_option
-@click.option("--verify", "verify_rows", is_flag=True,
-              help="Add alpha_sim: the simulated error of each row at its step (one batch of collisions).")
-@click.option("--integrator", "-i", type=INTEGRATOR, default="euler", show_default=True,
-              help="Integrator for --verify.")
+@click.option(
+    "--verify",
+    "verify_rows",
+    is_flag=True,
+    help="Add alpha_sim: the simulated error of each row at its step (one batch of collisions).",
+)
+@click.option(
+    "--integrator", "-i", type=INTEGRATOR, default="euler", show_default=True, help="Integrator for --verify."
+)
 def batch(file, output, model, error, verify_rows, integrator):
     """Steps for a CSV of particle classes, and the one that governs.
 
@@ -784,8 +1135,9 @@ def batch(file, output, model, error, verify_rows, integrator):
             with open(file, encoding="utf-8", newline="") as handle:
                 text = handle.read()
     except (OSError, UnicodeDecodeError) as exc:
-        raise click.BadParameter(f"cannot read {file}: {getattr(exc, 'strerror', None) or exc}",
-                                 param_hint="FILE") from None
+        raise click.BadParameter(
+            f"cannot read {file}: {getattr(exc, 'strerror', None) or exc}", param_hint="FILE"
+        ) from None
     classes = read_classes(text, model=model, source=source)
     with _ProgressBar("simulating the classes", len(classes) * 100 if verify_rows else 0) as bar:
         result = compute(classes, error=error, verify=verify_rows, integrator=integrator, progress=bar.callback)
@@ -796,12 +1148,17 @@ def batch(file, output, model, error, verify_rows, integrator):
     else:
         write_atomically(output, writer=result.write_csv, binary=True)
     g = result.governing
-    row = ", ".join(f"{name}={np.broadcast_to(classes.values[name], (len(classes),))[g]:g}"
-                    for name in classes.header if name in classes.values)
+    row = ", ".join(
+        f"{name}={np.broadcast_to(classes.values[name], (len(classes),))[g]:g}"
+        for name in classes.header
+        if name in classes.values
+    )
     if "model" not in classes.header or model is not None:
         row += f", model={'hertz' if classes.is_hertz[g] else 'linear'}"
-    warn_text = (f"{len(classes):,} classes; the smallest step is dt = {result.dt[g]!r} s "
-                 f"({result.dt[g] * 1e6:.6g} µs) at line {result.governing_line} ({row}): it governs")
+    warn_text = (
+        f"{len(classes):,} classes; the smallest step is dt = {result.dt[g]!r} s "
+        f"({result.dt[g] * 1e6:.6g} µs) at line {result.governing_line} ({row}): it governs"
+    )
     click.echo(f"{PROG}: {warn_text}", err=True)
     return ExitStatus.SUCCESS
 
@@ -832,7 +1189,7 @@ def main(argv=None) -> int:
         prefix = f"--{name.replace('_', '-')}: " if isinstance(exc, InvalidInput) and name else ""
         text = str(exc)
         if prefix and text.startswith(f"{name}: "):
-            text = text[len(name) + 2:]
+            text = text[len(name) + 2 :]
         click.echo(f"{PROG}: error: {prefix}{_one_line(text)}", err=True)
         return exc.exit_status
     except KeyboardInterrupt:

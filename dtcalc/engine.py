@@ -25,10 +25,10 @@ attractive the contact ends and no force acts any more.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
+from ._record import Record
 from .bodies import Pair
 from .contact import (
     damping_ratio,
@@ -47,8 +47,7 @@ MODELS = ("linear", "hertz")
 DEFAULT_MAX_STEPS = 1_000_000
 
 
-@dataclass(frozen=True)
-class ContactLaw:
+class ContactLaw(Record):
     """Fⁿ = stiffness·δ^p + damping·δ^q·u, p = 1, q = 0 (linear) or p = 3/2, q = 1/4 (Hertz).
 
     Fields may be floats or arrays (one value per lane). ``stiffness`` is in N/m
@@ -56,11 +55,8 @@ class ContactLaw:
     ``effective_mass`` in kg; ``restitution`` the target ζ.
     """
 
-    model: str
-    stiffness: object
-    damping: object
-    effective_mass: object
-    restitution: object
+    _fields = ("model", "stiffness", "damping", "effective_mass", "restitution")
+    __slots__ = _fields
 
 
 def contact_law(model: str, pair: Pair, restitution: float, *, stiffness: float | None = None) -> ContactLaw:
@@ -99,8 +95,7 @@ def estimated_duration(law: ContactLaw, velocity):
     return 2.9432 * d_max / v
 
 
-@dataclass(frozen=True)
-class Collisions:
+class Collisions(Record):
     """Results per lane (arrays).
 
     ``restitution_sim`` ζ_sim = −u_end/v (eq 19); ``alpha`` α = |ζ − ζ_sim|/ζ·100 (eq 20, %);
@@ -109,13 +104,16 @@ class Collisions:
     step at which contact ended, s; ``velocity_after``: u_end (m/s, negative = separating).
     """
 
-    restitution_sim: np.ndarray
-    alpha: np.ndarray
-    steps_in_contact: np.ndarray
-    contact_duration: np.ndarray
-    velocity_after: np.ndarray
-    dt: np.ndarray
-    onset_phase: np.ndarray
+    _fields = (
+        "restitution_sim",
+        "alpha",
+        "steps_in_contact",
+        "contact_duration",
+        "velocity_after",
+        "dt",
+        "onset_phase",
+    )
+    __slots__ = _fields
 
 
 def collide(
@@ -346,9 +344,9 @@ __all__ = [
     "INTEGRATORS",
     "Collisions",
     "ContactLaw",
+    "body_velocities_after",
     "collide",
     "contact_law",
-    "body_velocities_after",
     "estimated_duration",
     "linear_contact_duration",
     "textbook_hertz_contact_time",

@@ -7,8 +7,9 @@ import tempfile
 from pathlib import Path
 
 
-def write_atomically(path: str | os.PathLike, data: str | bytes | None = None, *, writer=None,
-                     binary: bool = False) -> None:
+def write_atomically(
+    path: str | os.PathLike, data: str | bytes | None = None, *, writer=None, binary: bool = False
+) -> None:
     """Write ``data`` (or call ``writer(file)``; a binary file if ``binary``) to a temporary file
     beside ``path``, then rename it over ``path``. On any error or interruption the temporary file
     is removed and ``path`` is untouched, so no run leaves a truncated file."""
@@ -16,8 +17,9 @@ def write_atomically(path: str | os.PathLike, data: str | bytes | None = None, *
     binary = binary or isinstance(data, bytes)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
     try:
-        with os.fdopen(fd, "wb" if binary else "w", encoding=None if binary else "utf-8",
-                       newline=None if binary else "") as handle:
+        with os.fdopen(
+            fd, "wb" if binary else "w", encoding=None if binary else "utf-8", newline=None if binary else ""
+        ) as handle:
             if writer is not None:
                 writer(handle)
             else:

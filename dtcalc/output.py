@@ -142,8 +142,7 @@ def table_text(title: str, sections, data: dict | None = None, notes=()) -> str:
                 rows.append(tuple(str(cell) for cell in entry))
         if rows:
             groups.append([[heading, "", "", ""], *[list(r) for r in rows]])
-    return grid_text(title, ["quantity", "symbol", "value", "unit"], ["left", "left", "right", "left"], groups,
-                     notes)
+    return grid_text(title, ["quantity", "symbol", "value", "unit"], ["left", "left", "right", "left"], groups, notes)
 
 
 def rows_table_text(title: str, columns: list[tuple[str, str]], rows: list[list[str]], notes=()) -> str:

@@ -10,9 +10,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.figure import Figure
 
-from .studies import FIGURE5_REAL, FIGURE_TITLES, FigureData  # noqa: E402
+from .studies import FIGURE5_REAL, FIGURE_TITLES, FigureData
 
 
 def _line(slope: float, intercept: float, digits: int) -> str:
@@ -29,11 +29,21 @@ def draw_figure(data: FigureData) -> Figure:
         c = data.column("c_dt")
         integrator = data.fit.integrator if data.fit is not None else "euler"
         ax.plot(c, data.column("alpha_sim"), "o", color="C0", label=f"simulated ({integrator})")
-        ax.plot(c, data.column("alpha_fit"), "-", color="C0",
-                label=f"least squares: {_line(data.fit.slope, data.fit.intercept, 3)}")
+        ax.plot(
+            c,
+            data.column("alpha_fit"),
+            "-",
+            color="C0",
+            label=f"least squares: {_line(data.fit.slope, data.fit.intercept, 3)}",
+        )
         slope, intercept = data.fit.paper_slope, data.fit.paper_intercept
-        ax.plot(c, data.column("alpha_paper"), "--", color="C3",
-                label=f"paper (eq {22 if n == 3 else 23}): {_line(slope, intercept, 4)}")
+        ax.plot(
+            c,
+            data.column("alpha_paper"),
+            "--",
+            color="C3",
+            label=f"paper (eq {22 if n == 3 else 23}): {_line(slope, intercept, 4)}",
+        )
         ax.set_xlabel("contact time fraction C_ΔT = Δt/ΔT (–)")
         ax.set_ylabel("error in the restitution α (%)")
     elif n == 5:

@@ -13,6 +13,7 @@ All times are in seconds; ``error`` is α in percent (5 means 5 %).
 from __future__ import annotations
 
 import math
+
 from ._record import Record
 from .bodies import DEFAULT_RESTITUTION, Body, Pair, shear_modulus
 from .contact import damping_ratio
@@ -129,15 +130,31 @@ class StepResult(Record):
     ``contact_time_equation`` name the paper's equations used.
     """
 
-    _fields = ("model", "pair", "error", "contact_time", "dt", "restitution", "velocity", "equation",
-               "contact_time_equation")
+    _fields = (
+        "model",
+        "pair",
+        "error",
+        "contact_time",
+        "dt",
+        "restitution",
+        "velocity",
+        "equation",
+        "contact_time_equation",
+    )
     __slots__ = _fields
 
-    def __init__(self, model, pair, error, contact_time, dt, restitution, velocity, equation,
-                 contact_time_equation):
-        self._init(model=model, pair=pair, error=error, contact_time=contact_time, dt=dt,
-                   restitution=restitution, velocity=velocity, equation=equation,
-                   contact_time_equation=contact_time_equation)
+    def __init__(self, model, pair, error, contact_time, dt, restitution, velocity, equation, contact_time_equation):
+        self._init(
+            model=model,
+            pair=pair,
+            error=error,
+            contact_time=contact_time,
+            dt=dt,
+            restitution=restitution,
+            velocity=velocity,
+            equation=equation,
+            contact_time_equation=contact_time_equation,
+        )
 
     @property
     def c_dt(self) -> float:
@@ -186,9 +203,7 @@ def pair_fields(pair: Pair) -> dict:
     if pair.is_wall:
         fields.update(wall=True, youngs_b=_finite_or_none(b.youngs), poisson_b=b.poisson)
     else:
-        fields.update(
-            wall=False, radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson
-        )
+        fields.update(wall=False, radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson)
     return fields
 
 
@@ -208,9 +223,7 @@ def linear_step(pair: Pair, error: float = 5.0, restitution: float = DEFAULT_RES
     return StepResult("linear", pair, error, contact_time, dt, restitution, None, "eq 22", "eq 12")
 
 
-def hertz_step(
-    pair: Pair, velocity: float, error: float = 5.0, restitution: float = DEFAULT_RESTITUTION
-) -> StepResult:
+def hertz_step(pair: Pair, velocity: float, error: float = 5.0, restitution: float = DEFAULT_RESTITUTION) -> StepResult:
     """Δt = B·(0.3854 + α)/142.049 (eq 23), B = (25γm²/(64·V_rel))^{1/5}, for ``pair``.
 
     The contact time is eq 17, ΔT = 2.9432·B.
@@ -327,33 +340,72 @@ def criteria(pair: Pair, velocity, error=5.0, restitution=DEFAULT_RESTITUTION, s
     edem_hertz = 2.87 * (m**2 / (r * e**2 * velocity)) ** 0.2
     return [
         Criterion("paper, linear (eq 22)", "T_R·(0.3776 + α)/841.25", t_r, lin.c_dt, "Ghasemi et al., eq 22"),
-        Criterion("paper, Hertz–Mindlin (eq 23)", "B·(0.3854 + α)/142.049; ΔT = 2.9432·B", hz.contact_time, hz.c_dt,
-                  "Ghasemi et al., eq 23"),
-        Criterion("Rayleigh time (eq 12)", "πR√(ρ/G)/(0.1631ν + 0.8766), min over particles", t_r, None,
-                  "Ghasemi et al., eq 12"),
+        Criterion(
+            "paper, Hertz–Mindlin (eq 23)",
+            "B·(0.3854 + α)/142.049; ΔT = 2.9432·B",
+            hz.contact_time,
+            hz.c_dt,
+            "Ghasemi et al., eq 23",
+        ),
+        Criterion(
+            "Rayleigh time (eq 12)",
+            "πR√(ρ/G)/(0.1631ν + 0.8766), min over particles",
+            t_r,
+            None,
+            "Ghasemi et al., eq 12",
+        ),
         Criterion("EDEM, 20 % Rayleigh (auto; coordination ≥ 4)", "0.2·T_R", t_r, 0.2, "EDEM manual"),
         Criterion("EDEM, 40 % Rayleigh (coordination < 4)", "0.4·T_R", t_r, 0.4, "EDEM manual"),
         Criterion("EDEM, 10 % Rayleigh (cautious end)", "0.1·T_R", t_r, 0.1, "EDEM manual"),
         Criterion("EDEM Hertz time", "2.87·(m*²/(R*E*²v))^{1/5}", edem_hertz, None, "EDEM manual"),
-        Criterion("textbook Hertz contact time", "2.9432·δ_max/v = 2.8683·(m*²/(R*E*²v))^{1/5}", t_textbook, None,
-                  "Hertz theory (the paper's eq 17 is 2^{-1/5} of it)"),
-        Criterion("LIGGGHTS check/timestep/gran, Rayleigh", "0.1·T_R per particle", t_r, 0.1,
-                  "LIGGGHTS fix_check_timestep_gran.cpp"),
-        Criterion("LIGGGHTS check/timestep/gran, Hertz (as coded)",
-                  "0.1·2.87(m²/(R*E*²·2v_max))^{0.2}, m the full mass: 4^{0.2} × textbook",
-                  liggghts_hertz_time(pair, velocity), 0.1, "LIGGGHTS fix_check_timestep_gran.cpp"),
+        Criterion(
+            "textbook Hertz contact time",
+            "2.9432·δ_max/v = 2.8683·(m*²/(R*E*²v))^{1/5}",
+            t_textbook,
+            None,
+            "Hertz theory (the paper's eq 17 is 2^{-1/5} of it)",
+        ),
+        Criterion(
+            "LIGGGHTS check/timestep/gran, Rayleigh",
+            "0.1·T_R per particle",
+            t_r,
+            0.1,
+            "LIGGGHTS fix_check_timestep_gran.cpp",
+        ),
+        Criterion(
+            "LIGGGHTS check/timestep/gran, Hertz (as coded)",
+            "0.1·2.87(m²/(R*E*²·2v_max))^{0.2}, m the full mass: 4^{0.2} × textbook",
+            liggghts_hertz_time(pair, velocity),
+            0.1,
+            "LIGGGHTS fix_check_timestep_gran.cpp",
+        ),
         Criterion("Lethe", "0.15·T_R, min over particle types", t_r, 0.15, "Lethe DEM docs"),
         Criterion("MUSEN", "0.1·T_R", t_r, 0.1, "MUSEN docs"),
         Criterion("COMSOL granular", "0.2·T_R", t_r, 0.2, "COMSOL Particle Tracing docs"),
         Criterion("Yade PWaveTimeStep", "min R/√(E/ρ); examples 0.5×", t_p, 0.5, "Yade utils.PWaveTimeStep"),
-        Criterion("Yade GlobalStiffnessTimeStepper", "0.8·1.41044·√(m/Kⁿ)", 1.41044 * math.sqrt(m_particle / k),
-                  0.8, "Yade GlobalStiffnessTimeStepper"),
+        Criterion(
+            "Yade GlobalStiffnessTimeStepper",
+            "0.8·1.41044·√(m/Kⁿ)",
+            1.41044 * math.sqrt(m_particle / k),
+            0.8,
+            "Yade GlobalStiffnessTimeStepper",
+        ),
         Criterion("MercuryDPM", "t_c/50, t_c = π/√(k/m* − (γ/2m*)²)", t_c, 1 / 50, "MercuryDPM helpers"),
         Criterion("MFiX-DEM, linear", "t_c/50 (refuses > t_c/10)", t_c, 1 / 50, "MFiX-DEM docs"),
         Criterion("MFiX-DEM, Hertz", "3.21(m*/k_H)^{0.4}v^{-0.2}/50", t_mfix_hertz, 1 / 50, "MFiX-DEM docs"),
         Criterion("Kratos DEM", "0.03·π/√(k/m)", math.pi / math.sqrt(k / m_particle), 0.03, "Kratos DEMApplication"),
-        Criterion("PyGran", "0.25·√(m*(π² + ln²e)/kₙ)", math.sqrt(m * (math.pi**2 + math.log(restitution) ** 2) / k),
-                  0.25, "PyGran"),
-        Criterion("stability of the damped linear spring", "(2/ω₀)(√(1+ξ²) − ξ), ω₀ = √(Kⁿ/m*); must not be exceeded",
-                  damped_spring_critical_step(k, m, restitution), 1.0, "central difference / Verlet stability"),
+        Criterion(
+            "PyGran",
+            "0.25·√(m*(π² + ln²e)/kₙ)",
+            math.sqrt(m * (math.pi**2 + math.log(restitution) ** 2) / k),
+            0.25,
+            "PyGran",
+        ),
+        Criterion(
+            "stability of the damped linear spring",
+            "(2/ω₀)(√(1+ξ²) − ξ), ω₀ = √(Kⁿ/m*); must not be exceeded",
+            damped_spring_critical_step(k, m, restitution),
+            1.0,
+            "central difference / Verlet stability",
+        ),
     ]

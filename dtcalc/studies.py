@@ -7,19 +7,18 @@ Each takes plain numbers (SI; α in %) and returns a small result object with an
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
 from . import engine
-from .bodies import DEFAULT_RESTITUTION, Pair
+from ._record import Record
+from .bodies import DEFAULT_RESTITUTION, Body, Pair
 from .errors import InvalidInput
-from .bodies import Body
 from .relations import (
     HERTZ_FIT,
     HERTZ_TIME_FACTOR,
     LINEAR_FIT,
-    StepResult,
     hertz_error,
     linear_error,
     pair_fields,
@@ -63,23 +62,25 @@ def _law_fields(law: engine.ContactLaw) -> dict:
     return {"hertz_stiffness": float(law.stiffness), "damping": float(law.damping)}
 
 
-@dataclass(frozen=True)
-class Verification:
+class Verification(Record):
     """A simulated check of a step: ``alpha_sim`` is the worst over the onset phases (%)."""
 
-    paper: StepResult
-    dt: float
-    dt_given: bool
-    integrator: str
-    contact_end: str
-    phases: np.ndarray
-    collisions: engine.Collisions
-    alpha_target: float
-    alpha_predicted: float
-    tolerance: float
-    alpha_by_integrator: dict
-    law: engine.ContactLaw
-    velocity: float
+    _fields = (
+        "paper",
+        "dt",
+        "dt_given",
+        "integrator",
+        "contact_end",
+        "phases",
+        "collisions",
+        "alpha_target",
+        "alpha_predicted",
+        "tolerance",
+        "alpha_by_integrator",
+        "law",
+        "velocity",
+    )
+    __slots__ = _fields
 
     @property
     def worst(self) -> int:
@@ -185,35 +186,57 @@ def verify(
     by_integrator = {}
     chosen = None
     for scheme in (integrator, *[s for s in engine.INTEGRATORS if s != integrator]):
-        result = engine.collide(law, velocity, dt_value, integrator=scheme, onset_phase=phases,
-                                contact_end=contact_end, max_steps=max_steps,
-                                progress=progress if scheme == integrator else None)
+        result = engine.collide(
+            law,
+            velocity,
+            dt_value,
+            integrator=scheme,
+            onset_phase=phases,
+            contact_end=contact_end,
+            max_steps=max_steps,
+            progress=progress if scheme == integrator else None,
+        )
         by_integrator[scheme] = float(np.max(result.alpha))
         if scheme == integrator:
             chosen = result
     by_integrator = {s: by_integrator[s] for s in engine.INTEGRATORS}
-    return Verification(paper, dt_value, given, integrator, contact_end, phases, chosen, error, predicted,
-                        tolerance, by_integrator, law, velocity=velocity)
+    return Verification(
+        paper,
+        dt_value,
+        given,
+        integrator,
+        contact_end,
+        phases,
+        chosen,
+        error,
+        predicted,
+        tolerance,
+        by_integrator,
+        law,
+        velocity=velocity,
+    )
 
 
-@dataclass(frozen=True)
-class Solution:
+class Solution(Record):
     """The largest step found whose simulated error (worst over onset phases) stays within the target."""
 
-    paper: StepResult
-    integrator: str
-    contact_end: str
-    phase_count: int
-    alpha_target: float
-    dt: float | None  # None: even the smallest step of the scan exceeds the target
-    dt_exceeds: float | None  # None: no step of the scan exceeded the target
-    alpha_at_dt: float | None
-    alpha_at_dt_exceeds: float | None
-    c_min: float
-    c_max: float
-    grid_points: int
-    law: engine.ContactLaw
-    velocity: float
+    _fields = (
+        "paper",
+        "integrator",
+        "contact_end",
+        "phase_count",
+        "alpha_target",
+        "dt",
+        "dt_exceeds",
+        "alpha_at_dt",
+        "alpha_at_dt_exceeds",
+        "c_min",
+        "c_max",
+        "grid_points",
+        "law",
+        "velocity",
+    )
+    __slots__ = _fields
 
     @property
     def found(self) -> bool:
@@ -283,27 +306,55 @@ def solve(
     phases = onset_phases(phase_count)
     contact_time = paper.contact_time
 
-    count = int(math.ceil(math.log(c_max / c_min) / math.log(SOLVE_GRID_RATIO))) + 1
+    count = math.ceil(math.log(c_max / c_min) / math.log(SOLVE_GRID_RATIO)) + 1
     grid = c_min * SOLVE_GRID_RATIO ** np.arange(count)
     grid[-1] = min(grid[-1], c_max)
 
     def worst(dts: np.ndarray, report=None) -> np.ndarray:
         lanes_dt = np.repeat(dts, phases.size)
         lanes_phase = np.tile(phases, dts.size)
-        result = engine.collide(law, velocity, lanes_dt, integrator=integrator, onset_phase=lanes_phase,
-                                contact_end=contact_end, max_steps=max_steps, progress=report)
+        result = engine.collide(
+            law,
+            velocity,
+            lanes_dt,
+            integrator=integrator,
+            onset_phase=lanes_phase,
+            contact_end=contact_end,
+            max_steps=max_steps,
+            progress=report,
+        )
         return result.alpha.reshape(dts.size, phases.size).max(axis=1)
 
     alphas = worst(grid * contact_time, progress)
     over = np.flatnonzero(alphas > error)
-    common = dict(paper=paper, integrator=integrator, contact_end=contact_end, phase_count=phase_count,
-                  alpha_target=error, c_min=c_min, c_max=c_max, grid_points=count, law=law, velocity=velocity)
+    common = dict(
+        paper=paper,
+        integrator=integrator,
+        contact_end=contact_end,
+        phase_count=phase_count,
+        alpha_target=error,
+        c_min=c_min,
+        c_max=c_max,
+        grid_points=count,
+        law=law,
+        velocity=velocity,
+    )
     if over.size and over[0] == 0:
-        return Solution(dt=None, dt_exceeds=float(grid[0] * contact_time), alpha_at_dt=None,
-                        alpha_at_dt_exceeds=float(alphas[0]), **common)
+        return Solution(
+            dt=None,
+            dt_exceeds=float(grid[0] * contact_time),
+            alpha_at_dt=None,
+            alpha_at_dt_exceeds=float(alphas[0]),
+            **common,
+        )
     if not over.size:
-        return Solution(dt=float(grid[-1] * contact_time), dt_exceeds=None, alpha_at_dt=float(alphas[-1]),
-                        alpha_at_dt_exceeds=None, **common)
+        return Solution(
+            dt=float(grid[-1] * contact_time),
+            dt_exceeds=None,
+            alpha_at_dt=float(alphas[-1]),
+            alpha_at_dt_exceeds=None,
+            **common,
+        )
     i = int(over[0])
     lo, hi = grid[i - 1] * contact_time, grid[i] * contact_time
     alpha_lo, alpha_hi = float(alphas[i - 1]), float(alphas[i])
@@ -314,18 +365,24 @@ def solve(
             lo, alpha_lo = mid, alpha_mid
         else:
             hi, alpha_hi = mid, alpha_mid
-    return Solution(dt=float(lo), dt_exceeds=float(hi), alpha_at_dt=alpha_lo, alpha_at_dt_exceeds=alpha_hi,
-                    **common)
+    return Solution(dt=float(lo), dt_exceeds=float(hi), alpha_at_dt=alpha_lo, alpha_at_dt_exceeds=alpha_hi, **common)
 
 
-def solve_work(model, pair, *, velocity=None, restitution=DEFAULT_RESTITUTION, stiffness=None,
-               phase_count=SOLVE_PHASES, c_min=SOLVE_C_MIN, c_max=SOLVE_C_MAX) -> float:
+def solve_work(
+    model,
+    pair,
+    *,
+    velocity=None,
+    restitution=DEFAULT_RESTITUTION,
+    stiffness=None,
+    phase_count=SOLVE_PHASES,
+    c_min=SOLVE_C_MIN,
+    c_max=SOLVE_C_MAX,
+) -> float:
     """Lane-steps the scan of :func:`solve` will take (for deciding on a progress bar)."""
-    count = int(math.ceil(math.log(c_max / c_min) / math.log(SOLVE_GRID_RATIO))) + 1
+    count = math.ceil(math.log(c_max / c_min) / math.log(SOLVE_GRID_RATIO)) + 1
     grid = c_min * SOLVE_GRID_RATIO ** np.arange(count)
     return float(np.sum(1.2 / grid)) * phase_count
-
-
 
 
 # ---------------------------------------------------------------- fit (the paper's method)
@@ -334,8 +391,7 @@ FIT_C_MIN, FIT_C_MAX, FIT_POINTS = 0.001, 0.05, 25
 FIT_R2_WARNING = 0.95
 
 
-@dataclass(frozen=True)
-class Fit:
+class Fit(Record):
     """α = slope·C_ΔT + intercept fitted to simulated points (%), and the Δt(α) relation it gives.
 
     In the form of eqs 22/23: Δt = base·(offset + α)/divisor with offset = −intercept and
@@ -343,14 +399,8 @@ class Fit:
     or slope/2.9432 (Hertz–Mindlin, base = B).
     """
 
-    model: str
-    integrator: str
-    c_dt: np.ndarray
-    alpha: np.ndarray
-    slope: float
-    intercept: float
-    r2: float
-    paper: StepResult
+    _fields = ("model", "integrator", "c_dt", "alpha", "slope", "intercept", "r2", "paper")
+    __slots__ = _fields
 
     @property
     def offset(self) -> float:
@@ -375,8 +425,9 @@ class Fit:
 
     def relation(self) -> str:
         if self.model == "linear":
-            return (f"Δt = πR√(ρ/G)·({self.offset:+.4f} + α)/((0.1631ν + 0.8766)·{self.divisor:.2f})"
-                    .replace("(+", "(").replace("(-", "(−"))
+            return f"Δt = πR√(ρ/G)·({self.offset:+.4f} + α)/((0.1631ν + 0.8766)·{self.divisor:.2f})".replace(
+                "(+", "("
+            ).replace("(-", "(−")
         return f"Δt = B·({self.offset:+.4f} + α)/{self.divisor:.3f}".replace("(+", "(").replace("(-", "(−")
 
     def paper_relation(self) -> str:
@@ -432,31 +483,40 @@ def fit(
         raise InvalidInput("points", points, "it must be a whole number >= 3")
     paper = step(model, pair, velocity=velocity, restitution=restitution)
     c_dt = np.linspace(c_min, c_max, points)
-    result = engine.collide(law, velocity, c_dt * paper.contact_time, integrator=integrator,
-                            contact_end=contact_end, max_steps=max_steps, progress=progress)
+    result = engine.collide(
+        law,
+        velocity,
+        c_dt * paper.contact_time,
+        integrator=integrator,
+        contact_end=contact_end,
+        max_steps=max_steps,
+        progress=progress,
+    )
     line = linregress(c_dt, result.alpha)
-    return Fit(model, integrator, c_dt, result.alpha, float(line.slope), float(line.intercept),
-               float(line.rvalue**2), paper)
+    return Fit(
+        model, integrator, c_dt, result.alpha, float(line.slope), float(line.intercept), float(line.rvalue**2), paper
+    )
 
 
 # ---------------------------------------------------------------- scale
 
 
-@dataclass(frozen=True)
-class Scaling:
+class Scaling(Record):
     """How the step of each model changes from one state of the particles to another."""
 
-    changes: dict  # quantity -> (from, to)
-    factors: dict  # model -> Δt_new/Δt_old
-    exponents: dict  # model -> {quantity: exponent of Δt in it}
-    steps: dict  # model -> (Δt_old, Δt_new)
+    _fields = ("changes", "factors", "exponents", "steps")
+    __slots__ = _fields
 
     def as_dict(self) -> dict:
         return {
             "changes": {q: {"from": a, "to": b} for q, (a, b) in self.changes.items()},
             "models": {
-                model: {"factor": self.factors[model], "dt_from": self.steps[model][0], "dt_to": self.steps[model][1],
-                        "exponents": self.exponents[model]}
+                model: {
+                    "factor": self.factors[model],
+                    "dt_from": self.steps[model][0],
+                    "dt_to": self.steps[model][1],
+                    "exponents": self.exponents[model],
+                }
                 for model in self.factors
             },
         }
@@ -469,25 +529,39 @@ EXPONENTS = {
 }
 
 
-def scale(body: Body, velocity: float, *, error: float = 5.0, to_radius=None, to_youngs=None, to_density=None,
-          to_velocity=None) -> Scaling:
+def scale(
+    body: Body,
+    velocity: float,
+    *,
+    error: float = 5.0,
+    to_radius=None,
+    to_youngs=None,
+    to_density=None,
+    to_velocity=None,
+) -> Scaling:
     """The factors Δt_new/Δt_old for both models when R, E, ρ or v change (equal spheres)."""
     changes = {}
-    for name, new in (("radius", to_radius), ("youngs", to_youngs), ("density", to_density),
-                      ("velocity", to_velocity)):
+    for name, new in (("radius", to_radius), ("youngs", to_youngs), ("density", to_density), ("velocity", to_velocity)):
         if new is not None:
             old = velocity if name == "velocity" else getattr(body, name)
             changes[name] = (old, new)
     if not changes:
-        raise InvalidInput("to-radius", "missing", "give at least one of --to-radius, --to-youngs, --to-density, "
-                           "--to-velocity")
-    new_body = Body(changes.get("radius", (0, body.radius))[1], changes.get("density", (0, body.density))[1],
-                    changes.get("youngs", (0, body.youngs))[1], body.poisson)
+        raise InvalidInput(
+            "to-radius", "missing", "give at least one of --to-radius, --to-youngs, --to-density, --to-velocity"
+        )
+    new_body = Body(
+        changes.get("radius", (0, body.radius))[1],
+        changes.get("density", (0, body.density))[1],
+        changes.get("youngs", (0, body.youngs))[1],
+        body.poisson,
+    )
     new_velocity = changes.get("velocity", (0, velocity))[1]
     steps = {
         "linear": (step("linear", Pair(body), error=error).dt, step("linear", Pair(new_body), error=error).dt),
-        "hertz": (step("hertz", Pair(body), error=error, velocity=velocity).dt,
-                  step("hertz", Pair(new_body), error=error, velocity=new_velocity).dt),
+        "hertz": (
+            step("hertz", Pair(body), error=error, velocity=velocity).dt,
+            step("hertz", Pair(new_body), error=error, velocity=new_velocity).dt,
+        ),
     }
     factors = {model: new / old for model, (old, new) in steps.items()}
     exponents = {model: {q: EXPONENTS[model][q] for q in changes} for model in steps}
@@ -516,22 +590,29 @@ FIGURE6_RADII = (0.03, 0.05, 0.07, 0.1)
 FIGURE_VELOCITIES = tuple(0.5 * k for k in range(1, 21))  # 0.5 … 10 m/s
 
 
-@dataclass(frozen=True)
-class FigureData:
-    number: int
-    columns: tuple
-    rows: list  # list of tuples of floats
-    fit: Fit | None = None
-    error: float = 5.0
+class FigureData(Record):
+    """The data of one of the paper's figures: named columns and rows of floats."""
+
+    _fields = ("number", "columns", "rows", "fit", "error")
+    __slots__ = _fields
+    _defaults: ClassVar[dict] = {"fit": None, "error": 5.0}
 
     def column(self, name: str) -> np.ndarray:
         i = self.columns.index(name)
         return np.array([row[i] for row in self.rows])
 
 
-def figure(number: int, *, body: Body | None = None, error: float = 5.0, velocity: float = 0.5,
-           restitution: float = DEFAULT_RESTITUTION, integrator: str = "euler", points: int = FIT_POINTS,
-           progress=None) -> FigureData:
+def figure(
+    number: int,
+    *,
+    body: Body | None = None,
+    error: float = 5.0,
+    velocity: float = 0.5,
+    restitution: float = DEFAULT_RESTITUTION,
+    integrator: str = "euler",
+    points: int = FIT_POINTS,
+    progress=None,
+) -> FigureData:
     """The data of the paper's figure ``number`` (Table 1 material unless ``body`` is given)."""
     if number not in FIGURE_COLUMNS:
         raise InvalidInput("figure", number, "it must be 3, 4, 5, 6 or 7")
@@ -539,10 +620,19 @@ def figure(number: int, *, body: Body | None = None, error: float = 5.0, velocit
     columns = FIGURE_COLUMNS[number]
     if number in (3, 4):
         model = "linear" if number == 3 else "hertz"
-        result = fit(model, Pair(body), velocity=velocity, restitution=restitution, integrator=integrator,
-                     points=points, progress=progress)
-        rows = [(float(c), float(a), result.slope * float(c) + result.intercept, float(paper_error(model, c)))
-                for c, a in zip(result.c_dt, result.alpha, strict=True)]
+        result = fit(
+            model,
+            Pair(body),
+            velocity=velocity,
+            restitution=restitution,
+            integrator=integrator,
+            points=points,
+            progress=progress,
+        )
+        rows = [
+            (float(c), float(a), result.slope * float(c) + result.intercept, float(paper_error(model, c)))
+            for c, a in zip(result.c_dt, result.alpha, strict=True)
+        ]
         return FigureData(number, columns, rows, result, error)
 
     def with_radius(r):
@@ -551,8 +641,11 @@ def figure(number: int, *, body: Body | None = None, error: float = 5.0, velocit
     if number == 5:
         rows = [(r, step("linear", Pair(with_radius(r)), error=error).dt) for r in FIGURE5_REAL + FIGURE5_SCALED]
     elif number == 6:
-        rows = [(v, r, step("hertz", Pair(with_radius(r)), error=error, velocity=v).dt)
-                for r in FIGURE6_RADII for v in FIGURE_VELOCITIES]
+        rows = [
+            (v, r, step("hertz", Pair(with_radius(r)), error=error, velocity=v).dt)
+            for r in FIGURE6_RADII
+            for v in FIGURE_VELOCITIES
+        ]
     else:
         pair = Pair(body)
         linear_dt = step("linear", pair, error=error).dt
@@ -561,8 +654,8 @@ def figure(number: int, *, body: Body | None = None, error: float = 5.0, velocit
 
 
 __all__ = [
-    "Fit",
     "FigureData",
+    "Fit",
     "Scaling",
     "Solution",
     "Verification",

@@ -15,27 +15,55 @@ import click
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from dtcalc import __version__  # noqa: E402
-from dtcalc.cli import cli  # noqa: E402
-from dtcalc.errors import ExitStatus  # noqa: E402
+from dtcalc import __version__
+from dtcalc.cli import cli
+from dtcalc.errors import ExitStatus
 
 # Non-ASCII characters used in help texts, as groff escapes; any other one is an error.
 ROFF_CHARS = {
-    "α": r"\(*a", "β": r"\(*b", "γ": r"\(*g", "δ": r"\(*d", "Δ": r"\(*D", "ζ": r"\(*z", "ξ": r"\(*c",
-    "ν": r"\(*n", "ρ": r"\(*r", "φ": r"\(*f", "π": r"\(*p", "ω": r"\(*w", "η": r"\(*y", "µ": r"\(mc",
-    "√": r"\(sr", "·": r"\(md", "−": r"\-", "×": r"\(mu", "≤": r"\(<=", "≥": r"\(>=", "²": r"\(S2",
-    "³": r"\(S3", "ⁿ": r"\u[207F]", "∞": r"\(if", "…": r"\&...", "–": r"\(en", "—": r"\(em", "≈": r"\(~~",
-    "³": r"\(S3", "‘": r"\(oq", "’": r"\(cq", "→": r"\(->", "±": r"\(+-", "∝": r"\(pt",
+    "α": r"\(*a",
+    "β": r"\(*b",
+    "γ": r"\(*g",
+    "δ": r"\(*d",
+    "Δ": r"\(*D",
+    "ζ": r"\(*z",
+    "ξ": r"\(*c",
+    "ν": r"\(*n",
+    "ρ": r"\(*r",
+    "φ": r"\(*f",
+    "π": r"\(*p",
+    "ω": r"\(*w",
+    "η": r"\(*y",
+    "µ": r"\(mc",
+    "√": r"\(sr",
+    "·": r"\(md",
+    "−": r"\-",
+    "×": r"\(mu",
+    "≤": r"\(<=",
+    "≥": r"\(>=",
+    "²": r"\(S2",
+    "³": r"\(S3",
+    "ⁿ": r"\u[207F]",
+    "∞": r"\(if",
+    "…": r"\&...",
+    "–": r"\(en",
+    "—": r"\(em",
+    "≈": r"\(~~",
+    "‘": r"\(oq",
+    "’": r"\(cq",
+    "→": r"\(->",
+    "±": r"\(+-",
+    "∝": r"\(pt",
 }
 
 EXIT_TEXT = {
     ExitStatus.SUCCESS: "Success (verify: the simulated error is within the target).",
     ExitStatus.CHECK_FAILED: "A check failed: verify found the simulated error above the target, or solve found "
-                             "no step that meets it.",
+    "no step that meets it.",
     ExitStatus.BAD_INPUT: "Bad usage or input: one line on stderr names the option and the allowed range; "
-                          "nothing on stdout.",
+    "nothing on stdout.",
     ExitStatus.SIMULATION_FAILED: "The simulation could not finish: the step budget (--max-steps) would be "
-                                  "exceeded, or the state became non-finite (a step far above stability).",
+    "exceeded, or the state became non-finite (a step far above stability).",
 }
 
 DESCRIPTION = r"""
@@ -114,20 +142,28 @@ a "timestep" line for a LAMMPS or LIGGGHTS input deck.
 
 # (what it shows, the command) — tests/test_docs.py runs every one of them.
 EXAMPLES = [
-    ("The Hertz\u2013Mindlin step for 3 cm steel balls at 0.5 m/s and 5 % error (the paper's 2.3426 \u00b5s):",
-     "dtcalc hertz --radius 3cm --velocity 0.5 --error 5"),
-    ("The same step in seconds alone, for a shell variable:",
-     "dtcalc hertz -r 0.03 -v 0.5 --format value"),
-    ("The linear spring\u2013dashpot step as a LAMMPS input line:",
-     "dtcalc linear --radius 0.03 --error 5 --format lammps"),
-    ("A 3 cm ball against a rigid wall:",
-     "dtcalc hertz -r 3cm -v 2 --wall --format json"),
-    ("Check the paper's step by simulating the collision (explicit Euler: 6.39 %, exit status 1):",
-     "dtcalc verify hertz -r 3cm -v 0.5 --error 5"),
-    ("The same step for velocity Verlet over 64 contact onsets:",
-     "dtcalc verify hertz -r 3cm -v 0.5 --integrator verlet --onset-phases 64"),
-    ("The largest step that keeps velocity Verlet within 5 %:",
-     "dtcalc solve hertz -r 3cm -v 0.5 --error 5 --format value"),
+    (
+        "The Hertz\u2013Mindlin step for 3 cm steel balls at 0.5 m/s and 5 % error (the paper's 2.3426 \u00b5s):",
+        "dtcalc hertz --radius 3cm --velocity 0.5 --error 5",
+    ),
+    ("The same step in seconds alone, for a shell variable:", "dtcalc hertz -r 0.03 -v 0.5 --format value"),
+    (
+        "The linear spring\u2013dashpot step as a LAMMPS input line:",
+        "dtcalc linear --radius 0.03 --error 5 --format lammps",
+    ),
+    ("A 3 cm ball against a rigid wall:", "dtcalc hertz -r 3cm -v 2 --wall --format json"),
+    (
+        "Check the paper's step by simulating the collision (explicit Euler: 6.39 %, exit status 1):",
+        "dtcalc verify hertz -r 3cm -v 0.5 --error 5",
+    ),
+    (
+        "The same step for velocity Verlet over 64 contact onsets:",
+        "dtcalc verify hertz -r 3cm -v 0.5 --integrator verlet --onset-phases 64",
+    ),
+    (
+        "The largest step that keeps velocity Verlet within 5 %:",
+        "dtcalc solve hertz -r 3cm -v 0.5 --error 5 --format value",
+    ),
 ]
 
 SEE_ALSO = r"""
@@ -178,10 +214,10 @@ def option_lines(command: click.Command, ctx: click.Context) -> list[str]:
         lines.append(".TP")
         lines.append(names + metavar)
         text = getattr(param, "help", "") or ""
-        if getattr(param, "show_default", False) and param.default is not None and not getattr(param, "is_flag",
-                                                                                                 False):
-            text += f" Default: {param.default:g}." if isinstance(param.default, float) else \
-                f" Default: {param.default}."
+        if getattr(param, "show_default", False) and param.default is not None and not getattr(param, "is_flag", False):
+            text += (
+                f" Default: {param.default:g}." if isinstance(param.default, float) else f" Default: {param.default}."
+            )
         if getattr(param, "required", False):
             text += " Required."
         lines.append(esc(text))
@@ -211,7 +247,7 @@ def manpage() -> str:
     root = click.Context(cli, info_name="dtcalc", **cli.context_settings)
     names = cli.list_commands(root)
     lines = [
-        r'.\" Generated by man/generate.py from the dtcalc command tree; do not edit by hand.',
+        r".\" Generated by man/generate.py from the dtcalc command tree; do not edit by hand.",
         rf'.TH DTCALC 1 "" "dtcalc {__version__}" "User Commands"',
         ".SH NAME",
         r"dtcalc \- DEM time steps from the accepted error in the coefficient of restitution",
@@ -232,8 +268,13 @@ def manpage() -> str:
     lines += [".SH EXIT STATUS"]
     for status in ExitStatus:
         lines += [".TP", f".B {int(status)}", esc(EXIT_TEXT[status])]
-    lines += [".SH ENVIRONMENT", esc("Shell completion through click: add eval \"$(_DTCALC_COMPLETE=bash_source "
-                                     "dtcalc)\" to ~/.bashrc (zsh_source, fish_source for the other shells).")]
+    lines += [
+        ".SH ENVIRONMENT",
+        esc(
+            'Shell completion through click: add eval "$(_DTCALC_COMPLETE=bash_source '
+            'dtcalc)" to ~/.bashrc (zsh_source, fish_source for the other shells).'
+        ),
+    ]
     lines += [".SH EXAMPLES"]
     for text, command in EXAMPLES:
         lines += [".PP", esc(text), ".RS", ".nf", rf"\fB{esc(command)}\fR", ".fi", ".RE"]

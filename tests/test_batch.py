@@ -18,8 +18,23 @@ CLASSES = """radius,velocity,density,youngs,poisson,restitution,model
 
 
 def single(dtcalc, model, radius, velocity, density, youngs, poisson, restitution):
-    args = [model, "--radius", radius, "--velocity", velocity, "--density", density, "--youngs", youngs,
-            "--poisson", poisson, "--restitution", restitution, "--format", "json"]
+    args = [
+        model,
+        "--radius",
+        radius,
+        "--velocity",
+        velocity,
+        "--density",
+        density,
+        "--youngs",
+        youngs,
+        "--poisson",
+        poisson,
+        "--restitution",
+        restitution,
+        "--format",
+        "json",
+    ]
     run = dtcalc(*args)
     assert run.exit_code == 0, run.stderr
     return json.loads(run.stdout)
@@ -31,12 +46,30 @@ def test_every_row_equals_the_single_command(dtcalc, tmp_path):
     run = dtcalc("batch", str(path))
     assert run.exit_code == 0
     rows = list(csv.DictReader(io.StringIO(run.stdout)))
-    assert list(rows[0]) == ["radius", "velocity", "density", "youngs", "poisson", "restitution", "model",
-                             "contact_time", "dt", "c_dt"]
+    assert list(rows[0]) == [
+        "radius",
+        "velocity",
+        "density",
+        "youngs",
+        "poisson",
+        "restitution",
+        "model",
+        "contact_time",
+        "dt",
+        "c_dt",
+    ]
     singles = []
     for row in rows:
-        one = single(dtcalc, row["model"], row["radius"], row["velocity"], row["density"], row["youngs"],
-                     row["poisson"], row["restitution"])
+        one = single(
+            dtcalc,
+            row["model"],
+            row["radius"],
+            row["velocity"],
+            row["density"],
+            row["youngs"],
+            row["poisson"],
+            row["restitution"],
+        )
         assert float(row["dt"]) == one["dt"]
         assert float(row["contact_time"]) == one["contact_time"]
         assert float(row["c_dt"]) == one["c_dt"]
@@ -52,9 +85,9 @@ def test_every_row_equals_the_single_command(dtcalc, tmp_path):
 def test_defaults_and_model_option(dtcalc, tmp_path):
     path = tmp_path / "c.csv"
     path.write_text("radius,velocity\n0.03,0.5\n")
-    hertz = list(csv.DictReader(io.StringIO(dtcalc("batch", str(path)).stdout)))[0]
+    hertz = next(csv.DictReader(io.StringIO(dtcalc("batch", str(path)).stdout)))
     assert float(hertz["dt"]) == pytest.approx(2.3426e-6, abs=5e-11)
-    linear = list(csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--model", "linear").stdout)))[0]
+    linear = next(csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--model", "linear").stdout)))
     assert float(linear["dt"]) == pytest.approx(0.20486e-6, abs=5e-12)
 
 
@@ -80,9 +113,24 @@ def test_verify_adds_the_simulated_error(dtcalc, tmp_path):
     rows = list(csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--verify").stdout)))
     assert round(float(rows[0]["alpha_sim"]), 3) == 6.387  # the paper's case, explicit Euler
     for row in rows:
-        one = dtcalc("verify", row["model"], "--radius", row["radius"], "--velocity", row["velocity"],
-                     "--density", row["density"], "--youngs", row["youngs"], "--poisson", row["poisson"],
-                     "--restitution", row["restitution"], "--format", "json")
+        one = dtcalc(
+            "verify",
+            row["model"],
+            "--radius",
+            row["radius"],
+            "--velocity",
+            row["velocity"],
+            "--density",
+            row["density"],
+            "--youngs",
+            row["youngs"],
+            "--poisson",
+            row["poisson"],
+            "--restitution",
+            row["restitution"],
+            "--format",
+            "json",
+        )
         assert float(row["alpha_sim"]) == pytest.approx(json.loads(one.stdout)["alpha_sim"], rel=1e-9)
     verlet = list(csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--verify", "-i", "verlet").stdout)))
     assert round(float(verlet[0]["alpha_sim"]), 4) == 0.1492
@@ -191,9 +239,14 @@ def test_forked_formatting_writes_the_same_bytes(monkeypatch):
 
     rng = np.random.default_rng(3)
     text = "radius,velocity,model\n" + "".join(
-        f"{r!r},{v!r},{m}\n" for r, v, m in zip(rng.uniform(0.01, 0.1, 5000).tolist(),
-                                               rng.uniform(0.5, 10, 5000).tolist(),
-                                               rng.choice(["hertz", "linear"], 5000).tolist(), strict=True))
+        f"{r!r},{v!r},{m}\n"
+        for r, v, m in zip(
+            rng.uniform(0.01, 0.1, 5000).tolist(),
+            rng.uniform(0.5, 10, 5000).tolist(),
+            rng.choice(["hertz", "linear"], 5000).tolist(),
+            strict=True,
+        )
+    )
     result = compute(read_classes(text), verify=False)
     serial = io.BytesIO()
     result.write_csv(serial, chunk=700)

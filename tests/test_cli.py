@@ -29,8 +29,21 @@ class TestHeadlineThroughTheCli:
 
     def test_units_give_the_same_step(self, dtcalc):
         plain = dtcalc(*HERTZ, "--format", "value").stdout
-        suffixed = dtcalc("hertz", "--radius", "3cm", "--velocity", "50cm/s", "--error", "5%", "--youngs",
-                          "210GPa", "--density", "8g/cm3", "--format", "value").stdout
+        suffixed = dtcalc(
+            "hertz",
+            "--radius",
+            "3cm",
+            "--velocity",
+            "50cm/s",
+            "--error",
+            "5%",
+            "--youngs",
+            "210GPa",
+            "--density",
+            "8g/cm3",
+            "--format",
+            "value",
+        ).stdout
         assert float(plain) == pytest.approx(float(suffixed), rel=1e-15)
 
     def test_ratios(self, dtcalc):
@@ -60,8 +73,20 @@ class TestHeadlineThroughTheCli:
 class TestFormats:
     def test_json_fields(self, dtcalc):
         data = json.loads(dtcalc(*HERTZ, "--format", "json").stdout)
-        for key in ("dt", "contact_time", "c_dt", "steps_per_contact", "effective_mass", "effective_radius",
-                    "effective_modulus", "shear_modulus", "damping_ratio", "equation", "velocity", "error"):
+        for key in (
+            "dt",
+            "contact_time",
+            "c_dt",
+            "steps_per_contact",
+            "effective_mass",
+            "effective_radius",
+            "effective_modulus",
+            "shear_modulus",
+            "damping_ratio",
+            "equation",
+            "velocity",
+            "error",
+        ):
             assert key in data, key
         assert data["equation"] == "eq 23"
         assert data["contact_time_equation"] == "eq 17"
@@ -156,13 +181,16 @@ def test_bad_input_is_one_line_exit_2(dtcalc, args, named):
     assert "Traceback" not in run.stderr
 
 
-@pytest.mark.parametrize(("args", "allowed"), [
-    (["linear", "--radius", "-1"], "> 0 m"),
-    (["linear", "--radius", "0.03", "--poisson", "0.7"], "(-1, 0.5)"),
-    (["linear", "--radius", "0.03", "--restitution", "2"], "(0, 1]"),
-    (["linear", "--radius", "0.03", "--error", "0"], "> 0 %"),
-    (["hertz", "--radius", "0.03", "--velocity", "0"], "> 0 m/s"),
-])
+@pytest.mark.parametrize(
+    ("args", "allowed"),
+    [
+        (["linear", "--radius", "-1"], "> 0 m"),
+        (["linear", "--radius", "0.03", "--poisson", "0.7"], "(-1, 0.5)"),
+        (["linear", "--radius", "0.03", "--restitution", "2"], "(0, 1]"),
+        (["linear", "--radius", "0.03", "--error", "0"], "> 0 %"),
+        (["hertz", "--radius", "0.03", "--velocity", "0"], "> 0 m/s"),
+    ],
+)
 def test_error_names_the_allowed_range(dtcalc, args, allowed):
     assert allowed in dtcalc(*args).stderr
 
@@ -190,8 +218,7 @@ class TestVerifyAndSolveCli:
     def test_verify_onset_phases_lane_equals_single_phase(self, dtcalc):
         many = json.loads(dtcalc("verify", *HERTZ, "--onset-phases", "8", "-i", "verlet", "-f", "json").stdout)
         worst = many["onset_phase"]
-        one = json.loads(dtcalc("verify", *HERTZ, "--onset-phase", str(worst), "-i", "verlet", "-f",
-                                "json").stdout)
+        one = json.loads(dtcalc("verify", *HERTZ, "--onset-phase", str(worst), "-i", "verlet", "-f", "json").stdout)
         assert one["alpha_sim"] == many["alpha_sim"]
 
     def test_verify_step_budget_exit_3(self, dtcalc):
@@ -221,8 +248,20 @@ class TestVerifyAndSolveCli:
         assert run.stdout.startswith("timestep ")
 
     def test_solve_exit_1_when_nothing_meets(self, dtcalc):
-        run = dtcalc("solve", "linear", "--radius", "0.03", "--error", "0.01", "-i", "euler", "--onset-phases",
-                     "2", "--format", "value")
+        run = dtcalc(
+            "solve",
+            "linear",
+            "--radius",
+            "0.03",
+            "--error",
+            "0.01",
+            "-i",
+            "euler",
+            "--onset-phases",
+            "2",
+            "--format",
+            "value",
+        )
         assert run.exit_code == 1
         assert run.stdout == ""
         assert "smallest step" in run.stderr
@@ -237,15 +276,18 @@ def test_every_command_has_help(dtcalc, command):
 
 
 def test_python_dash_m():
-    proc = subprocess.run([sys.executable, "-m", "dtcalc", *HERTZ, "--format", "value"], capture_output=True,
-                          text=True, check=False)
+    proc = subprocess.run(
+        [sys.executable, "-m", "dtcalc", *HERTZ, "--format", "value"], capture_output=True, text=True, check=False
+    )
     assert proc.returncode == 0
     assert float(proc.stdout) == pytest.approx(2.3426e-6, abs=0.00005e-6)
 
 
 def test_value_format_does_not_import_numpy_or_rich():
-    code = ("import sys; from dtcalc.cli import main; main(['hertz','-r','0.03','-v','0.5','-f','value']);"
-            "print(sorted(m for m in ('numpy','rich','scipy') if m in sys.modules))")
+    code = (
+        "import sys; from dtcalc.cli import main; main(['hertz','-r','0.03','-v','0.5','-f','value']);"
+        "print(sorted(m for m in ('numpy','rich','scipy') if m in sys.modules))"
+    )
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert proc.stdout.splitlines()[-1] == "[]"
 
@@ -253,14 +295,87 @@ def test_value_format_does_not_import_numpy_or_rich():
 # ---------------------------------------------------------------- fuzz
 
 TOKENS = [
-    "linear", "hertz", "verify", "solve", "--radius", "-r", "--velocity", "-v", "--error", "--density",
-    "--youngs", "--poisson", "--restitution", "--radius-b", "--density-b", "--youngs-b", "--poisson-b", "--wall",
-    "--format", "json", "csv", "value", "lammps", "table", "--dt", "--integrator", "euler", "verlet",
-    "symplectic-euler", "--contact-end", "force", "overlap", "--onset-phase", "--onset-phases", "--stiffness",
-    "--tolerance", "--max-steps", "0.03", "3cm", "0.5", "5", "5%", "-1", "0", "nan", "inf", "1e300", "1e-300",
-    "0.3", "0.75", "1", "2", "3furlong", "", "--", "-x", "210GPa", "2.3us", "1e-13", "100", "8", "0.99",
-    "fit", "compare", "scale", "figure", "batch", "--to-radius", "--to-youngs", "--to-velocity", "--points",
-    "--c-min", "--c-max", "3", "4", "7", "--model", "linear", "--verify", "--help", "--version",
+    "linear",
+    "hertz",
+    "verify",
+    "solve",
+    "--radius",
+    "-r",
+    "--velocity",
+    "-v",
+    "--error",
+    "--density",
+    "--youngs",
+    "--poisson",
+    "--restitution",
+    "--radius-b",
+    "--density-b",
+    "--youngs-b",
+    "--poisson-b",
+    "--wall",
+    "--format",
+    "json",
+    "csv",
+    "value",
+    "lammps",
+    "table",
+    "--dt",
+    "--integrator",
+    "euler",
+    "verlet",
+    "symplectic-euler",
+    "--contact-end",
+    "force",
+    "overlap",
+    "--onset-phase",
+    "--onset-phases",
+    "--stiffness",
+    "--tolerance",
+    "--max-steps",
+    "0.03",
+    "3cm",
+    "0.5",
+    "5",
+    "5%",
+    "-1",
+    "0",
+    "nan",
+    "inf",
+    "1e300",
+    "1e-300",
+    "0.3",
+    "0.75",
+    "1",
+    "2",
+    "3furlong",
+    "",
+    "--",
+    "-x",
+    "210GPa",
+    "2.3us",
+    "1e-13",
+    "100",
+    "8",
+    "0.99",
+    "fit",
+    "compare",
+    "scale",
+    "figure",
+    "batch",
+    "--to-radius",
+    "--to-youngs",
+    "--to-velocity",
+    "--points",
+    "--c-min",
+    "--c-max",
+    "3",
+    "4",
+    "7",
+    "--model",
+    "linear",
+    "--verify",
+    "--help",
+    "--version",
 ]
 
 

@@ -27,8 +27,7 @@ def test_fit_warns_for_verlet(dtcalc):
 
 
 def test_fit_csv_points(dtcalc):
-    rows = list(csv.DictReader(io.StringIO(dtcalc("fit", "linear", "-r", "3cm", "--points", "5", "-f",
-                                                  "csv").stdout)))
+    rows = list(csv.DictReader(io.StringIO(dtcalc("fit", "linear", "-r", "3cm", "--points", "5", "-f", "csv").stdout)))
     assert len(rows) == 5
     assert list(rows[0]) == ["c_dt", "alpha_sim", "alpha_fit", "alpha_paper"]
 
@@ -38,8 +37,13 @@ def test_figure_csv_to_stdout_and_file(dtcalc, tmp_path, number):
     run = dtcalc("figure", number)
     assert run.exit_code == 0
     header = run.stdout.splitlines()[0]
-    expected = {"3": "c_dt,alpha_sim,alpha_fit,alpha_paper", "4": "c_dt,alpha_sim,alpha_fit,alpha_paper",
-                "5": "radius,dt", "6": "velocity,radius,dt", "7": "velocity,ratio"}[number]
+    expected = {
+        "3": "c_dt,alpha_sim,alpha_fit,alpha_paper",
+        "4": "c_dt,alpha_sim,alpha_fit,alpha_paper",
+        "5": "radius,dt",
+        "6": "velocity,radius,dt",
+        "7": "velocity,ratio",
+    }[number]
     assert header == expected
     path = tmp_path / "fig.csv"
     assert dtcalc("figure", number, "--csv", str(path)).exit_code == 0
@@ -92,8 +96,20 @@ def test_compare_with_dt(dtcalc):
 
 def test_compare_table(dtcalc):
     out = dtcalc("compare", "-r", "3cm", "-v", "0.5").stdout
-    for text in ("EDEM", "LIGGGHTS", "Lethe", "MUSEN", "COMSOL", "Yade", "MercuryDPM", "MFiX", "Kratos", "PyGran",
-                 "textbook Hertz", "µs"):
+    for text in (
+        "EDEM",
+        "LIGGGHTS",
+        "Lethe",
+        "MUSEN",
+        "COMSOL",
+        "Yade",
+        "MercuryDPM",
+        "MFiX",
+        "Kratos",
+        "PyGran",
+        "textbook Hertz",
+        "µs",
+    ):
         assert text in out
 
 
@@ -104,8 +120,7 @@ def test_scale_the_papers_factors(dtcalc):
 
     assert factors("-r", "5cm", "--to-radius", "1m") == pytest.approx((20, 20), abs=1e-9)
     assert factors("-r", "3cm", "--to-radius", "1m") == pytest.approx((33.33, 33.33), abs=0.01)
-    assert factors("-r", "3cm", "--youngs", "210GPa", "--to-youngs", "2.1MPa") == pytest.approx((316.2, 100),
-                                                                                                  abs=0.05)
+    assert factors("-r", "3cm", "--youngs", "210GPa", "--to-youngs", "2.1MPa") == pytest.approx((316.2, 100), abs=0.05)
 
 
 def test_scale_needs_a_target(dtcalc):

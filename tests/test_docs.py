@@ -27,8 +27,19 @@ def test_manpage_matches_the_command_tree(generator):
 
 def test_manpage_sections():
     sections = re.findall(r"^\.SH (.+)$", MAN.read_text(), flags=re.M)
-    assert sections == ["NAME", "SYNOPSIS", "DESCRIPTION", "COMMANDS", "THE COLLISION SIMULATION", "UNITS",
-                        "OUTPUT FORMATS", "EXIT STATUS", "ENVIRONMENT", "EXAMPLES", "SEE ALSO"]
+    assert sections == [
+        "NAME",
+        "SYNOPSIS",
+        "DESCRIPTION",
+        "COMMANDS",
+        "THE COLLISION SIMULATION",
+        "UNITS",
+        "OUTPUT FORMATS",
+        "EXIT STATUS",
+        "ENVIRONMENT",
+        "EXAMPLES",
+        "SEE ALSO",
+    ]
 
 
 def test_every_command_and_option_is_in_the_manpage():
@@ -56,8 +67,13 @@ def test_groff_renders_without_warnings():
 
 @pytest.mark.skipif(shutil.which("man") is None, reason="man is not installed")
 def test_man_renders():
-    proc = subprocess.run(["man", "-l", str(MAN)], capture_output=True, text=True, check=False,
-                          env={"MANPAGER": "cat", "PATH": "/usr/bin:/bin", "MANWIDTH": "100"})
+    proc = subprocess.run(
+        ["man", "-l", str(MAN)],
+        capture_output=True,
+        text=True,
+        check=False,
+        env={"MANPAGER": "cat", "PATH": "/usr/bin:/bin", "MANWIDTH": "100"},
+    )
     assert proc.returncode == 0
     assert "EXIT STATUS" in proc.stdout
 
@@ -80,7 +96,6 @@ def test_readme_examples_show_real_output():
 
 
 def test_readme_python_examples():
-    failures, tried = doctest.testfile(str(ROOT / "README.md"), module_relative=False,
-                                       optionflags=doctest.ELLIPSIS)
+    failures, tried = doctest.testfile(str(ROOT / "README.md"), module_relative=False, optionflags=doctest.ELLIPSIS)
     assert tried >= 8
     assert failures == 0

@@ -28,8 +28,8 @@ if LMP is None:
     if os.environ.get("CI"):
         raise RuntimeError("LAMMPS (lmp) is not installed, but CI must run the LAMMPS cross-checks")
     pytestmark = pytest.mark.skip(
-        reason="LAMMPS NOT INSTALLED: the cross-check against a real DEM engine did not run "
-        "(apt-get install lammps)")
+        reason="LAMMPS NOT INSTALLED: the cross-check against a real DEM engine did not run (apt-get install lammps)"
+    )
 else:
     pytestmark = pytest.mark.lammps
 
@@ -64,14 +64,29 @@ print "RESULT $(vx[1]:%.17g) $(vx[2]:%.17g)" file {out}
 def run_lammps(tmp_path, pair: Pair, coeff: str, va: float, vb: float, dt: float, steps: int):
     out = tmp_path / f"result-{dt!r}.txt"
     deck = DECK.format(
-        xa=-pair.a.radius, xb=pair.b.radius, da=2 * pair.a.radius, db=2 * pair.b.radius,
-        rhoa=pair.a.density, rhob=pair.b.density, va=va, vb=vb, coeff=coeff,
-        skin=0.5 * min(pair.a.radius, pair.b.radius), dt=dt, steps=steps, out=out,
+        xa=-pair.a.radius,
+        xb=pair.b.radius,
+        da=2 * pair.a.radius,
+        db=2 * pair.b.radius,
+        rhoa=pair.a.density,
+        rhob=pair.b.density,
+        va=va,
+        vb=vb,
+        coeff=coeff,
+        skin=0.5 * min(pair.a.radius, pair.b.radius),
+        dt=dt,
+        steps=steps,
+        out=out,
     )
     path = tmp_path / "in.collision"
     path.write_text(deck)
-    proc = subprocess.run([LMP, "-in", str(path), "-log", "none", "-screen", "none"], cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [LMP, "-in", str(path), "-log", "none", "-screen", "none"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 0, proc.stdout + proc.stderr
     words = out.read_text().split()
     assert words[0] == "RESULT"
@@ -95,8 +110,10 @@ def check(tmp_path, model, pair, law, va, vb, base_time):
         if model == "linear":
             coeff = f"hooke {law.stiffness!r} {law.damping!r} tangential linear_nohistory 0 0 damping velocity"
         else:
-            coeff = (f"hertz/material {pair.a.youngs!r} 0 {pair.a.poisson!r} tangential linear_nohistory 0 0 "
-                     "damping velocity")
+            coeff = (
+                f"hertz/material {pair.a.youngs!r} 0 {pair.a.poisson!r} tangential linear_nohistory 0 0 "
+                "damping velocity"
+            )
         la, lb = run_lammps(tmp_path, pair, coeff, va, vb, float(dt), n)
         assert ua[i] == pytest.approx(la, rel=1e-9), f"body a at C_dt = {FRACTIONS[i]}"
         assert ub[i] == pytest.approx(lb, rel=1e-9), f"body b at C_dt = {FRACTIONS[i]}"

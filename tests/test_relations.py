@@ -3,6 +3,7 @@
 The expected values are the paper's own (and SPEC §1's table), not dtcalc's output.
 """
 
+import itertools
 import math
 
 import pytest
@@ -12,8 +13,8 @@ from hypothesis import strategies as st
 from dtcalc import Body, InvalidInput, Pair, damping_ratio, hertz_step, linear_step, rayleigh_time
 from dtcalc.bodies import Wall
 from dtcalc.relations import (
-    hertz_contact_time,
     hertz_c_dt,
+    hertz_contact_time,
     linear_c_dt,
     pair_hertz_base,
     pair_rayleigh_time,
@@ -47,7 +48,7 @@ class TestHeadlineNumbers:
         assert ratio(0.03, 10.0) == pytest.approx(6.28, abs=0.005)
         # "6 to 12 times" over 0.5–10 m/s, falling monotonically
         values = [ratio(0.03, 0.5 + 0.5 * i) for i in range(20)]
-        assert all(a > b for a, b in zip(values, values[1:], strict=False))
+        assert all(a > b for a, b in itertools.pairwise(values))
         assert 6 < min(values) < max(values) < 12
 
     @pytest.mark.parametrize(("r_from", "factor"), [(0.05, 20.0), (0.03, 33.3)])
@@ -119,9 +120,15 @@ def test_c_dt_of_the_fits():
     assert linear_step(STEEL, error=5).c_dt == pytest.approx(linear_c_dt(5), rel=1e-14)
 
 
-@pytest.mark.parametrize(("kwargs", "name"), [({"error": 0}, "error"), ({"error": -1}, "error"),
-                                              ({"restitution": 0}, "restitution"),
-                                              ({"restitution": 1.5}, "restitution")])
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"error": 0}, "error"),
+        ({"error": -1}, "error"),
+        ({"restitution": 0}, "restitution"),
+        ({"restitution": 1.5}, "restitution"),
+    ],
+)
 def test_step_rejects(kwargs, name):
     with pytest.raises(InvalidInput) as info:
         linear_step(STEEL, **kwargs)
@@ -173,7 +180,8 @@ def test_effective_base_equals_the_papers_for_equal_spheres(radius, density, you
 def test_unequal_pair_steps_symmetric(r1, r2, v, alpha):
     a, b = Body(r1), Body(r2, density=2500, youngs=70e9, poisson=0.22)
     assert hertz_step(Pair(a, b), velocity=v, error=alpha).dt == pytest.approx(
-        hertz_step(Pair(b, a), velocity=v, error=alpha).dt, rel=1e-12)
+        hertz_step(Pair(b, a), velocity=v, error=alpha).dt, rel=1e-12
+    )
     assert linear_step(Pair(a, b), error=alpha).dt == linear_step(Pair(b, a), error=alpha).dt
 
 

@@ -34,8 +34,10 @@ class TestFit:
         # The paper's own fit is off (SPEC §2): at its 5 % step Euler gives 6.4 % (Hertz), 3.3 % (linear).
         # Over the default sweep (C_dt 0.001–0.05) the Euler lines have slopes 1.36× (Hertz) and 0.75×
         # (linear) the paper's, and reach α = 5 % at 0.79× and 1.51× the paper's C_dt.
-        for model, paper_c, slope_ratio, c5_ratio in (("hertz", 5.3854 / 418.0786, 1.359, 0.792),
-                                                      ("linear", 5.3776 / 841.25, 0.748, 1.511)):
+        for model, paper_c, slope_ratio, c5_ratio in (
+            ("hertz", 5.3854 / 418.0786, 1.359, 0.792),
+            ("linear", 5.3776 / 841.25, 0.748, 1.511),
+        ):
             result = fit(model, STEEL, velocity=0.5)
             assert result.r2 > 0.99
             assert result.slope / result.paper_slope == pytest.approx(slope_ratio, abs=0.01)
@@ -130,8 +132,22 @@ class TestCompare:
     def test_rows_are_consistent(self):
         rows = criteria(STEEL, 0.5)
         names = [r.criterion for r in rows]
-        for peer in ("EDEM", "LIGGGHTS", "Lethe", "MUSEN", "COMSOL", "Yade", "MercuryDPM", "MFiX", "Kratos",
-                     "PyGran", "stability", "textbook Hertz", "eq 22", "eq 23"):
+        for peer in (
+            "EDEM",
+            "LIGGGHTS",
+            "Lethe",
+            "MUSEN",
+            "COMSOL",
+            "Yade",
+            "MercuryDPM",
+            "MFiX",
+            "Kratos",
+            "PyGran",
+            "stability",
+            "textbook Hertz",
+            "eq 22",
+            "eq 23",
+        ):
             assert any(peer in n for n in names), peer
         by = {r.criterion: r for r in rows}
         assert by["paper, linear (eq 22)"].step == pytest.approx(0.20486e-6, abs=5e-12)
@@ -174,5 +190,5 @@ class TestScale:
     def test_velocity_changes_only_hertz(self):
         result = scale(Body(0.03), 0.5, to_velocity=16.0)
         assert result.factors["linear"] == 1.0
-        assert result.factors["hertz"] == pytest.approx(32 ** -0.2, rel=1e-12)
+        assert result.factors["hertz"] == pytest.approx(32**-0.2, rel=1e-12)
         assert json.dumps(result.as_dict())

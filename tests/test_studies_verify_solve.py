@@ -18,9 +18,22 @@ def test_verify_at_the_papers_hertz_step():
     assert not result.confirmed  # |6.387 − 5| > 0.5
     assert round(result.alpha_by_integrator["verlet"], 4) == 0.1492
     data = result.as_dict()
-    for key in ("dt", "integrator", "restitution_sim", "alpha_sim", "alpha_sim_mean", "alpha_sim_max",
-                "alpha_target", "steps_in_contact", "contact_duration", "passed", "confirmed",
-                "alpha_euler", "alpha_symplectic_euler", "alpha_verlet"):
+    for key in (
+        "dt",
+        "integrator",
+        "restitution_sim",
+        "alpha_sim",
+        "alpha_sim_mean",
+        "alpha_sim_max",
+        "alpha_target",
+        "steps_in_contact",
+        "contact_duration",
+        "passed",
+        "confirmed",
+        "alpha_euler",
+        "alpha_symplectic_euler",
+        "alpha_verlet",
+    ):
         assert key in data
     assert data["integrator"] == "euler"
 
@@ -63,9 +76,10 @@ def worst_alpha(model, dt, integrator="verlet", phases=64):
     return float(collide(law, 0.5, dt, integrator=integrator, onset_phase=onset_phases(phases)).alpha.max())
 
 
-@pytest.mark.parametrize(("model", "integrator", "target"),
-                         [("hertz", "verlet", 5.0), ("linear", "verlet", 1.0), ("hertz", "euler", 5.0),
-                          ("linear", "symplectic-euler", 0.5)])
+@pytest.mark.parametrize(
+    ("model", "integrator", "target"),
+    [("hertz", "verlet", 5.0), ("linear", "verlet", 1.0), ("hertz", "euler", 5.0), ("linear", "symplectic-euler", 0.5)],
+)
 def test_solve_brackets_the_target(model, integrator, target):
     result = solve(model, STEEL, error=target, velocity=0.5, integrator=integrator)
     assert result.found
@@ -76,8 +90,13 @@ def test_solve_brackets_the_target(model, integrator, target):
     # every point of the 1 % grid below the step stays within the target
     grid = result.c_min * 1.01 ** np.arange(int(np.log(result.c_dt / result.c_min) / np.log(1.01)) + 1)
     law = contact_law(model, STEEL, 0.75)
-    lanes = collide(law, 0.5, np.repeat(grid * result.paper.contact_time, 64), integrator=integrator,
-                    onset_phase=np.tile(onset_phases(64), grid.size))
+    lanes = collide(
+        law,
+        0.5,
+        np.repeat(grid * result.paper.contact_time, 64),
+        integrator=integrator,
+        onset_phase=np.tile(onset_phases(64), grid.size),
+    )
     assert lanes.alpha.max() <= target
 
 
