@@ -7,6 +7,7 @@ exit status of :class:`dtcalc.errors.ExitStatus`; results go to stdout.
 from __future__ import annotations
 
 import math
+import os
 import sys
 
 import click
@@ -1142,9 +1143,13 @@ def batch(file, output, model, error, verify_rows, integrator):
     with _ProgressBar("simulating the classes", len(classes) * 100 if verify_rows else 0) as bar:
         result = compute(classes, error=error, verify=verify_rows, integrator=integrator, progress=bar.callback)
     if output is None:
-        sys.stdout.flush()
-        result.write_csv(sys.stdout.buffer)
-        sys.stdout.buffer.flush()
+        buffer = getattr(sys.stdout, "buffer", None)
+        if buffer is None:  # a text-only stdout (captured in Python)
+            emit(result.csv_text())
+        else:
+            sys.stdout.flush()
+            result.write_csv(buffer)
+            buffer.flush()
     else:
         write_atomically(output, writer=result.write_csv, binary=True)
     g = result.governing
@@ -1201,5 +1206,19 @@ def main(argv=None) -> int:
 
 
 def run() -> None:
-    """Console-script entry point."""
-    sys.exit(main())
+    """Console-script entry point.
+
+    After flushing its output the process ends at once (os._exit): tearing down numpy and
+    click costs 10 ms or more, which a shell loop calling dtcalc pays every time. Every file
+    dtcalc writes is closed (and renamed into place) before this point.
+    """
+    code = main()
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        pass
+    try:
+        sys.stderr.flush()
+    except BrokenPipeError:
+        pass
+    os._exit(int(code))

@@ -164,6 +164,17 @@ EXAMPLES = [
         "The largest step that keeps velocity Verlet within 5 %:",
         "dtcalc solve hertz -r 3cm -v 0.5 --error 5 --format value",
     ),
+    (
+        "Redo the paper's fit with velocity Verlet (it warns: not a straight line):",
+        "dtcalc fit hertz -r 3cm -v 0.5 --integrator verlet --format json",
+    ),
+    ("The data of the paper's figure 7 as CSV:", "dtcalc figure 7"),
+    (
+        "Every peer's criterion for the same balls, and how a 2 \u00b5s step fares in each:",
+        "dtcalc compare -r 3cm -v 0.5 --dt 2us",
+    ),
+    ("The paper's scale-up from 5 cm to 1 m:", "dtcalc scale -r 5cm --to-radius 1m"),
+    ("Steps for a table of particle classes (the smallest step governs):", "dtcalc batch man/example-classes.csv"),
 ]
 
 SEE_ALSO = r"""

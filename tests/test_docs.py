@@ -78,7 +78,8 @@ def test_man_renders():
     assert "EXIT STATUS" in proc.stdout
 
 
-def test_examples_really_run(generator, dtcalc):
+def test_examples_really_run(generator, dtcalc, monkeypatch):
+    monkeypatch.chdir(ROOT)  # the batch example reads man/example-classes.csv
     for _text, command in generator["EXAMPLES"]:
         argv = shlex.split(command)
         assert argv[0] == "dtcalc"
