@@ -956,9 +956,10 @@ def compare(fmt, velocity, error, dt, stiffness, **opts):
     from .relations import criteria, edem_linear_stiffness
 
     pair = make_pair(opts)
-    rows = criteria(pair, velocity, error=error, restitution=opts["restitution"], stiffness=stiffness)
+    rows = [
+        r.as_dict() for r in criteria(pair, velocity, error=error, restitution=opts["restitution"], stiffness=stiffness)
+    ]
     k_edem = edem_linear_stiffness(pair, velocity)
-    data = {"rows": [r.as_dict() for r in rows], "edem_linear_stiffness": k_edem, "velocity": velocity, "error": error}
     alphas = None
     if dt is not None:
         from .studies import verify as run_verify
@@ -975,14 +976,17 @@ def compare(fmt, velocity, error, dt, stiffness, **opts):
                 stiffness=stiffness if model == "linear" else None,
             )
             alphas[model] = check.alpha_by_integrator
-        data["dt"] = dt
-        for row in data["rows"]:
+        for row in rows:
+            row["dt"] = dt
             row["dt_fraction_of_time"] = dt / row["time"]
-        data["alpha_sim"] = alphas
+            model = {"paper, linear (eq 22)": "linear", "paper, Hertz–Mindlin (eq 23)": "hertz"}.get(row["criterion"])
+            if model is not None:  # the paper's rows carry the simulated α of --dt in their model
+                for name, alpha in alphas[model].items():
+                    row[f"alpha_sim_{name.replace('-', '_')}"] = alpha
     if fmt == "json":
-        emit(to_json(data))
+        emit(to_json(rows))
     elif fmt == "csv":
-        emit(csv_text(data["rows"]))
+        emit(csv_text(rows))
     else:
         columns = [
             ("criterion", "left"),
@@ -995,7 +999,7 @@ def compare(fmt, velocity, error, dt, stiffness, **opts):
             columns.append(("--dt / time", "right"))
         columns.append(("source", "left"))
         table_rows = []
-        for r in data["rows"]:
+        for r in rows:
             cells = [r["criterion"], r["formula"], _us(r["time"]), _num(r["fraction"], ".4g"), _us(r["step"])]
             if dt is not None:
                 cells.append(f"{r['dt_fraction_of_time']:.4g}")

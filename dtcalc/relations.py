@@ -169,6 +169,12 @@ class StepResult(Record):
     def damping_ratio(self) -> float:
         return damping_ratio(self.restitution)
 
+    def quantities(self) -> list[tuple[str, str, object, str]]:
+        """Every field as (key, what it is, value, SI unit), e.g. ("dt", "time step", 2.34e-06, "s")."""
+        from .fields import label, si_unit
+
+        return [(key, label(key), value, si_unit(key)) for key, value in self.as_dict().items()]
+
     def as_dict(self) -> dict:
         """Every field, SI units, snake_case keys (``None`` for an infinite wall quantity)."""
         return {
@@ -281,15 +287,24 @@ class Criterion(Record):
     """One time-step criterion: ``time`` (s) is what it is based on, ``fraction`` the share of it
     users apply (None where the criterion is a time, not a step), ``step`` = fraction·time (s)."""
 
-    _fields = ("criterion", "formula", "time", "fraction", "step", "source")
+    _fields = ("criterion", "formula", "time", "fraction", "step", "source", "stiffness")
     __slots__ = _fields
 
-    def __init__(self, criterion, formula, time, fraction, source):
+    def __init__(self, criterion, formula, time, fraction, source, stiffness=None):
         step = None if fraction is None else fraction * time
-        self._init(criterion=criterion, formula=formula, time=time, fraction=fraction, step=step, source=source)
+        self._init(
+            criterion=criterion,
+            formula=formula,
+            time=time,
+            fraction=fraction,
+            step=step,
+            source=source,
+            stiffness=stiffness,
+        )
 
     def as_dict(self) -> dict:
-        return {name: getattr(self, name) for name in self._fields}
+        """The fields; ``stiffness`` (N/m) only on the rows that derive one."""
+        return {name: getattr(self, name) for name in self._fields if name != "stiffness" or self.stiffness}
 
 
 def p_wave_time(radius, density, youngs):
@@ -338,6 +353,7 @@ def criteria(pair: Pair, velocity, error=5.0, restitution=DEFAULT_RESTITUTION, s
     t_p = min(p_wave_time(b.radius, b.density, b.youngs) for b in bodies)
     m_particle = min(b.mass for b in bodies)
     edem_hertz = 2.87 * (m**2 / (r * e**2 * velocity)) ** 0.2
+    k_edem = edem_linear_stiffness(pair, velocity)
     return [
         Criterion("paper, linear (eq 22)", "T_R·(0.3776 + α)/841.25", t_r, lin.c_dt, "Ghasemi et al., eq 22"),
         Criterion(
@@ -358,6 +374,14 @@ def criteria(pair: Pair, velocity, error=5.0, restitution=DEFAULT_RESTITUTION, s
         Criterion("EDEM, 40 % Rayleigh (coordination < 4)", "0.4·T_R", t_r, 0.4, "EDEM manual"),
         Criterion("EDEM, 10 % Rayleigh (cautious end)", "0.1·T_R", t_r, 0.1, "EDEM manual"),
         Criterion("EDEM Hertz time", "2.87·(m*²/(R*E*²v))^{1/5}", edem_hertz, None, "EDEM manual"),
+        Criterion(
+            "EDEM linear spring, its collision time",
+            "t_c with k = (16/15)√R*·E*·(15m*V²/(16√R*E*))^{1/5}",
+            linear_contact_duration(k_edem, m, restitution),
+            None,
+            "EDEM manual",
+            stiffness=k_edem,
+        ),
         Criterion(
             "textbook Hertz contact time",
             "2.9432·δ_max/v = 2.8683·(m*²/(R*E*²v))^{1/5}",

@@ -189,6 +189,40 @@ The README of dtcalc, and its SPEC.md.
 """
 
 
+def accuracy_section() -> str:
+    """HOW GOOD IS THE PAPER'S STEP?, with numbers computed by verify and solve (never typed in)."""
+    from dtcalc import Body, Pair
+    from dtcalc.studies import solve, verify
+
+    pair = Pair(Body(radius=0.03))
+    lines = [
+        "For the paper's case (Table 1, R = 3 cm, v = 0.5 m/s, touching start, overlap end), the simulated "
+        "error at the paper's 5 % steps is:"
+    ]
+    for model, label in (("hertz", "Hertz–Mindlin, eq 23"), ("linear", "linear, eq 22")):
+        check = verify(model, pair, velocity=0.5, error=5)
+        a = check.alpha_by_integrator
+        lines.append(f".IP \\(bu 2\n{esc(label)}, \\(*Dt = {check.dt * 1e6:.5g} \\(mcs: euler "
+                     f"{a['euler']:.3f} %, symplectic\\-euler {a['symplectic-euler']:.4f} %, verlet {a['verlet']:.4f} %.")
+    lines.append(".PP")
+    lines.append(esc(
+        "So the paper's errors are those of explicit Euler, and even there its fit is off. Velocity Verlet, "
+        "the integrator of LAMMPS, LIGGGHTS and MercuryDPM, allows a much larger step for the same error; "
+        "solve finds it (worst of 64 contact onsets):"))
+    for model, label in (("hertz", "Hertz–Mindlin"), ("linear", "linear")):
+        found = solve(model, pair, velocity=0.5, error=5)
+        lines.append(f".IP \\(bu 2\n{esc(label)}: \\(*Dt = {found.dt * 1e6:.4g} \\(mcs within 5 % for verlet, "
+                     f"{found.ratio_to_paper:.1f} \\(mu the paper's step (C\\d\\(*DT\\u = {found.c_dt:.4f}).")
+    lines.append(".PP")
+    lines.append(esc(
+        "The integrators: euler updates position and velocity from the old state (the paper's eqs 1-4); "
+        "symplectic-euler updates the velocity first; verlet is velocity Verlet with the force taken at the "
+        "half-step velocity, as fix nve/sphere. The contact ends: overlap (default) ends the contact when the "
+        "overlap returns to 0, and the dashpot pulls slightly before that; force ends it as soon as the force "
+        "would be attractive (LIGGGHTS limitForce), which raises the rebound."))
+    return "\n".join(lines)
+
+
 def esc(text: str) -> str:
     r"""Escape plain text for roff: backslashes, hyphens, leading dots, and the non-ASCII characters above."""
     out = []
@@ -274,6 +308,7 @@ def manpage() -> str:
     for name in names:
         lines += command_section(name, cli.commands[name], root)
     lines += [".SH THE COLLISION SIMULATION", SIMULATION.strip()]
+    lines += [".SH HOW GOOD IS THE PAPER'S STEP?", accuracy_section()]
     lines += [".SH UNITS", UNITS.strip()]
     lines += [".SH OUTPUT FORMATS", FORMATS.strip()]
     lines += [".SH EXIT STATUS"]

@@ -78,20 +78,44 @@ def test_compare_json_rows(dtcalc):
     run = dtcalc("compare", "-r", "1mm", "--density", "2400", "--youngs", "30GPa", "-v", "1", "-f", "json")
     assert run.exit_code == 0
     data = json.loads(run.stdout)
-    rows = {r["criterion"]: r for r in data["rows"]}
+    assert isinstance(data, list)
+    rows = {r["criterion"]: r for r in data}
     assert rows["Yade PWaveTimeStep"]["time"] == 2.8284271247461903e-07
-    for row in data["rows"]:
+    for row in data:
         assert set(row) >= {"criterion", "formula", "time", "fraction", "step", "source"}
+
+
+def test_compare_reproduces_the_edem_stiffness_example(dtcalc):
+    # m = 7.63 g, R = 9 mm, E = 0.26 GPa, V = 3 m/s: "about 2.0e5 N/m"
+    run = dtcalc(
+        "compare",
+        "-r",
+        "9mm",
+        "--density",
+        "2498.7",
+        "--youngs",
+        "0.26GPa",
+        "--poisson",
+        "0.25",
+        "-v",
+        "3",
+        "-f",
+        "json",
+    )
+    (row,) = [r for r in json.loads(run.stdout) if "stiffness" in r]
+    assert row["stiffness"] == pytest.approx(2.0e5, rel=0.03)
 
 
 def test_compare_with_dt(dtcalc):
     run = dtcalc("compare", "-r", "3cm", "-v", "0.5", "--dt", "2.3426us", "-f", "json")
-    data = json.loads(run.stdout)
-    assert data["dt"] == pytest.approx(2.3426e-6)
-    rows = {r["criterion"]: r for r in data["rows"]}
-    assert rows["paper, Hertz–Mindlin (eq 23)"]["dt_fraction_of_time"] == pytest.approx(0.01288, abs=1e-4)
-    assert round(data["alpha_sim"]["hertz"]["euler"], 2) == 6.39
-    assert set(data["alpha_sim"]["linear"]) == {"euler", "symplectic-euler", "verlet"}
+    rows = {r["criterion"]: r for r in json.loads(run.stdout)}
+    hertz = rows["paper, Hertz–Mindlin (eq 23)"]
+    assert hertz["dt"] == pytest.approx(2.3426e-6)
+    assert hertz["dt_fraction_of_time"] == pytest.approx(0.01288, abs=1e-4)
+    assert round(hertz["alpha_sim_euler"], 2) == 6.39
+    assert round(hertz["alpha_sim_verlet"], 3) == 0.149
+    linear = rows["paper, linear (eq 22)"]
+    assert {"alpha_sim_euler", "alpha_sim_symplectic_euler", "alpha_sim_verlet"} <= set(linear)
 
 
 def test_compare_table(dtcalc):

@@ -33,6 +33,7 @@ def test_manpage_sections():
         "DESCRIPTION",
         "COMMANDS",
         "THE COLLISION SIMULATION",
+        "HOW GOOD IS THE PAPER'S STEP?",
         "UNITS",
         "OUTPUT FORMATS",
         "EXIT STATUS",

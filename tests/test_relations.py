@@ -193,3 +193,12 @@ def test_huge_second_body_tends_to_the_wall(radius, v):
     assert hertz_step(Pair(a, huge), velocity=v).dt == pytest.approx(hertz_step(wall, velocity=v).dt, rel=1e-6)
     assert linear_step(Pair(a, huge)).dt == pytest.approx(linear_step(wall).dt, rel=1e-12)
     assert Pair(a, huge).effective_mass == pytest.approx(wall.effective_mass, rel=1e-6)
+
+
+def test_result_quantities_name_their_units():
+    quantities = {key: (what, unit) for key, what, _value, unit in hertz_step(STEEL, velocity=0.5).quantities()}
+    assert quantities["dt"] == ("time step", "s")
+    assert quantities["contact_time"][1] == "s"
+    assert quantities["effective_modulus"][1] == "Pa"
+    assert quantities["effective_mass"][1] == "kg"
+    assert quantities["c_dt"][1] == ""
