@@ -217,22 +217,16 @@ def cli():
     """
 
 
+# fmt: off
+PAIR_INPUTS = ["model", "radius", "density", "youngs", "poisson", "wall", "radius_b", "density_b", "youngs_b",
+               "poisson_b", "restitution", "velocity"]
+# fmt: on
+
 STEP_SECTIONS = [
     (
         "Inputs",
         [
-            "model",
-            "radius",
-            "density",
-            "youngs",
-            "poisson",
-            "wall",
-            "radius_b",
-            "density_b",
-            "youngs_b",
-            "poisson_b",
-            "restitution",
-            "velocity",
+            *PAIR_INPUTS,
             "error",
         ],
     ),
@@ -386,6 +380,19 @@ def simulation_options(default_integrator: str, phases: bool = True):
     return _options(*decorators)
 
 
+def _simulation(opts: dict, velocity, integrator, contact_end, stiffness, max_steps, bar) -> dict:
+    """The keyword arguments every engine-backed study takes, from the shared options."""
+    return {
+        "velocity": velocity,
+        "restitution": opts["restitution"],
+        "integrator": integrator,
+        "contact_end": contact_end,
+        "stiffness": stiffness,
+        "max_steps": max_steps,
+        "progress": bar.callback,
+    }
+
+
 def _velocity_for(model: str, velocity):
     if velocity is None:
         if model == "hertz":
@@ -437,22 +444,6 @@ def _integrator_rows(result: dict, integrator: str):
     return field_rows(
         ["restitution_sim", "alpha_sim", "alpha_sim_mean", "steps_in_contact", "contact_duration"], result, suffix=tag
     )
-
-
-VERIFY_INPUTS = [
-    "model",
-    "radius",
-    "density",
-    "youngs",
-    "poisson",
-    "wall",
-    "radius_b",
-    "density_b",
-    "youngs_b",
-    "poisson_b",
-    "restitution",
-    "velocity",
-]
 
 
 @cli.command()
@@ -520,16 +511,10 @@ def verify(
             pair,
             error=error,
             dt=dt,
-            velocity=velocity,
-            restitution=opts["restitution"],
-            integrator=integrator,
-            contact_end=contact_end,
             onset_phase=onset_phase,
             phase_count=onset_phases,
-            stiffness=stiffness,
             tolerance=tolerance,
-            max_steps=max_steps,
-            progress=bar.callback,
+            **_simulation(opts, velocity, integrator, contact_end, stiffness, max_steps, bar),
         )
     data = result.as_dict()
     if data["c_dt"] >= 0.2:
@@ -547,7 +532,7 @@ def verify(
             (
                 "Inputs",
                 [
-                    *input_rows(VERIFY_INPUTS, pair),
+                    *input_rows(PAIR_INPUTS, pair),
                     ("time step", "Δt", f"{result.dt * 1e6:.6g}", "µs"),
                     ("time step from", "", source, ""),
                 ],
@@ -646,22 +631,16 @@ def solve(
         raise click.UsageError(f"--c-max ({c_max:g}) must be larger than --c-min ({c_min:g})")
     velocity = _velocity_for(model, velocity)
     pair = make_pair(opts)
-    work = solve_work(model, pair, phase_count=onset_phases, c_min=c_min, c_max=c_max)
+    work = solve_work(phase_count=onset_phases, c_min=c_min, c_max=c_max)
     with _ProgressBar("scanning C_ΔT", work) as bar:
         result = run_solve(
             model,
             pair,
             error=error,
-            velocity=velocity,
-            restitution=opts["restitution"],
-            integrator=integrator,
-            contact_end=contact_end,
             phase_count=onset_phases,
-            stiffness=stiffness,
             c_min=c_min,
             c_max=c_max,
-            max_steps=max_steps,
-            progress=bar.callback,
+            **_simulation(opts, velocity, integrator, contact_end, stiffness, max_steps, bar),
         )
     data = result.as_dict()
     if not result.found:
@@ -699,7 +678,7 @@ def solve(
             return "—" if x is None else f"{x:.6g}"
 
         sections = [
-            ("Inputs", [*input_rows(VERIFY_INPUTS, pair), "alpha_target", "integrator", "contact_end", "onset_phases"]),
+            ("Inputs", [*input_rows(PAIR_INPUTS, pair), "alpha_target", "integrator", "contact_end", "onset_phases"]),
             ("Contact law", ["stiffness", "hertz_stiffness", "damping", "contact_time"]),
             (
                 f"Largest step within {error:g} %{tag}",
@@ -774,16 +753,10 @@ def fit(model, fmt, velocity, integrator, contact_end, stiffness, max_steps, c_m
         result = run_fit(
             model,
             pair,
-            velocity=velocity,
-            restitution=opts["restitution"],
-            integrator=integrator,
-            contact_end=contact_end,
-            stiffness=stiffness,
             c_min=c_min,
             c_max=c_max,
             points=points,
-            max_steps=max_steps,
-            progress=bar.callback,
+            **_simulation(opts, velocity, integrator, contact_end, stiffness, max_steps, bar),
         )
     if result.r2 < FIT_R2_WARNING:
         warn(

@@ -143,19 +143,6 @@ class StepResult(Record):
     )
     __slots__ = _fields
 
-    def __init__(self, model, pair, error, contact_time, dt, restitution, velocity, equation, contact_time_equation):
-        self._init(
-            model=model,
-            pair=pair,
-            error=error,
-            contact_time=contact_time,
-            dt=dt,
-            restitution=restitution,
-            velocity=velocity,
-            equation=equation,
-            contact_time_equation=contact_time_equation,
-        )
-
     @property
     def c_dt(self) -> float:
         """C_ΔT = Δt/ΔT (eq 21): the constant of eq 22 or 23 for the error, exactly."""

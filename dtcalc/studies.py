@@ -306,9 +306,8 @@ def solve(
     phases = onset_phases(phase_count)
     contact_time = paper.contact_time
 
-    count = math.ceil(math.log(c_max / c_min) / math.log(SOLVE_GRID_RATIO)) + 1
-    grid = c_min * SOLVE_GRID_RATIO ** np.arange(count)
-    grid[-1] = min(grid[-1], c_max)
+    grid = solve_grid(c_min, c_max)
+    count = grid.size
 
     def worst(dts: np.ndarray, report=None) -> np.ndarray:
         lanes_dt = np.repeat(dts, phases.size)
@@ -368,21 +367,17 @@ def solve(
     return Solution(dt=float(lo), dt_exceeds=float(hi), alpha_at_dt=alpha_lo, alpha_at_dt_exceeds=alpha_hi, **common)
 
 
-def solve_work(
-    model,
-    pair,
-    *,
-    velocity=None,
-    restitution=DEFAULT_RESTITUTION,
-    stiffness=None,
-    phase_count=SOLVE_PHASES,
-    c_min=SOLVE_C_MIN,
-    c_max=SOLVE_C_MAX,
-) -> float:
-    """Lane-steps the scan of :func:`solve` will take (for deciding on a progress bar)."""
+def solve_grid(c_min: float = SOLVE_C_MIN, c_max: float = SOLVE_C_MAX) -> np.ndarray:
+    """The C_ΔT values :func:`solve` scans: geometric, 1 % apart, from ``c_min`` up to ``c_max``."""
     count = math.ceil(math.log(c_max / c_min) / math.log(SOLVE_GRID_RATIO)) + 1
     grid = c_min * SOLVE_GRID_RATIO ** np.arange(count)
-    return float(np.sum(1.2 / grid)) * phase_count
+    grid[-1] = min(grid[-1], c_max)
+    return grid
+
+
+def solve_work(phase_count=SOLVE_PHASES, c_min=SOLVE_C_MIN, c_max=SOLVE_C_MAX) -> float:
+    """About how many lane-steps the scan of :func:`solve` takes (for deciding on a progress bar)."""
+    return float(np.sum(1.2 / solve_grid(c_min, c_max))) * phase_count
 
 
 # ---------------------------------------------------------------- fit (the paper's method)
