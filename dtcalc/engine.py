@@ -33,12 +33,11 @@ from .bodies import Pair
 from .contact import (
     damping_ratio,
     hertz_coefficients,
-    linear_contact_duration,
     linear_damping,
     linear_stiffness_for_contact_time,
 )
 from .errors import InvalidInput, NonFiniteState, StepBudgetExceeded
-from .relations import pair_rayleigh_time, textbook_hertz_contact_time
+from .relations import pair_rayleigh_time
 from .units import check_range
 
 INTEGRATORS = ("euler", "symplectic-euler", "verlet")
@@ -334,11 +333,6 @@ def body_velocities_after(pair: Pair, velocity_a, velocity_b, collisions: Collis
     return velocity_a + m_b / (m_a + m_b) * dv, velocity_b - m_a / (m_a + m_b) * dv
 
 
-def reference_contact_duration(law: ContactLaw, velocity):
-    """The analytic contact duration (s): linear t_c; Hertz: textbook undamped time."""
-    return estimated_duration(law, velocity)
-
-
 __all__ = [
     "CONTACT_ENDS",
     "INTEGRATORS",
@@ -348,6 +342,4 @@ __all__ = [
     "collide",
     "contact_law",
     "estimated_duration",
-    "linear_contact_duration",
-    "textbook_hertz_contact_time",
 ]

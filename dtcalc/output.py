@@ -10,7 +10,7 @@ import io
 import math
 import sys
 
-from .fields import FIELDS, display, label, si_unit
+from .fields import FIELDS, display, label
 
 FORMATS = ("table", "json", "csv", "value", "lammps")
 
@@ -148,7 +148,3 @@ def table_text(title: str, sections, data: dict | None = None, notes=()) -> str:
 def rows_table_text(title: str, columns: list[tuple[str, str]], rows: list[list[str]], notes=()) -> str:
     """A table with the given (header, justify) columns and rows of text."""
     return grid_text(title, [c[0] for c in columns], [c[1] for c in columns], [rows], notes)
-
-
-def unit_of(key: str) -> str:
-    return si_unit(key)
