@@ -14,7 +14,7 @@ import io
 import numpy as np
 
 from .bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, Pair
-from .errors import DtcalcError, ExitStatus, InvalidInput
+from .errors import DtcalcError, ExitStatus, InvalidInput, OutOfNumericRange
 from .relations import (
     HERTZ_TIME_FACTOR,
     hertz_c_dt,
@@ -73,7 +73,8 @@ class BadInputFile(DtcalcError):
 class Classes:
     """The parsed table: SI arrays per column, the model of each row, and the text to echo."""
 
-    def __init__(self, header, rows_text, values, is_hertz, quoted_rows=None):
+    def __init__(self, header, rows_text, values, is_hertz, quoted_rows=None, source="input"):
+        self.source = source
         self.header = header
         self.rows_text = rows_text  # the input lines, echoed in the output (None when quoted)
         self.values = values  # column -> float array (SI), or a float where the column was absent
@@ -146,7 +147,7 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
         is_hertz = np.array([m == "hertz" for m in names], dtype=bool)
     else:
         is_hertz = np.ones(n, dtype=bool)
-    return Classes(header, None if quoted else body, values, is_hertz, rows)
+    return Classes(header, None if quoted else body, values, is_hertz, rows, source)
 
 
 def _check_header(header, source):
@@ -321,6 +322,11 @@ def compute(
 ) -> BatchResult:
     """Eq 22 (linear rows) or eq 23 (Hertz rows) for every class, as one array computation; with
     ``verify`` also the simulated α of each row at its step (one batch of collisions per model)."""
+    with np.errstate(all="ignore"):  # extreme rows are found below, by their non-finite steps
+        return _compute(classes, error, verify, integrator, progress)
+
+
+def _compute(classes: Classes, error, verify, integrator, progress) -> BatchResult:
     v = classes.values
     pair = Pair(Body(v["radius"], v["density"], v["youngs"], v["poisson"]))
     hertz = classes.is_hertz
@@ -363,4 +369,9 @@ def compute(
             velocity = np.broadcast_to(v["velocity"], (n,))
             result = engine.collide(law, velocity[rows], dt[rows], integrator=integrator, progress=progress)
             alpha[rows] = result.alpha
+    with np.errstate(invalid="ignore"):
+        bad = ~((dt > 0) & np.isfinite(dt) & (contact_time > 0) & np.isfinite(contact_time))
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise BadInputFile(i + 2, str(OutOfNumericRange(f"the time step ({float(dt[i])!r} s)")), classes.source)
     return BatchResult(classes, error, contact_time, dt, c_dt, alpha, integrator if verify else None)

@@ -14,7 +14,7 @@ import click
 
 from . import __version__
 from .bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, Pair
-from .errors import DtcalcError, ExitStatus, InvalidInput
+from .errors import DtcalcError, ExitStatus, InvalidInput, OutOfNumericRange
 from .units import check_range, parse_quantity
 
 PROG = "dtcalc"
@@ -1174,6 +1174,9 @@ def main(argv=None) -> int:
             text = text[len(name) + 2 :]
         click.echo(f"{PROG}: error: {prefix}{_one_line(text)}", err=True)
         return exc.exit_status
+    except ArithmeticError:  # a last resort: extreme inputs in a quantity derived from the step
+        click.echo(f"{PROG}: error: {OutOfNumericRange('a derived quantity')}", err=True)
+        return ExitStatus.BAD_INPUT
     except KeyboardInterrupt:
         click.echo(f"{PROG}: interrupted", err=True)
         return 130

@@ -36,7 +36,7 @@ from .contact import (
     linear_damping,
     linear_stiffness_for_contact_time,
 )
-from .errors import InvalidInput, NonFiniteState, StepBudgetExceeded
+from .errors import InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from .relations import pair_rayleigh_time
 from .units import check_range
 
@@ -160,13 +160,16 @@ def collide(
     if not np.all((phase >= 0) & (phase < 1)):
         raise InvalidInput("onset-phase", phase[~((phase >= 0) & (phase < 1))][0], "it must be in [0, 1)")
 
-    duration = estimated_duration(law, v) * np.ones_like(dt)
-    steps_needed = duration / dt + 2
+    with np.errstate(all="ignore"):
+        duration = estimated_duration(law, v) * np.ones_like(dt)
+        steps_needed = duration / dt + 2
+    if not np.all(np.isfinite(duration) & (duration > 0)):
+        raise OutOfNumericRange("the estimated contact duration")
     worst = float(np.max(steps_needed))
     if worst > max_steps:
         raise StepBudgetExceeded(worst, max_steps)
 
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+    with np.errstate(all="ignore"):
         n = v.size
         delta = -phase * v * dt  # the gap φ·v·Δt before the surfaces meet
         u = v.copy()

@@ -44,6 +44,22 @@ class InvalidInput(ValueError, DtcalcError):
         return f"{self.quantity}: {self.value!s} is not allowed; {self.allowed}"
 
 
+class OutOfNumericRange(DtcalcError):
+    """The inputs are so extreme that a result under- or overflows double precision."""
+
+    exit_status = ExitStatus.BAD_INPUT
+
+    def __init__(self, what: str = "a result"):
+        self.what = what
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        return (
+            f"{self.what} is outside the range of double precision for these inputs; "
+            "check the radius, density, moduli and velocity (and their units)"
+        )
+
+
 class SimulationError(DtcalcError):
     """The collision simulation could not finish."""
 

@@ -17,6 +17,7 @@ import math
 from ._record import Record
 from .bodies import DEFAULT_RESTITUTION, Body, Pair, shear_modulus
 from .contact import damping_ratio
+from .errors import InvalidInput, OutOfNumericRange
 from .units import check_range
 
 # Fitted constants of eqs 22 and 23: α = slope·C_ΔT − offset, read off eqs 22/23.
@@ -200,6 +201,23 @@ def pair_fields(pair: Pair) -> dict:
     return fields
 
 
+def _checked(result: StepResult) -> StepResult:
+    """The result if its step and contact time are positive finite numbers (else the inputs were too
+    extreme for double precision)."""
+    for name, what in (("dt", "the time step"), ("contact_time", "the contact time")):
+        value = getattr(result, name)
+        if not (0.0 < value < math.inf):
+            raise OutOfNumericRange(f"{what} ({value!r} s)")
+    try:
+        derived = result.as_dict()
+    except ArithmeticError:
+        raise OutOfNumericRange("a derived quantity (mass, effective mass or modulus)") from None
+    for key in ("mass", "effective_mass", "effective_radius", "effective_modulus", "shear_modulus"):
+        if not (0.0 < derived[key] < math.inf):
+            raise OutOfNumericRange(f"the {key.replace('_', ' ')} ({derived[key]!r})")
+    return result
+
+
 def _check_common(error, restitution):
     check_range("error", error, above=0, unit="%")
     check_range("restitution", restitution, above=0, at_most=1)
@@ -211,9 +229,12 @@ def linear_step(pair: Pair, error: float = 5.0, restitution: float = DEFAULT_RES
     The contact time is eq 12 (the smaller particle's for an unequal pair).
     """
     _check_common(error, restitution)
-    contact_time = pair_rayleigh_time(pair)
-    dt = linear_dt(contact_time, error)  # eq 22
-    return StepResult("linear", pair, error, contact_time, dt, restitution, None, "eq 22", "eq 12")
+    try:
+        contact_time = pair_rayleigh_time(pair)
+        dt = linear_dt(contact_time, error)  # eq 22
+    except ArithmeticError:
+        raise OutOfNumericRange("the contact time") from None
+    return _checked(StepResult("linear", pair, error, contact_time, dt, restitution, None, "eq 22", "eq 12"))
 
 
 def hertz_step(pair: Pair, velocity: float, error: float = 5.0, restitution: float = DEFAULT_RESTITUTION) -> StepResult:
@@ -223,10 +244,13 @@ def hertz_step(pair: Pair, velocity: float, error: float = 5.0, restitution: flo
     """
     _check_common(error, restitution)
     check_range("velocity", velocity, above=0, unit="m/s")
-    base = pair_hertz_base(pair, velocity)
-    dt = hertz_dt(base, error)  # eq 23
-    contact_time = HERTZ_TIME_FACTOR * base  # eq 17
-    return StepResult("hertz", pair, error, contact_time, dt, restitution, velocity, "eq 23", "eq 17")
+    try:
+        base = pair_hertz_base(pair, velocity)
+        dt = hertz_dt(base, error)  # eq 23
+        contact_time = HERTZ_TIME_FACTOR * base  # eq 17
+    except ArithmeticError:
+        raise OutOfNumericRange("the Hertz base B") from None
+    return _checked(StepResult("hertz", pair, error, contact_time, dt, restitution, velocity, "eq 23", "eq 17"))
 
 
 def step(model: str, pair: Pair, *, error=5.0, velocity=None, restitution=DEFAULT_RESTITUTION) -> StepResult:
@@ -235,12 +259,8 @@ def step(model: str, pair: Pair, *, error=5.0, velocity=None, restitution=DEFAUL
         return linear_step(pair, error, restitution)
     if model == "hertz":
         if velocity is None:
-            from .errors import InvalidInput
-
             raise InvalidInput("velocity", "missing", "the Hertz–Mindlin step needs the impact velocity (> 0 m/s)")
         return hertz_step(pair, velocity, error, restitution)
-    from .errors import InvalidInput
-
     raise InvalidInput("model", model, "it must be 'linear' or 'hertz'")
 
 

@@ -393,3 +393,50 @@ def test_no_colour_in_pipes():
     proc = subprocess.run([sys.executable, "-m", "dtcalc", *HERTZ], capture_output=True, text=True, check=True)
     assert "\x1b[" not in proc.stdout
     assert "2.34259" in proc.stdout
+
+
+magnitudes = st.sampled_from(["1e-320", "1e-300", "1e-150", "1e-20", "1", "1e20", "1e150", "1e300", "1.7e308"])
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(
+    st.sampled_from(
+        [
+            ["hertz"],
+            ["linear"],
+            ["verify", "hertz"],
+            ["verify", "linear"],
+            ["compare"],
+            ["fit", "linear"],
+            ["solve", "hertz"],
+        ]
+    ),
+    magnitudes,
+    magnitudes,
+    magnitudes,
+    magnitudes,
+)
+def test_extreme_magnitudes_never_traceback(dtcalc, command, radius, velocity, density, youngs):
+    args = [
+        *command,
+        "--radius",
+        radius,
+        "--velocity",
+        velocity,
+        "--density",
+        density,
+        "--youngs",
+        youngs,
+        "--format",
+        "json",
+    ]
+    if command[0] == "solve":
+        args += ["--onset-phases", "1"]
+    run = dtcalc(*args)
+    assert run.exit_code in (0, 1, 2, 3), run.stderr
+    assert "Traceback" not in run.stderr
+    if run.exit_code in (0, 1):
+        assert run.stdout.strip()  # a result (verify's 1 is a verdict, with its table)
+    else:
+        assert run.stdout == ""
+        assert run.stderr.strip().count("\n") == 0, run.stderr  # one line
