@@ -272,10 +272,10 @@ def _show_step(result, fmt: str) -> None:
         emit(table_text(title, sections, data))
 
 
-def _warn_step(result) -> None:
+def _warn_step(result, step_checks: bool = True) -> None:
     from .relations import out_of_study_warnings
 
-    for message in out_of_study_warnings(result):
+    for message in out_of_study_warnings(result, step_checks=step_checks):
         warn(message)
 
 
@@ -517,7 +517,8 @@ def verify(
             **_simulation(opts, velocity, integrator, contact_end, stiffness, max_steps, bar),
         )
     data = result.as_dict()
-    if data["c_dt"] >= 0.2:
+    _warn_step(result.paper, step_checks=not result.dt_given)
+    if result.dt_given and data["c_dt"] >= 0.2:
         warn(f"C_dt = {data['c_dt']:.3g} >= 0.2: fewer than 5 steps per contact")
     if fmt == "value":
         emit(f"{result.alpha_sim!r}\n")
@@ -643,6 +644,7 @@ def solve(
             **_simulation(opts, velocity, integrator, contact_end, stiffness, max_steps, bar),
         )
     data = result.as_dict()
+    _warn_step(result.paper, step_checks=False)
     if not result.found:
         warn(
             f"even the smallest step of the scan (C_dt = {c_min:g}, {result.dt_exceeds:.6g} s) gives "

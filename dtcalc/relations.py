@@ -264,8 +264,9 @@ def step(model: str, pair: Pair, *, error=5.0, velocity=None, restitution=DEFAUL
     raise InvalidInput("model", model, "it must be 'linear' or 'hertz'")
 
 
-def out_of_study_warnings(result: StepResult) -> list[str]:
-    """Warnings for inputs outside what the paper studied (SPEC §4)."""
+def out_of_study_warnings(result: StepResult, *, step_checks: bool = True) -> list[str]:
+    """Warnings for inputs outside what the paper studied (SPEC §4); ``step_checks`` adds those
+    about the error (C_ΔT outside the fitted range, C_ΔT ≥ 0.2)."""
     warnings = []
     r = result.pair.a.radius
     lo, hi = STUDIED_RADIUS
@@ -275,6 +276,8 @@ def out_of_study_warnings(result: StepResult) -> list[str]:
     lo, hi = STUDIED_VELOCITY
     if v is not None and not lo <= v <= hi:
         warnings.append(f"velocity {v:g} m/s is outside the range the paper studied ({lo:g}–{hi:g} m/s)")
+    if not step_checks:
+        return warnings
     c = result.c_dt
     lo, hi = FITTED_C_DT
     if not lo <= c <= hi:

@@ -4,9 +4,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import os
+
 import pytest
+from hypothesis import settings
 
 from dtcalc.cli import main
+
+# CI runs the property tests with a fixed seed sequence, so a run is reproducible; local runs explore.
+settings.register_profile("ci", derandomize=True, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 
 @dataclass

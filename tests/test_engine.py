@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from dtcalc import Body, NonFiniteState, Pair, StepBudgetExceeded, hertz_step, linear_step
@@ -179,3 +181,26 @@ def test_wall_collision_bounces_the_sphere():
     ua, ub = body_velocities_after(pair, 1.0, 0.0, result)
     assert float(ua[0]) == pytest.approx(-0.8, abs=1e-3)
     assert float(ub[0]) == 0.0
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.floats(min_value=1e-3, max_value=2.0),
+    st.floats(min_value=0.05, max_value=50.0),
+    st.floats(min_value=1e6, max_value=1e12),
+    st.floats(min_value=500.0, max_value=20000.0),
+    st.sampled_from(INTEGRATORS),
+)
+def test_error_depends_only_on_c_dt_and_restitution(radius, velocity, youngs, density, integrator):
+    # In units of the contact time and the peak overlap both laws are the same for every particle:
+    # α at a fixed C_ΔT must not depend on R, v, E or ρ (a scaling law of the simulation itself).
+    reference = {}
+    for model in ("linear", "hertz"):
+        law = contact_law(model, STEEL, 0.75)
+        reference[model] = collide(law, V, paper_dt(model), integrator=integrator).alpha[0]
+    pair = Pair(Body(radius, density=density, youngs=youngs))
+    for model in ("linear", "hertz"):
+        step = hertz_step(pair, velocity=velocity) if model == "hertz" else linear_step(pair)
+        law = contact_law(model, pair, 0.75)
+        alpha = collide(law, velocity, step.dt, integrator=integrator).alpha[0]
+        assert alpha == pytest.approx(reference[model], rel=1e-6)
