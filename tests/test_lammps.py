@@ -4,7 +4,9 @@ Two spheres, ``atom_style sphere``, ``fix nve/sphere`` (velocity Verlet) and
 ``pair_style granular`` with ``hooke K η ... damping velocity`` (the linear
 spring–dashpot with η = Cⁿ) or ``hertz/material E 0 ν ... damping velocity``
 (undamped Hertz), surfaces touching at t = 0. dtcalc's ``verlet`` lanes must give
-LAMMPS' velocities after the collision to 1e-9 relative.
+LAMMPS' velocities after the collision to 1e-9 relative. Also: the force end against
+``limit_damping``, and damped Hertz dynamics against ``damping tsuji`` (same force form
+as eq 14, another coefficient).
 
 Installed by ``.ci/run`` (``apt-get install lammps``); skipped, loudly, only
 where the ``lmp`` binary is missing outside CI.
@@ -12,6 +14,7 @@ where the ``lmp`` binary is missing outside CI.
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import subprocess
@@ -20,7 +23,7 @@ import numpy as np
 import pytest
 
 from dtcalc import Body, Pair, hertz_step, linear_step
-from dtcalc.engine import body_velocities_after, collide, contact_law, estimated_duration
+from dtcalc.engine import ContactLaw, body_velocities_after, collide, contact_law, estimated_duration
 
 LMP = shutil.which("lmp") or shutil.which("lmp_serial")
 
@@ -100,20 +103,21 @@ CASES = [
 FRACTIONS = [1e-3, 5e-3, 0.02, 0.05, 0.1]  # C_ΔT from fine to coarse
 
 
-def check(tmp_path, model, pair, law, va, vb, base_time):
+def check(tmp_path, model, pair, law, va, vb, base_time, coeff=None, contact_end="overlap"):
     v = va - vb
     steps = base_time * np.array(FRACTIONS)
-    ours = collide(law, v, steps, integrator="verlet")
+    ours = collide(law, v, steps, integrator="verlet", contact_end=contact_end)
     ua, ub = body_velocities_after(pair, va, vb, ours)
     for i, dt in enumerate(steps):
         n = int(2.5 * float(np.max(estimated_duration(law, v))) / dt) + 20
-        if model == "linear":
-            coeff = f"hooke {law.stiffness!r} {law.damping!r} tangential linear_nohistory 0 0 damping velocity"
-        else:
-            coeff = (
-                f"hertz/material {pair.a.youngs!r} 0 {pair.a.poisson!r} tangential linear_nohistory 0 0 "
-                "damping velocity"
-            )
+        if coeff is None:
+            if model == "linear":
+                coeff = f"hooke {law.stiffness!r} {law.damping!r} tangential linear_nohistory 0 0 damping velocity"
+            else:
+                coeff = (
+                    f"hertz/material {pair.a.youngs!r} 0 {pair.a.poisson!r} tangential linear_nohistory 0 0 "
+                    "damping velocity"
+                )
         la, lb = run_lammps(tmp_path, pair, coeff, va, vb, float(dt), n)
         assert ua[i] == pytest.approx(la, rel=1e-9), f"body a at C_dt = {FRACTIONS[i]}"
         assert ub[i] == pytest.approx(lb, rel=1e-9), f"body b at C_dt = {FRACTIONS[i]}"
@@ -128,6 +132,15 @@ def test_linear_spring_dashpot_matches_lammps(tmp_path, name, a, b, va, vb, rest
     check(tmp_path, "linear", pair, law, va, vb, linear_step(pair).contact_time)
 
 
+@pytest.mark.parametrize("restitution", [0.5, 0.3])
+def test_force_end_matches_lammps_limit_damping(tmp_path, restitution):
+    # --contact-end force: no attractive force, the bodies separate freely (LAMMPS limit_damping)
+    pair = Pair(Body(0.03))
+    law = contact_law("linear", pair, restitution)
+    coeff = f"hooke {law.stiffness!r} {law.damping!r} tangential linear_nohistory 0 0 damping velocity limit_damping"
+    check(tmp_path, "linear", pair, law, 0.25, -0.25, linear_step(pair).contact_time, coeff, contact_end="force")
+
+
 @pytest.mark.parametrize(("name", "a", "b", "va", "vb"), CASES[:1], ids=[CASES[0][0]])
 def test_undamped_hertz_matches_lammps(tmp_path, name, a, b, va, vb):
     # hertz/material takes one E and ν per type: the pair is of one material.
@@ -140,3 +153,33 @@ def test_undamped_hertz_unequal_radii_matches_lammps(tmp_path):
     pair = Pair(Body(0.03), Body(0.012))
     law = contact_law("hertz", pair, 1.0)
     check(tmp_path, "hertz", pair, law, 0.8, -0.1, hertz_step(pair, velocity=0.9).contact_time)
+
+
+def tsuji_alpha(e):
+    """LAMMPS' damping tsuji: η = α(e)·√(m*·k_n), k_n = (4/3)E*·√(R*δ)."""
+    return 1.2728 - 4.2783 * e + 11.087 * e**2 - 22.348 * e**3 + 27.467 * e**4 - 18.022 * e**5 + 4.8218 * e**6
+
+
+@pytest.mark.parametrize("contact_end", ["overlap", "force"])
+@pytest.mark.parametrize("e", [0.6, 0.9])
+def test_damped_hertz_matches_lammps_tsuji(tmp_path, contact_end, e):
+    # This LAMMPS build has no restitution-calibrated Hertz damping, but its tsuji damping has the
+    # form of eq 14, c·δ^{1/4}·δ', with c = α(e)·√(m*·(4/3)E*√R*) instead of ξ√5·√(...): the engine's
+    # damped Hertz dynamics (and its force end, as limit_damping) are checked with that coefficient.
+    pair = Pair(Body(0.03))
+    k = 4 / 3 * pair.effective_modulus * math.sqrt(pair.effective_radius)
+    law = ContactLaw("hertz", k, tsuji_alpha(e) * math.sqrt(pair.effective_mass * k), pair.effective_mass, e)
+    coeff = f"hertz/material {pair.a.youngs!r} {e!r} {pair.a.poisson!r} tangential linear_nohistory 0 0 damping tsuji"
+    if contact_end == "force":
+        coeff += " limit_damping"
+    check(
+        tmp_path,
+        "hertz",
+        pair,
+        law,
+        0.25,
+        -0.25,
+        hertz_step(pair, velocity=0.5).contact_time,
+        coeff,
+        contact_end=contact_end,
+    )
