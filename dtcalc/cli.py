@@ -1102,8 +1102,6 @@ def batch(file, output, model, error, verify_rows, integrator):
     malformed row or an unknown column fails the whole run with its line number (the header is
     line 1), and nothing is written.
     """
-    import numpy as np
-
     from .batch import compute, read_classes
     from .files import write_atomically
 
@@ -1132,18 +1130,13 @@ def batch(file, output, model, error, verify_rows, integrator):
     else:
         write_atomically(output, writer=result.write_csv, binary=True)
     g = result.governing
-    row = ", ".join(
-        f"{name}={np.broadcast_to(classes.values[name], (len(classes),))[g]:g}"
-        for name in classes.header
-        if name in classes.values
+    row = classes.rows_text[g] if classes.rows_text is not None else ",".join(classes.quoted_rows[g])
+    model_name = "hertz" if classes.is_hertz[g] else "linear"
+    click.echo(
+        f"{PROG}: {len(classes):,} classes; the smallest step is dt = {float(result.dt[g])!r} s "
+        f"({result.dt[g] * 1e6:.6g} µs, {model_name}) at line {result.governing_line}: {row}",
+        err=True,
     )
-    if "model" not in classes.header or model is not None:
-        row += f", model={'hertz' if classes.is_hertz[g] else 'linear'}"
-    warn_text = (
-        f"{len(classes):,} classes; the smallest step is dt = {result.dt[g]!r} s "
-        f"({result.dt[g] * 1e6:.6g} µs) at line {result.governing_line} ({row}): it governs"
-    )
-    click.echo(f"{PROG}: {warn_text}", err=True)
     return ExitStatus.SUCCESS
 
 
@@ -1163,7 +1156,7 @@ def main(argv=None) -> int:
         return exc.exit_code
     except click.exceptions.Abort:
         click.echo(f"{PROG}: aborted", err=True)
-        return 130
+        return ExitStatus.INTERRUPTED
     except click.UsageError as exc:
         where = exc.ctx.command_path if exc.ctx is not None else PROG
         click.echo(f"{where}: error: {_one_line(exc.format_message())}", err=True)
@@ -1181,7 +1174,7 @@ def main(argv=None) -> int:
         return ExitStatus.BAD_INPUT
     except KeyboardInterrupt:
         click.echo(f"{PROG}: interrupted", err=True)
-        return 130
+        return ExitStatus.INTERRUPTED
     except BrokenPipeError:
         return 0
     return int(rv or 0)

@@ -17,6 +17,7 @@ class ExitStatus(enum.IntEnum):
     CHECK_FAILED = 1  # verify: the error target was missed; solve: no step found
     BAD_INPUT = 2  # bad usage or input
     SIMULATION_FAILED = 3  # step budget exceeded, or the state became non-finite
+    INTERRUPTED = 130  # Ctrl-C (128 + SIGINT); nothing half-written is left behind
 
 
 class DtcalcError(Exception):

@@ -62,6 +62,7 @@ EXIT_TEXT = {
     "no step that meets it.",
     ExitStatus.BAD_INPUT: "Bad usage or input: one line on stderr names the option and the allowed range; "
     "nothing on stdout.",
+    ExitStatus.INTERRUPTED: "Interrupted (Ctrl-C); files being written are removed, not left truncated.",
     ExitStatus.SIMULATION_FAILED: "The simulation could not finish: the step budget (--max-steps) would be "
     "exceeded, or the state became non-finite (a step far above stability).",
 }

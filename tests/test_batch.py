@@ -77,8 +77,8 @@ def test_every_row_equals_the_single_command(dtcalc, tmp_path):
     # the minimum equals the smallest single-command result, and the summary names its line
     smallest = min(singles)
     line = singles.index(smallest) + 2
-    assert f"line {line}" in run.stderr
-    assert repr(smallest) in run.stderr
+    assert f"line {line}: " in run.stderr
+    assert f"dt = {smallest!r} s" in run.stderr
     assert rows[0]["radius"] == "0.03" and rows[1]["radius"] == "5cm"  # inputs echoed as written
 
 

@@ -56,7 +56,7 @@ def test_every_command_and_option_is_in_the_manpage():
 def test_exit_statuses_are_listed():
     text = MAN.read_text()
     block = text.split(".SH EXIT STATUS", 1)[1].split(".SH", 1)[0]
-    assert re.findall(r"^\.B (\d)$", block, flags=re.M) == ["0", "1", "2", "3"]
+    assert re.findall(r"^\.B (\d+)$", block, flags=re.M) == ["0", "1", "2", "3", "130"]
 
 
 @pytest.mark.skipif(shutil.which("groff") is None, reason="groff is not installed")
