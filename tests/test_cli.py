@@ -3,6 +3,7 @@
 import csv
 import io
 import json
+import os
 import subprocess
 import sys
 
@@ -440,3 +441,14 @@ def test_extreme_magnitudes_never_traceback(dtcalc, command, radius, velocity, d
     else:
         assert run.stdout == ""
         assert run.stderr.strip().count("\n") == 0, run.stderr  # one line
+
+
+def test_shell_completion_through_click():
+    env = {
+        **os.environ,
+        "COMP_WORDS": "dtcalc verify hertz --int",
+        "COMP_CWORD": "3",
+        "_DTCALC_COMPLETE": "bash_complete",
+    }
+    proc = subprocess.run([sys.executable, "-m", "dtcalc"], capture_output=True, text=True, env=env, check=False)
+    assert "plain,--integrator" in proc.stdout.splitlines()
