@@ -85,9 +85,9 @@ def estimated_duration(law: ContactLaw, velocity):
     """An estimate (s) of the contact duration, for the step budget and progress."""
     k = np.asarray(law.stiffness, dtype=float)
     m = np.asarray(law.effective_mass, dtype=float)
-    if law.model == "linear":
-        xi = damping_ratio(float(np.max(law.restitution)))
-        return math.pi / np.sqrt(k / m) / math.sqrt(1 - xi * xi) if xi < 1 else math.pi * np.sqrt(m / k)
+    if law.model == "linear":  # the damped half period π/(ω₀√(1 − ξ²)), ξ < 1 for every ζ > 0
+        xi = damping_ratio(np.asarray(law.restitution, dtype=float))
+        return math.pi / np.sqrt(k / m) / np.sqrt(1 - xi * xi)
     # undamped Hertz: 2.9432·δ_max/v with k·δ_max^{5/2}·(2/5) = m·v²/2
     v = np.asarray(velocity, dtype=float)
     d_max = (1.25 * m * v * v / k) ** 0.4

@@ -182,7 +182,7 @@ def verify(
     phases = _phases(onset_phase, phase_count)
     if integrator not in engine.INTEGRATORS:
         raise InvalidInput("integrator", integrator, f"it must be one of {', '.join(engine.INTEGRATORS)}")
-    # The budget is checked for every integrator before any runs.
+    # The chosen integrator first (with the progress bar), then the other two at the same step.
     by_integrator = {}
     chosen = None
     for scheme in (integrator, *[s for s in engine.INTEGRATORS if s != integrator]):
