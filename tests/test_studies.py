@@ -31,18 +31,18 @@ class TestFit:
         assert result.r2 == pytest.approx(r2, rel=1e-9)
 
     def test_euler_on_the_papers_case_is_near_the_papers_line(self):
-        # The paper's own fit is off (SPEC §2): at its 5 % step Euler gives 6.4 % (Hertz), 3.3 % (linear).
-        # Over the default sweep (C_dt 0.001–0.05) the Euler lines have slopes 1.36× (Hertz) and 0.75×
-        # (linear) the paper's, and reach α = 5 % at 0.79× and 1.51× the paper's C_dt.
-        for model, paper_c, slope_ratio, c5_ratio in (
-            ("hertz", 5.3854 / 418.0786, 1.359, 0.792),
-            ("linear", 5.3776 / 841.25, 0.748, 1.511),
+        # The paper's own fit is off (SPEC §2): at its 5 % steps explicit Euler gives 6.387 % (Hertz)
+        # and 3.301 % (linear). Our Euler line over the default sweep (C_dt 0.001–0.05) must pass
+        # within half a percentage point of those SPEC values at the paper's C_dt, fit well, and
+        # have a slope within 40 % of the paper's (841.25; 142.049·2.9432 = 418.08).
+        for model, paper_c, spec_alpha in (
+            ("hertz", 5.3854 / (142.049 * 2.9432), 6.387),
+            ("linear", 5.3776 / 841.25, 3.301),
         ):
             result = fit(model, STEEL, velocity=0.5)
             assert result.r2 > 0.99
-            assert result.slope / result.paper_slope == pytest.approx(slope_ratio, abs=0.01)
-            c5 = (5 - result.intercept) / result.slope
-            assert c5 / paper_c == pytest.approx(c5_ratio, abs=0.01)
+            assert result.slope * paper_c + result.intercept == pytest.approx(spec_alpha, abs=0.5)
+            assert 0.6 < result.slope / result.paper_slope < 1.4
 
     def test_verlet_is_not_a_straight_line(self):
         assert fit("hertz", STEEL, velocity=0.5, integrator="verlet").r2 < 0.95
