@@ -15,7 +15,7 @@ import click
 from . import __version__
 from .bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, Pair
 from .errors import DtcalcError, ExitStatus, InvalidInput, OutOfNumericRange
-from .units import check_range, parse_quantity
+from .units import SI_UNIT, check_range, parse_quantity
 
 PROG = "dtcalc"
 
@@ -29,8 +29,6 @@ class Quantity(click.ParamType):
     def __init__(self, kind: str, **bounds):
         self.kind = kind
         self.bounds = bounds
-        from .units import SI_UNIT
-
         self.unit = SI_UNIT[kind]
         self.name = kind
 

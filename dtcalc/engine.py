@@ -184,7 +184,6 @@ def collide(
         force_end = contact_end == "force"
         lanes = np.arange(n)
         total_work = float(np.sum(steps_needed))
-        done_work = 0.0
         last_report = 0.0
 
         state = _Integrator(integrator, hertz, force_end, delta, u, dt, k_over_m, c_over_m)

@@ -70,7 +70,7 @@ def display(key: str, value) -> tuple[str, str]:
     """(text, unit) of ``value`` as a table shows it: a human unit, 6 significant digits."""
     info = FIELDS.get(key)
     if value is None:
-        return "∞" if key.endswith("_b") or key in ("radius_b",) else "—", ""
+        return "∞" if key.endswith("_b") else "—", ""
     if isinstance(value, bool):
         return ("yes" if value else "no"), ""
     if isinstance(value, str):

@@ -208,13 +208,20 @@ def _checked(result: StepResult) -> StepResult:
         value = getattr(result, name)
         if not (0.0 < value < math.inf):
             raise OutOfNumericRange(f"{what} ({value!r} s)")
+    pair = result.pair
     try:
-        derived = result.as_dict()
+        derived = {
+            "mass": pair.a.mass,
+            "effective mass": pair.effective_mass,
+            "effective radius": pair.effective_radius,
+            "effective modulus": pair.effective_modulus,
+            "shear modulus": pair.a.shear_modulus,
+        }
     except ArithmeticError:
         raise OutOfNumericRange("a derived quantity (mass, effective mass or modulus)") from None
-    for key in ("mass", "effective_mass", "effective_radius", "effective_modulus", "shear_modulus"):
-        if not (0.0 < derived[key] < math.inf):
-            raise OutOfNumericRange(f"the {key.replace('_', ' ')} ({derived[key]!r})")
+    for what, value in derived.items():
+        if not (0.0 < value < math.inf):
+            raise OutOfNumericRange(f"the {what} ({value!r})")
     return result
 
 

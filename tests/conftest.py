@@ -16,6 +16,18 @@ if os.environ.get("CI"):
     settings.load_profile("ci")
 
 
+# The peer codes SPEC §5 names; compare must show every one of them.
+PEERS = ("EDEM", "LIGGGHTS", "Lethe", "MUSEN", "COMSOL", "Yade", "MercuryDPM", "MFiX", "Kratos", "PyGran")
+
+
+def options(**values) -> list[str]:
+    """Command-line options from keywords: options(radius="3cm", max_steps=5) → --radius 3cm --max-steps 5."""
+    args = []
+    for name, value in values.items():
+        args += [f"--{name.replace('_', '-')}", str(value)]
+    return args
+
+
 @dataclass
 class Run:
     exit_code: int

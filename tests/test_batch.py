@@ -6,6 +6,7 @@ import json
 
 import numpy as np
 import pytest
+from conftest import options
 
 from dtcalc.batch import BadInputFile, BatchResult, compute, read_classes
 
@@ -17,26 +18,13 @@ CLASSES = """radius,velocity,density,youngs,poisson,restitution,model
 """
 
 
-def single(dtcalc, model, radius, velocity, density, youngs, poisson, restitution):
-    args = [
-        model,
-        "--radius",
-        radius,
-        "--velocity",
-        velocity,
-        "--density",
-        density,
-        "--youngs",
-        youngs,
-        "--poisson",
-        poisson,
-        "--restitution",
-        restitution,
-        "--format",
-        "json",
-    ]
-    run = dtcalc(*args)
-    assert run.exit_code == 0, run.stderr
+MATERIAL = ("radius", "velocity", "density", "youngs", "poisson", "restitution")
+
+
+def single(dtcalc, command, row):
+    """The single command's JSON for one row of the table."""
+    run = dtcalc(*command, row["model"], *options(**{k: row[k] for k in MATERIAL}, format="json"))
+    assert run.exit_code in ((0, 1) if command == ["verify"] else (0,)), run.stderr  # verify: 1 is a verdict
     return json.loads(run.stdout)
 
 
@@ -60,16 +48,7 @@ def test_every_row_equals_the_single_command(dtcalc, tmp_path):
     ]
     singles = []
     for row in rows:
-        one = single(
-            dtcalc,
-            row["model"],
-            row["radius"],
-            row["velocity"],
-            row["density"],
-            row["youngs"],
-            row["poisson"],
-            row["restitution"],
-        )
+        one = single(dtcalc, [], row)
         assert float(row["dt"]) == one["dt"]
         assert float(row["contact_time"]) == one["contact_time"]
         assert float(row["c_dt"]) == one["c_dt"]
@@ -113,25 +92,8 @@ def test_verify_adds_the_simulated_error(dtcalc, tmp_path):
     rows = list(csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--verify").stdout)))
     assert round(float(rows[0]["alpha_sim"]), 3) == 6.387  # the paper's case, explicit Euler
     for row in rows:
-        one = dtcalc(
-            "verify",
-            row["model"],
-            "--radius",
-            row["radius"],
-            "--velocity",
-            row["velocity"],
-            "--density",
-            row["density"],
-            "--youngs",
-            row["youngs"],
-            "--poisson",
-            row["poisson"],
-            "--restitution",
-            row["restitution"],
-            "--format",
-            "json",
-        )
-        assert float(row["alpha_sim"]) == pytest.approx(json.loads(one.stdout)["alpha_sim"], rel=1e-9)
+        one = single(dtcalc, ["verify"], row)
+        assert float(row["alpha_sim"]) == pytest.approx(one["alpha_sim"], rel=1e-9)
     verlet = list(csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--verify", "-i", "verlet").stdout)))
     assert round(float(verlet[0]["alpha_sim"]), 4) == 0.1492
 

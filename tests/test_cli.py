@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 import pytest
+from conftest import options
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -418,19 +419,7 @@ magnitudes = st.sampled_from(["1e-320", "1e-300", "1e-150", "1e-20", "1", "1e20"
     magnitudes,
 )
 def test_extreme_magnitudes_never_traceback(dtcalc, command, radius, velocity, density, youngs):
-    args = [
-        *command,
-        "--radius",
-        radius,
-        "--velocity",
-        velocity,
-        "--density",
-        density,
-        "--youngs",
-        youngs,
-        "--format",
-        "json",
-    ]
+    args = [*command, *options(radius=radius, velocity=velocity, density=density, youngs=youngs, format="json")]
     if command[0] == "solve":
         args += ["--onset-phases", "1"]
     run = dtcalc(*args)

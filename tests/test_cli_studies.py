@@ -6,6 +6,7 @@ import json
 import sys
 
 import pytest
+from conftest import PEERS
 
 
 def test_fit_json(dtcalc):
@@ -120,20 +121,7 @@ def test_compare_with_dt(dtcalc):
 
 def test_compare_table(dtcalc):
     out = dtcalc("compare", "-r", "3cm", "-v", "0.5").stdout
-    for text in (
-        "EDEM",
-        "LIGGGHTS",
-        "Lethe",
-        "MUSEN",
-        "COMSOL",
-        "Yade",
-        "MercuryDPM",
-        "MFiX",
-        "Kratos",
-        "PyGran",
-        "textbook Hertz",
-        "µs",
-    ):
+    for text in (*PEERS, "textbook Hertz", "µs"):
         assert text in out
 
 

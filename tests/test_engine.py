@@ -170,8 +170,8 @@ def test_given_stiffness_is_used():
     law = contact_law("linear", STEEL, 0.75, stiffness=1e7)
     assert law.stiffness == 1e7
     omega = np.sqrt(1e7 / STEEL.effective_mass)
-    xi = 2 * 0.0911905  # 2ξ√(mK) = ξ·2mω
-    assert law.damping == pytest.approx(xi * STEEL.effective_mass * omega, rel=1e-5)
+    xi = -np.log(0.75) / np.sqrt(np.pi**2 + np.log(0.75) ** 2)  # eq 10, written out
+    assert law.damping == pytest.approx(2 * xi * STEEL.effective_mass * omega, rel=1e-12)  # eq 9: 2ξ√(mK)
 
 
 def test_wall_collision_bounces_the_sphere():

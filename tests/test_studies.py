@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+from conftest import PEERS
 
 from dtcalc import Body, Pair, hertz_step, linear_step
 from dtcalc.engine import collide, contact_law
@@ -132,22 +133,7 @@ class TestCompare:
     def test_rows_are_consistent(self):
         rows = criteria(STEEL, 0.5)
         names = [r.criterion for r in rows]
-        for peer in (
-            "EDEM",
-            "LIGGGHTS",
-            "Lethe",
-            "MUSEN",
-            "COMSOL",
-            "Yade",
-            "MercuryDPM",
-            "MFiX",
-            "Kratos",
-            "PyGran",
-            "stability",
-            "textbook Hertz",
-            "eq 22",
-            "eq 23",
-        ):
+        for peer in (*PEERS, "stability", "textbook Hertz", "eq 22", "eq 23"):
             assert any(peer in n for n in names), peer
         by = {r.criterion: r for r in rows}
         assert by["paper, linear (eq 22)"].step == pytest.approx(0.20486e-6, abs=5e-12)
