@@ -10,17 +10,21 @@ The Python API (SI units everywhere; ``error`` is α in percent)::
     >>> f"{dtcalc.linear_step(pair, error=5).dt:.5g} s"
     '2.0486e-07 s'
 
-The collision engine (``dtcalc.engine``) and the studies (``dtcalc.studies``)
-import numpy; they are loaded on first use, so ``import dtcalc`` stays light.
+The collision engine (``dtcalc.engine``) and the studies (``dtcalc.studies``: verify,
+solve, fit, compare, scale, figures) import numpy; they are loaded on first use, so
+``import dtcalc`` stays light. The paper's citation and equations: ``dtcalc.paper``.
 """
 
-from .bodies import Body, Pair, Wall, shear_modulus, sphere_mass
+from .bodies import Body, Pair, Wall, make_pair, shear_modulus, sphere_mass
 from .contact import damping_ratio
 from .errors import (
+    BadInputFile,
     DtcalcError,
     ExitStatus,
+    FileNotWritable,
     InvalidInput,
     NonFiniteState,
+    OutOfNumericRange,
     SimulationError,
     StepBudgetExceeded,
 )
@@ -35,14 +39,17 @@ from .relations import (
     textbook_hertz_contact_time,
 )
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 __all__ = [
+    "BadInputFile",
     "Body",
     "DtcalcError",
     "ExitStatus",
+    "FileNotWritable",
     "InvalidInput",
     "NonFiniteState",
+    "OutOfNumericRange",
     "Pair",
     "SimulationError",
     "StepBudgetExceeded",
@@ -53,6 +60,7 @@ __all__ = [
     "hertz_contact_time",
     "hertz_step",
     "linear_step",
+    "make_pair",
     "pair_rayleigh_time",
     "rayleigh_time",
     "shear_modulus",

@@ -1,9 +1,10 @@
 """Batch mode: a CSV of particle classes → the step of each class, and the governing one.
 
 Columns ``radius,velocity`` are required; ``density,youngs,poisson,restitution,model``
-optional (Table 1 defaults; ``model`` is ``hertz`` or ``linear``). Values may carry unit
-suffixes. Parsing, validation and the relations run column-wise on numpy arrays: with a
-million rows, reading and writing the text are the cost, not the physics.
+optional (Table 1 defaults; ``model`` is ``hertz`` or ``linear``). Header names are
+case-insensitive, a UTF-8 byte-order mark and blank lines are skipped, values may carry
+unit suffixes. Parsing, validation and the relations run column-wise on numpy arrays:
+with a million rows, reading and writing the text are the cost, not the physics.
 """
 
 from __future__ import annotations
@@ -13,13 +14,17 @@ import io
 
 import numpy as np
 
-from .bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, Pair
-from .errors import DtcalcError, ExitStatus, InvalidInput, OutOfNumericRange
+from .bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, Pair, Wall
+from .errors import BadInputFile, InvalidInput, OutOfNumericRange
+from .limits import LIMITS
 from .relations import (
+    DEFAULT_ERROR,
     HERTZ_TIME_FACTOR,
-    hertz_c_dt,
+    MODELS,
+    STUDIED_RADIUS,
+    STUDIED_VELOCITY,
+    c_dt_for,
     hertz_dt,
-    linear_c_dt,
     linear_dt,
     pair_hertz_base,
     pair_rayleigh_time,
@@ -27,150 +32,137 @@ from .relations import (
 from .units import parse_quantity
 
 REQUIRED = ("radius", "velocity")
+NUMERIC = ("radius", "velocity", "density", "youngs", "poisson", "restitution")
 OPTIONAL = ("density", "youngs", "poisson", "restitution", "model")
-KINDS = {
-    "radius": "length",
-    "velocity": "velocity",
-    "density": "density",
-    "youngs": "pressure",
-    "poisson": "number",
-    "restitution": "number",
-}
 DEFAULTS = {
     "density": DEFAULT_DENSITY,
     "youngs": DEFAULT_YOUNGS,
     "poisson": DEFAULT_POISSON,
     "restitution": DEFAULT_RESTITUTION,
 }
-# allowed ranges: (lower, lower inclusive, upper, upper inclusive, text)
-RANGES = {
-    "radius": (0.0, False, np.inf, False, "it must be > 0 m"),
-    "velocity": (0.0, False, np.inf, False, "it must be > 0 m/s"),
-    "density": (0.0, False, np.inf, False, "it must be > 0 kg/m3"),
-    "youngs": (0.0, False, np.inf, False, "it must be > 0 Pa"),
-    "poisson": (-1.0, False, 0.5, False, "it must be in (-1, 0.5)"),
-    "restitution": (0.0, False, 1.0, True, "it must be in (0, 1]"),
-}
-MODELS = ("hertz", "linear")
 OUTPUT_COLUMNS = ("contact_time", "dt", "c_dt")
-
-
-class BadInputFile(DtcalcError):
-    """A malformed CSV of particle classes; ``line`` counts from 1 = the header."""
-
-    exit_status = ExitStatus.BAD_INPUT
-
-    def __init__(self, line: int, message: str, source: str = "input"):
-        self.line = line
-        self.message = message
-        self.source = source
-        super().__init__(str(self))
-
-    def __str__(self) -> str:
-        return f"{self.source}, line {self.line}: {self.message}"
+WALL_COLUMNS = ("contact_time_wall", "dt_wall")
+WALLS = ("rigid", "same")  # a rigid wall, or a wall of each class's own material
 
 
 class Classes:
     """The parsed table: SI arrays per column, the model of each row, and the text to echo."""
 
-    def __init__(self, header, rows_text, values, is_hertz, quoted_rows=None, source="input"):
+    def __init__(self, header, values, is_hertz, lines, cells, rows_text, source):
         self.source = source
-        self.header = header
-        self.rows_text = rows_text  # the input lines, echoed in the output (None when quoted)
+        self.header = header  # column names, lower case
         self.values = values  # column -> float array (SI), or a float where the column was absent
         self.is_hertz = is_hertz  # bool array
-        self.quoted_rows = quoted_rows  # list of lists of cells when the input needed the csv module
+        self.lines = lines  # the input line number of each row (the header is line 1 or later)
+        self.cells = cells  # column -> list of cells as written (only when some are not plain numbers)
+        self.rows_text = rows_text  # the rows as written, when every number is plain SI (echoed as is)
 
     def __len__(self) -> int:
         return int(self.is_hertz.size)
 
+    def row_as_written(self, i: int) -> str:
+        if self.rows_text is not None:
+            return self.rows_text[i]
+        return ",".join(self.cells[name][i].strip() for name in self.header)
+
 
 def read_classes(text: str, *, model: str | None = None, source: str = "input") -> Classes:
     """Parse and validate the CSV text. ``model`` overrides the column for every row."""
-    lines = text.splitlines()
-    while lines and not lines[-1].strip():
-        lines.pop()
-    if not lines:
-        raise BadInputFile(1, "the file is empty; expected a header line with radius,velocity", source)
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    numbered = [(i + 1, line) for i, line in enumerate(text.splitlines()) if line.strip()]
+    if not numbered:
+        raise BadInputFile(source, 1, "the file is empty; expected a header line with radius,velocity")
+    header_line, header_text = numbered[0]
+    body = [line for _, line in numbered[1:]]
+    lines = np.array([n for n, _ in numbered[1:]], dtype=np.int64)
     quoted = '"' in text
     if quoted:
-        table = list(csv.reader(io.StringIO("\n".join(lines))))
-        header = [h.strip() for h in table[0]]
+        table = list(csv.reader(io.StringIO("\n".join(line for _, line in numbered))))
+        header = [h.strip().lower() for h in table[0]]
     else:
-        header = [h.strip() for h in lines[0].split(",")]
-    _check_header(header, source)
+        header = [h.strip().lower() for h in header_text.split(",")]
+    _check_header(header, source, header_line)
     ncol = len(header)
-    body = lines[1:]
+    if not body:
+        raise BadInputFile(source, header_line + 1, "no particle classes after the header")
+
+    def line_of(i: int) -> int:
+        return int(lines[i])
+
+    numeric = [name for name in header if name in NUMERIC]
+    cells = None
+    values = None
     if quoted:
         rows = table[1:]
         for i, row in enumerate(rows):
             if len(row) != ncol:
-                raise BadInputFile(i + 2, f"expected {ncol} fields ({','.join(header)}), found {len(row)}", source)
-        columns = {name: [row[j] for row in rows] for j, name in enumerate(header)}
+                raise BadInputFile(source, line_of(i), f"expected {ncol} fields ({','.join(header)}), found {len(row)}")
+        cells = {name: [row[j] for row in rows] for j, name in enumerate(header)}
     else:
-        rows = None
-    n = len(body)
-    if n == 0:
-        raise BadInputFile(2, "no particle classes after the header", source)
-
-    numeric = [name for name in header if name in KINDS]
-    values = None
-    if not quoted:
         values = _fast_numeric(body, header, numeric)
         if values is None or len(numeric) < ncol:
             # numpy's loadtxt checks every line's field count only when it reads all columns
-            _check_field_counts(body, header, source)
-    if values is None:  # unit suffixes, quoted fields or a bad cell: column by column, naming the line
-        if not quoted:
+            _check_field_counts(body, header, source, line_of)
+        if values is None:  # unit suffixes or a bad cell: column by column, naming the line
             flat = ",".join(body).split(",")
-            columns = {name: flat[j::ncol] for j, name in enumerate(header)}
-        values = {name: _numeric_column(name, columns[name], source) for name in numeric}
+            cells = {name: flat[j::ncol] for j, name in enumerate(header)}
+        elif "model" in header:
+            j = header.index("model")
+            cells = {"model": [line.split(",")[j] for line in body]}
+    if values is None:
+        values = {name: _numeric_column(name, cells[name], source, line_of) for name in numeric}
     else:
         for name in numeric:
-            _check_column(name, values[name], lambda i, name=name: _cell(body, header, name, i), source)
-        columns = {"model": [line.split(",")[header.index("model")] for line in body]} if "model" in header else {}
-    for name in KINDS:
+            _check_column(name, values[name], lambda i, name=name: _cell(body, header, name, i), source, line_of)
+    for name in NUMERIC:
         if name not in values:
             values[name] = DEFAULTS[name]  # a scalar: broadcasts, and costs nothing for a million rows
+    n = len(body)
     if model is not None:
         if model not in MODELS:
             raise InvalidInput("model", model, "it must be 'hertz' or 'linear'")
         is_hertz = np.full(n, model == "hertz")
-    elif "model" in columns:
-        names = [m.strip().lower() for m in columns["model"]]
+    elif "model" in header:
+        names = [m.strip().lower() for m in cells["model"]]
         wrong = [i for i, m in enumerate(names) if m not in MODELS]
         if wrong:
             i = wrong[0]
             raise BadInputFile(
-                i + 2, f"model: {columns['model'][i].strip()!r} is not allowed; it must be 'hertz' or 'linear'", source
+                source,
+                line_of(i),
+                f"model: {cells['model'][i].strip()!r} is not allowed; it must be 'hertz' or 'linear'",
             )
         is_hertz = np.array([m == "hertz" for m in names], dtype=bool)
     else:
         is_hertz = np.ones(n, dtype=bool)
-    return Classes(header, None if quoted else body, values, is_hertz, rows, source)
+    plain = not quoted and (cells is None or set(cells) == {"model"})
+    return Classes(header, values, is_hertz, lines, cells, body if plain else None, source)
 
 
-def _check_header(header, source):
+def _check_header(header, source, line):
     known = REQUIRED + OPTIONAL
     for name in header:
         if name not in known:
-            raise BadInputFile(1, f"unknown column {name!r}; the columns are {', '.join(known)}", source)
+            raise BadInputFile(source, line, f"unknown column {name!r}; the columns are {', '.join(known)}")
     seen = set()
     for name in header:
         if name in seen:
-            raise BadInputFile(1, f"column {name!r} appears twice", source)
+            raise BadInputFile(source, line, f"column {name!r} appears twice")
         seen.add(name)
     for name in REQUIRED:
         if name not in header:
-            raise BadInputFile(1, f"the required column {name!r} is missing (required: radius,velocity)", source)
+            raise BadInputFile(source, line, f"the required column {name!r} is missing (required: radius,velocity)")
 
 
-def _check_field_counts(body: list[str], header: list[str], source: str) -> None:
+def _check_field_counts(body: list[str], header: list[str], source: str, line_of) -> None:
     commas = len(header) - 1
     counts = [line.count(",") for line in body]
     if counts.count(commas) != len(counts):
         i = next(i for i, c in enumerate(counts) if c != commas)
-        raise BadInputFile(i + 2, f"expected {len(header)} fields ({','.join(header)}), found {counts[i] + 1}", source)
+        raise BadInputFile(
+            source, line_of(i), f"expected {len(header)} fields ({','.join(header)}), found {counts[i] + 1}"
+        )
 
 
 def _fast_numeric(body: list[str], header: list[str], numeric: list[str]) -> dict | None:
@@ -180,7 +172,7 @@ def _fast_numeric(body: list[str], header: list[str], numeric: list[str]) -> dic
         table = np.loadtxt(body, delimiter=",", usecols=usecols, ndmin=2, dtype=float, comments=None)
     except ValueError:
         return None
-    if table.shape[0] != len(body):  # loadtxt skips blank lines; the slow path names them
+    if table.shape[0] != len(body):
         return None
     return {name: table[:, j].copy() for j, name in enumerate(numeric)}
 
@@ -189,35 +181,49 @@ def _cell(body, header, name, i) -> str:
     return body[i].split(",")[header.index(name)]
 
 
-def _numeric_column(name: str, cells: list[str], source: str) -> np.ndarray:
+def _numeric_column(name: str, cells: list[str], source: str, line_of) -> np.ndarray:
     values = np.empty(len(cells))
+    kind = LIMITS[name].kind
     for i, cell in enumerate(cells):
         try:
-            values[i] = parse_quantity(cell, KINDS[name], name)
+            values[i] = parse_quantity(cell, kind, name)
         except InvalidInput as exc:
-            raise BadInputFile(i + 2, f"{name}: {exc.value} is not a number; {exc.allowed}", source) from None
-    _check_column(name, values, cells.__getitem__, source)
+            raise BadInputFile(source, line_of(i), f"{name}: {exc.value} is not a number; {exc.allowed}") from None
+    _check_column(name, values, cells.__getitem__, source, line_of)
     return values
 
 
-def _check_column(name: str, values: np.ndarray, cell_of, source: str) -> None:
-    """Raise for the first value outside the allowed range, naming its line."""
-    lo, lo_in, hi, hi_in, text = RANGES[name]
+def _check_column(name: str, values: np.ndarray, cell_of, source: str, line_of) -> None:
+    """Raise for the first value outside the allowed range of :data:`dtcalc.limits.LIMITS`, naming its line."""
+    limit = LIMITS[name]
     with np.errstate(invalid="ignore"):
-        ok = (
-            np.isfinite(values)
-            & ((values >= lo) if lo_in else (values > lo))
-            & ((values <= hi) if hi_in else (values < hi))
-        )
+        ok = limit.allows(values)
     if not ok.all():
         i = int(np.flatnonzero(~ok)[0])
-        raise BadInputFile(i + 2, f"{name}: {cell_of(i).strip()} is not allowed; {text}", source)
+        raise BadInputFile(
+            source, line_of(i), f"{name}: {cell_of(i).strip()} is not allowed; it must be {limit.describe()}"
+        )
 
 
 class BatchResult:
-    """Steps for every class (arrays, SI) and the governing (smallest-step) row."""
+    """Steps for every class (arrays, SI) and the governing (smallest-step) row.
 
-    def __init__(self, classes: Classes, error, contact_time, dt, c_dt, alpha_sim=None, integrator=None):
+    With a wall, ``contact_time_wall`` and ``dt_wall`` are each class against it, and the
+    governing row is the smallest step of either.
+    """
+
+    def __init__(
+        self,
+        classes: Classes,
+        error,
+        contact_time,
+        dt,
+        c_dt,
+        alpha_sim=None,
+        integrator=None,
+        wall=None,
+        wall_steps=None,
+    ):
         self.classes = classes
         self.error = error
         self.contact_time = contact_time
@@ -225,32 +231,63 @@ class BatchResult:
         self.c_dt = c_dt
         self.alpha_sim = alpha_sim
         self.integrator = integrator
-        self.governing = int(np.argmin(dt))
+        self.wall = wall
+        self.contact_time_wall, self.dt_wall = wall_steps if wall_steps is not None else (None, None)
+        smallest = dt if self.dt_wall is None else np.minimum(dt, self.dt_wall)
+        self.governing = int(np.argmin(smallest))
+        self.governing_dt = float(smallest[self.governing])
+        self.governed_by_wall = self.dt_wall is not None and self.dt_wall[self.governing] < dt[self.governing]
 
     @property
     def governing_line(self) -> int:
-        return self.governing + 2
+        return int(self.classes.lines[self.governing])
 
     def columns(self) -> list[str]:
-        extra = list(OUTPUT_COLUMNS) + (["alpha_sim"] if self.alpha_sim is not None else [])
+        extra = list(OUTPUT_COLUMNS)
+        if self.dt_wall is not None:
+            extra += WALL_COLUMNS
+        if self.alpha_sim is not None:
+            extra.append("alpha_sim")
         return list(self.classes.header) + extra
 
+    def warnings(self) -> list[str]:
+        """The single commands' warnings about inputs outside what the paper studied, one per quantity."""
+        out = []
+        v = self.classes.values
+        for name, (lo, hi), unit in (("radius", STUDIED_RADIUS, "m"), ("velocity", STUDIED_VELOCITY, "m/s")):
+            values = np.broadcast_to(v[name], (len(self.classes),))
+            outside = np.flatnonzero((values < lo) | (values > hi))
+            if outside.size:
+                rows = "row" if outside.size == 1 else "rows"
+                out.append(
+                    f"{name} is outside the range the paper studied ({lo:g}–{hi:g} {unit}) in {outside.size:,} {rows} "
+                    f"(first at line {int(self.classes.lines[outside[0]])})"
+                )
+        return out
+
     def write_csv(self, handle, chunk: int = 131072) -> None:
-        """Write every input column (as written) plus contact_time, dt, c_dt (and alpha_sim), full
-        precision, as UTF-8 to the binary file ``handle``."""
+        """Write every input column plus contact_time, dt, c_dt (and the wall's, and alpha_sim), full
+        precision, as UTF-8 to the binary file ``handle``. Input numbers written with a unit are
+        written in SI."""
         handle.write((",".join(self.columns()) + "\n").encode())
         n = len(self.classes)
         ranges = [(start, min(start + chunk, n)) for start in range(0, n, chunk)]
-        if self.classes.rows_text is None:  # quoted input: the csv module writes it back
+        if self.classes.rows_text is None:  # units or quotes: the csv module writes SI numbers
             for start, stop in ranges:
                 buf = io.StringIO()
                 writer = csv.writer(buf, lineterminator="\n")
-                for row, *extra in zip(self.classes.quoted_rows[start:stop], *self._cells(start, stop), strict=True):
-                    writer.writerow([*row, *extra])
+                inputs = [self._input_cells(name, start, stop) for name in self.classes.header]
+                for row in zip(*inputs, *self._cells(start, stop), strict=True):
+                    writer.writerow(row)
                 handle.write(buf.getvalue().encode())
             return
         for data in _map_chunks(self, ranges):
             handle.write(data)
+
+    def _input_cells(self, name, start, stop) -> list[str]:
+        if name == "model":
+            return [cell.strip().lower() for cell in self.classes.cells["model"][start:stop]]
+        return list(map(repr, self.classes.values[name][start:stop].tolist()))
 
     def _cells(self, start, stop) -> list[list[str]]:
         cells = [
@@ -258,6 +295,9 @@ class BatchResult:
             list(map(repr, self.dt[start:stop].tolist())),
             self._c_dt_text(start, stop),
         ]
+        if self.dt_wall is not None:
+            cells.append(list(map(repr, self.contact_time_wall[start:stop].tolist())))
+            cells.append(list(map(repr, self.dt_wall[start:stop].tolist())))
         if self.alpha_sim is not None:
             cells.append(list(map(repr, self.alpha_sim[start:stop].tolist())))
         return cells
@@ -318,17 +358,29 @@ def _forked_chunks(result, ranges, workers):
 
 
 def compute(
-    classes: Classes, *, error: float = 5.0, verify: bool = False, integrator: str = "euler", progress=None
+    classes: Classes,
+    *,
+    error: float = DEFAULT_ERROR,
+    verify: bool = False,
+    integrator: str = "euler",
+    wall: str | None = None,
+    progress=None,
 ) -> BatchResult:
-    """Eq 22 (linear rows) or eq 23 (Hertz rows) for every class, as one array computation; with
-    ``verify`` also the simulated α of each row at its step (one batch of collisions per model)."""
+    """Eq 22 (linear rows) or eq 23 (Hertz rows) for every class, as one array computation.
+
+    ``wall`` ("rigid" or "same") adds each class against a flat wall, rigid or of the class's
+    own material; ``verify`` adds the simulated α of each row at its (pair) step, one batch of
+    collisions per model.
+    """
+    if wall is not None and wall not in WALLS:
+        raise InvalidInput("wall", wall, "it must be 'rigid' or 'same'")
     with np.errstate(all="ignore"):  # extreme rows are found below, by their non-finite steps
-        return _compute(classes, error, verify, integrator, progress)
+        return _compute(classes, error, verify, integrator, wall, progress)
 
 
-def _compute(classes: Classes, error, verify, integrator, progress) -> BatchResult:
+def _steps(pair: Pair, classes: Classes, error):
+    """(contact time, step) of every row for ``pair`` (bodies of arrays)."""
     v = classes.values
-    pair = Pair(Body(v["radius"], v["density"], v["youngs"], v["poisson"]))
     hertz = classes.is_hertz
     n = len(classes)
     any_hertz, all_hertz = bool(hertz.any()), bool(hertz.all())
@@ -337,41 +389,59 @@ def _compute(classes: Classes, error, verify, integrator, progress) -> BatchResu
     if not all_hertz:
         rayleigh = np.broadcast_to(pair_rayleigh_time(pair), (n,))
     if all_hertz:  # most tables are of one model: compute only that one
-        contact_time, dt = HERTZ_TIME_FACTOR * base, hertz_dt(base, error)  # eq 17, eq 23
-    elif not any_hertz:
-        contact_time, dt = rayleigh.copy(), linear_dt(rayleigh, error)  # eq 12, eq 22
-    else:
-        contact_time = np.where(hertz, HERTZ_TIME_FACTOR * base, rayleigh)  # eq 17 / eq 12
-        dt = np.where(hertz, hertz_dt(base, error), linear_dt(rayleigh, error))  # eq 23 / eq 22
-    c_dt = np.where(hertz, hertz_c_dt(error), linear_c_dt(error))  # eq 21
-    alpha = None
-    if verify:
-        from . import engine
-        from .contact import hertz_coefficients, linear_damping, linear_stiffness_for_contact_time
+        return np.broadcast_to(HERTZ_TIME_FACTOR * base, (n,)), np.broadcast_to(hertz_dt(base, error), (n,))
+    if not any_hertz:
+        return rayleigh.copy(), linear_dt(rayleigh, error)  # eq 12, eq 22
+    contact_time = np.where(hertz, HERTZ_TIME_FACTOR * base, rayleigh)  # eq 17 / eq 12
+    dt = np.where(hertz, hertz_dt(base, error), linear_dt(rayleigh, error))  # eq 23 / eq 22
+    return contact_time, dt
 
-        alpha = np.empty(n)
-        m, r, e = (
-            np.broadcast_to(x, (n,)) for x in (pair.effective_mass, pair.effective_radius, pair.effective_modulus)
-        )
-        zeta = np.broadcast_to(v["restitution"], (n,))
-        if not any_hertz or not all_hertz:
-            rayleigh = np.broadcast_to(pair_rayleigh_time(pair), (n,))
-        for is_hertz in (True, False):
-            rows = np.flatnonzero(hertz == is_hertz)
-            if not rows.size:
-                continue
-            if is_hertz:
-                k, c = hertz_coefficients(e[rows], r[rows], m[rows], zeta[rows])
-                law = engine.ContactLaw("hertz", k, c, m[rows], zeta[rows])
-            else:
-                k = linear_stiffness_for_contact_time(m[rows], rayleigh[rows], zeta[rows])
-                law = engine.ContactLaw("linear", k, linear_damping(k, m[rows], zeta[rows]), m[rows], zeta[rows])
-            velocity = np.broadcast_to(v["velocity"], (n,))
-            result = engine.collide(law, velocity[rows], dt[rows], integrator=integrator, progress=progress)
-            alpha[rows] = result.alpha
-    with np.errstate(invalid="ignore"):
-        bad = ~((dt > 0) & np.isfinite(dt) & (contact_time > 0) & np.isfinite(contact_time))
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
-        raise BadInputFile(i + 2, str(OutOfNumericRange(f"the time step ({float(dt[i])!r} s)")), classes.source)
-    return BatchResult(classes, error, contact_time, dt, c_dt, alpha, integrator if verify else None)
+
+def _compute(classes: Classes, error, verify, integrator, wall, progress) -> BatchResult:
+    v = classes.values
+    body = Body(v["radius"], v["density"], v["youngs"], v["poisson"])
+    pair = Pair(body)
+    contact_time, dt = _steps(pair, classes, error)
+    c_dt = np.where(classes.is_hertz, c_dt_for("hertz", error), c_dt_for("linear", error))  # eq 21
+    wall_steps = None
+    if wall is not None:
+        against = Wall() if wall == "rigid" else Wall(youngs=v["youngs"], poisson=v["poisson"])
+        wall_steps = _steps(Pair(body, against), classes, error)
+    alpha = _simulated_alpha(classes, dt, integrator, progress) if verify else None
+    for times, steps in ((contact_time, dt), wall_steps or (contact_time, dt)):
+        with np.errstate(invalid="ignore"):
+            bad = ~((steps > 0) & np.isfinite(steps) & (times > 0) & np.isfinite(times))
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            raise BadInputFile(
+                classes.source, int(classes.lines[i]), str(OutOfNumericRange(f"the time step ({float(steps[i])!r} s)"))
+            )
+    return BatchResult(
+        classes,
+        error,
+        np.asarray(contact_time),
+        np.asarray(dt),
+        c_dt,
+        alpha,
+        integrator if verify else None,
+        wall,
+        None if wall_steps is None else tuple(np.asarray(x) for x in wall_steps),
+    )
+
+
+def _simulated_alpha(classes: Classes, dt, integrator, progress) -> np.ndarray:
+    """The simulated α (%) of each row at its step: the contact law per lane, one engine call per model."""
+    from . import engine
+
+    n = len(classes)
+    full = {name: np.broadcast_to(value, (n,)) for name, value in classes.values.items()}
+    alpha = np.empty(n)
+    for model in MODELS:
+        rows = np.flatnonzero(classes.is_hertz == (model == "hertz"))
+        if not rows.size:
+            continue
+        pair = Pair(Body(*(full[name][rows] for name in ("radius", "density", "youngs", "poisson"))))
+        law = engine.contact_law(model, pair, full["restitution"][rows])
+        result = engine.collide(law, full["velocity"][rows], dt[rows], integrator=integrator, progress=progress)
+        alpha[rows] = result.alpha
+    return alpha

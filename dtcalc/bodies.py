@@ -1,4 +1,4 @@
-"""Bodies, a rigid flat wall, and the effective quantities of a colliding pair.
+"""Bodies, a flat wall, and the effective quantities of a colliding pair (eqs 11, 15, 16).
 
 Everything is SI: radius in m, density in kg/m³, Young's modulus in Pa.
 The functions work on floats and on numpy arrays alike (batch mode passes
@@ -9,6 +9,8 @@ arrays); :class:`Body` checks its inputs only when they are plain numbers.
 0.015
 >>> Pair.with_wall(Body(radius=0.03)).effective_radius
 0.03
+>>> make_pair(0.03, radius_b=0.01).b.radius
+0.01
 """
 
 from __future__ import annotations
@@ -16,7 +18,9 @@ from __future__ import annotations
 import math
 
 from ._record import Record
-from .units import check_range
+from .errors import InvalidInput
+from .limits import check
+from .units import as_text
 
 # Table 1 of the paper: the defaults.
 DEFAULT_DENSITY = 8000.0  # kg/m³
@@ -26,7 +30,7 @@ DEFAULT_RESTITUTION = 0.75
 
 
 def shear_modulus(youngs, poisson):
-    """G = E / (2(1 + ν)), Pa (SPEC §1 symbols)."""
+    """G = E / (2(1 + ν)), Pa."""
     return youngs / (2.0 * (1.0 + poisson))
 
 
@@ -56,21 +60,29 @@ def _is_number(x) -> bool:
 
 
 class Body(Record):
-    """A sphere: radius R (m), density ρ (kg/m³), Young's modulus E (Pa), Poisson's ratio ν."""
+    """A solid sphere.
+
+    Parameters
+    ----------
+    radius : float
+        R, m.
+    density : float
+        ρ, kg/m³ (Table 1: 8000).
+    youngs : float
+        Young's modulus E, Pa (Table 1: 210e9).
+    poisson : float
+        Poisson's ratio ν, in (−1, 0.5) (Table 1: 0.3).
+    """
 
     __slots__ = ("density", "poisson", "radius", "youngs")
     _fields = ("radius", "density", "youngs", "poisson")
 
     def __init__(self, radius, density=DEFAULT_DENSITY, youngs=DEFAULT_YOUNGS, poisson=DEFAULT_POISSON):
         self._init(radius=radius, density=density, youngs=youngs, poisson=poisson)
-        if _is_number(self.radius):
-            check_range("radius", self.radius, above=0, unit="m")
-        if _is_number(self.density):
-            check_range("density", self.density, above=0, unit="kg/m3")
-        if _is_number(self.youngs):
-            check_range("youngs", self.youngs, above=0, unit="Pa")
-        if _is_number(self.poisson):
-            check_range("poisson", self.poisson, above=-1, below=0.5)
+        for name in self._fields:
+            value = getattr(self, name)
+            if _is_number(value):
+                check(name, value)
 
     @property
     def mass(self):
@@ -89,10 +101,9 @@ class Body(Record):
 
 
 class Wall(Record):
-    """A flat wall: infinite radius and mass; rigid unless ``youngs`` is given.
+    """A flat wall: infinite radius and mass; rigid unless ``youngs`` (Pa) is given.
 
-    With ``youngs`` (Pa) and ``poisson`` the wall deforms, and its K = E/(1−ν²)
-    enters E* (eq 15).
+    With ``youngs`` and ``poisson`` the wall deforms, and its K = E/(1−ν²) enters E* (eq 15).
     """
 
     __slots__ = ("poisson", "youngs")
@@ -102,13 +113,18 @@ class Wall(Record):
 
     def __init__(self, youngs=math.inf, poisson=DEFAULT_POISSON):
         self._init(youngs=youngs, poisson=poisson)
-        if not math.isinf(self.youngs):
-            check_range("youngs-b", self.youngs, above=0, unit="Pa")
-        check_range("poisson-b", self.poisson, above=-1, below=0.5)
+        if _is_number(self.youngs) and not self.is_rigid:
+            check("youngs_b", self.youngs)
+        if _is_number(self.poisson):
+            check("poisson_b", self.poisson)
+
+    @property
+    def is_rigid(self) -> bool:
+        return _is_number(self.youngs) and math.isinf(self.youngs)
 
     @property
     def plane_strain_modulus(self):
-        if math.isinf(self.youngs):
+        if self.is_rigid:
             return math.inf
         return plane_strain_modulus(self.youngs, self.poisson)
 
@@ -132,6 +148,11 @@ class Pair(Record):
         return isinstance(self.b, Wall)
 
     @property
+    def is_equal(self) -> bool:
+        """Body b is body a itself (two equal spheres)."""
+        return self.b is self.a
+
+    @property
     def effective_mass(self):
         """m* = m_a m_b/(m_a + m_b), kg (eq 11)."""
         return series(self.a.mass, self.b.mass)
@@ -145,3 +166,47 @@ class Pair(Record):
     def effective_modulus(self):
         """E* = K* = K_a K_b/(K_a + K_b) with K_i = E_i/(1 − ν_i²), Pa (eq 15)."""
         return series(self.a.plane_strain_modulus, self.b.plane_strain_modulus)
+
+
+def make_pair(
+    radius,
+    density=DEFAULT_DENSITY,
+    youngs=DEFAULT_YOUNGS,
+    poisson=DEFAULT_POISSON,
+    *,
+    radius_b=None,
+    density_b=None,
+    youngs_b=None,
+    poisson_b=None,
+    wall: bool = False,
+) -> Pair:
+    """The pair from the quantities of body a and, optionally, body b.
+
+    Each quantity of body b defaults to body a's; with none given, b *is* a (two equal
+    spheres). ``wall=True`` makes b a flat wall: rigid unless ``youngs_b`` is given, of
+    Poisson's ratio ``poisson_b`` (default: a's); a wall has no radius or density, so
+    ``radius_b`` and ``density_b`` are refused with it.
+    """
+    a = Body(radius, density, youngs, poisson)
+    given_b = {"radius_b": radius_b, "density_b": density_b, "youngs_b": youngs_b, "poisson_b": poisson_b}
+    for name, value in given_b.items():
+        if value is not None:
+            check(name, value)
+    if wall:
+        for name in ("radius_b", "density_b"):
+            if given_b[name] is not None:
+                raise InvalidInput(name, as_text(given_b[name]), "a wall has no size or mass: leave it out with --wall")
+        return Pair.with_wall(
+            a,
+            youngs=math.inf if youngs_b is None else youngs_b,
+            poisson=poisson if poisson_b is None else poisson_b,
+        )
+    if all(value is None for value in given_b.values()):
+        return Pair(a)
+    b = Body(
+        radius if radius_b is None else radius_b,
+        density if density_b is None else density_b,
+        youngs if youngs_b is None else youngs_b,
+        poisson if poisson_b is None else poisson_b,
+    )
+    return Pair(a, b)

@@ -43,7 +43,7 @@ def linear_stiffness_for_contact_time(effective_mass, contact_time, restitution)
     """The Kⁿ (N/m) whose damped linear contact lasts ``contact_time`` (s).
 
     Kⁿ = m*·(π² + ln²ζ)/ΔT², MercuryDPM's relation; the paper does not say how
-    its linear stiffness was chosen (SPEC §1 reading notes).
+    its linear stiffness was chosen (reading notes).
     """
     log = _log(restitution)
     return effective_mass * (math.pi**2 + log * log) / contact_time**2
@@ -72,3 +72,14 @@ def hertz_coefficients(effective_modulus, effective_radius, effective_mass, rest
     """
     k = 4.0 / 3.0 * effective_modulus * _sqrt(effective_radius)
     return k, damping_ratio(restitution) * _sqrt(5.0 * effective_mass * k)
+
+
+def critical_step(natural_frequency, damping_ratio):
+    """Δt_crit = (2/ω₀)(√(1 + ξ²) − ξ), s: the stability limit of central differences / velocity
+    Verlet for a damped linear spring of natural frequency ω₀ (rad/s) and damping ratio ξ."""
+    return 2.0 / natural_frequency * (_sqrt(1.0 + damping_ratio * damping_ratio) - damping_ratio)
+
+
+def damped_spring_critical_step(stiffness, effective_mass, restitution):
+    """:func:`critical_step` of the linear spring Kⁿ (N/m) on m* (kg) damped for the restitution ζ."""
+    return critical_step(_sqrt(stiffness / effective_mass), damping_ratio(restitution))

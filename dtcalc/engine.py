@@ -1,4 +1,4 @@
-"""The head-on two-body collision the paper's formulas were fitted to (SPEC §2).
+"""The head-on two-body collision the paper's formulas were fitted to.
 
 The relative coordinate is integrated: δ is the overlap (m, positive in
 contact), u = δ̇ (m/s), and m*·δ̈ = −Fⁿ(δ, u) with
@@ -31,19 +31,32 @@ import numpy as np
 from ._record import Record
 from .bodies import Pair
 from .contact import (
+    critical_step,
     damping_ratio,
     hertz_coefficients,
     linear_damping,
     linear_stiffness_for_contact_time,
 )
 from .errors import InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
-from .relations import pair_rayleigh_time
-from .units import check_range
+from .limits import check, check_count
+from .relations import MODELS, check_model, pair_rayleigh_time
 
 INTEGRATORS = ("euler", "symplectic-euler", "verlet")
 CONTACT_ENDS = ("overlap", "force")
-MODELS = ("linear", "hertz")
 DEFAULT_MAX_STEPS = 1_000_000
+LANE_STEPS_PER_SECOND = 5e7  # a rough rate of the engine on one core, for work estimates
+
+
+def check_integrator(integrator: str) -> str:
+    if integrator not in INTEGRATORS:
+        raise InvalidInput("integrator", integrator, f"it must be one of {', '.join(INTEGRATORS)}")
+    return integrator
+
+
+def check_contact_end(contact_end: str) -> str:
+    if contact_end not in CONTACT_ENDS:
+        raise InvalidInput("contact_end", contact_end, "it must be 'overlap' or 'force'")
+    return contact_end
 
 
 class ContactLaw(Record):
@@ -58,27 +71,27 @@ class ContactLaw(Record):
     __slots__ = _fields
 
 
-def contact_law(model: str, pair: Pair, restitution: float, *, stiffness: float | None = None) -> ContactLaw:
-    """The contact law of ``model`` for ``pair``.
+def contact_law(model: str, pair: Pair, restitution, *, stiffness=None) -> ContactLaw:
+    """The contact law of ``model`` for ``pair``; floats, or arrays (one value per lane) in the
+    bodies, ``restitution`` and ``stiffness``.
 
     Linear: ``stiffness`` is the effective Kⁿ (N/m, eq 8) if given, else the Kⁿ whose
-    damped contact lasts the eq 12 contact time (SPEC §1 reading notes); damping eq 9.
+    damped contact lasts the eq 12 contact time (reading notes); damping eq 9.
     Hertz–Mindlin: eqs 13 and 14.
     """
-    check_range("restitution", restitution, above=0, at_most=1)
+    check_model(model)
+    check("restitution", restitution)
     m = pair.effective_mass
     if model == "linear":
         if stiffness is None:
             stiffness = linear_stiffness_for_contact_time(m, pair_rayleigh_time(pair), restitution)
         else:
-            check_range("stiffness", stiffness, above=0, unit="N/m")
+            check("stiffness", stiffness)
         return ContactLaw("linear", stiffness, linear_damping(stiffness, m, restitution), m, restitution)
-    if model == "hertz":
-        if stiffness is not None:
-            raise InvalidInput("stiffness", stiffness, "it applies to the linear model only")
-        k, c = hertz_coefficients(pair.effective_modulus, pair.effective_radius, m, restitution)
-        return ContactLaw("hertz", k, c, m, restitution)
-    raise InvalidInput("model", model, "it must be 'linear' or 'hertz'")
+    if stiffness is not None:
+        raise InvalidInput("stiffness", stiffness, "it applies to the linear model only")
+    k, c = hertz_coefficients(pair.effective_modulus, pair.effective_radius, m, restitution)
+    return ContactLaw("hertz", k, c, m, restitution)
 
 
 def estimated_duration(law: ContactLaw, velocity):
@@ -92,6 +105,25 @@ def estimated_duration(law: ContactLaw, velocity):
     v = np.asarray(velocity, dtype=float)
     d_max = (1.25 * m * v * v / k) ** 0.4
     return 2.9432 * d_max / v
+
+
+def stability_limit(law: ContactLaw, velocity):
+    """The largest stable step (s) of the contact for velocity Verlet (and symplectic Euler).
+
+    Linear: Δt_crit = (2/ω₀)(√(1 + ξ²) − ξ), ω₀ = √(Kⁿ/m*). Hertz–Mindlin: the same with the
+    stiffest the contact gets, the tangent stiffness (3/2)·k·√δ_max at the peak overlap of the
+    impact at ``velocity``, and the damping ratio eq 14 gives against it, ξ·√(5/6).
+    Explicit Euler is less stable still: above this step no integrator gives a meaningful
+    collision.
+    """
+    k = np.asarray(law.stiffness, dtype=float)
+    m = np.asarray(law.effective_mass, dtype=float)
+    xi = damping_ratio(np.asarray(law.restitution, dtype=float))
+    if law.model == "linear":
+        return critical_step(np.sqrt(k / m), xi)
+    v = np.asarray(velocity, dtype=float)
+    d_max = (1.25 * m * v * v / k) ** 0.4
+    return critical_step(np.sqrt(1.5 * k * np.sqrt(d_max) / m), xi * math.sqrt(5.0 / 6.0))
 
 
 class Collisions(Record):
@@ -126,22 +158,52 @@ def collide(
     max_steps: int = DEFAULT_MAX_STEPS,
     progress=None,
 ) -> Collisions:
-    """Run one collision per lane; ``velocity``, ``dt``, ``onset_phase`` and the law's fields
-    broadcast to a common lane count.
+    """Run one collision per lane.
 
-    ``progress``, if given, is called as ``progress(done_fraction)`` now and then.
-    Raises :class:`StepBudgetExceeded` before simulating when the estimated duration
-    needs more than ``max_steps`` steps (or when a lane has not ended by then), and
-    :class:`NonFiniteState` when the state overflows.
+    Parameters
+    ----------
+    law : ContactLaw
+        The normal force law (:func:`contact_law`); its fields may be per-lane arrays.
+    velocity : float or array
+        The relative impact velocity v, m/s.
+    dt : float or array
+        The time step Δt, s.
+    integrator : {"euler", "symplectic-euler", "verlet"}
+        ``verlet`` is velocity Verlet as LAMMPS/LIGGGHTS ``fix nve/sphere``.
+    onset_phase : float or array
+        φ in [0, 1): the bodies start φ·v·Δt apart, so contact begins between two steps.
+    contact_end : {"overlap", "force"}
+        End contact when the overlap returns to 0, or as soon as the force would attract.
+    max_steps : int
+        The budget of steps per collision.
+    progress : callable, optional
+        Called as ``progress(done_fraction, lane_steps)`` before the run and now and then
+        during it; ``lane_steps`` is the estimated work of the whole run.
+
+    ``velocity``, ``dt``, ``onset_phase`` and the law's fields broadcast to a common lane count.
+
+    Returns
+    -------
+    Collisions
+        Per-lane arrays: ζ_sim (eq 19), α (eq 20, %), steps in contact, contact duration (s).
+
+    Raises
+    ------
+    StepBudgetExceeded
+        Before simulating, when the estimated duration needs more than ``max_steps`` steps
+        (or when a lane has not ended by then).
+    NonFiniteState
+        When the state overflows (a step far above the stability limit).
+
+    References
+    ----------
+    Ghasemi, Mousavi and Banisi, eqs 1–4, 6, 8–10, 13, 14, 19, 20; velocity Verlet as in LAMMPS
+    src/fix_nve_sphere.cpp.
     """
-    if integrator not in INTEGRATORS:
-        raise InvalidInput("integrator", integrator, f"it must be one of {', '.join(INTEGRATORS)}")
-    if contact_end not in CONTACT_ENDS:
-        raise InvalidInput("contact-end", contact_end, "it must be 'overlap' or 'force'")
-    if law.model not in MODELS:
-        raise InvalidInput("model", law.model, "it must be 'linear' or 'hertz'")
-    if not (isinstance(max_steps, int) and max_steps >= 1):
-        raise InvalidInput("max-steps", max_steps, "it must be a whole number >= 1")
+    check_integrator(integrator)
+    check_contact_end(contact_end)
+    check_model(law.model)
+    check_count("max_steps", max_steps)
 
     arrays = np.broadcast_arrays(
         np.asarray(velocity, dtype=float),
@@ -153,12 +215,9 @@ def collide(
         np.asarray(law.restitution, dtype=float),
     )
     v, dt, phase, k, c, m, zeta = (np.array(a, dtype=float).reshape(-1) for a in arrays)
-    if not (np.all(np.isfinite(v)) and np.all(v > 0)):
-        raise InvalidInput("velocity", v[~(np.isfinite(v) & (v > 0))][0], "it must be > 0 m/s")
-    if not (np.all(np.isfinite(dt)) and np.all(dt > 0)):
-        raise InvalidInput("dt", dt[~(np.isfinite(dt) & (dt > 0))][0], "it must be > 0 s")
-    if not np.all((phase >= 0) & (phase < 1)):
-        raise InvalidInput("onset-phase", phase[~((phase >= 0) & (phase < 1))][0], "it must be in [0, 1)")
+    check("velocity", v)
+    check("dt", dt)
+    check("onset_phase", phase)
 
     with np.errstate(all="ignore"):
         duration = estimated_duration(law, v) * np.ones_like(dt)
@@ -185,6 +244,8 @@ def collide(
         lanes = np.arange(n)
         total_work = float(np.sum(steps_needed))
         last_report = 0.0
+        if progress is not None:
+            progress(0.0, total_work)
 
         state = _Integrator(integrator, hertz, force_end, delta, u, dt, k_over_m, c_over_m)
         step = 0
@@ -214,10 +275,10 @@ def collide(
                 if progress is not None:
                     done_work = total_work - float(np.sum(np.maximum(steps_needed[lanes] - step, 0)))
                     if done_work - last_report > 0.01 * total_work:
-                        progress(done_work / total_work)
+                        progress(done_work / total_work, total_work)
                         last_report = done_work
         if progress is not None:
-            progress(1.0)
+            progress(1.0, total_work)
 
     if not np.all(np.isfinite(u_end)):
         bad = int(np.flatnonzero(~np.isfinite(u_end))[0])
@@ -337,11 +398,14 @@ def body_velocities_after(pair: Pair, velocity_a, velocity_b, collisions: Collis
 
 __all__ = [
     "CONTACT_ENDS",
+    "DEFAULT_MAX_STEPS",
     "INTEGRATORS",
+    "MODELS",
     "Collisions",
     "ContactLaw",
     "body_velocities_after",
     "collide",
     "contact_law",
     "estimated_duration",
+    "stability_limit",
 ]

@@ -1,7 +1,9 @@
-"""One exception family for dtcalc, and the exit statuses the CLI maps them to.
+"""One exception family for dtcalc, and the exit statuses the command line maps them to.
 
-Every error the core raises is a :class:`DtcalcError`; the CLI turns each kind
-into one line on stderr and the exit status named here.
+Every error the core raises on purpose is a :class:`DtcalcError` and also an instance of
+the builtin exception it resembles (``InvalidInput`` is a ``ValueError``), so Python code
+can catch either. The command line translates them once (``dtcalc.cli``): one line on
+stderr naming the command, and the exit status of :class:`ExitStatus`.
 """
 
 from __future__ import annotations
@@ -11,17 +13,35 @@ import math
 
 
 class ExitStatus(enum.IntEnum):
-    """Exit statuses of the ``dtcalc`` command (man page: EXIT STATUS)."""
+    """Exit statuses of the ``dtcalc`` command; ``description`` is the man page's text."""
 
-    SUCCESS = 0
-    CHECK_FAILED = 1  # verify: the error target was missed; solve: no step found
-    BAD_INPUT = 2  # bad usage or input
-    SIMULATION_FAILED = 3  # step budget exceeded, or the state became non-finite
-    INTERRUPTED = 130  # Ctrl-C (128 + SIGINT); nothing half-written is left behind
+    def __new__(cls, value: int, description: str):
+        member = int.__new__(cls, value)
+        member._value_ = value
+        member.description = description
+        return member
+
+    SUCCESS = 0, "Success (verify: the simulated error is within the target)."
+    CHECK_FAILED = (
+        1,
+        "A check failed: verify found the simulated error above the target (or the step above the stability "
+        "limit), or solve found no step that meets it.",
+    )
+    BAD_INPUT = (
+        2,
+        "Bad usage or input: one line on stderr names the command, the option (or file and line) and what is "
+        "allowed; nothing on stdout, no file written.",
+    )
+    SIMULATION_FAILED = (
+        3,
+        "The simulation could not finish: the step budget (--max-steps) would be exceeded, or the state became "
+        "non-finite (a step far above the stability limit).",
+    )
+    INTERRUPTED = 130, "Interrupted (Ctrl-C; 128 + SIGINT): files being written are removed, never left truncated."
 
 
 class DtcalcError(Exception):
-    """Base of every error dtcalc raises on purpose."""
+    """Base of every error dtcalc raises on purpose; ``exit_status`` is what the command line exits with."""
 
     exit_status = ExitStatus.BAD_INPUT
 
@@ -29,26 +49,52 @@ class DtcalcError(Exception):
 class InvalidInput(ValueError, DtcalcError):
     """An input quantity is outside its allowed range or cannot be read.
 
-    ``quantity`` names the input (a parameter or option name), ``value`` is what
-    was given, ``allowed`` says what is accepted, in words and with its unit.
+    ``quantity`` names the input (a parameter name, e.g. ``radius_b``), ``value`` is what was
+    given (the user's own text where there was one), ``allowed`` says what is accepted, with
+    its unit.
     """
-
-    exit_status = ExitStatus.BAD_INPUT
 
     def __init__(self, quantity: str, value: object, allowed: str):
         self.quantity = quantity
         self.value = value
         self.allowed = allowed
+        super().__init__(self.message())
+
+    def message(self, name: str | None = None) -> str:
+        """The message with the input called ``name`` (the CLI passes the option, e.g. ``--radius-b``)."""
+        return f"{name or self.quantity}: {self.value!s} is not allowed; {self.allowed}"
+
+    def __str__(self) -> str:
+        return self.message()
+
+
+class BadInputFile(ValueError, DtcalcError):
+    """A malformed input file (a CSV of particle classes); ``line`` counts from 1."""
+
+    def __init__(self, source: str, line: int, message: str):
+        self.source = source
+        self.line = line
+        self.message = message
         super().__init__(str(self))
 
     def __str__(self) -> str:
-        return f"{self.quantity}: {self.value!s} is not allowed; {self.allowed}"
+        return f"{self.source}:{self.line}: {self.message}"
 
 
-class OutOfNumericRange(DtcalcError):
+class FileNotWritable(OSError, DtcalcError):
+    """An output file cannot be written where it was asked for (``path``; ``reason`` in words)."""
+
+    def __init__(self, path: str, reason: str):
+        self.path = path
+        self.reason = reason
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        return f"cannot write {self.path}: {self.reason}"
+
+
+class OutOfNumericRange(ArithmeticError, DtcalcError):
     """The inputs are so extreme that a result under- or overflows double precision."""
-
-    exit_status = ExitStatus.BAD_INPUT
 
     def __init__(self, what: str = "a result"):
         self.what = what
@@ -61,7 +107,7 @@ class OutOfNumericRange(DtcalcError):
         )
 
 
-class SimulationError(DtcalcError):
+class SimulationError(RuntimeError, DtcalcError):
     """The collision simulation could not finish."""
 
     exit_status = ExitStatus.SIMULATION_FAILED
@@ -102,3 +148,16 @@ class NonFiniteState(SimulationError):
             f"the simulation became non-finite at step {self.step} with dt = {self.dt:.6g} s; "
             "the step is far above the stability limit of the contact"
         )
+
+
+__all__ = [
+    "BadInputFile",
+    "DtcalcError",
+    "ExitStatus",
+    "FileNotWritable",
+    "InvalidInput",
+    "NonFiniteState",
+    "OutOfNumericRange",
+    "SimulationError",
+    "StepBudgetExceeded",
+]

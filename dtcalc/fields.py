@@ -1,9 +1,12 @@
-"""What every output field is: its label, symbol, SI unit and the unit a table shows it in.
+"""What every output field is: its label, symbol, SI unit and the unit a table shows it in;
+and the records' fields as plain dicts (the serialisation every format starts from).
 
 One home for names and units, used by every output format.
 """
 
 from __future__ import annotations
+
+import math
 
 # key: (label, symbol, SI unit, (display unit, factor from SI) or None)
 FIELDS: dict[str, tuple[str, str, str, tuple[str, float] | None]] = {
@@ -19,7 +22,7 @@ FIELDS: dict[str, tuple[str, str, str, tuple[str, float] | None]] = {
     "poisson_b": ("Poisson's ratio of body b", "ν_b", "", None),
     "restitution": ("coefficient of restitution", "ζ", "", None),
     "velocity": ("relative impact velocity", "v", "m/s", ("m/s", 1.0)),
-    "error": ("accepted error in ζ", "α", "%", ("%", 1.0)),
+    "error": ("accepted error in ζ (the target)", "α", "%", ("%", 1.0)),
     "shear_modulus": ("shear modulus of body a", "G", "Pa", ("GPa", 1e-9)),
     "mass": ("mass of body a", "m", "kg", ("kg", 1.0)),
     "effective_mass": ("effective mass (eq 11)", "m*", "kg", ("kg", 1.0)),
@@ -43,8 +46,6 @@ FIELDS: dict[str, tuple[str, str, str, tuple[str, float] | None]] = {
     "restitution_sim": ("simulated restitution (eq 19)", "ζ_sim", "", None),
     "alpha_sim": ("simulated error (eq 20), worst phase", "α_sim", "%", ("%", 1.0)),
     "alpha_sim_mean": ("simulated error, mean over phases", "", "%", ("%", 1.0)),
-    "alpha_sim_max": ("simulated error, worst phase", "", "%", ("%", 1.0)),
-    "alpha_target": ("error target", "α", "%", ("%", 1.0)),
     "alpha_predicted": ("error the paper predicts at this step", "", "%", ("%", 1.0)),
     "steps_in_contact": ("steps in contact", "", "", None),
     "contact_duration": ("simulated contact duration", "", "s", ("µs", 1e6)),
@@ -55,7 +56,19 @@ FIELDS: dict[str, tuple[str, str, str, tuple[str, float] | None]] = {
     "dt_paper": ("the paper's step (eq 22/23)", "", "s", ("µs", 1e6)),
     "ratio_to_paper": ("Δt / paper's step", "", "", None),
     "alpha_paper_step": ("simulated error at the paper's step", "", "%", ("%", 1.0)),
+    "stability_limit": ("stability limit of the contact", "Δt_crit", "s", ("µs", 1e6)),
+    "stable": ("step below the stability limit", "", "", None),
+    "stability_fraction": ("Δt / stability limit", "", "", None),
+    "rayleigh_time": ("Rayleigh time (eq 12)", "T_R", "s", ("µs", 1e6)),
+    "rayleigh_fraction": ("Δt / Rayleigh time", "", "", None),
+    "alpha_sim_exceeds": ("simulated error there", "", "%", ("%", 1.0)),
+    "time": ("time the criterion is based on", "", "s", ("µs", 1e6)),
+    "step": ("step of the criterion", "", "s", ("µs", 1e6)),
 }
+
+
+def symbol(key: str) -> str:
+    return FIELDS.get(key, ("", "", "", None))[1]
 
 
 def label(key: str) -> str:
@@ -82,3 +95,52 @@ def display(key: str, value) -> tuple[str, str]:
         return f"{value:.6g}", unit
     unit, factor = info[3]
     return f"{value * factor:.6g}", unit
+
+
+def _finite_or_none(x):
+    return None if isinstance(x, float) and math.isinf(x) else x
+
+
+def pair_fields(pair) -> dict:
+    """The input quantities of a pair, keyed as the options are (``None`` for a rigid wall's modulus)."""
+    a, b = pair.a, pair.b
+    fields = {"radius": a.radius, "density": a.density, "youngs": a.youngs, "poisson": a.poisson}
+    if pair.is_wall:
+        fields.update(wall=True, youngs_b=_finite_or_none(b.youngs), poisson_b=b.poisson)
+    else:
+        fields.update(wall=False, radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson)
+    return fields
+
+
+def step_fields(result) -> dict:
+    """Every field of a :class:`~dtcalc.relations.StepResult`, SI units."""
+    pair = result.pair
+    fields = {
+        "model": result.model,
+        **pair_fields(pair),
+        "restitution": result.restitution,
+        "velocity": result.velocity,
+        "error": result.error,
+        "shear_modulus": pair.a.shear_modulus,
+        "mass": pair.a.mass,
+        "effective_mass": pair.effective_mass,
+        "effective_radius": pair.effective_radius,
+        "effective_modulus": pair.effective_modulus,
+        "damping_ratio": result.damping_ratio,
+    }
+    if result.stiffness is not None:
+        fields["stiffness"] = result.stiffness
+    fields.update(
+        contact_time=result.contact_time,
+        contact_time_equation=result.contact_time_equation,
+        c_dt=result.c_dt,
+        steps_per_contact=result.steps_per_contact,
+        dt=result.dt,
+        equation=result.equation,
+    )
+    return fields
+
+
+def quantities(data: dict) -> list[tuple[str, str, object, str]]:
+    """Every field of ``data`` as (key, what it is, value, SI unit), e.g. ("dt", "time step", 2.34e-06, "s")."""
+    return [(key, label(key), value, si_unit(key)) for key, value in data.items()]

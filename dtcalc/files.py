@@ -6,16 +6,22 @@ import os
 import tempfile
 from pathlib import Path
 
+from .errors import FileNotWritable
+
 
 def write_atomically(
     path: str | os.PathLike, data: str | bytes | None = None, *, writer=None, binary: bool = False
 ) -> None:
     """Write ``data`` (or call ``writer(file)``; a binary file if ``binary``) to a temporary file
     beside ``path``, then rename it over ``path``. On any error or interruption the temporary file
-    is removed and ``path`` is untouched, so no run leaves a truncated file."""
+    is removed and ``path`` is untouched, so no run leaves a truncated file. An error of the file
+    system is raised as :class:`~dtcalc.errors.FileNotWritable`."""
     path = Path(path)
     binary = binary or isinstance(data, bytes)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    except OSError as exc:
+        raise FileNotWritable(str(path), exc.strerror or str(exc)) from None
     try:
         with os.fdopen(
             fd, "wb" if binary else "w", encoding=None if binary else "utf-8", newline=None if binary else ""
@@ -33,9 +39,11 @@ def write_atomically(
             mode = 0o666 & ~umask
         os.chmod(tmp, mode)
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as exc:
         try:
             os.unlink(tmp)
         except FileNotFoundError:
             pass
+        if isinstance(exc, OSError) and not isinstance(exc, (BrokenPipeError, FileNotWritable)):
+            raise FileNotWritable(str(path), exc.strerror or str(exc)) from None
         raise

@@ -1,6 +1,8 @@
-"""Contact times and error-targeted time steps of the paper (eqs 12, 17–23).
+"""The paper: contact times and error-targeted time steps (eqs 12, 17–23).
 
-All times are in seconds; ``error`` is α in percent (5 means 5 %).
+All times are in seconds; ``error`` is α in percent (5 means 5 %). Where dtcalc reads
+the paper in a way the printed text does not spell out, a comment says so; the reasons
+are in the project's reading notes (docs/reading-notes.md).
 
 >>> from dtcalc.bodies import Body, Pair
 >>> pair = Pair(Body(radius=0.03))
@@ -16,18 +18,23 @@ import math
 
 from ._record import Record
 from .bodies import DEFAULT_RESTITUTION, Body, Pair, shear_modulus
-from .contact import damping_ratio
+from .contact import damping_ratio, linear_contact_duration
 from .errors import InvalidInput, OutOfNumericRange
-from .units import check_range
+from .limits import check
+
+MODELS = ("linear", "hertz")
+DEFAULT_ERROR = 5.0  # %, the error α when none is given
+LINEAR_DEFAULT_VELOCITY = 1.0  # m/s: the linear step does not depend on it; it sets the simulated impact only
 
 # Fitted constants of eqs 22 and 23: α = slope·C_ΔT − offset, read off eqs 22/23.
 LINEAR_FIT = (841.25, 0.3776)  # eq 22: C_ΔT = (0.3776 + α)/841.25
 HERTZ_FIT = (142.049, 0.3854)  # eq 23: Δt = B·(0.3854 + α)/142.049
 HERTZ_TIME_FACTOR = 2.9432  # eq 17: ΔT = 2.9432·B
-# The ranges the paper studied (SPEC §4): warn outside them.
+# The ranges the paper studied: inputs outside them are warned about.
 STUDIED_RADIUS = (0.03, 1.0)  # m
 STUDIED_VELOCITY = (0.5, 10.0)  # m/s
-FITTED_C_DT = (0.001, 0.05)  # the C_ΔT sweep of the fit (`fit` defaults)
+FITTED_C_DT = (0.001, 0.05)  # the C_ΔT sweep of the paper's fit (and of `fit`'s defaults)
+FEW_STEPS_C_DT = 0.2  # C_ΔT at and above which a contact has fewer than 5 steps: warned about
 
 
 def rayleigh_time(radius, density, youngs, poisson):
@@ -42,17 +49,28 @@ def body_rayleigh_time(body: Body):
 
 
 def pair_rayleigh_time(pair: Pair):
-    """Eq 12 for a pair: the smaller of the two particles' values (a wall: body a only)."""
+    """Eq 12 for a pair: the smaller of the two particles' values (a wall: body a only).
+
+    Eq 12 depends on one particle; for an unequal pair the smaller value governs, as
+    EDEM and LIGGGHTS take it (reading notes).
+    """
     t_a = body_rayleigh_time(pair.a)
-    if pair.is_wall or pair.b is pair.a:
+    if pair.is_wall or pair.is_equal:
         return t_a
-    return min(t_a, body_rayleigh_time(pair.b))
+    t_b = body_rayleigh_time(pair.b)
+    try:
+        return min(t_a, t_b)
+    except ValueError:  # arrays (batch): elementwise
+        import numpy
+
+        return numpy.minimum(t_a, t_b)
 
 
 def hertz_base(effective_mass, effective_radius, effective_modulus, velocity):
-    """B = ((225/512)·m*²/(R*·E*²·v))^{1/5}, s (SPEC §1 reading notes).
+    """B = ((225/512)·m*²/(R*·E*²·v))^{1/5}, s.
 
-    For two equal spheres B equals the paper's (25γm²/(64·V_rel))^{1/5} (eqs 17, 18).
+    For two equal spheres B equals the paper's (25γm²/(64·V_rel))^{1/5} (eqs 17, 18);
+    written with effective quantities it serves unequal pairs and walls (reading notes).
     """
     return (225.0 / 512.0 * effective_mass**2 / (effective_radius * effective_modulus**2 * velocity)) ** 0.2
 
@@ -60,7 +78,7 @@ def hertz_base(effective_mass, effective_radius, effective_modulus, velocity):
 def paper_hertz_base(radius, density, youngs, poisson, velocity):
     """(25γm²/(64·V_rel))^{1/5} as printed (eqs 17, 18), two equal spheres, s.
 
-    γ = 9/(16R)·((1 − ν)/G)² (eq 18); the fifth root, not the printed √ (SPEC §1).
+    γ = 9/(16R)·((1 − ν)/G)² (eq 18); the fifth root, where the text prints √ (reading notes).
     """
     g = shear_modulus(youngs, poisson)
     gamma = 9.0 / (16.0 * radius) * ((1.0 - poisson) / g) ** 2  # eq 18
@@ -69,6 +87,7 @@ def paper_hertz_base(radius, density, youngs, poisson, velocity):
 
 
 def pair_hertz_base(pair: Pair, velocity):
+    """B of :func:`hertz_base` for ``pair`` at the impact speed ``velocity`` (m/s), s."""
     return hertz_base(pair.effective_mass, pair.effective_radius, pair.effective_modulus, velocity)
 
 
@@ -100,6 +119,11 @@ def hertz_c_dt(error):
     return (offset + error) / (slope * HERTZ_TIME_FACTOR)  # eq 23 / eq 21
 
 
+def c_dt_for(model: str, error):
+    """C_ΔT of eq 22 (linear) or eq 23 (hertz) for the error α (%)."""
+    return linear_c_dt(error) if model == "linear" else hertz_c_dt(error)
+
+
 def hertz_dt(base, error):
     """Δt = B·(0.3854 + α)/142.049, s (eq 23), from the base B (s) of :func:`hertz_base`."""
     slope, offset = HERTZ_FIT
@@ -123,12 +147,18 @@ def hertz_error(c_dt):
     return slope * HERTZ_TIME_FACTOR * c_dt - offset
 
 
+def paper_error(model: str, c_dt):
+    """The α (%) eq 22 (linear) or eq 23 (hertz) predicts at the fraction C_ΔT."""
+    return linear_error(c_dt) if model == "linear" else hertz_error(c_dt)
+
+
 class StepResult(Record):
     """The step the paper gives for a pair, a model and an accepted error.
 
     ``model`` "linear" or "hertz"; ``dt`` and ``contact_time`` in s; ``error`` α in %;
-    ``velocity`` m/s (None for linear); ``c_dt`` = Δt/ΔT (eq 21); ``equation`` and
-    ``contact_time_equation`` name the paper's equations used.
+    ``velocity`` m/s (None for linear); ``stiffness`` the linear Kⁿ (N/m) the contact time
+    was taken from, or None (eq 12); ``equation`` and ``contact_time_equation`` name the
+    relations used.
     """
 
     _fields = (
@@ -141,13 +171,15 @@ class StepResult(Record):
         "velocity",
         "equation",
         "contact_time_equation",
+        "stiffness",
     )
     __slots__ = _fields
+    _defaults = {"stiffness": None}  # noqa: RUF012
 
     @property
     def c_dt(self) -> float:
         """C_ΔT = Δt/ΔT (eq 21): the constant of eq 22 or 23 for the error, exactly."""
-        return linear_c_dt(self.error) if self.model == "linear" else hertz_c_dt(self.error)
+        return c_dt_for(self.model, self.error)
 
     @property
     def steps_per_contact(self) -> float:
@@ -157,48 +189,11 @@ class StepResult(Record):
     def damping_ratio(self) -> float:
         return damping_ratio(self.restitution)
 
-    def quantities(self) -> list[tuple[str, str, object, str]]:
-        """Every field as (key, what it is, value, SI unit), e.g. ("dt", "time step", 2.34e-06, "s")."""
-        from .fields import label, si_unit
-
-        return [(key, label(key), value, si_unit(key)) for key, value in self.as_dict().items()]
-
     def as_dict(self) -> dict:
         """Every field, SI units, snake_case keys (``None`` for an infinite wall quantity)."""
-        return {
-            "model": self.model,
-            **pair_fields(self.pair),
-            "restitution": self.restitution,
-            "velocity": self.velocity,
-            "error": self.error,
-            "shear_modulus": self.pair.a.shear_modulus,
-            "mass": self.pair.a.mass,
-            "effective_mass": self.pair.effective_mass,
-            "effective_radius": self.pair.effective_radius,
-            "effective_modulus": self.pair.effective_modulus,
-            "damping_ratio": self.damping_ratio,
-            "contact_time": self.contact_time,
-            "contact_time_equation": self.contact_time_equation,
-            "c_dt": self.c_dt,
-            "steps_per_contact": self.steps_per_contact,
-            "dt": self.dt,
-            "equation": self.equation,
-        }
+        from .fields import step_fields
 
-
-def _finite_or_none(x):
-    return None if isinstance(x, float) and math.isinf(x) else x
-
-
-def pair_fields(pair: Pair) -> dict:
-    """The input quantities of a pair, keyed as the CLI options are."""
-    a, b = pair.a, pair.b
-    fields = {"radius": a.radius, "density": a.density, "youngs": a.youngs, "poisson": a.poisson}
-    if pair.is_wall:
-        fields.update(wall=True, youngs_b=_finite_or_none(b.youngs), poisson_b=b.poisson)
-    else:
-        fields.update(wall=False, radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson)
-    return fields
+        return step_fields(self)
 
 
 def _checked(result: StepResult) -> StepResult:
@@ -225,32 +220,87 @@ def _checked(result: StepResult) -> StepResult:
     return result
 
 
-def _check_common(error, restitution):
-    check_range("error", error, above=0, unit="%")
-    check_range("restitution", restitution, above=0, at_most=1)
+def linear_step(
+    pair: Pair,
+    error: float = DEFAULT_ERROR,
+    restitution: float = DEFAULT_RESTITUTION,
+    *,
+    stiffness: float | None = None,
+) -> StepResult:
+    """The linear spring–dashpot step for an accepted error (eq 22).
 
+    Δt = C_ΔT·ΔT with C_ΔT = (0.3776 + α)/841.25.
 
-def linear_step(pair: Pair, error: float = 5.0, restitution: float = DEFAULT_RESTITUTION) -> StepResult:
-    """Δt = πR√(ρ/G)·(0.3776 + α)/((0.1631ν + 0.8766)·841.25) (eq 22), for ``pair``.
+    Parameters
+    ----------
+    pair : Pair
+        The colliding bodies (:func:`dtcalc.bodies.make_pair`).
+    error : float
+        The accepted error α in the coefficient of restitution, % (5 means 5 %).
+    restitution : float
+        The coefficient of restitution ζ, in (0, 1].
+    stiffness : float, optional
+        Your effective normal stiffness Kⁿ, N/m (eq 8; LAMMPS ``hooke`` users have their
+        own kn). The contact time is then that spring's damped half period
+        π/√(Kⁿ/m* − (Cⁿ/2m*)²) instead of eq 12's Rayleigh time.
 
-    The contact time is eq 12 (the smaller particle's for an unequal pair).
+    Returns
+    -------
+    StepResult
+        ``dt`` and ``contact_time`` in s, ``c_dt``, ``steps_per_contact``.
+
+    References
+    ----------
+    Ghasemi, Mousavi and Banisi, eqs 12, 21, 22 (see :mod:`dtcalc.paper`).
     """
-    _check_common(error, restitution)
+    check("error", error)
+    check("restitution", restitution)
     try:
-        contact_time = pair_rayleigh_time(pair)
-        dt = linear_dt(contact_time, error)  # eq 22
+        if stiffness is None:
+            contact_time, source = pair_rayleigh_time(pair), "eq 12"
+        else:
+            check("stiffness", stiffness)
+            contact_time, source = linear_contact_duration(stiffness, pair.effective_mass, restitution), "t_c of Kⁿ"
+        dt = contact_time * linear_c_dt(error)  # eq 21, 22
     except ArithmeticError:
         raise OutOfNumericRange("the contact time") from None
-    return _checked(StepResult("linear", pair, error, contact_time, dt, restitution, None, "eq 22", "eq 12"))
+    return _checked(
+        StepResult("linear", pair, error, contact_time, dt, restitution, None, "eq 22", source, stiffness=stiffness)
+    )
 
 
-def hertz_step(pair: Pair, velocity: float, error: float = 5.0, restitution: float = DEFAULT_RESTITUTION) -> StepResult:
-    """Δt = B·(0.3854 + α)/142.049 (eq 23), B = (25γm²/(64·V_rel))^{1/5}, for ``pair``.
+def hertz_step(
+    pair: Pair, velocity: float, error: float = DEFAULT_ERROR, restitution: float = DEFAULT_RESTITUTION
+) -> StepResult:
+    """The Hertz–Mindlin step for an accepted error (eq 23).
 
-    The contact time is eq 17, ΔT = 2.9432·B.
+    Δt = B·(0.3854 + α)/142.049 with B = (25γm²/(64·V_rel))^{1/5}; the contact time is
+    eq 17, ΔT = 2.9432·B.
+
+    Parameters
+    ----------
+    pair : Pair
+        The colliding bodies.
+    velocity : float
+        The relative impact velocity V_rel, m/s.
+    error : float
+        The accepted error α in the coefficient of restitution, %.
+    restitution : float
+        The coefficient of restitution ζ, in (0, 1].
+
+    Returns
+    -------
+    StepResult
+        ``dt`` and ``contact_time`` in s, ``c_dt``, ``steps_per_contact``.
+
+    References
+    ----------
+    Ghasemi, Mousavi and Banisi, eqs 17, 18, 21, 23 (see :mod:`dtcalc.paper`); B for
+    unequal pairs and walls: the reading notes (docs/reading-notes.md).
     """
-    _check_common(error, restitution)
-    check_range("velocity", velocity, above=0, unit="m/s")
+    check("error", error)
+    check("restitution", restitution)
+    check("velocity", velocity)
     try:
         base = pair_hertz_base(pair, velocity)
         dt = hertz_dt(base, error)  # eq 23
@@ -260,20 +310,42 @@ def hertz_step(pair: Pair, velocity: float, error: float = 5.0, restitution: flo
     return _checked(StepResult("hertz", pair, error, contact_time, dt, restitution, velocity, "eq 23", "eq 17"))
 
 
-def step(model: str, pair: Pair, *, error=5.0, velocity=None, restitution=DEFAULT_RESTITUTION) -> StepResult:
-    """The paper's step for ``model`` ("linear" or "hertz")."""
+def check_model(model: str) -> str:
+    if model not in MODELS:
+        raise InvalidInput("model", model, "it must be 'linear' or 'hertz'")
+    return model
+
+
+def step(
+    model: str,
+    pair: Pair,
+    *,
+    error=DEFAULT_ERROR,
+    velocity=None,
+    restitution=DEFAULT_RESTITUTION,
+    stiffness=None,
+) -> StepResult:
+    """The paper's step for ``model`` ("linear" or "hertz"); ``stiffness`` is the linear model's only."""
+    check_model(model)
     if model == "linear":
-        return linear_step(pair, error, restitution)
-    if model == "hertz":
-        if velocity is None:
-            raise InvalidInput("velocity", "missing", "the Hertz–Mindlin step needs the impact velocity (> 0 m/s)")
-        return hertz_step(pair, velocity, error, restitution)
-    raise InvalidInput("model", model, "it must be 'linear' or 'hertz'")
+        return linear_step(pair, error, restitution, stiffness=stiffness)
+    if stiffness is not None:
+        raise InvalidInput("stiffness", stiffness, "it applies to the linear model only")
+    if velocity is None:
+        raise InvalidInput("velocity", "missing", "the Hertz–Mindlin step needs the impact velocity (> 0 m/s)")
+    return hertz_step(pair, velocity, error, restitution)
+
+
+def few_steps_warning(c_dt: float) -> str | None:
+    """The warning for a step of C_ΔT ≥ 0.2 (fewer than 5 steps per contact), else None."""
+    if c_dt >= FEW_STEPS_C_DT:
+        return f"C_dt = {c_dt:.3g} >= {FEW_STEPS_C_DT:g}: fewer than {1 / FEW_STEPS_C_DT:g} steps per contact"
+    return None
 
 
 def out_of_study_warnings(result: StepResult, *, step_checks: bool = True) -> list[str]:
-    """Warnings for inputs outside what the paper studied (SPEC §4); ``step_checks`` adds those
-    about the error (C_ΔT outside the fitted range, C_ΔT ≥ 0.2)."""
+    """Warnings for inputs outside what the paper studied; ``step_checks`` adds those about the
+    error (C_ΔT outside the fitted range, C_ΔT ≥ 0.2)."""
     warnings = []
     r = result.pair.a.radius
     lo, hi = STUDIED_RADIUS
@@ -292,161 +364,7 @@ def out_of_study_warnings(result: StepResult, *, step_checks: bool = True) -> li
             f"error {result.error:g} % gives C_dt = {c:.4g}, outside the fitted range "
             f"C_dt {lo:g}–{hi:g}; the {result.equation} line is extrapolated"
         )
-    if c >= 0.2:
-        warnings.append(f"C_dt = {c:.3g} >= 0.2: fewer than 5 steps per contact")
+    few = few_steps_warning(c)
+    if few:
+        warnings.append(few)
     return warnings
-
-
-# ---------------------------------------------------------------- the peers' criteria (SPEC §5)
-
-
-class Criterion(Record):
-    """One time-step criterion: ``time`` (s) is what it is based on, ``fraction`` the share of it
-    users apply (None where the criterion is a time, not a step), ``step`` = fraction·time (s)."""
-
-    _fields = ("criterion", "formula", "time", "fraction", "step", "source", "stiffness")
-    __slots__ = _fields
-
-    def __init__(self, criterion, formula, time, fraction, source, stiffness=None):
-        step = None if fraction is None else fraction * time
-        self._init(
-            criterion=criterion,
-            formula=formula,
-            time=time,
-            fraction=fraction,
-            step=step,
-            source=source,
-            stiffness=stiffness,
-        )
-
-    def as_dict(self) -> dict:
-        """The fields; ``stiffness`` (N/m) only on the rows that derive one."""
-        return {name: getattr(self, name) for name in self._fields if name != "stiffness" or self.stiffness}
-
-
-def p_wave_time(radius, density, youngs):
-    """Yade's PWaveTimeStep for one sphere: R/√(E/ρ), s."""
-    return radius / math.sqrt(youngs / density)
-
-
-def liggghts_hertz_time(pair: Pair, velocity):
-    """LIGGGHTS fix check/timestep/gran's Hertz time as coded: 2.87·(m_eff²/(r_eff·Y_eff²·v))^{0.2} with
-    m_eff the FULL particle mass and v = 2·v_max (v_max = v/2 for a head-on pair at relative speed v)."""
-    m_full = pair.a.mass
-    return 2.87 * (m_full**2 / (pair.effective_radius * pair.effective_modulus**2 * velocity)) ** 0.2
-
-
-def edem_linear_stiffness(pair: Pair, velocity):
-    """EDEM's equivalent linear spring: k = (16/15)·√R*·E*·(15m*V²/(16√R*·E*))^{1/5}, N/m."""
-    m, r, e = pair.effective_mass, pair.effective_radius, pair.effective_modulus
-    return 16.0 / 15.0 * math.sqrt(r) * e * (15.0 * m * velocity**2 / (16.0 * math.sqrt(r) * e)) ** 0.2
-
-
-def damped_spring_critical_step(stiffness, effective_mass, restitution):
-    """Stability limit of central differences / velocity Verlet for a damped linear spring, s:
-    Δt_crit = (2/ω₀)(√(1 + ξ²) − ξ), ω₀ = √(Kⁿ/m*)."""
-    xi = damping_ratio(restitution)
-    omega = math.sqrt(stiffness / effective_mass)
-    return 2.0 / omega * (math.sqrt(1.0 + xi * xi) - xi)
-
-
-def criteria(pair: Pair, velocity, error=5.0, restitution=DEFAULT_RESTITUTION, stiffness=None) -> list[Criterion]:
-    """Every criterion of SPEC §5 for the same particles, in one list.
-
-    ``stiffness`` is the linear Kⁿ (N/m); default: the one whose damped contact lasts the eq 12 time.
-    """
-    from .contact import linear_contact_duration, linear_stiffness_for_contact_time
-
-    lin = linear_step(pair, error, restitution)
-    hz = hertz_step(pair, velocity, error, restitution)
-    t_r = lin.contact_time
-    t_textbook = textbook_hertz_contact_time(pair, velocity)
-    m, r, e = pair.effective_mass, pair.effective_radius, pair.effective_modulus
-    k = linear_stiffness_for_contact_time(m, t_r, restitution) if stiffness is None else stiffness
-    t_c = linear_contact_duration(k, m, restitution)
-    k_h = 4.0 / 3.0 * e * math.sqrt(r)
-    t_mfix_hertz = 3.21 * (m / k_h) ** 0.4 * velocity**-0.2
-    bodies = [pair.a] if pair.is_wall or pair.b is pair.a else [pair.a, pair.b]
-    t_p = min(p_wave_time(b.radius, b.density, b.youngs) for b in bodies)
-    m_particle = min(b.mass for b in bodies)
-    edem_hertz = 2.87 * (m**2 / (r * e**2 * velocity)) ** 0.2
-    k_edem = edem_linear_stiffness(pair, velocity)
-    return [
-        Criterion("paper, linear (eq 22)", "T_R·(0.3776 + α)/841.25", t_r, lin.c_dt, "Ghasemi et al., eq 22"),
-        Criterion(
-            "paper, Hertz–Mindlin (eq 23)",
-            "B·(0.3854 + α)/142.049; ΔT = 2.9432·B",
-            hz.contact_time,
-            hz.c_dt,
-            "Ghasemi et al., eq 23",
-        ),
-        Criterion(
-            "Rayleigh time (eq 12)",
-            "πR√(ρ/G)/(0.1631ν + 0.8766), min over particles",
-            t_r,
-            None,
-            "Ghasemi et al., eq 12",
-        ),
-        Criterion("EDEM, 20 % Rayleigh (auto; coordination ≥ 4)", "0.2·T_R", t_r, 0.2, "EDEM manual"),
-        Criterion("EDEM, 40 % Rayleigh (coordination < 4)", "0.4·T_R", t_r, 0.4, "EDEM manual"),
-        Criterion("EDEM, 10 % Rayleigh (cautious end)", "0.1·T_R", t_r, 0.1, "EDEM manual"),
-        Criterion("EDEM Hertz time", "2.87·(m*²/(R*E*²v))^{1/5}", edem_hertz, None, "EDEM manual"),
-        Criterion(
-            "EDEM linear spring, its collision time",
-            "t_c with k = (16/15)√R*·E*·(15m*V²/(16√R*E*))^{1/5}",
-            linear_contact_duration(k_edem, m, restitution),
-            None,
-            "EDEM manual",
-            stiffness=k_edem,
-        ),
-        Criterion(
-            "textbook Hertz contact time",
-            "2.9432·δ_max/v = 2.8683·(m*²/(R*E*²v))^{1/5}",
-            t_textbook,
-            None,
-            "Hertz theory (the paper's eq 17 is 2^{-1/5} of it)",
-        ),
-        Criterion(
-            "LIGGGHTS check/timestep/gran, Rayleigh",
-            "0.1·T_R per particle",
-            t_r,
-            0.1,
-            "LIGGGHTS fix_check_timestep_gran.cpp",
-        ),
-        Criterion(
-            "LIGGGHTS check/timestep/gran, Hertz (as coded)",
-            "0.1·2.87(m²/(R*E*²·2v_max))^{0.2}, m the full mass: 4^{0.2} × textbook",
-            liggghts_hertz_time(pair, velocity),
-            0.1,
-            "LIGGGHTS fix_check_timestep_gran.cpp",
-        ),
-        Criterion("Lethe", "0.15·T_R, min over particle types", t_r, 0.15, "Lethe DEM docs"),
-        Criterion("MUSEN", "0.1·T_R", t_r, 0.1, "MUSEN docs"),
-        Criterion("COMSOL granular", "0.2·T_R", t_r, 0.2, "COMSOL Particle Tracing docs"),
-        Criterion("Yade PWaveTimeStep", "min R/√(E/ρ); examples 0.5×", t_p, 0.5, "Yade utils.PWaveTimeStep"),
-        Criterion(
-            "Yade GlobalStiffnessTimeStepper",
-            "0.8·1.41044·√(m/Kⁿ)",
-            1.41044 * math.sqrt(m_particle / k),
-            0.8,
-            "Yade GlobalStiffnessTimeStepper",
-        ),
-        Criterion("MercuryDPM", "t_c/50, t_c = π/√(k/m* − (γ/2m*)²)", t_c, 1 / 50, "MercuryDPM helpers"),
-        Criterion("MFiX-DEM, linear", "t_c/50 (refuses > t_c/10)", t_c, 1 / 50, "MFiX-DEM docs"),
-        Criterion("MFiX-DEM, Hertz", "3.21(m*/k_H)^{0.4}v^{-0.2}/50", t_mfix_hertz, 1 / 50, "MFiX-DEM docs"),
-        Criterion("Kratos DEM", "0.03·π/√(k/m)", math.pi / math.sqrt(k / m_particle), 0.03, "Kratos DEMApplication"),
-        Criterion(
-            "PyGran",
-            "0.25·√(m*(π² + ln²e)/kₙ)",
-            math.sqrt(m * (math.pi**2 + math.log(restitution) ** 2) / k),
-            0.25,
-            "PyGran",
-        ),
-        Criterion(
-            "stability of the damped linear spring",
-            "(2/ω₀)(√(1+ξ²) − ξ), ω₀ = √(Kⁿ/m*); must not be exceeded",
-            damped_spring_critical_step(k, m, restitution),
-            1.0,
-            "central difference / Verlet stability",
-        ),
-    ]

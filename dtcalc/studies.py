@@ -1,7 +1,7 @@
-"""Studies built on the relations and the engine: verify, solve, fit, scale, figures.
+"""Studies built on the relations and the engine: verify, solve, fit, compare, scale, figures.
 
-Each takes plain numbers (SI; α in %) and returns a small result object with an
-``as_dict()`` of SI values under snake_case keys.
+Each takes plain numbers (SI; ``error`` is α in %) and returns a small result record
+with an ``as_dict()`` of SI values under snake_case keys; none prints or reads options.
 """
 
 from __future__ import annotations
@@ -15,45 +15,57 @@ from . import engine
 from ._record import Record
 from .bodies import DEFAULT_RESTITUTION, Body, Pair
 from .errors import InvalidInput
+from .limits import check, check_count
 from .relations import (
+    DEFAULT_ERROR,
+    FITTED_C_DT,
     HERTZ_FIT,
     HERTZ_TIME_FACTOR,
+    LINEAR_DEFAULT_VELOCITY,
     LINEAR_FIT,
-    hertz_error,
-    linear_error,
-    pair_fields,
+    check_model,
+    pair_rayleigh_time,
+    paper_error,
     step,
 )
-from .units import check_range
 
 DEFAULT_TOLERANCE = 0.5  # percentage points, verify's |α_sim − predicted|
+VERIFY_INTEGRATOR = "euler"  # verify checks the paper, whose scheme this is
+SOLVE_INTEGRATOR = "verlet"  # solve finds the step for the codes people run
 SOLVE_PHASES = 64
 SOLVE_GRID_RATIO = 1.01  # geometric grid: 1 % apart
 SOLVE_BISECT_TO = 1e-3  # relative width of the final bracket in Δt (0.1 %)
 SOLVE_C_MIN = 1e-3
 SOLVE_C_MAX = 0.5
+FIT_C_MIN, FIT_C_MAX = FITTED_C_DT
+FIT_POINTS = 25
+FIT_R2_WARNING = 0.95
 
 
-def paper_error(model: str, c_dt):
-    """The α (%) eq 22 (linear) or eq 23 (hertz) predicts at the fraction C_ΔT."""
-    return linear_error(c_dt) if model == "linear" else hertz_error(c_dt)
-
-
-def onset_phases(count: int) -> np.ndarray:
-    """φ = k/N, k = 0 … N−1 (SPEC §2)."""
-    if not (isinstance(count, int) and count >= 1):
-        raise InvalidInput("onset-phases", count, "it must be a whole number >= 1")
+def onset_phase_values(count: int) -> np.ndarray:
+    """φ = k/N, k = 0 … N−1: contacts that begin at N evenly spaced instants within a step."""
+    check_count("onset_phases", count)
     return np.arange(count) / count
 
 
-def _phases(onset_phase: float | None, phase_count: int | None) -> np.ndarray:
-    if onset_phase is not None and phase_count is not None:
-        raise InvalidInput("onset-phase", onset_phase, "give either --onset-phase or --onset-phases, not both")
-    if phase_count is not None:
-        return onset_phases(phase_count)
+def _phases(onset_phase: float | None, count: int | None) -> np.ndarray:
+    if onset_phase is not None and count is not None:
+        raise InvalidInput("onset_phase", onset_phase, "give either one onset phase or a number of them, not both")
+    if count is not None:
+        return onset_phase_values(count)
     phase = 0.0 if onset_phase is None else onset_phase
-    check_range("onset-phase", phase, at_least=0, below=1)
+    check("onset_phase", phase)
     return np.array([phase])
+
+
+def impact_velocity(model: str, velocity: float | None) -> float:
+    """The impact speed of the simulation: required for Hertz–Mindlin; for the linear model,
+    whose error does not depend on it, 1 m/s unless given."""
+    if velocity is None:
+        if model == "hertz":
+            raise InvalidInput("velocity", "missing", "the Hertz–Mindlin model needs the impact velocity (> 0 m/s)")
+        return LINEAR_DEFAULT_VELOCITY
+    return check("velocity", velocity)
 
 
 def _law_fields(law: engine.ContactLaw) -> dict:
@@ -62,8 +74,38 @@ def _law_fields(law: engine.ContactLaw) -> dict:
     return {"hertz_stiffness": float(law.stiffness), "damping": float(law.damping)}
 
 
+def _setup(model, pair, restitution, velocity, stiffness, error):
+    """The contact law, the impact speed and the paper's step: the common start of every study.
+
+    With a linear ``stiffness`` the contact time is that spring's damped half period, for
+    the step, C_ΔT, the steps per contact and solve's scan alike."""
+    check_model(model)
+    velocity = impact_velocity(model, velocity)
+    law = engine.contact_law(model, pair, restitution, stiffness=stiffness)
+    paper = step(model, pair, error=error, velocity=velocity, restitution=restitution, stiffness=stiffness)
+    return law, velocity, paper
+
+
+def _pair_and_law(paper, law, velocity) -> dict:
+    from .fields import pair_fields
+
+    return {
+        "model": paper.model,
+        **pair_fields(paper.pair),
+        "restitution": paper.restitution,
+        "velocity": velocity,
+        **_law_fields(law),
+    }
+
+
 class Verification(Record):
-    """A simulated check of a step: ``alpha_sim`` is the worst over the onset phases (%)."""
+    """A simulated check of a step: ``alpha_sim`` is the worst over the onset phases (%).
+
+    ``stability_limit`` (s) is the largest stable step of the contact
+    (:func:`dtcalc.engine.stability_limit`); above it the simulated collision is numerical
+    noise and is reported as unstable, not as a restitution. ``alpha_predicted`` is None
+    where the paper's line gives no error (a negative α below its fitted range).
+    """
 
     _fields = (
         "paper",
@@ -73,57 +115,68 @@ class Verification(Record):
         "contact_end",
         "phases",
         "collisions",
-        "alpha_target",
+        "error",
         "alpha_predicted",
         "tolerance",
         "alpha_by_integrator",
         "law",
         "velocity",
+        "stability_limit",
     )
     __slots__ = _fields
+
+    @property
+    def stable(self) -> bool:
+        return self.dt <= self.stability_limit
+
+    @property
+    def c_dt(self) -> float:
+        return self.dt / self.paper.contact_time
 
     @property
     def worst(self) -> int:
         return int(np.argmax(self.collisions.alpha))
 
     @property
-    def alpha_sim(self) -> float:
-        return float(self.collisions.alpha[self.worst])
+    def alpha_sim(self) -> float | None:
+        return float(self.collisions.alpha[self.worst]) if self.stable else None
 
     @property
-    def alpha_sim_mean(self) -> float:
-        return float(np.mean(self.collisions.alpha))
+    def alpha_sim_mean(self) -> float | None:
+        return float(np.mean(self.collisions.alpha)) if self.stable else None
 
     @property
     def passed(self) -> bool:
-        return self.alpha_sim <= self.alpha_target
+        return self.stable and self.alpha_sim <= self.error
 
     @property
-    def confirmed(self) -> bool:
+    def confirmed(self) -> bool | None:
+        if self.alpha_predicted is None or not self.stable:
+            return None
         return abs(self.alpha_sim - self.alpha_predicted) <= self.tolerance
 
     def as_dict(self) -> dict:
         c = self.collisions
         w = self.worst
-        d = {
-            "model": self.paper.model,
-            **pair_fields(self.paper.pair),
-            "restitution": self.paper.restitution,
-            "velocity": self.velocity,
-            **_law_fields(self.law),
+        stable = self.stable
+        return {
+            **_pair_and_law(self.paper, self.law, self.velocity),
             "contact_time": self.paper.contact_time,
+            "contact_time_equation": self.paper.contact_time_equation,
             "dt": self.dt,
             "dt_paper": self.paper.dt,
-            "c_dt": self.dt / self.paper.contact_time,
+            "c_dt": self.c_dt,
+            "steps_per_contact": 1 / self.c_dt,
+            "stability_limit": self.stability_limit,
+            "stable": stable,
             "integrator": self.integrator,
             "contact_end": self.contact_end,
             "onset_phases": int(self.phases.size),
             "onset_phase": float(self.phases[w]),
-            "restitution_sim": float(c.restitution_sim[w]),
+            "restitution_sim": float(c.restitution_sim[w]) if stable else None,
             "alpha_sim": self.alpha_sim,
             "alpha_sim_mean": self.alpha_sim_mean,
-            "alpha_sim_max": self.alpha_sim,
-            "alpha_target": self.alpha_target,
+            "error": self.error,
             "alpha_predicted": self.alpha_predicted,
             "tolerance": self.tolerance,
             "steps_in_contact": int(c.steps_in_contact[w]),
@@ -132,56 +185,76 @@ class Verification(Record):
             "confirmed": self.confirmed,
             **{f"alpha_{name.replace('-', '_')}": a for name, a in self.alpha_by_integrator.items()},
         }
-        return d
-
-
-def _setup(model, pair, restitution, velocity, stiffness):
-    if model not in engine.MODELS:
-        raise InvalidInput("model", model, "it must be 'linear' or 'hertz'")
-    if velocity is None:
-        if model == "hertz":
-            raise InvalidInput("velocity", "missing", "the Hertz–Mindlin model needs the impact velocity (> 0 m/s)")
-        velocity = 1.0
-    check_range("velocity", velocity, above=0, unit="m/s")
-    law = engine.contact_law(model, pair, restitution, stiffness=stiffness)
-    return law, velocity
 
 
 def verify(
     model: str,
     pair: Pair,
     *,
-    error: float = 5.0,
+    error: float = DEFAULT_ERROR,
     dt: float | None = None,
     velocity: float | None = None,
     restitution: float = DEFAULT_RESTITUTION,
-    integrator: str = "euler",
+    integrator: str = VERIFY_INTEGRATOR,
     contact_end: str = "overlap",
     onset_phase: float | None = None,
-    phase_count: int | None = None,
+    onset_phases: int | None = None,
     stiffness: float | None = None,
     tolerance: float = DEFAULT_TOLERANCE,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
 ) -> Verification:
-    """Simulate the collision at ``dt`` (default: the eq 22/23 step for ``error``) and
-    compare the simulated error with the target ``error`` and with the paper's prediction.
+    """Simulate the collision at a step and compare its error with the target and the paper.
 
-    Without ``dt`` the prediction is ``error`` itself; with ``dt`` it is the α the paper's
-    line gives at that C_ΔT.
+    Parameters
+    ----------
+    model : {"linear", "hertz"}
+        The contact model.
+    pair : Pair
+        The colliding bodies.
+    error : float
+        The error target α, %. Without ``dt`` the step checked is eq 22/23's for it.
+    dt : float, optional
+        The step to check, s; the prediction is then the α the paper's line gives at its C_ΔT.
+    velocity : float, optional
+        The relative impact velocity, m/s (required for ``hertz``; 1 m/s for ``linear``).
+    restitution : float
+        ζ, in (0, 1].
+    integrator : {"euler", "symplectic-euler", "verlet"}
+        The integrator judged (default: the paper's explicit Euler); all three are simulated.
+    contact_end : {"overlap", "force"}
+        See :func:`dtcalc.engine.collide`.
+    onset_phase, onset_phases : float or int, optional
+        One onset phase φ in [0, 1), or the number N of phases k/N judged by the worst.
+    stiffness : float, optional
+        Linear model: the effective Kⁿ, N/m; the contact time is then its damped half period.
+    tolerance : float
+        The prediction is confirmed when |α_sim − predicted| ≤ tolerance (percentage points).
+    max_steps : int
+        The step budget of one collision.
+
+    Returns
+    -------
+    Verification
+        ``alpha_sim`` (worst phase, %), ``passed``, ``confirmed``, ``stable``,
+        ``alpha_by_integrator``.
+
+    References
+    ----------
+    Ghasemi, Mousavi and Banisi, eqs 19–23.
     """
-    law, velocity = _setup(model, pair, restitution, velocity, stiffness)
-    paper = step(model, pair, error=error, velocity=velocity, restitution=restitution)
-    check_range("tolerance", tolerance, at_least=0, unit="%")
+    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, error)
+    check("tolerance", tolerance)
     if dt is None:
         dt_value, predicted, given = paper.dt, error, False
     else:
-        check_range("dt", dt, above=0, unit="s")
-        dt_value, given = dt, True
+        dt_value, given = check("dt", dt), True
         predicted = float(paper_error(model, dt / paper.contact_time))
-    phases = _phases(onset_phase, phase_count)
-    if integrator not in engine.INTEGRATORS:
-        raise InvalidInput("integrator", integrator, f"it must be one of {', '.join(engine.INTEGRATORS)}")
+        if predicted < 0:  # below the fitted range the line gives no error at all
+            predicted = None
+    phases = _phases(onset_phase, onset_phases)
+    engine.check_integrator(integrator)
+    limit = float(engine.stability_limit(law, velocity))
     # The chosen integrator first (with the progress bar), then the other two at the same step.
     by_integrator = {}
     chosen = None
@@ -196,7 +269,7 @@ def verify(
             max_steps=max_steps,
             progress=progress if scheme == integrator else None,
         )
-        by_integrator[scheme] = float(np.max(result.alpha))
+        by_integrator[scheme] = float(np.max(result.alpha)) if dt_value <= limit else None
         if scheme == integrator:
             chosen = result
     by_integrator = {s: by_integrator[s] for s in engine.INTEGRATORS}
@@ -213,19 +286,24 @@ def verify(
         tolerance,
         by_integrator,
         law,
-        velocity=velocity,
+        velocity,
+        limit,
     )
 
 
 class Solution(Record):
-    """The largest step found whose simulated error (worst over onset phases) stays within the target."""
+    """The largest step found whose simulated error (worst over onset phases) stays within the target.
+
+    Beside it, for judging it: the Rayleigh time of the particles (eq 12) and the stability
+    limit of the contact (s).
+    """
 
     _fields = (
         "paper",
         "integrator",
         "contact_end",
-        "phase_count",
-        "alpha_target",
+        "onset_phases",
+        "error",
         "dt",
         "dt_exceeds",
         "alpha_at_dt",
@@ -235,6 +313,8 @@ class Solution(Record):
         "grid_points",
         "law",
         "velocity",
+        "rayleigh_time",
+        "stability_limit",
     )
     __slots__ = _fields
 
@@ -247,29 +327,43 @@ class Solution(Record):
         return None if self.dt is None else self.dt / self.paper.contact_time
 
     @property
+    def steps_per_contact(self):
+        return None if self.dt is None else self.paper.contact_time / self.dt
+
+    @property
     def ratio_to_paper(self):
         return None if self.dt is None else self.dt / self.paper.dt
 
+    @property
+    def rayleigh_fraction(self):
+        return None if self.dt is None else self.dt / self.rayleigh_time
+
+    @property
+    def stability_fraction(self):
+        return None if self.dt is None else self.dt / self.stability_limit
+
     def as_dict(self) -> dict:
         return {
-            "model": self.paper.model,
-            **pair_fields(self.paper.pair),
-            "restitution": self.paper.restitution,
-            "velocity": self.velocity,
-            **_law_fields(self.law),
+            **_pair_and_law(self.paper, self.law, self.velocity),
             "integrator": self.integrator,
             "contact_end": self.contact_end,
-            "onset_phases": self.phase_count,
-            "alpha_target": self.alpha_target,
+            "onset_phases": self.onset_phases,
+            "error": self.error,
             "contact_time": self.paper.contact_time,
+            "contact_time_equation": self.paper.contact_time_equation,
             "dt": self.dt,
             "dt_exceeds": self.dt_exceeds,
             "c_dt": self.c_dt,
+            "steps_per_contact": self.steps_per_contact,
             "alpha_sim": self.alpha_at_dt,
             "alpha_sim_exceeds": self.alpha_at_dt_exceeds,
             "dt_paper": self.paper.dt,
             "equation": self.paper.equation,
             "ratio_to_paper": self.ratio_to_paper,
+            "rayleigh_time": self.rayleigh_time,
+            "rayleigh_fraction": self.rayleigh_fraction,
+            "stability_limit": self.stability_limit,
+            "stability_fraction": self.stability_fraction,
             "c_min": self.c_min,
             "c_max": self.c_max,
             "grid_points": self.grid_points,
@@ -280,44 +374,71 @@ def solve(
     model: str,
     pair: Pair,
     *,
-    error: float = 5.0,
+    error: float = DEFAULT_ERROR,
     velocity: float | None = None,
     restitution: float = DEFAULT_RESTITUTION,
-    integrator: str = "verlet",
+    integrator: str = SOLVE_INTEGRATOR,
     contact_end: str = "overlap",
-    phase_count: int = SOLVE_PHASES,
+    onset_phases: int = SOLVE_PHASES,
     stiffness: float | None = None,
     c_min: float = SOLVE_C_MIN,
     c_max: float = SOLVE_C_MAX,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
 ) -> Solution:
-    """The largest Δt whose simulated α (worst over ``phase_count`` onset phases) is ≤ ``error``.
+    """The largest Δt whose simulated α, worst over ``onset_phases`` onset phases, is ≤ ``error``.
 
     α(C_ΔT) is rugged, so no smooth root finder is used: C_ΔT is scanned upward on a
     geometric grid 1 % apart from ``c_min`` to the first point exceeding the target (the
     whole grid as one batch of collisions), then that bracket is bisected to 0.1 % in Δt.
-    """
-    law, velocity = _setup(model, pair, restitution, velocity, stiffness)
-    check_range("error", error, above=0, unit="%")
-    check_range("c-min", c_min, above=0, below=1)
-    check_range("c-max", c_max, above=c_min, at_most=2)
-    paper = step(model, pair, error=error, velocity=velocity, restitution=restitution)
-    phases = onset_phases(phase_count)
-    contact_time = paper.contact_time
 
+    Parameters
+    ----------
+    model : {"linear", "hertz"}
+        The contact model.
+    pair : Pair
+        The colliding bodies.
+    error : float
+        The error target α, %.
+    velocity : float, optional
+        The relative impact velocity, m/s (required for ``hertz``).
+    restitution : float
+        ζ, in (0, 1].
+    integrator : {"euler", "symplectic-euler", "verlet"}
+        The integrator your code runs (default: velocity Verlet).
+    onset_phases : int
+        N: the contact onsets φ = k/N whose worst error must stay within the target.
+    stiffness : float, optional
+        Linear model: the effective Kⁿ, N/m; C_ΔT is then relative to its damped half period.
+    c_min, c_max : float
+        The scanned range of C_ΔT.
+
+    Returns
+    -------
+    Solution
+        ``dt`` (s; None when even ``c_min`` exceeds the target), ``dt_exceeds``, ``c_dt``,
+        ``ratio_to_paper``, and the Rayleigh time and stability limit beside them.
+
+    References
+    ----------
+    Ghasemi, Mousavi and Banisi, eqs 19–23 (the error of a step); the scan is dtcalc's.
+    """
+    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, error)
+    check("c_min", c_min)
+    check("c_max", c_max)
+    if c_max <= c_min:
+        raise InvalidInput("c_max", c_max, f"it must be larger than the smallest C_dt of the scan ({c_min:g})")
+    phases = onset_phase_values(onset_phases)
+    contact_time = paper.contact_time
     grid = solve_grid(c_min, c_max)
-    count = grid.size
 
     def worst(dts: np.ndarray, report=None) -> np.ndarray:
-        lanes_dt = np.repeat(dts, phases.size)
-        lanes_phase = np.tile(phases, dts.size)
         result = engine.collide(
             law,
             velocity,
-            lanes_dt,
+            np.repeat(dts, phases.size),
             integrator=integrator,
-            onset_phase=lanes_phase,
+            onset_phase=np.tile(phases, dts.size),
             contact_end=contact_end,
             max_steps=max_steps,
             progress=report,
@@ -330,30 +451,22 @@ def solve(
         paper=paper,
         integrator=integrator,
         contact_end=contact_end,
-        phase_count=phase_count,
-        alpha_target=error,
+        onset_phases=phases.size,
+        error=error,
         c_min=c_min,
         c_max=c_max,
-        grid_points=count,
+        grid_points=grid.size,
         law=law,
         velocity=velocity,
+        rayleigh_time=float(pair_rayleigh_time(pair)),
+        stability_limit=float(engine.stability_limit(law, velocity)),
     )
     if over.size and over[0] == 0:
-        return Solution(
-            dt=None,
-            dt_exceeds=float(grid[0] * contact_time),
-            alpha_at_dt=None,
-            alpha_at_dt_exceeds=float(alphas[0]),
-            **common,
-        )
+        first = float(grid[0] * contact_time)
+        return Solution(dt=None, dt_exceeds=first, alpha_at_dt=None, alpha_at_dt_exceeds=float(alphas[0]), **common)
     if not over.size:
-        return Solution(
-            dt=float(grid[-1] * contact_time),
-            dt_exceeds=None,
-            alpha_at_dt=float(alphas[-1]),
-            alpha_at_dt_exceeds=None,
-            **common,
-        )
+        last = float(grid[-1] * contact_time)
+        return Solution(dt=last, dt_exceeds=None, alpha_at_dt=float(alphas[-1]), alpha_at_dt_exceeds=None, **common)
     i = int(over[0])
     lo, hi = grid[i - 1] * contact_time, grid[i] * contact_time
     alpha_lo, alpha_hi = float(alphas[i - 1]), float(alphas[i])
@@ -375,15 +488,7 @@ def solve_grid(c_min: float = SOLVE_C_MIN, c_max: float = SOLVE_C_MAX) -> np.nda
     return grid
 
 
-def solve_work(phase_count=SOLVE_PHASES, c_min=SOLVE_C_MIN, c_max=SOLVE_C_MAX) -> float:
-    """About how many lane-steps the scan of :func:`solve` takes (for deciding on a progress bar)."""
-    return float(np.sum(1.2 / solve_grid(c_min, c_max))) * phase_count
-
-
 # ---------------------------------------------------------------- fit (the paper's method)
-
-FIT_C_MIN, FIT_C_MAX, FIT_POINTS = 0.001, 0.05, 25
-FIT_R2_WARNING = 0.95
 
 
 class Fit(Record):
@@ -394,8 +499,9 @@ class Fit(Record):
     or slope/2.9432 (Hertz–Mindlin, base = B).
     """
 
-    _fields = ("model", "integrator", "c_dt", "alpha", "slope", "intercept", "r2", "paper")
+    _fields = ("model", "integrator", "c_dt", "alpha", "slope", "intercept", "r2", "paper", "contact_end")
     __slots__ = _fields
+    _defaults: ClassVar[dict] = {"contact_end": "overlap"}
 
     @property
     def offset(self) -> float:
@@ -404,6 +510,11 @@ class Fit(Record):
     @property
     def divisor(self) -> float:
         return self.slope if self.model == "linear" else self.slope / HERTZ_TIME_FACTOR
+
+    @property
+    def fits_badly(self) -> bool:
+        """R² below 0.95: α is not a straight line in C_ΔT for this integrator."""
+        return self.r2 < FIT_R2_WARNING
 
     @property
     def paper_constants(self) -> tuple[float, float]:
@@ -418,12 +529,23 @@ class Fit(Record):
     def paper_intercept(self) -> float:
         return -(LINEAR_FIT[1] if self.model == "linear" else HERTZ_FIT[1])
 
+    def points(self) -> list[dict]:
+        """Each simulated point with the fitted and the paper's α there (%)."""
+        return [
+            {
+                "c_dt": float(c),
+                "alpha_sim": float(a),
+                "alpha_fit": self.slope * float(c) + self.intercept,
+                "alpha_paper": float(paper_error(self.model, c)),
+            }
+            for c, a in zip(self.c_dt, self.alpha, strict=True)
+        ]
+
     def relation(self) -> str:
+        offset = f"{self.offset:.4f}".replace("-", "−")
         if self.model == "linear":
-            return f"Δt = πR√(ρ/G)·({self.offset:+.4f} + α)/((0.1631ν + 0.8766)·{self.divisor:.2f})".replace(
-                "(+", "("
-            ).replace("(-", "(−")
-        return f"Δt = B·({self.offset:+.4f} + α)/{self.divisor:.3f}".replace("(+", "(").replace("(-", "(−")
+            return f"Δt = πR√(ρ/G)·({offset} + α)/((0.1631ν + 0.8766)·{self.divisor:.2f})"
+        return f"Δt = B·({offset} + α)/{self.divisor:.3f}"
 
     def paper_relation(self) -> str:
         offset, divisor = self.paper_constants
@@ -436,6 +558,7 @@ class Fit(Record):
         return {
             "model": self.model,
             "integrator": self.integrator,
+            "contact_end": self.contact_end,
             "slope": self.slope,
             "intercept": self.intercept,
             "r2": self.r2,
@@ -448,7 +571,7 @@ class Fit(Record):
             "paper_divisor": divisor,
             "paper_relation": self.paper_relation(),
             "contact_time": self.paper.contact_time,
-            "points": [{"c_dt": float(c), "alpha_sim": float(a)} for c, a in zip(self.c_dt, self.alpha, strict=True)],
+            "points": [{"c_dt": p["c_dt"], "alpha_sim": p["alpha_sim"]} for p in self.points()],
         }
 
 
@@ -458,7 +581,7 @@ def fit(
     *,
     velocity: float | None = None,
     restitution: float = DEFAULT_RESTITUTION,
-    integrator: str = "euler",
+    integrator: str = VERIFY_INTEGRATOR,
     contact_end: str = "overlap",
     stiffness: float | None = None,
     c_min: float = FIT_C_MIN,
@@ -471,12 +594,12 @@ def fit(
     batch of collisions, touching start) and fit α = a·C_ΔT + b by least squares."""
     from scipy.stats import linregress
 
-    law, velocity = _setup(model, pair, restitution, velocity, stiffness)
-    check_range("c-min", c_min, above=0)
-    check_range("c-max", c_max, above=c_min)
-    if not (isinstance(points, int) and points >= 3):
-        raise InvalidInput("points", points, "it must be a whole number >= 3")
-    paper = step(model, pair, velocity=velocity, restitution=restitution)
+    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, DEFAULT_ERROR)
+    check("c_min", c_min, "c_dt")
+    check("c_max", c_max, "c_dt")
+    if c_max <= c_min:
+        raise InvalidInput("c_max", c_max, f"it must be larger than the smallest C_dt of the sweep ({c_min:g})")
+    check_count("points", points)
     c_dt = np.linspace(c_min, c_max, points)
     result = engine.collide(
         law,
@@ -489,8 +612,75 @@ def fit(
     )
     line = linregress(c_dt, result.alpha)
     return Fit(
-        model, integrator, c_dt, result.alpha, float(line.slope), float(line.intercept), float(line.rvalue**2), paper
+        model,
+        integrator,
+        c_dt,
+        result.alpha,
+        float(line.slope),
+        float(line.intercept),
+        float(line.rvalue**2),
+        paper,
+        contact_end,
     )
+
+
+# ---------------------------------------------------------------- compare
+
+
+class Comparison(Record):
+    """Every peer's criterion for the same particles; with a step ``dt``, that step as a fraction of
+    each criterion's time and its simulated α (touching start) for each model and integrator."""
+
+    _fields = ("pair", "velocity", "error", "dt", "criteria", "alpha_by_model", "edem_stiffness")
+    __slots__ = _fields
+
+    def rows(self) -> list[dict]:
+        """One dict per criterion; with ``dt`` also ``dt``, ``dt_fraction_of_time`` and, on the
+        paper's rows, ``alpha_sim_<integrator>`` of that row's model."""
+        rows = []
+        for criterion in self.criteria:
+            row = criterion.as_dict()
+            if self.dt is not None:
+                row["dt"] = self.dt
+                row["dt_fraction_of_time"] = self.dt / criterion.time
+                if criterion.model is not None:
+                    for name, alpha in self.alpha_by_model[criterion.model].items():
+                        row[f"alpha_sim_{name.replace('-', '_')}"] = alpha
+            rows.append(row)
+        return rows
+
+    def as_dict(self) -> list[dict]:  # the JSON of compare is its list of rows
+        return self.rows()
+
+
+def compare(
+    pair: Pair,
+    velocity: float,
+    *,
+    error: float = DEFAULT_ERROR,
+    restitution: float = DEFAULT_RESTITUTION,
+    stiffness: float | None = None,
+    dt: float | None = None,
+) -> Comparison:
+    """The criteria of :func:`dtcalc.criteria.criteria` and, with ``dt``, its simulated α in both models."""
+    from .criteria import criteria, edem_linear_stiffness
+
+    rows = criteria(pair, velocity, error=error, restitution=restitution, stiffness=stiffness)
+    alpha_by_model = None
+    if dt is not None:
+        alpha_by_model = {
+            model: verify(
+                model,
+                pair,
+                error=error,
+                dt=dt,
+                velocity=velocity,
+                restitution=restitution,
+                stiffness=stiffness if model == "linear" else None,
+            ).alpha_by_integrator
+            for model in ("linear", "hertz")
+        }
+    return Comparison(pair, velocity, error, dt, rows, alpha_by_model, edem_linear_stiffness(pair, velocity))
 
 
 # ---------------------------------------------------------------- scale
@@ -499,11 +689,12 @@ def fit(
 class Scaling(Record):
     """How the step of each model changes from one state of the particles to another."""
 
-    _fields = ("changes", "factors", "exponents", "steps")
+    _fields = ("changes", "factors", "exponents", "steps", "error")
     __slots__ = _fields
 
     def as_dict(self) -> dict:
         return {
+            "error": self.error,
             "changes": {q: {"from": a, "to": b} for q, (a, b) in self.changes.items()},
             "models": {
                 model: {
@@ -517,7 +708,7 @@ class Scaling(Record):
         }
 
 
-# Δt ∝ R (both), ∝ G^{-1/2} (linear, eq 22), ∝ G^{-2/5}·v^{-1/5}·ρ^{2/5} (Hertz, eq 23), ρ^{1/2} (linear)
+# Δt ∝ R (both), ∝ G^{-1/2}·ρ^{1/2} (linear, eq 22), ∝ G^{-2/5}·ρ^{2/5}·v^{-1/5} (Hertz, eq 23)
 EXPONENTS = {
     "linear": {"radius": 1.0, "youngs": -0.5, "density": 0.5, "velocity": 0.0},
     "hertz": {"radius": 1.0, "youngs": -0.4, "density": 0.4, "velocity": -0.2},
@@ -528,7 +719,7 @@ def scale(
     body: Body,
     velocity: float,
     *,
-    error: float = 5.0,
+    error: float = DEFAULT_ERROR,
     to_radius=None,
     to_youngs=None,
     to_density=None,
@@ -542,7 +733,7 @@ def scale(
             changes[name] = (old, new)
     if not changes:
         raise InvalidInput(
-            "to-radius", "missing", "give at least one of --to-radius, --to-youngs, --to-density, --to-velocity"
+            "to_radius", "missing", "give at least one of --to-radius, --to-youngs, --to-density, --to-velocity"
         )
     new_body = Body(
         changes.get("radius", (0, body.radius))[1],
@@ -560,11 +751,12 @@ def scale(
     }
     factors = {model: new / old for model, (old, new) in steps.items()}
     exponents = {model: {q: EXPONENTS[model][q] for q in changes} for model in steps}
-    return Scaling(changes, factors, exponents, steps)
+    return Scaling(changes, factors, exponents, steps, error)
 
 
 # ---------------------------------------------------------------- the paper's figures
 
+FIGURE_NUMBERS = (3, 4, 5, 6, 7)
 FIGURE_COLUMNS = {
     3: ("c_dt", "alpha_sim", "alpha_fit", "alpha_paper"),
     4: ("c_dt", "alpha_sim", "alpha_fit", "alpha_paper"),
@@ -590,25 +782,28 @@ class FigureData(Record):
 
     _fields = ("number", "columns", "rows", "fit", "error")
     __slots__ = _fields
-    _defaults: ClassVar[dict] = {"fit": None, "error": 5.0}
+    _defaults: ClassVar[dict] = {"fit": None, "error": DEFAULT_ERROR}
 
     def column(self, name: str) -> np.ndarray:
         i = self.columns.index(name)
         return np.array([row[i] for row in self.rows])
+
+    def records(self) -> list[dict]:
+        return [dict(zip(self.columns, row, strict=True)) for row in self.rows]
 
 
 def figure(
     number: int,
     *,
     body: Body | None = None,
-    error: float = 5.0,
+    error: float = DEFAULT_ERROR,
     velocity: float = 0.5,
     restitution: float = DEFAULT_RESTITUTION,
-    integrator: str = "euler",
+    integrator: str = VERIFY_INTEGRATOR,
     points: int = FIT_POINTS,
     progress=None,
 ) -> FigureData:
-    """The data of the paper's figure ``number`` (Table 1 material unless ``body`` is given)."""
+    """The data of the paper's figure ``number`` (Table 1 material, R = 3 cm, unless ``body`` is given)."""
     if number not in FIGURE_COLUMNS:
         raise InvalidInput("figure", number, "it must be 3, 4, 5, 6 or 7")
     body = body or Body(radius=0.03)
@@ -624,10 +819,7 @@ def figure(
             points=points,
             progress=progress,
         )
-        rows = [
-            (float(c), float(a), result.slope * float(c) + result.intercept, float(paper_error(model, c)))
-            for c, a in zip(result.c_dt, result.alpha, strict=True)
-        ]
+        rows = [tuple(point[c] for c in columns) for point in result.points()]
         return FigureData(number, columns, rows, result, error)
 
     def with_radius(r):
@@ -649,15 +841,17 @@ def figure(
 
 
 __all__ = [
+    "Comparison",
     "FigureData",
     "Fit",
     "Scaling",
     "Solution",
     "Verification",
+    "compare",
     "figure",
     "fit",
-    "onset_phases",
-    "paper_error",
+    "impact_velocity",
+    "onset_phase_values",
     "scale",
     "solve",
     "verify",

@@ -16,8 +16,9 @@ import click
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from dtcalc import __version__
-from dtcalc.cli import cli
+from dtcalc.cli import all_commands, cli
 from dtcalc.errors import ExitStatus
+from dtcalc.paper import AUTHORS, CITATION, EQUATIONS, READING_NOTES, TITLE
 
 # Non-ASCII characters used in help texts, as groff escapes; any other one is an error.
 ROFF_CHARS = {
@@ -43,7 +44,7 @@ ROFF_CHARS = {
     "≥": r"\(>=",
     "²": r"\(S2",
     "³": r"\(S3",
-    "ⁿ": r"\u[207F]",
+    "ⁿ": r"\un\d",
     "∞": r"\(if",
     "…": r"\&...",
     "–": r"\(en",
@@ -54,57 +55,40 @@ ROFF_CHARS = {
     "→": r"\(->",
     "±": r"\(+-",
     "∝": r"\(pt",
+    "\u0307": "'",  # the combining dot of δ̇ (a time derivative), written as a prime
+    "“": r"\(lq",
+    "”": r"\(rq",
 }
 
-EXIT_TEXT = {
-    ExitStatus.SUCCESS: "Success (verify: the simulated error is within the target).",
-    ExitStatus.CHECK_FAILED: "A check failed: verify found the simulated error above the target, or solve found "
-    "no step that meets it.",
-    ExitStatus.BAD_INPUT: "Bad usage or input: one line on stderr names the option and the allowed range; "
-    "nothing on stdout.",
-    ExitStatus.INTERRUPTED: "Interrupted (Ctrl-C); files being written are removed, not left truncated.",
-    ExitStatus.SIMULATION_FAILED: "The simulation could not finish: the step budget (--max-steps) would be "
-    "exceeded, or the state became non-finite (a step far above stability).",
-}
 
-DESCRIPTION = r"""
-dtcalc tells a DEM engineer which time step to run for an accepted error
-\(*a (percent) in the coefficient of restitution, and proves it by simulating
-the two-particle collision the formulas were fitted to.
-It implements Ghasemi, Mousavi and Banisi (in Persian),
-\fIEffect of the time step on the accuracy of DEM simulations of particle motion\fR.
-.PP
-Equations (numbers as in the paper; SI units):
-.IP "eq 10" 8
-\(*c = \-ln \(*z / \(sr(\(*p\(S2 + ln\(S2 \(*z), the damping ratio from the restitution \(*z.
-.IP "eq 11, 15, 16"
-m* = m\da\u m\db\u/(m\da\u + m\db\u); E* = K\da\u K\db\u/(K\da\u + K\db\u) with K = E/(1 \- \(*n\(S2); R* = R\da\u R\db\u/(R\da\u + R\db\u).
-.IP "eq 12"
-linear contact time (the Rayleigh time) \(*DT = \(*pR\(sr(\(*r/G)/(0.1631\(*n + 0.8766), G = E/(2(1 + \(*n)).
-.IP "eq 13, 14"
-Hertz\(enMindlin: K = (4/3)E*\(sr(R*\(*d), C = \(*c\(sr(5m*K).
-.IP "eq 17, 18"
-Hertz contact time \(*DT = 2.9432\(mdB, B = (25\(*gm\(S2/(64v))\(ha(1/5), \(*g = 9/(16R)((1 \- \(*n)/G)\(S2 (a fifth root; the paper prints \(sr by mistake).
-.IP "eq 21"
-\(*Dt = C\d\(*DT\u\(md\(*DT.
-.IP "eq 22"
-linear: \(*Dt = \(*pR\(sr(\(*r/G)(0.3776 + \(*a)/((0.1631\(*n + 0.8766)\(md841.25).
-.IP "eq 23"
-Hertz\(enMindlin: \(*Dt = B(0.3854 + \(*a)/142.049.
-.PP
-How the paper is read (decided in the specification):
-for unequal pairs and walls B = ((225/512)m*\(S2/(R*E*\(S2v))\(ha(1/5), equal to the printed
-base for two equal spheres; the paper's Hertz time is 2\(ha(\-1/5) \(~~ 0.871 of the textbook time
-2.9432\(*d\dmax\u/v because eq 18 uses R where the textbook uses R*; eq 12 for an unequal pair takes the
-smaller particle's value; the linear stiffness of the simulation is the one whose damped contact lasts the
-eq 12 time, K = m*(\(*p\(S2 + ln\(S2\(*z)/\(*DT\(S2, unless \-\-stiffness is given; a wall is a body of infinite
-radius and mass, rigid unless \-\-youngs\-b is given.
-.PP
-The paper's errors are those of explicit Euler (and its fit is off even there: 6.4 % instead of 5 % for
-Hertz\(enMindlin, 3.3 % instead of 5 % for linear). Velocity Verlet, which LAMMPS, LIGGGHTS and MercuryDPM
-use, has errors 30\(en40 times smaller at the same step: \fBverify\fR shows all three integrators,
-\fBsolve\fR finds the largest step for yours.
-"""
+def description() -> str:
+    """DESCRIPTION: what dtcalc does, the paper's citation and its equations, from dtcalc.paper."""
+    lines = [
+        esc(
+            "dtcalc tells a DEM engineer which time step to run for an accepted error α (percent) in the "
+            "coefficient of restitution, and proves it by simulating the two-particle collision the formulas "
+            "were fitted to. It implements"
+        ),
+        rf"{esc(AUTHORS)}, \fI{esc(TITLE)}\fR (in Persian).",
+        ".PP",
+        "Equations (numbers as in the paper; SI units):",
+    ]
+    first = True
+    for number, relation, what in EQUATIONS:
+        lines.append(f'.IP "eq {number}"' + (" 8" if first else ""))
+        lines.append(esc(relation + (f": {what}." if what else ".")))
+        first = False
+    lines += [
+        ".PP",
+        esc(
+            "How the paper is read where it is ambiguous (the fifth root of eq 17, the Hertz base B for unequal "
+            "pairs and walls, the paper's Hertz time against the textbook one, eq 12 for an unequal pair, the "
+            "stiffness of the simulated linear contact, walls) is written down, with the reasons, in the "
+            f"reading notes, {READING_NOTES} in the source distribution, and in the README."
+        ),
+    ]
+    return "\n".join(lines)
+
 
 SIMULATION = r"""
 Two bodies approach head-on at relative speed v: no rotation, no tangential force, no gravity. The overlap
@@ -116,11 +100,37 @@ Contact ends at the first step with \(*d \(<= 0 (\-\-contact\-end overlap) or as
 attractive (\-\-contact\-end force). \(*z\dsim\u = \-\(*d'\dend\u/v (eq 19); \(*a = |\(*z \- \(*z\dsim\u|/\(*z\(mu100 (eq 20).
 """
 
-UNITS = r"""
-Numbers are SI. A unit suffix is accepted: lengths m, cm, mm, um, km; moduli Pa, kPa, MPa, GPa;
-densities kg/m3, g/cm3, t/m3; velocities m/s, cm/s, mm/s, km/h; times s, ms, us, ns; stiffness N/m, kN/m,
-MN/m; the error 5 or 5%.
-"""
+
+def units_section() -> str:
+    """UNITS, from the table of dtcalc.units."""
+    from dtcalc.units import UNITS
+
+    names = {
+        "length": "lengths",
+        "pressure": "moduli",
+        "density": "densities",
+        "velocity": "velocities",
+        "time": "times",
+        "stiffness": "stiffness",
+    }
+    kinds = "; ".join(f"{names[k]} {', '.join(UNITS[k])}" for k in names)
+    return esc(
+        f"Numbers are SI. A unit suffix is accepted: {kinds}; the error 5 or 5% (percent always). "
+        "A plain modulus below 100 kPa or an error below 0.1 % is accepted with a warning: a unit "
+        "is probably missing."
+    )
+
+
+ENVIRONMENT = [
+    ("DTCALC_QUIET", "Set to 1 to silence warnings, as --quiet does (for scripts)."),
+    ("COLUMNS", "The width tables are drawn at; default: the terminal's, or 80 columns when stdout is not a terminal."),
+    ("NO_COLOR", "When set, tables are drawn without colour even on a terminal."),
+    (
+        "_DTCALC_COMPLETE",
+        'Shell completion through click: add eval "$(_DTCALC_COMPLETE=bash_source dtcalc)" to ~/.bashrc '
+        "(zsh_source, fish_source for the other shells).",
+    ),
+]
 
 FORMATS = r"""
 .TP
@@ -141,53 +151,89 @@ the step in seconds alone, every digit, for DT=$(dtcalc ... \-\-format value); v
 a "timestep" line for a LAMMPS or LIGGGHTS input deck.
 """
 
-# (what it shows, the command) — tests/test_docs.py runs every one of them.
+# (what it shows, the command, its exit status, a number the caption claims that the output must show);
+# tests/test_docs.py runs every one of them and checks both.
 EXAMPLES = [
     (
         "The Hertz\u2013Mindlin step for 3 cm steel balls at 0.5 m/s and 5 % error (the paper's 2.3426 \u00b5s):",
         "dtcalc hertz --radius 3cm --velocity 0.5 --error 5",
+        0,
+        "2.34259",
     ),
-    ("The same step in seconds alone, for a shell variable:", "dtcalc hertz -r 0.03 -v 0.5 --format value"),
     (
-        "The linear spring\u2013dashpot step as a LAMMPS input line:",
-        "dtcalc linear --radius 0.03 --error 5 --format lammps",
+        "The same step in seconds alone, for a shell variable:",
+        "dtcalc hertz -r 0.03 -v 0.5 --format value",
+        0,
+        "2.34258",
     ),
-    ("A 3 cm ball against a rigid wall:", "dtcalc hertz -r 3cm -v 2 --wall --format json"),
+    (
+        "The linear spring\u2013dashpot step (the paper's 0.20486 \u00b5s) as a LAMMPS input line:",
+        "dtcalc linear --radius 0.03 --error 5 --format lammps",
+        0,
+        "timestep 2.0486",
+    ),
+    (
+        "A 3 cm ball against a rigid wall (R* = R = 0.03 m):",
+        "dtcalc hertz -r 3cm -v 2 --wall --format json",
+        0,
+        '"effective_radius": 0.03,',
+    ),
     (
         "Check the paper's step by simulating the collision (explicit Euler: 6.39 %, exit status 1):",
-        "dtcalc verify hertz -r 3cm -v 0.5 --error 5",
+        "dtcalc verify hertz -r 3cm -v 0.5 --error 5 --format value",
+        1,
+        "6.387",
     ),
     (
-        "The same step for velocity Verlet over 64 contact onsets:",
-        "dtcalc verify hertz -r 3cm -v 0.5 --integrator verlet --onset-phases 64",
+        "The same step for velocity Verlet over 64 contact onsets (within 5 %):",
+        "dtcalc verify hertz -r 3cm -v 0.5 --integrator verlet --onset-phases 64 --format json",
+        0,
+        '"passed": true',
     ),
     (
-        "The largest step that keeps velocity Verlet within 5 %:",
+        "The largest step that keeps velocity Verlet within 5 % (34.4 \u00b5s):",
         "dtcalc solve hertz -r 3cm -v 0.5 --error 5 --format value",
+        0,
+        "3.44",
     ),
     (
         "Redo the paper's fit with velocity Verlet (it warns: not a straight line):",
         "dtcalc fit hertz -r 3cm -v 0.5 --integrator verlet --format json",
+        0,
+        '"r2": 0.5',
     ),
-    ("The data of the paper's figure 7 as CSV:", "dtcalc figure 7"),
+    (
+        "The data of the paper's figure 7 as CSV (the ratio falls from 11.43 to 6.28):",
+        "dtcalc figure 7",
+        0,
+        "0.5,11.434",
+    ),
     (
         "Every peer's criterion for the same balls, and how a 2 \u00b5s step fares in each:",
-        "dtcalc compare -r 3cm -v 0.5 --dt 2us",
+        "dtcalc compare -r 3cm -v 0.5 --dt 2us --format csv",
+        0,
+        "Yade PWaveTimeStep",
     ),
-    ("The paper's scale-up from 5 cm to 1 m:", "dtcalc scale -r 5cm --to-radius 1m"),
-    ("Steps for a table of particle classes (the smallest step governs):", "dtcalc batch man/example-classes.csv"),
+    ("The paper's scale-up from 5 cm to 1 m (\u00d720):", "dtcalc scale -r 5cm --to-radius 1m", 0, "\u00d720"),
+    (
+        "Steps for a table of particle classes (the smallest step governs):",
+        "dtcalc batch man/example-classes.csv",
+        0,
+        "contact_time,dt,c_dt",
+    ),
 ]
 
-SEE_ALSO = r"""
-A. Ghasemi, S. O. Mousavi, S. Banisi, \fIEffect of the time step on the accuracy of DEM simulations of
-particle motion\fR (in Persian).
+SEE_ALSO = (
+    "{citation}"
+    + r"""
 .PP
 .BR lmp (1)
 (LAMMPS: pair_style granular, fix nve/sphere); LIGGGHTS, fix check/timestep/gran; EDEM, the Rayleigh time
 step; MercuryDPM, Yade PWaveTimeStep.
 .PP
-The README of dtcalc, and its SPEC.md.
+The README of dtcalc, and its reading notes (docs/reading\-notes.md in the source distribution).
 """
+)
 
 
 def accuracy_section() -> str:
@@ -203,24 +249,37 @@ def accuracy_section() -> str:
     for model, label in (("hertz", "Hertz–Mindlin, eq 23"), ("linear", "linear, eq 22")):
         check = verify(model, pair, velocity=0.5, error=5)
         a = check.alpha_by_integrator
-        lines.append(f".IP \\(bu 2\n{esc(label)}, \\(*Dt = {check.dt * 1e6:.5g} \\(mcs: euler "
-                     f"{a['euler']:.3f} %, symplectic\\-euler {a['symplectic-euler']:.4f} %, verlet {a['verlet']:.4f} %.")
+        lines.append(
+            f".IP \\(bu 2\n{esc(label)}, \\(*Dt = {check.dt * 1e6:.5g} \\(mcs: euler "
+            f"{a['euler']:.3f} %, symplectic\\-euler {a['symplectic-euler']:.4f} %, verlet {a['verlet']:.4f} %."
+        )
     lines.append(".PP")
-    lines.append(esc(
-        "So the paper's errors are those of explicit Euler, and even there its fit is off. Velocity Verlet, "
-        "the integrator of LAMMPS, LIGGGHTS and MercuryDPM, allows a much larger step for the same error; "
-        "solve finds it (worst of 64 contact onsets):"))
+    checks = {model: verify(model, pair, velocity=0.5, error=5).alpha_by_integrator for model in ("hertz", "linear")}
+    ratios = {model: a["euler"] / a["verlet"] for model, a in checks.items()}
+    lines.append(
+        esc(
+            "So the paper's errors are those of explicit Euler, and even there its fit is off. Velocity Verlet, "
+            f"the integrator of LAMMPS, LIGGGHTS and MercuryDPM, has errors {ratios['hertz']:.0f} times smaller "
+            f"(Hertz–Mindlin) and {ratios['linear']:.0f} times smaller (linear) at the same step, so it allows a much "
+            "larger step for the same error; solve finds it (worst of 64 contact onsets):"
+        )
+    )
     for model, label in (("hertz", "Hertz–Mindlin"), ("linear", "linear")):
         found = solve(model, pair, velocity=0.5, error=5)
-        lines.append(f".IP \\(bu 2\n{esc(label)}: \\(*Dt = {found.dt * 1e6:.4g} \\(mcs within 5 % for verlet, "
-                     f"{found.ratio_to_paper:.1f} \\(mu the paper's step (C\\d\\(*DT\\u = {found.c_dt:.4f}).")
+        lines.append(
+            f".IP \\(bu 2\n{esc(label)}: \\(*Dt = {found.dt * 1e6:.4g} \\(mcs within 5 % for verlet, "
+            f"{found.ratio_to_paper:.1f} \\(mu the paper's step (C\\d\\(*DT\\u = {found.c_dt:.4f})."
+        )
     lines.append(".PP")
-    lines.append(esc(
-        "The integrators: euler updates position and velocity from the old state (the paper's eqs 1-4); "
-        "symplectic-euler updates the velocity first; verlet is velocity Verlet with the force taken at the "
-        "half-step velocity, as fix nve/sphere. The contact ends: overlap (default) ends the contact when the "
-        "overlap returns to 0, and the dashpot pulls slightly before that; force ends it as soon as the force "
-        "would be attractive (LIGGGHTS limitForce), which raises the rebound."))
+    lines.append(
+        esc(
+            "The integrators: euler updates position and velocity from the old state (the paper's eqs 1-4); "
+            "symplectic-euler updates the velocity first; verlet is velocity Verlet with the force taken at the "
+            "half-step velocity, as fix nve/sphere. The contact ends: overlap (default) ends the contact when the "
+            "overlap returns to 0, and the dashpot pulls slightly before that; force ends it as soon as the force "
+            "would be attractive (LIGGGHTS limitForce), which raises the rebound."
+        )
+    )
     return "\n".join(lines)
 
 
@@ -291,7 +350,8 @@ def command_section(name: str, command: click.Command, parent: click.Context) ->
 
 def manpage() -> str:
     root = click.Context(cli, info_name="dtcalc", **cli.context_settings)
-    names = cli.list_commands(root)
+    commands = all_commands()
+    names = list(commands)
     lines = [
         r".\" Generated by man/generate.py from the dtcalc command tree; do not edit by hand.",
         rf'.TH DTCALC 1 "" "dtcalc {__version__}" "User Commands"',
@@ -300,32 +360,28 @@ def manpage() -> str:
         ".SH SYNOPSIS",
     ]
     for name in names:
-        ctx = click.Context(cli.commands[name], info_name=name, parent=root)
-        lines.append(rf"\fBdtcalc {esc(name)}\fR {esc(' '.join(cli.commands[name].collect_usage_pieces(ctx)))}")
+        ctx = click.Context(commands[name], info_name=name, parent=root)
+        lines.append(rf"\fBdtcalc {esc(name)}\fR {esc(' '.join(commands[name].collect_usage_pieces(ctx)))}")
         lines.append(".br")
     lines.append(r"\fBdtcalc\fR [\fB\-\-version\fR] [\fB\-\-help\fR]")
-    lines += [".SH DESCRIPTION", DESCRIPTION.strip()]
+    lines += [".SH DESCRIPTION", description()]
     lines += [".SH COMMANDS"]
     for name in names:
-        lines += command_section(name, cli.commands[name], root)
+        lines += command_section(name, commands[name], root)
     lines += [".SH THE COLLISION SIMULATION", SIMULATION.strip()]
     lines += [".SH HOW GOOD IS THE PAPER'S STEP?", accuracy_section()]
-    lines += [".SH UNITS", UNITS.strip()]
+    lines += [".SH UNITS", units_section()]
     lines += [".SH OUTPUT FORMATS", FORMATS.strip()]
     lines += [".SH EXIT STATUS"]
     for status in ExitStatus:
-        lines += [".TP", f".B {int(status)}", esc(EXIT_TEXT[status])]
-    lines += [
-        ".SH ENVIRONMENT",
-        esc(
-            'Shell completion through click: add eval "$(_DTCALC_COMPLETE=bash_source '
-            'dtcalc)" to ~/.bashrc (zsh_source, fish_source for the other shells).'
-        ),
-    ]
+        lines += [".TP", f".B {int(status)}", esc(status.description)]
+    lines += [".SH ENVIRONMENT"]
+    for name, text in ENVIRONMENT:
+        lines += [".TP", f".B {esc(name)}", esc(text)]
     lines += [".SH EXAMPLES"]
-    for text, command in EXAMPLES:
+    for text, command, _status, _claim in EXAMPLES:
         lines += [".PP", esc(text), ".RS", ".nf", rf"\fB{esc(command)}\fR", ".fi", ".RE"]
-    lines += [".SH SEE ALSO", SEE_ALSO.strip()]
+    lines += [".SH SEE ALSO", SEE_ALSO.strip().replace("{citation}", esc(CITATION))]
     return "\n".join(lines) + "\n"
 
 

@@ -4,7 +4,9 @@
     python man/update_readme.py --check  # exit 1 if README.md is stale
 
 Each block is "$ dtcalc ..." followed by what that command prints on stdout
-(a pipe, not a terminal: no colour). tests/test_docs.py runs --check's logic.
+(a pipe, not a terminal: no colour, 80 columns). The blocks between
+<!-- paper:NAME --> and <!-- /paper --> are filled from dtcalc.paper (the citation,
+the equations), the one place they are written. tests/test_docs.py runs --check's logic.
 """
 
 from __future__ import annotations
@@ -20,14 +22,35 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 BLOCK = re.compile(r"```console\n\$ (dtcalc [^\n]*)\n(.*?)```", re.S)
+PAPER = re.compile(r"<!-- paper:(\w+) -->\n(.*?)<!-- /paper -->", re.S)
+
+
+def paper_block(name: str) -> str:
+    from dtcalc import paper
+
+    if name == "citation":
+        title = f"*{paper.TITLE}* ({paper.TITLE_PERSIAN})"
+        return f"{paper.AUTHORS}, {title}, {paper.INSTITUTION}; in Persian, {paper.YEAR}.\n"
+    if name == "equations":
+        rows = ["| eq | relation | what it is |", "|---|---|---|"]
+        rows += [f"| {n} | {rel} | {what} |" for n, rel, what in paper.EQUATIONS]
+        return "\n".join(rows) + "\n"
+    raise KeyError(name)
 
 
 def output_of(command: str) -> str:
+    import os
+
     from dtcalc.cli import main
 
     out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        main(shlex.split(command)[1:])
+    columns = os.environ.pop("COLUMNS", None)  # tables as a pipe shows them: 80 columns
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            main(shlex.split(command)[1:])
+    finally:
+        if columns is not None:
+            os.environ["COLUMNS"] = columns
     return out.getvalue()
 
 
@@ -36,7 +59,10 @@ def updated(text: str) -> str:
         command = match.group(1)
         return f"```console\n$ {command}\n{output_of(command)}```"
 
-    return BLOCK.sub(fill, text)
+    def fill_paper(match: re.Match) -> str:
+        return f"<!-- paper:{match.group(1)} -->\n{paper_block(match.group(1))}<!-- /paper -->"
+
+    return PAPER.sub(fill_paper, BLOCK.sub(fill, text))
 
 
 def main() -> int:

@@ -8,7 +8,12 @@ from dataclasses import dataclass
 import pytest
 from hypothesis import settings
 
+from dtcalc import Body, Pair
 from dtcalc.cli import main
+
+# The paper's case, Table 1: steel balls of R = 3 cm (ν 0.3, ρ 8000 kg/m³, E 210 GPa, ζ 0.75).
+STEEL_BALL = Body(radius=0.03)
+STEEL = Pair(STEEL_BALL)  # two equal balls
 
 # CI runs the property tests with a fixed seed sequence, so a run is reproducible; local runs explore.
 settings.register_profile("ci", derandomize=True, print_blob=True)
@@ -16,7 +21,7 @@ if os.environ.get("CI"):
     settings.load_profile("ci")
 
 
-# The peer codes SPEC §5 names; compare must show every one of them.
+# The peer codes compare must show, every one of them (README: compare).
 PEERS = ("EDEM", "LIGGGHTS", "Lethe", "MUSEN", "COMSOL", "Yade", "MercuryDPM", "MFiX", "Kratos", "PyGran")
 
 

@@ -1,4 +1,4 @@
-"""batch: a CSV of particle classes → steps (SPEC §3, §4; dtcalc/batch.py)."""
+"""batch: a CSV of particle classes → steps (dtcalc/batch.py)."""
 
 import csv
 import io
@@ -58,7 +58,9 @@ def test_every_row_equals_the_single_command(dtcalc, tmp_path):
     line = singles.index(smallest) + 2
     assert f"line {line}: " in run.stderr
     assert f"dt = {smallest!r} s" in run.stderr
-    assert rows[0]["radius"] == "0.03" and rows[1]["radius"] == "5cm"  # inputs echoed as written
+    # input numbers are written in SI, whatever unit the input used
+    assert rows[0]["radius"] == "0.03" and rows[1]["radius"] == "0.05" and rows[1]["density"] == "7800.0"
+    assert rows[1]["youngs"] == "200000000000.0" and rows[3]["velocity"] == "10.0"
 
 
 def test_defaults_and_model_option(dtcalc, tmp_path):
@@ -103,7 +105,7 @@ BAD = [
     ("radius\n0.03\n", 1, "required column 'velocity'"),
     ("radius,velocity,radius\n1,1,1\n", 1, "twice"),
     ("radius,velocity\n0.03,0.5\n0.03\n", 3, "expected 2 fields"),
-    ("radius,velocity\n0.03,0.5\n\n0.03,0.5\n", 3, "expected 2 fields"),
+    ("radius,velocity\n0.03,0.5\n\n0.03\n", 4, "expected 2 fields"),  # a blank line is skipped, not counted away
     ("radius,velocity\n0.03,0.5\n-1,0.5\n", 3, "radius: -1 is not allowed; it must be > 0 m"),
     ("radius,velocity\n0.03,abc\n", 2, "velocity: 'abc'"),
     ("radius,velocity\n0.03,nan\n", 2, "velocity"),
@@ -127,7 +129,7 @@ def test_malformed_input(dtcalc, tmp_path, text, line, message):
     out = tmp_path / "out.csv"
     run = dtcalc("batch", str(path), "--output", str(out))
     assert run.exit_code == 2
-    assert f"line {line}:" in run.stderr
+    assert run.stderr.startswith(f"dtcalc batch: error: {path}:{line}: ")
     assert run.stderr.count("\n") == 1
     assert not out.exists()
 
@@ -143,7 +145,7 @@ def test_bad_row_deep_in_a_large_file_writes_nothing(dtcalc, tmp_path):
     out = tmp_path / "steps.csv"
     run = dtcalc("batch", str(path), "--output", str(out))
     assert run.exit_code == 2
-    assert "line 9002: velocity: -3 is not allowed" in run.stderr
+    assert f"{path}:9002: velocity: -3 is not allowed" in run.stderr
     assert not out.exists()
     assert list(tmp_path.iterdir()) == [path]
 
@@ -217,3 +219,75 @@ def test_forked_formatting_writes_the_same_bytes(monkeypatch):
     result.write_csv(forked, chunk=700)
     assert forked.getvalue() == serial.getvalue()
     assert serial.getvalue().count(b"\n") == 5001
+
+
+def test_byte_order_mark_case_and_blank_lines(dtcalc, tmp_path):
+    path = tmp_path / "excel.csv"
+    path.write_bytes("\ufeffRadius, Velocity ,MODEL\r\n\r\n0.03,0.5,Hertz\r\n\r\n0.06,0.5,hertz\r\n".encode())
+    run = dtcalc("batch", str(path))
+    assert run.exit_code == 0, run.stderr
+    rows = list(csv.DictReader(io.StringIO(run.stdout)))
+    assert list(rows[0])[:3] == ["radius", "velocity", "model"]
+    assert float(rows[0]["dt"]) == pytest.approx(2.3426e-6, abs=5e-11)
+    assert len(rows) == 2
+    assert "at line 3: " in run.stderr  # line numbers count the blank lines: the governing row is line 3
+
+
+def test_one_class_is_one_class(dtcalc, tmp_path):
+    path = tmp_path / "one.csv"
+    path.write_text("radius,velocity\n0.03,0.5\n")
+    assert "dtcalc batch: 1 class; " in dtcalc("batch", str(path)).stderr
+
+
+def test_the_single_commands_range_warnings(dtcalc, tmp_path):
+    path = tmp_path / "small.csv"
+    path.write_text("radius,velocity\n0.03,0.5\n1mm,0.5\n2mm,20\n")
+    run = dtcalc("batch", str(path))
+    assert "radius is outside the range the paper studied (0.03–1 m) in 2 rows (first at line 3)" in run.stderr
+    assert "velocity is outside the range the paper studied (0.5–10 m/s) in 1 row (first at line 4)" in run.stderr
+    assert "warning" not in dtcalc("batch", str(path), "--quiet").stderr
+
+
+@pytest.mark.parametrize("wall", ["rigid", "same"])
+def test_wall_adds_each_class_against_a_wall(dtcalc, tmp_path, wall):
+    # glass beads: against a rigid steel-like wall the step is 13 % below the pair's
+    path = tmp_path / "glass.csv"
+    path.write_text("radius,velocity,density,youngs,poisson\n0.03,0.5,2500,70GPa,0.22\n")
+    run = dtcalc("batch", str(path), "--wall", wall)
+    (row,) = csv.DictReader(io.StringIO(run.stdout))
+    flags = ["--wall"] if wall == "rigid" else ["--wall", "--youngs-b", "70GPa", "--poisson-b", "0.22"]
+    one = json.loads(
+        dtcalc(
+            "hertz",
+            *options(radius=0.03, velocity=0.5, density=2500, youngs="70GPa", poisson=0.22),
+            *flags,
+            "-f",
+            "json",
+        ).stdout
+    )
+    assert float(row["dt_wall"]) == one["dt"]
+    assert float(row["contact_time_wall"]) == one["contact_time"]
+    if wall == "rigid":
+        assert float(row["dt_wall"]) / float(row["dt"]) == pytest.approx(0.87, abs=0.005)
+        assert "against the wall" in run.stderr
+        assert f"dt = {one['dt']!r} s" in run.stderr  # the wall governs
+
+
+def test_a_closed_pipe_is_not_a_failed_run(tmp_path):
+    import subprocess
+    import sys
+
+    path = tmp_path / "many.csv"
+    path.write_text("radius,velocity\n" + "0.03,0.5\n" * 300_000)
+    proc = subprocess.run(
+        f"{sys.executable} -m dtcalc batch {path} | head -1; exit ${{PIPESTATUS[0]}}",
+        shell=True,
+        executable="/bin/bash",
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.startswith("radius,velocity,contact_time,dt,c_dt")
+    assert "dtcalc batch: 300,000 classes; the smallest step is" in proc.stderr  # the summary is not lost
+    assert "Traceback" not in proc.stderr and "Exception" not in proc.stderr

@@ -1,4 +1,4 @@
-"""The command line: formats, errors and exit codes (SPEC §3, §4)."""
+"""The command line: the group, formats, errors, exit statuses and the front door (dtcalc/cli)."""
 
 import csv
 import io
@@ -12,7 +12,7 @@ from conftest import options
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from dtcalc.cli import cli
+from dtcalc.cli import COMMANDS, all_commands
 
 HERTZ = ["hertz", "--radius", "0.03", "--velocity", "0.5", "--error", "5"]
 LINEAR = ["linear", "--radius", "0.03", "--error", "5"]
@@ -210,7 +210,8 @@ class TestVerifyAndSolveCli:
         assert run.exit_code == 0
         assert round(float(run.stdout), 3) == 3.301
 
-    def test_verify_table_names_the_integrator_on_dependent_lines(self, dtcalc):
+    def test_verify_table_names_the_integrator_on_dependent_lines(self, dtcalc, monkeypatch):
+        monkeypatch.setenv("COLUMNS", "200")  # one line a row
         out = dtcalc("verify", *HERTZ, "--integrator", "verlet").stdout
         for line in out.splitlines():
             if "simulated restitution" in line or "steps in contact" in line or "within the target" in line:
@@ -269,9 +270,9 @@ class TestVerifyAndSolveCli:
         assert "smallest step" in run.stderr
 
 
-@pytest.mark.parametrize("command", sorted(cli.commands))
+@pytest.mark.parametrize("command", list(COMMANDS))
 def test_every_command_has_help(dtcalc, command):
-    assert cli.commands[command].help
+    assert all_commands()[command].help
     run = dtcalc(command, "--help")
     assert run.exit_code == 0
     assert "Usage: dtcalc " + command in run.stdout

@@ -72,7 +72,7 @@ def test_figure_png_without_matplotlib(dtcalc, tmp_path, monkeypatch):
 
 def test_figure_rejects_other_numbers(dtcalc):
     run = dtcalc("figure", "8")
-    assert run.exit_code == 2 and "3<=x<=7" in run.stderr.replace(" ", "")
+    assert run.exit_code == 2 and "'8' is not one of '3', '4', '5', '6', '7'" in run.stderr
 
 
 def test_compare_json_rows(dtcalc):
@@ -119,7 +119,8 @@ def test_compare_with_dt(dtcalc):
     assert {"alpha_sim_euler", "alpha_sim_symplectic_euler", "alpha_sim_verlet"} <= set(linear)
 
 
-def test_compare_table(dtcalc):
+def test_compare_table(dtcalc, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "250")  # one line a row
     out = dtcalc("compare", "-r", "3cm", "-v", "0.5").stdout
     for text in (*PEERS, "textbook Hertz", "µs"):
         assert text in out

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from dtcalc.cli import cli
+from dtcalc.cli import all_commands
 
 ROOT = Path(__file__).resolve().parent.parent
 MAN = ROOT / "man" / "dtcalc.1"
@@ -45,7 +45,7 @@ def test_manpage_sections():
 
 def test_every_command_and_option_is_in_the_manpage():
     text = MAN.read_text().replace(r"\-", "-")
-    for name, command in cli.commands.items():
+    for name, command in all_commands().items():
         assert f".SS dtcalc {name} " in text, name
         for param in command.params:
             for opt in param.opts:
@@ -79,15 +79,19 @@ def test_man_renders():
     assert "EXIT STATUS" in proc.stdout
 
 
-def test_examples_really_run(generator, dtcalc, monkeypatch):
+@pytest.mark.parametrize("index", range(12))
+def test_examples_show_what_their_captions_claim(generator, dtcalc, monkeypatch, index):
     monkeypatch.chdir(ROOT)  # the batch example reads man/example-classes.csv
-    for _text, command in generator["EXAMPLES"]:
-        argv = shlex.split(command)
-        assert argv[0] == "dtcalc"
-        run = dtcalc(*argv[1:])
-        assert run.exit_code in (0, 1), (command, run.stderr)  # verify of Euler at 5 % exits 1 by design
-        assert run.stdout, command
-        assert "Traceback" not in run.stderr
+    caption, command, status, claim = generator["EXAMPLES"][index]
+    argv = shlex.split(command)
+    assert argv[0] == "dtcalc"
+    run = dtcalc(*argv[1:])
+    assert run.exit_code == status, (command, run.stderr)
+    assert claim in run.stdout, (caption, command)
+
+
+def test_every_example_is_checked(generator):
+    assert len(generator["EXAMPLES"]) == 12
 
 
 def test_readme_examples_show_real_output():
@@ -101,3 +105,26 @@ def test_readme_python_examples():
     failures, tried = doctest.testfile(str(ROOT / "README.md"), module_relative=False, optionflags=doctest.ELLIPSIS)
     assert tried >= 8
     assert failures == 0
+
+
+def test_nothing_cites_a_file_users_do_not_have():
+    for path in [ROOT / "README.md", MAN, *sorted((ROOT / "dtcalc").rglob("*.py")), *sorted((ROOT / "docs").glob("*"))]:
+        assert "SPEC" not in path.read_text(), path
+
+
+def test_the_reading_notes_ship_with_the_source():
+    from dtcalc.paper import READING_NOTES
+
+    assert (ROOT / READING_NOTES).is_file()
+    import tomllib
+
+    pyproject = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    assert "docs" in pyproject["tool"]["hatch"]["build"]["targets"]["sdist"]["include"]
+
+
+def test_the_paper_is_cited_one_way():
+    from dtcalc.paper import TITLE
+
+    readme = (ROOT / "README.md").read_text()
+    assert TITLE in readme and TITLE in MAN.read_text().replace("\\-", "-")
+    assert "Effect of the time step on the accuracy of DEM simulations" not in readme  # the old, second title

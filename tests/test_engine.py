@@ -1,7 +1,8 @@
-"""The collision engine (SPEC §2): reference values, limits, phases, guard rails."""
+"""The collision engine (reading notes §8): reference values, limits, phases, guard rails."""
 
 import numpy as np
 import pytest
+from conftest import STEEL
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
@@ -10,7 +11,6 @@ from dtcalc import Body, NonFiniteState, Pair, StepBudgetExceeded, hertz_step, l
 from dtcalc.engine import INTEGRATORS, body_velocities_after, collide, contact_law
 from dtcalc.errors import InvalidInput
 
-STEEL = Pair(Body(radius=0.03))
 V = 0.5
 
 
@@ -22,7 +22,7 @@ def contact_time(model):
     return hertz_step(STEEL, velocity=V).contact_time if model == "hertz" else linear_step(STEEL).contact_time
 
 
-# SPEC §2 reference table: α (%) at the paper's 5 % steps, touching start, overlap end.
+# Reading notes §12, the reference table: α (%) at the paper's 5 % steps, touching start, overlap end.
 REFERENCE = [
     ("hertz", "euler", 6.387),
     ("hertz", "symplectic-euler", 0.1492),

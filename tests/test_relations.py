@@ -1,12 +1,13 @@
-"""The paper's relations (eqs 10, 12, 17–23) and its headline numbers (SPEC §1).
+"""The paper's relations (eqs 10, 12, 17–23) and its headline numbers.
 
-The expected values are the paper's own (and SPEC §1's table), not dtcalc's output.
+The expected values are the paper's own, or the equations written out by hand, never dtcalc's output.
 """
 
 import itertools
 import math
 
 import pytest
+from conftest import STEEL
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -21,8 +22,6 @@ from dtcalc.relations import (
     paper_hertz_base,
     textbook_hertz_contact_time,
 )
-
-STEEL = Pair(Body(radius=0.03))  # Table 1: ν 0.3, ρ 8000, E 210 GPa
 
 
 def ratio(radius, velocity):
@@ -196,7 +195,9 @@ def test_huge_second_body_tends_to_the_wall(radius, v):
 
 
 def test_result_quantities_name_their_units():
-    quantities = {key: (what, unit) for key, what, _value, unit in hertz_step(STEEL, velocity=0.5).quantities()}
+    from dtcalc.fields import quantities as listed
+
+    quantities = {key: (what, unit) for key, what, _value, unit in listed(hertz_step(STEEL, velocity=0.5).as_dict())}
     assert quantities["dt"] == ("time step", "s")
     assert quantities["contact_time"][1] == "s"
     assert quantities["effective_modulus"][1] == "Pa"

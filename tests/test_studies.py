@@ -1,18 +1,16 @@
-"""fit, figure, compare and scale (SPEC §3, §5)."""
+"""fit, figure, compare and scale through the Python API (dtcalc/studies.py)."""
 
 import json
 import math
 
 import numpy as np
 import pytest
-from conftest import PEERS
+from conftest import PEERS, STEEL
 
 from dtcalc import Body, Pair, hertz_step, linear_step
+from dtcalc.criteria import criteria, edem_linear_stiffness, p_wave_time
 from dtcalc.engine import collide, contact_law
-from dtcalc.relations import criteria, edem_linear_stiffness, p_wave_time
 from dtcalc.studies import FIGURE5_REAL, FIGURE5_SCALED, figure, fit, scale
-
-STEEL = Pair(Body(radius=0.03))
 
 
 class TestFit:
@@ -32,9 +30,9 @@ class TestFit:
         assert result.r2 == pytest.approx(r2, rel=1e-9)
 
     def test_euler_on_the_papers_case_is_near_the_papers_line(self):
-        # The paper's own fit is off (SPEC §2): at its 5 % steps explicit Euler gives 6.387 % (Hertz)
+        # The paper's own fit is off (reading notes §12): at its 5 % steps explicit Euler gives 6.387 % (Hertz)
         # and 3.301 % (linear). Our Euler line over the default sweep (C_dt 0.001–0.05) must pass
-        # within half a percentage point of those SPEC values at the paper's C_dt, fit well, and
+        # within half a percentage point of those reference values at the paper's C_dt, fit well, and
         # have a slope within 40 % of the paper's (841.25; 142.049·2.9432 = 418.08).
         for model, paper_c, spec_alpha in (
             ("hertz", 5.3854 / (142.049 * 2.9432), 6.387),

@@ -1,11 +1,9 @@
 """Quantities with unit suffixes (dtcalc/units.py)."""
 
-import math
-
 import pytest
 
 from dtcalc.errors import InvalidInput
-from dtcalc.units import check_range, parse_quantity
+from dtcalc.units import Given, as_text, parse_quantity
 
 
 @pytest.mark.parametrize(
@@ -45,13 +43,9 @@ def test_unit_of_another_kind_is_rejected():
         parse_quantity("3GPa", "length", "radius")
 
 
-def test_check_range_messages():
-    with pytest.raises(InvalidInput, match=r"it must be > 0 m"):
-        check_range("radius", -1.0, above=0, unit="m")
-    with pytest.raises(InvalidInput, match=r"it must be in \(-1, 0.5\)"):
-        check_range("poisson", 0.5, above=-1, below=0.5)
-    with pytest.raises(InvalidInput, match=r"it must be in \(0, 1\]"):
-        check_range("restitution", 0.0, above=0, at_most=1)
-    assert check_range("restitution", 1.0, above=0, at_most=1) == 1.0
-    with pytest.raises(InvalidInput):
-        check_range("radius", math.nan, above=0)
+def test_given_remembers_the_text_typed():
+    value = parse_quantity("1e6", "stiffness")
+    assert isinstance(value, Given) and value == 1e6
+    assert as_text(value) == "1e6" and not value.had_unit
+    assert parse_quantity("210GPa", "pressure").had_unit
+    assert as_text(2.5, "m") == "2.5 m"  # a plain float: the number and its unit

@@ -1,13 +1,12 @@
-"""verify and solve (SPEC §2, §3) through the Python API."""
+"""verify and solve through the Python API (dtcalc/studies.py)."""
 
 import numpy as np
 import pytest
+from conftest import STEEL
 
-from dtcalc import Body, InvalidInput, Pair, hertz_step, linear_step
+from dtcalc import InvalidInput, hertz_step, linear_step
 from dtcalc.engine import collide, contact_law
-from dtcalc.studies import onset_phases, solve, verify
-
-STEEL = Pair(Body(radius=0.03))
+from dtcalc.studies import onset_phase_values, solve, verify
 
 
 def test_verify_at_the_papers_hertz_step():
@@ -24,8 +23,7 @@ def test_verify_at_the_papers_hertz_step():
         "restitution_sim",
         "alpha_sim",
         "alpha_sim_mean",
-        "alpha_sim_max",
-        "alpha_target",
+        "error",
         "steps_in_contact",
         "contact_duration",
         "passed",
@@ -51,11 +49,11 @@ def test_verify_with_dt_predicts_from_the_papers_line():
     result = verify("linear", STEEL, error=5, dt=dt)
     assert result.dt_given
     assert result.alpha_predicted == pytest.approx(2.0, rel=1e-12)
-    assert result.alpha_target == 5
+    assert result.error == 5
 
 
 def test_verify_phases_report_mean_and_worst():
-    result = verify("hertz", STEEL, velocity=0.5, phase_count=16, integrator="verlet")
+    result = verify("hertz", STEEL, velocity=0.5, onset_phases=16, integrator="verlet")
     alphas = result.collisions.alpha
     assert result.alpha_sim == alphas.max()
     assert result.alpha_sim_mean == pytest.approx(alphas.mean())
@@ -68,12 +66,12 @@ def test_verify_phases_report_mean_and_worst():
 
 def test_verify_rejects_both_phase_options():
     with pytest.raises(InvalidInput):
-        verify("hertz", STEEL, velocity=0.5, onset_phase=0.5, phase_count=4)
+        verify("hertz", STEEL, velocity=0.5, onset_phase=0.5, onset_phases=4)
 
 
 def worst_alpha(model, dt, integrator="verlet", phases=64):
     law = contact_law(model, STEEL, 0.75)
-    return float(collide(law, 0.5, dt, integrator=integrator, onset_phase=onset_phases(phases)).alpha.max())
+    return float(collide(law, 0.5, dt, integrator=integrator, onset_phase=onset_phase_values(phases)).alpha.max())
 
 
 @pytest.mark.parametrize(
@@ -95,13 +93,13 @@ def test_solve_brackets_the_target(model, integrator, target):
         0.5,
         np.repeat(grid * result.paper.contact_time, 64),
         integrator=integrator,
-        onset_phase=np.tile(onset_phases(64), grid.size),
+        onset_phase=np.tile(onset_phase_values(64), grid.size),
     )
     assert lanes.alpha.max() <= target
 
 
 def test_solve_for_euler_is_close_to_but_not_the_papers_step():
-    result = solve("hertz", STEEL, error=5, velocity=0.5, integrator="euler", phase_count=1)
+    result = solve("hertz", STEEL, error=5, velocity=0.5, integrator="euler", onset_phases=1)
     # the paper's fit is off for Euler too: 6.4 % at its 5 % step, so the real step is smaller
     assert 0.7 < result.ratio_to_paper < 0.9
 
@@ -111,7 +109,7 @@ def test_solve_verlet_allows_a_much_larger_step():
 
 
 def test_solve_reports_when_even_the_smallest_step_exceeds():
-    result = solve("linear", STEEL, error=0.01, integrator="euler", phase_count=4)
+    result = solve("linear", STEEL, error=0.01, integrator="euler", onset_phases=4)
     assert not result.found
     assert result.dt is None
     assert result.alpha_at_dt_exceeds > 0.01

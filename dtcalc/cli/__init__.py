@@ -1,0 +1,190 @@
+"""The ``dtcalc`` command line: click only, it translates.
+
+Options in, one call of the core, a view out. Each command family lives in its own
+module and is imported only when that command runs (``dtcalc hertz`` never imports
+numpy or rich). Errors are translated here, once: every :class:`~dtcalc.errors.DtcalcError`
+and click usage error becomes one line on stderr naming the command, and the exit
+status of :class:`~dtcalc.errors.ExitStatus`.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+import sys
+
+import click
+
+from .. import __version__
+from ..errors import DtcalcError, ExitStatus, InvalidInput, OutOfNumericRange
+from ..paper import AUTHORS_SHORT
+from .console import PROG, flush_deferred, quiet_option
+from .console import reset as reset_console
+
+# command -> the module of dtcalc.cli that defines it, in the order --help lists them
+COMMANDS = {
+    "linear": "steps",
+    "hertz": "steps",
+    "verify": "simulate",
+    "solve": "simulate",
+    "fit": "studies",
+    "compare": "studies",
+    "scale": "studies",
+    "figure": "studies",
+    "batch": "batch",
+}
+
+
+class LazyGroup(click.Group):
+    """A group whose commands are imported from their module on first use."""
+
+    def list_commands(self, ctx):
+        return list(COMMANDS)
+
+    def get_command(self, ctx, name):
+        module = COMMANDS.get(name)
+        if module is None:
+            return None
+        return getattr(importlib.import_module(f"{__name__}.{module}"), name)
+
+
+def all_commands() -> dict[str, click.Command]:
+    """Every command, imported (for the man page generator and the tests)."""
+    return {name: cli.get_command(None, name) for name in COMMANDS}
+
+
+def _print_version(ctx, param, value):
+    # click.version_option looks up gettext catalogues at import time (2 ms of every start-up)
+    if value and not ctx.resilient_parsing:
+        click.echo(f"{PROG}, version {__version__}")
+        ctx.exit(0)
+
+
+HELP = f"""Time steps for DEM simulations, from the accepted error in the coefficient of restitution.
+
+    Implements {AUTHORS_SHORT}: the contact times of the linear and Hertz–Mindlin models and the
+    fitted steps Δt(α) of their eqs 22 and 23; `verify` and `solve` check them by simulating the
+    collision. Numbers are SI; unit suffixes are accepted (3cm, 210GPa, 7.8g/cm3, 500us, 5%).
+    """
+
+
+@click.group(
+    cls=LazyGroup,
+    help=HELP,
+    invoke_without_command=True,
+    no_args_is_help=False,
+    context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100},
+)
+@click.option(
+    "--version",
+    "-V",
+    is_flag=True,
+    expose_value=False,
+    is_eager=True,
+    callback=_print_version,
+    help="Show the version and exit.",
+)
+@quiet_option
+@click.pass_context
+def cli(ctx):
+    if ctx.invoked_subcommand is None:  # `dtcalc` alone: the help, as `dtcalc --help` prints it
+        click.echo(ctx.get_help())
+        ctx.exit(0)
+
+
+# ---------------------------------------------------------------- errors, translated once
+
+
+def _option_name(ctx: click.Context | None, quantity: str) -> str:
+    """The option of the running command that sets ``quantity`` (``--radius-b``), else the name itself."""
+    if ctx is not None:
+        for param in ctx.command.params:
+            if param.name == quantity:
+                long = [opt for opt in param.opts if opt.startswith("--")]
+                return (long or param.opts)[0]
+    return quantity.replace("_", "-")
+
+
+def _message(exc: DtcalcError, ctx) -> str:
+    if isinstance(exc, InvalidInput):
+        return exc.message(_option_name(ctx, exc.quantity))
+    return str(exc)
+
+
+def _one_line(text: str) -> str:
+    return " ".join(part.strip() for part in str(text).splitlines() if part.strip())
+
+
+class Command(click.Command):
+    """A command whose core errors carry its context (the command path, its options) to :func:`main`."""
+
+    def invoke(self, ctx):
+        try:
+            status = super().invoke(ctx)
+        except DtcalcError as exc:
+            exc.context = ctx
+            raise
+        flush_deferred()
+        return status
+
+
+def main(argv=None) -> int:
+    """Run the CLI; every error becomes one line on stderr and an exit status."""
+    args = sys.argv[1:] if argv is None else list(argv)
+    reset_console()
+    try:
+        rv = cli.main(args=args, prog_name=PROG, standalone_mode=False)
+    except click.exceptions.Exit as exc:
+        return exc.exit_code
+    except click.exceptions.Abort:
+        click.echo(f"{PROG}: interrupted", err=True)
+        return ExitStatus.INTERRUPTED
+    except click.UsageError as exc:
+        where = exc.ctx.command_path if exc.ctx is not None else PROG
+        click.echo(f"{where}: error: {_one_line(exc.format_message())}", err=True)
+        return ExitStatus.BAD_INPUT
+    except DtcalcError as exc:
+        ctx = getattr(exc, "context", None)
+        where = ctx.command_path if ctx is not None else PROG
+        click.echo(f"{where}: error: {_one_line(_message(exc, ctx))}", err=True)
+        return exc.exit_status
+    except ArithmeticError:  # a last resort: extreme inputs in a quantity derived from the step
+        click.echo(f"{PROG}: error: {OutOfNumericRange('a derived quantity')}", err=True)
+        return ExitStatus.BAD_INPUT
+    except KeyboardInterrupt:
+        click.echo(f"{PROG}: interrupted", err=True)
+        return ExitStatus.INTERRUPTED
+    except BrokenPipeError:  # the reader of stdout went away (`| head -1`): not a failed check
+        _silence_stdout()
+        return ExitStatus.SUCCESS
+    return int(rv or 0)
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so the final flush of a closed pipe raises nothing."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):  # no real stdout (captured in Python)
+        pass
+
+
+def run() -> None:
+    """Console-script entry point.
+
+    After flushing its output the process ends at once (os._exit): tearing down numpy and
+    click costs 10 ms or more, which a shell loop calling dtcalc pays every time. Every file
+    dtcalc writes is closed (and renamed into place) before this point.
+    """
+    code = main()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except BrokenPipeError:
+            if stream is sys.stdout:
+                _silence_stdout()
+    os._exit(int(code))
+
+
+__all__ = ["COMMANDS", "Command", "all_commands", "cli", "main", "run"]

@@ -1,0 +1,247 @@
+"""Parameter types and option bundles: every range and unit read from :mod:`dtcalc.limits`."""
+
+from __future__ import annotations
+
+import os
+
+import click
+
+from ..bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, make_pair
+from ..errors import InvalidInput
+from ..limits import LIMITS
+from ..relations import DEFAULT_ERROR, MODELS
+from ..units import as_text, parse_quantity
+from .console import defer_warning, quiet_option
+
+
+class Quantity(click.ParamType):
+    """A number with an optional unit suffix, checked against its limit at parse time.
+
+    The value is a :class:`dtcalc.units.Given` (a float that remembers the text typed), so
+    later messages echo the user's own text. A plain number below the quantity's plausible
+    range (a modulus of 63, an error of 0.05) is accepted with a warning.
+    """
+
+    def __init__(self, limit: str):
+        self.limit = LIMITS[limit]
+        self.name = self.limit.kind
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, float):  # a default
+            return value
+        try:
+            number = parse_quantity(value, self.limit.kind, param.name if param else None)
+        except InvalidInput as exc:
+            self.fail(f"{exc.value} is not a valid {self.limit.kind}; {exc.allowed}", param, ctx)
+        if not self.limit.allows(number):
+            self.fail(
+                f"{as_text(number, self.limit.unit)} is not allowed; it must be {self.limit.describe()}", param, ctx
+            )
+        if self.limit.implausible(number):
+            opt = param.opts[0] if param else self.name
+            defer_warning(f"{opt}: " + self.limit.hint.format(text=as_text(number)))
+        return number
+
+    def get_metavar(self, param, ctx=None):
+        return self.limit.kind.upper()
+
+
+def count(limit: str) -> click.IntRange:
+    """A whole number in the range of ``LIMITS[limit]``."""
+    lim = LIMITS[limit]
+    return click.IntRange(min=lim.at_least, max=lim.at_most)
+
+
+class OutputPath(click.Path):
+    """A file to write: its folder must exist and be writable, checked before anything is computed."""
+
+    def __init__(self):
+        super().__init__(dir_okay=False, writable=True, allow_dash=False)
+
+    def convert(self, value, param, ctx):
+        path = super().convert(value, param, ctx)
+        folder = os.path.dirname(os.path.abspath(path))
+        if not os.path.isdir(folder):
+            self.fail(f"cannot write {value}: the folder {folder} does not exist", param, ctx)
+        if not os.access(folder, os.W_OK):
+            self.fail(f"cannot write {value}: the folder {folder} is not writable", param, ctx)
+        return path
+
+
+MODEL = click.Choice(MODELS)
+
+
+def options(*decorators):
+    """The decorators as one, applied in the order written."""
+
+    def apply(f):
+        for d in reversed(decorators):
+            f = d(f)
+        return f
+
+    return apply
+
+
+body_options = options(
+    click.option(
+        "--radius", "-r", type=Quantity("radius"), required=True, help="Radius R of body a (m; e.g. 0.03, 3cm, 30mm)."
+    ),
+    click.option(
+        "--density",
+        type=Quantity("density"),
+        default=DEFAULT_DENSITY,
+        show_default=True,
+        help="Density ρ (kg/m3; e.g. 7.8g/cm3).",
+    ),
+    click.option(
+        "--youngs",
+        type=Quantity("youngs"),
+        default=DEFAULT_YOUNGS,
+        show_default=True,
+        help="Young's modulus E (Pa; e.g. 210GPa).",
+    ),
+    click.option(
+        "--poisson",
+        type=Quantity("poisson"),
+        default=DEFAULT_POISSON,
+        show_default=True,
+        help=f"Poisson's ratio ν, {LIMITS['poisson'].describe()}.",
+    ),
+    click.option(
+        "--restitution",
+        type=Quantity("restitution"),
+        default=DEFAULT_RESTITUTION,
+        show_default=True,
+        help=f"Coefficient of restitution ζ, {LIMITS['restitution'].describe()}.",
+    ),
+    click.option(
+        "--radius-b", type=Quantity("radius_b"), default=None, help="Radius of body b (m); default: --radius."
+    ),
+    click.option(
+        "--density-b", type=Quantity("density_b"), default=None, help="Density of body b (kg/m3); default: --density."
+    ),
+    click.option(
+        "--youngs-b",
+        type=Quantity("youngs_b"),
+        default=None,
+        help="Young's modulus of body b (Pa); default: --youngs (with --wall: rigid).",
+    ),
+    click.option(
+        "--poisson-b", type=Quantity("poisson_b"), default=None, help="Poisson's ratio of body b; default: --poisson."
+    ),
+    click.option(
+        "--wall", is_flag=True, help="Body b is a flat wall (infinite radius and mass; rigid unless --youngs-b)."
+    ),
+)
+
+PAIR_OPTIONS = ("radius", "density", "youngs", "poisson", "radius_b", "density_b", "youngs_b", "poisson_b", "wall")
+
+
+def pair_from(opts: dict):
+    """The pair of the body options (removed from ``opts``); the rules are :func:`dtcalc.bodies.make_pair`'s."""
+    return make_pair(**{name: opts.pop(name) for name in PAIR_OPTIONS})
+
+
+def error_option(help_text: str = "Accepted error α in the restitution, percent (5 or 5%)."):
+    return click.option("--error", type=Quantity("error"), default=DEFAULT_ERROR, show_default=True, help=help_text)
+
+
+def format_option(kind: str):
+    """``--format`` with the formats :mod:`dtcalc.views` can render a ``kind`` record in."""
+    from ..views import formats_of
+
+    return click.option(
+        "--format",
+        "-f",
+        "fmt",
+        type=click.Choice(formats_of(kind)),
+        default="table",
+        show_default=True,
+        help="Output format.",
+    )
+
+
+def velocity_option(required: bool = False, help_text: str | None = None):
+    # no default at all when required: click takes an explicit default=None as given
+    default = {} if required else {"default": None}
+    return click.option(
+        "--velocity",
+        "-v",
+        type=Quantity("velocity"),
+        required=required,
+        help=help_text or "Relative impact velocity V_rel (m/s; e.g. 0.5, 50cm/s).",
+        **default,
+    )
+
+
+stiffness_option = click.option(
+    "--stiffness",
+    "-k",
+    type=Quantity("stiffness"),
+    default=None,
+    help="Linear model: your effective normal stiffness Kⁿ (N/m, eq 8; e.g. LAMMPS hooke's kn). The contact "
+    "time is then its damped half period; default: eq 12's Rayleigh time.",
+)
+
+
+INTEGRATOR_HELP = (
+    "Integrator of the simulation: euler (the paper's scheme), symplectic-euler, or verlet "
+    "(velocity Verlet, as LAMMPS/LIGGGHTS fix nve/sphere)."
+)
+
+
+def integrator_option(default: str, help_text: str = INTEGRATOR_HELP):
+    """``--integrator`` (imports the engine, hence numpy: for the commands that simulate)."""
+    from ..engine import INTEGRATORS
+
+    return click.option(
+        "--integrator", "-i", type=click.Choice(INTEGRATORS), default=default, show_default=True, help=help_text
+    )
+
+
+def simulation_options(default_integrator: str):
+    """Options shared by the commands that run the collision engine."""
+    from ..engine import CONTACT_ENDS, DEFAULT_MAX_STEPS
+    from ..relations import LINEAR_DEFAULT_VELOCITY
+
+    return options(
+        velocity_option(
+            help_text=f"Relative impact velocity (m/s); required for hertz, default {LINEAR_DEFAULT_VELOCITY:g} m/s "
+            "for linear (whose error does not depend on it)."
+        ),
+        integrator_option(default_integrator),
+        click.option(
+            "--contact-end",
+            type=click.Choice(CONTACT_ENDS),
+            default="overlap",
+            show_default=True,
+            help="End of contact: when the overlap returns to 0 (the paper), or as soon as the normal "
+            "force would be attractive (LIGGGHTS limitForce).",
+        ),
+        stiffness_option,
+        click.option(
+            "--max-steps",
+            type=count("max_steps"),
+            default=DEFAULT_MAX_STEPS,
+            show_default=True,
+            help="Budget of steps per collision; refused up front when the contact would need more.",
+        ),
+    )
+
+
+__all__ = [
+    "MODEL",
+    "OutputPath",
+    "Quantity",
+    "body_options",
+    "count",
+    "error_option",
+    "format_option",
+    "integrator_option",
+    "options",
+    "pair_from",
+    "quiet_option",
+    "simulation_options",
+    "stiffness_option",
+    "velocity_option",
+]

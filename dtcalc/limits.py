@@ -1,0 +1,137 @@
+"""The allowed range and unit of every input quantity, defined once.
+
+The command line's parameter types, :class:`~dtcalc.bodies.Body` and
+:class:`~dtcalc.bodies.Wall`, the studies, ``batch``'s columns and every message read
+this table, so a range is written in one place and described the same way everywhere:
+
+>>> LIMITS["poisson"].describe()
+'in (-1, 0.5)'
+>>> check("radius", -1.0)
+Traceback (most recent call last):
+...
+dtcalc.errors.InvalidInput: radius: -1 m is not allowed; it must be > 0 m
+"""
+
+from __future__ import annotations
+
+import math
+
+from ._record import Record
+from .errors import InvalidInput
+from .units import SI_UNIT, as_text
+
+
+class Limit(Record):
+    """The allowed range of one quantity: ``kind`` of :data:`dtcalc.units.UNITS`; bounds
+    ``above`` / ``at_least`` (lower, exclusive / inclusive) and ``below`` / ``at_most`` (upper);
+    ``plausible`` the smallest value a plain number is expected to have, ``hint`` what a
+    warning says below it."""
+
+    _fields = ("kind", "above", "at_least", "below", "at_most", "plausible", "hint")
+    __slots__ = _fields
+    _defaults = {"above": None, "at_least": None, "below": None, "at_most": None, "plausible": None, "hint": ""}  # noqa: RUF012
+
+    @property
+    def unit(self) -> str:
+        return SI_UNIT[self.kind]
+
+    def allows(self, value):
+        """Whether ``value`` (a float, or elementwise for an array) lies in the range."""
+        ok = value == value  # False for NaN
+        ok = ok & (abs(value) < math.inf)
+        if self.above is not None:
+            ok = ok & (value > self.above)
+        if self.at_least is not None:
+            ok = ok & (value >= self.at_least)
+        if self.below is not None:
+            ok = ok & (value < self.below)
+        if self.at_most is not None:
+            ok = ok & (value <= self.at_most)
+        return ok
+
+    def describe(self) -> str:
+        """The range in words with its unit: ``> 0 m``, ``in (0, 1]``, ``>= 1``."""
+        u = f" {self.unit}" if self.unit else ""
+        lower = self.above if self.above is not None else self.at_least
+        upper = self.below if self.below is not None else self.at_most
+        if lower is not None and upper is not None:
+            lo = "(" if self.above is not None else "["
+            hi = ")" if self.below is not None else "]"
+            return f"in {lo}{lower:g}, {upper:g}{hi}{u}"
+        if lower is not None:
+            return f"{'>' if self.above is not None else '>='} {lower:g}{u}"
+        if upper is not None:
+            return f"{'<' if self.below is not None else '<='} {upper:g}{u}"
+        return "finite"
+
+    def check(self, name: str, value):
+        """``value`` (a float or an array) if it is allowed, else :class:`InvalidInput` naming ``name``
+        and the range."""
+        if value is None:
+            raise InvalidInput(name, "missing", f"it must be {self.describe()}")
+        ok = self.allows(value)
+        if getattr(ok, "ndim", 0):  # an array: every element, naming the first that is not
+            if ok.all():
+                return value
+            value = float(value[~ok].flat[0])
+        elif ok:
+            return value
+        raise InvalidInput(name, as_text(value, self.unit), f"it must be {self.describe()}")
+
+    def implausible(self, value) -> bool:
+        """A plain number (no unit written) below the plausible range: probably a unit forgotten."""
+        return self.plausible is not None and not getattr(value, "had_unit", False) and value < self.plausible
+
+
+_LENGTH = Limit("length", above=0)
+_DENSITY = Limit("density", above=0)
+_MODULUS = Limit(
+    "pressure",
+    above=0,
+    plausible=1e5,
+    hint="a Young's modulus below 100 kPa is unusual for a DEM material; did you forget the unit? "
+    "{text} is {text} Pa, write e.g. {text}GPa",
+)
+_POISSON = Limit("number", above=-1, below=0.5)
+
+LIMITS: dict[str, Limit] = {
+    "radius": _LENGTH,
+    "radius_b": _LENGTH,
+    "density": _DENSITY,
+    "density_b": _DENSITY,
+    "youngs": _MODULUS,
+    "youngs_b": _MODULUS,
+    "poisson": _POISSON,
+    "poisson_b": _POISSON,
+    "restitution": Limit("number", above=0, at_most=1),
+    "velocity": Limit("velocity", above=0),
+    "error": Limit(
+        "percent",
+        above=0,
+        plausible=0.1,
+        hint="an error of {text} % is below 0.1 %; the error is in percent (5 % is written 5)",
+    ),
+    "dt": Limit("time", above=0),
+    "stiffness": Limit("stiffness", above=0),
+    "tolerance": Limit("percent", at_least=0),
+    "onset_phase": Limit("number", at_least=0, below=1),
+    "c_dt": Limit("number", above=0),
+    "c_min": Limit("number", above=0, below=1),
+    "c_max": Limit("number", above=0, at_most=2),
+    # whole numbers
+    "onset_phases": Limit("count", at_least=1, at_most=100_000),
+    "max_steps": Limit("count", at_least=1),
+    "points": Limit("count", at_least=3, at_most=100_000),
+}
+
+
+def check(name: str, value, limit: str | None = None):
+    """``value`` if it lies in the range of ``LIMITS[limit or name]``, else :class:`InvalidInput`."""
+    return LIMITS[limit or name].check(name, value)
+
+
+def check_count(name: str, value) -> int:
+    """A whole number in the range of ``LIMITS[name]``."""
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise InvalidInput(name, as_text(value), f"it must be a whole number {LIMITS[name].describe()}")
+    return LIMITS[name].check(name, value)
