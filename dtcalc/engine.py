@@ -119,11 +119,12 @@ def stability_limit(law: ContactLaw, velocity):
     k = np.asarray(law.stiffness, dtype=float)
     m = np.asarray(law.effective_mass, dtype=float)
     xi = damping_ratio(np.asarray(law.restitution, dtype=float))
-    if law.model == "linear":
-        return critical_step(np.sqrt(k / m), xi)
-    v = np.asarray(velocity, dtype=float)
-    d_max = (1.25 * m * v * v / k) ** 0.4
-    return critical_step(np.sqrt(1.5 * k * np.sqrt(d_max) / m), xi * math.sqrt(5.0 / 6.0))
+    with np.errstate(all="ignore"):  # extreme inputs give 0 or inf, which compare as they should
+        if law.model == "linear":
+            return critical_step(np.sqrt(k / m), xi)
+        v = np.asarray(velocity, dtype=float)
+        d_max = (1.25 * m * v * v / k) ** 0.4
+        return critical_step(np.sqrt(1.5 * k * np.sqrt(d_max) / m), xi * math.sqrt(5.0 / 6.0))
 
 
 class Collisions(Record):

@@ -56,7 +56,8 @@ class InvalidInput(ValueError, DtcalcError):
 
     def __init__(self, quantity: str, value: object, allowed: str):
         self.quantity = quantity
-        self.value = value
+        # a value read from text (dtcalc.units.Given) is named by the text the user typed
+        self.value = getattr(value, "text", value)
         self.allowed = allowed
         super().__init__(self.message())
 

@@ -48,24 +48,12 @@ class TestHeadlineThroughTheCli:
         ).stdout
         assert float(plain) == pytest.approx(float(suffixed), rel=1e-15)
 
-    def test_ratios(self, dtcalc):
-        def step(model, radius, velocity):
-            args = [model, "--radius", radius, "--velocity", velocity, "--format", "value"]
-            return float(dtcalc(*args).stdout)
+    def test_the_value_is_the_apis_to_the_last_digit(self, dtcalc):
+        from conftest import STEEL
 
-        assert step("hertz", "0.03", "0.5") / step("linear", "0.03", "0.5") == pytest.approx(11.43, abs=0.005)
-        assert step("hertz", "0.05", "5") / step("linear", "0.05", "5") == pytest.approx(7.21, abs=0.005)
-        assert step("hertz", "0.03", "10") / step("linear", "0.03", "10") == pytest.approx(6.28, abs=0.005)
-        for model in ("linear", "hertz"):
-            assert step(model, "1", "0.5") / step(model, "0.05", "0.5") == pytest.approx(20, abs=0.01)
-            assert step(model, "1", "0.5") / step(model, "0.03", "0.5") == pytest.approx(33.3, abs=0.05)
+        from dtcalc import hertz_step
 
-    def test_softer_material(self, dtcalc):
-        def step(model, youngs):
-            return float(dtcalc(model, "-r", "0.03", "-v", "0.5", "--youngs", youngs, "-f", "value").stdout)
-
-        assert step("linear", "2.1MPa") / step("linear", "210GPa") == pytest.approx(316.2, abs=0.05)
-        assert step("hertz", "2.1MPa") / step("hertz", "210GPa") == pytest.approx(100, abs=0.05)
+        assert float(dtcalc(*HERTZ, "--format", "value").stdout) == hertz_step(STEEL, 0.5, 5).dt
 
     def test_rayleigh_time_in_json(self, dtcalc):
         data = json.loads(dtcalc(*LINEAR, "--format", "json").stdout)

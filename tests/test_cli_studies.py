@@ -126,14 +126,14 @@ def test_compare_table(dtcalc, monkeypatch):
         assert text in out
 
 
-def test_scale_the_papers_factors(dtcalc):
-    def factors(*args):
-        data = json.loads(dtcalc("scale", *args, "-f", "json").stdout)["models"]
-        return data["linear"]["factor"], data["hertz"]["factor"]
+def test_scale_json_is_the_studys(dtcalc):
+    from dtcalc import Body
+    from dtcalc.studies import scale
 
-    assert factors("-r", "5cm", "--to-radius", "1m") == pytest.approx((20, 20), abs=1e-9)
-    assert factors("-r", "3cm", "--to-radius", "1m") == pytest.approx((33.33, 33.33), abs=0.01)
-    assert factors("-r", "3cm", "--youngs", "210GPa", "--to-youngs", "2.1MPa") == pytest.approx((316.2, 100), abs=0.05)
+    data = json.loads(dtcalc("scale", "-r", "3cm", "--youngs", "210GPa", "--to-youngs", "2.1MPa", "-f", "json").stdout)
+    study = scale(Body(0.03), 0.5, to_youngs=2.1e6)
+    assert {m: d["factor"] for m, d in data["models"].items()} == study.factors
+    assert data["changes"] == {"youngs": {"from": 210e9, "to": 2.1e6}}
 
 
 def test_scale_needs_a_target(dtcalc):

@@ -1,11 +1,13 @@
 """Docs that cannot drift: the man page is generated, complete, renders, and its examples run."""
 
 import doctest
+import os
 import re
 import runpy
 import shlex
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -128,3 +130,20 @@ def test_the_paper_is_cited_one_way():
     readme = (ROOT / "README.md").read_text()
     assert TITLE in readme and TITLE in MAN.read_text().replace("\\-", "-")
     assert "Effect of the time step on the accuracy of DEM simulations" not in readme  # the old, second title
+
+
+def test_the_suite_collects_without_the_plot_extra(tmp_path):
+    # a matplotlib that cannot be imported, first on the path: collection must not need it
+    fake = tmp_path / "matplotlib"
+    fake.mkdir()
+    (fake / "__init__.py").write_text("raise ImportError('no matplotlib here')\n")
+    proc = subprocess.run(
+        [sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "no:cacheprovider", str(ROOT / "tests")],
+        capture_output=True,
+        text=True,
+        check=False,
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(tmp_path)},
+    )
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert "error" not in proc.stdout.lower().splitlines()[-1]

@@ -104,10 +104,13 @@ def test_lanes_with_different_steps_equal_single_runs():
         assert together.alpha[i] == collide(law, V, dt, integrator="verlet").alpha[0]
 
 
-def test_onset_changes_the_error():
+def test_the_touching_start_is_not_the_worst_onset():
+    # at 15 steps per contact the error depends on where in a step the contact begins: the worst of
+    # 16 onsets is over three times the touching start's (which is what solve's worst case guards)
     law = contact_law("hertz", STEEL, 0.75)
     result = collide(law, V, paper_dt("hertz") * 5, integrator="verlet", onset_phase=np.arange(16) / 16)
-    assert np.ptp(result.alpha) > 0
+    assert result.alpha.max() > 3 * result.alpha[0]
+    assert result.alpha.min() < result.alpha[0] / 10
 
 
 @pytest.mark.parametrize("model", ["linear", "hertz"])

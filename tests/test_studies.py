@@ -1,6 +1,5 @@
 """fit, figure, compare and scale through the Python API (dtcalc/studies.py)."""
 
-import json
 import math
 
 import numpy as np
@@ -156,23 +155,35 @@ class TestCompare:
 
 
 class TestScale:
-    @pytest.mark.parametrize(("r0", "factor"), [(0.05, 20.0), (0.03, 33.3)])
-    def test_radius(self, r0, factor):
-        result = scale(Body(r0), 0.5, to_radius=1.0)
-        assert result.factors["linear"] == pytest.approx(factor, abs=0.05)
-        assert result.factors["hertz"] == pytest.approx(factor, abs=0.05)
-        assert result.exponents["hertz"] == {"radius": 1.0}
+    """The paper's factors themselves are tested once, in test_relations; here: that scale computes them."""
 
-    def test_youngs(self):
-        result = scale(Body(0.03), 0.5, to_youngs=2.1e6)
-        assert result.factors["linear"] == pytest.approx(316.2, abs=0.05)
-        assert result.factors["hertz"] == pytest.approx(100.0, abs=0.05)
-        # the factors follow from the exponents
-        assert result.factors["linear"] == pytest.approx(1e-5 ** result.exponents["linear"]["youngs"], rel=1e-12)
-        assert result.factors["hertz"] == pytest.approx(1e-5 ** result.exponents["hertz"]["youngs"], rel=1e-12)
+    @pytest.mark.parametrize(
+        ("change", "body_after", "v_after"),
+        [
+            ({"to_radius": 1.0}, Body(1.0), 0.5),
+            ({"to_youngs": 2.1e6}, Body(0.03, youngs=2.1e6), 0.5),
+            ({"to_density": 2500.0}, Body(0.03, density=2500.0), 0.5),
+            ({"to_velocity": 16.0}, Body(0.03), 16.0),
+        ],
+    )
+    def test_factors_are_the_ratio_of_the_steps(self, change, body_after, v_after):
+        result = scale(Body(0.03), 0.5, **change)
+        assert result.factors["linear"] == linear_step(Pair(body_after)).dt / linear_step(STEEL).dt
+        hertz = hertz_step(Pair(body_after), velocity=v_after).dt / hertz_step(STEEL, velocity=0.5).dt
+        assert result.factors["hertz"] == pytest.approx(hertz, rel=1e-15)
 
-    def test_velocity_changes_only_hertz(self):
-        result = scale(Body(0.03), 0.5, to_velocity=16.0)
-        assert result.factors["linear"] == 1.0
-        assert result.factors["hertz"] == pytest.approx(32**-0.2, rel=1e-12)
-        assert json.dumps(result.as_dict())
+    def test_factors_follow_from_the_exponents(self):
+        result = scale(Body(0.03), 0.5, to_youngs=2.1e6, to_velocity=16.0)
+        assert result.exponents == {
+            "linear": {"youngs": -0.5, "velocity": 0.0},
+            "hertz": {"youngs": -0.4, "velocity": -0.2},
+        }
+        for model, exps in result.exponents.items():
+            expected = 1e-5 ** exps["youngs"] * 32 ** exps["velocity"]
+            assert result.factors[model] == pytest.approx(expected, rel=1e-12)
+
+    def test_as_dict_carries_every_factor(self):
+        data = scale(Body(0.03), 0.5, to_radius=1.0).as_dict()
+        assert data["changes"] == {"radius": {"from": 0.03, "to": 1.0}}
+        assert set(data["models"]) == {"linear", "hertz"}
+        assert data["models"]["hertz"]["dt_to"] / data["models"]["hertz"]["dt_from"] == pytest.approx(1 / 0.03)

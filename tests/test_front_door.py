@@ -1,0 +1,223 @@
+"""The front door: what a new user trips over, each a behaviour (dtcalc/cli)."""
+
+import json
+import math
+import subprocess
+import sys
+
+import pytest
+from conftest import STEEL
+
+from dtcalc.contact import linear_contact_duration
+
+HERTZ = ["hertz", "--radius", "3cm", "--velocity", "0.5"]
+
+
+def width(text: str) -> int:
+    return max(len(line) for line in text.splitlines())
+
+
+def test_dtcalc_alone_prints_the_help(dtcalc):
+    run = dtcalc()
+    assert run.exit_code == 0
+    assert run.stdout == dtcalc("--help").stdout
+    assert run.stdout.startswith("Usage: dtcalc [OPTIONS] [COMMAND]")
+    assert "Commands:" in run.stdout and run.stderr == ""
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["batch", "man/example-classes.csv", "-o", "/missing/dir/out.csv"],
+        ["figure", "7", "--csv", "/missing/x.csv"],
+        ["figure", "4", "--png", "/missing/x.png"],
+    ],
+)
+def test_a_file_in_a_missing_folder_is_one_line(dtcalc, monkeypatch, args):
+    from pathlib import Path
+
+    monkeypatch.chdir(Path(__file__).resolve().parent.parent)
+    run = dtcalc(*args)
+    assert run.exit_code == 2
+    assert run.stdout == ""
+    assert run.stderr.count("\n") == 1
+    assert "the folder /missing" in run.stderr and "does not exist" in run.stderr
+    assert run.stderr.startswith(f"dtcalc {args[0]}: error: ")
+
+
+def test_an_unwritable_file_found_only_while_writing_is_one_line(dtcalc, tmp_path, monkeypatch):
+    # the folder exists when the options are read, and is gone when the file is written
+    import dtcalc.files as files
+
+    real = files.tempfile.mkstemp
+
+    def gone(*args, **kwargs):
+        raise FileNotFoundError(2, "No such file or directory")
+
+    monkeypatch.setattr(files.tempfile, "mkstemp", gone)
+    run = dtcalc("figure", "7", "--csv", str(tmp_path / "fig.csv"))
+    monkeypatch.setattr(files.tempfile, "mkstemp", real)
+    assert run.exit_code == 2
+    assert run.stderr == f"dtcalc figure: error: cannot write {tmp_path / 'fig.csv'}: No such file or directory\n"
+    assert list(tmp_path.iterdir()) == []
+
+
+class TestAGivenLinearStiffness:
+    """With --stiffness the contact is that spring's: its damped half period is the contact time everywhere."""
+
+    K = 1e6  # N/m: a soft LAMMPS hooke kn
+
+    def half_period(self):
+        return linear_contact_duration(self.K, STEEL.effective_mass, 0.75)
+
+    def test_linear(self, dtcalc):
+        data = json.loads(dtcalc("linear", "-r", "3cm", "--stiffness", "1e6", "-f", "json").stdout)
+        assert data["contact_time"] == pytest.approx(self.half_period(), rel=1e-14)
+        assert data["dt"] == pytest.approx(self.half_period() * 5.3776 / 841.25, rel=1e-14)  # eq 22's C_ΔT
+        assert data["stiffness"] == self.K
+
+    def test_verify(self, dtcalc):
+        data = json.loads(dtcalc("verify", "linear", "-r", "3cm", "-k", "1e6", "-i", "verlet", "-f", "json").stdout)
+        assert data["contact_time"] == pytest.approx(self.half_period(), rel=1e-14)
+        assert data["steps_per_contact"] == pytest.approx(841.25 / 5.3776, rel=1e-12)
+        # the simulated contact lasts the half period it is judged by (not eq 12's 32 µs, 66× shorter)
+        assert data["contact_duration"] == pytest.approx(self.half_period(), rel=0.01)
+        assert data["alpha_sim"] < 0.1  # velocity Verlet at 156 steps per contact
+
+    def test_solve_scans_fractions_of_it(self, dtcalc):
+        data = json.loads(
+            dtcalc("solve", "linear", "-r", "3cm", "-k", "1e6", "--onset-phases", "8", "-f", "json").stdout
+        )
+        assert data["contact_time"] == pytest.approx(self.half_period(), rel=1e-14)
+        assert data["c_dt"] == pytest.approx(data["dt"] / self.half_period(), rel=1e-14)
+        default = json.loads(dtcalc("solve", "linear", "-r", "3cm", "--onset-phases", "8", "-f", "json").stdout)
+        assert data["c_dt"] == pytest.approx(default["c_dt"], rel=0.02)  # the same spring physics, scaled
+
+    def test_hertz_refuses_it_naming_the_option_and_the_text_typed(self, dtcalc):
+        run = dtcalc("verify", *HERTZ, "--stiffness", "1e6")
+        assert run.exit_code == 2
+        assert (
+            run.stderr == "dtcalc verify: error: --stiffness: 1e6 is not allowed; it applies to the linear model only\n"
+        )
+
+
+def test_tables_honour_the_terminal_width(dtcalc, monkeypatch):
+    monkeypatch.delenv("COLUMNS", raising=False)
+    for args in (["verify", *HERTZ], ["compare", "-r", "3cm", "-v", "0.5"], ["solve", *HERTZ], ["fit", *HERTZ]):
+        assert width(dtcalc(*args).stdout) <= 80, args  # not a terminal: 80 columns
+    monkeypatch.setenv("COLUMNS", "60")
+    out = dtcalc("verify", *HERTZ).stdout
+    assert width(out) <= 60
+    assert "6.38715" in out  # wrapped, not cut
+    monkeypatch.setenv("COLUMNS", "200")
+    assert width(dtcalc("compare", "-r", "3cm", "-v", "0.5").stdout) > 120  # a wide terminal is used
+
+
+def test_tables_have_no_colour_in_a_pipe():
+    proc = subprocess.run([sys.executable, "-m", "dtcalc", *HERTZ], capture_output=True, text=True, check=True)
+    assert "\x1b[" not in proc.stdout and "2.34259" in proc.stdout
+
+
+def test_minus_e_is_not_the_error(dtcalc):
+    # in DEM e is the restitution: `hertz -e 0.9` must not silently mean α = 0.9 %
+    run = dtcalc(*HERTZ, "-e", "0.9")
+    assert run.exit_code == 2
+    assert "No such option" in run.stderr and "-e" in run.stderr
+
+
+@pytest.mark.parametrize(
+    ("args", "warning"),
+    [
+        (["--youngs", "63"], "did you forget the unit? 63 is 63 Pa"),
+        (["--error", "0.05"], "5 % is written 5"),
+    ],
+)
+def test_implausible_bare_numbers_are_warned_about(dtcalc, args, warning):
+    run = dtcalc(*HERTZ, *args, "-f", "value")
+    assert run.exit_code == 0
+    assert warning in run.stderr
+    assert run.stderr.startswith("dtcalc hertz: warning: ")
+    assert dtcalc(*HERTZ, args[0], args[1] + ("Pa" if args[0] == "--youngs" else "%"), "-f", "value").stderr == ""
+
+
+def test_an_input_refused_gets_one_line_not_a_warning_too(dtcalc):
+    run = dtcalc(*HERTZ, "--youngs", "1e-320")
+    assert run.exit_code == 2
+    assert run.stderr.count("\n") == 1 and "error" in run.stderr
+
+
+@pytest.mark.parametrize("quiet", [["-q"], ["--quiet"], "env"])
+def test_quiet_silences_warnings(dtcalc, monkeypatch, quiet):
+    args = ["hertz", "--radius", "1mm", "--velocity", "0.5", "-f", "value"]
+    assert "outside the range the paper studied" in dtcalc(*args).stderr
+    if quiet == "env":
+        monkeypatch.setenv("DTCALC_QUIET", "1")
+        run = dtcalc(*args)
+    else:
+        run = dtcalc(*args, *quiet)
+        assert dtcalc(*quiet, *args).stderr == ""  # before the command too
+    assert run.exit_code == 0 and run.stderr == "" and float(run.stdout) > 0
+
+
+def test_quiet_never_silences_an_error(dtcalc):
+    run = dtcalc("hertz", "--radius", "-1", "-q")
+    assert run.exit_code == 2 and "error" in run.stderr
+
+
+def test_a_step_above_the_stability_limit_is_not_a_restitution(dtcalc):
+    run = dtcalc("verify", *HERTZ, "--dt", "1", "-f", "json")
+    assert run.exit_code == 1
+    data = json.loads(run.stdout)
+    assert data["stable"] is False
+    assert data["restitution_sim"] is None and data["alpha_sim"] is None
+    assert data["dt"] > data["stability_limit"]
+    assert "above the stability limit" in run.stderr
+    table = dtcalc("verify", *HERTZ, "--dt", "1").stdout
+    assert "unstable" in table and "2.9e+10" not in table
+    assert dtcalc("verify", *HERTZ, "--dt", "1", "-f", "value").stdout == "inf\n"
+
+
+def test_the_plot_hint_names_both_installs(dtcalc, tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib raises ImportError
+    run = dtcalc("figure", "4", "--png", str(tmp_path / "f.png"))
+    assert run.exit_code == 2
+    assert "pip install 'dtcalc[plot]'" in run.stderr and "pip install '.[plot]'" in run.stderr
+    assert run.stderr.count("\n") == 1
+
+
+def test_solve_says_how_its_step_compares_with_the_rules(dtcalc, monkeypatch):
+    data = json.loads(dtcalc("solve", *HERTZ, "-f", "json").stdout)
+    assert data["steps_per_contact"] == pytest.approx(5.29, abs=0.01)  # 3 cm steel at 5 %
+    assert data["rayleigh_time"] == pytest.approx(32.048e-6, abs=5e-10)
+    assert data["rayleigh_fraction"] == pytest.approx(data["dt"] / data["rayleigh_time"], rel=1e-14)
+    assert data["stability_fraction"] == pytest.approx(data["dt"] / data["stability_limit"], rel=1e-14)
+    assert 0 < data["stability_fraction"] < 1
+    monkeypatch.setenv("COLUMNS", "300")
+    out = dtcalc("solve", *HERTZ).stdout
+    assert "is 5.29 steps per contact, 1.07 × the Rayleigh time" in out
+    assert "× the stability limit" in out
+
+
+def test_the_readme_counts_its_own_numbers():
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
+    assert "30–40 times" not in readme
+    assert "about 40 times" in readme and "43× and 39×" in readme
+    assert round(6.387 / 0.1492) == 43 and round(3.301 / 0.0850) == 39  # the reference values it quotes
+
+
+def test_every_error_names_the_command(dtcalc):
+    assert dtcalc("verify", "linear", "-r", "-3cm").stderr.startswith("dtcalc verify: error: ")
+    run = dtcalc("solve", "linear", "-r", "3cm", "--c-min", "0.1", "--c-max", "0.01")
+    assert run.stderr.startswith("dtcalc solve: error: --c-max: 0.01 is not allowed")
+    assert dtcalc("nonsense").stderr.startswith("dtcalc: error: ")
+
+
+def test_stability_limit_of_a_linear_spring_by_hand():
+    from dtcalc.engine import contact_law, stability_limit
+
+    law = contact_law("linear", STEEL, 0.75)
+    omega = math.sqrt(law.stiffness / law.effective_mass)
+    xi = -math.log(0.75) / math.sqrt(math.pi**2 + math.log(0.75) ** 2)
+    assert float(stability_limit(law, 1.0)) == pytest.approx(2 / omega * (math.sqrt(1 + xi * xi) - xi), rel=1e-14)
