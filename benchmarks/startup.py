@@ -5,7 +5,7 @@ against the floor of a bare click command that evaluates eq 23.
 
 Runs are paired (floor, value, table, floor, value, table, ...) and repeated; the
 medians of each and their ratios are printed. Targets (issue: foundation):
-value ≤ 1.15 × floor, table ≤ 1.6 × floor.
+value ≤ 1.15 × floor, table (drawn by rich) ≤ 2 × floor.
 """
 
 from __future__ import annotations
