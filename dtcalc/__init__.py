@@ -15,7 +15,7 @@ solve, fit, compare, scale, figures) import numpy; they are loaded on first use,
 ``import dtcalc`` stays light. The paper's citation and equations: ``dtcalc.paper``.
 """
 
-from .bodies import Body, Pair, Wall, make_pair, shear_modulus, sphere_mass
+from .bodies import Body, FixedBody, Pair, Wall, make_pair, shear_modulus, sphere_mass
 from .contact import damping_ratio
 from .errors import (
     BadInputFile,
@@ -47,6 +47,7 @@ __all__ = [
     "DtcalcError",
     "ExitStatus",
     "FileNotWritable",
+    "FixedBody",
     "InvalidInput",
     "NonFiniteState",
     "OutOfNumericRange",

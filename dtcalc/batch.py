@@ -14,7 +14,7 @@ import io
 
 import numpy as np
 
-from .bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, Pair, Wall
+from .bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
 from .errors import BadInputFile, InvalidInput, OutOfNumericRange
 from .limits import LIMITS
 from .relations import (
@@ -364,18 +364,19 @@ def compute(
     verify: bool = False,
     integrator: str = "euler",
     wall: str | None = None,
+    fixed_b: bool = False,
     progress=None,
 ) -> BatchResult:
     """Eq 22 (linear rows) or eq 23 (Hertz rows) for every class, as one array computation.
 
     ``wall`` ("rigid" or "same") adds each class against a flat wall, rigid or of the class's
-    own material; ``verify`` adds the simulated α of each row at its (pair) step, one batch of
-    collisions per model.
+    own material; ``fixed_b`` makes each class's pair one ball against a fixed equal ball (m* = m);
+    ``verify`` adds the simulated α of each row at its (pair) step, one batch of collisions per model.
     """
     if wall is not None and wall not in WALLS:
         raise InvalidInput("wall", wall, "it must be 'rigid' or 'same'")
     with np.errstate(all="ignore"):  # extreme rows are found below, by their non-finite steps
-        return _compute(classes, error, verify, integrator, wall, progress)
+        return _compute(classes, error, verify, integrator, wall, fixed_b, progress)
 
 
 def _steps(pair: Pair, classes: Classes, error):
@@ -397,17 +398,17 @@ def _steps(pair: Pair, classes: Classes, error):
     return contact_time, dt
 
 
-def _compute(classes: Classes, error, verify, integrator, wall, progress) -> BatchResult:
+def _compute(classes: Classes, error, verify, integrator, wall, fixed_b, progress) -> BatchResult:
     v = classes.values
     body = Body(v["radius"], v["density"], v["youngs"], v["poisson"])
-    pair = Pair(body)
+    pair = Pair(body, FixedBody(*body_fields(body))) if fixed_b else Pair(body)
     contact_time, dt = _steps(pair, classes, error)
     c_dt = np.where(classes.is_hertz, c_dt_for("hertz", error), c_dt_for("linear", error))  # eq 21
     wall_steps = None
     if wall is not None:
         against = Wall() if wall == "rigid" else Wall(youngs=v["youngs"], poisson=v["poisson"])
         wall_steps = _steps(Pair(body, against), classes, error)
-    alpha = _simulated_alpha(classes, dt, integrator, progress) if verify else None
+    alpha = _simulated_alpha(classes, dt, integrator, fixed_b, progress) if verify else None
     for times, steps in ((contact_time, dt), wall_steps or (contact_time, dt)):
         with np.errstate(invalid="ignore"):
             bad = ~((steps > 0) & np.isfinite(steps) & (times > 0) & np.isfinite(times))
@@ -429,7 +430,11 @@ def _compute(classes: Classes, error, verify, integrator, wall, progress) -> Bat
     )
 
 
-def _simulated_alpha(classes: Classes, dt, integrator, progress) -> np.ndarray:
+def body_fields(body: Body) -> tuple:
+    return body.radius, body.density, body.youngs, body.poisson
+
+
+def _simulated_alpha(classes: Classes, dt, integrator, fixed_b, progress) -> np.ndarray:
     """The simulated α (%) of each row at its step: the contact law per lane, one engine call per model."""
     from . import engine
 
@@ -440,7 +445,8 @@ def _simulated_alpha(classes: Classes, dt, integrator, progress) -> np.ndarray:
         rows = np.flatnonzero(classes.is_hertz == (model == "hertz"))
         if not rows.size:
             continue
-        pair = Pair(Body(*(full[name][rows] for name in ("radius", "density", "youngs", "poisson"))))
+        body = Body(*(full[name][rows] for name in ("radius", "density", "youngs", "poisson")))
+        pair = Pair(body, FixedBody(*body_fields(body))) if fixed_b else Pair(body)
         law = engine.contact_law(model, pair, full["restitution"][rows])
         result = engine.collide(law, full["velocity"][rows], dt[rows], integrator=integrator, progress=progress)
         alpha[rows] = result.alpha

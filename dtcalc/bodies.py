@@ -100,6 +100,14 @@ class Body(Record):
         return plane_strain_modulus(self.youngs, self.poisson)
 
 
+class FixedBody(Body):
+    """A sphere held fixed: its own radius and material, but infinite mass and inertia (it neither
+    moves nor turns). Against it the effective mass is body a's own, m* = m_a (eq 11)."""
+
+    __slots__ = ()
+    mass = math.inf
+
+
 class Wall(Record):
     """A flat wall: infinite radius and mass; rigid unless ``youngs`` (Pa) is given.
 
@@ -148,6 +156,11 @@ class Pair(Record):
         return isinstance(self.b, Wall)
 
     @property
+    def b_is_fixed(self) -> bool:
+        """Body b does not move: a wall or a fixed sphere."""
+        return self.is_wall or isinstance(self.b, FixedBody)
+
+    @property
     def is_equal(self) -> bool:
         """Body b is body a itself (two equal spheres)."""
         return self.b is self.a
@@ -179,19 +192,23 @@ def make_pair(
     youngs_b=None,
     poisson_b=None,
     wall: bool = False,
+    fixed_b: bool = False,
 ) -> Pair:
     """The pair from the quantities of body a and, optionally, body b.
 
     Each quantity of body b defaults to body a's; with none given, b *is* a (two equal
     spheres). ``wall=True`` makes b a flat wall: rigid unless ``youngs_b`` is given, of
     Poisson's ratio ``poisson_b`` (default: a's); a wall has no radius or density, so
-    ``radius_b`` and ``density_b`` are refused with it.
+    ``radius_b`` and ``density_b`` are refused with it. ``fixed_b=True`` holds sphere b fixed
+    (:class:`FixedBody`: its own radius and material, infinite mass).
     """
     a = Body(radius, density, youngs, poisson)
     given_b = {"radius_b": radius_b, "density_b": density_b, "youngs_b": youngs_b, "poisson_b": poisson_b}
     for name, value in given_b.items():
         if value is not None:
             check(name, value)
+    if wall and fixed_b:
+        raise InvalidInput("fixed_b", "given with --wall", "a wall is fixed already: give --wall or --fixed-b")
     if wall:
         for name in ("radius_b", "density_b"):
             if given_b[name] is not None:
@@ -201,9 +218,9 @@ def make_pair(
             youngs=math.inf if youngs_b is None else youngs_b,
             poisson=poisson if poisson_b is None else poisson_b,
         )
-    if all(value is None for value in given_b.values()):
+    if all(value is None for value in given_b.values()) and not fixed_b:
         return Pair(a)
-    b = Body(
+    b = (FixedBody if fixed_b else Body)(
         radius if radius_b is None else radius_b,
         density if density_b is None else density_b,
         youngs if youngs_b is None else youngs_b,

@@ -392,7 +392,7 @@ def body_velocities_after(pair: Pair, velocity_a, velocity_b, collisions: Collis
     """
     m_a, m_b = pair.a.mass, pair.b.mass
     dv = collisions.velocity_after - (velocity_a - velocity_b)  # change of the approach velocity
-    if pair.is_wall:
+    if pair.b_is_fixed:
         return velocity_a + dv, np.full_like(dv, velocity_b)
     return velocity_a + m_b / (m_a + m_b) * dv, velocity_b - m_a / (m_a + m_b) * dv
 

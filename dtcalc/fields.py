@@ -16,6 +16,7 @@ FIELDS: dict[str, tuple[str, str, str, tuple[str, float] | None]] = {
     "youngs": ("Young's modulus of body a", "E", "Pa", ("GPa", 1e-9)),
     "poisson": ("Poisson's ratio of body a", "ν", "", None),
     "wall": ("body b is a flat wall", "", "", None),
+    "fixed_b": ("body b is held fixed", "", "", None),
     "radius_b": ("radius of body b", "R_b", "m", ("mm", 1e3)),
     "density_b": ("density of body b", "ρ_b", "kg/m3", ("kg/m³", 1.0)),
     "youngs_b": ("Young's modulus of body b", "E_b", "Pa", ("GPa", 1e-9)),
@@ -109,6 +110,7 @@ def pair_fields(pair) -> dict:
         fields.update(wall=True, youngs_b=_finite_or_none(b.youngs), poisson_b=b.poisson)
     else:
         fields.update(wall=False, radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson)
+        fields["fixed_b"] = pair.b_is_fixed
     return fields
 
 

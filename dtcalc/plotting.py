@@ -28,14 +28,31 @@ def draw_figure(data: FigureData) -> Figure:
     if n in (3, 4):
         c = data.column("c_dt")
         integrator = data.fit.integrator if data.fit is not None else "euler"
-        ax.plot(c, data.column("alpha_sim"), "o", color="C0", label=f"simulated ({integrator})")
+        free = "free pair, " if data.setting_fit is not None else ""
+        ax.plot(c, data.column("alpha_sim"), "o", color="C0", label=f"{free}simulated ({integrator})")
         ax.plot(
             c,
             data.column("alpha_fit"),
             "-",
             color="C0",
-            label=f"least squares: {_line(data.fit.slope, data.fit.intercept, 3)}",
+            label=f"{free}least squares: {_line(data.fit.slope, data.fit.intercept, 3)}",
         )
+        if data.setting_fit is not None:
+            fit = data.setting_fit
+            ax.plot(
+                c,
+                data.column("alpha_sim_paper_setting"),
+                "s",
+                color="C2",
+                label=f"paper's setting, simulated ({integrator})",
+            )
+            ax.plot(
+                c,
+                data.column("alpha_fit_paper_setting"),
+                "-",
+                color="C2",
+                label=f"paper's setting, least squares: {_line(fit.slope, fit.intercept, 3)}",
+            )
         slope, intercept = data.fit.paper_slope, data.fit.paper_intercept
         ax.plot(
             c,

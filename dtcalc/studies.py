@@ -74,14 +74,41 @@ def _law_fields(law: engine.ContactLaw) -> dict:
     return {"hertz_stiffness": float(law.stiffness), "damping": float(law.damping)}
 
 
-def _setup(model, pair, restitution, velocity, stiffness, error):
+def paper_setting_law(model: str, pair: Pair, restitution) -> engine.ContactLaw:
+    """The collision the paper presumably simulated (reading notes §14): its masses mixed as its printed
+    formulas suggest, eq 17 being written with the particle mass m.
+
+    Hertz–Mindlin: one ball against a fixed ball, m* = m_a, with R* and E* of the pair. Linear: the
+    stiffness from the eq 12 time with the full mass, Kⁿ = m_a·(π² + ln²ζ)/T_R² (so the contact
+    lasts T_R/√2), the collision with the pair's m* and its damping (eq 9).
+    """
+    from .contact import hertz_coefficients, linear_damping, linear_stiffness_for_contact_time
+
+    check_model(model)
+    check("restitution", restitution)
+    mass = pair.a.mass
+    if model == "hertz":
+        k, c = hertz_coefficients(pair.effective_modulus, pair.effective_radius, mass, restitution)
+        return engine.ContactLaw("hertz", k, c, mass, restitution)
+    m = pair.effective_mass
+    k = linear_stiffness_for_contact_time(mass, pair_rayleigh_time(pair), restitution)
+    return engine.ContactLaw("linear", k, linear_damping(k, m, restitution), m, restitution)
+
+
+def _setup(model, pair, restitution, velocity, stiffness, error, paper_setting=False):
     """The contact law, the impact speed and the paper's step: the common start of every study.
 
     With a linear ``stiffness`` the contact time is that spring's damped half period, for
-    the step, C_ΔT, the steps per contact and solve's scan alike."""
+    the step, C_ΔT, the steps per contact and solve's scan alike. With ``paper_setting`` the
+    step and C_ΔT are the free pair's, the collision the paper's presumed one."""
     check_model(model)
     velocity = impact_velocity(model, velocity)
-    law = engine.contact_law(model, pair, restitution, stiffness=stiffness)
+    if paper_setting:
+        if stiffness is not None:
+            raise InvalidInput("stiffness", stiffness, "the paper's setting takes its stiffness from eq 12")
+        law = paper_setting_law(model, pair, restitution)
+    else:
+        law = engine.contact_law(model, pair, restitution, stiffness=stiffness)
     paper = step(model, pair, error=error, velocity=velocity, restitution=restitution, stiffness=stiffness)
     return law, velocity, paper
 
@@ -122,8 +149,10 @@ class Verification(Record):
         "law",
         "velocity",
         "stability_limit",
+        "paper_setting",
     )
     __slots__ = _fields
+    _defaults: ClassVar[dict] = {"paper_setting": False}
 
     @property
     def stable(self) -> bool:
@@ -171,6 +200,7 @@ class Verification(Record):
             "stable": stable,
             "integrator": self.integrator,
             "contact_end": self.contact_end,
+            "paper_setting": self.paper_setting,
             "onset_phases": int(self.phases.size),
             "onset_phase": float(self.phases[w]),
             "restitution_sim": float(c.restitution_sim[w]) if stable else None,
@@ -201,6 +231,7 @@ def verify(
     onset_phases: int | None = None,
     stiffness: float | None = None,
     tolerance: float = DEFAULT_TOLERANCE,
+    paper_setting: bool = False,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
 ) -> Verification:
@@ -230,6 +261,8 @@ def verify(
         Linear model: the effective Kⁿ, N/m; the contact time is then its damped half period.
     tolerance : float
         The prediction is confirmed when |α_sim − predicted| ≤ tolerance (percentage points).
+    paper_setting : bool
+        Simulate the paper's presumed collision (:func:`paper_setting_law`) at the free pair's step.
     max_steps : int
         The step budget of one collision.
 
@@ -243,7 +276,7 @@ def verify(
     ----------
     Ghasemi, Mousavi and Banisi, eqs 19–23.
     """
-    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, error)
+    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, error, paper_setting)
     check("tolerance", tolerance)
     if dt is None:
         dt_value, predicted, given = paper.dt, error, False
@@ -288,6 +321,7 @@ def verify(
         law,
         velocity,
         limit,
+        paper_setting,
     )
 
 
@@ -499,9 +533,20 @@ class Fit(Record):
     or slope/2.9432 (Hertz–Mindlin, base = B).
     """
 
-    _fields = ("model", "integrator", "c_dt", "alpha", "slope", "intercept", "r2", "paper", "contact_end")
+    _fields = (
+        "model",
+        "integrator",
+        "c_dt",
+        "alpha",
+        "slope",
+        "intercept",
+        "r2",
+        "paper",
+        "contact_end",
+        "paper_setting",
+    )
     __slots__ = _fields
-    _defaults: ClassVar[dict] = {"contact_end": "overlap"}
+    _defaults: ClassVar[dict] = {"contact_end": "overlap", "paper_setting": False}
 
     @property
     def offset(self) -> float:
@@ -559,6 +604,7 @@ class Fit(Record):
             "model": self.model,
             "integrator": self.integrator,
             "contact_end": self.contact_end,
+            "paper_setting": self.paper_setting,
             "slope": self.slope,
             "intercept": self.intercept,
             "r2": self.r2,
@@ -587,40 +633,50 @@ def fit(
     c_min: float = FIT_C_MIN,
     c_max: float = FIT_C_MAX,
     points: int = FIT_POINTS,
+    onset_phases: int | None = None,
+    paper_setting: bool = False,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
 ) -> Fit:
     """The paper's method: simulate ``points`` values of C_ΔT evenly from ``c_min`` to ``c_max`` (one
-    batch of collisions, touching start) and fit α = a·C_ΔT + b by least squares."""
+    batch of collisions, touching start) and fit α = a·C_ΔT + b by least squares.
+
+    ``onset_phases`` N (default: the touching start only) takes each point's α as the mean over
+    the onsets k/N; ``paper_setting`` simulates the paper's presumed collision
+    (:func:`paper_setting_law`) at the free pair's C_ΔT."""
     from scipy.stats import linregress
 
-    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, DEFAULT_ERROR)
+    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, DEFAULT_ERROR, paper_setting)
     check("c_min", c_min, "c_dt")
     check("c_max", c_max, "c_dt")
     if c_max <= c_min:
         raise InvalidInput("c_max", c_max, f"it must be larger than the smallest C_dt of the sweep ({c_min:g})")
     check_count("points", points)
     c_dt = np.linspace(c_min, c_max, points)
+    phases = np.zeros(1) if onset_phases is None else onset_phase_values(onset_phases)
     result = engine.collide(
         law,
         velocity,
-        c_dt * paper.contact_time,
+        np.repeat(c_dt * paper.contact_time, phases.size),
         integrator=integrator,
+        onset_phase=np.tile(phases, c_dt.size),
         contact_end=contact_end,
         max_steps=max_steps,
         progress=progress,
     )
-    line = linregress(c_dt, result.alpha)
+    alpha = result.alpha.reshape(c_dt.size, phases.size).mean(axis=1)
+    line = linregress(c_dt, alpha)
     return Fit(
         model,
         integrator,
         c_dt,
-        result.alpha,
+        alpha,
         float(line.slope),
         float(line.intercept),
         float(line.rvalue**2),
         paper,
         contact_end,
+        paper_setting,
     )
 
 
@@ -774,15 +830,26 @@ FIGURE_TITLES = {
 FIGURE5_REAL = tuple(r / 100 for r in range(3, 11))  # 3–10 cm
 FIGURE5_SCALED = tuple(r / 10 for r in range(2, 11))  # 20 cm – 1 m
 FIGURE6_RADII = (0.03, 0.05, 0.07, 0.1)
+PAPER_RADIUS = 0.03  # m: the paper's case (R = 3 cm), where a figure does not vary it
+SETTING_COLUMNS = (
+    "alpha_sim_paper_setting",
+    "alpha_fit_paper_setting",
+    "slope",
+    "intercept",
+    "slope_paper_setting",
+    "intercept_paper_setting",
+    "slope_paper",
+    "intercept_paper",
+)
 FIGURE_VELOCITIES = tuple(0.5 * k for k in range(1, 21))  # 0.5 … 10 m/s
 
 
 class FigureData(Record):
     """The data of one of the paper's figures: named columns and rows of floats."""
 
-    _fields = ("number", "columns", "rows", "fit", "error")
+    _fields = ("number", "columns", "rows", "fit", "error", "setting_fit")
     __slots__ = _fields
-    _defaults: ClassVar[dict] = {"fit": None, "error": DEFAULT_ERROR}
+    _defaults: ClassVar[dict] = {"fit": None, "error": DEFAULT_ERROR, "setting_fit": None}
 
     def column(self, name: str) -> np.ndarray:
         i = self.columns.index(name)
@@ -801,26 +868,50 @@ def figure(
     restitution: float = DEFAULT_RESTITUTION,
     integrator: str = VERIFY_INTEGRATOR,
     points: int = FIT_POINTS,
+    paper_setting: bool = False,
     progress=None,
 ) -> FigureData:
-    """The data of the paper's figure ``number`` (Table 1 material, R = 3 cm, unless ``body`` is given)."""
+    """The data of the paper's figure ``number`` (Table 1 material, R = 3 cm, unless ``body`` is given).
+
+    Figures 3 and 4 with ``paper_setting`` carry three lines: the paper's, the free pair's fit and
+    the fit of the paper's presumed collision (:func:`paper_setting_law`), each line's constants in
+    columns of their own."""
     if number not in FIGURE_COLUMNS:
         raise InvalidInput("figure", number, "it must be 3, 4, 5, 6 or 7")
-    body = body or Body(radius=0.03)
+    body = body or Body(radius=PAPER_RADIUS)
     columns = FIGURE_COLUMNS[number]
     if number in (3, 4):
         model = "linear" if number == 3 else "hertz"
-        result = fit(
-            model,
-            Pair(body),
-            velocity=velocity,
-            restitution=restitution,
-            integrator=integrator,
-            points=points,
-            progress=progress,
+        runs = [False, True] if paper_setting else [False]
+        fits = [
+            fit(
+                model,
+                Pair(body),
+                velocity=velocity,
+                restitution=restitution,
+                integrator=integrator,
+                points=points,
+                paper_setting=setting,
+                progress=progress,
+            )
+            for setting in runs
+        ]
+        rows = [tuple(point[c] for c in columns) for point in fits[0].points()]
+        if not paper_setting:
+            return FigureData(number, columns, rows, fits[0], error)
+        free, setting = fits
+        constants = (
+            free.slope,
+            free.intercept,
+            setting.slope,
+            setting.intercept,
+            free.paper_slope,
+            free.paper_intercept,
         )
-        rows = [tuple(point[c] for c in columns) for point in result.points()]
-        return FigureData(number, columns, rows, result, error)
+        rows = [
+            (*row, p["alpha_sim"], p["alpha_fit"], *constants) for row, p in zip(rows, setting.points(), strict=True)
+        ]
+        return FigureData(number, columns + SETTING_COLUMNS, rows, free, error, setting)
 
     def with_radius(r):
         return Body(r, body.density, body.youngs, body.poisson)

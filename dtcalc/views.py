@@ -31,6 +31,7 @@ PAIR_INPUTS = (
     "density_b",
     "youngs_b",
     "poisson_b",
+    "fixed_b",
     "restitution",
     "velocity",
 )
@@ -275,6 +276,7 @@ def verify_view(result) -> View:
                 "stability_limit",
                 "contact_end",
                 "onset_phases",
+                ("simulated collision", "", SETTING_TEXT[result.paper_setting], ""),
             ],
         ),
         (f"Simulation, {integrator}", simulation),
@@ -318,6 +320,7 @@ def verify_view(result) -> View:
     return View(f"verify {paper.model}: is the error of this step within {result.error:g} %?", sections, data, notes)
 
 
+SETTING_TEXT = {False: "as given", True: "the paper's setting"}
 SIMULATION_KEYS = ("restitution_sim", "alpha_sim", "alpha_sim_mean", "steps_in_contact", "contact_duration")
 
 
@@ -384,6 +387,7 @@ def fit_view(result) -> list:
                     ("contact model", "", result.model, ""),
                     ("integrator", "", result.integrator, ""),
                     ("contact end", "", result.contact_end, ""),
+                    ("simulated collision", "", SETTING_TEXT[result.paper_setting], ""),
                     ("C_ΔT range", "", f"{c[0]:g} – {c[-1]:g}", ""),
                     ("points", "", str(len(c)), ""),
                 ],

@@ -40,6 +40,11 @@ from .params import MODEL, OutputPath, error_option, integrator_option
     "contact_time_wall,dt_wall, and the governing row is the smallest step of either.",
 )
 @click.option(
+    "--fixed-b",
+    is_flag=True,
+    help="Each class against a fixed ball of its own size and material (m* = m) instead of a free one.",
+)
+@click.option(
     "--verify",
     "verify_rows",
     is_flag=True,
@@ -47,7 +52,7 @@ from .params import MODEL, OutputPath, error_option, integrator_option
 )
 @integrator_option(VERIFY_INTEGRATOR, "Integrator for --verify.")
 @quiet_option
-def batch(file, output, model, error, wall, verify_rows, integrator):
+def batch(file, output, model, error, wall, fixed_b, verify_rows, integrator):
     """Steps for a CSV of particle classes, and the one that governs.
 
     Columns: radius,velocity (required); density,youngs,poisson,restitution,model (optional; Table 1
@@ -69,7 +74,9 @@ def batch(file, output, model, error, wall, verify_rows, integrator):
         raise click.BadParameter(f"cannot read {file}: {exc.strerror or exc}", param_hint="FILE") from None
     classes = read_classes(text, model=model, source=source)
     with Progress("simulating the classes") as bar:
-        result = compute(classes, error=error, verify=verify_rows, integrator=integrator, wall=wall, progress=bar)
+        result = compute(
+            classes, error=error, verify=verify_rows, integrator=integrator, wall=wall, fixed_b=fixed_b, progress=bar
+        )
     warn_all(result.warnings())
     try:
         if output is None:

@@ -132,9 +132,25 @@ body_options = options(
     click.option(
         "--wall", is_flag=True, help="Body b is a flat wall (infinite radius and mass; rigid unless --youngs-b)."
     ),
+    click.option(
+        "--fixed-b",
+        is_flag=True,
+        help="Body b is a sphere held fixed: its own radius and material, infinite mass (m* = m of body a).",
+    ),
 )
 
-PAIR_OPTIONS = ("radius", "density", "youngs", "poisson", "radius_b", "density_b", "youngs_b", "poisson_b", "wall")
+PAIR_OPTIONS = (
+    "radius",
+    "density",
+    "youngs",
+    "poisson",
+    "radius_b",
+    "density_b",
+    "youngs_b",
+    "poisson_b",
+    "wall",
+    "fixed_b",
+)
 
 
 def pair_from(opts: dict):
@@ -199,6 +215,14 @@ def integrator_option(default: str, help_text: str = INTEGRATOR_HELP):
     )
 
 
+paper_setting_option = click.option(
+    "--paper-setting",
+    is_flag=True,
+    help="Simulate the collision the paper presumably did, at the free pair's step: Hertz–Mindlin one ball "
+    "against a fixed ball (m* = m), linear with Kⁿ from the eq 12 time and the full mass.",
+)
+
+
 def simulation_options(default_integrator: str):
     """Options shared by the commands that run the collision engine."""
     from ..engine import CONTACT_ENDS, DEFAULT_MAX_STEPS
@@ -240,6 +264,7 @@ __all__ = [
     "integrator_option",
     "options",
     "pair_from",
+    "paper_setting_option",
     "quiet_option",
     "simulation_options",
     "stiffness_option",

@@ -21,6 +21,7 @@ from .params import (
     error_option,
     format_option,
     pair_from,
+    paper_setting_option,
     simulation_options,
 )
 
@@ -55,6 +56,7 @@ from .params import (
     show_default=True,
     help="The prediction is confirmed when |α_sim − predicted| ≤ T (percentage points).",
 )
+@paper_setting_option
 @format_option("Verification")
 @quiet_option
 def verify(model, fmt, restitution, **opts):

@@ -6,7 +6,7 @@ import click
 
 from ..bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_YOUNGS, Body
 from ..files import write_atomically
-from ..studies import FIGURE_NUMBERS, FIT_C_MAX, FIT_C_MIN, FIT_POINTS, VERIFY_INTEGRATOR
+from ..studies import FIGURE_NUMBERS, FIT_C_MAX, FIT_C_MIN, FIT_POINTS, PAPER_RADIUS, VERIFY_INTEGRATOR
 from ..studies import compare as run_compare
 from ..studies import figure as figure_data
 from ..studies import fit as run_fit
@@ -24,6 +24,7 @@ from .params import (
     format_option,
     integrator_option,
     pair_from,
+    paper_setting_option,
     simulation_options,
     stiffness_option,
     velocity_option,
@@ -50,6 +51,13 @@ PLOT_HINT = (
     show_default=True,
     help="Number of C_ΔT values, evenly spaced.",
 )
+@click.option(
+    "--onset-phases",
+    type=count("onset_phases"),
+    default=None,
+    help="Take each point's α as the mean over N contact onsets (default: the touching start, as the paper).",
+)
+@paper_setting_option
 @format_option("Fit")
 @quiet_option
 def fit(model, fmt, restitution, **opts):
@@ -87,11 +95,13 @@ def fit(model, fmt, restitution, **opts):
 @click.option(
     "--points", type=count("points"), default=FIT_POINTS, show_default=True, help="Simulated points of figures 3 and 4."
 )
+@paper_setting_option
 @quiet_option
-def figure(number, csv_path, png_path, error, integrator, points):
+def figure(number, csv_path, png_path, error, integrator, points, paper_setting):
     """The data of the paper's figure 3, 4, 5, 6 or 7, as CSV and as a PNG.
 
-    3 and 4: α against C_ΔT (linear, Hertz–Mindlin; simulated, fitted and the paper's line); 5: Δt
+    3 and 4: α against C_ΔT (linear, Hertz–Mindlin; simulated, fitted and the paper's line; with
+    --paper-setting also the paper's presumed collision, simulated and fitted: three lines); 5: Δt
     against R (linear; 3–10 cm real and 20 cm–1 m scaled); 6: Δt against v for several R
     (Hertz–Mindlin, 0.5–10 m/s); 7: the ratio of the Hertz–Mindlin to the linear step against v.
     Table 1 material, R = 3 cm, v = 0.5 m/s where not varied. Without --csv or --png the CSV goes
@@ -102,7 +112,9 @@ def figure(number, csv_path, png_path, error, integrator, points):
             import matplotlib  # noqa: F401
         except ImportError:
             raise click.UsageError(PLOT_HINT) from None
-    data = figure_data(int(number), error=error, integrator=integrator, points=points)
+    if paper_setting and number not in ("3", "4"):
+        raise click.UsageError("--paper-setting applies to figures 3 and 4 (the simulated ones)")
+    data = figure_data(int(number), error=error, integrator=integrator, points=points, paper_setting=paper_setting)
     text = csv_text(data.records(), list(data.columns))
     if png_path is not None:
         import io
@@ -146,7 +158,9 @@ def compare(fmt, velocity, error, dt, stiffness, restitution, **opts):
 
 
 @click.command(cls=Command)
-@click.option("--radius", "-r", type=Quantity("radius"), required=True, help="Radius now (m).")
+@click.option(
+    "--radius", "-r", type=Quantity("radius"), default=None, help="Radius now (m); needed with --to-radius only."
+)
 @click.option("--to-radius", type=Quantity("radius"), default=None, help="Radius after scaling (m).")
 @click.option(
     "--youngs", type=Quantity("youngs"), default=DEFAULT_YOUNGS, show_default=True, help="Young's modulus now (Pa)."
@@ -173,5 +187,9 @@ def scale(fmt, radius, youngs, density, velocity, poisson, error, **targets):
     for Hertz–Mindlin (eq 23). The paper's cases: R 5 cm → 1 m ×20, 3 cm → 1 m ×33.3; E 210 GPa →
     2.1 MPa ×316.2 (linear) and ×100 (Hertz–Mindlin).
     """
+    if radius is None:
+        if targets["to_radius"] is not None:
+            raise click.UsageError("--to-radius needs --radius (the radius now)")
+        radius = PAPER_RADIUS  # the factors of E, ρ and v do not depend on R (Δt ∝ R)
     result = run_scale(Body(radius, density, youngs, poisson), velocity, error=error, **targets)
     emit(render(result, fmt))
