@@ -283,6 +283,45 @@ def accuracy_section() -> str:
     return "\n".join(lines)
 
 
+def paper_setting_section() -> str:
+    """FOR WHICH COLLISION DO EQS 22 AND 23 HOLD?, with numbers computed by verify and fit."""
+    from dtcalc import Body, Pair
+    from dtcalc.studies import fit, verify
+
+    pair = Pair(Body(radius=0.03))
+    lines = [
+        esc(
+            "The paper's lines do not come out for two free equal balls, but they do when its masses are mixed as "
+            "its printed formulas suggest (eq 17 is written with the particle mass m). --paper-setting simulates "
+            "that presumed collision at the free pair's step: for Hertz-Mindlin one ball against a fixed equal "
+            "ball (m* = m); for the linear model the stiffness from the eq 12 time with the full mass. With "
+            "explicit Euler, at the paper's 5 % steps, and the lines fitted over its default sweep:"
+        )
+    ]
+    for model, label in (("hertz", "Hertz–Mindlin"), ("linear", "linear")):
+        free, setting = (verify(model, pair, velocity=0.5, paper_setting=s).alpha_sim for s in (False, True))
+        free_fit, setting_fit = (fit(model, pair, velocity=0.5, paper_setting=s) for s in (False, True))
+        lines.append(
+            f".IP \\(bu 2\n{esc(label)}: free pair {free:.2f} %, the paper's setting {setting:.2f} %; lines "
+            f"{esc(_line_text(free_fit))} and {esc(_line_text(setting_fit))} against the paper's "
+            f"{esc(_line_text(free_fit, paper=True))}."
+        )
+    lines.append(".PP")
+    lines.append(
+        esc(
+            "--fixed-b holds body b fixed (its own radius and material, infinite mass) in every relation. "
+            "benchmarks/paper_sweeps.py in the source studies which sweeps the paper's constants are consistent "
+            "with; the README gives its findings."
+        )
+    )
+    return "\n".join(lines)
+
+
+def _line_text(result, paper: bool = False) -> str:
+    slope, intercept = (result.paper_slope, result.paper_intercept) if paper else (result.slope, result.intercept)
+    return f"α = {slope:.1f}·C − {abs(intercept):.3f}" if intercept < 0 else f"α = {slope:.1f}·C + {intercept:.3f}"
+
+
 def esc(text: str) -> str:
     r"""Escape plain text for roff: backslashes, hyphens, leading dots, and the non-ASCII characters above."""
     out = []
@@ -370,6 +409,7 @@ def manpage() -> str:
         lines += command_section(name, commands[name], root)
     lines += [".SH THE COLLISION SIMULATION", SIMULATION.strip()]
     lines += [".SH HOW GOOD IS THE PAPER'S STEP?", accuracy_section()]
+    lines += [".SH FOR WHICH COLLISION DO EQS 22 AND 23 HOLD?", paper_setting_section()]
     lines += [".SH UNITS", units_section()]
     lines += [".SH OUTPUT FORMATS", FORMATS.strip()]
     lines += [".SH EXIT STATUS"]

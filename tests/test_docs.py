@@ -36,6 +36,7 @@ def test_manpage_sections():
         "COMMANDS",
         "THE COLLISION SIMULATION",
         "HOW GOOD IS THE PAPER'S STEP?",
+        "FOR WHICH COLLISION DO EQS 22 AND 23 HOLD?",
         "UNITS",
         "OUTPUT FORMATS",
         "EXIT STATUS",

@@ -111,7 +111,9 @@ class TestThePapersSetting:
 def test_the_figure_csv_carries_the_three_lines(dtcalc, number):
     rows = list(csv.DictReader(io.StringIO(dtcalc("figure", str(number), "--paper-setting", "--points", "6").stdout)))
     assert len(rows) == 6
-    assert {"alpha_sim", "alpha_fit", "alpha_paper", "alpha_sim_paper_setting", "alpha_fit_paper_setting"} <= set(rows[0])
+    assert {"alpha_sim", "alpha_fit", "alpha_paper", "alpha_sim_paper_setting", "alpha_fit_paper_setting"} <= set(
+        rows[0]
+    )
     data = figure(number, points=6, paper_setting=True)
     for row in rows:
         c = float(row["c_dt"])
