@@ -118,6 +118,11 @@ LIMITS: dict[str, Limit] = {
     "c_dt": Limit("number", above=0),
     "c_min": Limit("number", above=0, below=1),
     "c_max": Limit("number", above=0, at_most=2),
+    "angle": Limit("angle", at_least=0, below=90),  # degrees from the normal
+    "friction": Limit("number", at_least=0),  # Coulomb's μ
+    "tangential_stiffness": Limit("number", above=0),  # N/m (linear) or N/m^{3/2} (Hertz–Mindlin)
+    "tangential_damping": Limit("number", at_least=0),  # N·s/m (linear) or N·s/m^{5/4}
+    "spin": Limit("number"),  # rad/s, any finite value
     # whole numbers
     "onset_phases": Limit("count", at_least=1, at_most=100_000),
     "max_steps": Limit("count", at_least=1),

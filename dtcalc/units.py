@@ -29,6 +29,7 @@ UNITS: dict[str, dict[str, float]] = {
     "time": {"s": 1.0, "ms": 1e-3, "us": 1e-6, "µs": 1e-6, "ns": 1e-9, "ps": 1e-12},
     "stiffness": {"N/m": 1.0, "kN/m": 1e3, "MN/m": 1e6, "GN/m": 1e9, "N/mm": 1e3},
     "percent": {"%": 1.0},
+    "angle": {"deg": 1.0, "°": 1.0},
     "number": {},
     "count": {},
 }
@@ -41,6 +42,7 @@ SI_UNIT = {
     "time": "s",
     "stiffness": "N/m",
     "percent": "%",
+    "angle": "°",
     "number": "",
     "count": "",
 }

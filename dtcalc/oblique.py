@@ -1,0 +1,449 @@
+"""The oblique collision: the whole Hertz–Mindlin contact, with friction, rotation and spin.
+
+The engine of :mod:`dtcalc.engine` judges the normal half of a contact, head-on. Real
+collisions are oblique: the tangential spring of two solid spheres acts on (2/7)·m* once
+rotation is counted and oscillates about 1.7 times faster than the normal one. This module
+integrates the collision in the plane of impact, vectorised over lanes like the head-on
+engine (lanes may differ in angle, step, onset phase and friction).
+
+Geometry (2-D). ``d`` is the vector from the centre of body a to that of b (for a wall:
+from a's centre to the wall, along the wall's normal), ``w = v_a − v_b`` the relative
+velocity of the centres. At first touch the normal n₀ points from a to b and t₀ along the
+relative tangential velocity; spins ω are about z = n₀ × t₀. An impact of speed v at angle θ
+from the normal has w = v·(cos θ, sin θ). The normal follows the line of centres at every step
+(for a wall it is the wall's). Solid spheres, I = (2/5)·m·R²; a wall or a fixed body neither
+moves nor turns. The relative motion is integrated with the effective mass m*, the bodies'
+velocities after follow from momentum, as in :func:`dtcalc.engine.body_velocities_after`.
+
+The tangential law, matched operation for operation (signs as in the sources: ``en`` points
+from b to a, the "j to i" of the pair styles):
+
+- ``sliding="liggghts"`` (default), LIGGGHTS ``tangential history`` (src/surface_model_default.h,
+  src/tangential_model_history.h, src/normal_model_hertz.h; EDEM's Hertz–Mindlin no-slip):
+  slip velocity w_c = v_t − (r_a·ω_a + r_b·ω_b)·(ẑ × en) with lever arms r = R − δ/2; the spring
+  s ← s + w_c·Δt, then projected onto the current tangent plane; F_t = −k_t·s; if k_t·|s| > μ·|Fⁿ|
+  the spring is cut back to μ·|Fⁿ|/k_t and no damping acts, else F_t −= γ_t·w_c.
+- ``sliding="lammps"``, LAMMPS ``pair_style granular … tangential mindlin`` (29 Sep 2021,
+  src/GRANULAR/pair_granular.cpp): the slip velocity with the full radii; the spring first
+  rotated into the tangent plane (its length kept) when its normal part matters
+  (|s·en|·k_t > 10⁻¹⁰·μ|Fⁿ|), then s ← s + w_c·Δt; F_t = −k_t·s − γ_t·w_c, and if |F_t| > μ·|Fⁿ|
+  the spring is rescaled so that the damped force equals μ·|Fⁿ|.
+
+Torques on both laws: T = −r·(en × F_t) with r = R − δ/2 (the contact point). The spring is
+reset when contact ends. Integrators as in the head-on engine; ``verlet`` is LAMMPS/LIGGGHTS
+``fix nve/sphere``, which kicks the spins with the torques exactly as the velocities with the
+forces. Lanes without friction, or head-on without spin, need no tangential part: they are
+run by the head-on engine, to the last digit and at its cost.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import engine
+from ._record import Record
+from .bodies import Pair, shear_modulus
+from .contact import damping_ratio
+from .errors import InvalidInput, NonFiniteState, StepBudgetExceeded
+from .limits import check, check_count
+
+SLIDING_RULES = ("liggghts", "lammps")
+LAMMPS_EPSILON = 1e-10  # pair_granular.cpp: the threshold of its frame update
+SQRT_5_6 = math.sqrt(5.0 / 6.0)
+
+
+def effective_shear_modulus(pair: Pair):
+    """G* with 1/G* = (2 − ν_a)/G_a + (2 − ν_b)/G_b, Pa (Mindlin; LIGGGHTS' Geff, LAMMPS' 8·G_eff/8)."""
+    a, b = pair.a, pair.b
+    inverse = (2.0 - a.poisson) / shear_modulus(a.youngs, a.poisson)
+    if not (pair.is_wall and b.is_rigid):
+        inverse = inverse + (2.0 - b.poisson) / shear_modulus(b.youngs, b.poisson)
+    return 1.0 / inverse
+
+
+class TangentialLaw(Record):
+    """F_t = −k_t·s (− γ_t·w_c): k_t = ``stiffness``·δ^{1/2} and γ_t = ``damping``·δ^{1/4} for
+    Hertz–Mindlin (N/m^{3/2}, N·s/m^{5/4}); constants for the linear model (N/m, N·s/m).
+    ``friction`` μ; ``sliding`` "liggghts" or "lammps". Fields may be floats or per-lane arrays."""
+
+    _fields = ("model", "stiffness", "damping", "friction", "sliding")
+    __slots__ = _fields
+
+
+def tangential_law(
+    law: engine.ContactLaw,
+    pair: Pair,
+    friction,
+    *,
+    sliding: str = "liggghts",
+    stiffness=None,
+    damping=None,
+) -> TangentialLaw:
+    """The tangential law that goes with the normal ``law`` of ``pair``.
+
+    Hertz–Mindlin (LIGGGHTS' defaults): k_t = 8·G*·√(R*·δ), γ_t = 2√(5/6)·ξ·√(k_t·m*), the
+    damping of eq 14 written for the tangential spring. Linear (LAMMPS ``gran/hooke/history``'s
+    defaults): k_t = (2/7)·Kⁿ, γ_t = ½·Cⁿ. ``stiffness`` and ``damping`` override them (in the
+    units of :class:`TangentialLaw`).
+    """
+    check("friction", friction)
+    if sliding not in SLIDING_RULES:
+        raise InvalidInput("sliding", sliding, "it must be 'liggghts' or 'lammps'")
+    if law.model == "hertz":
+        k0 = 8.0 * effective_shear_modulus(pair) * np.sqrt(pair.effective_radius)  # k_t = k0·√δ
+        c0 = 2.0 * SQRT_5_6 * damping_ratio(law.restitution) * np.sqrt(k0 * law.effective_mass)  # γ_t = c0·δ^{1/4}
+    else:
+        k0, c0 = 2.0 / 7.0 * law.stiffness, 0.5 * law.damping
+    k0 = k0 if stiffness is None else check("tangential_stiffness", stiffness)
+    c0 = c0 if damping is None else check("tangential_damping", damping)
+    return TangentialLaw(law.model, k0, c0, friction, sliding)
+
+
+class ObliqueCollisions(Record):
+    """Results per lane (arrays), in the frame of first touch (n₀ from a to b, t₀, spins about z).
+
+    ``normal_after``/``tangential_after``: the relative velocity of the centres w = v_a − v_b after
+    the collision (m/s; normal_after < 0 separates); ``spin_a``/``spin_b`` (rad/s);
+    ``restitution_sim`` = −w_n,after/w_n,before and ``alpha`` (eq 19, 20); ``tangential_impulse``
+    J_t on body a along t₀ (N·s); ``steps_in_contact``; ``contact_duration`` (s);
+    ``separation_x``/``separation_y``: d = x_b − x_a when the lane ended (m; for a wall x is the
+    distance to it; NaN for the lanes run by the head-on engine).
+    """
+
+    _fields = (
+        "normal_after",
+        "tangential_after",
+        "spin_a",
+        "spin_b",
+        "restitution_sim",
+        "alpha",
+        "tangential_impulse",
+        "steps_in_contact",
+        "contact_duration",
+        "separation_x",
+        "separation_y",
+    )
+    __slots__ = _fields
+
+
+def _inertias(pair: Pair):
+    """1/I of each body, I = (2/5)·m·R² (0 for a wall or a fixed body)."""
+    inv_a = 1.0 / (0.4 * pair.a.mass * pair.a.radius**2)
+    if pair.b_is_fixed:
+        return inv_a, 0.0
+    return inv_a, 1.0 / (0.4 * pair.b.mass * pair.b.radius**2)
+
+
+def collide_oblique(
+    law: engine.ContactLaw,
+    tangential: TangentialLaw,
+    pair: Pair,
+    velocity,
+    angle,
+    dt,
+    *,
+    spin_a=0.0,
+    spin_b=0.0,
+    integrator: str = "verlet",
+    onset_phase=0.0,
+    contact_end: str = "overlap",
+    max_steps: int = engine.DEFAULT_MAX_STEPS,
+) -> ObliqueCollisions:
+    """Run one oblique collision per lane.
+
+    Parameters
+    ----------
+    law : ContactLaw
+        The normal law (:func:`dtcalc.engine.contact_law`); a float per field.
+    tangential : TangentialLaw
+        The tangential law (:func:`tangential_law`); its ``friction`` may be per lane.
+    pair : Pair
+        The bodies (radii, masses and inertias; b may be a wall or a fixed body).
+    velocity, angle, dt, onset_phase, spin_a, spin_b : float or array
+        Impact speed v (m/s), angle θ from the normal (degrees, [0, 90)), step (s), onset phase
+        φ ∈ [0, 1) (the bodies start φ·v·cos θ·Δt apart), initial spins (rad/s); broadcast to lanes.
+    integrator, contact_end, max_steps
+        As :func:`dtcalc.engine.collide`.
+
+    Returns
+    -------
+    ObliqueCollisions
+
+    References
+    ----------
+    LIGGGHTS src/tangential_model_history.h and src/surface_model_default.h; LAMMPS
+    src/GRANULAR/pair_granular.cpp (tangential mindlin) and src/fix_nve_sphere.cpp.
+    """
+    engine.check_integrator(integrator)
+    engine.check_contact_end(contact_end)
+    check_count("max_steps", max_steps)
+    v, theta, dt, phase, mu, wa0, wb0 = (
+        np.array(x, dtype=float).reshape(-1)
+        for x in np.broadcast_arrays(
+            np.asarray(velocity, dtype=float),
+            np.asarray(angle, dtype=float),
+            np.asarray(dt, dtype=float),
+            np.asarray(onset_phase, dtype=float),
+            np.asarray(tangential.friction, dtype=float),
+            np.asarray(spin_a, dtype=float),
+            np.asarray(spin_b, dtype=float),
+        )
+    )
+    check("velocity", v)
+    check("dt", dt)
+    check("onset_phase", phase)
+    check("angle", theta)
+    check("friction", mu)
+    check("spin_a", wa0, "spin")
+    check("spin_b", wb0, "spin")
+    n = v.size
+    rad = np.radians(theta)
+    vn0, vt0 = v * np.cos(rad), v * np.sin(rad)
+    if pair.b_is_fixed:
+        wb0 = np.zeros(n)
+    out = {name: np.empty(n) for name in ObliqueCollisions._fields}
+    out["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+
+    head_on = (mu == 0.0) | ((theta == 0.0) & (wa0 == 0.0) & (wb0 == 0.0))
+    lanes = np.flatnonzero(head_on)
+    if lanes.size:  # no tangential force: the head-on engine, to the last digit
+        result = engine.collide(
+            law,
+            vn0[lanes],
+            dt[lanes],
+            integrator=integrator,
+            onset_phase=phase[lanes],
+            contact_end=contact_end,
+            max_steps=max_steps,
+        )
+        out["normal_after"][lanes] = result.velocity_after
+        out["tangential_after"][lanes] = vt0[lanes]
+        out["spin_a"][lanes] = wa0[lanes]
+        out["spin_b"][lanes] = wb0[lanes]
+        out["restitution_sim"][lanes] = result.restitution_sim
+        out["alpha"][lanes] = result.alpha
+        out["tangential_impulse"][lanes] = 0.0
+        out["steps_in_contact"][lanes] = result.steps_in_contact
+        out["contact_duration"][lanes] = result.contact_duration
+        out["separation_x"][lanes] = np.nan  # the head-on engine integrates the overlap only
+        out["separation_y"][lanes] = np.nan
+    lanes = np.flatnonzero(~head_on)
+    if lanes.size:
+        _oblique(
+            law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, integrator, contact_end, max_steps, out
+        )
+    return ObliqueCollisions(**out)
+
+
+def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, integrator, contact_end, max_steps, out):
+    """The lanes with a tangential force, integrated in the plane (see the module's notes)."""
+    with np.errstate(all="ignore"):
+        steps_needed = engine.estimated_duration(law, vn0[lanes]) / dt[lanes] + 2
+    worst = float(np.max(steps_needed))
+    if worst > max_steps:
+        raise StepBudgetExceeded(worst, max_steps)
+    hertz = law.model == "hertz"
+    wall = pair.is_wall
+    ra, rb = pair.a.radius, (0.0 if wall else pair.b.radius)
+    radsum = ra + rb
+    m = float(law.effective_mass)
+    inv_ia, inv_ib = _inertias(pair)
+    k, c = float(law.stiffness), float(law.damping)
+    kt0 = np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[lanes]
+    ct0 = np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[lanes]
+    lammps = tangential.sliding == "lammps"
+    force_end = contact_end == "force"
+
+    s = _State(lanes, vn0, vt0, dt, phase, mu, wa0, wb0, kt0, ct0, radsum)
+    kick = 0.5 if integrator == "verlet" else 1.0
+
+    def forces():
+        """Force on a (relative acceleration ×m*) and torques, at the state's d, w, ω; updates the springs."""
+        r = np.hypot(s.dx, s.dy) if not wall else s.dx
+        delta = radsum - r
+        touching = delta > 0.0
+        enx = -s.dx / r if not wall else -np.ones_like(r)  # from b to a
+        eny = -s.dy / r if not wall else np.zeros_like(r)
+        vn = s.wx * enx + s.wy * eny
+        vtx, vty = s.wx - vn * enx, s.wy - vn * eny
+        pos = np.maximum(delta, 0.0)
+        if hertz:
+            root = np.sqrt(pos)
+            quarter = np.sqrt(root)
+            fn = k * pos * root - c * quarter * vn  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
+            kt, gt = s.kt0 * root, s.ct0 * quarter
+        else:
+            fn = k * pos - c * vn * touching  # eqs 6, 8, 9 (the dashpot only in contact)
+            kt, gt = s.kt0 * touching, s.ct0 * touching
+        ended = ~touching
+        if force_end:
+            ended = ended | (fn < 0.0)
+        cra, crb = ra - 0.5 * delta, rb - 0.5 * delta
+        if lammps:  # the slip velocity with the full radii
+            lever = ra * s.oa + rb * s.ob
+        else:
+            lever = cra * s.oa + crb * s.ob
+        wcx = vtx + lever * eny  # w_c = v_t − lever·(ẑ × en), ẑ × en = (−en_y, en_x)
+        wcy = vty - lever * enx
+        fcrit = s.mu * np.abs(fn)
+        sx, sy = s.sx, s.sy
+        if lammps:
+            rsht = sx * enx + sy * eny
+            rotate = np.abs(rsht) * kt > LAMMPS_EPSILON * fcrit
+            if rotate.any():
+                mag = np.hypot(sx, sy)
+                px, py = sx - rsht * enx, sy - rsht * eny
+                prj = np.hypot(px, py)
+                scale = np.where(prj > 0, mag / np.where(prj > 0, prj, 1.0), 0.0)
+                sx = np.where(rotate, px * scale, sx)
+                sy = np.where(rotate, py * scale, sy)
+            sx = sx + wcx * s.dt
+            sy = sy + wcy * s.dt
+            ftx, fty = -kt * sx - gt * wcx, -kt * sy - gt * wcy
+            ft = np.hypot(ftx, fty)
+            slide = ft > fcrit
+            if slide.any():
+                mag = np.hypot(sx, sy)
+                ratio = np.where(slide, fcrit / np.where(ft > 0, ft, 1.0), 1.0)
+                cut_x = np.where(mag != 0.0, -(ratio * ftx + gt * wcx) / np.where(kt > 0, kt, 1.0), 0.0)
+                cut_y = np.where(mag != 0.0, -(ratio * fty + gt * wcy) / np.where(kt > 0, kt, 1.0), 0.0)
+                sx, sy = np.where(slide, cut_x, sx), np.where(slide, cut_y, sy)
+                ftx = np.where(slide, np.where(mag != 0.0, ftx * ratio, 0.0), ftx)
+                fty = np.where(slide, np.where(mag != 0.0, fty * ratio, 0.0), fty)
+        else:
+            sx = sx + wcx * s.dt
+            sy = sy + wcy * s.dt
+            rsht = sx * enx + sy * eny  # rotate shear displacements
+            sx, sy = sx - rsht * enx, sy - rsht * eny
+            shrmag = np.hypot(sx, sy)
+            ftx, fty = -kt * sx, -kt * sy
+            slide = kt * shrmag > fcrit
+            ratio = np.where(slide & (shrmag != 0.0), fcrit / np.where(kt * shrmag > 0, kt * shrmag, 1.0), 1.0)
+            ftx = np.where(slide, np.where(shrmag != 0.0, ftx * ratio, 0.0), ftx - gt * wcx)
+            fty = np.where(slide, np.where(shrmag != 0.0, fty * ratio, 0.0), fty - gt * wcy)
+            ktsafe = np.where(kt > 0, kt, 1.0)
+            sx = np.where(slide & (shrmag != 0.0), -ftx / ktsafe, sx)
+            sy = np.where(slide & (shrmag != 0.0), -fty / ktsafe, sy)
+        # no force, and a fresh spring, out of contact (and after the force end)
+        fn = np.where(ended, 0.0, fn)
+        ftx, fty = np.where(ended, 0.0, ftx), np.where(ended, 0.0, fty)
+        s.sx, s.sy = np.where(ended, 0.0, sx), np.where(ended, 0.0, sy)
+        fx, fy = fn * enx + ftx, fn * eny + fty  # on body a
+        tor = enx * fty - eny * ftx  # (en × F_t)·z
+        return fx / m, fy / m, -cra * tor * inv_ia, -crb * tor * inv_ib, ended
+
+    step = 0
+    ax = ay = aa = ab = None
+    while s.n:
+        step += 1
+        if step > max_steps:
+            raise StepBudgetExceeded(step, max_steps, during_run=True)
+        h = s.dt * kick
+        if integrator == "verlet":
+            if ax is not None:
+                s.wx += ax * h
+                s.wy += ay * h
+                s.oa += aa * h
+                s.ob += ab * h
+            s.dx -= s.wx * s.dt
+            s.dy -= s.wy * s.dt
+            ax, ay, aa, ab, ended = forces()
+            s.wx += ax * h
+            s.wy += ay * h
+            s.oa += aa * h
+            s.ob += ab * h
+        elif integrator == "symplectic-euler":
+            ax, ay, aa, ab, ended_before = forces()
+            s.wx += ax * h
+            s.wy += ay * h
+            s.oa += aa * h
+            s.ob += ab * h
+            s.dx -= s.wx * s.dt
+            s.dy -= s.wy * s.dt
+            ended = _separated(s, radsum, wall)
+            if force_end:
+                ended = ended | (ended_before & (step > 1))
+        else:  # explicit Euler: every update from the old state
+            ax, ay, aa, ab, ended_before = forces()
+            s.dx -= s.wx * s.dt
+            s.dy -= s.wy * s.dt
+            s.wx += ax * h
+            s.wy += ay * h
+            s.oa += aa * h
+            s.ob += ab * h
+            ended = _separated(s, radsum, wall)
+            if force_end:
+                ended = ended | (ended_before & (step > 1))
+        if not np.all(np.isfinite(s.wx)):
+            raise NonFiniteState(float(s.dt[~np.isfinite(s.wx)][0]), step)
+        if step == 1:
+            continue  # every lane is in contact after the first step
+        done = ended
+        if done.any():
+            idx = s.lanes[done]
+            out["normal_after"][idx] = s.wx[done]
+            out["tangential_after"][idx] = s.wy[done]
+            out["spin_a"][idx] = s.oa[done]
+            out["spin_b"][idx] = s.ob[done]
+            # the steps whose end state was in contact (a force end may stop a lane with δ > 0)
+            still_overlapping = ~_separated(s, radsum, wall)[done] if force_end else False
+            out["steps_in_contact"][idx] = step - 1 + still_overlapping
+            out["contact_duration"][idx] = (step - s.phase[done]) * s.dt[done]
+            out["separation_x"][idx] = s.dx[done]
+            out["separation_y"][idx] = s.dy[done]
+            keep = ~done
+            s.keep(keep)
+            if ax is not None:
+                ax, ay, aa, ab = ax[keep], ay[keep], aa[keep], ab[keep]
+    zeta = np.asarray(law.restitution, dtype=float)
+    rest = -out["normal_after"][lanes] / vn0[lanes]
+    out["restitution_sim"][lanes] = rest
+    out["alpha"][lanes] = np.abs(zeta - rest) / zeta * 100.0  # eq 20
+    out["tangential_impulse"][lanes] = m * (out["tangential_after"][lanes] - vt0[lanes])
+
+
+def _separated(s, radsum, wall):
+    r = s.dx if wall else np.hypot(s.dx, s.dy)
+    return radsum - r <= 0.0
+
+
+class _State:
+    """The lanes' relative position d, velocity w, spins and springs, dropped as lanes end."""
+
+    FIELDS = ("lanes", "dx", "dy", "wx", "wy", "oa", "ob", "sx", "sy", "dt", "phase", "mu", "kt0", "ct0")
+
+    def __init__(self, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, kt0, ct0, radsum):
+        self.lanes = lanes
+        self.dt = dt[lanes].copy()
+        self.phase = phase[lanes].copy()
+        self.dx = radsum + phase[lanes] * vn0[lanes] * self.dt  # the gap φ·v_n·Δt before first touch
+        self.dy = np.zeros(lanes.size)
+        self.wx = vn0[lanes].copy()
+        self.wy = vt0[lanes].copy()
+        self.oa = wa0[lanes].copy()
+        self.ob = wb0[lanes].copy()
+        self.sx = np.zeros(lanes.size)
+        self.sy = np.zeros(lanes.size)
+        self.mu = mu[lanes].copy()
+        self.kt0 = np.array(kt0, dtype=float)
+        self.ct0 = np.array(ct0, dtype=float)
+
+    @property
+    def n(self) -> int:
+        return self.lanes.size
+
+    def keep(self, keep):
+        for name in self.FIELDS:
+            setattr(self, name, getattr(self, name)[keep])
+
+
+__all__ = [
+    "SLIDING_RULES",
+    "ObliqueCollisions",
+    "TangentialLaw",
+    "collide_oblique",
+    "effective_shear_modulus",
+    "tangential_law",
+]
