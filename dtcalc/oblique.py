@@ -27,7 +27,8 @@ from b to a, the "j to i" of the pair styles):
   src/GRANULAR/pair_granular.cpp): the slip velocity with the full radii; the spring first
   rotated into the tangent plane (its length kept) when its normal part matters
   (|s·en|·k_t > 10⁻¹⁰·μ|Fⁿ|), then s ← s + w_c·Δt; F_t = −k_t·s − γ_t·w_c, and if |F_t| > μ·|Fⁿ|
-  the spring is rescaled so that the damped force equals μ·|Fⁿ|.
+  the spring is rescaled so that the damped force equals μ·|Fⁿ|. Against a wall (LAMMPS
+  src/GRANULAR/fix_wall_gran.cpp) the torque, too, takes the full radius.
 
 Torques on both laws: T = −r·(en × F_t) with r = R − δ/2 (the contact point). The spring is
 reset when contact ends. Integrators as in the head-on engine; ``verlet`` is LAMMPS/LIGGGHTS
@@ -254,6 +255,7 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
     kt0 = np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[lanes]
     ct0 = np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[lanes]
     lammps = tangential.sliding == "lammps"
+    lammps_wall = lammps and wall
     force_end = contact_end == "force"
 
     s = _State(lanes, vn0, vt0, dt, phase, mu, wa0, wb0, kt0, ct0, radsum)
@@ -261,13 +263,18 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
 
     def forces():
         """Force on a (relative acceleration ×m*) and torques, at the state's d, w, ω; updates the springs."""
-        r = np.hypot(s.dx, s.dy) if not wall else s.dx
+        if wall:
+            r = s.dx
+            enx, eny = -1.0, 0.0  # from the wall to a
+            vn = -s.wx
+            vtx, vty = 0.0, s.wy
+        else:
+            r = np.hypot(s.dx, s.dy)
+            enx, eny = -s.dx / r, -s.dy / r  # from b to a
+            vn = s.wx * enx + s.wy * eny
+            vtx, vty = s.wx - vn * enx, s.wy - vn * eny
         delta = radsum - r
         touching = delta > 0.0
-        enx = -s.dx / r if not wall else -np.ones_like(r)  # from b to a
-        eny = -s.dy / r if not wall else np.zeros_like(r)
-        vn = s.wx * enx + s.wy * eny
-        vtx, vty = s.wx - vn * enx, s.wy - vn * eny
         pos = np.maximum(delta, 0.0)
         if hertz:
             root = np.sqrt(pos)
@@ -275,16 +282,12 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
             fn = k * pos * root - c * quarter * vn  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
             kt, gt = s.kt0 * root, s.ct0 * quarter
         else:
-            fn = k * pos - c * vn * touching  # eqs 6, 8, 9 (the dashpot only in contact)
+            fn = (k * pos - c * vn) * touching  # eqs 6, 8, 9 (the dashpot only in contact)
             kt, gt = s.kt0 * touching, s.ct0 * touching
-        ended = ~touching
-        if force_end:
-            ended = ended | (fn < 0.0)
-        cra, crb = ra - 0.5 * delta, rb - 0.5 * delta
-        if lammps:  # the slip velocity with the full radii
-            lever = ra * s.oa + rb * s.ob
-        else:
-            lever = cra * s.oa + crb * s.ob
+        ended = ~touching | (fn < 0.0) if force_end else ~touching
+        cra = ra - 0.5 * delta
+        crb = rb - 0.5 * delta
+        lever = ra * s.oa + rb * s.ob if lammps else cra * s.oa + crb * s.ob  # LAMMPS: the full radii
         wcx = vtx + lever * eny  # w_c = v_t − lever·(ẑ × en), ẑ × en = (−en_y, en_x)
         wcy = vty - lever * enx
         fcrit = s.mu * np.abs(fn)
@@ -292,7 +295,7 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
         if lammps:
             rsht = sx * enx + sy * eny
             rotate = np.abs(rsht) * kt > LAMMPS_EPSILON * fcrit
-            if rotate.any():
+            if rotate.any():  # into the tangent plane, keeping the spring's length
                 mag = np.hypot(sx, sy)
                 px, py = sx - rsht * enx, sy - rsht * eny
                 prj = np.hypot(px, py)
@@ -304,35 +307,37 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
             ftx, fty = -kt * sx - gt * wcx, -kt * sy - gt * wcy
             ft = np.hypot(ftx, fty)
             slide = ft > fcrit
-            if slide.any():
-                mag = np.hypot(sx, sy)
-                ratio = np.where(slide, fcrit / np.where(ft > 0, ft, 1.0), 1.0)
-                cut_x = np.where(mag != 0.0, -(ratio * ftx + gt * wcx) / np.where(kt > 0, kt, 1.0), 0.0)
-                cut_y = np.where(mag != 0.0, -(ratio * fty + gt * wcy) / np.where(kt > 0, kt, 1.0), 0.0)
-                sx, sy = np.where(slide, cut_x, sx), np.where(slide, cut_y, sy)
-                ftx = np.where(slide, np.where(mag != 0.0, ftx * ratio, 0.0), ftx)
-                fty = np.where(slide, np.where(mag != 0.0, fty * ratio, 0.0), fty)
+            if slide.any():  # the spring rescaled so that the damped force is μ|Fⁿ|
+                held = slide & (np.hypot(sx, sy) != 0.0)
+                ratio = np.where(slide, fcrit / np.where(slide, ft, 1.0), 1.0)
+                ktsafe = np.where(kt > 0, kt, 1.0)
+                sx = np.where(held, -(ratio * ftx + gt * wcx) / ktsafe, sx)
+                sy = np.where(held, -(ratio * fty + gt * wcy) / ktsafe, sy)
+                ftx = np.where(slide, ftx * ratio * held, ftx)
+                fty = np.where(slide, fty * ratio * held, fty)
         else:
             sx = sx + wcx * s.dt
             sy = sy + wcy * s.dt
-            rsht = sx * enx + sy * eny  # rotate shear displacements
-            sx, sy = sx - rsht * enx, sy - rsht * eny
-            shrmag = np.hypot(sx, sy)
-            ftx, fty = -kt * sx, -kt * sy
-            slide = kt * shrmag > fcrit
-            ratio = np.where(slide & (shrmag != 0.0), fcrit / np.where(kt * shrmag > 0, kt * shrmag, 1.0), 1.0)
-            ftx = np.where(slide, np.where(shrmag != 0.0, ftx * ratio, 0.0), ftx - gt * wcx)
-            fty = np.where(slide, np.where(shrmag != 0.0, fty * ratio, 0.0), fty - gt * wcy)
-            ktsafe = np.where(kt > 0, kt, 1.0)
-            sx = np.where(slide & (shrmag != 0.0), -ftx / ktsafe, sx)
-            sy = np.where(slide & (shrmag != 0.0), -fty / ktsafe, sy)
+            rsht = sx * enx + sy * eny  # rotate shear displacements (onto the tangent plane)
+            sx = sx - rsht * enx
+            sy = sy - rsht * eny
+            spring = kt * np.hypot(sx, sy)
+            slide = spring > fcrit  # Coulomb: the spring force alone against μ|Fⁿ|
+            ratio = np.where(slide, fcrit / np.where(slide, spring, 1.0), 1.0)
+            sticking = ~slide
+            sx = sx * ratio  # cut back to μ|Fⁿ|/k_t while sliding (s = −F_t/k_t)
+            sy = sy * ratio
+            ftx = -kt * sx - gt * wcx * sticking  # no damping while sliding
+            fty = -kt * sy - gt * wcy * sticking
         # no force, and a fresh spring, out of contact (and after the force end)
-        fn = np.where(ended, 0.0, fn)
-        ftx, fty = np.where(ended, 0.0, ftx), np.where(ended, 0.0, fty)
-        s.sx, s.sy = np.where(ended, 0.0, sx), np.where(ended, 0.0, sy)
+        on = ~ended
+        fn = fn * on
+        ftx, fty = ftx * on, fty * on
+        s.sx, s.sy = sx * on, sy * on
         fx, fy = fn * enx + ftx, fn * eny + fty  # on body a
         tor = enx * fty - eny * ftx  # (en × F_t)·z
-        return fx / m, fy / m, -cra * tor * inv_ia, -crb * tor * inv_ib, ended
+        arm = ra if lammps_wall else cra  # LAMMPS' fix wall/gran turns the sphere with its full radius
+        return fx / m, fy / m, -arm * tor * inv_ia, -crb * tor * inv_ib, ended
 
     step = 0
     ax = ay = aa = ab = None

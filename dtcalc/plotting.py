@@ -20,8 +20,33 @@ def _line(slope: float, intercept: float, digits: int) -> str:
     return f"α = {slope:.1f}·C_ΔT {sign} {abs(intercept):.{digits}f}"
 
 
+def draw_oblique(data: FigureData) -> Figure:
+    """α and α_t against the impact angle; Ψ₂ against Ψ₁ (simulated, converged, rigid)."""
+    fig = Figure(figsize=(10.0, 4.4), layout="constrained")
+    left, right = fig.subplots(1, 2)
+    angle = data.column("angle")
+    left.plot(angle, data.column("alpha"), "o-", color="C0", label="normal error α")
+    left.plot(angle, data.column("alpha_tangential"), "s-", color="C3", label="tangential error α_t (spin)")
+    left.set_xlabel("impact angle from the normal θ (°)")
+    left.set_ylabel("error of the step (%)")
+    left.legend(fontsize=8)
+    left.grid(True, alpha=0.3)
+    psi1 = data.column("psi1")
+    right.plot(psi1, data.column("psi2"), "o", color="C0", label="simulated at the step")
+    right.plot(psi1, data.column("psi2_ref"), "-", color="k", label="converged in the step")
+    right.plot(psi1, data.column("psi2_rigid"), "--", color="C3", label="rigid body, Coulomb")
+    right.set_xlabel("normalised incidence Ψ₁ = w_c/(μ(1+e)v_n) (–)")
+    right.set_ylabel("normalised recoil Ψ₂ = w_c,after/(μ(1+e)v_n) (–)")
+    right.legend(fontsize=8)
+    right.grid(True, alpha=0.3)
+    fig.suptitle(FIGURE_TITLES["oblique"], fontsize=10)
+    return fig
+
+
 def draw_figure(data: FigureData) -> Figure:
-    """A report-ready figure for the data of figure 3, 4, 5, 6 or 7."""
+    """A report-ready figure for the data of figure 3, 4, 5, 6, 7 or oblique."""
+    if data.number == "oblique":
+        return draw_oblique(data)
     fig = Figure(figsize=(7.0, 4.6), layout="constrained")
     ax = fig.add_subplot()
     n = data.number

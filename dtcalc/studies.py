@@ -150,9 +150,25 @@ class Verification(Record):
         "velocity",
         "stability_limit",
         "paper_setting",
+        "impact",
+        "oblique",
+        "alpha_tangential_by_integrator",
     )
     __slots__ = _fields
-    _defaults: ClassVar[dict] = {"paper_setting": False}
+    _defaults: ClassVar[dict] = {
+        "paper_setting": False,
+        "impact": None,
+        "oblique": None,
+        "alpha_tangential_by_integrator": None,
+    }
+
+    @property
+    def tangential_judged(self) -> bool:
+        return self.oblique is not None and self.oblique.alpha_tangential is not None
+
+    @property
+    def alpha_tangential(self) -> float | None:
+        return self.oblique.alpha_tangential if self.tangential_judged and self.stable else None
 
     @property
     def stable(self) -> bool:
@@ -175,8 +191,17 @@ class Verification(Record):
         return float(np.mean(self.collisions.alpha)) if self.stable else None
 
     @property
+    def alpha_judged(self) -> float | None:
+        """max(α, α_t) of the worst phase: the verdict's number (%)."""
+        if not self.stable:
+            return None
+        if self.tangential_judged:
+            return self.oblique.alpha_judged
+        return self.alpha_sim
+
+    @property
     def passed(self) -> bool:
-        return self.stable and self.alpha_sim <= self.error
+        return self.stable and self.alpha_judged <= self.error
 
     @property
     def confirmed(self) -> bool | None:
@@ -214,7 +239,23 @@ class Verification(Record):
             "passed": self.passed,
             "confirmed": self.confirmed,
             **{f"alpha_{name.replace('-', '_')}": a for name, a in self.alpha_by_integrator.items()},
+            **self._oblique_fields(),
         }
+
+    def _oblique_fields(self) -> dict:
+        if self.impact is None:
+            return {}
+        out = {"angle": self.impact.angle, "tangential_judged": self.tangential_judged}
+        if self.oblique is None:
+            out["friction"] = 0.0
+            return out
+        out.update(self.oblique.fields())
+        if not self.stable:
+            out["alpha_tangential"] = out["alpha_tangential_mean"] = None
+        out["alpha_judged"] = self.alpha_judged
+        for name, a in self.alpha_tangential_by_integrator.items():
+            out[f"alpha_tangential_{name.replace('-', '_')}"] = a
+        return out
 
 
 def verify(
@@ -232,6 +273,7 @@ def verify(
     stiffness: float | None = None,
     tolerance: float = DEFAULT_TOLERANCE,
     paper_setting: bool = False,
+    obliquity: Obliquity | None = None,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
 ) -> Verification:
@@ -263,6 +305,10 @@ def verify(
         The prediction is confirmed when |α_sim − predicted| ≤ tolerance (percentage points).
     paper_setting : bool
         Simulate the paper's presumed collision (:func:`paper_setting_law`) at the free pair's step.
+    obliquity : Obliquity, optional
+        An oblique, frictional impact: the angle, friction, spins and tangential law. ``velocity`` is
+        then the relative speed, of which v_n = v·cos θ is the normal part; with friction the verdict
+        is max(α, α_t) (:mod:`dtcalc.oblique_study`).
     max_steps : int
         The step budget of one collision.
 
@@ -276,7 +322,11 @@ def verify(
     ----------
     Ghasemi, Mousavi and Banisi, eqs 19–23.
     """
-    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, error, paper_setting)
+    check_model(model)
+    speed = impact_velocity(model, velocity)  # the relative speed; its normal part drives the normal law
+    law, velocity, paper = _setup(
+        model, pair, restitution, _normal_speed(speed, obliquity), stiffness, error, paper_setting
+    )
     check("tolerance", tolerance)
     if dt is None:
         dt_value, predicted, given = paper.dt, error, False
@@ -288,6 +338,11 @@ def verify(
     phases = _phases(onset_phase, onset_phases)
     engine.check_integrator(integrator)
     limit = float(engine.stability_limit(law, velocity))
+    if obliquity is not None and obliquity.judged:
+        return _verify_oblique(
+            paper, law, pair, obliquity, dt_value, given, integrator, contact_end, phases, error, predicted,
+            tolerance, speed, limit, paper_setting, max_steps,
+        )  # fmt: skip
     # The chosen integrator first (with the progress bar), then the other two at the same step.
     by_integrator = {}
     chosen = None
@@ -322,7 +377,87 @@ def verify(
         velocity,
         limit,
         paper_setting,
+        None if obliquity is None else obliquity.impact(speed),
     )
+
+
+class Obliquity(Record):
+    """How a collision is oblique and frictional: ``angle`` θ (degrees from the normal), ``friction`` μ,
+    initial spins (rad/s), the tangential law's ``sliding`` rule and optional ``stiffness``/``damping``.
+    The impact speed is split into v_n = v·cos θ (which every Hertz–Mindlin quantity uses) and
+    v_t = v·sin θ; without friction only v_n matters and nothing tangential is judged."""
+
+    _fields = ("angle", "friction", "spin_a", "spin_b", "sliding", "stiffness", "damping")
+    __slots__ = _fields
+    _defaults: ClassVar[dict] = {
+        "angle": 0.0,
+        "friction": 0.0,
+        "spin_a": 0.0,
+        "spin_b": 0.0,
+        "sliding": "liggghts",
+        "stiffness": None,
+        "damping": None,
+    }
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        check("angle", self.angle)
+        check("friction", self.friction)
+        check("spin_a", self.spin_a, "spin")
+        check("spin_b", self.spin_b, "spin")
+
+    @property
+    def judged(self) -> bool:
+        """Whether there is a tangential response to judge (friction, and obliquity or spin)."""
+        return self.friction > 0 and (self.angle > 0 or self.spin_a != 0 or self.spin_b != 0)
+
+    def impact(self, velocity: float):
+        """The :class:`~dtcalc.oblique_study.Impact` of relative speed ``velocity`` (m/s)."""
+        from .oblique_study import Impact
+
+        return Impact(velocity, self.angle, self.spin_a, self.spin_b)
+
+    def law(self, law, pair):
+        from .oblique import tangential_law
+
+        return tangential_law(
+            law, pair, self.friction, sliding=self.sliding, stiffness=self.stiffness, damping=self.damping
+        )
+
+
+def _normal_speed(velocity, obliquity):
+    if obliquity is None or obliquity.angle == 0:
+        return velocity
+    return velocity * math.cos(math.radians(obliquity.angle))
+
+
+def _verify_oblique(
+    paper, law, pair, obliquity, dt, given, integrator, contact_end, phases, error, predicted, tolerance, speed,
+    limit, paper_setting, max_steps,
+):  # fmt: skip
+    """verify for a frictional oblique impact: the chosen integrator and the others at the same step,
+    each judged by max(α, α_t), against one converged reference."""
+    from .oblique_study import check as check_impact
+    from .oblique_study import reference
+
+    tangential = obliquity.law(law, pair)
+    impact = obliquity.impact(speed)
+    (ref,) = reference(law, tangential, pair, [impact], paper.contact_time, contact_end=contact_end)
+    checks = {
+        scheme: check_impact(
+            law, tangential, pair, impact, dt, phases, paper.contact_time, integrator=scheme,
+            contact_end=contact_end, max_steps=max_steps, ref=ref,
+        )
+        for scheme in engine.INTEGRATORS
+    }  # fmt: skip
+    stable = dt <= limit
+    by_integrator = {s: (c.alpha if stable else None) for s, c in checks.items()}
+    chosen = checks[integrator]
+    return Verification(
+        paper, dt, given, integrator, contact_end, phases, chosen.result, error, predicted, tolerance,
+        by_integrator, law, impact.normal, limit, paper_setting, impact, chosen,
+        {s: (c.alpha_tangential if stable else None) for s, c in checks.items()},
+    )  # fmt: skip
 
 
 class Solution(Record):
@@ -349,8 +484,17 @@ class Solution(Record):
         "velocity",
         "rayleigh_time",
         "stability_limit",
+        "friction",
+        "angles",
+        "governing_angle",
+        "dt_normal_only",
     )
     __slots__ = _fields
+    _defaults: ClassVar[dict] = {"friction": 0.0, "angles": None, "governing_angle": None, "dt_normal_only": None}
+
+    @property
+    def tangential_judged(self) -> bool:
+        return self.angles is not None
 
     @property
     def found(self) -> bool:
@@ -401,6 +545,17 @@ class Solution(Record):
             "c_min": self.c_min,
             "c_max": self.c_max,
             "grid_points": self.grid_points,
+            "friction": self.friction,
+            "tangential_judged": self.tangential_judged,
+            **(
+                {
+                    "angles": list(self.angles),
+                    "governing_angle": self.governing_angle,
+                    "dt_normal_only": self.dt_normal_only,
+                }
+                if self.tangential_judged
+                else {}
+            ),
         }
 
 
@@ -417,6 +572,8 @@ def solve(
     stiffness: float | None = None,
     c_min: float = SOLVE_C_MIN,
     c_max: float = SOLVE_C_MAX,
+    obliquity: Obliquity | None = None,
+    angles=None,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
 ) -> Solution:
@@ -446,6 +603,10 @@ def solve(
         Linear model: the effective Kⁿ, N/m; C_ΔT is then relative to its damped half period.
     c_min, c_max : float
         The scanned range of C_ΔT.
+    obliquity : Obliquity, optional
+        With friction, the step must also keep the tangential error α_t within ``error``: the
+        worst of max(α, α_t) over the onset phases and over ``angles`` (degrees; default 0, 5, …,
+        85) is judged, the scan is first 10 % coarse, then 1 % within the bracket it finds.
 
     Returns
     -------
@@ -465,6 +626,11 @@ def solve(
     phases = onset_phase_values(onset_phases)
     contact_time = paper.contact_time
     grid = solve_grid(c_min, c_max)
+    if obliquity is not None and obliquity.friction > 0:
+        return _solve_oblique(
+            model, pair, law, velocity, paper, obliquity, angles, error, integrator, contact_end, phases, c_min,
+            c_max, max_steps, progress,
+        )  # fmt: skip
 
     def worst(dts: np.ndarray, report=None) -> np.ndarray:
         result = engine.collide(
@@ -512,6 +678,129 @@ def solve(
         else:
             hi, alpha_hi = mid, alpha_mid
     return Solution(dt=float(lo), dt_exceeds=float(hi), alpha_at_dt=alpha_lo, alpha_at_dt_exceeds=alpha_hi, **common)
+
+
+def _solve_oblique(
+    model, pair, law, speed, paper, obliquity, angles, error, integrator, contact_end, phases, c_min, c_max,
+    max_steps, progress,
+):  # fmt: skip
+    """solve with friction: the worst max(α, α_t) over onset phases and impact angles."""
+    from .oblique import collide_oblique
+    from .oblique_study import DEFAULT_ANGLES, Impact, reference
+
+    angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
+    check("angle", angles)
+    tangential = obliquity.law(law, pair)
+    contact_time = paper.contact_time
+    impacts = [Impact(speed, float(a), obliquity.spin_a, obliquity.spin_b) for a in angles]
+    refs = reference(law, tangential, pair, impacts, contact_time, contact_end=contact_end)
+    ref_impulse = np.array([float(r.result.tangential_impulse[0]) for r in refs])
+    judged_t = ref_impulse != 0.0
+    n_a, n_p = angles.size, phases.size
+
+    def worst(dts: np.ndarray, report=None):
+        n_d = dts.size
+        result = collide_oblique(
+            law,
+            tangential,
+            pair,
+            speed,
+            np.tile(np.repeat(angles, n_p), n_d),
+            np.repeat(dts, n_a * n_p),
+            spin_a=obliquity.spin_a,
+            spin_b=obliquity.spin_b,
+            integrator=integrator,
+            onset_phase=np.tile(phases, n_d * n_a),
+            contact_end=contact_end,
+            max_steps=max_steps,
+        )
+        alpha = result.alpha.reshape(n_d, n_a, n_p)
+        impulse = result.tangential_impulse.reshape(n_d, n_a, n_p)
+        safe = np.where(judged_t, np.abs(ref_impulse), 1.0)[None, :, None]
+        alpha_t = np.where(judged_t[None, :, None], np.abs(impulse - ref_impulse[None, :, None]) / safe * 100, 0.0)
+        by_angle = np.maximum(alpha, alpha_t).max(axis=2)
+        return by_angle.max(axis=1), angles[np.argmax(by_angle, axis=1)]
+
+    # coarse (10 %) upward to the first exceeding point, then the 1 % grid inside that bracket
+    coarse = c_min * 1.1 ** np.arange(math.ceil(math.log(c_max / c_min) / math.log(1.1)) + 1)
+    coarse[-1] = min(coarse[-1], c_max)
+    alphas, governing = worst(coarse * contact_time, progress)
+    over = np.flatnonzero(alphas > error)
+    normal_only = solve(
+        model, pair, error=error, velocity=speed, restitution=law.restitution, integrator=integrator,
+        contact_end=contact_end, onset_phases=n_p, c_min=c_min, c_max=c_max, max_steps=max_steps,
+    )  # fmt: skip
+    common = dict(
+        paper=paper, integrator=integrator, contact_end=contact_end, onset_phases=n_p, error=error, c_min=c_min,
+        c_max=c_max, law=law, velocity=speed, rayleigh_time=float(pair_rayleigh_time(pair)),
+        stability_limit=float(engine.stability_limit(law, speed)), friction=float(obliquity.friction),
+        angles=tuple(float(a) for a in angles), dt_normal_only=normal_only.dt,
+    )  # fmt: skip
+    if over.size and over[0] == 0:
+        return Solution(
+            dt=None, dt_exceeds=float(coarse[0] * contact_time), alpha_at_dt=None,
+            alpha_at_dt_exceeds=float(alphas[0]), grid_points=coarse.size, governing_angle=float(governing[0]),
+            **common,
+        )  # fmt: skip
+    if not over.size:
+        return Solution(
+            dt=float(coarse[-1] * contact_time), dt_exceeds=None, alpha_at_dt=float(alphas[-1]),
+            alpha_at_dt_exceeds=None, grid_points=coarse.size, governing_angle=float(governing[-1]), **common,
+        )  # fmt: skip
+    i = int(over[0])
+    fine = solve_grid(float(coarse[i - 1]), float(coarse[i]))
+    fine_alphas, fine_governing = worst(fine * contact_time)
+    j = int(np.flatnonzero(fine_alphas > error)[0]) if np.any(fine_alphas > error) else fine.size - 1
+    j = max(j, 1)
+    lo, hi = fine[j - 1] * contact_time, fine[j] * contact_time
+    alpha_lo, alpha_hi, angle_hi = float(fine_alphas[j - 1]), float(fine_alphas[j]), float(fine_governing[j])
+    while hi / lo - 1 > SOLVE_BISECT_TO:
+        mid = math.sqrt(lo * hi)
+        (alpha_mid,), (angle_mid,) = worst(np.array([mid]))
+        if alpha_mid <= error:
+            lo, alpha_lo = mid, float(alpha_mid)
+        else:
+            hi, alpha_hi, angle_hi = mid, float(alpha_mid), float(angle_mid)
+    return Solution(
+        dt=float(lo), dt_exceeds=float(hi), alpha_at_dt=alpha_lo, alpha_at_dt_exceeds=alpha_hi,
+        grid_points=coarse.size + fine.size, governing_angle=angle_hi, **common,
+    )  # fmt: skip
+
+
+def oblique(
+    model: str,
+    pair: Pair,
+    *,
+    velocity: float | None = None,
+    obliquity: Obliquity,
+    angles=None,
+    dt: float | None = None,
+    error: float = DEFAULT_ERROR,
+    restitution: float = DEFAULT_RESTITUTION,
+    integrator: str = SOLVE_INTEGRATOR,
+    contact_end: str = "overlap",
+    onset_phases: int = 1,
+    stiffness: float | None = None,
+    max_steps: int = engine.DEFAULT_MAX_STEPS,
+):
+    """One step judged over impact angles (default 0, 5, …, 85°): e_n, e_t, rebound angle, spin, α and
+    α_t beside the converged collision and the rigid-body Coulomb limit
+    (:func:`dtcalc.oblique_study.angle_table`). ``dt`` defaults to the paper's step for ``error`` at the
+    relative speed ``velocity``."""
+    from .oblique_study import DEFAULT_ANGLES, angle_table
+
+    if obliquity.friction <= 0:
+        raise InvalidInput("friction", obliquity.friction, "the oblique study needs friction: it must be > 0")
+    law, speed, paper = _setup(model, pair, restitution, velocity, stiffness, error)
+    step_dt = paper.dt if dt is None else check("dt", dt)
+    angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
+    check("angle", angles)
+    engine.check_integrator(integrator)
+    return angle_table(
+        law, obliquity.law(law, pair), pair, paper, speed, angles, step_dt, onset_phase_values(onset_phases),
+        spin_a=obliquity.spin_a, spin_b=obliquity.spin_b, integrator=integrator, contact_end=contact_end,
+        max_steps=max_steps,
+    )  # fmt: skip
 
 
 def solve_grid(c_min: float = SOLVE_C_MIN, c_max: float = SOLVE_C_MAX) -> np.ndarray:
@@ -812,13 +1101,15 @@ def scale(
 
 # ---------------------------------------------------------------- the paper's figures
 
-FIGURE_NUMBERS = (3, 4, 5, 6, 7)
+FIGURE_NUMBERS = (3, 4, 5, 6, 7, "oblique")
+OBLIQUE_FIGURE_FRICTION = 0.3  # the oblique figure: the paper's steel balls with μ = 0.3
 FIGURE_COLUMNS = {
     3: ("c_dt", "alpha_sim", "alpha_fit", "alpha_paper"),
     4: ("c_dt", "alpha_sim", "alpha_fit", "alpha_paper"),
     5: ("radius", "dt"),
     6: ("velocity", "radius", "dt"),
     7: ("velocity", "ratio"),
+    "oblique": ("angle", "alpha", "alpha_tangential", "psi1", "psi2", "psi2_ref", "psi2_rigid"),
 }
 FIGURE_TITLES = {
     3: "Fig. 3: error against the contact time fraction, linear model",
@@ -826,6 +1117,7 @@ FIGURE_TITLES = {
     5: "Fig. 5: time step against radius, linear model",
     6: "Fig. 6: time step against impact velocity for several radii, Hertz–Mindlin",
     7: "Fig. 7: ratio of the Hertz–Mindlin to the linear step against impact velocity",
+    "oblique": "Oblique impacts at the normal-only step of solve (Hertz–Mindlin, verlet, μ = 0.3)",
 }
 FIGURE5_REAL = tuple(r / 100 for r in range(3, 11))  # 3–10 cm
 FIGURE5_SCALED = tuple(r / 10 for r in range(2, 11))  # 20 cm – 1 m
@@ -847,16 +1139,30 @@ FIGURE_VELOCITIES = tuple(0.5 * k for k in range(1, 21))  # 0.5 … 10 m/s
 class FigureData(Record):
     """The data of one of the paper's figures: named columns and rows of floats."""
 
-    _fields = ("number", "columns", "rows", "fit", "error", "setting_fit")
+    _fields = ("number", "columns", "rows", "fit", "error", "setting_fit", "angle_table")
     __slots__ = _fields
-    _defaults: ClassVar[dict] = {"fit": None, "error": DEFAULT_ERROR, "setting_fit": None}
+    _defaults: ClassVar[dict] = {"fit": None, "error": DEFAULT_ERROR, "setting_fit": None, "angle_table": None}
 
     def column(self, name: str) -> np.ndarray:
         i = self.columns.index(name)
-        return np.array([row[i] for row in self.rows])
+        return np.array([np.nan if row[i] is None else row[i] for row in self.rows], dtype=float)
 
     def records(self) -> list[dict]:
         return [dict(zip(self.columns, row, strict=True)) for row in self.rows]
+
+
+def _oblique_figure(body, error, velocity, restitution) -> FigureData:
+    """α and α_t against the impact angle, and the normalised recoil against the normalised incidence,
+    at the step today's normal-only solve recommends for ``error`` (Hertz–Mindlin, velocity Verlet)."""
+    pair = Pair(body)
+    step_found = solve("hertz", pair, error=error, velocity=velocity, restitution=restitution)
+    table = oblique(
+        "hertz", pair, velocity=velocity, obliquity=Obliquity(friction=OBLIQUE_FIGURE_FRICTION), dt=step_found.dt,
+        error=error, restitution=restitution,
+    )  # fmt: skip
+    columns = FIGURE_COLUMNS["oblique"]
+    rows = [tuple(row[c] for c in columns) for row in table.rows()]
+    return FigureData("oblique", columns, rows, None, error, None, table)
 
 
 def figure(
@@ -877,7 +1183,9 @@ def figure(
     the fit of the paper's presumed collision (:func:`paper_setting_law`), each line's constants in
     columns of their own."""
     if number not in FIGURE_COLUMNS:
-        raise InvalidInput("figure", number, "it must be 3, 4, 5, 6 or 7")
+        raise InvalidInput("figure", number, "it must be 3, 4, 5, 6, 7 or oblique")
+    if number == "oblique":
+        return _oblique_figure(body or Body(radius=PAPER_RADIUS), error, velocity, restitution)
     body = body or Body(radius=PAPER_RADIUS)
     columns = FIGURE_COLUMNS[number]
     if number in (3, 4):
@@ -935,6 +1243,7 @@ __all__ = [
     "Comparison",
     "FigureData",
     "Fit",
+    "Obliquity",
     "Scaling",
     "Solution",
     "Verification",
@@ -942,6 +1251,7 @@ __all__ = [
     "figure",
     "fit",
     "impact_velocity",
+    "oblique",
     "onset_phase_values",
     "scale",
     "solve",

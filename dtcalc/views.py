@@ -254,6 +254,7 @@ def verify_view(result) -> View:
         else "does not apply (the line is negative here)"
     )
     confirmed = {None: "—", True: "yes", False: "NO"}[result.confirmed]
+    oblique = oblique_rows(result, data, tag)
     sections = [
         (
             "Inputs",
@@ -280,6 +281,7 @@ def verify_view(result) -> View:
             ],
         ),
         (f"Simulation, {integrator}", simulation),
+        *oblique,
         (
             "All integrators at this step (worst phase)",
             [
@@ -291,6 +293,11 @@ def verify_view(result) -> View:
                 )
                 for name, a in result.alpha_by_integrator.items()
             ]
+            + [
+                (f"tangential error [{name}]", "α_t", f"{a:.6g}", "%")
+                for name, a in (result.alpha_tangential_by_integrator or {}).items()
+                if a is not None
+            ]
             if result.stable
             else [unstable],
         ),
@@ -298,6 +305,11 @@ def verify_view(result) -> View:
             "Verdict",
             [
                 ("error target", "α", f"{result.error:g}", "%"),
+                *(
+                    [(f"judged error max(α, α_t){tag}", "", _num(result.alpha_judged), "%")]
+                    if result.tangential_judged
+                    else []
+                ),
                 (
                     "error the paper predicts at this step",
                     "",
@@ -310,6 +322,8 @@ def verify_view(result) -> View:
         ),
     ]
     notes = []
+    if not result.tangential_judged:
+        notes.append(NOT_JUDGED)
     if integrator == "euler" and result.stable:
         notes.append(
             "The paper's steps were fitted with explicit Euler. Codes that use velocity Verlet "
@@ -321,6 +335,47 @@ def verify_view(result) -> View:
 
 
 SETTING_TEXT = {False: "as given", True: "the paper's setting"}
+NOT_JUDGED = (
+    "The tangential response (friction, the spin a collision gives) was not judged: give --friction μ and an "
+    "oblique impact (--angle θ) to judge it too."
+)
+
+
+def oblique_rows(result, data: dict, tag: str) -> list:
+    """The sections of an oblique, frictional verify: α_t and the motion after beside its reference."""
+    if not result.tangential_judged:
+        return []
+    motion = [("reference step (converged)", "", _us(data["reference_dt"]), "µs")]
+    motion.append(("reference agreement (last halving)", "", f"{data['reference_agreement']:.2g}", ""))
+    for key, what, unit in (
+        ("tangential_impulse", "tangential impulse on a along t₀", "N·s"),
+        ("a_velocity_normal", "velocity of a after, along n₀", "m/s"),
+        ("a_velocity_tangential", "velocity of a after, along t₀", "m/s"),
+        ("a_spin", "spin of a after", "rad/s"),
+        ("b_velocity_normal", "velocity of b after, along n₀", "m/s"),
+        ("b_velocity_tangential", "velocity of b after, along t₀", "m/s"),
+        ("b_spin", "spin of b after", "rad/s"),
+    ):
+        motion.append((f"{what}{tag}", "", f"{data[key]:.6g}", unit))
+        motion.append((f"{what}, converged", "", f"{data[key + '_ref']:.6g}", unit))
+    e_t = data["tangential_restitution"]
+    return [
+        (
+            f"Tangential, {result.integrator}",
+            [
+                ("impact angle from the normal", "θ", f"{data['angle']:g}", "°"),
+                ("friction", "μ", f"{data['friction']:g}", ""),
+                ("tangential law", "", data["sliding"], ""),
+                (f"tangential error, worst phase{tag}", "α_t", _num(data["alpha_tangential"]), "%"),
+                (f"tangential error, mean over phases{tag}", "", _num(data["alpha_tangential_mean"]), "%"),
+                (f"tangential restitution (contact point){tag}", "e_t", _num(e_t), ""),
+                (f"rebound angle{tag}", "", f"{data['rebound_angle']:.6g}", "°"),
+            ],
+        ),
+        ("After the collision, beside the converged one", motion),
+    ]
+
+
 SIMULATION_KEYS = ("restitution_sim", "alpha_sim", "alpha_sim_mean", "steps_in_contact", "contact_duration")
 
 
@@ -354,7 +409,27 @@ def solve_view(result) -> View:
             ],
         ),
     ]
+    if result.tangential_judged:
+        sections.insert(
+            3,
+            (
+                f"Tangential, judged with μ = {result.friction:g}{tag}",
+                [
+                    ("impact angles judged", "", ", ".join(f"{a:g}" for a in result.angles), "°"),
+                    (f"the angle that governs{tag}", "", f"{result.governing_angle:g}", "°"),
+                    (f"the normal-only step{tag}", "", _us(result.dt_normal_only), "µs"),
+                    (
+                        f"Δt / normal-only step{tag}",
+                        "",
+                        _num(None if result.dt is None else result.dt / result.dt_normal_only),
+                        "",
+                    ),
+                ],
+            ),
+        )
     notes = [solve_summary(result)] if result.found else []
+    if not result.tangential_judged:
+        notes.append(NOT_JUDGED)
     return View(
         f"solve {paper.model}: the largest step within {result.error:g} % for {result.integrator}",
         sections,
@@ -370,7 +445,11 @@ def solve_summary(result) -> str:
         f"{result.rayleigh_fraction:.3g} × the Rayleigh time T_R = {_us(result.rayleigh_time)} µs "
         "(EDEM and LIGGGHTS users run 0.1–0.4 × T_R) and "
         f"{result.stability_fraction:.3g} × the stability limit {_us(result.stability_limit)} µs; "
-        f"it judges the restitution only [{result.integrator}]."
+        + (
+            f"it judges the restitution and the tangential impulse (μ = {result.friction:g}) [{result.integrator}]."
+            if result.tangential_judged
+            else f"it judges the restitution only [{result.integrator}]."
+        )
     )
 
 
@@ -460,6 +539,59 @@ def compare_view(result) -> list:
     return views
 
 
+def oblique_view(result) -> Grid:
+    tag = f"[{result.integrator}]"
+    columns = [
+        ("θ (°)", "right"),
+        ("run", "left"),
+        ("e_n", "right"),
+        ("e_t", "right"),
+        ("rebound (°)", "right"),
+        ("ω_a (rad/s)", "right"),
+        ("α (%)", "right"),
+        ("α_t (%)", "right"),
+    ]
+    rows = []
+    for r in result.rows():
+        rows.append(
+            [
+                f"{r['angle']:g}",
+                "Δt",
+                f"{r['normal_restitution']:.4f}",
+                _num(r["tangential_restitution"], ".4f"),
+                f"{r['rebound_angle']:.3f}",
+                f"{r['a_spin']:.4g}",
+                f"{r['alpha']:.3g}",
+                _num(r["alpha_tangential"], ".3g"),
+            ]
+        )
+        rows.append(
+            [
+                "",
+                "conv.",
+                f"{r['normal_restitution_ref']:.4f}",
+                _num(r["tangential_restitution_ref"], ".4f"),
+                f"{r['rebound_angle_ref']:.3f}",
+                f"{r['a_spin_ref']:.4g}",
+                "",
+                "",
+            ]
+        )
+        rows.append(["", "rigid", "", "", f"{r['rebound_angle_rigid']:.3f}", f"{r['a_spin_rigid']:.4g}", "", ""])
+    paper = result.paper
+    return Grid(
+        f"oblique {paper.model}: Δt = {_us(result.dt)} µs (C_ΔT = {result.dt / paper.contact_time:.4g}) {tag}, "
+        f"μ = {result.friction:g}, {result.sliding} tangential law",
+        columns,
+        rows,
+        [
+            "Δt: simulated at the step; conv.: the same collision converged in the step; rigid: the rigid-body "
+            "Coulomb impact of solid spheres. α_t is the error of the tangential impulse, and so of the spin each "
+            "body leaves with."
+        ],
+    )
+
+
 def scale_view(result) -> Grid:
     change = ", ".join(f"{q} {a:g} → {b:g} {si_unit(q)}".rstrip() for q, (a, b) in result.changes.items())
     rows = []
@@ -484,7 +616,7 @@ def scale_view(result) -> Grid:
 
 
 def _verify_value(result):
-    return result.alpha_sim if result.stable else math.inf
+    return result.alpha_judged if result.stable else math.inf
 
 
 _VIEWS = {
@@ -494,6 +626,7 @@ _VIEWS = {
     "Fit": fit_view,
     "Comparison": compare_view,
     "Scaling": scale_view,
+    "AngleTable": oblique_view,
 }
 _VALUES = {"StepResult": lambda r: r.dt, "Verification": _verify_value, "Solution": lambda r: r.dt}
 _LAMMPS = {
@@ -506,6 +639,7 @@ _CSV_ROWS = {
     "Fit": lambda r: r.points(),
     "Comparison": lambda r: r.rows(),
     "FigureData": lambda r: r.records(),
+    "AngleTable": lambda r: r.rows(),
 }
 
 

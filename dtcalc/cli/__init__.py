@@ -30,6 +30,7 @@ COMMANDS = {
     "fit": "studies",
     "compare": "studies",
     "scale": "studies",
+    "oblique": "studies",
     "figure": "studies",
     "batch": "batch",
 }

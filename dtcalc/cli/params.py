@@ -223,6 +223,95 @@ paper_setting_option = click.option(
 )
 
 
+def oblique_options(angles: bool = False):
+    """The options of a frictional oblique impact (verify: --angle; solve: --angles)."""
+    angle = (
+        click.option(
+            "--angles",
+            default=None,
+            metavar="LIST",
+            help="Impact angles (degrees from the normal) judged with --friction, comma-separated; default 0,5,…,85.",
+        )
+        if angles
+        else click.option(
+            "--angle",
+            type=Quantity("angle"),
+            default=0.0,
+            show_default=True,
+            help=f"Impact angle θ from the normal, degrees {LIMITS['angle'].describe()}; the normal speed is v·cos θ.",
+        )
+    )
+    return options(
+        angle,
+        click.option(
+            "--friction",
+            type=Quantity("friction"),
+            default=0.0,
+            show_default=True,
+            help="Coulomb friction μ of the contact; with μ > 0 the tangential response (spin) is judged too.",
+        ),
+        click.option(
+            "--spin-a", type=Quantity("spin"), default=0.0, show_default=True, help="Spin of body a before (rad/s)."
+        ),
+        click.option(
+            "--spin-b", type=Quantity("spin"), default=0.0, show_default=True, help="Spin of body b before (rad/s)."
+        ),
+        click.option(
+            "--sliding",
+            type=click.Choice(["liggghts", "lammps"]),
+            default="liggghts",
+            show_default=True,
+            help="The tangential law: LIGGGHTS' tangential history (EDEM's no-slip), or LAMMPS' pair granular "
+            "(the damped force cut at μ|Fⁿ|).",
+        ),
+        click.option(
+            "--tangential-stiffness",
+            type=Quantity("tangential_stiffness"),
+            default=None,
+            help="Linear model: k_t (N/m); default (2/7)·Kⁿ. Hertz–Mindlin: 8·G*·√R* is used.",
+        ),
+        click.option(
+            "--tangential-damping",
+            type=Quantity("tangential_damping"),
+            default=None,
+            help="Linear model: γ_t (N·s/m); default Cⁿ/2.",
+        ),
+    )
+
+
+def parse_angles(text: str | None):
+    """``--angles 0,10,20`` as floats (degrees), each checked; None for the default."""
+    if text is None:
+        return None
+    values = []
+    for part in text.split(","):
+        try:
+            values.append(float(part))
+        except ValueError:
+            raise click.BadParameter(f"{part.strip()!r} is not a number of degrees", param_hint="'--angles'") from None
+        if not LIMITS["angle"].allows(values[-1]):
+            raise click.BadParameter(
+                f"{part.strip()} is not allowed; every angle must be {LIMITS['angle'].describe()}",
+                param_hint="'--angles'",
+            )
+    return values
+
+
+def obliquity_from(opts: dict, angle=None):
+    """The :class:`dtcalc.studies.Obliquity` of the oblique options (removed from ``opts``)."""
+    from ..studies import Obliquity
+
+    return Obliquity(
+        angle=opts.pop("angle", 0.0) if angle is None else angle,
+        friction=opts.pop("friction"),
+        spin_a=opts.pop("spin_a"),
+        spin_b=opts.pop("spin_b"),
+        sliding=opts.pop("sliding"),
+        stiffness=opts.pop("tangential_stiffness"),
+        damping=opts.pop("tangential_damping"),
+    )
+
+
 def simulation_options(default_integrator: str):
     """Options shared by the commands that run the collision engine."""
     from ..engine import CONTACT_ENDS, DEFAULT_MAX_STEPS
@@ -262,9 +351,12 @@ __all__ = [
     "error_option",
     "format_option",
     "integrator_option",
+    "oblique_options",
+    "obliquity_from",
     "options",
     "pair_from",
     "paper_setting_option",
+    "parse_angles",
     "quiet_option",
     "simulation_options",
     "stiffness_option",

@@ -20,8 +20,11 @@ from .params import (
     count,
     error_option,
     format_option,
+    oblique_options,
+    obliquity_from,
     pair_from,
     paper_setting_option,
+    parse_angles,
     simulation_options,
 )
 
@@ -57,6 +60,7 @@ from .params import (
     help="The prediction is confirmed when |α_sim − predicted| ≤ T (percentage points).",
 )
 @paper_setting_option
+@oblique_options()
 @format_option("Verification")
 @quiet_option
 def verify(model, fmt, restitution, **opts):
@@ -68,10 +72,16 @@ def verify(model, fmt, restitution, **opts):
     integrators at that step. A step above the stability limit of the contact is reported as
     unstable, not as a restitution. Exit 0 when α_sim ≤ --error for the chosen integrator, 1 when
     not. `--format value` prints α_sim (%) alone (inf when unstable).
+
+    With --friction μ and an oblique impact (--angle θ, or a spin) the whole Hertz–Mindlin contact is
+    simulated — friction, rotation, spin — and the tangential error α_t of the impulse (the spin each
+    body leaves with) is judged against the same collision converged in the step; the verdict and
+    --format value use max(α, α_t).
     """
     pair = pair_from(opts)
+    obliquity = obliquity_from(opts)
     with Progress("simulating") as bar:
-        result = run_verify(model, pair, restitution=restitution, progress=bar, **opts)
+        result = run_verify(model, pair, restitution=restitution, obliquity=obliquity, progress=bar, **opts)
     warn_all(out_of_study_warnings(result.paper, step_checks=not result.dt_given))
     if result.dt_given:
         warn_all([few_steps_warning(result.c_dt)])
@@ -102,9 +112,10 @@ def verify(model, fmt, restitution, **opts):
 @click.option(
     "--c-max", type=Quantity("c_max"), default=SOLVE_C_MAX, show_default=True, help="Largest C_ΔT of the scan."
 )
+@oblique_options(angles=True)
 @format_option("Solution")
 @quiet_option
-def solve(model, fmt, restitution, **opts):
+def solve(model, fmt, restitution, angles, **opts):
     """The largest step whose simulated error stays within --error, for your integrator.
 
     α(C_ΔT) is rugged (one step more or less in contact changes it abruptly), so C_ΔT is scanned
@@ -112,10 +123,18 @@ def solve(model, fmt, restitution, **opts):
     every point below staying within it, and that bracket is bisected to 0.1 % in Δt. The error is
     the worst over --onset-phases contact onsets. Prints the step beside the Rayleigh time and the
     stability limit of the contact. Exit 1 when even --c-min exceeds the target.
+
+    With --friction μ the step must keep the tangential error α_t (the spin a collision gives)
+    within --error too: the worst of max(α, α_t) over the onset phases and the impact angles
+    (--angles, default 0,5,…,85) is judged; the governing angle and the normal-only step are
+    reported beside it.
     """
     pair = pair_from(opts)
+    obliquity = obliquity_from(opts, angle=0.0)
     with Progress("scanning C_ΔT") as bar:
-        result = run_solve(model, pair, restitution=restitution, progress=bar, **opts)
+        result = run_solve(
+            model, pair, restitution=restitution, obliquity=obliquity, angles=parse_angles(angles), progress=bar, **opts
+        )
     warn_all(out_of_study_warnings(result.paper, step_checks=False))
     tag = f"[{result.integrator}]"
     if not result.found:

@@ -10,6 +10,7 @@ from ..studies import FIGURE_NUMBERS, FIT_C_MAX, FIT_C_MIN, FIT_POINTS, PAPER_RA
 from ..studies import compare as run_compare
 from ..studies import figure as figure_data
 from ..studies import fit as run_fit
+from ..studies import oblique as run_oblique
 from ..studies import scale as run_scale
 from ..views import csv_text, render
 from . import Command
@@ -23,8 +24,11 @@ from .params import (
     error_option,
     format_option,
     integrator_option,
+    oblique_options,
+    obliquity_from,
     pair_from,
     paper_setting_option,
+    parse_angles,
     simulation_options,
     stiffness_option,
     velocity_option,
@@ -80,7 +84,7 @@ def fit(model, fmt, restitution, **opts):
 
 
 @click.command(cls=Command)
-@click.argument("number", type=click.Choice([str(n) for n in FIGURE_NUMBERS]), metavar="{3|4|5|6|7}")
+@click.argument("number", type=click.Choice([str(n) for n in FIGURE_NUMBERS]), metavar="{3|4|5|6|7|oblique}")
 @click.option("--csv", "csv_path", type=OutputPath(), default=None, help="Write the figure's data to this CSV file.")
 @click.option(
     "--png",
@@ -103,7 +107,10 @@ def figure(number, csv_path, png_path, error, integrator, points, paper_setting)
     3 and 4: α against C_ΔT (linear, Hertz–Mindlin; simulated, fitted and the paper's line; with
     --paper-setting also the paper's presumed collision, simulated and fitted: three lines); 5: Δt
     against R (linear; 3–10 cm real and 20 cm–1 m scaled); 6: Δt against v for several R
-    (Hertz–Mindlin, 0.5–10 m/s); 7: the ratio of the Hertz–Mindlin to the linear step against v.
+    (Hertz–Mindlin, 0.5–10 m/s); 7: the ratio of the Hertz–Mindlin to the linear step against v;
+    oblique: at the step the normal-only solve gives for --error (μ = 0.3), α and α_t against the
+    impact angle, and the normalised recoil Ψ₂ against the normalised incidence Ψ₁ (simulated,
+    converged and rigid), as in the oblique-impact benchmarks.
     Table 1 material, R = 3 cm, v = 0.5 m/s where not varied. Without --csv or --png the CSV goes
     to stdout. Files are written whole or not at all.
     """
@@ -114,7 +121,8 @@ def figure(number, csv_path, png_path, error, integrator, points, paper_setting)
             raise click.UsageError(PLOT_HINT) from None
     if paper_setting and number not in ("3", "4"):
         raise click.UsageError("--paper-setting applies to figures 3 and 4 (the simulated ones)")
-    data = figure_data(int(number), error=error, integrator=integrator, points=points, paper_setting=paper_setting)
+    which = number if number == "oblique" else int(number)
+    data = figure_data(which, error=error, integrator=integrator, points=points, paper_setting=paper_setting)
     text = csv_text(data.records(), list(data.columns))
     if png_path is not None:
         import io
@@ -192,4 +200,34 @@ def scale(fmt, radius, youngs, density, velocity, poisson, error, **targets):
             raise click.UsageError("--to-radius needs --radius (the radius now)")
         radius = PAPER_RADIUS  # the factors of E, ρ and v do not depend on R (Δt ∝ R)
     result = run_scale(Body(radius, density, youngs, poisson), velocity, error=error, **targets)
+    emit(render(result, fmt))
+
+
+@click.command(cls=Command)
+@click.argument("model", type=MODEL)
+@body_options
+@error_option("Accepted error α: the step judged is the paper's for it, unless --dt.")
+@click.option("--dt", type=Quantity("dt"), default=None, help="The step to judge (s); default: eq 22/23's for --error.")
+@simulation_options("verlet")
+@click.option(
+    "--onset-phases",
+    type=count("onset_phases"),
+    default=1,
+    show_default=True,
+    help="Judge the worst of N contact onsets at each angle (1: the touching start).",
+)
+@oblique_options(angles=True)
+@format_option("AngleTable")
+@quiet_option
+def oblique(model, fmt, restitution, angles, **opts):
+    """The whole contact at one step, over impact angles: friction, rotation, spin.
+
+    A table over impact angles (default 0, 5, …, 85° from the normal) of the normal and tangential
+    restitution, the rebound angle, the spin of body a after, the normal error α and the tangential
+    error α_t of the step, each beside the collision converged in the step and the rigid-body
+    Coulomb limit (solid spheres: the slip stopped, or μ(1 + e)·v_n of sliding). Needs --friction.
+    """
+    pair = pair_from(opts)
+    obliquity = obliquity_from(opts, angle=0.0)
+    result = run_oblique(model, pair, restitution=restitution, obliquity=obliquity, angles=parse_angles(angles), **opts)
     emit(render(result, fmt))

@@ -1,0 +1,343 @@
+"""Judging a step by the whole contact: the tangential error α_t of an oblique collision.
+
+The normal error α is eq 20's. The tangential error compares the tangential impulse of the
+collision on body a along t₀, J_t = m*·Δw_t (the same relative error as that of the spin each
+body leaves with and of the change of the tangential velocity), with the same collision
+converged in the step:
+
+    α_t = |J_t(Δt) − J_t(ref)| / |J_t(ref)| × 100
+
+(not applicable when J_t(ref) = 0: no friction, or head-on without spin). The reference halves
+the step from ΔT/1000. A stick–slip transition is resolved to one step, so the tangential
+motion converges at first order, not at the second order of velocity Verlet: each halving is
+combined with the one before it (Richardson, 2·X(h/2) − X(h)), and the agreement of the last two
+combinations is reported with the reference (reading notes §15).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import engine
+from ._record import Record
+from .bodies import Pair
+from .oblique import ObliqueCollisions, TangentialLaw, collide_oblique
+
+REFERENCE_START = 1000  # the reference's first step: ΔT/1000
+REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
+EXTRAPOLATED = ("normal_after", "tangential_after", "spin_a", "spin_b", "tangential_impulse")
+REFERENCE_TOLERANCE = 1e-9  # relative agreement of two halvings that counts as converged
+DEFAULT_ANGLES = tuple(float(a) for a in range(0, 90, 5))  # 0, 5, …, 85 degrees
+
+
+class Impact(Record):
+    """An oblique impact: relative speed ``velocity`` (m/s) at ``angle`` (degrees from the normal),
+    initial spins ``spin_a``, ``spin_b`` (rad/s, about z = n₀ × t₀)."""
+
+    _fields = ("velocity", "angle", "spin_a", "spin_b")
+    __slots__ = _fields
+
+    @property
+    def normal(self) -> float:
+        return self.velocity * math.cos(math.radians(self.angle))
+
+    @property
+    def tangential(self) -> float:
+        return self.velocity * math.sin(math.radians(self.angle))
+
+
+def slip_velocity(pair: Pair, w_t, spin_a, spin_b):
+    """The tangential velocity of the contact point of a relative to b, along t₀ (m/s), free bodies."""
+    slip = w_t + pair.a.radius * spin_a
+    if not pair.b_is_fixed:
+        slip = slip + pair.b.radius * spin_b
+    return slip
+
+
+def body_motion(pair: Pair, w_n, w_t) -> dict:
+    """Each body's velocity along n₀ and t₀ for a relative velocity w, in the centre-of-mass frame (for a
+    wall or a fixed body: its frame)."""
+    if pair.b_is_fixed:
+        return {"a": (w_n, w_t), "b": (0.0 * w_n, 0.0 * w_t)}
+    m_a, m_b = pair.a.mass, pair.b.mass
+    share_a, share_b = m_b / (m_a + m_b), -m_a / (m_a + m_b)
+    return {"a": (share_a * w_n, share_a * w_t), "b": (share_b * w_n, share_b * w_t)}
+
+
+class Reference(Record):
+    """The collision converged in the step: ``result`` the motion after it (one lane; the first-order
+    extrapolation of the two finest runs), ``dt`` the finest step (s), ``agreement`` the relative
+    difference of J_t between the last two extrapolations, ``converged`` when it is ≤ 1e-9."""
+
+    _fields = ("result", "dt", "agreement")
+    __slots__ = _fields
+
+    @property
+    def converged(self) -> bool:
+        return self.agreement <= REFERENCE_TOLERANCE
+
+
+def reference(law, tangential, pair, impacts: list[Impact], contact_time, *, contact_end="overlap") -> list[Reference]:
+    """The converged collision of each impact: ΔT/1000 halved until two runs agree to 1e-9 (at most
+    down to ΔT/16000), every impact and halving one batch of lanes (velocity Verlet, touching start)."""
+    levels = REFERENCE_START * 2.0 ** np.arange(REFERENCE_HALVINGS + 1)
+    n = len(impacts)
+    result = collide_oblique(
+        law,
+        tangential,
+        pair,
+        np.repeat([i.velocity for i in impacts], levels.size),
+        np.repeat([i.angle for i in impacts], levels.size),
+        np.tile(contact_time / levels, n),
+        spin_a=np.repeat([i.spin_a for i in impacts], levels.size),
+        spin_b=np.repeat([i.spin_b for i in impacts], levels.size),
+        contact_end=contact_end,
+        max_steps=int(levels[-1] * 4) + 1000,
+    )
+    refs = []
+    for k in range(n):
+        first = k * levels.size
+        runs = {name: getattr(result, name)[first : first + levels.size] for name in ObliqueCollisions._fields}
+        extrapolated = {name: 2.0 * runs[name][1:] - runs[name][:-1] for name in EXTRAPOLATED}
+        impulses = extrapolated["tangential_impulse"]
+        last = impulses.size - 1
+        for j in range(1, impulses.size):  # the first extrapolation that agrees with the one before
+            if abs(impulses[j] - impulses[j - 1]) <= REFERENCE_TOLERANCE * abs(impulses[j]):
+                last = j
+                break
+        scale = abs(impulses[last]) or 1.0
+        agreement = abs(impulses[last] - impulses[last - 1]) / scale
+        lane = {name: runs[name][last + 1 : last + 2] for name in ObliqueCollisions._fields}
+        lane.update({name: extrapolated[name][last : last + 1] for name in EXTRAPOLATED})
+        refs.append(Reference(ObliqueCollisions(**lane), float(contact_time / levels[last + 1]), float(agreement)))
+    return refs
+
+
+def tangential_error(impulse, impulse_ref):
+    """α_t (%) of each lane, None where J_t(ref) = 0 (nothing tangential to judge)."""
+    if impulse_ref == 0.0:
+        return None
+    return np.abs(np.asarray(impulse) - impulse_ref) / abs(impulse_ref) * 100.0
+
+
+class ObliqueCheck(Record):
+    """One impact at one step, over onset phases: the normal α and the tangential α_t (worst and
+    mean), and at the worst phase the motion after the collision beside its reference."""
+
+    _fields = ("pair", "impact", "result", "reference", "alpha_tangential_by_lane", "friction", "sliding")
+    __slots__ = _fields
+
+    @property
+    def worst(self) -> int:
+        return int(np.argmax(self.judged))
+
+    @property
+    def judged(self) -> np.ndarray:
+        """max(α, α_t) of each lane (%)."""
+        if self.alpha_tangential_by_lane is None:
+            return np.asarray(self.result.alpha)
+        return np.maximum(self.result.alpha, self.alpha_tangential_by_lane)
+
+    @property
+    def alpha(self) -> float:
+        return float(np.max(self.result.alpha))
+
+    @property
+    def alpha_tangential(self) -> float | None:
+        a = self.alpha_tangential_by_lane
+        return None if a is None else float(np.max(a))
+
+    @property
+    def alpha_tangential_mean(self) -> float | None:
+        a = self.alpha_tangential_by_lane
+        return None if a is None else float(np.mean(a))
+
+    @property
+    def alpha_judged(self) -> float:
+        return float(np.max(self.judged))
+
+    def fields(self) -> dict:
+        """The JSON keys of an oblique check (velocities after in the frame of first touch)."""
+        r, ref, w = self.result, self.reference.result, self.worst
+        pair = self.pair
+        before = slip_velocity(pair, self.impact.tangential, self.impact.spin_a, self.impact.spin_b)
+        after = slip_velocity(pair, r.tangential_after[w], r.spin_a[w], r.spin_b[w])
+        motion = body_motion(pair, r.normal_after[w], r.tangential_after[w])
+        motion_ref = body_motion(pair, ref.normal_after[0], ref.tangential_after[0])
+        out = {
+            "angle": self.impact.angle,
+            "friction": self.friction,
+            "sliding": self.sliding,
+            "spin_a_before": self.impact.spin_a,
+            "spin_b_before": self.impact.spin_b,
+            "alpha_tangential": self.alpha_tangential,
+            "alpha_tangential_mean": self.alpha_tangential_mean,
+            "tangential_impulse": float(r.tangential_impulse[w]),
+            "tangential_impulse_ref": float(ref.tangential_impulse[0]),
+            "reference_dt": self.reference.dt,
+            "reference_agreement": self.reference.agreement,
+            "tangential_restitution": None if before == 0 else float(-after / before),
+            "rebound_angle": float(math.degrees(math.atan2(r.tangential_after[w], -r.normal_after[w]))),
+        }
+        for body in ("a", "b"):
+            (n, t), (n_ref, t_ref) = motion[body], motion_ref[body]
+            spin, spin_ref = getattr(r, f"spin_{body}")[w], getattr(ref, f"spin_{body}")[0]
+            out[f"{body}_velocity_normal"] = float(n)
+            out[f"{body}_velocity_tangential"] = float(t)
+            out[f"{body}_spin"] = float(spin)
+            out[f"{body}_velocity_normal_ref"] = float(n_ref)
+            out[f"{body}_velocity_tangential_ref"] = float(t_ref)
+            out[f"{body}_spin_ref"] = float(spin_ref)
+        return out
+
+
+def check(
+    law: engine.ContactLaw,
+    tangential: TangentialLaw,
+    pair: Pair,
+    impact: Impact,
+    dt: float,
+    phases: np.ndarray,
+    contact_time: float,
+    *,
+    integrator: str = "verlet",
+    contact_end: str = "overlap",
+    max_steps: int = engine.DEFAULT_MAX_STEPS,
+    ref: Reference | None = None,
+) -> ObliqueCheck:
+    """``impact`` at the step ``dt`` for every onset phase, judged against its converged reference."""
+    result = collide_oblique(
+        law,
+        tangential,
+        pair,
+        impact.velocity,
+        impact.angle,
+        dt,
+        spin_a=impact.spin_a,
+        spin_b=impact.spin_b,
+        integrator=integrator,
+        onset_phase=phases,
+        contact_end=contact_end,
+        max_steps=max_steps,
+    )
+    if ref is None:
+        (ref,) = reference(law, tangential, pair, [impact], contact_time, contact_end=contact_end)
+    alpha_t = tangential_error(result.tangential_impulse, float(ref.result.tangential_impulse[0]))
+    return ObliqueCheck(pair, impact, result, ref, alpha_t, float(tangential.friction), tangential.sliding)
+
+
+def rigid_limit(pair: Pair, impact: Impact, restitution: float, friction: float) -> dict:
+    """The rigid-body Coulomb impact of solid spheres: the tangential impulse that stops the slip,
+    m*·(2/7)·w_c, or the sliding one, μ·(1 + e)·m*·v_n, whichever is smaller; its rebound angle."""
+    m = pair.effective_mass
+    slip = slip_velocity(pair, impact.tangential, impact.spin_a, impact.spin_b)
+    sticking = 2.0 / 7.0 * abs(slip)
+    sliding = friction * (1.0 + restitution) * impact.normal
+    dw = -math.copysign(min(sticking, sliding), slip)
+    w_t = impact.tangential + dw
+    impulse = m * dw
+    return {
+        "tangential_impulse": impulse,
+        "spin_a": impact.spin_a + 2.5 * impulse / (pair.a.mass * pair.a.radius),  # I = (2/5)mR², arm R
+        "sliding": sliding < sticking,
+        "rebound_angle": math.degrees(math.atan2(w_t, restitution * impact.normal)),
+    }
+
+
+class AngleTable(Record):
+    """One step judged over impact angles: ``checks`` one :class:`ObliqueCheck` per angle, ``rigid`` the
+    rigid-body Coulomb limit of each; ``dt`` (s), the ``paper`` step record, ``integrator``."""
+
+    _fields = ("paper", "dt", "integrator", "restitution", "friction", "sliding", "checks", "rigid")
+    __slots__ = _fields
+
+    def rows(self) -> list[dict]:
+        """Per angle: the normal and tangential restitution, rebound angle, spin after, α and α_t, each
+        beside the converged collision and the rigid-body limit; the normalised incidence and recoil
+        Ψ₁ = w_c/(μ(1 + e)v_n) and Ψ₂ = w_c,after/(μ(1 + e)v_n) of the oblique-impact literature."""
+        rows = []
+        for c, rigid in zip(self.checks, self.rigid, strict=True):
+            f = c.fields()
+            w = c.worst
+            r, ref = c.result, c.reference.result
+            impact = c.impact
+            scale = self.friction * (1.0 + self.restitution) * impact.normal
+            before = slip_velocity(c.pair, impact.tangential, impact.spin_a, impact.spin_b)
+            after = slip_velocity(c.pair, r.tangential_after[w], r.spin_a[w], r.spin_b[w])
+            after_ref = slip_velocity(c.pair, ref.tangential_after[0], ref.spin_a[0], ref.spin_b[0])
+            psi1 = before / scale if scale else None
+            rows.append(
+                {
+                    "angle": impact.angle,
+                    "normal_restitution": float(r.restitution_sim[w]),
+                    "normal_restitution_ref": float(-ref.normal_after[0] / impact.normal),
+                    "tangential_restitution": f["tangential_restitution"],
+                    "tangential_restitution_ref": None if before == 0 else float(-after_ref / before),
+                    "rebound_angle": f["rebound_angle"],
+                    "rebound_angle_ref": float(math.degrees(math.atan2(ref.tangential_after[0], -ref.normal_after[0]))),
+                    "rebound_angle_rigid": rigid["rebound_angle"],
+                    "a_spin": f["a_spin"],
+                    "a_spin_ref": f["a_spin_ref"],
+                    "a_spin_rigid": rigid["spin_a"],
+                    "tangential_impulse": f["tangential_impulse"],
+                    "tangential_impulse_ref": f["tangential_impulse_ref"],
+                    "tangential_impulse_rigid": rigid["tangential_impulse"],
+                    "alpha": c.alpha,
+                    "alpha_tangential": c.alpha_tangential,
+                    "psi1": psi1,
+                    "psi2": None if psi1 is None else float(after / scale),
+                    "psi2_ref": None if psi1 is None else float(after_ref / scale),
+                    "psi2_rigid": None if psi1 is None else float(max(psi1 - 3.5, 0.0)),
+                }
+            )
+        return rows
+
+    def as_dict(self) -> dict:
+        return {
+            "model": self.paper.model,
+            "dt": self.dt,
+            "c_dt": self.dt / self.paper.contact_time,
+            "integrator": self.integrator,
+            "friction": self.friction,
+            "sliding": self.sliding,
+            "restitution": self.restitution,
+            "angles": self.rows(),
+        }
+
+
+def angle_table(
+    law, tangential, pair, paper, speed, angles, dt, phases, *, spin_a=0.0, spin_b=0.0, integrator="verlet",
+    contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS,
+) -> AngleTable:  # fmt: skip
+    """The step ``dt`` judged at every angle of ``angles`` (degrees), against one batch of references."""
+    impacts = [Impact(speed, float(a), spin_a, spin_b) for a in angles]
+    refs = reference(law, tangential, pair, impacts, paper.contact_time, contact_end=contact_end)
+    checks = [
+        check(
+            law, tangential, pair, impact, dt, phases, paper.contact_time, integrator=integrator,
+            contact_end=contact_end, max_steps=max_steps, ref=ref,
+        )
+        for impact, ref in zip(impacts, refs, strict=True)
+    ]  # fmt: skip
+    zeta = float(law.restitution)
+    mu = float(tangential.friction)
+    rigid = [rigid_limit(pair, impact, zeta, mu) for impact in impacts]
+    return AngleTable(paper, dt, integrator, zeta, mu, tangential.sliding, checks, rigid)
+
+
+__all__ = [
+    "DEFAULT_ANGLES",
+    "AngleTable",
+    "Impact",
+    "ObliqueCheck",
+    "Reference",
+    "angle_table",
+    "body_motion",
+    "check",
+    "reference",
+    "rigid_limit",
+    "slip_velocity",
+    "tangential_error",
+]
