@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 from conftest import STEEL
 
-from dtcalc import Body, Pair, hertz_step, linear_step, make_pair
+from dtcalc import Body, Pair, Wall, hertz_step, linear_step, make_pair
 from dtcalc.engine import INTEGRATORS, ContactLaw, collide, contact_law
 from dtcalc.errors import InvalidInput
 from dtcalc.oblique import collide_oblique, effective_shear_modulus, tangential_law
@@ -400,3 +400,68 @@ def test_the_lammps_rule_is_lammps(tmp_path, name, model, pair, e, mu, va, vb, w
     assert ours.spin_a[0] == pytest.approx(lwa, abs=1e-9 * speed / pair.a.radius)
     assert ours.spin_b[0] == pytest.approx(lwb, abs=1e-9 * speed / min(pair.a.radius, pair.b.radius))
     assert abs(ours.spin_a[0] - wa) > 1e-3
+
+
+LIGGGHTS_WALL_DECK = """\
+atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+hard_particles yes
+region box block -2 2 -2 2 -2 2 units box
+create_box 2 box
+neighbor {skin!r} bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype {ea!r} {ew!r}
+fix m2 all property/global poissonsRatio peratomtype {nua!r} {nuw!r}
+fix m3 all property/global coefficientRestitution peratomtypepair 2 {e!r} {e!r} {e!r} {e!r}
+fix m4 all property/global coefficientFriction peratomtypepair 2 {mu!r} {mu!r} {mu!r} {mu!r}
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep {dt!r}
+fix wall all wall/gran model hertz tangential history primitive type 2 xplane 0.0
+create_atoms 1 single {xa!r} 0 0
+set atom 1 diameter {da!r} density {rhoa!r}
+group ga id 1
+velocity ga set {vax!r} {vay!r} 0.0
+fix integr all nve/sphere
+compute om all property/atom omegaz
+variable w1 equal c_om[1]
+variable vx1 equal vx[1]
+variable vy1 equal vy[1]
+thermo {steps}
+thermo_style custom step v_vx1 v_vy1 v_w1
+thermo_modify format float %.17g
+run {steps}
+"""
+
+
+@engine_missing("liggghts", LIGGGHTS)
+@pytest.mark.parametrize(("mu", "va"), [(0.3, (0.3, 0.2)), (0.1, (0.2, 0.5)), (0.6, (0.4, 0.05))])
+def test_the_default_law_on_a_wall_is_liggghts(tmp_path, mu, va):
+    # a LIGGGHTS primitive wall of a material of its own (glass) against a steel ball
+    wall = Pair(Body(0.03), Wall(youngs=70e9, poisson=0.22))
+    speed, angle = relative(va, (0.0, 0.0))
+    law = contact_law("hertz", wall, 0.75)
+    dt = 0.015 * hertz_step(wall, velocity=speed * math.cos(math.radians(angle))).contact_time
+    ours = collide_oblique(law, tangential_law(law, wall, mu), wall, speed, angle, dt)
+    steps = int(ours.steps_in_contact[0]) + 30
+    deck = LIGGGHTS_WALL_DECK.format(
+        skin=0.015, ea=wall.a.youngs, ew=70e9, nua=wall.a.poisson, nuw=0.22, e=0.75, mu=mu, dt=dt, xa=-0.03, da=0.06,
+        rhoa=wall.a.density, vax=va[0], vay=va[1], steps=steps,
+    )  # fmt: skip
+    (tmp_path / "in.wall").write_text(deck)
+    proc = subprocess.run(
+        [LIGGGHTS, "-in", "in.wall", "-log", "none"], cwd=tmp_path, capture_output=True, text=True, timeout=120
+    )
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    lines = proc.stdout.splitlines()
+    header = next(i for i, line in enumerate(lines) if line.split()[:2] == ["Step", "vx1"])
+    step, vx, vy, spin = (float(x) for x in lines[header + 2].split())
+    assert int(step) == steps
+    assert ours.normal_after[0] == pytest.approx(vx, abs=1e-9 * speed)  # a wall does not move: w is a's velocity
+    assert ours.tangential_after[0] == pytest.approx(vy, abs=1e-9 * speed)
+    assert ours.spin_a[0] == pytest.approx(spin, abs=1e-9 * speed / 0.03)
+    assert abs(spin) > 1e-3
