@@ -224,6 +224,12 @@ EXAMPLES = [
     ),
     ("The paper's scale-up from 5 cm to 1 m (\u00d720):", "dtcalc scale -r 5cm --to-radius 1m", 0, "\u00d720"),
     (
+        "An oblique, frictional impact at the paper's step: the spin is 2.7 % off while the normal error is 0.15 %:",
+        "dtcalc verify hertz -r 3cm -v 0.5 --angle 10 --friction 0.3 --integrator verlet --format json",
+        0,
+        '"alpha_tangential": 2.7',
+    ),
+    (
         "Steps for a table of particle classes (the smallest step governs):",
         "dtcalc batch man/example-classes.csv",
         0,
@@ -286,6 +292,44 @@ def accuracy_section() -> str:
             "half-step velocity, as fix nve/sphere. The contact ends: overlap (default) ends the contact when the "
             "overlap returns to 0, and the dashpot pulls slightly before that; force ends it as soon as the force "
             "would be attractive (LIGGGHTS limitForce), which raises the rebound."
+        )
+    )
+    return "\n".join(lines)
+
+
+def oblique_section() -> str:
+    """OBLIQUE IMPACTS, with numbers computed by verify at generation."""
+    from dtcalc import Body, Pair
+    from dtcalc.studies import Obliquity, solve, verify
+
+    pair = Pair(Body(radius=0.03))
+    normal_only = solve("hertz", pair, velocity=0.5, error=5)
+    lines = [
+        esc(
+            "With --friction the whole Hertz–Mindlin contact is simulated (friction, rotation, spin) and a step is "
+            "judged also by the tangential error α_t of the collision's tangential impulse (the error of the spin each "
+            "ball leaves with) against the same collision converged in the step; the verdict is max(α, α_t). For the "
+            "paper's steel balls, μ = 0.3, velocity Verlet:"
+        )
+    ]
+    for dt, what in ((None, "the paper's step"), (normal_only.dt, "the normal-only step of solve")):
+        for angle in (10.0, 20.0):
+            check = verify(
+                "hertz", pair, velocity=0.5, dt=dt, integrator="verlet", obliquity=Obliquity(angle=angle, friction=0.3)
+            )
+            lines.append(
+                f".IP \\(bu 2\n{esc(what)}, \\(*Dt = {check.dt * 1e6:.3g} \\(mcs, "
+                f"\\(*h = {angle:g}\\(de: \\(*a = {check.alpha_sim:.2f} %, "
+                f"\\(*a\\dt\\u = {check.alpha_tangential:.1f} %."
+            )
+    lines.append(".PP")
+    lines.append(
+        esc(
+            "The default tangential law is LIGGGHTS' tangential history (EDEM's no-slip); --sliding lammps is LAMMPS' "
+            "pair granular tangential mindlin. The normal runs from a to b and follows the line of centres; spins are "
+            "about z = n × t; velocities after are in the centre-of-mass frame. solve --friction judges the worst over "
+            "the onset phases and the impact angles (--angles) and names the angle that governs; dtcalc oblique tabulates "
+            "one step over the angles beside the converged collision and the rigid-body Coulomb limit."
         )
     )
     return "\n".join(lines)
@@ -418,6 +462,7 @@ def manpage() -> str:
     lines += [".SH THE COLLISION SIMULATION", SIMULATION.strip()]
     lines += [".SH HOW GOOD IS THE PAPER'S STEP?", accuracy_section()]
     lines += [".SH FOR WHICH COLLISION DO EQS 22 AND 23 HOLD?", paper_setting_section()]
+    lines += [".SH OBLIQUE IMPACTS", oblique_section()]
     lines += [".SH UNITS", units_section()]
     lines += [".SH OUTPUT FORMATS", FORMATS.strip()]
     lines += [".SH EXIT STATUS"]

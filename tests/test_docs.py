@@ -37,6 +37,7 @@ def test_manpage_sections():
         "THE COLLISION SIMULATION",
         "HOW GOOD IS THE PAPER'S STEP?",
         "FOR WHICH COLLISION DO EQS 22 AND 23 HOLD?",
+        "OBLIQUE IMPACTS",
         "UNITS",
         "OUTPUT FORMATS",
         "EXIT STATUS",
@@ -82,7 +83,7 @@ def test_man_renders():
     assert "EXIT STATUS" in proc.stdout
 
 
-@pytest.mark.parametrize("index", range(12))
+@pytest.mark.parametrize("index", range(13))
 def test_examples_show_what_their_captions_claim(generator, dtcalc, monkeypatch, index):
     monkeypatch.chdir(ROOT)  # the batch example reads man/example-classes.csv
     caption, command, status, claim = generator["EXAMPLES"][index]
@@ -94,7 +95,7 @@ def test_examples_show_what_their_captions_claim(generator, dtcalc, monkeypatch,
 
 
 def test_every_example_is_checked(generator):
-    assert len(generator["EXAMPLES"]) == 12
+    assert len(generator["EXAMPLES"]) == 13
 
 
 def test_readme_examples_show_real_output():

@@ -1,0 +1,69 @@
+"""The oblique engine against the head-on one, and solve with friction.
+
+    python benchmarks/oblique.py [--lanes 20000]
+
+Prints the cost of a frictional oblique lane (Hertz–Mindlin, velocity Verlet, μ = 0.3, 20°) as a
+ratio of a head-on lane at the same step (target ≤ 2), the time of `solve hertz --friction 0.3` at
+its defaults (18 angles × 64 onset phases; target ≤ 20 s), and head-on verify and solve, whose cost
+the oblique engine must not change.
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from dtcalc import Body, Pair, hertz_step
+from dtcalc.engine import collide, contact_law
+from dtcalc.oblique import collide_oblique, tangential_law
+from dtcalc.studies import onset_phase_values
+
+
+def best(f, repeat=3):
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def command_time(args, repeat=3):
+    cmd = [sys.executable, "-m", "dtcalc", *args]
+    return best(lambda: subprocess.run(cmd, check=False, capture_output=True), repeat)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--lanes", type=int, default=20000)
+    args = parser.parse_args()
+    pair = Pair(Body(radius=0.03))
+    law = contact_law("hertz", pair, 0.75)
+    tangential = tangential_law(law, pair, 0.3)
+    dt = hertz_step(pair, velocity=0.5).dt  # the paper's step: 78 steps per contact
+    phases = onset_phase_values(args.lanes)
+    head_on = best(lambda: collide(law, 0.5, dt, integrator="verlet", onset_phase=phases))
+    oblique = best(lambda: collide_oblique(law, tangential, pair, 0.5, 20.0, dt, onset_phase=phases))
+    print(f"{args.lanes} lanes at the paper's step (Hertz–Mindlin, verlet)")
+    print(f"  head-on engine                    {head_on:8.3f} s")
+    print(f"  oblique engine (μ = 0.3, 20°)     {oblique:8.3f} s")
+    print(f"  ratio oblique / head-on           {oblique / head_on:8.2f}   (target <= 2)")
+    base = ["hertz", "-r", "3cm", "-v", "0.5", "-f", "value"]
+    rows = [
+        ("solve hertz --friction 0.3 (18 angles × 64 phases)", ["solve", *base, "--friction", "0.3"], 1, 20.0),
+        ("solve hertz, head-on (64 phases)", ["solve", *base], 3, None),
+        ("verify hertz, head-on", ["verify", *base], 3, None),
+        ("verify hertz --angle 10 --friction 0.3", ["verify", *base, "--angle", "10", "--friction", "0.3"], 3, None),
+    ]
+    for name, command, repeat, target in rows:
+        seconds = command_time(command, repeat)
+        print(f"{name:52} {seconds:6.2f} s" + (f"   (target <= {target:g} s)" if target else ""))
+
+
+if __name__ == "__main__":
+    main()
