@@ -592,6 +592,53 @@ def oblique_view(result) -> Grid:
     )
 
 
+def check_view(result) -> Grid:
+    columns = [
+        ("pair", "left"),
+        ("T_R (µs)", "right"),
+        ("Δt/T_R", "right"),
+        ("contact (µs)", "right"),
+        ("steps", "right"),
+        ("α (%)", "right"),
+        ("α_t (%)", "right"),
+        ("solved Δt (µs)", "right"),
+    ]
+    rows = [
+        [
+            f"{r['a']} – {r['b']}",
+            _us(r["rayleigh_time"]),
+            f"{r['rayleigh_fraction']:.3g}",
+            _us(r["contact_time"]),
+            f"{r['steps_per_contact']:.3g}",
+            f"{r['alpha']:.3g}",
+            _num(r["alpha_tangential"], ".3g"),
+            _us(r["dt_solved"]),
+        ]
+        for r in result.rows
+    ]
+    g = result.rows[result.governing]
+    verdict = "within" if result.passed else "NOT within"
+    notes = [
+        f"impact speed {result.velocity:.4g} m/s: {result.velocity_source}.",
+        f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; the deck's step is {verdict} "
+        f"{result.error:g} % for every pair."
+        if result.passed
+        else (
+            f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; some pair exceeds "
+            f"{result.error:g} %."
+        ),
+        f"governing pair: {g['a']} – {g['b']}; recommended timestep {result.recommended_dt!r} s.",
+    ]
+    if not result.friction_judged:
+        notes.append("The tangential response was not judged: --friction-from-deck judges it with the deck's friction.")
+    return Grid(
+        f"check {result.deck.path}: timestep {_us(result.deck.timestep)} µs ({result.deck.engine})",
+        columns,
+        rows,
+        notes,
+    )
+
+
 def scale_view(result) -> Grid:
     change = ", ".join(f"{q} {a:g} → {b:g} {si_unit(q)}".rstrip() for q, (a, b) in result.changes.items())
     rows = []
@@ -627,6 +674,7 @@ _VIEWS = {
     "Comparison": compare_view,
     "Scaling": scale_view,
     "AngleTable": oblique_view,
+    "DeckCheck": check_view,
 }
 _VALUES = {"StepResult": lambda r: r.dt, "Verification": _verify_value, "Solution": lambda r: r.dt}
 _LAMMPS = {
@@ -634,12 +682,17 @@ _LAMMPS = {
     "Solution": lambda r: (
         f"dtcalc solve {r.paper.model}, {r.integrator}, worst of {r.onset_phases} onset phases, error {r.error:g} %"
     ),
+    "DeckCheck": lambda r: (
+        f"dtcalc check {r.deck.path}: governed by {r.rows[r.governing]['a']} – {r.rows[r.governing]['b']}, "
+        f"error {r.error:g} %"
+    ),
 }
 _CSV_ROWS = {
     "Fit": lambda r: r.points(),
     "Comparison": lambda r: r.rows(),
     "FigureData": lambda r: r.records(),
     "AngleTable": lambda r: r.rows(),
+    "DeckCheck": lambda r: r.as_dict()["pairs"],
 }
 
 

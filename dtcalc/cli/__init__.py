@@ -33,6 +33,7 @@ COMMANDS = {
     "oblique": "studies",
     "figure": "studies",
     "batch": "batch",
+    "check": "check",
 }
 
 

@@ -1,0 +1,195 @@
+"""Input decks (dtcalc/deck.py) and `dtcalc check` (dtcalc/check.py)."""
+
+import json
+import math
+import os
+from pathlib import Path
+
+import pytest
+
+from dtcalc.deck import _Expression, read_deck
+from dtcalc.errors import BadInputFile
+
+DECKS = Path(__file__).resolve().parent / "decks"
+EXAMPLES = Path("/usr/share/lammps/examples")
+REAL = ["granular/in.pour.drum", "granular/in.pour.flatwall", "pour/in.pour", "pour/in.pour.2d",
+        "granregion/in.granregion.box", "granregion/in.granregion.funnel", "granregion/in.granregion.mixer"]  # fmt: skip
+
+
+def options(**values):
+    out = []
+    for name, value in values.items():
+        out += [f"--{name.replace('_', '-')}", str(value)]
+    return out
+
+
+# ---------------------------------------------------------------- real decks no one here wrote
+
+if not EXAMPLES.is_dir() and os.environ.get("CI"):
+    raise RuntimeError("lammps-examples is not installed, but CI must judge Debian's real granular decks")
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+@pytest.mark.parametrize("name", REAL)
+def test_the_lammps_granular_examples_are_judged_or_refused_in_one_line(dtcalc, monkeypatch, name):
+    monkeypatch.chdir(EXAMPLES)
+    run = dtcalc("check", name)
+    assert run.exit_code == 2 and run.stdout == ""
+    assert run.stderr.count("\n") == 1 and run.stderr.startswith(f"dtcalc check: error: {name}:")
+    # every one of them is refused, saying why: lj units carry no SI scale (also where no units command is
+    # given: the default), or a damping ∝ √δ (gran/hertz/history) that is not a law the engine runs
+    assert "lj units" in run.stderr or "gran/hertz/history: its damping grows as √δ" in run.stderr
+
+
+# ---------------------------------------------------------------- decks in LIGGGHTS and LAMMPS syntax
+
+
+def test_the_mill_deck_reads_every_construct():
+    deck = read_deck((DECKS / "mill.liggghts").read_text(), DECKS / "mill.liggghts")
+    assert deck.engine == "liggghts" and deck.units == "si"
+    assert deck.timestep == 2e-6  # variable dt equal $(1.0e-6*2)
+    assert [c.label for c in deck.classes] == ["1:15mm", "2:30mm"]  # ${rbig} = 2*${rsmall}
+    assert [c.radius for c in deck.classes] == [0.015, 0.03]
+    assert [w.label for w in deck.walls] == ["lining(mesh)", "floor(zplane)"] and deck.walls[0].atom_type == 3
+    assert deck.restitution[(1, 3)] == 0.6 and deck.restitution[(2, 2)] == 0.75  # a continued 3×3 matrix
+    assert deck.friction[(3, 3)] == 0.4
+    assert deck.youngs == {1: 210e9, 2: 210e9, 3: 70e9}  # ${E} of a string variable
+    assert deck.insertion_speed[0] == 1.0 and deck.gravity[0] == 9.81 and deck.height[0] == 0.8
+    assert str(deck.timestep_where) == f"{DECKS / 'mill.liggghts'}:28"
+
+
+def test_an_include_and_a_continuous_distribution():
+    deck = read_deck((DECKS / "hopper.liggghts").read_text(), DECKS / "hopper.liggghts")
+    (pellet,) = deck.classes
+    assert pellet.radius == pytest.approx(4e-3 - 3 * 4e-4, rel=1e-12) and "μ − 3σ" in pellet.note
+    assert deck.characteristic_velocity == 2.0  # ${vchar} inside the included file
+    assert deck.law.model == "hooke" and deck.walls[0].label == "hop(zcylinder)"
+    assert any("coefficientRollingFriction" in note for note in deck.notes)
+
+
+def test_the_numbers_equal_the_single_commands(dtcalc, monkeypatch):
+    monkeypatch.chdir(DECKS)
+    data = json.loads(dtcalc("check", "mill.liggghts", "-f", "json").stdout)
+    v = data["velocity"]
+    assert v == pytest.approx(math.sqrt(1.0 + 2 * 9.81 * 0.8), rel=1e-15)
+    small, wall = data["pairs"][0], data["pairs"][2]
+    assert (small["a"], small["b"], wall["b"]) == ("1:15mm", "1:15mm", "lining(mesh)")
+    ball = options(radius=0.015, density=7800, youngs=210e9, poisson=0.3, restitution=0.75, velocity=v)
+    glass_wall = ["--wall", "--youngs-b", "70e9", "--poisson-b", "0.25"]
+    for row, extra, e in ((small, [], 0.75), (wall, glass_wall, 0.6)):
+        body = [*ball[:-4], "--restitution", str(e), "--velocity", str(v), *extra]
+        verify = json.loads(
+            dtcalc(
+                "verify", "hertz", *body, "--dt", "2e-6", "-i", "verlet", "--onset-phases", "16", "-f", "json"
+            ).stdout
+        )
+        assert row["alpha"] == verify["alpha_sim"]
+        solve = json.loads(dtcalc("solve", "hertz", *body, "--onset-phases", "16", "-f", "json").stdout)
+        assert row["dt_solved"] == pytest.approx(solve["dt"], rel=1e-12)
+        linear = json.loads(dtcalc("linear", *body, "-f", "json").stdout)
+        assert row["rayleigh_time"] == linear["contact_time"]
+    assert data["recommended_dt"] == min(p["dt_solved"] for p in data["pairs"])
+    assert data["governing"] == min(data["pairs"], key=lambda p: p["dt_solved"])
+    assert data["passed"] is True and dtcalc("check", "mill.liggghts").exit_code == 0
+
+
+def test_liggghts_hooke_is_the_linear_spring_of_its_characteristic_velocity(dtcalc, monkeypatch):
+    monkeypatch.chdir(DECKS)
+    run = dtcalc("check", "hopper.liggghts", "-f", "json", "-q")
+    data = json.loads(run.stdout)
+    pellet = data["pairs"][0]
+    r, rho, e_mod, nu = pellet["radius_a"], 1200.0, 5e6, 0.45
+    m = 4 / 3 * math.pi * r**3 * rho / 2
+    y = e_mod / (1 - nu * nu) / 2
+    kn = 16 / 15 * math.sqrt(r / 2) * y * (15 * m * 4.0 / (16 * math.sqrt(r / 2) * y)) ** 0.2  # V = 2 m/s
+    verify = json.loads(dtcalc("verify", "linear", *options(radius=r, density=rho, youngs=e_mod, poisson=nu,
+                                                             restitution=0.5, stiffness=repr(kn), velocity=data["velocity"]),
+                               "--dt", "5e-5", "-i", "verlet", "--onset-phases", "16", "-f", "json").stdout)  # fmt: skip
+    assert pellet["alpha"] == verify["alpha_sim"] and pellet["alpha"] > 5
+    assert run.exit_code == 1  # the deck's step is too coarse for 5 %
+
+
+def test_a_lammps_deck_with_tsuji_damping_and_a_wall(dtcalc, monkeypatch):
+    monkeypatch.chdir(DECKS)
+    data = json.loads(dtcalc("check", "drop.lammps", "-f", "json").stdout)
+    assert data["engine"] == "lammps" and [p["b"] for p in data["pairs"]] == [
+        "1:2mm",
+        "2:4mm",
+        "floor(wall)",
+        "2:4mm",
+        "floor(wall)",
+    ]
+    # tsuji's η(0.8)·√(m*k) is eq 14's damping for the ζ whose ξ = η/√5
+    eta = (
+        1.2728 - 4.2783 * 0.8 + 11.087 * 0.64 - 22.348 * 0.512 + 27.467 * 0.4096 - 18.022 * 0.32768 + 4.8218 * 0.262144
+    )
+    xi = eta / math.sqrt(5)
+    assert data["pairs"][0]["restitution"] == pytest.approx(math.exp(-math.pi * xi / math.sqrt(1 - xi * xi)), rel=1e-14)
+    lammps = dtcalc("check", "drop.lammps", "-f", "lammps").stdout
+    assert lammps.startswith(f"timestep {data['recommended_dt']!r}  # s; dtcalc check drop.lammps: governed by")
+
+
+def test_stdin_equals_the_file(dtcalc, monkeypatch):
+    import io
+    import sys
+
+    monkeypatch.chdir(DECKS)
+    text = (DECKS / "drop.lammps").read_text()
+    from_file = json.loads(dtcalc("check", "drop.lammps", "-f", "json").stdout)
+
+    class Stdin:
+        buffer = io.BytesIO(text.encode())
+
+    monkeypatch.setattr(sys, "stdin", Stdin)
+    from_stdin = json.loads(dtcalc("check", "-", "-f", "json").stdout)
+    assert from_stdin["pairs"] == from_file["pairs"] and from_stdin["deck"] == "<stdin>"
+
+
+# ---------------------------------------------------------------- bad decks: one line, file and line
+
+
+GOOD = (DECKS / "drop.lammps").read_text()
+BAD = [
+    ("unknown material", GOOD.replace("pair_coeff * *", "fix m all property/global cohesionEnergyDensity peratomtypepair 1 1\npair_coeff * *"), 12, "cohesionEnergyDensity"),
+    ("unknown command", GOOD.replace("timestep 1e-7", "fix_modify x energy yes\ntimestep 1e-7"), 17, "fix_modify"),
+    ("missing include", GOOD.replace("pair_style granular", "include nowhere.in\npair_style granular"), 11, "cannot read nowhere.in"),
+    ("malformed matrix", "units si\nfix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5\n", 2, "4 values expected (an 2×2 matrix)"),
+    ("variable loop", "units si\nvariable a equal v_b+1\nvariable b equal v_a*2\ntimestep ${a}\n", 4, "defined through itself"),
+    ("undefined variable", "units si\ntimestep ${dt}\n", 2, "variable dt is not defined"),
+    ("a 1 MB line", "units si\n" + "x" * 1_000_000 + "\n", 2, "longer than 100,000 characters"),
+    ("lj units", "units lj\n", 1, "lj units do not"),
+    ("no units", "timestep 1e-6\n", 1, "no units command"),
+    ("division by zero", "units si\ntimestep $(1/0)\n", 2, "division by zero"),
+    ("damping LAMMPS does not calibrate", GOOD.replace("damping tsuji zplane", "damping viscoelastic zplane"), 13, "only damping tsuji"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("name", "text", "line", "message"), BAD, ids=[b[0] for b in BAD])
+def test_a_bad_deck_is_one_line_with_file_and_line(dtcalc, tmp_path, name, text, line, message):
+    path = tmp_path / "in.bad"
+    path.write_text(text)
+    run = dtcalc("check", str(path))
+    assert run.exit_code == 2 and run.stdout == ""
+    assert run.stderr.count("\n") == 1 and "Traceback" not in run.stderr
+    assert run.stderr.startswith(f"dtcalc check: error: {path}:{line}: "), run.stderr
+    assert message in run.stderr
+    with pytest.raises(BadInputFile):
+        read_deck(text, path)
+
+
+def test_binary_garbage_is_refused(dtcalc, tmp_path):
+    path = tmp_path / "garbage.bin"
+    path.write_bytes(bytes(range(256)) * 100)
+    run = dtcalc("check", str(path))
+    assert run.exit_code == 2 and run.stderr.count("\n") == 1 and f"{path}:1:" in run.stderr
+
+
+def test_the_expression_grammar():
+    values = {"a": 2.0}
+    assert _Expression("1+2*3", values.get).value() == 7
+    assert _Expression("(1+2)*3^2", values.get).value() == 27
+    assert _Expression("-v_a^2 + PI", values.get).value() == pytest.approx(-4 + math.pi)
+    assert _Expression("sqrt(16)/ln(exp(2))", values.get).value() == 2
+    for bad in ("1+", "(1", "__import__('os')", "1 2", "open(1)"):
+        with pytest.raises(ValueError):
+            _Expression(bad, values.get).value()
