@@ -26,6 +26,7 @@ ROFF_CHARS = {
     "β": r"\(*b",
     "γ": r"\(*g",
     "δ": r"\(*d",
+    "σ": r"\(*s",
     "Δ": r"\(*D",
     "ζ": r"\(*z",
     "ξ": r"\(*c",
@@ -230,6 +231,12 @@ EXAMPLES = [
         '"alpha_tangential": 2.7',
     ),
     (
+        "Judge the step of a LIGGGHTS deck for every pair of classes and walls (its 2 µs step is within 5 %):",
+        "dtcalc check tests/decks/mill.liggghts --format json",
+        0,
+        '"passed": true',
+    ),
+    (
         "Steps for a table of particle classes (the smallest step governs):",
         "dtcalc batch man/example-classes.csv",
         0,
@@ -333,6 +340,26 @@ def oblique_section() -> str:
         )
     )
     return "\n".join(lines)
+
+
+CHECK = r"""
+dtcalc check reads a LIGGGHTS or LAMMPS input deck and judges its timestep for every pair of particle
+classes (a type with one radius; a continuous distribution at its smallest radius, or \(*m \- 3\(*s) and every
+class\-wall pair, with the pair law exactly as that engine defines it for the deck.
+.PP
+Read: units si (and cgs in LAMMPS); variable equal|index|string, ${NAME}, $x and $(...) arithmetic (a grammar of
+its own, never eval); & continuation; # comments; include; timestep; LIGGGHTS fix property/global
+(youngsModulus, poissonsRatio, coefficientRestitution, coefficientFriction, characteristicVelocity), pair_style
+gran model hertz|hooke, particletemplate/sphere, particledistribution/discrete, insertion vel constant,
+wall/gran primitive and mesh walls, gravity; LAMMPS pair_style granular (hertz/material with damping tsuji,
+hooke with damping velocity), gran/hooke(/history), fix wall/gran, create_atoms with set, fix pour.
+.PP
+Refused, in one line naming the file, the line and the construct (exit status 2): lj and other units without an
+SI scale (also no units command: the default is lj); laws the engine does not run (cohesion, JKR, DMT,
+gran/hertz/history, Hertz damping other than tsuji); any other command or fix that could change the particles,
+the contact or the step; a missing include, a malformed matrix, a variable defined through itself, an overlong
+line, a binary file.
+"""
 
 
 def paper_setting_section() -> str:
@@ -463,6 +490,7 @@ def manpage() -> str:
     lines += [".SH HOW GOOD IS THE PAPER'S STEP?", accuracy_section()]
     lines += [".SH FOR WHICH COLLISION DO EQS 22 AND 23 HOLD?", paper_setting_section()]
     lines += [".SH OBLIQUE IMPACTS", oblique_section()]
+    lines += [".SH CHECKING AN INPUT DECK", CHECK.strip()]
     lines += [".SH UNITS", units_section()]
     lines += [".SH OUTPUT FORMATS", FORMATS.strip()]
     lines += [".SH EXIT STATUS"]

@@ -38,6 +38,7 @@ def test_manpage_sections():
         "HOW GOOD IS THE PAPER'S STEP?",
         "FOR WHICH COLLISION DO EQS 22 AND 23 HOLD?",
         "OBLIQUE IMPACTS",
+        "CHECKING AN INPUT DECK",
         "UNITS",
         "OUTPUT FORMATS",
         "EXIT STATUS",
@@ -83,7 +84,7 @@ def test_man_renders():
     assert "EXIT STATUS" in proc.stdout
 
 
-@pytest.mark.parametrize("index", range(13))
+@pytest.mark.parametrize("index", range(14))
 def test_examples_show_what_their_captions_claim(generator, dtcalc, monkeypatch, index):
     monkeypatch.chdir(ROOT)  # the batch example reads man/example-classes.csv
     caption, command, status, claim = generator["EXAMPLES"][index]
@@ -95,7 +96,7 @@ def test_examples_show_what_their_captions_claim(generator, dtcalc, monkeypatch,
 
 
 def test_every_example_is_checked(generator):
-    assert len(generator["EXAMPLES"]) == 13
+    assert len(generator["EXAMPLES"]) == 14
 
 
 def test_readme_examples_show_real_output():

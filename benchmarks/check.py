@@ -1,0 +1,74 @@
+"""`dtcalc check` on a deck of 20 particle classes and 3 walls.
+
+    python benchmarks/check.py
+
+Writes a LIGGGHTS deck with 20 particle types (radii 2–40 mm, three materials: steel, glass and a
+polymer, so that the restitution matrix holds six distinct values) and three walls, and times
+`dtcalc check` on it (target: within 5 s). α of every pair is simulated in one engine call per
+model; solve runs once per distinct law (its C_ΔT depends only on the law's form and restitution).
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+MATERIALS = [(210e9, 0.3, 7800.0), (70e9, 0.22, 2500.0), (3e9, 0.35, 1200.0)]  # E, ν, ρ
+RESTITUTION = [[0.75, 0.7, 0.6], [0.7, 0.8, 0.55], [0.6, 0.55, 0.5]]
+
+
+def deck(types: int = 20) -> str:
+    material = [t % 3 for t in range(types)]
+    youngs = " ".join(repr(MATERIALS[m][0]) for m in material)
+    poisson = " ".join(repr(MATERIALS[m][1]) for m in material)
+    matrix = " ".join(repr(RESTITUTION[material[i]][material[j]]) for i in range(types) for j in range(types))
+    lines = [
+        "units si",
+        "atom_style granular",
+        "region box block -1 1 -1 1 0 1 units box",
+        f"create_box {types} box",
+        f"fix m1 all property/global youngsModulus peratomtype {youngs}",
+        f"fix m2 all property/global poissonsRatio peratomtype {poisson}",
+        f"fix m3 all property/global coefficientRestitution peratomtypepair {types} {matrix}",
+        "pair_style gran model hertz tangential history",
+        "pair_coeff * *",
+        "timestep 1e-6",
+        "fix grav all gravity 9.81 vector 0 0 -1",
+    ]
+    for t in range(types):
+        radius = 0.002 * (t + 1)
+        rho = MATERIALS[material[t]][2]
+        lines.append(
+            f"fix pts{t + 1} all particletemplate/sphere {t + 1} atom_type {t + 1} "
+            f"density constant {rho} radius constant {radius!r}"
+        )
+    names = " ".join(f"pts{t + 1} {1 / types!r}" for t in range(types))
+    lines.append(f"fix pdd all particledistribution/discrete 99 {types} {names}")
+    for k, (t, plane) in enumerate(((1, "zplane 0"), (2, "xplane -1"), (3, "xplane 1"))):
+        lines.append(f"fix w{k} all wall/gran model hertz tangential history primitive type {t} {plane}")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp, "in.twenty")
+        path.write_text(deck())
+        start = time.perf_counter()
+        proc = subprocess.run(
+            [sys.executable, "-m", "dtcalc", "check", str(path), "-f", "json"], capture_output=True, text=True
+        )
+        seconds = time.perf_counter() - start
+    import json
+
+    data = json.loads(proc.stdout)
+    print(f"dtcalc check: {len(data['pairs'])} pairs (20 classes, 3 walls) in {seconds:.2f} s   (target <= 5 s)")
+    print(
+        f"  governing: {data['governing']['a']} – {data['governing']['b']}, recommended {data['recommended_dt']:.4g} s"
+    )
+
+
+if __name__ == "__main__":
+    main()
