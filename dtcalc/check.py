@@ -25,7 +25,7 @@ import numpy as np
 
 from . import engine
 from ._record import Record
-from .bodies import Body, Pair, Wall
+from .bodies import Body, FixedBody, Pair, Wall
 from .criteria import liggghts_hertz_time
 from .deck import Deck
 from .errors import InvalidInput
@@ -54,14 +54,20 @@ class PairCheck(Record):
 
 
 def pairs_of(deck: Deck) -> list[PairCheck]:
-    """Every pair of classes (each with itself too) and every class–wall pair, with its law."""
+    """Every pair of classes (each with itself too) and every class–wall pair, with its law; a type held
+    by ``fix freeze`` is a fixed body b (:class:`~dtcalc.bodies.FixedBody`, m* = m_a)."""
     out = []
     classes = deck.classes
+    fixed = deck.fixed_types
     for i, ci in enumerate(classes):
         for cj in classes[i:]:
-            out.append(_pair_check(deck, ci, cj))
-        for wall in deck.walls:
-            out.append(_pair_check(deck, ci, wall))
+            if ci.atom_type in fixed and cj.atom_type in fixed:
+                continue  # two fixed particles never collide
+            moving, other = (cj, ci) if ci.atom_type in fixed else (ci, cj)  # the fixed one is body b
+            out.append(_pair_check(deck, moving, other, fixed_b=other.atom_type in fixed))
+        if ci.atom_type not in fixed:  # a fixed particle never meets a wall
+            for wall in deck.walls:
+                out.append(_pair_check(deck, ci, wall))
     return out
 
 
@@ -69,9 +75,10 @@ def _body(deck, c, youngs, poisson):
     return Body(c.radius, c.density, youngs, poisson)
 
 
-def _pair_check(deck: Deck, ci, other) -> PairCheck:
+def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
     is_wall = not hasattr(other, "radius")
-    label_b = other.label
+    second = FixedBody if fixed_b else Body
+    label_b = other.label + (" (fixed)" if fixed_b else "")
     if deck.engine == "liggghts":
         ti = ci.atom_type
         tj = other.atom_type
@@ -79,7 +86,7 @@ def _pair_check(deck: Deck, ci, other) -> PairCheck:
         b = (
             Wall(deck.youngs[tj], deck.poisson[tj])
             if is_wall
-            else _body(deck, other, deck.youngs[tj], deck.poisson[tj])
+            else second(other.radius, other.density, deck.youngs[tj], deck.poisson[tj])
         )
         pair = Pair(a, b)
         e = deck.restitution[(ti, tj)]
@@ -106,13 +113,13 @@ def _pair_check(deck: Deck, ci, other) -> PairCheck:
         b = (
             Wall(coeffs["youngs"], coeffs["poisson"])
             if is_wall
-            else _body(deck, other, coeffs["youngs"], coeffs["poisson"])
+            else second(other.radius, other.density, coeffs["youngs"], coeffs["poisson"])
         )
         pair = Pair(a, b)
         zeta = restitution_for(tsuji_eta(coeffs["restitution"]) / math.sqrt(5.0))  # eq 14: c = ξ√(5m*k)
         return PairCheck(ci.label, label_b, pair, "hertz", zeta, None, coeffs.get("friction", 0.0))
     a = Body(ci.radius, ci.density)
-    b = Wall() if is_wall else Body(other.radius, other.density)
+    b = Wall() if is_wall else second(other.radius, other.density)
     pair = Pair(a, b)
     kn = coeffs["kn"]
     damping = coeffs["damping"] if "damping" in coeffs else pair.effective_mass * coeffs["gamman"]

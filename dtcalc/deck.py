@@ -41,7 +41,7 @@ MAX_SUBSTITUTIONS = 1000  # per line: deeper means a variable defined through it
 IGNORED = {
     "atom_style", "atom_modify", "boundary", "newton", "communicate", "comm_modify", "comm_style", "neighbor",
     "neigh_modify", "thermo", "thermo_style", "thermo_modify", "dump", "dump_modify", "undump", "compute",
-    "compute_modify", "run", "region", "create_box", "group", "processors", "restart", "write_restart",
+    "compute_modify", "run", "region", "create_box", "processors", "restart", "write_restart",
     "write_data", "write_dump", "unfix", "change_box", "balance", "echo", "log", "print", "delete_atoms",
     "velocity", "hard_particles", "soft_particles", "dimension", "lattice", "uncompute", "shell", "clear",
     "reset_timestep", "modify_timestep", "orient", "label", "info", "partition", "suffix", "package", "special_bonds",
@@ -50,7 +50,7 @@ IGNORED = {
 # Fix styles that do not either (integration, output, forcing other than gravity, checks).
 IGNORED_FIXES = {
     "nve/sphere", "nve", "ave/time", "ave/atom", "ave/spatial", "ave/chunk", "ave/histo", "print", "balance",
-    "check/timestep/gran", "move/mesh", "freeze", "viscous", "enforce2d", "store/state", "momentum", "deform",
+    "check/timestep/gran", "move/mesh", "viscous", "enforce2d", "store/state", "momentum", "deform",
     "setforce", "addforce", "aveforce", "spring", "nve/limit", "nvt", "langevin", "heat/gran", "efield",
 }  # fmt: skip
 IGNORED_PROPERTIES = {"coefficientRollingFriction", "coefficientRollingViscousDamping", "coefficientRollingStiffness"}
@@ -113,6 +113,7 @@ class Deck(Record):
         "insertion_speed",
         "height",
         "notes",
+        "fixed_types",
     )
     __slots__ = _fields
 
@@ -242,6 +243,8 @@ class _Reader:
         self.insertion_speed = None
         self.box = None
         self.notes: list[str] = []
+        self.groups: dict[str, set[int] | None] = {"all": None}  # group -> its atom types (None: not by type)
+        self.fixed_types: set[int] = set()
 
     # -- errors and values
 
@@ -491,6 +494,7 @@ class _Reader:
         if len(args) < 3:
             self.fail(where, "fix: ID group style expected")
         fid, style, rest = args[0], args[2], args[3:]
+        self.group_of_fix = args[1]
         handler = getattr(self, "f_" + style.replace("/", "_"), None)
         if handler is not None:
             return handler(where, fid, rest)
@@ -499,6 +503,22 @@ class _Reader:
         if style.startswith("insert/"):
             return self.insertion(where, rest)
         self.fail(where, f"fix {style}: a fix dtcalc does not read, and it may change the particles or the contact")
+
+    def c_group(self, where, args):
+        if len(args) >= 3 and args[1] == "type":
+            types = set()
+            for word in args[2:]:
+                types.update(self.type_range(word, where) if "*" in word else [int(self.number(word, where, "type"))])
+            self.groups[args[0]] = types
+        elif args:
+            self.groups[args[0]] = None  # by region, id, …: which types it holds is not known here
+
+    def f_freeze(self, where, fid, rest):
+        group = self.group_of_fix
+        types = self.groups.get(group)
+        if types is None:
+            self.fail(where, f"fix freeze on group {group}: fixed particles are read from a group of atom types only")
+        self.fixed_types.update(types)
 
     def f_property_global(self, where, fid, rest):
         if len(rest) < 2:
@@ -711,7 +731,7 @@ class _Reader:
             self.pair_style, dict(self.granular_coeffs), self._per_type("youngsModulus"),
             self._per_type("poissonsRatio"), self._matrix("coefficientRestitution"),
             self._matrix("coefficientFriction"), self._scalar("characteristicVelocity"), self.gravity,
-            self.insertion_speed, self.box, tuple(self.notes),
+            self.insertion_speed, self.box, tuple(self.notes), frozenset(self.fixed_types),
         )  # fmt: skip
 
     def check_liggghts(self):

@@ -193,3 +193,26 @@ def test_the_expression_grammar():
     for bad in ("1+", "(1", "__import__('os')", "1 2", "open(1)"):
         with pytest.raises(ValueError):
             _Expression(bad, values.get).value()
+
+
+def test_fixed_particles_are_fixed_bodies(dtcalc, tmp_path):
+    # a frozen type (fix freeze on a group of types) is body b held fixed: m* = m_a, as --fixed-b
+    text = (
+        (DECKS / "drop.lammps")
+        .read_text()
+        .replace("fix 1 all nve/sphere", "group anchors type 2\nfix hold anchors freeze\nfix 1 all nve/sphere")
+    )
+    path = tmp_path / "in.frozen"
+    path.write_text(text)
+    data = json.loads(dtcalc("check", str(path), "-f", "json", "--velocity", "1").stdout)
+    assert [(p["a"], p["b"]) for p in data["pairs"]] == [
+        ("1:2mm", "1:2mm"),
+        ("1:2mm", "2:4mm (fixed)"),
+        ("1:2mm", "floor(wall)"),
+    ]
+    free = json.loads(dtcalc("check", str(DECKS / "drop.lammps"), "-f", "json", "--velocity", "1").stdout)
+    assert data["pairs"][1]["contact_time"] > free["pairs"][1]["contact_time"]  # m* grows to m_a
+    refused = tmp_path / "in.region"
+    refused.write_text(text.replace("group anchors type 2", "group anchors region box"))
+    run = dtcalc("check", str(refused))
+    assert run.exit_code == 2 and "fix freeze on group anchors" in run.stderr

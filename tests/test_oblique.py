@@ -465,3 +465,13 @@ def test_the_default_law_on_a_wall_is_liggghts(tmp_path, mu, va):
     assert ours.tangential_after[0] == pytest.approx(vy, abs=1e-9 * speed)
     assert ours.spin_a[0] == pytest.approx(spin, abs=1e-9 * speed / 0.03)
     assert abs(spin) > 1e-3
+
+
+def test_a_fixed_body_neither_moves_nor_turns():
+    fixed = make_pair(0.03, fixed_b=True)
+    law = contact_law("hertz", fixed, 0.75)
+    r = collide_oblique(law, tangential_law(law, fixed, 0.3), fixed, 0.5, 30.0, 2e-6, spin_b=4.0)
+    assert r.spin_b[0] == 0.0 and r.spin_a[0] < 0  # b held: its spin is not even the one given
+    # the impulse turns a alone: I_a·Δω_a ≈ R·J_t (to 1 %: the lever is R − δ/2 and the normal turns as a rolls)
+    i_a = 0.4 * fixed.a.mass * 0.03**2
+    assert i_a * r.spin_a[0] == pytest.approx(0.03 * r.tangential_impulse[0], rel=1e-2)
