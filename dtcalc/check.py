@@ -49,8 +49,9 @@ def tsuji_eta(e):
 class PairCheck(Record):
     """One judged pair: labels, the pair, the law as dtcalc runs it (model, restitution, stiffness)."""
 
-    _fields = ("a", "b", "pair", "model", "restitution", "stiffness", "friction")
+    _fields = ("a", "b", "pair", "model", "restitution", "stiffness", "friction", "material")
     __slots__ = _fields
+    _defaults = {"material": True}  # noqa: RUF012  (False: the deck gives a spring, no Young's modulus)
 
 
 def pairs_of(deck: Deck) -> list[PairCheck]:
@@ -124,7 +125,7 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
     kn = coeffs["kn"]
     damping = coeffs["damping"] if "damping" in coeffs else pair.effective_mass * coeffs["gamman"]
     zeta = restitution_for(damping / (2.0 * math.sqrt(pair.effective_mass * kn)))  # eq 9
-    return PairCheck(ci.label, label_b, pair, "linear", zeta, kn, coeffs.get("friction", 0.0))
+    return PairCheck(ci.label, label_b, pair, "linear", zeta, kn, coeffs.get("friction", 0.0), material=False)
 
 
 def estimate_velocity(deck: Deck) -> tuple[float, str]:
@@ -211,7 +212,7 @@ def check_deck(
         law = engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
         laws.append(law)
         paper = step(c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness)
-        t_r = float(pair_rayleigh_time(c.pair))
+        t_r = float(pair_rayleigh_time(c.pair)) if c.material else None  # a bare spring has no Rayleigh time
         contact = float(engine.estimated_duration(law, velocity))
         rows.append(
             {
@@ -223,11 +224,11 @@ def check_deck(
                 "restitution": c.restitution,
                 "friction": c.friction,
                 "rayleigh_time": t_r,
-                "rayleigh_fraction": dt / t_r,
+                "rayleigh_fraction": None if t_r is None else dt / t_r,
                 "contact_time": contact,
                 "steps_per_contact": contact / dt,
-                "liggghts_rayleigh_fraction": dt / t_r,
-                "liggghts_hertz_fraction": dt / float(liggghts_hertz_time(c.pair, velocity)),
+                "liggghts_rayleigh_fraction": None if t_r is None else dt / t_r,
+                "liggghts_hertz_fraction": dt / float(liggghts_hertz_time(c.pair, velocity)) if c.material else None,
                 "_paper_contact_time": paper.contact_time,
             }
         )

@@ -607,7 +607,7 @@ def check_view(result) -> Grid:
         [
             f"{r['a']} – {r['b']}",
             _us(r["rayleigh_time"]),
-            f"{r['rayleigh_fraction']:.3g}",
+            _num(r["rayleigh_fraction"], ".3g"),
             _us(r["contact_time"]),
             f"{r['steps_per_contact']:.3g}",
             f"{r['alpha']:.3g}",

@@ -216,3 +216,28 @@ def test_fixed_particles_are_fixed_bodies(dtcalc, tmp_path):
     refused.write_text(text.replace("group anchors type 2", "group anchors region box"))
     run = dtcalc("check", str(refused))
     assert run.exit_code == 2 and "fix freeze on group anchors" in run.stderr
+
+
+def test_a_cgs_pour_deck_with_a_bare_spring(dtcalc):
+    # cgs units, `variable index`, `$k`, gran/hooke/history, a hooke wall, fix pour diam poly … dens …
+    data = json.loads(dtcalc("check", str(DECKS / "pour.lammps"), "-f", "json").stdout)
+    bead, wall = data["pairs"]
+    assert bead["radius_a"] == pytest.approx(0.0025) and wall["b"] == "zlower(wall)"  # the smallest of the poly sizes
+    assert bead["rayleigh_time"] is None  # a spring without a Young's modulus has no Rayleigh time
+    assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.165), rel=1e-12)  # g 981 cm/s², H 16.5 cm
+    # kn = 2e6 g/s² = 2000 N/m, γn = 50 /s: eq 9's restitution for ξ = m*γn/(2√(m*·kn))
+    m = 4 / 3 * math.pi * 0.0025**3 * 2500 / 2
+    xi = m * 50.0 / (2 * math.sqrt(m * 2000.0))
+    assert bead["restitution"] == pytest.approx(math.exp(-math.pi * xi / math.sqrt(1 - xi * xi)), rel=1e-12)
+    t_c = math.pi / math.sqrt(2000.0 / m - (50.0 / 2) ** 2)  # the damped half period of the spring
+    assert bead["contact_time"] == pytest.approx(t_c, rel=1e-12)
+
+
+@pytest.mark.slow
+def test_friction_from_the_deck(dtcalc, monkeypatch):
+    monkeypatch.chdir(DECKS)
+    run = dtcalc("check", "drop.lammps", "--friction-from-deck", "-f", "json")
+    data = json.loads(run.stdout)
+    assert data["friction_judged"] is True
+    assert all(p["alpha_tangential"] is not None and p["alpha_tangential"] >= 0 for p in data["pairs"])
+    assert data["pairs"][0]["friction"] == 0.4  # mindlin's xmu
