@@ -475,3 +475,68 @@ def test_a_fixed_body_neither_moves_nor_turns():
     # the impulse turns a alone: I_a·Δω_a ≈ R·J_t (to 1 %: the lever is R − δ/2 and the normal turns as a rolls)
     i_a = 0.4 * fixed.a.mass * 0.03**2
     assert i_a * r.spin_a[0] == pytest.approx(0.03 * r.tangential_impulse[0], rel=1e-2)
+
+
+LAMMPS_WALL_DECK = """\
+units si
+atom_style sphere
+atom_modify map array
+dimension 3
+boundary f f f
+region box block -2 2 -2 2 -2 2
+create_box 1 box
+create_atoms 1 single {xa!r} 0 0
+set atom 1 diameter {da!r} density {rho!r}
+set atom 1 vx {vx!r} vy {vy!r}
+pair_style granular
+pair_coeff * * {coeff}
+fix w all wall/gran granular {coeff} xplane NULL 0.0
+comm_modify vel yes
+neighbor {skin!r} bin
+neigh_modify delay 0 every 1 check yes
+fix move all nve/sphere
+timestep {dt!r}
+compute om all property/atom omegaz
+variable w1 equal c_om[1]
+fix keep all ave/time 1 1 1 v_w1
+thermo_style custom step
+thermo 0
+run {steps}
+print "RESULT $(vx[1]:%.17g) $(vy[1]:%.17g) $(f_keep:%.17g)" file {out}
+"""
+
+
+@engine_missing("lammps", LMP)
+@pytest.mark.parametrize(("e", "mu", "v"), [(0.6, 0.3, (0.3, 0.2)), (0.8, 0.1, (0.2, 0.4))])
+def test_the_lammps_rule_on_a_wall_is_lammps(tmp_path, e, mu, v):
+    # LAMMPS (29 Sep 2021) fix wall/gran granular makes a wall of the particle's own material, but mixes its
+    # modulus as E/(2(1 − ν)) and, for `mindlin NULL`, k_t as (E/4)(2 − ν)(1 + ν): explicit coefficients
+    # E_l = E/(1 + ν) and k_t = 8·G* make its law the one of Wall(E, ν) (E* = E/(2(1 − ν²)), G* = G/(2(2 − ν))).
+    youngs, nu = 210e9, 0.3
+    wall = Pair(Body(0.03), Wall(youngs=youngs, poisson=nu))
+    k = 4 / 3 * wall.effective_modulus * math.sqrt(wall.effective_radius)
+    m = wall.effective_mass
+    law = ContactLaw("hertz", k, tsuji_eta(e) * math.sqrt(m * k), m, e)
+    tangential = tangential_law(law, wall, mu, sliding="lammps", damping=0.5 * law.damping)
+    g_star = youngs / (2 * (1 + nu)) / (2 * (2 - nu))
+    coeff = (
+        f"hertz/material {youngs / (1 + nu)!r} {e!r} {nu!r} tangential mindlin {8 * g_star!r} 0.5 {mu!r} damping tsuji"
+    )
+    speed, angle = relative(v, (0.0, 0.0))
+    dt = 0.01 * hertz_step(wall, velocity=v[0]).contact_time
+    ours = collide_oblique(law, tangential, wall, speed, angle, dt)
+    out = tmp_path / "result.txt"
+    deck = LAMMPS_WALL_DECK.format(
+        xa=-0.03, da=0.06, rho=8000.0, vx=v[0], vy=v[1], coeff=coeff, skin=0.015, dt=dt,
+        steps=int(ours.steps_in_contact[0]) + 30, out=out,
+    )  # fmt: skip
+    (tmp_path / "in.wall").write_text(deck)
+    proc = subprocess.run(
+        [LMP, "-in", "in.wall", "-log", "none", "-screen", "none"], cwd=tmp_path, capture_output=True, text=True
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    vx, vy, spin = (float(x) for x in out.read_text().split()[1:])
+    assert ours.normal_after[0] == pytest.approx(vx, abs=1e-9 * speed)
+    assert ours.tangential_after[0] == pytest.approx(vy, abs=1e-9 * speed)
+    assert ours.spin_a[0] == pytest.approx(spin, abs=1e-9 * speed / 0.03)
+    assert abs(spin) > 1e-3
