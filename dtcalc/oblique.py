@@ -339,45 +339,39 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
         arm = ra if lammps_wall else cra  # LAMMPS' fix wall/gran turns the sphere with its full radius
         return fx / m, fy / m, -arm * tor * inv_ia, -crb * tor * inv_ib, ended
 
+    def kicked(accelerations, h):
+        """The velocities and spins kicked by the accelerations over h."""
+        ax, ay, aa, ab = accelerations
+        s.wx += ax * h
+        s.wy += ay * h
+        s.oa += aa * h
+        s.ob += ab * h
+
+    def drift():
+        s.dx -= s.wx * s.dt
+        s.dy -= s.wy * s.dt
+
     step = 0
-    ax = ay = aa = ab = None
+    last = None  # the accelerations of the last force evaluation (verlet's first half kick)
     while s.n:
         step += 1
         if step > max_steps:
             raise StepBudgetExceeded(step, max_steps, during_run=True)
         h = s.dt * kick
         if integrator == "verlet":
-            if ax is not None:
-                s.wx += ax * h
-                s.wy += ay * h
-                s.oa += aa * h
-                s.ob += ab * h
-            s.dx -= s.wx * s.dt
-            s.dy -= s.wy * s.dt
-            ax, ay, aa, ab, ended = forces()
-            s.wx += ax * h
-            s.wy += ay * h
-            s.oa += aa * h
-            s.ob += ab * h
-        elif integrator == "symplectic-euler":
-            ax, ay, aa, ab, ended_before = forces()
-            s.wx += ax * h
-            s.wy += ay * h
-            s.oa += aa * h
-            s.ob += ab * h
-            s.dx -= s.wx * s.dt
-            s.dy -= s.wy * s.dt
-            ended = _separated(s, radsum, wall)
-            if force_end:
-                ended = ended | (ended_before & (step > 1))
-        else:  # explicit Euler: every update from the old state
-            ax, ay, aa, ab, ended_before = forces()
-            s.dx -= s.wx * s.dt
-            s.dy -= s.wy * s.dt
-            s.wx += ax * h
-            s.wy += ay * h
-            s.oa += aa * h
-            s.ob += ab * h
+            if last is not None:
+                kicked(last, h)
+            drift()
+            *last, ended = forces()
+            kicked(last, h)
+        else:
+            *last, ended_before = forces()
+            if integrator == "symplectic-euler":  # the velocities first, then the positions with them
+                kicked(last, h)
+                drift()
+            else:  # explicit Euler: every update from the old state
+                drift()
+                kicked(last, h)
             ended = _separated(s, radsum, wall)
             if force_end:
                 ended = ended | (ended_before & (step > 1))
@@ -400,8 +394,7 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
             out["separation_y"][idx] = s.dy[done]
             keep = ~done
             s.keep(keep)
-            if ax is not None:
-                ax, ay, aa, ab = ax[keep], ay[keep], aa[keep], ab[keep]
+            last = [x[keep] for x in last]
     zeta = np.asarray(law.restitution, dtype=float)
     rest = -out["normal_after"][lanes] / vn0[lanes]
     out["restitution_sim"][lanes] = rest

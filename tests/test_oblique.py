@@ -27,6 +27,7 @@ import pytest
 from conftest import STEEL
 
 from dtcalc import Body, Pair, Wall, hertz_step, linear_step, make_pair
+from dtcalc.check import tsuji_eta  # LAMMPS' damping tsuji η(e), an input of the comparison
 from dtcalc.engine import INTEGRATORS, ContactLaw, collide, contact_law
 from dtcalc.errors import InvalidInput
 from dtcalc.oblique import collide_oblique, effective_shear_modulus, tangential_law
@@ -346,11 +347,6 @@ def run_lammps(tmp_path, pair, coeff, va, vb, wa, wb, dt, steps):
     words = out.read_text().split()
     values = [float(x) for x in words[1:]]
     return np.array(values[0:2]), np.array(values[2:4]), values[4], values[5]
-
-
-def tsuji_eta(e):
-    """LAMMPS' damping tsuji: η(e), the normal damping c = η·√(m*·(4/3)E*·√R*) (form of eq 14)."""
-    return 1.2728 - 4.2783 * e + 11.087 * e**2 - 22.348 * e**3 + 27.467 * e**4 - 18.022 * e**5 + 4.8218 * e**6
 
 
 LAMMPS_CASES = [
