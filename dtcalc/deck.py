@@ -41,7 +41,7 @@ MAX_SUBSTITUTIONS = 1000  # per line: deeper means a variable defined through it
 IGNORED = {
     "atom_style", "atom_modify", "boundary", "newton", "communicate", "comm_modify", "comm_style", "neighbor",
     "neigh_modify", "thermo", "thermo_style", "thermo_modify", "dump", "dump_modify", "undump", "compute",
-    "compute_modify", "run", "region", "create_box", "processors", "restart", "write_restart",
+    "compute_modify", "run", "region", "processors", "restart", "write_restart",
     "write_data", "write_dump", "unfix", "change_box", "balance", "echo", "log", "print", "delete_atoms",
     "velocity", "hard_particles", "soft_particles", "dimension", "lattice", "uncompute", "shell", "clear",
     "reset_timestep", "modify_timestep", "orient", "label", "info", "partition", "suffix", "package", "special_bonds",
@@ -245,6 +245,7 @@ class _Reader:
         self.notes: list[str] = []
         self.groups: dict[str, set[int] | None] = {"all": None}  # group -> its atom types (None: not by type)
         self.fixed_types: set[int] = set()
+        self.ntypes = 999  # until create_box says how many atom types there are
 
     # -- errors and values
 
@@ -480,11 +481,11 @@ class _Reader:
 
     def type_range(self, text: str, where: Where) -> range:
         if text == "*":
-            return range(1, 1000)
+            return range(1, self.ntypes + 1)
         match = re.fullmatch(r"(\d*)\*(\d*)", text)
         if match:
             lo, hi = match.groups()
-            return range(int(lo or 1), int(hi or 999) + 1)
+            return range(int(lo or 1), int(hi or self.ntypes) + 1)
         try:
             return range(int(text), int(text) + 1)
         except ValueError:
@@ -503,6 +504,10 @@ class _Reader:
         if style.startswith("insert/"):
             return self.insertion(where, rest)
         self.fail(where, f"fix {style}: a fix dtcalc does not read, and it may change the particles or the contact")
+
+    def c_create_box(self, where, args):
+        if args:
+            self.ntypes = int(self.number(args[0], where, "create_box types"))
 
     def c_group(self, where, args):
         if len(args) >= 3 and args[1] == "type":
