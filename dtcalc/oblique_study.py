@@ -60,7 +60,7 @@ def body_motion(pair: Pair, w_n, w_t) -> dict:
     """Each body's velocity along n₀ and t₀ for a relative velocity w, in the centre-of-mass frame (for a
     wall or a fixed body: its frame)."""
     if pair.b_is_fixed:
-        return {"a": (w_n, w_t), "b": (0.0 * w_n, 0.0 * w_t)}
+        return {"a": (w_n, w_t), "b": (0.0, 0.0)}
     m_a, m_b = pair.a.mass, pair.b.mass
     share_a, share_b = m_b / (m_a + m_b), -m_a / (m_a + m_b)
     return {"a": (share_a * w_n, share_a * w_t), "b": (share_b * w_n, share_b * w_t)}
