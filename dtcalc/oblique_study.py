@@ -115,6 +115,17 @@ def reference(law, tangential, pair, impacts: list[Impact], contact_time, *, con
     return refs
 
 
+def normal_error(restitution_sim, normal_after_ref, normal_before):
+    """α_n (%): the normal restitution of each lane against the converged collision's, |e_n − e_n,ref|/e_n,ref.
+
+    With friction the normal follows the turning line of centres and the tangential force leans on
+    it, so even the converged e_n departs from ζ at grazing angles (0.722 against 0.75 at 85° for the
+    paper's balls, μ = 0.3): judged against ζ (eq 20) that physics would read as an error of the
+    step. Head-on, e_n,ref = ζ exactly and α_n is eq 20's α."""
+    ref = -normal_after_ref / normal_before
+    return np.abs(np.asarray(restitution_sim) - ref) / ref * 100.0
+
+
 def tangential_error(impulse, impulse_ref):
     """α_t (%) of each lane, None where J_t(ref) = 0 (nothing tangential to judge)."""
     if impulse_ref == 0.0:
@@ -126,7 +137,16 @@ class ObliqueCheck(Record):
     """One impact at one step, over onset phases: the normal α and the tangential α_t (worst and
     mean), and at the worst phase the motion after the collision beside its reference."""
 
-    _fields = ("pair", "impact", "result", "reference", "alpha_tangential_by_lane", "friction", "sliding")
+    _fields = (
+        "pair",
+        "impact",
+        "result",
+        "reference",
+        "alpha_tangential_by_lane",
+        "friction",
+        "sliding",
+        "alpha_normal_by_lane",
+    )
     __slots__ = _fields
 
     @property
@@ -135,13 +155,19 @@ class ObliqueCheck(Record):
 
     @property
     def judged(self) -> np.ndarray:
-        """max(α, α_t) of each lane (%)."""
+        """max(α_n, α_t) of each lane (%)."""
         if self.alpha_tangential_by_lane is None:
-            return np.asarray(self.result.alpha)
-        return np.maximum(self.result.alpha, self.alpha_tangential_by_lane)
+            return np.asarray(self.alpha_normal_by_lane)
+        return np.maximum(self.alpha_normal_by_lane, self.alpha_tangential_by_lane)
 
     @property
     def alpha(self) -> float:
+        """The normal error, worst phase, against the converged collision (%)."""
+        return float(np.max(self.alpha_normal_by_lane))
+
+    @property
+    def alpha_eq20(self) -> float:
+        """The normal error, worst phase, against ζ (eq 20, %)."""
         return float(np.max(self.result.alpha))
 
     @property
@@ -174,6 +200,8 @@ class ObliqueCheck(Record):
             "spin_b_before": self.impact.spin_b,
             "alpha_tangential": self.alpha_tangential,
             "alpha_tangential_mean": self.alpha_tangential_mean,
+            "alpha_eq20": self.alpha_eq20,
+            "normal_restitution_ref": float(-ref.normal_after[0] / self.impact.normal),
             "tangential_impulse": float(r.tangential_impulse[w]),
             "tangential_impulse_ref": float(ref.tangential_impulse[0]),
             "reference_dt": self.reference.dt,
@@ -225,7 +253,11 @@ def check(
     if ref is None:
         (ref,) = reference(law, tangential, pair, [impact], contact_time, contact_end=contact_end)
     alpha_t = tangential_error(result.tangential_impulse, float(ref.result.tangential_impulse[0]))
-    return ObliqueCheck(pair, impact, result, ref, alpha_t, float(tangential.friction), tangential.sliding)
+    if alpha_t is None:  # nothing tangential (head-on without spin): eq 20's α, the head-on engine's own
+        alpha_n = np.asarray(result.alpha)
+    else:
+        alpha_n = normal_error(result.restitution_sim, float(ref.result.normal_after[0]), impact.normal)
+    return ObliqueCheck(pair, impact, result, ref, alpha_t, float(tangential.friction), tangential.sliding, alpha_n)
 
 
 def rigid_limit(pair: Pair, impact: Impact, restitution: float, friction: float) -> dict:
@@ -285,6 +317,7 @@ class AngleTable(Record):
                     "tangential_impulse_ref": f["tangential_impulse_ref"],
                     "tangential_impulse_rigid": rigid["tangential_impulse"],
                     "alpha": c.alpha,
+                    "alpha_eq20": c.alpha_eq20,
                     "alpha_tangential": c.alpha_tangential,
                     "psi1": psi1,
                     "psi2": None if psi1 is None else float(after / scale),

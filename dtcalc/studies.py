@@ -453,8 +453,11 @@ def _verify_oblique(
     stable = dt <= limit
     by_integrator = {s: (c.alpha if stable else None) for s, c in checks.items()}
     chosen = checks[integrator]
+    # the normal error of an oblique collision is judged against its converged e_n (oblique_study.normal_error)
+    fields = {name: getattr(chosen.result, name) for name in chosen.result._fields}
+    collisions = type(chosen.result)(**{**fields, "alpha": chosen.alpha_normal_by_lane})
     return Verification(
-        paper, dt, given, integrator, contact_end, phases, chosen.result, error, predicted, tolerance,
+        paper, dt, given, integrator, contact_end, phases, collisions, error, predicted, tolerance,
         by_integrator, law, impact.normal, limit, paper_setting, impact, chosen,
         {s: (c.alpha_tangential if stable else None) for s, c in checks.items()},
     )  # fmt: skip
@@ -695,6 +698,7 @@ def _solve_oblique(
     impacts = [Impact(speed, float(a), obliquity.spin_a, obliquity.spin_b) for a in angles]
     refs = reference(law, tangential, pair, impacts, contact_time, contact_end=contact_end)
     ref_impulse = np.array([float(r.result.tangential_impulse[0]) for r in refs])
+    ref_normal = np.array([-float(r.result.normal_after[0]) for r in refs]) / (speed * np.cos(np.radians(angles)))
     judged_t = ref_impulse != 0.0
     n_a, n_p = angles.size, phases.size
 
@@ -714,7 +718,9 @@ def _solve_oblique(
             contact_end=contact_end,
             max_steps=max_steps,
         )
-        alpha = result.alpha.reshape(n_d, n_a, n_p)
+        restitution = result.restitution_sim.reshape(n_d, n_a, n_p)
+        against_ref = np.abs(restitution - ref_normal[None, :, None]) / ref_normal[None, :, None] * 100.0
+        alpha = np.where(judged_t[None, :, None], against_ref, result.alpha.reshape(n_d, n_a, n_p))
         impulse = result.tangential_impulse.reshape(n_d, n_a, n_p)
         safe = np.where(judged_t, np.abs(ref_impulse), 1.0)[None, :, None]
         alpha_t = np.where(judged_t[None, :, None], np.abs(impulse - ref_impulse[None, :, None]) / safe * 100, 0.0)

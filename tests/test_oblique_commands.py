@@ -84,11 +84,18 @@ def test_solve_with_friction_meets_the_target_at_the_governing_angle():
     contact = hertz_step(STEEL, velocity=0.5).contact_time
     refs = reference(law, tangential, STEEL, [Impact(0.5, float(a), 0.0, 0.0) for a in angles], contact)
     ref_impulse = np.array([float(r.result.tangential_impulse[0]) for r in refs])
+    ref_normal = np.array([-float(r.result.normal_after[0]) for r in refs]) / (0.5 * np.cos(np.radians(angles)))
 
     def judged(dt):
         onsets = np.tile(onset_phase_values(phases), angles.size)
         r = collide_oblique(law, tangential, STEEL, 0.5, np.repeat(angles, phases), dt, onset_phase=onsets)
-        alpha = r.alpha.reshape(angles.size, phases)
+        # the normal error against the converged e_n where the tangential response is judged, eq 20 elsewhere
+        e_n = r.restitution_sim.reshape(angles.size, phases)
+        alpha = np.where(
+            (ref_impulse != 0)[:, None],
+            np.abs(e_n - ref_normal[:, None]) / ref_normal[:, None] * 100,
+            r.alpha.reshape(angles.size, phases),
+        )
         impulse = r.tangential_impulse.reshape(angles.size, phases)
         safe = np.where(ref_impulse != 0, np.abs(ref_impulse), 1.0)[:, None]
         alpha_t = np.where(ref_impulse[:, None] != 0, np.abs(impulse - ref_impulse[:, None]) / safe * 100, 0.0)
@@ -181,3 +188,17 @@ def test_figure_oblique_csv_and_png(dtcalc, tmp_path):
     assert "Ψ₁" in right.get_xlabel() and "Ψ₂" in right.get_ylabel()
     labels = [t.get_text() for t in right.get_legend().get_texts()]
     assert labels == ["simulated at the step", "converged in the step", "rigid body, Coulomb"]
+
+
+def test_the_normal_error_of_an_oblique_impact_is_against_the_converged_collision(dtcalc):
+    # with friction the converged e_n of a grazing impact departs from ζ (the normal turns): 0.722 at 85°;
+    # judged against ζ that physics would be a 3.7 % "error" at any step, and no step would meet 3 %
+    data = json.loads(
+        dtcalc("verify", *HERTZ, "--angle", "85", "--friction", "0.3", "-i", "verlet", "-f", "json").stdout
+    )
+    assert data["normal_restitution_ref"] == pytest.approx(0.722, abs=0.001)
+    assert data["alpha_eq20"] > 3.5 and data["alpha_sim"] < 0.1
+    run = dtcalc(
+        "solve", *HERTZ, "--friction", "0.3", "--angles", "60,85", "--error", "3", "--onset-phases", "2", "-f", "json"
+    )
+    assert run.exit_code == 0 and json.loads(run.stdout)["dt"] > 0
