@@ -16,7 +16,6 @@ TITLE_PERSIAN = "تأثیر گام زمانی بر دقت نتایج در شبی
 INSTITUTION = "Shahid Bahonar University of Kerman"
 YEAR = "received 2013, accepted 2014"
 CITATION = f"{AUTHORS}, {TITLE} (in Persian), {INSTITUTION}, {YEAR}."
-SHORT_CITATION = f"{AUTHORS_SHORT}, “{TITLE}” (in Persian)"
 
 # The reading decisions dtcalc takes where the paper is ambiguous (shipped with the sdist).
 READING_NOTES = "docs/reading-notes.md"
