@@ -72,10 +72,6 @@ def pairs_of(deck: Deck) -> list[PairCheck]:
     return out
 
 
-def _body(deck, c, youngs, poisson):
-    return Body(c.radius, c.density, youngs, poisson)
-
-
 def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
     is_wall = not hasattr(other, "radius")
     second = FixedBody if fixed_b else Body
@@ -83,7 +79,7 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
     if deck.engine == "liggghts":
         ti = ci.atom_type
         tj = other.atom_type
-        a = _body(deck, ci, deck.youngs[ti], deck.poisson[ti])
+        a = Body(ci.radius, ci.density, deck.youngs[ti], deck.poisson[ti])
         b = (
             Wall(deck.youngs[tj], deck.poisson[tj])
             if is_wall
@@ -110,7 +106,7 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
         else:
             model, coeffs = "gran/hooke", deck.law.coefficients
     if model == "hertz/material":
-        a = _body(deck, ci, coeffs["youngs"], coeffs["poisson"])
+        a = Body(ci.radius, ci.density, coeffs["youngs"], coeffs["poisson"])
         b = (
             Wall(coeffs["youngs"], coeffs["poisson"])
             if is_wall
@@ -197,7 +193,7 @@ def check_deck(
     onset_phases: int = CHECK_PHASES,
 ) -> DeckCheck:
     """Judge the deck's step for every pair (one vectorised engine call per model for α)."""
-    from .studies import Obliquity, onset_phase_values, solve
+    from .studies import onset_phase_values, solve
 
     if velocity is None:
         velocity, source = estimate_velocity(deck)
@@ -263,8 +259,7 @@ def check_deck(
     for i, c in enumerate(checks):
         rows[i]["alpha_tangential"] = None
         if friction and c.friction > 0:
-            check = _tangential(c, velocity, dt, Obliquity)
-            rows[i]["alpha_tangential"] = check
+            rows[i]["alpha_tangential"] = _tangential(c, velocity, dt)
     for row in rows:
         row["judged"] = max(row["alpha"], row["alpha_tangential"] or 0.0)
     candidates = [i for i, row in enumerate(rows) if row["dt_solved"] is not None]
@@ -272,13 +267,13 @@ def check_deck(
     return DeckCheck(deck, velocity, source, error, rows, governing, friction)
 
 
-def _tangential(c: PairCheck, velocity, dt, obliquity_type) -> float:
+def _tangential(c: PairCheck, velocity, dt) -> float:
     """The worst α_t over the impact angles 5, 10, …, 85° at the deck's step (touching start)."""
     from .oblique_study import DEFAULT_ANGLES
-    from .studies import oblique
+    from .studies import Obliquity, oblique
 
     table = oblique(
-        c.model, c.pair, velocity=velocity, obliquity=obliquity_type(friction=c.friction), angles=DEFAULT_ANGLES[1:],
+        c.model, c.pair, velocity=velocity, obliquity=Obliquity(friction=c.friction), angles=DEFAULT_ANGLES[1:],
         dt=dt, restitution=c.restitution, stiffness=c.stiffness,
     )  # fmt: skip
     return max(row["alpha_tangential"] or 0.0 for row in table.rows())

@@ -166,6 +166,12 @@ class ObliqueCheck(Record):
         return float(np.max(self.alpha_normal_by_lane))
 
     @property
+    def collisions(self) -> ObliqueCollisions:
+        """The result with its normal α judged as the check judges it (against the converged e_n)."""
+        fields = {name: getattr(self.result, name) for name in ObliqueCollisions._fields}
+        return ObliqueCollisions(**{**fields, "alpha": np.asarray(self.alpha_normal_by_lane)})
+
+    @property
     def alpha_eq20(self) -> float:
         """The normal error, worst phase, against ζ (eq 20, %)."""
         return float(np.max(self.result.alpha))

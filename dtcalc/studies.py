@@ -453,11 +453,8 @@ def _verify_oblique(
     stable = dt <= limit
     by_integrator = {s: (c.alpha if stable else None) for s, c in checks.items()}
     chosen = checks[integrator]
-    # the normal error of an oblique collision is judged against its converged e_n (oblique_study.normal_error)
-    fields = {name: getattr(chosen.result, name) for name in chosen.result._fields}
-    collisions = type(chosen.result)(**{**fields, "alpha": chosen.alpha_normal_by_lane})
     return Verification(
-        paper, dt, given, integrator, contact_end, phases, collisions, error, predicted, tolerance,
+        paper, dt, given, integrator, contact_end, phases, chosen.collisions, error, predicted, tolerance,
         by_integrator, law, impact.normal, limit, paper_setting, impact, chosen,
         {s: (c.alpha_tangential if stable else None) for s, c in checks.items()},
     )  # fmt: skip

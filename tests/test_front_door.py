@@ -204,7 +204,11 @@ def test_the_readme_counts_its_own_numbers():
     readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
     assert "30–40 times" not in readme
     assert "about 40 times" in readme and "43× and 39×" in readme
-    assert round(6.387 / 0.1492) == 43 and round(3.301 / 0.0850) == 39  # the reference values it quotes
+    from dtcalc.studies import verify
+
+    for model, ratio in (("hertz", 43), ("linear", 39)):  # the engine's own errors at the paper's 5 % steps
+        a = verify(model, STEEL, velocity=0.5).alpha_by_integrator
+        assert round(a["euler"] / a["verlet"]) == ratio
 
 
 def test_every_error_names_the_command(dtcalc):

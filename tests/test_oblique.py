@@ -201,7 +201,7 @@ def test_bad_angles_and_frictions_are_refused(kwargs, name):
 # ---------------------------------------------------------------- LIGGGHTS, the default law
 # (LIGGGHTS 3.8's `set` has no omega: these start without spin; the LAMMPS cases below spin)
 
-LIGGGHTS_DECK = """\
+LIGGGHTS_MATERIALS = """\
 atom_style granular
 atom_modify map array
 boundary f f f
@@ -220,6 +220,10 @@ fix m4 all property/global coefficientFriction peratomtypepair 2 {mu!r} {mu!r} {
 pair_style gran model hertz tangential history
 pair_coeff * *
 timestep {dt!r}
+"""  # two atom types: b (a sphere or a wall) is type 2
+LIGGGHTS_DECK = (
+    LIGGGHTS_MATERIALS
+    + """\
 create_atoms 1 single {xa!r} 0 0
 create_atoms 2 single {xb!r} 0 0
 set atom 1 diameter {da!r} density {rhoa!r}
@@ -241,6 +245,21 @@ thermo_style custom step v_vx1 v_vy1 v_vx2 v_vy2 v_w1 v_w2
 thermo_modify format float %.17g
 run {steps}
 """
+)
+
+
+def liggghts_thermo(tmp_path, deck: str, steps: int) -> list[float]:
+    """Run ``deck`` in LIGGGHTS; the thermo values (after the step number) printed after ``steps`` steps."""
+    (tmp_path / "in.oblique").write_text(deck)
+    proc = subprocess.run(
+        [LIGGGHTS, "-in", "in.oblique", "-log", "none"], cwd=tmp_path, capture_output=True, text=True, timeout=120
+    )
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    lines = proc.stdout.splitlines()
+    header = next(i for i, line in enumerate(lines) if line.split()[:2] == ["Step", "vx1"])
+    row = lines[header + 2].split()
+    assert int(row[0]) == steps
+    return [float(x) for x in row[1:]]
 
 
 def run_liggghts(tmp_path, pair, e, mu, va, vb, wa, wb, dt, steps):
@@ -251,16 +270,7 @@ def run_liggghts(tmp_path, pair, e, mu, va, vb, wa, wb, dt, steps):
         rhoa=pair.a.density, rhob=pair.b.density, vax=va[0], vay=va[1], vbx=vb[0], vby=vb[1], steps=steps,
     )  # fmt: skip
     assert wa == wb == 0.0
-    (tmp_path / "in.oblique").write_text(deck)
-    proc = subprocess.run(
-        [LIGGGHTS, "-in", "in.oblique", "-log", "none"], cwd=tmp_path, capture_output=True, text=True, timeout=120
-    )
-    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
-    lines = proc.stdout.splitlines()
-    header = next(i for i, line in enumerate(lines) if line.split()[:2] == ["Step", "vx1"])
-    row = lines[header + 2].split()
-    assert int(row[0]) == steps
-    values = [float(x) for x in row[1:]]
+    values = liggghts_thermo(tmp_path, deck, steps)
     return np.array(values[0:2]), np.array(values[2:4]), values[4], values[5]
 
 
@@ -398,25 +408,9 @@ def test_the_lammps_rule_is_lammps(tmp_path, name, model, pair, e, mu, va, vb, w
     assert abs(ours.spin_a[0] - wa) > 1e-3
 
 
-LIGGGHTS_WALL_DECK = """\
-atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-hard_particles yes
-region box block -2 2 -2 2 -2 2 units box
-create_box 2 box
-neighbor {skin!r} bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype {ea!r} {ew!r}
-fix m2 all property/global poissonsRatio peratomtype {nua!r} {nuw!r}
-fix m3 all property/global coefficientRestitution peratomtypepair 2 {e!r} {e!r} {e!r} {e!r}
-fix m4 all property/global coefficientFriction peratomtypepair 2 {mu!r} {mu!r} {mu!r} {mu!r}
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep {dt!r}
+LIGGGHTS_WALL_DECK = (
+    LIGGGHTS_MATERIALS
+    + """\
 fix wall all wall/gran model hertz tangential history primitive type 2 xplane 0.0
 create_atoms 1 single {xa!r} 0 0
 set atom 1 diameter {da!r} density {rhoa!r}
@@ -432,6 +426,7 @@ thermo_style custom step v_vx1 v_vy1 v_w1
 thermo_modify format float %.17g
 run {steps}
 """
+)
 
 
 @engine_missing("liggghts", LIGGGHTS)
@@ -445,18 +440,10 @@ def test_the_default_law_on_a_wall_is_liggghts(tmp_path, mu, va):
     ours = collide_oblique(law, tangential_law(law, wall, mu), wall, speed, angle, dt)
     steps = int(ours.steps_in_contact[0]) + 30
     deck = LIGGGHTS_WALL_DECK.format(
-        skin=0.015, ea=wall.a.youngs, ew=70e9, nua=wall.a.poisson, nuw=0.22, e=0.75, mu=mu, dt=dt, xa=-0.03, da=0.06,
+        skin=0.015, ea=wall.a.youngs, eb=70e9, nua=wall.a.poisson, nub=0.22, e=0.75, mu=mu, dt=dt, xa=-0.03, da=0.06,
         rhoa=wall.a.density, vax=va[0], vay=va[1], steps=steps,
     )  # fmt: skip
-    (tmp_path / "in.wall").write_text(deck)
-    proc = subprocess.run(
-        [LIGGGHTS, "-in", "in.wall", "-log", "none"], cwd=tmp_path, capture_output=True, text=True, timeout=120
-    )
-    assert proc.returncode == 0, proc.stdout[-2000:]
-    lines = proc.stdout.splitlines()
-    header = next(i for i, line in enumerate(lines) if line.split()[:2] == ["Step", "vx1"])
-    step, vx, vy, spin = (float(x) for x in lines[header + 2].split())
-    assert int(step) == steps
+    vx, vy, spin = liggghts_thermo(tmp_path, deck, steps)
     assert ours.normal_after[0] == pytest.approx(vx, abs=1e-9 * speed)  # a wall does not move: w is a's velocity
     assert ours.tangential_after[0] == pytest.approx(vy, abs=1e-9 * speed)
     assert ours.spin_a[0] == pytest.approx(spin, abs=1e-9 * speed / 0.03)

@@ -215,6 +215,17 @@ def integrator_option(default: str, help_text: str = INTEGRATOR_HELP):
     )
 
 
+def onset_phases_option(default, help_text: str):
+    """``--onset-phases N``: the contact onsets φ = k/N a command simulates (a default of None: one run)."""
+    return click.option(
+        "--onset-phases",
+        type=count("onset_phases"),
+        default=default,
+        show_default=default is not None,
+        help=help_text,
+    )
+
+
 paper_setting_option = click.option(
     "--paper-setting",
     is_flag=True,
@@ -353,6 +364,7 @@ __all__ = [
     "integrator_option",
     "oblique_options",
     "obliquity_from",
+    "onset_phases_option",
     "options",
     "pair_from",
     "paper_setting_option",

@@ -17,11 +17,11 @@ from .params import (
     MODEL,
     Quantity,
     body_options,
-    count,
     error_option,
     format_option,
     oblique_options,
     obliquity_from,
+    onset_phases_option,
     pair_from,
     paper_setting_option,
     parse_angles,
@@ -46,11 +46,8 @@ from .params import (
     default=None,
     help=f"Start the bodies a gap φ·v·Δt apart, φ {LIMITS['onset_phase'].describe()} (default 0: touching).",
 )
-@click.option(
-    "--onset-phases",
-    type=count("onset_phases"),
-    default=None,
-    help="Run φ = k/N, k = 0…N−1, at once; report the mean and the worst α (the verdict uses the worst).",
+@onset_phases_option(
+    None, "Run φ = k/N, k = 0…N−1, at once; report the mean and the worst α (the verdict uses the worst)."
 )
 @click.option(
     "--tolerance",
@@ -99,12 +96,8 @@ def verify(model, fmt, restitution, **opts):
 @body_options
 @error_option()
 @simulation_options(SOLVE_INTEGRATOR)
-@click.option(
-    "--onset-phases",
-    type=count("onset_phases"),
-    default=SOLVE_PHASES,
-    show_default=True,
-    help="Onset phases φ = k/N whose worst error must stay within the target (1: touching start only).",
+@onset_phases_option(
+    SOLVE_PHASES, "Onset phases φ = k/N whose worst error must stay within the target (1: touching start only)."
 )
 @click.option(
     "--c-min", type=Quantity("c_min"), default=SOLVE_C_MIN, show_default=True, help="Smallest C_ΔT of the scan."

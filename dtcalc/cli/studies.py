@@ -26,6 +26,7 @@ from .params import (
     integrator_option,
     oblique_options,
     obliquity_from,
+    onset_phases_option,
     pair_from,
     paper_setting_option,
     parse_angles,
@@ -55,11 +56,8 @@ PLOT_HINT = (
     show_default=True,
     help="Number of C_ΔT values, evenly spaced.",
 )
-@click.option(
-    "--onset-phases",
-    type=count("onset_phases"),
-    default=None,
-    help="Take each point's α as the mean over N contact onsets (default: the touching start, as the paper).",
+@onset_phases_option(
+    None, "Take each point's α as the mean over N contact onsets (default: the touching start, as the paper)."
 )
 @paper_setting_option
 @format_option("Fit")
@@ -209,13 +207,7 @@ def scale(fmt, radius, youngs, density, velocity, poisson, error, **targets):
 @error_option("Accepted error α: the step judged is the paper's for it, unless --dt.")
 @click.option("--dt", type=Quantity("dt"), default=None, help="The step to judge (s); default: eq 22/23's for --error.")
 @simulation_options("verlet")
-@click.option(
-    "--onset-phases",
-    type=count("onset_phases"),
-    default=1,
-    show_default=True,
-    help="Judge the worst of N contact onsets at each angle (1: the touching start).",
-)
+@onset_phases_option(1, "Judge the worst of N contact onsets at each angle (1: the touching start).")
 @oblique_options(angles=True)
 @format_option("AngleTable")
 @quiet_option
