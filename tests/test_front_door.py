@@ -21,7 +21,7 @@ def test_dtcalc_alone_prints_the_help(dtcalc):
     run = dtcalc()
     assert run.exit_code == 0
     assert run.stdout == dtcalc("--help").stdout
-    assert run.stdout.startswith("Usage: dtcalc [OPTIONS] [COMMAND]")
+    assert run.stdout.startswith("Usage: dtcalc [OPTIONS] COMMAND [ARGS]...")
     assert "Commands:" in run.stdout and run.stderr == ""
 
 

@@ -75,6 +75,7 @@ HELP = f"""Time steps for DEM simulations, from the accepted error in the coeffi
     help=HELP,
     invoke_without_command=True,
     no_args_is_help=False,
+    subcommand_metavar="COMMAND [ARGS]...",  # the same usage line under every click version
     context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100},
 )
 @click.option(
