@@ -30,16 +30,9 @@ import numpy as np
 
 from ._record import Record
 from .bodies import Pair
-from .contact import (
-    critical_step,
-    damping_ratio,
-    hertz_coefficients,
-    linear_damping,
-    linear_stiffness_for_contact_time,
-)
 from .errors import InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from .limits import check, check_count
-from .relations import MODELS, check_model, pair_rayleigh_time
+from .models import MODELS, Law, check_force_end, power_law
 
 INTEGRATORS = ("euler", "symplectic-euler", "verlet")
 CONTACT_ENDS = ("overlap", "force")
@@ -59,72 +52,40 @@ def check_contact_end(contact_end: str) -> str:
     return contact_end
 
 
-class ContactLaw(Record):
-    """Fⁿ = stiffness·δ^p + damping·δ^q·u, p = 1, q = 0 (linear) or p = 3/2, q = 1/4 (Hertz).
-
-    Fields may be floats or arrays (one value per lane). ``stiffness`` is in N/m
-    (linear) or N/m^{3/2} (Hertz); ``damping`` in N·s/m or N·s/m^{5/4};
-    ``effective_mass`` in kg; ``restitution`` the target ζ.
-    """
-
-    _fields = ("model", "stiffness", "damping", "effective_mass", "restitution")
-    __slots__ = _fields
+def ContactLaw(model: str, stiffness, damping, effective_mass, restitution) -> Law:  # noqa: N802
+    """The paper's law from its coefficients: Fⁿ = stiffness·δ^p + damping·δ^q·u with p = 1, q = 0
+    (linear) or p = 3/2, q = 1/4 (Hertz); fields may be per-lane arrays
+    (:func:`dtcalc.models.power_law`)."""
+    return power_law(model, stiffness, damping, effective_mass, restitution)
 
 
-def contact_law(model: str, pair: Pair, restitution, *, stiffness=None) -> ContactLaw:
-    """The contact law of ``model`` for ``pair``; floats, or arrays (one value per lane) in the
+def contact_law(model: str, pair: Pair, restitution, *, stiffness=None) -> Law:
+    """The paper's contact law of ``model`` for ``pair``; floats, or arrays (one value per lane) in the
     bodies, ``restitution`` and ``stiffness``.
 
     Linear: ``stiffness`` is the effective Kⁿ (N/m, eq 8) if given, else the Kⁿ whose
     damped contact lasts the eq 12 contact time (reading notes); damping eq 9.
     Hertz–Mindlin: eqs 13 and 14.
     """
-    check_model(model)
-    check("restitution", restitution)
-    m = pair.effective_mass
-    if model == "linear":
-        if stiffness is None:
-            stiffness = linear_stiffness_for_contact_time(m, pair_rayleigh_time(pair), restitution)
-        else:
-            check("stiffness", stiffness)
-        return ContactLaw("linear", stiffness, linear_damping(stiffness, m, restitution), m, restitution)
-    if stiffness is not None:
-        raise InvalidInput("stiffness", stiffness, "it applies to the linear model only")
-    k, c = hertz_coefficients(pair.effective_modulus, pair.effective_radius, m, restitution)
-    return ContactLaw("hertz", k, c, m, restitution)
+    from .relations import paper_law
+
+    return paper_law(model, pair, restitution, stiffness=stiffness)
 
 
-def estimated_duration(law: ContactLaw, velocity):
+def estimated_duration(law: Law, velocity):
     """An estimate (s) of the contact duration, for the step budget and progress."""
-    k = np.asarray(law.stiffness, dtype=float)
-    m = np.asarray(law.effective_mass, dtype=float)
-    if law.model == "linear":  # the damped half period π/(ω₀√(1 − ξ²)), ξ < 1 for every ζ > 0
-        xi = damping_ratio(np.asarray(law.restitution, dtype=float))
-        return math.pi / np.sqrt(k / m) / np.sqrt(1 - xi * xi)
-    # undamped Hertz: 2.9432·δ_max/v with k·δ_max^{5/2}·(2/5) = m·v²/2
-    v = np.asarray(velocity, dtype=float)
-    d_max = (1.25 * m * v * v / k) ** 0.4
-    return 2.9432 * d_max / v
+    return law.duration(velocity)
 
 
-def stability_limit(law: ContactLaw, velocity):
+def stability_limit(law: Law, velocity):
     """The largest stable step (s) of the contact for velocity Verlet (and symplectic Euler).
 
-    Linear: Δt_crit = (2/ω₀)(√(1 + ξ²) − ξ), ω₀ = √(Kⁿ/m*). Hertz–Mindlin: the same with the
-    stiffest the contact gets, the tangent stiffness (3/2)·k·√δ_max at the peak overlap of the
-    impact at ``velocity``, and the damping ratio eq 14 gives against it, ξ·√(5/6).
-    Explicit Euler is less stable still: above this step no integrator gives a meaningful
-    collision.
+    Δt_crit = (2/ω)(√(1 + ξ²) − ξ) with the stiffest the contact gets, the tangent stiffness at the
+    peak overlap of an undamped impact at ``velocity``, and the damping ratio there: for the linear
+    model ω₀ = √(Kⁿ/m*) and ξ; for Hertz–Mindlin (3/2)·k·√δ_max and ξ·√(5/6). Explicit Euler is less
+    stable still: above this step no integrator gives a meaningful collision.
     """
-    k = np.asarray(law.stiffness, dtype=float)
-    m = np.asarray(law.effective_mass, dtype=float)
-    xi = damping_ratio(np.asarray(law.restitution, dtype=float))
-    with np.errstate(all="ignore"):  # extreme inputs give 0 or inf, which compare as they should
-        if law.model == "linear":
-            return critical_step(np.sqrt(k / m), xi)
-        v = np.asarray(velocity, dtype=float)
-        d_max = (1.25 * m * v * v / k) ** 0.4
-        return critical_step(np.sqrt(1.5 * k * np.sqrt(d_max) / m), xi * math.sqrt(5.0 / 6.0))
+    return law.stability_limit(velocity)
 
 
 class Collisions(Record):
@@ -203,17 +164,20 @@ def collide(
     """
     check_integrator(integrator)
     check_contact_end(contact_end)
-    check_model(law.model)
+    check_force_end(law, contact_end)
     check_count("max_steps", max_steps)
 
+    power = law.power_form
+    k, p, c, q = power if power is not None else (0.0, None, 0.0, None)
+    zeta = np.nan if law.restitution is None else law.restitution
     arrays = np.broadcast_arrays(
         np.asarray(velocity, dtype=float),
         np.asarray(dt, dtype=float),
         np.asarray(onset_phase, dtype=float),
-        np.asarray(law.stiffness, dtype=float),
-        np.asarray(law.damping, dtype=float),
+        np.asarray(k, dtype=float),
+        np.asarray(c, dtype=float),
         np.asarray(law.effective_mass, dtype=float),
-        np.asarray(law.restitution, dtype=float),
+        np.asarray(zeta, dtype=float),
     )
     v, dt, phase, k, c, m, zeta = (np.array(a, dtype=float).reshape(-1) for a in arrays)
     check("velocity", v)
@@ -240,7 +204,6 @@ def collide(
         # Per-lane coefficients of the acceleration a = -(k·δ^p + c·δ^q·u)/m.
         k_over_m = k / m
         c_over_m = c / m
-        hertz = law.model == "hertz"
         force_end = contact_end == "force"
         lanes = np.arange(n)
         total_work = float(np.sum(steps_needed))
@@ -248,7 +211,8 @@ def collide(
         if progress is not None:
             progress(0.0, total_work)
 
-        state = _Integrator(integrator, hertz, force_end, delta, u, dt, k_over_m, c_over_m)
+        kernel = _PowerKernel(p, q, k_over_m, c_over_m) if power is not None else _LawKernel(law, m)
+        state = _Integrator(integrator, kernel, force_end, law.end_overlap, delta, u, dt)
         step = 0
         while lanes.size:
             step += 1
@@ -285,7 +249,7 @@ def collide(
         bad = int(np.flatnonzero(~np.isfinite(u_end))[0])
         raise NonFiniteState(float(dt[bad]), int(end_step[bad]))
     restitution_sim = -u_end / v
-    alpha = np.abs(zeta - restitution_sim) / zeta * 100.0  # eq 20
+    alpha = np.abs(zeta - restitution_sim) / zeta * 100.0  # eq 20 (NaN where the law sets no ζ)
     # Steps whose end state was in contact: 1 … end_step−1, plus the last if the force end
     # stopped it with δ > 0.
     steps_in_contact = end_step - 1 + ended_in_contact
@@ -293,40 +257,36 @@ def collide(
     return Collisions(restitution_sim, alpha, steps_in_contact, contact_duration, u_end, dt, phase)
 
 
-class _Integrator:
-    """The lanes' state and one step of the chosen scheme, in place on numpy arrays."""
+class _PowerKernel:
+    """a(δ, u)·kick of Fⁿ = k·δ^p + c·δ^q·u, written in place with a few numpy operations; the
+    exponents of the paper's laws (1, 0) and (3/2, 1/4) and LAMMPS' (3/2, 1/2), (1, 1/2), (3/2, 0)
+    each by square roots, any other by powers."""
 
-    def __init__(self, scheme, hertz, force_end, delta, u, dt, k_over_m, c_over_m):
-        self.scheme = scheme
-        self.hertz = hertz
-        self.force_end = force_end
-        self.delta = delta
-        self.u = u
-        self.dt = dt
-        n = delta.size
-        self._a = np.zeros(n)  # last acceleration times the kick factor (verlet: Δt/2; others: Δt)
-        kick = 0.5 * dt if scheme == "verlet" else dt
+    def __init__(self, p, q, k_over_m, c_over_m):
+        self.p, self.q = p, q
+        self.k_over_m, self.c_over_m = k_over_m, c_over_m
+
+    def prepare(self, kick):
         # acceleration times the kick factor: a·kick = −(k/m·kick)·δ^p − (c/m·kick)·δ^q·u
-        self._kk = -k_over_m * kick
-        self._ck = -c_over_m * kick
+        self._kk = -self.k_over_m * kick
+        self._ck = -self.c_over_m * kick
+        self._scratch(self._kk.size)
+
+    def _scratch(self, n):
         self._t1 = np.empty(n)
         self._t2 = np.empty(n)
         self._mask = np.empty(n, dtype=bool)
-        self.non_finite = False
 
     def keep(self, keep):
-        for name in ("delta", "u", "dt", "_a", "_kk", "_ck"):
-            setattr(self, name, getattr(self, name)[keep])
-        n = self.delta.size
-        self._t1 = np.empty(n)
-        self._t2 = np.empty(n)
-        self._mask = np.empty(n, dtype=bool)
+        self._kk, self._ck = self._kk[keep], self._ck[keep]
+        self._scratch(self._kk.size)
 
-    def _kicked_acceleration(self, delta, u, out):
-        """out ← a(δ, u)·kick, zero where δ ≤ 0 (and, with the force end, where attractive)."""
+    def __call__(self, delta, u, out, touched):
+        """out ← a(δ, u)·kick, zero where δ ≤ 0."""
         t1, t2 = self._t1, self._t2
+        p, q = self.p, self.q
         np.maximum(delta, 0.0, out=t1)
-        if self.hertz:
+        if p == 1.5 and q == 0.25:  # the paper's Hertz–Mindlin (eqs 13, 14)
             np.sqrt(t1, out=t1)  # δ^{1/2}
             np.sqrt(t1, out=t2)  # δ^{1/4}
             np.multiply(t1, delta, out=t1)  # δ^{3/2}
@@ -334,13 +294,73 @@ class _Integrator:
             np.multiply(t2, u, out=t2)
             np.multiply(t2, self._ck, out=t2)
             np.add(t1, t2, out=out)
-        else:
+            return  # δ^{1/4} = 0 out of contact, so both terms vanish there
+        if p == 1.0 and q == 0.0:  # the linear spring–dashpot (eqs 6, 8, 9)
             np.multiply(t1, self._kk, out=t2)
             np.multiply(u, self._ck, out=out)
             np.greater(delta, 0.0, out=self._mask)
             np.multiply(out, self._mask, out=out)  # the dashpot acts only in contact
             np.add(out, t2, out=out)
-        # Hertz: δ^{1/4} = 0 out of contact, so both terms vanish there.
+            return
+        # δ^q·u into t2, then δ^p·(k/m·kick) into t1
+        if q == 0.0:
+            np.greater(delta, 0.0, out=self._mask)
+            np.multiply(u, self._mask, out=t2)
+        else:
+            np.power(t1, q, out=t2) if q not in (0.5, 0.25) else np.sqrt(t1, out=t2)
+            if q == 0.25:
+                np.sqrt(t2, out=t2)
+            np.multiply(t2, u, out=t2)
+        np.multiply(t2, self._ck, out=t2)
+        if p == 1.5:
+            np.sqrt(t1, out=out)
+            np.multiply(out, t1, out=t1)
+        elif p != 1.0:
+            np.power(t1, p, out=t1)
+        np.multiply(t1, self._kk, out=t1)
+        np.add(t1, t2, out=out)
+
+
+class _LawKernel:
+    """a(δ, u)·kick of a law that is no sum of powers (cohesion, JKR): its own force."""
+
+    def __init__(self, law, effective_mass):
+        self.law = law
+        self.inverse_mass = 1.0 / effective_mass
+
+    def prepare(self, kick):
+        self._scale = -self.inverse_mass * kick
+
+    def keep(self, keep):
+        self._scale = self._scale[keep]
+        self.inverse_mass = self.inverse_mass[keep]
+
+    def __call__(self, delta, u, out, touched):
+        out[:] = self.law.force(delta, u, touched=touched) * self._scale
+
+
+class _Integrator:
+    """The lanes' state and one step of the chosen scheme, in place on numpy arrays."""
+
+    def __init__(self, scheme, kernel, force_end, end_overlap, delta, u, dt):
+        self.scheme = scheme
+        self.kernel = kernel
+        self.force_end = force_end
+        self.end_overlap = end_overlap  # contact ends at δ ≤ this (0; JKR: the pull-off distance)
+        self.delta = delta
+        self.u = u
+        self.dt = dt
+        self._a = np.zeros(delta.size)  # last acceleration times the kick factor (verlet: Δt/2; others: Δt)
+        kernel.prepare(0.5 * dt if scheme == "verlet" else dt)
+        self._t1 = np.empty(delta.size)
+        self.non_finite = False
+        self.touched = scheme == "verlet"  # verlet's first force is after the first drift, in contact
+
+    def keep(self, keep):
+        for name in ("delta", "u", "dt", "_a"):
+            setattr(self, name, getattr(self, name)[keep])
+        self.kernel.keep(keep)
+        self._t1 = np.empty(self.delta.size)
 
     def advance(self):
         """One step for every lane; returns the mask of lanes that ended, or None."""
@@ -349,27 +369,28 @@ class _Integrator:
             np.add(u, a, out=u)  # half kick with the last acceleration
             np.multiply(u, dt, out=self._t1)
             np.add(delta, self._t1, out=delta)  # drift
-            self._kicked_acceleration(delta, u, a)  # new force: new overlap, half-step velocity
+            self.kernel(delta, u, a, self.touched)  # new force: new overlap, half-step velocity
             attractive = self._clamp_attractive(a)
             np.add(u, a, out=u)  # half kick
         elif self.scheme == "symplectic-euler":
-            self._kicked_acceleration(delta, u, a)
+            self.kernel(delta, u, a, self.touched)
             attractive = self._clamp_attractive(a)
             np.add(u, a, out=u)
             np.multiply(u, dt, out=self._t1)
             np.add(delta, self._t1, out=delta)
         else:  # explicit Euler: both updates from the old state
-            self._kicked_acceleration(delta, u, a)
+            self.kernel(delta, u, a, self.touched)
             attractive = self._clamp_attractive(a)
             np.multiply(u, dt, out=self._t1)
             np.add(delta, self._t1, out=delta)
             np.add(u, a, out=u)
+        self.touched = True
         lowest = delta.min()
-        if not lowest > 0.0:
+        if not lowest > self.end_overlap:
             if lowest != lowest:  # NaN: the state overflowed
                 self.non_finite = True
                 return None
-            ended = delta <= 0.0
+            ended = delta <= self.end_overlap
             if attractive is not None:
                 ended |= attractive
             return ended

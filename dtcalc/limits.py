@@ -123,6 +123,9 @@ LIMITS: dict[str, Limit] = {
     "tangential_stiffness": Limit("number", above=0),  # N/m (linear) or N/m^{3/2} (Hertz–Mindlin)
     "tangential_damping": Limit("number", at_least=0),  # N·s/m (linear) or N·s/m^{5/4}
     "spin": Limit("number"),  # rad/s, any finite value
+    "damping_coefficient": Limit("number", at_least=0),  # η of LAMMPS' dampings, in LAMMPS' units
+    "surface_energy": Limit("number", above=0),  # γ of DMT and JKR, J/m²
+    "cohesion_energy_density": Limit("number", above=0),  # k of LIGGGHTS sjkr, J/m³
     # whole numbers
     "onset_phases": Limit("count", at_least=1, at_most=100_000),
     "max_steps": Limit("count", at_least=1),

@@ -316,6 +316,22 @@ def check_model(model: str) -> str:
     return model
 
 
+def paper_law(model: str, pair: Pair, restitution, *, stiffness=None):
+    """The paper's contact law of ``model`` ("linear" or "hertz") for ``pair`` (floats, or per-lane arrays).
+
+    Linear: ``stiffness`` is the effective Kⁿ (N/m, eq 8) if given, else the Kⁿ whose damped
+    contact lasts the eq 12 contact time (reading notes); damping eq 9. Hertz–Mindlin: eqs 13, 14.
+    """
+    from .models import make_law
+
+    check_model(model)
+    check("restitution", restitution)
+    if model == "hertz" and stiffness is not None:
+        raise InvalidInput("stiffness", stiffness, "it applies to the linear model only")
+    time = pair_rayleigh_time(pair) if model == "linear" and stiffness is None else None
+    return make_law(model, pair, restitution=restitution, stiffness=stiffness, contact_time=time)
+
+
 def step(
     model: str,
     pair: Pair,

@@ -1,0 +1,162 @@
+"""Contact laws as parts: a normal part, its damping, an optional cohesion part (and, for oblique
+impacts, a tangential part, :mod:`dtcalc.models.tangential`), composed into one :class:`Law`.
+
+The registry names the parts as the command line and the decks name them:
+
+- normal: ``linear`` (eq 6; LAMMPS ``hooke``, ``gran/hooke*``; LIGGGHTS ``hooke``), ``hertz``
+  (eq 13; LIGGGHTS ``hertz``; LAMMPS ``hertz/material``, ``hertz kn``, ``gran/hertz/history``),
+  ``dmt`` and ``jkr`` (LAMMPS ``granular``);
+- damping: ``restitution`` (the paper's eqs 9 and 14), ``velocity``, ``mass_velocity``,
+  ``viscoelastic``, ``tsuji`` (LAMMPS ``granular``);
+- cohesion: ``sjkr`` (LIGGGHTS).
+
+>>> from dtcalc.bodies import Body, Pair
+>>> law = make_law("hertz", Pair(Body(radius=0.03)), restitution=0.75)
+>>> law.name, law.power_form[1], law.power_form[3]
+('hertz', 1.5, 0.25)
+"""
+
+from __future__ import annotations
+
+from ..contact import damping_ratio
+from ..errors import InvalidInput
+from ..limits import check
+from .base import Law, Normal, check_force_end, power_law
+from .damping import DAMPING_MODELS, check_damping_model, power_form, tsuji_eta
+from .dmt import DMT
+from .hertz import Hertz
+from .jkr import JKR
+from .linear import Linear
+from .sjkr import SJKR
+
+NORMAL_MODELS = {"linear": Linear, "hertz": Hertz, "dmt": DMT, "jkr": JKR}
+COHESION_MODELS = {"sjkr": SJKR}
+MODELS = tuple(NORMAL_MODELS)
+
+
+def check_model(model: str) -> str:
+    if model not in NORMAL_MODELS:
+        raise InvalidInput("model", model, f"it must be one of {', '.join(NORMAL_MODELS)}")
+    return model
+
+
+def _normal(model, pair, *, stiffness, contact_time, restitution, effective_mass, surface_energy):
+    r = pair.effective_radius
+    if model == "linear":
+        if stiffness is not None:
+            return Linear(check("stiffness", stiffness), r)
+        if contact_time is None or restitution is None:
+            raise InvalidInput("stiffness", "missing", "the linear spring needs its stiffness kn (N/m)")
+        return Linear.for_contact_time(effective_mass, contact_time, restitution, r)
+    if model == "hertz":
+        if stiffness is not None:
+            return Hertz.from_kn(check("stiffness", stiffness), r)
+        return Hertz.from_modulus(pair.effective_modulus, r)
+    if surface_energy is None:
+        raise InvalidInput("surface_energy", "missing", f"the {model} model needs the surface energy γ (J/m²)")
+    check("surface_energy", surface_energy)
+    if stiffness is not None:
+        raise InvalidInput("stiffness", stiffness, f"the {model} model takes its stiffness from the modulus")
+    if model == "dmt":
+        return DMT(Hertz.from_modulus(pair.effective_modulus, r).stiffness, r, surface_energy)
+    return JKR(4.0 / 3.0 * pair.effective_modulus, r, surface_energy)
+
+
+def make_law(
+    model: str,
+    pair,
+    *,
+    restitution=None,
+    stiffness=None,
+    damping: str = "restitution",
+    damping_coefficient=None,
+    surface_energy=None,
+    cohesion: str | None = None,
+    cohesion_energy_density=None,
+    contact_time=None,
+    effective_mass=None,
+) -> Law:
+    """The contact law of the parts named, for ``pair`` (fields may be per-lane arrays).
+
+    Parameters
+    ----------
+    model : {"linear", "hertz", "dmt", "jkr"}
+        The normal part.
+    restitution : float, optional
+        ζ: the damping ``restitution`` gives it exactly (the paper's eqs 9, 14); ``tsuji`` takes it
+        as LAMMPS' e. Other dampings give the restitution their coefficient does (an output).
+    stiffness : float, optional
+        linear: the effective Kⁿ (N/m); else eq 12's contact time gives it (``contact_time``).
+        hertz: LAMMPS' kn (Pa), k = kn·√R*; else (4/3)·E*·√R* (eq 13).
+    damping : str
+        One of :data:`DAMPING_MODELS`.
+    damping_coefficient : float, optional
+        η of ``velocity`` (N·s/m), ``mass_velocity`` (1/s), ``viscoelastic`` (1/(m·s)): LAMMPS' units.
+    surface_energy : float, optional
+        γ (J/m²) of ``dmt`` and ``jkr``.
+    cohesion, cohesion_energy_density : optional
+        ``"sjkr"`` and its k (J/m³).
+    contact_time : float, optional
+        The linear spring's damped contact time when no stiffness is given (s).
+    effective_mass : float, optional
+        m* (kg), if not the pair's (the paper's setting).
+    """
+    check_model(model)
+    check_damping_model(damping)
+    m = pair.effective_mass if effective_mass is None else effective_mass
+    if restitution is not None:
+        check("restitution", restitution)
+    normal = _normal(
+        model, pair, stiffness=stiffness, contact_time=contact_time, restitution=restitution, effective_mass=m,
+        surface_energy=surface_energy,
+    )  # fmt: skip
+    factor = None
+    if damping == "restitution":
+        if restitution is None:
+            raise InvalidInput("restitution", "missing", "the restitution damping needs the restitution ζ")
+        if damping_coefficient is not None:
+            raise InvalidInput("damping_coefficient", damping_coefficient, "the restitution damping takes ζ instead")
+        power = normal.restitution_damping(m, damping_ratio(restitution))
+        if power is None:
+            raise InvalidInput(
+                "damping", damping, f"the {model} model has no restitution damping; name one of LAMMPS' dampings"
+            )
+        c, q = power
+    else:
+        if damping == "tsuji":
+            if restitution is None:
+                raise InvalidInput("restitution", "missing", "tsuji damping takes the restitution e")
+            if damping_coefficient is not None:
+                raise InvalidInput("damping_coefficient", damping_coefficient, "tsuji damping takes e instead")
+            factor = tsuji_eta(restitution)
+        else:
+            if damping_coefficient is None:
+                raise InvalidInput("damping_coefficient", "missing", f"{damping} damping needs its coefficient")
+            factor = check("damping_coefficient", damping_coefficient)
+            restitution = None
+        c, q = power_form(damping, normal, m, factor) if normal.has_power_form else (None, None)
+    part = None
+    if cohesion is not None:
+        if cohesion not in COHESION_MODELS:
+            raise InvalidInput("cohesion", cohesion, f"it must be one of {', '.join(COHESION_MODELS)}")
+        if cohesion_energy_density is None:
+            raise InvalidInput("cohesion_energy_density", "missing", "sjkr cohesion needs its energy density (J/m³)")
+        check("cohesion_energy_density", cohesion_energy_density)
+        part = SJKR(cohesion_energy_density, pair.a.radius, None if pair.is_wall else pair.b.radius)
+    name = model if cohesion is None else f"{model}+{cohesion}"
+    return Law(name, normal, c, q, m, restitution, part, damping, factor)
+
+
+__all__ = [
+    "COHESION_MODELS",
+    "DAMPING_MODELS",
+    "MODELS",
+    "NORMAL_MODELS",
+    "Law",
+    "Normal",
+    "check_force_end",
+    "check_model",
+    "make_law",
+    "power_law",
+    "tsuji_eta",
+]
