@@ -24,8 +24,6 @@ attractive the contact ends and no force acts any more.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from ._record import Record
@@ -52,7 +50,7 @@ def check_contact_end(contact_end: str) -> str:
     return contact_end
 
 
-def ContactLaw(model: str, stiffness, damping, effective_mass, restitution) -> Law:  # noqa: N802
+def ContactLaw(model: str, stiffness, damping, effective_mass, restitution) -> Law:
     """The paper's law from its coefficients: Fⁿ = stiffness·δ^p + damping·δ^q·u with p = 1, q = 0
     (linear) or p = 3/2, q = 1/4 (Hertz); fields may be per-lane arrays
     (:func:`dtcalc.models.power_law`)."""
