@@ -39,67 +39,17 @@ run by the head-on engine, to the last digit and at its cost.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from . import engine
 from ._record import Record
-from .bodies import Pair, shear_modulus
-from .contact import damping_ratio
-from .errors import InvalidInput, NonFiniteState, StepBudgetExceeded
+from .bodies import Pair
+from .errors import NonFiniteState, StepBudgetExceeded
 from .limits import check, check_count
+from .models import check_force_end
+from .models.tangential import SLIDING_RULES, TangentialLaw, effective_shear_modulus, tangential_law
 
-SLIDING_RULES = ("liggghts", "lammps")
 LAMMPS_EPSILON = 1e-10  # pair_granular.cpp: the threshold of its frame update
-SQRT_5_6 = math.sqrt(5.0 / 6.0)
-
-
-def effective_shear_modulus(pair: Pair):
-    """G* with 1/G* = (2 − ν_a)/G_a + (2 − ν_b)/G_b, Pa (Mindlin; LIGGGHTS' Geff, LAMMPS' 8·G_eff/8)."""
-    a, b = pair.a, pair.b
-    inverse = (2.0 - a.poisson) / shear_modulus(a.youngs, a.poisson)
-    if not (pair.is_wall and b.is_rigid):
-        inverse = inverse + (2.0 - b.poisson) / shear_modulus(b.youngs, b.poisson)
-    return 1.0 / inverse
-
-
-class TangentialLaw(Record):
-    """F_t = −k_t·s (− γ_t·w_c): k_t = ``stiffness``·δ^{1/2} and γ_t = ``damping``·δ^{1/4} for
-    Hertz–Mindlin (N/m^{3/2}, N·s/m^{5/4}); constants for the linear model (N/m, N·s/m).
-    ``friction`` μ; ``sliding`` "liggghts" or "lammps". Fields may be floats or per-lane arrays."""
-
-    _fields = ("model", "stiffness", "damping", "friction", "sliding")
-    __slots__ = _fields
-
-
-def tangential_law(
-    law: engine.ContactLaw,
-    pair: Pair,
-    friction,
-    *,
-    sliding: str = "liggghts",
-    stiffness=None,
-    damping=None,
-) -> TangentialLaw:
-    """The tangential law that goes with the normal ``law`` of ``pair``.
-
-    Hertz–Mindlin (LIGGGHTS' defaults): k_t = 8·G*·√(R*·δ), γ_t = 2√(5/6)·ξ·√(k_t·m*), the
-    damping of eq 14 written for the tangential spring. Linear (LAMMPS ``gran/hooke/history``'s
-    defaults): k_t = (2/7)·Kⁿ, γ_t = ½·Cⁿ. ``stiffness`` and ``damping`` override them (in the
-    units of :class:`TangentialLaw`).
-    """
-    check("friction", friction)
-    if sliding not in SLIDING_RULES:
-        raise InvalidInput("sliding", sliding, "it must be 'liggghts' or 'lammps'")
-    if law.model == "hertz":
-        k0 = 8.0 * effective_shear_modulus(pair) * np.sqrt(pair.effective_radius)  # k_t = k0·√δ
-        c0 = 2.0 * SQRT_5_6 * damping_ratio(law.restitution) * np.sqrt(k0 * law.effective_mass)  # γ_t = c0·δ^{1/4}
-    else:
-        k0, c0 = 2.0 / 7.0 * law.stiffness, 0.5 * law.damping
-    k0 = k0 if stiffness is None else check("tangential_stiffness", stiffness)
-    c0 = c0 if damping is None else check("tangential_damping", damping)
-    return TangentialLaw(law.model, k0, c0, friction, sliding)
 
 
 class ObliqueCollisions(Record):
@@ -245,13 +195,17 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
     worst = float(np.max(steps_needed))
     if worst > max_steps:
         raise StepBudgetExceeded(worst, max_steps)
-    hertz = law.model == "hertz"
+    check_force_end(law, contact_end)
+    power = law.power_form
     wall = pair.is_wall
     ra, rb = pair.a.radius, (0.0 if wall else pair.b.radius)
     radsum = ra + rb
     m = float(law.effective_mass)
     inv_ia, inv_ib = _inertias(pair)
-    k, c = float(law.stiffness), float(law.damping)
+    if power is not None:
+        k, p, c, q = (float(x) for x in power)
+    pt, qt = float(tangential.stiffness_exponent), float(tangential.damping_exponent)
+    end = law.end_overlap
     kt0 = np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[lanes]
     ct0 = np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[lanes]
     lammps = tangential.sliding == "lammps"
@@ -274,23 +228,33 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
             vn = s.wx * enx + s.wy * eny
             vtx, vty = s.wx - vn * enx, s.wy - vn * eny
         delta = radsum - r
-        touching = delta > 0.0
+        touching = delta > end  # (JKR's neck holds below δ = 0; every lane has touched by now)
         pos = np.maximum(delta, 0.0)
-        if hertz:
+        if power is None:
+            fn = law.force(delta, -vn)
             root = np.sqrt(pos)
-            quarter = np.sqrt(root)
-            fn = k * pos * root - c * quarter * vn  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
-            kt, gt = s.kt0 * root, s.ct0 * quarter
-        else:
+        elif p == 1.5 and q == 0.25:  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
+            root = np.sqrt(pos)
+            fn = k * pos * root - c * np.sqrt(root) * vn
+        elif p == 1.0 and q == 0.0:
+            root = None
             fn = (k * pos - c * vn) * touching  # eqs 6, 8, 9 (the dashpot only in contact)
-            kt, gt = s.kt0 * touching, s.ct0 * touching
+        else:
+            root = np.sqrt(pos)
+            fn = (k * pos**p - c * (pos**q if q else touching) * vn) * touching
+        kt = s.kt0 * _power(pos, pt, root, touching)
+        gt = s.ct0 * _power(pos, qt, root, touching)
+        if law.coulomb_offset is not None:  # LAMMPS' DMT and JKR: |Fⁿₑ + 2·F_pull-off|
+            fn_coulomb = law.normal.elastic_force(delta) + law.coulomb_offset
+        else:
+            fn_coulomb = fn
         ended = ~touching | (fn < 0.0) if force_end else ~touching
         cra = ra - 0.5 * delta
         crb = rb - 0.5 * delta
         lever = ra * s.oa + rb * s.ob if lammps else cra * s.oa + crb * s.ob  # LAMMPS: the full radii
         wcx = vtx + lever * eny  # w_c = v_t − lever·(ẑ × en), ẑ × en = (−en_y, en_x)
         wcy = vty - lever * enx
-        fcrit = s.mu * np.abs(fn)
+        fcrit = s.mu * np.abs(fn_coulomb)
         sx, sy = s.sx, s.sy
         if lammps:
             rsht = sx * enx + sy * eny
@@ -372,7 +336,7 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
             else:  # explicit Euler: every update from the old state
                 drift()
                 kicked(last, h)
-            ended = _separated(s, radsum, wall)
+            ended = _separated(s, radsum, wall, end)
             if force_end:
                 ended = ended | (ended_before & (step > 1))
         if not np.all(np.isfinite(s.wx)):
@@ -387,7 +351,7 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
             out["spin_a"][idx] = s.oa[done]
             out["spin_b"][idx] = s.ob[done]
             # the steps whose end state was in contact (a force end may stop a lane with δ > 0)
-            still_overlapping = ~_separated(s, radsum, wall)[done] if force_end else False
+            still_overlapping = ~_separated(s, radsum, wall, end)[done] if force_end else False
             out["steps_in_contact"][idx] = step - 1 + still_overlapping
             out["contact_duration"][idx] = (step - s.phase[done]) * s.dt[done]
             out["separation_x"][idx] = s.dx[done]
@@ -395,16 +359,27 @@ def _oblique(law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, in
             keep = ~done
             s.keep(keep)
             last = [x[keep] for x in last]
-    zeta = np.asarray(law.restitution, dtype=float)
+    zeta = np.asarray(np.nan if law.restitution is None else law.restitution, dtype=float)
     rest = -out["normal_after"][lanes] / vn0[lanes]
     out["restitution_sim"][lanes] = rest
     out["alpha"][lanes] = np.abs(zeta - rest) / zeta * 100.0  # eq 20
     out["tangential_impulse"][lanes] = m * (out["tangential_after"][lanes] - vt0[lanes])
 
 
-def _separated(s, radsum, wall):
+def _power(pos, exponent, root, touching):
+    """δ^exponent (0 out of contact), with the square roots already at hand."""
+    if exponent == 0.0:
+        return touching
+    if exponent == 0.5 and root is not None:
+        return root
+    if exponent == 0.25 and root is not None:
+        return np.sqrt(root)
+    return pos**exponent
+
+
+def _separated(s, radsum, wall, end=0.0):
     r = s.dx if wall else np.hypot(s.dx, s.dy)
-    return radsum - r <= 0.0
+    return radsum - r <= end
 
 
 class _State:

@@ -65,6 +65,12 @@ class Normal(Record):
         """A force added to the power law while in contact (DMT's pull), N; None for none."""
         return None
 
+    @property
+    def coulomb_offset(self):
+        """What LAMMPS adds to Fⁿₑ for the Coulomb limit of an adhesive part (2·F_pull-off), N; None
+        where the limit is μ·|Fⁿ| of the whole normal force."""
+        return None
+
     def tangent_stiffness(self, delta):
         """dFⁿₑ/dδ, N/m."""
         return self.exponent * self.stiffness * np.maximum(delta, 0.0) ** (self.exponent - 1.0)
@@ -133,6 +139,10 @@ class Law(Record):
     @property
     def end_overlap(self) -> float:
         return self.normal.end_overlap
+
+    @property
+    def coulomb_offset(self):
+        return self.normal.coulomb_offset
 
     def force(self, delta, rate, *, touched=True):
         """The normal force Fⁿ(δ, δ̇) (N, positive apart) of the lanes; zero out of contact.

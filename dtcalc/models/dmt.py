@@ -20,5 +20,10 @@ class DMT(Hertz):
     def extra_force(self, delta):
         return -4.0 * math.pi * self.surface_energy * self.effective_radius
 
+    @property
+    def coulomb_offset(self):
+        """2·F_pull-off, F_pull-off = 4π·γ·R* (pair_granular.cpp: Fncrit = |Fne + 2·F_pulloff|)."""
+        return 8.0 * math.pi * self.surface_energy * self.effective_radius
+
     def restitution_damping(self, effective_mass, damping_ratio):
         return None  # the restitution of a cohesive contact is an output

@@ -71,5 +71,10 @@ class JKR(Hertz):
         """3π·γ·R* (N): the force that breaks the neck under load control."""
         return 3.0 * math.pi * self.surface_energy * self.effective_radius
 
+    @property
+    def coulomb_offset(self):
+        """2·F_pull-off (pair_granular.cpp: Fncrit = |Fne + 2·F_pulloff|)."""
+        return 2.0 * self.pulloff_force()
+
     def restitution_damping(self, effective_mass, damping_ratio):
         return None
