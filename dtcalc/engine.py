@@ -117,6 +117,7 @@ def collide(
     contact_end: str = "overlap",
     max_steps: int = DEFAULT_MAX_STEPS,
     progress=None,
+    target_restitution=None,
 ) -> Collisions:
     """Run one collision per lane.
 
@@ -139,6 +140,9 @@ def collide(
     progress : callable, optional
         Called as ``progress(done_fraction, lane_steps)`` before the run and now and then
         during it; ``lane_steps`` is the estimated work of the whole run.
+    target_restitution : float, optional
+        The ζ that α is judged against (eq 20); default the law's own. A law whose restitution is an
+        output of its coefficients is judged against its converged collision's.
 
     ``velocity``, ``dt``, ``onset_phase`` and the law's fields broadcast to a common lane count.
 
@@ -167,7 +171,8 @@ def collide(
 
     power = law.power_form
     k, p, c, q = power if power is not None else (0.0, None, 0.0, None)
-    zeta = np.nan if law.restitution is None else law.restitution
+    zeta = law.restitution if target_restitution is None else target_restitution
+    zeta = np.nan if zeta is None else zeta
     arrays = np.broadcast_arrays(
         np.asarray(velocity, dtype=float),
         np.asarray(dt, dtype=float),

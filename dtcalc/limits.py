@@ -133,6 +133,13 @@ LIMITS: dict[str, Limit] = {
 }
 
 
+# The names of the contact-law parts (dtcalc.models registers one class for each; the CLI offers them
+# without importing the models, and so numpy, at start-up).
+NORMAL_MODEL_NAMES = ("linear", "hertz", "dmt", "jkr")
+DAMPING_MODEL_NAMES = ("restitution", "velocity", "mass_velocity", "viscoelastic", "tsuji")
+COHESION_MODEL_NAMES = ("sjkr",)
+
+
 def check(name: str, value, limit: str | None = None):
     """``value`` if it lies in the range of ``LIMITS[limit or name]``, else :class:`InvalidInput`."""
     return LIMITS[limit or name].check(name, value)

@@ -16,6 +16,8 @@ from ._record import Record
 from .bodies import DEFAULT_RESTITUTION, Body, Pair
 from .errors import InvalidInput
 from .limits import check, check_count
+from .models import NORMAL_MODELS
+from .models import check_model as check_law_model
 from .relations import (
     DEFAULT_ERROR,
     FITTED_C_DT,
@@ -59,19 +61,65 @@ def _phases(onset_phase: float | None, count: int | None) -> np.ndarray:
 
 
 def impact_velocity(model: str, velocity: float | None) -> float:
-    """The impact speed of the simulation: required for Hertz–Mindlin; for the linear model,
-    whose error does not depend on it, 1 m/s unless given."""
+    """The impact speed of the simulation: required where the contact time depends on it (Hertz–Mindlin
+    and the other non-linear laws); for the linear model, whose error does not depend on it, 1 m/s
+    unless given."""
     if velocity is None:
-        if model == "hertz":
-            raise InvalidInput("velocity", "missing", "the Hertz–Mindlin model needs the impact velocity (> 0 m/s)")
+        if NORMAL_MODELS[check_law_model(model)].needs_velocity:
+            raise InvalidInput("velocity", "missing", f"the {model} model needs the impact velocity (> 0 m/s)")
         return LINEAR_DEFAULT_VELOCITY
     return check("velocity", velocity)
 
 
-def _law_fields(law: engine.ContactLaw) -> dict:
-    if law.model == "linear":
-        return {"stiffness": float(law.stiffness), "damping": float(law.damping)}
-    return {"hertz_stiffness": float(law.stiffness), "damping": float(law.damping)}
+def _law_fields(law) -> dict:
+    """The law's coefficients under the keys of the paper's models (stiffness: N/m of a linear spring;
+    hertz_stiffness: k of k·δ^{3/2}), and its parts."""
+    key = "stiffness" if law.normal.exponent == 1.0 else "hertz_stiffness"
+    out = {key: float(law.stiffness), "damping": None if law.damping is None else float(law.damping)}
+    if not law.restitution_exact:
+        out.update(
+            law=law.name,
+            damping_model=law.damping_model,
+            damping_coefficient=None if law.damping_factor is None else float(law.damping_factor),
+            damping_exponent=law.damping_exponent,
+            surface_energy=getattr(law.normal, "surface_energy", None),
+            cohesion=None if law.cohesion is None else law.cohesion.name,
+            cohesion_energy_density=None if law.cohesion is None else law.cohesion.energy_density,
+        )
+    return out
+
+
+class LawTimes(Record):
+    """The time scale of a law the paper did not fit, in the place of its step (:class:`StepResult`):
+    ``contact_time`` the law's own (undamped) contact duration at ``velocity``, no step of the paper
+    (``dt`` None), and ``restitution`` the converged collision's, which α is judged against
+    (``restitution_given``: the ζ or e asked for, or None; ``restitution_agreement``: how closely two
+    halvings of the reference step agree)."""
+
+    _fields = ("model", "pair", "error", "contact_time", "velocity", "restitution", "restitution_given",
+               "restitution_agreement")  # fmt: skip
+    __slots__ = _fields
+    dt = None
+    stiffness = None
+    equation = "none (the paper fitted no step to this law: give --dt, or solve)"
+    contact_time_equation = "the law's undamped contact duration"
+    c_dt = None
+    fitted = False
+
+
+REFERENCE_STEPS = 4000  # the converged restitution of a law: its contact in 4000 and in 8000 steps
+
+
+def converged_restitution(law, velocity: float, max_steps: int = engine.DEFAULT_MAX_STEPS) -> tuple[float, float]:
+    """(ζ, agreement): the restitution of the head-on collision converged in the step (velocity Verlet at
+    the contact duration over 8000), and its difference from the same at twice the step."""
+    time = float(law.duration(velocity))
+    runs = engine.collide(
+        law, velocity, np.array([time / REFERENCE_STEPS, time / (2 * REFERENCE_STEPS)]), integrator="verlet",
+        max_steps=max(max_steps, 40 * REFERENCE_STEPS), target_restitution=1.0,
+    )  # fmt: skip
+    coarse, fine = (float(x) for x in runs.restitution_sim)
+    return fine, abs(fine - coarse)
 
 
 def paper_setting_law(model: str, pair: Pair, restitution) -> engine.ContactLaw:
@@ -95,14 +143,24 @@ def paper_setting_law(model: str, pair: Pair, restitution) -> engine.ContactLaw:
     return engine.ContactLaw("linear", k, linear_damping(k, m, restitution), m, restitution)
 
 
-def _setup(model, pair, restitution, velocity, stiffness, error, paper_setting=False):
+def _setup(model, pair, restitution, velocity, stiffness, error, paper_setting=False, parts=None):
     """The contact law, the impact speed and the paper's step: the common start of every study.
 
     With a linear ``stiffness`` the contact time is that spring's damped half period, for
     the step, C_ΔT, the steps per contact and solve's scan alike. With ``paper_setting`` the
-    step and C_ΔT are the free pair's, the collision the paper's presumed one."""
-    check_model(model)
+    step and C_ΔT are the free pair's, the collision the paper's presumed one. With ``parts`` that
+    make another law than the paper's (:class:`dtcalc.models.Parts`) the step's place is taken by
+    the law's :class:`LawTimes`."""
     velocity = impact_velocity(model, velocity)
+    if parts is not None and not parts.are_the_papers(model, stiffness):
+        if paper_setting:
+            raise InvalidInput("paper_setting", True, "the paper's setting is that of its two laws")
+        law = parts.law(model, pair, restitution, stiffness=stiffness)
+        reference, agreement = converged_restitution(law, velocity)
+        return law, velocity, LawTimes(
+            law.name, pair, error, float(law.duration(velocity)), velocity, reference, restitution, agreement
+        )
+    check_model(model)
     if paper_setting:
         if stiffness is not None:
             raise InvalidInput("stiffness", stiffness, "the paper's setting takes its stiffness from eq 12")
@@ -120,6 +178,11 @@ def _pair_and_law(paper, law, velocity) -> dict:
         "model": paper.model,
         **pair_fields(paper.pair),
         "restitution": paper.restitution,
+        **(
+            {"restitution_given": paper.restitution_given, "restitution_agreement": paper.restitution_agreement}
+            if isinstance(paper, LawTimes)
+            else {}
+        ),
         "velocity": velocity,
         **_law_fields(law),
     }
@@ -276,6 +339,7 @@ def verify(
     obliquity: Obliquity | None = None,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
+    parts=None,
 ) -> Verification:
     """Simulate the collision at a step and compare its error with the target and the paper.
 
@@ -311,6 +375,9 @@ def verify(
         is max(α, α_t) (:mod:`dtcalc.oblique_study`).
     max_steps : int
         The step budget of one collision.
+    parts : dtcalc.models.Parts, optional
+        The damping, cohesion and surface energy of another law than the paper's (LAMMPS' and
+        LIGGGHTS'): α is then judged against that law's converged restitution, and ``dt`` is required.
 
     Returns
     -------
@@ -322,18 +389,21 @@ def verify(
     ----------
     Ghasemi, Mousavi and Banisi, eqs 19–23.
     """
-    check_model(model)
     speed = impact_velocity(model, velocity)  # the relative speed; its normal part drives the normal law
     law, velocity, paper = _setup(
-        model, pair, restitution, _normal_speed(speed, obliquity), stiffness, error, paper_setting
+        model, pair, restitution, _normal_speed(speed, obliquity), stiffness, error, paper_setting, parts
     )
     check("tolerance", tolerance)
     if dt is None:
+        if paper.dt is None:
+            raise InvalidInput(
+                "dt", "missing", f"the paper fitted no step to the {law.name} law: give the step to check, or solve"
+            )
         dt_value, predicted, given = paper.dt, error, False
     else:
         dt_value, given = check("dt", dt), True
-        predicted = float(paper_error(model, dt / paper.contact_time))
-        if predicted < 0:  # below the fitted range the line gives no error at all
+        predicted = None if paper.dt is None else float(paper_error(model, dt / paper.contact_time))
+        if predicted is not None and predicted < 0:  # below the fitted range the line gives no error at all
             predicted = None
     phases = _phases(onset_phase, onset_phases)
     engine.check_integrator(integrator)
@@ -356,6 +426,7 @@ def verify(
             contact_end=contact_end,
             max_steps=max_steps,
             progress=progress if scheme == integrator else None,
+            target_restitution=paper.restitution,
         )
         by_integrator[scheme] = float(np.max(result.alpha)) if dt_value <= limit else None
         if scheme == integrator:
@@ -510,7 +581,7 @@ class Solution(Record):
 
     @property
     def ratio_to_paper(self):
-        return None if self.dt is None else self.dt / self.paper.dt
+        return None if self.dt is None or self.paper.dt is None else self.dt / self.paper.dt
 
     @property
     def rayleigh_fraction(self):
@@ -576,6 +647,7 @@ def solve(
     angles=None,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
+    parts=None,
 ) -> Solution:
     """The largest Δt whose simulated α, worst over ``onset_phases`` onset phases, is ≤ ``error``.
 
@@ -618,7 +690,7 @@ def solve(
     ----------
     Ghasemi, Mousavi and Banisi, eqs 19–23 (the error of a step); the scan is dtcalc's.
     """
-    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, error)
+    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, error, parts=parts)
     check("c_min", c_min)
     check("c_max", c_max)
     if c_max <= c_min:
@@ -642,6 +714,7 @@ def solve(
             contact_end=contact_end,
             max_steps=max_steps,
             progress=report,
+            target_restitution=paper.restitution,
         )
         return result.alpha.reshape(dts.size, phases.size).max(axis=1)
 

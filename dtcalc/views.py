@@ -252,6 +252,8 @@ def verify_view(result) -> View:
         _num(result.alpha_predicted)
         if result.alpha_predicted is not None
         else "does not apply (the line is negative here)"
+        if paper.dt is not None
+        else "none (the paper fitted no step to this law)"
     )
     confirmed = {None: "—", True: "yes", False: "NO"}[result.confirmed]
     oblique = oblique_rows(result, data, tag)

@@ -8,7 +8,7 @@ import click
 
 from ..bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, make_pair
 from ..errors import InvalidInput
-from ..limits import LIMITS
+from ..limits import COHESION_MODEL_NAMES, DAMPING_MODEL_NAMES, LIMITS, NORMAL_MODEL_NAMES
 from ..relations import DEFAULT_ERROR, MODELS
 from ..units import as_text, parse_quantity
 from .console import defer_warning, quiet_option
@@ -69,6 +69,57 @@ class OutputPath(click.Path):
 
 
 MODEL = click.Choice(MODELS)
+LAW_MODEL = click.Choice(NORMAL_MODEL_NAMES)  # verify and solve run every law; the paper fitted two
+
+LAW_PARTS = ("damping", "damping_coefficient", "surface_energy", "cohesion", "cohesion_energy_density")
+
+
+def law_options(f):
+    """The parts of a contact law besides its normal model (the engines' names and coefficients)."""
+    return options(
+        click.option(
+            "--damping",
+            type=click.Choice(DAMPING_MODEL_NAMES),
+            default=None,
+            help="The normal dashpot: restitution (the paper's eqs 9/14, default for linear and hertz), or "
+            "LAMMPS granular's velocity, mass_velocity (gran/hooke*), viscoelastic (gran/hertz/history; "
+            "LAMMPS' default), tsuji (from --restitution).",
+        ),
+        click.option(
+            "--damping-coefficient",
+            type=Quantity("damping_coefficient"),
+            default=None,
+            help="η of velocity (N·s/m), mass_velocity (γn, 1/s) or viscoelastic (γn, 1/(m·s)) damping.",
+        ),
+        click.option(
+            "--surface-energy",
+            type=Quantity("surface_energy"),
+            default=None,
+            help="γ of the dmt and jkr models (J/m²; LAMMPS granular's cohesion coefficient).",
+        ),
+        click.option(
+            "--cohesion",
+            type=click.Choice(COHESION_MODEL_NAMES),
+            default=None,
+            help="A cohesion part: sjkr (LIGGGHTS' simplified JKR, with --cohesion-energy-density).",
+        ),
+        click.option(
+            "--cohesion-energy-density",
+            type=Quantity("cohesion_energy_density"),
+            default=None,
+            help="k of sjkr cohesion (J/m³; LIGGGHTS' cohesionEnergyDensity).",
+        ),
+    )(f)
+
+
+def parts_from(opts: dict):
+    """The :class:`dtcalc.models.Parts` of the law options (removed from ``opts``)."""
+    values = {name: opts.pop(name) for name in LAW_PARTS}
+    if not any(v is not None for v in values.values()):
+        return None
+    from ..models import Parts
+
+    return Parts(**values)
 
 
 def options(*decorators):
@@ -354,6 +405,7 @@ def simulation_options(default_integrator: str):
 
 
 __all__ = [
+    "LAW_MODEL",
     "MODEL",
     "OutputPath",
     "Quantity",
@@ -362,6 +414,7 @@ __all__ = [
     "error_option",
     "format_option",
     "integrator_option",
+    "law_options",
     "oblique_options",
     "obliquity_from",
     "onset_phases_option",
@@ -369,6 +422,7 @@ __all__ = [
     "pair_from",
     "paper_setting_option",
     "parse_angles",
+    "parts_from",
     "quiet_option",
     "simulation_options",
     "stiffness_option",

@@ -14,23 +14,25 @@ from ..views import render
 from . import Command
 from .console import Progress, emit, quiet_option, warn, warn_all
 from .params import (
-    MODEL,
+    LAW_MODEL,
     Quantity,
     body_options,
     error_option,
     format_option,
+    law_options,
     oblique_options,
     obliquity_from,
     onset_phases_option,
     pair_from,
     paper_setting_option,
     parse_angles,
+    parts_from,
     simulation_options,
 )
 
 
 @click.command(cls=Command)
-@click.argument("model", type=MODEL)
+@click.argument("model", type=LAW_MODEL)
 @body_options
 @error_option()
 @click.option(
@@ -40,6 +42,7 @@ from .params import (
     help="The step to check (s; e.g. 2.3us); default: the eq 22/23 step for --error.",
 )
 @simulation_options(VERIFY_INTEGRATOR)
+@law_options
 @click.option(
     "--onset-phase",
     type=Quantity("onset_phase"),
@@ -77,9 +80,13 @@ def verify(model, fmt, restitution, **opts):
     """
     pair = pair_from(opts)
     obliquity = obliquity_from(opts)
+    parts = parts_from(opts)
     with Progress("simulating") as bar:
-        result = run_verify(model, pair, restitution=restitution, obliquity=obliquity, progress=bar, **opts)
-    warn_all(out_of_study_warnings(result.paper, step_checks=not result.dt_given))
+        result = run_verify(
+            model, pair, restitution=restitution, obliquity=obliquity, progress=bar, parts=parts, **opts
+        )
+    if result.paper.dt is not None:
+        warn_all(out_of_study_warnings(result.paper, step_checks=not result.dt_given))
     if result.dt_given:
         warn_all([few_steps_warning(result.c_dt)])
     if not result.stable:
@@ -92,10 +99,11 @@ def verify(model, fmt, restitution, **opts):
 
 
 @click.command(cls=Command)
-@click.argument("model", type=MODEL)
+@click.argument("model", type=LAW_MODEL)
 @body_options
 @error_option()
 @simulation_options(SOLVE_INTEGRATOR)
+@law_options
 @onset_phases_option(
     SOLVE_PHASES, "Onset phases φ = k/N whose worst error must stay within the target (1: touching start only)."
 )
@@ -124,11 +132,14 @@ def solve(model, fmt, restitution, angles, **opts):
     """
     pair = pair_from(opts)
     obliquity = obliquity_from(opts, angle=0.0)
+    parts = parts_from(opts)
     with Progress("scanning C_ΔT") as bar:
         result = run_solve(
-            model, pair, restitution=restitution, obliquity=obliquity, angles=parse_angles(angles), progress=bar, **opts
-        )
-    warn_all(out_of_study_warnings(result.paper, step_checks=False))
+            model, pair, restitution=restitution, obliquity=obliquity, angles=parse_angles(angles), progress=bar,
+            parts=parts, **opts,
+        )  # fmt: skip
+    if result.paper.dt is not None:
+        warn_all(out_of_study_warnings(result.paper, step_checks=False))
     tag = f"[{result.integrator}]"
     if not result.found:
         warn(

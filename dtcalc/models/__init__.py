@@ -18,9 +18,10 @@ The registry names the parts as the command line and the decks name them:
 
 from __future__ import annotations
 
+from .._record import Record
 from ..contact import damping_ratio
 from ..errors import InvalidInput
-from ..limits import check
+from ..limits import COHESION_MODEL_NAMES, DAMPING_MODEL_NAMES, NORMAL_MODEL_NAMES, check
 from .base import Law, Normal, check_force_end, power_law
 from .damping import DAMPING_MODELS, check_damping_model, power_form, tsuji_eta
 from .dmt import DMT
@@ -32,6 +33,8 @@ from .sjkr import SJKR
 NORMAL_MODELS = {"linear": Linear, "hertz": Hertz, "dmt": DMT, "jkr": JKR}
 COHESION_MODELS = {"sjkr": SJKR}
 MODELS = tuple(NORMAL_MODELS)
+assert MODELS == NORMAL_MODEL_NAMES and tuple(COHESION_MODELS) == COHESION_MODEL_NAMES
+assert DAMPING_MODELS == DAMPING_MODEL_NAMES
 
 
 def check_model(model: str) -> str:
@@ -60,6 +63,29 @@ def _normal(model, pair, *, stiffness, contact_time, restitution, effective_mass
     if model == "dmt":
         return DMT(Hertz.from_modulus(pair.effective_modulus, r).stiffness, r, surface_energy)
     return JKR(4.0 / 3.0 * pair.effective_modulus, r, surface_energy)
+
+
+class Parts(Record):
+    """The parts of a law besides its normal model, as the command line names them: ``damping``
+    (one of :data:`DAMPING_MODELS`), its ``damping_coefficient`` η, the ``surface_energy`` γ of
+    DMT and JKR, ``cohesion`` ("sjkr") and its ``cohesion_energy_density``."""
+
+    _fields = ("damping", "damping_coefficient", "surface_energy", "cohesion", "cohesion_energy_density")
+    __slots__ = _fields
+    _defaults = dict.fromkeys(_fields)
+
+    def law(self, model, pair, restitution, *, stiffness=None, contact_time=None) -> Law:
+        return make_law(
+            model, pair, restitution=restitution, stiffness=stiffness, damping=self.damping or "restitution",
+            damping_coefficient=self.damping_coefficient, surface_energy=self.surface_energy,
+            cohesion=self.cohesion, cohesion_energy_density=self.cohesion_energy_density, contact_time=contact_time,
+        )  # fmt: skip
+
+    def are_the_papers(self, model: str, stiffness=None) -> bool:
+        """Whether these parts with ``model`` make one of the paper's two laws (eqs 22/23 apply)."""
+        normal = NORMAL_MODELS[model]
+        default = self.damping in (None, "restitution") and self.cohesion is None and self.surface_energy is None
+        return default and normal.paper_fitted and (stiffness is None or normal.exponent == 1.0)
 
 
 def make_law(
@@ -154,6 +180,7 @@ __all__ = [
     "NORMAL_MODELS",
     "Law",
     "Normal",
+    "Parts",
     "check_force_end",
     "check_model",
     "make_law",

@@ -48,6 +48,8 @@ class Normal(Record):
     cohesive = False  # whether the part attracts (contact may pull)
     has_power_form = True  # Fⁿₑ = k·δ^p exactly, the engines' fast path
     end_overlap = 0.0  # contact ends at δ ≤ end_overlap (JKR: the negative pull-off distance)
+    paper_fitted = False  # whether the paper fitted a step to this part (eqs 22/23): linear and hertz
+    needs_velocity = True  # whether its contact time depends on the impact speed
 
     def elastic_force(self, delta):
         """Fⁿₑ(δ), N, for δ > 0 (arrays)."""

@@ -14,8 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import InvalidInput
-
-DAMPING_MODELS = ("restitution", "velocity", "mass_velocity", "viscoelastic", "tsuji")
+from ..limits import DAMPING_MODEL_NAMES as DAMPING_MODELS
 
 
 def tsuji_eta(e):

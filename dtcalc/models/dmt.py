@@ -16,6 +16,7 @@ class DMT(Hertz):
     __slots__ = ("surface_energy",)
     name = "dmt"
     cohesive = True
+    paper_fitted = False
 
     def extra_force(self, delta):
         return -4.0 * math.pi * self.surface_energy * self.effective_radius

@@ -13,6 +13,7 @@ class Hertz(Normal):
     __slots__ = ()
     name = "hertz"
     exponent = 1.5
+    paper_fitted = True
 
     @classmethod
     def from_modulus(cls, effective_modulus, effective_radius):

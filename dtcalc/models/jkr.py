@@ -27,6 +27,7 @@ class JKR(Hertz):
     __slots__ = ("surface_energy",)
     name = "jkr"
     cohesive = True
+    paper_fitted = False
     has_power_form = False
 
     @property

@@ -13,6 +13,8 @@ class Linear(Normal):
     __slots__ = ()
     name = "linear"
     exponent = 1.0
+    paper_fitted = True
+    needs_velocity = False
 
     def restitution_damping(self, effective_mass, damping_ratio):
         """Cⁿ = 2ξ√(m*·Kⁿ) (eq 9): the restitution ζ exactly."""

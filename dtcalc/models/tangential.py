@@ -1,0 +1,88 @@
+"""The tangential part of a contact: a spring of the tangential slip with a dashpot, cut at
+Coulomb's μ·|Fⁿ|.
+
+F_t = −k_t·s − γ_t·w_c with k_t = ``stiffness``·δ^{``stiffness_exponent``} and
+γ_t = ``damping``·δ^{``damping_exponent``}:
+
+- LIGGGHTS ``tangential history`` (src/tangential_model_history.h; EDEM's Hertz–Mindlin no-slip),
+  with a Hertz normal part: k_t = 8·G*·√(R*·δ), γ_t = 2√(5/6)·ξ·√(k_t·m*) (the damping of eq 14
+  written for the tangential spring);
+- with a linear normal part, LAMMPS ``gran/hooke/history``'s defaults: k_t = (2/7)·Kⁿ, γ_t = ½·Cⁿ;
+- LAMMPS ``granular … tangential linear_history kt xγt μ`` and ``mindlin kt|NULL xγt μ``
+  (src/GRANULAR/pair_granular.cpp): γ_t = xγt times the normal dashpot, so with the normal
+  damping's exponent; mindlin's k_t = kt·a, a = √(R*·δ).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .._record import Record
+from ..bodies import Pair, shear_modulus
+from ..contact import damping_ratio
+from ..errors import InvalidInput
+from ..limits import check
+
+SLIDING_RULES = ("liggghts", "lammps")
+SQRT_5_6 = math.sqrt(5.0 / 6.0)
+
+
+def effective_shear_modulus(pair: Pair):
+    """G* with 1/G* = (2 − ν_a)/G_a + (2 − ν_b)/G_b, Pa (Mindlin; LIGGGHTS' Geff, LAMMPS' 8·G_eff/8)."""
+    a, b = pair.a, pair.b
+    inverse = (2.0 - a.poisson) / shear_modulus(a.youngs, a.poisson)
+    if not (pair.is_wall and b.is_rigid):
+        inverse = inverse + (2.0 - b.poisson) / shear_modulus(b.youngs, b.poisson)
+    return 1.0 / inverse
+
+
+class TangentialLaw(Record):
+    """F_t = −k_t·s (− γ_t·w_c), k_t = ``stiffness``·δ^{``stiffness_exponent``}, γ_t =
+    ``damping``·δ^{``damping_exponent``}; ``friction`` μ; ``sliding`` "liggghts" or "lammps".
+    Fields may be floats or per-lane arrays (``friction``)."""
+
+    _fields = ("model", "stiffness", "damping", "friction", "sliding", "stiffness_exponent", "damping_exponent")
+    __slots__ = _fields
+    _defaults = {"stiffness_exponent": None, "damping_exponent": None}  # noqa: RUF012
+
+    def _init(self, **values):
+        super()._init(**values)
+        law_exponent = 0.5 if self.model != "linear" else 0.0
+        if self.stiffness_exponent is None:
+            object.__setattr__(self, "stiffness_exponent", law_exponent)
+        if self.damping_exponent is None:
+            object.__setattr__(self, "damping_exponent", 0.5 * law_exponent)
+
+
+def tangential_law(law, pair: Pair, friction, *, sliding: str = "liggghts", stiffness=None, damping=None,
+                   stiffness_exponent=None) -> TangentialLaw:  # fmt: skip
+    """The tangential law that goes with the normal ``law`` of ``pair``.
+
+    A Hertz-type normal part (δ^{3/2}) gets LIGGGHTS' defaults: k_t = 8·G*·√(R*·δ) and, for the
+    restitution damping, γ_t = 2√(5/6)·ξ·√(k_t·m*) (else ½ of the normal dashpot). A linear one,
+    LAMMPS ``gran/hooke/history``'s: k_t = (2/7)·Kⁿ, γ_t = ½·Cⁿ. ``stiffness`` and ``damping``
+    override the coefficients; ``stiffness_exponent`` the power of δ in k_t (0: a constant spring,
+    LAMMPS' linear_history).
+    """
+    check("friction", friction)
+    if sliding not in SLIDING_RULES:
+        raise InvalidInput("sliding", sliding, "it must be 'liggghts' or 'lammps'")
+    normal = law.normal
+    q = law.damping_exponent if law.damping_exponent is not None else 0.0
+    if normal.exponent == 1.5:
+        k0 = 8.0 * effective_shear_modulus(pair) * np.sqrt(pair.effective_radius)  # k_t = k0·√δ
+        if law.restitution_exact:
+            c0 = 2.0 * SQRT_5_6 * damping_ratio(law.restitution) * np.sqrt(k0 * law.effective_mass)  # γ_t = c0·δ^{1/4}
+            qt = 0.25
+        else:
+            c0, qt = 0.5 * law.damping_coefficient, q
+        pt = 0.5
+    else:
+        k0, c0, pt, qt = 2.0 / 7.0 * normal.stiffness, 0.5 * law.damping_coefficient, 0.0, q
+    if stiffness_exponent is not None:
+        pt = stiffness_exponent
+    k0 = k0 if stiffness is None else check("tangential_stiffness", stiffness)
+    c0 = c0 if damping is None else check("tangential_damping", damping)
+    return TangentialLaw(normal.name, k0, c0, friction, sliding, pt, qt)
