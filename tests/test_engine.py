@@ -1,5 +1,7 @@
 """The collision engine (reading notes §8): reference values, limits, phases, guard rails."""
 
+import math
+
 import numpy as np
 import pytest
 from conftest import STEEL
@@ -31,6 +33,44 @@ REFERENCE = [
     ("linear", "symplectic-euler", 0.0850),
     ("linear", "verlet", 0.0850),
 ]
+
+
+def scalar_euler_collision(model: str) -> float:
+    """The paper's eqs 1–4 as a plain scalar loop, independent of the engine: two free steel balls
+    (R 3 cm, ρ 8000, E 210 GPa, ν 0.3, ζ 0.75) meet head-on at 0.5 m/s, touching at t = 0, each ball
+    advanced by explicit Euler with the force of eq 6 at the paper's own 5 % step; α of eq 20 (%)."""
+    r, rho, e, nu, zeta = 0.03, 8000.0, 210e9, 0.3, 0.75
+    m = 4 / 3 * math.pi * r**3 * rho
+    m_eff, r_eff, e_eff, g = m / 2, r / 2, e / (2 * (1 - nu * nu)), e / (2 * (1 + nu))
+    xi = -math.log(zeta) / math.sqrt(math.pi**2 + math.log(zeta) ** 2)  # eq 10
+    if model == "hertz":
+        gamma = 9 / (16 * r) * ((1 - nu) / g) ** 2  # eq 18
+        dt = (25 * gamma * m * m / (64 * 0.5)) ** 0.2 * (0.3854 + 5) / 142.049  # eq 23
+        k = 4 / 3 * e_eff * math.sqrt(r_eff)  # eq 13
+        force = lambda d, u: k * d**1.5 + xi * math.sqrt(5 * m_eff * k) * d**0.25 * u  # noqa: E731  eq 14
+    else:
+        t_r = math.pi * r * math.sqrt(rho / g) / (0.1631 * nu + 0.8766)  # eq 12
+        dt = t_r * (0.3776 + 5) / 841.25  # eq 22
+        kn = m_eff * (math.pi**2 + math.log(zeta) ** 2) / t_r**2  # the stiffness whose contact lasts T_R
+        force = lambda d, u: kn * d + 2 * xi * math.sqrt(m_eff * kn) * u  # noqa: E731  eqs 6, 9
+    xa, xb, va, vb = -r, r, 0.25, -0.25
+    while True:
+        d, u = 2 * r - (xb - xa), va - vb
+        f = force(d, u) if d > 0 else 0.0
+        xa, xb = xa + va * dt, xb + vb * dt  # eq 4 (positions from the old velocities)
+        va, vb = va - f / m * dt, vb + f / m * dt  # eqs 3, 5 (velocities from the old force)
+        if 2 * r - (xb - xa) <= 0:  # the first step after which the overlap is ≤ 0
+            return abs(zeta - (vb - va) / 0.5) / zeta * 100  # eqs 19, 20
+
+
+@pytest.mark.parametrize(("model", "alpha"), [("hertz", 6.387), ("linear", 3.301)])
+def test_the_papers_steps_miss_their_target_in_explicit_euler(model, alpha):
+    """The central claim, from a loop that shares nothing with the engine: at the paper's 5 % steps its
+    own scheme errs by 6.387 % (Hertz–Mindlin) and 3.301 % (linear); the engine gives the same."""
+    independent = scalar_euler_collision(model)
+    assert round(independent, 3) == alpha
+    engine = collide(contact_law(model, STEEL, 0.75), V, paper_dt(model), integrator="euler")
+    assert float(engine.alpha[0]) == pytest.approx(independent, rel=1e-9)
 
 
 @pytest.mark.parametrize(("model", "integrator", "alpha"), REFERENCE)
