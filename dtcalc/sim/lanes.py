@@ -1,0 +1,53 @@
+"""One driver for the lanes of both engines: the step budget, lanes dropped as they end, non-finite
+states and progress.
+
+A state of lanes provides, besides the integrator's operations (:mod:`~dtcalc.sim.integrators`):
+``count`` (lanes still running), ``ended()`` (the mask of lanes whose contact ended in the last step,
+or None; it raises :class:`~dtcalc.errors.NonFiniteState` for a state that overflowed), ``finish(mask,
+step)`` (record those lanes' results and drop them) and ``check_finite(step)``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import StepBudgetExceeded
+from .integrators import stepper
+
+CHECK_EVERY = 256  # steps between the checks of finiteness and the progress reports
+
+
+def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None) -> None:
+    """Advance every lane until its contact ends.
+
+    ``steps_needed`` is each lane's estimated number of steps (for progress: the work still to do
+    counts steps, not lanes); ``progress(done_fraction, lane_steps)`` is called before, now and then,
+    and after.
+    """
+    step_once = stepper(integrator, lanes)
+    remaining = np.array(steps_needed, dtype=float).reshape(-1)
+    total = float(np.sum(remaining))
+    last_report = 0.0
+    if progress is not None:
+        progress(0.0, total)
+    step = 0
+    while lanes.count:
+        step += 1
+        if step > max_steps:
+            raise StepBudgetExceeded(step, max_steps, during_run=True)
+        step_once()
+        if step == 1:
+            continue  # every lane is in contact after the first step (its first overlap (1 − φ)·v·Δt > 0)
+        ended = lanes.ended(step)
+        if ended is not None:
+            lanes.finish(ended, step)
+            remaining = remaining[~ended]
+        if step % CHECK_EVERY == 0:
+            lanes.check_finite(step)
+            if progress is not None:
+                done = total - float(np.sum(np.maximum(remaining - step, 0.0)))
+                if done - last_report > 0.01 * total:
+                    progress(done / total, total)
+                    last_report = done
+    if progress is not None:
+        progress(1.0, total)

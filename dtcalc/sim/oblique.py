@@ -1,0 +1,445 @@
+"""The oblique collision: the whole Hertz–Mindlin contact, with friction, rotation and spin.
+
+The engine of :mod:`dtcalc.engine` judges the normal half of a contact, head-on. Real
+collisions are oblique: the tangential spring of two solid spheres acts on (2/7)·m* once
+rotation is counted and oscillates about 1.7 times faster than the normal one. This module
+integrates the collision in the plane of impact, vectorised over lanes like the head-on
+engine (lanes may differ in angle, step, onset phase and friction).
+
+Geometry (2-D). ``d`` is the vector from the centre of body a to that of b (for a wall:
+from a's centre to the wall, along the wall's normal), ``w = v_a − v_b`` the relative
+velocity of the centres. At first touch the normal n₀ points from a to b and t₀ along the
+relative tangential velocity; spins ω are about z = n₀ × t₀. An impact of speed v at angle θ
+from the normal has w = v·(cos θ, sin θ). The normal follows the line of centres at every step
+(for a wall it is the wall's). Solid spheres, I = (2/5)·m·R²; a wall or a fixed body neither
+moves nor turns. The relative motion is integrated with the effective mass m*, the bodies'
+velocities after follow from momentum, as in :func:`dtcalc.engine.body_velocities_after`.
+
+The tangential law, matched operation for operation (signs as in the sources: ``en`` points
+from b to a, the "j to i" of the pair styles):
+
+- ``sliding="liggghts"`` (default), LIGGGHTS ``tangential history`` (src/surface_model_default.h,
+  src/tangential_model_history.h, src/normal_model_hertz.h; EDEM's Hertz–Mindlin no-slip):
+  slip velocity w_c = v_t − (r_a·ω_a + r_b·ω_b)·(ẑ × en) with lever arms r = R − δ/2; the spring
+  s ← s + w_c·Δt, then projected onto the current tangent plane; F_t = −k_t·s; if k_t·|s| > μ·|Fⁿ|
+  the spring is cut back to μ·|Fⁿ|/k_t and no damping acts, else F_t −= γ_t·w_c.
+- ``sliding="lammps"``, LAMMPS ``pair_style granular … tangential mindlin`` (29 Sep 2021,
+  src/GRANULAR/pair_granular.cpp): the slip velocity with the full radii; the spring first
+  rotated into the tangent plane (its length kept) when its normal part matters
+  (|s·en|·k_t > 10⁻¹⁰·μ|Fⁿ|), then s ← s + w_c·Δt; F_t = −k_t·s − γ_t·w_c, and if |F_t| > μ·|Fⁿ|
+  the spring is rescaled so that the damped force equals μ·|Fⁿ|. Against a wall (LAMMPS
+  src/GRANULAR/fix_wall_gran.cpp) the torque, too, takes the full radius.
+
+Torques on both laws: T = −r·(en × F_t) with r = R − δ/2 (the contact point). The spring is
+reset when contact ends. Integrators and the lane driver are the head-on engine's
+(:mod:`dtcalc.sim`); ``verlet`` is LAMMPS/LIGGGHTS ``fix nve/sphere``, which kicks the spins
+with the torques exactly as the velocities with the forces. Lanes without friction, or head-on
+without spin, need no tangential part: they are run by the head-on engine, to the last digit
+and at its cost.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._record import Record
+from ..bodies import Pair
+from ..errors import NonFiniteState, StepBudgetExceeded
+from ..limits import check, check_count
+from ..models import Law, check_force_end
+from ..models.tangential import TangentialLaw
+from .headon import DEFAULT_MAX_STEPS, check_contact_end, collide
+from .integrators import KICK_FRACTION, check_integrator
+from .lanes import drive
+
+LAMMPS_EPSILON = 1e-10  # pair_granular.cpp: the threshold of its frame update
+
+
+class ObliqueCollisions(Record):
+    """Results per lane (arrays), in the frame of first touch (n₀ from a to b, t₀, spins about z).
+
+    ``normal_after``/``tangential_after``: the relative velocity of the centres w = v_a − v_b after
+    the collision (m/s; normal_after < 0 separates); ``spin_a``/``spin_b`` (rad/s);
+    ``restitution_sim`` = −w_n,after/w_n,before and ``alpha`` (eq 19, 20); ``tangential_impulse``
+    J_t on body a along t₀ (N·s); ``steps_in_contact``; ``contact_duration`` (s);
+    ``separation_x``/``separation_y``: d = x_b − x_a when the lane ended (m; for a wall x is the
+    distance to it; NaN for the lanes run by the head-on engine).
+    """
+
+    _fields = (
+        "normal_after",
+        "tangential_after",
+        "spin_a",
+        "spin_b",
+        "restitution_sim",
+        "alpha",
+        "tangential_impulse",
+        "steps_in_contact",
+        "contact_duration",
+        "separation_x",
+        "separation_y",
+    )
+    __slots__ = _fields
+
+
+def _inertias(pair: Pair):
+    """1/I of each body, I = (2/5)·m·R² (0 for a wall or a fixed body)."""
+    inv_a = 1.0 / (0.4 * pair.a.mass * pair.a.radius**2)
+    if pair.b_is_fixed:
+        return inv_a, 0.0
+    return inv_a, 1.0 / (0.4 * pair.b.mass * pair.b.radius**2)
+
+
+def collide_oblique(
+    law: Law,
+    tangential: TangentialLaw,
+    pair: Pair,
+    velocity,
+    angle,
+    dt,
+    *,
+    spin_a=0.0,
+    spin_b=0.0,
+    integrator: str = "verlet",
+    onset_phase=0.0,
+    contact_end: str = "overlap",
+    max_steps: int = DEFAULT_MAX_STEPS,
+    progress=None,
+) -> ObliqueCollisions:
+    """Run one oblique collision per lane.
+
+    Parameters
+    ----------
+    law : ContactLaw
+        The normal law (:mod:`dtcalc.models`); a float per field.
+    tangential : TangentialLaw
+        The tangential law (:func:`tangential_law`); its ``friction`` may be per lane.
+    pair : Pair
+        The bodies (radii, masses and inertias; b may be a wall or a fixed body).
+    velocity, angle, dt, onset_phase, spin_a, spin_b : float or array
+        Impact speed v (m/s), angle θ from the normal (degrees, [0, 90)), step (s), onset phase
+        φ ∈ [0, 1) (the bodies start φ·v·cos θ·Δt apart), initial spins (rad/s); broadcast to lanes.
+    integrator, contact_end, max_steps, progress
+        As :func:`dtcalc.sim.headon.collide`.
+
+    Returns
+    -------
+    ObliqueCollisions
+
+    References
+    ----------
+    LIGGGHTS src/tangential_model_history.h and src/surface_model_default.h; LAMMPS
+    src/GRANULAR/pair_granular.cpp (tangential mindlin) and src/fix_nve_sphere.cpp.
+    """
+    check_integrator(integrator)
+    check_contact_end(contact_end)
+    check_count("max_steps", max_steps)
+    v, theta, dt, phase, mu, wa0, wb0 = (
+        np.array(x, dtype=float).reshape(-1)
+        for x in np.broadcast_arrays(
+            np.asarray(velocity, dtype=float),
+            np.asarray(angle, dtype=float),
+            np.asarray(dt, dtype=float),
+            np.asarray(onset_phase, dtype=float),
+            np.asarray(tangential.friction, dtype=float),
+            np.asarray(spin_a, dtype=float),
+            np.asarray(spin_b, dtype=float),
+        )
+    )
+    check("velocity", v)
+    check("dt", dt)
+    check("onset_phase", phase)
+    check("angle", theta)
+    check("friction", mu)
+    check("spin_a", wa0, "spin")
+    check("spin_b", wb0, "spin")
+    n = v.size
+    rad = np.radians(theta)
+    vn0, vt0 = v * np.cos(rad), v * np.sin(rad)
+    if pair.b_is_fixed:
+        wb0 = np.zeros(n)
+    out = {name: np.empty(n) for name in ObliqueCollisions._fields}
+    out["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+
+    head_on = (mu == 0.0) | ((theta == 0.0) & (wa0 == 0.0) & (wb0 == 0.0))
+    lanes = np.flatnonzero(head_on)
+    if lanes.size:  # no tangential force: the head-on engine, to the last digit
+        result = collide(
+            law,
+            vn0[lanes],
+            dt[lanes],
+            integrator=integrator,
+            onset_phase=phase[lanes],
+            contact_end=contact_end,
+            max_steps=max_steps,
+            progress=progress if head_on.all() else None,
+        )
+        out["normal_after"][lanes] = result.velocity_after
+        out["tangential_after"][lanes] = vt0[lanes]
+        out["spin_a"][lanes] = wa0[lanes]
+        out["spin_b"][lanes] = wb0[lanes]
+        out["restitution_sim"][lanes] = result.restitution_sim
+        out["alpha"][lanes] = result.alpha
+        out["tangential_impulse"][lanes] = 0.0
+        out["steps_in_contact"][lanes] = result.steps_in_contact
+        out["contact_duration"][lanes] = result.contact_duration
+        out["separation_x"][lanes] = np.nan  # the head-on engine integrates the overlap only
+        out["separation_y"][lanes] = np.nan
+    lanes = np.flatnonzero(~head_on)
+    if lanes.size:
+        _oblique(
+            law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, integrator, contact_end, max_steps, out,
+            progress,
+        )  # fmt: skip
+    return ObliqueCollisions(**out)
+
+
+def _oblique(
+    law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, integrator, contact_end, max_steps, out, progress
+):  # fmt: skip
+    """The lanes with a tangential force, integrated in the plane (see the module's notes)."""
+    check_force_end(law, contact_end)
+    with np.errstate(all="ignore"):
+        steps_needed = law.duration(vn0[lanes]) / dt[lanes] + 2
+    worst = float(np.max(steps_needed))
+    if worst > max_steps:
+        raise StepBudgetExceeded(worst, max_steps)
+    with np.errstate(all="ignore"):
+        state = ObliqueLanes(law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0, wb0)
+        drive(state, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress)
+    for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
+                 "separation_x", "separation_y"):  # fmt: skip
+        out[name][lanes] = state.results[name]
+    zeta = np.asarray(np.nan if law.restitution is None else law.restitution, dtype=float)
+    rest = -out["normal_after"][lanes] / vn0[lanes]
+    out["restitution_sim"][lanes] = rest
+    out["alpha"][lanes] = np.abs(zeta - rest) / zeta * 100.0  # eq 20
+    out["tangential_impulse"][lanes] = float(law.effective_mass) * (out["tangential_after"][lanes] - vt0[lanes])
+
+
+def _power(pos, exponent, root, touching):
+    """δ^exponent (0 out of contact), with the square roots already at hand."""
+    if exponent == 0.0:
+        return touching
+    if exponent == 0.5 and root is not None:
+        return root
+    if exponent == 0.25 and root is not None:
+        return np.sqrt(root)
+    return pos**exponent
+
+
+class ObliqueLanes:
+    """The lanes' relative position d (from a's centre to b's), velocity w = v_a − v_b, spins and
+    tangential springs, advanced in place and dropped as their contact ends; the forces of the
+    normal law and of the tangential part (see the module's notes)."""
+
+    FIELDS = ("lanes", "dx", "dy", "wx", "wy", "oa", "ob", "sx", "sy", "dt", "h", "phase", "mu", "kt0", "ct0",
+              "ax", "ay", "aa", "ab")  # fmt: skip
+    RESULTS = ("normal_after", "tangential_after", "spin_a", "spin_b", "contact_duration", "separation_x",
+               "separation_y")  # fmt: skip
+
+    def __init__(self, law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0, wb0):
+        self.law = law
+        self.power = law.power_form
+        if self.power is not None:
+            self.k, self.p, self.c, self.q = (float(x) for x in self.power)
+        self.pt, self.qt = float(tangential.stiffness_exponent), float(tangential.damping_exponent)
+        self.end = law.end_overlap
+        self.coulomb_offset = law.coulomb_offset
+        self.wall = pair.is_wall
+        self.ra, self.rb = pair.a.radius, (0.0 if self.wall else pair.b.radius)
+        self.radsum = self.ra + self.rb
+        self.m = float(law.effective_mass)
+        self.inv_ia, self.inv_ib = _inertias(pair)
+        self.lammps = tangential.sliding == "lammps"
+        self.lammps_wall = self.lammps and self.wall
+        self.force_end = contact_end == "force"
+        n = lanes.size
+        self.lanes = lanes
+        self.dt = dt[lanes].copy()
+        self.h = self.dt * KICK_FRACTION[integrator]
+        self.phase = phase[lanes].copy()
+        self.dx = self.radsum + phase[lanes] * vn0[lanes] * self.dt  # the gap φ·v_n·Δt before first touch
+        self.dy = np.zeros(n)
+        self.wx = vn0[lanes].copy()
+        self.wy = vt0[lanes].copy()
+        self.oa = wa0[lanes].copy()
+        self.ob = wb0[lanes].copy()
+        self.sx = np.zeros(n)
+        self.sy = np.zeros(n)
+        self.mu = mu[lanes].copy()
+        self.kt0 = np.array(np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[lanes])
+        self.ct0 = np.array(np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[lanes])
+        self.ax, self.ay, self.aa, self.ab = (np.zeros(n) for _ in range(4))
+        self.separated = None  # ~touching at the last force, while the positions have not moved since
+        self.attractive = None
+        self.results = {name: np.empty(n) for name in self.RESULTS}
+        self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+        self._index = np.arange(n)  # each running lane's row in the results
+
+    @property
+    def count(self) -> int:
+        return self.lanes.size
+
+    def kick(self):
+        h = self.h
+        self.wx += self.ax * h
+        self.wy += self.ay * h
+        self.oa += self.aa * h
+        self.ob += self.ab * h
+
+    def drift(self):
+        self.dx -= self.wx * self.dt
+        self.dy -= self.wy * self.dt
+        self.separated = None
+
+    def force(self):
+        """The accelerations of the relative motion and of the spins at the current d, w, ω; updates the springs."""
+        if self.wall:
+            r = self.dx
+            enx, eny = -1.0, 0.0  # from the wall to a
+            vn = -self.wx
+            vtx, vty = 0.0, self.wy
+        else:
+            r = np.hypot(self.dx, self.dy)
+            enx, eny = -self.dx / r, -self.dy / r  # from b to a
+            vn = self.wx * enx + self.wy * eny
+            vtx, vty = self.wx - vn * enx, self.wy - vn * eny
+        delta = self.radsum - r
+        touching = delta > self.end  # (JKR's neck holds below δ = 0)
+        pos = np.maximum(delta, 0.0)
+        if self.power is None:
+            fn = self.law.force(delta, -vn)
+            root = np.sqrt(pos)
+        else:
+            k, p, c, q = self.k, self.p, self.c, self.q
+            if p == 1.5 and q == 0.25:  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
+                root = np.sqrt(pos)
+                fn = k * pos * root - c * np.sqrt(root) * vn
+            elif p == 1.0 and q == 0.0:
+                root = None
+                fn = (k * pos - c * vn) * touching  # eqs 6, 8, 9 (the dashpot only in contact)
+            else:
+                root = np.sqrt(pos)
+                fn = (k * pos**p - c * (pos**q if q else touching) * vn) * touching
+        kt = self.kt0 * _power(pos, self.pt, root, touching)
+        gt = self.ct0 * _power(pos, self.qt, root, touching)
+        if self.coulomb_offset is not None:  # LAMMPS' DMT and JKR: |Fⁿₑ + 2·F_pull-off|
+            fn_coulomb = self.law.normal.elastic_force(delta) + self.coulomb_offset
+        else:
+            fn_coulomb = fn
+        ended = ~touching
+        attractive = (fn < 0.0) if self.force_end else None
+        if attractive is not None:
+            ended = ended | attractive
+        half = 0.5 * delta
+        cra = self.ra - half
+        crb = self.rb - half
+        if self.lammps:
+            lever = self.ra * self.oa + self.rb * self.ob  # LAMMPS: the full radii
+        else:
+            lever = cra * self.oa + crb * self.ob
+        wcx = vtx + lever * eny  # w_c = v_t − lever·(ẑ × en), ẑ × en = (−en_y, en_x)
+        wcy = vty - lever * enx
+        fcrit = self.mu * np.abs(fn_coulomb)
+        sx, sy = self.sx, self.sy
+        dt = self.dt
+        if self.lammps:
+            rsht = sx * enx + sy * eny
+            rotate = np.abs(rsht) * kt > LAMMPS_EPSILON * fcrit
+            if rotate.any():  # into the tangent plane, keeping the spring's length
+                mag = np.hypot(sx, sy)
+                px, py = sx - rsht * enx, sy - rsht * eny
+                prj = np.hypot(px, py)
+                scale = np.where(prj > 0, mag / np.where(prj > 0, prj, 1.0), 0.0)
+                sx = np.where(rotate, px * scale, sx)
+                sy = np.where(rotate, py * scale, sy)
+            sx = sx + wcx * dt
+            sy = sy + wcy * dt
+            ftx, fty = -kt * sx - gt * wcx, -kt * sy - gt * wcy
+            ft = np.hypot(ftx, fty)
+            slide = ft > fcrit
+            if slide.any():  # the spring rescaled so that the damped force is μ|Fⁿ|
+                held = slide & (np.hypot(sx, sy) != 0.0)
+                ratio = np.where(slide, fcrit / np.where(slide, ft, 1.0), 1.0)
+                ktsafe = np.where(kt > 0, kt, 1.0)
+                sx = np.where(held, -(ratio * ftx + gt * wcx) / ktsafe, sx)
+                sy = np.where(held, -(ratio * fty + gt * wcy) / ktsafe, sy)
+                ftx = np.where(slide, ftx * ratio * held, ftx)
+                fty = np.where(slide, fty * ratio * held, fty)
+        else:
+            sx = sx + wcx * dt
+            sy = sy + wcy * dt
+            rsht = sx * enx + sy * eny  # rotate shear displacements (onto the tangent plane)
+            sx -= rsht * enx
+            sy -= rsht * eny
+            spring = kt * np.hypot(sx, sy)
+            slide = spring > fcrit  # Coulomb: the spring force alone against μ|Fⁿ|
+            if slide.any():
+                ratio = np.where(slide, fcrit / np.where(slide, spring, 1.0), 1.0)
+                sx *= ratio  # cut back to μ|Fⁿ|/k_t while sliding (s = −F_t/k_t)
+                sy *= ratio
+                sticking = ~slide
+                ftx = -kt * sx - gt * wcx * sticking  # no damping while sliding
+                fty = -kt * sy - gt * wcy * sticking
+            else:
+                ftx = -kt * sx - gt * wcx
+                fty = -kt * sy - gt * wcy
+        if ended.any():  # no force, and a fresh spring, out of contact (and after the force end)
+            on = ~ended
+            fn = fn * on
+            ftx, fty = ftx * on, fty * on
+            sx, sy = sx * on, sy * on
+        self.sx, self.sy = sx, sy
+        m = self.m
+        self.ax = (fn * enx + ftx) / m  # on body a
+        self.ay = (fn * eny + fty) / m
+        tor = enx * fty - eny * ftx  # (en × F_t)·z
+        arm = self.ra if self.lammps_wall else cra  # LAMMPS' fix wall/gran turns the sphere with its full radius
+        self.aa = -arm * tor * self.inv_ia
+        self.ab = -crb * tor * self.inv_ib
+        self.separated = ~touching
+        self.attractive = attractive
+
+    def _apart(self):
+        """Where the surfaces are apart now (past the end of contact)."""
+        if self.separated is not None:
+            return self.separated
+        r = self.dx if self.wall else np.hypot(self.dx, self.dy)
+        return self.radsum - r <= self.end
+
+    def ended(self, step):
+        if not np.all(np.isfinite(self.wx)):
+            raise NonFiniteState(float(self.dt[~np.isfinite(self.wx)][0]), step)
+        ended = self._apart()
+        if self.attractive is not None:
+            ended = ended | self.attractive
+        return ended if ended.any() else None
+
+    def finish(self, done, step):
+        rows = self._index[done]
+        res = self.results
+        res["normal_after"][rows] = self.wx[done]
+        res["tangential_after"][rows] = self.wy[done]
+        res["spin_a"][rows] = self.oa[done]
+        res["spin_b"][rows] = self.ob[done]
+        # the steps whose end state was in contact (a force end may stop a lane with δ > 0)
+        still_overlapping = ~self._apart()[done] if self.force_end else False
+        res["steps_in_contact"][rows] = step - 1 + still_overlapping
+        res["contact_duration"][rows] = (step - self.phase[done]) * self.dt[done]
+        res["separation_x"][rows] = self.dx[done]
+        res["separation_y"][rows] = self.dy[done]
+        keep = ~done
+        self._index = self._index[keep]
+        for name in self.FIELDS:
+            setattr(self, name, getattr(self, name)[keep])
+        if self.separated is not None:
+            self.separated = self.separated[keep]
+        if self.attractive is not None:
+            self.attractive = self.attractive[keep]
+
+    def check_finite(self, step):
+        pass  # every step's ended() has checked it
+
+
+__all__ = ["ObliqueCollisions", "ObliqueLanes", "collide_oblique"]
