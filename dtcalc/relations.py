@@ -121,7 +121,7 @@ def hertz_c_dt(error):
 
 def c_dt_for(model: str, error):
     """C_ΔT of eq 22 (linear) or eq 23 (hertz) for the error α (%)."""
-    return linear_c_dt(error) if model == "linear" else hertz_c_dt(error)
+    return paper_fit(model).c_dt(error)
 
 
 def hertz_dt(base, error):
@@ -149,7 +149,54 @@ def hertz_error(c_dt):
 
 def paper_error(model: str, c_dt):
     """The α (%) eq 22 (linear) or eq 23 (hertz) predicts at the fraction C_ΔT."""
-    return linear_error(c_dt) if model == "linear" else hertz_error(c_dt)
+    return paper_fit(model).error(c_dt)
+
+
+class PaperFit(Record):
+    """The paper's fit attached to one of its two contact models: α = slope·(time_factor·C_ΔT) − offset,
+    read off eq 22 (linear: time_factor 1, C_ΔT of the eq 12 time) or eq 23 (Hertz–Mindlin: the slope
+    of Δt/B, time_factor 2.9432 = ΔT/B of eq 17). ``equation`` names it, ``title`` heads its table,
+    ``relation`` writes Δt(α) with an offset and divisor filled in."""
+
+    _fields = ("model", "slope", "offset", "time_factor", "equation", "title", "relation_form")
+    __slots__ = _fields
+
+    def c_dt(self, error):
+        """C_ΔT for the error α (%) (eq 22 or 23 with eq 21)."""
+        return (self.offset + error) / (self.slope * self.time_factor)
+
+    def error(self, c_dt):
+        """α (%) the line predicts at C_ΔT."""
+        return self.slope * self.time_factor * c_dt - self.offset
+
+    @property
+    def c_dt_slope(self) -> float:
+        """dα/dC_ΔT of the paper's line (%)."""
+        return self.slope * self.time_factor
+
+    def divisor_of(self, c_dt_slope: float) -> float:
+        """The divisor of the Δt(α) relation of a line of slope ``c_dt_slope`` in C_ΔT."""
+        return c_dt_slope / self.time_factor
+
+    def relation(self, offset, divisor) -> str:
+        return self.relation_form.format(offset=offset, divisor=divisor)
+
+
+PAPER_FITS = {
+    "linear": PaperFit(
+        "linear", *LINEAR_FIT, 1.0, "eq 22", "Linear spring–dashpot time step (eq 22)",
+        "Δt = πR√(ρ/G)·({offset} + α)/((0.1631ν + 0.8766)·{divisor})",
+    ),
+    "hertz": PaperFit(
+        "hertz", *HERTZ_FIT, HERTZ_TIME_FACTOR, "eq 23", "Hertz–Mindlin time step (eq 23)",
+        "Δt = B·({offset} + α)/{divisor}",
+    ),
+}  # fmt: skip
+
+
+def paper_fit(model: str) -> PaperFit:
+    """The paper's fit of ``model`` ("linear" or "hertz")."""
+    return PAPER_FITS[check_model(model)]
 
 
 class StepResult(Record):
@@ -322,13 +369,14 @@ def paper_law(model: str, pair: Pair, restitution, *, stiffness=None):
     Linear: ``stiffness`` is the effective Kⁿ (N/m, eq 8) if given, else the Kⁿ whose damped
     contact lasts the eq 12 contact time (reading notes); damping eq 9. Hertz–Mindlin: eqs 13, 14.
     """
-    from .models import make_law
+    from .models import NORMAL_MODELS, make_law
 
     check_model(model)
     check("restitution", restitution)
-    if model == "hertz" and stiffness is not None:
+    linear = not NORMAL_MODELS[model].needs_velocity  # eq 12's time is the linear spring's
+    if not linear and stiffness is not None:
         raise InvalidInput("stiffness", stiffness, "it applies to the linear model only")
-    time = pair_rayleigh_time(pair) if model == "linear" and stiffness is None else None
+    time = pair_rayleigh_time(pair) if linear and stiffness is None else None
     return make_law(model, pair, restitution=restitution, stiffness=stiffness, contact_time=time)
 
 
@@ -342,8 +390,7 @@ def step(
     stiffness=None,
 ) -> StepResult:
     """The paper's step for ``model`` ("linear" or "hertz"); ``stiffness`` is the linear model's only."""
-    check_model(model)
-    if model == "linear":
+    if paper_fit(model) is PAPER_FITS["linear"]:
         return linear_step(pair, error, restitution, stiffness=stiffness)
     if stiffness is not None:
         raise InvalidInput("stiffness", stiffness, "it applies to the linear model only")

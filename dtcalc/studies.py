@@ -21,13 +21,11 @@ from .models import check_model as check_law_model
 from .relations import (
     DEFAULT_ERROR,
     FITTED_C_DT,
-    HERTZ_FIT,
-    HERTZ_TIME_FACTOR,
     LINEAR_DEFAULT_VELOCITY,
-    LINEAR_FIT,
     check_model,
     pair_rayleigh_time,
     paper_error,
+    paper_fit,
     step,
 )
 
@@ -130,17 +128,15 @@ def paper_setting_law(model: str, pair: Pair, restitution) -> engine.ContactLaw:
     stiffness from the eq 12 time with the full mass, Kⁿ = m_a·(π² + ln²ζ)/T_R² (so the contact
     lasts T_R/√2), the collision with the pair's m* and its damping (eq 9).
     """
-    from .contact import hertz_coefficients, linear_damping, linear_stiffness_for_contact_time
+    from .models import make_law
 
     check_model(model)
     check("restitution", restitution)
     mass = pair.a.mass
-    if model == "hertz":
-        k, c = hertz_coefficients(pair.effective_modulus, pair.effective_radius, mass, restitution)
-        return engine.ContactLaw("hertz", k, c, mass, restitution)
-    m = pair.effective_mass
-    k = linear_stiffness_for_contact_time(mass, pair_rayleigh_time(pair), restitution)
-    return engine.ContactLaw("linear", k, linear_damping(k, m, restitution), m, restitution)
+    if NORMAL_MODELS[model].needs_velocity:  # Hertz–Mindlin: one ball against a fixed one
+        return make_law(model, pair, restitution=restitution, effective_mass=mass)
+    law = make_law(model, pair, restitution=restitution, effective_mass=mass, contact_time=pair_rayleigh_time(pair))
+    return make_law(model, pair, restitution=restitution, stiffness=law.stiffness)  # the pair's m*, eq 9
 
 
 def _setup(model, pair, restitution, velocity, stiffness, error, paper_setting=False, parts=None):
@@ -919,7 +915,7 @@ class Fit(Record):
 
     @property
     def divisor(self) -> float:
-        return self.slope if self.model == "linear" else self.slope / HERTZ_TIME_FACTOR
+        return paper_fit(self.model).divisor_of(self.slope)
 
     @property
     def fits_badly(self) -> bool:
@@ -928,16 +924,16 @@ class Fit(Record):
 
     @property
     def paper_constants(self) -> tuple[float, float]:
-        slope, offset = LINEAR_FIT if self.model == "linear" else HERTZ_FIT
-        return offset, slope
+        fit = paper_fit(self.model)
+        return fit.offset, fit.slope
 
     @property
     def paper_slope(self) -> float:
-        return LINEAR_FIT[0] if self.model == "linear" else HERTZ_FIT[0] * HERTZ_TIME_FACTOR
+        return paper_fit(self.model).c_dt_slope
 
     @property
     def paper_intercept(self) -> float:
-        return -(LINEAR_FIT[1] if self.model == "linear" else HERTZ_FIT[1])
+        return -paper_fit(self.model).offset
 
     def points(self) -> list[dict]:
         """Each simulated point with the fitted and the paper's α there (%)."""
@@ -953,15 +949,12 @@ class Fit(Record):
 
     def relation(self) -> str:
         offset = f"{self.offset:.4f}".replace("-", "−")
-        if self.model == "linear":
-            return f"Δt = πR√(ρ/G)·({offset} + α)/((0.1631ν + 0.8766)·{self.divisor:.2f})"
-        return f"Δt = B·({offset} + α)/{self.divisor:.3f}"
+        fit = paper_fit(self.model)
+        return fit.relation(offset, f"{self.divisor:.{2 if fit.time_factor == 1.0 else 3}f}")
 
     def paper_relation(self) -> str:
         offset, divisor = self.paper_constants
-        if self.model == "linear":
-            return f"Δt = πR√(ρ/G)·({offset} + α)/((0.1631ν + 0.8766)·{divisor})"
-        return f"Δt = B·({offset} + α)/{divisor}"
+        return paper_fit(self.model).relation(offset, divisor)
 
     def as_dict(self) -> dict:
         offset, divisor = self.paper_constants
@@ -1097,7 +1090,7 @@ def compare(
                 dt=dt,
                 velocity=velocity,
                 restitution=restitution,
-                stiffness=stiffness if model == "linear" else None,
+                stiffness=None if NORMAL_MODELS[model].needs_velocity else stiffness,
             ).alpha_by_integrator
             for model in ("linear", "hertz")
         }
