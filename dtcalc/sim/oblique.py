@@ -233,8 +233,8 @@ class ObliqueLanes:
     tangential springs, advanced in place and dropped as their contact ends; the forces of the
     normal law and of the tangential part (see the module's notes)."""
 
-    FIELDS = ("lanes", "dx", "dy", "wx", "wy", "oa", "ob", "sx", "sy", "dt", "h", "phase", "mu", "kt0", "ct0",
-              "ax", "ay", "aa", "ab")  # fmt: skip
+    FIELDS = ("lanes", "dx", "dy", "wx", "wy", "oa", "ob", "sx", "sy", "st", "enx_last", "eny_last", "dt", "h",
+              "phase", "mu", "kt0", "ct0", "ax", "ay", "aa", "ab")  # fmt: skip
     RESULTS = ("normal_after", "tangential_after", "spin_a", "spin_b", "contact_duration", "separation_x",
                "separation_y")  # fmt: skip
 
@@ -267,6 +267,9 @@ class ObliqueLanes:
         self.ob = wb0[lanes].copy()
         self.sx = np.zeros(n)
         self.sy = np.zeros(n)
+        self.st = np.zeros(n)  # the LIGGGHTS spring along the tangent t = ẑ × en (it lies in the plane)
+        self.enx_last = np.full(n, -1.0)  # the normal of the last force (from b to a; at first touch −x)
+        self.eny_last = np.zeros(n)
         self.mu = mu[lanes].copy()
         self.kt0 = np.array(np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[lanes])
         self.ct0 = np.array(np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[lanes])
@@ -276,6 +279,8 @@ class ObliqueLanes:
         self.results = {name: np.empty(n) for name in self.RESULTS}
         self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
         self._index = np.arange(n)  # each running lane's row in the results
+        if not self.lammps:
+            self.force = self._force_in_the_plane
 
     @property
     def count(self) -> int:
@@ -399,6 +404,81 @@ class ObliqueLanes:
         self.aa = -arm * tor * self.inv_ia
         self.ab = -crb * tor * self.inv_ib
         self.separated = ~touching
+        self.attractive = attractive
+
+    def _normal_force(self, delta, vn):
+        """(Fⁿ, √δ or None, touching) of the normal law at the overlap δ and the normal velocity vn."""
+        touching = delta > self.end  # (JKR's neck holds below δ = 0)
+        pos = np.maximum(delta, 0.0)
+        if self.power is None:
+            return self.law.force(delta, -vn), np.sqrt(pos), touching, pos
+        k, p, c, q = self.k, self.p, self.c, self.q
+        if p == 1.5 and q == 0.25:  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
+            root = np.sqrt(pos)
+            return k * pos * root - c * np.sqrt(root) * vn, root, touching, pos
+        if p == 1.0 and q == 0.0:
+            return (k * pos - c * vn) * touching, None, touching, pos  # eqs 6, 8, 9 (the dashpot in contact)
+        root = np.sqrt(pos)
+        return (k * pos**p - c * (pos**q if q else touching) * vn) * touching, root, touching, pos
+
+    def _force_in_the_plane(self):
+        """LIGGGHTS' ``tangential history`` with the spring kept as its component along the tangent.
+
+        In the plane of impact the tangent plane of a contact is the line t = ẑ × en, and LIGGGHTS'
+        spring, projected onto it at every step, lies along t: s = s_t·t. The update s ← P(s + w_c·Δt)
+        is then s_t ← s_t·(t_old·t) + (w_c·t)·Δt, the force F_t = (−k_t·s_t − γ_t·w_c,t)·t and the
+        torque's (en × F_t)·ẑ is F_t's component itself: the operations of the vector form, fewer."""
+        if self.wall:
+            r = self.dx
+            enx, eny = -1.0, 0.0  # from the wall to a
+            vn = -self.wx
+            wt = -self.wy  # w·t, t = ẑ × en = (0, −1)
+            turn = None
+        else:
+            r = np.hypot(self.dx, self.dy)
+            inverse = -1.0 / r
+            enx, eny = self.dx * inverse, self.dy * inverse  # from b to a
+            vn = self.wx * enx + self.wy * eny
+            wt = self.wy * enx - self.wx * eny  # w·t, t = (−en_y, en_x)
+            turn = enx * self.enx_last + eny * self.eny_last  # t_old·t = en_old·en
+            self.enx_last, self.eny_last = enx, eny
+        delta = self.radsum - r
+        fn, root, touching, pos = self._normal_force(delta, vn)
+        kt = self.kt0 * _power(pos, self.pt, root, touching)
+        gt = self.ct0 * _power(pos, self.qt, root, touching)
+        if self.coulomb_offset is not None:  # LAMMPS' DMT and JKR: |Fⁿₑ + 2·F_pull-off|
+            fcrit = self.mu * np.abs(self.law.normal.elastic_force(delta) + self.coulomb_offset)
+        else:
+            fcrit = self.mu * np.abs(fn)
+        half = 0.5 * delta
+        cra = self.ra - half
+        crb = self.rb - half
+        wct = wt - (cra * self.oa + crb * self.ob)  # w_c·t, w_c = v_t − (r_a·ω_a + r_b·ω_b)·t
+        st = wct * self.dt
+        st += self.st if turn is None else self.st * turn
+        spring = kt * np.abs(st)
+        slide = spring > fcrit  # Coulomb: the spring force alone against μ|Fⁿ|
+        if slide.any():
+            ratio = np.where(slide, fcrit / np.where(slide, spring, 1.0), 1.0)
+            st *= ratio  # cut back to μ|Fⁿ|/k_t while sliding (s = −F_t/k_t)
+            ft = -kt * st - gt * wct * ~slide  # no damping while sliding
+        else:
+            ft = -kt * st - gt * wct
+        attractive = (fn < 0.0) if self.force_end else None
+        separated = None
+        if delta.min() <= self.end or attractive is not None:
+            separated = ~touching
+            ended = separated if attractive is None else separated | attractive
+            if ended.any():  # no force, and a fresh spring, out of contact (and after the force end)
+                on = ~ended
+                fn, ft, st = fn * on, ft * on, st * on
+        self.st = st
+        fn_m, ft_m = fn / self.m, ft / self.m
+        self.ax = fn_m * enx - ft_m * eny  # on body a: Fⁿ·en + F_t·t
+        self.ay = fn_m * eny + ft_m * enx
+        self.aa = cra * ft * -self.inv_ia  # T = −r·(en × F_t)·ẑ = −r·F_t
+        self.ab = crb * ft * -self.inv_ib
+        self.separated = separated if separated is not None else np.zeros(delta.shape, dtype=bool)
         self.attractive = attractive
 
     def _apart(self):
