@@ -281,7 +281,7 @@ class LammpsGranular:
         if self.model == "jkr":
             fncrit = abs(fne + 2 * 3 * PI * self.coh * reff)
         elif self.model == "dmt":
-            fncrit = abs(fne)  # this version: DMT's elastic force less the pull-off, no shift
+            fncrit = abs(fne)  # meant |fne + 8πγR*|, but γ is read uninitialised (mostly 0): XFAIL
         else:
             fncrit = abs(fntot)
         fscrit = self.mu * fncrit
@@ -615,11 +615,15 @@ WALL_SAFE = {
 
 # LIGGGHTS 3.8's fix wall/gran takes no limitForce after its models ("wrong keyword order: primitive")
 NO_WALL = {"liggghts hertz limitForce sjkr"}
-# a difference of 1.5e-8 (in v_t and ω; the normal agrees to 1e-15) not explained yet: DMT's
-# Coulomb limit on a fix wall/gran granular wall is the pair's |F_ne| to 1e-8 only
+# An engine bug: LAMMPS 29 Sep 2021's DMT Coulomb limit, |F_ne + 2·4πγR*|, reads the variable γ
+# (coh) that only the JKR branch assigns: uninitialised memory. Mostly it holds 0 (the limit is
+# |F_ne|, what the reference does: pairs agree to 3e-16), but the same deck gives another answer
+# with screen output on (v_t 0.08711 against 0.08636) and a wall 1.5e-8 off. Not reproducible, so
+# not a pin: these run, and may fail.
 XFAIL = {
-    "dmt mindlin-wall-coarse": "DMT on a wall: Coulomb limit matched to 1.5e-8 only",
-    "dmt mindlin-wall-fine": "DMT on a wall: Coulomb limit matched to 1.8e-8 only",
+    f"dmt mindlin-{g}-{s}": "LAMMPS bug: DMT's Coulomb limit reads an uninitialised coh"
+    for g in ("equal", "unequal", "wall")
+    for s in ("coarse", "fine")
 }
 
 GEOMETRIES = {"equal": (0.03, 8000.0), "unequal": GLASS, "wall": None}
@@ -644,7 +648,7 @@ def _cases(laws, angle, spins, kind):
                 name = f"{lname}-{gname}-{sname}"
                 marks = needs(_engine(law))
                 if name in XFAIL:
-                    marks.append(pytest.mark.xfail(reason=XFAIL[name], strict=True))
+                    marks.append(pytest.mark.xfail(reason=XFAIL[name], strict=False))
                 out.append(pytest.param(case, id=name, marks=marks))
                 GROUPS.setdefault(f"{kind}:{lname}", []).append((name, case))
     return out
