@@ -35,6 +35,80 @@ from engines import (
 PI = math.pi
 
 
+def not_wired(case) -> str | None:
+    """Why dtcalc cannot run ``case``'s law yet (the skip message), or None."""
+    law = case.law
+    t_model, _, xgt, _ = law.tangential
+    linear = law.engine == "granular" and law.normal == "hooke" and law.damping == "velocity"
+    hertz = law.engine == "granular" and law.normal == "hertz/material" and law.damping == "tsuji"
+    tangential_ok = (t_model == "linear_nohistory" and xgt == 0.0) or t_model == (
+        "linear_history" if linear else "mindlin"
+    )
+    if (linear or hertz) and tangential_ok and not law.limit:
+        return None
+    return f"dtcalc law not wired: {law.name} (tangential {t_model})"
+
+
+def dtcalc_collision(case, integrator: str = "verlet"):
+    """dtcalc's run of ``case`` (a :class:`Case` with its step ``dt`` set): each body's (vx, vy, ω_z)
+    after the collision, in the frame of the engines' runs (as :func:`reference`).
+
+    THE ADAPTER THE LEAD WIRES to dtcalc's models API. Today it runs, through dtcalc's present
+    engine, the two laws dtcalc has — ``granular hooke kn η … damping velocity`` (the linear
+    spring–dashpot; head-on, or with ``tangential linear_history``) and ``granular hertz/material E e
+    ν … damping tsuji`` (Hertz with c·δ^{1/4}·δ̇; head-on, or with ``tangential mindlin``) — and skips,
+    saying which law, for every other one.
+    """
+    from dtcalc import Body, Pair, Wall
+    from dtcalc.engine import ContactLaw, collide
+    from dtcalc.oblique import collide_oblique, tangential_law
+
+    reason = not_wired(case)
+    if reason:
+        pytest.skip(reason)
+    law = case.law
+    _, kt, xgt, mu = law.tangential
+    hertz = law.normal == "hertz/material"
+    ra, rhoa = case.a
+    youngs, nu = (law.coeffs[0], law.coeffs[2]) if hertz else (210e9, 0.3)
+    a = Body(ra, density=rhoa, youngs=youngs, poisson=nu)
+    pair = Pair(a, Wall()) if case.wall else Pair(a, Body(case.b[0], density=case.b[1], youngs=youngs, poisson=nu))
+    m = pair.effective_mass
+    if not hertz:
+        normal = ContactLaw("linear", law.coeffs[0], law.coeffs[1], m, 0.5)
+    else:  # the engine's own k = (4/3)·E_mix·√R* (E_mix: a pair's E/(2(1 − ν²)), a wall's E/(2(1 − ν)))
+        k = 4.0 / 3.0 * _mix_e(youngs, nu, case.wall) * math.sqrt(pair.effective_radius)
+        normal = ContactLaw("hertz", k, tsuji_eta(law.coeffs[1]) * math.sqrt(m * k), m, law.coeffs[1])
+    if case.angle == 0.0 and case.spins == (0.0, 0.0):
+        r = collide(normal, case.speed, case.dt, integrator=integrator, onset_phase=case.phase)
+        w_after = (float(r.velocity_after[0]), 0.0)
+        spins = (0.0, 0.0)
+    else:
+        if kt is None:  # mindlin NULL: 8·G*·√R*, G* = E/(4(2 − ν)(1 + ν)) of one material
+            kt = 8 * youngs / (4 * (2 - nu) * (1 + nu))
+        k0 = kt * math.sqrt(pair.effective_radius) if hertz else kt  # mindlin: k_t = kt·√(R*·δ)
+        tangential = tangential_law(normal, pair, mu, sliding="lammps", stiffness=k0, damping=xgt * normal.damping)
+        r = collide_oblique(
+            normal,
+            tangential,
+            pair,
+            case.speed,
+            case.angle,
+            case.dt,
+            spin_a=case.spins[0],
+            spin_b=case.spins[1],
+            integrator=integrator,
+            onset_phase=case.phase,
+        )
+        w_after = (float(r.normal_after[0]), float(r.tangential_after[0]))
+        spins = (float(r.spin_a[0]), float(r.spin_b[0]))
+    if case.wall:
+        return [(w_after[0], w_after[1], spins[0])]
+    ma, mb = pair.a.mass, pair.b.mass
+    fa, fb = mb / (ma + mb), ma / (ma + mb)  # the runs start with no momentum: w shared by the masses
+    return [(fa * w_after[0], fa * w_after[1], spins[0]), (-fb * w_after[0], -fb * w_after[1], spins[1])]
+
+
 # =====================================================================================================
 # The cases: a law in engine terms, the bodies, the impact, the step
 # =====================================================================================================
@@ -83,7 +157,7 @@ class Case:
     """One two-body collision: ``law``; sphere a and, for a pair, sphere b (radius, density); the
     impact (speed, angle from the normal in degrees, spins about z); ``wall`` (b is LAMMPS' or
     LIGGGHTS' plane wall); the step as a fraction of the contact time; the gap at the start as a
-    fraction of the step's travel (the onset phase)."""
+    fraction of the step's travel (the onset phase); ``dt`` the step once chosen (Part 2)."""
 
     law: Law
     a: tuple = (0.03, 8000.0)
@@ -93,6 +167,7 @@ class Case:
     spins: tuple = (0.0, 0.0)
     steps_per_contact: int = 20
     phase: float = 0.0
+    dt: float | None = None  # the step (s), once chosen
 
     @property
     def wall(self) -> bool:
@@ -677,7 +752,7 @@ def compare(case: Case, ours, theirs, label: str):
     return worst
 
 
-_DONE: dict[str, tuple] = {}  # "kind:case id" → (reference, engine) final states
+_DONE: dict[str, tuple] = {}  # "kind:case id" → (reference, engine) final states, the step
 
 
 def _run_both(tmp_path_factory, kind: str, name: str):
@@ -686,23 +761,24 @@ def _run_both(tmp_path_factory, kind: str, name: str):
     key = f"{kind}:{name}"
     if key not in _DONE:
         group = GROUPS[f"{kind}:{name.rsplit('-', 2)[0]}"]
-        ours, specs = [], []
+        ours, specs, steps_of = [], [], []
         for _, case in group:
             dt = contact_time(case) / case.steps_per_contact
+            steps_of.append(dt)
             _, n = reference(case, dt)
             steps = n + 5  # the whole contact and a few steps of free flight
             ours.append(reference(case, dt, steps)[0])
             specs.append(engine_spec(case, dt, steps))
         theirs = engine_runs(tmp_path_factory.mktemp("engine"), specs)
-        for (cid, _), o, t in zip(group, ours, theirs, strict=True):
-            _DONE[f"{kind}:{cid}"] = (o, t)
+        for (cid, _), o, t, dt in zip(group, ours, theirs, steps_of, strict=True):
+            _DONE[f"{kind}:{cid}"] = (o, t, dt)
     return _DONE[key]
 
 
 @pytest.mark.parametrize("case", HEAD_ON)
 def test_head_on_reference_is_the_engine(tmp_path_factory, request, case):
     name = request.node.callspec.id
-    ours, theirs = _run_both(tmp_path_factory, "head-on", name)
+    ours, theirs, _ = _run_both(tmp_path_factory, "head-on", name)
     compare(case, ours, theirs, name)
     assert ours[0][0] < case.speed  # the collision happened
 
@@ -710,7 +786,7 @@ def test_head_on_reference_is_the_engine(tmp_path_factory, request, case):
 @pytest.mark.parametrize("case", OBLIQUE)
 def test_oblique_reference_is_the_engine(tmp_path_factory, request, case):
     name = request.node.callspec.id
-    ours, theirs = _run_both(tmp_path_factory, "oblique", name)
+    ours, theirs, _ = _run_both(tmp_path_factory, "oblique", name)
     compare(case, ours, theirs, name)
     assert abs(ours[0][2] - case.spins[0]) > 1e-3  # friction turned sphere a
 
@@ -723,3 +799,26 @@ def test_jkr_without_history_aborts(tmp_path):
     case = Case(law, steps_per_contact=20, phase=0.3)
     with pytest.raises(AssertionError, match="Neighbor history overflow"):
         engine_run(tmp_path, case, 2e-6, 400)
+
+
+# =====================================================================================================
+# Part 2 — dtcalc against the engines, through dtcalc_collision (skips where the law is not wired)
+# =====================================================================================================
+
+
+@pytest.mark.parametrize("case", HEAD_ON)
+def test_dtcalc_head_on_is_the_engine(tmp_path_factory, request, case):
+    name = request.node.callspec.id
+    if not_wired(case):  # before any engine runs
+        dtcalc_collision(case)
+    _, theirs, dt = _run_both(tmp_path_factory, "head-on", name)
+    compare(case, dtcalc_collision(replace(case, dt=dt)), theirs, f"dtcalc {name}")
+
+
+@pytest.mark.parametrize("case", OBLIQUE)
+def test_dtcalc_oblique_is_the_engine(tmp_path_factory, request, case):
+    name = request.node.callspec.id
+    if not_wired(case):
+        dtcalc_collision(case)
+    _, theirs, dt = _run_both(tmp_path_factory, "oblique", name)
+    compare(case, dtcalc_collision(replace(case, dt=dt)), theirs, f"dtcalc {name}")
