@@ -270,7 +270,14 @@ def tsuji_eta(e):
 
 class LammpsGranular:
     """LAMMPS pair_style granular (src/GRANULAR/pair_granular.cpp, PairGranular::compute) and
-    fix wall/gran granular (src/GRANULAR/fix_wall_gran.cpp, FixWallGran::granular)."""
+    fix wall/gran granular (src/GRANULAR/fix_wall_gran.cpp, FixWallGran::granular).
+
+    The class switches name this version's peculiarities; test_the_peculiarities_are_measured flips
+    each and sees the engine disagree."""
+
+    jkr_persists = True  # a JKR contact lasts to the pull-off distance, past δ = 0
+    jkr_shifted_limit = True  # JKR's Coulomb limit from |F_ne + 2·3πγR*|, not |F_n|
+    wall_e_one_minus_nu = True  # a granular wall's E mixed as E/(2(1 − ν))
 
     def __init__(self, law: Law, ra: float, rb: float, meff: float, wall: bool, dt: float):
         c = law.coeffs
@@ -278,7 +285,7 @@ class LammpsGranular:
         if self.model in ("hooke", "hertz"):
             self.k = c[0]
         else:
-            self.k = 4.0 / 3.0 * _mix_e(c[0], c[2], wall)
+            self.k = 4.0 / 3.0 * _mix_e(c[0], c[2], wall and self.wall_e_one_minus_nu)
         self.coh = c[3] if self.model in ("dmt", "jkr") else 0.0
         self.damping = law.damping or "viscoelastic"  # this version's default
         self.eta = tsuji_eta(c[1]) if self.damping == "tsuji" else c[1]
@@ -299,7 +306,7 @@ class LammpsGranular:
         E = self.k
         if self.model == "jkr":
             E *= 0.75
-            if self.touch:
+            if self.touch and self.jkr_persists:
                 a = (9.0 * PI * self.coh * reff * reff / (4 * E)) ** (1.0 / 3.0)
                 dist = radsum - (a * a / reff - 2 * math.sqrt(PI * self.coh * a / E))
                 touching = rsq < dist * dist
@@ -353,7 +360,7 @@ class LammpsGranular:
         # slip velocity at the contact: v_t − (R_a ω_a + R_b ω_b)(ẑ × n)·…, full radii
         W = self.ra * wa + self.rb * wb
         vtrx, vtry = vtx + W * ny, vty - W * nx
-        if self.model == "jkr":
+        if self.model == "jkr" and self.jkr_shifted_limit:
             fncrit = abs(fne + 2 * 3 * PI * self.coh * reff)
         elif self.model == "dmt":
             fncrit = abs(fne)  # meant |fne + 8πγR*|, but γ is read uninitialised (mostly 0): XFAIL
@@ -471,6 +478,9 @@ class Liggghts:
     primitive wall (src/surface_model_default.h, normal_model_hertz.h, normal_model_hooke.h,
     cohesion_model_sjkr.h, tangential_model_history.h; pair_gran.cpp, fix_wall_gran.cpp)."""
 
+    cohesion_in_coulomb = False  # sjkr's force does not enter the Coulomb limit μ|F_n|
+    hooke_kt_over_kn = 1.0  # hooke: k_t = k_n (ktToKnUser off), not 2/7
+
     def __init__(self, law: Law, ra: float, rb: float, meff: float, wall: bool, dt: float):
         ya, yb, nua, nub, e, mu = law.coeffs
         self.yeff = 1.0 / ((1 - nua * nua) / ya + (1 - nub * nub) / yb)
@@ -510,7 +520,7 @@ class Liggghts:
         else:  # hooke: stiffness from the characteristic velocity; kt = kn, γt = γn (defaults)
             sq = math.sqrt(reff)
             kn = 16.0 / 15.0 * sq * self.yeff * (15.0 * meff * self.vchar**2 / (16.0 * sq * self.yeff)) ** 0.2
-            kt = kn
+            kt = self.hooke_kt_over_kn * kn
             gamman = math.sqrt(4.0 * meff * kn / (1.0 + (PI / self.log_e) ** 2))
             gammat = gamman
         fn = -gamman * vn + kn * deltan
@@ -533,7 +543,7 @@ class Liggghts:
             s[1] -= rsht * eny
         shrmag = math.hypot(s[0], s[1])
         ftx, fty = -kt * s[0], -kt * s[1]
-        friction = self.mu * abs(fn_normal)  # cohesion does not enter the Coulomb limit (measured)
+        friction = self.mu * abs(fn if self.cohesion_in_coulomb else fn_normal)
         if kt * shrmag > friction:
             if shrmag != 0.0:
                 ratio = friction / (kt * shrmag)
@@ -822,3 +832,40 @@ def test_dtcalc_oblique_is_the_engine(tmp_path_factory, request, case):
         dtcalc_collision(case)
     _, theirs, dt = _run_both(tmp_path_factory, "oblique", name)
     compare(case, dtcalc_collision(replace(case, dt=dt)), theirs, f"dtcalc {name}")
+
+
+# ----------------------------------------------------------------- each peculiarity, flipped, misses the engine
+
+PECULIARITIES = [
+    # (class, switch, its other value, case id, kind)
+    (LammpsGranular, "jkr_persists", False, "jkr viscoelastic-equal-fine", "head-on"),
+    (LammpsGranular, "jkr_persists", False, "jkr tsuji-unequal-coarse", "head-on"),
+    (LammpsGranular, "jkr_shifted_limit", False, "jkr mindlin-unequal-fine", "oblique"),
+    (LammpsGranular, "wall_e_one_minus_nu", False, "hertz/material tsuji-wall-fine", "head-on"),
+    (Liggghts, "cohesion_in_coulomb", True, "liggghts hertz sjkr-equal-fine", "oblique"),
+    (Liggghts, "cohesion_in_coulomb", True, "liggghts hertz sjkr-wall-fine", "oblique"),
+    (Liggghts, "hooke_kt_over_kn", 2.0 / 7.0, "liggghts hooke-unequal-fine", "oblique"),
+]
+
+
+@pytest.mark.parametrize(
+    ("cls", "switch", "other", "name", "kind"), PECULIARITIES, ids=[f"{p[1]}-{p[3]}" for p in PECULIARITIES]
+)
+def test_the_peculiarities_are_measured(tmp_path_factory, monkeypatch, cls, switch, other, name, kind):
+    # the engine agrees with the reference as written (Part 1) and not with the other reading
+    case = next(c for cid, c in GROUPS[f"{kind}:{name.rsplit('-', 2)[0]}"] if cid == name)
+    for mark in needs(_engine(case.law)):
+        if mark.name == "skipif" and mark.args[0]:
+            pytest.skip(mark.kwargs["reason"])
+    ours, theirs, dt = _run_both(tmp_path_factory, kind, name)
+    _, n = reference(case, dt)
+    monkeypatch.setattr(cls, switch, other)
+    other_state, _ = reference(case, dt, n + 5)
+    worst = max(
+        abs(u - t) / case.speed
+        for ub, tb in zip(other_state, theirs, strict=True)
+        for u, t in zip(ub[:2], tb[:2], strict=True)
+    )
+    print(f"PECULIARITY {switch}={other} {name}: {worst:.3e}")
+    assert ours != other_state
+    assert worst > 1e-6, f"{switch} = {other} is not told apart by the engine in {name}"
