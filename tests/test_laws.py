@@ -839,7 +839,7 @@ def test_dtcalc_oblique_is_the_engine(tmp_path_factory, request, case):
 PECULIARITIES = [
     # (class, switch, its other value, case id, kind)
     (LammpsGranular, "jkr_persists", False, "jkr viscoelastic-equal-fine", "head-on"),
-    (LammpsGranular, "jkr_persists", False, "jkr tsuji-unequal-coarse", "head-on"),
+    (LammpsGranular, "jkr_persists", False, "jkr viscoelastic-unequal-fine", "head-on"),
     (LammpsGranular, "jkr_shifted_limit", False, "jkr mindlin-unequal-fine", "oblique"),
     (LammpsGranular, "wall_e_one_minus_nu", False, "hertz/material tsuji-wall-fine", "head-on"),
     (Liggghts, "cohesion_in_coulomb", True, "liggghts hertz sjkr-equal-fine", "oblique"),
