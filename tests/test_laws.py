@@ -84,8 +84,8 @@ def dtcalc_collision(case, integrator: str = "verlet"):
         w_after = (float(r.velocity_after[0]), 0.0)
         spins = (0.0, 0.0)
     else:
-        if kt is None:  # mindlin NULL: 8·G*·√R*, G* = E/(4(2 − ν)(1 + ν)) of one material
-            kt = 8 * youngs / (4 * (2 - nu) * (1 + nu))
+        if kt is None:  # mindlin NULL: 8·G*, G* = E/(4(2 − ν)(1 + ν)) of one material; a wall's: (E/4)(2 − ν)(1 + ν)
+            kt = youngs / 4 * (2 - nu) * (1 + nu) if case.wall else 8 * youngs / (4 * (2 - nu) * (1 + nu))
         k0 = kt * math.sqrt(pair.effective_radius) if hertz else kt  # mindlin: k_t = kt·√(R*·δ)
         tangential = tangential_law(normal, pair, mu, sliding="lammps", stiffness=k0, damping=xgt * normal.damping)
         r = collide_oblique(
@@ -278,6 +278,7 @@ class LammpsGranular:
     jkr_persists = True  # a JKR contact lasts to the pull-off distance, past δ = 0
     jkr_shifted_limit = True  # JKR's Coulomb limit from |F_ne + 2·3πγR*|, not |F_n|
     wall_e_one_minus_nu = True  # a granular wall's E mixed as E/(2(1 − ν))
+    wall_kt_null_quirk = True  # a granular wall's mindlin NULL k_t: (E/4)(2 − ν)(1 + ν), not 8·G_eff
 
     def __init__(self, law: Law, ra: float, rb: float, meff: float, wall: bool, dt: float):
         c = law.coeffs
@@ -290,9 +291,10 @@ class LammpsGranular:
         self.damping = law.damping or "viscoelastic"  # this version's default
         self.eta = tsuji_eta(c[1]) if self.damping == "tsuji" else c[1]
         self.tmodel, kt, self.xgt, self.mu = law.tangential
-        if kt is None:  # mindlin NULL: 8·G_eff, G_eff = E/(4(2 − ν)(1 + ν)) of one material (pairs only)
-            assert not wall
+        if kt is None:  # mindlin NULL: 8·G_eff, G_eff = E/(4(2 − ν)(1 + ν)) of one material
             kt = 8 * c[0] / (4 * (2 - c[2]) * (1 + c[2]))
+            if wall and self.wall_kt_null_quirk:  # fix wall/gran granular: (E/4)(2 − ν)(1 + ν)
+                kt = c[0] / 4 * (2 - c[2]) * (1 + c[2])
         self.kt = kt
         self.limit = law.limit
         self.ra, self.rb, self.meff, self.wall, self.dt = ra, rb, meff, wall, dt
@@ -419,6 +421,7 @@ class LammpsGranHistory:
         if dampflag == 0:
             self.gt = 0.0
         self.xmu = xmu
+        self.limit = law.limit
         self.ra, self.rb, self.meff, self.wall, self.dt = ra, rb, meff, wall, dt
         self.shear = [0.0, 0.0]
 
@@ -436,6 +439,8 @@ class LammpsGranHistory:
         meff = self.meff
         damp = meff * self.gn * vnnr * rsqinv
         ccel = self.kn * (radsum - r) * rinv - damp
+        if self.limit and ccel < 0.0:
+            ccel = 0.0
         poly = 1.0
         if self.style == "hertz/history":
             reff = self.ra if self.wall else self.ra * self.rb / radsum
@@ -613,7 +618,7 @@ def engine_spec(case: Case, dt: float, steps: int):
         wall = f"granular {coeff}" if case.wall else None
         return LammpsRun(("pair_style granular", f"pair_coeff * * {coeff}"), bodies, dt, steps, wall=wall)
     if law.engine == "gran":
-        args = " ".join(_fmt(x) for x in law.coeffs)
+        args = " ".join(_fmt(x) for x in law.coeffs) + (" limit_damping" if law.limit else "")
         wall = f"{law.normal} {args}" if case.wall else None
         return LammpsRun((f"pair_style gran/{law.normal} {args}", "pair_coeff * *"), bodies, dt, steps, wall=wall)
     ya, yb, nua, nub, e, mu = law.coeffs
@@ -662,6 +667,8 @@ LAWS = {
     "gran/hooke/history": Law("gran", "hooke/history", (KN, None, GAMMA_N, None, 0.5, 1)),
     "gran/hooke/history dampflag 0": Law("gran", "hooke/history", (KN, 3.0e5, GAMMA_N, 10.0, 0.3, 0)),
     "gran/hertz/history": Law("gran", "hertz/history", (2.0e9, None, 1.0e5, None, 0.5, 1)),
+    "gran/hooke/history limit_damping": Law("gran", "hooke/history", (KN, None, 600.0, None, 0.5, 1), limit=True),
+    "gran/hertz/history limit_damping": Law("gran", "hertz/history", (2.0e9, None, 3.0e5, None, 0.5, 1), limit=True),
     # LIGGGHTS (E_a, E_b, ν_a, ν_b, e, μ)
     "liggghts hertz": Law("liggghts", "hertz", (STEEL_E, 70e9, STEEL_NU, 0.22, 0.7, 0.3)),
     "liggghts hooke": Law("liggghts", "hooke", (STEEL_E, 70e9, STEEL_NU, 0.22, 0.7, 0.3), char_velocity=0.5),
@@ -692,12 +699,6 @@ OBLIQUE_LAWS = {
     "liggghts hertz sjkr": LAWS["liggghts hertz sjkr"],
 }
 
-# walls: LAMMPS' fix wall/gran granular mixes a wall's E in its own way and has no mindlin NULL of
-# its own we match here; the wall cases give the tangential stiffness explicitly
-WALL_SAFE = {
-    "mindlin NULL tsuji": replace(LAWS["hertz/material tsuji"], tangential=("mindlin", 1.2e11, 0.5, 0.3)),
-}
-
 # LIGGGHTS 3.8's fix wall/gran takes no limitForce after its models ("wrong keyword order: primitive")
 NO_WALL = {"liggghts hertz limitForce sjkr"}
 # An engine bug: LAMMPS 29 Sep 2021's DMT Coulomb limit, |F_ne + 2·4πγR*|, reads the variable γ
@@ -725,7 +726,6 @@ def _cases(laws, angle, spins, kind):
             if gname == "wall":
                 if lname in NO_WALL:
                     continue
-                law = WALL_SAFE.get(lname, law)
             for sname, n in STEPS.items():
                 # LIGGGHTS cannot set a spin; a wall has none
                 s = (0.0, 0.0) if law.engine == "liggghts" else (spins if b is not None else (spins[0], 0.0))
@@ -842,6 +842,7 @@ PECULIARITIES = [
     (LammpsGranular, "jkr_persists", False, "jkr viscoelastic-unequal-fine", "head-on"),
     (LammpsGranular, "jkr_shifted_limit", False, "jkr mindlin-unequal-fine", "oblique"),
     (LammpsGranular, "wall_e_one_minus_nu", False, "hertz/material tsuji-wall-fine", "head-on"),
+    (LammpsGranular, "wall_kt_null_quirk", False, "mindlin NULL tsuji-wall-fine", "oblique"),
     (Liggghts, "cohesion_in_coulomb", True, "liggghts hertz sjkr-equal-fine", "oblique"),
     (Liggghts, "cohesion_in_coulomb", True, "liggghts hertz sjkr-wall-fine", "oblique"),
     (Liggghts, "hooke_kt_over_kn", 2.0 / 7.0, "liggghts hooke-unequal-fine", "oblique"),
