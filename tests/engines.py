@@ -68,6 +68,7 @@ class State:
 
     velocity: tuple
     omega: tuple
+    step: int | None = None  # the step the run ended at (LAMMPS)
 
 
 # Open MPI's start-up probes transports a single-process run does not use (0.4 s → 0.2 s a run)
@@ -157,7 +158,7 @@ class LammpsRun:
             words += [f"$({v}[{k}]:%.17g)" for v in _VALUES]
         words += [f"$(f_keep[{i}]:%.17g)" for i in range(1, 3 * n + 1)]
         lines.append('variable result string "' + " ".join(words[: 3 * n]) + '"')
-        lines.append('print "RESULT ${result} ' + " ".join(words[3 * n :]) + f'" file {out.name}')
+        lines.append('print "RESULT ${result} ' + " ".join(words[3 * n :]) + f' $(step)" file {out.name}')
         return "\n".join(lines) + "\n"
 
 
@@ -171,10 +172,11 @@ def run_lammps_batch(tmp_path: Path, runs: list[LammpsRun]) -> list[list[State]]
     for run, out in zip(runs, outs, strict=True):
         n = len(run.spheres)
         values = [float(x) for x in out.read_text().split()[1:]]
-        assert len(values) == 6 * n
+        assert len(values) == 6 * n + 1
+        step = int(values[-1])
         results.append(
             [
-                State(tuple(values[3 * k : 3 * k + 3]), tuple(values[3 * n + 3 * k : 3 * n + 3 * k + 3]))
+                State(tuple(values[3 * k : 3 * k + 3]), tuple(values[3 * n + 3 * k : 3 * n + 3 * k + 3]), step)
                 for k in range(n)
             ]
         )

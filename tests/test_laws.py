@@ -870,3 +870,19 @@ def test_the_peculiarities_are_measured(tmp_path_factory, monkeypatch, cls, swit
     print(f"PECULIARITY {switch}={other} {name}: {worst:.3e}")
     assert ours != other_state
     assert worst > 1e-6, f"{switch} = {other} is not told apart by the engine in {name}"
+
+
+@requires("lammps")
+def test_the_runner_stops_when_the_bodies_have_parted(tmp_path):
+    # engines.run_lammps(until_separated=True) halts (fix halt) once the bodies are apart and
+    # receding; the velocities are those of a run of a fixed number of steps past the contact
+    case = Case(LAWS["hooke velocity"], b=GLASS, angle=30.0, spins=(4.0, -6.0), phase=0.3)
+    dt = contact_time(case) / 50
+    _, n = reference(case, dt)
+    run = engine_spec(case, dt, 10 * n)
+    halted = run_lammps_batch(tmp_path, [replace(run, until_separated=True)])[0]
+    fixed = engine_run(tmp_path, case, dt, n + 5)
+    for state, (vx, vy, w) in zip(halted, fixed, strict=True):
+        assert state.velocity[:2] == pytest.approx((vx, vy), rel=1e-15, abs=1e-15)
+        assert state.omega[2] == pytest.approx(w, rel=1e-15)
+    assert n - 5 <= halted[0].step <= n + 5  # stopped within a few steps of the reference's end
