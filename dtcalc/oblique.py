@@ -3,7 +3,13 @@
 
 from __future__ import annotations
 
-from .models.tangential import SLIDING_RULES, TangentialLaw, effective_shear_modulus, tangential_law
+from .models.tangential import (
+    SLIDING_RULES,
+    TangentialLaw,
+    effective_shear_modulus,
+    lammps_tangential,
+    tangential_law,
+)
 from .sim.oblique import LAMMPS_EPSILON, ObliqueCollisions, collide_oblique
 
 __all__ = [
@@ -13,5 +19,6 @@ __all__ = [
     "TangentialLaw",
     "collide_oblique",
     "effective_shear_modulus",
+    "lammps_tangential",
     "tangential_law",
 ]

@@ -9,10 +9,9 @@ to 1e-9 (relative to the impact speed v, and to v/R for spins). Cases: equal pai
 (radii and densities), sphere–wall; head-on and oblique (about 30°, with spins where the engine can
 set them); a coarse step (about contact/20) and a fine one (about contact/200).
 
-Part 2 (the lead wires it): the same collisions through dtcalc, behind one adapter,
-:func:`dtcalc_collision`. Today it calls dtcalc for the two laws dtcalc runs (linear
-spring–dashpot ≡ LAMMPS ``hooke … damping velocity``; ``hertz/material`` + ``tsuji``, head-on and
-with ``mindlin``/``linear_history`` oblique) and skips, saying so, for every other law.
+Part 2: the same collisions through dtcalc's models and engines, behind one adapter,
+:func:`dtcalc_collision`, which builds each law from dtcalc's parts as its engine defines it, and
+skips, saying why, only where dtcalc has no such part or the engine itself gives no reference.
 """
 
 from __future__ import annotations
@@ -36,70 +35,111 @@ PI = math.pi
 
 
 def not_wired(case) -> str | None:
-    """Why dtcalc cannot run ``case``'s law yet (the skip message), or None."""
+    """Why dtcalc cannot run ``case``'s law (the skip message), or None."""
     law = case.law
     t_model, _, xgt, _ = law.tangential
-    linear = law.engine == "granular" and law.normal == "hooke" and law.damping == "velocity"
-    hertz = law.engine == "granular" and law.normal == "hertz/material" and law.damping == "tsuji"
-    tangential_ok = (t_model == "linear_nohistory" and xgt == 0.0) or t_model == (
-        "linear_history" if linear else "mindlin"
-    )
-    if (linear or hertz) and tangential_ok and not law.limit:
-        return None
-    return f"dtcalc law not wired: {law.name} (tangential {t_model})"
+    oblique = case.angle != 0.0 or case.spins != (0.0, 0.0)
+    if law.engine == "granular" and oblique and t_model == "linear_nohistory" and xgt != 0.0:
+        return "dtcalc has no dashpot-only tangential part (LAMMPS linear_nohistory with xγt > 0)"
+    if law.engine == "gran" and law.normal == "hooke" and oblique:
+        return "dtcalc has no dashpot-only tangential part (LAMMPS gran/hooke without history)"
+    if law.normal == "dmt" and oblique:
+        return "LAMMPS 29 Sep 2021 reads an uninitialised variable in DMT's Coulomb limit: no reference"
+    if law.limit and law.cohesion is not None and law.engine == "liggghts":
+        return "LIGGGHTS' limitForce clamps before its cohesion is added; dtcalc's force end refuses cohesion"
+    return None
+
+
+def _dtcalc_law(case, pair):
+    """(normal law, tangential law or None, contact end) of ``case`` in dtcalc's models, as each engine
+    defines it (docs/contact-laws.md)."""
+    from dtcalc.models import make_law
+    from dtcalc.oblique import lammps_tangential, tangential_law
+
+    law = case.law
+    end = "force" if law.limit else "overlap"
+    if law.engine == "liggghts":
+        _, _, _, _, e, mu = law.coeffs
+        cohesion = dict(cohesion="sjkr", cohesion_energy_density=law.cohesion) if law.cohesion else {}
+        if law.normal == "hertz":
+            normal = make_law("hertz", pair, restitution=e, **cohesion)
+            return normal, tangential_law(normal, pair, mu), end
+        # hooke: kn from the characteristic velocity (normal_model_hooke.h); k_t = kn, γ_t = γn
+        sq, yeff, m = math.sqrt(pair.effective_radius), pair.effective_modulus, pair.effective_mass
+        kn = 16 / 15 * sq * yeff * (15 * m * law.char_velocity**2 / (16 * sq * yeff)) ** 0.2
+        normal = make_law("linear", pair, restitution=e, stiffness=kn, **cohesion)
+        return normal, tangential_law(normal, pair, mu, stiffness=kn, damping=normal.damping), end
+    if law.engine == "gran":  # kn kt γn γt xμ dampflag
+        kn, kt, gamma_n, gamma_t, mu, dampflag = law.coeffs
+        kt = 2 / 7 * kn if kt is None else kt
+        gamma_t = (0.5 * gamma_n if gamma_t is None else gamma_t) if dampflag else 0.0
+        hertz = law.normal == "hertz/history"
+        normal = make_law(
+            "hertz" if hertz else "linear", pair, stiffness=kn,
+            damping="viscoelastic" if hertz else "mass_velocity", damping_coefficient=gamma_n,
+        )  # fmt: skip
+        tangential = lammps_tangential(
+            normal, mu, model="mindlin" if hertz else "linear_history", kt=kt, x_gamma_t=gamma_t / gamma_n,
+            sliding="gran",
+        )  # fmt: skip
+        return normal, tangential, end
+    # pair_style granular
+    t_model, kt, xgt, mu = law.tangential
+    damping = law.damping or "viscoelastic"  # this version's default
+    coeffs = law.coeffs
+    eta = {} if damping == "tsuji" else {"damping_coefficient": coeffs[1]}
+    restitution = coeffs[1] if damping == "tsuji" else None
+    if law.normal in ("hooke", "hertz"):
+        model, kn, parts = ("linear" if law.normal == "hooke" else "hertz"), coeffs[0], {}
+    else:  # E η ν (γ): LAMMPS stores (4/3)·E_mix
+        youngs, nu = coeffs[0], coeffs[2]
+        model, kn = {"hertz/material": "hertz"}.get(law.normal, law.normal), 4 / 3 * _mix_e(youngs, nu, case.wall)
+        parts = {"surface_energy": coeffs[3]} if law.normal in ("dmt", "jkr") else {}
+    normal = make_law(model, pair, restitution=restitution, stiffness=kn, damping=damping, **eta, **parts)
+    if t_model == "linear_nohistory" or mu == 0.0:
+        return normal, None, end
+    if kt is None:  # mindlin NULL: 8·G*, G* = E/(4(2 − ν)(1 + ν)); a wall's (E/4)(2 − ν)(1 + ν)
+        youngs, nu = coeffs[0], coeffs[2]
+        kt = youngs / 4 * (2 - nu) * (1 + nu) if case.wall else 8 * youngs / (4 * (2 - nu) * (1 + nu))
+    return normal, lammps_tangential(normal, mu, model=t_model, kt=kt, x_gamma_t=xgt), end
 
 
 def dtcalc_collision(case, integrator: str = "verlet"):
     """dtcalc's run of ``case`` (a :class:`Case` with its step ``dt`` set): each body's (vx, vy, ω_z)
-    after the collision, in the frame of the engines' runs (as :func:`reference`).
-
-    THE ADAPTER THE LEAD WIRES to dtcalc's models API. Today it runs, through dtcalc's present
-    engine, the two laws dtcalc has — ``granular hooke kn η … damping velocity`` (the linear
-    spring–dashpot; head-on, or with ``tangential linear_history``) and ``granular hertz/material E e
-    ν … damping tsuji`` (Hertz with c·δ^{1/4}·δ̇; head-on, or with ``tangential mindlin``) — and skips,
-    saying which law, for every other one.
-    """
+    after the collision, in the frame of the engines' runs (as :func:`reference`), through
+    dtcalc's models (:mod:`dtcalc.models`) and engines."""
     from dtcalc import Body, Pair, Wall
-    from dtcalc.engine import ContactLaw, collide
-    from dtcalc.oblique import collide_oblique, tangential_law
+    from dtcalc.engine import collide
+    from dtcalc.oblique import collide_oblique
 
     reason = not_wired(case)
     if reason:
         pytest.skip(reason)
     law = case.law
-    _, kt, xgt, mu = law.tangential
-    hertz = law.normal == "hertz/material"
     ra, rhoa = case.a
-    youngs, nu = (law.coeffs[0], law.coeffs[2]) if hertz else (210e9, 0.3)
-    a = Body(ra, density=rhoa, youngs=youngs, poisson=nu)
-    pair = Pair(a, Wall()) if case.wall else Pair(a, Body(case.b[0], density=case.b[1], youngs=youngs, poisson=nu))
-    m = pair.effective_mass
-    if not hertz:
-        normal = ContactLaw("linear", law.coeffs[0], law.coeffs[1], m, 0.5)
-    else:  # the engine's own k = (4/3)·E_mix·√R* (E_mix: a pair's E/(2(1 − ν²)), a wall's E/(2(1 − ν)))
-        k = 4.0 / 3.0 * _mix_e(youngs, nu, case.wall) * math.sqrt(pair.effective_radius)
-        normal = ContactLaw("hertz", k, tsuji_eta(law.coeffs[1]) * math.sqrt(m * k), m, law.coeffs[1])
-    if case.angle == 0.0 and case.spins == (0.0, 0.0):
-        r = collide(normal, case.speed, case.dt, integrator=integrator, onset_phase=case.phase)
+    if law.engine == "liggghts":
+        ya, yb, nua, nub, _, _ = law.coeffs
+    elif law.normal in ("hertz/material", "dmt", "jkr"):
+        ya = yb = law.coeffs[0]
+        nua = nub = law.coeffs[2]
+    else:
+        ya, yb, nua, nub = 210e9, 210e9, 0.3, 0.3  # no part of these laws
+    a = Body(ra, density=rhoa, youngs=ya, poisson=nua)
+    b = Wall(youngs=yb, poisson=nub) if case.wall else Body(case.b[0], density=case.b[1], youngs=yb, poisson=nub)
+    pair = Pair(a, b)
+    normal, tangential, end = _dtcalc_law(case, pair)
+    if tangential is None or (case.angle == 0.0 and case.spins == (0.0, 0.0)):
+        r = collide(normal, case.speed, case.dt, integrator=integrator, onset_phase=case.phase, contact_end=end)
         w_after = (float(r.velocity_after[0]), 0.0)
         spins = (0.0, 0.0)
+        if case.angle != 0.0:  # no tangential force: the tangential velocity passes unchanged
+            w_after = (w_after[0] * 1.0, case.speed * math.sin(math.radians(case.angle)))
+            spins = case.spins
     else:
-        if kt is None:  # mindlin NULL: 8·G*, G* = E/(4(2 − ν)(1 + ν)) of one material; a wall's: (E/4)(2 − ν)(1 + ν)
-            kt = youngs / 4 * (2 - nu) * (1 + nu) if case.wall else 8 * youngs / (4 * (2 - nu) * (1 + nu))
-        k0 = kt * math.sqrt(pair.effective_radius) if hertz else kt  # mindlin: k_t = kt·√(R*·δ)
-        tangential = tangential_law(normal, pair, mu, sliding="lammps", stiffness=k0, damping=xgt * normal.damping)
         r = collide_oblique(
-            normal,
-            tangential,
-            pair,
-            case.speed,
-            case.angle,
-            case.dt,
-            spin_a=case.spins[0],
-            spin_b=case.spins[1],
-            integrator=integrator,
-            onset_phase=case.phase,
-        )
+            normal, tangential, pair, case.speed, case.angle, case.dt, spin_a=case.spins[0],
+            spin_b=case.spins[1], integrator=integrator, onset_phase=case.phase, contact_end=end,
+        )  # fmt: skip
         w_after = (float(r.normal_after[0]), float(r.tangential_after[0]))
         spins = (float(r.spin_a[0]), float(r.spin_b[0]))
     if case.wall:

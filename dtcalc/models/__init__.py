@@ -58,11 +58,10 @@ def _normal(model, pair, *, stiffness, contact_time, restitution, effective_mass
     if surface_energy is None:
         raise InvalidInput("surface_energy", "missing", f"the {model} model needs the surface energy γ (J/m²)")
     check("surface_energy", surface_energy)
-    if stiffness is not None:
-        raise InvalidInput("stiffness", stiffness, f"the {model} model takes its stiffness from the modulus")
+    kn = 4.0 / 3.0 * pair.effective_modulus if stiffness is None else check("stiffness", stiffness)  # Pa
     if model == "dmt":
-        return DMT(Hertz.from_modulus(pair.effective_modulus, r).stiffness, r, surface_energy)
-    return JKR(4.0 / 3.0 * pair.effective_modulus, r, surface_energy)
+        return DMT(Hertz.from_kn(kn, r).stiffness, r, surface_energy)
+    return JKR(kn, r, surface_energy)
 
 
 class Parts(Record):
@@ -113,7 +112,8 @@ def make_law(
         as LAMMPS' e. Other dampings give the restitution their coefficient does (an output).
     stiffness : float, optional
         linear: the effective Kⁿ (N/m); else eq 12's contact time gives it (``contact_time``).
-        hertz: LAMMPS' kn (Pa), k = kn·√R*; else (4/3)·E*·√R* (eq 13).
+        hertz, dmt, jkr: LAMMPS' kn (Pa; hertz/material, dmt and jkr store (4/3)·E* there), k = kn·√R*;
+        else (4/3)·E*·√R* (eq 13).
     damping : str
         One of :data:`DAMPING_MODELS`.
     damping_coefficient : float, optional

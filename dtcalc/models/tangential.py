@@ -25,7 +25,7 @@ from ..contact import damping_ratio
 from ..errors import InvalidInput
 from ..limits import check
 
-SLIDING_RULES = ("liggghts", "lammps")
+SLIDING_RULES = ("liggghts", "lammps", "gran")
 SQRT_5_6 = math.sqrt(5.0 / 6.0)
 
 
@@ -39,13 +39,21 @@ def effective_shear_modulus(pair: Pair):
 
 
 class TangentialLaw(Record):
-    """F_t = −k_t·s (− γ_t·w_c), k_t = ``stiffness``·δ^{``stiffness_exponent``}, γ_t =
-    ``damping``·δ^{``damping_exponent``}; ``friction`` μ; ``sliding`` "liggghts" or "lammps".
-    Fields may be floats or per-lane arrays (``friction``)."""
+    """F_t = −k_t·s (− γ_t·w_c), k_t = ``stiffness``·δ^{``stiffness_exponent``} (or, with
+    ``on_contact_radius``, ``stiffness``·a of the normal part's contact radius: LAMMPS' mindlin on
+    JKR), γ_t = ``damping``·δ^{``damping_exponent``} (or, with ``normal_damping_factor`` x, x times
+    the normal dashpot Cⁿ(δ): LAMMPS granular's xγt); ``friction`` μ; ``sliding`` the rule of the
+    Coulomb cut: "liggghts" (LIGGGHTS history), "lammps" (LAMMPS granular linear_history, mindlin),
+    "gran" (LAMMPS gran/hooke/history, gran/hertz/history). Fields may be floats or per-lane arrays
+    (``friction``)."""
 
-    _fields = ("model", "stiffness", "damping", "friction", "sliding", "stiffness_exponent", "damping_exponent")
+    _fields = ("model", "stiffness", "damping", "friction", "sliding", "stiffness_exponent", "damping_exponent",
+               "on_contact_radius", "normal_damping_factor")  # fmt: skip
     __slots__ = _fields
-    _defaults = {"stiffness_exponent": None, "damping_exponent": None}  # noqa: RUF012
+    _defaults = {  # noqa: RUF012
+        "stiffness_exponent": None, "damping_exponent": None, "on_contact_radius": False,
+        "normal_damping_factor": None,
+    }  # fmt: skip
 
     def _init(self, **values):
         super()._init(**values)
@@ -68,7 +76,7 @@ def tangential_law(law, pair: Pair, friction, *, sliding: str = "liggghts", stif
     """
     check("friction", friction)
     if sliding not in SLIDING_RULES:
-        raise InvalidInput("sliding", sliding, "it must be 'liggghts' or 'lammps'")
+        raise InvalidInput("sliding", sliding, f"it must be one of {', '.join(SLIDING_RULES)}")
     normal = law.normal
     q = law.damping_exponent if law.damping_exponent is not None else 0.0
     if normal.exponent == 1.5:
@@ -86,3 +94,27 @@ def tangential_law(law, pair: Pair, friction, *, sliding: str = "liggghts", stif
     k0 = k0 if stiffness is None else check("tangential_stiffness", stiffness)
     c0 = c0 if damping is None else check("tangential_damping", damping)
     return TangentialLaw(normal.name, k0, c0, friction, sliding, pt, qt)
+
+
+def lammps_tangential(law, friction, *, model: str, kt, x_gamma_t, sliding: str = "lammps") -> TangentialLaw:
+    """LAMMPS' tangential parts with their coefficients as a deck writes them.
+
+    ``model`` "linear_history" (k_t = kt, N/m) or "mindlin" (k_t = kt·a, a the contact radius: kt in
+    Pa); γ_t = ``x_gamma_t`` times the normal dashpot (pair_granular.cpp: ``damp_tangential =
+    tangential_coeffs[1]*damp_normal_prefactor``). ``sliding="gran"`` with model "linear_history" is
+    ``gran/hooke/history``'s spring (kt) and dashpot (m*·γt, given as ``x_gamma_t``·Cⁿ), and with
+    "mindlin" ``gran/hertz/history``'s (both times √(δR*)).
+    """
+    check("friction", friction)
+    normal = law.normal
+    if model == "linear_history":
+        k0, pt, on_radius = kt, 0.0, False
+    elif model == "mindlin":
+        on_radius = not normal.has_power_form
+        k0, pt = (kt, 0.0) if on_radius else (kt * np.sqrt(normal.effective_radius), 0.5)
+    else:
+        raise InvalidInput("tangential", model, "it must be linear_history or mindlin")
+    if law.damping_coefficient is None:  # the dashpot follows a normal part that is no power law (JKR)
+        return TangentialLaw(normal.name, k0, 0.0, friction, sliding, pt, 0.0, on_radius, x_gamma_t)
+    return TangentialLaw(normal.name, k0, x_gamma_t * law.damping_coefficient, friction, sliding, pt,
+                         law.damping_exponent, on_radius)  # fmt: skip

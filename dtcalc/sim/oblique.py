@@ -251,8 +251,13 @@ class ObliqueLanes:
         self.radsum = self.ra + self.rb
         self.m = float(law.effective_mass)
         self.inv_ia, self.inv_ib = _inertias(pair)
-        self.lammps = tangential.sliding == "lammps"
+        self.gran = tangential.sliding == "gran"  # LAMMPS gran/*/history: LAMMPS' cut, LIGGGHTS' projection
+        self.lammps = tangential.sliding == "lammps" or self.gran
         self.lammps_wall = self.lammps and self.wall
+        self.full_lever = self.gran  # gran/*: the torque with the full radius, pairs and walls alike
+        self.on_contact_radius = tangential.on_contact_radius
+        self.normal_damping_factor = tangential.normal_damping_factor
+        self.cohesion = law.cohesion  # LIGGGHTS: the cohesion force is no part of the Coulomb limit
         self.force_end = contact_end == "force"
         n = lanes.size
         self.lanes = lanes
@@ -274,6 +279,7 @@ class ObliqueLanes:
         self.kt0 = np.array(np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[lanes])
         self.ct0 = np.array(np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[lanes])
         self.ax, self.ay, self.aa, self.ab = (np.zeros(n) for _ in range(4))
+        self.touched = False
         self.separated = None  # ~touching at the last force, while the positions have not moved since
         self.attractive = None
         self.results = {name: np.empty(n) for name in self.RESULTS}
@@ -299,7 +305,9 @@ class ObliqueLanes:
         self.separated = None
 
     def force(self):
-        """The accelerations of the relative motion and of the spins at the current d, w, ω; updates the springs."""
+        """The accelerations of the relative motion and of the spins at the current d, w, ω, with LAMMPS'
+        Coulomb cut (the damped force rescaled to μ|Fⁿ|); updates the springs. LIGGGHTS' rule is
+        :meth:`_force_in_the_plane`."""
         if self.wall:
             r = self.dx
             enx, eny = -1.0, 0.0  # from the wall to a
@@ -311,28 +319,9 @@ class ObliqueLanes:
             vn = self.wx * enx + self.wy * eny
             vtx, vty = self.wx - vn * enx, self.wy - vn * eny
         delta = self.radsum - r
-        touching = delta > self.end  # (JKR's neck holds below δ = 0)
-        pos = np.maximum(delta, 0.0)
-        if self.power is None:
-            fn = self.law.force(delta, -vn)
-            root = np.sqrt(pos)
-        else:
-            k, p, c, q = self.k, self.p, self.c, self.q
-            if p == 1.5 and q == 0.25:  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
-                root = np.sqrt(pos)
-                fn = k * pos * root - c * np.sqrt(root) * vn
-            elif p == 1.0 and q == 0.0:
-                root = None
-                fn = (k * pos - c * vn) * touching  # eqs 6, 8, 9 (the dashpot only in contact)
-            else:
-                root = np.sqrt(pos)
-                fn = (k * pos**p - c * (pos**q if q else touching) * vn) * touching
-        kt = self.kt0 * _power(pos, self.pt, root, touching)
-        gt = self.ct0 * _power(pos, self.qt, root, touching)
-        if self.coulomb_offset is not None:  # LAMMPS' DMT and JKR: |Fⁿₑ + 2·F_pull-off|
-            fn_coulomb = self.law.normal.elastic_force(delta) + self.coulomb_offset
-        else:
-            fn_coulomb = fn
+        fn, root, touching, pos = self._normal_force(delta, vn)
+        kt, gt = self._tangential_coefficients(delta, pos, root, touching)
+        fn_coulomb = self._coulomb_force(fn, delta)
         ended = ~touching
         attractive = (fn < 0.0) if self.force_end else None
         if attractive is not None:
@@ -340,16 +329,19 @@ class ObliqueLanes:
         half = 0.5 * delta
         cra = self.ra - half
         crb = self.rb - half
-        if self.lammps:
-            lever = self.ra * self.oa + self.rb * self.ob  # LAMMPS: the full radii
-        else:
-            lever = cra * self.oa + crb * self.ob
+        lever = self.ra * self.oa + self.rb * self.ob  # LAMMPS: the slip with the full radii
         wcx = vtx + lever * eny  # w_c = v_t − lever·(ẑ × en), ẑ × en = (−en_y, en_x)
         wcy = vty - lever * enx
         fcrit = self.mu * np.abs(fn_coulomb)
         sx, sy = self.sx, self.sy
         dt = self.dt
-        if self.lammps:
+        if self.gran:  # gran/*/history: s += w_c·Δt, then projected (its length not kept)
+            sx = sx + wcx * dt
+            sy = sy + wcy * dt
+            rsht = sx * enx + sy * eny
+            sx = sx - rsht * enx
+            sy = sy - rsht * eny
+        else:  # LAMMPS granular
             rsht = sx * enx + sy * eny
             rotate = np.abs(rsht) * kt > LAMMPS_EPSILON * fcrit
             if rotate.any():  # into the tangent plane, keeping the spring's length
@@ -361,35 +353,17 @@ class ObliqueLanes:
                 sy = np.where(rotate, py * scale, sy)
             sx = sx + wcx * dt
             sy = sy + wcy * dt
-            ftx, fty = -kt * sx - gt * wcx, -kt * sy - gt * wcy
-            ft = np.hypot(ftx, fty)
-            slide = ft > fcrit
-            if slide.any():  # the spring rescaled so that the damped force is μ|Fⁿ|
-                held = slide & (np.hypot(sx, sy) != 0.0)
-                ratio = np.where(slide, fcrit / np.where(slide, ft, 1.0), 1.0)
-                ktsafe = np.where(kt > 0, kt, 1.0)
-                sx = np.where(held, -(ratio * ftx + gt * wcx) / ktsafe, sx)
-                sy = np.where(held, -(ratio * fty + gt * wcy) / ktsafe, sy)
-                ftx = np.where(slide, ftx * ratio * held, ftx)
-                fty = np.where(slide, fty * ratio * held, fty)
-        else:
-            sx = sx + wcx * dt
-            sy = sy + wcy * dt
-            rsht = sx * enx + sy * eny  # rotate shear displacements (onto the tangent plane)
-            sx -= rsht * enx
-            sy -= rsht * eny
-            spring = kt * np.hypot(sx, sy)
-            slide = spring > fcrit  # Coulomb: the spring force alone against μ|Fⁿ|
-            if slide.any():
-                ratio = np.where(slide, fcrit / np.where(slide, spring, 1.0), 1.0)
-                sx *= ratio  # cut back to μ|Fⁿ|/k_t while sliding (s = −F_t/k_t)
-                sy *= ratio
-                sticking = ~slide
-                ftx = -kt * sx - gt * wcx * sticking  # no damping while sliding
-                fty = -kt * sy - gt * wcy * sticking
-            else:
-                ftx = -kt * sx - gt * wcx
-                fty = -kt * sy - gt * wcy
+        ftx, fty = -kt * sx - gt * wcx, -kt * sy - gt * wcy
+        ft = np.hypot(ftx, fty)
+        slide = ft > fcrit
+        if slide.any():  # the spring rescaled so that the damped force is μ|Fⁿ|
+            held = slide & (np.hypot(sx, sy) != 0.0)
+            ratio = np.where(slide, fcrit / np.where(slide, ft, 1.0), 1.0)
+            ktsafe = np.where(kt > 0, kt, 1.0)
+            sx = np.where(held, -(ratio * ftx + gt * wcx) / ktsafe, sx)
+            sy = np.where(held, -(ratio * fty + gt * wcy) / ktsafe, sy)
+            ftx = np.where(slide, ftx * ratio * held, ftx)
+            fty = np.where(slide, fty * ratio * held, fty)
         if ended.any():  # no force, and a fresh spring, out of contact (and after the force end)
             on = ~ended
             fn = fn * on
@@ -400,18 +374,19 @@ class ObliqueLanes:
         self.ax = (fn * enx + ftx) / m  # on body a
         self.ay = (fn * eny + fty) / m
         tor = enx * fty - eny * ftx  # (en × F_t)·z
-        arm = self.ra if self.lammps_wall else cra  # LAMMPS' fix wall/gran turns the sphere with its full radius
+        arm = self.ra if self.lammps_wall or self.full_lever else cra  # LAMMPS' walls: the full radius
         self.aa = -arm * tor * self.inv_ia
-        self.ab = -crb * tor * self.inv_ib
+        self.ab = -(self.rb if self.full_lever else crb) * tor * self.inv_ib
         self.separated = ~touching
         self.attractive = attractive
 
     def _normal_force(self, delta, vn):
         """(Fⁿ, √δ or None, touching) of the normal law at the overlap δ and the normal velocity vn."""
-        touching = delta > self.end  # (JKR's neck holds below δ = 0)
+        touched, self.touched = self.touched, True  # (before the first force the surfaces have not met)
+        touching = delta > (self.end if touched else 0.0)  # (JKR's neck holds below δ = 0)
         pos = np.maximum(delta, 0.0)
         if self.power is None:
-            return self.law.force(delta, -vn), np.sqrt(pos), touching, pos
+            return self.law.force(delta, -vn, touched=touched), np.sqrt(pos), touching, pos
         k, p, c, q = self.k, self.p, self.c, self.q
         if p == 1.5 and q == 0.25:  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
             root = np.sqrt(pos)
@@ -420,6 +395,26 @@ class ObliqueLanes:
             return (k * pos - c * vn) * touching, None, touching, pos  # eqs 6, 8, 9 (the dashpot in contact)
         root = np.sqrt(pos)
         return (k * pos**p - c * (pos**q if q else touching) * vn) * touching, root, touching, pos
+
+    def _tangential_coefficients(self, delta, pos, root, touching):
+        """(k_t, γ_t) at the overlap δ."""
+        if self.on_contact_radius:  # LAMMPS' mindlin on a JKR contact: k_t = kt·a
+            kt = np.where(touching, self.kt0 * self.law.normal.contact_radius(delta), 0.0)
+        else:
+            kt = self.kt0 * _power(pos, self.pt, root, touching)
+        if self.normal_damping_factor is not None:  # x·Cⁿ(δ) of a normal part that is no power law
+            gt = np.where(touching, self.normal_damping_factor * self.law.damping_force_coefficient(delta), 0.0)
+        else:
+            gt = self.ct0 * _power(pos, self.qt, root, touching)
+        return kt, gt
+
+    def _coulomb_force(self, fn, delta):
+        """The normal force whose μ·|…| bounds the tangential one."""
+        if self.coulomb_offset is not None:  # LAMMPS' DMT and JKR: |Fⁿₑ + 2·F_pull-off|
+            return np.where(fn != 0.0, self.law.normal.elastic_force(delta) + self.coulomb_offset, 0.0)
+        if self.cohesion is not None:  # LIGGGHTS adds its cohesion after the Coulomb cut
+            return fn - self.cohesion.force(delta) * (delta > 0.0)
+        return fn
 
     def _force_in_the_plane(self):
         """LIGGGHTS' ``tangential history`` with the spring kept as its component along the tangent.
@@ -444,12 +439,8 @@ class ObliqueLanes:
             self.enx_last, self.eny_last = enx, eny
         delta = self.radsum - r
         fn, root, touching, pos = self._normal_force(delta, vn)
-        kt = self.kt0 * _power(pos, self.pt, root, touching)
-        gt = self.ct0 * _power(pos, self.qt, root, touching)
-        if self.coulomb_offset is not None:  # LAMMPS' DMT and JKR: |Fⁿₑ + 2·F_pull-off|
-            fcrit = self.mu * np.abs(self.law.normal.elastic_force(delta) + self.coulomb_offset)
-        else:
-            fcrit = self.mu * np.abs(fn)
+        kt, gt = self._tangential_coefficients(delta, pos, root, touching)
+        fcrit = self.mu * np.abs(self._coulomb_force(fn, delta))
         half = 0.5 * delta
         cra = self.ra - half
         crb = self.rb - half
