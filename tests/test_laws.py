@@ -37,16 +37,9 @@ PI = math.pi
 def not_wired(case) -> str | None:
     """Why dtcalc cannot run ``case``'s law (the skip message), or None."""
     law = case.law
-    t_model, _, xgt, _ = law.tangential
     oblique = case.angle != 0.0 or case.spins != (0.0, 0.0)
-    if law.engine == "granular" and oblique and t_model == "linear_nohistory" and xgt != 0.0:
-        return "dtcalc has no dashpot-only tangential part (LAMMPS linear_nohistory with xγt > 0)"
-    if law.engine == "gran" and law.normal == "hooke" and oblique:
-        return "dtcalc has no dashpot-only tangential part (LAMMPS gran/hooke without history)"
     if law.normal == "dmt" and oblique:
         return "LAMMPS 29 Sep 2021 reads an uninitialised variable in DMT's Coulomb limit: no reference"
-    if law.limit and law.cohesion is not None and law.engine == "liggghts":
-        return "LIGGGHTS' limitForce clamps before its cohesion is added; dtcalc's force end refuses cohesion"
     return None
 
 
@@ -78,10 +71,8 @@ def _dtcalc_law(case, pair):
             "hertz" if hertz else "linear", pair, stiffness=kn,
             damping="viscoelastic" if hertz else "mass_velocity", damping_coefficient=gamma_n,
         )  # fmt: skip
-        tangential = lammps_tangential(
-            normal, mu, model="mindlin" if hertz else "linear_history", kt=kt, x_gamma_t=gamma_t / gamma_n,
-            sliding="gran",
-        )  # fmt: skip
+        model = "mindlin" if hertz else "linear_nohistory" if law.normal == "hooke" else "linear_history"
+        tangential = lammps_tangential(normal, mu, model=model, kt=kt, x_gamma_t=gamma_t / gamma_n, sliding="gran")
         return normal, tangential, end
     # pair_style granular
     t_model, kt, xgt, mu = law.tangential
@@ -96,7 +87,7 @@ def _dtcalc_law(case, pair):
         model, kn = {"hertz/material": "hertz"}.get(law.normal, law.normal), 4 / 3 * _mix_e(youngs, nu, case.wall)
         parts = {"surface_energy": coeffs[3]} if law.normal in ("dmt", "jkr") else {}
     normal = make_law(model, pair, restitution=restitution, stiffness=kn, damping=damping, **eta, **parts)
-    if t_model == "linear_nohistory" or mu == 0.0:
+    if mu == 0.0 or (t_model == "linear_nohistory" and xgt == 0.0):
         return normal, None, end
     if kt is None:  # mindlin NULL: 8·G*, G* = E/(4(2 − ν)(1 + ν)); a wall's (E/4)(2 − ν)(1 + ν)
         youngs, nu = coeffs[0], coeffs[2]

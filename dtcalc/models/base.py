@@ -146,11 +146,13 @@ class Law(Record):
     def coulomb_offset(self):
         return self.normal.coulomb_offset
 
-    def force(self, delta, rate, *, touched=True):
+    def force(self, delta, rate, *, touched=True, clamp=False):
         """The normal force Fⁿ(δ, δ̇) (N, positive apart) of the lanes; zero out of contact.
 
         ``rate`` is δ̇ (positive while approaching). A contact exists where δ > 0 and, once the
-        surfaces have ``touched``, down to :attr:`end_overlap` (JKR's neck holds below δ = 0).
+        surfaces have ``touched``, down to :attr:`end_overlap` (JKR's neck holds below δ = 0). With
+        ``clamp`` the elastic and damping force is kept ≥ 0 before the cohesion part is added
+        (LIGGGHTS' ``limitForce``, normal_model_hertz.h, ahead of cohesion_model_sjkr.h).
         """
         delta = _array(delta)
         fe = self.normal.elastic_force(delta)
@@ -158,6 +160,8 @@ class Law(Record):
         if extra is not None:
             fe = fe + extra
         force = fe + self.damping_force_coefficient(delta) * rate
+        if clamp:
+            force = np.maximum(force, 0.0)
         if self.cohesion is not None:
             force = force + self.cohesion.force(delta)
         return np.where(delta > (self.end_overlap if touched else 0.0), force, 0.0)
@@ -213,8 +217,10 @@ def power_law(model: str, stiffness, damping, effective_mass, restitution) -> La
 
 
 def check_force_end(law: Law, contact_end: str) -> None:
-    """The force end (no attraction) contradicts a law built to attract."""
-    if contact_end == "force" and law.cohesive:
+    """The force end (no attraction) contradicts a normal part built to attract (DMT, JKR; LAMMPS refuses
+    limit_damping there too). With a cohesion part it is LIGGGHTS' ``limitForce``: the normal part's
+    force is kept ≥ 0 and the cohesion added after (:meth:`Law.force`)."""
+    if contact_end == "force" and law.normal.cohesive:
         raise InvalidInput(
             "contact_end", contact_end, f"the {law.name} law attracts by design; only the overlap end applies"
         )

@@ -25,7 +25,7 @@ from ..contact import damping_ratio
 from ..errors import InvalidInput
 from ..limits import check
 
-SLIDING_RULES = ("liggghts", "lammps", "gran")
+SLIDING_RULES = ("liggghts", "lammps", "gran", "lammps-nohistory", "gran-nohistory")
 SQRT_5_6 = math.sqrt(5.0 / 6.0)
 
 
@@ -99,21 +99,24 @@ def tangential_law(law, pair: Pair, friction, *, sliding: str = "liggghts", stif
 def lammps_tangential(law, friction, *, model: str, kt, x_gamma_t, sliding: str = "lammps") -> TangentialLaw:
     """LAMMPS' tangential parts with their coefficients as a deck writes them.
 
-    ``model`` "linear_history" (k_t = kt, N/m) or "mindlin" (k_t = kt·a, a the contact radius: kt in
-    Pa); γ_t = ``x_gamma_t`` times the normal dashpot (pair_granular.cpp: ``damp_tangential =
+    ``model`` "linear_history" (k_t = kt, N/m), "mindlin" (k_t = kt·a, a the contact radius: kt in
+    Pa) or "linear_nohistory" (no spring: F_t = −min(μ|Fⁿ|, γ_t·|w_c|) along the slip; ``gran/hooke``'s
+    with ``sliding="gran"``); γ_t = ``x_gamma_t`` times the normal dashpot (pair_granular.cpp: ``damp_tangential =
     tangential_coeffs[1]*damp_normal_prefactor``). ``sliding="gran"`` with model "linear_history" is
     ``gran/hooke/history``'s spring (kt) and dashpot (m*·γt, given as ``x_gamma_t``·Cⁿ), and with
     "mindlin" ``gran/hertz/history``'s (both times √(δR*)).
     """
     check("friction", friction)
     normal = law.normal
-    if model == "linear_history":
+    if model == "linear_nohistory":
+        k0, pt, on_radius, sliding = 0.0, 0.0, False, f"{sliding}-nohistory"
+    elif model == "linear_history":
         k0, pt, on_radius = kt, 0.0, False
     elif model == "mindlin":
         on_radius = not normal.has_power_form
         k0, pt = (kt, 0.0) if on_radius else (kt * np.sqrt(normal.effective_radius), 0.5)
     else:
-        raise InvalidInput("tangential", model, "it must be linear_history or mindlin")
+        raise InvalidInput("tangential", model, "it must be linear_nohistory, linear_history or mindlin")
     if law.damping_coefficient is None:  # the dashpot follows a normal part that is no power law (JKR)
         return TangentialLaw(normal.name, k0, 0.0, friction, sliding, pt, 0.0, on_radius, x_gamma_t)
     return TangentialLaw(normal.name, k0, x_gamma_t * law.damping_coefficient, friction, sliding, pt,

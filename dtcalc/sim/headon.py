@@ -153,8 +153,10 @@ def collide(
 
     with np.errstate(all="ignore"):
         # Per-lane coefficients of the acceleration a = -(k·δ^p + c·δ^q·u)/m.
-        kernel = _PowerKernel(p, q, k / m, c / m) if power is not None else _LawKernel(law, m)
-        lanes = HeadOnLanes(kernel, integrator, contact_end == "force", law.end_overlap, v, dt, phase)
+        clamp = contact_end == "force" and law.cohesion is not None  # LIGGGHTS' limitForce before cohesion
+        kernel = _PowerKernel(p, q, k / m, c / m) if power is not None else _LawKernel(law, m, clamp)
+        force_end = contact_end == "force" and not clamp
+        lanes = HeadOnLanes(kernel, integrator, force_end, law.end_overlap, v, dt, phase)
         drive(lanes, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress)
 
     u_end, end_step = lanes.u_end, lanes.end_step
@@ -237,8 +239,9 @@ class _PowerKernel:
 class _LawKernel:
     """a(δ, u)·kick of a law that is no sum of powers (cohesion, JKR): its own force."""
 
-    def __init__(self, law, effective_mass):
+    def __init__(self, law, effective_mass, clamp=False):
         self.law = law
+        self.clamp = clamp
         self.inverse_mass = 1.0 / effective_mass
 
     def prepare(self, kick):
@@ -249,7 +252,7 @@ class _LawKernel:
         self.inverse_mass = self.inverse_mass[keep]
 
     def __call__(self, delta, u, out, touched):
-        out[:] = self.law.force(delta, u, touched=touched) * self._scale
+        out[:] = self.law.force(delta, u, touched=touched, clamp=self.clamp) * self._scale
 
 
 class HeadOnLanes:

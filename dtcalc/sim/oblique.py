@@ -251,14 +251,16 @@ class ObliqueLanes:
         self.radsum = self.ra + self.rb
         self.m = float(law.effective_mass)
         self.inv_ia, self.inv_ib = _inertias(pair)
-        self.gran = tangential.sliding == "gran"  # LAMMPS gran/*/history: LAMMPS' cut, LIGGGHTS' projection
-        self.lammps = tangential.sliding == "lammps" or self.gran
+        self.gran = tangential.sliding.startswith("gran")  # LAMMPS gran/*: LAMMPS' cut, LIGGGHTS' projection
+        self.lammps = tangential.sliding != "liggghts"
         self.lammps_wall = self.lammps and self.wall
         self.full_lever = self.gran  # gran/*: the torque with the full radius, pairs and walls alike
         self.on_contact_radius = tangential.on_contact_radius
         self.normal_damping_factor = tangential.normal_damping_factor
         self.cohesion = law.cohesion  # LIGGGHTS: the cohesion force is no part of the Coulomb limit
-        self.force_end = contact_end == "force"
+        self.clamp = contact_end == "force" and law.cohesion is not None  # LIGGGHTS' limitForce before cohesion
+        self.force_end = contact_end == "force" and not self.clamp
+        self.nohistory = tangential.sliding.endswith("nohistory")  # a capped dashpot, no spring
         n = lanes.size
         self.lanes = lanes
         self.dt = dt[lanes].copy()
@@ -335,7 +337,11 @@ class ObliqueLanes:
         fcrit = self.mu * np.abs(fn_coulomb)
         sx, sy = self.sx, self.sy
         dt = self.dt
-        if self.gran:  # gran/*/history: s += w_c·Δt, then projected (its length not kept)
+        if self.nohistory:  # a dashpot capped at μ|Fⁿ|: F_t = −min(μ|Fⁿ|, γ_t|w_c|)·w_c/|w_c|
+            slip = np.hypot(wcx, wcy)
+            capped = np.minimum(fcrit, gt * slip) / np.where(slip != 0.0, slip, 1.0)
+            ftx, fty = -capped * wcx, -capped * wcy
+        elif self.gran:  # gran/*/history: s += w_c·Δt, then projected (its length not kept)
             sx = sx + wcx * dt
             sy = sy + wcy * dt
             rsht = sx * enx + sy * eny
@@ -353,17 +359,9 @@ class ObliqueLanes:
                 sy = np.where(rotate, py * scale, sy)
             sx = sx + wcx * dt
             sy = sy + wcy * dt
-        ftx, fty = -kt * sx - gt * wcx, -kt * sy - gt * wcy
-        ft = np.hypot(ftx, fty)
-        slide = ft > fcrit
-        if slide.any():  # the spring rescaled so that the damped force is μ|Fⁿ|
-            held = slide & (np.hypot(sx, sy) != 0.0)
-            ratio = np.where(slide, fcrit / np.where(slide, ft, 1.0), 1.0)
-            ktsafe = np.where(kt > 0, kt, 1.0)
-            sx = np.where(held, -(ratio * ftx + gt * wcx) / ktsafe, sx)
-            sy = np.where(held, -(ratio * fty + gt * wcy) / ktsafe, sy)
-            ftx = np.where(slide, ftx * ratio * held, ftx)
-            fty = np.where(slide, fty * ratio * held, fty)
+        if not self.nohistory:
+            ftx, fty, sx, sy = self._lammps_cut(kt, gt, sx, sy, wcx, wcy, fcrit)
+
         if ended.any():  # no force, and a fresh spring, out of contact (and after the force end)
             on = ~ended
             fn = fn * on
@@ -386,7 +384,7 @@ class ObliqueLanes:
         touching = delta > (self.end if touched else 0.0)  # (JKR's neck holds below δ = 0)
         pos = np.maximum(delta, 0.0)
         if self.power is None:
-            return self.law.force(delta, -vn, touched=touched), np.sqrt(pos), touching, pos
+            return self.law.force(delta, -vn, touched=touched, clamp=self.clamp), np.sqrt(pos), touching, pos
         k, p, c, q = self.k, self.p, self.c, self.q
         if p == 1.5 and q == 0.25:  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
             root = np.sqrt(pos)
@@ -395,6 +393,23 @@ class ObliqueLanes:
             return (k * pos - c * vn) * touching, None, touching, pos  # eqs 6, 8, 9 (the dashpot in contact)
         root = np.sqrt(pos)
         return (k * pos**p - c * (pos**q if q else touching) * vn) * touching, root, touching, pos
+
+    @staticmethod
+    def _lammps_cut(kt, gt, sx, sy, wcx, wcy, fcrit):
+        """F_t = −k_t·s − γ_t·w_c, and where |F_t| > μ|Fⁿ| the spring rescaled so that the damped force
+        is μ|Fⁿ| (pair_granular.cpp; pair_gran_hooke_history.cpp writes the same)."""
+        ftx, fty = -kt * sx - gt * wcx, -kt * sy - gt * wcy
+        ft = np.hypot(ftx, fty)
+        slide = ft > fcrit
+        if slide.any():
+            held = slide & (np.hypot(sx, sy) != 0.0)
+            ratio = np.where(slide, fcrit / np.where(slide, ft, 1.0), 1.0)
+            ktsafe = np.where(kt > 0, kt, 1.0)
+            sx = np.where(held, -(ratio * ftx + gt * wcx) / ktsafe, sx)
+            sy = np.where(held, -(ratio * fty + gt * wcy) / ktsafe, sy)
+            ftx = np.where(slide, ftx * ratio * held, ftx)
+            fty = np.where(slide, fty * ratio * held, fty)
+        return ftx, fty, sx, sy
 
     def _tangential_coefficients(self, delta, pos, root, touching):
         """(k_t, γ_t) at the overlap δ."""
