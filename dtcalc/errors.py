@@ -136,6 +136,22 @@ class StepBudgetExceeded(SimulationError):
         )
 
 
+class BodiesStick(SimulationError):
+    """A cohesive contact that does not end: the bodies stick, and there is no rebound to judge."""
+
+    def __init__(self, steps: int, law: str):
+        self.steps = steps
+        self.law = law
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        return (
+            f"the contact had not ended after {self.steps:,} steps, many times its estimated duration: with the "
+            f"{self.law} law's cohesion the bodies stick at this impact speed, so there is no rebound to judge "
+            "(give a faster impact, or less cohesion)"
+        )
+
+
 class NonFiniteState(SimulationError):
     """The integrated state overflowed: the step is far above the stability limit."""
 
@@ -153,6 +169,7 @@ class NonFiniteState(SimulationError):
 
 __all__ = [
     "BadInputFile",
+    "BodiesStick",
     "DtcalcError",
     "ExitStatus",
     "FileNotWritable",

@@ -84,6 +84,7 @@ def _law_fields(law) -> dict:
             cohesion=None if law.cohesion is None else law.cohesion.name,
             cohesion_energy_density=None if law.cohesion is None else law.cohesion.energy_density,
         )
+        out = {k: v for k, v in out.items() if v is not None or k in ("stiffness", "hertz_stiffness", "damping")}
     return out
 
 
@@ -173,11 +174,14 @@ def _pair_and_law(paper, law, velocity) -> dict:
     return {
         "model": paper.model,
         **pair_fields(paper.pair),
-        "restitution": paper.restitution,
         **(
-            {"restitution_given": paper.restitution_given, "restitution_agreement": paper.restitution_agreement}
+            {
+                "restitution": paper.restitution_given,  # what was asked for (tsuji's e), or None
+                "restitution_converged": paper.restitution,  # what α is judged against
+                "restitution_agreement": paper.restitution_agreement,
+            }
             if isinstance(paper, LawTimes)
-            else {}
+            else {"restitution": paper.restitution}
         ),
         "velocity": velocity,
         **_law_fields(law),

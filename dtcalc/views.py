@@ -269,9 +269,18 @@ def verify_view(result) -> View:
         (
             "Contact law",
             [
+                "law",
                 "stiffness",
                 "hertz_stiffness",
+                "damping_model",
+                "damping_coefficient",
+                "damping_exponent",
+                "surface_energy",
+                "cohesion",
+                "cohesion_energy_density",
                 "damping",
+                "restitution_converged",
+                "restitution_agreement",
                 "contact_time",
                 "contact_time_equation",
                 "c_dt",

@@ -68,6 +68,22 @@ class JKR(Hertz):
     def stiffness_factor(self, delta):
         return self.stiffness * self.contact_radius(delta)
 
+    # The time scales: those of Hertz's contact of the same modulus (k = (4/3)·E*·√R*), which JKR's
+    # approaches under load; the neck lengthens the contact, which the budget allows for.
+
+    @property
+    def hertz_stiffness(self):
+        return self.stiffness * self.effective_radius**0.5
+
+    def peak_overlap(self, effective_mass, velocity):
+        return (1.25 * effective_mass * velocity**2 / self.hertz_stiffness) ** 0.4
+
+    def tangent_stiffness(self, delta):
+        """dFⁿₑ/dδ, N/m, by a central difference of the force (JKR's has no closed form in δ)."""
+        delta = np.asarray(delta, dtype=float)
+        h = 1e-6 * np.maximum(np.abs(delta), 1e-12)
+        return (self.elastic_force(delta + h) - self.elastic_force(delta - h)) / (2.0 * h)
+
     def pulloff_force(self):
         """3π·γ·R* (N): the force that breaks the neck under load control."""
         return 3.0 * math.pi * self.surface_energy * self.effective_radius

@@ -157,7 +157,8 @@ def collide(
         kernel = _PowerKernel(p, q, k / m, c / m) if power is not None else _LawKernel(law, m, clamp)
         force_end = contact_end == "force" and not clamp
         lanes = HeadOnLanes(kernel, integrator, force_end, law.end_overlap, v, dt, phase)
-        drive(lanes, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress)
+        drive(lanes, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress,
+              stick=law.name if law.cohesive else None)
 
     u_end, end_step = lanes.u_end, lanes.end_step
     if not np.all(np.isfinite(u_end)):

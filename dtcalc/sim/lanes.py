@@ -9,23 +9,28 @@ step)`` (record those lanes' results and drop them) and ``check_finite(step)``.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from ..errors import StepBudgetExceeded
+from ..errors import BodiesStick, StepBudgetExceeded
 from .integrators import stepper
 
 CHECK_EVERY = 256  # steps between the checks of finiteness and the progress reports
+STICK_AFTER = 50  # a cohesive contact still on after 50 times its estimated steps has stuck
 
 
-def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None) -> None:
+def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None, stick=None) -> None:
     """Advance every lane until its contact ends.
 
     ``steps_needed`` is each lane's estimated number of steps (for progress: the work still to do
     counts steps, not lanes); ``progress(done_fraction, lane_steps)`` is called before, now and then,
-    and after.
+    and after. ``stick`` (the law's name, for a cohesive law) stops a run that lasts
+    :data:`STICK_AFTER` times its estimate with :class:`~dtcalc.errors.BodiesStick`.
     """
     step_once = stepper(integrator, lanes)
     remaining = np.array(steps_needed, dtype=float).reshape(-1)
+    patience = STICK_AFTER * float(np.max(remaining)) if stick is not None else math.inf
     total = float(np.sum(remaining))
     last_report = 0.0
     if progress is not None:
@@ -35,6 +40,8 @@ def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None
         step += 1
         if step > max_steps:
             raise StepBudgetExceeded(step, max_steps, during_run=True)
+        if step > patience:
+            raise BodiesStick(step, stick)
         step_once()
         if step == 1:
             continue  # every lane is in contact after the first step (its first overlap (1 − φ)·v·Δt > 0)

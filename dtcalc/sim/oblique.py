@@ -206,7 +206,8 @@ def _oblique(
         raise StepBudgetExceeded(worst, max_steps)
     with np.errstate(all="ignore"):
         state = ObliqueLanes(law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0, wb0)
-        drive(state, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress)
+        drive(state, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress,
+              stick=law.name if law.cohesive else None)
     for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
                  "separation_x", "separation_y"):  # fmt: skip
         out[name][lanes] = state.results[name]
