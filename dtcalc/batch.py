@@ -70,7 +70,13 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
     """Parse and validate the CSV text. ``model`` overrides the column for every row."""
     if text.startswith("\ufeff"):
         text = text[1:]
-    numbered = [(i + 1, line) for i, line in enumerate(text.splitlines()) if line.strip()]
+    lines_in = text.splitlines()
+    delimiter = _delimiter(lines_in)
+    if delimiter != ",":
+        lines_in = [_as_comma_line(line, delimiter) for line in lines_in]
+        text = "\n".join(lines_in)
+    # a row of empty cells (Excel writes ",,,,," for a cleared row) is a blank line
+    numbered = [(i + 1, line) for i, line in enumerate(lines_in) if line.strip(_EMPTY_CELL)]
     if not numbered:
         raise BadInputFile(source, 1, "the file is empty; expected a header line with radius,velocity")
     header_line, header_text = numbered[0]
@@ -138,6 +144,32 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
         is_hertz = np.ones(n, dtype=bool)
     plain = not quoted and (cells is None or set(cells) == {"model"})
     return Classes(header, values, is_hertz, lines, cells, body if plain else None, source)
+
+
+DELIMITERS = (",", ";", "\t")
+_EMPTY_CELL = ' \t,;"'
+
+
+def _delimiter(lines: list[str]) -> str:
+    """The delimiter of the header line (the first that is not blank): ``,``, ``;`` (Excel in most of
+    Europe) or a tab — whichever it holds most of; a column name holds none of them."""
+    for line in lines:
+        if line.strip(_EMPTY_CELL):
+            counts = {d: line.count(d) for d in DELIMITERS}
+            best = max(DELIMITERS, key=counts.__getitem__)
+            return best if counts[best] else ","
+    return ","
+
+
+def _as_comma_line(line: str, delimiter: str) -> str:
+    """A line of a ``;``- or tab-separated file as the comma-separated line it stands for: its decimal
+    commas (``0,22``) become points, its delimiters commas (one input line stays one line, so line
+    numbers in messages are the file's)."""
+    if '"' in line:
+        (cells,) = csv.reader([line], delimiter=delimiter)
+    else:
+        cells = line.split(delimiter)
+    return ",".join(cell.replace(",", ".") for cell in cells)
 
 
 def _check_header(header, source, line):
