@@ -84,7 +84,13 @@ class Limit(Record):
 
 
 _LENGTH = Limit("length", above=0)
-_DENSITY = Limit("density", above=0)
+_DENSITY = Limit(
+    "density",
+    above=0,
+    plausible=100,
+    hint="a density below 100 kg/m³ is unusual for a DEM material; did you forget the unit? "
+    "{text} is {text} kg/m3, write e.g. {text}g/cm3",
+)
 _MODULUS = Limit(
     "pressure",
     above=0,
