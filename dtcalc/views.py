@@ -231,7 +231,14 @@ def step_view(result) -> View:
             ("Result", ["contact_time", "contact_time_equation", "c_dt", "steps_per_contact", "dt", "equation"]),
         ],
         result.as_dict(),
+        [euler_note(result.model)],
     )
+
+
+def euler_note(model: str) -> str:
+    """One line under the paper's step: whose step it is, and which command answers for Verlet."""
+    equation = "Eq 22" if model == "linear" else "Eq 23"
+    return f"{equation} was fitted with explicit Euler; for velocity Verlet: dtcalc solve {model} …"
 
 
 def verify_view(result) -> View:
@@ -676,9 +683,23 @@ _VIEWS = {
     "AngleTable": oblique_view,
     "DeckCheck": check_view,
 }
-_VALUES = {"StepResult": lambda r: r.dt, "Verification": _verify_value, "Solution": lambda r: r.dt}
+def _oblique_value(result):
+    """The worst judged error max(α, α_t) over the angles (%): what a script tests against its target."""
+    return max(max(r["alpha"], r["alpha_tangential"] or 0.0) for r in result.rows())
+
+
+_VALUES = {
+    "StepResult": lambda r: r.dt,
+    "Verification": _verify_value,
+    "Solution": lambda r: r.dt,
+    "DeckCheck": lambda r: r.recommended_dt,
+    "AngleTable": _oblique_value,
+}
 _LAMMPS = {
-    "StepResult": lambda r: f"dtcalc {r.model}, {r.equation}, error {r.error:g} %",
+    "StepResult": lambda r: (
+        f"dtcalc {r.model}, {r.equation}, error {r.error:g} % (explicit Euler's; "
+        f"velocity Verlet: dtcalc solve {r.model})"
+    ),
     "Solution": lambda r: (
         f"dtcalc solve {r.paper.model}, {r.integrator}, worst of {r.onset_phases} onset phases, error {r.error:g} %"
     ),
@@ -687,8 +708,24 @@ _LAMMPS = {
         f"error {r.error:g} %"
     ),
 }
+def scale_rows(result) -> list[dict]:
+    """One CSV row per model, one value per cell: model, error, <q>_from, <q>_to, factor, dt_from, dt_to,
+    exponent_<q>."""
+    rows = []
+    for model in result.factors:
+        row = {"model": model, "error": result.error}
+        for q, (a, b) in result.changes.items():
+            row[f"{q}_from"], row[f"{q}_to"] = a, b
+        old, new = result.steps[model]
+        row.update(factor=result.factors[model], dt_from=old, dt_to=new)
+        row.update({f"exponent_{q}": e for q, e in result.exponents[model].items()})
+        rows.append(row)
+    return rows
+
+
 _CSV_ROWS = {
     "Fit": lambda r: r.points(),
+    "Scaling": scale_rows,
     "Comparison": lambda r: r.rows(),
     "FigureData": lambda r: r.records(),
     "AngleTable": lambda r: r.rows(),

@@ -4,6 +4,7 @@ import json
 import math
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import STEEL
@@ -225,3 +226,125 @@ def test_stability_limit_of_a_linear_spring_by_hand():
     omega = math.sqrt(law.stiffness / law.effective_mass)
     xi = -math.log(0.75) / math.sqrt(math.pi**2 + math.log(0.75) ** 2)
     assert float(stability_limit(law, 1.0)) == pytest.approx(2 / omega * (math.sqrt(1 + xi * xi) - xi), rel=1e-14)
+
+
+# ---------------------------------------------------------------- issue 16: the front door, second round
+
+
+class TestThePapersStepSaysItIsEulers:
+    """linear and hertz give explicit Euler's step; the table and the lammps line name the command for Verlet."""
+
+    @pytest.mark.parametrize("args", [["linear", "--radius", "0.03"], HERTZ])
+    def test_table(self, dtcalc, args):
+        out = dtcalc(*args).stdout
+        note = [line for line in out.splitlines() if "explicit Euler" in line]
+        assert note, out
+        assert f"dtcalc solve {args[0]}" in out.replace("\n", " ")
+
+    @pytest.mark.parametrize("args", [["linear", "--radius", "0.03"], HERTZ])
+    def test_lammps_comment(self, dtcalc, args):
+        out = dtcalc(*args, "--format", "lammps").stdout
+        assert out.count("\n") == 1 and out.startswith("timestep ")
+        assert "explicit Euler" in out and f"dtcalc solve {args[0]}" in out
+
+    @pytest.mark.parametrize("args", [["linear", "--radius", "0.03"], HERTZ])
+    def test_value_and_json_unchanged(self, dtcalc, args):
+        value = dtcalc(*args, "--format", "value").stdout
+        data = json.loads(dtcalc(*args, "--format", "json").stdout)
+        assert value == f"{data['dt']!r}\n"
+        assert "explicit" not in json.dumps(data)
+
+
+class TestAForgottenDensityUnit:
+    def test_warns_below_100(self, dtcalc):
+        run = dtcalc("hertz", "-r", "3cm", "-v", "0.5", "--density", "7.8", "-f", "value")
+        assert run.exit_code == 0
+        assert "--density" in run.stderr and "7.8g/cm3" in run.stderr and "kg/m3" in run.stderr
+
+    @pytest.mark.parametrize("density", ["7.8g/cm3", "7800", "100"])
+    def test_silent_with_a_unit_or_plausible(self, dtcalc, density):
+        run = dtcalc("hertz", "-r", "3cm", "-v", "0.5", "--density", density, "-f", "value")
+        assert run.exit_code == 0 and run.stderr == ""
+
+    def test_density_b_too(self, dtcalc):
+        run = dtcalc("linear", "-r", "3cm", "--density-b", "2.5", "-f", "value")
+        assert "--density-b" in run.stderr
+
+
+class TestScaleCsvIsFlat:
+    def test_one_value_per_cell(self, dtcalc):
+        import csv
+        import io
+
+        out = dtcalc("scale", "--radius", "5cm", "--to-radius", "1m", "-f", "csv").stdout
+        rows = list(csv.DictReader(io.StringIO(out)))
+        assert [r["model"] for r in rows] == ["linear", "hertz"]
+        for r in rows:
+            for cell in r.values():
+                assert "{" not in cell and "[" not in cell
+            float(r["factor"])
+        assert float(rows[0]["radius_from"]) == 0.05 and float(rows[0]["radius_to"]) == 1.0
+        assert float(rows[1]["factor"]) == pytest.approx(20)
+        assert float(rows[0]["exponent_radius"]) == 1.0
+
+
+DECKS = Path(__file__).resolve().parent / "decks"
+
+
+class TestCheckForScripts:
+    def failing(self, dtcalc, *extra):
+        # the mill deck fails at --error 0.1: its step gives up to 0.5 %
+        return dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.1", "-q", *extra)
+
+    def test_fails_with_1_by_default(self, dtcalc):
+        assert self.failing(dtcalc, "-f", "lammps").exit_code == 1
+
+    def test_exit_zero(self, dtcalc):
+        run = self.failing(dtcalc, "-f", "lammps", "--exit-zero")
+        assert run.exit_code == 0 and run.stdout.startswith("timestep ")
+
+    def test_exit_zero_keeps_bad_input_2(self, dtcalc, tmp_path):
+        assert dtcalc("check", str(tmp_path / "missing.in"), "--exit-zero").exit_code == 2
+
+    def test_value(self, dtcalc):
+        run = dtcalc("check", str(DECKS / "mill.liggghts"), "-q", "-f", "value")
+        data = json.loads(dtcalc("check", str(DECKS / "mill.liggghts"), "-q", "-f", "json").stdout)
+        assert run.stdout == f"{data['recommended_dt']!r}\n"
+
+
+def test_oblique_value_is_the_worst_judged_error(dtcalc):
+    args = ["oblique", "hertz", "-r", "3cm", "-v", "0.5", "--friction", "0.3", "--angles", "10,40", "-q"]
+    data = json.loads(dtcalc(*args, "-f", "json").stdout)
+    worst = max(max(r["alpha"], r["alpha_tangential"] or 0.0) for r in data["angles"])
+    assert dtcalc(*args, "-f", "value").stdout == f"{worst!r}\n"
+
+
+class TestBatchRowsAsExcelWritesThem:
+    def test_an_empty_row_is_a_blank_line(self, dtcalc, tmp_path):
+        path = tmp_path / "classes.csv"
+        path.write_text("radius,velocity,density\n0.01,1,2500\n,,\n0.02,2,2500\n , ,\n")
+        run = dtcalc("batch", str(path))
+        assert run.exit_code == 0, run.stderr
+        assert run.stdout.count("\n") == 3
+        assert "2 classes" in run.stderr
+
+    def test_semicolons_and_decimal_commas(self, dtcalc, tmp_path):
+        comma = tmp_path / "comma.csv"
+        comma.write_text("radius,velocity,density,restitution\n0.02,1.5,2500,0.75\n0.04,2,7800,0.5\n")
+        semi = tmp_path / "semi.csv"
+        semi.write_text("radius;velocity;density;restitution\n0,02;1,5;2500;0,75\n0,04;2;7800;0,5\n;;;\n")
+        tab = tmp_path / "tab.tsv"
+        tab.write_text("radius\tvelocity\tdensity\trestitution\n0.02\t1.5\t2500\t0.75\n0.04\t2\t7800\t0.5\n")
+        want = dtcalc("batch", str(comma))
+        for path in (semi, tab):
+            run = dtcalc("batch", str(path))
+            assert run.exit_code == 0, run.stderr
+            assert [row.split(",")[-3:] for row in run.stdout.splitlines()] == [
+                row.split(",")[-3:] for row in want.stdout.splitlines()
+            ]
+
+    def test_a_semicolon_file_with_a_bad_cell_names_its_line(self, dtcalc, tmp_path):
+        semi = tmp_path / "semi.csv"
+        semi.write_text("radius;velocity\n0,02;1\n0,02;fast\n")
+        run = dtcalc("batch", str(semi))
+        assert run.exit_code == 2 and f"{semi}:3: velocity: 'fast'" in run.stderr

@@ -34,9 +34,15 @@ from .params import Quantity, error_option, format_option
     help="Judge the tangential error α_t too, with the deck's friction, over impact angles 5–85° "
     "(slower: the whole contact is simulated for every pair).",
 )
+@click.option(
+    "--exit-zero",
+    is_flag=True,
+    help="Exit 0 whenever the deck was judged, within --error or not (bad input still exits 2): "
+    "for `set -e` scripts that write the new timestep line.",
+)
 @format_option("DeckCheck")
 @quiet_option
-def check(deck, velocity, error, friction, fmt):
+def check(deck, velocity, error, friction, exit_zero, fmt):
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.
 
     Reads the deck (and its includes): units, variables, the step, materials per type and type pair,
@@ -46,7 +52,8 @@ def check(deck, velocity, error, friction, fmt):
     LIGGGHTS check/timestep/gran's own fractions, and solve's step for --error; then the pair that
     governs and the step to use. A construct that changes materials, sizes, the contact model or the
     step and is not read is refused with its file and line. Exit 0 when every pair is within --error,
-    1 when not. --format lammps prints the timestep line to use.
+    1 when not (0 with --exit-zero). --format lammps prints the timestep line to use, --format value
+    the recommended step in seconds alone.
     """
     if deck == "-":
         data = sys.stdin.buffer.read()
@@ -65,4 +72,4 @@ def check(deck, velocity, error, friction, fmt):
     result = check_deck(parsed, velocity=velocity, error=error, friction=friction)
     warn_all(parsed.notes)
     emit(render(result, fmt))
-    return ExitStatus.SUCCESS if result.passed else ExitStatus.CHECK_FAILED
+    return ExitStatus.SUCCESS if result.passed or exit_zero else ExitStatus.CHECK_FAILED

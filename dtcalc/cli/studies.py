@@ -218,6 +218,7 @@ def oblique(model, fmt, restitution, angles, **opts):
     restitution, the rebound angle, the spin of body a after, the normal error α and the tangential
     error α_t of the step, each beside the collision converged in the step and the rigid-body
     Coulomb limit (solid spheres: the slip stopped, or μ(1 + e)·v_n of sliding). Needs --friction.
+    `--format value` prints the worst judged error max(α, α_t) over the angles (%) alone.
     """
     pair = pair_from(opts)
     obliquity = obliquity_from(opts, angle=0.0)
