@@ -95,7 +95,8 @@ def parse_quantity(text: str | float | int, kind: str, name: str | None = None) 
         match = re.match(_NUMBER, raw, re.IGNORECASE)
         if not match:
             raise InvalidInput(name, repr(raw), _expect(kind)) from None
-        value = float(match.group(1))
+        number = match.group(1)
+        value = float(number)
         suffix = match.group(2)
     if not math.isfinite(value):
         raise InvalidInput(name, raw.strip(), _expect(kind))
@@ -106,8 +107,19 @@ def parse_quantity(text: str | float | int, kind: str, name: str | None = None) 
             factor = units.get(suffix.replace("³", "3").replace("²", "2").replace("μ", "µ"))
         if factor is None:
             raise InvalidInput(name, repr(raw), f"unknown unit {suffix!r}; {_expect(kind)}")
-        value *= factor
+        value = _scaled(number, value, factor)
     return Given(value, raw, bool(suffix))
+
+
+def _scaled(number: str, value: float, factor: float) -> float:
+    """``number`` (as written) times ``factor``: for a power of ten the decimal point moves, so 4.002mm is
+    the float nearest 0.004002 (not 4.002 × 0.001 = 0.0040019999999999995); others multiply."""
+    exponent = round(math.log10(factor))
+    if 10.0**exponent != factor:  # km/h
+        return value * factor
+    from decimal import Decimal
+
+    return float(Decimal(number).scaleb(exponent))
 
 
 def _expect(kind: str) -> str:

@@ -348,3 +348,28 @@ class TestBatchRowsAsExcelWritesThem:
         semi.write_text("radius;velocity\n0,02;1\n0,02;fast\n")
         run = dtcalc("batch", str(semi))
         assert run.exit_code == 2 and f"{semi}:3: velocity: 'fast'" in run.stderr
+
+
+@pytest.mark.parametrize(
+    ("text", "kind", "si"),
+    [
+        ("4.002mm", "length", "0.004002"),
+        ("0.1mm", "length", "0.0001"),
+        ("3cm", "length", "0.03"),
+        ("7.8g/cm3", "density", "7800.0"),
+        ("2.1MPa", "pressure", "2100000.0"),
+        ("0.3us", "time", "3e-07"),
+        ("1.7e-3km", "length", "1.7"),
+    ],
+)
+def test_a_unit_adds_no_representation_noise(text, kind, si):
+    from dtcalc.units import parse_quantity
+
+    assert repr(float(parse_quantity(text, kind))) == si
+
+
+def test_batch_writes_the_si_number_a_user_would_have_written(dtcalc, tmp_path):
+    path = tmp_path / "classes.csv"
+    path.write_text("radius,velocity\n4.002mm,1\n0.3mm,36km/h\n")
+    rows = dtcalc("batch", str(path)).stdout.splitlines()
+    assert rows[1].startswith("0.004002,1.0,") and rows[2].startswith("0.0003,10.0,")
