@@ -68,6 +68,23 @@ FIELDS: dict[str, tuple[str, str, str, tuple[str, float] | None]] = {
 }
 
 
+# Renamed JSON keys: a key, once released, stays. The old name is printed beside the new one, with the
+# same value, for at least one release after the rename, and is deprecated (README: "JSON keys").
+# record class -> {old key: new key}
+ALIASES: dict[str, dict[str, str]] = {
+    "Verification": {"alpha_sim_max": "alpha_sim", "alpha_target": "error"},  # renamed in 0.2.0
+    "Solution": {"alpha_target": "error"},  # renamed in 0.2.0
+}
+
+
+def with_aliases(kind: str, data):
+    """``data`` (a record's dict) with the deprecated old names of renamed keys added after it."""
+    aliases = ALIASES.get(kind)
+    if not aliases or not isinstance(data, dict):
+        return data
+    return {**data, **{old: data[new] for old, new in aliases.items() if new in data and old not in data}}
+
+
 def symbol(key: str) -> str:
     return FIELDS.get(key, ("", "", "", None))[1]
 

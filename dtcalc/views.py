@@ -15,7 +15,7 @@ import os
 import sys
 
 from ._record import Record
-from .fields import display, label, si_unit, symbol
+from .fields import display, label, si_unit, symbol, with_aliases
 
 FORMATS = ("table", "json", "csv", "value", "lammps")
 DEFAULT_WIDTH = 80  # columns, when stdout is not a terminal and COLUMNS is not set
@@ -741,9 +741,9 @@ def render(record, fmt: str) -> str:
     if fmt == "lammps":
         return lammps_text(record.dt, _LAMMPS[kind](record))
     if fmt == "json":
-        return json_text(record.as_dict())
+        return json_text(with_aliases(kind, record.as_dict()))
     if fmt == "csv":
-        rows = _CSV_ROWS[kind](record) if kind in _CSV_ROWS else [record.as_dict()]
+        rows = _CSV_ROWS[kind](record) if kind in _CSV_ROWS else [with_aliases(kind, record.as_dict())]
         columns = list(record.columns) if kind == "FigureData" else None
         return csv_text(rows, columns)
     return table_text(_VIEWS[kind](record))
