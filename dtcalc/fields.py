@@ -23,6 +23,8 @@ FIELDS: dict[str, tuple[str, str, str, tuple[str, float] | None]] = {
     "poisson_b": ("Poisson's ratio of body b", "ν_b", "", None),
     "restitution": ("coefficient of restitution", "ζ", "", None),
     "velocity": ("relative impact velocity", "v", "m/s", ("m/s", 1.0)),
+    "angle": ("impact angle from the normal", "θ", "°", ("°", 1.0)),
+    "velocity_normal": ("normal impact velocity v·cos θ", "v_n", "m/s", ("m/s", 1.0)),
     "error": ("accepted error in ζ (the target)", "α", "%", ("%", 1.0)),
     "shear_modulus": ("shear modulus of body a", "G", "Pa", ("GPa", 1e-9)),
     "mass": ("mass of body a", "m", "kg", ("kg", 1.0)),

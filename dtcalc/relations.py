@@ -343,9 +343,10 @@ def few_steps_warning(c_dt: float) -> str | None:
     return None
 
 
-def out_of_study_warnings(result: StepResult, *, step_checks: bool = True) -> list[str]:
+def out_of_study_warnings(result: StepResult, *, step_checks: bool = True, impact=None) -> list[str]:
     """Warnings for inputs outside what the paper studied; ``step_checks`` adds those about the
-    error (C_ΔT outside the fitted range, C_ΔT ≥ 0.2)."""
+    error (C_ΔT outside the fitted range, C_ΔT ≥ 0.2). With an oblique ``impact`` (its ``velocity``
+    and ``angle``), the step's velocity is the normal part of the speed given, and is named so."""
     warnings = []
     r = result.pair.a.radius
     lo, hi = STUDIED_RADIUS
@@ -354,7 +355,10 @@ def out_of_study_warnings(result: StepResult, *, step_checks: bool = True) -> li
     v = result.velocity
     lo, hi = STUDIED_VELOCITY
     if v is not None and not lo <= v <= hi:
-        warnings.append(f"velocity {v:g} m/s is outside the range the paper studied ({lo:g}–{hi:g} m/s)")
+        what = f"velocity {v:g} m/s"
+        if impact is not None and impact.angle:
+            what = f"normal velocity v·cos θ = {v:g} m/s ({impact.velocity:g} m/s at {impact.angle:g}°)"
+        warnings.append(f"{what} is outside the range the paper studied ({lo:g}–{hi:g} m/s)")
     if not step_checks:
         return warnings
     c = result.c_dt

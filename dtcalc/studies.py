@@ -213,8 +213,12 @@ class Verification(Record):
         c = self.collisions
         w = self.worst
         stable = self.stable
+        fields = _pair_and_law(self.paper, self.law, self.velocity)
+        if self.impact is not None:  # the relative speed as given; its normal part drives the normal law
+            fields["velocity"] = self.impact.velocity
         return {
-            **_pair_and_law(self.paper, self.law, self.velocity),
+            **fields,
+            "velocity_normal": self.velocity,
             "contact_time": self.paper.contact_time,
             "contact_time_equation": self.paper.contact_time_equation,
             "dt": self.dt,

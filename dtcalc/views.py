@@ -267,6 +267,7 @@ def verify_view(result) -> View:
             "Inputs",
             [
                 *input_rows(PAIR_INPUTS, paper.pair),
+                *(["angle", "velocity_normal"] if data.get("angle") else []),
                 ("time step", "Δt", _us(result.dt), "µs"),
                 ("time step from", "", source, ""),
             ],

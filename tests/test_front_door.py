@@ -373,3 +373,26 @@ def test_batch_writes_the_si_number_a_user_would_have_written(dtcalc, tmp_path):
     path.write_text("radius,velocity\n4.002mm,1\n0.3mm,36km/h\n")
     rows = dtcalc("batch", str(path)).stdout.splitlines()
     assert rows[1].startswith("0.004002,1.0,") and rows[2].startswith("0.0003,10.0,")
+
+
+class TestAnObliqueImpactEchoesTheVelocityTyped:
+    ARGS = ("verify", "hertz", "-r", "3cm", "-v", "0.5", "--angle", "30")
+
+    @pytest.mark.parametrize("friction", [[], ["--friction", "0.3"]])
+    def test_json(self, dtcalc, friction):
+        data = json.loads(dtcalc(*self.ARGS, *friction, "-f", "json").stdout)
+        assert data["velocity"] == 0.5
+        assert data["velocity_normal"] == pytest.approx(0.5 * math.cos(math.radians(30)), rel=1e-15)
+
+    def test_head_on_normal_is_the_velocity(self, dtcalc):
+        data = json.loads(dtcalc("verify", "hertz", "-r", "3cm", "-v", "0.7", "-f", "json").stdout)
+        assert data["velocity"] == data["velocity_normal"] == 0.7
+
+    def test_table_and_warning(self, dtcalc):
+        run = dtcalc(*self.ARGS)
+        rows = {line.split("│")[1].strip(): line.split("│")[3].strip() for line in run.stdout.splitlines()
+                if line.count("│") == 5}  # fmt: skip
+        assert rows["relative impact velocity"] == "0.5"
+        assert rows["normal impact velocity v·cos θ"] == "0.433013"
+        assert rows["impact angle from the normal"] == "30"
+        assert "normal velocity" in run.stderr and "0.433013 m/s" in run.stderr and "0.5 m/s at 30°" in run.stderr

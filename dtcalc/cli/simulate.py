@@ -79,7 +79,7 @@ def verify(model, fmt, restitution, **opts):
     obliquity = obliquity_from(opts)
     with Progress("simulating") as bar:
         result = run_verify(model, pair, restitution=restitution, obliquity=obliquity, progress=bar, **opts)
-    warn_all(out_of_study_warnings(result.paper, step_checks=not result.dt_given))
+    warn_all(out_of_study_warnings(result.paper, step_checks=not result.dt_given, impact=result.impact))
     if result.dt_given:
         warn_all([few_steps_warning(result.c_dt)])
     if not result.stable:
