@@ -49,9 +49,10 @@ def tsuji_eta(e):
 class PairCheck(Record):
     """One judged pair: labels, the pair, the law as dtcalc runs it (model, restitution, stiffness)."""
 
-    _fields = ("a", "b", "pair", "model", "restitution", "stiffness", "friction", "material")
+    _fields = ("a", "b", "pair", "model", "restitution", "stiffness", "friction", "material", "restitution_deck")
     __slots__ = _fields
-    _defaults = {"material": True}  # noqa: RUF012  (False: the deck gives a spring, no Young's modulus)
+    # material False: the deck gives a spring, no Young's modulus; restitution_deck: the e the deck writes
+    _defaults = {"material": True, "restitution_deck": None}  # noqa: RUF012
 
 
 def pairs_of(deck: Deck) -> list[PairCheck]:
@@ -89,11 +90,11 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
         e = deck.restitution[(ti, tj)]
         mu = deck.friction[(ti, tj)] if deck.friction else 0.0
         if deck.law.model == "hertz":
-            return PairCheck(ci.label, label_b, pair, "hertz", e, None, mu)
+            return PairCheck(ci.label, label_b, pair, "hertz", e, None, mu, restitution_deck=e)
         v = deck.characteristic_velocity
         m, r, y = pair.effective_mass, pair.effective_radius, pair.effective_modulus
         kn = 16.0 / 15.0 * math.sqrt(r) * y * (15.0 * m * v * v / (16.0 * math.sqrt(r) * y)) ** 0.2
-        return PairCheck(ci.label, label_b, pair, "linear", e, kn, mu)
+        return PairCheck(ci.label, label_b, pair, "linear", e, kn, mu, restitution_deck=e)
     # LAMMPS
     if is_wall:
         model, coeffs = other.law
@@ -114,7 +115,10 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
         )
         pair = Pair(a, b)
         zeta = restitution_for(tsuji_eta(coeffs["restitution"]) / math.sqrt(5.0))  # eq 14: c = ξ√(5m*k)
-        return PairCheck(ci.label, label_b, pair, "hertz", zeta, None, coeffs.get("friction", 0.0))
+        return PairCheck(
+            ci.label, label_b, pair, "hertz", zeta, None, coeffs.get("friction", 0.0),
+            restitution_deck=coeffs["restitution"],
+        )  # fmt: skip
     a = Body(ci.radius, ci.density)
     b = Wall() if is_wall else second(other.radius, other.density)
     pair = Pair(a, b)
@@ -165,7 +169,7 @@ class DeckCheck(Record):
         keys = (
             "a", "b", "model", "radius_a", "radius_b", "rayleigh_time", "rayleigh_fraction", "contact_time",
             "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
-            "liggghts_hertz_fraction", "restitution", "friction",
+            "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction",
         )  # fmt: skip
         pairs = [{k: row[k] for k in keys} for row in self.rows]
         return {
@@ -218,6 +222,7 @@ def check_deck(
                 "radius_a": c.pair.a.radius,
                 "radius_b": None if c.pair.is_wall else c.pair.b.radius,
                 "restitution": c.restitution,
+                "restitution_deck": c.restitution_deck,
                 "friction": c.friction,
                 "rayleigh_time": t_r,
                 "rayleigh_fraction": None if t_r is None else dt / t_r,

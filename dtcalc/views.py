@@ -637,6 +637,7 @@ def check_view(result) -> Grid:
         ),
         f"governing pair: {g['a']} – {g['b']}; recommended timestep {result.recommended_dt!r} s.",
     ]
+    notes.extend(restitution_notes(result.rows))
     if not result.friction_judged:
         notes.append("The tangential response was not judged: --friction-from-deck judges it with the deck's friction.")
     return Grid(
@@ -645,6 +646,24 @@ def check_view(result) -> Grid:
         rows,
         notes,
     )
+
+
+def restitution_notes(rows) -> list[str]:
+    """Where the engine's damping law gives another restitution than the deck writes (LAMMPS' damping
+    tsuji: e = 0.6 gives 0.699), one line per distinct pair of values, naming the pairs."""
+    differ: dict[tuple[float, float], list[str]] = {}
+    for r in rows:
+        asked, got = r.get("restitution_deck"), r["restitution"]
+        if asked is not None and not math.isclose(asked, got, rel_tol=1e-9):
+            differ.setdefault((asked, got), []).append(f"{r['a']} – {r['b']}")
+    notes = []
+    for (asked, got), pairs in differ.items():
+        which = "every pair" if len(pairs) == len(rows) else ", ".join(pairs)
+        notes.append(
+            f"restitution: the deck asks e = {asked:g}; its damping law gives e = {got:.4g} in the collision "
+            f"({which}), and α and the steps are judged with that e."
+        )
+    return notes
 
 
 def scale_view(result) -> Grid:

@@ -396,3 +396,24 @@ class TestAnObliqueImpactEchoesTheVelocityTyped:
         assert rows["normal impact velocity v·cos θ"] == "0.433013"
         assert rows["impact angle from the normal"] == "30"
         assert "normal velocity" in run.stderr and "0.433013 m/s" in run.stderr and "0.5 m/s at 30°" in run.stderr
+
+
+class TestCheckSaysWhenTheLawChangesTheRestitution:
+    def test_tsuji(self, dtcalc):
+        from dtcalc.check import restitution_for, tsuji_eta
+
+        run = dtcalc("check", str(DECKS / "drop.lammps"), "-q")
+        got = restitution_for(tsuji_eta(0.8) / math.sqrt(5.0))
+        text = " ".join(run.stdout.split())
+        assert "asks e = 0.8" in text and f"gives e = {got:.4g}" in text, run.stdout
+        data = json.loads(dtcalc("check", str(DECKS / "drop.lammps"), "-q", "-f", "json").stdout)
+        assert {p["restitution_deck"] for p in data["pairs"]} == {0.8}
+
+    def test_silent_when_the_law_keeps_it(self, dtcalc):
+        run = dtcalc("check", str(DECKS / "mill.liggghts"), "-q")
+        assert "asks e =" not in " ".join(run.stdout.split())
+
+    def test_tsuji_of_0_6(self):
+        from dtcalc.check import restitution_for, tsuji_eta
+
+        assert restitution_for(tsuji_eta(0.6) / math.sqrt(5.0)) == pytest.approx(0.699, abs=5e-4)
