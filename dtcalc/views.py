@@ -143,8 +143,68 @@ def _rows_of(entries, data) -> list[tuple[str, str, str, str]]:
     return rows
 
 
+def _longest_word(text: str) -> int:
+    from rich.cells import cell_len
+
+    return max((cell_len(word) for word in text.split()), default=0)
+
+
+def _widest_line(text: str) -> int:
+    from rich.cells import cell_len
+
+    return max((cell_len(line) for line in text.splitlines()), default=0)
+
+
+def fit_widths(columns: list[list[str]], no_wrap: list[bool], width: int) -> list[int] | None:
+    """Content widths of the columns (each a list of its cells, the header first) so that the table fits
+    in ``width`` terminal columns without breaking a word: a column never narrower than its longest word
+    (a number is one word), nor than its widest cell where it does not wrap; the widest columns give way
+    first. None when even that does not fit."""
+    natural = [max(map(_widest_line, cells)) for cells in columns]
+    least = [n if fixed else max(map(_longest_word, cells)) for cells, n, fixed in zip(columns, natural, no_wrap)]
+    room = width - (3 * len(columns) + 1)  # a space either side of each cell, and the rules between
+    if sum(least) > room:
+        return None
+    # first the headers wrap (down to the widest cell under them), then the widest column gives way
+    body = [max(max(map(_widest_line, cells[1:]), default=0), lo) for cells, lo in zip(columns, least)]
+    widths = list(natural)
+    excess = sum(widths) - room
+    for floor in (body, least):
+        while excess > 0:  # narrow the widest column that can give way, one column at a time
+            movable = [i for i in range(len(widths)) if widths[i] > floor[i]]
+            if not movable:
+                break
+            i = max(movable, key=widths.__getitem__)
+            widths[i] -= 1
+            excess -= 1
+    return widths
+
+
+def _grid_layout(v, width: int):
+    """(columns, rows, widths, details) of a :class:`Grid` at ``width``: when the table does not fit,
+    its detail columns (long words: formulas, sources) move into lines under it, one per row."""
+    columns = [tuple(c) for c in v.columns]
+    rows = [[str(cell) for cell in row] for row in v.rows]
+    keep = list(range(len(columns)))
+    for attempt in range(2):
+        cells = [[columns[j][0]] + [row[j] for row in rows] for j in keep]
+        widths = fit_widths(cells, [False] * len(keep), width)
+        if widths is not None or attempt:
+            break
+        keep = [j for j, c in enumerate(columns) if c[2:] != ("detail",)]
+    moved = [j for j in range(len(columns)) if j not in keep]
+    details = [
+        f"{row[0]} — " + "; ".join(f"{columns[j][0]}: {row[j]}" for j in moved) for row in rows
+    ] if moved else []  # fmt: skip
+    return [columns[j] for j in keep], [[row[j] for j in keep] for row in rows], widths, details
+
+
 def table_text(view) -> str:
-    """``view`` (a :class:`View`, a :class:`Grid` or a list of them) drawn as text."""
+    """``view`` (a :class:`View`, a :class:`Grid` or a list of them) drawn as text.
+
+    Numbers and words are never broken: the columns are sized by :func:`fit_widths`, so a cell wraps at
+    its spaces only, and a grid too wide for the terminal moves its long-worded detail columns under it.
+    """
     from rich import box
     from rich.console import Console
     from rich.table import Table
@@ -166,28 +226,35 @@ def table_text(view) -> str:
     views = view if isinstance(view, list) else [view]
     for v in views:
         table = Table(title=Text(v.title), title_justify="left", box=box.HEAVY_HEAD, title_style="")
+        details = []
         if isinstance(v, View):
-            table.add_column("quantity")
-            table.add_column("symbol", no_wrap=True)
-            table.add_column("value", justify="right", max_width=max(16, width // 5), overflow="fold")
-            table.add_column("unit", no_wrap=True)
-            first = True
-            for heading, entries in v.sections:
-                rows = _rows_of(entries, v.data)
-                if not rows:
-                    continue
-                if not first:
+            sections = [(heading, _rows_of(entries, v.data)) for heading, entries in v.sections]
+            sections = [(heading, rows) for heading, rows in sections if rows]
+            headers = ("quantity", "symbol", "value", "unit")
+            cells = [[h] for h in headers]
+            for heading, rows in sections:
+                cells[0].append(heading)
+                for row in rows:
+                    for j, cell in enumerate(row):
+                        cells[j].append(cell)
+            widths = fit_widths(cells, [False, True, False, True], width) or [None] * 4
+            for header, justify, w in zip(headers, ("left", "left", "right", "left"), widths, strict=True):
+                table.add_column(header, justify=justify, width=w, no_wrap=header in ("symbol", "unit"))
+            for k, (heading, rows) in enumerate(sections):
+                if k:
                     table.add_section()
-                first = False
                 table.add_row(Text(heading, style="bold"), "", "", "")
                 for row in rows:
                     table.add_row(*(Text(cell) for cell in row))
         else:
-            for header, justify in v.columns:
-                table.add_column(header, justify=justify, overflow="fold")
-            for row in v.rows:
-                table.add_row(*(Text(str(cell)) for cell in row))
+            columns, rows, widths, details = _grid_layout(v, width)
+            for (header, justify, *_), w in zip(columns, widths or [None] * len(columns), strict=True):
+                table.add_column(header, justify=justify, width=w)
+            for row in rows:
+                table.add_row(*(Text(cell) for cell in row))
         console.print(table)
+        for line in details:
+            console.print(Text(line))
         for note in v.notes:
             console.print(Text(note))
     return "".join(line.rstrip() + "\n" for line in buf.getvalue().splitlines())
@@ -509,11 +576,11 @@ def fit_view(result) -> list:
 
 def compare_view(result) -> list:
     pair, dt = result.pair, result.dt
-    columns = [("criterion", "left"), ("formula", "left"), ("time (µs)", "right"), ("fraction", "right")]
+    columns = [("criterion", "left"), ("formula", "left", "detail"), ("time (µs)", "right"), ("fraction", "right")]
     columns.append(("step (µs)", "right"))
     if dt is not None:
         columns.append(("--dt / time", "right"))
-    columns.append(("source", "left"))
+    columns.append(("source", "left", "detail"))
     rows = []
     for r in result.rows():
         cells = [r["criterion"], r["formula"], _us(r["time"]), _num(r["fraction"], ".4g"), _us(r["step"])]
@@ -624,6 +691,10 @@ def check_view(result) -> Grid:
         ]
         for r in result.rows
     ]
+    if not result.friction_judged:  # a column of dashes: the note under the table says it was not judged
+        del columns[6]
+        for row in rows:
+            del row[6]
     g = result.rows[result.governing]
     verdict = "within" if result.passed else "NOT within"
     notes = [

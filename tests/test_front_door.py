@@ -417,3 +417,38 @@ class TestCheckSaysWhenTheLawChangesTheRestitution:
         from dtcalc.check import restitution_for, tsuji_eta
 
         assert restitution_for(tsuji_eta(0.6) / math.sqrt(5.0)) == pytest.approx(0.699, abs=5e-4)
+
+
+TABLES = {
+    "linear": ["linear", "-r", "3cm"],
+    "hertz wall": ["hertz", "-r", "3cm", "-v", "0.5", "--wall", "--youngs-b", "70GPa"],
+    "verify": ["verify", "hertz", "-r", "3cm", "-v", "0.5", "--radius-b", "5cm"],
+    "verify oblique": ["verify", "hertz", "-r", "3cm", "-v", "0.5", "--angle", "30", "--friction", "0.3"],
+    "solve": ["solve", "linear", "-r", "3cm", "--onset-phases", "4"],
+    "solve oblique": ["solve", "hertz", "-r", "3cm", "-v", "0.5", "--friction", "0.3", "--angles", "10,40"],
+    "fit": ["fit", "hertz", "-r", "3cm", "-v", "0.5", "--points", "5"],
+    "compare": ["compare", "-r", "3cm", "-v", "0.5"],
+    "compare dt": ["compare", "-r", "3cm", "-v", "0.5", "--dt", "0.3us"],
+    "scale": ["scale", "-r", "5cm", "--to-radius", "1m", "--to-youngs", "2.1MPa", "--to-density", "2500"],
+    "oblique": ["oblique", "hertz", "-r", "3cm", "-v", "0.5", "--friction", "0.3", "--angles", "10,40"],
+    **{f"check {deck.name}": ["check", str(deck)] for deck in sorted(DECKS.glob("*.l*"))},
+}
+
+
+def words(text: str) -> list[str]:
+    """The words of a drawn table: box-drawing characters dropped, trailing separators stripped."""
+    plain = "".join(" " if "\u2500" <= ch <= "\u257f" else ch for ch in text)
+    return [word.rstrip(";,:") for word in plain.split()]
+
+
+@pytest.mark.parametrize("name", sorted(TABLES))
+def test_at_80_columns_no_number_or_word_is_broken(dtcalc, monkeypatch, name):
+    monkeypatch.setenv("COLUMNS", "1000")
+    wide = dtcalc(*TABLES[name], "-q")
+    monkeypatch.setenv("COLUMNS", "80")
+    narrow = dtcalc(*TABLES[name], "-q")
+    assert narrow.exit_code == wide.exit_code in (0, 1), narrow.stderr
+    assert max(len(line) for line in narrow.stdout.splitlines()) <= 80
+    have = set(words(narrow.stdout))
+    broken = [word for word in words(wide.stdout) if word not in have]
+    assert not broken, f"split across lines at 80 columns: {broken[:10]}\n{narrow.stdout}"
