@@ -161,12 +161,15 @@ def fit_widths(columns: list[list[str]], no_wrap: list[bool], width: int) -> lis
     (a number is one word), nor than its widest cell where it does not wrap; the widest columns give way
     first. None when even that does not fit."""
     natural = [max(map(_widest_line, cells)) for cells in columns]
-    least = [n if fixed else max(map(_longest_word, cells)) for cells, n, fixed in zip(columns, natural, no_wrap)]
+    least = [
+        n if fixed else max(map(_longest_word, cells))
+        for cells, n, fixed in zip(columns, natural, no_wrap, strict=True)
+    ]
     room = width - (3 * len(columns) + 1)  # a space either side of each cell, and the rules between
     if sum(least) > room:
         return None
     # first the headers wrap (down to the widest cell under them), then the widest column gives way
-    body = [max(max(map(_widest_line, cells[1:]), default=0), lo) for cells, lo in zip(columns, least)]
+    body = [max(max(map(_widest_line, cells[1:]), default=0), lo) for cells, lo in zip(columns, least, strict=True)]
     widths = list(natural)
     excess = sum(widths) - room
     for floor in (body, least):
@@ -774,6 +777,8 @@ _VIEWS = {
     "AngleTable": oblique_view,
     "DeckCheck": check_view,
 }
+
+
 def _oblique_value(result):
     """The worst judged error max(α, α_t) over the angles (%): what a script tests against its target."""
     return max(max(r["alpha"], r["alpha_tangential"] or 0.0) for r in result.rows())
@@ -799,6 +804,8 @@ _LAMMPS = {
         f"error {r.error:g} %"
     ),
 }
+
+
 def scale_rows(result) -> list[dict]:
     """One CSV row per model, one value per cell: model, error, <q>_from, <q>_to, factor, dt_from, dt_to,
     exponent_<q>."""
