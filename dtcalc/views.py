@@ -155,16 +155,19 @@ def _widest_line(text: str) -> int:
     return max((cell_len(line) for line in text.splitlines()), default=0)
 
 
-def fit_widths(columns: list[list[str]], no_wrap: list[bool], width: int) -> list[int] | None:
+def fit_widths(columns: list[list[str]], no_wrap: list[bool], width: int, caps=None) -> list[int] | None:
     """Content widths of the columns (each a list of its cells, the header first) so that the table fits
     in ``width`` terminal columns without breaking a word: a column never narrower than its longest word
     (a number is one word), nor than its widest cell where it does not wrap; the widest columns give way
-    first. None when even that does not fit."""
+    first; ``caps`` (a width or None per column) bounds a column's width where its words allow. None when
+    even that does not fit."""
     natural = [max(map(_widest_line, cells)) for cells in columns]
     least = [
         n if fixed else max(map(_longest_word, cells))
         for cells, n, fixed in zip(columns, natural, no_wrap, strict=True)
     ]
+    if caps is not None:
+        natural = [n if cap is None else max(lo, min(n, cap)) for n, lo, cap in zip(natural, least, caps, strict=True)]
     room = width - (3 * len(columns) + 1)  # a space either side of each cell, and the rules between
     if sum(least) > room:
         return None
@@ -240,7 +243,8 @@ def table_text(view) -> str:
                 for row in rows:
                     for j, cell in enumerate(row):
                         cells[j].append(cell)
-            widths = fit_widths(cells, [False, True, False, True], width) or [None] * 4
+            caps = [None, None, max(16, width // 5), None]  # long text values wrap, the labels keep room
+            widths = fit_widths(cells, [False, True, False, True], width, caps) or [None] * 4
             for header, justify, w in zip(headers, ("left", "left", "right", "left"), widths, strict=True):
                 table.add_column(header, justify=justify, width=w, no_wrap=header in ("symbol", "unit"))
             for k, (heading, rows) in enumerate(sections):
