@@ -1,11 +1,12 @@
 """Start-up cost of `dtcalc hertz ... --format value` and of the default table,
-against the floor of a bare click command that evaluates eq 23.
+against the floor of a bare click command that evaluates eq 23; and of one
+`dtcalc verify hertz ... --format value` against `hertz --format value`.
 
     python benchmarks/startup.py [--runs 40]
 
-Runs are paired (floor, value, table, floor, value, table, ...) and repeated; the
-medians of each and their ratios are printed. Targets (issue: foundation):
-value ≤ 1.15 × floor, table (drawn by rich) ≤ 2 × floor.
+Runs are paired (floor, value, table, verify, floor, value, ...) and repeated; the
+medians of each and their ratios are printed. Targets: value ≤ 1.15 × floor, table
+(drawn by rich) ≤ 2 × floor, verify ≤ 2 × hertz --format value.
 """
 
 from __future__ import annotations
@@ -47,7 +48,9 @@ ARGS = ["hertz", "--radius", "0.03", "--velocity", "0.5", "--error", "5"]
 
 def timed(cmd: list[str]) -> float:
     start = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    run = subprocess.run(cmd, stdout=subprocess.DEVNULL)
+    if run.returncode not in (0, 1):  # verify exits 1 at the paper's Euler step, which errs 6.4 %
+        raise SystemExit(f"{' '.join(cmd)} exited {run.returncode}")
     return time.perf_counter() - start
 
 
@@ -77,6 +80,7 @@ def main() -> None:
             "floor (bare click, eq 23)": [sys.executable, str(floor), "--radius", "0.03", "--velocity", "0.5"],
             "dtcalc hertz --format value": [sys.executable, str(launcher), *ARGS, "--format", "value"],
             "dtcalc hertz (table)": [sys.executable, str(launcher), *ARGS],
+            "dtcalc verify hertz --format value": [sys.executable, str(launcher), "verify", *ARGS, "--format", "value"],
         }
         for cmd in commands.values():  # warm the file cache
             timed(cmd)
@@ -86,9 +90,11 @@ def main() -> None:
                 times[name].append(timed(cmd))
     medians = {name: statistics.median(t) for name, t in times.items()}
     floor_time = medians["floor (bare click, eq 23)"]
-    print(f"{'command':32} {'median ms':>10} {'ratio':>7}")
+    print(f"{'command':36} {'median ms':>10} {'ratio':>7}")
     for name, median in medians.items():
-        print(f"{name:32} {median * 1e3:10.1f} {median / floor_time:7.2f}")
+        print(f"{name:36} {median * 1e3:10.1f} {median / floor_time:7.2f}")
+    ratio = medians["dtcalc verify hertz --format value"] / medians["dtcalc hertz --format value"]
+    print(f"verify / hertz --format value: {ratio:.2f}  (target <= 2)")
 
 
 if __name__ == "__main__":

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import csv
 import io
+import re
 
 import numpy as np
 
@@ -75,16 +76,10 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
     if delimiter != ",":
         lines_in = [_as_comma_line(line, delimiter) for line in lines_in]
         text = "\n".join(lines_in)
-    # a row of empty cells (Excel writes ",,,,," for a cleared row) is a blank line
-    numbered = [(i + 1, line) for i, line in enumerate(lines_in) if line.strip(_EMPTY_CELL)]
-    if not numbered:
-        raise BadInputFile(source, 1, "the file is empty; expected a header line with radius,velocity")
-    header_line, header_text = numbered[0]
-    body = [line for _, line in numbered[1:]]
-    lines = np.array([n for n, _ in numbered[1:]], dtype=np.int64)
+    header_line, header_text, body, lines = _kept_lines(text, lines_in, source)
     quoted = '"' in text
     if quoted:
-        table = list(csv.reader(io.StringIO("\n".join(line for _, line in numbered))))
+        table = list(csv.reader(io.StringIO("\n".join([header_text, *body]))))
         header = [h.strip().lower() for h in table[0]]
     else:
         header = [h.strip().lower() for h in header_text.split(",")]
@@ -144,6 +139,28 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
         is_hertz = np.ones(n, dtype=bool)
     plain = not quoted and (cells is None or set(cells) == {"model"})
     return Classes(header, values, is_hertz, lines, cells, body if plain else None, source)
+
+
+_BLANK_LINE = re.compile(r'\n[ \t,;"\r]*\n')  # a blank line after the first (led by \n: a fast literal search)
+
+
+def _kept_lines(text: str, lines_in: list[str], source: str):
+    """(header line number, header, the rows, their line numbers): blank lines skipped, and so is a row
+    of empty cells (Excel writes ",,,,," for a cleared row). Without such lines inside the file (the usual
+    case, found by one regex over the text) no Python code runs per row."""
+    probe = text.rstrip(_EMPTY_CELL + "\n")  # only for finding blank lines: trailing ones do not count
+    n = len(lines_in)
+    while n and not lines_in[n - 1].strip(_EMPTY_CELL):
+        n -= 1
+    # (where splitlines splits at other characters than \n — a lone \r, \u2028 — the counts differ)
+    if n and lines_in[0].strip(_EMPTY_CELL) and n == probe.count("\n") + 1 and _BLANK_LINE.search(probe) is None:
+        return 1, lines_in[0], lines_in[1:n], np.arange(2, n + 1, dtype=np.int64)
+    numbered = [(i + 1, line) for i, line in enumerate(lines_in) if line.strip(_EMPTY_CELL)]
+    if not numbered:
+        raise BadInputFile(source, 1, "the file is empty; expected a header line with radius,velocity")
+    header_line, header_text = numbered[0]
+    lines = np.array([k for k, _ in numbered[1:]], dtype=np.int64)
+    return header_line, header_text, [line for _, line in numbered[1:]], lines
 
 
 DELIMITERS = (",", ";", "\t")

@@ -291,3 +291,16 @@ def test_a_closed_pipe_is_not_a_failed_run(tmp_path):
     assert proc.stdout.startswith("radius,velocity,contact_time,dt,c_dt")
     assert "dtcalc batch: 300,000 classes; the smallest step is" in proc.stderr  # the summary is not lost
     assert "Traceback" not in proc.stderr and "Exception" not in proc.stderr
+
+
+def test_batch_verifies_with_verifys_default_integrator_without_importing_the_studies():
+    import subprocess
+    import sys
+
+    from dtcalc.cli.batch import BATCH_INTEGRATOR
+    from dtcalc.studies import VERIFY_INTEGRATOR
+
+    assert BATCH_INTEGRATOR == VERIFY_INTEGRATOR
+    code = "import sys; import dtcalc.cli.batch; print('dtcalc.studies' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out == "False\n"

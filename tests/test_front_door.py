@@ -452,3 +452,22 @@ def test_at_80_columns_no_number_or_word_is_broken(dtcalc, monkeypatch, name):
     have = set(words(narrow.stdout))
     broken = [word for word in words(wide.stdout) if word not in have]
     assert not broken, f"split across lines at 80 columns: {broken[:10]}\n{narrow.stdout}"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "radius,velocity\r0.01,1\r\r0.02,2\r",  # old Mac line ends
+        "radius,velocity\r\n0.01,1\r\n,\r\n0.02,2\r\n\r\n",
+        "\n\nradius,velocity\n0.01,1\n0.02,2",
+        "radius,velocity\n0.01,1\n\u20280.02,2\n",
+        "radius,velocity\n0.01,1\n0.02,2\n ,\n\n",
+    ],
+)
+def test_batch_line_numbers_with_any_line_ends_and_blank_rows(text):
+    from dtcalc.batch import read_classes
+
+    classes = read_classes(text)
+    assert len(classes) == 2
+    numbered = [i + 1 for i, line in enumerate(text.splitlines()) if line.strip(' \t,;"')]
+    assert classes.lines.tolist() == numbered[1:]

@@ -9,10 +9,12 @@ import click
 from ..batch import WALLS, compute, read_classes
 from ..errors import BadInputFile
 from ..files import write_atomically
-from ..studies import VERIFY_INTEGRATOR
 from . import Command
 from .console import Progress, command_path, emit, quiet_option, warn_all
 from .params import MODEL, OutputPath, error_option, integrator_option
+
+# verify's default, the paper's scheme (dtcalc.studies.VERIFY_INTEGRATOR; batch does not import the studies)
+BATCH_INTEGRATOR = "euler"
 
 
 @click.command(cls=Command)
@@ -50,7 +52,7 @@ from .params import MODEL, OutputPath, error_option, integrator_option
     is_flag=True,
     help="Add alpha_sim: the simulated error of each row at its step (one batch of collisions).",
 )
-@integrator_option(VERIFY_INTEGRATOR, "Integrator for --verify.")
+@integrator_option(BATCH_INTEGRATOR, "Integrator for --verify.")
 @quiet_option
 def batch(file, output, model, error, wall, fixed_b, verify_rows, integrator):
     """Steps for a CSV of particle classes, and the one that governs.
