@@ -25,7 +25,8 @@ class ExitStatus(enum.IntEnum):
     CHECK_FAILED = (
         1,
         "A check failed: verify found the simulated error above the target (or the step above the stability "
-        "limit), or solve found no step that meets it.",
+        "limit), solve found no step that meets it, or check found a pair of the deck above it (check "
+        "--exit-zero exits 0 instead).",
     )
     BAD_INPUT = (
         2,

@@ -148,16 +148,21 @@ FORMATS = r"""
 steps per contact and \(*Dt in \(mcs, with the equation used. No colour codes when stdout is not a terminal.
 .TP
 .B json
-every field in SI units under snake_case keys (dt, contact_time, c_dt, ...).
+every field in SI units under snake_case keys (dt, contact_time, c_dt, ...). A key, once released, stays;
+a renamed key is printed under its old name too, with the same value, for at least one release
+(deprecated: verify's alpha_sim_max and alpha_target, solve's alpha_target; use alpha_sim and error).
 .TP
 .B csv
-a header line and one row of the same fields.
+a header line and one row of the same fields (compare, fit, oblique, check and scale: one row per
+criterion, point, angle, pair or model, one value per cell).
 .TP
 .B value
-the step in seconds alone, every digit, for DT=$(dtcalc ... \-\-format value); verify prints \(*a\dsim\u (%).
+the step in seconds alone, every digit, for DT=$(dtcalc ... \-\-format value); verify prints \(*a\dsim\u (%),
+oblique the worst judged error max(\(*a, \(*a_t) over its angles (%), check the recommended step (s).
 .TP
 .B lammps
-a "timestep" line for a LAMMPS or LIGGGHTS input deck.
+a "timestep" line for a LAMMPS or LIGGGHTS input deck; for linear and hertz its comment says that the
+paper's step is explicit Euler's and names dtcalc solve for velocity Verlet.
 """
 
 # (what it shows, the command, its exit status, a number the caption claims that the output must show);
