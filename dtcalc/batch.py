@@ -226,6 +226,14 @@ def _fast_numeric(body: list[str], header: list[str], numeric: list[str]) -> dic
     return {name: table[:, j].copy() for j, name in enumerate(numeric)}
 
 
+def _is_plain_number(cell: str) -> bool:
+    try:
+        float(cell)
+    except ValueError:
+        return False
+    return True
+
+
 def _cell(body, header, name, i) -> str:
     return body[i].split(",")[header.index(name)]
 
@@ -311,6 +319,29 @@ class BatchResult:
                 out.append(
                     f"{name} is outside the range the paper studied ({lo:g}–{hi:g} {unit}) in {outside.size:,} {rows} "
                     f"(first at line {int(self.classes.lines[outside[0]])})"
+                )
+        out.extend(self._forgotten_units())
+        return out
+
+    def _forgotten_units(self) -> list[str]:
+        """Plain numbers below a quantity's plausible range (a density of 7.8: a forgotten g/cm3), as the
+        single commands warn; a cell written with a unit is taken as meant."""
+        out = []
+        for name, example in (("density", "g/cm3"), ("youngs", "GPa")):
+            if name not in self.classes.header:
+                continue
+            limit = LIMITS[name]
+            values = np.asarray(self.classes.values[name])
+            low = np.flatnonzero(values < limit.plausible)
+            cells = (self.classes.cells or {}).get(name)
+            if cells is not None:  # some cells carry units: those are meant
+                low = np.array([i for i in low if _is_plain_number(cells[i])], dtype=np.int64)
+            if low.size:
+                rows = "row" if low.size == 1 else "rows"
+                out.append(
+                    f"{name} below {limit.plausible:g} {limit.unit} in {low.size:,} {rows} (first at line "
+                    f"{int(self.classes.lines[low[0]])}): plain numbers are {limit.unit}; did you forget the unit "
+                    f"(e.g. {example})?"
                 )
         return out
 

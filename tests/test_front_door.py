@@ -471,3 +471,23 @@ def test_batch_line_numbers_with_any_line_ends_and_blank_rows(text):
     assert len(classes) == 2
     numbered = [i + 1 for i, line in enumerate(text.splitlines()) if line.strip(' \t,;"')]
     assert classes.lines.tolist() == numbered[1:]
+
+
+@pytest.mark.parametrize(
+    ("text", "warned"),
+    [
+        ("radius,velocity,density\n0.03,1,7.8\n0.03,1,7800\n0.03,1,2.5\n", "in 2 rows (first at line 2)"),
+        ("radius,velocity,density\n3cm,1,7.8g/cm3\n0.03,1,7.8\n", "in 1 row (first at line 3)"),
+        ("radius,velocity,density\n3cm,1,7.8g/cm3\n0.03,1,2500\n", None),
+    ],
+)
+def test_batch_warns_of_a_density_with_a_forgotten_unit(dtcalc, tmp_path, text, warned):
+    path = tmp_path / "classes.csv"
+    path.write_text(text)
+    run = dtcalc("batch", str(path))
+    assert run.exit_code == 0
+    lines = [line for line in run.stderr.splitlines() if "density" in line]
+    if warned is None:
+        assert lines == []
+    else:
+        assert len(lines) == 1 and warned in lines[0] and "g/cm3" in lines[0]
