@@ -713,7 +713,9 @@ def check_view(result) -> Grid:
             f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; some pair exceeds "
             f"{result.error:g} %."
         ),
-        f"governing pair: {g['a']} – {g['b']}; recommended timestep {result.recommended_dt!r} s.",
+        f"governing pair: {g['a']} – {g['b']}; recommended timestep {result.recommended_dt!r} s."
+        if result.recommended_dt is not None
+        else f"no pair has a step within {result.error:g} % (solve found none): no timestep to recommend.",
     ]
     notes.extend(restitution_notes(result.rows))
     if not result.friction_judged:

@@ -491,3 +491,10 @@ def test_batch_warns_of_a_density_with_a_forgotten_unit(dtcalc, tmp_path, text, 
         assert lines == []
     else:
         assert len(lines) == 1 and warned in lines[0] and "g/cm3" in lines[0]
+
+
+def test_check_with_no_step_to_recommend_fails_even_with_exit_zero(dtcalc):
+    run = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-f", "lammps", "--exit-zero", "-q")
+    assert run.exit_code == 1 and run.stdout == ""
+    table = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-q").stdout
+    assert "None" not in table and "no timestep to recommend" in " ".join(table.split())

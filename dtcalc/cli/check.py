@@ -12,7 +12,7 @@ from ..deck import read_deck
 from ..errors import BadInputFile, ExitStatus
 from ..views import render
 from . import Command
-from .console import emit, quiet_option, warn_all
+from .console import emit, quiet_option, warn, warn_all
 from .params import Quantity, error_option, format_option
 
 
@@ -52,8 +52,8 @@ def check(deck, velocity, error, friction, exit_zero, fmt):
     LIGGGHTS check/timestep/gran's own fractions, and solve's step for --error; then the pair that
     governs and the step to use. A construct that changes materials, sizes, the contact model or the
     step and is not read is refused with its file and line. Exit 0 when every pair is within --error,
-    1 when not (0 with --exit-zero). --format lammps prints the timestep line to use, --format value
-    the recommended step in seconds alone.
+    1 when not (0 with --exit-zero, unless no pair has a step within --error at all). --format lammps
+    prints the timestep line to use, --format value the recommended step in seconds alone.
     """
     if deck == "-":
         data = sys.stdin.buffer.read()
@@ -72,4 +72,7 @@ def check(deck, velocity, error, friction, exit_zero, fmt):
     result = check_deck(parsed, velocity=velocity, error=error, friction=friction)
     warn_all(parsed.notes)
     emit(render(result, fmt))
+    if result.recommended_dt is None:  # nothing to write into a deck: a script must not go on (--exit-zero too)
+        warn(f"no pair has a step within {result.error:g} %: no timestep to recommend")
+        return ExitStatus.CHECK_FAILED
     return ExitStatus.SUCCESS if result.passed or exit_zero else ExitStatus.CHECK_FAILED
