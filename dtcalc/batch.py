@@ -72,7 +72,14 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
     if text.startswith("\ufeff"):
         text = text[1:]
     lines_in = text.splitlines()
-    delimiter = _delimiter(lines_in)
+    if lines_in and lines_in[0].strip().lower()[:4] == "sep=" and len(lines_in[0].strip()) == 5:
+        delimiter = lines_in[0].strip()[4]  # Excel's "sep=;" line names the delimiter
+        lines_in[0] = ""  # and is no header: the header is on the next line
+        text = "\n".join(lines_in)
+    else:
+        delimiter = _delimiter(lines_in)
+    if delimiter not in DELIMITERS:
+        raise BadInputFile(source, 1, f"sep={delimiter}: the delimiter must be one of , ; or a tab")
     if delimiter != ",":
         lines_in = [_as_comma_line(line, delimiter) for line in lines_in]
         text = "\n".join(lines_in)

@@ -498,3 +498,14 @@ def test_check_with_no_step_to_recommend_fails_even_with_exit_zero(dtcalc):
     assert run.exit_code == 1 and run.stdout == ""
     table = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-q").stdout
     assert "None" not in table and "no timestep to recommend" in " ".join(table.split())
+
+
+def test_batch_reads_excels_sep_line(dtcalc, tmp_path):
+    path = tmp_path / "classes.csv"
+    path.write_text("sep=;\nradius;velocity\n0,02;1,5\n")
+    run = dtcalc("batch", str(path))
+    assert run.exit_code == 0, run.stderr
+    assert run.stdout.splitlines()[1].startswith("0.02,1.5,") and "at line 3" in run.stderr
+    path.write_text("sep=|\nradius|velocity\n0.02|1.5\n")
+    run = dtcalc("batch", str(path))
+    assert run.exit_code == 2 and f"{path}:1: sep=|" in run.stderr
