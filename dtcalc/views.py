@@ -90,6 +90,7 @@ def csv_text(rows: list[dict], columns: list[str] | None = None) -> str:
     """CSV with a header line; numbers with full precision (repr), booleans true/false."""
     import csv
 
+    rows = [_flat(row) for row in rows]
     if columns is None:
         columns = []
         for row in rows:
@@ -100,6 +101,21 @@ def csv_text(rows: list[dict], columns: list[str] | None = None) -> str:
     for row in rows:
         writer.writerow([_csv_cell(row.get(c)) for c in columns])
     return buf.getvalue()
+
+
+def _flat(row: dict) -> dict:
+    """A row with one value per cell: a nested dict's values as key_sub, a list's as key_1, key_2, …"""
+    if not any(isinstance(v, (dict, list, tuple)) for v in row.values()):
+        return row
+    out = {}
+    for key, value in row.items():
+        if isinstance(value, dict):
+            out.update(_flat({f"{key}_{sub}": v for sub, v in value.items()}))
+        elif isinstance(value, (list, tuple)):
+            out.update(_flat({f"{key}_{i}": v for i, v in enumerate(value, 1)}))
+        else:
+            out[key] = value
+    return out
 
 
 def _csv_cell(value):

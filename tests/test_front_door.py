@@ -509,3 +509,13 @@ def test_batch_reads_excels_sep_line(dtcalc, tmp_path):
     path.write_text("sep=|\nradius|velocity\n0.02|1.5\n")
     run = dtcalc("batch", str(path))
     assert run.exit_code == 2 and f"{path}:1: sep=|" in run.stderr
+
+
+def test_solve_csv_with_angles_is_one_value_per_cell(dtcalc):
+    import csv
+    import io
+
+    args = ["solve", "hertz", "-r", "3cm", "-v", "0.5", "--onset-phases", "4", "--friction", "0.3", "--angles", "10,40"]
+    (row,) = csv.DictReader(io.StringIO(dtcalc(*args, "-f", "csv", "-q").stdout))
+    assert "angles" not in row and (row["angles_1"], row["angles_2"]) == ("10.0", "40.0")
+    assert not [cell for cell in row.values() if cell.startswith(("[", "{"))]
