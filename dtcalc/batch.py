@@ -228,7 +228,7 @@ def _fast_numeric(body: list[str], header: list[str], numeric: list[str]) -> dic
         table = np.loadtxt(body, delimiter=",", usecols=usecols, ndmin=2, dtype=float, comments=None)
     except ValueError:
         return None
-    if table.shape[0] != len(body):
+    if table.shape[0] != len(body) or table.shape[1] != len(numeric):  # every row with a field too many
         return None
     return {name: table[:, j].copy() for j, name in enumerate(numeric)}
 

@@ -519,3 +519,12 @@ def test_solve_csv_with_angles_is_one_value_per_cell(dtcalc):
     (row,) = csv.DictReader(io.StringIO(dtcalc(*args, "-f", "csv", "-q").stdout))
     assert "angles" not in row and (row["angles_1"], row["angles_2"]) == ("10.0", "40.0")
     assert not [cell for cell in row.values() if cell.startswith(("[", "{"))]
+
+
+@pytest.mark.parametrize("text", ["radius,velocity\n0.02,1,3\n0.03,1,3\n", "radius;velocity\n0,02;1;3\n"])
+def test_batch_refuses_rows_that_all_have_a_field_too_many(dtcalc, tmp_path, text):
+    path = tmp_path / "classes.csv"
+    path.write_text(text)
+    run = dtcalc("batch", str(path))
+    assert run.exit_code == 2 and run.stdout == ""
+    assert run.stderr == f"dtcalc batch: error: {path}:2: expected 2 fields (radius,velocity), found 3\n"
