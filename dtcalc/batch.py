@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import csv
 import io
+import re
 
 import numpy as np
 
@@ -70,15 +71,22 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
     """Parse and validate the CSV text. ``model`` overrides the column for every row."""
     if text.startswith("\ufeff"):
         text = text[1:]
-    numbered = [(i + 1, line) for i, line in enumerate(text.splitlines()) if line.strip()]
-    if not numbered:
-        raise BadInputFile(source, 1, "the file is empty; expected a header line with radius,velocity")
-    header_line, header_text = numbered[0]
-    body = [line for _, line in numbered[1:]]
-    lines = np.array([n for n, _ in numbered[1:]], dtype=np.int64)
+    lines_in = text.splitlines()
+    if lines_in and lines_in[0].strip().lower()[:4] == "sep=" and len(lines_in[0].strip()) == 5:
+        delimiter = lines_in[0].strip()[4]  # Excel's "sep=;" line names the delimiter
+        lines_in[0] = ""  # and is no header: the header is on the next line
+        text = "\n".join(lines_in)
+    else:
+        delimiter = _delimiter(lines_in)
+    if delimiter not in DELIMITERS:
+        raise BadInputFile(source, 1, f"sep={delimiter}: the delimiter must be one of , ; or a tab")
+    if delimiter != ",":
+        lines_in = [_as_comma_line(line, delimiter) for line in lines_in]
+        text = "\n".join(lines_in)
+    header_line, header_text, body, lines = _kept_lines(text, lines_in, source)
     quoted = '"' in text
     if quoted:
-        table = list(csv.reader(io.StringIO("\n".join(line for _, line in numbered))))
+        table = list(csv.reader(io.StringIO("\n".join([header_text, *body]))))
         header = [h.strip().lower() for h in table[0]]
     else:
         header = [h.strip().lower() for h in header_text.split(",")]
@@ -140,6 +148,54 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
     return Classes(header, values, is_hertz, lines, cells, body if plain else None, source)
 
 
+_BLANK_LINE = re.compile(r'\n[ \t,;"\r]*\n')  # a blank line after the first (led by \n: a fast literal search)
+
+
+def _kept_lines(text: str, lines_in: list[str], source: str):
+    """(header line number, header, the rows, their line numbers): blank lines skipped, and so is a row
+    of empty cells (Excel writes ",,,,," for a cleared row). Without such lines inside the file (the usual
+    case, found by one regex over the text) no Python code runs per row."""
+    probe = text.rstrip(_EMPTY_CELL + "\n")  # only for finding blank lines: trailing ones do not count
+    n = len(lines_in)
+    while n and not lines_in[n - 1].strip(_EMPTY_CELL):
+        n -= 1
+    # (where splitlines splits at other characters than \n — a lone \r, \u2028 — the counts differ)
+    if n and lines_in[0].strip(_EMPTY_CELL) and n == probe.count("\n") + 1 and _BLANK_LINE.search(probe) is None:
+        return 1, lines_in[0], lines_in[1:n], np.arange(2, n + 1, dtype=np.int64)
+    numbered = [(i + 1, line) for i, line in enumerate(lines_in) if line.strip(_EMPTY_CELL)]
+    if not numbered:
+        raise BadInputFile(source, 1, "the file is empty; expected a header line with radius,velocity")
+    header_line, header_text = numbered[0]
+    lines = np.array([k for k, _ in numbered[1:]], dtype=np.int64)
+    return header_line, header_text, [line for _, line in numbered[1:]], lines
+
+
+DELIMITERS = (",", ";", "\t")
+_EMPTY_CELL = ' \t,;"'
+
+
+def _delimiter(lines: list[str]) -> str:
+    """The delimiter of the header line (the first that is not blank): ``,``, ``;`` (Excel in most of
+    Europe) or a tab — whichever it holds most of; a column name holds none of them."""
+    for line in lines:
+        if line.strip(_EMPTY_CELL):
+            counts = {d: line.count(d) for d in DELIMITERS}
+            best = max(DELIMITERS, key=counts.__getitem__)
+            return best if counts[best] else ","
+    return ","
+
+
+def _as_comma_line(line: str, delimiter: str) -> str:
+    """A line of a ``;``- or tab-separated file as the comma-separated line it stands for: its decimal
+    commas (``0,22``) become points, its delimiters commas (one input line stays one line, so line
+    numbers in messages are the file's)."""
+    if '"' in line:
+        (cells,) = csv.reader([line], delimiter=delimiter)
+    else:
+        cells = line.split(delimiter)
+    return ",".join(cell.replace(",", ".") for cell in cells)
+
+
 def _check_header(header, source, line):
     known = REQUIRED + OPTIONAL
     for name in header:
@@ -172,9 +228,17 @@ def _fast_numeric(body: list[str], header: list[str], numeric: list[str]) -> dic
         table = np.loadtxt(body, delimiter=",", usecols=usecols, ndmin=2, dtype=float, comments=None)
     except ValueError:
         return None
-    if table.shape[0] != len(body):
+    if table.shape[0] != len(body) or table.shape[1] != len(numeric):  # every row with a field too many
         return None
     return {name: table[:, j].copy() for j, name in enumerate(numeric)}
+
+
+def _is_plain_number(cell: str) -> bool:
+    try:
+        float(cell)
+    except ValueError:
+        return False
+    return True
 
 
 def _cell(body, header, name, i) -> str:
@@ -262,6 +326,29 @@ class BatchResult:
                 out.append(
                     f"{name} is outside the range the paper studied ({lo:g}–{hi:g} {unit}) in {outside.size:,} {rows} "
                     f"(first at line {int(self.classes.lines[outside[0]])})"
+                )
+        out.extend(self._forgotten_units())
+        return out
+
+    def _forgotten_units(self) -> list[str]:
+        """Plain numbers below a quantity's plausible range (a density of 7.8: a forgotten g/cm3), as the
+        single commands warn; a cell written with a unit is taken as meant."""
+        out = []
+        for name, example in (("density", "g/cm3"), ("youngs", "GPa")):
+            if name not in self.classes.header:
+                continue
+            limit = LIMITS[name]
+            values = np.asarray(self.classes.values[name])
+            low = np.flatnonzero(values < limit.plausible)
+            cells = (self.classes.cells or {}).get(name)
+            if cells is not None:  # some cells carry units: those are meant
+                low = np.array([i for i in low if _is_plain_number(cells[i])], dtype=np.int64)
+            if low.size:
+                rows = "row" if low.size == 1 else "rows"
+                out.append(
+                    f"{name} below {limit.plausible:g} {limit.unit} in {low.size:,} {rows} (first at line "
+                    f"{int(self.classes.lines[low[0]])}): plain numbers are {limit.unit}; did you forget the unit "
+                    f"(e.g. {example})?"
                 )
         return out
 

@@ -23,6 +23,8 @@ FIELDS: dict[str, tuple[str, str, str, tuple[str, float] | None]] = {
     "poisson_b": ("Poisson's ratio of body b", "ν_b", "", None),
     "restitution": ("coefficient of restitution", "ζ", "", None),
     "velocity": ("relative impact velocity", "v", "m/s", ("m/s", 1.0)),
+    "angle": ("impact angle from the normal", "θ", "°", ("°", 1.0)),
+    "velocity_normal": ("normal impact velocity v·cos θ", "v_n", "m/s", ("m/s", 1.0)),
     "error": ("accepted error in ζ (the target)", "α", "%", ("%", 1.0)),
     "shear_modulus": ("shear modulus of body a", "G", "Pa", ("GPa", 1e-9)),
     "mass": ("mass of body a", "m", "kg", ("kg", 1.0)),
@@ -76,6 +78,23 @@ FIELDS: dict[str, tuple[str, str, str, tuple[str, float] | None]] = {
     "time": ("time the criterion is based on", "", "s", ("µs", 1e6)),
     "step": ("step of the criterion", "", "s", ("µs", 1e6)),
 }
+
+
+# Renamed JSON keys: a key, once released, stays. The old name is printed beside the new one, with the
+# same value, for at least one release after the rename, and is deprecated (README: "JSON keys").
+# record class -> {old key: new key}
+ALIASES: dict[str, dict[str, str]] = {
+    "Verification": {"alpha_sim_max": "alpha_sim", "alpha_target": "error"},  # renamed in 0.2.0
+    "Solution": {"alpha_target": "error"},  # renamed in 0.2.0
+}
+
+
+def with_aliases(kind: str, data):
+    """``data`` (a record's dict) with the deprecated old names of renamed keys added after it."""
+    aliases = ALIASES.get(kind)
+    if not aliases or not isinstance(data, dict):
+        return data
+    return {**data, **{old: data[new] for old, new in aliases.items() if new in data and old not in data}}
 
 
 def symbol(key: str) -> str:

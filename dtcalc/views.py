@@ -15,7 +15,7 @@ import os
 import sys
 
 from ._record import Record
-from .fields import display, label, si_unit, symbol
+from .fields import display, label, si_unit, symbol, with_aliases
 
 FORMATS = ("table", "json", "csv", "value", "lammps")
 DEFAULT_WIDTH = 80  # columns, when stdout is not a terminal and COLUMNS is not set
@@ -90,6 +90,7 @@ def csv_text(rows: list[dict], columns: list[str] | None = None) -> str:
     """CSV with a header line; numbers with full precision (repr), booleans true/false."""
     import csv
 
+    rows = [_flat(row) for row in rows]
     if columns is None:
         columns = []
         for row in rows:
@@ -100,6 +101,21 @@ def csv_text(rows: list[dict], columns: list[str] | None = None) -> str:
     for row in rows:
         writer.writerow([_csv_cell(row.get(c)) for c in columns])
     return buf.getvalue()
+
+
+def _flat(row: dict) -> dict:
+    """A row with one value per cell: a nested dict's values as key_sub, a list's as key_1, key_2, …"""
+    if not any(isinstance(v, (dict, list, tuple)) for v in row.values()):
+        return row
+    out = {}
+    for key, value in row.items():
+        if isinstance(value, dict):
+            out.update(_flat({f"{key}_{sub}": v for sub, v in value.items()}))
+        elif isinstance(value, (list, tuple)):
+            out.update(_flat({f"{key}_{i}": v for i, v in enumerate(value, 1)}))
+        else:
+            out[key] = value
+    return out
 
 
 def _csv_cell(value):
@@ -143,8 +159,74 @@ def _rows_of(entries, data) -> list[tuple[str, str, str, str]]:
     return rows
 
 
+def _longest_word(text: str) -> int:
+    from rich.cells import cell_len
+
+    return max((cell_len(word) for word in text.split()), default=0)
+
+
+def _widest_line(text: str) -> int:
+    from rich.cells import cell_len
+
+    return max((cell_len(line) for line in text.splitlines()), default=0)
+
+
+def fit_widths(columns: list[list[str]], no_wrap: list[bool], width: int, caps=None) -> list[int] | None:
+    """Content widths of the columns (each a list of its cells, the header first) so that the table fits
+    in ``width`` terminal columns without breaking a word: a column never narrower than its longest word
+    (a number is one word), nor than its widest cell where it does not wrap; the widest columns give way
+    first; ``caps`` (a width or None per column) bounds a column's width where its words allow. None when
+    even that does not fit."""
+    natural = [max(map(_widest_line, cells)) for cells in columns]
+    least = [
+        n if fixed else max(map(_longest_word, cells))
+        for cells, n, fixed in zip(columns, natural, no_wrap, strict=True)
+    ]
+    if caps is not None:
+        natural = [n if cap is None else max(lo, min(n, cap)) for n, lo, cap in zip(natural, least, caps, strict=True)]
+    room = width - (3 * len(columns) + 1)  # a space either side of each cell, and the rules between
+    if sum(least) > room:
+        return None
+    # first the headers wrap (down to the widest cell under them), then the widest column gives way
+    body = [max(max(map(_widest_line, cells[1:]), default=0), lo) for cells, lo in zip(columns, least, strict=True)]
+    widths = list(natural)
+    excess = sum(widths) - room
+    for floor in (body, least):
+        while excess > 0:  # narrow the widest column that can give way, one column at a time
+            movable = [i for i in range(len(widths)) if widths[i] > floor[i]]
+            if not movable:
+                break
+            i = max(movable, key=widths.__getitem__)
+            widths[i] -= 1
+            excess -= 1
+    return widths
+
+
+def _grid_layout(v, width: int):
+    """(columns, rows, widths, details) of a :class:`Grid` at ``width``: when the table does not fit,
+    its detail columns (long words: formulas, sources) move into lines under it, one per row."""
+    columns = [tuple(c) for c in v.columns]
+    rows = [[str(cell) for cell in row] for row in v.rows]
+    keep = list(range(len(columns)))
+    for attempt in range(2):
+        cells = [[columns[j][0]] + [row[j] for row in rows] for j in keep]
+        widths = fit_widths(cells, [False] * len(keep), width)
+        if widths is not None or attempt:
+            break
+        keep = [j for j, c in enumerate(columns) if c[2:] != ("detail",)]
+    moved = [j for j in range(len(columns)) if j not in keep]
+    details = [
+        f"{row[0]} — " + "; ".join(f"{columns[j][0]}: {row[j]}" for j in moved) for row in rows
+    ] if moved else []  # fmt: skip
+    return [columns[j] for j in keep], [[row[j] for j in keep] for row in rows], widths, details
+
+
 def table_text(view) -> str:
-    """``view`` (a :class:`View`, a :class:`Grid` or a list of them) drawn as text."""
+    """``view`` (a :class:`View`, a :class:`Grid` or a list of them) drawn as text.
+
+    Numbers and words are never broken: the columns are sized by :func:`fit_widths`, so a cell wraps at
+    its spaces only, and a grid too wide for the terminal moves its long-worded detail columns under it.
+    """
     from rich import box
     from rich.console import Console
     from rich.table import Table
@@ -166,28 +248,36 @@ def table_text(view) -> str:
     views = view if isinstance(view, list) else [view]
     for v in views:
         table = Table(title=Text(v.title), title_justify="left", box=box.HEAVY_HEAD, title_style="")
+        details = []
         if isinstance(v, View):
-            table.add_column("quantity")
-            table.add_column("symbol", no_wrap=True)
-            table.add_column("value", justify="right", max_width=max(16, width // 5), overflow="fold")
-            table.add_column("unit", no_wrap=True)
-            first = True
-            for heading, entries in v.sections:
-                rows = _rows_of(entries, v.data)
-                if not rows:
-                    continue
-                if not first:
+            sections = [(heading, _rows_of(entries, v.data)) for heading, entries in v.sections]
+            sections = [(heading, rows) for heading, rows in sections if rows]
+            headers = ("quantity", "symbol", "value", "unit")
+            cells = [[h] for h in headers]
+            for heading, rows in sections:
+                cells[0].append(heading)
+                for row in rows:
+                    for j, cell in enumerate(row):
+                        cells[j].append(cell)
+            caps = [None, None, max(16, width // 5), None]  # long text values wrap, the labels keep room
+            widths = fit_widths(cells, [False, True, False, True], width, caps) or [None] * 4
+            for header, justify, w in zip(headers, ("left", "left", "right", "left"), widths, strict=True):
+                table.add_column(header, justify=justify, width=w, no_wrap=header in ("symbol", "unit"))
+            for k, (heading, rows) in enumerate(sections):
+                if k:
                     table.add_section()
-                first = False
                 table.add_row(Text(heading, style="bold"), "", "", "")
                 for row in rows:
                     table.add_row(*(Text(cell) for cell in row))
         else:
-            for header, justify in v.columns:
-                table.add_column(header, justify=justify, overflow="fold")
-            for row in v.rows:
-                table.add_row(*(Text(str(cell)) for cell in row))
+            columns, rows, widths, details = _grid_layout(v, width)
+            for (header, justify, *_), w in zip(columns, widths or [None] * len(columns), strict=True):
+                table.add_column(header, justify=justify, width=w)
+            for row in rows:
+                table.add_row(*(Text(cell) for cell in row))
         console.print(table)
+        for line in details:
+            console.print(Text(line))
         for note in v.notes:
             console.print(Text(note))
     return "".join(line.rstrip() + "\n" for line in buf.getvalue().splitlines())
@@ -231,7 +321,14 @@ def step_view(result) -> View:
             ("Result", ["contact_time", "contact_time_equation", "c_dt", "steps_per_contact", "dt", "equation"]),
         ],
         result.as_dict(),
+        [euler_note(result.model)],
     )
+
+
+def euler_note(model: str) -> str:
+    """One line under the paper's step: whose step it is, and which command answers for Verlet."""
+    equation = "Eq 22" if model == "linear" else "Eq 23"
+    return f"{equation} was fitted with explicit Euler; for velocity Verlet: dtcalc solve {model} …"
 
 
 def verify_view(result) -> View:
@@ -262,6 +359,7 @@ def verify_view(result) -> View:
             "Inputs",
             [
                 *input_rows(PAIR_INPUTS, paper.pair),
+                *(["angle", "velocity_normal"] if data.get("angle") else []),
                 ("time step", "Δt", _us(result.dt), "µs"),
                 ("time step from", "", source, ""),
             ],
@@ -512,11 +610,11 @@ def fit_view(result) -> list:
 
 def compare_view(result) -> list:
     pair, dt = result.pair, result.dt
-    columns = [("criterion", "left"), ("formula", "left"), ("time (µs)", "right"), ("fraction", "right")]
+    columns = [("criterion", "left"), ("formula", "left", "detail"), ("time (µs)", "right"), ("fraction", "right")]
     columns.append(("step (µs)", "right"))
     if dt is not None:
         columns.append(("--dt / time", "right"))
-    columns.append(("source", "left"))
+    columns.append(("source", "left", "detail"))
     rows = []
     for r in result.rows():
         cells = [r["criterion"], r["formula"], _us(r["time"]), _num(r["fraction"], ".4g"), _us(r["step"])]
@@ -627,6 +725,10 @@ def check_view(result) -> Grid:
         ]
         for r in result.rows
     ]
+    if not result.friction_judged:  # a column of dashes: the note under the table says it was not judged
+        del columns[6]
+        for row in rows:
+            del row[6]
     g = result.rows[result.governing]
     verdict = "within" if result.passed else "NOT within"
     notes = [
@@ -638,8 +740,11 @@ def check_view(result) -> Grid:
             f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; some pair exceeds "
             f"{result.error:g} %."
         ),
-        f"governing pair: {g['a']} – {g['b']}; recommended timestep {result.recommended_dt!r} s.",
+        f"governing pair: {g['a']} – {g['b']}; recommended timestep {result.recommended_dt!r} s."
+        if result.recommended_dt is not None
+        else f"no pair has a step within {result.error:g} % (solve found none): no timestep to recommend.",
     ]
+    notes.extend(restitution_notes(result.rows))
     if not result.friction_judged:
         notes.append("The tangential response was not judged: --friction-from-deck judges it with the deck's friction.")
     return Grid(
@@ -648,6 +753,24 @@ def check_view(result) -> Grid:
         rows,
         notes,
     )
+
+
+def restitution_notes(rows) -> list[str]:
+    """Where the engine's damping law gives another restitution than the deck writes (LAMMPS' damping
+    tsuji: e = 0.6 gives 0.699), one line per distinct pair of values, naming the pairs."""
+    differ: dict[tuple[float, float], list[str]] = {}
+    for r in rows:
+        asked, got = r.get("restitution_deck"), r["restitution"]
+        if asked is not None and not math.isclose(asked, got, rel_tol=1e-9):
+            differ.setdefault((asked, got), []).append(f"{r['a']} – {r['b']}")
+    notes = []
+    for (asked, got), pairs in differ.items():
+        which = "every pair" if len(pairs) == len(rows) else ", ".join(pairs)
+        notes.append(
+            f"restitution: the deck asks e = {asked:g}; its damping law gives e = {got:.4g} in the collision "
+            f"({which}), and α and the steps are judged with that e."
+        )
+    return notes
 
 
 def scale_view(result) -> Grid:
@@ -687,9 +810,25 @@ _VIEWS = {
     "AngleTable": oblique_view,
     "DeckCheck": check_view,
 }
-_VALUES = {"StepResult": lambda r: r.dt, "Verification": _verify_value, "Solution": lambda r: r.dt}
+
+
+def _oblique_value(result):
+    """The worst judged error max(α, α_t) over the angles (%): what a script tests against its target."""
+    return max(max(r["alpha"], r["alpha_tangential"] or 0.0) for r in result.rows())
+
+
+_VALUES = {
+    "StepResult": lambda r: r.dt,
+    "Verification": _verify_value,
+    "Solution": lambda r: r.dt,
+    "DeckCheck": lambda r: r.recommended_dt,
+    "AngleTable": _oblique_value,
+}
 _LAMMPS = {
-    "StepResult": lambda r: f"dtcalc {r.model}, {r.equation}, error {r.error:g} %",
+    "StepResult": lambda r: (
+        f"dtcalc {r.model}, {r.equation}, error {r.error:g} % (explicit Euler's; "
+        f"velocity Verlet: dtcalc solve {r.model})"
+    ),
     "Solution": lambda r: (
         f"dtcalc solve {r.paper.model}, {r.integrator}, worst of {r.onset_phases} onset phases, error {r.error:g} %"
     ),
@@ -698,8 +837,26 @@ _LAMMPS = {
         f"error {r.error:g} %"
     ),
 }
+
+
+def scale_rows(result) -> list[dict]:
+    """One CSV row per model, one value per cell: model, error, <q>_from, <q>_to, factor, dt_from, dt_to,
+    exponent_<q>."""
+    rows = []
+    for model in result.factors:
+        row = {"model": model, "error": result.error}
+        for q, (a, b) in result.changes.items():
+            row[f"{q}_from"], row[f"{q}_to"] = a, b
+        old, new = result.steps[model]
+        row.update(factor=result.factors[model], dt_from=old, dt_to=new)
+        row.update({f"exponent_{q}": e for q, e in result.exponents[model].items()})
+        rows.append(row)
+    return rows
+
+
 _CSV_ROWS = {
     "Fit": lambda r: r.points(),
+    "Scaling": scale_rows,
     "Comparison": lambda r: r.rows(),
     "FigureData": lambda r: r.records(),
     "AngleTable": lambda r: r.rows(),
@@ -715,9 +872,9 @@ def render(record, fmt: str) -> str:
     if fmt == "lammps":
         return lammps_text(record.dt, _LAMMPS[kind](record))
     if fmt == "json":
-        return json_text(record.as_dict())
+        return json_text(with_aliases(kind, record.as_dict()))
     if fmt == "csv":
-        rows = _CSV_ROWS[kind](record) if kind in _CSV_ROWS else [record.as_dict()]
+        rows = _CSV_ROWS[kind](record) if kind in _CSV_ROWS else [with_aliases(kind, record.as_dict())]
         columns = list(record.columns) if kind == "FigureData" else None
         return csv_text(rows, columns)
     return table_text(_VIEWS[kind](record))

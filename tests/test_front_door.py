@@ -4,6 +4,7 @@ import json
 import math
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import STEEL
@@ -225,3 +226,305 @@ def test_stability_limit_of_a_linear_spring_by_hand():
     omega = math.sqrt(law.stiffness / law.effective_mass)
     xi = -math.log(0.75) / math.sqrt(math.pi**2 + math.log(0.75) ** 2)
     assert float(stability_limit(law, 1.0)) == pytest.approx(2 / omega * (math.sqrt(1 + xi * xi) - xi), rel=1e-14)
+
+
+# ---------------------------------------------------------------- issue 16: the front door, second round
+
+
+class TestThePapersStepSaysItIsEulers:
+    """linear and hertz give explicit Euler's step; the table and the lammps line name the command for Verlet."""
+
+    @pytest.mark.parametrize("args", [["linear", "--radius", "0.03"], HERTZ])
+    def test_table(self, dtcalc, args):
+        out = dtcalc(*args).stdout
+        note = [line for line in out.splitlines() if "explicit Euler" in line]
+        assert note, out
+        assert f"dtcalc solve {args[0]}" in out.replace("\n", " ")
+
+    @pytest.mark.parametrize("args", [["linear", "--radius", "0.03"], HERTZ])
+    def test_lammps_comment(self, dtcalc, args):
+        out = dtcalc(*args, "--format", "lammps").stdout
+        assert out.count("\n") == 1 and out.startswith("timestep ")
+        assert "explicit Euler" in out and f"dtcalc solve {args[0]}" in out
+
+    @pytest.mark.parametrize("args", [["linear", "--radius", "0.03"], HERTZ])
+    def test_value_and_json_unchanged(self, dtcalc, args):
+        value = dtcalc(*args, "--format", "value").stdout
+        data = json.loads(dtcalc(*args, "--format", "json").stdout)
+        assert value == f"{data['dt']!r}\n"
+        assert "explicit" not in json.dumps(data)
+
+
+class TestAForgottenDensityUnit:
+    def test_warns_below_100(self, dtcalc):
+        run = dtcalc("hertz", "-r", "3cm", "-v", "0.5", "--density", "7.8", "-f", "value")
+        assert run.exit_code == 0
+        assert "--density" in run.stderr and "7.8g/cm3" in run.stderr and "kg/m3" in run.stderr
+
+    @pytest.mark.parametrize("density", ["7.8g/cm3", "7800", "100"])
+    def test_silent_with_a_unit_or_plausible(self, dtcalc, density):
+        run = dtcalc("hertz", "-r", "3cm", "-v", "0.5", "--density", density, "-f", "value")
+        assert run.exit_code == 0 and run.stderr == ""
+
+    def test_density_b_too(self, dtcalc):
+        run = dtcalc("linear", "-r", "3cm", "--density-b", "2.5", "-f", "value")
+        assert "--density-b" in run.stderr
+
+
+class TestScaleCsvIsFlat:
+    def test_one_value_per_cell(self, dtcalc):
+        import csv
+        import io
+
+        out = dtcalc("scale", "--radius", "5cm", "--to-radius", "1m", "-f", "csv").stdout
+        rows = list(csv.DictReader(io.StringIO(out)))
+        assert [r["model"] for r in rows] == ["linear", "hertz"]
+        for r in rows:
+            for cell in r.values():
+                assert "{" not in cell and "[" not in cell
+            float(r["factor"])
+        assert float(rows[0]["radius_from"]) == 0.05 and float(rows[0]["radius_to"]) == 1.0
+        assert float(rows[1]["factor"]) == pytest.approx(20)
+        assert float(rows[0]["exponent_radius"]) == 1.0
+
+
+DECKS = Path(__file__).resolve().parent / "decks"
+
+
+class TestCheckForScripts:
+    def failing(self, dtcalc, *extra):
+        # the mill deck fails at --error 0.1: its step gives up to 0.5 %
+        return dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.1", "-q", *extra)
+
+    def test_fails_with_1_by_default(self, dtcalc):
+        assert self.failing(dtcalc, "-f", "lammps").exit_code == 1
+
+    def test_exit_zero(self, dtcalc):
+        run = self.failing(dtcalc, "-f", "lammps", "--exit-zero")
+        assert run.exit_code == 0 and run.stdout.startswith("timestep ")
+
+    def test_exit_zero_keeps_bad_input_2(self, dtcalc, tmp_path):
+        assert dtcalc("check", str(tmp_path / "missing.in"), "--exit-zero").exit_code == 2
+
+    def test_value(self, dtcalc):
+        run = dtcalc("check", str(DECKS / "mill.liggghts"), "-q", "-f", "value")
+        data = json.loads(dtcalc("check", str(DECKS / "mill.liggghts"), "-q", "-f", "json").stdout)
+        assert run.stdout == f"{data['recommended_dt']!r}\n"
+
+
+def test_oblique_value_is_the_worst_judged_error(dtcalc):
+    args = ["oblique", "hertz", "-r", "3cm", "-v", "0.5", "--friction", "0.3", "--angles", "10,40", "-q"]
+    data = json.loads(dtcalc(*args, "-f", "json").stdout)
+    worst = max(max(r["alpha"], r["alpha_tangential"] or 0.0) for r in data["angles"])
+    assert dtcalc(*args, "-f", "value").stdout == f"{worst!r}\n"
+
+
+class TestBatchRowsAsExcelWritesThem:
+    def test_an_empty_row_is_a_blank_line(self, dtcalc, tmp_path):
+        path = tmp_path / "classes.csv"
+        path.write_text("radius,velocity,density\n0.01,1,2500\n,,\n0.02,2,2500\n , ,\n")
+        run = dtcalc("batch", str(path))
+        assert run.exit_code == 0, run.stderr
+        assert run.stdout.count("\n") == 3
+        assert "2 classes" in run.stderr
+
+    def test_semicolons_and_decimal_commas(self, dtcalc, tmp_path):
+        comma = tmp_path / "comma.csv"
+        comma.write_text("radius,velocity,density,restitution\n0.02,1.5,2500,0.75\n0.04,2,7800,0.5\n")
+        semi = tmp_path / "semi.csv"
+        semi.write_text("radius;velocity;density;restitution\n0,02;1,5;2500;0,75\n0,04;2;7800;0,5\n;;;\n")
+        tab = tmp_path / "tab.tsv"
+        tab.write_text("radius\tvelocity\tdensity\trestitution\n0.02\t1.5\t2500\t0.75\n0.04\t2\t7800\t0.5\n")
+        want = dtcalc("batch", str(comma))
+        for path in (semi, tab):
+            run = dtcalc("batch", str(path))
+            assert run.exit_code == 0, run.stderr
+            assert [row.split(",")[-3:] for row in run.stdout.splitlines()] == [
+                row.split(",")[-3:] for row in want.stdout.splitlines()
+            ]
+
+    def test_a_semicolon_file_with_a_bad_cell_names_its_line(self, dtcalc, tmp_path):
+        semi = tmp_path / "semi.csv"
+        semi.write_text("radius;velocity\n0,02;1\n0,02;fast\n")
+        run = dtcalc("batch", str(semi))
+        assert run.exit_code == 2 and f"{semi}:3: velocity: 'fast'" in run.stderr
+
+
+@pytest.mark.parametrize(
+    ("text", "kind", "si"),
+    [
+        ("4.002mm", "length", "0.004002"),
+        ("0.1mm", "length", "0.0001"),
+        ("3cm", "length", "0.03"),
+        ("7.8g/cm3", "density", "7800.0"),
+        ("2.1MPa", "pressure", "2100000.0"),
+        ("0.3us", "time", "3e-07"),
+        ("1.7e-3km", "length", "1.7"),
+    ],
+)
+def test_a_unit_adds_no_representation_noise(text, kind, si):
+    from dtcalc.units import parse_quantity
+
+    assert repr(float(parse_quantity(text, kind))) == si
+
+
+def test_batch_writes_the_si_number_a_user_would_have_written(dtcalc, tmp_path):
+    path = tmp_path / "classes.csv"
+    path.write_text("radius,velocity\n4.002mm,1\n0.3mm,36km/h\n")
+    rows = dtcalc("batch", str(path)).stdout.splitlines()
+    assert rows[1].startswith("0.004002,1.0,") and rows[2].startswith("0.0003,10.0,")
+
+
+class TestAnObliqueImpactEchoesTheVelocityTyped:
+    ARGS = ("verify", "hertz", "-r", "3cm", "-v", "0.5", "--angle", "30")
+
+    @pytest.mark.parametrize("friction", [[], ["--friction", "0.3"]])
+    def test_json(self, dtcalc, friction):
+        data = json.loads(dtcalc(*self.ARGS, *friction, "-f", "json").stdout)
+        assert data["velocity"] == 0.5
+        assert data["velocity_normal"] == pytest.approx(0.5 * math.cos(math.radians(30)), rel=1e-15)
+
+    def test_head_on_normal_is_the_velocity(self, dtcalc):
+        data = json.loads(dtcalc("verify", "hertz", "-r", "3cm", "-v", "0.7", "-f", "json").stdout)
+        assert data["velocity"] == data["velocity_normal"] == 0.7
+
+    def test_table_and_warning(self, dtcalc):
+        run = dtcalc(*self.ARGS)
+        rows = {line.split("│")[1].strip(): line.split("│")[3].strip() for line in run.stdout.splitlines()
+                if line.count("│") == 5}  # fmt: skip
+        assert rows["relative impact velocity"] == "0.5"
+        assert rows["normal impact velocity v·cos θ"] == "0.433013"
+        assert rows["impact angle from the normal"] == "30"
+        assert "normal velocity" in run.stderr and "0.433013 m/s" in run.stderr and "0.5 m/s at 30°" in run.stderr
+
+
+class TestCheckSaysWhenTheLawChangesTheRestitution:
+    def test_tsuji(self, dtcalc):
+        from dtcalc.check import restitution_for, tsuji_eta
+
+        run = dtcalc("check", str(DECKS / "drop.lammps"), "-q")
+        got = restitution_for(tsuji_eta(0.8) / math.sqrt(5.0))
+        text = " ".join(run.stdout.split())
+        assert "asks e = 0.8" in text and f"gives e = {got:.4g}" in text, run.stdout
+        data = json.loads(dtcalc("check", str(DECKS / "drop.lammps"), "-q", "-f", "json").stdout)
+        assert {p["restitution_deck"] for p in data["pairs"]} == {0.8}
+
+    def test_silent_when_the_law_keeps_it(self, dtcalc):
+        run = dtcalc("check", str(DECKS / "mill.liggghts"), "-q")
+        assert "asks e =" not in " ".join(run.stdout.split())
+
+    def test_tsuji_of_0_6(self):
+        from dtcalc.check import restitution_for, tsuji_eta
+
+        assert restitution_for(tsuji_eta(0.6) / math.sqrt(5.0)) == pytest.approx(0.699, abs=5e-4)
+
+
+TABLES = {
+    "linear": ["linear", "-r", "3cm"],
+    "hertz wall": ["hertz", "-r", "3cm", "-v", "0.5", "--wall", "--youngs-b", "70GPa"],
+    "verify": ["verify", "hertz", "-r", "3cm", "-v", "0.5", "--radius-b", "5cm"],
+    "verify oblique": ["verify", "hertz", "-r", "3cm", "-v", "0.5", "--angle", "30", "--friction", "0.3"],
+    "solve": ["solve", "linear", "-r", "3cm", "--onset-phases", "4"],
+    "solve oblique": ["solve", "hertz", "-r", "3cm", "-v", "0.5", "--friction", "0.3", "--angles", "10,40"],
+    "fit": ["fit", "hertz", "-r", "3cm", "-v", "0.5", "--points", "5"],
+    "compare": ["compare", "-r", "3cm", "-v", "0.5"],
+    "compare dt": ["compare", "-r", "3cm", "-v", "0.5", "--dt", "0.3us"],
+    "scale": ["scale", "-r", "5cm", "--to-radius", "1m", "--to-youngs", "2.1MPa", "--to-density", "2500"],
+    "oblique": ["oblique", "hertz", "-r", "3cm", "-v", "0.5", "--friction", "0.3", "--angles", "10,40"],
+    **{f"check {deck.name}": ["check", str(deck)] for deck in sorted(DECKS.glob("*.l*"))},
+}
+
+
+def words(text: str) -> list[str]:
+    """The words of a drawn table: box-drawing characters dropped, trailing separators stripped."""
+    plain = "".join(" " if "\u2500" <= ch <= "\u257f" else ch for ch in text)
+    return [word.rstrip(";,:") for word in plain.split()]
+
+
+@pytest.mark.parametrize("name", sorted(TABLES))
+def test_at_80_columns_no_number_or_word_is_broken(dtcalc, monkeypatch, name):
+    monkeypatch.setenv("COLUMNS", "1000")
+    wide = dtcalc(*TABLES[name], "-q")
+    monkeypatch.setenv("COLUMNS", "80")
+    narrow = dtcalc(*TABLES[name], "-q")
+    assert narrow.exit_code == wide.exit_code in (0, 1), narrow.stderr
+    assert max(len(line) for line in narrow.stdout.splitlines()) <= 80
+    have = set(words(narrow.stdout))
+    broken = [word for word in words(wide.stdout) if word not in have]
+    assert not broken, f"split across lines at 80 columns: {broken[:10]}\n{narrow.stdout}"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "radius,velocity\r0.01,1\r\r0.02,2\r",  # old Mac line ends
+        "radius,velocity\r\n0.01,1\r\n,\r\n0.02,2\r\n\r\n",
+        "\n\nradius,velocity\n0.01,1\n0.02,2",
+        "radius,velocity\n0.01,1\n\u20280.02,2\n",
+        "radius,velocity\n0.01,1\n0.02,2\n ,\n\n",
+    ],
+)
+def test_batch_line_numbers_with_any_line_ends_and_blank_rows(text):
+    from dtcalc.batch import read_classes
+
+    classes = read_classes(text)
+    assert len(classes) == 2
+    numbered = [i + 1 for i, line in enumerate(text.splitlines()) if line.strip(' \t,;"')]
+    assert classes.lines.tolist() == numbered[1:]
+
+
+@pytest.mark.parametrize(
+    ("text", "warned"),
+    [
+        ("radius,velocity,density\n0.03,1,7.8\n0.03,1,7800\n0.03,1,2.5\n", "in 2 rows (first at line 2)"),
+        ("radius,velocity,density\n3cm,1,7.8g/cm3\n0.03,1,7.8\n", "in 1 row (first at line 3)"),
+        ("radius,velocity,density\n3cm,1,7.8g/cm3\n0.03,1,2500\n", None),
+    ],
+)
+def test_batch_warns_of_a_density_with_a_forgotten_unit(dtcalc, tmp_path, text, warned):
+    path = tmp_path / "classes.csv"
+    path.write_text(text)
+    run = dtcalc("batch", str(path))
+    assert run.exit_code == 0
+    lines = [line for line in run.stderr.splitlines() if "density" in line]
+    if warned is None:
+        assert lines == []
+    else:
+        assert len(lines) == 1 and warned in lines[0] and "g/cm3" in lines[0]
+
+
+def test_check_with_no_step_to_recommend_fails_even_with_exit_zero(dtcalc):
+    run = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-f", "lammps", "--exit-zero", "-q")
+    assert run.exit_code == 1 and run.stdout == ""
+    table = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-q").stdout
+    assert "None" not in table and "no timestep to recommend" in " ".join(table.split())
+
+
+def test_batch_reads_excels_sep_line(dtcalc, tmp_path):
+    path = tmp_path / "classes.csv"
+    path.write_text("sep=;\nradius;velocity\n0,02;1,5\n")
+    run = dtcalc("batch", str(path))
+    assert run.exit_code == 0, run.stderr
+    assert run.stdout.splitlines()[1].startswith("0.02,1.5,") and "at line 3" in run.stderr
+    path.write_text("sep=|\nradius|velocity\n0.02|1.5\n")
+    run = dtcalc("batch", str(path))
+    assert run.exit_code == 2 and f"{path}:1: sep=|" in run.stderr
+
+
+def test_solve_csv_with_angles_is_one_value_per_cell(dtcalc):
+    import csv
+    import io
+
+    args = ["solve", "hertz", "-r", "3cm", "-v", "0.5", "--onset-phases", "4", "--friction", "0.3", "--angles", "10,40"]
+    (row,) = csv.DictReader(io.StringIO(dtcalc(*args, "-f", "csv", "-q").stdout))
+    assert "angles" not in row and (row["angles_1"], row["angles_2"]) == ("10.0", "40.0")
+    assert not [cell for cell in row.values() if cell.startswith(("[", "{"))]
+
+
+@pytest.mark.parametrize("text", ["radius,velocity\n0.02,1,3\n0.03,1,3\n", "radius;velocity\n0,02;1;3\n"])
+def test_batch_refuses_rows_that_all_have_a_field_too_many(dtcalc, tmp_path, text):
+    path = tmp_path / "classes.csv"
+    path.write_text(text)
+    run = dtcalc("batch", str(path))
+    assert run.exit_code == 2 and run.stdout == ""
+    assert run.stderr == f"dtcalc batch: error: {path}:2: expected 2 fields (radius,velocity), found 3\n"

@@ -86,7 +86,7 @@ def verify(model, fmt, restitution, **opts):
             model, pair, restitution=restitution, obliquity=obliquity, progress=bar, parts=parts, **opts
         )
     if result.paper.dt is not None:
-        warn_all(out_of_study_warnings(result.paper, step_checks=not result.dt_given))
+        warn_all(out_of_study_warnings(result.paper, step_checks=not result.dt_given, impact=result.impact))
     if result.dt_given:
         warn_all([few_steps_warning(result.c_dt)])
     if not result.stable:
