@@ -27,7 +27,7 @@ from . import engine
 from ._record import Record
 from .bodies import Body, FixedBody, Pair, Wall
 from .criteria import liggghts_hertz_time
-from .deck import Deck
+from .decks import Deck, refuse_not_yet_judged
 from .errors import InvalidInput
 from .relations import DEFAULT_ERROR, pair_rayleigh_time, step
 
@@ -125,29 +125,40 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
 
 
 def estimate_velocity(deck: Deck) -> tuple[float, str]:
-    """The impact speed the deck suggests: its insertion speed and a free fall over the domain height."""
+    """The impact speed the deck suggests: the fastest particle source (insertion, read_data velocities)
+    with a free fall over the domain height, plus the fastest moving wall (met head on)."""
+    speed = "σ/τ" if deck.units == "lj" else "m/s"
+    length, accel = ("σ", "σ/τ²") if deck.units == "lj" else ("m", "m/s²")
     parts, v2 = [], 0.0
-    if deck.insertion_speed is not None:
-        v, where = deck.insertion_speed
+    particles = [s for s in deck.speeds if s[2] == "particle"]
+    walls = [s for s in deck.speeds if s[2] == "wall"]
+    if particles:
+        v, source, _ = max(particles)
         v2 += v * v
-        parts.append(f"insertion speed {v:g} m/s ({where})")
+        parts.append(f"{source.split(' (')[0]} {v:g} {speed} ({source.split(' (', 1)[1]}")
     if deck.gravity is not None and deck.height is not None:
         g, gwhere = deck.gravity
         h, hwhere = deck.height
         v2 += 2.0 * g * h
-        parts.append(f"free fall over the domain height {h:g} m (g = {g:g} m/s², {gwhere}; {hwhere})")
-    if v2 <= 0:
+        parts.append(f"free fall over the domain height {h:g} {length} (g = {g:g} {accel}, {gwhere}; {hwhere})")
+    v = math.sqrt(v2)
+    if walls:
+        w, source, _ = max(walls)
+        v += w
+        parts.append(f"{source.split(' (')[0]} {w:g} {speed} ({source.split(' (', 1)[1]}")
+    if v <= 0:
         raise InvalidInput(
             "velocity", "not in the deck", "give --velocity: the deck has no insertion speed or gravity and height"
         )
-    return math.sqrt(v2), " + ".join(parts)
+    return v, " + ".join(parts)
 
 
 class DeckCheck(Record):
     """The judged deck: per pair the figures of :func:`check_deck`; the governing pair and its step."""
 
-    _fields = ("deck", "velocity", "velocity_source", "error", "rows", "governing", "friction_judged")
+    _fields = ("deck", "velocity", "velocity_source", "error", "rows", "governing", "friction_judged", "warnings")
     __slots__ = _fields
+    _defaults = {"warnings": ()}  # noqa: RUF012
 
     @property
     def recommended_dt(self) -> float:
@@ -181,6 +192,10 @@ class DeckCheck(Record):
             "recommended_dt": self.recommended_dt,
             "passed": self.passed,
             "notes": list(self.deck.notes),
+            "units": self.deck.units,
+            "ignored": list(self.deck.ignored),
+            "warnings": [*self.deck.warnings, *self.warnings],
+            "not_judged": list(self.deck.not_judged),
         }
 
 
@@ -195,6 +210,7 @@ def check_deck(
     """Judge the deck's step for every pair (one vectorised engine call per model for α)."""
     from .studies import onset_phase_values, solve
 
+    refuse_not_yet_judged(deck)
     if velocity is None:
         velocity, source = estimate_velocity(deck)
     else:
@@ -264,7 +280,22 @@ def check_deck(
         row["judged"] = max(row["alpha"], row["alpha_tangential"] or 0.0)
     candidates = [i for i, row in enumerate(rows) if row["dt_solved"] is not None]
     governing = min(candidates, key=lambda i: rows[i]["dt_solved"]) if candidates else 0
-    return DeckCheck(deck, velocity, source, error, rows, governing, friction)
+    return DeckCheck(deck, velocity, source, error, rows, governing, friction, skin_warnings(deck, velocity))
+
+
+def skin_warnings(deck: Deck, velocity: float) -> tuple[str, ...]:
+    """LIGGGHTS check/timestep/gran's skin test: the neighbour skin must exceed 2·v·Δt."""
+    if deck.skin is None:
+        return ()
+    skin, where = deck.skin
+    travel = 2.0 * velocity * deck.timestep
+    if skin > travel:
+        return ()
+    unit = "σ" if deck.units == "lj" else "m"
+    return (
+        f"{where}: neighbour skin {skin:g} {unit} ≤ 2·v·Δt = {travel:g} {unit}: two particles close more than the "
+        "skin in one step (LIGGGHTS check/timestep/gran warns of this)",
+    )
 
 
 def _tangential(c: PairCheck, velocity, dt) -> float:

@@ -593,33 +593,35 @@ def oblique_view(result) -> Grid:
 
 
 def check_view(result) -> Grid:
+    lj = result.deck.units == "lj"  # an lj deck is judged in its own units: times in τ
+    t_unit, v_unit, time = ("τ", "σ/τ", lambda t: _num(t, ".4g")) if lj else ("µs", "m/s", _us)
     columns = [
         ("pair", "left"),
-        ("T_R (µs)", "right"),
+        (f"T_R ({t_unit})", "right"),
         ("Δt/T_R", "right"),
-        ("contact (µs)", "right"),
+        (f"contact ({t_unit})", "right"),
         ("steps", "right"),
         ("α (%)", "right"),
         ("α_t (%)", "right"),
-        ("solved Δt (µs)", "right"),
+        (f"solved Δt ({t_unit})", "right"),
     ]
     rows = [
         [
             f"{r['a']} – {r['b']}",
-            _us(r["rayleigh_time"]),
+            time(r["rayleigh_time"]),
             _num(r["rayleigh_fraction"], ".3g"),
-            _us(r["contact_time"]),
+            time(r["contact_time"]),
             f"{r['steps_per_contact']:.3g}",
             f"{r['alpha']:.3g}",
             _num(r["alpha_tangential"], ".3g"),
-            _us(r["dt_solved"]),
+            time(r["dt_solved"]),
         ]
         for r in result.rows
     ]
     g = result.rows[result.governing]
     verdict = "within" if result.passed else "NOT within"
     notes = [
-        f"impact speed {result.velocity:.4g} m/s: {result.velocity_source}.",
+        f"impact speed {result.velocity:.4g} {v_unit}: {result.velocity_source}.",
         f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; the deck's step is {verdict} "
         f"{result.error:g} % for every pair."
         if result.passed
@@ -627,12 +629,17 @@ def check_view(result) -> Grid:
             f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; some pair exceeds "
             f"{result.error:g} %."
         ),
-        f"governing pair: {g['a']} – {g['b']}; recommended timestep {result.recommended_dt!r} s.",
+        f"governing pair: {g['a']} – {g['b']}; recommended timestep {result.recommended_dt!r} {'τ' if lj else 's'}.",
     ]
     if not result.friction_judged:
         notes.append("The tangential response was not judged: --friction-from-deck judges it with the deck's friction.")
+    if result.deck.not_judged:
+        notes.append(f"read, not judged: {', '.join(result.deck.not_judged)}.")
+    if result.deck.ignored:
+        notes.append(f"ignored (they do not change the contact or the step): {', '.join(result.deck.ignored)}.")
+    units = "lj units" if lj else result.deck.units
     return Grid(
-        f"check {result.deck.path}: timestep {_us(result.deck.timestep)} µs ({result.deck.engine})",
+        f"check {result.deck.path}: timestep {time(result.deck.timestep)} {t_unit} ({result.deck.engine}, {units})",
         columns,
         rows,
         notes,
@@ -683,7 +690,8 @@ _LAMMPS = {
         f"dtcalc solve {r.paper.model}, {r.integrator}, worst of {r.onset_phases} onset phases, error {r.error:g} %"
     ),
     "DeckCheck": lambda r: (
-        f"dtcalc check {r.deck.path}: governed by {r.rows[r.governing]['a']} – {r.rows[r.governing]['b']}, "
+        ("lj units (τ); " if r.deck.units == "lj" else "")
+        + f"dtcalc check {r.deck.path}: governed by {r.rows[r.governing]['a']} – {r.rows[r.governing]['b']}, "
         f"error {r.error:g} %"
     ),
 }

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from dtcalc.check import check_deck
 from dtcalc.deck import _Expression, read_deck
 from dtcalc.errors import BadInputFile
 
@@ -29,16 +30,51 @@ if not EXAMPLES.is_dir() and os.environ.get("CI"):
     raise RuntimeError("lammps-examples is not installed, but CI must judge Debian's real granular decks")
 
 
+# What each deck gets: judged (exit 0 or 1), or refused (exit 2) for a law or physics reason, named
+REAL_OUTCOMES = {
+    "granular/in.pour.drum": "47: law not yet judged: pair_coeff 2 2 jkr: cohesion jkr",
+    "granular/in.pour.flatwall": "39: law not yet judged: pair_coeff 1 * jkr: cohesion jkr",
+    "granregion/in.granregion.box": None,  # lj units, hybrid gran/hooke, a hooke/history region wall
+    "granregion/in.granregion.funnel": "85: law not yet judged: pair_style gran/hertz/history: normal hertz/history",
+    "granregion/in.granregion.mixer": "48: law not yet judged: pair_style gran/hertz/history: normal hertz/history",
+    "pour/in.pour": None,  # no units command (lj), gran/hooke/history, a hooke/history wall
+    "pour/in.pour.2d": "20: law not yet judged: pair_style gran/hertz/history: normal hertz/history",
+    "pour/in.pour.2d.molecule": "35: fix rigid/small: rigid bodies (molecules of spheres) are not single spheres",
+}
+REAL = sorted(REAL_OUTCOMES)
+
+
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 @pytest.mark.parametrize("name", REAL)
-def test_the_lammps_granular_examples_are_judged_or_refused_in_one_line(dtcalc, monkeypatch, name):
+def test_the_lammps_granular_examples_are_judged_or_refused_for_a_law_or_physics_reason(dtcalc, monkeypatch, name):
     monkeypatch.chdir(EXAMPLES)
-    run = dtcalc("check", name)
-    assert run.exit_code == 2 and run.stdout == ""
-    assert run.stderr.count("\n") == 1 and run.stderr.startswith(f"dtcalc check: error: {name}:")
-    # every one of them is refused, saying why: lj units carry no SI scale (also where no units command is
-    # given: the default), or a damping ∝ √δ (gran/hertz/history) that is not a law the engine runs
-    assert "lj units" in run.stderr or "gran/hertz/history: its damping grows as √δ" in run.stderr
+    run = dtcalc("check", name, "-f", "json")
+    expected = REAL_OUTCOMES[name]
+    if expected is None:
+        assert run.exit_code in (0, 1), run.stderr
+        data = json.loads(run.stdout)
+        assert data["units"] == "lj" and data["pairs"]
+        assert all(p["dt_solved"] > 0 and p["alpha"] >= 0 for p in data["pairs"])
+    else:
+        assert run.exit_code == 2 and run.stdout == ""
+        assert run.stderr == f"dtcalc check: error: {name}:{expected}" + run.stderr[len(name) + 22 + len(expected) :]
+        assert run.stderr.count("\n") == 1
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+def test_the_lj_pour_example_is_judged_in_its_own_units(dtcalc, monkeypatch):
+    monkeypatch.chdir(EXAMPLES)
+    run = dtcalc("check", "pour/in.pour", "-f", "json")
+    data = json.loads(run.stdout)
+    assert "no units command: lj units, the engines' default" in run.stderr
+    bead, wall = data["pairs"]
+    assert (bead["a"], bead["radius_a"], wall["b"]) == ("1:0.5σ", 0.5, "zlower(wall)")  # fix pour's diam one 1.0
+    assert data["velocity"] == pytest.approx(math.sqrt(2 * 1.0 * 16.5), rel=1e-12)  # g 1.0, box z −0.5 … 16
+    # kn 2000, γn 50 (lj units), m = π/6 (dens 1, diam 1): the damped half period of the pair's spring
+    m = math.pi / 6 / 2
+    assert bead["contact_time"] == pytest.approx(math.pi / math.sqrt(2000 / m - 25**2), rel=1e-12)
+    table = dtcalc("check", "pour/in.pour").stdout
+    assert "timestep 0.001 τ (lammps, lj units)" in table and "T_R (τ)" in table and "σ/τ" in table
 
 
 # ---------------------------------------------------------------- decks in LIGGGHTS and LAMMPS syntax
@@ -54,7 +90,7 @@ def test_the_mill_deck_reads_every_construct():
     assert deck.restitution[(1, 3)] == 0.6 and deck.restitution[(2, 2)] == 0.75  # a continued 3×3 matrix
     assert deck.friction[(3, 3)] == 0.4
     assert deck.youngs == {1: 210e9, 2: 210e9, 3: 70e9}  # ${E} of a string variable
-    assert deck.insertion_speed[0] == 1.0 and deck.gravity[0] == 9.81 and deck.height[0] == 0.8
+    assert deck.speeds[0][:1] == (1.0,) and deck.gravity[0] == 9.81 and deck.height[0] == 0.8
     assert str(deck.timestep_where) == f"{DECKS / 'mill.liggghts'}:28"
 
 
@@ -64,7 +100,7 @@ def test_an_include_and_a_continuous_distribution():
     assert pellet.radius == pytest.approx(4e-3 - 3 * 4e-4, rel=1e-12) and "μ − 3σ" in pellet.note
     assert deck.characteristic_velocity == 2.0  # ${vchar} inside the included file
     assert deck.law.model == "hooke" and deck.walls[0].label == "hop(zcylinder)"
-    assert any("coefficientRollingFriction" in note for note in deck.notes)
+    assert "property coefficientRollingFriction (no rolling model)" in deck.ignored
 
 
 def test_the_numbers_equal_the_single_commands(dtcalc, monkeypatch):
@@ -150,17 +186,16 @@ def test_stdin_equals_the_file(dtcalc, monkeypatch):
 
 GOOD = (DECKS / "drop.lammps").read_text()
 BAD = [
-    ("unknown material", GOOD.replace("pair_coeff * *", "fix m all property/global cohesionEnergyDensity peratomtypepair 1 1\npair_coeff * *"), 12, "cohesionEnergyDensity"),
-    ("unknown command", GOOD.replace("timestep 1e-7", "fix_modify x energy yes\ntimestep 1e-7"), 17, "fix_modify"),
     ("missing include", GOOD.replace("pair_style granular", "include nowhere.in\npair_style granular"), 11, "cannot read nowhere.in"),
     ("malformed matrix", "units si\nfix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5\n", 2, "4 values expected (an 2×2 matrix)"),
     ("variable loop", "units si\nvariable a equal v_b+1\nvariable b equal v_a*2\ntimestep ${a}\n", 4, "defined through itself"),
     ("undefined variable", "units si\ntimestep ${dt}\n", 2, "variable dt is not defined"),
     ("a 1 MB line", "units si\n" + "x" * 1_000_000 + "\n", 2, "longer than 100,000 characters"),
-    ("lj units", "units lj\n", 1, "lj units do not"),
-    ("no units", "timestep 1e-6\n", 1, "no units command"),
+    ("real units", "units real\n", 1, "units real: dtcalc reads si, cgs and lj units only"),
+    ("no step", "units si\n", 1, "no timestep command"),
     ("division by zero", "units si\ntimestep $(1/0)\n", 2, "division by zero"),
-    ("damping LAMMPS does not calibrate", GOOD.replace("damping tsuji zplane", "damping viscoelastic zplane"), 13, "only damping tsuji"),
+    ("a law not yet judged", GOOD.replace("damping tsuji zplane", "damping viscoelastic zplane"), 13, "law not yet judged: fix wall/gran granular: normal hertz/material with damping viscoelastic"),
+    ("a truncated wall (the pour example cut short)", GOOD.replace("fix floor all wall/gran granular hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji zplane 0 NULL", "fix zlower all wall/gran hooke/history 2000.0 NUL"), 13, "fix wall/gran hooke/history: KN KT GAMMAN GAMMAT XMU DAMPFLAG WALLSTYLE … expected, found 2 arguments"),
 ]  # fmt: skip
 
 
@@ -174,7 +209,7 @@ def test_a_bad_deck_is_one_line_with_file_and_line(dtcalc, tmp_path, name, text,
     assert run.stderr.startswith(f"dtcalc check: error: {path}:{line}: "), run.stderr
     assert message in run.stderr
     with pytest.raises(BadInputFile):
-        read_deck(text, path)
+        check_deck(read_deck(text, path), velocity=1.0)
 
 
 def test_binary_garbage_is_refused(dtcalc, tmp_path):

@@ -8,7 +8,7 @@ from pathlib import Path
 import click
 
 from ..check import check_deck
-from ..deck import read_deck
+from ..decks import read_deck
 from ..errors import BadInputFile, ExitStatus
 from ..views import render
 from . import Command
@@ -34,9 +34,23 @@ from .params import Quantity, error_option, format_option
     help="Judge the tangential error α_t too, with the deck's friction, over impact angles 5–85° "
     "(slower: the whole contact is simulated for every pair).",
 )
+@click.option(
+    "--var",
+    "variables",
+    type=(str, str),
+    multiple=True,
+    metavar="NAME VALUE",
+    help="Define a variable of the deck, as lmp -var / liggghts -var (kept over the deck's own; repeatable).",
+)
+@click.option(
+    "--strict",
+    is_flag=True,
+    default=False,
+    help="Refuse a command or fix dtcalc does not know, instead of warning about it.",
+)
 @format_option("DeckCheck")
 @quiet_option
-def check(deck, velocity, error, friction, fmt):
+def check(deck, velocity, error, friction, variables, strict, fmt):
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.
 
     Reads the deck (and its includes): units, variables, the step, materials per type and type pair,
@@ -44,8 +58,9 @@ def check(deck, velocity, error, friction, fmt):
     Rayleigh time and the deck's step as its fraction, the contact time of the deck's law and the steps
     per contact, α simulated at the deck's step with velocity Verlet (the worst of 16 contact onsets),
     LIGGGHTS check/timestep/gran's own fractions, and solve's step for --error; then the pair that
-    governs and the step to use. A construct that changes materials, sizes, the contact model or the
-    step and is not read is refused with its file and line. Exit 0 when every pair is within --error,
+    governs and the step to use. Physics that cannot be judged (non-spherical particles, sizes that
+    change, laws not yet judged) is refused with its file and line; a command dtcalc does not know is
+    warned about (--strict: refused). lj decks are judged in their own units. Exit 0 when every pair is within --error,
     1 when not. --format lammps prints the timestep line to use.
     """
     if deck == "-":
@@ -61,8 +76,10 @@ def check(deck, velocity, error, friction, fmt):
         text = data.decode("utf-8")
     except UnicodeDecodeError:
         raise BadInputFile(path or "<stdin>", 1, "the file is not UTF-8 text: not an input deck") from None
-    parsed = read_deck(text, path)
+    parsed = read_deck(text, path, variables=dict(variables), strict=strict)
     result = check_deck(parsed, velocity=velocity, error=error, friction=friction)
     warn_all(parsed.notes)
+    warn_all(parsed.warnings)
+    warn_all(result.warnings)
     emit(render(result, fmt))
     return ExitStatus.SUCCESS if result.passed else ExitStatus.CHECK_FAILED

@@ -1,0 +1,71 @@
+"""Reading a LIGGGHTS or LAMMPS input deck: what the time step of a DEM run depends on.
+
+:func:`read_deck` returns a :class:`Deck` of plain records — the particle classes, the walls, the
+contact laws (:class:`ContactDescription`, engine-neutral), the step, the gravity and the speeds —
+each value with the file and line it came from. The package reads in layers:
+
+- :mod:`.preprocess`: lines, ``&`` continuation, comments, words as the engines split them (quotes),
+  ``include``, variables and their substitution, expressions (a grammar of its own, never ``eval``);
+- :mod:`.reader`: the commands both engines share, and the lists of what is ignored and refused;
+- :mod:`.liggghts` and :mod:`.lammps`: each engine's own commands; :mod:`.datafile`: ``read_data``;
+- :mod:`.laws`: which laws ``check`` can judge today.
+
+A command in neither the read nor the ignored list is warned about (``strict``: refused); physics
+dtcalc cannot judge is refused (:class:`~dtcalc.errors.BadInputFile`, naming file, line and why).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .lammps import LammpsCommands
+from .laws import not_yet_judged, refuse_not_yet_judged
+from .liggghts import LiggghtsCommands
+from .preprocess import Expression, split_words
+from .reader import DeckReader
+from .records import ContactDescription, Deck, DeckWall, PairLaw, ParticleClass, Where
+
+
+class _Reader(LiggghtsCommands, LammpsCommands, DeckReader):
+    """Both engines' commands over the shared ones; the engine is the pair style's."""
+
+    pair_contact = None
+
+    def finish_engine(self):
+        if self.pair_style.engine == "liggghts":
+            self.check_liggghts()
+        elif self.pair_style.model != "granular" and self.pair_contact is not None and not self.contacts:
+            types = {c.atom_type for c in self.classes}
+            for i in types:
+                for j in types:
+                    if i <= j:
+                        self.contacts[(i, j)] = self.pair_contact
+
+
+def read_deck(
+    text: str, path: str | Path | None = None, *, variables: dict[str, str] | None = None, strict: bool = False
+) -> Deck:
+    """The deck ``text`` (read from ``path``, whose folder includes are relative to; None: stdin).
+
+    ``variables``: NAME → VALUE, as ``lmp -var NAME VALUE`` (defined first, kept over the deck's own);
+    ``strict``: refuse a command dtcalc does not know instead of warning about it."""
+    file = None if path is None else Path(path)
+    reader = _Reader("<stdin>" if file is None else str(file), variables, strict)
+    for where, words in reader.pre.lines(file, text):
+        reader.command(where, words)
+    return reader.finish()
+
+
+__all__ = [
+    "ContactDescription",
+    "Deck",
+    "DeckWall",
+    "Expression",
+    "PairLaw",
+    "ParticleClass",
+    "Where",
+    "not_yet_judged",
+    "read_deck",
+    "refuse_not_yet_judged",
+    "split_words",
+]

@@ -1,0 +1,295 @@
+"""LIGGGHTS' own commands: ``property/global`` materials, ``pair_style gran``, templates, distributions,
+meshes, primitive and mesh walls, moving meshes; and LIGGGHTS' own run rules (warned about)."""
+
+from __future__ import annotations
+
+import math
+
+from .reader import is_number, keywords
+from .records import ContactDescription, DeckWall, PairLaw
+
+# material properties the laws dtcalc reads use
+READ_PROPERTIES = {"youngsModulus", "poissonsRatio", "coefficientRestitution", "coefficientFriction",
+                   "characteristicVelocity", "cohesionEnergyDensity", "coefficientRollingFriction",
+                   "coefficientRollingViscousDamping", "coefficientRollingStiffness"}  # fmt: skip
+# material properties of models that do not set the step: ignored
+OTHER_PROPERTIES = {
+    "thermalConductivity", "thermalCapacity", "k_finnie", "coefficientMaxElasticStiffness",
+    "coefficientAdhesionStiffness", "coefficientPlasticityDepth", "coefficientUnloadingStiffness", "liquidDensity",
+    "surfaceTension", "contactAngle", "fluidViscosity", "minSeparationDistanceRatio", "maxSeparationDistanceRatio",
+    "coefficientRestitutionLiquid", "coefficientFrictionLiquid", "kn", "kt", "gamman", "gammat", "gamman_abs",
+    "gammat_abs", "youngsModulusOriginal", "coefficientRollingFrictionWall", "cohesionEnergyDensityWall",
+    "wearCoefficient", "hardness", "thermalExpansion", "heatTransferCoefficient", "emissivity",
+    "coefficientBondStiffness", "coefficientCoulombFriction", "initialLiquidContent",
+}  # fmt: skip
+NORMAL_MODELS = {"hertz": "hertz", "hooke": "hooke/characteristic"}
+REFUSED_MODELS = {"hooke/hysteresis": "a hysteretic (plastic) contact", "hertz/break": "breaking contacts",
+                  "hooke/break": "breaking contacts", "edinburgh": "an elasto-plastic adhesive contact",
+                  "luding": "an elasto-plastic adhesive contact", "thornton": "an elasto-plastic contact",
+                  "sph": "smoothed-particle hydrodynamics"}  # fmt: skip
+COHESION = {"sjkr", "sjkr2", "off"}
+TANGENTIAL = {"history", "no_history", "off"}
+ROLLING = {"cdt", "epsd", "epsd2", "epsd3", "off"}
+REFUSED_SURFACES = {"multicontact": "multi-contact surfaces (superquadric or non-convex particles)",
+                    "superquadric": "superquadric particles"}  # fmt: skip
+LIGGGHTS_HARD_MODULUS = 1e9  # Pa: above it, LIGGGHTS runs only with `hard_particles yes`
+
+
+class LiggghtsCommands:
+    """Mixed into the reader: the commands of LIGGGHTS decks."""
+
+    def liggghts_law(self, where, words, what):
+        """The words of a ``pair_style gran`` or ``wall/gran`` law → its keywords (model, tangential, …)."""
+        keys = {}
+        i = 0
+        while i < len(words):
+            word = words[i]
+            if word in ("model", "tangential", "cohesion", "rolling_friction", "surface"):
+                self.need(where, words[i + 1 :], 1, f"{what} {word} NAME")
+                keys[word] = words[i + 1]
+                i += 2
+                continue
+            if word in ("primitive", "mesh", "n_meshes", "meshes", "type"):
+                break
+            keys.setdefault("options", []).append(word)
+            i += 1
+        model = keys.get("model")
+        if model is None:
+            self.fail(where, f"{what}: model NAME expected")
+        if model in REFUSED_MODELS:
+            self.fail(where, f"{what} model {model}: {REFUSED_MODELS[model]}, which dtcalc cannot judge")
+        if model not in NORMAL_MODELS:
+            self.fail(where, f"{what} model {model}: dtcalc reads the hertz and hooke models")
+        surface = keys.get("surface", "default")
+        if surface in REFUSED_SURFACES:
+            self.fail(where, f"{what} surface {surface}: {REFUSED_SURFACES[surface]}, which dtcalc cannot judge")
+        if surface != "default":
+            self.fail(where, f"{what} surface {surface}: dtcalc reads the default surface model")
+        cohesion = keys.get("cohesion", "off")
+        if cohesion not in COHESION:
+            self.fail(where, f"{what} cohesion {cohesion}: dtcalc reads cohesion sjkr (and sjkr2)")
+        tangential = keys.get("tangential", "history")
+        if tangential not in TANGENTIAL:
+            self.fail(where, f"{what} tangential {tangential}: dtcalc reads tangential history and no_history")
+        rolling = keys.get("rolling_friction", "off")
+        if rolling not in ROLLING:
+            self.fail(where, f"{what} rolling_friction {rolling}: dtcalc reads cdt, epsd, epsd2 and epsd3")
+        if rolling != "off":
+            self.not_judged.setdefault(f"rolling_friction {rolling}", None)
+        options = [w for w in keys.get("options", []) if not is_number(w) and w not in ("on", "off", "yes", "no")]
+        for option in options:
+            self.unknown(where, f"{what} option {option}")
+        return keys
+
+    def c_pair_style(self, where, args):
+        self.need(where, args, 1, "pair_style STYLE …")
+        if args[0] != "gran":
+            return self.lammps_pair_style(where, args)
+        self.engine = "liggghts"
+        keys = self.liggghts_law(where, args[1:], "pair_style gran")
+        self.pair_style = PairLaw("liggghts", keys["model"], keys, where)
+        return None
+
+    def f_property_global(self, where, fid, rest):
+        self.need(where, rest, 2, "fix property/global NAME STYLE VALUES")
+        name, style, values = rest[0], rest[1], rest[2:]
+        if name in OTHER_PROPERTIES:
+            self.ignore(f"property {name}")
+            return
+        if name not in READ_PROPERTIES:
+            self.unknown(where, f"fix property/global {name}")
+            return
+        if style in ("peratomtypepair", "peratomtypepairmultiple"):
+            self.need(where, values, 1, f"{name} {style} N VALUES")
+            n = self.integer(values[0], where, f"{name} size")
+            if not 1 <= n <= 1000:
+                self.fail(where, f"{name} {style} {values[0]}: a number of types from 1 to 1000 expected")
+            numbers = [self.number(v, where, name) for v in values[1:]]
+            if len(numbers) != n * n:
+                self.fail(
+                    where,
+                    f"{name} peratomtypepair {n}: {n * n} values expected (an {n}×{n} matrix), found {len(numbers)}",
+                )
+            matrix = [numbers[i * n + j] for i in range(n) for j in range(n)]
+            if any(matrix[i * n + j] != matrix[j * n + i] for i in range(n) for j in range(n)):
+                self.fail(where, f"{name} peratomtypepair {n}: the matrix is not symmetric")
+        elif style in ("peratomtype", "peratomtypemultiple", "scalar", "vector", "scalarmultiple"):
+            numbers = [self.number(v, where, name) for v in values]
+            if not numbers:
+                self.fail(where, f"{name} {style}: values expected")
+        else:
+            self.fail(where, f"fix property/global {name} {style}: peratomtype, peratomtypepair or scalar expected")
+        kind = {"youngsModulus": "pressure", "characteristicVelocity": "velocity",
+                "cohesionEnergyDensity": "energy density"}.get(name)  # fmt: skip
+        if kind:
+            numbers = [self.si(v, kind) for v in numbers]
+        checks = {"youngsModulus": (0, math.inf), "poissonsRatio": (-1, 0.5), "coefficientRestitution": (0, 1),
+                  "coefficientFriction": (0, math.inf), "characteristicVelocity": (0, math.inf)}  # fmt: skip
+        if name in checks:
+            lo, hi = checks[name]
+            for v in numbers:
+                if not (lo < v <= hi if name != "coefficientFriction" else lo <= v):
+                    self.fail(where, f"{name} {v:g}: out of its range ({lo:g}, {hi:g}]")
+        self.props[name] = (style, numbers, where)
+
+    def f_particletemplate_sphere(self, where, fid, rest):
+        keys = keywords(rest)
+        if "atom_type" not in keys:
+            self.fail(where, "particletemplate/sphere: atom_type T expected")
+        self.need(where, keys["atom_type"], 1, "atom_type T")
+        atom_type = self.integer(keys["atom_type"][0], where, "atom_type")
+        density = keys.get("density", [])
+        if density[:1] != ["constant"]:
+            self.fail(where, "particletemplate/sphere: density constant RHO expected")
+        self.need(where, density, 2, "density constant RHO")
+        rho = self.si(self.positive(density[1], where, "density"), "density")
+        radius_words = keys.get("radius", [])
+        kind = radius_words[0] if radius_words else ""
+        if kind in ("constant", "uniform"):
+            self.need(where, radius_words, 2 if kind == "constant" else 3, f"radius {kind} …")
+            radius = self.positive(radius_words[1], where, "radius")
+            note = "" if kind == "constant" else "uniform: judged at its smallest radius"
+        elif kind in ("gaussian", "lognormal"):
+            self.need(where, radius_words, 3, f"radius {kind} MU SIGMA")
+            mu, sigma = (self.number(w, where, "radius") for w in radius_words[1:3])
+            if kind == "lognormal":  # LIGGGHTS: mu and sigma of log(r)
+                mu, sigma = math.exp(mu), math.exp(mu) * sigma
+            radius, note = mu - 3 * sigma, f"{kind}: judged at μ − 3σ"
+            if radius <= 0:
+                self.fail(where, f"radius {kind}: μ − 3σ = {radius:g} is not a radius")
+        else:
+            self.fail(where, f"particletemplate/sphere radius {kind}: constant, uniform, gaussian or lognormal")
+        self.templates[fid] = (atom_type, self.si(radius, "length"), rho, note, where)
+
+    def f_particledistribution_discrete(self, where, fid, rest):
+        self.need(where, rest, 4, "particledistribution/discrete SEED N TEMPLATE WEIGHT …")
+        n = self.integer(rest[1], where, "particledistribution/discrete N")
+        pairs = rest[2:]
+        if n < 1 or len(pairs) < 2 * n:
+            self.fail(where, f"particledistribution/discrete {rest[1]}: {n} template–weight pairs expected")
+        for name in pairs[0 : 2 * n : 2]:
+            if name not in self.templates:
+                self.fail(where, f"particledistribution/discrete: template {name} is not defined")
+            atom_type, radius, rho, note, twhere = self.templates[name]
+            self.add_class(atom_type, radius, rho, twhere, note)
+
+    def f_mesh_surface(self, where, fid, rest):
+        keys = keywords(rest)
+        if "type" in keys:
+            self.need(where, keys["type"], 1, "type T")
+            self.meshes[fid] = (self.integer(keys["type"][0], where, "type"), where)
+        else:
+            self.fail(where, "mesh/surface: type T expected")
+
+    f_mesh_surface_stress = f_mesh_surface_planar = f_mesh_surface_stress_deform = f_mesh_surface
+
+    def f_move_mesh(self, where, fid, rest):
+        self.need(where, rest, 3, "fix move/mesh mesh NAME STYLE …")
+        keys = keywords(rest)
+        if "linear" in keys:
+            self.need(where, keys["linear"], 3, "linear VX VY VZ")
+            v = [self.si(self.number(w, where, "linear"), "velocity") for w in keys["linear"][:3]]
+            self.speeds.append((math.sqrt(sum(x * x for x in v)), f"move/mesh linear ({where})", "wall"))
+        elif "wiggle" in keys:
+            words = keys["wiggle"]
+            self.need(where, words, 6, "wiggle amplitude AX AY AZ period T")
+            amp = [self.si(self.number(w, where, "amplitude"), "length") for w in words[1:4]]
+            period = self.positive(words[5], where, "period")
+            speed = 2 * math.pi * math.sqrt(sum(a * a for a in amp)) / period
+            self.speeds.append((speed, f"move/mesh wiggle, 2πA/T ({where})", "wall"))
+        elif "rotate" in keys or "riggle" in keys:
+            self.notes.append(f"{where}: move/mesh rotate: the rim speed needs the mesh's radius, which dtcalc "
+                              "does not read; give --velocity if the wall is faster than the particles")  # fmt: skip
+        self.ignore("fix move/mesh")
+
+    def f_wall_gran(self, where, fid, rest):
+        if rest[:1] != ["model"]:
+            return self.lammps_wall(where, fid, rest)
+        self.liggghts_law(where, rest, "wall/gran")
+        keys = keywords(rest)
+        if "primitive" in keys:
+            words = keys["primitive"]
+            self.need(where, words, 4, "primitive type T SHAPE ARGS")
+            if words[0] != "type":
+                self.fail(where, "wall/gran primitive: type T expected")
+            atom_type = self.integer(words[1], where, "type")
+            self.walls.append(DeckWall(f"{fid}({words[2]})", atom_type, None, where))
+        elif "mesh" in keys:
+            names = keys.get("meshes", [])
+            count = keys.get("n_meshes", ["1"])
+            n = self.integer(count[0], where, "n_meshes")
+            if n < 1 or len(names) < n:
+                self.fail(where, f"wall/gran mesh: n_meshes {n} and {n} mesh names expected")
+            for name in names[:n]:
+                if name not in self.meshes:
+                    self.fail(where, f"wall/gran: mesh {name} is not defined (fix … mesh/surface … type T)")
+                self.walls.append(DeckWall(f"{name}(mesh)", self.meshes[name][0], None, where))
+        else:
+            self.fail(where, "wall/gran: primitive or mesh expected")
+        return None
+
+    def check_liggghts(self):
+        law = self.pair_style
+        for name in ("youngsModulus", "poissonsRatio", "coefficientRestitution"):
+            if name not in self.props:
+                self.fail(law.where, f"pair_style gran needs fix … property/global {name}")
+        if law.model == "hooke" and "characteristicVelocity" not in self.props:
+            self.fail(law.where, "model hooke needs fix … property/global characteristicVelocity scalar V")
+        cohesion = law.coefficients.get("cohesion", "off")
+        if cohesion != "off" and "cohesionEnergyDensity" not in self.props:
+            self.fail(law.where, f"cohesion {cohesion} needs fix … property/global cohesionEnergyDensity")
+        if cohesion == "off" and "cohesionEnergyDensity" in self.props:
+            self.ignore("property cohesionEnergyDensity (no cohesion model)")
+        if law.model != "hooke" and "characteristicVelocity" in self.props:
+            self.ignore("property characteristicVelocity (model hertz)")
+        if law.coefficients.get("rolling_friction", "off") == "off":
+            for name in ("coefficientRollingFriction", "coefficientRollingViscousDamping"):
+                if name in self.props:
+                    self.ignore(f"property {name} (no rolling model)")
+        n = len(self.props["youngsModulus"][1])
+        for name in ("poissonsRatio",):
+            if len(self.props[name][1]) != n:
+                self.fail(self.props[name][2], f"{name}: {n} values expected (one per type, as youngsModulus)")
+        for name in ("coefficientRestitution", "coefficientFriction", "cohesionEnergyDensity"):
+            if name in self.props and len(self.props[name][1]) != n * n:
+                self.fail(self.props[name][2], f"{name}: an {n}×{n} matrix expected (youngsModulus has {n} types)")
+        types = {c.atom_type for c in self.classes} | {w.atom_type for w in self.walls}
+        for t in types:
+            if not 1 <= t <= n:
+                self.fail(self.props["youngsModulus"][2], f"type {t} has no youngsModulus (the list has {n})")
+        hard = [e for e in self.props["youngsModulus"][1] if e > LIGGGHTS_HARD_MODULUS]
+        if hard and not self.hard_particles and self.units != "lj":
+            self.warnings.append(
+                f"{self.props['youngsModulus'][2]}: youngsModulus {max(hard):g} Pa > 1e9 Pa without `hard_particles "
+                "yes`: LIGGGHTS stops with 'youngsModulus <= 1e9 required'; judged as written"
+            )
+        self.describe_liggghts(types)
+
+    def describe_liggghts(self, types):
+        """One :class:`ContactDescription` per pair of types the deck's classes and walls meet."""
+        law = self.pair_style
+        keys = law.coefficients
+        e_mod = self.props["youngsModulus"][1]
+        nu = self.props["poissonsRatio"][1]
+        n = len(e_mod)
+        mat = lambda name, i, j: self.props[name][1][(i - 1) * n + (j - 1)] if name in self.props else None  # noqa: E731
+        cohesion = keys.get("cohesion", "off")
+        rolling = keys.get("rolling_friction", "off")
+        for i in sorted(types):
+            for j in sorted(types):
+                if j < i:
+                    continue
+                normal = {"youngs": (e_mod[i - 1], e_mod[j - 1]), "poisson": (nu[i - 1], nu[j - 1]),
+                          "restitution": mat("coefficientRestitution", i, j)}  # fmt: skip
+                if law.model == "hooke":
+                    normal["characteristic_velocity"] = self._scalar("characteristicVelocity")
+                self.contacts[(i, j)] = ContactDescription(
+                    f"pair_style gran model {law.model}", NORMAL_MODELS[law.model], normal, "restitution",
+                    normal["restitution"], keys.get("tangential", "history"), {}, mat("coefficientFriction", i, j),
+                    None if cohesion == "off" else cohesion,
+                    None if cohesion == "off" else mat("cohesionEnergyDensity", i, j),
+                    () if rolling == "off" else (f"rolling_friction {rolling}",), law.where,
+                )  # fmt: skip
+
+
+__all__ = ["LiggghtsCommands"]
