@@ -302,9 +302,10 @@ class Preprocessor:
             raise BadInputFile(where.file, where.line, f"variable {name} is not defined")
         if variable.style in SKIPPED_STYLES:
             defined = f" (defined at {variable.where})" if variable.where else ""
+            article = "an" if variable.style[0] in "aeiou" else "a"
             raise BadInputFile(
-                where.file, where.line, f"variable {name} is a {variable.style} variable{defined}: dtcalc does not "
-                "evaluate it, and this command needs its value"
+                where.file, where.line, f"variable {name} is {article} {variable.style} variable{defined}: dtcalc "
+                "does not evaluate it, and this command needs its value"
             )  # fmt: skip
         return variable
 
@@ -320,6 +321,8 @@ class Preprocessor:
                 except ValueError:
                     pass
             return Expression(variable.text, lambda n: self.value(n, where, depth + 1)).value()
+        except BadInputFile:
+            raise
         except ValueError as exc:
             raise BadInputFile(where.file, where.line, f"variable {name}: {exc}") from None
 
@@ -333,6 +336,8 @@ class Preprocessor:
     def evaluate(self, expression: str, where: Where) -> float:
         try:
             return Expression(expression, lambda n: self.value(n, where)).value()
+        except BadInputFile:
+            raise
         except ValueError as exc:
             raise BadInputFile(where.file, where.line, str(exc)) from None
 
