@@ -28,7 +28,7 @@ from ._record import Record
 from .bodies import Body, FixedBody, Pair, Wall
 from .criteria import liggghts_hertz_time
 from .decks import Deck, refuse_not_yet_judged
-from .errors import InvalidInput
+from .errors import BadInputFile, InvalidInput, StepBudgetExceeded
 from .relations import DEFAULT_ERROR, pair_rayleigh_time, step
 
 CHECK_PHASES = 16  # onset phases of the simulated α (and of solve's step)
@@ -121,6 +121,12 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
     kn = coeffs["kn"]
     damping = coeffs["damping"] if "damping" in coeffs else pair.effective_mass * coeffs["gamman"]
     zeta = restitution_for(damping / (2.0 * math.sqrt(pair.effective_mass * kn)))  # eq 9
+    if zeta <= 0.0:
+        where = other.where if is_wall else deck.law.where
+        raise BadInputFile(
+            where.file, where.line, f"{ci.label} – {label_b}: the damping overdamps the spring (no rebound: "
+            "restitution 0); dtcalc judges collisions that rebound"
+        )  # fmt: skip
     return PairCheck(ci.label, label_b, pair, "linear", zeta, kn, coeffs.get("friction", 0.0), material=False)
 
 
@@ -146,10 +152,11 @@ def estimate_velocity(deck: Deck) -> tuple[float, str]:
         w, source, _ = max(walls)
         v += w
         parts.append(f"{source.split(' (')[0]} {w:g} {speed} ({source.split(' (', 1)[1]}")
-    if v <= 0:
-        raise InvalidInput(
-            "velocity", "not in the deck", "give --velocity: the deck has no insertion speed or gravity and height"
-        )
+    if not v > 0:
+        raise BadInputFile(
+            deck.path, 1, "no impact speed: the deck has no insertion speed, read_data velocities, moving wall, or "
+            "gravity and a domain height; give --velocity"
+        )  # fmt: skip
     return v, " + ".join(parts)
 
 
@@ -199,7 +206,20 @@ class DeckCheck(Record):
         }
 
 
-def check_deck(
+def check_deck(deck: Deck, **options) -> DeckCheck:
+    """Judge the deck's step for every pair (:func:`judge_deck`); what the deck's values make impossible
+    to judge is refused naming the deck's line (:class:`~dtcalc.errors.BadInputFile`)."""
+    try:
+        return judge_deck(deck, **options)
+    except StepBudgetExceeded as exc:
+        where = deck.timestep_where
+        raise BadInputFile(where.file, where.line, f"timestep {deck.timestep:g}: {exc}") from None
+    except InvalidInput as exc:
+        where = deck.law.where
+        raise BadInputFile(where.file, where.line, f"the law's values cannot be judged: {exc}") from None
+
+
+def judge_deck(
     deck: Deck,
     *,
     velocity: float | None = None,

@@ -34,6 +34,12 @@ class _Reader(LiggghtsCommands, LammpsCommands, DeckReader):
     def finish_engine(self):
         if self.pair_style.engine == "liggghts":
             self.check_liggghts()
+        elif self.pair_style.model == "granular":
+            types = sorted({c.atom_type for c in self.classes})
+            for i in types:
+                for j in types[types.index(i) :]:
+                    if (i, j) not in self.granular_coeffs:
+                        self.fail(self.pair_style.where, f"pair_style granular: no pair_coeff for types {i} {j}")
         elif self.pair_style.model != "granular" and self.pair_contact is not None and not self.contacts:
             types = {c.atom_type for c in self.classes}
             for i in types:
