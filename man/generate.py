@@ -347,18 +347,30 @@ dtcalc check reads a LIGGGHTS or LAMMPS input deck and judges its timestep for e
 classes (a type with one radius; a continuous distribution at its smallest radius, or \(*m \- 3\(*s) and every
 class\-wall pair, with the pair law exactly as that engine defines it for the deck.
 .PP
-Read: units si (and cgs in LAMMPS); variable equal|index|string, ${NAME}, $x and $(...) arithmetic (a grammar of
-its own, never eval); & continuation; # comments; include; timestep; LIGGGHTS fix property/global
-(youngsModulus, poissonsRatio, coefficientRestitution, coefficientFriction, characteristicVelocity), pair_style
-gran model hertz|hooke, particletemplate/sphere, particledistribution/discrete, insertion vel constant,
-wall/gran primitive and mesh walls, gravity; LAMMPS pair_style granular (hertz/material with damping tsuji,
-hooke with damping velocity), gran/hooke(/history), fix wall/gran, create_atoms with set, fix pour.
+Units: si; cgs, converted completely on reading; lj, judged in the deck's own units (a collision is the same in
+any consistent units): times are printed in \(*t, lengths in \(*s. A deck without a units command is an lj deck,
+the engines' default, and check says so. Other unit styles are refused.
 .PP
-Refused, in one line naming the file, the line and the construct (exit status 2): lj and other units without an
-SI scale (also no units command: the default is lj); laws the engine does not run (cohesion, JKR, DMT,
-gran/hertz/history, Hertz damping other than tsuji); any other command or fix that could change the particles,
-the contact or the step; a missing include, a malformed matrix, a variable defined through itself, an overlong
-line, a binary file.
+Read: lines, & continuation, # comments and quotes ("...", '...' and triple quotes) as the engines read them; include;
+variable equal|index|string|loop|world|universe (the first value), ${NAME}, $x and $(...) (a grammar of its own,
+never eval); \-\-var NAME VALUE defines a variable as lmp \-var does; atom and python variables are skipped
+unless a read command uses one; timestep; LIGGGHTS fix property/global, pair_style gran model hertz|hooke (with
+cohesion sjkr and rolling_friction read), particletemplate/sphere, particledistribution/discrete, insertion
+velocities, wall/gran primitive and mesh walls, move/mesh, freeze, gravity; LAMMPS pair_style granular (every
+normal, damping, tangential, rolling and twisting model), gran/hooke, gran/hooke/history, gran/hertz/history,
+hybrid with one granular sub-style, fix wall/gran and wall/gran/region, create_atoms with set, fix pour,
+read_data (atom styles sphere and granular, with velocities) and read_restart (its binary particles not read).
+.PP
+Ignored and listed in one summary line: material properties of other models (heat, wear, unused cohesion),
+output, computes, regions, neighbour lists, runs, integration fixes, heat transfer, CFD hooks. Warned about: a
+command in neither list (\-\-strict refuses it), a Young's modulus above 1e9 Pa without hard_particles yes,
+and a neighbour skin below 2\(mu v \(mu \(*Dt (LIGGGHTS check/timestep/gran).
+.PP
+Refused, in one line naming the file, the line and the construct (exit status 2): a short or malformed line;
+non-spherical particles, rigid molecules, multisphere clumps, surface multicontact, hooke/hysteresis, sizes
+that change during the run; laws read but not yet run ("law not yet judged": gran/hertz/history, hertz with kn,
+dmt, jkr, cohesion sjkr, Hertzian region walls); an include that is not a deck on its own or is missing, a
+malformed matrix, a variable defined through itself, an overlong line, a binary file.
 """
 
 
