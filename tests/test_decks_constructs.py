@@ -322,3 +322,17 @@ def test_hybrid_with_one_granular_sub_style_is_that_style(dtcalc, tmp_path):
     assert a["pairs"] == b["pairs"]
     two = hybrid.replace("hybrid gran/hooke/history", "hybrid gran/hooke 1 NULL 1 NULL 0.5 0 gran/hooke/history")
     assert "one granular sub-style expected, found 2" in refused(dtcalc, deck_with(tmp_path, two, "in.two"))
+
+
+def test_liggghts_legacy_style_names_and_a_conveyor_belt(dtcalc):
+    data, _ = check(dtcalc, DECKS / "conveyor.liggghts")
+    assert [(p["a"], p["b"], p["model"]) for p in data["pairs"]][:3] == [
+        ("1:15mm", "1:15mm", "hertz"),
+        ("1:15mm", "1:25mm", "hertz"),
+        ("1:15mm", "bin(mesh)", "hertz"),
+    ]
+    assert "mesh surface_vel 5 m/s" in data["velocity_source"]  # the belt moves under the particles
+    free = math.sqrt(1.0 + 2 * 9.81 * 0.55)
+    assert data["velocity"] == pytest.approx(free + 5.0, rel=1e-12)
+    deck = read_deck((DECKS / "conveyor.liggghts").read_text(), DECKS / "conveyor.liggghts")
+    assert deck.law.model == "hertz" and deck.contacts[(1, 1)].tangential == "history"

@@ -32,6 +32,10 @@ TANGENTIAL = {"history", "no_history", "off"}
 ROLLING = {"cdt", "epsd", "epsd2", "epsd3", "off"}
 REFUSED_SURFACES = {"multicontact": "multi-contact surfaces (superquadric or non-convex particles)",
                     "superquadric": "superquadric particles"}  # fmt: skip
+# LIGGGHTS' legacy style names (pair_style gran/hertz/history with no coefficients, fix wall/gran/hertz/history)
+LEGACY = {"gran/hertz/history": ["model", "hertz", "tangential", "history"],
+          "gran/hooke/history": ["model", "hooke", "tangential", "history"],
+          "gran/hooke": ["model", "hooke", "tangential", "no_history"]}  # fmt: skip
 LIGGGHTS_HARD_MODULUS = 1e9  # Pa: above it, LIGGGHTS runs only with `hard_particles yes`
 
 
@@ -83,10 +87,13 @@ class LiggghtsCommands:
 
     def c_pair_style(self, where, args):
         self.need(where, args, 1, "pair_style STYLE …")
-        if args[0] != "gran":
+        words = args[1:]
+        if args[0] in LEGACY and not (words and is_number(words[0])):  # LIGGGHTS: no kn kt … after the name
+            words = LEGACY[args[0]] + words
+        elif args[0] != "gran":
             return self.lammps_pair_style(where, args)
         self.engine = "liggghts"
-        keys = self.liggghts_law(where, args[1:], "pair_style gran")
+        keys = self.liggghts_law(where, words, f"pair_style {args[0]}")
         self.pair_style = PairLaw("liggghts", keys["model"], keys, where)
         return None
 
@@ -180,6 +187,10 @@ class LiggghtsCommands:
             self.meshes[fid] = (self.integer(keys["type"][0], where, "type"), where)
         else:
             self.fail(where, "mesh/surface: type T expected")
+        if "surface_vel" in keys:  # a conveyor belt: the surface moves, the mesh stays
+            self.need(where, keys["surface_vel"], 3, "surface_vel VX VY VZ")
+            v = [self.si(self.number(w, where, "surface_vel"), "velocity") for w in keys["surface_vel"][:3]]
+            self.speeds.append((math.sqrt(sum(x * x for x in v)), f"mesh surface_vel ({where})", "wall"))
 
     f_mesh_surface_stress = f_mesh_surface_planar = f_mesh_surface_stress_deform = f_mesh_surface
 
@@ -201,6 +212,15 @@ class LiggghtsCommands:
             self.notes.append(f"{where}: move/mesh rotate: the rim speed needs the mesh's radius, which dtcalc "
                               "does not read; give --velocity if the wall is faster than the particles")  # fmt: skip
         self.ignore("fix move/mesh")
+
+    def f_wall_gran_hertz_history(self, where, fid, rest):  # LIGGGHTS' legacy wall styles
+        return self.f_wall_gran(where, fid, LEGACY["gran/hertz/history"] + rest)
+
+    def f_wall_gran_hooke_history(self, where, fid, rest):
+        return self.f_wall_gran(where, fid, LEGACY["gran/hooke/history"] + rest)
+
+    def f_wall_gran_hooke(self, where, fid, rest):
+        return self.f_wall_gran(where, fid, LEGACY["gran/hooke"] + rest)
 
     def f_wall_gran(self, where, fid, rest):
         if rest[:1] != ["model"]:
