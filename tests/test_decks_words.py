@@ -41,13 +41,25 @@ def test_the_engines_word_splitting():
             split_words(bad)
 
 
-def test_a_triple_quote_runs_over_lines_and_hides_its_dollars(tmp_path):
-    text = BASE.replace("run 1000", 'print """one # not a comment\n${undefined} stays\nthree"""\nrun 1000')
+def test_a_triple_quote_runs_over_lines(tmp_path):
+    text = BASE.replace("run 1000", 'print """one # not a comment\n${dt} two\nthree"""\nrun 1000')
+    text = text.replace("timestep 1e-7", "variable dt equal 1e-7\ntimestep ${dt}")
     deck = read_deck(text, deck_with(tmp_path, text))
     assert deck.timestep == 1e-7
     bad = deck_with(tmp_path, 'units si\nprint "unclosed\n', "in.bad")
     with pytest.raises(BadInputFile, match=r"in.bad:2: a quote is not closed"):
         read_deck(bad.read_text(), bad)
+
+
+def test_dollars_inside_quotes_as_each_engine_substitutes_them(tmp_path):
+    # LAMMPS (29 Sep 2021) substitutes inside quotes too: an undefined name in a print is an error there
+    text = BASE.replace("run 1000", 'print """x ${undefined} y"""\nrun 1000')
+    with pytest.raises(BadInputFile, match="variable undefined is not defined"):
+        read_deck(text, deck_with(tmp_path, text))
+    # LIGGGHTS 3.8 does not: the print's words stay as written, and the deck is read
+    text = QUOTES.read_text().replace('print "${title}', 'print "${undefined} ${title}')
+    deck = read_deck(text, deck_with(tmp_path, text, "in.liggghts"))
+    assert deck.engine == "liggghts" and deck.timestep == 2e-6
 
 
 @pytest.mark.parametrize(

@@ -16,6 +16,7 @@ dtcalc cannot judge is refused (:class:`~dtcalc.errors.BadInputFile`, naming fil
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from .lammps import LammpsCommands
@@ -48,6 +49,14 @@ class _Reader(LiggghtsCommands, LammpsCommands, DeckReader):
                         self.contacts[(i, j)] = self.pair_contact
 
 
+# commands only LIGGGHTS has: a deck with one of them is read with LIGGGHTS' rules for quotes
+LIGGGHTS_HINT = re.compile(
+    r"^\s*(?:fix\s+\S+\s+\S+\s+(?:property/global|particletemplate/|particledistribution/|mesh/surface|insert/)"
+    r"|pair_style\s+gran(?:\s|$)|hard_particles\s)",
+    re.M,
+)
+
+
 def read_deck(
     text: str, path: str | Path | None = None, *, variables: dict[str, str] | None = None, strict: bool = False
 ) -> Deck:
@@ -56,7 +65,8 @@ def read_deck(
     ``variables``: NAME → VALUE, as ``lmp -var NAME VALUE`` (defined first, kept over the deck's own);
     ``strict``: refuse a command dtcalc does not know instead of warning about it."""
     file = None if path is None else Path(path)
-    reader = _Reader("<stdin>" if file is None else str(file), variables, strict)
+    liggghts = LIGGGHTS_HINT.search(text) is not None
+    reader = _Reader("<stdin>" if file is None else str(file), variables, strict, liggghts)
     for where, words in reader.pre.lines(file, text):
         reader.command(where, words)
     return reader.finish()

@@ -2,9 +2,10 @@
 
 An input line is read as the engines read it: a line whose last character (trailing blanks aside) is
 ``&`` continues on the next; a ``\"\"\"`` left open continues to the line that closes it; ``#`` starts a
-comment unless it is inside quotes; ``${name}``, ``$x`` and ``$(expression)`` are substituted unless
-inside quotes; then the line is split into words, where ``"…"``, ``'…'`` and ``\"\"\"…\"\"\"`` group
-blanks into one word and are removed. ``include FILE`` reads another file at that place.
+comment unless it is inside quotes; ``${name}``, ``$x`` and ``$(expression)`` are substituted — LAMMPS
+(29 Sep 2021) inside quotes too, LIGGGHTS 3.8 not inside quotes (both tried); then the line is split into
+words, where ``"…"``, ``'…'`` and ``\"\"\"…\"\"\"`` group blanks into one word and are removed.
+``include FILE`` reads another file at that place.
 
 Expressions are evaluated by a small parser of their own grammar (numbers, + − * / ^, comparisons,
 parentheses, PI, v_name and a few functions), never by ``eval``.
@@ -246,7 +247,8 @@ class Preprocessor:
     ``overrides`` are ``--var NAME VALUE`` pairs: defined before the deck, as ``lmp -var`` does, and
     kept whatever the deck defines under the same name."""
 
-    def __init__(self, overrides: dict[str, str] | None = None):
+    def __init__(self, overrides: dict[str, str] | None = None, quotes_protect: bool = False):
+        self.quotes_protect = quotes_protect  # LIGGGHTS: no substitution inside quotes
         self.variables: dict[str, Variable] = {}
         self.locked = set()
         for name, value in (overrides or {}).items():
@@ -342,12 +344,13 @@ class Preprocessor:
             raise BadInputFile(where.file, where.line, str(exc)) from None
 
     def substitute(self, line: str, where: Where) -> str:
-        """``${name}``, ``$x`` and ``$(expr)`` outside quotes, as the engines do before splitting words."""
+        """``${name}``, ``$x`` and ``$(expr)`` (LIGGGHTS: outside quotes only), as the engines do before
+        splitting words."""
         fail = lambda message: BadInputFile(where.file, where.line, message)  # noqa: E731
         count, i = 0, 0
         out = line
         while i < len(out):
-            quote = _quote_at(out, i)
+            quote = _quote_at(out, i) if self.quotes_protect else None
             if quote:
                 end = out.find(quote, i + len(quote))
                 i = len(out) if end < 0 else end + len(quote)

@@ -85,9 +85,11 @@ class DeckReader:
     """The reader's state and the commands both engines share; the engines' own commands are mixed in
     (:mod:`.liggghts`, :mod:`.lammps`)."""
 
-    def __init__(self, name: str, variables: dict[str, str] | None = None, strict: bool = False):
+    def __init__(
+        self, name: str, variables: dict[str, str] | None = None, strict: bool = False, liggghts: bool = False
+    ):
         self.name = name
-        self.pre = Preprocessor(variables)
+        self.pre = Preprocessor(variables, quotes_protect=liggghts)
         self.strict = strict
         self.units = None
         self.units_where = None
