@@ -245,6 +245,18 @@ def test_speeds_of_moving_walls_and_where_each_came_from(dtcalc, tmp_path):
     assert "wall shear 3 m/s" in data["velocity_source"]
     data, _ = check(dtcalc, deck_with(tmp_path, text, "in.shear"), "--velocity", "2")
     assert data["velocity_source"] == "--velocity"
+    text = DROP.replace("run 1000", "velocity all set 0 0 -3\nrun 1000")
+    data, _ = check(dtcalc, deck_with(tmp_path, text, "in.vset"))
+    assert data["velocity"] == pytest.approx(math.sqrt(9 + 2 * 9.81 * 0.2), rel=1e-12)
+    assert data["velocity_source"].startswith("velocity set 3 m/s (")
+
+
+def test_an_if_is_not_followed_and_said_so(dtcalc, tmp_path):
+    text = DROP.replace("run 1000", 'if "1 > 0" then "timestep 1e-6"\nrun 1000')
+    path = deck_with(tmp_path, text)
+    data, stderr = check(dtcalc, path)
+    assert data["timestep"] == 1e-7 and f"{path}:18: if: dtcalc does not follow the branches" in stderr
+    assert "if: dtcalc does not follow" in refused(dtcalc, path, "--strict")
 
 
 # ---------------------------------------------------------------- laws: read whole, refused from one place

@@ -16,8 +16,8 @@ IGNORED = {
     "neigh_modify", "thermo", "thermo_style", "thermo_modify", "thermo_log", "dump", "dump_modify", "undump",
     "compute", "compute_modify", "run", "region", "processors", "restart", "write_restart", "write_data",
     "write_dump", "write_coeff", "unfix", "change_box", "balance", "echo", "log", "print", "delete_atoms",
-    "velocity", "soft_particles", "dimension", "lattice", "uncompute", "shell", "clear", "reset_timestep",
-    "modify_timestep", "orient", "label", "jump", "next", "if", "info", "partition", "suffix", "package",
+    "soft_particles", "dimension", "lattice", "uncompute", "shell", "clear", "reset_timestep",
+    "modify_timestep", "orient", "label", "jump", "next", "info", "partition", "suffix", "package",
     "special_bonds", "displace_atoms", "run_style", "min_style", "minimize", "molecule", "fix_modify",
     "delete_bonds", "mass", "timer", "write_mesh", "reset_atom_ids", "kspace_style", "kspace_modify",
     "group2ndx", "plugin", "python", "quit", "neigh_settings", "create_bonds", "replicate",
@@ -378,6 +378,23 @@ class DeckReader:
                     store[t] = (value, where)
         if "mass" in keys and "density" not in keys:
             self.notes.append(f"{where}: set … mass: dtcalc reads the density of a sphere, not its mass")
+
+    def c_velocity(self, where, args):
+        self.need(where, args, 2, "velocity GROUP STYLE …")
+        if args[1] == "set":
+            self.need(where, args, 5, "velocity GROUP set VX VY VZ")
+            v = [0.0 if w == "NULL" else self.si(self.number(w, where, "velocity"), "velocity") for w in args[2:5]]
+            self.speeds.append((math.sqrt(sum(x * x for x in v)), f"velocity set ({where})", "particle"))
+        elif args[1] == "create":
+            self.notes.append(f"{where}: velocity … create: a thermal speed, not read; give --velocity if it is "
+                              "faster than the deck's other speeds")  # fmt: skip
+        self.ignore("velocity")
+
+    def c_if(self, where, args):
+        self.warnings.append(f"{where}: if: dtcalc does not follow the branches of an if; the commands inside "
+                             "its quotes were not read")  # fmt: skip
+        if self.strict:
+            self.fail(where, "if: dtcalc does not follow the branches of an if (--strict refuses it)")
 
     def c_read_restart(self, where, args):
         self.need(where, args, 1, "read_restart FILE")
