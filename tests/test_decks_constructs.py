@@ -216,6 +216,14 @@ def test_a_hard_modulus_without_hard_particles_is_warned_about(dtcalc, tmp_path)
     data, stderr = check(dtcalc, path)
     assert f"{path}:8: youngsModulus 7e+10 Pa > 1e9 Pa without `hard_particles yes`" in stderr
     assert "youngsModulus <= 1e9 required" in data["warnings"][0]
+    # the same rule in cgs (LIGGGHTS: 1e10 Ba), and the soft one (5e6 Pa) without `soft_particles yes`
+    path = deck_with(tmp_path, (DECKS / "bed_cgs.liggghts").read_text().replace("hard_particles  yes\n", ""), "in.cgs")
+    assert "youngsModulus 7e+10 Pa > 1e9 Pa" in check(dtcalc, path)[1]
+    soft = LIGGGHTS.replace("6.3e10 7.0e10", "1e6 7.0e6")
+    data, stderr = check(dtcalc, deck_with(tmp_path, soft, "in.soft"))
+    assert "youngsModulus 1e+06 Pa < 5e6 Pa without `soft_particles yes`" in stderr
+    data, stderr = check(dtcalc, deck_with(tmp_path, soft.replace("hard_particles  yes", "soft_particles yes"), "in.ok"))
+    assert data["warnings"] == []
 
 
 def test_the_skin_test_of_check_timestep_gran(dtcalc):

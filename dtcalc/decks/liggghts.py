@@ -36,7 +36,9 @@ REFUSED_SURFACES = {"multicontact": "multi-contact surfaces (superquadric or non
 LEGACY = {"gran/hertz/history": ["model", "hertz", "tangential", "history"],
           "gran/hooke/history": ["model", "hooke", "tangential", "history"],
           "gran/hooke": ["model", "hooke", "tangential", "no_history"]}  # fmt: skip
-LIGGGHTS_HARD_MODULUS = 1e9  # Pa: above it, LIGGGHTS runs only with `hard_particles yes`
+# LIGGGHTS' sanity check of youngsModulus (global_properties.cpp), in Pa: si and cgs alike (1e10 and 5e7 Ba)
+LIGGGHTS_HARD_MODULUS = 1e9  # above it, LIGGGHTS runs only with `hard_particles yes`
+LIGGGHTS_SOFT_MODULUS = 5e6  # below it, only with `soft_particles yes`
 
 
 class LiggghtsCommands:
@@ -277,11 +279,18 @@ class LiggghtsCommands:
         for t in types:
             if not 1 <= t <= n:
                 self.fail(self.props["youngsModulus"][2], f"type {t} has no youngsModulus (the list has {n})")
-        hard = [e for e in self.props["youngsModulus"][1] if e > LIGGGHTS_HARD_MODULUS]
+        moduli, mwhere = self.props["youngsModulus"][1], self.props["youngsModulus"][2]
+        hard = [e for e in moduli if e > LIGGGHTS_HARD_MODULUS]
+        soft = [e for e in moduli if e < LIGGGHTS_SOFT_MODULUS]
         if hard and not self.hard_particles and self.units != "lj":
             self.warnings.append(
-                f"{self.props['youngsModulus'][2]}: youngsModulus {max(hard):g} Pa > 1e9 Pa without `hard_particles "
-                "yes`: LIGGGHTS stops with 'youngsModulus <= 1e9 required'; judged as written"
+                f"{mwhere}: youngsModulus {max(hard):g} Pa > 1e9 Pa without `hard_particles yes`: LIGGGHTS stops "
+                "with 'youngsModulus <= 1e9 required'; judged as written"
+            )
+        if soft and not self.soft_particles and self.units != "lj":
+            self.warnings.append(
+                f"{mwhere}: youngsModulus {min(soft):g} Pa < 5e6 Pa without `soft_particles yes`: LIGGGHTS stops "
+                "with 'youngsModulus >= 5e6 required'; judged as written"
             )
         self.describe_liggghts(types)
 

@@ -16,7 +16,7 @@ IGNORED = {
     "neigh_modify", "thermo", "thermo_style", "thermo_modify", "thermo_log", "dump", "dump_modify", "undump",
     "compute", "compute_modify", "run", "region", "processors", "restart", "write_restart", "write_data",
     "write_dump", "write_coeff", "unfix", "change_box", "balance", "echo", "log", "print", "delete_atoms",
-    "soft_particles", "dimension", "lattice", "uncompute", "shell", "clear", "reset_timestep",
+    "dimension", "lattice", "uncompute", "shell", "clear", "reset_timestep",
     "modify_timestep", "orient", "label", "jump", "next", "info", "partition", "suffix", "package",
     "special_bonds", "displace_atoms", "run_style", "min_style", "minimize", "molecule", "fix_modify",
     "delete_bonds", "mass", "timer", "write_mesh", "reset_atom_ids", "kspace_style", "kspace_modify",
@@ -123,6 +123,7 @@ class DeckReader:
         self.restart = None
         self.skin = None
         self.hard_particles = False
+        self.soft_particles = False
         self.check_timestep = None
 
     # -- errors and values
@@ -222,6 +223,10 @@ class DeckReader:
     def c_hard_particles(self, where, args):
         self.need(where, args, 1, "hard_particles yes|no")
         self.hard_particles = args[0] == "yes"
+
+    def c_soft_particles(self, where, args):
+        self.need(where, args, 1, "soft_particles yes|no")
+        self.soft_particles = args[0] == "yes"
 
     def c_timestep(self, where, args):
         self.need(where, args, 1, "timestep DT")
