@@ -222,7 +222,9 @@ def test_a_hard_modulus_without_hard_particles_is_warned_about(dtcalc, tmp_path)
     soft = LIGGGHTS.replace("6.3e10 7.0e10", "1e6 7.0e6")
     data, stderr = check(dtcalc, deck_with(tmp_path, soft, "in.soft"))
     assert "youngsModulus 1e+06 Pa < 5e6 Pa without `soft_particles yes`" in stderr
-    data, stderr = check(dtcalc, deck_with(tmp_path, soft.replace("hard_particles  yes", "soft_particles yes"), "in.ok"))
+    data, stderr = check(
+        dtcalc, deck_with(tmp_path, soft.replace("hard_particles  yes", "soft_particles yes"), "in.ok")
+    )
     assert data["warnings"] == []
 
 
