@@ -168,6 +168,11 @@ class DeckCheck(Record):
     _defaults = {"warnings": ()}  # noqa: RUF012
 
     @property
+    def units(self) -> str:
+        """The deck's units: "si", "cgs" (both judged in SI) or "lj" (judged in the deck's own units)."""
+        return self.deck.units
+
+    @property
     def recommended_dt(self) -> float:
         return self.rows[self.governing]["dt_solved"]
 
@@ -199,7 +204,7 @@ class DeckCheck(Record):
             "recommended_dt": self.recommended_dt,
             "passed": self.passed,
             "notes": list(self.deck.notes),
-            "units": self.deck.units,
+            "units": self.units,
             "ignored": list(self.deck.ignored),
             "warnings": [*self.deck.warnings, *self.warnings],
             "not_judged": list(self.deck.not_judged),

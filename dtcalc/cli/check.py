@@ -23,7 +23,8 @@ from .params import Quantity, error_option, format_option
     "-v",
     type=Quantity("velocity"),
     default=None,
-    help="Impact speed (m/s); default: the deck's insertion speed and a free fall over its domain height.",
+    help="Impact speed (m/s; an lj deck's own units for it); default: the deck's particle and wall speeds and "
+    "a free fall over its domain height.",
 )
 @error_option()
 @click.option(
