@@ -37,6 +37,7 @@ class _Reader(LiggghtsCommands, LammpsCommands, DeckReader):
             self.check_liggghts()
         elif self.pair_style.model == "granular":
             types = sorted({c.atom_type for c in self.classes})
+            self.resolve_pair_coeffs(types)
             for i in types:
                 for j in types[types.index(i) :]:
                     if (i, j) not in self.granular_coeffs:

@@ -48,7 +48,6 @@ class LammpsCommands:
                 if other not in granular:
                     self.unknown(where, f"pair_style {style} sub-style {other}")
             sub = granular[0]
-            self.hybrid = sub
             self.lammps_pair_style(where, args[args.index(sub) :])
             law = self.pair_style
             self.pair_style = PairLaw("lammps", law.model, {**law.coefficients, "hybrid": style}, where)
@@ -89,20 +88,24 @@ class LammpsCommands:
         if "hybrid" in self.pair_style.coefficients and words[:1] and words[0] in (*GRAN_STYLES, "granular"):
             words = words[1:]
         if self.pair_style.model != "granular":
-            for i in types[0]:
-                for j in types[1]:
-                    self.contacts[(min(i, j), max(i, j))] = self.pair_contact
-            return None
+            return None  # gran/hooke* and gran/hertz/history: the pair style's coefficients for every pair
         self.need(where, words, 1, "pair_coeff I J NORMAL-MODEL …")
         model, coeffs, contact = self.granular_law(where, words, f"pair_coeff {args[0]} {args[1]} {words[0]}")
-        if len(types[0]) * len(types[1]) > 1_000_000:
-            self.fail(where, "pair_coeff: more than a million pairs of types")
-        for i in types[0]:
-            for j in types[1]:
-                key = (min(i, j), max(i, j))
-                self.granular_coeffs[key] = (model, coeffs, where)
-                self.contacts[key] = contact
+        self.coeff_rules.append((types[0], types[1], (model, coeffs, where), contact))
         return None
+
+    def resolve_pair_coeffs(self, types):
+        """Each pair of the classes' types gets the last pair_coeff whose I J cover it (wildcards are not
+        expanded over every type the box declares, only over the types that have particles)."""
+        for i in types:
+            for j in types:
+                if j < i:
+                    continue
+                for ri, rj, law, contact in reversed(self.coeff_rules):
+                    if (i in ri and j in rj) or (j in ri and i in rj):
+                        self.granular_coeffs[(i, j)] = law
+                        self.contacts[(i, j)] = contact
+                        break
 
     def granular_law(self, where, words, what):
         """(model, coefficients, ContactDescription) of a LAMMPS ``granular`` law: the normal model and its

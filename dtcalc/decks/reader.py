@@ -99,6 +99,7 @@ class DeckReader:
         self.props: dict[str, tuple[str, list[float], Where]] = {}
         self.pair_style = None
         self.granular_coeffs: dict[tuple[int, int], tuple[str, dict, Where]] = {}
+        self.coeff_rules: list = []  # (types I, types J, law, ContactDescription) of each granular pair_coeff
         self.contacts: dict = {}
         self.templates: dict[str, tuple[int, float, float, str, Where]] = {}
         self.classes: list[ParticleClass] = []
@@ -124,7 +125,6 @@ class DeckReader:
         self.skin = None
         self.hard_particles = False
         self.soft_particles = False
-        self.check_timestep = None
 
     # -- errors and values
 
