@@ -28,7 +28,7 @@ from ._record import Record
 from .bodies import Body, FixedBody, Pair, Wall
 from .criteria import liggghts_hertz_time
 from .decks import Deck, refuse_not_yet_judged
-from .errors import BadInputFile, InvalidInput, StepBudgetExceeded
+from .errors import BadInputFile, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from .relations import DEFAULT_ERROR, pair_rayleigh_time, step
 
 CHECK_PHASES = 16  # onset phases of the simulated α (and of solve's step)
@@ -216,7 +216,7 @@ def check_deck(deck: Deck, **options) -> DeckCheck:
     to judge is refused naming the deck's line (:class:`~dtcalc.errors.BadInputFile`)."""
     try:
         return judge_deck(deck, **options)
-    except StepBudgetExceeded as exc:
+    except (StepBudgetExceeded, NonFiniteState, OutOfNumericRange) as exc:
         where = deck.timestep_where
         raise BadInputFile(where.file, where.line, f"timestep {deck.timestep:g}: {exc}") from None
     except InvalidInput as exc:

@@ -70,6 +70,8 @@ DECK_PINNED = [
     ("pour.lammps", "diam poly 2 0.5 0.3 1.0 0.7", "diam poly 2 0.5"),
     ("pour.lammps", "variable k index 2e6", "variable k index 2"),  # an overdamped spring
     ("pour.lammps", "timestep 1e-5", "timestep 1e400"),
+    ("drop.lammps", "timestep 1e-7", "timestep 1e300"),  # the simulation becomes non-finite
+    ("drop.lammps", "timestep 1e-7", "timestep 1e-300"),  # more steps than the budget
     ("hopper.liggghts", "zcylinder 0.15 0 0", "zcylinder"),
     ("drop.lammps", "pair_coeff * *", "pair_coeff 2 2"),  # a granular pair without coefficients
 ]
