@@ -458,6 +458,8 @@ class DeckReader:
                           "defines no particles of its own to judge")  # fmt: skip
             self.fail(where, "no particles: no particletemplate/sphere, fix pour, read_data or create_atoms with set")
         self.finish_engine()
+        particles = [s for s in self.speeds if s[2] == "particle"]
+        fastest = max(particles) if particles else None  # the older single insertion speed, (speed, source)
         height = None
         box = self.box or next(iter(self.regions.values()), None)
         if box is not None:
@@ -469,7 +471,7 @@ class DeckReader:
             tuple(self.walls), self.pair_style, dict(self.granular_coeffs), self._per_type("youngsModulus"),
             self._per_type("poissonsRatio"), self._matrix("coefficientRestitution"),
             self._matrix("coefficientFriction"), self._scalar("characteristicVelocity"), self.gravity,
-            None, height, tuple(self.notes), frozenset(self.fixed_types),
+            None if fastest is None else fastest[:2], height, tuple(self.notes), frozenset(self.fixed_types),
             contacts=dict(self.contacts), ignored=tuple(self.ignored), warnings=tuple(self.warnings),
             not_judged=tuple(self.not_judged), speeds=tuple(self.speeds), skin=self.skin,
             hard_particles=self.hard_particles,

@@ -109,7 +109,13 @@ class ContactDescription(Record):
 
 class Deck(Record):
     """What the time step of the deck depends on; every value SI (``units`` "si" or "cgs", converted on
-    reading) or in the deck's own units (``units`` "lj": times in τ, lengths in σ)."""
+    reading) or in the deck's own units (``units`` "lj": times in τ, lengths in σ).
+
+    ``contacts``: (type i, type j) → :class:`ContactDescription` for the types that have particles;
+    ``speeds``: (speed, where it came from, "particle" or "wall") of every source of an impact speed
+    (``insertion_speed`` is the fastest particle one, as (speed, source)); ``ignored``: what was read
+    past, once each; ``warnings``: file:line messages; ``not_judged``: parts read and not judged;
+    ``skin``: (neighbour skin, where); ``hard_particles``: LIGGGHTS' ``hard_particles yes``."""
 
     _fields = (
         "path",
