@@ -358,3 +358,10 @@ def test_liggghts_legacy_style_names_and_a_conveyor_belt(dtcalc):
     assert data["velocity"] == pytest.approx(free + 5.0, rel=1e-12)
     deck = read_deck((DECKS / "conveyor.liggghts").read_text(), DECKS / "conveyor.liggghts")
     assert deck.law.model == "hertz" and deck.contacts[(1, 1)].tangential == "history"
+
+
+@pytest.mark.parametrize("style", ["discrete/numberbased", "discrete/massbased"])
+def test_distributions_by_number_or_by_mass(dtcalc, tmp_path, style):
+    text = LIGGGHTS.replace("particledistribution/discrete", f"particledistribution/{style}")
+    data, _ = check(dtcalc, deck_with(tmp_path, text))
+    assert data["pairs"][0]["a"] == "1:1.5mm"

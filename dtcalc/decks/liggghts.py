@@ -182,6 +182,10 @@ class LiggghtsCommands:
             atom_type, radius, rho, note, twhere = self.templates[name]
             self.add_class(atom_type, radius, rho, twhere, note)
 
+    # LIGGGHTS 3.8: the weights are by number or by mass; the classes are the templates either way
+    f_particledistribution_discrete_numberbased = f_particledistribution_discrete
+    f_particledistribution_discrete_massbased = f_particledistribution_discrete
+
     def f_mesh_surface(self, where, fid, rest):
         keys = keywords(rest)
         if "type" in keys:
