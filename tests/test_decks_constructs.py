@@ -64,7 +64,7 @@ def test_a_lammps_cgs_deck_converts_every_quantity(tmp_path):
     assert b.gravity[0] == pytest.approx(9.81) and b.height[0] == pytest.approx(0.2) and b.timestep == 1e-7
 
 
-def test_an_lj_deck_is_judged_in_its_own_units(dtcalc):
+def test_an_lj_deck_is_judged_in_its_own_units(dtcalc, tmp_path):
     data, _ = check(dtcalc, DECKS / "lj.liggghts")
     assert data["units"] == "lj" and data["pairs"][0]["a"] == "1:0.5σ"
     assert data["velocity"] == pytest.approx(math.sqrt(2 * 1.0 * 20))  # g = 1 σ/τ², 20 σ
@@ -81,12 +81,7 @@ def test_an_lj_deck_is_judged_in_its_own_units(dtcalc):
               .replace("timestep 0.001", "timestep 0.002").replace("gravity 1.0", "gravity 0.5")
               .replace("density constant 1.0", "density constant 0.25").replace("1e5", "2.5e4"))  # fmt: skip
     # σ' = 2σ, τ' = 2τ: density m/σ³ with m' = 2m → ×1/4; modulus m/(σ τ²) → ×1/4 (×2/(2·4))
-    path = DECKS.parent / "decks_scaled.tmp"
-    path.write_text(scaled)
-    try:
-        other, _ = check(dtcalc, path)
-    finally:
-        path.unlink()
+    other, _ = check(dtcalc, deck_with(tmp_path, scaled))
     for a, b in zip(data["pairs"], other["pairs"], strict=True):
         assert b["alpha"] == pytest.approx(a["alpha"], rel=1e-9)
         assert b["contact_time"] == pytest.approx(2 * a["contact_time"], rel=1e-9)
