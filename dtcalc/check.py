@@ -27,8 +27,8 @@ from . import engine
 from ._record import Record
 from .bodies import Body, FixedBody, Pair, Wall
 from .criteria import liggghts_hertz_time
-from .deck import Deck
-from .errors import InvalidInput
+from .decks import Deck, refuse_not_yet_judged
+from .errors import BadInputFile, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from .relations import DEFAULT_ERROR, pair_rayleigh_time, step
 
 CHECK_PHASES = 16  # onset phases of the simulated α (and of solve's step)
@@ -125,33 +125,56 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
     kn = coeffs["kn"]
     damping = coeffs["damping"] if "damping" in coeffs else pair.effective_mass * coeffs["gamman"]
     zeta = restitution_for(damping / (2.0 * math.sqrt(pair.effective_mass * kn)))  # eq 9
+    if zeta <= 0.0:
+        where = other.where if is_wall else deck.law.where
+        raise BadInputFile(
+            where.file, where.line, f"{ci.label} – {label_b}: the damping overdamps the spring (no rebound: "
+            "restitution 0); dtcalc judges collisions that rebound"
+        )  # fmt: skip
     return PairCheck(ci.label, label_b, pair, "linear", zeta, kn, coeffs.get("friction", 0.0), material=False)
 
 
 def estimate_velocity(deck: Deck) -> tuple[float, str]:
-    """The impact speed the deck suggests: its insertion speed and a free fall over the domain height."""
+    """The impact speed the deck suggests: the fastest particle source (insertion, read_data velocities)
+    with a free fall over the domain height, plus the fastest moving wall (met head on)."""
+    speed = "σ/τ" if deck.units == "lj" else "m/s"
+    length, accel = ("σ", "σ/τ²") if deck.units == "lj" else ("m", "m/s²")
     parts, v2 = [], 0.0
-    if deck.insertion_speed is not None:
-        v, where = deck.insertion_speed
+    particles = [s for s in deck.speeds if s[2] == "particle"]
+    walls = [s for s in deck.speeds if s[2] == "wall"]
+    if particles:
+        v, source, _ = max(particles)
         v2 += v * v
-        parts.append(f"insertion speed {v:g} m/s ({where})")
+        parts.append(f"{source.split(' (')[0]} {v:g} {speed} ({source.split(' (', 1)[1]}")
     if deck.gravity is not None and deck.height is not None:
         g, gwhere = deck.gravity
         h, hwhere = deck.height
         v2 += 2.0 * g * h
-        parts.append(f"free fall over the domain height {h:g} m (g = {g:g} m/s², {gwhere}; {hwhere})")
-    if v2 <= 0:
-        raise InvalidInput(
-            "velocity", "not in the deck", "give --velocity: the deck has no insertion speed or gravity and height"
-        )
-    return math.sqrt(v2), " + ".join(parts)
+        parts.append(f"free fall over the domain height {h:g} {length} (g = {g:g} {accel}, {gwhere}; {hwhere})")
+    v = math.sqrt(v2)
+    if walls:
+        w, source, _ = max(walls)
+        v += w
+        parts.append(f"{source.split(' (')[0]} {w:g} {speed} ({source.split(' (', 1)[1]}")
+    if not v > 0:
+        raise BadInputFile(
+            deck.path, 1, "no impact speed: the deck has no insertion speed, read_data velocities, moving wall, or "
+            "gravity and a domain height; give --velocity"
+        )  # fmt: skip
+    return v, " + ".join(parts)
 
 
 class DeckCheck(Record):
     """The judged deck: per pair the figures of :func:`check_deck`; the governing pair and its step."""
 
-    _fields = ("deck", "velocity", "velocity_source", "error", "rows", "governing", "friction_judged")
+    _fields = ("deck", "velocity", "velocity_source", "error", "rows", "governing", "friction_judged", "warnings")
     __slots__ = _fields
+    _defaults = {"warnings": ()}  # noqa: RUF012
+
+    @property
+    def units(self) -> str:
+        """The deck's units: "si", "cgs" (both judged in SI) or "lj" (judged in the deck's own units)."""
+        return self.deck.units
 
     @property
     def recommended_dt(self) -> float:
@@ -185,10 +208,27 @@ class DeckCheck(Record):
             "recommended_dt": self.recommended_dt,
             "passed": self.passed,
             "notes": list(self.deck.notes),
+            "units": self.units,
+            "ignored": list(self.deck.ignored),
+            "warnings": [*self.deck.warnings, *self.warnings],
+            "not_judged": list(self.deck.not_judged),
         }
 
 
-def check_deck(
+def check_deck(deck: Deck, **options) -> DeckCheck:
+    """Judge the deck's step for every pair (:func:`judge_deck`); what the deck's values make impossible
+    to judge is refused naming the deck's line (:class:`~dtcalc.errors.BadInputFile`)."""
+    try:
+        return judge_deck(deck, **options)
+    except (StepBudgetExceeded, NonFiniteState, OutOfNumericRange) as exc:
+        where = deck.timestep_where
+        raise BadInputFile(where.file, where.line, f"timestep {deck.timestep:g}: {exc}") from None
+    except InvalidInput as exc:
+        where = deck.law.where
+        raise BadInputFile(where.file, where.line, f"the law's values cannot be judged: {exc}") from None
+
+
+def judge_deck(
     deck: Deck,
     *,
     velocity: float | None = None,
@@ -199,6 +239,7 @@ def check_deck(
     """Judge the deck's step for every pair (one vectorised engine call per model for α)."""
     from .studies import onset_phase_values, solve
 
+    refuse_not_yet_judged(deck)
     if velocity is None:
         velocity, source = estimate_velocity(deck)
     else:
@@ -269,7 +310,22 @@ def check_deck(
         row["judged"] = max(row["alpha"], row["alpha_tangential"] or 0.0)
     candidates = [i for i, row in enumerate(rows) if row["dt_solved"] is not None]
     governing = min(candidates, key=lambda i: rows[i]["dt_solved"]) if candidates else 0
-    return DeckCheck(deck, velocity, source, error, rows, governing, friction)
+    return DeckCheck(deck, velocity, source, error, rows, governing, friction, skin_warnings(deck, velocity))
+
+
+def skin_warnings(deck: Deck, velocity: float) -> tuple[str, ...]:
+    """LIGGGHTS check/timestep/gran's skin test: the neighbour skin must exceed 2·v·Δt."""
+    if deck.skin is None:
+        return ()
+    skin, where = deck.skin
+    travel = 2.0 * velocity * deck.timestep
+    if skin > travel:
+        return ()
+    unit = "σ" if deck.units == "lj" else "m"
+    return (
+        f"{where}: neighbour skin {skin:g} {unit} ≤ 2·v·Δt = {travel:g} {unit}: two particles close more than the "
+        "skin in one step (LIGGGHTS check/timestep/gran warns of this)",
+    )
 
 
 def _tangential(c: PairCheck, velocity, dt) -> float:
