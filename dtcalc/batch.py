@@ -20,21 +20,18 @@ from .errors import BadInputFile, InvalidInput, OutOfNumericRange
 from .limits import LIMITS
 from .relations import (
     DEFAULT_ERROR,
-    HERTZ_TIME_FACTOR,
     MODELS,
     STUDIED_RADIUS,
     STUDIED_VELOCITY,
     c_dt_for,
-    hertz_dt,
-    linear_dt,
-    pair_hertz_base,
-    pair_rayleigh_time,
+    paper_fit,
 )
 from .units import parse_quantity
 
 REQUIRED = ("radius", "velocity")
 NUMERIC = ("radius", "velocity", "density", "youngs", "poisson", "restitution")
 OPTIONAL = ("density", "youngs", "poisson", "restitution", "model")
+DEFAULT_MODEL = "hertz"
 DEFAULTS = {
     "density": DEFAULT_DENSITY,
     "youngs": DEFAULT_YOUNGS,
@@ -49,17 +46,17 @@ WALLS = ("rigid", "same")  # a rigid wall, or a wall of each class's own materia
 class Classes:
     """The parsed table: SI arrays per column, the model of each row, and the text to echo."""
 
-    def __init__(self, header, values, is_hertz, lines, cells, rows_text, source):
+    def __init__(self, header, values, models, lines, cells, rows_text, source):
         self.source = source
         self.header = header  # column names, lower case
         self.values = values  # column -> float array (SI), or a float where the column was absent
-        self.is_hertz = is_hertz  # bool array
+        self.models = models  # each row's model, as its index in MODELS (int8 array)
         self.lines = lines  # the input line number of each row (the header is line 1 or later)
         self.cells = cells  # column -> list of cells as written (only when some are not plain numbers)
         self.rows_text = rows_text  # the rows as written, when every number is plain SI (echoed as is)
 
     def __len__(self) -> int:
-        return int(self.is_hertz.size)
+        return int(self.models.size)
 
     def row_as_written(self, i: int) -> str:
         if self.rows_text is not None:
@@ -130,7 +127,7 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
     if model is not None:
         if model not in MODELS:
             raise InvalidInput("model", model, "it must be 'hertz' or 'linear'")
-        is_hertz = np.full(n, model == "hertz")
+        models = np.full(n, MODELS.index(model), dtype=np.int8)
     elif "model" in header:
         names = [m.strip().lower() for m in cells["model"]]
         wrong = [i for i, m in enumerate(names) if m not in MODELS]
@@ -141,11 +138,11 @@ def read_classes(text: str, *, model: str | None = None, source: str = "input") 
                 line_of(i),
                 f"model: {cells['model'][i].strip()!r} is not allowed; it must be 'hertz' or 'linear'",
             )
-        is_hertz = np.array([m == "hertz" for m in names], dtype=bool)
+        models = np.array([MODELS.index(m) for m in names], dtype=np.int8)
     else:
-        is_hertz = np.ones(n, dtype=bool)
+        models = np.full(n, MODELS.index(DEFAULT_MODEL), dtype=np.int8)
     plain = not quoted and (cells is None or set(cells) == {"model"})
-    return Classes(header, values, is_hertz, lines, cells, body if plain else None, source)
+    return Classes(header, values, models, lines, cells, body if plain else None, source)
 
 
 _BLANK_LINE = re.compile(r'\n[ \t,;"\r]*\n')  # a blank line after the first (led by \n: a fast literal search)
@@ -467,21 +464,19 @@ def compute(
 
 
 def _steps(pair: Pair, classes: Classes, error):
-    """(contact time, step) of every row for ``pair`` (bodies of arrays)."""
-    v = classes.values
-    hertz = classes.is_hertz
+    """(contact time, step) of every row for ``pair`` (bodies of arrays): each model's own relations
+    (eqs 12 and 22, 17 and 23), computed only for the models the table has."""
     n = len(classes)
-    any_hertz, all_hertz = bool(hertz.any()), bool(hertz.all())
-    if any_hertz:
-        base = pair_hertz_base(pair, v["velocity"])
-    if not all_hertz:
-        rayleigh = np.broadcast_to(pair_rayleigh_time(pair), (n,))
-    if all_hertz:  # most tables are of one model: compute only that one
-        return np.broadcast_to(HERTZ_TIME_FACTOR * base, (n,)), np.broadcast_to(hertz_dt(base, error), (n,))
-    if not any_hertz:
-        return rayleigh.copy(), linear_dt(rayleigh, error)  # eq 12, eq 22
-    contact_time = np.where(hertz, HERTZ_TIME_FACTOR * base, rayleigh)  # eq 17 / eq 12
-    dt = np.where(hertz, hertz_dt(base, error), linear_dt(rayleigh, error))  # eq 23 / eq 22
+    present = np.unique(classes.models)
+    if present.size == 1:  # most tables are of one model: compute only that one
+        times = paper_fit(MODELS[present[0]]).times(pair, classes.values["velocity"], error)
+        return tuple(np.broadcast_to(t, (n,)) for t in times)
+    contact_time, dt = np.empty(n), np.empty(n)
+    for code in present:
+        times = paper_fit(MODELS[code]).times(pair, classes.values["velocity"], error)
+        t, step = (np.broadcast_to(x, (n,)) for x in times)
+        rows = classes.models == code
+        contact_time[rows], dt[rows] = t[rows], step[rows]
     return contact_time, dt
 
 
@@ -490,7 +485,7 @@ def _compute(classes: Classes, error, verify, integrator, wall, fixed_b, progres
     body = Body(v["radius"], v["density"], v["youngs"], v["poisson"])
     pair = Pair(body, FixedBody(*body_fields(body))) if fixed_b else Pair(body)
     contact_time, dt = _steps(pair, classes, error)
-    c_dt = np.where(classes.is_hertz, c_dt_for("hertz", error), c_dt_for("linear", error))  # eq 21
+    c_dt = np.array([c_dt_for(model, error) for model in MODELS])[classes.models]  # eq 21
     wall_steps = None
     if wall is not None:
         against = Wall() if wall == "rigid" else Wall(youngs=v["youngs"], poisson=v["poisson"])
@@ -528,8 +523,8 @@ def _simulated_alpha(classes: Classes, dt, integrator, fixed_b, progress) -> np.
     n = len(classes)
     full = {name: np.broadcast_to(value, (n,)) for name, value in classes.values.items()}
     alpha = np.empty(n)
-    for model in MODELS:
-        rows = np.flatnonzero(classes.is_hertz == (model == "hertz"))
+    for code, model in enumerate(MODELS):
+        rows = np.flatnonzero(classes.models == code)
         if not rows.size:
             continue
         body = Body(*(full[name][rows] for name in ("radius", "density", "youngs", "poisson")))

@@ -181,6 +181,15 @@ class PaperFit(Record):
     def relation(self, offset, divisor) -> str:
         return self.relation_form.format(offset=offset, divisor=divisor)
 
+    def times(self, pair: Pair, velocity, error):
+        """(contact time, step) in s, as :func:`linear_step` and :func:`hertz_step` compute them (floats or
+        arrays): eq 12 and eq 22, or eq 17 and eq 23."""
+        if self.time_factor == 1.0:
+            contact_time = pair_rayleigh_time(pair)
+            return contact_time, linear_dt(contact_time, error)
+        base = pair_hertz_base(pair, velocity)
+        return HERTZ_TIME_FACTOR * base, hertz_dt(base, error)
+
 
 PAPER_FITS = {
     "linear": PaperFit(

@@ -16,6 +16,7 @@ import sys
 
 from ._record import Record
 from .fields import display, label, si_unit, symbol, with_aliases
+from .relations import paper_fit
 
 FORMATS = ("table", "json", "csv", "value", "lammps")
 DEFAULT_WIDTH = 80  # columns, when stdout is not a terminal and COLUMNS is not set
@@ -309,7 +310,7 @@ def _num(x, fmt=".6g") -> str:
 
 
 def step_view(result) -> View:
-    title = "Linear spring–dashpot time step (eq 22)" if result.model == "linear" else "Hertz–Mindlin time step (eq 23)"
+    title = paper_fit(result.model).title
     return View(
         title,
         [
@@ -327,7 +328,7 @@ def step_view(result) -> View:
 
 def euler_note(model: str) -> str:
     """One line under the paper's step: whose step it is, and which command answers for Verlet."""
-    equation = "Eq 22" if model == "linear" else "Eq 23"
+    equation = paper_fit(model).equation.capitalize()
     return f"{equation} was fitted with explicit Euler; for velocity Verlet: dtcalc solve {model} …"
 
 

@@ -9,6 +9,7 @@ import click
 from ..batch import WALLS, compute, read_classes
 from ..errors import BadInputFile
 from ..files import write_atomically
+from ..relations import MODELS
 from . import Command
 from .console import Progress, command_path, emit, quiet_option, warn_all
 from .params import MODEL, OutputPath, error_option, integrator_option
@@ -98,7 +99,7 @@ def batch(file, output, model, error, wall, fixed_b, verify_rows, integrator):
     g = result.governing
     n = len(classes)
     against = " against the wall" if result.governed_by_wall else ""
-    model_name = "hertz" if classes.is_hertz[g] else "linear"
+    model_name = MODELS[classes.models[g]]
     click.echo(  # the summary is a result, not a warning: --quiet keeps it
         f"{command_path()}: {n:,} {'class' if n == 1 else 'classes'}; "
         f"the smallest step is dt = {result.governing_dt!r} s "
