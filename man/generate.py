@@ -169,6 +169,20 @@ paper's step is explicit Euler's and names dtcalc solve for velocity Verlet.
 # tests/test_docs.py runs every one of them and checks both.
 EXAMPLES = [
     (
+        "LAMMPS' damping tsuji runs a deck's e = 0.6 as 0.699: a step judged against the restitution it gives:",
+        "dtcalc verify hertz -r 3cm -v 0.5 --damping tsuji --restitution 0.6 --dt 20us --integrator verlet "
+        "--format json",
+        0,
+        '"restitution_converged": 0.698',
+    ),
+    (
+        "The largest step within 5 % for a LAMMPS gran/hertz/history law (kn 2e9 Pa, \u03b3n 1e5 1/(m\u00b7s)):",
+        "dtcalc solve hertz -r 3cm -v 0.5 --stiffness 2e9 --damping viscoelastic --damping-coefficient 1e5 "
+        "--format lammps",
+        0,
+        "timestep 0.00036",
+    ),
+    (
         "The Hertz\u2013Mindlin step for 3 cm steel balls at 0.5 m/s and 5 % error (the paper's 2.3426 \u00b5s):",
         "dtcalc hertz --radius 3cm --velocity 0.5 --error 5",
         0,
@@ -306,6 +320,37 @@ def accuracy_section() -> str:
             "would be attractive (LIGGGHTS limitForce), which raises the rebound."
         )
     )
+    return "\n".join(lines)
+
+
+def laws_section() -> str:
+    """CONTACT LAWS, with numbers computed at generation (never typed in)."""
+    from dtcalc import Body, Pair
+    from dtcalc.models import Parts
+    from dtcalc.studies import verify
+
+    pair = Pair(Body(radius=0.03))
+    given = {e: verify("hertz", pair, velocity=0.5, restitution=e, dt=2e-7, integrator="verlet",
+                       parts=Parts(damping="tsuji")).paper.restitution for e in (0.6, 0.75)}  # fmt: skip
+    lines = [
+        esc(
+            "verify and solve run every law LAMMPS and LIGGGHTS decks use, built from parts as the engines compose "
+            "them: the model argument names the normal part (linear, hertz, dmt, jkr), --damping its dashpot "
+            "(restitution: the paper's eqs 9 and 14; LAMMPS granular's velocity, mass_velocity, viscoelastic, "
+            "tsuji) with --damping-coefficient, --surface-energy the \u03b3 of dmt and jkr, --cohesion sjkr with "
+            "--cohesion-energy-density. LAMMPS gran/hooke/history is linear --stiffness kn --damping mass_velocity "
+            "--damping-coefficient \u03b3n; gran/hertz/history is hertz --stiffness kn --damping viscoelastic."
+        ).replace("\\u03b3", "\\(*g"),
+        ".PP",
+        esc(
+            "Where the paper fitted no step, verify needs --dt and solve scans against the law's undamped contact "
+            "duration; the restitution is an output of the coefficients, so \u03b1 is judged against the "
+            "restitution of the same collision converged in the step (restitution_converged). LAMMPS' tsuji "
+            f"damping, for example, runs e = 0.6 as {given[0.6]:.3f} and e = 0.75 as {given[0.75]:.3f} "
+            "(steel balls, 0.5 m/s). A cohesive contact that does not end has stuck and is said to (exit status 3). "
+            "Each law is pinned to a two-particle run of its engine in the test suite."
+        ).replace("\\u03b1", "\\(*a"),
+    ]
     return "\n".join(lines)
 
 
@@ -507,6 +552,7 @@ def manpage() -> str:
     lines += [".SH HOW GOOD IS THE PAPER'S STEP?", accuracy_section()]
     lines += [".SH FOR WHICH COLLISION DO EQS 22 AND 23 HOLD?", paper_setting_section()]
     lines += [".SH OBLIQUE IMPACTS", oblique_section()]
+    lines += [".SH CONTACT LAWS", laws_section()]
     lines += [".SH CHECKING AN INPUT DECK", CHECK.strip()]
     lines += [".SH UNITS", units_section()]
     lines += [".SH OUTPUT FORMATS", FORMATS.strip()]

@@ -38,6 +38,7 @@ def test_manpage_sections():
         "HOW GOOD IS THE PAPER'S STEP?",
         "FOR WHICH COLLISION DO EQS 22 AND 23 HOLD?",
         "OBLIQUE IMPACTS",
+        "CONTACT LAWS",
         "CHECKING AN INPUT DECK",
         "UNITS",
         "OUTPUT FORMATS",
@@ -96,7 +97,7 @@ def test_examples_show_what_their_captions_claim(generator, dtcalc, monkeypatch,
 
 
 def test_every_example_is_checked(generator):
-    assert len(generator["EXAMPLES"]) == 14
+    assert len(generator["EXAMPLES"]) == 16
 
 
 def test_readme_examples_show_real_output():
