@@ -72,7 +72,8 @@ class State:
 
 
 # Open MPI's start-up probes transports a single-process run does not use (0.4 s → 0.2 s a run)
-_ENV = dict(os.environ, OMPI_MCA_pml="ob1", OMPI_MCA_btl="self,vader", OMPI_MCA_mtl="^ofi")
+ENGINE_ENV = dict(os.environ, OMPI_MCA_pml="ob1", OMPI_MCA_btl="self,vader", OMPI_MCA_mtl="^ofi")
+_ENV = ENGINE_ENV
 
 
 def _run(binary: str, tmp_path: Path, deck: str, name: str, screen: bool = False) -> subprocess.CompletedProcess:

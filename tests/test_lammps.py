@@ -21,6 +21,7 @@ import subprocess
 
 import numpy as np
 import pytest
+from engines import ENGINE_ENV
 
 from dtcalc import Body, Pair, hertz_step, linear_step
 from dtcalc.engine import ContactLaw, body_velocities_after, collide, contact_law, estimated_duration
@@ -85,6 +86,7 @@ def run_lammps(tmp_path, pair: Pair, coeff: str, va: float, vb: float, dt: float
     path.write_text(deck)
     proc = subprocess.run(
         [LMP, "-in", str(path), "-log", "none", "-screen", "none"],
+        env=ENGINE_ENV,
         cwd=tmp_path,
         capture_output=True,
         text=True,

@@ -18,31 +18,23 @@ and v/R). Skipped, loudly, where an engine is not installed, except in CI.
 from __future__ import annotations
 
 import math
-import os
 import shutil
 import subprocess
 
 import numpy as np
 import pytest
 from conftest import STEEL
+from engines import ENGINE_ENV, requires
 
 from dtcalc import Body, Pair, Wall, hertz_step, linear_step, make_pair
-from dtcalc.check import tsuji_eta  # LAMMPS' damping tsuji η(e), an input of the comparison
 from dtcalc.engine import INTEGRATORS, ContactLaw, collide, contact_law
 from dtcalc.errors import InvalidInput
+from dtcalc.models import tsuji_eta  # LAMMPS' damping tsuji η(e), an input of the comparison
 from dtcalc.oblique import collide_oblique, effective_shear_modulus, tangential_law
 
 LIGGGHTS = shutil.which("liggghts")
 LMP = shutil.which("lmp") or shutil.which("lmp_serial")
 GLASS = Body(0.02, density=2500, youngs=70e9, poisson=0.22)
-
-
-def engine_missing(name, binary):
-    if binary is None and os.environ.get("CI"):
-        raise RuntimeError(f"{name} is not installed, but CI must run the cross-checks against it")
-    return pytest.mark.skipif(
-        binary is None, reason=f"{name.upper()} NOT INSTALLED: the oblique cross-check did not run"
-    )
 
 
 def bodies_after(pair, result, va, vb):
@@ -158,6 +150,7 @@ def test_equal_spheres_end_with_equal_spins():
     assert np.array_equal(r.spin_a, r.spin_b) and np.all(r.spin_a < 0)  # turned by friction
 
 
+@pytest.mark.slow
 def test_the_tangential_impulse_converges_and_every_integrator_approaches_it():
     # the stick–slip transitions are resolved to one step: the impulse converges at first order
     # (the differences halve with the step), for every integrator, to the same value
@@ -252,7 +245,8 @@ def liggghts_thermo(tmp_path, deck: str, steps: int) -> list[float]:
     """Run ``deck`` in LIGGGHTS; the thermo values (after the step number) printed after ``steps`` steps."""
     (tmp_path / "in.oblique").write_text(deck)
     proc = subprocess.run(
-        [LIGGGHTS, "-in", "in.oblique", "-log", "none"], cwd=tmp_path, capture_output=True, text=True, timeout=120
+        [LIGGGHTS, "-in", "in.oblique", "-log", "none"], cwd=tmp_path, capture_output=True, text=True, timeout=120,
+        env=ENGINE_ENV,
     )
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     lines = proc.stdout.splitlines()
@@ -283,7 +277,7 @@ LIGGGHTS_CASES = [
 ]
 
 
-@engine_missing("liggghts", LIGGGHTS)
+@requires("liggghts")
 @pytest.mark.parametrize(("name", "pair", "e", "mu", "va", "vb", "wa", "wb", "c"), LIGGGHTS_CASES,
                          ids=[c[0] for c in LIGGGHTS_CASES])  # fmt: skip
 def test_the_default_law_is_liggghts(tmp_path, name, pair, e, mu, va, vb, wa, wb, c):
@@ -348,6 +342,7 @@ def run_lammps(tmp_path, pair, coeff, va, vb, wa, wb, dt, steps):
     (tmp_path / "in.oblique").write_text(deck)
     proc = subprocess.run(
         [LMP, "-in", "in.oblique", "-log", "none", "-screen", "none"],
+        env=ENGINE_ENV,
         cwd=tmp_path,
         capture_output=True,
         text=True,
@@ -371,7 +366,7 @@ LAMMPS_CASES = [
 ]  # fmt: skip
 
 
-@engine_missing("lammps", LMP)
+@requires("lammps")
 @pytest.mark.parametrize(("name", "model", "pair", "e", "mu", "va", "vb", "wa", "wb", "c"), LAMMPS_CASES,
                          ids=[c[0] for c in LAMMPS_CASES])  # fmt: skip
 def test_the_lammps_rule_is_lammps(tmp_path, name, model, pair, e, mu, va, vb, wa, wb, c):
@@ -429,7 +424,7 @@ run {steps}
 )
 
 
-@engine_missing("liggghts", LIGGGHTS)
+@requires("liggghts")
 @pytest.mark.parametrize(("mu", "va"), [(0.3, (0.3, 0.2)), (0.1, (0.2, 0.5)), (0.6, (0.4, 0.05))])
 def test_the_default_law_on_a_wall_is_liggghts(tmp_path, mu, va):
     # a LIGGGHTS primitive wall of a material of its own (glass) against a steel ball
@@ -489,7 +484,7 @@ print "RESULT $(vx[1]:%.17g) $(vy[1]:%.17g) $(f_keep:%.17g)" file {out}
 """
 
 
-@engine_missing("lammps", LMP)
+@requires("lammps")
 @pytest.mark.parametrize(("e", "mu", "v"), [(0.6, 0.3, (0.3, 0.2)), (0.8, 0.1, (0.2, 0.4))])
 def test_the_lammps_rule_on_a_wall_is_lammps(tmp_path, e, mu, v):
     # LAMMPS (29 Sep 2021) fix wall/gran granular makes a wall of the particle's own material, but mixes its
@@ -515,7 +510,8 @@ def test_the_lammps_rule_on_a_wall_is_lammps(tmp_path, e, mu, v):
     )  # fmt: skip
     (tmp_path / "in.wall").write_text(deck)
     proc = subprocess.run(
-        [LMP, "-in", "in.wall", "-log", "none", "-screen", "none"], cwd=tmp_path, capture_output=True, text=True
+        [LMP, "-in", "in.wall", "-log", "none", "-screen", "none"], cwd=tmp_path, capture_output=True, text=True,
+        env=ENGINE_ENV,
     )
     assert proc.returncode == 0, proc.stdout + proc.stderr
     vx, vy, spin = (float(x) for x in out.read_text().split()[1:])
