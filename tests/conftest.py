@@ -8,12 +8,15 @@ from dataclasses import dataclass
 import pytest
 from hypothesis import settings
 
-from dtcalc import Body, Pair
+from dtcalc import Body, Pair, hertz_step
 from dtcalc.cli import main
 
 # The paper's case, Table 1: steel balls of R = 3 cm (ν 0.3, ρ 8000 kg/m³, E 210 GPa, ζ 0.75).
 STEEL_BALL = Body(radius=0.03)
 STEEL = Pair(STEEL_BALL)  # two equal balls
+# The paper's Hertz–Mindlin step for them at 0.5 m/s and 5 % (2.3426 µs: pinned once, in test_relations);
+# the layers above the relations print it, to the last digit.
+PAPER_HERTZ_DT = hertz_step(STEEL, velocity=0.5, error=5).dt
 
 # CI runs the property tests with a fixed seed sequence, so a run is reproducible; local runs explore.
 settings.register_profile("ci", derandomize=True, print_blob=True)

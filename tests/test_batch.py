@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 import pytest
-from conftest import options
+from conftest import PAPER_HERTZ_DT, options
 
 from dtcalc.batch import BadInputFile, BatchResult, compute, read_classes
 
@@ -67,7 +67,7 @@ def test_defaults_and_model_option(dtcalc, tmp_path):
     path = tmp_path / "c.csv"
     path.write_text("radius,velocity\n0.03,0.5\n")
     hertz = next(csv.DictReader(io.StringIO(dtcalc("batch", str(path)).stdout)))
-    assert float(hertz["dt"]) == pytest.approx(2.3426e-6, abs=5e-11)
+    assert float(hertz["dt"]) == PAPER_HERTZ_DT
     linear = next(csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--model", "linear").stdout)))
     assert float(linear["dt"]) == pytest.approx(0.20486e-6, abs=5e-12)
 
@@ -85,7 +85,7 @@ def test_quoted_fields(dtcalc, tmp_path):
     path = tmp_path / "q.csv"
     path.write_text('radius,velocity\n"3cm","0.5"\n')
     rows = list(csv.DictReader(io.StringIO(dtcalc("batch", str(path)).stdout)))
-    assert float(rows[0]["dt"]) == pytest.approx(2.3426e-6, abs=5e-11)
+    assert float(rows[0]["dt"]) == PAPER_HERTZ_DT
 
 
 def test_verify_adds_the_simulated_error(dtcalc, tmp_path):
@@ -228,7 +228,7 @@ def test_byte_order_mark_case_and_blank_lines(dtcalc, tmp_path):
     assert run.exit_code == 0, run.stderr
     rows = list(csv.DictReader(io.StringIO(run.stdout)))
     assert list(rows[0])[:3] == ["radius", "velocity", "model"]
-    assert float(rows[0]["dt"]) == pytest.approx(2.3426e-6, abs=5e-11)
+    assert float(rows[0]["dt"]) == PAPER_HERTZ_DT
     assert len(rows) == 2
     assert "at line 3: " in run.stderr  # line numbers count the blank lines: the governing row is line 3
 

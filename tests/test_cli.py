@@ -8,7 +8,7 @@ import subprocess
 import sys
 
 import pytest
-from conftest import options
+from conftest import PAPER_HERTZ_DT, options
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -22,7 +22,7 @@ class TestHeadlineThroughTheCli:
     def test_hertz_value(self, dtcalc):
         run = dtcalc(*HERTZ, "--format", "value")
         assert run.exit_code == 0
-        assert float(run.stdout) == pytest.approx(2.3426e-6, abs=0.00005e-6)
+        assert float(run.stdout) == PAPER_HERTZ_DT
         assert run.stdout.count("\n") == 1
 
     def test_linear_value(self, dtcalc):
@@ -86,12 +86,12 @@ class TestFormats:
     def test_csv_has_header_and_one_row(self, dtcalc):
         rows = list(csv.DictReader(io.StringIO(dtcalc(*HERTZ, "--format", "csv").stdout)))
         assert len(rows) == 1
-        assert float(rows[0]["dt"]) == pytest.approx(2.3426e-6, abs=0.00005e-6)
+        assert float(rows[0]["dt"]) == PAPER_HERTZ_DT
 
     def test_lammps_line(self, dtcalc):
         out = dtcalc(*HERTZ, "--format", "lammps").stdout
         assert out.startswith("timestep ")
-        assert float(out.split()[1]) == pytest.approx(2.3426e-6, abs=0.00005e-6)
+        assert float(out.split()[1]) == PAPER_HERTZ_DT
         assert out.count("\n") == 1
 
     def test_table_says_what_and_which_unit(self, dtcalc):
@@ -271,7 +271,7 @@ def test_python_dash_m():
         [sys.executable, "-m", "dtcalc", *HERTZ, "--format", "value"], capture_output=True, text=True, check=False
     )
     assert proc.returncode == 0
-    assert float(proc.stdout) == pytest.approx(2.3426e-6, abs=0.00005e-6)
+    assert float(proc.stdout) == PAPER_HERTZ_DT
 
 
 def test_value_format_does_not_import_numpy_or_rich():

@@ -111,7 +111,7 @@ def test_compare_with_dt(dtcalc):
     run = dtcalc("compare", "-r", "3cm", "-v", "0.5", "--dt", "2.3426us", "-f", "json")
     rows = {r["criterion"]: r for r in json.loads(run.stdout)}
     hertz = rows["paper, Hertz–Mindlin (eq 23)"]
-    assert hertz["dt"] == pytest.approx(2.3426e-6)
+    assert hertz["dt"] == 2.3426e-6  # the step given, echoed
     assert hertz["dt_fraction_of_time"] == pytest.approx(0.01288, abs=1e-4)
     assert round(hertz["alpha_sim_euler"], 2) == 6.39
     assert round(hertz["alpha_sim_verlet"], 3) == 0.149

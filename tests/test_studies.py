@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import PEERS, STEEL
+from conftest import PAPER_HERTZ_DT, PEERS, STEEL
 
 from dtcalc import Body, Pair, hertz_step, linear_step
 from dtcalc.criteria import criteria, edem_linear_stiffness, p_wave_time
@@ -134,7 +134,7 @@ class TestCompare:
             assert any(peer in n for n in names), peer
         by = {r.criterion: r for r in rows}
         assert by["paper, linear (eq 22)"].step == pytest.approx(0.20486e-6, abs=5e-12)
-        assert by["paper, Hertz–Mindlin (eq 23)"].step == pytest.approx(2.3426e-6, abs=5e-11)
+        assert by["paper, Hertz–Mindlin (eq 23)"].step == PAPER_HERTZ_DT
         assert by["Rayleigh time (eq 12)"].time == pytest.approx(32.048e-6, abs=5e-10)
         textbook = by["textbook Hertz contact time"].time
         liggghts = by["LIGGGHTS check/timestep/gran, Hertz (as coded)"].time
