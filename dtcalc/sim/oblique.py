@@ -290,10 +290,131 @@ class ObliqueLanes:
         self._index = np.arange(n)  # each running lane's row in the results
         if not self.lammps:
             self.force = self._force_in_the_plane
+        self.scaled = (  # the default law of the paper's Hertz–Mindlin on a pair: in place, accelerations times h
+            not self.lammps and not self.wall and self.power is not None and (self.p, self.q) == (1.5, 0.25)
+            and (self.pt, self.qt) == (0.5, 0.25) and self.coulomb_offset is None and self.cohesion is None
+            and not self.force_end and not self.clamp
+        )  # fmt: skip
+        if self.scaled:
+            self.hm = self.h / self.m  # the kick factor over the mass, and over each inertia (with T's sign)
+            self.ha = -self.inv_ia * self.h
+            self.hb = -self.inv_ib * self.h * np.ones(n)
+            self.FIELDS = (*self.FIELDS, "hm", "ha", "hb")
+            self._buffers(n)
+            self.force = self._force_hertz_in_place
+            self.kick = self._kick_scaled
 
     @property
     def count(self) -> int:
         return self.lanes.size
+
+    def _buffers(self, n):
+        self._buf = {name: np.empty(n) for name in ("r", "t", "u", "inv", "enx", "eny", "vn", "wt", "turn", "delta",
+                                                     "pos", "root", "quarter", "fn", "kt", "gt", "fcrit", "cra",
+                                                     "crb", "wct", "spring", "ft")}  # fmt: skip
+        self._buf["slide"] = np.empty(n, dtype=bool)
+        self._buf["apart"] = np.zeros(n, dtype=bool)
+
+    def _kick_scaled(self):
+        """The velocities and spins kicked by accelerations that :meth:`_force_hertz_in_place` has
+        already multiplied by the kick factor h."""
+        np.add(self.wx, self.ax, out=self.wx)
+        np.add(self.wy, self.ay, out=self.wy)
+        np.add(self.oa, self.aa, out=self.oa)
+        np.add(self.ob, self.ab, out=self.ob)
+
+    def _force_hertz_in_place(self):
+        """:meth:`_force_in_the_plane` for the paper's Hertz–Mindlin on a pair (eqs 13, 14; LIGGGHTS'
+        history with k_t ∝ √δ, γ_t ∝ δ^{1/4}), in place on the lanes' buffers: the same operations,
+        the accelerations left multiplied by h (h/m*, −h/I) for the kick."""
+        b = self._buf
+        t, u = b["t"], b["u"]
+        dx, dy, wx, wy = self.dx, self.dy, self.wx, self.wy
+        r = b["r"]
+        np.multiply(dx, dx, out=r)
+        np.multiply(dy, dy, out=t)
+        np.add(r, t, out=r)
+        np.sqrt(r, out=r)
+        inverse = b["inv"]
+        np.divide(-1.0, r, out=inverse)
+        enx, eny = b["enx"], b["eny"]
+        np.multiply(dx, inverse, out=enx)  # from b to a
+        np.multiply(dy, inverse, out=eny)
+        vn = b["vn"]
+        np.multiply(wx, enx, out=vn)
+        np.multiply(wy, eny, out=t)
+        np.add(vn, t, out=vn)
+        wt = b["wt"]  # w·t, t = (−en_y, en_x)
+        np.multiply(wy, enx, out=wt)
+        np.multiply(wx, eny, out=t)
+        np.subtract(wt, t, out=wt)
+        turn = b["turn"]  # t_old·t = en_old·en
+        np.multiply(enx, self.enx_last, out=turn)
+        np.multiply(eny, self.eny_last, out=t)
+        np.add(turn, t, out=turn)
+        b["enx"], b["eny"], self.enx_last, self.eny_last = self.enx_last, self.eny_last, enx, eny
+        delta, pos, root, quarter = b["delta"], b["pos"], b["root"], b["quarter"]
+        np.subtract(self.radsum, r, out=delta)
+        np.maximum(delta, 0.0, out=pos)
+        np.sqrt(pos, out=root)
+        np.sqrt(root, out=quarter)
+        fn = b["fn"]  # k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
+        np.multiply(pos, root, out=fn)
+        np.multiply(fn, self.k, out=fn)
+        np.multiply(quarter, vn, out=t)
+        np.multiply(t, self.c, out=t)
+        np.subtract(fn, t, out=fn)
+        kt, gt, fcrit = b["kt"], b["gt"], b["fcrit"]
+        np.multiply(self.kt0, root, out=kt)
+        np.multiply(self.ct0, quarter, out=gt)
+        np.abs(fn, out=fcrit)
+        np.multiply(fcrit, self.mu, out=fcrit)
+        cra, crb, wct = b["cra"], b["crb"], b["wct"]
+        np.multiply(delta, 0.5, out=t)
+        np.subtract(self.ra, t, out=cra)
+        np.subtract(self.rb, t, out=crb)
+        np.multiply(cra, self.oa, out=wct)  # w_c·t = w·t − (r_a·ω_a + r_b·ω_b)
+        np.multiply(crb, self.ob, out=t)
+        np.add(wct, t, out=wct)
+        np.subtract(wt, wct, out=wct)
+        st = self.st  # s_t ← s_t·(t_old·t) + (w_c·t)·Δt
+        np.multiply(st, turn, out=st)
+        np.multiply(wct, self.dt, out=t)
+        np.add(st, t, out=st)
+        spring, slide, ft = b["spring"], b["slide"], b["ft"]
+        np.abs(st, out=spring)
+        np.multiply(spring, kt, out=spring)
+        np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
+        np.multiply(gt, wct, out=t)
+        if slide.any():
+            ratio = np.where(slide, fcrit / np.where(slide, spring, 1.0), 1.0)
+            np.multiply(st, ratio, out=st)  # cut back to μ|Fⁿ|/k_t while sliding
+            t[slide] = 0.0  # no damping while sliding
+        np.multiply(kt, st, out=ft)
+        np.add(ft, t, out=ft)
+        np.negative(ft, out=ft)  # F_t = −k_t·s_t − γ_t·w_c,t
+        self._lowest = lowest = delta.min()
+        if not lowest > 0.0:  # no force, and a fresh spring, out of contact (or a NaN: see ended)
+            apart = delta <= 0.0
+            fn[apart] = 0.0
+            ft[apart] = 0.0
+            st[apart] = 0.0
+            self.separated = apart
+        else:
+            self.separated = b["apart"]
+        np.multiply(fn, self.hm, out=fn)  # Fⁿ·h/m*
+        np.multiply(ft, self.hm, out=u)  # F_t·h/m*
+        np.multiply(fn, enx, out=self.ax)  # Fⁿ·en + F_t·t, on body a
+        np.multiply(u, eny, out=t)
+        np.subtract(self.ax, t, out=self.ax)
+        np.multiply(fn, eny, out=self.ay)
+        np.multiply(u, enx, out=t)
+        np.add(self.ay, t, out=self.ay)
+        np.multiply(cra, ft, out=self.aa)  # T = −r·F_t
+        np.multiply(self.aa, self.ha, out=self.aa)
+        np.multiply(crb, ft, out=self.ab)
+        np.multiply(self.ab, self.hb, out=self.ab)
+        self.attractive = None
 
     def kick(self):
         h = self.h
@@ -303,8 +424,15 @@ class ObliqueLanes:
         self.ob += self.ab * h
 
     def drift(self):
-        self.dx -= self.wx * self.dt
-        self.dy -= self.wy * self.dt
+        if self.scaled:
+            t = self._buf["t"]
+            np.multiply(self.wx, self.dt, out=t)
+            np.subtract(self.dx, t, out=self.dx)
+            np.multiply(self.wy, self.dt, out=t)
+            np.subtract(self.dy, t, out=self.dy)
+        else:
+            self.dx -= self.wx * self.dt
+            self.dy -= self.wy * self.dt
         self.separated = None
 
     def force(self):
@@ -496,7 +624,11 @@ class ObliqueLanes:
         return self.radsum - r <= self.end
 
     def ended(self, step):
-        if not np.all(np.isfinite(self.wx)):
+        if self.scaled:  # its force saw every overlap: a NaN one is a state that overflowed
+            lowest = self._lowest
+            if lowest != lowest:
+                self.check_finite(step)
+        elif not np.all(np.isfinite(self.wx)):
             raise NonFiniteState(float(self.dt[~np.isfinite(self.wx)][0]), step)
         ended = self._apart()
         if self.attractive is not None:
@@ -524,9 +656,13 @@ class ObliqueLanes:
             self.separated = self.separated[keep]
         if self.attractive is not None:
             self.attractive = self.attractive[keep]
+        if self.scaled:
+            self._buffers(self.lanes.size)
 
     def check_finite(self, step):
-        pass  # every step's ended() has checked it
+        bad = ~(np.isfinite(self.wx) & np.isfinite(self.dx))
+        if bad.any():
+            raise NonFiniteState(float(self.dt[bad][0]), step)
 
 
 __all__ = ["ObliqueCollisions", "ObliqueLanes", "collide_oblique"]
