@@ -178,7 +178,7 @@ class LammpsCommands:
         contact = ContactDescription(
             what, "hertz/kn" if model == "hertz" else model, {k: v for k, v in normal.items() if k != "damping"},
             damping, normal["damping"], tangential, tangential_coeffs, friction,
-            model if model in ("dmt", "jkr") else None, None, tuple(not_judged), where,
+            model if model in ("dmt", "jkr") else None, None, tuple(not_judged), where, "limit_damping" in words,
         )  # fmt: skip
         return model, coeffs, contact
 
@@ -202,7 +202,8 @@ class LammpsCommands:
             after = rest[ends[0] :]
         else:
             self.fail(where, f"fix {fix} {style}: hooke, hooke/history, hertz/history or granular expected")
-        if after[:1] == ["limit_damping"]:
+        limited = after[:1] == ["limit_damping"]
+        if limited:
             after = after[1:]
         self.need(where, after, 1, f"fix {fix}: WALLSTYLE (xplane|yplane|zplane|zcylinder|region) …")
         wallstyle = after[0]
@@ -233,7 +234,8 @@ class LammpsCommands:
         label = f"{fid}(region)" if wallstyle == "region" else f"{fid}(wall)"
         style_words = f"fix {fix} {style}" + (f" region {after[1]}" if region else "")
         contact = ContactDescription(**{**{f: getattr(contact, f) for f in ContactDescription._fields},
-                                        "style": style_words, "where": where})  # fmt: skip
+                                        "style": style_words, "where": where,
+                                        "limit": contact.limit or limited})  # fmt: skip
         self.walls.append(DeckWall(label, None, law, where, contact))
 
     def f_wall_gran_region(self, where, fid, rest):

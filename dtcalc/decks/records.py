@@ -77,6 +77,8 @@ class ContactDescription(Record):
         The parts read and not judged (rolling and twisting resistance), in the deck's words.
     where : Where
         The line the law comes from.
+    limit : bool
+        LAMMPS' ``limit_damping`` (the normal force kept ≥ 0; dtcalc's force end).
     """
 
     _fields = (
@@ -92,9 +94,10 @@ class ContactDescription(Record):
         "cohesion_energy_density",
         "not_judged",
         "where",
+        "limit",
     )
     __slots__ = _fields
-    _defaults = {"cohesion": None, "cohesion_energy_density": None, "not_judged": ()}  # noqa: RUF012
+    _defaults = {"cohesion": None, "cohesion_energy_density": None, "not_judged": (), "limit": False}  # noqa: RUF012
 
     def __hash__(self) -> int:
         return hash((self.style, self.normal, self.damping, self.tangential, self.where))
