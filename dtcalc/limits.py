@@ -118,6 +118,7 @@ LIMITS: dict[str, Limit] = {
     "c_dt": Limit("number", above=0),
     "c_min": Limit("number", above=0, below=1),
     "c_max": Limit("number", above=0, at_most=2),
+    "rayleigh_limit": Limit("number", above=0),  # F of the recommended step's cap F·T_R
     "angle": Limit("angle", at_least=0, below=90),  # degrees from the normal
     "friction": Limit("number", at_least=0),  # Coulomb's μ
     "tangential_stiffness": Limit("number", above=0),  # N/m (linear) or N/m^{3/2} (Hertz–Mindlin)

@@ -17,6 +17,7 @@ combinations is reported with the reference (reading notes §15).
 from __future__ import annotations
 
 import math
+from typing import ClassVar
 
 import numpy as np
 
@@ -28,7 +29,9 @@ from .oblique import ObliqueCollisions, TangentialLaw, collide_oblique
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
 REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
 EXTRAPOLATED = ("normal_after", "tangential_after", "spin_a", "spin_b", "tangential_impulse")
-REFERENCE_TOLERANCE = 1e-9  # relative agreement of two halvings that counts as converged
+REFERENCE_TOLERANCE = 1e-9  # agreement of two halvings at which the halving stops early
+REFERENCE_ACCEPTED = 1e-2  # agreement (a fraction of μ·|J_n|) beyond which the reference is not converged
+SMALL_IMPULSE = 0.1  # |J_t| under this fraction of μ·|J_n|: the spin error is that of a small quantity
 DEFAULT_ANGLES = tuple(float(a) for a in range(0, 90, 5))  # 0, 5, …, 85 degrees
 
 
@@ -68,20 +71,32 @@ def body_motion(pair: Pair, w_n, w_t) -> dict:
 
 class Reference(Record):
     """The collision converged in the step: ``result`` the motion after it (one lane; the first-order
-    extrapolation of the two finest runs), ``dt`` the finest step (s), ``agreement`` the relative
-    difference of J_t between the last two extrapolations, ``converged`` when it is ≤ 1e-9."""
+    extrapolation of the two finest runs), ``dt`` the finest step (s), ``agreement`` the difference
+    of J_t between the last two extrapolations as a fraction of μ·|J_n| (of |J_t| without friction),
+    ``converged`` when it is ≤ 1 % (:data:`REFERENCE_ACCEPTED`)."""
 
     _fields = ("result", "dt", "agreement")
     __slots__ = _fields
 
     @property
     def converged(self) -> bool:
-        return self.agreement <= REFERENCE_TOLERANCE
+        return self.agreement <= REFERENCE_ACCEPTED
+
+    def normal_impulse(self, pair: Pair, impact: Impact) -> float:
+        """J_n(ref), the normal impulse on body a along n₀ (N·s; negative: it pushes a back)."""
+        return normal_impulse(pair, float(self.result.normal_after[0]), impact.normal)
+
+
+def normal_impulse(pair: Pair, normal_after, normal_before):
+    """J_n on body a along n₀, m*·(w_n,after − w_n,before) (N·s): m_a times the change of a's velocity
+    in the centre-of-mass frame, m_a itself against a wall or a fixed body."""
+    return pair.effective_mass * (np.asarray(normal_after) - normal_before)
 
 
 def reference(law, tangential, pair, impacts: list[Impact], contact_time, *, contact_end="overlap") -> list[Reference]:
-    """The converged collision of each impact: ΔT/1000 halved until two runs agree to 1e-9 (at most
-    down to ΔT/16000), every impact and halving one batch of lanes (velocity Verlet, touching start)."""
+    """The converged collision of each impact: ΔT/1000 halved until two extrapolations agree to 1e-9
+    of μ·|J_n| (at most down to ΔT/8000), every impact and halving one batch of lanes (velocity
+    Verlet, touching start)."""
     levels = REFERENCE_START * 2.0 ** np.arange(REFERENCE_HALVINGS + 1)
     n = len(impacts)
     result = collide_oblique(
@@ -96,18 +111,21 @@ def reference(law, tangential, pair, impacts: list[Impact], contact_time, *, con
         contact_end=contact_end,
         max_steps=int(levels[-1] * 4) + 1000,
     )
+    friction = np.broadcast_to(np.asarray(tangential.friction, dtype=float), (n,))
     refs = []
     for k in range(n):
         first = k * levels.size
         runs = {name: getattr(result, name)[first : first + levels.size] for name in ObliqueCollisions._fields}
         extrapolated = {name: 2.0 * runs[name][1:] - runs[name][:-1] for name in EXTRAPOLATED}
         impulses = extrapolated["tangential_impulse"]
+        coulomb = np.abs(friction[k] * normal_impulse(pair, extrapolated["normal_after"], impacts[k].normal))
+        scales = np.where(coulomb > 0, coulomb, np.abs(impulses))  # μ·|J_n|; |J_t| without friction
         last = impulses.size - 1
         for j in range(1, impulses.size):  # the first extrapolation that agrees with the one before
-            if abs(impulses[j] - impulses[j - 1]) <= REFERENCE_TOLERANCE * abs(impulses[j]):
+            if abs(impulses[j] - impulses[j - 1]) <= REFERENCE_TOLERANCE * scales[j]:
                 last = j
                 break
-        scale = abs(impulses[last]) or 1.0
+        scale = scales[last] or 1.0
         agreement = abs(impulses[last] - impulses[last - 1]) / scale
         lane = {name: runs[name][last + 1 : last + 2] for name in ObliqueCollisions._fields}
         lane.update({name: extrapolated[name][last : last + 1] for name in EXTRAPOLATED})
@@ -126,8 +144,17 @@ def normal_error(restitution_sim, normal_after_ref, normal_before):
     return np.abs(np.asarray(restitution_sim) - ref) / ref * 100.0
 
 
-def tangential_error(impulse, impulse_ref):
-    """α_t (%) of each lane, None where J_t(ref) = 0 (nothing tangential to judge)."""
+def tangential_error(impulse, impulse_ref, normal_impulse_ref, friction):
+    """α_t (%) of each lane, |J_t − J_t(ref)|/(μ·|J_n(ref)|); None where μ = 0 or J_n(ref) = 0."""
+    scale = abs(friction * normal_impulse_ref)
+    if scale == 0.0:
+        return None
+    return np.abs(np.asarray(impulse) - impulse_ref) / scale * 100.0
+
+
+def spin_error(impulse, impulse_ref):
+    """The relative error of the tangential impulse, and so of the spin each body leaves with (%),
+    |J_t − J_t(ref)|/|J_t(ref)|; None where J_t(ref) = 0. Reported, not judged."""
     if impulse_ref == 0.0:
         return None
     return np.abs(np.asarray(impulse) - impulse_ref) / abs(impulse_ref) * 100.0
@@ -146,8 +173,30 @@ class ObliqueCheck(Record):
         "friction",
         "sliding",
         "alpha_normal_by_lane",
+        "spin_error_by_lane",
     )
     __slots__ = _fields
+    _defaults: ClassVar[dict] = {"spin_error_by_lane": None}
+
+    @property
+    def reference_converged(self) -> bool:
+        return self.reference.converged
+
+    @property
+    def normal_impulse_ref(self) -> float:
+        return float(self.reference.normal_impulse(self.pair, self.impact))
+
+    @property
+    def spin_error(self) -> float | None:
+        """|ΔJ_t|/|J_t| at the worst phase (%), the relative error of the spin; not judged."""
+        a = self.spin_error_by_lane
+        return None if a is None else float(np.asarray(a)[self.worst])
+
+    @property
+    def small_impulse(self) -> bool:
+        """Whether |J_t(ref)| is under 10 % of μ·|J_n(ref)|: the spin error is then that of a small quantity."""
+        scale = abs(self.friction * self.normal_impulse_ref)
+        return scale > 0 and abs(float(self.reference.result.tangential_impulse[0])) < SMALL_IMPULSE * scale
 
     @property
     def worst(self) -> int:
@@ -155,8 +204,8 @@ class ObliqueCheck(Record):
 
     @property
     def judged(self) -> np.ndarray:
-        """max(α_n, α_t) of each lane (%)."""
-        if self.alpha_tangential_by_lane is None:
+        """max(α_n, α_t) of each lane (%) (α_n alone where α_t is undefined or its reference did not converge)."""
+        if self.alpha_tangential_by_lane is None or not self.reference_converged:
             return np.asarray(self.alpha_normal_by_lane)
         return np.maximum(self.alpha_normal_by_lane, self.alpha_tangential_by_lane)
 
@@ -178,13 +227,14 @@ class ObliqueCheck(Record):
 
     @property
     def alpha_tangential(self) -> float | None:
+        """α_t, worst phase (%); None where undefined (μ = 0, J_n(ref) = 0) or the reference did not converge."""
         a = self.alpha_tangential_by_lane
-        return None if a is None else float(np.max(a))
+        return None if a is None or not self.reference_converged else float(np.max(a))
 
     @property
     def alpha_tangential_mean(self) -> float | None:
         a = self.alpha_tangential_by_lane
-        return None if a is None else float(np.mean(a))
+        return None if a is None or not self.reference_converged else float(np.mean(a))
 
     @property
     def alpha_judged(self) -> float:
@@ -208,10 +258,14 @@ class ObliqueCheck(Record):
             "alpha_tangential_mean": self.alpha_tangential_mean,
             "alpha_eq20": self.alpha_eq20,
             "normal_restitution_ref": float(-ref.normal_after[0] / self.impact.normal),
+            "spin_error": self.spin_error,
+            "spin_error_small_impulse": self.small_impulse,
+            "normal_impulse_ref": self.normal_impulse_ref,
             "tangential_impulse": float(r.tangential_impulse[w]),
             "tangential_impulse_ref": float(ref.tangential_impulse[0]),
             "reference_dt": self.reference.dt,
             "reference_agreement": self.reference.agreement,
+            "reference_converged": self.reference_converged,
             "tangential_restitution": None if before == 0 else float(-after / before),
             "rebound_angle": float(math.degrees(math.atan2(r.tangential_after[w], -r.normal_after[w]))),
         }
@@ -258,12 +312,15 @@ def check(
     )
     if ref is None:
         (ref,) = reference(law, tangential, pair, [impact], contact_time, contact_end=contact_end)
-    alpha_t = tangential_error(result.tangential_impulse, float(ref.result.tangential_impulse[0]))
-    if alpha_t is None:  # nothing tangential (head-on without spin): eq 20's α, the head-on engine's own
+    impulse_ref = float(ref.result.tangential_impulse[0])
+    mu = float(tangential.friction)
+    alpha_t = tangential_error(result.tangential_impulse, impulse_ref, ref.normal_impulse(pair, impact), mu)
+    spin = spin_error(result.tangential_impulse, impulse_ref)
+    if impulse_ref == 0.0:  # nothing tangential (head-on without spin): eq 20's α, the head-on engine's own
         alpha_n = np.asarray(result.alpha)
     else:
         alpha_n = normal_error(result.restitution_sim, float(ref.result.normal_after[0]), impact.normal)
-    return ObliqueCheck(pair, impact, result, ref, alpha_t, float(tangential.friction), tangential.sliding, alpha_n)
+    return ObliqueCheck(pair, impact, result, ref, alpha_t, mu, tangential.sliding, alpha_n, spin)
 
 
 def rigid_limit(pair: Pair, impact: Impact, restitution: float, friction: float) -> dict:
@@ -325,6 +382,8 @@ class AngleTable(Record):
                     "alpha": c.alpha,
                     "alpha_eq20": c.alpha_eq20,
                     "alpha_tangential": c.alpha_tangential,
+                    "spin_error": c.spin_error,
+                    "normal_impulse_ref": c.normal_impulse_ref,
                     "psi1": psi1,
                     "psi2": None if psi1 is None else float(after / scale),
                     "psi2_ref": None if psi1 is None else float(after_ref / scale),
@@ -375,8 +434,10 @@ __all__ = [
     "angle_table",
     "body_motion",
     "check",
+    "normal_impulse",
     "reference",
     "rigid_limit",
     "slip_velocity",
+    "spin_error",
     "tangential_error",
 ]

@@ -33,8 +33,14 @@ DEFAULT_TOLERANCE = 0.5  # percentage points, verify's |α_sim − predicted|
 VERIFY_INTEGRATOR = "euler"  # verify checks the paper, whose scheme this is
 SOLVE_INTEGRATOR = "verlet"  # solve finds the step for the codes people run
 SOLVE_PHASES = 64
-SOLVE_GRID_RATIO = 1.01  # geometric grid: 1 % apart
-SOLVE_BISECT_TO = 1e-3  # relative width of the final bracket in Δt (0.1 %)
+SOLVE_GRID_RATIO = 1.005  # geometric grid: 0.5 % apart (the promise: every grid step below the answer passes)
+SCAN_BATCH = 64  # grid points simulated at once while scanning upward to the first miss
+LOCATE_RATIO = 1.1  # the friction solve's locating pass: 10 % apart …
+LOCATE_PHASES = 8  # … with every 8th onset phase
+SAFE_BELOW = 2.0  # the friction solve's fine scan starts this factor below the located miss
+OBLIQUE_LANE_COST = 10.0  # an oblique lane step costs about ten head-on ones (for progress estimates)
+DEFAULT_RAYLEIGH_LIMIT = 0.4  # the recommended step's cap, a fraction of the Rayleigh time
+RAYLEIGH_WARNING = 0.4  # an answer above this fraction of T_R is warned about
 SOLVE_C_MIN = 1e-3
 SOLVE_C_MAX = 0.5
 FIT_C_MIN, FIT_C_MAX = FITTED_C_DT
@@ -164,7 +170,12 @@ class Verification(Record):
 
     @property
     def tangential_judged(self) -> bool:
-        return self.oblique is not None and self.oblique.alpha_tangential is not None
+        return self.oblique is not None and self.oblique.alpha_tangential_by_lane is not None
+
+    @property
+    def reference_converged(self) -> bool:
+        """False when the tangential reference did not converge (α_t is then undefined: exit 3)."""
+        return not self.tangential_judged or self.oblique.reference_converged
 
     @property
     def alpha_tangential(self) -> float | None:
@@ -193,7 +204,7 @@ class Verification(Record):
     @property
     def alpha_judged(self) -> float | None:
         """max(α, α_t) of the worst phase: the verdict's number (%)."""
-        if not self.stable:
+        if not self.stable or not self.reference_converged:
             return None
         if self.tangential_judged:
             return self.oblique.alpha_judged
@@ -201,7 +212,7 @@ class Verification(Record):
 
     @property
     def passed(self) -> bool:
-        return self.stable and self.alpha_judged <= self.error
+        return self.stable and self.reference_converged and self.alpha_judged <= self.error
 
     @property
     def confirmed(self) -> bool | None:
@@ -488,9 +499,48 @@ class Solution(Record):
         "angles",
         "governing_angle",
         "dt_normal_only",
+        "grid_ratio",
+        "scan_start",
+        "rayleigh_limit",
+        "references_converged",
     )
     __slots__ = _fields
-    _defaults: ClassVar[dict] = {"friction": 0.0, "angles": None, "governing_angle": None, "dt_normal_only": None}
+    _defaults: ClassVar[dict] = {
+        "friction": 0.0,
+        "angles": None,
+        "governing_angle": None,
+        "dt_normal_only": None,
+        "grid_ratio": None,
+        "scan_start": None,
+        "rayleigh_limit": DEFAULT_RAYLEIGH_LIMIT,
+        "references_converged": True,
+    }
+
+    @property
+    def dt_accuracy(self):
+        """The answer: the largest step of the scan within the target (s), uncapped."""
+        return self.dt
+
+    @property
+    def limits(self) -> dict:
+        """The candidates of the recommended step by what sets them (s)."""
+        out = {"accuracy": self.dt, "stability": self.stability_limit}
+        if self.rayleigh_limit is not None and self.rayleigh_time:
+            out["rayleigh"] = self.rayleigh_limit * self.rayleigh_time
+        return out
+
+    @property
+    def limit(self):
+        """What governs the recommended step: "accuracy", "rayleigh" or "stability"."""
+        if self.dt is None:
+            return None
+        limits = self.limits
+        return min(limits, key=lambda k: (limits[k], k != "accuracy"))
+
+    @property
+    def dt_recommended(self):
+        """min(accuracy step, F·T_R, stability limit) (s)."""
+        return None if self.dt is None else self.limits[self.limit]
 
     @property
     def tangential_judged(self) -> bool:
@@ -545,6 +595,12 @@ class Solution(Record):
             "c_min": self.c_min,
             "c_max": self.c_max,
             "grid_points": self.grid_points,
+            "grid_ratio": self.grid_ratio,
+            "scan_start": self.scan_start,
+            "dt_accuracy": self.dt_accuracy,
+            "dt_recommended": self.dt_recommended,
+            "rayleigh_limit": self.rayleigh_limit,
+            "limit": self.limit,
             "friction": self.friction,
             "tangential_judged": self.tangential_judged,
             **(
@@ -552,6 +608,7 @@ class Solution(Record):
                     "angles": list(self.angles),
                     "governing_angle": self.governing_angle,
                     "dt_normal_only": self.dt_normal_only,
+                    "references_converged": self.references_converged,
                 }
                 if self.tangential_judged
                 else {}
@@ -576,12 +633,16 @@ def solve(
     angles=None,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
+    rayleigh_limit: float | None = DEFAULT_RAYLEIGH_LIMIT,
 ) -> Solution:
-    """The largest Δt whose simulated α, worst over ``onset_phases`` onset phases, is ≤ ``error``.
+    """The largest Δt whose simulated α, worst over ``onset_phases`` onset phases, is ≤ ``error``,
+    with every step of the scan below it within ``error`` too.
 
-    α(C_ΔT) is rugged, so no smooth root finder is used: C_ΔT is scanned upward on a
-    geometric grid 1 % apart from ``c_min`` to the first point exceeding the target (the
-    whole grid as one batch of collisions), then that bracket is bisected to 0.1 % in Δt.
+    α(C_ΔT) is rugged, so no smooth root finder is used: C_ΔT is scanned upward on a geometric
+    grid 0.5 % apart from ``c_min`` to the first point exceeding the target (in batches of
+    collisions), and the answer is the grid point before it. There is no bisection afterwards: a
+    step bisected inside the last bracket would be an answer above steps never simulated, and the
+    promise is that the answer and every step of the grid below it meet the target.
 
     Parameters
     ----------
@@ -606,13 +667,16 @@ def solve(
     obliquity : Obliquity, optional
         With friction, the step must also keep the tangential error α_t within ``error``: the
         worst of max(α, α_t) over the onset phases and over ``angles`` (degrees; default 0, 5, …,
-        85) is judged, the scan is first 10 % coarse, then 1 % within the bracket it finds.
+        85) is judged (:func:`_solve_oblique`).
+    rayleigh_limit : float or None
+        F of the recommended step min(Δt, F·T_R, stability limit) reported beside the answer
+        (None: no Rayleigh cap).
 
     Returns
     -------
     Solution
         ``dt`` (s; None when even ``c_min`` exceeds the target), ``dt_exceeds``, ``c_dt``,
-        ``ratio_to_paper``, and the Rayleigh time and stability limit beside them.
+        ``ratio_to_paper``, ``dt_recommended``, and the Rayleigh time and stability limit beside them.
 
     References
     ----------
@@ -623,13 +687,15 @@ def solve(
     check("c_max", c_max)
     if c_max <= c_min:
         raise InvalidInput("c_max", c_max, f"it must be larger than the smallest C_dt of the scan ({c_min:g})")
+    if rayleigh_limit is not None:
+        check("rayleigh_limit", rayleigh_limit)
     phases = onset_phase_values(onset_phases)
     contact_time = paper.contact_time
     grid = solve_grid(c_min, c_max)
     if obliquity is not None and obliquity.friction > 0:
         return _solve_oblique(
             model, pair, law, velocity, paper, obliquity, angles, error, integrator, contact_end, phases, c_min,
-            c_max, max_steps, progress,
+            c_max, max_steps, progress, rayleigh_limit,
         )  # fmt: skip
 
     def worst(dts: np.ndarray, report=None) -> np.ndarray:
@@ -645,8 +711,12 @@ def solve(
         )
         return result.alpha.reshape(dts.size, phases.size).max(axis=1)
 
-    alphas = worst(grid * contact_time, progress)
-    over = np.flatnonzero(alphas > error)
+    cost = phases.size / grid  # lane steps of each grid point
+    work = _Work(progress, float(np.sum(cost)))
+    alphas, i = _scan_upward(
+        lambda k, dts: (worst(dts, work.stage(float(np.sum(cost[k])))), None), grid * contact_time, error
+    )
+    work.done()
     common = dict(
         paper=paper,
         integrator=integrator,
@@ -655,52 +725,120 @@ def solve(
         error=error,
         c_min=c_min,
         c_max=c_max,
-        grid_points=grid.size,
+        grid_points=alphas.size,
         law=law,
         velocity=velocity,
         rayleigh_time=float(pair_rayleigh_time(pair)),
         stability_limit=float(engine.stability_limit(law, velocity)),
+        grid_ratio=SOLVE_GRID_RATIO,
+        scan_start=float(grid[0] * contact_time),
+        rayleigh_limit=rayleigh_limit,
     )
-    if over.size and over[0] == 0:
-        first = float(grid[0] * contact_time)
-        return Solution(dt=None, dt_exceeds=first, alpha_at_dt=None, alpha_at_dt_exceeds=float(alphas[0]), **common)
-    if not over.size:
-        last = float(grid[-1] * contact_time)
-        return Solution(dt=last, dt_exceeds=None, alpha_at_dt=float(alphas[-1]), alpha_at_dt_exceeds=None, **common)
-    i = int(over[0])
-    lo, hi = grid[i - 1] * contact_time, grid[i] * contact_time
-    alpha_lo, alpha_hi = float(alphas[i - 1]), float(alphas[i])
-    while hi / lo - 1 > SOLVE_BISECT_TO:
-        mid = math.sqrt(lo * hi)
-        alpha_mid = float(worst(np.array([mid]))[0])
-        if alpha_mid <= error:
-            lo, alpha_lo = mid, alpha_mid
-        else:
-            hi, alpha_hi = mid, alpha_mid
-    return Solution(dt=float(lo), dt_exceeds=float(hi), alpha_at_dt=alpha_lo, alpha_at_dt_exceeds=alpha_hi, **common)
+    return _solution(grid * contact_time, alphas, i, None, common)
+
+
+def _solution(dts, alphas, i, governing, common) -> Solution:
+    """The Solution of an upward scan: ``i`` the index of its first miss (None: no miss up to the end)."""
+    pick = (lambda j: None) if governing is None else (lambda j: float(governing[j]))
+    if i == 0:
+        return Solution(
+            dt=None, dt_exceeds=float(dts[0]), alpha_at_dt=None, alpha_at_dt_exceeds=float(alphas[0]),
+            governing_angle=pick(0), **common,
+        )  # fmt: skip
+    if i is None:
+        return Solution(
+            dt=float(dts[alphas.size - 1]), dt_exceeds=None, alpha_at_dt=float(alphas[-1]), alpha_at_dt_exceeds=None,
+            governing_angle=pick(alphas.size - 1), **common,
+        )  # fmt: skip
+    return Solution(
+        dt=float(dts[i - 1]), dt_exceeds=float(dts[i]), alpha_at_dt=float(alphas[i - 1]),
+        alpha_at_dt_exceeds=float(alphas[i]), governing_angle=pick(i), **common,
+    )  # fmt: skip
+
+
+class _Work:
+    """One progress bar over the stages of a study: ``total`` the estimated work of all of them (in
+    head-on engine lane steps, as the bar's estimate of the run's length counts them); each stage
+    reports into its share of it."""
+
+    def __init__(self, progress, total: float):
+        self.progress = progress
+        self.total = max(float(total), 1.0)
+        self.before = 0.0
+        if progress is not None:
+            progress(0.0, self.total)
+
+    def stage(self, share: float):
+        """The callback ``(fraction, lane_steps)`` of a stage of estimated work ``share``."""
+        if self.progress is None:
+            return None
+        start = self.before
+        self.before += float(share)
+        return lambda fraction, _steps=None: self.progress(
+            min(1.0, (start + fraction * share) / self.total), self.total
+        )
+
+    def done(self):
+        if self.progress is not None:
+            self.progress(1.0, self.total)
+
+
+def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATCH):
+    """Evaluate ``dts`` upward in batches, ``evaluate(points, dts[points]) -> (alphas, extra)``, until the
+    first miss (α > error). Returns the alphas evaluated (up to and including the first miss) and its
+    index (None when there is none), and the extras of the batches concatenated if any."""
+    alphas = []
+    extras = []
+    for start in range(0, dts.size, batch):
+        points = slice(start, min(start + batch, dts.size))
+        a, extra = evaluate(points, dts[points])
+        alphas.append(np.asarray(a))
+        if extra is not None:
+            extras.append(np.asarray(extra))
+        over = np.flatnonzero(np.asarray(a) > error)
+        if over.size:
+            i = start + int(over[0])
+            out = np.concatenate(alphas)[: i + 1]
+            return (out, i) if not extras else (out, i, np.concatenate(extras)[: i + 1])
+    out = np.concatenate(alphas)
+    return (out, None) if not extras else (out, None, np.concatenate(extras))
 
 
 def _solve_oblique(
     model, pair, law, speed, paper, obliquity, angles, error, integrator, contact_end, phases, c_min, c_max,
-    max_steps, progress,
+    max_steps, progress, rayleigh_limit,
 ):  # fmt: skip
-    """solve with friction: the worst max(α, α_t) over onset phases and impact angles."""
+    """solve with friction: the worst max(α, α_t) over onset phases and impact angles.
+
+    A locating pass on a 10 % grid with every 8th onset phase (a subset of the judged ones, so a
+    miss there is a miss of the full judgement too) finds the first coarse miss; the 0.5 % grid is
+    then scanned with every phase and angle from a factor :data:`SAFE_BELOW` below that miss
+    upward to its first miss, and again from further down until the scan starts at least that
+    factor below its answer (or at ``c_min``). The answer and every grid step from the scan's
+    start up to it meet the target; below the scan's start the steps were judged on the locating
+    pass only."""
     from .oblique import collide_oblique
-    from .oblique_study import DEFAULT_ANGLES, Impact, reference
+    from .oblique_study import DEFAULT_ANGLES, Impact, normal_impulse, reference
 
     angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
     check("angle", angles)
     tangential = obliquity.law(law, pair)
     contact_time = paper.contact_time
     impacts = [Impact(speed, float(a), obliquity.spin_a, obliquity.spin_b) for a in angles]
+    n_a = angles.size
+    cost_per_point = n_a * OBLIQUE_LANE_COST  # head-on lane steps per (grid point, phase), times C_ΔT
     refs = reference(law, tangential, pair, impacts, contact_time, contact_end=contact_end)
     ref_impulse = np.array([float(r.result.tangential_impulse[0]) for r in refs])
-    ref_normal = np.array([-float(r.result.normal_after[0]) for r in refs]) / (speed * np.cos(np.radians(angles)))
+    v_n = speed * np.cos(np.radians(angles))
+    ref_normal = np.array([-float(r.result.normal_after[0]) for r in refs]) / v_n
+    coulomb = np.abs(obliquity.friction * np.array(
+        [float(normal_impulse(pair, r.result.normal_after[0], v)) for r, v in zip(refs, v_n, strict=True)]
+    ))  # fmt: skip
     judged_t = ref_impulse != 0.0
-    n_a, n_p = angles.size, phases.size
+    converged = all(r.converged for r in refs)
 
-    def worst(dts: np.ndarray, report=None):
-        n_d = dts.size
+    def worst(dts: np.ndarray, phases: np.ndarray, report=None):
+        n_d, n_p = dts.size, phases.size
         result = collide_oblique(
             law,
             tangential,
@@ -715,59 +853,63 @@ def _solve_oblique(
             contact_end=contact_end,
             max_steps=max_steps,
         )
+        if report is not None:
+            report(1.0)
         restitution = result.restitution_sim.reshape(n_d, n_a, n_p)
         against_ref = np.abs(restitution - ref_normal[None, :, None]) / ref_normal[None, :, None] * 100.0
         alpha = np.where(judged_t[None, :, None], against_ref, result.alpha.reshape(n_d, n_a, n_p))
         impulse = result.tangential_impulse.reshape(n_d, n_a, n_p)
-        safe = np.where(judged_t, np.abs(ref_impulse), 1.0)[None, :, None]
-        alpha_t = np.where(judged_t[None, :, None], np.abs(impulse - ref_impulse[None, :, None]) / safe * 100, 0.0)
+        safe = np.where(coulomb > 0, coulomb, 1.0)[None, :, None]
+        alpha_t = np.where((coulomb > 0)[None, :, None], np.abs(impulse - ref_impulse[None, :, None]) / safe * 100, 0.0)
         by_angle = np.maximum(alpha, alpha_t).max(axis=2)
         return by_angle.max(axis=1), angles[np.argmax(by_angle, axis=1)]
 
-    # coarse (10 %) upward to the first exceeding point, then the 1 % grid inside that bracket
-    coarse = c_min * 1.1 ** np.arange(math.ceil(math.log(c_max / c_min) / math.log(1.1)) + 1)
+    # the locating pass: 10 % apart, every 8th phase (under a second: no bar of its own)
+    coarse = c_min * LOCATE_RATIO ** np.arange(math.ceil(math.log(c_max / c_min) / math.log(LOCATE_RATIO)) + 1)
     coarse[-1] = min(coarse[-1], c_max)
-    alphas, governing = worst(coarse * contact_time, progress)
-    over = np.flatnonzero(alphas > error)
+    few = phases[:: max(1, phases.size // LOCATE_PHASES)]
+    fine_all = solve_grid(c_min, c_max)
+    located = _scan_upward(lambda k, dts: worst(dts, few), coarse * contact_time, error, batch=coarse.size)
+    miss = None if located[1] is None else float(coarse[located[1]])
+    # the fine scan, every phase, from a factor SAFE_BELOW below the located miss
+    start_c = c_min if miss is None else max(c_min, miss / SAFE_BELOW)
+    end_c = c_max if miss is None else miss * LOCATE_RATIO
+    window = fine_all[(fine_all >= start_c * (1 - 1e-12)) & (fine_all <= end_c)]
+    normal_cost = float(np.sum(phases.size / fine_all))
+    work = _Work(progress, float(np.sum(phases.size * cost_per_point / window)) + normal_cost)
+    while True:
+        start = int(np.searchsorted(fine_all, start_c * (1 - 1e-12)))
+        fine = fine_all[start:]
+        cost = phases.size * cost_per_point / fine
+        alphas, i, governing = _scan_upward(
+            lambda k, dts, cost=cost: worst(dts, phases, work.stage(float(np.sum(cost[k])))), fine * contact_time, error
+        )
+        if start == 0:
+            break
+        if i == 0:  # missed at once: begin further down
+            start_c = max(c_min, fine[0] / SAFE_BELOW)
+            continue
+        answer = fine[alphas.size - 1 if i is None else i - 1]
+        needed = max(c_min, answer / SAFE_BELOW)  # the promise reaches a factor SAFE_BELOW below the answer
+        if int(np.searchsorted(fine_all, needed * (1 - 1e-12))) < start:
+            start_c = needed
+            continue
+        break
     normal_only = solve(
         model, pair, error=error, velocity=speed, restitution=law.restitution, integrator=integrator,
-        contact_end=contact_end, onset_phases=n_p, c_min=c_min, c_max=c_max, max_steps=max_steps,
+        contact_end=contact_end, onset_phases=phases.size, c_min=c_min, c_max=c_max, max_steps=max_steps,
+        rayleigh_limit=rayleigh_limit, progress=work.stage(normal_cost),
     )  # fmt: skip
+    work.done()
     common = dict(
-        paper=paper, integrator=integrator, contact_end=contact_end, onset_phases=n_p, error=error, c_min=c_min,
-        c_max=c_max, law=law, velocity=speed, rayleigh_time=float(pair_rayleigh_time(pair)),
+        paper=paper, integrator=integrator, contact_end=contact_end, onset_phases=phases.size, error=error,
+        c_min=c_min, c_max=c_max, law=law, velocity=speed, rayleigh_time=float(pair_rayleigh_time(pair)),
         stability_limit=float(engine.stability_limit(law, speed)), friction=float(obliquity.friction),
         angles=tuple(float(a) for a in angles), dt_normal_only=normal_only.dt,
+        grid_points=located[0].size + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
+        scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=converged,
     )  # fmt: skip
-    if over.size and over[0] == 0:
-        return Solution(
-            dt=None, dt_exceeds=float(coarse[0] * contact_time), alpha_at_dt=None,
-            alpha_at_dt_exceeds=float(alphas[0]), grid_points=coarse.size, governing_angle=float(governing[0]),
-            **common,
-        )  # fmt: skip
-    if not over.size:
-        return Solution(
-            dt=float(coarse[-1] * contact_time), dt_exceeds=None, alpha_at_dt=float(alphas[-1]),
-            alpha_at_dt_exceeds=None, grid_points=coarse.size, governing_angle=float(governing[-1]), **common,
-        )  # fmt: skip
-    i = int(over[0])
-    fine = solve_grid(float(coarse[i - 1]), float(coarse[i]))
-    fine_alphas, fine_governing = worst(fine * contact_time)
-    j = int(np.flatnonzero(fine_alphas > error)[0]) if np.any(fine_alphas > error) else fine.size - 1
-    j = max(j, 1)
-    lo, hi = fine[j - 1] * contact_time, fine[j] * contact_time
-    alpha_lo, alpha_hi, angle_hi = float(fine_alphas[j - 1]), float(fine_alphas[j]), float(fine_governing[j])
-    while hi / lo - 1 > SOLVE_BISECT_TO:
-        mid = math.sqrt(lo * hi)
-        (alpha_mid,), (angle_mid,) = worst(np.array([mid]))
-        if alpha_mid <= error:
-            lo, alpha_lo = mid, float(alpha_mid)
-        else:
-            hi, alpha_hi, angle_hi = mid, float(alpha_mid), float(angle_mid)
-    return Solution(
-        dt=float(lo), dt_exceeds=float(hi), alpha_at_dt=alpha_lo, alpha_at_dt_exceeds=alpha_hi,
-        grid_points=coarse.size + fine.size, governing_angle=angle_hi, **common,
-    )  # fmt: skip
+    return _solution(fine * contact_time, alphas, i, governing, common)
 
 
 def oblique(
@@ -807,7 +949,7 @@ def oblique(
 
 
 def solve_grid(c_min: float = SOLVE_C_MIN, c_max: float = SOLVE_C_MAX) -> np.ndarray:
-    """The C_ΔT values :func:`solve` scans: geometric, 1 % apart, from ``c_min`` up to ``c_max``."""
+    """The C_ΔT values :func:`solve` scans: geometric, 0.5 % apart, from ``c_min`` up to ``c_max``."""
     count = math.ceil(math.log(c_max / c_min) / math.log(SOLVE_GRID_RATIO)) + 1
     grid = c_min * SOLVE_GRID_RATIO ** np.arange(count)
     grid[-1] = min(grid[-1], c_max)
@@ -1112,7 +1254,7 @@ FIGURE_COLUMNS = {
     5: ("radius", "dt"),
     6: ("velocity", "radius", "dt"),
     7: ("velocity", "ratio"),
-    "oblique": ("angle", "alpha", "alpha_tangential", "psi1", "psi2", "psi2_ref", "psi2_rigid"),
+    "oblique": ("angle", "alpha", "alpha_tangential", "spin_error", "psi1", "psi2", "psi2_ref", "psi2_rigid"),
 }
 FIGURE_TITLES = {
     3: "Fig. 3: error against the contact time fraction, linear model",

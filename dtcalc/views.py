@@ -324,6 +324,10 @@ def verify_view(result) -> View:
     notes = []
     if not result.tangential_judged:
         notes.append(NOT_JUDGED)
+    elif not result.reference_converged:
+        notes.append(REFERENCE_NOT_CONVERGED.format(data["reference_agreement"] * 100))
+    elif data.get("spin_error_small_impulse"):
+        notes.append(SMALL_IMPULSE_NOTE)
     if integrator == "euler" and result.stable:
         notes.append(
             "The paper's steps were fitted with explicit Euler. Codes that use velocity Verlet "
@@ -335,6 +339,14 @@ def verify_view(result) -> View:
 
 
 SETTING_TEXT = {False: "as given", True: "the paper's setting"}
+REFERENCE_NOT_CONVERGED = (
+    "The converged collision was not found: its last two halvings differ by {:.3g} % of μ·|J_n| (over 1 %), so "
+    "α_t is undefined (null) and the verdict could not be given (exit 3)."
+)
+SMALL_IMPULSE_NOTE = (
+    "The tangential impulse is under 10 % of μ·|J_n| here: the spin error is the relative error of a small "
+    "quantity; α_t measures it on the Coulomb scale μ·|J_n|."
+)
 NOT_JUDGED = (
     "The tangential response (friction, the spin a collision gives) was not judged: give --friction μ and an "
     "oblique impact (--angle θ) to judge it too."
@@ -345,8 +357,9 @@ def oblique_rows(result, data: dict, tag: str) -> list:
     """The sections of an oblique, frictional verify: α_t and the motion after beside its reference."""
     if not result.tangential_judged:
         return []
-    motion = [("reference step (converged)", "", _us(data["reference_dt"]), "µs")]
-    motion.append(("reference agreement (last halving)", "", f"{data['reference_agreement']:.2g}", ""))
+    converged = "converged" if data["reference_converged"] else "NOT converged"
+    motion = [(f"reference step ({converged})", "", _us(data["reference_dt"]), "µs")]
+    motion.append(("reference agreement (last halving, of μ·|J_n|)", "", f"{data['reference_agreement']:.2g}", ""))
     for key, what, unit in (
         ("tangential_impulse", "tangential impulse on a along t₀", "N·s"),
         ("a_velocity_normal", "velocity of a after, along n₀", "m/s"),
@@ -368,6 +381,8 @@ def oblique_rows(result, data: dict, tag: str) -> list:
                 ("tangential law", "", data["sliding"], ""),
                 (f"tangential error, worst phase{tag}", "α_t", _num(data["alpha_tangential"]), "%"),
                 (f"tangential error, mean over phases{tag}", "", _num(data["alpha_tangential_mean"]), "%"),
+                (f"spin error |ΔJ_t|/|J_t| (not judged){tag}", "", _num(data["spin_error"]), "%"),
+                ("normal impulse on a, converged", "J_n", f"{data['normal_impulse_ref']:.6g}", "N·s"),
                 (f"tangential restitution (contact point){tag}", "e_t", _num(e_t), ""),
                 (f"rebound angle{tag}", "", f"{data['rebound_angle']:.6g}", "°"),
             ],
@@ -395,6 +410,26 @@ def solve_view(result) -> View:
                 (f"steps per contact{tag}", "", _num(result.steps_per_contact), ""),
                 (f"nearest larger step that exceeds{tag}", "", _us(result.dt_exceeds), "µs"),
                 (f"simulated error there{tag}", "", _num(result.alpha_at_dt_exceeds), "%"),
+                (
+                    "scan grid spacing in Δt",
+                    "",
+                    _num(None if result.grid_ratio is None else 100 * (result.grid_ratio - 1)),
+                    "%",
+                ),
+                ("every grid step from here up to Δt is within the target", "", _us(result.scan_start), "µs"),
+            ],
+        ),
+        (
+            "Recommended step",
+            [
+                ("recommended step min(Δt, F·T_R, stability limit)", "", _us(result.dt_recommended), "µs"),
+                ("what governs it", "", result.limit or "—", ""),
+                (
+                    "Rayleigh cap F (--rayleigh-limit)",
+                    "F",
+                    "none" if result.rayleigh_limit is None else f"{result.rayleigh_limit:g}",
+                    "",
+                ),
             ],
         ),
         (
@@ -411,7 +446,7 @@ def solve_view(result) -> View:
     ]
     if result.tangential_judged:
         sections.insert(
-            3,
+            4,
             (
                 f"Tangential, judged with μ = {result.friction:g}{tag}",
                 [

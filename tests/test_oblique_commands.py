@@ -18,7 +18,7 @@ from dtcalc.studies import Obliquity, onset_phase_values, solve, verify
 HERTZ = ["hertz", "-r", "3cm", "-v", "0.5"]
 KEYS = [
     "angle", "friction", "alpha_tangential", "alpha_tangential_mean", "tangential_impulse", "tangential_impulse_ref",
-    "tangential_restitution", "rebound_angle",
+    "tangential_restitution", "rebound_angle", "spin_error", "normal_impulse_ref",
     *(f"{b}_{q}{r}" for b in "ab" for q in ("velocity_normal", "velocity_tangential", "spin") for r in ("", "_ref")),
 ]  # fmt: skip
 
@@ -29,10 +29,18 @@ def test_verify_reports_the_tangential_error_beside_its_reference(dtcalc):
     for key in KEYS:
         assert key in data, key
     assert data["tangential_judged"] is True
-    alpha_t = abs(data["tangential_impulse"] - data["tangential_impulse_ref"]) / abs(data["tangential_impulse_ref"])
-    assert data["alpha_tangential"] == pytest.approx(100 * alpha_t, rel=1e-12)
-    assert 1.6 < data["alpha_tangential"] < 4.1  # at the paper's own step the spin is a few % off
-    assert data["alpha_sim"] < 0.2  # while the normal error is 0.15 %
+    # α_t: the error of the tangential impulse on the Coulomb scale μ·|J_n(ref)|
+    delta = abs(data["tangential_impulse"] - data["tangential_impulse_ref"])
+    assert data["alpha_tangential"] == pytest.approx(100 * delta / (0.3 * abs(data["normal_impulse_ref"])), rel=1e-12)
+    # J_n(ref) = m*·(w_n,after − v_n): the normal impulse on a
+    v_n = 0.5 * math.cos(math.radians(10))
+    j_n = STEEL.effective_mass * (-data["normal_restitution_ref"] * v_n - v_n)
+    assert data["normal_impulse_ref"] == pytest.approx(j_n, rel=1e-12)
+    # the spin error is the relative error of the impulse, reported, not judged
+    assert data["spin_error"] == pytest.approx(100 * delta / abs(data["tangential_impulse_ref"]), rel=1e-12)
+    assert 1.6 < data["spin_error"] < 4.1  # at the paper's own step the spin is a few % off
+    assert data["alpha_tangential"] < 0.2  # a small fraction of what friction can do
+    assert data["alpha_sim"] < 0.2  # and the normal error is 0.15 %
     assert data["alpha_judged"] == max(data["alpha_sim"], data["alpha_tangential"])
     assert data["a_spin"] == data["b_spin"] and data["a_spin"] < 0  # equal balls, turned alike
     assert data["reference_agreement"] < 1e-4
@@ -44,11 +52,68 @@ def test_verify_reports_the_tangential_error_beside_its_reference(dtcalc):
 
 
 def test_the_verdict_is_the_worse_of_the_two(dtcalc):
-    # at the normal-only 5 % step the spin of a 15° impact is tens of percent off: exit 1
-    run = dtcalc("verify", *HERTZ, "--dt", "34.4us", "--angle", "15", "--friction", "0.3", "-i", "verlet", "-f", "json")
+    # at the normal-only 5 % step a 20° impact's tangential impulse is 5.5 % of μ·|J_n| off (the spin 39 %): exit 1
+    run = dtcalc(
+        "verify", *HERTZ, "--dt", "34.4us", "--angle", "20", "--friction", "0.3", "-i", "verlet", "--onset-phases",
+        "64", "-f", "json",
+    )  # fmt: skip
     data = json.loads(run.stdout)
-    assert data["alpha_sim"] < 5 < data["alpha_tangential"]
+    assert data["alpha_sim"] < 5 < data["alpha_tangential"] < data["spin_error"]
     assert run.exit_code == 1
+
+
+def test_the_tangential_error_is_bounded_head_on_where_the_spin_error_diverges(dtcalc):
+    # at a fixed 5 µs step the relative error of the impulse grows as θ → 0 (10 % at 1°); α_t does not
+    data = json.loads(
+        dtcalc("oblique", *HERTZ, "--friction", "0.3", "--dt", "5us", "--angles", "0,1,2,5,10", "-f", "json").stdout
+    )
+    rows = {row["angle"]: row for row in data["angles"]}
+    assert rows[0.0]["alpha_tangential"] == 0.0 and rows[0.0]["spin_error"] is None
+    assert rows[1.0]["spin_error"] > 10 > rows[2.0]["spin_error"] > 5 > rows[5.0]["spin_error"] > 1.8
+    assert all(rows[a]["alpha_tangential"] < 0.13 for a in (1.0, 2.0, 5.0, 10.0))
+
+
+def test_the_tangential_error_reads_off_the_normalised_recoil():
+    # α_t = (2/7)·100·|ΔΨ₂|, Ψ₂ = w_after/(μ(1 + e_n)v_n) (Maw, Barber and Fawcett): for solid spheres the
+    # contact point's slip changes by (7/2)·J_t/m*, and μ(1 + e_n)v_n·m* = μ|J_n|
+    from dtcalc.oblique_study import slip_velocity
+
+    for angle, dt in ((5.0, 5e-6), (20.0, 2.5e-5), (60.0, 1e-5)):
+        data = verify(
+            "hertz", STEEL, velocity=0.5, integrator="verlet", dt=dt, obliquity=Obliquity(angle=angle, friction=0.3)
+        ).as_dict()
+        v_n = 0.5 * math.cos(math.radians(angle))
+        scale = 0.3 * (1 + data["normal_restitution_ref"]) * v_n
+        w = slip_velocity(STEEL, data["a_velocity_tangential"] * 2, data["a_spin"], data["b_spin"])
+        w_ref = slip_velocity(STEEL, data["a_velocity_tangential_ref"] * 2, data["a_spin_ref"], data["b_spin_ref"])
+        # to 0.1 %: the torque's lever arm R − δ/2 follows the overlap, the slip after is read with R
+        assert data["alpha_tangential"] == pytest.approx(2 / 7 * 100 * abs(w - w_ref) / scale, rel=1e-3)
+
+
+def test_an_unconverged_reference_is_said_and_gives_no_verdict(dtcalc):
+    # LAMMPS' mindlin rule jumps with the step: the reference's halvings disagree by over 1 % of μ·|J_n|
+    args = (
+        "verify",
+        *HERTZ,
+        "--sliding",
+        "lammps",
+        "--angle",
+        "25",
+        "--dt",
+        "20ns",
+        "--friction",
+        "0.3",
+        "-i",
+        "verlet",
+    )
+    run = dtcalc(*args, "-f", "json")
+    data = json.loads(run.stdout)
+    assert run.exit_code == 3
+    assert data["reference_converged"] is False and data["reference_agreement"] > 0.01
+    assert data["alpha_tangential"] is None and data["alpha_judged"] is None and data["passed"] is False
+    assert "converged collision was not found" in run.stderr and run.stderr.count("was not found") == 1
+    table = dtcalc(*args).stdout
+    assert "NOT converged" in table and "(converged)" not in table
 
 
 def test_without_friction_nothing_tangential_is_judged_and_it_is_said(dtcalc, monkeypatch):
@@ -70,42 +135,72 @@ def test_the_tangential_error_is_the_spins_error():
     data = result.as_dict()
     spin_error = abs(data["a_spin"] - data["a_spin_ref"]) / abs(data["a_spin_ref"]) * 100
     # equal to about 1 %: the torque's lever R − δ/2 follows the overlap, which the step resolves too
-    assert spin_error == pytest.approx(data["alpha_tangential"], rel=1e-2)
+    assert spin_error == pytest.approx(data["spin_error"], rel=1e-2)
 
 
-@pytest.mark.slow
-def test_solve_with_friction_meets_the_target_at_the_governing_angle():
-    phases = 8
-    result = solve("hertz", STEEL, velocity=0.5, onset_phases=phases, obliquity=Obliquity(friction=0.3))
-    assert result.found and result.dt < result.dt_normal_only
+def _judge(result, phases):
+    """max(α, α_t) at each step of ``dts`` (rows) and angle (columns), as solve judges it, independently."""
     law = contact_law("hertz", STEEL, 0.75)
     tangential = tangential_law(law, STEEL, 0.3)
     angles = np.array(result.angles)
     contact = hertz_step(STEEL, velocity=0.5).contact_time
     refs = reference(law, tangential, STEEL, [Impact(0.5, float(a), 0.0, 0.0) for a in angles], contact)
     ref_impulse = np.array([float(r.result.tangential_impulse[0]) for r in refs])
-    ref_normal = np.array([-float(r.result.normal_after[0]) for r in refs]) / (0.5 * np.cos(np.radians(angles)))
+    v_n = 0.5 * np.cos(np.radians(angles))
+    ref_normal = np.array([-float(r.result.normal_after[0]) for r in refs]) / v_n
+    coulomb = 0.3 * STEEL.effective_mass * (1 + ref_normal) * v_n  # μ·|J_n(ref)|
 
-    def judged(dt):
-        onsets = np.tile(onset_phase_values(phases), angles.size)
-        r = collide_oblique(law, tangential, STEEL, 0.5, np.repeat(angles, phases), dt, onset_phase=onsets)
-        # the normal error against the converged e_n where the tangential response is judged, eq 20 elsewhere
-        e_n = r.restitution_sim.reshape(angles.size, phases)
+    def judged(dts):
+        dts = np.atleast_1d(dts)
+        n_d, n_a = dts.size, angles.size
+        onsets = np.tile(onset_phase_values(phases), n_d * n_a)
+        r = collide_oblique(
+            law, tangential, STEEL, 0.5, np.tile(np.repeat(angles, phases), n_d), np.repeat(dts, n_a * phases),
+            onset_phase=onsets,
+        )  # fmt: skip
+        # the normal error against the converged e_n where the tangential response is judged, eq 20 head-on
+        e_n = r.restitution_sim.reshape(n_d, n_a, phases)
         alpha = np.where(
-            (ref_impulse != 0)[:, None],
-            np.abs(e_n - ref_normal[:, None]) / ref_normal[:, None] * 100,
-            r.alpha.reshape(angles.size, phases),
+            (ref_impulse != 0)[None, :, None],
+            np.abs(e_n - ref_normal[None, :, None]) / ref_normal[None, :, None] * 100,
+            r.alpha.reshape(n_d, n_a, phases),
         )
-        impulse = r.tangential_impulse.reshape(angles.size, phases)
-        safe = np.where(ref_impulse != 0, np.abs(ref_impulse), 1.0)[:, None]
-        alpha_t = np.where(ref_impulse[:, None] != 0, np.abs(impulse - ref_impulse[:, None]) / safe * 100, 0.0)
-        return np.maximum(alpha, alpha_t).max(axis=1)
+        impulse = r.tangential_impulse.reshape(n_d, n_a, phases)
+        alpha_t = np.abs(impulse - ref_impulse[None, :, None]) / coulomb[None, :, None] * 100
+        return np.maximum(alpha, alpha_t).max(axis=2)
 
-    at_dt, above = judged(result.dt), judged(result.dt_exceeds)
-    assert at_dt.max() <= 5.0  # the step meets the target at every angle and phase
-    assert result.dt_exceeds <= result.dt * 1.0011  # and at most 0.11 % more
+    return judged
+
+
+@pytest.mark.slow
+def test_solve_with_friction_meets_the_target_at_every_grid_step_below():
+    phases = 8
+    result = solve("hertz", STEEL, velocity=0.5, onset_phases=phases, obliquity=Obliquity(friction=0.3))
+    assert result.found and result.dt < result.dt_normal_only
+    judged = _judge(result, phases)
+    (above,) = judged(result.dt_exceeds)
+    assert result.dt_exceeds / result.dt == pytest.approx(1.005, rel=1e-9)  # the next step of the 0.5 % grid
     assert above.max() > 5.0  # exceeds it somewhere: at the governing angle
-    assert above[list(angles).index(result.governing_angle)] == above.max()
+    assert above[list(result.angles).index(result.governing_angle)] == above.max()
+    # the promise: the answer and every step of the 0.5 % grid below it, down to the scan's start, within 5 %
+    count = round(math.log(result.dt / result.scan_start) / math.log(1.005)) + 1
+    grid = result.scan_start * 1.005 ** np.arange(count)
+    assert grid[-1] == pytest.approx(result.dt, rel=1e-9) and result.scan_start <= result.dt / 2 * 1.0051
+    assert judged(grid).max() <= 5.0
+
+
+@pytest.mark.slow
+def test_small_angles_change_solves_answer_only_as_physics_does():
+    # with α_t on the Coulomb scale the smallest angle of the grid no longer governs: angles below 5° (where the
+    # relative error of the impulse diverges) change the answer little (before: 1.97 µs → 0.41 µs with 0.5°)
+    phases = 8
+    default = solve("hertz", STEEL, velocity=0.5, onset_phases=phases, obliquity=Obliquity(friction=0.3))
+    fine = solve(
+        "hertz", STEEL, velocity=0.5, onset_phases=phases, obliquity=Obliquity(friction=0.3),
+        angles=[0.1, 0.5, 1, 2, *range(0, 90, 5)],
+    )  # fmt: skip
+    assert fine.dt == pytest.approx(default.dt, rel=0.05)
+    assert fine.governing_angle >= 5
 
 
 def test_solve_with_friction_from_the_command_line(dtcalc):
@@ -140,7 +235,9 @@ def test_the_oblique_study(dtcalc):
     data = json.loads(run.stdout)
     assert [row["angle"] for row in data["angles"]] == [0.0, 20.0, 70.0]
     head_on, twenty, seventy = data["angles"]
-    assert head_on["alpha_tangential"] is None and head_on["tangential_impulse"] == 0.0
+    # head-on nothing tangential happens, at any step: α_t is 0 (the spin error, of a zero impulse, undefined)
+    assert head_on["alpha_tangential"] == 0.0 and head_on["tangential_impulse"] == 0.0
+    assert head_on["spin_error"] is None
     # at 70° the contact slides: near μ·(1 + e_n)·m*·v_n of the rigid impact, a few % more because the
     # overlap end's attractive pull near the end also rubs (μ·|Fⁿ|) and LIGGGHTS damps while the spring loads
     v_n = 0.5 * math.cos(math.radians(70.0))
@@ -170,14 +267,17 @@ def test_figure_oblique_csv_and_png(dtcalc, tmp_path):
         "angle",
         "alpha",
         "alpha_tangential",
+        "spin_error",
         "psi1",
         "psi2",
         "psi2_ref",
         "psi2_rigid",
     ]
-    # at solve's normal-only step the spin of a 5–20° impact is tens of percent off, the normal error ≤ 5 %
-    small = [float(r["alpha_tangential"]) for r in rows if 5 <= float(r["angle"]) <= 20]
-    assert min(small) > 10 and all(float(r["alpha"]) <= 5 for r in rows)
+    # at solve's normal-only step the spin of a 5–20° impact is over 10 % off, the normal error ≤ 5 %; on the
+    # Coulomb scale the tangential impulse is 0.4–3.4 % off (touching start)
+    small = [r for r in rows if 5 <= float(r["angle"]) <= 20]
+    assert min(float(r["spin_error"]) for r in small) > 10 and all(float(r["alpha"]) <= 5 for r in rows)
+    assert max(float(r["alpha_tangential"]) for r in small) < 5
     pytest.importorskip("matplotlib")
     from dtcalc.plotting import draw_figure
     from dtcalc.studies import figure

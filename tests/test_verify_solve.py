@@ -1,5 +1,6 @@
 """verify and solve through the Python API (dtcalc/studies.py)."""
 
+import json
 import numpy as np
 import pytest
 from conftest import STEEL
@@ -83,10 +84,12 @@ def test_solve_brackets_the_target(model, integrator, target):
     assert result.found
     assert worst_alpha(model, result.dt, integrator) <= target
     assert worst_alpha(model, result.dt_exceeds, integrator) > target
-    assert result.dt_exceeds / result.dt - 1 <= 0.0011
+    # the answer is the grid point before the first miss: the next step of the 0.5 % grid exceeds
+    assert result.dt_exceeds / result.dt == pytest.approx(1.005, rel=1e-9) and result.grid_ratio == 1.005
     assert result.ratio_to_paper == pytest.approx(result.dt / result.paper.dt)
-    # every point of the 1 % grid below the step stays within the target
-    grid = result.c_min * 1.01 ** np.arange(int(np.log(result.c_dt / result.c_min) / np.log(1.01)) + 1)
+    # every point of the 0.5 % grid below the step stays within the target (no bisection steps above untried ones)
+    grid = result.c_min * 1.005 ** np.arange(round(np.log(result.c_dt / result.c_min) / np.log(1.005)) + 1)
+    assert grid[-1] * result.paper.contact_time == pytest.approx(result.dt, rel=1e-9)
     law = contact_law(model, STEEL, 0.75)
     lanes = collide(
         law,
@@ -96,6 +99,22 @@ def test_solve_brackets_the_target(model, integrator, target):
         onset_phase=np.tile(onset_phase_values(64), grid.size),
     )
     assert lanes.alpha.max() <= target
+
+
+def test_solve_keeps_the_accuracy_step_and_the_recommended_step_apart(dtcalc):
+    # the 5 % step of velocity Verlet for the paper's balls is 1.07 T_R: recommended 0.4 T_R, warned about
+    run = dtcalc("solve", "hertz", "-r", "3cm", "-v", "0.5", "-f", "json")
+    data = json.loads(run.stdout)
+    assert data["dt"] == data["dt_accuracy"] and data["dt"] / data["rayleigh_time"] > 1.05
+    assert data["limit"] == "rayleigh" and data["rayleigh_limit"] == 0.4
+    assert data["dt_recommended"] == pytest.approx(0.4 * data["rayleigh_time"], rel=1e-12)
+    assert "× the Rayleigh time, above 0.4" in run.stderr
+    uncapped = json.loads(dtcalc("solve", "hertz", "-r", "3cm", "-v", "0.5", "--rayleigh-limit", "none", "-f", "json").stdout)
+    assert uncapped["rayleigh_limit"] is None and uncapped["dt_recommended"] == uncapped["dt"]
+    assert uncapped["limit"] == "accuracy"
+    loose = json.loads(dtcalc("solve", "hertz", "-r", "3cm", "-v", "0.5", "--rayleigh-limit", "2", "-f", "json").stdout)
+    assert loose["limit"] == "accuracy" and loose["dt_recommended"] == loose["dt"]
+    assert dtcalc("solve", "hertz", "-r", "3cm", "-v", "0.5", "--rayleigh-limit", "-1").exit_code == 2
 
 
 def test_solve_for_euler_is_close_to_but_not_the_papers_step():

@@ -162,6 +162,38 @@ def error_option(help_text: str = "Accepted error α in the restitution, percent
     return click.option("--error", type=Quantity("error"), default=DEFAULT_ERROR, show_default=True, help=help_text)
 
 
+class RayleighLimit(click.ParamType):
+    """``--rayleigh-limit F``: a fraction of the Rayleigh time > 0, or ``none``."""
+
+    name = "fraction"
+
+    def convert(self, value, param, ctx):
+        if value is None or isinstance(value, float):
+            return value
+        if str(value).strip().lower() == "none":
+            return "none"
+        try:
+            number = float(value)
+        except ValueError:
+            self.fail(f"{value!r} is not a number or 'none'", param, ctx)
+        if not LIMITS["rayleigh_limit"].allows(number):
+            self.fail(f"{value} is not allowed; it must be {LIMITS['rayleigh_limit'].describe()} or 'none'", param, ctx)
+        return number
+
+    def get_metavar(self, param, ctx=None):
+        return "F|none"
+
+
+def rayleigh_limit_option(default_text: str):
+    """``--rayleigh-limit``: the cap F·T_R of the recommended step (None: the command's default)."""
+    return click.option(
+        "--rayleigh-limit",
+        type=RayleighLimit(),
+        default=None,
+        help=f"Cap the recommended step at F × the Rayleigh time; default {default_text}; 'none': no cap.",
+    )
+
+
 def format_option(kind: str):
     """``--format`` with the formats :mod:`dtcalc.views` can render a ``kind`` record in."""
     from ..views import formats_of

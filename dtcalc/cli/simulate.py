@@ -7,7 +7,16 @@ import click
 from ..errors import ExitStatus
 from ..limits import LIMITS
 from ..relations import few_steps_warning, out_of_study_warnings
-from ..studies import DEFAULT_TOLERANCE, SOLVE_C_MAX, SOLVE_C_MIN, SOLVE_INTEGRATOR, SOLVE_PHASES, VERIFY_INTEGRATOR
+from ..studies import (
+    DEFAULT_RAYLEIGH_LIMIT,
+    DEFAULT_TOLERANCE,
+    RAYLEIGH_WARNING,
+    SOLVE_C_MAX,
+    SOLVE_C_MIN,
+    SOLVE_INTEGRATOR,
+    SOLVE_PHASES,
+    VERIFY_INTEGRATOR,
+)
 from ..studies import solve as run_solve
 from ..studies import verify as run_verify
 from ..views import render
@@ -25,6 +34,7 @@ from .params import (
     pair_from,
     paper_setting_option,
     parse_angles,
+    rayleigh_limit_option,
     simulation_options,
 )
 
@@ -87,7 +97,14 @@ def verify(model, fmt, restitution, **opts):
             f"Δt = {result.dt:.6g} s is above the stability limit of this contact ({result.stability_limit:.6g} s): "
             "the simulated collision is numerical noise, not a restitution"
         )
+    if not result.reference_converged:
+        warn(
+            "the converged collision was not found (the tangential reference changes by "
+            f"{100 * result.oblique.reference.agreement:.3g} % of μ·|J_n| between its last halvings): α_t is undefined"
+        )
     emit(render(result, fmt))
+    if not result.reference_converged:
+        return ExitStatus.SIMULATION_FAILED
     return ExitStatus.SUCCESS if result.passed else ExitStatus.CHECK_FAILED
 
 
@@ -106,28 +123,34 @@ def verify(model, fmt, restitution, **opts):
     "--c-max", type=Quantity("c_max"), default=SOLVE_C_MAX, show_default=True, help="Largest C_ΔT of the scan."
 )
 @oblique_options(angles=True)
+@rayleigh_limit_option("0.4")
 @format_option("Solution")
 @quiet_option
-def solve(model, fmt, restitution, angles, **opts):
+def solve(model, fmt, restitution, angles, rayleigh_limit, **opts):
     """The largest step whose simulated error stays within --error, for your integrator.
 
     α(C_ΔT) is rugged (one step more or less in contact changes it abruptly), so C_ΔT is scanned
-    upward on a geometric grid 1 % apart from --c-min to the first point that exceeds the target,
-    every point below staying within it, and that bracket is bisected to 0.1 % in Δt. The error is
-    the worst over --onset-phases contact onsets. Prints the step beside the Rayleigh time and the
-    stability limit of the contact. Exit 1 when even --c-min exceeds the target.
+    upward on a geometric grid 0.5 % apart from --c-min to the first point that exceeds the target,
+    and the answer is the grid point before it: the answer and every step of the grid below it
+    meet the target (no bisection, which would answer a step above steps never simulated). The
+    error is the worst over --onset-phases contact onsets. Prints the step (the accuracy step)
+    and, beside it, the recommended step min(Δt, F × the Rayleigh time, the stability limit) with
+    F = --rayleigh-limit (default 0.4). Exit 1 when even --c-min exceeds the target.
 
-    With --friction μ the step must keep the tangential error α_t (the spin a collision gives)
-    within --error too: the worst of max(α, α_t) over the onset phases and the impact angles
-    (--angles, default 0,5,…,85) is judged; the governing angle and the normal-only step are
-    reported beside it.
+    With --friction μ the step must keep the tangential error α_t (the error of the tangential
+    impulse on the Coulomb scale μ·|J_n|) within --error too: the worst of max(α, α_t) over the
+    onset phases and the impact angles (--angles, default 0,5,…,85) is judged; the governing
+    angle and the normal-only step are reported beside it. A locating pass on a 10 % grid finds
+    the region; the 0.5 % grid is scanned from a factor 2 below it, and the table says from where
+    every grid step is within the target.
     """
     pair = pair_from(opts)
     obliquity = obliquity_from(opts, angle=0.0)
     with Progress("scanning C_ΔT") as bar:
         result = run_solve(
-            model, pair, restitution=restitution, obliquity=obliquity, angles=parse_angles(angles), progress=bar, **opts
-        )
+            model, pair, restitution=restitution, obliquity=obliquity, angles=parse_angles(angles), progress=bar,
+            rayleigh_limit=rayleigh_limit_value(rayleigh_limit), **opts,
+        )  # fmt: skip
     warn_all(out_of_study_warnings(result.paper, step_checks=False))
     tag = f"[{result.integrator}]"
     if not result.found:
@@ -140,5 +163,26 @@ def solve(model, fmt, restitution, angles, **opts):
             f"no step up to C_dt = {result.c_max:g} exceeded {result.error:g} % {tag}; the step shown is the end of "
             "the scan (raise --c-max to look further)"
         )
+    if result.found and result.rayleigh_time and result.dt > RAYLEIGH_WARNING * result.rayleigh_time:
+        advice = (
+            f"run the recommended step, {result.dt_recommended:.6g} s ({result.limit})"
+            if result.rayleigh_limit is not None
+            else "--rayleigh-limit none leaves it uncapped"
+        )
+        warn(
+            f"the accuracy step {result.dt:.6g} s is {result.rayleigh_fraction:.3g} × the Rayleigh time, above 0.4: "
+            f"in a packed bed (many contacts at once) {advice}"
+        )
+    if not result.references_converged:
+        warn("the converged collision was not found at every angle: α_t there is against an unconverged reference")
     emit(render(result, fmt))
     return ExitStatus.SUCCESS if result.found else ExitStatus.CHECK_FAILED
+
+
+def rayleigh_limit_value(option, deck_fraction=None):
+    """The F of ``--rayleigh-limit``: None for 'none', the deck's own fraction or 0.4 by default."""
+    if option == "none":
+        return None
+    if option is None:
+        return DEFAULT_RAYLEIGH_LIMIT if deck_fraction is None else deck_fraction
+    return option
