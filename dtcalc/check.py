@@ -144,13 +144,32 @@ def estimate_velocity(deck: Deck) -> tuple[float, str]:
 
 
 class DeckCheck(Record):
-    """The judged deck: per pair the figures of :func:`check_deck`; the governing pair and its step."""
+    """The judged deck: per pair the figures of :func:`check_deck`; the governing pair, the accuracy step
+    (the smallest of the pairs' own), the recommended step (capped at F·T_R, the stability limit and
+    the skin test) and what governs it, and the re-check of every pair at the recommended step."""
 
-    _fields = ("deck", "velocity", "velocity_source", "error", "rows", "governing", "friction_judged")
+    _fields = (
+        "deck",
+        "velocity",
+        "velocity_source",
+        "error",
+        "rows",
+        "governing",
+        "friction_judged",
+        "rayleigh_limit",
+        "limits",
+        "dt_recommended",
+        "limit",
+        "recheck",
+    )
     __slots__ = _fields
 
     @property
     def recommended_dt(self) -> float:
+        return self.dt_recommended
+
+    @property
+    def dt_accuracy(self):
         return self.rows[self.governing]["dt_solved"]
 
     @property
@@ -165,7 +184,8 @@ class DeckCheck(Record):
         keys = (
             "a", "b", "model", "radius_a", "radius_b", "rayleigh_time", "rayleigh_fraction", "contact_time",
             "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
-            "liggghts_hertz_fraction", "restitution", "friction",
+            "liggghts_hertz_fraction", "restitution", "friction", "judged", "stability_limit",
+            "alpha_recommended", "unconverged_angles",
         )  # fmt: skip
         pairs = [{k: row[k] for k in keys} for row in self.rows]
         return {
@@ -179,9 +199,45 @@ class DeckCheck(Record):
             "pairs": pairs,
             "governing": pairs[self.governing],
             "recommended_dt": self.recommended_dt,
+            "dt_recommended": self.dt_recommended,
+            "dt_accuracy": self.dt_accuracy,
+            "rayleigh_limit": self.rayleigh_limit,
+            "limit": self.limit,
+            "limits": dict(self.limits),
+            "recheck": dict(self.recheck),
             "passed": self.passed,
             "notes": list(self.deck.notes),
         }
+
+
+DECK_FRACTION = "deck"  # --rayleigh-limit's default: the deck's own check/timestep/gran fraction, else 0.4
+TANGENTIAL_ANGLES = tuple(a for a in range(5, 90, 5))  # α_t at the deck's step: 5, 10, …, 85°
+RECHECK_RATIO = 1.005  # the recommended step is lowered by this factor until every pair passes
+RECHECK_MAX = 40  # … at most this many times (18 %)
+
+
+def rayleigh_fraction_of(deck: Deck, rayleigh_limit=DECK_FRACTION):
+    """F of the Rayleigh cap: the option's, else the deck's own check/timestep/gran fraction, else 0.4."""
+    from .studies import DEFAULT_RAYLEIGH_LIMIT
+
+    if rayleigh_limit != DECK_FRACTION:
+        return rayleigh_limit
+    check = getattr(deck, "timestep_check", None)
+    return DEFAULT_RAYLEIGH_LIMIT if check is None else float(check[0])
+
+
+def _tangential_kind(c: PairCheck, law, tangential) -> tuple:
+    """What the tangential collision depends on, made dimensionless: the law's form, ζ, μ, the ratio of the
+    tangential to the normal stiffness (6G*/E* for Hertz–Mindlin; 2/7 for the linear spring), and whether b
+    is a wall or held fixed. For solid spheres the slip of the contact point responds to the tangential
+    force through 1/m* + R_a²/I_a + R_b²/I_b = 3.5/m* whatever the masses and radii, so their ratios enter
+    only through δ/R (the lever arm R − δ/2, the turning line of centres): ~1e-3, below the verdict's
+    resolution, and the re-check at the recommended step runs every pair's own numbers anyway."""
+    ratio = float(np.asarray(tangential.stiffness) / np.asarray(law.stiffness))
+    return (
+        c.model, round(c.restitution, 12), round(c.friction, 12), round(ratio, 9), c.pair.is_wall,
+        c.pair.b_is_fixed, c.stiffness is None,
+    )  # fmt: skip
 
 
 def check_deck(
@@ -189,11 +245,17 @@ def check_deck(
     *,
     velocity: float | None = None,
     error: float = DEFAULT_ERROR,
-    friction: bool = False,
+    friction: bool = True,
     onset_phases: int = CHECK_PHASES,
+    rayleigh_limit=DECK_FRACTION,
+    progress=None,
 ) -> DeckCheck:
-    """Judge the deck's step for every pair (one vectorised engine call per model for α)."""
-    from .studies import onset_phase_values, solve
+    """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
+    friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
+    friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check."""
+    from .oblique import tangential_law
+    from .oblique_study import AngleJudge
+    from .studies import Obliquity, onset_phase_values, solve
 
     if velocity is None:
         velocity, source = estimate_velocity(deck)
@@ -202,6 +264,7 @@ def check_deck(
     checks = pairs_of(deck)
     dt = deck.timestep
     phases = onset_phase_values(onset_phases)
+    fraction = rayleigh_fraction_of(deck, rayleigh_limit)
     rows = []
     laws = []
     for c in checks:
@@ -225,58 +288,150 @@ def check_deck(
                 "steps_per_contact": contact / dt,
                 "liggghts_rayleigh_fraction": None if t_r is None else dt / t_r,
                 "liggghts_hertz_fraction": dt / float(liggghts_hertz_time(c.pair, velocity)) if c.material else None,
+                "stability_limit": float(engine.stability_limit(law, velocity)),
                 "_paper_contact_time": paper.contact_time,
             }
         )
-    # α at the deck's step: every pair × onset phase, one engine call per model
-    for model in ("hertz", "linear"):
-        idx = [i for i, c in enumerate(checks) if c.model == model]
-        if not idx:
-            continue
-        fields = {name: np.repeat([float(getattr(laws[i], name)) for i in idx], phases.size) for name in
-                  ("stiffness", "damping", "effective_mass", "restitution")}  # fmt: skip
-        law = engine.ContactLaw(
-            model, fields["stiffness"], fields["damping"], fields["effective_mass"], fields["restitution"]
-        )
-        result = engine.collide(law, velocity, dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)))
-        worst = result.alpha.reshape(len(idx), phases.size).max(axis=1)
-        for k, i in enumerate(idx):
-            rows[i]["alpha"] = float(worst[k])
-    # solve's step: C_ΔT depends only on the law's form and its restitution, so once per kind
+    basis = np.array([row.pop("_paper_contact_time") for row in rows])
+
+    def normal_alpha(step_dt):
+        """α (eq 20) of every pair at ``step_dt``, worst onset: every pair × onset one engine call per model."""
+        out = np.zeros(len(checks))
+        for model in ("hertz", "linear"):
+            idx = [i for i, c in enumerate(checks) if c.model == model]
+            if not idx:
+                continue
+            fields = {name: np.repeat([float(getattr(laws[i], name)) for i in idx], phases.size) for name in
+                      ("stiffness", "damping", "effective_mass", "restitution")}  # fmt: skip
+            law = engine.ContactLaw(
+                model, fields["stiffness"], fields["damping"], fields["effective_mass"], fields["restitution"]
+            )
+            result = engine.collide(law, velocity, step_dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)))
+            out[idx] = result.alpha.reshape(len(idx), phases.size).max(axis=1)
+        return out
+
+    # the tangential half: one judge (references) and one friction solve per shared dimensionless collision
+    judged_t = [friction and c.friction > 0 for c in checks]
+    kinds: dict[tuple, list[int]] = {}
+    judges = {}
+    for i, c in enumerate(checks):
+        if judged_t[i]:
+            tangential = tangential_law(laws[i], c.pair, c.friction)
+            kinds.setdefault(_tangential_kind(c, laws[i], tangential), []).append(i)
+    work = _Stages(progress, len(kinds))
+    c_accuracy = {}
+    for key, idx in kinds.items():
+        i = idx[0]
+        c = checks[i]
+        tangential = tangential_law(laws[i], c.pair, c.friction)
+        judges[key] = (
+            i, AngleJudge(laws[i], tangential, c.pair, velocity, TANGENTIAL_ANGLES, basis[i], normal=False)
+        )  # fmt: skip
+        found = solve(
+            c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness,
+            onset_phases=onset_phases, obliquity=Obliquity(friction=c.friction), angles=TANGENTIAL_ANGLES,
+            rayleigh_limit=None, progress=work.stage(), oblique_normal=False, judge=judges[key][1],
+        )  # fmt: skip
+        # the friction-aware accuracy step: α_t over the angles and α head-on, each within the target
+        normal_c = found.dt_normal_only and found.dt_normal_only / found.paper.contact_time
+        c_accuracy[key] = None if found.c_dt is None or normal_c is None else min(found.c_dt, normal_c)
+
+    unconverged = {}  # pair index -> the angles whose reference did not converge
+    for key, idx in kinds.items():
+        for i in idx:
+            if judges[key][1].unconverged_angles:
+                unconverged[i] = judges[key][1].unconverged_angles
+
+    def oblique_judged(step_dt):
+        """Per pair: α_t, worst over 5–85° and onsets, at ``step_dt`` (None where not judged), twice (judged, α_t)."""
+        worst = [None] * len(checks)
+        alpha_t = [None] * len(checks)
+        for key, idx in kinds.items():
+            rep, judge = judges[key]
+            # each pair's step as the same fraction of its contact time, on the kind's own collision
+            by_dt, _angle, _alpha, by_dt_t = judge.judge(step_dt / basis[idx] * basis[rep], phases)
+            for k, i in enumerate(idx):
+                worst[i], alpha_t[i] = float(by_dt[k]), float(by_dt_t[k])
+        return worst, alpha_t
+
+    alpha = normal_alpha(dt)
+    worst_t, alpha_t = oblique_judged(dt)
+    # the normal half's accuracy step: C_ΔT depends only on the law's form and its restitution, so once per kind
     solved: dict[tuple, float] = {}
     for i, c in enumerate(checks):
-        kind = (c.model, round(c.restitution, 12), c.stiffness is None)
-        if kind not in solved:
-            found = solve(
-                c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness,
-                onset_phases=onset_phases,
-            )  # fmt: skip
-            solved[kind] = found.c_dt
-        c_dt = solved[kind]
-        basis = rows[i].pop("_paper_contact_time")
-        rows[i]["dt_solved"] = None if c_dt is None else c_dt * basis
-    # the tangential error, with the deck's friction
-    for i, c in enumerate(checks):
-        rows[i]["alpha_tangential"] = None
-        if friction and c.friction > 0:
-            rows[i]["alpha_tangential"] = _tangential(c, velocity, dt)
-    for row in rows:
-        row["judged"] = max(row["alpha"], row["alpha_tangential"] or 0.0)
+        row = rows[i]
+        row["alpha"] = float(alpha[i])
+        row["alpha_tangential"] = alpha_t[i]
+        row["judged"] = max(row["alpha"], worst_t[i] or 0.0)
+        row["unconverged_angles"] = unconverged.get(i, [])
+        if judged_t[i]:
+            c_dt = c_accuracy[_tangential_kind(c, laws[i], tangential_law(laws[i], c.pair, c.friction))]
+        else:
+            kind = (c.model, round(c.restitution, 12), c.stiffness is None)
+            if kind not in solved:
+                found = solve(
+                    c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution,
+                    stiffness=c.stiffness, onset_phases=onset_phases, rayleigh_limit=None,
+                )  # fmt: skip
+                solved[kind] = found.c_dt
+            c_dt = solved[kind]
+        row["dt_solved"] = None if c_dt is None else float(c_dt * basis[i])
     candidates = [i for i, row in enumerate(rows) if row["dt_solved"] is not None]
     governing = min(candidates, key=lambda i: rows[i]["dt_solved"]) if candidates else 0
-    return DeckCheck(deck, velocity, source, error, rows, governing, friction)
-
-
-def _tangential(c: PairCheck, velocity, dt) -> float:
-    """The worst α_t over the impact angles 5, 10, …, 85° at the deck's step (touching start)."""
-    from .oblique_study import DEFAULT_ANGLES
-    from .studies import Obliquity, oblique
-
-    table = oblique(
-        c.model, c.pair, velocity=velocity, obliquity=Obliquity(friction=c.friction), angles=DEFAULT_ANGLES[1:],
-        dt=dt, restitution=c.restitution, stiffness=c.stiffness,
+    # the recommended step: the accuracy step, capped
+    limits = {"accuracy": rows[governing]["dt_solved"] if candidates else None}
+    rayleigh = [row["rayleigh_time"] for row in rows if row["rayleigh_time"]]
+    if fraction is not None and rayleigh:
+        limits["rayleigh"] = fraction * min(rayleigh)
+    limits["stability"] = min(row["stability_limit"] for row in rows)
+    skin = getattr(deck, "skin", None)
+    if skin is not None:
+        limits["skin"] = skin[0] / (2.0 * velocity)  # LIGGGHTS' skin test: 2·v·Δt below the skin
+    known = {k: v for k, v in limits.items() if v is not None}
+    limit = min(known, key=lambda k: (known[k], k != "accuracy")) if known else None
+    recommended = known[limit] if known else None
+    # checked again at the recommended step, every pair must pass: lowered 0.5 % at a time until it does
+    recheck = {"dt": None, "lowered": 0, "passed": None, "worst": None}
+    if recommended is not None:
+        for lowered in range(RECHECK_MAX + 1):
+            again = normal_alpha(recommended)
+            again_t, _ = oblique_judged(recommended)
+            judged = [max(float(again[i]), again_t[i] or 0.0) for i in range(len(checks))]
+            if max(judged) <= error or lowered == RECHECK_MAX:
+                break
+            recommended /= RECHECK_RATIO
+        for i, row in enumerate(rows):
+            row["alpha_recommended"] = judged[i]
+        recheck = {"dt": recommended, "lowered": lowered, "passed": max(judged) <= error, "worst": max(judged)}
+    else:
+        for row in rows:
+            row["alpha_recommended"] = None
+    work.done()
+    return DeckCheck(
+        deck, velocity, source, error, rows, governing, friction and any(judged_t), fraction, known, recommended,
+        limit, recheck,
     )  # fmt: skip
-    return max(row["alpha_tangential"] or 0.0 for row in table.rows())
+
+
+class _Stages:
+    """One progress bar over ``count`` equal stages (the friction solves of a deck's kinds): each stage's
+    own ``progress(fraction, lane_steps)`` is mapped into its share, its estimate counted ``count`` times."""
+
+    def __init__(self, progress, count: int):
+        self.progress = progress
+        self.count = max(count, 1)
+        self.index = 0
+
+    def stage(self):
+        if self.progress is None:
+            return None
+        k, n = self.index, self.count
+        self.index += 1
+        return lambda fraction, lane_steps: self.progress(min(1.0, (k + fraction) / n), lane_steps * n)
+
+    def done(self):
+        if self.progress is not None and self.index:
+            self.progress(1.0, 0.0)
 
 
 __all__ = ["DeckCheck", "PairCheck", "check_deck", "estimate_velocity", "pairs_of", "restitution_for"]

@@ -114,8 +114,13 @@ class Deck(Record):
         "height",
         "notes",
         "fixed_types",
+        "timestep_check",
+        "skin",
     )
     __slots__ = _fields
+    # timestep_check: LIGGGHTS ``fix check/timestep/gran`` (Rayleigh fraction, Hertz fraction, where);
+    # skin: the ``neighbor`` skin (m, where). None where the deck has none.
+    _defaults: ClassVar[dict] = {"timestep_check": None, "skin": None}
 
 
 # ---------------------------------------------------------------- expressions (own grammar)
@@ -245,6 +250,8 @@ class _Reader:
         self.notes: list[str] = []
         self.groups: dict[str, set[int] | None] = {"all": None}  # group -> its atom types (None: not by type)
         self.fixed_types: set[int] = set()
+        self.timestep_check = None  # fix check/timestep/gran: (Rayleigh fraction, Hertz fraction, where)
+        self.skin = None  # neighbor skin: (m, where)
         self.ntypes = 999  # until create_box says how many atom types there are
 
     # -- errors and values
@@ -505,6 +512,18 @@ class _Reader:
             return self.insertion(where, rest)
         self.fail(where, f"fix {style}: a fix dtcalc does not read, and it may change the particles or the contact")
 
+    def f_check_timestep_gran(self, where, fid, rest):
+        """fix ID group check/timestep/gran nevery fraction_rayleigh fraction_hertz: the deck's own limits."""
+        if len(rest) >= 3:
+            rayleigh = self.number(rest[1], where, "check/timestep/gran Rayleigh fraction")
+            hertz = self.number(rest[2], where, "check/timestep/gran Hertz fraction")
+            self.timestep_check = (rayleigh, hertz, where)
+
+    def c_neighbor(self, where, args):
+        """neighbor skin style: the skin of the neighbour lists (LIGGGHTS' check/timestep/gran skin test)."""
+        if args:
+            self.skin = (self.si(self.number(args[0], where, "neighbor skin"), "length"), where)
+
     def c_create_box(self, where, args):
         if args:
             self.ntypes = int(self.number(args[0], where, "create_box types"))
@@ -736,7 +755,8 @@ class _Reader:
             self.pair_style, dict(self.granular_coeffs), self._per_type("youngsModulus"),
             self._per_type("poissonsRatio"), self._matrix("coefficientRestitution"),
             self._matrix("coefficientFriction"), self._scalar("characteristicVelocity"), self.gravity,
-            self.insertion_speed, self.box, tuple(self.notes), frozenset(self.fixed_types),
+            self.insertion_speed, self.box, tuple(self.notes), frozenset(self.fixed_types), self.timestep_check,
+            self.skin,
         )  # fmt: skip
 
     def check_liggghts(self):

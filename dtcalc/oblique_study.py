@@ -323,6 +323,71 @@ def check(
     return ObliqueCheck(pair, impact, result, ref, alpha_t, mu, tangential.sliding, alpha_n, spin)
 
 
+class AngleJudge:
+    """max(α, α_t) of one collision over impact angles and onset phases, at many steps at once, as
+    ``solve --friction`` and ``check`` judge a step: the normal error against the converged e_n where
+    something tangential happens (eq 20's head-on), α_t on the Coulomb scale; one batch of references.
+
+    Where an angle's reference does not converge (LAMMPS' mindlin rule; a contact at the edge between
+    sticking and sliding, whose tangential impulse jumps with any perturbation), α_t is undefined there
+    and not judged (:attr:`unconverged_angles` says where).
+
+    ``judge(dts, phases)`` returns per step: the worst max(α, α_t) (α_t alone with ``normal=False``), the
+    angle where it is worst, and the worst α and α_t on their own."""
+
+    def __init__(
+        self, law, tangential, pair, speed, angles, contact_time, *, spin_a=0.0, spin_b=0.0, integrator="verlet",
+        contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS, normal=True,
+    ):  # fmt: skip
+        self.normal = normal
+        self.law, self.tangential, self.pair, self.speed = law, tangential, pair, speed
+        self.angles = np.asarray(angles, dtype=float)
+        self.spin_a, self.spin_b = spin_a, spin_b
+        self.integrator, self.contact_end, self.max_steps = integrator, contact_end, max_steps
+        impacts = [Impact(speed, float(a), spin_a, spin_b) for a in self.angles]
+        self.references = reference(law, tangential, pair, impacts, contact_time, contact_end=contact_end)
+        refs = self.references
+        self.ref_impulse = np.array([float(r.result.tangential_impulse[0]) for r in refs])
+        v_n = speed * np.cos(np.radians(self.angles))
+        self.ref_normal = np.array([-float(r.result.normal_after[0]) for r in refs]) / v_n
+        j_n = np.array(
+            [float(normal_impulse(pair, r.result.normal_after[0], v)) for r, v in zip(refs, v_n, strict=True)]
+        )
+        self.coulomb = np.abs(float(tangential.friction) * j_n)  # μ·|J_n(ref)| per angle
+        self.converged_by_angle = np.array([r.converged for r in refs])
+        self.converged = bool(self.converged_by_angle.all())
+
+    @property
+    def unconverged_angles(self) -> list[float]:
+        """The angles whose reference did not converge: α_t is undefined there and not judged."""
+        return [float(a) for a in self.angles[~self.converged_by_angle]]
+
+    def judge(self, dts, phases):
+        dts = np.atleast_1d(np.asarray(dts, dtype=float))
+        n_d, n_a, n_p = dts.size, self.angles.size, np.size(phases)
+        result = collide_oblique(
+            self.law, self.tangential, self.pair, self.speed, np.tile(np.repeat(self.angles, n_p), n_d),
+            np.repeat(dts, n_a * n_p), spin_a=self.spin_a, spin_b=self.spin_b, integrator=self.integrator,
+            onset_phase=np.tile(phases, n_d * n_a), contact_end=self.contact_end, max_steps=self.max_steps,
+        )  # fmt: skip
+        judged_t = (self.ref_impulse != 0.0)[None, :, None]
+        ref_normal = self.ref_normal[None, :, None]
+        restitution = result.restitution_sim.reshape(n_d, n_a, n_p)
+        against_ref = np.abs(restitution - ref_normal) / ref_normal * 100.0
+        alpha = np.where(judged_t, against_ref, result.alpha.reshape(n_d, n_a, n_p))
+        impulse = result.tangential_impulse.reshape(n_d, n_a, n_p)
+        has_scale = ((self.coulomb > 0) & self.converged_by_angle)[None, :, None]
+        safe = np.where(self.coulomb > 0, self.coulomb, 1.0)[None, :, None]
+        alpha_t = np.where(has_scale, np.abs(impulse - self.ref_impulse[None, :, None]) / safe * 100.0, 0.0)
+        by_angle = (np.maximum(alpha, alpha_t) if self.normal else alpha_t).max(axis=2)
+        return (
+            by_angle.max(axis=1),
+            self.angles[np.argmax(by_angle, axis=1)],
+            alpha.max(axis=(1, 2)),
+            alpha_t.max(axis=(1, 2)),
+        )
+
+
 def rigid_limit(pair: Pair, impact: Impact, restitution: float, friction: float) -> dict:
     """The rigid-body Coulomb impact of solid spheres: the tangential impulse that stops the slip,
     m*·(2/7)·w_c, or the sliding one, μ·(1 + e)·m*·v_n, whichever is smaller; its rebound angle."""
@@ -427,6 +492,7 @@ def angle_table(
 
 __all__ = [
     "DEFAULT_ANGLES",
+    "AngleJudge",
     "AngleTable",
     "Impact",
     "ObliqueCheck",

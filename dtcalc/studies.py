@@ -503,6 +503,7 @@ class Solution(Record):
         "scan_start",
         "rayleigh_limit",
         "references_converged",
+        "unconverged_angles",
     )
     __slots__ = _fields
     _defaults: ClassVar[dict] = {
@@ -514,6 +515,7 @@ class Solution(Record):
         "scan_start": None,
         "rayleigh_limit": DEFAULT_RAYLEIGH_LIMIT,
         "references_converged": True,
+        "unconverged_angles": (),
     }
 
     @property
@@ -609,6 +611,7 @@ class Solution(Record):
                     "governing_angle": self.governing_angle,
                     "dt_normal_only": self.dt_normal_only,
                     "references_converged": self.references_converged,
+                    "unconverged_angles": list(self.unconverged_angles),
                 }
                 if self.tangential_judged
                 else {}
@@ -634,6 +637,8 @@ def solve(
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
     rayleigh_limit: float | None = DEFAULT_RAYLEIGH_LIMIT,
+    oblique_normal: bool = True,
+    judge=None,
 ) -> Solution:
     """The largest Δt whose simulated α, worst over ``onset_phases`` onset phases, is ≤ ``error``,
     with every step of the scan below it within ``error`` too.
@@ -667,7 +672,8 @@ def solve(
     obliquity : Obliquity, optional
         With friction, the step must also keep the tangential error α_t within ``error``: the
         worst of max(α, α_t) over the onset phases and over ``angles`` (degrees; default 0, 5, …,
-        85) is judged (:func:`_solve_oblique`).
+        85) is judged (:func:`_solve_oblique`). ``oblique_normal=False`` judges α_t alone over the
+        angles (``check`` judges the normal half head-on, by the normal-only step).
     rayleigh_limit : float or None
         F of the recommended step min(Δt, F·T_R, stability limit) reported beside the answer
         (None: no Rayleigh cap).
@@ -695,7 +701,7 @@ def solve(
     if obliquity is not None and obliquity.friction > 0:
         return _solve_oblique(
             model, pair, law, velocity, paper, obliquity, angles, error, integrator, contact_end, phases, c_min,
-            c_max, max_steps, progress, rayleigh_limit,
+            c_max, max_steps, progress, rayleigh_limit, oblique_normal, stiffness, judge,
         )  # fmt: skip
 
     def worst(dts: np.ndarray, report=None) -> np.ndarray:
@@ -806,7 +812,7 @@ def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATC
 
 def _solve_oblique(
     model, pair, law, speed, paper, obliquity, angles, error, integrator, contact_end, phases, c_min, c_max,
-    max_steps, progress, rayleigh_limit,
+    max_steps, progress, rayleigh_limit, oblique_normal=True, stiffness=None, judge=None,
 ):  # fmt: skip
     """solve with friction: the worst max(α, α_t) over onset phases and impact angles.
 
@@ -817,52 +823,26 @@ def _solve_oblique(
     factor below its answer (or at ``c_min``). The answer and every grid step from the scan's
     start up to it meet the target; below the scan's start the steps were judged on the locating
     pass only."""
-    from .oblique import collide_oblique
-    from .oblique_study import DEFAULT_ANGLES, Impact, normal_impulse, reference
+    from .oblique_study import DEFAULT_ANGLES, AngleJudge
 
     angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
     check("angle", angles)
     tangential = obliquity.law(law, pair)
     contact_time = paper.contact_time
-    impacts = [Impact(speed, float(a), obliquity.spin_a, obliquity.spin_b) for a in angles]
-    n_a = angles.size
-    cost_per_point = n_a * OBLIQUE_LANE_COST  # head-on lane steps per (grid point, phase), times C_ΔT
-    refs = reference(law, tangential, pair, impacts, contact_time, contact_end=contact_end)
-    ref_impulse = np.array([float(r.result.tangential_impulse[0]) for r in refs])
-    v_n = speed * np.cos(np.radians(angles))
-    ref_normal = np.array([-float(r.result.normal_after[0]) for r in refs]) / v_n
-    coulomb = np.abs(obliquity.friction * np.array(
-        [float(normal_impulse(pair, r.result.normal_after[0], v)) for r, v in zip(refs, v_n, strict=True)]
-    ))  # fmt: skip
-    judged_t = ref_impulse != 0.0
-    converged = all(r.converged for r in refs)
+    cost_per_point = angles.size * OBLIQUE_LANE_COST  # head-on lane steps per (grid point, phase), times C_ΔT
+    if judge is None:
+        judge = AngleJudge(
+            law, tangential, pair, speed, angles, contact_time, spin_a=obliquity.spin_a, spin_b=obliquity.spin_b,
+            integrator=integrator, contact_end=contact_end, max_steps=max_steps, normal=oblique_normal,
+        )  # fmt: skip
+    angles = judge.angles
+    converged = judge.converged
 
-    def worst(dts: np.ndarray, phases: np.ndarray, report=None):
-        n_d, n_p = dts.size, phases.size
-        result = collide_oblique(
-            law,
-            tangential,
-            pair,
-            speed,
-            np.tile(np.repeat(angles, n_p), n_d),
-            np.repeat(dts, n_a * n_p),
-            spin_a=obliquity.spin_a,
-            spin_b=obliquity.spin_b,
-            integrator=integrator,
-            onset_phase=np.tile(phases, n_d * n_a),
-            contact_end=contact_end,
-            max_steps=max_steps,
-        )
+    def worst(dts, phases, report=None):
+        by_dt, governing, _alpha, _alpha_t = judge.judge(dts, phases)
         if report is not None:
             report(1.0)
-        restitution = result.restitution_sim.reshape(n_d, n_a, n_p)
-        against_ref = np.abs(restitution - ref_normal[None, :, None]) / ref_normal[None, :, None] * 100.0
-        alpha = np.where(judged_t[None, :, None], against_ref, result.alpha.reshape(n_d, n_a, n_p))
-        impulse = result.tangential_impulse.reshape(n_d, n_a, n_p)
-        safe = np.where(coulomb > 0, coulomb, 1.0)[None, :, None]
-        alpha_t = np.where((coulomb > 0)[None, :, None], np.abs(impulse - ref_impulse[None, :, None]) / safe * 100, 0.0)
-        by_angle = np.maximum(alpha, alpha_t).max(axis=2)
-        return by_angle.max(axis=1), angles[np.argmax(by_angle, axis=1)]
+        return by_dt, governing
 
     # the locating pass: 10 % apart, every 8th phase (under a second: no bar of its own)
     coarse = c_min * LOCATE_RATIO ** np.arange(math.ceil(math.log(c_max / c_min) / math.log(LOCATE_RATIO)) + 1)
@@ -872,7 +852,7 @@ def _solve_oblique(
     located = _scan_upward(lambda k, dts: worst(dts, few), coarse * contact_time, error, batch=coarse.size)
     miss = None if located[1] is None else float(coarse[located[1]])
     # the fine scan, every phase, from a factor SAFE_BELOW below the located miss
-    start_c = c_min if miss is None else max(c_min, miss / SAFE_BELOW)
+    start_c = max(c_min, (c_max if miss is None else miss) / SAFE_BELOW)
     end_c = c_max if miss is None else miss * LOCATE_RATIO
     window = fine_all[(fine_all >= start_c * (1 - 1e-12)) & (fine_all <= end_c)]
     normal_cost = float(np.sum(phases.size / fine_all))
@@ -898,6 +878,7 @@ def _solve_oblique(
     normal_only = solve(
         model, pair, error=error, velocity=speed, restitution=law.restitution, integrator=integrator,
         contact_end=contact_end, onset_phases=phases.size, c_min=c_min, c_max=c_max, max_steps=max_steps,
+        stiffness=stiffness,
         rayleigh_limit=rayleigh_limit, progress=work.stage(normal_cost),
     )  # fmt: skip
     work.done()
@@ -908,6 +889,7 @@ def _solve_oblique(
         angles=tuple(float(a) for a in angles), dt_normal_only=normal_only.dt,
         grid_points=located[0].size + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=converged,
+        unconverged_angles=tuple(judge.unconverged_angles),
     )  # fmt: skip
     return _solution(fine * contact_time, alphas, i, governing, common)
 

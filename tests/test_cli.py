@@ -232,7 +232,7 @@ class TestVerifyAndSolveCli:
             assert key in data
         assert data["integrator"] == "verlet"
         assert data["onset_phases"] == 64
-        assert data["dt"] < data["dt_exceeds"] <= data["dt"] * 1.0011
+        assert data["dt"] < data["dt_exceeds"] <= data["dt"] * 1.0051  # the next step of the 0.5 % grid
 
     def test_solve_lammps_line(self, dtcalc):
         run = dtcalc("solve", *LINEAR, "--format", "lammps")

@@ -69,7 +69,7 @@ def test_an_include_and_a_continuous_distribution():
 
 def test_the_numbers_equal_the_single_commands(dtcalc, monkeypatch):
     monkeypatch.chdir(DECKS)
-    data = json.loads(dtcalc("check", "mill.liggghts", "-f", "json").stdout)
+    data = json.loads(dtcalc("check", "mill.liggghts", "--no-friction", "-f", "json").stdout)
     v = data["velocity"]
     assert v == pytest.approx(math.sqrt(1.0 + 2 * 9.81 * 0.8), rel=1e-15)
     small, wall = data["pairs"][0], data["pairs"][2]
@@ -88,9 +88,13 @@ def test_the_numbers_equal_the_single_commands(dtcalc, monkeypatch):
         assert row["dt_solved"] == pytest.approx(solve["dt"], rel=1e-12)
         linear = json.loads(dtcalc("linear", *body, "-f", "json").stdout)
         assert row["rayleigh_time"] == linear["contact_time"]
-    assert data["recommended_dt"] == min(p["dt_solved"] for p in data["pairs"])
+    # the recommended step: the smallest accuracy step, capped at 0.4 T_R (the deck has no check/timestep/gran)
+    accuracy = min(p["dt_solved"] for p in data["pairs"])
+    assert data["dt_accuracy"] == accuracy and data["rayleigh_limit"] == 0.4
+    rayleigh = 0.4 * min(p["rayleigh_time"] for p in data["pairs"])
+    assert data["recommended_dt"] == min(accuracy, rayleigh) and data["limit"] == "rayleigh"
     assert data["governing"] == min(data["pairs"], key=lambda p: p["dt_solved"])
-    assert data["passed"] is True and dtcalc("check", "mill.liggghts").exit_code == 0
+    assert data["passed"] is True and dtcalc("check", "mill.liggghts", "--no-friction").exit_code == 0
 
 
 def test_liggghts_hooke_is_the_linear_spring_of_its_characteristic_velocity(dtcalc, monkeypatch):
@@ -233,11 +237,65 @@ def test_a_cgs_pour_deck_with_a_bare_spring(dtcalc):
     assert bead["contact_time"] == pytest.approx(t_c, rel=1e-12)
 
 
-@pytest.mark.slow
-def test_friction_from_the_deck(dtcalc, monkeypatch):
+def test_friction_from_the_deck_is_judged_by_default(dtcalc, monkeypatch):
     monkeypatch.chdir(DECKS)
-    run = dtcalc("check", "drop.lammps", "--friction-from-deck", "-f", "json")
+    run = dtcalc("check", "drop.lammps", "-f", "json")
     data = json.loads(run.stdout)
     assert data["friction_judged"] is True
     assert all(p["alpha_tangential"] is not None and p["alpha_tangential"] >= 0 for p in data["pairs"])
     assert data["pairs"][0]["friction"] == 0.4  # mindlin's xmu
+    # the old flag is accepted and changes nothing; --no-friction judges the normal half alone
+    assert json.loads(dtcalc("check", "drop.lammps", "--friction-from-deck", "-f", "json").stdout) == data
+    normal = json.loads(dtcalc("check", "drop.lammps", "--no-friction", "-f", "json").stdout)
+    assert normal["friction_judged"] is False and all(p["alpha_tangential"] is None for p in normal["pairs"])
+    # with friction the accuracy step is never larger
+    assert data["dt_accuracy"] <= normal["dt_accuracy"]
+
+
+def test_the_mill_fails_with_friction_and_its_recommendation_is_below_its_step(dtcalc, monkeypatch):
+    # before, --friction-from-deck found α_t 7.2 % at the mill's 2 µs and recommended 11.2 µs, above the failing step
+    monkeypatch.chdir(DECKS)
+    run = dtcalc("check", "mill.liggghts", "-f", "json")
+    data = json.loads(run.stdout)
+    assert run.exit_code == 1 and data["passed"] is False
+    assert data["recommended_dt"] < data["timestep"] and data["limit"] == "accuracy"
+    assert data["recheck"]["passed"] is True and data["recheck"]["worst"] <= 5
+
+
+def _with_timestep(tmp_path, name, dt, extra=""):
+    """The deck ``name`` (and its includes) copied with its timestep line set to ``dt``."""
+    for include in DECKS.glob("*.include"):
+        (tmp_path / include.name).write_text(include.read_text())
+    lines = [
+        f"timestep {dt!r}" if line.split()[:1] == ["timestep"] else line
+        for line in (DECKS / name).read_text().splitlines()
+    ]
+    path = tmp_path / name
+    path.write_text("\n".join(lines) + "\n" + extra)
+    return path
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in DECKS.glob("*.l*")))
+def test_the_recommended_step_passes_its_own_check(dtcalc, monkeypatch, tmp_path, name):
+    monkeypatch.chdir(DECKS)
+    data = json.loads(dtcalc("check", name, "-f", "json", "-q").stdout)
+    recommended = data["recommended_dt"]
+    assert recommended <= data["dt_accuracy"] and data["recheck"]["passed"] is True
+    assert recommended <= min(p["stability_limit"] for p in data["pairs"])
+    monkeypatch.chdir(tmp_path)
+    again = dtcalc("check", str(_with_timestep(tmp_path, name, recommended)), "-f", "json", "-q")
+    result = json.loads(again.stdout)
+    assert result["timestep"] == pytest.approx(recommended, rel=1e-12)
+    assert again.exit_code == 0 and result["passed"] is True, [p["judged"] for p in result["pairs"]]
+    assert max(p["judged"] for p in result["pairs"]) == pytest.approx(data["recheck"]["worst"], rel=1e-9)
+
+
+def test_the_decks_own_rayleigh_fraction_caps_the_recommended_step(dtcalc, tmp_path):
+    path = _with_timestep(tmp_path, "mill.liggghts", 2e-6, "fix ts all check/timestep/gran 1000 0.1 0.1\n")
+    data = json.loads(dtcalc("check", str(path), "--no-friction", "-f", "json", "-q").stdout)
+    assert data["rayleigh_limit"] == 0.1 and data["limit"] == "rayleigh"
+    assert data["recommended_dt"] == pytest.approx(0.1 * min(p["rayleigh_time"] for p in data["pairs"]), rel=1e-12)
+    given = json.loads(dtcalc("check", str(path), "--no-friction", "--rayleigh-limit", "0.3", "-f", "json").stdout)
+    assert given["rayleigh_limit"] == 0.3
+    uncapped = json.loads(dtcalc("check", str(path), "--no-friction", "--rayleigh-limit", "none", "-f", "json").stdout)
+    assert uncapped["rayleigh_limit"] is None and uncapped["limit"] in ("accuracy", "stability", "skin")

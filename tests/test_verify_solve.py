@@ -1,6 +1,7 @@
 """verify and solve through the Python API (dtcalc/studies.py)."""
 
 import json
+
 import numpy as np
 import pytest
 from conftest import STEEL
@@ -109,7 +110,9 @@ def test_solve_keeps_the_accuracy_step_and_the_recommended_step_apart(dtcalc):
     assert data["limit"] == "rayleigh" and data["rayleigh_limit"] == 0.4
     assert data["dt_recommended"] == pytest.approx(0.4 * data["rayleigh_time"], rel=1e-12)
     assert "× the Rayleigh time, above 0.4" in run.stderr
-    uncapped = json.loads(dtcalc("solve", "hertz", "-r", "3cm", "-v", "0.5", "--rayleigh-limit", "none", "-f", "json").stdout)
+    uncapped = json.loads(
+        dtcalc("solve", "hertz", "-r", "3cm", "-v", "0.5", "--rayleigh-limit", "none", "-f", "json").stdout
+    )
     assert uncapped["rayleigh_limit"] is None and uncapped["dt_recommended"] == uncapped["dt"]
     assert uncapped["limit"] == "accuracy"
     loose = json.loads(dtcalc("solve", "hertz", "-r", "3cm", "-v", "0.5", "--rayleigh-limit", "2", "-f", "json").stdout)

@@ -7,13 +7,14 @@ from pathlib import Path
 
 import click
 
-from ..check import check_deck
+from ..check import DECK_FRACTION, check_deck
 from ..deck import read_deck
 from ..errors import BadInputFile, ExitStatus
 from ..views import render
 from . import Command
-from .console import emit, quiet_option, warn_all
-from .params import Quantity, error_option, format_option
+from .console import Progress, emit, quiet_option, warn, warn_all
+from .params import Quantity, error_option, format_option, rayleigh_limit_option
+from .simulate import rayleigh_limit_value
 
 
 @click.command(cls=Command)
@@ -27,26 +28,38 @@ from .params import Quantity, error_option, format_option
 )
 @error_option()
 @click.option(
-    "--friction-from-deck/--no-friction",
+    "--friction/--no-friction",
     "friction",
-    default=False,
+    default=True,
     show_default=True,
-    help="Judge the tangential error α_t too, with the deck's friction, over impact angles 5–85° "
-    "(slower: the whole contact is simulated for every pair).",
+    help="Judge the tangential error α_t with the deck's friction, over impact angles 5–85°, wherever the deck "
+    "gives a friction coefficient (--no-friction: the normal half alone).",
 )
+@click.option(
+    "--friction-from-deck",
+    is_flag=True,
+    hidden=True,
+    expose_value=False,
+    help="Accepted for old scripts and ignored: friction is judged by default.",
+)
+@rayleigh_limit_option("the deck's own check/timestep/gran fraction, else 0.4")
 @format_option("DeckCheck")
 @quiet_option
-def check(deck, velocity, error, friction, fmt):
+def check(deck, velocity, error, friction, rayleigh_limit, fmt):
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.
 
     Reads the deck (and its includes): units, variables, the step, materials per type and type pair,
     particle templates, distributions and pours, the pair style and the walls. For every pair: the
     Rayleigh time and the deck's step as its fraction, the contact time of the deck's law and the steps
     per contact, α simulated at the deck's step with velocity Verlet (the worst of 16 contact onsets),
-    LIGGGHTS check/timestep/gran's own fractions, and solve's step for --error; then the pair that
-    governs and the step to use. A construct that changes materials, sizes, the contact model or the
-    step and is not read is refused with its file and line. Exit 0 when every pair is within --error,
-    1 when not. --format lammps prints the timestep line to use.
+    with the deck's friction the tangential error α_t over impact angles 5–85° (pairs that share their
+    dimensionless collision share one simulation), LIGGGHTS check/timestep/gran's own fractions, and
+    solve's accuracy step for --error (friction-aware); then the pair that governs and the recommended
+    step: the smallest accuracy step, capped at F × the Rayleigh time (--rayleigh-limit), the pairs'
+    stability limit and the neighbour skin test, and checked again — every pair passes at it.
+    A construct that changes materials, sizes, the contact model or the step and is not read is refused
+    with its file and line. Exit 0 when every pair is within --error, 1 when not. --format lammps
+    prints the timestep line to use.
     """
     if deck == "-":
         data = sys.stdin.buffer.read()
@@ -62,7 +75,13 @@ def check(deck, velocity, error, friction, fmt):
     except UnicodeDecodeError:
         raise BadInputFile(path or "<stdin>", 1, "the file is not UTF-8 text: not an input deck") from None
     parsed = read_deck(text, path)
-    result = check_deck(parsed, velocity=velocity, error=error, friction=friction)
+    with Progress("judging the pairs") as bar:
+        result = check_deck(
+            parsed, velocity=velocity, error=error, friction=friction, progress=bar,
+            rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
+        )  # fmt: skip
     warn_all(parsed.notes)
+    if result.recheck["passed"] is False:
+        warn(f"no step found at which every pair is within {error:g} %: the recommended step is the lowest tried")
     emit(render(result, fmt))
     return ExitStatus.SUCCESS if result.passed else ExitStatus.CHECK_FAILED
