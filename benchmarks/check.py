@@ -3,9 +3,11 @@
     python benchmarks/check.py
 
 Writes a LIGGGHTS deck with 20 particle types (radii 2–40 mm, three materials: steel, glass and a
-polymer, so that the restitution matrix holds six distinct values) and three walls, and times
-`dtcalc check` on it (target: within 5 s). α of every pair is simulated in one engine call per
-model; solve runs once per distinct law (its C_ΔT depends only on the law's form and restitution).
+polymer, so that the restitution and friction matrices hold six distinct values) and three walls,
+and times `dtcalc check` on it, with friction (the default; target: within 10 s) and without
+(--no-friction), and on the first 10 types (target with friction: within 3 s). α of every pair is
+simulated in one engine call per model; the tangential half once per shared dimensionless
+collision (law, ζ, μ, the tangential-to-normal stiffness ratio, wall or fixed).
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from pathlib import Path
 
 MATERIALS = [(210e9, 0.3, 7800.0), (70e9, 0.22, 2500.0), (3e9, 0.35, 1200.0)]  # E, ν, ρ
 RESTITUTION = [[0.75, 0.7, 0.6], [0.7, 0.8, 0.55], [0.6, 0.55, 0.5]]
+FRICTION = [[0.3, 0.35, 0.4], [0.35, 0.4, 0.45], [0.4, 0.45, 0.5]]
 
 
 def deck(types: int = 20) -> str:
@@ -25,6 +28,7 @@ def deck(types: int = 20) -> str:
     youngs = " ".join(repr(MATERIALS[m][0]) for m in material)
     poisson = " ".join(repr(MATERIALS[m][1]) for m in material)
     matrix = " ".join(repr(RESTITUTION[material[i]][material[j]]) for i in range(types) for j in range(types))
+    friction = " ".join(repr(FRICTION[material[i]][material[j]]) for i in range(types) for j in range(types))
     lines = [
         "units si",
         "atom_style granular",
@@ -33,6 +37,7 @@ def deck(types: int = 20) -> str:
         f"fix m1 all property/global youngsModulus peratomtype {youngs}",
         f"fix m2 all property/global poissonsRatio peratomtype {poisson}",
         f"fix m3 all property/global coefficientRestitution peratomtypepair {types} {matrix}",
+        f"fix m4 all property/global coefficientFriction peratomtypepair {types} {friction}",
         "pair_style gran model hertz tangential history",
         "pair_coeff * *",
         "timestep 1e-6",
@@ -52,22 +57,34 @@ def deck(types: int = 20) -> str:
     return "\n".join(lines) + "\n"
 
 
-def main() -> None:
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp, "in.twenty")
-        path.write_text(deck())
-        start = time.perf_counter()
-        proc = subprocess.run(
-            [sys.executable, "-m", "dtcalc", "check", str(path), "-f", "json"], capture_output=True, text=True
-        )
-        seconds = time.perf_counter() - start
+def run(path, *extra):
+    start = time.perf_counter()
+    proc = subprocess.run(
+        [sys.executable, "-m", "dtcalc", "check", str(path), "-f", "json", *extra], capture_output=True, text=True
+    )
     import json
 
-    data = json.loads(proc.stdout)
-    print(f"dtcalc check: {len(data['pairs'])} pairs (20 classes, 3 walls) in {seconds:.2f} s   (target <= 5 s)")
-    print(
-        f"  governing: {data['governing']['a']} – {data['governing']['b']}, recommended {data['recommended_dt']:.4g} s"
-    )
+    return json.loads(proc.stdout), time.perf_counter() - start
+
+
+def main() -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        for types, target in ((20, 10.0), (10, 3.0)):
+            path = Path(tmp, f"in.types{types}")
+            path.write_text(deck(types))
+            walls = 3
+            for extra, label, goal in (((), "with friction", target), (("--no-friction",), "--no-friction", None)):
+                data, seconds = run(path, *extra)
+                goal_text = f"   (target <= {goal:g} s)" if goal else ""
+                print(
+                    f"dtcalc check {label:14}: {len(data['pairs'])} pairs ({types} classes, {walls} walls) in "
+                    f"{seconds:.2f} s{goal_text}"
+                )
+                g = data["governing"]
+                print(
+                    f"  governing: {g['a']} – {g['b']}, accuracy {data['dt_accuracy']:.4g} s, recommended "
+                    f"{data['recommended_dt']:.4g} s ({data['limit']}); re-checked: {data['recheck']['passed']}"
+                )
 
 
 if __name__ == "__main__":

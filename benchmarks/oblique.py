@@ -4,7 +4,7 @@
 
 Prints the cost of a frictional oblique lane (Hertz–Mindlin, velocity Verlet, μ = 0.3, 20°) as a
 ratio of a head-on lane at the same step (target ≤ 2), the time of `solve hertz --friction 0.3` at
-its defaults (18 angles × 64 onset phases; target ≤ 20 s), and head-on verify and solve, whose cost
+its defaults (18 angles × 64 onset phases, the 0.5 % safe-below scan; target ≤ 5 s), and head-on verify and solve, whose cost
 the oblique engine must not change.
 """
 
@@ -55,7 +55,7 @@ def main() -> None:
     print(f"  ratio oblique / head-on           {oblique / head_on:8.2f}   (target <= 2)")
     base = ["hertz", "-r", "3cm", "-v", "0.5", "-f", "value"]
     rows = [
-        ("solve hertz --friction 0.3 (18 angles × 64 phases)", ["solve", *base, "--friction", "0.3"], 1, 20.0),
+        ("solve hertz --friction 0.3 (18 angles × 64 phases)", ["solve", *base, "--friction", "0.3"], 1, 5.0),
         ("solve hertz, head-on (64 phases)", ["solve", *base], 3, None),
         ("verify hertz, head-on", ["verify", *base], 3, None),
         ("verify hertz --angle 10 --friction 0.3", ["verify", *base, "--angle", "10", "--friction", "0.3"], 3, None),

@@ -212,6 +212,9 @@ class DeckCheck(Record):
 
 DECK_FRACTION = "deck"  # --rayleigh-limit's default: the deck's own check/timestep/gran fraction, else 0.4
 TANGENTIAL_ANGLES = tuple(a for a in range(5, 90, 5))  # α_t at the deck's step: 5, 10, …, 85°
+CHECK_SAFE_BELOW = (
+    1.1  # the friction scan's fine window: 10 % below each kind's step (the recommended one is re-checked)
+)
 RECHECK_RATIO = 1.005  # the recommended step is lowered by this factor until every pair passes
 RECHECK_MAX = 40  # … at most this many times (18 %)
 
@@ -331,6 +334,7 @@ def check_deck(
             c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness,
             onset_phases=onset_phases, obliquity=Obliquity(friction=c.friction), angles=TANGENTIAL_ANGLES,
             rayleigh_limit=None, progress=work.stage(), oblique_normal=False, judge=judges[key][1],
+            safe_below=CHECK_SAFE_BELOW,
         )  # fmt: skip
         # the friction-aware accuracy step: α_t over the angles and α head-on, each within the target
         normal_c = found.dt_normal_only and found.dt_normal_only / found.paper.contact_time

@@ -639,6 +639,7 @@ def solve(
     rayleigh_limit: float | None = DEFAULT_RAYLEIGH_LIMIT,
     oblique_normal: bool = True,
     judge=None,
+    safe_below: float | None = None,
 ) -> Solution:
     """The largest Δt whose simulated α, worst over ``onset_phases`` onset phases, is ≤ ``error``,
     with every step of the scan below it within ``error`` too.
@@ -701,7 +702,7 @@ def solve(
     if obliquity is not None and obliquity.friction > 0:
         return _solve_oblique(
             model, pair, law, velocity, paper, obliquity, angles, error, integrator, contact_end, phases, c_min,
-            c_max, max_steps, progress, rayleigh_limit, oblique_normal, stiffness, judge,
+            c_max, max_steps, progress, rayleigh_limit, oblique_normal, stiffness, judge, safe_below or SAFE_BELOW,
         )  # fmt: skip
 
     def worst(dts: np.ndarray, report=None) -> np.ndarray:
@@ -812,7 +813,7 @@ def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATC
 
 def _solve_oblique(
     model, pair, law, speed, paper, obliquity, angles, error, integrator, contact_end, phases, c_min, c_max,
-    max_steps, progress, rayleigh_limit, oblique_normal=True, stiffness=None, judge=None,
+    max_steps, progress, rayleigh_limit, oblique_normal=True, stiffness=None, judge=None, safe_below=SAFE_BELOW,
 ):  # fmt: skip
     """solve with friction: the worst max(α, α_t) over onset phases and impact angles.
 
@@ -851,8 +852,8 @@ def _solve_oblique(
     fine_all = solve_grid(c_min, c_max)
     located = _scan_upward(lambda k, dts: worst(dts, few), coarse * contact_time, error, batch=coarse.size)
     miss = None if located[1] is None else float(coarse[located[1]])
-    # the fine scan, every phase, from a factor SAFE_BELOW below the located miss
-    start_c = max(c_min, (c_max if miss is None else miss) / SAFE_BELOW)
+    # the fine scan, every phase, from a factor safe_below below the located miss
+    start_c = max(c_min, (c_max if miss is None else miss) / safe_below)
     end_c = c_max if miss is None else miss * LOCATE_RATIO
     window = fine_all[(fine_all >= start_c * (1 - 1e-12)) & (fine_all <= end_c)]
     normal_cost = float(np.sum(phases.size / fine_all))
@@ -867,10 +868,10 @@ def _solve_oblique(
         if start == 0:
             break
         if i == 0:  # missed at once: begin further down
-            start_c = max(c_min, fine[0] / SAFE_BELOW)
+            start_c = max(c_min, fine[0] / safe_below)
             continue
         answer = fine[alphas.size - 1 if i is None else i - 1]
-        needed = max(c_min, answer / SAFE_BELOW)  # the promise reaches a factor SAFE_BELOW below the answer
+        needed = max(c_min, answer / safe_below)  # the promise reaches a factor safe_below below the answer
         if int(np.searchsorted(fine_all, needed * (1 - 1e-12))) < start:
             start_c = needed
             continue

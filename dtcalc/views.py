@@ -627,6 +627,14 @@ def oblique_view(result) -> Grid:
     )
 
 
+RECOMMENDED_LIMIT = {
+    "accuracy": "the governing pair's accuracy step",
+    "rayleigh": "the Rayleigh cap F·T_R",
+    "stability": "the stability limit",
+    "skin": "the neighbour skin test (2·v·Δt < skin)",
+}
+
+
 def check_view(result) -> Grid:
     columns = [
         ("pair", "left"),
@@ -662,10 +670,25 @@ def check_view(result) -> Grid:
             f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; some pair exceeds "
             f"{result.error:g} %."
         ),
-        f"governing pair: {g['a']} – {g['b']}; recommended timestep {result.recommended_dt!r} s.",
+        f"governing pair (accuracy): {g['a']} – {g['b']}, {_us(result.dt_accuracy)} µs; recommended timestep "
+        f"{result.recommended_dt!r} s, set by {RECOMMENDED_LIMIT.get(result.limit, result.limit)}"
+        + (
+            f", lowered {result.recheck['lowered']} × 0.5 % until every pair passed at it."
+            if result.recheck["lowered"]
+            else "; checked again at it, every pair is within the target."
+            if result.recheck["passed"]
+            else "; NOT every pair is within the target at it."
+        ),
     ]
     if not result.friction_judged:
-        notes.append("The tangential response was not judged: --friction-from-deck judges it with the deck's friction.")
+        notes.append("The tangential response was not judged: the deck gives no friction, or --no-friction was given.")
+    for r in result.rows:
+        if r.get("unconverged_angles"):
+            notes.append(
+                f"{r['a']} – {r['b']}: the converged collision was not found at "
+                f"{', '.join(f'{a:g}' for a in r['unconverged_angles'])}° (the tangential impulse jumps with the "
+                "step there); α_t is undefined there and was not judged."
+            )
     return Grid(
         f"check {result.deck.path}: timestep {_us(result.deck.timestep)} µs ({result.deck.engine})",
         columns,
@@ -718,8 +741,13 @@ _LAMMPS = {
         f"dtcalc solve {r.paper.model}, {r.integrator}, worst of {r.onset_phases} onset phases, error {r.error:g} %"
     ),
     "DeckCheck": lambda r: (
-        f"dtcalc check {r.deck.path}: governed by {r.rows[r.governing]['a']} – {r.rows[r.governing]['b']}, "
-        f"error {r.error:g} %"
+        f"dtcalc check {r.deck.path}: "
+        + (
+            f"governed by {r.rows[r.governing]['a']} – {r.rows[r.governing]['b']}"
+            if r.limit == "accuracy"
+            else f"the {r.limit} limit (accuracy governed by {r.rows[r.governing]['a']} – {r.rows[r.governing]['b']})"
+        )
+        + f", error {r.error:g} %"
     ),
 }
 _CSV_ROWS = {

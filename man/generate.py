@@ -225,16 +225,18 @@ EXAMPLES = [
     ),
     ("The paper's scale-up from 5 cm to 1 m (\u00d720):", "dtcalc scale -r 5cm --to-radius 1m", 0, "\u00d720"),
     (
-        "An oblique, frictional impact at the paper's step: the spin is 2.7 % off while the normal error is 0.15 %:",
+        "An oblique, frictional impact at the paper's step: the spin is 2.7 % off (the tangential impulse 0.17 % of "
+        "μJ_n) while the normal error is 0.15 %:",
         "dtcalc verify hertz -r 3cm -v 0.5 --angle 10 --friction 0.3 --integrator verlet --format json",
         0,
-        '"alpha_tangential": 2.7',
+        '"spin_error": 2.70',
     ),
     (
-        "Judge the step of a LIGGGHTS deck for every pair of classes and walls (its 2 µs step is within 5 %):",
+        "Judge the step of a LIGGGHTS deck for every pair of classes and walls (with the deck's friction its 2 µs "
+        "step misses 5 %; the recommended step passes):",
         "dtcalc check tests/decks/mill.liggghts --format json",
-        0,
-        '"passed": true',
+        1,
+        '"passed": false',
     ),
     (
         "Steps for a table of particle classes (the smallest step governs):",
@@ -314,9 +316,12 @@ def oblique_section() -> str:
     lines = [
         esc(
             "With --friction the whole Hertz–Mindlin contact is simulated (friction, rotation, spin) and a step is "
-            "judged also by the tangential error α_t of the collision's tangential impulse (the error of the spin each "
-            "ball leaves with) against the same collision converged in the step; the verdict is max(α, α_t). For the "
-            "paper's steel balls, μ = 0.3, velocity Verlet:"
+            "judged also by the tangential error α_t = |J_t − J_t,ref|/(μ|J_n,ref|): the error of the tangential "
+            "impulse on the scale of what friction can do in that collision (in gross sliding |J_t| = μ|J_n|), "
+            "against the same collision converged in the step. It stays bounded head-on, where the impulse vanishes, "
+            "and equals (2/7)·100·|ΔΨ₂| of the normalised recoil of the oblique-impact benchmarks. The relative error "
+            "of the impulse, the error of the spin each ball leaves with, is reported as spin_error and not judged. "
+            "The verdict is max(α, α_t). For the paper's steel balls, μ = 0.3, velocity Verlet, touching start:"
         )
     ]
     for dt, what in ((None, "the paper's step"), (normal_only.dt, "the normal-only step of solve")):
@@ -327,7 +332,7 @@ def oblique_section() -> str:
             lines.append(
                 f".IP \\(bu 2\n{esc(what)}, \\(*Dt = {check.dt * 1e6:.3g} \\(mcs, "
                 f"\\(*h = {angle:g}\\(de: \\(*a = {check.alpha_sim:.2f} %, "
-                f"\\(*a\\dt\\u = {check.alpha_tangential:.1f} %."
+                f"\\(*a\\dt\\u = {check.alpha_tangential:.2f} %, spin error {check.oblique.spin_error:.1f} %."
             )
     lines.append(".PP")
     lines.append(
@@ -336,7 +341,9 @@ def oblique_section() -> str:
             "pair granular tangential mindlin. The normal runs from a to b and follows the line of centres; spins are "
             "about z = n × t; velocities after are in the centre-of-mass frame. solve --friction judges the worst over "
             "the onset phases and the impact angles (--angles) and names the angle that governs; dtcalc oblique tabulates "
-            "one step over the angles beside the converged collision and the rigid-body Coulomb limit."
+            "one step over the angles beside the converged collision and the rigid-body Coulomb limit. When the "
+            "converged collision is not found (its last halvings differ by over 1 % of μJ_n, as LAMMPS' mindlin rule "
+            "does at some steps), verify says so, reports α_t as null and exits 3."
         )
     )
     return "\n".join(lines)
@@ -353,6 +360,14 @@ its own, never eval); & continuation; # comments; include; timestep; LIGGGHTS fi
 gran model hertz|hooke, particletemplate/sphere, particledistribution/discrete, insertion vel constant,
 wall/gran primitive and mesh walls, gravity; LAMMPS pair_style granular (hertz/material with damping tsuji,
 hooke with damping velocity), gran/hooke(/history), fix wall/gran, create_atoms with set, fix pour.
+.PP
+Friction is judged wherever the deck gives a friction coefficient (\-\-no\-friction: the normal half alone;
+\-\-friction\-from\-deck is accepted and ignored): \(*a\dt\u over impact angles 5\-85\(de, pairs that share their
+dimensionless collision sharing one simulation. The recommended step is the smallest of the pairs' accuracy steps,
+capped at F \(mu the Rayleigh time (\-\-rayleigh\-limit; default the deck's own check/timestep/gran fraction,
+else 0.4; none: no cap), the pairs' stability limit and the neighbour skin test (2vDt below the skin); it is
+checked again, and lowered 0.5 % at a time until every pair passes at it. JSON: dt_accuracy, dt_recommended
+(= recommended_dt), rayleigh_limit, limit (accuracy, rayleigh, stability or skin) and recheck.
 .PP
 Refused, in one line naming the file, the line and the construct (exit status 2): lj and other units without an
 SI scale (also no units command: the default is lj); laws the engine does not run (cohesion, JKR, DMT,
