@@ -621,8 +621,9 @@ def oblique_view(result) -> Grid:
         rows,
         [
             "Δt: simulated at the step; conv.: the same collision converged in the step; rigid: the rigid-body "
-            "Coulomb impact of solid spheres. α_t is the error of the tangential impulse, and so of the spin each "
-            "body leaves with."
+            "Coulomb impact of solid spheres. α_t is the error of the tangential impulse as a fraction of μ·|J_n| "
+            "(what friction can do in the collision); the relative error of the spin each body leaves with is in "
+            "the JSON as spin_error."
         ],
     )
 

@@ -130,7 +130,11 @@ def test_a_lammps_deck_with_tsuji_damping_and_a_wall(dtcalc, monkeypatch):
     xi = eta / math.sqrt(5)
     assert data["pairs"][0]["restitution"] == pytest.approx(math.exp(-math.pi * xi / math.sqrt(1 - xi * xi)), rel=1e-14)
     lammps = dtcalc("check", "drop.lammps", "-f", "lammps").stdout
-    assert lammps.startswith(f"timestep {data['recommended_dt']!r}  # s; dtcalc check drop.lammps: governed by")
+    # the Rayleigh cap governs here (0.4 T_R below the accuracy step); the comment says so
+    assert data["limit"] == "rayleigh"
+    assert lammps.startswith(
+        f"timestep {data['recommended_dt']!r}  # s; dtcalc check drop.lammps: the rayleigh limit (accuracy governed by"
+    )
 
 
 def test_stdin_equals_the_file(dtcalc, monkeypatch):
