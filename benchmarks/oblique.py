@@ -4,8 +4,8 @@
 
 Prints the cost of a frictional oblique lane (Hertz–Mindlin, velocity Verlet, μ = 0.3, 20°) as a
 ratio of a head-on lane at the same step (target ≤ 2), the time of `solve hertz --friction 0.3` at
-its defaults (18 angles × 64 onset phases, the 0.5 % safe-below scan; target ≤ 5 s), and head-on verify and solve, whose cost
-the oblique engine must not change.
+its defaults (18 angles × 64 onset phases, the 0.5 % safe-below scan; target ≤ 5 s), and head-on
+verify and solve, whose cost the oblique engine must not change.
 """
 
 from __future__ import annotations

@@ -472,18 +472,30 @@ class AngleTable(Record):
 
 def angle_table(
     law, tangential, pair, paper, speed, angles, dt, phases, *, spin_a=0.0, spin_b=0.0, integrator="verlet",
-    contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS,
+    contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS, progress=None,
 ) -> AngleTable:  # fmt: skip
-    """The step ``dt`` judged at every angle of ``angles`` (degrees), against one batch of references."""
+    """The step ``dt`` judged at every angle of ``angles`` (degrees), against one batch of references;
+    ``progress(fraction, lane_steps)`` is told after the references and after each angle."""
     impacts = [Impact(speed, float(a), spin_a, spin_b) for a in angles]
+    cost = 10.0  # an oblique lane step against a head-on one, for the estimate
+    per_angle = paper.contact_time / dt * np.size(phases) * cost
+    refs_work = 15000.0 * len(impacts) * cost
+    total = refs_work + per_angle * len(impacts)
+    if progress is not None:
+        progress(0.0, total)
     refs = reference(law, tangential, pair, impacts, paper.contact_time, contact_end=contact_end)
-    checks = [
-        check(
-            law, tangential, pair, impact, dt, phases, paper.contact_time, integrator=integrator,
-            contact_end=contact_end, max_steps=max_steps, ref=ref,
-        )
-        for impact, ref in zip(impacts, refs, strict=True)
-    ]  # fmt: skip
+    checks = []
+    for k, (impact, ref) in enumerate(zip(impacts, refs, strict=True)):
+        if progress is not None:
+            progress((refs_work + k * per_angle) / total, total)
+        checks.append(
+            check(
+                law, tangential, pair, impact, dt, phases, paper.contact_time, integrator=integrator,
+                contact_end=contact_end, max_steps=max_steps, ref=ref,
+            )
+        )  # fmt: skip
+    if progress is not None:
+        progress(1.0, total)
     zeta = float(law.restitution)
     mu = float(tangential.friction)
     rigid = [rigid_limit(pair, impact, zeta, mu) for impact in impacts]

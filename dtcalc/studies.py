@@ -349,12 +349,14 @@ def verify(
     phases = _phases(onset_phase, onset_phases)
     engine.check_integrator(integrator)
     limit = float(engine.stability_limit(law, velocity))
+    steps = float(engine.estimated_duration(law, velocity)) / dt_value * phases.size  # lane steps of one scheme
     if obliquity is not None and obliquity.judged:
         return _verify_oblique(
             paper, law, pair, obliquity, dt_value, given, integrator, contact_end, phases, error, predicted,
-            tolerance, speed, limit, paper_setting, max_steps,
+            tolerance, speed, limit, paper_setting, max_steps, progress, steps,
         )  # fmt: skip
-    # The chosen integrator first (with the progress bar), then the other two at the same step.
+    # The chosen integrator first, then the other two at the same step: one progress bar over all three.
+    work = _Work(progress, len(engine.INTEGRATORS) * steps)
     by_integrator = {}
     chosen = None
     for scheme in (integrator, *[s for s in engine.INTEGRATORS if s != integrator]):
@@ -366,11 +368,12 @@ def verify(
             onset_phase=phases,
             contact_end=contact_end,
             max_steps=max_steps,
-            progress=progress if scheme == integrator else None,
+            progress=work.stage(steps),
         )
         by_integrator[scheme] = float(np.max(result.alpha)) if dt_value <= limit else None
         if scheme == integrator:
             chosen = result
+    work.done()
     by_integrator = {s: by_integrator[s] for s in engine.INTEGRATORS}
     return Verification(
         paper,
@@ -444,7 +447,7 @@ def _normal_speed(velocity, obliquity):
 
 def _verify_oblique(
     paper, law, pair, obliquity, dt, given, integrator, contact_end, phases, error, predicted, tolerance, speed,
-    limit, paper_setting, max_steps,
+    limit, paper_setting, max_steps, progress=None, steps=0.0,
 ):  # fmt: skip
     """verify for a frictional oblique impact: the chosen integrator and the others at the same step,
     each judged by max(α, α_t), against one converged reference."""
@@ -453,14 +456,24 @@ def _verify_oblique(
 
     tangential = obliquity.law(law, pair)
     impact = obliquity.impact(speed)
+    # progress in stages: the reference (ΔT/1000 … ΔT/8000), then each integrator (the oblique engine's lane
+    # steps counted as OBLIQUE_LANE_COST head-on ones)
+    ref_steps = 15000.0 * OBLIQUE_LANE_COST
+    work = _Work(progress, ref_steps + len(engine.INTEGRATORS) * steps * OBLIQUE_LANE_COST)
+    stage = work.stage(ref_steps)
     (ref,) = reference(law, tangential, pair, [impact], paper.contact_time, contact_end=contact_end)
-    checks = {
-        scheme: check_impact(
+    if stage is not None:
+        stage(1.0)
+    checks = {}
+    for scheme in engine.INTEGRATORS:
+        stage = work.stage(steps * OBLIQUE_LANE_COST)
+        checks[scheme] = check_impact(
             law, tangential, pair, impact, dt, phases, paper.contact_time, integrator=scheme,
             contact_end=contact_end, max_steps=max_steps, ref=ref,
-        )
-        for scheme in engine.INTEGRATORS
-    }  # fmt: skip
+        )  # fmt: skip
+        if stage is not None:
+            stage(1.0)
+    work.done()
     stable = dt <= limit
     by_integrator = {s: (c.alpha if stable else None) for s, c in checks.items()}
     chosen = checks[integrator]
@@ -910,6 +923,7 @@ def oblique(
     onset_phases: int = 1,
     stiffness: float | None = None,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
+    progress=None,
 ):
     """One step judged over impact angles (default 0, 5, …, 85°): e_n, e_t, rebound angle, spin, α and
     α_t beside the converged collision and the rigid-body Coulomb limit
@@ -927,7 +941,7 @@ def oblique(
     return angle_table(
         law, obliquity.law(law, pair), pair, paper, speed, angles, step_dt, onset_phase_values(onset_phases),
         spin_a=obliquity.spin_a, spin_b=obliquity.spin_b, integrator=integrator, contact_end=contact_end,
-        max_steps=max_steps,
+        max_steps=max_steps, progress=progress,
     )  # fmt: skip
 
 

@@ -200,10 +200,11 @@ EXAMPLES = [
         '"passed": true',
     ),
     (
-        "The largest step that keeps velocity Verlet within 5 % (34.4 \u00b5s):",
+        "The largest step that keeps velocity Verlet within 5 % (34.4 \u00b5s, 1.07 \u00d7 the Rayleigh time: it warns "
+        "and recommends 0.4 T_R beside it):",
         "dtcalc solve hertz -r 3cm -v 0.5 --error 5 --format value",
         0,
-        "3.44",
+        "3.43",
     ),
     (
         "Redo the paper's fit with velocity Verlet (it warns: not a straight line):",

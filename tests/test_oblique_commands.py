@@ -302,3 +302,31 @@ def test_the_normal_error_of_an_oblique_impact_is_against_the_converged_collisio
         "solve", *HERTZ, "--friction", "0.3", "--angles", "60,85", "--error", "3", "--onset-phases", "2", "-f", "json"
     )
     assert run.exit_code == 0 and json.loads(run.stdout)["dt"] > 0
+
+
+def _recorder():
+    calls = []
+    return calls, lambda fraction, lane_steps: calls.append((fraction, lane_steps))
+
+
+@pytest.mark.parametrize("angle", [0.0, 10.0])
+def test_verify_reports_progress_over_every_integrator(angle):
+    # one bar over the reference and all three integrators, its estimate counting steps, not lanes
+    calls, progress = _recorder()
+    obliquity = Obliquity(angle=angle, friction=0.3)
+    verify("hertz", STEEL, velocity=0.5, dt=1e-7, onset_phases=4, obliquity=obliquity, progress=progress)
+    fractions = [f for f, _ in calls]
+    assert fractions[0] == 0.0 and fractions[-1] == 1.0 and fractions == sorted(fractions)
+    steps = hertz_step(STEEL, velocity=0.5 * math.cos(math.radians(angle))).contact_time / 1e-7 * 4
+    assert calls[0][1] >= 3 * steps * 0.9  # three integrators' lane steps at least
+    assert len(set(fractions)) >= 4
+
+
+def test_solve_with_friction_reports_progress():
+    calls, progress = _recorder()
+    solve(
+        "hertz", STEEL, velocity=0.5, onset_phases=2, obliquity=Obliquity(friction=0.3), angles=[10, 40],
+        progress=progress,
+    )  # fmt: skip
+    fractions = [f for f, _ in calls]
+    assert fractions[-1] == 1.0 and fractions == sorted(fractions) and len(set(fractions)) > 5

@@ -216,10 +216,17 @@ def oblique(model, fmt, restitution, angles, **opts):
 
     A table over impact angles (default 0, 5, …, 85° from the normal) of the normal and tangential
     restitution, the rebound angle, the spin of body a after, the normal error α and the tangential
-    error α_t of the step, each beside the collision converged in the step and the rigid-body
-    Coulomb limit (solid spheres: the slip stopped, or μ(1 + e)·v_n of sliding). Needs --friction.
+    error α_t of the step (the error of the tangential impulse as a fraction of μ·|J_n|), each beside
+    the collision converged in the step and the rigid-body Coulomb limit (solid spheres: the slip
+    stopped, or μ(1 + e)·v_n of sliding). Needs --friction.
     """
+    from .console import Progress
+
     pair = pair_from(opts)
     obliquity = obliquity_from(opts, angle=0.0)
-    result = run_oblique(model, pair, restitution=restitution, obliquity=obliquity, angles=parse_angles(angles), **opts)
+    with Progress("simulating the angles") as bar:
+        result = run_oblique(
+            model, pair, restitution=restitution, obliquity=obliquity, angles=parse_angles(angles), progress=bar,
+            **opts,
+        )  # fmt: skip
     emit(render(result, fmt))
