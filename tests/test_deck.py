@@ -303,3 +303,13 @@ def test_the_decks_own_rayleigh_fraction_caps_the_recommended_step(dtcalc, tmp_p
     assert given["rayleigh_limit"] == 0.3
     uncapped = json.loads(dtcalc("check", str(path), "--no-friction", "--rayleigh-limit", "none", "-f", "json").stdout)
     assert uncapped["rayleigh_limit"] is None and uncapped["limit"] in ("accuracy", "stability", "skin")
+
+
+def test_an_uncapped_recommendation_above_the_rayleigh_convention_is_warned_about(dtcalc, monkeypatch):
+    monkeypatch.chdir(DECKS)
+    capped = dtcalc("check", "drop.lammps", "-f", "json")
+    assert json.loads(capped.stdout)["limit"] == "rayleigh" and "above 0.4" not in capped.stderr
+    run = dtcalc("check", "drop.lammps", "--rayleigh-limit", "none", "-f", "json")
+    data = json.loads(run.stdout)
+    assert data["rayleigh_limit"] is None and data["limit"] == "accuracy"
+    assert "× the smallest Rayleigh time, above 0.4" in run.stderr

@@ -81,6 +81,12 @@ def check(deck, velocity, error, friction, rayleigh_limit, fmt):
             rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
         )  # fmt: skip
     warn_all(parsed.notes)
+    rayleigh = [row["rayleigh_time"] for row in result.rows if row["rayleigh_time"]]
+    if result.recommended_dt is not None and rayleigh and result.recommended_dt > 0.4 * min(rayleigh):
+        warn(
+            f"the recommended step {result.recommended_dt:.6g} s is {result.recommended_dt / min(rayleigh):.3g} × the "
+            "smallest Rayleigh time, above 0.4: in a packed bed (many contacts at once) it may not be safe"
+        )
     if result.recheck["passed"] is False:
         warn(f"no step found at which every pair is within {error:g} %: the recommended step is the lowest tried")
     emit(render(result, fmt))
