@@ -234,8 +234,9 @@ def _tangential_kind(c: PairCheck, law, tangential) -> tuple:
     tangential to the normal stiffness (6G*/E* for Hertz–Mindlin; 2/7 for the linear spring), and whether b
     is a wall or held fixed. For solid spheres the slip of the contact point responds to the tangential
     force through 1/m* + R_a²/I_a + R_b²/I_b = 3.5/m* whatever the masses and radii, so their ratios enter
-    only through δ/R (the lever arm R − δ/2, the turning line of centres): ~1e-3, below the verdict's
-    resolution, and the re-check at the recommended step runs every pair's own numbers anyway."""
+    at leading order only through δ/R (the lever arm R − δ/2) and the turning line of centres; measured,
+    members of a kind differ by up to 0.2 percentage points of α_t (equal balls against a 2 mm ball on a
+    40 mm one, 2 m/s). Each member's α_t is simulated on the first member's collision at its own C_ΔT."""
     ratio = float(np.asarray(tangential.stiffness) / np.asarray(law.stiffness))
     return (
         c.model, round(c.restitution, 12), round(c.friction, 12), round(ratio, 9), c.pair.is_wall,
