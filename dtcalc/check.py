@@ -322,7 +322,7 @@ def check_deck(
         if judged_t[i]:
             tangential = tangential_law(laws[i], c.pair, c.friction)
             kinds.setdefault(_tangential_kind(c, laws[i], tangential), []).append(i)
-    work = _Stages(progress, len(kinds))
+    work = _Stages(progress, len(kinds) + 2 if kinds else 0)  # the friction solves, then two judgements
     c_accuracy = {}
     for key, idx in kinds.items():
         i = idx[0]
@@ -361,6 +361,7 @@ def check_deck(
 
     alpha = normal_alpha(dt)
     worst_t, alpha_t = oblique_judged(dt)
+    work.step()
     # the normal half's accuracy step: C_ΔT depends only on the law's form and its restitution, so once per kind
     solved: dict[tuple, float] = {}
     for i, c in enumerate(checks):
@@ -411,6 +412,7 @@ def check_deck(
     else:
         for row in rows:
             row["alpha_recommended"] = None
+    work.step()
     work.done()
     return DeckCheck(
         deck, velocity, source, error, rows, governing, friction and any(judged_t), fraction, known, recommended,
@@ -433,6 +435,12 @@ class _Stages:
         k, n = self.index, self.count
         self.index += 1
         return lambda fraction, lane_steps: self.progress(min(1.0, (k + fraction) / n), lane_steps * n)
+
+    def step(self):
+        """A stage without a bar of its own (judging every pair at a step) has ended."""
+        if self.progress is not None and self.index:
+            self.index += 1
+            self.progress(min(1.0, self.index / self.count), 0.0)
 
     def done(self):
         if self.progress is not None and self.index:

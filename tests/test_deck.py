@@ -313,3 +313,16 @@ def test_an_uncapped_recommendation_above_the_rayleigh_convention_is_warned_abou
     data = json.loads(run.stdout)
     assert data["rayleigh_limit"] is None and data["limit"] == "accuracy"
     assert "× the smallest Rayleigh time, above 0.4" in run.stderr
+
+
+def test_check_reports_progress_over_its_stages(monkeypatch):
+    from dtcalc.check import check_deck
+    from dtcalc.deck import read_deck
+
+    monkeypatch.chdir(DECKS)
+    calls = []
+    deck = read_deck((DECKS / "pour.lammps").read_text(), "pour.lammps")
+    check_deck(deck, progress=lambda fraction, steps: calls.append((fraction, steps)))
+    fractions = [f for f, _ in calls]
+    assert fractions[-1] == 1.0 and fractions == sorted(fractions) and len(set(fractions)) >= 3
+    assert calls[0][1] > 0  # the first call carries the estimate the bar decides on
