@@ -39,6 +39,7 @@ LOCATE_RATIO = 1.1  # the friction solve's locating pass: 10 % apart …
 LOCATE_PHASES = 8  # … with every 8th onset phase
 SAFE_BELOW = 2.0  # the friction solve's fine scan starts this factor below the located miss
 OBLIQUE_LANE_COST = 10.0  # an oblique lane step costs about ten head-on ones (for progress estimates)
+STEP_OVERHEAD = 500.0  # one engine step, whatever its lanes, costs about this many head-on lane steps
 DEFAULT_RAYLEIGH_LIMIT = 0.4  # the recommended step's cap, a fraction of the Rayleigh time
 RAYLEIGH_WARNING = 0.4  # an answer above this fraction of T_R is warned about
 SOLVE_C_MIN = 1e-3
@@ -349,7 +350,10 @@ def verify(
     phases = _phases(onset_phase, onset_phases)
     engine.check_integrator(integrator)
     limit = float(engine.stability_limit(law, velocity))
-    steps = float(engine.estimated_duration(law, velocity)) / dt_value * phases.size  # lane steps of one scheme
+    # the work of one scheme, in lane steps: the lanes' steps plus each step's own overhead (one lane at a fine
+    # step costs far more than its lane steps: verify at 0.25 ns runs 700,000 steps of one lane)
+    per_lane = float(engine.estimated_duration(law, velocity)) / dt_value
+    steps = per_lane * (phases.size + STEP_OVERHEAD)
     if obliquity is not None and obliquity.judged:
         return _verify_oblique(
             paper, law, pair, obliquity, dt_value, given, integrator, contact_end, phases, error, predicted,
@@ -458,7 +462,7 @@ def _verify_oblique(
     impact = obliquity.impact(speed)
     # progress in stages: the reference (ΔT/1000 … ΔT/8000), then each integrator (the oblique engine's lane
     # steps counted as OBLIQUE_LANE_COST head-on ones)
-    ref_steps = 15000.0 * OBLIQUE_LANE_COST
+    ref_steps = 15000.0 * (4 + STEP_OVERHEAD) * OBLIQUE_LANE_COST
     work = _Work(progress, ref_steps + len(engine.INTEGRATORS) * steps * OBLIQUE_LANE_COST)
     stage = work.stage(ref_steps)
     (ref,) = reference(law, tangential, pair, [impact], paper.contact_time, contact_end=contact_end)
@@ -731,7 +735,7 @@ def solve(
         )
         return result.alpha.reshape(dts.size, phases.size).max(axis=1)
 
-    cost = phases.size / grid  # lane steps of each grid point
+    cost = phases.size / grid + STEP_OVERHEAD / grid / SCAN_BATCH  # lane steps of each grid point, overhead shared
     work = _Work(progress, float(np.sum(cost)))
     alphas, i = _scan_upward(
         lambda k, dts: (worst(dts, work.stage(float(np.sum(cost[k])))), None), grid * contact_time, error
@@ -870,11 +874,13 @@ def _solve_oblique(
     end_c = c_max if miss is None else miss * LOCATE_RATIO
     window = fine_all[(fine_all >= start_c * (1 - 1e-12)) & (fine_all <= end_c)]
     normal_cost = float(np.sum(phases.size / fine_all))
-    work = _Work(progress, float(np.sum(phases.size * cost_per_point / window)) + normal_cost)
+    work = _Work(
+        progress, float(np.sum((phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / window)) + normal_cost
+    )
     while True:
         start = int(np.searchsorted(fine_all, start_c * (1 - 1e-12)))
         fine = fine_all[start:]
-        cost = phases.size * cost_per_point / fine
+        cost = (phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / fine
         alphas, i, governing = _scan_upward(
             lambda k, dts, cost=cost: worst(dts, phases, work.stage(float(np.sum(cost[k])))), fine * contact_time, error
         )

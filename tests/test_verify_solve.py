@@ -135,3 +135,13 @@ def test_solve_reports_when_even_the_smallest_step_exceeds():
     assert not result.found
     assert result.dt is None
     assert result.alpha_at_dt_exceeds > 0.01
+
+
+def test_the_progress_estimate_counts_steps_not_only_lanes():
+    # one lane at a fine step: 3 × 72,700 engine steps take seconds although they are few lane steps;
+    # the estimate the bar decides on (head-on lane steps at 5e7 a second) says so
+    calls = []
+    verify("hertz", STEEL, velocity=0.5, dt=2.5e-9, integrator="verlet", progress=lambda f, s: calls.append((f, s)))
+    lane_steps = 3 * hertz_step(STEEL, velocity=0.5).contact_time / 2.5e-9
+    assert calls[0][1] / 5e7 > 1.0 > lane_steps / 5e7
+    assert calls[-1][0] == 1.0
