@@ -434,6 +434,10 @@ def verify_view(result) -> View:
     notes = []
     if not result.tangential_judged:
         notes.append(NOT_JUDGED)
+    elif not result.reference_converged:
+        notes.append(REFERENCE_NOT_CONVERGED.format(data["reference_agreement"] * 100))
+    elif data.get("spin_error_small_impulse"):
+        notes.append(SMALL_IMPULSE_NOTE)
     if integrator == "euler" and result.stable:
         notes.append(
             "The paper's steps were fitted with explicit Euler. Codes that use velocity Verlet "
@@ -445,6 +449,14 @@ def verify_view(result) -> View:
 
 
 SETTING_TEXT = {False: "as given", True: "the paper's setting"}
+REFERENCE_NOT_CONVERGED = (
+    "The converged collision was not found: its last two halvings differ by {:.3g} % of μ·|J_n| (over 1 %), so "
+    "α_t is undefined (null) and the verdict could not be given (exit 3)."
+)
+SMALL_IMPULSE_NOTE = (
+    "The tangential impulse is under 10 % of μ·|J_n| here: the spin error is the relative error of a small "
+    "quantity; α_t measures it on the Coulomb scale μ·|J_n|."
+)
 NOT_JUDGED = (
     "The tangential response (friction, the spin a collision gives) was not judged: give --friction μ and an "
     "oblique impact (--angle θ) to judge it too."
@@ -455,8 +467,9 @@ def oblique_rows(result, data: dict, tag: str) -> list:
     """The sections of an oblique, frictional verify: α_t and the motion after beside its reference."""
     if not result.tangential_judged:
         return []
-    motion = [("reference step (converged)", "", _us(data["reference_dt"]), "µs")]
-    motion.append(("reference agreement (last halving)", "", f"{data['reference_agreement']:.2g}", ""))
+    converged = "converged" if data["reference_converged"] else "NOT converged"
+    motion = [(f"reference step ({converged})", "", _us(data["reference_dt"]), "µs")]
+    motion.append(("reference agreement (last halving, of μ·|J_n|)", "", f"{data['reference_agreement']:.2g}", ""))
     for key, what, unit in (
         ("tangential_impulse", "tangential impulse on a along t₀", "N·s"),
         ("a_velocity_normal", "velocity of a after, along n₀", "m/s"),
@@ -478,6 +491,8 @@ def oblique_rows(result, data: dict, tag: str) -> list:
                 ("tangential law", "", data["sliding"], ""),
                 (f"tangential error, worst phase{tag}", "α_t", _num(data["alpha_tangential"]), "%"),
                 (f"tangential error, mean over phases{tag}", "", _num(data["alpha_tangential_mean"]), "%"),
+                (f"spin error |ΔJ_t|/|J_t| (not judged){tag}", "", _num(data["spin_error"]), "%"),
+                ("normal impulse on a, converged", "J_n", f"{data['normal_impulse_ref']:.6g}", "N·s"),
                 (f"tangential restitution (contact point){tag}", "e_t", _num(e_t), ""),
                 (f"rebound angle{tag}", "", f"{data['rebound_angle']:.6g}", "°"),
             ],
@@ -505,6 +520,26 @@ def solve_view(result) -> View:
                 (f"steps per contact{tag}", "", _num(result.steps_per_contact), ""),
                 (f"nearest larger step that exceeds{tag}", "", _us(result.dt_exceeds), "µs"),
                 (f"simulated error there{tag}", "", _num(result.alpha_at_dt_exceeds), "%"),
+                (
+                    "scan grid spacing in Δt",
+                    "",
+                    _num(None if result.grid_ratio is None else 100 * (result.grid_ratio - 1)),
+                    "%",
+                ),
+                ("every grid step from here up to Δt is within the target", "", _us(result.scan_start), "µs"),
+            ],
+        ),
+        (
+            "Recommended step",
+            [
+                ("recommended step min(Δt, F·T_R, stability limit)", "", _us(result.dt_recommended), "µs"),
+                ("what governs it", "", result.limit or "—", ""),
+                (
+                    "Rayleigh cap F (--rayleigh-limit)",
+                    "F",
+                    "none" if result.rayleigh_limit is None else f"{result.rayleigh_limit:g}",
+                    "",
+                ),
             ],
         ),
         (
@@ -521,7 +556,7 @@ def solve_view(result) -> View:
     ]
     if result.tangential_judged:
         sections.insert(
-            3,
+            4,
             (
                 f"Tangential, judged with μ = {result.friction:g}{tag}",
                 [
@@ -696,10 +731,19 @@ def oblique_view(result) -> Grid:
         rows,
         [
             "Δt: simulated at the step; conv.: the same collision converged in the step; rigid: the rigid-body "
-            "Coulomb impact of solid spheres. α_t is the error of the tangential impulse, and so of the spin each "
-            "body leaves with."
+            "Coulomb impact of solid spheres. α_t is the error of the tangential impulse as a fraction of μ·|J_n| "
+            "(what friction can do in the collision); the relative error of the spin each body leaves with is in "
+            "the JSON as spin_error."
         ],
     )
+
+
+RECOMMENDED_LIMIT = {
+    "accuracy": "the governing pair's accuracy step",
+    "rayleigh": "the Rayleigh cap F·T_R",
+    "stability": "the stability limit",
+    "skin": "the neighbour skin test (2·v·Δt < skin)",
+}
 
 
 def check_view(result) -> Grid:
@@ -743,13 +787,31 @@ def check_view(result) -> Grid:
             f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; some pair exceeds "
             f"{result.error:g} %."
         ),
-        f"governing pair: {g['a']} – {g['b']}; recommended timestep {result.recommended_dt!r} {'τ' if lj else 's'}."
+        (
+            f"governing pair (accuracy): {g['a']} – {g['b']}, {time(result.dt_accuracy)} {t_unit}; recommended "
+            f"timestep {result.recommended_dt!r} {'τ' if lj else 's'}, set by "
+            f"{RECOMMENDED_LIMIT.get(result.limit, result.limit)}"
+            + (
+                f", lowered {result.recheck['lowered']} × 0.5 % until every pair passed at it."
+                if result.recheck["lowered"]
+                else "; checked again at it, every pair is within the target."
+                if result.recheck["passed"]
+                else "; NOT every pair is within the target at it."
+            )
+        )
         if result.recommended_dt is not None
         else f"no pair has a step within {result.error:g} % (solve found none): no timestep to recommend.",
     ]
     notes.extend(restitution_notes(result.rows))
     if not result.friction_judged:
-        notes.append("The tangential response was not judged: --friction-from-deck judges it with the deck's friction.")
+        notes.append("The tangential response was not judged: the deck gives no friction, or --no-friction was given.")
+    for r in result.rows:
+        if r.get("unconverged_angles"):
+            notes.append(
+                f"{r['a']} – {r['b']}: the converged collision was not found at "
+                f"{', '.join(f'{a:g}' for a in r['unconverged_angles'])}° (the tangential impulse jumps with the "
+                "step there); α_t is undefined there and was not judged."
+            )
     if result.deck.not_judged:
         notes.append(f"read, not judged: {', '.join(result.deck.not_judged)}.")
     if result.deck.ignored:
@@ -842,8 +904,13 @@ _LAMMPS = {
     ),
     "DeckCheck": lambda r: (
         ("lj units (τ); " if r.deck.units == "lj" else "")
-        + f"dtcalc check {r.deck.path}: governed by {r.rows[r.governing]['a']} – {r.rows[r.governing]['b']}, "
-        f"error {r.error:g} %"
+        + f"dtcalc check {r.deck.path}: "
+        + (
+            f"governed by {r.rows[r.governing]['a']} – {r.rows[r.governing]['b']}"
+            if r.limit == "accuracy"
+            else f"the {r.limit} limit (accuracy governed by {r.rows[r.governing]['a']} – {r.rows[r.governing]['b']})"
+        )
+        + f", error {r.error:g} %"
     ),
 }
 

@@ -26,7 +26,7 @@ IGNORED = {
 IGNORED_FIXES = {
     "nve/sphere", "nve", "nve/asphere", "nve/limit", "nvt", "nvt/sphere", "nph/sphere", "langevin", "viscous",
     "ave/time", "ave/atom", "ave/spatial", "ave/chunk", "ave/histo", "ave/euler", "ave/correlate", "print",
-    "balance", "check/timestep/gran", "enforce2d", "store/state", "momentum", "deform", "setforce", "addforce",
+    "balance", "enforce2d", "store/state", "momentum", "deform", "setforce", "addforce",
     "aveforce", "spring", "efield", "heat/gran", "heat/gran/conduction", "heat/gran/radiation",
     "property/atom", "property/atom/tracer", "property/atom/regiontracer/time", "scalartransport/equation",
     "couple/cfd", "couple/cfd/force", "couple/cfd/force/implicit", "couple/cfd/convection",
@@ -123,6 +123,7 @@ class DeckReader:
         self.atom_style = "atomic"
         self.restart = None
         self.skin = None
+        self.timestep_check = None  # fix check/timestep/gran: (Rayleigh fraction, Hertz fraction, where)
         self.hard_particles = False
         self.soft_particles = False
 
@@ -278,6 +279,13 @@ class DeckReader:
             return self.insertion(where, rest)
         self.unknown(where, f"fix {style}")
         return None
+
+    def f_check_timestep_gran(self, where, fid, rest):
+        """fix ID group check/timestep/gran nevery fraction_rayleigh fraction_hertz: the deck's own limits."""
+        self.need(where, rest, 3, "fix check/timestep/gran NEVERY FRACTION_RAYLEIGH FRACTION_HERTZ")
+        rayleigh = self.number(rest[1], where, "check/timestep/gran Rayleigh fraction")
+        hertz = self.number(rest[2], where, "check/timestep/gran Hertz fraction")
+        self.timestep_check = (rayleigh, hertz, where)
 
     def f_adapt(self, where, fid, rest):
         self.need(where, rest, 2, "fix adapt N ATTRIBUTE …")
@@ -474,7 +482,7 @@ class DeckReader:
             None if fastest is None else fastest[:2], height, tuple(self.notes), frozenset(self.fixed_types),
             contacts=dict(self.contacts), ignored=tuple(self.ignored), warnings=tuple(self.warnings),
             not_judged=tuple(self.not_judged), speeds=tuple(self.speeds), skin=self.skin,
-            hard_particles=self.hard_particles,
+            hard_particles=self.hard_particles, timestep_check=self.timestep_check,
         )  # fmt: skip
 
     def _per_type(self, name):

@@ -118,7 +118,8 @@ class Deck(Record):
     ``speeds``: (speed, where it came from, "particle" or "wall") of every source of an impact speed
     (``insertion_speed`` is the fastest particle one, as (speed, source)); ``ignored``: what was read
     past, once each; ``warnings``: file:line messages; ``not_judged``: parts read and not judged;
-    ``skin``: (neighbour skin, where); ``hard_particles``: LIGGGHTS' ``hard_particles yes``."""
+    ``skin``: (neighbour skin, where); ``hard_particles``: LIGGGHTS' ``hard_particles yes``;
+    ``timestep_check``: LIGGGHTS' ``fix check/timestep/gran`` (Rayleigh fraction, Hertz fraction, where)."""
 
     _fields = (
         "path",
@@ -147,6 +148,7 @@ class Deck(Record):
         "speeds",
         "skin",
         "hard_particles",
+        "timestep_check",
     )
     __slots__ = _fields
     _defaults = {  # noqa: RUF012
@@ -157,6 +159,7 @@ class Deck(Record):
         "speeds": (),
         "skin": None,
         "hard_particles": False,
+        "timestep_check": None,
     }
 
 
