@@ -352,7 +352,10 @@ def verify(
     limit = float(engine.stability_limit(law, velocity))
     # the work of one scheme, in lane steps: the lanes' steps plus each step's own overhead (one lane at a fine
     # step costs far more than its lane steps: verify at 0.25 ns runs 700,000 steps of one lane)
-    per_lane = float(engine.estimated_duration(law, velocity)) / dt_value
+    with np.errstate(all="ignore"):  # extreme inputs: the engine's own budget check reports them
+        per_lane = float(engine.estimated_duration(law, velocity)) / dt_value
+    if not math.isfinite(per_lane):
+        per_lane = 0.0
     steps = per_lane * (phases.size + STEP_OVERHEAD)
     if obliquity is not None and obliquity.judged:
         return _verify_oblique(
