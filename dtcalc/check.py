@@ -25,10 +25,11 @@ import numpy as np
 
 from . import engine
 from ._record import Record
-from .bodies import Body, FixedBody, Pair, Wall
+from .bodies import DEFAULT_POISSON, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
 from .criteria import liggghts_hertz_time
 from .decks import Deck, refuse_not_yet_judged
-from .errors import BadInputFile, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
+from .decks.laws import not_yet_judged
+from .errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from .relations import DEFAULT_ERROR, pair_rayleigh_time, step
 
 CHECK_PHASES = 16  # onset phases of the simulated α (and of solve's step)
@@ -49,10 +50,13 @@ def tsuji_eta(e):
 class PairCheck(Record):
     """One judged pair: labels, the pair, the law as dtcalc runs it (model, restitution, stiffness)."""
 
-    _fields = ("a", "b", "pair", "model", "restitution", "stiffness", "friction", "material", "restitution_deck")
+    _fields = ("a", "b", "pair", "model", "restitution", "stiffness", "friction", "material", "restitution_deck",
+               "law", "contact_end")  # fmt: skip
     __slots__ = _fields
-    # material False: the deck gives a spring, no Young's modulus; restitution_deck: the e the deck writes
-    _defaults = {"material": True, "restitution_deck": None}  # noqa: RUF012
+    # material False: the deck gives a spring, no Young's modulus; restitution_deck: the e the deck writes;
+    # law: the deck's own law where it is none of the paper's two (dtcalc.decks.models), judged against
+    # its converged restitution, with its contact end
+    _defaults = {"material": True, "restitution_deck": None, "law": None, "contact_end": "overlap"}  # noqa: RUF012
 
 
 def pairs_of(deck: Deck) -> list[PairCheck]:
@@ -77,6 +81,9 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
     is_wall = not hasattr(other, "radius")
     second = FixedBody if fixed_b else Body
     label_b = other.label + (" (fixed)" if fixed_b else "")
+    contact = contact_of(deck, ci, other)
+    if contact is not None and not is_papers(contact):
+        return _deck_law_check(deck, ci, other, contact, second, label_b, is_wall)
     if deck.engine == "liggghts":
         ti = ci.atom_type
         tj = other.atom_type
@@ -132,6 +139,47 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
             "restitution 0); dtcalc judges collisions that rebound"
         )  # fmt: skip
     return PairCheck(ci.label, label_b, pair, "linear", zeta, kn, coeffs.get("friction", 0.0), material=False)
+
+
+def contact_of(deck: Deck, ci, other):
+    """The :class:`~dtcalc.decks.records.ContactDescription` of a class and a class or wall, or None."""
+    if not hasattr(other, "radius"):  # a wall: its own law (LAMMPS), the pair law of its type (LIGGGHTS)
+        if other.contact is not None:
+            return other.contact
+        key = (min(ci.atom_type, other.atom_type), max(ci.atom_type, other.atom_type))
+    else:
+        key = (min(ci.atom_type, other.atom_type), max(ci.atom_type, other.atom_type))
+    return deck.contacts.get(key)
+
+
+def is_papers(contact) -> bool:
+    """Whether the contact is one the paper's two laws express exactly (judged as such, as before)."""
+    return not_yet_judged(contact) is None and not contact.limit
+
+
+def _deck_law_check(deck, ci, other, contact, second, label_b, is_wall) -> PairCheck:
+    """A pair under a law the paper's two do not express (dtcalc.decks.models): bodies of the deck's materials."""
+    from .decks.models import law_of
+
+    c = contact.normal_coefficients
+    if deck.engine == "liggghts":
+        ti, tj = ci.atom_type, other.atom_type
+        youngs_a, nu_a, youngs_b, nu_b = deck.youngs[ti], deck.poisson[ti], deck.youngs[tj], deck.poisson[tj]
+        e = deck.restitution[(min(ti, tj), max(ti, tj))] if (min(ti, tj), max(ti, tj)) in deck.restitution else (
+            deck.restitution[(ti, tj)])  # fmt: skip
+        material = True
+    else:
+        youngs_a = youngs_b = c.get("youngs", DEFAULT_YOUNGS)
+        nu_a = nu_b = c.get("poisson", DEFAULT_POISSON)
+        e = contact.damping_coefficient if contact.damping == "tsuji" else None
+        material = "youngs" in c
+    a = Body(ci.radius, ci.density, youngs_a, nu_a)
+    b = Wall(youngs_b, nu_b) if is_wall else second(other.radius, other.density, youngs_b, nu_b)
+    pair = Pair(a, b)
+    law, end = law_of(contact, pair, restitution=e)
+    return PairCheck(
+        ci.label, label_b, pair, law.name, e, None, contact.friction or 0.0, material, e, law, end,
+    )  # fmt: skip
 
 
 def estimate_velocity(deck: Deck) -> tuple[float, str]:
@@ -281,6 +329,9 @@ def check_deck(deck: Deck, **options) -> DeckCheck:
     to judge is refused naming the deck's line (:class:`~dtcalc.errors.BadInputFile`)."""
     try:
         return judge_deck(deck, **options)
+    except BodiesStick as exc:
+        where = deck.law.where
+        raise BadInputFile(where.file, where.line, f"{deck.law.model}: {exc}") from None
     except (StepBudgetExceeded, NonFiniteState, OutOfNumericRange) as exc:
         where = deck.timestep_where
         raise BadInputFile(where.file, where.line, f"timestep {deck.timestep:g}: {exc}") from None
@@ -304,7 +355,7 @@ def judge_deck(
     friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check."""
     from .oblique import tangential_law
     from .oblique_study import AngleJudge
-    from .studies import Obliquity, onset_phase_values, solve
+    from .studies import Obliquity, converged_restitution, onset_phase_values, solve
 
     refuse_not_yet_judged(deck)
     if velocity is None:
@@ -317,10 +368,18 @@ def judge_deck(
     fraction = rayleigh_fraction_of(deck, rayleigh_limit)
     rows = []
     laws = []
-    for c in checks:
-        law = engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
+    references = {}  # pair index -> the converged restitution of a deck law (what its α is judged against)
+    for i, c in enumerate(checks):
+        if c.law is not None:
+            law = c.law
+            references[i] = converged_restitution(law, velocity)[0]
+            paper_contact_time = float(law.duration(velocity))
+        else:
+            law = engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
+            paper_contact_time = step(
+                c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness
+            ).contact_time  # fmt: skip
         laws.append(law)
-        paper = step(c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness)
         t_r = float(pair_rayleigh_time(c.pair)) if c.material else None  # a bare spring has no Rayleigh time
         contact = float(engine.estimated_duration(law, velocity))
         rows.append(
@@ -330,7 +389,7 @@ def judge_deck(
                 "model": c.model,
                 "radius_a": c.pair.a.radius,
                 "radius_b": None if c.pair.is_wall else c.pair.b.radius,
-                "restitution": c.restitution,
+                "restitution": references.get(i, c.restitution),
                 "restitution_deck": c.restitution_deck,
                 "friction": c.friction,
                 "rayleigh_time": t_r,
@@ -340,7 +399,7 @@ def judge_deck(
                 "liggghts_rayleigh_fraction": None if t_r is None else dt / t_r,
                 "liggghts_hertz_fraction": dt / float(liggghts_hertz_time(c.pair, velocity)) if c.material else None,
                 "stability_limit": float(engine.stability_limit(law, velocity)),
-                "_paper_contact_time": paper.contact_time,
+                "_paper_contact_time": paper_contact_time,
             }
         )
     basis = np.array([row.pop("_paper_contact_time") for row in rows])
@@ -348,8 +407,15 @@ def judge_deck(
     def normal_alpha(step_dt):
         """α (eq 20) of every pair at ``step_dt``, worst onset: every pair × onset one engine call per model."""
         out = np.zeros(len(checks))
+        for i in references:  # a deck law: its own collision, against its converged restitution
+            c = checks[i]
+            result = engine.collide(
+                laws[i], velocity, step_dt, integrator="verlet", onset_phase=phases, contact_end=c.contact_end,
+                target_restitution=references[i],
+            )  # fmt: skip
+            out[i] = float(np.max(result.alpha))
         for model in ("hertz", "linear"):
-            idx = [i for i, c in enumerate(checks) if c.model == model]
+            idx = [i for i, c in enumerate(checks) if c.model == model and i not in references]
             if not idx:
                 continue
             fields = {name: np.repeat([float(getattr(laws[i], name)) for i in idx], phases.size) for name in
@@ -362,7 +428,7 @@ def judge_deck(
         return out
 
     # the tangential half: one judge (references) and one friction solve per shared dimensionless collision
-    judged_t = [friction and c.friction > 0 for c in checks]
+    judged_t = [friction and c.friction > 0 and c.law is None for c in checks]
     kinds: dict[tuple, list[int]] = {}
     judges = {}
     for i, c in enumerate(checks):
@@ -419,6 +485,12 @@ def judge_deck(
         row["unconverged_angles"] = unconverged.get(i, [])
         if judged_t[i]:
             c_dt = c_accuracy[_tangential_kind(c, laws[i], tangential_law(laws[i], c.pair, c.friction))]
+        elif c.law is not None:  # a deck law: its own scan, against its converged restitution
+            found = solve(
+                c.model, c.pair, error=error, velocity=velocity, onset_phases=onset_phases, rayleigh_limit=None,
+                parts=DeckLaw(c.law), contact_end=c.contact_end,
+            )  # fmt: skip
+            c_dt = found.c_dt
         else:
             kind = (c.model, round(c.restitution, 12), c.stiffness is None)
             if kind not in solved:
@@ -441,6 +513,8 @@ def judge_deck(
     if skin is not None:
         limits["skin"] = skin[0] / (2.0 * velocity)  # LIGGGHTS' skin test: 2·v·Δt below the skin
     known = {k: v for k, v in limits.items() if v is not None}
+    if limits["accuracy"] is None:  # no pair has a step within the target: nothing to recommend
+        known = {}
     limit = min(known, key=lambda k: (known[k], k != "accuracy")) if known else None
     recommended = known[limit] if known else None
     # checked again at the recommended step, every pair must pass: lowered 0.5 % at a time until it does
@@ -480,6 +554,19 @@ def skin_warnings(deck: Deck, velocity: float) -> tuple[str, ...]:
         f"{where}: neighbour skin {skin:g} {unit} ≤ 2·v·Δt = {travel:g} {unit}: two particles close more than the "
         "skin in one step (LIGGGHTS check/timestep/gran warns of this)",
     )
+
+
+class DeckLaw:
+    """The parts of a deck's law already built (:func:`dtcalc.decks.models.law_of`), for ``solve``."""
+
+    def __init__(self, law):
+        self._law = law
+
+    def law(self, model, pair, restitution, *, stiffness=None, contact_time=None):
+        return self._law
+
+    def are_the_papers(self, model, stiffness=None) -> bool:
+        return False
 
 
 class _Stages:

@@ -751,8 +751,8 @@ def check_view(result) -> Grid:
     t_unit, v_unit, time = ("τ", "σ/τ", lambda t: _num(t, ".4g")) if lj else ("µs", "m/s", _us)
     columns = [
         ("pair", "left"),
-        (f"T_R ({t_unit})", "right"),
-        ("Δt/T_R", "right"),
+        (f"T_R ({t_unit})", "right", "detail"),  # listed under the table where the width is short
+        ("Δt/T_R", "right", "detail"),
         (f"contact ({t_unit})", "right"),
         ("steps", "right"),
         ("α (%)", "right"),

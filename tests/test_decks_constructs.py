@@ -309,24 +309,43 @@ def test_laws_are_read_into_an_engine_neutral_description(tmp_path):
     assert law.tangential_coefficients == {"kt": pytest.approx(4000 * 2 / 7), "gammat": 50.0, "dampflag": 1}
     cohesive = read_deck((DECKS / "cohesion.liggghts").read_text(), DECKS / "cohesion.liggghts")
     law = cohesive.contacts[(1, 1)]
-    assert (law.normal, law.cohesion, law.cohesion_energy_density, law.not_judged) == ("hertz", "sjkr", 3e5, ("rolling_friction epsd2",))  # fmt: skip
+    assert (law.normal, law.cohesion, law.cohesion_energy_density, law.not_judged) == ("hertz", "sjkr", 3e4, ("rolling_friction epsd2",))  # fmt: skip
 
 
+# Laws the paper's two do not express: judged, each as its engine defines it (dtcalc.decks.models)
 LAWS = [
-    ("gran/hertz/history", DROP.replace("pair_style granular", "pair_style gran/hertz/history 4000.0 NULL 100.0 NULL 0.5 1").replace("pair_coeff * * hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji", "pair_coeff * *"), 11, "pair_style gran/hertz/history: normal hertz/history with damping mass_velocity"),
-    ("hertz with kn", DROP.replace("hertz/material 63e9 0.8 0.24 tangential", "hertz 1e6 0.5 tangential", 1), 12, "pair_coeff * * hertz: normal hertz/kn with damping tsuji"),
-    ("jkr", DROP.replace("hertz/material 63e9 0.8 0.24 tangential", "jkr 63e9 0.8 0.24 0.1 tangential", 1), 12, "cohesion jkr"),
-    ("damping velocity on hertz", DROP.replace("damping tsuji\n", "damping velocity\n", 1), 12, "normal hertz/material with damping velocity"),
-    ("sjkr", (DECKS / "cohesion.liggghts").read_text(), 13, "pair_style gran model hertz: cohesion sjkr (cohesion energy density 300000)"),
-    ("a hertzian region wall", DROP.replace("fix floor all wall/gran granular hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji zplane 0 NULL", "region cup block -0.1 0.1 -0.1 0.1 0 0.2\nfix floor all wall/gran/region granular hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji region cup"), 14, "fix wall/gran/region granular region cup: a region wall with normal hertz/material"),
+    ("gran/hertz/history", DROP.replace("pair_style granular", "pair_style gran/hertz/history 4000.0 NULL 100.0 NULL 0.5 1").replace("pair_coeff * * hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji", "pair_coeff * *"), "hertz"),
+    ("hertz with kn", DROP.replace("hertz/material 63e9 0.8 0.24 tangential", "hertz 1e6 0.5 tangential", 1), "hertz"),
+    ("jkr", DROP.replace("hertz/material 63e9 0.8 0.24 tangential", "jkr 63e9 0.8 0.24 0.1 tangential", 1), "jkr"),
+    ("damping velocity on hertz", DROP.replace("damping tsuji\n", "damping velocity\n", 1), "hertz"),
+    ("sjkr", (DECKS / "cohesion.liggghts").read_text(), "hertz+sjkr"),
 ]  # fmt: skip
 
 
-@pytest.mark.parametrize(("name", "text", "line", "message"), LAWS, ids=[law[0] for law in LAWS])
-def test_a_law_not_yet_judged_is_refused_in_one_line_from_one_place(dtcalc, tmp_path, name, text, line, message):
+@pytest.mark.parametrize(("name", "text", "law"), LAWS, ids=[law[0] for law in LAWS])
+def test_the_laws_the_paper_has_no_fit_for_are_judged(dtcalc, tmp_path, name, text, law):
+    path = deck_with(tmp_path, text)
+    run = dtcalc("check", str(path), "--no-friction", "-f", "json")
+    assert run.exit_code in (0, 1), run.stderr
+    data = json.loads(run.stdout)
+    assert law in {p["model"] for p in data["pairs"]}
+    judged = [p for p in data["pairs"] if p["model"] == law]
+    assert all(0 < p["restitution"] <= 1 and p["alpha"] >= 0 for p in judged)  # against its converged restitution
+    assert data["recommended_dt"] > 0
+
+
+def test_a_cohesive_deck_whose_particles_stick_is_refused_saying_so(dtcalc, tmp_path):
+    text = (DECKS / "cohesion.liggghts").read_text().replace("peratomtypepair 1 3e4", "peratomtypepair 1 3e5")
     path = deck_with(tmp_path, text)
     stderr = refused(dtcalc, path)
-    assert stderr.startswith(f"dtcalc check: error: {path}:{line}: law not yet judged: ") and message in stderr, stderr
+    assert stderr.startswith(f"dtcalc check: error: {path}:13: ") and "stick" in stderr, stderr
+
+
+def test_a_hertzian_region_wall_is_refused_for_its_curvature(dtcalc, tmp_path):
+    text = DROP.replace("fix floor all wall/gran granular hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji zplane 0 NULL", "region cup block -0.1 0.1 -0.1 0.1 0 0.2\nfix floor all wall/gran/region granular hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji region cup")  # fmt: skip
+    path = deck_with(tmp_path, text)
+    stderr = refused(dtcalc, path)
+    assert stderr.startswith(f"dtcalc check: error: {path}:14: cannot be judged: ") and "curvature" in stderr, stderr
 
 
 def test_hybrid_with_one_granular_sub_style_is_that_style(dtcalc, tmp_path):

@@ -294,7 +294,7 @@ DECKS = Path(__file__).resolve().parent / "decks"
 class TestCheckForScripts:
     def failing(self, dtcalc, *extra):
         # the mill deck fails at --error 0.1: its step gives up to 0.5 %
-        return dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.1", "-q", *extra)
+        return dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.1", "--no-friction", "-q", *extra)
 
     def test_fails_with_1_by_default(self, dtcalc):
         assert self.failing(dtcalc, "-f", "lammps").exit_code == 1

@@ -2,7 +2,8 @@
 
 A deck's laws are read completely (:class:`~dtcalc.decks.records.ContactDescription`); a law whose
 parts are not all in :data:`JUDGED` is refused by :func:`refuse_not_yet_judged` with one line,
-"law not yet judged: …", at the line the law comes from.
+"cannot be judged: …", at the line the law comes from. Every law the engines define is run
+(:mod:`dtcalc.decks.models`), the paper's two as before, the rest against their converged restitution.
 """
 
 from __future__ import annotations
@@ -38,17 +39,27 @@ def not_yet_judged(contact) -> str | None:
     return None
 
 
+def not_runnable(contact) -> str | None:
+    """Why dtcalc cannot run ``contact`` at all (None: it can, as the paper's law or as its own,
+    :mod:`dtcalc.decks.models`)."""
+    if contact.cohesion == "sjkr2":
+        return "cohesion sjkr2 (a cohesion with range)"
+    if contact.style.startswith("fix wall/gran/region") and contact.normal not in CURVATURE_FREE:
+        return f"a region wall with normal {contact.normal} (the region's curvature changes R*)"
+    return None
+
+
 def refuse_not_yet_judged(deck) -> None:
     """Raise :class:`~dtcalc.errors.BadInputFile` for the first law of ``deck`` its classes meet that
-    cannot be judged yet."""
+    dtcalc cannot run."""
     types = {c.atom_type for c in deck.classes}
     contacts = [c for (i, j), c in sorted(deck.contacts.items()) if i in types and j in types]
     contacts += [w.contact for w in deck.walls if w.contact is not None]
     for contact in contacts:
-        reason = not_yet_judged(contact)
+        reason = not_runnable(contact)
         if reason:
             where = contact.where
-            raise BadInputFile(where.file, where.line, f"law not yet judged: {contact.style}: {reason}")
+            raise BadInputFile(where.file, where.line, f"cannot be judged: {contact.style}: {reason}")
 
 
-__all__ = ["JUDGED", "not_yet_judged", "refuse_not_yet_judged"]
+__all__ = ["JUDGED", "not_runnable", "not_yet_judged", "refuse_not_yet_judged"]
