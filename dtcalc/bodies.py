@@ -181,6 +181,22 @@ class Pair(Record):
         return series(self.a.plane_strain_modulus, self.b.plane_strain_modulus)
 
 
+class Impact(Record):
+    """An oblique impact: relative speed ``velocity`` (m/s) at ``angle`` (degrees from the normal),
+    initial spins ``spin_a``, ``spin_b`` (rad/s, about z = n₀ × t₀)."""
+
+    _fields = ("velocity", "angle", "spin_a", "spin_b")
+    __slots__ = _fields
+
+    @property
+    def normal(self) -> float:
+        return self.velocity * math.cos(math.radians(self.angle))
+
+    @property
+    def tangential(self) -> float:
+        return self.velocity * math.sin(math.radians(self.angle))
+
+
 def make_pair(
     radius,
     density=DEFAULT_DENSITY,

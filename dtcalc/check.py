@@ -29,9 +29,11 @@ from .bodies import DEFAULT_POISSON, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
 from .criteria import liggghts_hertz_time
 from .decks import Deck, refuse_not_yet_judged
 from .decks.laws import not_yet_judged
+from .decks.models import liggghts_hooke_kn
 from .errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from .relations import DEFAULT_ERROR, pair_rayleigh_time, step
 
+LIGGGHTS_SPRINGS = {"hertz": False, "hooke": True}  # LIGGGHTS' normal models: is it the linear spring?
 CHECK_PHASES = 16  # onset phases of the simulated α (and of solve's step)
 
 
@@ -96,11 +98,10 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
         pair = Pair(a, b)
         e = deck.restitution[(ti, tj)]
         mu = deck.friction[(ti, tj)] if deck.friction else 0.0
-        if deck.law.model == "hertz":
+        hooke = LIGGGHTS_SPRINGS[deck.law.model]  # model hertz: eqs 13, 14 with the deck's E, ν, e
+        if not hooke:
             return PairCheck(ci.label, label_b, pair, "hertz", e, None, mu, restitution_deck=e)
-        v = deck.characteristic_velocity
-        m, r, y = pair.effective_mass, pair.effective_radius, pair.effective_modulus
-        kn = 16.0 / 15.0 * math.sqrt(r) * y * (15.0 * m * v * v / (16.0 * math.sqrt(r) * y)) ** 0.2
+        kn = liggghts_hooke_kn(pair, {"characteristic_velocity": deck.characteristic_velocity})  # model hooke
         return PairCheck(ci.label, label_b, pair, "linear", e, kn, mu, restitution_deck=e)
     # LAMMPS
     if is_wall:

@@ -23,7 +23,7 @@ import numpy as np
 
 from . import engine
 from ._record import Record
-from .bodies import Pair
+from .bodies import Impact, Pair
 from .oblique import ObliqueCollisions, TangentialLaw, collide_oblique
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
@@ -33,22 +33,6 @@ REFERENCE_TOLERANCE = 1e-9  # agreement of two halvings at which the halving sto
 REFERENCE_ACCEPTED = 1e-2  # agreement (a fraction of μ·|J_n|) beyond which the reference is not converged
 SMALL_IMPULSE = 0.1  # |J_t| under this fraction of μ·|J_n|: the spin error is that of a small quantity
 DEFAULT_ANGLES = tuple(float(a) for a in range(0, 90, 5))  # 0, 5, …, 85 degrees
-
-
-class Impact(Record):
-    """An oblique impact: relative speed ``velocity`` (m/s) at ``angle`` (degrees from the normal),
-    initial spins ``spin_a``, ``spin_b`` (rad/s, about z = n₀ × t₀)."""
-
-    _fields = ("velocity", "angle", "spin_a", "spin_b")
-    __slots__ = _fields
-
-    @property
-    def normal(self) -> float:
-        return self.velocity * math.cos(math.radians(self.angle))
-
-    @property
-    def tangential(self) -> float:
-        return self.velocity * math.sin(math.radians(self.angle))
 
 
 def slip_velocity(pair: Pair, w_t, spin_a, spin_b):

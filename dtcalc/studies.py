@@ -13,7 +13,7 @@ import numpy as np
 
 from . import engine
 from ._record import Record
-from .bodies import DEFAULT_RESTITUTION, Body, Pair
+from .bodies import DEFAULT_RESTITUTION, Body, Impact, Pair
 from .errors import InvalidInput
 from .limits import check, check_count
 from .models import NORMAL_MODELS
@@ -509,8 +509,6 @@ class Obliquity(Record):
 
     def impact(self, velocity: float):
         """The :class:`~dtcalc.oblique_study.Impact` of relative speed ``velocity`` (m/s)."""
-        from .oblique_study import Impact
-
         return Impact(velocity, self.angle, self.spin_a, self.spin_b)
 
     def law(self, law, pair):

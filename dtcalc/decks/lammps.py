@@ -176,7 +176,7 @@ class LammpsCommands:
             coeffs["gamman"] = coeffs.pop("damping")
         coeffs["friction"] = friction or 0.0
         contact = ContactDescription(
-            what, "hertz/kn" if model == "hertz" else model, {k: v for k, v in normal.items() if k != "damping"},
+            what, {"hertz": "hertz/kn"}.get(model, model), {k: v for k, v in normal.items() if k != "damping"},
             damping, normal["damping"], tangential, tangential_coeffs, friction,
             model if model in ("dmt", "jkr") else None, None, tuple(not_judged), where, "limit_damping" in words,
         )  # fmt: skip

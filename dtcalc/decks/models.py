@@ -41,7 +41,7 @@ def law_of(contact, pair, restitution=None):
     cohesion = {}
     if contact.cohesion == "sjkr":
         cohesion = {"cohesion": "sjkr", "cohesion_energy_density": contact.cohesion_energy_density}
-    if contact.normal == "hertz" and contact.damping == "restitution":  # LIGGGHTS model hertz
+    if (contact.normal, contact.damping) == ("hertz", "restitution"):  # LIGGGHTS model hertz
         return make_law("hertz", pair, restitution=restitution, **cohesion), end
     if contact.normal == "hooke/characteristic":  # LIGGGHTS model hooke
         return make_law("linear", pair, restitution=restitution, stiffness=liggghts_hooke_kn(pair, c), **cohesion), end
