@@ -1,0 +1,265 @@
+"""The settings every study shares: its constants, the onset phases, the impact speed, the contact law
+and the paper's step (or a law's own time scale) it starts from, and an impact's obliquity."""
+
+from __future__ import annotations
+
+import math
+from typing import ClassVar
+
+import numpy as np
+
+from .. import engine
+from .._record import Record
+from ..bodies import Impact, Pair
+from ..errors import InvalidInput
+from ..limits import check, check_count
+from ..models import NORMAL_MODELS
+from ..models import check_model as check_law_model
+from ..relations import (
+    FITTED_C_DT,
+    LINEAR_DEFAULT_VELOCITY,
+    check_model,
+    pair_rayleigh_time,
+    step,
+)
+
+DEFAULT_TOLERANCE = 0.5  # percentage points, verify's |α_sim − predicted|
+VERIFY_INTEGRATOR = "euler"  # verify checks the paper, whose scheme this is
+SOLVE_INTEGRATOR = "verlet"  # solve finds the step for the codes people run
+SOLVE_PHASES = 64
+SOLVE_GRID_RATIO = 1.005  # geometric grid: 0.5 % apart (the promise: every grid step below the answer passes)
+SCAN_BATCH = 64  # grid points simulated at once while scanning upward to the first miss
+LOCATE_RATIO = 1.1  # the friction solve's locating pass: 10 % apart …
+LOCATE_PHASES = 8  # … with every 8th onset phase
+SAFE_BELOW = 2.0  # the friction solve's fine scan starts this factor below the located miss
+OBLIQUE_LANE_COST = 10.0  # an oblique lane step costs about ten head-on ones (for progress estimates)
+STEP_OVERHEAD = 500.0  # one engine step, whatever its lanes, costs about this many head-on lane steps
+DEFAULT_RAYLEIGH_LIMIT = 0.4  # the recommended step's cap, a fraction of the Rayleigh time
+RAYLEIGH_WARNING = 0.4  # an answer above this fraction of T_R is warned about
+SOLVE_C_MIN = 1e-3
+SOLVE_C_MAX = 0.5
+FIT_C_MIN, FIT_C_MAX = FITTED_C_DT
+FIT_POINTS = 25
+FIT_R2_WARNING = 0.95
+
+
+
+def onset_phase_values(count: int) -> np.ndarray:
+    """φ = k/N, k = 0 … N−1: contacts that begin at N evenly spaced instants within a step."""
+    check_count("onset_phases", count)
+    return np.arange(count) / count
+
+
+def _phases(onset_phase: float | None, count: int | None) -> np.ndarray:
+    if onset_phase is not None and count is not None:
+        raise InvalidInput("onset_phase", onset_phase, "give either one onset phase or a number of them, not both")
+    if count is not None:
+        return onset_phase_values(count)
+    phase = 0.0 if onset_phase is None else onset_phase
+    check("onset_phase", phase)
+    return np.array([phase])
+
+
+def impact_velocity(model: str, velocity: float | None) -> float:
+    """The impact speed of the simulation: required where the contact time depends on it (Hertz–Mindlin
+    and the other non-linear laws); for the linear model, whose error does not depend on it, 1 m/s
+    unless given."""
+    if velocity is None:
+        if NORMAL_MODELS[check_law_model(model)].needs_velocity:
+            raise InvalidInput("velocity", "missing", f"the {model} model needs the impact velocity (> 0 m/s)")
+        return LINEAR_DEFAULT_VELOCITY
+    return check("velocity", velocity)
+
+
+def _law_fields(law) -> dict:
+    """The law's coefficients under the keys of the paper's models (stiffness: N/m of a linear spring;
+    hertz_stiffness: k of k·δ^{3/2}), and its parts."""
+    key = "stiffness" if law.normal.exponent == 1.0 else "hertz_stiffness"
+    out = {key: float(law.stiffness), "damping": None if law.damping is None else float(law.damping)}
+    if not law.restitution_exact:
+        out.update(
+            law=law.name,
+            damping_model=law.damping_model,
+            damping_coefficient=None if law.damping_factor is None else float(law.damping_factor),
+            damping_exponent=law.damping_exponent,
+            surface_energy=getattr(law.normal, "surface_energy", None),
+            cohesion=None if law.cohesion is None else law.cohesion.name,
+            cohesion_energy_density=None if law.cohesion is None else law.cohesion.energy_density,
+        )
+        out = {k: v for k, v in out.items() if v is not None or k in ("stiffness", "hertz_stiffness", "damping")}
+    return out
+
+
+class LawTimes(Record):
+    """The time scale of a law the paper did not fit, in the place of its step (:class:`StepResult`):
+    ``contact_time`` the law's own (undamped) contact duration at ``velocity``, no step of the paper
+    (``dt`` None), and ``restitution`` the converged collision's, which α is judged against
+    (``restitution_given``: the ζ or e asked for, or None; ``restitution_agreement``: how closely two
+    halvings of the reference step agree)."""
+
+    _fields = ("model", "pair", "error", "contact_time", "velocity", "restitution", "restitution_given",
+               "restitution_agreement")  # fmt: skip
+    __slots__ = _fields
+    dt = None
+    stiffness = None
+    equation = "none (the paper fitted no step to this law: give --dt, or solve)"
+    contact_time_equation = "the law's undamped contact duration"
+    c_dt = None
+    fitted = False
+
+
+REFERENCE_STEPS = 4000  # the converged restitution of a law: its contact in 4000 and in 8000 steps
+
+
+def converged_restitution(law, velocity: float, max_steps: int = engine.DEFAULT_MAX_STEPS) -> tuple[float, float]:
+    """(ζ, agreement): the restitution of the head-on collision converged in the step (velocity Verlet at
+    the contact duration over 8000), and its difference from the same at twice the step."""
+    time = float(law.duration(velocity))
+    runs = engine.collide(
+        law, velocity, np.array([time / REFERENCE_STEPS, time / (2 * REFERENCE_STEPS)]), integrator="verlet",
+        max_steps=max(max_steps, 40 * REFERENCE_STEPS), target_restitution=1.0,
+    )  # fmt: skip
+    coarse, fine = (float(x) for x in runs.restitution_sim)
+    return fine, abs(fine - coarse)
+
+
+def paper_setting_law(model: str, pair: Pair, restitution) -> engine.ContactLaw:
+    """The collision the paper presumably simulated (reading notes §14): its masses mixed as its printed
+    formulas suggest, eq 17 being written with the particle mass m.
+
+    Hertz–Mindlin: one ball against a fixed ball, m* = m_a, with R* and E* of the pair. Linear: the
+    stiffness from the eq 12 time with the full mass, Kⁿ = m_a·(π² + ln²ζ)/T_R² (so the contact
+    lasts T_R/√2), the collision with the pair's m* and its damping (eq 9).
+    """
+    from ..models import make_law
+
+    check_model(model)
+    check("restitution", restitution)
+    mass = pair.a.mass
+    if NORMAL_MODELS[model].needs_velocity:  # Hertz–Mindlin: one ball against a fixed one
+        return make_law(model, pair, restitution=restitution, effective_mass=mass)
+    law = make_law(model, pair, restitution=restitution, effective_mass=mass, contact_time=pair_rayleigh_time(pair))
+    return make_law(model, pair, restitution=restitution, stiffness=law.stiffness)  # the pair's m*, eq 9
+
+
+def _setup(model, pair, restitution, velocity, stiffness, error, paper_setting=False, parts=None):
+    """The contact law, the impact speed and the paper's step: the common start of every study.
+
+    With a linear ``stiffness`` the contact time is that spring's damped half period, for
+    the step, C_ΔT, the steps per contact and solve's scan alike. With ``paper_setting`` the
+    step and C_ΔT are the free pair's, the collision the paper's presumed one. With ``parts`` that
+    make another law than the paper's (:class:`dtcalc.models.Parts`) the step's place is taken by
+    the law's :class:`LawTimes`."""
+    velocity = impact_velocity(model, velocity)
+    if parts is not None and not parts.are_the_papers(model, stiffness):
+        if paper_setting:
+            raise InvalidInput("paper_setting", True, "the paper's setting is that of its two laws")
+        law = parts.law(model, pair, restitution, stiffness=stiffness)
+        reference, agreement = converged_restitution(law, velocity)
+        return law, velocity, LawTimes(
+            law.name, pair, error, float(law.duration(velocity)), velocity, reference, restitution, agreement
+        )
+    check_model(model)
+    if paper_setting:
+        if stiffness is not None:
+            raise InvalidInput("stiffness", stiffness, "the paper's setting takes its stiffness from eq 12")
+        law = paper_setting_law(model, pair, restitution)
+    else:
+        law = engine.contact_law(model, pair, restitution, stiffness=stiffness)
+    paper = step(model, pair, error=error, velocity=velocity, restitution=restitution, stiffness=stiffness)
+    return law, velocity, paper
+
+
+def _pair_and_law(paper, law, velocity) -> dict:
+    from ..fields import pair_fields
+
+    return {
+        "model": paper.model,
+        **pair_fields(paper.pair),
+        **(
+            {
+                "restitution": paper.restitution_given,  # what was asked for (tsuji's e), or None
+                "restitution_converged": paper.restitution,  # what α is judged against
+                "restitution_agreement": paper.restitution_agreement,
+            }
+            if isinstance(paper, LawTimes)
+            else {"restitution": paper.restitution}
+        ),
+        "velocity": velocity,
+        **_law_fields(law),
+    }
+
+
+class Obliquity(Record):
+    """How a collision is oblique and frictional: ``angle`` θ (degrees from the normal), ``friction`` μ,
+    initial spins (rad/s), the tangential law's ``sliding`` rule and optional ``stiffness``/``damping``.
+    The impact speed is split into v_n = v·cos θ (which every Hertz–Mindlin quantity uses) and
+    v_t = v·sin θ; without friction only v_n matters and nothing tangential is judged."""
+
+    _fields = ("angle", "friction", "spin_a", "spin_b", "sliding", "stiffness", "damping")
+    __slots__ = _fields
+    _defaults: ClassVar[dict] = {
+        "angle": 0.0,
+        "friction": 0.0,
+        "spin_a": 0.0,
+        "spin_b": 0.0,
+        "sliding": "liggghts",
+        "stiffness": None,
+        "damping": None,
+    }
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        check("angle", self.angle)
+        check("friction", self.friction)
+        check("spin_a", self.spin_a, "spin")
+        check("spin_b", self.spin_b, "spin")
+
+    @property
+    def judged(self) -> bool:
+        """Whether there is a tangential response to judge (friction, and obliquity or spin)."""
+        return self.friction > 0 and (self.angle > 0 or self.spin_a != 0 or self.spin_b != 0)
+
+    def impact(self, velocity: float):
+        """The :class:`~dtcalc.oblique_study.Impact` of relative speed ``velocity`` (m/s)."""
+        return Impact(velocity, self.angle, self.spin_a, self.spin_b)
+
+    def law(self, law, pair):
+        from ..oblique import tangential_law
+
+        return tangential_law(
+            law, pair, self.friction, sliding=self.sliding, stiffness=self.stiffness, damping=self.damping
+        )
+
+
+def _normal_speed(velocity, obliquity):
+    if obliquity is None or obliquity.angle == 0:
+        return velocity
+    return velocity * math.cos(math.radians(obliquity.angle))
+
+
+class _Work:
+    """One progress bar over the stages of a study: ``total`` the estimated work of all of them (in
+    head-on engine lane steps, as the bar's estimate of the run's length counts them); each stage
+    reports into its share of it."""
+
+    def __init__(self, progress, total: float):
+        self.progress = progress
+        self.total = max(float(total), 1.0)
+        self.before = 0.0
+        if progress is not None:
+            progress(0.0, self.total)
+
+    def stage(self, share: float):
+        """The callback ``(fraction, lane_steps)`` of a stage of estimated work ``share``."""
+        if self.progress is None:
+            return None
+        start = self.before
+        self.before += float(share)
+        return lambda fraction, _steps=None: self.progress(
+            min(1.0, (start + fraction * share) / self.total), self.total
+        )
+
+    def done(self):
+        if self.progress is not None:
+            self.progress(1.0, self.total)

@@ -1,0 +1,483 @@
+"""solve: the largest step within the target, every step of the scan below it too; the oblique study."""
+
+from __future__ import annotations
+
+import math
+from typing import ClassVar
+
+import numpy as np
+
+from .. import engine
+from .._record import Record
+from ..bodies import DEFAULT_RESTITUTION, Pair
+from ..errors import InvalidInput
+from ..limits import check
+from ..relations import (
+    DEFAULT_ERROR,
+    pair_rayleigh_time,
+)
+from .settings import (
+    DEFAULT_RAYLEIGH_LIMIT,
+    LOCATE_PHASES,
+    LOCATE_RATIO,
+    OBLIQUE_LANE_COST,
+    SAFE_BELOW,
+    SCAN_BATCH,
+    SOLVE_C_MAX,
+    SOLVE_C_MIN,
+    SOLVE_GRID_RATIO,
+    SOLVE_INTEGRATOR,
+    SOLVE_PHASES,
+    STEP_OVERHEAD,
+    Obliquity,
+    _pair_and_law,
+    _setup,
+    _Work,
+    onset_phase_values,
+)
+
+
+class Solution(Record):
+    """The largest step found whose simulated error (worst over onset phases) stays within the target.
+
+    Beside it, for judging it: the Rayleigh time of the particles (eq 12) and the stability
+    limit of the contact (s).
+    """
+
+    _fields = (
+        "paper",
+        "integrator",
+        "contact_end",
+        "onset_phases",
+        "error",
+        "dt",
+        "dt_exceeds",
+        "alpha_at_dt",
+        "alpha_at_dt_exceeds",
+        "c_min",
+        "c_max",
+        "grid_points",
+        "law",
+        "velocity",
+        "rayleigh_time",
+        "stability_limit",
+        "friction",
+        "angles",
+        "governing_angle",
+        "dt_normal_only",
+        "grid_ratio",
+        "scan_start",
+        "rayleigh_limit",
+        "references_converged",
+        "unconverged_angles",
+    )
+    __slots__ = _fields
+    _defaults: ClassVar[dict] = {
+        "friction": 0.0,
+        "angles": None,
+        "governing_angle": None,
+        "dt_normal_only": None,
+        "grid_ratio": None,
+        "scan_start": None,
+        "rayleigh_limit": DEFAULT_RAYLEIGH_LIMIT,
+        "references_converged": True,
+        "unconverged_angles": (),
+    }
+
+    @property
+    def dt_accuracy(self):
+        """The answer: the largest step of the scan within the target (s), uncapped."""
+        return self.dt
+
+    @property
+    def limits(self) -> dict:
+        """The candidates of the recommended step by what sets them (s)."""
+        out = {"accuracy": self.dt, "stability": self.stability_limit}
+        if self.rayleigh_limit is not None and self.rayleigh_time:
+            out["rayleigh"] = self.rayleigh_limit * self.rayleigh_time
+        return out
+
+    @property
+    def limit(self):
+        """What governs the recommended step: "accuracy", "rayleigh" or "stability"."""
+        if self.dt is None:
+            return None
+        limits = self.limits
+        return min(limits, key=lambda k: (limits[k], k != "accuracy"))
+
+    @property
+    def dt_recommended(self):
+        """min(accuracy step, F·T_R, stability limit) (s)."""
+        return None if self.dt is None else self.limits[self.limit]
+
+    @property
+    def tangential_judged(self) -> bool:
+        return self.angles is not None
+
+    @property
+    def found(self) -> bool:
+        return self.dt is not None
+
+    @property
+    def c_dt(self):
+        return None if self.dt is None else self.dt / self.paper.contact_time
+
+    @property
+    def steps_per_contact(self):
+        return None if self.dt is None else self.paper.contact_time / self.dt
+
+    @property
+    def ratio_to_paper(self):
+        return None if self.dt is None or self.paper.dt is None else self.dt / self.paper.dt
+
+    @property
+    def rayleigh_fraction(self):
+        return None if self.dt is None else self.dt / self.rayleigh_time
+
+    @property
+    def stability_fraction(self):
+        return None if self.dt is None else self.dt / self.stability_limit
+
+    def as_dict(self) -> dict:
+        return {
+            **_pair_and_law(self.paper, self.law, self.velocity),
+            "integrator": self.integrator,
+            "contact_end": self.contact_end,
+            "onset_phases": self.onset_phases,
+            "error": self.error,
+            "contact_time": self.paper.contact_time,
+            "contact_time_equation": self.paper.contact_time_equation,
+            "dt": self.dt,
+            "dt_exceeds": self.dt_exceeds,
+            "c_dt": self.c_dt,
+            "steps_per_contact": self.steps_per_contact,
+            "alpha_sim": self.alpha_at_dt,
+            "alpha_sim_exceeds": self.alpha_at_dt_exceeds,
+            "dt_paper": self.paper.dt,
+            "equation": self.paper.equation,
+            "ratio_to_paper": self.ratio_to_paper,
+            "rayleigh_time": self.rayleigh_time,
+            "rayleigh_fraction": self.rayleigh_fraction,
+            "stability_limit": self.stability_limit,
+            "stability_fraction": self.stability_fraction,
+            "c_min": self.c_min,
+            "c_max": self.c_max,
+            "grid_points": self.grid_points,
+            "grid_ratio": self.grid_ratio,
+            "scan_start": self.scan_start,
+            "dt_accuracy": self.dt_accuracy,
+            "dt_recommended": self.dt_recommended,
+            "rayleigh_limit": self.rayleigh_limit,
+            "limit": self.limit,
+            "friction": self.friction,
+            "tangential_judged": self.tangential_judged,
+            **(
+                {
+                    "angles": list(self.angles),
+                    "governing_angle": self.governing_angle,
+                    "dt_normal_only": self.dt_normal_only,
+                    "references_converged": self.references_converged,
+                    "unconverged_angles": list(self.unconverged_angles),
+                }
+                if self.tangential_judged
+                else {}
+            ),
+        }
+
+
+def solve(
+    model: str,
+    pair: Pair,
+    *,
+    error: float = DEFAULT_ERROR,
+    velocity: float | None = None,
+    restitution: float = DEFAULT_RESTITUTION,
+    integrator: str = SOLVE_INTEGRATOR,
+    contact_end: str = "overlap",
+    onset_phases: int = SOLVE_PHASES,
+    stiffness: float | None = None,
+    c_min: float = SOLVE_C_MIN,
+    c_max: float = SOLVE_C_MAX,
+    obliquity: Obliquity | None = None,
+    angles=None,
+    max_steps: int = engine.DEFAULT_MAX_STEPS,
+    progress=None,
+    rayleigh_limit: float | None = DEFAULT_RAYLEIGH_LIMIT,
+    oblique_normal: bool = True,
+    judge=None,
+    safe_below: float | None = None,
+    parts=None,
+) -> Solution:
+    """The largest Δt whose simulated α, worst over ``onset_phases`` onset phases, is ≤ ``error``,
+    with every step of the scan below it within ``error`` too.
+
+    α(C_ΔT) is rugged, so no smooth root finder is used: C_ΔT is scanned upward on a geometric
+    grid 0.5 % apart from ``c_min`` to the first point exceeding the target (in batches of
+    collisions), and the answer is the grid point before it. There is no bisection afterwards: a
+    step bisected inside the last bracket would be an answer above steps never simulated, and the
+    promise is that the answer and every step of the grid below it meet the target.
+
+    Parameters
+    ----------
+    model : {"linear", "hertz"}
+        The contact model.
+    pair : Pair
+        The colliding bodies.
+    error : float
+        The error target α, %.
+    velocity : float, optional
+        The relative impact velocity, m/s (required for ``hertz``).
+    restitution : float
+        ζ, in (0, 1].
+    integrator : {"euler", "symplectic-euler", "verlet"}
+        The integrator your code runs (default: velocity Verlet).
+    onset_phases : int
+        N: the contact onsets φ = k/N whose worst error must stay within the target.
+    stiffness : float, optional
+        Linear model: the effective Kⁿ, N/m; C_ΔT is then relative to its damped half period.
+    c_min, c_max : float
+        The scanned range of C_ΔT.
+    obliquity : Obliquity, optional
+        With friction, the step must also keep the tangential error α_t within ``error``: the
+        worst of max(α, α_t) over the onset phases and over ``angles`` (degrees; default 0, 5, …,
+        85) is judged (:func:`_solve_oblique`). ``oblique_normal=False`` judges α_t alone over the
+        angles (``check`` judges the normal half head-on, by the normal-only step).
+    rayleigh_limit : float or None
+        F of the recommended step min(Δt, F·T_R, stability limit) reported beside the answer
+        (None: no Rayleigh cap).
+
+    Returns
+    -------
+    Solution
+        ``dt`` (s; None when even ``c_min`` exceeds the target), ``dt_exceeds``, ``c_dt``,
+        ``ratio_to_paper``, ``dt_recommended``, and the Rayleigh time and stability limit beside them.
+
+    References
+    ----------
+    Ghasemi, Mousavi and Banisi, eqs 19–23 (the error of a step); the scan is dtcalc's.
+    """
+    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, error, parts=parts)
+    check("c_min", c_min)
+    check("c_max", c_max)
+    if c_max <= c_min:
+        raise InvalidInput("c_max", c_max, f"it must be larger than the smallest C_dt of the scan ({c_min:g})")
+    if rayleigh_limit is not None:
+        check("rayleigh_limit", rayleigh_limit)
+    phases = onset_phase_values(onset_phases)
+    contact_time = paper.contact_time
+    grid = solve_grid(c_min, c_max)
+    if obliquity is not None and obliquity.friction > 0:
+        return _solve_oblique(
+            model, pair, law, velocity, paper, obliquity, angles, error, integrator, contact_end, phases, c_min,
+            c_max, max_steps, progress, rayleigh_limit, oblique_normal, stiffness, judge, safe_below or SAFE_BELOW,
+        )  # fmt: skip
+
+    def worst(dts: np.ndarray, report=None) -> np.ndarray:
+        result = engine.collide(
+            law,
+            velocity,
+            np.repeat(dts, phases.size),
+            integrator=integrator,
+            onset_phase=np.tile(phases, dts.size),
+            contact_end=contact_end,
+            max_steps=max_steps,
+            progress=report,
+            target_restitution=paper.restitution,
+        )
+        return result.alpha.reshape(dts.size, phases.size).max(axis=1)
+
+    cost = phases.size / grid + STEP_OVERHEAD / grid / SCAN_BATCH  # lane steps of each grid point, overhead shared
+    work = _Work(progress, float(np.sum(cost)))
+    alphas, i = _scan_upward(
+        lambda k, dts: (worst(dts, work.stage(float(np.sum(cost[k])))), None), grid * contact_time, error
+    )
+    work.done()
+    common = dict(
+        paper=paper,
+        integrator=integrator,
+        contact_end=contact_end,
+        onset_phases=phases.size,
+        error=error,
+        c_min=c_min,
+        c_max=c_max,
+        grid_points=alphas.size,
+        law=law,
+        velocity=velocity,
+        rayleigh_time=float(pair_rayleigh_time(pair)),
+        stability_limit=float(engine.stability_limit(law, velocity)),
+        grid_ratio=SOLVE_GRID_RATIO,
+        scan_start=float(grid[0] * contact_time),
+        rayleigh_limit=rayleigh_limit,
+    )
+    return _solution(grid * contact_time, alphas, i, None, common)
+
+
+def _solution(dts, alphas, i, governing, common) -> Solution:
+    """The Solution of an upward scan: ``i`` the index of its first miss (None: no miss up to the end)."""
+    pick = (lambda j: None) if governing is None else (lambda j: float(governing[j]))
+    if i == 0:
+        return Solution(
+            dt=None, dt_exceeds=float(dts[0]), alpha_at_dt=None, alpha_at_dt_exceeds=float(alphas[0]),
+            governing_angle=pick(0), **common,
+        )  # fmt: skip
+    if i is None:
+        return Solution(
+            dt=float(dts[alphas.size - 1]), dt_exceeds=None, alpha_at_dt=float(alphas[-1]), alpha_at_dt_exceeds=None,
+            governing_angle=pick(alphas.size - 1), **common,
+        )  # fmt: skip
+    return Solution(
+        dt=float(dts[i - 1]), dt_exceeds=float(dts[i]), alpha_at_dt=float(alphas[i - 1]),
+        alpha_at_dt_exceeds=float(alphas[i]), governing_angle=pick(i), **common,
+    )  # fmt: skip
+
+
+def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATCH):
+    """Evaluate ``dts`` upward in batches, ``evaluate(points, dts[points]) -> (alphas, extra)``, until the
+    first miss (α > error). Returns the alphas evaluated (up to and including the first miss) and its
+    index (None when there is none), and the extras of the batches concatenated if any."""
+    alphas = []
+    extras = []
+    for start in range(0, dts.size, batch):
+        points = slice(start, min(start + batch, dts.size))
+        a, extra = evaluate(points, dts[points])
+        alphas.append(np.asarray(a))
+        if extra is not None:
+            extras.append(np.asarray(extra))
+        over = np.flatnonzero(np.asarray(a) > error)
+        if over.size:
+            i = start + int(over[0])
+            out = np.concatenate(alphas)[: i + 1]
+            return (out, i) if not extras else (out, i, np.concatenate(extras)[: i + 1])
+    out = np.concatenate(alphas)
+    return (out, None) if not extras else (out, None, np.concatenate(extras))
+
+
+def _solve_oblique(
+    model, pair, law, speed, paper, obliquity, angles, error, integrator, contact_end, phases, c_min, c_max,
+    max_steps, progress, rayleigh_limit, oblique_normal=True, stiffness=None, judge=None, safe_below=SAFE_BELOW,
+):  # fmt: skip
+    """solve with friction: the worst max(α, α_t) over onset phases and impact angles.
+
+    A locating pass on a 10 % grid with every 8th onset phase (a subset of the judged ones, so a
+    miss there is a miss of the full judgement too) finds the first coarse miss; the 0.5 % grid is
+    then scanned with every phase and angle from a factor :data:`SAFE_BELOW` below that miss
+    upward to its first miss, and again from further down until the scan starts at least that
+    factor below its answer (or at ``c_min``). The answer and every grid step from the scan's
+    start up to it meet the target; below the scan's start the steps were judged on the locating
+    pass only."""
+    from ..oblique_study import DEFAULT_ANGLES, AngleJudge
+
+    angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
+    check("angle", angles)
+    tangential = obliquity.law(law, pair)
+    contact_time = paper.contact_time
+    cost_per_point = angles.size * OBLIQUE_LANE_COST  # head-on lane steps per (grid point, phase), times C_ΔT
+    if judge is None:
+        judge = AngleJudge(
+            law, tangential, pair, speed, angles, contact_time, spin_a=obliquity.spin_a, spin_b=obliquity.spin_b,
+            integrator=integrator, contact_end=contact_end, max_steps=max_steps, normal=oblique_normal,
+        )  # fmt: skip
+    angles = judge.angles
+    converged = judge.converged
+
+    def worst(dts, phases, report=None):
+        by_dt, governing, _alpha, _alpha_t = judge.judge(dts, phases)
+        if report is not None:
+            report(1.0)
+        return by_dt, governing
+
+    # the locating pass: 10 % apart, every 8th phase (under a second: no bar of its own)
+    coarse = c_min * LOCATE_RATIO ** np.arange(math.ceil(math.log(c_max / c_min) / math.log(LOCATE_RATIO)) + 1)
+    coarse[-1] = min(coarse[-1], c_max)
+    few = phases[:: max(1, phases.size // LOCATE_PHASES)]
+    fine_all = solve_grid(c_min, c_max)
+    located = _scan_upward(lambda k, dts: worst(dts, few), coarse * contact_time, error, batch=coarse.size)
+    miss = None if located[1] is None else float(coarse[located[1]])
+    # the fine scan, every phase, from a factor safe_below below the located miss
+    start_c = max(c_min, (c_max if miss is None else miss) / safe_below)
+    end_c = c_max if miss is None else miss * LOCATE_RATIO
+    window = fine_all[(fine_all >= start_c * (1 - 1e-12)) & (fine_all <= end_c)]
+    normal_cost = float(np.sum(phases.size / fine_all))
+    work = _Work(
+        progress, float(np.sum((phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / window)) + normal_cost
+    )
+    while True:
+        start = int(np.searchsorted(fine_all, start_c * (1 - 1e-12)))
+        fine = fine_all[start:]
+        cost = (phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / fine
+        alphas, i, governing = _scan_upward(
+            lambda k, dts, cost=cost: worst(dts, phases, work.stage(float(np.sum(cost[k])))), fine * contact_time, error
+        )
+        if start == 0:
+            break
+        if i == 0:  # missed at once: begin further down
+            start_c = max(c_min, fine[0] / safe_below)
+            continue
+        answer = fine[alphas.size - 1 if i is None else i - 1]
+        needed = max(c_min, answer / safe_below)  # the promise reaches a factor safe_below below the answer
+        if int(np.searchsorted(fine_all, needed * (1 - 1e-12))) < start:
+            start_c = needed
+            continue
+        break
+    normal_only = solve(
+        model, pair, error=error, velocity=speed, restitution=law.restitution, integrator=integrator,
+        contact_end=contact_end, onset_phases=phases.size, c_min=c_min, c_max=c_max, max_steps=max_steps,
+        stiffness=stiffness,
+        rayleigh_limit=rayleigh_limit, progress=work.stage(normal_cost),
+    )  # fmt: skip
+    work.done()
+    common = dict(
+        paper=paper, integrator=integrator, contact_end=contact_end, onset_phases=phases.size, error=error,
+        c_min=c_min, c_max=c_max, law=law, velocity=speed, rayleigh_time=float(pair_rayleigh_time(pair)),
+        stability_limit=float(engine.stability_limit(law, speed)), friction=float(obliquity.friction),
+        angles=tuple(float(a) for a in angles), dt_normal_only=normal_only.dt,
+        grid_points=located[0].size + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
+        scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=converged,
+        unconverged_angles=tuple(judge.unconverged_angles),
+    )  # fmt: skip
+    return _solution(fine * contact_time, alphas, i, governing, common)
+
+
+def oblique(
+    model: str,
+    pair: Pair,
+    *,
+    velocity: float | None = None,
+    obliquity: Obliquity,
+    angles=None,
+    dt: float | None = None,
+    error: float = DEFAULT_ERROR,
+    restitution: float = DEFAULT_RESTITUTION,
+    integrator: str = SOLVE_INTEGRATOR,
+    contact_end: str = "overlap",
+    onset_phases: int = 1,
+    stiffness: float | None = None,
+    max_steps: int = engine.DEFAULT_MAX_STEPS,
+    progress=None,
+):
+    """One step judged over impact angles (default 0, 5, …, 85°): e_n, e_t, rebound angle, spin, α and
+    α_t beside the converged collision and the rigid-body Coulomb limit
+    (:func:`dtcalc.oblique_study.angle_table`). ``dt`` defaults to the paper's step for ``error`` at the
+    relative speed ``velocity``."""
+    from ..oblique_study import DEFAULT_ANGLES, angle_table
+
+    if obliquity.friction <= 0:
+        raise InvalidInput("friction", obliquity.friction, "the oblique study needs friction: it must be > 0")
+    law, speed, paper = _setup(model, pair, restitution, velocity, stiffness, error)
+    step_dt = paper.dt if dt is None else check("dt", dt)
+    angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
+    check("angle", angles)
+    engine.check_integrator(integrator)
+    return angle_table(
+        law, obliquity.law(law, pair), pair, paper, speed, angles, step_dt, onset_phase_values(onset_phases),
+        spin_a=obliquity.spin_a, spin_b=obliquity.spin_b, integrator=integrator, contact_end=contact_end,
+        max_steps=max_steps, progress=progress,
+    )  # fmt: skip
+
+
+def solve_grid(c_min: float = SOLVE_C_MIN, c_max: float = SOLVE_C_MAX) -> np.ndarray:
+    """The C_ΔT values :func:`solve` scans: geometric, 0.5 % apart, from ``c_min`` up to ``c_max``."""
+    count = math.ceil(math.log(c_max / c_min) / math.log(SOLVE_GRID_RATIO)) + 1
+    grid = c_min * SOLVE_GRID_RATIO ** np.arange(count)
+    grid[-1] = min(grid[-1], c_max)
+    return grid

@@ -1,0 +1,352 @@
+"""verify: the collision simulated at a step, its error beside the target and the paper's."""
+
+from __future__ import annotations
+
+import math
+from typing import ClassVar
+
+import numpy as np
+
+from .. import engine
+from .._record import Record
+from ..bodies import DEFAULT_RESTITUTION, Pair
+from ..errors import InvalidInput
+from ..limits import check
+from ..relations import (
+    DEFAULT_ERROR,
+    paper_error,
+)
+from .settings import (
+    DEFAULT_TOLERANCE,
+    OBLIQUE_LANE_COST,
+    STEP_OVERHEAD,
+    VERIFY_INTEGRATOR,
+    Obliquity,
+    _normal_speed,
+    _pair_and_law,
+    _phases,
+    _setup,
+    _Work,
+    impact_velocity,
+)
+
+
+class Verification(Record):
+    """A simulated check of a step: ``alpha_sim`` is the worst over the onset phases (%).
+
+    ``stability_limit`` (s) is the largest stable step of the contact
+    (:func:`dtcalc.engine.stability_limit`); above it the simulated collision is numerical
+    noise and is reported as unstable, not as a restitution. ``alpha_predicted`` is None
+    where the paper's line gives no error (a negative α below its fitted range).
+    """
+
+    _fields = (
+        "paper",
+        "dt",
+        "dt_given",
+        "integrator",
+        "contact_end",
+        "phases",
+        "collisions",
+        "error",
+        "alpha_predicted",
+        "tolerance",
+        "alpha_by_integrator",
+        "law",
+        "velocity",
+        "stability_limit",
+        "paper_setting",
+        "impact",
+        "oblique",
+        "alpha_tangential_by_integrator",
+    )
+    __slots__ = _fields
+    _defaults: ClassVar[dict] = {
+        "paper_setting": False,
+        "impact": None,
+        "oblique": None,
+        "alpha_tangential_by_integrator": None,
+    }
+
+    @property
+    def tangential_judged(self) -> bool:
+        return self.oblique is not None and self.oblique.alpha_tangential_by_lane is not None
+
+    @property
+    def reference_converged(self) -> bool:
+        """False when the tangential reference did not converge (α_t is then undefined: exit 3)."""
+        return not self.tangential_judged or self.oblique.reference_converged
+
+    @property
+    def alpha_tangential(self) -> float | None:
+        return self.oblique.alpha_tangential if self.tangential_judged and self.stable else None
+
+    @property
+    def stable(self) -> bool:
+        return self.dt <= self.stability_limit
+
+    @property
+    def c_dt(self) -> float:
+        return self.dt / self.paper.contact_time
+
+    @property
+    def worst(self) -> int:
+        return int(np.argmax(self.collisions.alpha))
+
+    @property
+    def alpha_sim(self) -> float | None:
+        return float(self.collisions.alpha[self.worst]) if self.stable else None
+
+    @property
+    def alpha_sim_mean(self) -> float | None:
+        return float(np.mean(self.collisions.alpha)) if self.stable else None
+
+    @property
+    def alpha_judged(self) -> float | None:
+        """max(α, α_t) of the worst phase: the verdict's number (%)."""
+        if not self.stable or not self.reference_converged:
+            return None
+        if self.tangential_judged:
+            return self.oblique.alpha_judged
+        return self.alpha_sim
+
+    @property
+    def passed(self) -> bool:
+        return self.stable and self.reference_converged and self.alpha_judged <= self.error
+
+    @property
+    def confirmed(self) -> bool | None:
+        if self.alpha_predicted is None or not self.stable:
+            return None
+        return abs(self.alpha_sim - self.alpha_predicted) <= self.tolerance
+
+    def as_dict(self) -> dict:
+        c = self.collisions
+        w = self.worst
+        stable = self.stable
+        fields = _pair_and_law(self.paper, self.law, self.velocity)
+        if self.impact is not None:  # the relative speed as given; its normal part drives the normal law
+            fields["velocity"] = self.impact.velocity
+        return {
+            **fields,
+            "velocity_normal": self.velocity,
+            "contact_time": self.paper.contact_time,
+            "contact_time_equation": self.paper.contact_time_equation,
+            "dt": self.dt,
+            "dt_paper": self.paper.dt,
+            "c_dt": self.c_dt,
+            "steps_per_contact": 1 / self.c_dt,
+            "stability_limit": self.stability_limit,
+            "stable": stable,
+            "integrator": self.integrator,
+            "contact_end": self.contact_end,
+            "paper_setting": self.paper_setting,
+            "onset_phases": int(self.phases.size),
+            "onset_phase": float(self.phases[w]),
+            "restitution_sim": float(c.restitution_sim[w]) if stable else None,
+            "alpha_sim": self.alpha_sim,
+            "alpha_sim_mean": self.alpha_sim_mean,
+            "error": self.error,
+            "alpha_predicted": self.alpha_predicted,
+            "tolerance": self.tolerance,
+            "steps_in_contact": int(c.steps_in_contact[w]),
+            "contact_duration": float(c.contact_duration[w]),
+            "passed": self.passed,
+            "confirmed": self.confirmed,
+            **{f"alpha_{name.replace('-', '_')}": a for name, a in self.alpha_by_integrator.items()},
+            **self._oblique_fields(),
+        }
+
+    def _oblique_fields(self) -> dict:
+        if self.impact is None:
+            return {}
+        out = {"angle": self.impact.angle, "tangential_judged": self.tangential_judged}
+        if self.oblique is None:
+            out["friction"] = 0.0
+            return out
+        out.update(self.oblique.fields())
+        if not self.stable:
+            out["alpha_tangential"] = out["alpha_tangential_mean"] = None
+        out["alpha_judged"] = self.alpha_judged
+        for name, a in self.alpha_tangential_by_integrator.items():
+            out[f"alpha_tangential_{name.replace('-', '_')}"] = a
+        return out
+
+
+def verify(
+    model: str,
+    pair: Pair,
+    *,
+    error: float = DEFAULT_ERROR,
+    dt: float | None = None,
+    velocity: float | None = None,
+    restitution: float = DEFAULT_RESTITUTION,
+    integrator: str = VERIFY_INTEGRATOR,
+    contact_end: str = "overlap",
+    onset_phase: float | None = None,
+    onset_phases: int | None = None,
+    stiffness: float | None = None,
+    tolerance: float = DEFAULT_TOLERANCE,
+    paper_setting: bool = False,
+    obliquity: Obliquity | None = None,
+    max_steps: int = engine.DEFAULT_MAX_STEPS,
+    progress=None,
+    parts=None,
+) -> Verification:
+    """Simulate the collision at a step and compare its error with the target and the paper.
+
+    Parameters
+    ----------
+    model : {"linear", "hertz"}
+        The contact model.
+    pair : Pair
+        The colliding bodies.
+    error : float
+        The error target α, %. Without ``dt`` the step checked is eq 22/23's for it.
+    dt : float, optional
+        The step to check, s; the prediction is then the α the paper's line gives at its C_ΔT.
+    velocity : float, optional
+        The relative impact velocity, m/s (required for ``hertz``; 1 m/s for ``linear``).
+    restitution : float
+        ζ, in (0, 1].
+    integrator : {"euler", "symplectic-euler", "verlet"}
+        The integrator judged (default: the paper's explicit Euler); all three are simulated.
+    contact_end : {"overlap", "force"}
+        See :func:`dtcalc.engine.collide`.
+    onset_phase, onset_phases : float or int, optional
+        One onset phase φ in [0, 1), or the number N of phases k/N judged by the worst.
+    stiffness : float, optional
+        Linear model: the effective Kⁿ, N/m; the contact time is then its damped half period.
+    tolerance : float
+        The prediction is confirmed when |α_sim − predicted| ≤ tolerance (percentage points).
+    paper_setting : bool
+        Simulate the paper's presumed collision (:func:`paper_setting_law`) at the free pair's step.
+    obliquity : Obliquity, optional
+        An oblique, frictional impact: the angle, friction, spins and tangential law. ``velocity`` is
+        then the relative speed, of which v_n = v·cos θ is the normal part; with friction the verdict
+        is max(α, α_t) (:mod:`dtcalc.oblique_study`).
+    max_steps : int
+        The step budget of one collision.
+    parts : dtcalc.models.Parts, optional
+        The damping, cohesion and surface energy of another law than the paper's (LAMMPS' and
+        LIGGGHTS'): α is then judged against that law's converged restitution, and ``dt`` is required.
+
+    Returns
+    -------
+    Verification
+        ``alpha_sim`` (worst phase, %), ``passed``, ``confirmed``, ``stable``,
+        ``alpha_by_integrator``.
+
+    References
+    ----------
+    Ghasemi, Mousavi and Banisi, eqs 19–23.
+    """
+    speed = impact_velocity(model, velocity)  # the relative speed; its normal part drives the normal law
+    law, velocity, paper = _setup(
+        model, pair, restitution, _normal_speed(speed, obliquity), stiffness, error, paper_setting, parts
+    )
+    check("tolerance", tolerance)
+    if dt is None:
+        if paper.dt is None:
+            raise InvalidInput(
+                "dt", "missing", f"the paper fitted no step to the {law.name} law: give the step to check, or solve"
+            )
+        dt_value, predicted, given = paper.dt, error, False
+    else:
+        dt_value, given = check("dt", dt), True
+        predicted = None if paper.dt is None else float(paper_error(model, dt / paper.contact_time))
+        if predicted is not None and predicted < 0:  # below the fitted range the line gives no error at all
+            predicted = None
+    phases = _phases(onset_phase, onset_phases)
+    engine.check_integrator(integrator)
+    limit = float(engine.stability_limit(law, velocity))
+    # the work of one scheme, in lane steps: the lanes' steps plus each step's own overhead (one lane at a fine
+    # step costs far more than its lane steps: verify at 0.25 ns runs 700,000 steps of one lane)
+    with np.errstate(all="ignore"):  # extreme inputs: the engine's own budget check reports them
+        per_lane = float(engine.estimated_duration(law, velocity)) / dt_value
+    if not math.isfinite(per_lane):
+        per_lane = 0.0
+    steps = per_lane * (phases.size + STEP_OVERHEAD)
+    if obliquity is not None and obliquity.judged:
+        return _verify_oblique(
+            paper, law, pair, obliquity, dt_value, given, integrator, contact_end, phases, error, predicted,
+            tolerance, speed, limit, paper_setting, max_steps, progress, steps,
+        )  # fmt: skip
+    # The chosen integrator first, then the other two at the same step: one progress bar over all three.
+    work = _Work(progress, len(engine.INTEGRATORS) * steps)
+    by_integrator = {}
+    chosen = None
+    for scheme in (integrator, *[s for s in engine.INTEGRATORS if s != integrator]):
+        result = engine.collide(
+            law,
+            velocity,
+            dt_value,
+            integrator=scheme,
+            onset_phase=phases,
+            contact_end=contact_end,
+            max_steps=max_steps,
+            progress=work.stage(steps),
+            target_restitution=paper.restitution,
+        )
+        by_integrator[scheme] = float(np.max(result.alpha)) if dt_value <= limit else None
+        if scheme == integrator:
+            chosen = result
+    work.done()
+    by_integrator = {s: by_integrator[s] for s in engine.INTEGRATORS}
+    return Verification(
+        paper,
+        dt_value,
+        given,
+        integrator,
+        contact_end,
+        phases,
+        chosen,
+        error,
+        predicted,
+        tolerance,
+        by_integrator,
+        law,
+        velocity,
+        limit,
+        paper_setting,
+        None if obliquity is None else obliquity.impact(speed),
+    )
+
+
+def _verify_oblique(
+    paper, law, pair, obliquity, dt, given, integrator, contact_end, phases, error, predicted, tolerance, speed,
+    limit, paper_setting, max_steps, progress=None, steps=0.0,
+):  # fmt: skip
+    """verify for a frictional oblique impact: the chosen integrator and the others at the same step,
+    each judged by max(α, α_t), against one converged reference."""
+    from ..oblique_study import check as check_impact
+    from ..oblique_study import reference
+
+    tangential = obliquity.law(law, pair)
+    impact = obliquity.impact(speed)
+    # progress in stages: the reference (ΔT/1000 … ΔT/8000), then each integrator (the oblique engine's lane
+    # steps counted as OBLIQUE_LANE_COST head-on ones)
+    ref_steps = 15000.0 * (4 + STEP_OVERHEAD) * OBLIQUE_LANE_COST
+    work = _Work(progress, ref_steps + len(engine.INTEGRATORS) * steps * OBLIQUE_LANE_COST)
+    stage = work.stage(ref_steps)
+    (ref,) = reference(law, tangential, pair, [impact], paper.contact_time, contact_end=contact_end)
+    if stage is not None:
+        stage(1.0)
+    checks = {}
+    for scheme in engine.INTEGRATORS:
+        stage = work.stage(steps * OBLIQUE_LANE_COST)
+        checks[scheme] = check_impact(
+            law, tangential, pair, impact, dt, phases, paper.contact_time, integrator=scheme,
+            contact_end=contact_end, max_steps=max_steps, ref=ref,
+        )  # fmt: skip
+        if stage is not None:
+            stage(1.0)
+    work.done()
+    stable = dt <= limit
+    by_integrator = {s: (c.alpha if stable else None) for s, c in checks.items()}
+    chosen = checks[integrator]
+    return Verification(
+        paper, dt, given, integrator, contact_end, phases, chosen.collisions, error, predicted, tolerance,
+        by_integrator, law, impact.normal, limit, paper_setting, impact, chosen,
+        {s: (c.alpha_tangential if stable else None) for s, c in checks.items()},
+    )  # fmt: skip
