@@ -64,9 +64,9 @@ def value_text(value: float | None) -> str:
     return "" if value is None else f"{value!r}\n"
 
 
-def lammps_text(dt: float | None, comment: str) -> str:
-    """A LAMMPS/LIGGGHTS ``timestep`` input line; the comment says where the step comes from."""
-    return "" if dt is None else f"timestep {dt!r}  # s; {comment}\n"
+def lammps_text(dt: float | None, comment: str, unit: str = "s") -> str:
+    """A LAMMPS/LIGGGHTS ``timestep`` input line; the comment gives its unit and says where it comes from."""
+    return "" if dt is None else f"timestep {dt!r}  # {unit}; {comment}\n"
 
 
 def _json_value(obj):
@@ -903,8 +903,7 @@ _LAMMPS = {
         f"dtcalc solve {r.paper.model}, {r.integrator}, worst of {r.onset_phases} onset phases, error {r.error:g} %"
     ),
     "DeckCheck": lambda r: (
-        ("lj units (τ); " if r.deck.units == "lj" else "")
-        + f"dtcalc check {r.deck.path}: "
+        f"dtcalc check {r.deck.path}: "
         + (
             f"governed by {r.rows[r.governing]['a']} – {r.rows[r.governing]['b']}"
             if r.limit == "accuracy"
@@ -946,7 +945,8 @@ def render(record, fmt: str) -> str:
     if fmt == "value":
         return value_text(_VALUES[kind](record))
     if fmt == "lammps":
-        return lammps_text(record.dt, _LAMMPS[kind](record))
+        lj = getattr(record, "units", None) == "lj"  # a deck judged in lj units: its step in τ
+        return lammps_text(record.dt, _LAMMPS[kind](record), "τ (lj units)" if lj else "s")
     if fmt == "json":
         return json_text(with_aliases(kind, record.as_dict()))
     if fmt == "csv":

@@ -74,7 +74,7 @@ def test_an_lj_deck_is_judged_in_its_own_units(dtcalc, tmp_path):
     table = dtcalc("check", str(DECKS / "lj.liggghts")).stdout.replace("\n", " ")
     assert "(liggghts, lj units)" in table and "T_R (τ)" in table and "µs" not in table
     lammps = dtcalc("check", str(DECKS / "lj.liggghts"), "-f", "lammps").stdout
-    assert lammps.startswith("timestep ") and "lj units (τ)" in lammps
+    assert lammps.startswith("timestep ") and "# τ (lj units);" in lammps
     # one collision in any consistent units: scale σ by 2 and τ by 2 (velocity unchanged); every time doubles
     text = (DECKS / "lj.liggghts").read_text()
     scaled = (text.replace("-10 10 -10 10 0 20", "-20 20 -20 20 0 40").replace("radius constant 0.5", "radius constant 1.0")
