@@ -74,6 +74,7 @@ class LammpsCommands:
             what, "hertz/history" if hertz else "hooke", {"kn": kn}, "mass_velocity", gamman,
             "linear_nohistory" if style == "gran/hooke" else "history", {"kt": kt, "gammat": gammat,
                                                                           "dampflag": flag}, mu, None, None, (), where,
+            words[6:7] == ["limit_damping"],  # the pair style's keyword (its wall's is read by the wall fix)
         )  # fmt: skip
         return contact, {"kn": kn, "gamman": gamman, "friction": mu}
 
