@@ -183,6 +183,61 @@ def _deck_law_check(deck, ci, other, contact, second, label_b, is_wall) -> PairC
     )  # fmt: skip
 
 
+def verify_command(c: PairCheck, velocity: float, dt: float, onset_phases: int = CHECK_PHASES) -> str | None:
+    """The ``dtcalc verify`` command line that reproduces the pair's head-on α at ``dt`` (velocity Verlet,
+    the check's onset phases), its numbers printed with repr() so they round-trip; in the deck's own
+    units for an lj deck, SI else. None where verify's options cannot express the judgement: a deck law
+    (:func:`~dtcalc.decks.models.law_of`) on the paper's restitution damping without cohesion (a force
+    end on it), which check judges against its converged restitution but verify, for the paper's two
+    laws, against ζ."""
+    pair, law = c.pair, c.law
+    a, b = pair.a, pair.b
+    words = ["dtcalc", "verify"]
+    options = {"radius": a.radius, "density": a.density, "youngs": a.youngs, "poisson": a.poisson}
+    if pair.is_wall:
+        words.append("--wall")
+        if not b.is_rigid:
+            options["youngs_b"] = b.youngs
+        options["poisson_b"] = b.poisson
+    else:
+        if pair.b_is_fixed:
+            words.append("--fixed-b")
+        options.update(radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson)
+    if law is None:  # one of the paper's two laws: ζ and, for a spring, its kn
+        model = c.model
+        options.update(restitution=c.restitution, stiffness=c.stiffness)
+    else:
+        model = law.normal.name
+        damping = law.damping_model
+        if damping == "restitution" and law.cohesion is None:
+            return None
+        options["restitution"] = law.restitution if damping in ("restitution", "tsuji") else None
+        if damping != "restitution":
+            options["damping"] = damping
+        if damping not in ("restitution", "tsuji"):
+            options["damping_coefficient"] = law.damping_factor
+        k, r = float(law.normal.stiffness), pair.effective_radius
+        if model == "linear":
+            options["stiffness"] = k
+        elif model in ("hertz", "dmt") and not (damping == "restitution" and model == "hertz"):
+            options["stiffness"] = k / math.sqrt(r)  # LAMMPS' kn: k = kn·√R*
+        elif model == "jkr":
+            options["stiffness"] = k  # (4/3)·E*
+        if model in ("dmt", "jkr"):
+            options["surface_energy"] = law.normal.surface_energy
+        if law.cohesion is not None:
+            options.update(cohesion="sjkr", cohesion_energy_density=law.cohesion.energy_density)
+    options.update(velocity=velocity, dt=dt, integrator="verlet", onset_phases=onset_phases)
+    if c.contact_end != "overlap":
+        options["contact_end"] = c.contact_end
+    words.insert(2, model)
+    for name, value in options.items():
+        if value is not None:
+            text = str(value) if isinstance(value, (str, int)) else repr(float(value))
+            words += [f"--{name.replace('_', '-')}", text]
+    return " ".join(words)
+
+
 def estimate_velocity(deck: Deck) -> tuple[float, str]:
     """The impact speed the deck suggests: the fastest particle source (insertion, read_data velocities)
     with a free fall over the domain height, plus the fastest moving wall (met head on)."""
@@ -262,7 +317,7 @@ class DeckCheck(Record):
             "a", "b", "model", "radius_a", "radius_b", "rayleigh_time", "rayleigh_fraction", "contact_time",
             "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
             "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
-            "alpha_recommended", "unconverged_angles",
+            "alpha_recommended", "unconverged_angles", "verify_command",
         )  # fmt: skip
         pairs = [{k: row[k] for k in keys} for row in self.rows]
         return {
@@ -484,6 +539,7 @@ def judge_deck(
         row["alpha_tangential"] = alpha_t[i]
         row["judged"] = max(row["alpha"], worst_t[i] or 0.0)
         row["unconverged_angles"] = unconverged.get(i, [])
+        row["verify_command"] = verify_command(c, velocity, dt, onset_phases)
         if judged_t[i]:
             c_dt = c_accuracy[_tangential_kind(c, laws[i], tangential_law(laws[i], c.pair, c.friction))]
         elif c.law is not None:  # a deck law: its own scan, against its converged restitution
@@ -597,4 +653,6 @@ class _Stages:
             self.progress(1.0, 0.0)
 
 
-__all__ = ["DeckCheck", "PairCheck", "check_deck", "estimate_velocity", "pairs_of", "restitution_for"]
+__all__ = [
+    "DeckCheck", "PairCheck", "check_deck", "estimate_velocity", "pairs_of", "restitution_for", "verify_command",
+]

@@ -87,12 +87,12 @@ def _run(binary: str, tmp_path: Path, deck: str, name: str, screen: bool = False
 # ---------------------------------------------------------------- LAMMPS
 
 _LAMMPS_HEAD = """\
-units si
+units {units}
 atom_style sphere
 atom_modify map array
 dimension 3
 boundary f f f
-region box block -2 2 -2 2 -2 2
+region box block -{box!r} {box!r} -{box!r} {box!r} -{box!r} {box!r}
 create_box {ntypes} box
 """
 
@@ -106,9 +106,9 @@ class LammpsRun:
     ``pair_lines``: the ``pair_style`` line and its ``pair_coeff`` line(s), verbatim. ``wall``: the
     law of a ``fix wall/gran`` plane normal to x at x = ``wall_plane`` (e.g. ``"granular hooke 1e5 0
     tangential linear_nohistory 0 0"`` or ``"hooke/history 1e5 NULL 0 NULL 0.5 1"``). ``types``: the
-    atom type of each sphere (default all 1). With ``until_separated`` the run stops (``fix halt``)
-    at the first step after the bodies have met at which they are apart and receding, at most
-    ``steps``.
+    atom type of each sphere (default all 1); ``ntypes`` those of the box, ``box`` its half width,
+    ``units`` its ``units``. With ``until_separated`` the run stops (``fix halt``) at the first step
+    after the bodies have met at which they are apart and receding, at most ``steps``.
     """
 
     pair_lines: tuple
@@ -119,11 +119,14 @@ class LammpsRun:
     wall_plane: float = 0.0
     until_separated: bool = False
     types: tuple | None = None
+    units: str = "si"  # a deck's own units (lj: the same numbers, LAMMPS' granular forces have no unit constants)
+    ntypes: int | None = None  # atom types of the box (default: the largest of ``types``)
+    box: float = 2.0  # the box's half width
 
     def deck(self, out: Path) -> str:
         spheres = self.spheres
         types = self.types or [1] * len(spheres)
-        lines = [_LAMMPS_HEAD.format(ntypes=max(types))]
+        lines = [_LAMMPS_HEAD.format(ntypes=self.ntypes or max(types), units=self.units, box=self.box)]
         for k, (s, t) in enumerate(zip(spheres, types, strict=True), start=1):
             x, y, z = s.position
             vx, vy, vz = s.velocity

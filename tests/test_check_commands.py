@@ -1,0 +1,243 @@
+"""Each pair of `dtcalc check` names the `dtcalc verify` command that reproduces its head-on α
+(``verify_command``), and LAMMPS' own two-particle run of the judged lammps-examples decks gives the
+restitution dtcalc simulates for them."""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import shlex
+from pathlib import Path
+
+import pytest
+from engines import LammpsRun, Sphere, requires, run_lammps_batch
+from test_deck import DECKS, EXAMPLES
+
+EXAMPLE_DECKS = ["granular/in.pour.flatwall", "granregion/in.granregion.box", "pour/in.pour", "pour/in.pour.2d"]
+PROJECT_DECKS = sorted(p.name for p in DECKS.iterdir() if p.suffix in (".liggghts", ".lammps"))
+
+
+def _checked(dtcalc, monkeypatch, where: Path, name: str):
+    monkeypatch.chdir(where)
+    run = dtcalc("check", name, "-f", "json", "--no-friction")
+    if run.exit_code == 2:  # refused (a law or a construct not judged): no pairs to reproduce
+        return None
+    assert run.exit_code in (0, 1), run.stderr
+    return json.loads(run.stdout)
+
+
+def _verify(dtcalc, command: str, *replace) -> dict:
+    words = shlex.split(command)
+    assert words[:2] == ["dtcalc", "verify"]
+    words = words[1:]
+    if replace:  # (option, value) in place of (old option, its value)
+        old, new, value = replace
+        at = words.index(old)
+        words[at : at + 2] = [new, value]
+    run = dtcalc(*words, "-f", "json", "-q")
+    assert run.exit_code in (0, 1), (command, run.stderr)
+    return json.loads(run.stdout)
+
+
+def _assert_reproduced(dtcalc, data):
+    commands = 0
+    for pair in data["pairs"]:
+        command = pair["verify_command"]
+        if command is None:
+            continue
+        commands += 1
+        got = _verify(dtcalc, command)["alpha_sim"]
+        assert got == pytest.approx(pair["alpha"], rel=1e-9, abs=1e-12), (pair["a"], pair["b"], command)
+    return commands
+
+
+@pytest.mark.parametrize("name", PROJECT_DECKS)
+def test_every_pair_of_the_project_decks_names_the_verify_command_of_its_alpha(dtcalc, monkeypatch, name):
+    data = _checked(dtcalc, monkeypatch, DECKS, name)
+    if data is None:
+        pytest.skip(f"{name}: refused by check")
+    _assert_reproduced(dtcalc, data)
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+@pytest.mark.parametrize("name", EXAMPLE_DECKS)
+def test_every_pair_of_the_judged_lammps_examples_names_the_verify_command_of_its_alpha(dtcalc, monkeypatch, name):
+    data = _checked(dtcalc, monkeypatch, EXAMPLES, name)
+    assert data is not None
+    assert _assert_reproduced(dtcalc, data) == len(data["pairs"])  # every pair has one
+
+
+@pytest.mark.parametrize(
+    ("deck", "old", "new"),
+    [
+        ("drop.lammps", "damping tsuji", "damping tsuji limit_damping"),  # granular: a law of verify's options
+        (
+            "pour.lammps",
+            "NULL 0.5 0",
+            "NULL 0.5 0 limit_damping",
+        ),  # gran/hooke/history and its wall: the keyword of both
+    ],
+)
+def test_limit_damping_is_the_commands_force_end(dtcalc, monkeypatch, tmp_path, deck, old, new):
+    for path in DECKS.iterdir():
+        text = path.read_text()
+        (tmp_path / path.name).write_text(text.replace(old, new) if path.name == deck else text)
+    data = _checked(dtcalc, monkeypatch, tmp_path, deck)
+    assert data is not None
+    assert all("--contact-end force" in pair["verify_command"] for pair in data["pairs"])
+    assert _assert_reproduced(dtcalc, data) == len(data["pairs"])
+
+
+def test_a_force_end_on_the_papers_damping_has_no_command():
+    # check judges such a deck law against its converged restitution, verify the paper's law against ζ
+    from dtcalc.bodies import Body, Pair
+    from dtcalc.check import PairCheck, verify_command
+    from dtcalc.models import make_law
+
+    pair = Pair(Body(0.002, 2500.0, 63e9, 0.24))
+    law = make_law("hertz", pair, restitution=0.9)
+    c = PairCheck("1", "1", pair, "hertz", 0.9, None, 0.0, True, 0.9, law, "force")
+    assert verify_command(c, 2.0, 1e-7) is None
+
+
+# ---------------------------------------------------------------- the restitutions against LAMMPS itself
+
+WALL_STYLES = ("xplane", "yplane", "zplane", "zcylinder", "region")
+# What the two-particle run does not reproduce as the deck has it, and why it is still the same collision
+RUN_NOTES = {
+    "granregion/in.granregion.box": "the region wall (a block's flat face) is run as a plane wall of the same law "
+    "words: fix wall/gran/region computes a flat face's contact with fix wall/gran's own force routines",
+    "pour/in.pour.2d": "a 2d deck run in 3d: the head-on collision is along x, and `set density` (like fix pour) "
+    "gives a sphere's mass 4/3·π·r³·ρ in either dimension",
+}
+
+
+def _deck_lines(path: Path) -> list[str]:
+    """The deck's commands, continuations (&) joined and comments dropped."""
+    lines, held = [], ""
+    for raw in path.read_text().splitlines():
+        line = held + raw.split("#", 1)[0].strip()
+        if line.endswith("&"):
+            held = line[:-1] + " "
+            continue
+        held = ""
+        if line:
+            lines.append(" ".join(line.split()))
+    return lines
+
+
+def _lammps_setup(path: Path, pair: dict):
+    """(pair lines, wall law words or None, the deck's units) of ``pair``, copied from the deck verbatim."""
+    lines = _deck_lines(path)
+    units = next((line.split()[1] for line in lines if line.startswith("units ")), "lj")
+    pair_lines = [line for line in lines if line.split()[0] in ("pair_style", "pair_coeff")]
+    wall = None
+    if pair["radius_b"] is None:
+        fid = re.match(r"(.+)\((?:wall|region)\)$", pair["b"]).group(1)
+        words = next(line.split() for line in lines if line.split()[:2] == ["fix", fid])
+        start = next(i for i, w in enumerate(words) if w.startswith("wall/gran")) + 1
+        end = next(i for i, w in enumerate(words) if w in WALL_STYLES)
+        wall = " ".join(words[start:end])
+    used = [*pair_lines, wall or ""]
+    assert not any("$" in line or "v_" in line for line in used), f"variables to resolve: {used}"
+    return pair_lines, wall, units
+
+
+def _types(label: str) -> int:
+    return int(label.split(":")[0])
+
+
+def _lammps_run(path: Path, data: dict, pair: dict, steps: int) -> LammpsRun:
+    pair_lines, wall, units = _lammps_setup(path, pair)
+    v, r_a = data["velocity"], pair["radius_a"]
+    rho_a, rho_b = _densities(pair["verify_command"])
+    ntypes = max(_types(p["a"]) for p in data["pairs"])
+    box = 2.0 + 2.0 * r_a + v * steps * data["timestep"]  # room for the run
+    if wall is not None:
+        # the sphere touches the plane x = 0 and meets it at v; one ulp away, for LAMMPS' walls count a
+        # sphere exactly touching as in contact at δ = 0 and damp it at the setup (docs/contact-laws.md)
+        position = (math.nextafter(-r_a, -math.inf), 0.0, 0.0)
+        spheres = (Sphere(r_a, rho_a, position=position, velocity=(v, 0.0, 0.0)),)
+        return LammpsRun(tuple(pair_lines), spheres, data["timestep"], steps, wall=wall, types=(_types(pair["a"]),),
+                         units=units, ntypes=ntypes, box=box)  # fmt: skip
+    r_b = pair["radius_b"]
+    spheres = (
+        Sphere(r_a, rho_a, position=(-r_a, 0.0, 0.0), velocity=(0.5 * v, 0.0, 0.0)),
+        Sphere(r_b, rho_b, position=(r_b, 0.0, 0.0), velocity=(-0.5 * v, 0.0, 0.0)),
+    )
+    types = (_types(pair["a"]), _types(pair["b"]))
+    return LammpsRun(
+        tuple(pair_lines), spheres, data["timestep"], steps, types=types, units=units, ntypes=ntypes, box=box
+    )
+
+
+def _densities(command: str):
+    words = shlex.split(command)
+    rho_a = float(words[words.index("--density") + 1])
+    rho_b = float(words[words.index("--density-b") + 1]) if "--density-b" in words else None
+    return rho_a, rho_b
+
+
+def _lammps_restitution(states, v: float, wall: bool) -> float:
+    if wall:
+        return -states[0].velocity[0] / v
+    return (states[1].velocity[0] - states[0].velocity[0]) / v
+
+
+def lammps_and_dtcalc(dtcalc, monkeypatch, tmp_path, name):
+    """Per pair of the deck: (pair, dtcalc's restitution at phase 0, LAMMPS' restitution)."""
+    data = _checked(dtcalc, monkeypatch, EXAMPLES, name)
+    runs, out = [], []
+    for pair in data["pairs"]:
+        steps = math.ceil(3.0 * pair["contact_time"] / data["timestep"]) + 20  # the bodies are apart long before
+        run = _lammps_run(EXAMPLES / name, data, pair, steps)
+        runs += [run, LammpsRun(**{**run.__dict__, "steps": steps + 20})]  # 20 steps later: the same velocities
+    states = run_lammps_batch(tmp_path, runs)
+    for k, pair in enumerate(data["pairs"]):
+        wall = pair["radius_b"] is None
+        v = data["velocity"]
+        e_lammps, e_later = (_lammps_restitution(states[2 * k + i], v, wall) for i in (0, 1))
+        assert e_lammps == e_later, (pair["a"], pair["b"], "still in contact at the end of the run")
+        sim = _verify(dtcalc, pair["verify_command"], "--onset-phases", "--onset-phase", "0")
+        out.append((pair, sim["restitution_sim"], e_lammps))
+    return out
+
+
+@requires("lammps")
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+@pytest.mark.parametrize("name", EXAMPLE_DECKS)
+def test_lammps_gives_the_restitution_dtcalc_simulates_for_each_pair_of_the_examples(
+    dtcalc, monkeypatch, tmp_path, name
+):
+    # RUN_NOTES: where the run differs in form from the deck (the collision is the same)
+    skipped = []
+    for pair, e_dtcalc, e_lammps in lammps_and_dtcalc(dtcalc, monkeypatch, tmp_path, name):
+        through = _passes_through(pair, e_lammps)
+        if through:
+            skipped.append(through)
+            continue
+        assert e_dtcalc == pytest.approx(e_lammps, rel=1e-9), (pair["a"], pair["b"], e_dtcalc, e_lammps)
+    if skipped:
+        pytest.skip("; ".join(skipped))
+
+
+NUMBERS = ("--radius", "--radius-b", "--density", "--density-b", "--stiffness", "--velocity")
+
+
+def _passes_through(pair: dict, e_lammps: float) -> str | None:
+    """Why LAMMPS' collision is not the head-on one dtcalc simulates, or None: the undamped Hertz overlap
+    at the impact speed reaches R_a + R_b, so the centres cross and LAMMPS' line of centres turns round
+    (dtcalc's one-dimensional collision goes on compressing)."""
+    words = shlex.split(pair["verify_command"])
+    if pair["radius_b"] is None or words[2] != "hertz" or "--stiffness" not in words:
+        return None
+    value = {w: float(words[i + 1]) for i, w in enumerate(words) if w in NUMBERS}
+    r_a, r_b = value["--radius"], value["--radius-b"]
+    m = [4.0 / 3.0 * math.pi * r**3 * value[d] for r, d in ((r_a, "--density"), (r_b, "--density-b"))]
+    k = value["--stiffness"] * math.sqrt(r_a * r_b / (r_a + r_b))
+    overlap = (5.0 * m[0] * m[1] / (m[0] + m[1]) * value["--velocity"] ** 2 / (4.0 * k)) ** 0.4
+    if overlap < r_a + r_b:
+        return None
+    return (f"{pair['a']} – {pair['b']}: the undamped overlap {overlap:.3g} exceeds R_a + R_b = {r_a + r_b:g} at the "
+            f"impact speed: the spheres pass through each other (LAMMPS' restitution {e_lammps:.4g})")  # fmt: skip
