@@ -654,5 +654,11 @@ class _Stages:
 
 
 __all__ = [
-    "DeckCheck", "PairCheck", "check_deck", "estimate_velocity", "pairs_of", "restitution_for", "verify_command",
+    "DeckCheck",
+    "PairCheck",
+    "check_deck",
+    "estimate_velocity",
+    "pairs_of",
+    "restitution_for",
+    "verify_command",
 ]
