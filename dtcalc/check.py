@@ -594,8 +594,27 @@ def judge_deck(
     work.done()
     return DeckCheck(
         deck, velocity, source, error, rows, governing, friction and any(judged_t), fraction, known, recommended,
-        limit, recheck, skin_warnings(deck, velocity),
+        limit, recheck, skin_warnings(deck, velocity) + overlap_warnings(checks, laws, velocity, deck.units),
     )  # fmt: skip
+
+
+OVERLAP_WARNING = 0.5  # an impact whose undamped peak overlap passes half the smaller radius is warned about
+
+
+def overlap_warnings(checks, laws, velocity, units) -> tuple[str, ...]:
+    """Pairs whose undamped peak overlap at the impact speed passes half the smaller radius: no longer a
+    collision of two spheres (at R_a + R_b they would pass through each other), whatever the step."""
+    out = []
+    length = "σ" if units == "lj" else "m"
+    for c, law in zip(checks, laws, strict=True):
+        peak = float(law.normal.peak_overlap(float(law.effective_mass), velocity))
+        smaller = c.pair.a.radius if c.pair.is_wall else min(c.pair.a.radius, c.pair.b.radius)
+        if peak > OVERLAP_WARNING * smaller:
+            out.append(
+                f"{c.a} – {c.b}: at the impact speed the undamped overlap would reach {peak:.3g} {length}, more than "
+                f"half the smaller radius ({smaller:g} {length}): the law is stretched past a collision of spheres"
+            )
+    return tuple(out)
 
 
 def skin_warnings(deck: Deck, velocity: float) -> tuple[str, ...]:

@@ -362,3 +362,13 @@ def test_check_reports_progress_over_its_stages(monkeypatch):
     fractions = [f for f, _ in calls]
     assert fractions[-1] == 1.0 and fractions == sorted(fractions) and len(set(fractions)) >= 3
     assert calls[0][1] > 0  # the first call carries the estimate the bar decides on
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+def test_an_impact_that_would_overlap_past_the_radii_is_warned_about(dtcalc, monkeypatch):
+    # in.pour.flatwall's small hertz beads meet at 24.5 σ/τ: the undamped overlap, 0.655 σ, passes the radius
+    # sum (0.5 σ) — in LAMMPS they pass through each other; the step is still judged, and the warning says so
+    monkeypatch.chdir(EXAMPLES)
+    data = json.loads(dtcalc("check", "granular/in.pour.flatwall", "--no-friction", "-f", "json").stdout)
+    stretched = [w for w in data["warnings"] if "stretched past a collision of spheres" in w]
+    assert any(w.startswith("2:0.25σ – 2:0.25σ: ") and "0.655 σ" in w for w in stretched), data["warnings"]
