@@ -428,7 +428,7 @@ def judge_deck(
     for i, c in enumerate(checks):
         if c.law is not None:
             law = c.law
-            references[i] = converged_restitution(law, velocity)[0]
+            references[i] = converged_restitution(law, velocity, contact_end=c.contact_end)[0]
             paper_contact_time = float(law.duration(velocity))
         else:
             law = engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)

@@ -379,3 +379,12 @@ def test_distributions_by_number_or_by_mass(dtcalc, tmp_path, style):
     text = LIGGGHTS.replace("particledistribution/discrete", f"particledistribution/{style}")
     data, _ = check(dtcalc, deck_with(tmp_path, text))
     assert data["pairs"][0]["a"] == "1:1.5mm"
+
+
+def test_liggghts_limit_force_is_read_and_judged_with_the_force_end(dtcalc):
+    # limitForce keeps the normal force ≥ 0: the dashpot no longer pulls, so the rebound is faster than the
+    # deck's e (0.5); the pair is judged against that converged restitution, the force end's
+    path = DECKS / "limitforce.liggghts"
+    data = json.loads(dtcalc("check", str(path), "-f", "json", "-q").stdout)
+    (pair,) = data["pairs"]
+    assert pair["restitution_deck"] == 0.5 and pair["restitution"] > 0.54

@@ -57,6 +57,11 @@ class LiggghtsCommands:
                 continue
             if word in ("primitive", "mesh", "n_meshes", "meshes", "type"):
                 break
+            if word == "limitForce":  # the normal force kept ≥ 0 (normal_model_hertz.h / hooke.h)
+                self.need(where, words[i + 1 :], 1, f"{what} limitForce on|off")
+                keys["limitForce"] = words[i + 1] == "on"
+                i += 2
+                continue
             keys.setdefault("options", []).append(word)
             i += 1
         model = keys.get("model")
@@ -322,6 +327,7 @@ class LiggghtsCommands:
                     None if cohesion == "off" else cohesion,
                     None if cohesion == "off" else mat("cohesionEnergyDensity", i, j),
                     () if rolling == "off" else (f"rolling_friction {rolling}",), law.where,
+                    bool(law.coefficients.get("limitForce")),
                 )  # fmt: skip
 
 

@@ -111,13 +111,16 @@ class LawTimes(Record):
 REFERENCE_STEPS = 4000  # the converged restitution of a law: its contact in 4000 and in 8000 steps
 
 
-def converged_restitution(law, velocity: float, max_steps: int = engine.DEFAULT_MAX_STEPS) -> tuple[float, float]:
+def converged_restitution(
+    law, velocity: float, max_steps: int = engine.DEFAULT_MAX_STEPS, contact_end: str = "overlap"
+) -> tuple[float, float]:
     """(ζ, agreement): the restitution of the head-on collision converged in the step (velocity Verlet at
-    the contact duration over 8000), and its difference from the same at twice the step."""
+    the contact duration over 8000, with the same contact end), and its difference from the same at twice
+    the step."""
     time = float(law.duration(velocity))
     runs = engine.collide(
         law, velocity, np.array([time / REFERENCE_STEPS, time / (2 * REFERENCE_STEPS)]), integrator="verlet",
-        max_steps=max(max_steps, 40 * REFERENCE_STEPS), target_restitution=1.0,
+        max_steps=max(max_steps, 40 * REFERENCE_STEPS), target_restitution=1.0, contact_end=contact_end,
     )  # fmt: skip
     coarse, fine = (float(x) for x in runs.restitution_sim)
     return fine, abs(fine - coarse)
@@ -142,7 +145,8 @@ def paper_setting_law(model: str, pair: Pair, restitution) -> engine.ContactLaw:
     return make_law(model, pair, restitution=restitution, stiffness=law.stiffness)  # the pair's m*, eq 9
 
 
-def _setup(model, pair, restitution, velocity, stiffness, error, paper_setting=False, parts=None):
+def _setup(model, pair, restitution, velocity, stiffness, error, paper_setting=False, parts=None,
+           contact_end="overlap"):  # fmt: skip
     """The contact law, the impact speed and the paper's step: the common start of every study.
 
     With a linear ``stiffness`` the contact time is that spring's damped half period, for
@@ -155,7 +159,7 @@ def _setup(model, pair, restitution, velocity, stiffness, error, paper_setting=F
         if paper_setting:
             raise InvalidInput("paper_setting", True, "the paper's setting is that of its two laws")
         law = parts.law(model, pair, restitution, stiffness=stiffness)
-        reference, agreement = converged_restitution(law, velocity)
+        reference, agreement = converged_restitution(law, velocity, contact_end=contact_end)
         return law, velocity, LawTimes(
             law.name, pair, error, float(law.duration(velocity)), velocity, reference, restitution, agreement
         )

@@ -256,7 +256,9 @@ def solve(
     ----------
     Ghasemi, Mousavi and Banisi, eqs 19–23 (the error of a step); the scan is dtcalc's.
     """
-    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, error, parts=parts)
+    law, velocity, paper = _setup(
+        model, pair, restitution, velocity, stiffness, error, parts=parts, contact_end=contact_end
+    )
     check("c_min", c_min)
     check("c_max", c_max)
     if c_max <= c_min:

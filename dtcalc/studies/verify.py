@@ -243,8 +243,9 @@ def verify(
     """
     speed = impact_velocity(model, velocity)  # the relative speed; its normal part drives the normal law
     law, velocity, paper = _setup(
-        model, pair, restitution, _normal_speed(speed, obliquity), stiffness, error, paper_setting, parts
-    )
+        model, pair, restitution, _normal_speed(speed, obliquity), stiffness, error, paper_setting, parts,
+        contact_end,
+    )  # fmt: skip
     check("tolerance", tolerance)
     if dt is None:
         if paper.dt is None:
