@@ -31,6 +31,7 @@ from .decks import Deck, refuse_not_yet_judged
 from .decks.laws import not_yet_judged
 from .decks.models import liggghts_hooke_kn
 from .errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
+from .models import tsuji_eta  # LAMMPS' damping tsuji η(e)
 from .relations import DEFAULT_ERROR, pair_rayleigh_time, step
 
 LIGGGHTS_SPRINGS = {"hertz": False, "hooke": True}  # LIGGGHTS' normal models: is it the linear spring?
@@ -42,11 +43,6 @@ def restitution_for(ratio: float) -> float:
     if ratio >= 1.0:
         return 0.0
     return math.exp(-math.pi * ratio / math.sqrt(1.0 - ratio * ratio))
-
-
-def tsuji_eta(e):
-    """LAMMPS' damping tsuji: η(e), its normal damping η·√(m*·k_n) (pair_granular.cpp)."""
-    return 1.2728 - 4.2783 * e + 11.087 * e**2 - 22.348 * e**3 + 27.467 * e**4 - 18.022 * e**5 + 4.8218 * e**6
 
 
 class PairCheck(Record):
