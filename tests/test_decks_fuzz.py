@@ -51,7 +51,8 @@ def run_mutants(dtcalc, tmp_path, count: int, seed: int):
         source = sources[n % len(sources)]
         path = tmp_path / f"mutant{n}.{source.name}"
         path.write_bytes(mutate(source.read_text(), rng))
-        assert_one_line_or_judged(dtcalc("check", str(path)), path, tmp_path)
+        # reading is fuzzed; friction is judged elsewhere
+        assert_one_line_or_judged(dtcalc("check", str(path), "--no-friction"), path, tmp_path)
 
 
 # mutations pinned (each once escaped a reader as a traceback or a message without file:line)
@@ -98,7 +99,7 @@ def test_pinned_mutations(dtcalc, tmp_path, source, old, new):
     assert old in text, old
     path = tmp_path / f"mutant.{origin.name}"
     path.write_text(text.replace(old, new, 1))
-    assert_one_line_or_judged(dtcalc("check", str(path)), path, tmp_path)
+    assert_one_line_or_judged(dtcalc("check", str(path), "--no-friction"), path, tmp_path)
 
 
 def test_mutated_decks_are_judged_or_refused_in_one_line(dtcalc, tmp_path):
