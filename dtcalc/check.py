@@ -212,15 +212,9 @@ def verify_command(c: PairCheck, velocity: float, dt: float, onset_phases: int =
             options["damping"] = damping
         if damping not in ("restitution", "tsuji"):
             options["damping_coefficient"] = law.damping_factor
-        k, r = float(law.normal.stiffness), pair.effective_radius
-        if model == "linear":
-            options["stiffness"] = k
-        elif model in ("hertz", "dmt") and not (damping == "restitution" and model == "hertz"):
-            options["stiffness"] = k / math.sqrt(r)  # LAMMPS' kn: k = kn·√R*
-        elif model == "jkr":
-            options["stiffness"] = k  # (4/3)·E*
-        if model in ("dmt", "jkr"):
-            options["surface_energy"] = law.normal.surface_energy
+        if not (damping == "restitution" and law.normal.exponent != 1.0):  # (the paper's Hertz: its modulus)
+            options["stiffness"] = float(law.normal.stiffness_option)
+        options["surface_energy"] = getattr(law.normal, "surface_energy", None)  # dmt, jkr
         if law.cohesion is not None:
             options.update(cohesion="sjkr", cohesion_energy_density=law.cohesion.energy_density)
     options.update(velocity=velocity, dt=dt, integrator="verlet", onset_phases=onset_phases)

@@ -51,6 +51,14 @@ class Normal(Record):
     paper_fitted = False  # whether the paper fitted a step to this part (eqs 22/23): linear and hertz
     needs_velocity = True  # whether its contact time depends on the impact speed
 
+    @property
+    def stiffness_option(self):
+        """The stiffness as ``--stiffness`` takes it: Kⁿ (N/m) of a linear spring; LAMMPS' kn (Pa) of a
+        Hertzian part, k = kn·√R*."""
+        if self.exponent == 1.0:
+            return self.stiffness
+        return self.stiffness / self.effective_radius**0.5
+
     def elastic_force(self, delta):
         """Fⁿₑ(δ), N, for δ > 0 (arrays)."""
         return self.stiffness * np.maximum(delta, 0.0) ** self.exponent

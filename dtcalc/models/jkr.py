@@ -31,6 +31,11 @@ class JKR(Hertz):
     has_power_form = False
 
     @property
+    def stiffness_option(self):
+        """(4/3)·E* (Pa), as ``--stiffness`` takes it for jkr."""
+        return self.stiffness
+
+    @property
     def effective_modulus(self):
         return 0.75 * self.stiffness
 
