@@ -213,7 +213,7 @@ def _halt_lines(n, wall, wall_plane, spheres):
 
 # ---------------------------------------------------------------- LIGGGHTS
 
-_LIGGGHTS_HEAD = """\
+LIGGGHTS_HEAD = """\
 atom_style granular
 atom_modify map array
 boundary f f f
@@ -273,7 +273,7 @@ class LiggghtsRun:
         spheres = self.spheres
         assert all(s.omega == (0.0, 0.0, 0.0) for s in spheres), "LIGGGHTS 3.8 cannot set an initial spin"
         skin = 0.5 * min(s.radius for s in spheres)
-        lines = [_LIGGGHTS_HEAD.format(skin=skin), *self.materials]
+        lines = [LIGGGHTS_HEAD.format(skin=skin), *self.materials]
         lines += [f"pair_style gran {self.model}", "pair_coeff * *", f"timestep {self.dt!r}"]
         if self.wall_plane is not None:
             lines.append(f"fix wall all wall/gran {self.model} primitive type 2 xplane {self.wall_plane!r}")

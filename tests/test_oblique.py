@@ -24,7 +24,7 @@ import subprocess
 import numpy as np
 import pytest
 from conftest import STEEL
-from engines import ENGINE_ENV, requires
+from engines import ENGINE_ENV, LIGGGHTS_HEAD, requires
 
 from dtcalc import Body, Pair, Wall, hertz_step, linear_step, make_pair
 from dtcalc.engine import INTEGRATORS, ContactLaw, collide, contact_law
@@ -194,18 +194,7 @@ def test_bad_angles_and_frictions_are_refused(kwargs, name):
 # ---------------------------------------------------------------- LIGGGHTS, the default law
 # (LIGGGHTS 3.8's `set` has no omega: these start without spin; the LAMMPS cases below spin)
 
-LIGGGHTS_MATERIALS = """\
-atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-hard_particles yes
-region box block -2 2 -2 2 -2 2 units box
-create_box 2 box
-neighbor {skin!r} bin
-neigh_modify delay 0
+LIGGGHTS_MATERIALS = LIGGGHTS_HEAD + """\
 fix m1 all property/global youngsModulus peratomtype {ea!r} {eb!r}
 fix m2 all property/global poissonsRatio peratomtype {nua!r} {nub!r}
 fix m3 all property/global coefficientRestitution peratomtypepair 2 {e!r} {e!r} {e!r} {e!r}

@@ -219,8 +219,8 @@ def solve(
 
     Parameters
     ----------
-    model : {"linear", "hertz"}
-        The contact model.
+    model : {"linear", "hertz", "dmt", "jkr"}
+        The normal part of the contact law (the paper fitted its steps to linear and hertz).
     pair : Pair
         The colliding bodies.
     error : float
@@ -245,6 +245,9 @@ def solve(
     rayleigh_limit : float or None
         F of the recommended step min(Δt, F·T_R, stability limit) reported beside the answer
         (None: no Rayleigh cap).
+    parts : dtcalc.models.Parts, optional
+        The damping, cohesion and surface energy of another law than the paper's: the scan is then
+        against that law's undamped contact duration and its converged restitution.
 
     Returns
     -------

@@ -197,8 +197,8 @@ def verify(
 
     Parameters
     ----------
-    model : {"linear", "hertz"}
-        The contact model.
+    model : {"linear", "hertz", "dmt", "jkr"}
+        The normal part of the contact law (the paper fitted its steps to linear and hertz).
     pair : Pair
         The colliding bodies.
     error : float
