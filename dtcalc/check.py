@@ -488,7 +488,8 @@ def judge_deck(
         c = checks[i]
         tangential = tangential_law(laws[i], c.pair, c.friction)
         judges[key] = (
-            i, AngleJudge(laws[i], tangential, c.pair, velocity, TANGENTIAL_ANGLES, basis[i], normal=False)
+            i, AngleJudge(laws[i], tangential, c.pair, velocity, TANGENTIAL_ANGLES, basis[i], normal=False,
+                          reference_phases=phases)
         )  # fmt: skip
         found = solve(
             c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness,

@@ -31,6 +31,8 @@ REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
 EXTRAPOLATED = ("normal_after", "tangential_after", "spin_a", "spin_b", "tangential_impulse")
 REFERENCE_TOLERANCE = 1e-9  # agreement of two halvings at which the halving stops early
 REFERENCE_ACCEPTED = 1e-2  # agreement (a fraction of μ·|J_n|) beyond which the reference is not converged
+# … and the spread of J_t over onset phases at the reference's finest step beyond which it is not either: there the
+# outcome is a branch the onset picks (stick or slip at an edge), at every step, and no step converges to one value
 SMALL_IMPULSE = 0.1  # |J_t| under this fraction of μ·|J_n|: the spin error is that of a small quantity
 DEFAULT_ANGLES = tuple(float(a) for a in range(0, 90, 5))  # 0, 5, …, 85 degrees
 
@@ -57,14 +59,17 @@ class Reference(Record):
     """The collision converged in the step: ``result`` the motion after it (one lane; the first-order
     extrapolation of the two finest runs), ``dt`` the finest step (s), ``agreement`` the difference
     of J_t between the last two extrapolations as a fraction of μ·|J_n| (of |J_t| without friction),
-    ``converged`` when it is ≤ 1 % (:data:`REFERENCE_ACCEPTED`)."""
+    ``converged`` when it is ≤ 1 % (:data:`REFERENCE_ACCEPTED`); ``onset_spread`` the spread of J_t over
+    onset phases at the finest step, as the same fraction (0 where only the touching start was run), which
+    must be ≤ 1 % too."""
 
-    _fields = ("result", "dt", "agreement")
+    _fields = ("result", "dt", "agreement", "onset_spread")
     __slots__ = _fields
+    _defaults: ClassVar[dict] = {"onset_spread": 0.0}
 
     @property
     def converged(self) -> bool:
-        return self.agreement <= REFERENCE_ACCEPTED
+        return self.agreement <= REFERENCE_ACCEPTED and self.onset_spread <= REFERENCE_ACCEPTED
 
     def normal_impulse(self, pair: Pair, impact: Impact) -> float:
         """J_n(ref), the normal impulse on body a along n₀ (N·s; negative: it pushes a back)."""
@@ -77,29 +82,37 @@ def normal_impulse(pair: Pair, normal_after, normal_before):
     return pair.effective_mass * (np.asarray(normal_after) - normal_before)
 
 
-def reference(law, tangential, pair, impacts: list[Impact], contact_time, *, contact_end="overlap") -> list[Reference]:
+def reference(
+    law, tangential, pair, impacts: list[Impact], contact_time, *, contact_end="overlap", phases=None
+) -> list[Reference]:
     """The converged collision of each impact: ΔT/1000 halved until two extrapolations agree to 1e-9
     of μ·|J_n| (at most down to ΔT/8000), every impact and halving one batch of lanes (velocity
-    Verlet, touching start)."""
+    Verlet, touching start). With onset ``phases`` the finest step is run at each of them too, and
+    an impact whose J_t spreads over them by more than 1 % of μ·|J_n| is not converged."""
     levels = REFERENCE_START * 2.0 ** np.arange(REFERENCE_HALVINGS + 1)
+    onsets = np.zeros(0) if phases is None else np.asarray(phases, dtype=float).reshape(-1)
+    onsets = onsets[onsets != 0.0]  # (the touching start is the finest level's own lane)
+    per = levels.size + onsets.size
     n = len(impacts)
     result = collide_oblique(
         law,
         tangential,
         pair,
-        np.repeat([i.velocity for i in impacts], levels.size),
-        np.repeat([i.angle for i in impacts], levels.size),
-        np.tile(contact_time / levels, n),
-        spin_a=np.repeat([i.spin_a for i in impacts], levels.size),
-        spin_b=np.repeat([i.spin_b for i in impacts], levels.size),
+        np.repeat([i.velocity for i in impacts], per),
+        np.repeat([i.angle for i in impacts], per),
+        np.tile(np.concatenate([contact_time / levels, np.full(onsets.size, contact_time / levels[-1])]), n),
+        spin_a=np.repeat([i.spin_a for i in impacts], per),
+        spin_b=np.repeat([i.spin_b for i in impacts], per),
+        onset_phase=np.tile(np.concatenate([np.zeros(levels.size), onsets]), n),
         contact_end=contact_end,
         max_steps=int(levels[-1] * 4) + 1000,
     )
     friction = np.broadcast_to(np.asarray(tangential.friction, dtype=float), (n,))
     refs = []
     for k in range(n):
-        first = k * levels.size
+        first = k * per
         runs = {name: getattr(result, name)[first : first + levels.size] for name in ObliqueCollisions._fields}
+        finest = result.tangential_impulse[first + levels.size - 1 : first + per]  # the finest step, every onset
         extrapolated = {name: 2.0 * runs[name][1:] - runs[name][:-1] for name in EXTRAPOLATED}
         impulses = extrapolated["tangential_impulse"]
         coulomb = np.abs(friction[k] * normal_impulse(pair, extrapolated["normal_after"], impacts[k].normal))
@@ -111,9 +124,12 @@ def reference(law, tangential, pair, impacts: list[Impact], contact_time, *, con
                 break
         scale = scales[last] or 1.0
         agreement = abs(impulses[last] - impulses[last - 1]) / scale
+        spread = float(np.ptp(finest)) / (scales[-1] or 1.0)
         lane = {name: runs[name][last + 1 : last + 2] for name in ObliqueCollisions._fields}
         lane.update({name: extrapolated[name][last : last + 1] for name in EXTRAPOLATED})
-        refs.append(Reference(ObliqueCollisions(**lane), float(contact_time / levels[last + 1]), float(agreement)))
+        refs.append(
+            Reference(ObliqueCollisions(**lane), float(contact_time / levels[last + 1]), float(agreement), spread)
+        )
     return refs
 
 
@@ -314,14 +330,15 @@ class AngleJudge:
 
     Where an angle's reference does not converge (LAMMPS' mindlin rule; a contact at the edge between
     sticking and sliding, whose tangential impulse jumps with any perturbation), α_t is undefined there
-    and not judged (:attr:`unconverged_angles` says where).
+    and not judged (:attr:`unconverged_angles` says where). With ``reference_phases`` the finest reference
+    step is run at those onsets too, and an angle where they end on different branches is unconverged.
 
     ``judge(dts, phases)`` returns per step: the worst max(α, α_t) (α_t alone with ``normal=False``), the
     angle where it is worst, and the worst α and α_t on their own."""
 
     def __init__(
         self, law, tangential, pair, speed, angles, contact_time, *, spin_a=0.0, spin_b=0.0, integrator="verlet",
-        contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS, normal=True,
+        contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS, normal=True, reference_phases=None,
     ):  # fmt: skip
         self.normal = normal
         self.law, self.tangential, self.pair, self.speed = law, tangential, pair, speed
@@ -329,7 +346,9 @@ class AngleJudge:
         self.spin_a, self.spin_b = spin_a, spin_b
         self.integrator, self.contact_end, self.max_steps = integrator, contact_end, max_steps
         impacts = [Impact(speed, float(a), spin_a, spin_b) for a in self.angles]
-        self.references = reference(law, tangential, pair, impacts, contact_time, contact_end=contact_end)
+        self.references = reference(
+            law, tangential, pair, impacts, contact_time, contact_end=contact_end, phases=reference_phases
+        )
         refs = self.references
         self.ref_impulse = np.array([float(r.result.tangential_impulse[0]) for r in refs])
         v_n = speed * np.cos(np.radians(self.angles))

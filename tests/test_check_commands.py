@@ -241,3 +241,27 @@ def _passes_through(pair: dict, e_lammps: float) -> str | None:
         return None
     return (f"{pair['a']} – {pair['b']}: the undamped overlap {overlap:.3g} exceeds R_a + R_b = {r_a + r_b:g} at the "
             f"impact speed: the spheres pass through each other (LAMMPS' restitution {e_lammps:.4g})")  # fmt: skip
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+def test_in_pour_passes_its_own_check_at_its_recommended_step(dtcalc, monkeypatch, tmp_path):
+    # before, the wall pair's 65° impact ended on one of two branches picked by the onset phase, at every step (α_t
+    # 17.6 % down to ΔT/33000) while its touching-start reference was called converged: the wall's friction solve
+    # found no step, the recommendation ignored it and its re-check failed at 40 × 0.5 % lowered
+    monkeypatch.chdir(EXAMPLES / "pour")
+    data = json.loads(dtcalc("check", "in.pour", "-f", "json", "-q").stdout)
+    recommended = data["recommended_dt"]
+    assert data["recheck"]["passed"] is True and data["recheck"]["lowered"] == 0
+    assert all(pair["dt_solved"] is not None for pair in data["pairs"])
+    wall = next(pair for pair in data["pairs"] if pair["radius_b"] is None)
+    assert 65.0 in wall["unconverged_angles"]
+    lines = [
+        f"timestep {recommended!r}" if line.split()[:1] == ["timestep"] else line
+        for line in (EXAMPLES / "pour" / "in.pour").read_text().splitlines()
+    ]
+    (tmp_path / "in.pour").write_text("\n".join(lines) + "\n")
+    monkeypatch.chdir(tmp_path)
+    again = dtcalc("check", "in.pour", "-f", "json", "-q")
+    result = json.loads(again.stdout)
+    assert result["timestep"] == pytest.approx(recommended, rel=1e-12)
+    assert again.exit_code == 0 and result["passed"] is True, [p["judged"] for p in result["pairs"]]
