@@ -355,19 +355,52 @@ def rayleigh_fraction_of(deck: Deck, rayleigh_limit=DECK_FRACTION):
     return DEFAULT_RAYLEIGH_LIMIT if check is None else float(check[0])
 
 
-def _tangential_kind(c: PairCheck, law, tangential) -> tuple:
-    """What the tangential collision depends on, made dimensionless: the law's form, ζ, μ, the ratio of the
-    tangential to the normal stiffness (6G*/E* for Hertz–Mindlin; 2/7 for the linear spring), and whether b
-    is a wall or held fixed. For solid spheres the slip of the contact point responds to the tangential
-    force through 1/m* + R_a²/I_a + R_b²/I_b = 3.5/m* whatever the masses and radii, so their ratios enter
-    at leading order only through δ/R (the lever arm R − δ/2) and the turning line of centres; measured,
-    members of a kind differ by up to 0.2 percentage points of α_t (equal balls against a 2 mm ball on a
-    40 mm one, 2 m/s). Each member's α_t is simulated on the first member's collision at its own C_ΔT."""
-    ratio = float(np.asarray(tangential.stiffness) / np.asarray(law.stiffness))
-    return (
-        c.model, round(c.restitution, 12), round(c.friction, 12), round(ratio, 9), c.pair.is_wall,
-        c.pair.b_is_fixed, c.stiffness is None,
+def _significant(x: float) -> float:
+    """``x`` to 9 significant digits: groups equal in exact arithmetic, unequal by rounding, fall together."""
+    return float(f"{float(x):.9g}")
+
+
+def _tangential_kind(i: int, c: PairCheck, law, tangential, velocity: float, contact_end: str) -> tuple:
+    """Everything the pair's oblique collision depends on, made dimensionless: pairs with equal kinds run the
+    same collision to a scale, so one simulation (its steps mapped by the contact times) gives each its own
+    α_t. For a power-form law Fⁿ = k·δ^p + c·δ^q·δ̇ (the paper's two, and a deck's Hertz or spring without
+    cohesion) and the tangential k_t = k_t0·δ^{p_t}, γ_t = γ_t0·δ^{q_t}, with the undamped peak overlap
+    δ_u (k·δ_u^{p+1}/(p+1) = m*·v²/2) as the length and δ_u/v as the time: p, q, the damping c·δ_u^q·v
+    and the tangential k_t0·δ_u^{p_t+1}, γ_t0·δ_u^{q_t}·v against the normal force k·δ_u^p, μ and the
+    Coulomb rule; the lever arms R − δ/2 and the turning line of centres through δ_u/R_a and δ_u/R_b; the
+    spins through m*·R²/I = 2.5·m*/m of each body (solid spheres; 0 for a wall or a fixed body). Any other
+    law (cohesion, an adhesive normal part, a dashpot of the normal part) is its own kind (``i``)."""
+    power = law.power_form
+    if (
+        power is None or law.coulomb_offset is not None or tangential.normal_damping_factor is not None
+        or tangential.on_contact_radius
+    ):  # fmt: skip
+        return ("own", i)
+    k, p, damping, q = (float(x) for x in power)
+    pair = c.pair
+    m = float(law.effective_mass)
+    overlap = float(law.normal.peak_overlap(m, velocity))
+    force = k * overlap**p
+    free_b = not (pair.is_wall or pair.b_is_fixed)
+    groups = (
+        p, q, damping * overlap**q * velocity / force,
+        float(tangential.stiffness) * overlap ** (float(tangential.stiffness_exponent) + 1.0) / force,
+        float(tangential.damping) * overlap ** float(tangential.damping_exponent) * velocity / force,
+        float(tangential.friction), overlap / pair.a.radius, overlap / pair.b.radius if not pair.is_wall else 0.0,
+        2.5 * m / pair.a.mass, 2.5 * m / pair.b.mass if free_b else 0.0,
     )  # fmt: skip
+    return (
+        "power", tangential.sliding, pair.is_wall, pair.b_is_fixed, contact_end, *(_significant(g) for g in groups),
+    )  # fmt: skip
+
+
+def contact_time_of(c: PairCheck, law, speed: float, error: float = DEFAULT_ERROR) -> float:
+    """ΔT of the pair at the impact speed ``speed``: the paper's contact time for its two laws, the law's
+    own undamped duration for a deck's law (what ``solve`` and ``verify`` scale their steps by)."""
+    if c.law is not None:
+        return float(law.duration(speed))
+    found = step(c.model, c.pair, error=error, velocity=speed, restitution=c.restitution, stiffness=c.stiffness)
+    return found.contact_time
 
 
 def check_deck(deck: Deck, **options) -> DeckCheck:
@@ -476,19 +509,25 @@ def judge_deck(
     # the tangential half: one judge (references) and one friction solve per shared dimensionless collision
     judged_t = [friction and c.friction > 0 and c.law is None for c in checks]
     kinds: dict[tuple, list[int]] = {}
+    kind_of: dict[int, tuple] = {}
     judges = {}
     for i, c in enumerate(checks):
         if judged_t[i]:
             tangential = tangential_law(laws[i], c.pair, c.friction)
-            kinds.setdefault(_tangential_kind(c, laws[i], tangential), []).append(i)
+            key = _tangential_kind(i, c, laws[i], tangential, velocity, c.contact_end)
+            kinds.setdefault(key, []).append(i)
+            kind_of[i] = key
     work = _Stages(progress, len(kinds) + 2 if kinds else 0)  # the friction solves, then two judgements
     c_accuracy = {}
     for key, idx in kinds.items():
         i = idx[0]
         c = checks[i]
         tangential = tangential_law(laws[i], c.pair, c.friction)
+        # the references' steps from each angle's contact time at its normal speed v·cos θ, as verify's
+        normal_speeds = velocity * np.cos(np.radians(TANGENTIAL_ANGLES))
+        times = [contact_time_of(c, laws[i], float(v_n), error) for v_n in normal_speeds]
         judges[key] = (
-            i, AngleJudge(laws[i], tangential, c.pair, velocity, TANGENTIAL_ANGLES, basis[i], normal=False,
+            i, AngleJudge(laws[i], tangential, c.pair, velocity, TANGENTIAL_ANGLES, times, normal=False,
                           reference_phases=phases)
         )  # fmt: skip
         found = solve(
@@ -532,7 +571,7 @@ def judge_deck(
         row["unconverged_angles"] = unconverged.get(i, [])
         row["verify_command"] = verify_command(c, velocity, dt, onset_phases)
         if judged_t[i]:
-            c_dt = c_accuracy[_tangential_kind(c, laws[i], tangential_law(laws[i], c.pair, c.friction))]
+            c_dt = c_accuracy[kind_of[i]]
         elif c.law is not None:  # a deck law: its own scan, against its converged restitution
             found = solve(
                 c.model, c.pair, error=error, velocity=velocity, onset_phases=onset_phases, rayleigh_limit=None,

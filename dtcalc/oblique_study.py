@@ -87,20 +87,23 @@ def reference(
 ) -> list[Reference]:
     """The converged collision of each impact: ΔT/1000 halved until two extrapolations agree to 1e-9
     of μ·|J_n| (at most down to ΔT/8000), every impact and halving one batch of lanes (velocity
-    Verlet, touching start). With onset ``phases`` the finest step is run at each of them too, and
-    an impact whose J_t spreads over them by more than 1 % of μ·|J_n| is not converged."""
+    Verlet, touching start; ``contact_time`` ΔT, or one per impact). With onset ``phases`` the finest
+    step is run at each of them too, and an impact whose J_t spreads over them by more than 1 % of
+    μ·|J_n| is not converged."""
     levels = REFERENCE_START * 2.0 ** np.arange(REFERENCE_HALVINGS + 1)
     onsets = np.zeros(0) if phases is None else np.asarray(phases, dtype=float).reshape(-1)
     onsets = onsets[onsets != 0.0]  # (the touching start is the finest level's own lane)
     per = levels.size + onsets.size
     n = len(impacts)
+    times = np.broadcast_to(np.asarray(contact_time, dtype=float), (n,))  # ΔT of each impact
+    ladder = np.concatenate([1.0 / levels, np.full(onsets.size, 1.0 / levels[-1])])
     result = collide_oblique(
         law,
         tangential,
         pair,
         np.repeat([i.velocity for i in impacts], per),
         np.repeat([i.angle for i in impacts], per),
-        np.tile(np.concatenate([contact_time / levels, np.full(onsets.size, contact_time / levels[-1])]), n),
+        (times[:, None] * ladder[None, :]).reshape(-1),
         spin_a=np.repeat([i.spin_a for i in impacts], per),
         spin_b=np.repeat([i.spin_b for i in impacts], per),
         onset_phase=np.tile(np.concatenate([np.zeros(levels.size), onsets]), n),
@@ -128,7 +131,7 @@ def reference(
         lane = {name: runs[name][last + 1 : last + 2] for name in ObliqueCollisions._fields}
         lane.update({name: extrapolated[name][last : last + 1] for name in EXTRAPOLATED})
         refs.append(
-            Reference(ObliqueCollisions(**lane), float(contact_time / levels[last + 1]), float(agreement), spread)
+            Reference(ObliqueCollisions(**lane), float(times[k] / levels[last + 1]), float(agreement), spread)
         )
     return refs
 
@@ -330,8 +333,10 @@ class AngleJudge:
 
     Where an angle's reference does not converge (LAMMPS' mindlin rule; a contact at the edge between
     sticking and sliding, whose tangential impulse jumps with any perturbation), α_t is undefined there
-    and not judged (:attr:`unconverged_angles` says where). With ``reference_phases`` the finest reference
-    step is run at those onsets too, and an angle where they end on different branches is unconverged.
+    and not judged (:attr:`unconverged_angles` says where). ``contact_time`` is ΔT of the references'
+    steps, or one per angle (``verify``'s: the contact time at each angle's normal speed). With
+    ``reference_phases`` the finest reference step is run at those onsets too, and an angle where they
+    end on different branches is unconverged.
 
     ``judge(dts, phases)`` returns per step: the worst max(α, α_t) (α_t alone with ``normal=False``), the
     angle where it is worst, and the worst α and α_t on their own."""

@@ -265,3 +265,44 @@ def test_in_pour_passes_its_own_check_at_its_recommended_step(dtcalc, monkeypatc
     result = json.loads(again.stdout)
     assert result["timestep"] == pytest.approx(recommended, rel=1e-12)
     assert again.exit_code == 0 and result["passed"] is True, [p["judged"] for p in result["pairs"]]
+
+
+SIZES_DECK = """units si
+atom_style granular
+region box block -1 1 -1 1 0 1 units box
+create_box 2 box
+fix m1 all property/global youngsModulus peratomtype 2.1e11 2.1e11
+fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 2 0.75 0.75 0.75 0.75
+fix m4 all property/global coefficientFriction peratomtypepair 2 0.3 0.3 0.3 0.3
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 2e-7
+fix grav all gravity 9.81 vector 0 0 -1
+fix pts1 all particletemplate/sphere 1 atom_type 1 density constant 7800 radius constant 0.002
+fix pts2 all particletemplate/sphere 2 atom_type 2 density constant 7800 radius constant 0.04
+fix pdd all particledistribution/discrete 99 2 pts1 0.5 pts2 0.5
+"""
+
+
+@pytest.mark.slow  # 51 verify runs, each with its own reference
+def test_each_pairs_tangential_error_is_that_of_its_own_collision(dtcalc, monkeypatch, tmp_path):
+    # a 2 mm ball on a 40 mm one beside equal balls of the same steel: before, all three shared one tangential
+    # simulation (the same law, ζ, μ and stiffness ratio), the small ball on the large one off by 0.4 points of α_t
+    from dtcalc.check import TANGENTIAL_ANGLES
+
+    (tmp_path / "in.sizes").write_text(SIZES_DECK)
+    monkeypatch.chdir(tmp_path)
+    data = json.loads(dtcalc("check", "in.sizes", "-f", "json", "-q").stdout)
+    assert [(p["radius_a"], p["radius_b"]) for p in data["pairs"]] == [(0.002, 0.002), (0.002, 0.04), (0.04, 0.04)]
+    # the equal 40 mm balls are the equal 2 mm ones at 20 times the scale: one simulation, each its own step; their
+    # rounding differs (1e-16), and the stick–slip history carries it to ~1e-8 of α_t
+    tolerance = {0: 1e-9, 1: 1e-9, 2: 1e-7}
+    for k, pair in enumerate(data["pairs"]):
+        angles = [
+            _verify(dtcalc, f"{pair['verify_command']} --friction {pair['friction']!r} --angle {angle!r}")
+            for angle in TANGENTIAL_ANGLES
+        ]
+        worst = max(run["alpha_tangential"] for run in angles)
+        assert pair["alpha_tangential"] == pytest.approx(worst, rel=tolerance[k], abs=1e-12), (pair["a"], pair["b"])
+    assert data["pairs"][0]["alpha_tangential"] != pytest.approx(data["pairs"][1]["alpha_tangential"], rel=0.05)
