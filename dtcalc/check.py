@@ -506,15 +506,37 @@ def judge_deck(
             out[idx] = result.alpha.reshape(len(idx), phases.size).max(axis=1)
         return out
 
+    solved: dict[tuple, float | None] = {}
+
+    def normal_c_of(i):
+        """C_ΔT of the pair's normal half head-on: for the paper's two laws it depends only on the law's form
+        and its restitution, so one scan per kind; a deck law its own, against its converged restitution."""
+        c = checks[i]
+        kind = ("own", i) if c.law is not None else (c.model, round(c.restitution, 12), c.stiffness is None)
+        if kind not in solved:
+            if c.law is not None:
+                found = solve(
+                    c.model, c.pair, error=error, velocity=velocity, onset_phases=onset_phases, rayleigh_limit=None,
+                    parts=DeckLaw(c.law), contact_end=c.contact_end,
+                )  # fmt: skip
+            else:
+                found = solve(
+                    c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution,
+                    stiffness=c.stiffness, onset_phases=onset_phases, rayleigh_limit=None,
+                )  # fmt: skip
+            solved[kind] = found.c_dt
+        return solved[kind]
+
     # the tangential half: one judge (references) and one friction solve per shared dimensionless collision
     judged_t = [friction and c.friction > 0 and c.law is None for c in checks]
     kinds: dict[tuple, list[int]] = {}
     kind_of: dict[int, tuple] = {}
     judges = {}
+    tangentials = {}  # pair index -> its tangential part (the one place a deck's own tangential law enters)
     for i, c in enumerate(checks):
         if judged_t[i]:
-            tangential = tangential_law(laws[i], c.pair, c.friction)
-            key = _tangential_kind(i, c, laws[i], tangential, velocity, c.contact_end)
+            tangentials[i] = tangential_law(laws[i], c.pair, c.friction)
+            key = _tangential_kind(i, c, laws[i], tangentials[i], velocity, c.contact_end)
             kinds.setdefault(key, []).append(i)
             kind_of[i] = key
     work = _Stages(progress, len(kinds) + 2 if kinds else 0)  # the friction solves, then two judgements
@@ -522,22 +544,23 @@ def judge_deck(
     for key, idx in kinds.items():
         i = idx[0]
         c = checks[i]
-        tangential = tangential_law(laws[i], c.pair, c.friction)
+        tangential = tangentials[i]
         # the references' steps from each angle's contact time at its normal speed v·cos θ, as verify's
         normal_speeds = velocity * np.cos(np.radians(TANGENTIAL_ANGLES))
         times = [contact_time_of(c, laws[i], float(v_n), error) for v_n in normal_speeds]
         judges[key] = (
             i, AngleJudge(laws[i], tangential, c.pair, velocity, TANGENTIAL_ANGLES, times, normal=False,
-                          reference_phases=phases)
+                          contact_end=c.contact_end, reference_phases=phases)
         )  # fmt: skip
         found = solve(
             c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness,
             onset_phases=onset_phases, obliquity=Obliquity(friction=c.friction), angles=TANGENTIAL_ANGLES,
             rayleigh_limit=None, progress=work.stage(), oblique_normal=False, judge=judges[key][1],
-            safe_below=CHECK_SAFE_BELOW,
+            safe_below=CHECK_SAFE_BELOW, normal_only=False, contact_end=c.contact_end,
+            parts=None if c.law is None else DeckLaw(c.law),
         )  # fmt: skip
         # the friction-aware accuracy step: α_t over the angles and α head-on, each within the target
-        normal_c = found.dt_normal_only and found.dt_normal_only / found.paper.contact_time
+        normal_c = normal_c_of(i)
         c_accuracy[key] = None if found.c_dt is None or normal_c is None else min(found.c_dt, normal_c)
 
     unconverged = {}  # pair index -> the angles whose reference did not converge
@@ -561,8 +584,6 @@ def judge_deck(
     alpha = normal_alpha(dt)
     worst_t, alpha_t = oblique_judged(dt)
     work.step()
-    # the normal half's accuracy step: C_ΔT depends only on the law's form and its restitution, so once per kind
-    solved: dict[tuple, float] = {}
     for i, c in enumerate(checks):
         row = rows[i]
         row["alpha"] = float(alpha[i])
@@ -570,23 +591,7 @@ def judge_deck(
         row["judged"] = max(row["alpha"], worst_t[i] or 0.0)
         row["unconverged_angles"] = unconverged.get(i, [])
         row["verify_command"] = verify_command(c, velocity, dt, onset_phases)
-        if judged_t[i]:
-            c_dt = c_accuracy[kind_of[i]]
-        elif c.law is not None:  # a deck law: its own scan, against its converged restitution
-            found = solve(
-                c.model, c.pair, error=error, velocity=velocity, onset_phases=onset_phases, rayleigh_limit=None,
-                parts=DeckLaw(c.law), contact_end=c.contact_end,
-            )  # fmt: skip
-            c_dt = found.c_dt
-        else:
-            kind = (c.model, round(c.restitution, 12), c.stiffness is None)
-            if kind not in solved:
-                found = solve(
-                    c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution,
-                    stiffness=c.stiffness, onset_phases=onset_phases, rayleigh_limit=None,
-                )  # fmt: skip
-                solved[kind] = found.c_dt
-            c_dt = solved[kind]
+        c_dt = c_accuracy[kind_of[i]] if judged_t[i] else normal_c_of(i)
         row["dt_solved"] = None if c_dt is None else float(c_dt * basis[i])
     candidates = [i for i, row in enumerate(rows) if row["dt_solved"] is not None]
     governing = min(candidates, key=lambda i: rows[i]["dt_solved"]) if candidates else 0

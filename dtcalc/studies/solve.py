@@ -207,6 +207,7 @@ def solve(
     judge=None,
     safe_below: float | None = None,
     parts=None,
+    normal_only: bool = True,
 ) -> Solution:
     """The largest Δt whose simulated α, worst over ``onset_phases`` onset phases, is ≤ ``error``,
     with every step of the scan below it within ``error`` too.
@@ -241,7 +242,8 @@ def solve(
         With friction, the step must also keep the tangential error α_t within ``error``: the
         worst of max(α, α_t) over the onset phases and over ``angles`` (degrees; default 0, 5, …,
         85) is judged (:func:`_solve_oblique`). ``oblique_normal=False`` judges α_t alone over the
-        angles (``check`` judges the normal half head-on, by the normal-only step).
+        angles (``check`` judges the normal half head-on, by the normal-only step); ``normal_only=False``
+        skips the head-on scan whose step is reported beside the answer (``dt_normal_only``: None).
     rayleigh_limit : float or None
         F of the recommended step min(Δt, F·T_R, stability limit) reported beside the answer
         (None: no Rayleigh cap).
@@ -275,6 +277,7 @@ def solve(
         return _solve_oblique(
             model, pair, law, velocity, paper, obliquity, angles, error, integrator, contact_end, phases, c_min,
             c_max, max_steps, progress, rayleigh_limit, oblique_normal, stiffness, judge, safe_below or SAFE_BELOW,
+            normal_only,
         )  # fmt: skip
 
     def worst(dts: np.ndarray, report=None) -> np.ndarray:
@@ -360,6 +363,7 @@ def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATC
 def _solve_oblique(
     model, pair, law, speed, paper, obliquity, angles, error, integrator, contact_end, phases, c_min, c_max,
     max_steps, progress, rayleigh_limit, oblique_normal=True, stiffness=None, judge=None, safe_below=SAFE_BELOW,
+    normal_only=True,
 ):  # fmt: skip
     """solve with friction: the worst max(α, α_t) over onset phases and impact angles.
 
@@ -402,7 +406,7 @@ def _solve_oblique(
     start_c = max(c_min, (c_max if miss is None else miss) / safe_below)
     end_c = c_max if miss is None else miss * LOCATE_RATIO
     window = fine_all[(fine_all >= start_c * (1 - 1e-12)) & (fine_all <= end_c)]
-    normal_cost = float(np.sum(phases.size / fine_all))
+    normal_cost = float(np.sum(phases.size / fine_all)) if normal_only else 0.0
     work = _Work(
         progress, float(np.sum((phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / window)) + normal_cost
     )
@@ -424,7 +428,7 @@ def _solve_oblique(
             start_c = needed
             continue
         break
-    normal_only = solve(
+    head_on = normal_only and solve(
         model, pair, error=error, velocity=speed, restitution=law.restitution, integrator=integrator,
         contact_end=contact_end, onset_phases=phases.size, c_min=c_min, c_max=c_max, max_steps=max_steps,
         stiffness=stiffness,
@@ -435,7 +439,7 @@ def _solve_oblique(
         paper=paper, integrator=integrator, contact_end=contact_end, onset_phases=phases.size, error=error,
         c_min=c_min, c_max=c_max, law=law, velocity=speed, rayleigh_time=float(pair_rayleigh_time(pair)),
         stability_limit=float(engine.stability_limit(law, speed)), friction=float(obliquity.friction),
-        angles=tuple(float(a) for a in angles), dt_normal_only=normal_only.dt,
+        angles=tuple(float(a) for a in angles), dt_normal_only=head_on.dt if head_on else None,
         grid_points=located[0].size + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=converged,
         unconverged_angles=tuple(judge.unconverged_angles),
