@@ -6,8 +6,10 @@ Writes a LIGGGHTS deck with 20 particle types (radii 2–40 mm, three materials:
 polymer, so that the restitution and friction matrices hold six distinct values) and three walls,
 and times `dtcalc check` on it, with friction (the default; target: within 10 s) and without
 (--no-friction), and on the first 10 types (target with friction: within 3 s). α of every pair is
-simulated in one engine call per model; the tangential half once per shared dimensionless
-collision (law, ζ, μ, the tangential-to-normal stiffness ratio, wall or fixed).
+simulated in one engine call per model; the tangential half once per dimensionless collision
+(everything it depends on, the mass and radius ratios included: dtcalc.check._tangential_kind),
+which on this deck is nearly one per pair (181 collisions of 270 pairs; 55 of 85 on 10 types),
+each its own engine calls while the oblique engine takes one pair per call.
 """
 
 from __future__ import annotations

@@ -96,14 +96,14 @@ def reference(
     per = levels.size + onsets.size
     n = len(impacts)
     times = np.broadcast_to(np.asarray(contact_time, dtype=float), (n,))  # ΔT of each impact
-    ladder = np.concatenate([1.0 / levels, np.full(onsets.size, 1.0 / levels[-1])])
+    ladder = np.concatenate([levels, np.full(onsets.size, levels[-1])])  # ΔT divided by these
     result = collide_oblique(
         law,
         tangential,
         pair,
         np.repeat([i.velocity for i in impacts], per),
         np.repeat([i.angle for i in impacts], per),
-        (times[:, None] * ladder[None, :]).reshape(-1),
+        (times[:, None] / ladder[None, :]).reshape(-1),
         spin_a=np.repeat([i.spin_a for i in impacts], per),
         spin_b=np.repeat([i.spin_b for i in impacts], per),
         onset_phase=np.tile(np.concatenate([np.zeros(levels.size), onsets]), n),
