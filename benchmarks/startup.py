@@ -7,6 +7,11 @@ against the floor of a bare click command that evaluates eq 23; and of one
 Runs are paired (floor, value, table, verify, floor, value, ...) and repeated; the
 medians of each and their ratios are printed. Targets: value ≤ 1.15 × floor, table
 (drawn by rich) ≤ 2 × floor, verify ≤ 2 × hertz --format value.
+
+verify needs numpy, whose import alone costs about as much as the whole `hertz` command; the
+last line prints that floor, `hertz --format value` plus numpy's import, against which verify's own
+work (its modules and its three simulations) can be read. dtcalc's command line starts numpy with
+one BLAS thread (OPENBLAS_NUM_THREADS=1 unless set), which is what the floor measures too.
 """
 
 from __future__ import annotations
@@ -39,6 +44,14 @@ main()
 """
 
 LAUNCHER = """
+from dtcalc.cli import run
+run()
+"""
+
+NUMPY_FIRST = """
+import os
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+import numpy
 from dtcalc.cli import run
 run()
 """
@@ -76,11 +89,14 @@ def main() -> None:
         floor.write_text(FLOOR)
         launcher = Path(tmp, "dtcalc_launcher.py")
         launcher.write_text(LAUNCHER)
+        numpy_first = Path(tmp, "numpy_first.py")
+        numpy_first.write_text(NUMPY_FIRST)
         commands = {
             "floor (bare click, eq 23)": [sys.executable, str(floor), "--radius", "0.03", "--velocity", "0.5"],
             "dtcalc hertz --format value": [sys.executable, str(launcher), *ARGS, "--format", "value"],
             "dtcalc hertz (table)": [sys.executable, str(launcher), *ARGS],
             "dtcalc verify hertz --format value": [sys.executable, str(launcher), "verify", *ARGS, "--format", "value"],
+            "hertz --format value + numpy import": [sys.executable, str(numpy_first), *ARGS, "--format", "value"],
         }
         for cmd in commands.values():  # warm the file cache
             timed(cmd)
@@ -95,6 +111,8 @@ def main() -> None:
         print(f"{name:36} {median * 1e3:10.1f} {median / floor_time:7.2f}")
     ratio = medians["dtcalc verify hertz --format value"] / medians["dtcalc hertz --format value"]
     print(f"verify / hertz --format value: {ratio:.2f}  (target <= 2)")
+    floor_ratio = medians["hertz --format value + numpy import"] / medians["dtcalc hertz --format value"]
+    print(f"(hertz --format value + numpy's import) / hertz --format value: {floor_ratio:.2f}  (verify's floor)")
 
 
 if __name__ == "__main__":

@@ -135,6 +135,11 @@ ENVIRONMENT = [
     ("COLUMNS", "The width tables are drawn at; default: the terminal's, or 80 columns when stdout is not a terminal."),
     ("NO_COLOR", "When set, tables are drawn without colour even on a terminal."),
     (
+        "OPENBLAS_NUM_THREADS",
+        "Threads of numpy's BLAS; dtcalc sets 1 (and OMP_NUM_THREADS, MKL_NUM_THREADS) unless given: its arrays "
+        "are elementwise, and numpy then starts faster.",
+    ),
+    (
         "_DTCALC_COMPLETE",
         'Shell completion through click: add eval "$(_DTCALC_COMPLETE=bash_source dtcalc)" to ~/.bashrc '
         "(zsh_source, fish_source for the other shells).",

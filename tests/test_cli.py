@@ -283,6 +283,21 @@ def test_value_format_does_not_import_numpy_or_rich():
     assert proc.stdout.splitlines()[-1] == "[]"
 
 
+
+@pytest.mark.parametrize("given", [None, "4"])
+def test_numpy_starts_with_one_blas_thread_unless_told(given):
+    """The command line starts numpy's BLAS with one thread (its import is then cheaper), keeping a user's value."""
+    code = (
+        "import os; from dtcalc.cli import main; main(['verify','hertz','-r','0.03','-v','0.5','-f','value']);"
+        "import numpy, sys; print(os.environ['OPENBLAS_NUM_THREADS'], os.environ['OMP_NUM_THREADS'])"
+    )
+    env = {k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")}
+    if given is not None:
+        env["OPENBLAS_NUM_THREADS"] = given
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False, env=env)
+    assert proc.stdout.splitlines()[-1] == f"{given or '1'} 1"
+
+
 # ---------------------------------------------------------------- fuzz
 
 TOKENS = [

@@ -131,8 +131,17 @@ class Command(click.Command):
         return status
 
 
+# numpy's BLAS (OpenBLAS) starts a thread per core when numpy is imported. dtcalc's arrays are
+# elementwise and its matrix solves tiny, so the command line asks for one thread: that makes numpy's
+# import, which is most of what `verify` costs over `hertz`, markedly cheaper, above all on a busy
+# machine. A value the user set is kept; set before any command imports numpy (BLAS reads it once).
+BLAS_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
 def main(argv=None) -> int:
     """Run the CLI; every error becomes one line on stderr and an exit status."""
+    for name in BLAS_THREAD_VARIABLES:
+        os.environ.setdefault(name, "1")
     args = sys.argv[1:] if argv is None else list(argv)
     reset_console()
     try:
