@@ -15,87 +15,26 @@ where the ``lmp`` binary is missing outside CI.
 from __future__ import annotations
 
 import math
-import os
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
-from engines import ENGINE_ENV
+from engines import LammpsRun, Sphere, needs, run_lammps_batch
 
 from dtcalc import Body, Pair, hertz_step, linear_step
 from dtcalc.engine import ContactLaw, body_velocities_after, collide, contact_law, estimated_duration
 
-LMP = shutil.which("lmp") or shutil.which("lmp_serial")
+pytestmark = needs("lammps")
 
-if LMP is None:
-    if os.environ.get("CI"):
-        raise RuntimeError("LAMMPS (lmp) is not installed, but CI must run the LAMMPS cross-checks")
-    pytestmark = pytest.mark.skip(
-        reason="LAMMPS NOT INSTALLED: the cross-check against a real DEM engine did not run (apt-get install lammps)"
+
+def lammps_runs(pair: Pair, coeff: str, va: float, vb: float, steps_and_counts) -> list[LammpsRun]:
+    """The runs of ``pair`` (a at −R_a, b at +R_b on x: touching) with ``pair_style granular`` ``coeff``."""
+    a, b = pair.a, pair.b
+    spheres = (
+        Sphere(a.radius, a.density, (-a.radius, 0.0, 0.0), (va, 0.0, 0.0)),
+        Sphere(b.radius, b.density, (b.radius, 0.0, 0.0), (vb, 0.0, 0.0)),
     )
-else:
-    pytestmark = pytest.mark.lammps
-
-DECK = """\
-units si
-atom_style sphere
-atom_modify map array
-dimension 3
-boundary f f f
-region box block -2 2 -2 2 -2 2
-create_box 1 box
-create_atoms 1 single {xa!r} 0 0
-create_atoms 1 single {xb!r} 0 0
-set atom 1 diameter {da!r} density {rhoa!r}
-set atom 2 diameter {db!r} density {rhob!r}
-set atom 1 vx {va!r}
-set atom 2 vx {vb!r}
-pair_style granular
-pair_coeff * * {coeff}
-comm_modify vel yes
-neighbor {skin!r} bin
-neigh_modify delay 0 every 1 check yes
-fix move all nve/sphere
-timestep {dt!r}
-thermo_style custom step
-thermo 0
-run {steps}
-print "RESULT $(vx[1]:%.17g) $(vx[2]:%.17g)" file {out}
-"""
-
-
-def run_lammps(tmp_path, pair: Pair, coeff: str, va: float, vb: float, dt: float, steps: int):
-    out = tmp_path / f"result-{dt!r}.txt"
-    deck = DECK.format(
-        xa=-pair.a.radius,
-        xb=pair.b.radius,
-        da=2 * pair.a.radius,
-        db=2 * pair.b.radius,
-        rhoa=pair.a.density,
-        rhob=pair.b.density,
-        va=va,
-        vb=vb,
-        coeff=coeff,
-        skin=0.5 * min(pair.a.radius, pair.b.radius),
-        dt=dt,
-        steps=steps,
-        out=out,
-    )
-    path = tmp_path / "in.collision"
-    path.write_text(deck)
-    proc = subprocess.run(
-        [LMP, "-in", str(path), "-log", "none", "-screen", "none"],
-        env=ENGINE_ENV,
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    words = out.read_text().split()
-    assert words[0] == "RESULT"
-    return float(words[1]), float(words[2])
+    lines = ("pair_style granular", f"pair_coeff * * {coeff}")
+    return [LammpsRun(lines, spheres, float(dt), steps) for dt, steps in steps_and_counts]
 
 
 CASES = [
@@ -110,17 +49,18 @@ def check(tmp_path, model, pair, law, va, vb, base_time, coeff=None, contact_end
     steps = base_time * np.array(FRACTIONS)
     ours = collide(law, v, steps, integrator="verlet", contact_end=contact_end)
     ua, ub = body_velocities_after(pair, va, vb, ours)
-    for i, dt in enumerate(steps):
-        n = int(2.5 * float(np.max(estimated_duration(law, v))) / dt) + 20
-        if coeff is None:
-            if model == "linear":
-                coeff = f"hooke {law.stiffness!r} {law.damping!r} tangential linear_nohistory 0 0 damping velocity"
-            else:
-                coeff = (
-                    f"hertz/material {pair.a.youngs!r} 0 {pair.a.poisson!r} tangential linear_nohistory 0 0 "
-                    "damping velocity"
-                )
-        la, lb = run_lammps(tmp_path, pair, coeff, va, vb, float(dt), n)
+    counts = [int(2.5 * float(np.max(estimated_duration(law, v))) / dt) + 20 for dt in steps]
+    if coeff is None:
+        if model == "linear":
+            coeff = f"hooke {law.stiffness!r} {law.damping!r} tangential linear_nohistory 0 0 damping velocity"
+        else:
+            coeff = (
+                f"hertz/material {pair.a.youngs!r} 0 {pair.a.poisson!r} tangential linear_nohistory 0 0 "
+                "damping velocity"
+            )
+    results = run_lammps_batch(tmp_path, lammps_runs(pair, coeff, va, vb, zip(steps, counts, strict=True)))
+    for i, (a_after, b_after) in enumerate(results):
+        la, lb = a_after.velocity[0], b_after.velocity[0]
         assert ua[i] == pytest.approx(la, rel=1e-9), f"body a at C_dt = {FRACTIONS[i]}"
         assert ub[i] == pytest.approx(lb, rel=1e-9), f"body b at C_dt = {FRACTIONS[i]}"
         assert -ours.velocity_after[i] == pytest.approx(lb - la, rel=1e-9), "rebound velocity"

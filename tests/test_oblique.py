@@ -18,13 +18,11 @@ and v/R). Skipped, loudly, where an engine is not installed, except in CI.
 from __future__ import annotations
 
 import math
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
 from conftest import STEEL
-from engines import ENGINE_ENV, LIGGGHTS_HEAD, requires
+from engines import LammpsRun, Sphere, liggghts_materials, requires, run_lammps_batch, run_liggghts
 
 from dtcalc import Body, Pair, Wall, hertz_step, linear_step, make_pair
 from dtcalc.engine import INTEGRATORS, ContactLaw, collide, contact_law
@@ -32,8 +30,6 @@ from dtcalc.errors import InvalidInput
 from dtcalc.models import tsuji_eta  # LAMMPS' damping tsuji η(e), an input of the comparison
 from dtcalc.oblique import collide_oblique, effective_shear_modulus, tangential_law
 
-LIGGGHTS = shutil.which("liggghts")
-LMP = shutil.which("lmp") or shutil.which("lmp_serial")
 GLASS = Body(0.02, density=2500, youngs=70e9, poisson=0.22)
 
 
@@ -194,67 +190,21 @@ def test_bad_angles_and_frictions_are_refused(kwargs, name):
 # ---------------------------------------------------------------- LIGGGHTS, the default law
 # (LIGGGHTS 3.8's `set` has no omega: these start without spin; the LAMMPS cases below spin)
 
-LIGGGHTS_MATERIALS = LIGGGHTS_HEAD + """\
-fix m1 all property/global youngsModulus peratomtype {ea!r} {eb!r}
-fix m2 all property/global poissonsRatio peratomtype {nua!r} {nub!r}
-fix m3 all property/global coefficientRestitution peratomtypepair 2 {e!r} {e!r} {e!r} {e!r}
-fix m4 all property/global coefficientFriction peratomtypepair 2 {mu!r} {mu!r} {mu!r} {mu!r}
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep {dt!r}
-"""  # two atom types: b (a sphere or a wall) is type 2
-LIGGGHTS_DECK = (
-    LIGGGHTS_MATERIALS
-    + """\
-create_atoms 1 single {xa!r} 0 0
-create_atoms 2 single {xb!r} 0 0
-set atom 1 diameter {da!r} density {rhoa!r}
-set atom 2 diameter {db!r} density {rhob!r}
-group ga id 1
-group gb id 2
-velocity ga set {vax!r} {vay!r} 0.0
-velocity gb set {vbx!r} {vby!r} 0.0
-fix integr all nve/sphere
-compute om all property/atom omegaz
-variable w1 equal c_om[1]
-variable w2 equal c_om[2]
-variable vx1 equal vx[1]
-variable vy1 equal vy[1]
-variable vx2 equal vx[2]
-variable vy2 equal vy[2]
-thermo {steps}
-thermo_style custom step v_vx1 v_vy1 v_vx2 v_vy2 v_w1 v_w2
-thermo_modify format float %.17g
-run {steps}
-"""
-)
+LIGGGHTS_MODEL = "model hertz tangential history"  # dtcalc's default law, as LIGGGHTS names it
 
 
-def liggghts_thermo(tmp_path, deck: str, steps: int) -> list[float]:
-    """Run ``deck`` in LIGGGHTS; the thermo values (after the step number) printed after ``steps`` steps."""
-    (tmp_path / "in.oblique").write_text(deck)
-    proc = subprocess.run(
-        [LIGGGHTS, "-in", "in.oblique", "-log", "none"], cwd=tmp_path, capture_output=True, text=True, timeout=120,
-        env=ENGINE_ENV,
+def spheres_of(pair, va, vb, wa=0.0, wb=0.0) -> tuple:
+    """a at −R_a and b at +R_b on x (touching), moving in the xy plane, spinning about z."""
+    return (
+        Sphere(pair.a.radius, pair.a.density, (-pair.a.radius, 0.0, 0.0), (va[0], va[1], 0.0), (0.0, 0.0, wa)),
+        Sphere(pair.b.radius, pair.b.density, (pair.b.radius, 0.0, 0.0), (vb[0], vb[1], 0.0), (0.0, 0.0, wb)),
     )
-    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
-    lines = proc.stdout.splitlines()
-    header = next(i for i, line in enumerate(lines) if line.split()[:2] == ["Step", "vx1"])
-    row = lines[header + 2].split()
-    assert int(row[0]) == steps
-    return [float(x) for x in row[1:]]
 
 
-def run_liggghts(tmp_path, pair, e, mu, va, vb, wa, wb, dt, steps):
-    deck = LIGGGHTS_DECK.format(
-        skin=0.5 * min(pair.a.radius, pair.b.radius),
-        ea=pair.a.youngs, eb=pair.b.youngs, nua=pair.a.poisson, nub=pair.b.poisson, e=e, mu=mu, dt=dt,
-        xa=-pair.a.radius, xb=pair.b.radius, da=2 * pair.a.radius, db=2 * pair.b.radius,
-        rhoa=pair.a.density, rhob=pair.b.density, vax=va[0], vay=va[1], vbx=vb[0], vby=vb[1], steps=steps,
-    )  # fmt: skip
-    assert wa == wb == 0.0
-    values = liggghts_thermo(tmp_path, deck, steps)
-    return np.array(values[0:2]), np.array(values[2:4]), values[4], values[5]
+def after(states):
+    """Each body's (vx, vy) and spin about z, as the engine printed them."""
+    a, b = states
+    return np.array(a.velocity[:2]), np.array(b.velocity[:2]), a.omega[2], b.omega[2]
 
 
 LIGGGHTS_CASES = [
@@ -275,7 +225,8 @@ def test_the_default_law_is_liggghts(tmp_path, name, pair, e, mu, va, vb, wa, wb
     dt = c * hertz_step(pair, velocity=speed * math.cos(math.radians(angle))).contact_time
     ours = collide_oblique(law, tangential_law(law, pair, mu), pair, speed, angle, dt, spin_a=wa, spin_b=wb)
     steps = int(ours.steps_in_contact[0]) + 30  # all of the contact and some free flight
-    la, lb, lwa, lwb = run_liggghts(tmp_path, pair, e, mu, va, vb, wa, wb, dt, steps)
+    materials = liggghts_materials((pair.a.youngs, pair.b.youngs), (pair.a.poisson, pair.b.poisson), e, mu)
+    la, lb, lwa, lwb = after(run_liggghts(tmp_path, LIGGGHTS_MODEL, materials, spheres_of(pair, va, vb), dt, steps))
     ua, ub = bodies_after(pair, ours, va, vb)
     np.testing.assert_allclose(ua, la, rtol=0, atol=1e-9 * speed)
     np.testing.assert_allclose(ub, lb, rtol=0, atol=1e-9 * speed)
@@ -285,63 +236,6 @@ def test_the_default_law_is_liggghts(tmp_path, name, pair, e, mu, va, vb, wa, wb
 
 
 # ---------------------------------------------------------------- LAMMPS, sliding="lammps"
-
-LAMMPS_DECK = """\
-units si
-atom_style sphere
-atom_modify map array
-dimension 3
-boundary f f f
-region box block -2 2 -2 2 -2 2
-create_box 1 box
-create_atoms 1 single {xa!r} 0 0
-create_atoms 1 single {xb!r} 0 0
-set atom 1 diameter {da!r} density {rhoa!r}
-set atom 2 diameter {db!r} density {rhob!r}
-set atom 1 vx {vax!r} vy {vay!r}
-set atom 2 vx {vbx!r} vy {vby!r}
-set atom 1 omega 0 0 {wa!r}
-set atom 2 omega 0 0 {wb!r}
-pair_style granular
-pair_coeff * * {coeff}
-comm_modify vel yes
-neighbor {skin!r} bin
-neigh_modify delay 0 every 1 check yes
-fix move all nve/sphere
-timestep {dt!r}
-compute om all property/atom omegaz
-variable w1 equal c_om[1]
-variable w2 equal c_om[2]
-fix keep all ave/time 1 1 1 v_w1 v_w2
-thermo_style custom step
-thermo 0
-run {steps}
-variable result string "$(vx[1]:%.17g) $(vy[1]:%.17g) $(vx[2]:%.17g) $(vy[2]:%.17g)"
-print "RESULT ${{result}} $(f_keep[1]:%.17g) $(f_keep[2]:%.17g)" file {out}
-"""
-
-
-def run_lammps(tmp_path, pair, coeff, va, vb, wa, wb, dt, steps):
-    out = tmp_path / "result.txt"
-    deck = LAMMPS_DECK.format(
-        xa=-pair.a.radius, xb=pair.b.radius, da=2 * pair.a.radius, db=2 * pair.b.radius,
-        rhoa=pair.a.density, rhob=pair.b.density, vax=va[0], vay=va[1], vbx=vb[0], vby=vb[1], wa=wa, wb=wb,
-        coeff=coeff, skin=0.5 * min(pair.a.radius, pair.b.radius), dt=dt, steps=steps, out=out,
-    )  # fmt: skip
-    (tmp_path / "in.oblique").write_text(deck)
-    proc = subprocess.run(
-        [LMP, "-in", "in.oblique", "-log", "none", "-screen", "none"],
-        env=ENGINE_ENV,
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    words = out.read_text().split()
-    values = [float(x) for x in words[1:]]
-    return np.array(values[0:2]), np.array(values[2:4]), values[4], values[5]
-
 
 LAMMPS_CASES = [
     # name, model, pair (one material: hertz/material takes one E, ν), e, μ, va, vb, wa, wb, C_ΔT
@@ -383,34 +277,14 @@ def test_the_lammps_rule_is_lammps(tmp_path, name, model, pair, e, mu, va, vb, w
         dt = c * linear_step(pair).contact_time
     ours = collide_oblique(law, tangential, pair, speed, angle, dt, spin_a=wa, spin_b=wb)
     steps = int(ours.steps_in_contact[0]) + 30
-    la, lb, lwa, lwb = run_lammps(tmp_path, pair, coeff, va, vb, wa, wb, dt, steps)
+    run = LammpsRun(("pair_style granular", f"pair_coeff * * {coeff}"), spheres_of(pair, va, vb, wa, wb), dt, steps)
+    la, lb, lwa, lwb = after(run_lammps_batch(tmp_path, [run])[0])
     ua, ub = bodies_after(pair, ours, va, vb)
     np.testing.assert_allclose(ua, la, rtol=0, atol=1e-9 * speed)
     np.testing.assert_allclose(ub, lb, rtol=0, atol=1e-9 * speed)
     assert ours.spin_a[0] == pytest.approx(lwa, abs=1e-9 * speed / pair.a.radius)
     assert ours.spin_b[0] == pytest.approx(lwb, abs=1e-9 * speed / min(pair.a.radius, pair.b.radius))
     assert abs(ours.spin_a[0] - wa) > 1e-3
-
-
-LIGGGHTS_WALL_DECK = (
-    LIGGGHTS_MATERIALS
-    + """\
-fix wall all wall/gran model hertz tangential history primitive type 2 xplane 0.0
-create_atoms 1 single {xa!r} 0 0
-set atom 1 diameter {da!r} density {rhoa!r}
-group ga id 1
-velocity ga set {vax!r} {vay!r} 0.0
-fix integr all nve/sphere
-compute om all property/atom omegaz
-variable w1 equal c_om[1]
-variable vx1 equal vx[1]
-variable vy1 equal vy[1]
-thermo {steps}
-thermo_style custom step v_vx1 v_vy1 v_w1
-thermo_modify format float %.17g
-run {steps}
-"""
-)
 
 
 @requires("liggghts")
@@ -423,11 +297,10 @@ def test_the_default_law_on_a_wall_is_liggghts(tmp_path, mu, va):
     dt = 0.015 * hertz_step(wall, velocity=speed * math.cos(math.radians(angle))).contact_time
     ours = collide_oblique(law, tangential_law(law, wall, mu), wall, speed, angle, dt)
     steps = int(ours.steps_in_contact[0]) + 30
-    deck = LIGGGHTS_WALL_DECK.format(
-        skin=0.015, ea=wall.a.youngs, eb=70e9, nua=wall.a.poisson, nub=0.22, e=0.75, mu=mu, dt=dt, xa=-0.03, da=0.06,
-        rhoa=wall.a.density, vax=va[0], vay=va[1], steps=steps,
-    )  # fmt: skip
-    vx, vy, spin = liggghts_thermo(tmp_path, deck, steps)
+    materials = liggghts_materials((wall.a.youngs, 70e9), (wall.a.poisson, 0.22), 0.75, mu)
+    ball = Sphere(0.03, wall.a.density, (-0.03, 0.0, 0.0), (va[0], va[1], 0.0))
+    (state,) = run_liggghts(tmp_path, LIGGGHTS_MODEL, materials, (ball,), dt, steps, wall_plane=0.0)
+    vx, vy, spin = state.velocity[0], state.velocity[1], state.omega[2]
     assert ours.normal_after[0] == pytest.approx(vx, abs=1e-9 * speed)  # a wall does not move: w is a's velocity
     assert ours.tangential_after[0] == pytest.approx(vy, abs=1e-9 * speed)
     assert ours.spin_a[0] == pytest.approx(spin, abs=1e-9 * speed / 0.03)
@@ -442,35 +315,6 @@ def test_a_fixed_body_neither_moves_nor_turns():
     # the impulse turns a alone: I_a·Δω_a ≈ R·J_t (to 1 %: the lever is R − δ/2 and the normal turns as a rolls)
     i_a = 0.4 * fixed.a.mass * 0.03**2
     assert i_a * r.spin_a[0] == pytest.approx(0.03 * r.tangential_impulse[0], rel=1e-2)
-
-
-LAMMPS_WALL_DECK = """\
-units si
-atom_style sphere
-atom_modify map array
-dimension 3
-boundary f f f
-region box block -2 2 -2 2 -2 2
-create_box 1 box
-create_atoms 1 single {xa!r} 0 0
-set atom 1 diameter {da!r} density {rho!r}
-set atom 1 vx {vx!r} vy {vy!r}
-pair_style granular
-pair_coeff * * {coeff}
-fix w all wall/gran granular {coeff} xplane NULL 0.0
-comm_modify vel yes
-neighbor {skin!r} bin
-neigh_modify delay 0 every 1 check yes
-fix move all nve/sphere
-timestep {dt!r}
-compute om all property/atom omegaz
-variable w1 equal c_om[1]
-fix keep all ave/time 1 1 1 v_w1
-thermo_style custom step
-thermo 0
-run {steps}
-print "RESULT $(vx[1]:%.17g) $(vy[1]:%.17g) $(f_keep:%.17g)" file {out}
-"""
 
 
 @requires("lammps")
@@ -492,18 +336,11 @@ def test_the_lammps_rule_on_a_wall_is_lammps(tmp_path, e, mu, v):
     speed, angle = relative(v, (0.0, 0.0))
     dt = 0.01 * hertz_step(wall, velocity=v[0]).contact_time
     ours = collide_oblique(law, tangential, wall, speed, angle, dt)
-    out = tmp_path / "result.txt"
-    deck = LAMMPS_WALL_DECK.format(
-        xa=-0.03, da=0.06, rho=8000.0, vx=v[0], vy=v[1], coeff=coeff, skin=0.015, dt=dt,
-        steps=int(ours.steps_in_contact[0]) + 30, out=out,
-    )  # fmt: skip
-    (tmp_path / "in.wall").write_text(deck)
-    proc = subprocess.run(
-        [LMP, "-in", "in.wall", "-log", "none", "-screen", "none"], cwd=tmp_path, capture_output=True, text=True,
-        env=ENGINE_ENV,
-    )
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    vx, vy, spin = (float(x) for x in out.read_text().split()[1:])
+    ball = Sphere(0.03, 8000.0, (-0.03, 0.0, 0.0), (v[0], v[1], 0.0))
+    lines = ("pair_style granular", f"pair_coeff * * {coeff}")
+    run = LammpsRun(lines, (ball,), dt, int(ours.steps_in_contact[0]) + 30, wall=f"granular {coeff}", wall_plane=0.0)
+    (state,) = run_lammps_batch(tmp_path, [run])[0]
+    vx, vy, spin = state.velocity[0], state.velocity[1], state.omega[2]
     assert ours.normal_after[0] == pytest.approx(vx, abs=1e-9 * speed)
     assert ours.tangential_after[0] == pytest.approx(vy, abs=1e-9 * speed)
     assert ours.spin_a[0] == pytest.approx(spin, abs=1e-9 * speed / 0.03)
