@@ -24,7 +24,7 @@ import numpy as np
 from . import engine
 from ._record import Record
 from .bodies import Impact, Pair
-from .oblique import ObliqueCollisions, TangentialLaw, collide_oblique
+from .oblique import ObliqueCollisions, collide_oblique
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
 REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
@@ -265,21 +265,12 @@ class ObliqueCheck(Record):
         return out
 
 
-def check(
-    law: engine.ContactLaw,
-    tangential: TangentialLaw,
-    pair: Pair,
-    impact: Impact,
-    dt: float,
-    phases: np.ndarray,
-    contact_time: float,
-    *,
-    integrator: str = "verlet",
-    contact_end: str = "overlap",
-    max_steps: int = engine.DEFAULT_MAX_STEPS,
-    ref: Reference | None = None,
-) -> ObliqueCheck:
-    """``impact`` at the step ``dt`` for every onset phase, judged against its converged reference."""
+def check(simulation, impact: Impact, dt: float, *, ref: Reference | None = None) -> ObliqueCheck:
+    """``impact`` at the step ``dt`` for every onset phase of ``simulation`` (a
+    :class:`dtcalc.studies.Simulation` with friction: its law, tangential law, integrator, contact end
+    and step budget), judged against its converged reference (``ref``, or one run here)."""
+    law, tangential, pair = simulation.law, simulation.tangential, simulation.pair
+    contact_end = simulation.contact_end
     result = collide_oblique(
         law,
         tangential,
@@ -289,13 +280,13 @@ def check(
         dt,
         spin_a=impact.spin_a,
         spin_b=impact.spin_b,
-        integrator=integrator,
-        onset_phase=phases,
+        integrator=simulation.integrator,
+        onset_phase=simulation.phases,
         contact_end=contact_end,
-        max_steps=max_steps,
+        max_steps=simulation.max_steps,
     )
     if ref is None:
-        (ref,) = reference(law, tangential, pair, [impact], contact_time, contact_end=contact_end)
+        (ref,) = reference(law, tangential, pair, [impact], simulation.paper.contact_time, contact_end=contact_end)
     impulse_ref = float(ref.result.tangential_impulse[0])
     mu = float(tangential.friction)
     alpha_t = tangential_error(result.tangential_impulse, impulse_ref, ref.normal_impulse(pair, impact), mu)
@@ -454,36 +445,31 @@ class AngleTable(Record):
         }
 
 
-def angle_table(
-    law, tangential, pair, paper, speed, angles, dt, phases, *, spin_a=0.0, spin_b=0.0, integrator="verlet",
-    contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS, progress=None,
-) -> AngleTable:  # fmt: skip
-    """The step ``dt`` judged at every angle of ``angles`` (degrees), against one batch of references;
-    ``progress(fraction, lane_steps)`` is told after the references and after each angle."""
-    impacts = [Impact(speed, float(a), spin_a, spin_b) for a in angles]
+def angle_table(simulation, angles, dt: float) -> AngleTable:
+    """The step ``dt`` judged at every angle of ``angles`` (degrees) for the frictional ``simulation`` (a
+    :class:`dtcalc.studies.Simulation`: its relative speed and spins at each angle), against one batch of
+    references; its ``progress(fraction, lane_steps)`` is told after the references and after each angle."""
+    sim, progress = simulation, simulation.progress
+    law, tangential, pair, paper = sim.law, sim.tangential, sim.pair, sim.paper
+    impacts = [Impact(sim.velocity, float(a), sim.obliquity.spin_a, sim.obliquity.spin_b) for a in angles]
     cost = 10.0  # an oblique lane step against a head-on one, for the estimate
-    per_angle = paper.contact_time / dt * np.size(phases) * cost
+    per_angle = paper.contact_time / dt * sim.phases.size * cost
     refs_work = 15000.0 * len(impacts) * cost
     total = refs_work + per_angle * len(impacts)
     if progress is not None:
         progress(0.0, total)
-    refs = reference(law, tangential, pair, impacts, paper.contact_time, contact_end=contact_end)
+    refs = reference(law, tangential, pair, impacts, paper.contact_time, contact_end=sim.contact_end)
     checks = []
     for k, (impact, ref) in enumerate(zip(impacts, refs, strict=True)):
         if progress is not None:
             progress((refs_work + k * per_angle) / total, total)
-        checks.append(
-            check(
-                law, tangential, pair, impact, dt, phases, paper.contact_time, integrator=integrator,
-                contact_end=contact_end, max_steps=max_steps, ref=ref,
-            )
-        )  # fmt: skip
+        checks.append(check(sim, impact, dt, ref=ref))
     if progress is not None:
         progress(1.0, total)
     zeta = float(law.restitution)
     mu = float(tangential.friction)
     rigid = [rigid_limit(pair, impact, zeta, mu) for impact in impacts]
-    return AngleTable(paper, dt, integrator, zeta, mu, tangential.sliding, checks, rigid)
+    return AngleTable(paper, dt, sim.integrator, zeta, mu, tangential.sliding, checks, rigid)
 
 
 __all__ = [

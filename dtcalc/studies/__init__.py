@@ -2,7 +2,9 @@
 
 Each takes plain numbers (SI; ``error`` is α in %) and returns a small result record with an
 ``as_dict()`` of SI values under snake_case keys; none prints or reads options. One module per study;
-:mod:`~dtcalc.studies.settings` holds what they share.
+:mod:`~dtcalc.studies.settings` holds what they share: the
+:class:`~dtcalc.studies.settings.Simulation` record of a collision's settings, built and validated once,
+which verify, solve, fit and oblique also take whole as ``simulation=``.
 """
 
 from __future__ import annotations
@@ -57,6 +59,7 @@ from .settings import (
     VERIFY_INTEGRATOR,
     LawTimes,
     Obliquity,
+    Simulation,
     converged_restitution,
     impact_velocity,
     onset_phase_values,
@@ -111,6 +114,7 @@ __all__ = [
     "LawTimes",
     "Obliquity",
     "Scaling",
+    "Simulation",
     "Solution",
     "Verification",
     "compare",

@@ -12,7 +12,6 @@ from ..bodies import DEFAULT_RESTITUTION, Pair
 from ..errors import InvalidInput
 from ..limits import check, check_count
 from ..relations import (
-    DEFAULT_ERROR,
     paper_error,
     paper_fit,
 )
@@ -22,8 +21,9 @@ from .settings import (
     FIT_POINTS,
     FIT_R2_WARNING,
     VERIFY_INTEGRATOR,
-    _setup,
+    Simulation,
     onset_phase_values,
+    simulation_of,
 )
 
 
@@ -121,8 +121,8 @@ class Fit(Record):
 
 
 def fit(
-    model: str,
-    pair: Pair,
+    model: str | None = None,
+    pair: Pair | None = None,
     *,
     velocity: float | None = None,
     restitution: float = DEFAULT_RESTITUTION,
@@ -136,44 +136,53 @@ def fit(
     paper_setting: bool = False,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
+    simulation: Simulation | None = None,
 ) -> Fit:
     """The paper's method: simulate ``points`` values of C_ΔT evenly from ``c_min`` to ``c_max`` (one
     batch of collisions, touching start) and fit α = a·C_ΔT + b by least squares.
 
     ``onset_phases`` N (default: the touching start only) takes each point's α as the mean over
     the onsets k/N; ``paper_setting`` simulates the paper's presumed collision
-    (:func:`paper_setting_law`) at the free pair's C_ΔT."""
+    (:func:`paper_setting_law`) at the free pair's C_ΔT. ``simulation`` may give the collision's settings
+    at once (its onset phases those averaged), in the place of ``model``, ``pair`` and the settings above
+    but the sweep's ``c_min``, ``c_max`` and ``points``."""
     from scipy.stats import linregress
 
-    law, velocity, paper = _setup(model, pair, restitution, velocity, stiffness, DEFAULT_ERROR, paper_setting)
+    sim = simulation_of(
+        fit, simulation, lambda: np.zeros(1) if onset_phases is None else onset_phase_values(onset_phases),
+        model=model, pair=pair, velocity=velocity, restitution=restitution, integrator=integrator,
+        contact_end=contact_end, stiffness=stiffness, onset_phases=onset_phases, paper_setting=paper_setting,
+        max_steps=max_steps, progress=progress,
+    )  # fmt: skip
+    paper = sim.paper
     check("c_min", c_min, "c_dt")
     check("c_max", c_max, "c_dt")
     if c_max <= c_min:
         raise InvalidInput("c_max", c_max, f"it must be larger than the smallest C_dt of the sweep ({c_min:g})")
     check_count("points", points)
     c_dt = np.linspace(c_min, c_max, points)
-    phases = np.zeros(1) if onset_phases is None else onset_phase_values(onset_phases)
+    phases = sim.phases
     result = engine.collide(
-        law,
-        velocity,
+        sim.law,
+        sim.normal_speed,
         np.repeat(c_dt * paper.contact_time, phases.size),
-        integrator=integrator,
+        integrator=sim.integrator,
         onset_phase=np.tile(phases, c_dt.size),
-        contact_end=contact_end,
-        max_steps=max_steps,
-        progress=progress,
+        contact_end=sim.contact_end,
+        max_steps=sim.max_steps,
+        progress=sim.progress,
     )
     alpha = result.alpha.reshape(c_dt.size, phases.size).mean(axis=1)
     line = linregress(c_dt, alpha)
     return Fit(
-        model,
-        integrator,
+        sim.model,
+        sim.integrator,
         c_dt,
         alpha,
         float(line.slope),
         float(line.intercept),
         float(line.rvalue**2),
         paper,
-        contact_end,
-        paper_setting,
+        sim.contact_end,
+        sim.paper_setting,
     )

@@ -1,5 +1,6 @@
-"""The settings every study shares: its constants, the onset phases, the impact speed, the contact law
-and the paper's step (or a law's own time scale) it starts from, and an impact's obliquity."""
+"""The settings every study shares: its constants, an impact's obliquity and the :class:`Simulation`
+record (the contact law, the impact speed, the integrator, the contact end, the onset phases, the step
+budget) with the law and the paper's step (or a law's own time scale) every study starts from."""
 
 from __future__ import annotations
 
@@ -10,12 +11,13 @@ import numpy as np
 
 from .. import engine
 from .._record import Record
-from ..bodies import Impact, Pair
+from ..bodies import DEFAULT_RESTITUTION, Impact, Pair
 from ..errors import InvalidInput
 from ..limits import check, check_count
 from ..models import NORMAL_MODELS
 from ..models import check_model as check_law_model
 from ..relations import (
+    DEFAULT_ERROR,
     FITTED_C_DT,
     LINEAR_DEFAULT_VELOCITY,
     check_model,
@@ -145,35 +147,6 @@ def paper_setting_law(model: str, pair: Pair, restitution) -> engine.ContactLaw:
     return make_law(model, pair, restitution=restitution, stiffness=law.stiffness)  # the pair's m*, eq 9
 
 
-def _setup(model, pair, restitution, velocity, stiffness, error, paper_setting=False, parts=None,
-           contact_end="overlap"):  # fmt: skip
-    """The contact law, the impact speed and the paper's step: the common start of every study.
-
-    With a linear ``stiffness`` the contact time is that spring's damped half period, for
-    the step, C_ΔT, the steps per contact and solve's scan alike. With ``paper_setting`` the
-    step and C_ΔT are the free pair's, the collision the paper's presumed one. With ``parts`` that
-    make another law than the paper's (:class:`dtcalc.models.Parts`) the step's place is taken by
-    the law's :class:`LawTimes`."""
-    velocity = impact_velocity(model, velocity)
-    if parts is not None and not parts.are_the_papers(model, stiffness):
-        if paper_setting:
-            raise InvalidInput("paper_setting", True, "the paper's setting is that of its two laws")
-        law = parts.law(model, pair, restitution, stiffness=stiffness)
-        reference, agreement = converged_restitution(law, velocity, contact_end=contact_end)
-        return law, velocity, LawTimes(
-            law.name, pair, error, float(law.duration(velocity)), velocity, reference, restitution, agreement
-        )
-    check_model(model)
-    if paper_setting:
-        if stiffness is not None:
-            raise InvalidInput("stiffness", stiffness, "the paper's setting takes its stiffness from eq 12")
-        law = paper_setting_law(model, pair, restitution)
-    else:
-        law = engine.contact_law(model, pair, restitution, stiffness=stiffness)
-    paper = step(model, pair, error=error, velocity=velocity, restitution=restitution, stiffness=stiffness)
-    return law, velocity, paper
-
-
 def _pair_and_law(paper, law, velocity) -> dict:
     from ..fields import pair_fields
 
@@ -228,6 +201,10 @@ class Obliquity(Record):
         """The :class:`~dtcalc.oblique_study.Impact` of relative speed ``velocity`` (m/s)."""
         return Impact(velocity, self.angle, self.spin_a, self.spin_b)
 
+    def at_angle(self, angle: float) -> Obliquity:
+        """The same friction, spins and tangential law at the impact angle ``angle`` (degrees)."""
+        return Obliquity(angle, self.friction, self.spin_a, self.spin_b, self.sliding, self.stiffness, self.damping)
+
     def law(self, law, pair):
         from ..oblique import tangential_law
 
@@ -240,6 +217,148 @@ def _normal_speed(velocity, obliquity):
     if obliquity is None or obliquity.angle == 0:
         return velocity
     return velocity * math.cos(math.radians(obliquity.angle))
+
+
+class Simulation(Record):
+    """The settings of a simulated study, validated once: the collision (``model``, ``pair``,
+    ``restitution``, relative impact ``velocity`` in m/s, linear ``stiffness`` Kⁿ in N/m, ``parts`` of
+    another law than the paper's, ``paper_setting``), the error target ``error`` (α, %) whose paper's
+    step the study starts from, and how it is simulated (``integrator``, ``contact_end``, onset
+    ``phases``, the step budget ``max_steps`` of one collision, the ``progress`` callback).
+
+    ``velocity`` None is resolved here (:func:`impact_velocity`); ``obliquity`` makes the impact
+    oblique and frictional, its normal part v·cos θ driving the normal law (solve and the oblique
+    study, which scan their own angles, hold it at θ = 0). The contact law, the normal speed and the
+    paper's step (or the law's :class:`LawTimes`) are worked out once, on first use: :attr:`law`,
+    :attr:`normal_speed`, :attr:`paper`."""
+
+    _fields = ("model", "pair", "integrator", "restitution", "velocity", "stiffness", "error", "contact_end",
+               "phases", "max_steps", "obliquity", "parts", "paper_setting", "progress")  # fmt: skip
+    __slots__ = (*_fields, "_contact", "_tangential")
+    _defaults: ClassVar[dict] = {
+        "restitution": DEFAULT_RESTITUTION,
+        "velocity": None,
+        "stiffness": None,
+        "error": DEFAULT_ERROR,
+        "contact_end": "overlap",
+        "phases": (0.0,),
+        "max_steps": engine.DEFAULT_MAX_STEPS,
+        "obliquity": None,
+        "parts": None,
+        "paper_setting": False,
+        "progress": None,
+    }
+    _LAW_FREE = frozenset(("integrator", "phases", "max_steps", "progress"))  # what the law does not depend on
+
+    def _init(self, **values) -> None:
+        if values["model"] is None or values["pair"] is None:
+            raise TypeError("a simulation needs the model and the pair")
+        values["velocity"] = impact_velocity(values["model"], values["velocity"])
+        engine.check_integrator(values["integrator"])
+        engine.check_contact_end(values["contact_end"])
+        phases = np.array(values["phases"], dtype=float).ravel()
+        check("onset_phase", phases)
+        phases.flags.writeable = False
+        values["phases"] = phases
+        super()._init(**values)
+        object.__setattr__(self, "_contact", None)
+        object.__setattr__(self, "_tangential", None)
+
+    def _key(self) -> tuple:
+        return tuple(tuple(self.phases.tolist()) if name == "phases" else getattr(self, name) for name in self._fields)
+
+    def __eq__(self, other) -> bool:
+        if type(self) is not type(other):
+            return NotImplemented
+        return self._key() == other._key()
+
+    def __hash__(self) -> int:
+        return hash((type(self), *self._key()))
+
+    def replace(self, **changes) -> Simulation:
+        """A copy with ``changes``; the law worked out already is kept where they cannot change it."""
+        copy = Simulation(**{name: changes.get(name, getattr(self, name)) for name in self._fields})
+        if self._LAW_FREE.issuperset(changes):
+            object.__setattr__(copy, "_contact", self._contact)
+            object.__setattr__(copy, "_tangential", self._tangential)
+        return copy
+
+    @property
+    def normal_speed(self) -> float:
+        """v_n = v·cos θ (m/s): the speed the normal law sees."""
+        return _normal_speed(self.velocity, self.obliquity)
+
+    @property
+    def law(self):
+        """The contact law of the collision (:class:`dtcalc.engine.ContactLaw` or a composed law)."""
+        return self._contact_and_paper()[0]
+
+    @property
+    def paper(self):
+        """The paper's step at the normal speed (:func:`dtcalc.relations.step`), or the law's
+        :class:`LawTimes` where the paper fitted none to it."""
+        return self._contact_and_paper()[1]
+
+    @property
+    def tangential(self):
+        """The tangential law of :attr:`obliquity` on :attr:`law`."""
+        if self._tangential is None:
+            object.__setattr__(self, "_tangential", self.obliquity.law(self.law, self.pair))
+        return self._tangential
+
+    def _contact_and_paper(self):
+        """The contact law and the paper's step: the common start of every study.
+
+        With a linear ``stiffness`` the contact time is that spring's damped half period, for
+        the step, C_ΔT, the steps per contact and solve's scan alike. With ``paper_setting`` the
+        step and C_ΔT are the free pair's, the collision the paper's presumed one. With ``parts`` that
+        make another law than the paper's (:class:`dtcalc.models.Parts`) the step's place is taken by
+        the law's :class:`LawTimes`."""
+        if self._contact is None:
+            object.__setattr__(self, "_contact", self._work_out())
+        return self._contact
+
+    def _work_out(self):
+        model, pair, restitution, stiffness, parts = self.model, self.pair, self.restitution, self.stiffness, self.parts
+        velocity = self.normal_speed
+        if parts is not None and not parts.are_the_papers(model, stiffness):
+            if self.paper_setting:
+                raise InvalidInput("paper_setting", True, "the paper's setting is that of its two laws")
+            law = parts.law(model, pair, restitution, stiffness=stiffness)
+            reference, agreement = converged_restitution(law, velocity, contact_end=self.contact_end)
+            duration = float(law.duration(velocity))
+            times = LawTimes(law.name, pair, self.error, duration, velocity, reference, restitution, agreement)
+            return law, times
+        check_model(model)
+        if self.paper_setting:
+            if stiffness is not None:
+                raise InvalidInput("stiffness", stiffness, "the paper's setting takes its stiffness from eq 12")
+            law = paper_setting_law(model, pair, restitution)
+        else:
+            law = engine.contact_law(model, pair, restitution, stiffness=stiffness)
+        return law, step(model, pair, error=self.error, velocity=velocity, restitution=restitution, stiffness=stiffness)
+
+
+def simulation_of(study, simulation: Simulation | None, phases, **settings) -> Simulation:
+    """The :class:`Simulation` of a study called as ``study(model, pair, **settings)``: ``simulation``
+    itself when given (then no setting may be given one by one besides it), else the one the settings
+    make with the onset phases ``phases()``."""
+    onsets = {name: settings.pop(name) for name in ("onset_phase", "onset_phases") if name in settings}
+    if simulation is None:
+        if settings["model"] is None or settings["pair"] is None:
+            raise TypeError(f"{study.__name__}() needs the model and the pair, or simulation=")
+        return Simulation(phases=phases(), **settings)
+    defaults = {"model": None, "pair": None, **study.__kwdefaults__}
+    given = {**settings, **onsets}
+    clash = [name for name, value in given.items() if not _is_default(value, defaults[name])]
+    if clash:
+        names = ", ".join(clash)
+        raise TypeError(f"{study.__name__}(): give simulation= or the settings one by one, not both ({names})")
+    return simulation
+
+
+def _is_default(value, default) -> bool:
+    return value is default or (type(value) is type(default) and value == default)
 
 
 class _Work:

@@ -30,10 +30,11 @@ from .settings import (
     SOLVE_PHASES,
     STEP_OVERHEAD,
     Obliquity,
+    Simulation,
     _pair_and_law,
-    _setup,
     _Work,
     onset_phase_values,
+    simulation_of,
 )
 
 
@@ -186,8 +187,8 @@ class Solution(Record):
 
 
 def solve(
-    model: str,
-    pair: Pair,
+    model: str | None = None,
+    pair: Pair | None = None,
     *,
     error: float = DEFAULT_ERROR,
     velocity: float | None = None,
@@ -207,6 +208,7 @@ def solve(
     judge=None,
     safe_below: float | None = None,
     parts=None,
+    simulation: Simulation | None = None,
 ) -> Solution:
     """The largest Δt whose simulated α, worst over ``onset_phases`` onset phases, is ≤ ``error``,
     with every step of the scan below it within ``error`` too.
@@ -248,6 +250,10 @@ def solve(
     parts : dtcalc.models.Parts, optional
         The damping, cohesion and surface energy of another law than the paper's: the scan is then
         against that law's undamped contact duration and its converged restitution.
+    simulation : Simulation, optional
+        All the settings of the collision at once (its onset phases are those judged), in the place of
+        ``model``, ``pair``, ``error``, ``velocity``, ``restitution``, ``integrator``, ``contact_end``,
+        ``onset_phases``, ``stiffness``, ``obliquity``, ``max_steps``, ``progress`` and ``parts``.
 
     Returns
     -------
@@ -259,56 +265,75 @@ def solve(
     ----------
     Ghasemi, Mousavi and Banisi, eqs 19–23 (the error of a step); the scan is dtcalc's.
     """
-    law, velocity, paper = _setup(
-        model, pair, restitution, velocity, stiffness, error, parts=parts, contact_end=contact_end
-    )
+    sim = simulation_of(
+        solve, simulation, lambda: onset_phase_values(onset_phases), model=model, pair=pair, error=error,
+        velocity=velocity, restitution=restitution, integrator=integrator, contact_end=contact_end,
+        onset_phases=onset_phases, stiffness=stiffness, obliquity=obliquity, max_steps=max_steps, progress=progress,
+        parts=parts,
+    )  # fmt: skip
+    sim = _angles_scanned(sim)
+    paper = sim.paper
     check("c_min", c_min)
     check("c_max", c_max)
     if c_max <= c_min:
         raise InvalidInput("c_max", c_max, f"it must be larger than the smallest C_dt of the scan ({c_min:g})")
     if rayleigh_limit is not None:
         check("rayleigh_limit", rayleigh_limit)
-    phases = onset_phase_values(onset_phases)
+    if sim.obliquity is not None and sim.obliquity.friction > 0:
+        return _solve_oblique(
+            sim.model, sim.pair, sim.law, sim.velocity, paper, sim.obliquity, angles, sim.error, sim.integrator,
+            sim.contact_end, sim.phases, c_min, c_max, sim.max_steps, sim.progress, rayleigh_limit, oblique_normal,
+            sim.stiffness, judge, safe_below or SAFE_BELOW,
+        )  # fmt: skip
+    return _solve_head_on(sim, c_min, c_max, rayleigh_limit)
+
+
+def _angles_scanned(sim: Simulation) -> Simulation:
+    """The simulation of a study that scans its own impact angles: its obliquity held at θ = 0, so the law
+    and the paper's step are those of the whole relative speed."""
+    if sim.obliquity is None or sim.obliquity.angle == 0:
+        return sim
+    return sim.replace(obliquity=sim.obliquity.at_angle(0.0))
+
+
+def _solve_head_on(sim: Simulation, c_min: float, c_max: float, rayleigh_limit: float | None) -> Solution:
+    """solve without friction: the 0.5 % grid scanned upward to its first miss, worst over the onset phases."""
+    law, velocity, paper, phases = sim.law, sim.normal_speed, sim.paper, sim.phases
     contact_time = paper.contact_time
     grid = solve_grid(c_min, c_max)
-    if obliquity is not None and obliquity.friction > 0:
-        return _solve_oblique(
-            model, pair, law, velocity, paper, obliquity, angles, error, integrator, contact_end, phases, c_min,
-            c_max, max_steps, progress, rayleigh_limit, oblique_normal, stiffness, judge, safe_below or SAFE_BELOW,
-        )  # fmt: skip
 
     def worst(dts: np.ndarray, report=None) -> np.ndarray:
         result = engine.collide(
             law,
             velocity,
             np.repeat(dts, phases.size),
-            integrator=integrator,
+            integrator=sim.integrator,
             onset_phase=np.tile(phases, dts.size),
-            contact_end=contact_end,
-            max_steps=max_steps,
+            contact_end=sim.contact_end,
+            max_steps=sim.max_steps,
             progress=report,
             target_restitution=paper.restitution,
         )
         return result.alpha.reshape(dts.size, phases.size).max(axis=1)
 
     cost = phases.size / grid + STEP_OVERHEAD / grid / SCAN_BATCH  # lane steps of each grid point, overhead shared
-    work = _Work(progress, float(np.sum(cost)))
+    work = _Work(sim.progress, float(np.sum(cost)))
     alphas, i = _scan_upward(
-        lambda k, dts: (worst(dts, work.stage(float(np.sum(cost[k])))), None), grid * contact_time, error
+        lambda k, dts: (worst(dts, work.stage(float(np.sum(cost[k])))), None), grid * contact_time, sim.error
     )
     work.done()
     common = dict(
         paper=paper,
-        integrator=integrator,
-        contact_end=contact_end,
+        integrator=sim.integrator,
+        contact_end=sim.contact_end,
         onset_phases=phases.size,
-        error=error,
+        error=sim.error,
         c_min=c_min,
         c_max=c_max,
         grid_points=alphas.size,
         law=law,
         velocity=velocity,
-        rayleigh_time=float(pair_rayleigh_time(pair)),
+        rayleigh_time=float(pair_rayleigh_time(sim.pair)),
         stability_limit=float(engine.stability_limit(law, velocity)),
         grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(grid[0] * contact_time),
@@ -444,11 +469,11 @@ def _solve_oblique(
 
 
 def oblique(
-    model: str,
-    pair: Pair,
+    model: str | None = None,
+    pair: Pair | None = None,
     *,
     velocity: float | None = None,
-    obliquity: Obliquity,
+    obliquity: Obliquity | None = None,
     angles=None,
     dt: float | None = None,
     error: float = DEFAULT_ERROR,
@@ -459,30 +484,36 @@ def oblique(
     stiffness: float | None = None,
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
+    simulation: Simulation | None = None,
 ):
     """One step judged over impact angles (default 0, 5, …, 85°): e_n, e_t, rebound angle, spin, α and
     α_t beside the converged collision and the rigid-body Coulomb limit
     (:func:`dtcalc.oblique_study.angle_table`). ``dt`` defaults to the paper's step for ``error`` at the
-    relative speed ``velocity``."""
+    relative speed ``velocity``. ``obliquity`` (required) gives the friction, spins and tangential law;
+    ``simulation`` may give every setting but ``angles`` and ``dt`` at once, its obliquity included."""
     from ..oblique_study import DEFAULT_ANGLES, angle_table
 
-    if obliquity.friction <= 0:
-        raise InvalidInput("friction", obliquity.friction, "the oblique study needs friction: it must be > 0")
-    law, speed, paper = _setup(model, pair, restitution, velocity, stiffness, error)
-    step_dt = paper.dt if dt is None else check("dt", dt)
+    if simulation is None and obliquity is None:
+        raise TypeError("oblique() needs the obliquity (its friction), or simulation=")
+    sim = simulation_of(
+        oblique, simulation, lambda: onset_phase_values(onset_phases), model=model, pair=pair, velocity=velocity,
+        obliquity=obliquity, error=error, restitution=restitution, integrator=integrator, contact_end=contact_end,
+        onset_phases=onset_phases, stiffness=stiffness, max_steps=max_steps, progress=progress,
+    )  # fmt: skip
+    friction = 0.0 if sim.obliquity is None else sim.obliquity.friction
+    if friction <= 0:
+        raise InvalidInput("friction", friction, "the oblique study needs friction: it must be > 0")
+    sim = _angles_scanned(sim)
+    step_dt = sim.paper.dt if dt is None else check("dt", dt)
     angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
     check("angle", angles)
-    engine.check_integrator(integrator)
-    return angle_table(
-        law, obliquity.law(law, pair), pair, paper, speed, angles, step_dt, onset_phase_values(onset_phases),
-        spin_a=obliquity.spin_a, spin_b=obliquity.spin_b, integrator=integrator, contact_end=contact_end,
-        max_steps=max_steps, progress=progress,
-    )  # fmt: skip
+    return angle_table(sim, angles, step_dt)
 
 
-def solve_grid(c_min: float = SOLVE_C_MIN, c_max: float = SOLVE_C_MAX) -> np.ndarray:
-    """The C_ΔT values :func:`solve` scans: geometric, 0.5 % apart, from ``c_min`` up to ``c_max``."""
-    count = math.ceil(math.log(c_max / c_min) / math.log(SOLVE_GRID_RATIO)) + 1
-    grid = c_min * SOLVE_GRID_RATIO ** np.arange(count)
+def solve_grid(c_min: float = SOLVE_C_MIN, c_max: float = SOLVE_C_MAX, ratio: float = SOLVE_GRID_RATIO) -> np.ndarray:
+    """The C_ΔT values :func:`solve` scans: geometric, ``ratio`` apart (0.5 %; the friction solve's locating
+    pass: :data:`LOCATE_RATIO`), from ``c_min`` up to ``c_max``."""
+    count = math.ceil(math.log(c_max / c_min) / math.log(ratio)) + 1
+    grid = c_min * ratio ** np.arange(count)
     grid[-1] = min(grid[-1], c_max)
     return grid

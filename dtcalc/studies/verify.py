@@ -22,12 +22,11 @@ from .settings import (
     STEP_OVERHEAD,
     VERIFY_INTEGRATOR,
     Obliquity,
-    _normal_speed,
+    Simulation,
     _pair_and_law,
     _phases,
-    _setup,
     _Work,
-    impact_velocity,
+    simulation_of,
 )
 
 
@@ -174,8 +173,8 @@ class Verification(Record):
 
 
 def verify(
-    model: str,
-    pair: Pair,
+    model: str | None = None,
+    pair: Pair | None = None,
     *,
     error: float = DEFAULT_ERROR,
     dt: float | None = None,
@@ -192,6 +191,7 @@ def verify(
     max_steps: int = engine.DEFAULT_MAX_STEPS,
     progress=None,
     parts=None,
+    simulation: Simulation | None = None,
 ) -> Verification:
     """Simulate the collision at a step and compare its error with the target and the paper.
 
@@ -230,6 +230,9 @@ def verify(
     parts : dtcalc.models.Parts, optional
         The damping, cohesion and surface energy of another law than the paper's (LAMMPS' and
         LIGGGHTS'): α is then judged against that law's converged restitution, and ``dt`` is required.
+    simulation : Simulation, optional
+        All the settings of the collision at once, in the place of ``model``, ``pair`` and the
+        settings above but ``error``'s step ``dt`` and ``tolerance`` (giving both is a TypeError).
 
     Returns
     -------
@@ -241,113 +244,116 @@ def verify(
     ----------
     Ghasemi, Mousavi and Banisi, eqs 19–23.
     """
-    speed = impact_velocity(model, velocity)  # the relative speed; its normal part drives the normal law
-    law, velocity, paper = _setup(
-        model, pair, restitution, _normal_speed(speed, obliquity), stiffness, error, paper_setting, parts,
-        contact_end,
+    sim = simulation_of(
+        verify, simulation, lambda: _phases(onset_phase, onset_phases), model=model, pair=pair, error=error,
+        velocity=velocity, restitution=restitution, integrator=integrator, contact_end=contact_end,
+        onset_phase=onset_phase, onset_phases=onset_phases, stiffness=stiffness, paper_setting=paper_setting,
+        obliquity=obliquity, max_steps=max_steps, progress=progress, parts=parts,
     )  # fmt: skip
+    paper = sim.paper
     check("tolerance", tolerance)
     if dt is None:
         if paper.dt is None:
             raise InvalidInput(
-                "dt", "missing", f"the paper fitted no step to the {law.name} law: give the step to check, or solve"
+                "dt", "missing", f"the paper fitted no step to the {sim.law.name} law: give the step to check, or solve"
             )
-        dt_value, predicted, given = paper.dt, error, False
+        dt_value, predicted, given = paper.dt, sim.error, False
     else:
         dt_value, given = check("dt", dt), True
-        predicted = None if paper.dt is None else float(paper_error(model, dt / paper.contact_time))
+        predicted = None if paper.dt is None else float(paper_error(sim.model, dt / paper.contact_time))
         if predicted is not None and predicted < 0:  # below the fitted range the line gives no error at all
             predicted = None
-    phases = _phases(onset_phase, onset_phases)
-    engine.check_integrator(integrator)
-    limit = float(engine.stability_limit(law, velocity))
-    # the work of one scheme, in lane steps: the lanes' steps plus each step's own overhead (one lane at a fine
-    # step costs far more than its lane steps: verify at 0.25 ns runs 700,000 steps of one lane)
+    if sim.obliquity is not None and sim.obliquity.judged:
+        return _verify_oblique(sim, dt_value, given, predicted, tolerance)
+    return _verify_head_on(sim, dt_value, given, predicted, tolerance)
+
+
+def _lane_steps(sim: Simulation, dt: float) -> float:
+    """The work of one scheme at ``dt``, in lane steps: the lanes' steps plus each step's own overhead (one
+    lane at a fine step costs far more than its lane steps: verify at 0.25 ns runs 700,000 steps of one lane)."""
     with np.errstate(all="ignore"):  # extreme inputs: the engine's own budget check reports them
-        per_lane = float(engine.estimated_duration(law, velocity)) / dt_value
+        per_lane = float(engine.estimated_duration(sim.law, sim.normal_speed)) / dt
     if not math.isfinite(per_lane):
         per_lane = 0.0
-    steps = per_lane * (phases.size + STEP_OVERHEAD)
-    if obliquity is not None and obliquity.judged:
-        return _verify_oblique(
-            paper, law, pair, obliquity, dt_value, given, integrator, contact_end, phases, error, predicted,
-            tolerance, speed, limit, paper_setting, max_steps, progress, steps,
-        )  # fmt: skip
-    # The chosen integrator first, then the other two at the same step: one progress bar over all three.
-    work = _Work(progress, len(engine.INTEGRATORS) * steps)
+    return per_lane * (sim.phases.size + STEP_OVERHEAD)
+
+
+def _verify_head_on(sim: Simulation, dt, given, predicted, tolerance) -> Verification:
+    """verify head-on (or oblique without friction): the chosen integrator first, then the other two at the
+    same step, one progress bar over all three."""
+    law, velocity, paper = sim.law, sim.normal_speed, sim.paper
+    limit = float(engine.stability_limit(law, velocity))
+    steps = _lane_steps(sim, dt)
+    work = _Work(sim.progress, len(engine.INTEGRATORS) * steps)
     by_integrator = {}
     chosen = None
-    for scheme in (integrator, *[s for s in engine.INTEGRATORS if s != integrator]):
+    for scheme in (sim.integrator, *[s for s in engine.INTEGRATORS if s != sim.integrator]):
         result = engine.collide(
             law,
             velocity,
-            dt_value,
+            dt,
             integrator=scheme,
-            onset_phase=phases,
-            contact_end=contact_end,
-            max_steps=max_steps,
+            onset_phase=sim.phases,
+            contact_end=sim.contact_end,
+            max_steps=sim.max_steps,
             progress=work.stage(steps),
             target_restitution=paper.restitution,
         )
-        by_integrator[scheme] = float(np.max(result.alpha)) if dt_value <= limit else None
-        if scheme == integrator:
+        by_integrator[scheme] = float(np.max(result.alpha)) if dt <= limit else None
+        if scheme == sim.integrator:
             chosen = result
     work.done()
     by_integrator = {s: by_integrator[s] for s in engine.INTEGRATORS}
     return Verification(
         paper,
-        dt_value,
+        dt,
         given,
-        integrator,
-        contact_end,
-        phases,
+        sim.integrator,
+        sim.contact_end,
+        sim.phases,
         chosen,
-        error,
+        sim.error,
         predicted,
         tolerance,
         by_integrator,
         law,
         velocity,
         limit,
-        paper_setting,
-        None if obliquity is None else obliquity.impact(speed),
+        sim.paper_setting,
+        None if sim.obliquity is None else sim.obliquity.impact(sim.velocity),
     )
 
 
-def _verify_oblique(
-    paper, law, pair, obliquity, dt, given, integrator, contact_end, phases, error, predicted, tolerance, speed,
-    limit, paper_setting, max_steps, progress=None, steps=0.0,
-):  # fmt: skip
+def _verify_oblique(sim: Simulation, dt, given, predicted, tolerance) -> Verification:
     """verify for a frictional oblique impact: the chosen integrator and the others at the same step,
     each judged by max(α, α_t), against one converged reference."""
     from ..oblique_study import check as check_impact
     from ..oblique_study import reference
 
-    tangential = obliquity.law(law, pair)
-    impact = obliquity.impact(speed)
+    law, paper = sim.law, sim.paper
+    limit = float(engine.stability_limit(law, sim.normal_speed))
+    steps = _lane_steps(sim, dt)
+    impact = sim.obliquity.impact(sim.velocity)
     # progress in stages: the reference (ΔT/1000 … ΔT/8000), then each integrator (the oblique engine's lane
     # steps counted as OBLIQUE_LANE_COST head-on ones)
     ref_steps = 15000.0 * (4 + STEP_OVERHEAD) * OBLIQUE_LANE_COST
-    work = _Work(progress, ref_steps + len(engine.INTEGRATORS) * steps * OBLIQUE_LANE_COST)
+    work = _Work(sim.progress, ref_steps + len(engine.INTEGRATORS) * steps * OBLIQUE_LANE_COST)
     stage = work.stage(ref_steps)
-    (ref,) = reference(law, tangential, pair, [impact], paper.contact_time, contact_end=contact_end)
+    (ref,) = reference(law, sim.tangential, sim.pair, [impact], paper.contact_time, contact_end=sim.contact_end)
     if stage is not None:
         stage(1.0)
     checks = {}
     for scheme in engine.INTEGRATORS:
         stage = work.stage(steps * OBLIQUE_LANE_COST)
-        checks[scheme] = check_impact(
-            law, tangential, pair, impact, dt, phases, paper.contact_time, integrator=scheme,
-            contact_end=contact_end, max_steps=max_steps, ref=ref,
-        )  # fmt: skip
+        checks[scheme] = check_impact(sim.replace(integrator=scheme), impact, dt, ref=ref)
         if stage is not None:
             stage(1.0)
     work.done()
     stable = dt <= limit
     by_integrator = {s: (c.alpha if stable else None) for s, c in checks.items()}
-    chosen = checks[integrator]
+    chosen = checks[sim.integrator]
     return Verification(
-        paper, dt, given, integrator, contact_end, phases, chosen.collisions, error, predicted, tolerance,
-        by_integrator, law, impact.normal, limit, paper_setting, impact, chosen,
+        paper, dt, given, sim.integrator, sim.contact_end, sim.phases, chosen.collisions, sim.error, predicted,
+        tolerance, by_integrator, law, impact.normal, limit, sim.paper_setting, impact, chosen,
         {s: (c.alpha_tangential if stable else None) for s, c in checks.items()},
     )  # fmt: skip
