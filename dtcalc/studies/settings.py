@@ -341,8 +341,8 @@ class Simulation(Record):
 
 def simulation_of(study, simulation: Simulation | None, phases, **settings) -> Simulation:
     """The :class:`Simulation` of a study called as ``study(model, pair, **settings)``: ``simulation``
-    itself when given (then no setting may be given one by one besides it), else the one the settings
-    make with the onset phases ``phases()``."""
+    itself when given (then no setting may be given one by one besides it: one that differs from the
+    study's default is a TypeError), else the one the settings make with the onset phases ``phases()``."""
     onsets = {name: settings.pop(name) for name in ("onset_phase", "onset_phases") if name in settings}
     if simulation is None:
         if settings["model"] is None or settings["pair"] is None:
