@@ -18,8 +18,12 @@ from .fit import (
 )
 from .settings import (
     FIT_POINTS,
+    SOLVE_INTEGRATOR,
+    SOLVE_PHASES,
     VERIFY_INTEGRATOR,
     Obliquity,
+    Simulation,
+    onset_phase_values,
 )
 from .solve import (
     oblique,
@@ -76,18 +80,15 @@ class FigureData(Record):
         return [dict(zip(self.columns, row, strict=True)) for row in self.rows]
 
 
-def _oblique_figure(body, error, velocity, restitution) -> FigureData:
+def _oblique_figure(sim: Simulation) -> FigureData:
     """α and α_t against the impact angle, and the normalised recoil against the normalised incidence,
-    at the step today's normal-only solve recommends for ``error`` (Hertz–Mindlin, velocity Verlet)."""
-    pair = Pair(body)
-    step_found = solve("hertz", pair, error=error, velocity=velocity, restitution=restitution)
-    table = oblique(
-        "hertz", pair, velocity=velocity, obliquity=Obliquity(friction=OBLIQUE_FIGURE_FRICTION), dt=step_found.dt,
-        error=error, restitution=restitution,
-    )  # fmt: skip
+    at the step today's normal-only solve recommends for the simulation's error target (Hertz–Mindlin,
+    velocity Verlet): one collision's settings for both, the solve's with its onset phases."""
+    step_found = solve(simulation=sim.replace(phases=onset_phase_values(SOLVE_PHASES)))
+    table = oblique(simulation=sim.replace(obliquity=Obliquity(friction=OBLIQUE_FIGURE_FRICTION)), dt=step_found.dt)
     columns = FIGURE_COLUMNS["oblique"]
     rows = [tuple(row[c] for c in columns) for row in table.rows()]
-    return FigureData("oblique", columns, rows, None, error, None, table)
+    return FigureData("oblique", columns, rows, None, sim.error, None, table)
 
 
 def figure(
@@ -109,26 +110,17 @@ def figure(
     columns of their own."""
     if number not in FIGURE_COLUMNS:
         raise InvalidInput("figure", number, "it must be 3, 4, 5, 6, 7 or oblique")
-    if number == "oblique":
-        return _oblique_figure(body or Body(radius=PAPER_RADIUS), error, velocity, restitution)
     body = body or Body(radius=PAPER_RADIUS)
+    if number == "oblique":
+        return _oblique_figure(
+            Simulation("hertz", Pair(body), SOLVE_INTEGRATOR, velocity=velocity, restitution=restitution, error=error)
+        )
     columns = FIGURE_COLUMNS[number]
     if number in (3, 4):
         model = "linear" if number == 3 else "hertz"
         runs = [False, True] if paper_setting else [False]
-        fits = [
-            fit(
-                model,
-                Pair(body),
-                velocity=velocity,
-                restitution=restitution,
-                integrator=integrator,
-                points=points,
-                paper_setting=setting,
-                progress=progress,
-            )
-            for setting in runs
-        ]
+        sim = Simulation(model, Pair(body), integrator, velocity=velocity, restitution=restitution, progress=progress)
+        fits = [fit(simulation=sim.replace(paper_setting=setting), points=points) for setting in runs]
         rows = [tuple(point[c] for c in columns) for point in fits[0].points()]
         if not paper_setting:
             return FigureData(number, columns, rows, fits[0], error)
