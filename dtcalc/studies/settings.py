@@ -45,7 +45,6 @@ FIT_POINTS = 25
 FIT_R2_WARNING = 0.95
 
 
-
 def onset_phase_values(count: int) -> np.ndarray:
     """φ = k/N, k = 0 … N−1: contacts that begin at N evenly spaced instants within a step."""
     check_count("onset_phases", count)
