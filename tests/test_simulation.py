@@ -30,6 +30,9 @@ def test_the_record_resolves_and_validates_its_settings_once():
     with pytest.raises(InvalidInput) as phase:
         Simulation("hertz", STEEL, "verlet", velocity=1.0, phases=(0.0, 1.5))
     assert phase.value.quantity == "onset_phase"
+    with pytest.raises(InvalidInput) as none:
+        Simulation("hertz", STEEL, "verlet", velocity=1.0, phases=())
+    assert none.value.quantity == "onset_phase"
     with pytest.raises(TypeError):
         Simulation("hertz", None, "verlet", velocity=1.0)
 

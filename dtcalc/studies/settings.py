@@ -256,6 +256,8 @@ class Simulation(Record):
         engine.check_integrator(values["integrator"])
         engine.check_contact_end(values["contact_end"])
         phases = np.array(values["phases"], dtype=float).ravel()
+        if phases.size == 0:
+            raise InvalidInput("onset_phase", "none", "give at least one onset phase")
         check("onset_phase", phases)
         phases.flags.writeable = False
         values["phases"] = phases
