@@ -7,10 +7,10 @@ from pathlib import Path
 
 import click
 
-from ..check import DECK_FRACTION, check_deck
+from ..check import DECK_FRACTION, DeckCheck, check_deck
 from ..decks import read_deck
 from ..errors import BadInputFile, ExitStatus
-from ..views import render
+from ..output import render
 from . import Command
 from .console import Progress, emit, quiet_option, warn, warn_all
 from .params import Quantity, error_option, format_option, rayleigh_limit_option
@@ -64,7 +64,7 @@ from .simulate import rayleigh_limit_value
     default=False,
     help="Refuse a command or fix dtcalc does not know, instead of warning about it.",
 )
-@format_option("DeckCheck")
+@format_option(DeckCheck)
 @quiet_option
 def check(deck, velocity, error, friction, rayleigh_limit, exit_zero, variables, strict, fmt):
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.

@@ -245,15 +245,15 @@ def rayleigh_limit_option(default_text: str):
     )
 
 
-def format_option(kind: str):
-    """``--format`` with the formats :mod:`dtcalc.views` can render a ``kind`` record in."""
-    from ..views import formats_of
+def format_option(record_class: type):
+    """``--format`` with the formats :mod:`dtcalc.output` can render a ``record_class`` record in."""
+    from ..output import formats_of
 
     return click.option(
         "--format",
         "-f",
         "fmt",
-        type=click.Choice(formats_of(kind)),
+        type=click.Choice(formats_of(record_class)),
         default="table",
         show_default=True,
         help="Output format.",

@@ -6,6 +6,7 @@ import click
 
 from ..errors import ExitStatus
 from ..limits import LIMITS
+from ..output import render
 from ..relations import few_steps_warning, out_of_study_warnings
 from ..studies import (
     DEFAULT_RAYLEIGH_LIMIT,
@@ -16,10 +17,11 @@ from ..studies import (
     SOLVE_INTEGRATOR,
     SOLVE_PHASES,
     VERIFY_INTEGRATOR,
+    Solution,
+    Verification,
 )
 from ..studies import solve as run_solve
 from ..studies import verify as run_verify
-from ..views import render
 from . import Command
 from .console import Progress, emit, quiet_option, warn, warn_all
 from .params import (
@@ -71,7 +73,7 @@ from .params import (
 )
 @paper_setting_option
 @oblique_options()
-@format_option("Verification")
+@format_option(Verification)
 @quiet_option
 def verify(model, fmt, restitution, **opts):
     """Simulate the collision and check the error of a step.
@@ -132,7 +134,7 @@ def verify(model, fmt, restitution, **opts):
 )
 @oblique_options(angles=True)
 @rayleigh_limit_option("0.4")
-@format_option("Solution")
+@format_option(Solution)
 @quiet_option
 def solve(model, fmt, restitution, angles, rayleigh_limit, **opts):
     """The largest step whose simulated error stays within --error, for your integrator.

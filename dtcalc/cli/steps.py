@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import click
 
-from ..relations import LINEAR_DEFAULT_VELOCITY, hertz_step, linear_step, out_of_study_warnings
-from ..views import render
+from ..output import render
+from ..relations import LINEAR_DEFAULT_VELOCITY, StepResult, hertz_step, linear_step, out_of_study_warnings
 from . import Command
 from .console import emit, quiet_option, warn_all
 from .params import Quantity, body_options, error_option, format_option, pair_from, stiffness_option, velocity_option
@@ -24,7 +24,7 @@ from .params import Quantity, body_options, error_option, format_option, pair_fr
     "does not depend on it.",
 )
 @stiffness_option
-@format_option("StepResult")
+@format_option(StepResult)
 @quiet_option
 def linear(fmt, velocity, error, stiffness, restitution, **opts):
     """The linear spring–dashpot step of eq 22 for an accepted error.
@@ -42,7 +42,7 @@ def linear(fmt, velocity, error, stiffness, restitution, **opts):
 @body_options
 @error_option()
 @velocity_option(required=True)
-@format_option("StepResult")
+@format_option(StepResult)
 @quiet_option
 def hertz(fmt, velocity, error, restitution, **opts):
     """The Hertz–Mindlin step of eq 23 for an accepted error.

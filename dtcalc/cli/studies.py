@@ -6,13 +6,24 @@ import click
 
 from ..bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_YOUNGS, Body
 from ..files import write_atomically
-from ..studies import FIGURE_NUMBERS, FIT_C_MAX, FIT_C_MIN, FIT_POINTS, PAPER_RADIUS, VERIFY_INTEGRATOR
+from ..oblique_study import AngleTable
+from ..output import render
+from ..studies import (
+    FIGURE_NUMBERS,
+    FIT_C_MAX,
+    FIT_C_MIN,
+    FIT_POINTS,
+    PAPER_RADIUS,
+    VERIFY_INTEGRATOR,
+    Comparison,
+    Fit,
+    Scaling,
+)
 from ..studies import compare as run_compare
 from ..studies import figure as figure_data
 from ..studies import fit as run_fit
 from ..studies import oblique as run_oblique
 from ..studies import scale as run_scale
-from ..views import csv_text, render
 from . import Command
 from .console import Progress, emit, quiet_option, warn
 from .params import (
@@ -60,7 +71,7 @@ PLOT_HINT = (
     None, "Take each point's α as the mean over N contact onsets (default: the touching start, as the paper)."
 )
 @paper_setting_option
-@format_option("Fit")
+@format_option(Fit)
 @quiet_option
 def fit(model, fmt, restitution, **opts):
     """Redo the paper's fit: sweep C_ΔT, simulate, fit α = a·C_ΔT + b.
@@ -121,7 +132,7 @@ def figure(number, csv_path, png_path, error, integrator, points, paper_setting)
         raise click.UsageError("--paper-setting applies to figures 3 and 4 (the simulated ones)")
     which = number if number == "oblique" else int(number)
     data = figure_data(which, error=error, integrator=integrator, points=points, paper_setting=paper_setting)
-    text = csv_text(data.records(), list(data.columns))
+    text = render(data, "csv")
     if png_path is not None:
         import io
 
@@ -147,7 +158,7 @@ def figure(number, csv_path, png_path, error, integrator, points, paper_setting)
     help="A step (s) to judge: its fraction of every criterion's time and its simulated α.",
 )
 @stiffness_option
-@format_option("Comparison")
+@format_option(Comparison)
 @quiet_option
 def compare(fmt, velocity, error, dt, stiffness, restitution, **opts):
     """Every time-step criterion of the DEM codes for the same particles, side by side.
@@ -184,7 +195,7 @@ def compare(fmt, velocity, error, dt, stiffness, restitution, **opts):
     "--poisson", type=Quantity("poisson"), default=DEFAULT_POISSON, show_default=True, help="Poisson's ratio ν."
 )
 @error_option()
-@format_option("Scaling")
+@format_option(Scaling)
 @quiet_option
 def scale(fmt, radius, youngs, density, velocity, poisson, error, **targets):
     """How much larger the step becomes when R, E, ρ or v change, for both models.
@@ -209,7 +220,7 @@ def scale(fmt, radius, youngs, density, velocity, poisson, error, **targets):
 @simulation_options("verlet")
 @onset_phases_option(1, "Judge the worst of N contact onsets at each angle (1: the touching start).")
 @oblique_options(angles=True)
-@format_option("AngleTable")
+@format_option(AngleTable)
 @quiet_option
 def oblique(model, fmt, restitution, angles, **opts):
     """The whole contact at one step, over impact angles: friction, rotation, spin.

@@ -1,0 +1,130 @@
+"""The view of ``dtcalc check``: a deck's step judged for every pair of classes and walls."""
+
+from __future__ import annotations
+
+import math
+
+from ..check import DeckCheck
+from .fields import LJ_UNITS, table_unit
+from .registry import view
+from .tables import Grid, header, number_text, step_text
+
+
+def check_lammps(r) -> str:
+    governing = f"{r.rows[r.governing]['a']} – {r.rows[r.governing]['b']}"
+    return (
+        f"dtcalc check {r.deck.path}: "
+        + (
+            f"governed by {governing}"
+            if r.limit == "accuracy"
+            else f"the {r.limit} limit (accuracy governed by {governing})"
+        )
+        + f", error {r.error:g} %"
+    )
+
+
+RECOMMENDED_LIMIT = {
+    "accuracy": "the governing pair's accuracy step",
+    "rayleigh": "the Rayleigh cap F·T_R",
+    "stability": "the stability limit",
+    "skin": "the neighbour skin test (2·v·Δt < skin)",
+}
+
+
+@view(DeckCheck, value=lambda r: r.recommended_dt, lammps=check_lammps, csv=lambda r: r.as_dict()["pairs"])
+def check_view(result) -> Grid:
+    lj = result.deck.units == "lj"  # an lj deck is judged in its own units: times in τ
+    t_unit, v_unit = (LJ_UNITS["s"], LJ_UNITS["m/s"]) if lj else (table_unit("dt"), table_unit("velocity"))
+    time = (lambda t: number_text(t, ".4g")) if lj else step_text
+    columns = [
+        ("pair", "left"),
+        (header("rayleigh_time", "T_R", lj=lj), "right", "detail"),  # listed under the table where the width is short
+        ("Δt/T_R", "right", "detail"),
+        (header("contact_time", "contact", lj=lj), "right"),
+        ("steps", "right"),
+        (header("alpha", "α"), "right"),
+        (header("alpha_tangential", "α_t"), "right"),
+        (header("dt_solved", "solved Δt", lj=lj), "right"),
+    ]
+    rows = [
+        [
+            f"{r['a']} – {r['b']}",
+            time(r["rayleigh_time"]),
+            number_text(r["rayleigh_fraction"], ".3g"),
+            time(r["contact_time"]),
+            f"{r['steps_per_contact']:.3g}",
+            f"{r['alpha']:.3g}",
+            number_text(r["alpha_tangential"], ".3g"),
+            time(r["dt_solved"]),
+        ]
+        for r in result.rows
+    ]
+    if not result.friction_judged:  # a column of dashes: the note under the table says it was not judged
+        del columns[6]
+        for row in rows:
+            del row[6]
+    g = result.rows[result.governing]
+    verdict = "within" if result.passed else "NOT within"
+    notes = [
+        f"impact speed {result.velocity:.4g} {v_unit}: {result.velocity_source}.",
+        f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; the deck's step is {verdict} "
+        f"{result.error:g} % for every pair."
+        if result.passed
+        else (
+            f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; some pair exceeds "
+            f"{result.error:g} %."
+        ),
+        (
+            f"governing pair (accuracy): {g['a']} – {g['b']}, {time(result.dt_accuracy)} {t_unit}; recommended "
+            f"timestep {result.recommended_dt!r} {'τ' if lj else 's'}, set by "
+            f"{RECOMMENDED_LIMIT.get(result.limit, result.limit)}"
+            + (
+                f", lowered {result.recheck['lowered']} × 0.5 % until every pair passed at it."
+                if result.recheck["lowered"]
+                else "; checked again at it, every pair is within the target."
+                if result.recheck["passed"]
+                else "; NOT every pair is within the target at it."
+            )
+        )
+        if result.recommended_dt is not None
+        else f"no pair has a step within {result.error:g} % (solve found none): no timestep to recommend.",
+    ]
+    notes.extend(restitution_notes(result.rows))
+    if not result.friction_judged:
+        notes.append("The tangential response was not judged: the deck gives no friction, or --no-friction was given.")
+    for r in result.rows:
+        if r.get("unconverged_angles"):
+            notes.append(
+                f"{r['a']} – {r['b']}: the converged collision was not found at "
+                f"{', '.join(f'{a:g}' for a in r['unconverged_angles'])}° (the tangential impulse jumps with the "
+                "step there); α_t is undefined there and was not judged."
+            )
+    if result.deck.not_judged:
+        notes.append(f"read, not judged: {', '.join(result.deck.not_judged)}.")
+    if result.deck.ignored:
+        notes.append(f"ignored (they do not change the contact or the step): {', '.join(result.deck.ignored)}.")
+    units = "lj units" if lj else result.deck.units
+    return Grid(
+        f"check {result.deck.path}: timestep {time(result.deck.timestep)} {t_unit} ({result.deck.engine}, {units})",
+        columns,
+        rows,
+        notes,
+    )
+
+
+def restitution_notes(rows) -> list[str]:
+    """Where the engine's damping law gives another restitution than the deck writes (LAMMPS' damping
+    tsuji: e = 0.6 gives 0.699), one line per distinct pair of values, naming the pairs."""
+    differ: dict[tuple[float, float], list[str]] = {}
+    for r in rows:
+        asked, got = r.get("restitution_deck"), r["restitution"]
+        if asked is not None and not math.isclose(asked, got, rel_tol=1e-9):
+            differ.setdefault((asked, got), []).append(f"{r['a']} – {r['b']}")
+    notes = []
+    for (asked, got), pairs in differ.items():
+        which = "every pair" if len(pairs) == len(rows) else ", ".join(pairs)
+        notes.append(
+            f"restitution: the deck asks e = {asked:g}; its damping law gives e = {got:.4g} in the collision "
+            f"({which}), and α and the steps are judged with that e."
+        )
+    return notes

@@ -1,0 +1,101 @@
+"""Which view renders which record: a registry keyed by the record's class.
+
+A view module registers each record class it draws with :func:`view` (or :func:`register` for a
+record without a table), naming the record's other renderings: its ``value`` (the number
+``--format value`` prints), its ``lammps`` comment, its CSV rows and columns, the aliases of renamed
+JSON keys. :func:`render` finds the entry by the record's class (its base classes too).
+
+The view modules are imported only when a record of theirs is first rendered (in the order of
+:data:`VIEW_MODULES`, until the class is found): `dtcalc hertz` must not import the studies and
+numpy to print one number.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+from .._record import Record
+from .data import csv_text, json_text
+from .fields import with_aliases
+from .text import lammps_text, value_text
+
+FORMATS = ("table", "json", "csv", "value", "lammps")
+
+# the modules of dtcalc.output that register views, cheapest first
+VIEW_MODULES = ("steps", "simulate", "studies", "check")
+
+
+class Renderer(Record):
+    """How one record class is rendered: ``table`` (record → a View, a Grid or a list of them), ``value``
+    (record → a number or None), ``lammps`` (record → the comment of its timestep line), ``csv``
+    (record → rows; default: its dict as one row), ``csv_columns`` (record → the columns) and
+    ``aliases`` ({old JSON key: new key})."""
+
+    _fields = ("table", "value", "lammps", "csv", "csv_columns", "aliases")
+    __slots__ = _fields
+    _defaults = {"table": None, "value": None, "lammps": None, "csv": None, "csv_columns": None, "aliases": None}  # noqa: RUF012
+
+
+_RENDERERS: dict[type, Renderer] = {}
+_unloaded = list(VIEW_MODULES)
+
+
+def register(record_class: type, **renderings) -> None:
+    """Register the renderings of ``record_class`` (the fields of :class:`Renderer`)."""
+    if record_class in _RENDERERS:
+        raise ValueError(f"{record_class.__qualname__} has a view already")
+    _RENDERERS[record_class] = Renderer(**renderings)
+
+
+def view(record_class: type, **renderings):
+    """Decorator: the function draws ``record_class`` as a table; ``renderings`` as :func:`register`'s."""
+
+    def decorate(table):
+        register(record_class, table=table, **renderings)
+        return table
+
+    return decorate
+
+
+def renderer_of(record_class: type) -> Renderer:
+    """The entry of ``record_class`` or of its nearest registered base class."""
+    while True:
+        for cls in record_class.__mro__:
+            if cls in _RENDERERS:
+                return _RENDERERS[cls]
+        if not _unloaded:
+            raise TypeError(f"no view is registered for {record_class.__qualname__}")
+        importlib.import_module(f"{__package__}.{_unloaded.pop(0)}")
+
+
+def render(record, fmt: str) -> str:
+    """``record`` (a result of the core) as text in ``fmt``, one of :data:`FORMATS`."""
+    entry = renderer_of(type(record))
+    if fmt not in formats_of(type(record)):
+        raise ValueError(f"{type(record).__qualname__} cannot be rendered as {fmt}")
+    if fmt == "value":
+        return value_text(entry.value(record))
+    if fmt == "lammps":
+        lj = getattr(record, "units", None) == "lj"  # a deck judged in lj units: its step in τ
+        return lammps_text(record.dt, entry.lammps(record), "τ (lj units)" if lj else "s")
+    if fmt == "json":
+        return json_text(with_aliases(entry.aliases, record.as_dict()))
+    if fmt == "csv":
+        rows = entry.csv(record) if entry.csv else [with_aliases(entry.aliases, record.as_dict())]
+        return csv_text(rows, entry.csv_columns(record) if entry.csv_columns else None)
+    from .tables import table_text
+
+    return table_text(entry.table(record))
+
+
+def formats_of(record_class: type) -> tuple[str, ...]:
+    """The formats a record of ``record_class`` can be rendered in."""
+    entry = renderer_of(record_class)
+    has = {
+        "table": entry.table is not None,
+        "json": hasattr(record_class, "as_dict"),
+        "csv": entry.csv is not None or hasattr(record_class, "as_dict"),
+        "value": entry.value is not None,
+        "lammps": entry.lammps is not None,
+    }
+    return tuple(fmt for fmt in FORMATS if has[fmt])

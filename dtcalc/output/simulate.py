@@ -1,0 +1,278 @@
+"""The views of ``dtcalc verify`` and ``dtcalc solve``: the collision simulated at a step, and the step
+solved."""
+
+from __future__ import annotations
+
+import math
+
+from ..studies import Solution, Verification
+from .fields import SOLVE_ALIASES, VERIFY_ALIASES, display, label, symbol, table_unit
+from .registry import view
+from .tables import PAIR_INPUTS, SETTING_TEXT, View, input_rows, number_text, quantity, step_text
+
+US = table_unit("dt")  # the unit tables show steps in
+
+
+def verify_value(result):
+    """α_sim (max(α, α_t) when the tangential response is judged), %; inf when the step is unstable."""
+    return result.alpha_judged if result.stable else math.inf
+
+
+@view(Verification, value=verify_value, aliases=VERIFY_ALIASES)
+def verify_view(result) -> View:
+    data = result.as_dict()
+    integrator = result.integrator
+    tag = f" [{integrator}]"
+    paper = result.paper
+    source = "given (--dt)" if result.dt_given else f"the paper's {paper.equation} for α = {result.error:g} %"
+    unstable = ("unstable: Δt above the stability limit", "", "—", "")
+    if result.stable:
+        simulation = [(f"{label(k)}{tag}", symbol(k), *display(k, data[k])) for k in SIMULATION_KEYS]
+    else:
+        simulation = [
+            (f"simulated collision{tag}", "", "unstable", ""),
+            quantity("stability_fraction", result.dt / result.stability_limit, fmt=".4g"),
+        ]
+    predicted = quantity(
+        "alpha_predicted",
+        result.alpha_predicted,
+        missing="does not apply (the line is negative here)"
+        if paper.dt is not None
+        else "none (the paper fitted no step to this law)",
+    )
+    confirmed = {None: "—", True: "yes", False: "NO"}[result.confirmed]
+    oblique = oblique_rows(result, data, tag)
+    sections = [
+        (
+            "Inputs",
+            [
+                *input_rows(PAIR_INPUTS, paper.pair),
+                *(["angle", "velocity_normal"] if data.get("angle") else []),
+                quantity("dt", result.dt),
+                ("time step from", "", source, ""),
+            ],
+        ),
+        (
+            "Contact law",
+            [
+                "law",
+                "stiffness",
+                "hertz_stiffness",
+                "damping_model",
+                "damping_coefficient",
+                "damping_exponent",
+                "surface_energy",
+                "cohesion",
+                "cohesion_energy_density",
+                "damping",
+                "restitution_converged",
+                "restitution_agreement",
+                "contact_time",
+                "contact_time_equation",
+                "c_dt",
+                "steps_per_contact",
+                "stability_limit",
+                "contact_end",
+                "onset_phases",
+                ("simulated collision", "", SETTING_TEXT[result.paper_setting], ""),
+            ],
+        ),
+        (f"Simulation, {integrator}", simulation),
+        *oblique,
+        (
+            "All integrators at this step (worst phase)",
+            [
+                quantity(f"alpha_{_key(name)}", a, f"simulated error [{name}]", missing="unstable")
+                for name, a in result.alpha_by_integrator.items()
+            ]
+            + [
+                quantity(f"alpha_tangential_{_key(name)}", a, f"tangential error [{name}]")
+                for name, a in (result.alpha_tangential_by_integrator or {}).items()
+                if a is not None
+            ]
+            if result.stable
+            else [unstable],
+        ),
+        (
+            "Verdict",
+            [
+                quantity("error", result.error, "error target", fmt="g"),
+                *([quantity("alpha_judged", result.alpha_judged, tag=tag)] if result.tangential_judged else []),
+                predicted,
+                (f"α_sim within the target{tag}", "", "yes" if result.passed else "NO", ""),
+                (f"prediction confirmed |α_sim − predicted| ≤ {result.tolerance:g}{tag}", "", confirmed, ""),
+            ],
+        ),
+    ]
+    notes = []
+    if not result.tangential_judged:
+        notes.append(NOT_JUDGED)
+    elif not result.reference_converged:
+        notes.append(REFERENCE_NOT_CONVERGED.format(data["reference_agreement"] * 100))
+    elif data.get("spin_error_small_impulse"):
+        notes.append(SMALL_IMPULSE_NOTE)
+    if integrator == "euler" and result.stable:
+        notes.append(
+            "The paper's steps were fitted with explicit Euler. Codes that use velocity Verlet "
+            "(LAMMPS, LIGGGHTS, MercuryDPM) have errors "
+            f"{result.alpha_by_integrator['verlet']:.3g} % here; `dtcalc solve` finds the largest "
+            "step for the integrator you run."
+        )
+    return View(f"verify {paper.model}: is the error of this step within {result.error:g} %?", sections, data, notes)
+
+
+REFERENCE_NOT_CONVERGED = (
+    "The converged collision was not found: its last two halvings differ by {:.3g} % of μ·|J_n| (over 1 %), so "
+    "α_t is undefined (null) and the verdict could not be given (exit 3)."
+)
+SMALL_IMPULSE_NOTE = (
+    "The tangential impulse is under 10 % of μ·|J_n| here: the spin error is the relative error of a small "
+    "quantity; α_t measures it on the Coulomb scale μ·|J_n|."
+)
+NOT_JUDGED = (
+    "The tangential response (friction, the spin a collision gives) was not judged: give --friction μ and an "
+    "oblique impact (--angle θ) to judge it too."
+)
+
+
+def oblique_rows(result, data: dict, tag: str) -> list:
+    """The sections of an oblique, frictional verify: α_t and the motion after beside its reference."""
+    if not result.tangential_judged:
+        return []
+    converged = "converged" if data["reference_converged"] else "NOT converged"
+    motion = [
+        quantity("reference_dt", data["reference_dt"], f"reference step ({converged})"),
+        quantity("reference_agreement", data["reference_agreement"], fmt=".2g"),
+    ]
+    for key in MOTION_KEYS:
+        motion.append(quantity(key, data[key], tag=tag))
+        motion.append(quantity(f"{key}_ref", data[f"{key}_ref"]))
+    e_t = data["tangential_restitution"]
+    return [
+        (
+            f"Tangential, {result.integrator}",
+            [
+                quantity("angle", data["angle"], fmt="g"),
+                quantity("friction", data["friction"], fmt="g"),
+                quantity("sliding", data["sliding"]),
+                *(
+                    quantity(key, data[key], tag=tag)
+                    for key in ("alpha_tangential", "alpha_tangential_mean", "spin_error")
+                ),
+                quantity("normal_impulse_ref", data["normal_impulse_ref"]),
+                quantity("tangential_restitution", e_t, tag=tag),
+                quantity("rebound_angle", data["rebound_angle"], tag=tag),
+            ],
+        ),
+        ("After the collision, beside the converged one", motion),
+    ]
+
+
+# the motion after an oblique collision, each beside its converged value (key_ref)
+MOTION_KEYS = (
+    "tangential_impulse",
+    "a_velocity_normal",
+    "a_velocity_tangential",
+    "a_spin",
+    "b_velocity_normal",
+    "b_velocity_tangential",
+    "b_spin",
+)
+SIMULATION_KEYS = ("restitution_sim", "alpha_sim", "alpha_sim_mean", "steps_in_contact", "contact_duration")
+
+
+def solve_lammps(result) -> str:
+    return (
+        f"dtcalc solve {result.paper.model}, {result.integrator}, worst of {result.onset_phases} onset phases, "
+        f"error {result.error:g} %"
+    )
+
+
+@view(Solution, value=lambda r: r.dt, lammps=solve_lammps, aliases=SOLVE_ALIASES)
+def solve_view(result) -> View:
+    tag = f" [{result.integrator}]"
+    paper = result.paper
+    data = result.as_dict()
+    sections = [
+        ("Inputs", [*input_rows(PAIR_INPUTS, paper.pair), "error", "integrator", "contact_end", "onset_phases"]),
+        ("Contact law", ["stiffness", "hertz_stiffness", "damping", "contact_time", "contact_time_equation"]),
+        (
+            f"Largest step within {result.error:g} %{tag}",
+            [
+                quantity("dt", result.dt, tag=tag),
+                quantity("alpha_sim", result.alpha_at_dt, "simulated error at Δt, worst phase", tag=tag),
+                quantity("c_dt", result.c_dt, "contact time fraction", tag=tag),
+                quantity("steps_per_contact", result.steps_per_contact, "steps per contact", tag=tag),
+                quantity("dt_exceeds", result.dt_exceeds, "nearest larger step that exceeds", tag=tag),
+                quantity("alpha_sim_exceeds", result.alpha_at_dt_exceeds, tag=tag),
+                quantity("grid_spacing", None if result.grid_ratio is None else 100 * (result.grid_ratio - 1)),
+                quantity("scan_start", result.scan_start),
+            ],
+        ),
+        (
+            "Recommended step",
+            [
+                quantity("dt_recommended", result.dt_recommended),
+                ("what governs it", "", result.limit or "—", ""),
+                quantity("rayleigh_limit", result.rayleigh_limit, fmt="g", missing="none"),
+            ],
+        ),
+        (
+            "Beside other rules",
+            ["rayleigh_time", "rayleigh_fraction", "stability_limit", "stability_fraction"],
+        ),
+        (
+            "The paper's step",
+            [
+                quantity("dt_paper", paper.dt, f"time step ({paper.equation})"),
+                quantity("ratio_to_paper", result.ratio_to_paper, tag=tag),
+            ],
+        ),
+    ]
+    if result.tangential_judged:
+        sections.insert(
+            4,
+            (
+                f"Tangential, judged with μ = {result.friction:g}{tag}",
+                [
+                    quantity("angles", label="impact angles judged", text=", ".join(f"{a:g}" for a in result.angles)),
+                    quantity("governing_angle", result.governing_angle, fmt="g", tag=tag),
+                    quantity("dt_normal_only", result.dt_normal_only, tag=tag),
+                    (
+                        f"Δt / normal-only step{tag}",
+                        "",
+                        number_text(None if result.dt is None else result.dt / result.dt_normal_only),
+                        "",
+                    ),
+                ],
+            ),
+        )
+    notes = [solve_summary(result)] if result.found else []
+    if not result.tangential_judged:
+        notes.append(NOT_JUDGED)
+    return View(
+        f"solve {paper.model}: the largest step within {result.error:g} % for {result.integrator}",
+        sections,
+        data,
+        notes,
+    )
+
+
+def solve_summary(result) -> str:
+    """One line that puts the solved step beside the Rayleigh rules and the stability limit."""
+    return (
+        f"Δt = {step_text(result.dt)} {US} is {result.steps_per_contact:.3g} steps per contact, "
+        f"{result.rayleigh_fraction:.3g} × the Rayleigh time T_R = {step_text(result.rayleigh_time)} {US} "
+        "(EDEM and LIGGGHTS users run 0.1–0.4 × T_R) and "
+        f"{result.stability_fraction:.3g} × the stability limit {step_text(result.stability_limit)} {US}; "
+        + (
+            f"it judges the restitution and the tangential impulse (μ = {result.friction:g}) [{result.integrator}]."
+            if result.tangential_judged
+            else f"it judges the restitution only [{result.integrator}]."
+        )
+    )
+
+
+def _key(integrator: str) -> str:
+    """An integrator's name as it appears in JSON keys (symplectic-euler → symplectic_euler)."""
+    return integrator.replace("-", "_")

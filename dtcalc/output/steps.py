@@ -1,0 +1,38 @@
+"""The view of ``dtcalc linear`` and ``dtcalc hertz``: the paper's step (eqs 22 and 23)."""
+
+from __future__ import annotations
+
+from ..relations import StepResult, paper_fit
+from .registry import view
+from .tables import PAIR_INPUTS, View, input_rows
+
+
+def step_lammps(result) -> str:
+    return (
+        f"dtcalc {result.model}, {result.equation}, error {result.error:g} % (explicit Euler's; "
+        f"velocity Verlet: dtcalc solve {result.model})"
+    )
+
+
+@view(StepResult, value=lambda r: r.dt, lammps=step_lammps)
+def step_view(result) -> View:
+    title = paper_fit(result.model).title
+    return View(
+        title,
+        [
+            ("Inputs", [*input_rows(PAIR_INPUTS, result.pair), "stiffness", "error"]),
+            (
+                "Derived",
+                ["shear_modulus", "mass", "effective_mass", "effective_radius", "effective_modulus", "damping_ratio"],
+            ),
+            ("Result", ["contact_time", "contact_time_equation", "c_dt", "steps_per_contact", "dt", "equation"]),
+        ],
+        result.as_dict(),
+        [euler_note(result.model)],
+    )
+
+
+def euler_note(model: str) -> str:
+    """One line under the paper's step: whose step it is, and which command answers for Verlet."""
+    equation = paper_fit(model).equation.capitalize()
+    return f"{equation} was fitted with explicit Euler; for velocity Verlet: dtcalc solve {model} …"
