@@ -22,7 +22,15 @@ class Field(Record):
 
     _fields = ("label", "symbol", "unit", "shown_in", "keys")
     __slots__ = _fields
-    _defaults = {"symbol": "", "unit": "", "shown_in": None, "keys": None}  # noqa: RUF012
+
+    def __init__(self, label: str, symbol: str = "", unit: str = "", shown_in: str | None = None, keys=None):
+        # two hundred of these are made at every start-up: set directly, without Record's checks
+        set_field = object.__setattr__
+        set_field(self, "label", label)
+        set_field(self, "symbol", symbol)
+        set_field(self, "unit", unit)
+        set_field(self, "shown_in", shown_in)
+        set_field(self, "keys", keys)
 
     @property
     def table_unit(self) -> str:
