@@ -97,6 +97,15 @@ def test_a_field_converts_to_the_unit_it_names():
     assert display("youngs", 210e9) == ("210", "GPa")
 
 
+def test_the_json_keys_page_is_current():
+    import runpy
+
+    reference = runpy.run_path(str(ROOT / "man" / "json_keys.py"))["reference"]
+    page = (ROOT / "docs" / "json-keys.md").read_text()
+    assert page == reference(), "regenerate: python man/json_keys.py > docs/json-keys.md"
+    assert all(f"| `{key}` |" in page for key in FIELDS)
+
+
 # ---------------------------------------------------------------- views found by class
 
 

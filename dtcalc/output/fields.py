@@ -16,21 +16,19 @@ from .._record import Record
 
 
 class Field(Record):
-    """One output quantity: ``label`` (what it is, in a line), ``symbol``, ``unit`` (SI; JSON and CSV
-    carry SI), ``shown_in`` (the unit a table shows it in; default ``unit``) and, for a map whose keys
-    are names rather than fields (a model, a quantity), ``keys``: what those names are."""
+    """One output quantity: ``label`` (what it is, in a line: the table's row), ``symbol``, ``unit`` (SI;
+    JSON and CSV carry SI), ``shown_in`` (the unit a table shows it in; default ``unit``), for a map
+    whose keys are names rather than fields (a model, a quantity) ``keys``, what those names are, and
+    ``meaning`` where the label reads right only beside its neighbours in a table."""
 
-    _fields = ("label", "symbol", "unit", "shown_in", "keys")
+    _fields = ("label", "symbol", "unit", "shown_in", "keys", "meaning")
     __slots__ = _fields
 
-    def __init__(self, label: str, symbol: str = "", unit: str = "", shown_in: str | None = None, keys=None):
+    def __init__(self, label, symbol="", unit="", shown_in=None, keys=None, meaning=None):
         # two hundred of these are made at every start-up: set directly, without Record's checks
         set_field = object.__setattr__
-        set_field(self, "label", label)
-        set_field(self, "symbol", symbol)
-        set_field(self, "unit", unit)
-        set_field(self, "shown_in", shown_in)
-        set_field(self, "keys", keys)
+        for name, value in zip(self._fields, (label, symbol, unit, shown_in, keys, meaning), strict=True):
+            set_field(self, name, value)
 
     @property
     def table_unit(self) -> str:
@@ -79,11 +77,11 @@ FIELDS: dict[str, Field] = {
     "effective_modulus": Field("effective modulus (eq 15)", "E*", "Pa", "GPa"),
     "damping_ratio": Field("damping ratio (eq 10)", "ξ"),
     "contact_time": Field("contact time", "ΔT", "s", "µs"),
-    "contact_time_equation": Field("contact time from"),
+    "contact_time_equation": Field("contact time from", meaning="the equation the contact time comes from"),
     "c_dt": Field("contact time fraction Δt/ΔT", "C_ΔT"),
     "steps_per_contact": Field("steps per contact ΔT/Δt"),
     "dt": Field("time step", "Δt", "s", "µs"),
-    "equation": Field("time step from"),
+    "equation": Field("time step from", meaning="the equation the time step comes from"),
     # verify / solve
     "integrator": Field("integrator"),
     "contact_end": Field("contact end"),
@@ -99,7 +97,10 @@ FIELDS: dict[str, Field] = {
     "cohesion": Field("cohesion part"),
     "cohesion_energy_density": Field("cohesion energy density (sjkr)", "k_c", "J/m3", "J/m³"),
     "restitution_converged": Field("restitution of the converged collision", "e_ref"),
-    "restitution_agreement": Field("its change from twice the reference step"),
+    "restitution_agreement": Field(
+        "its change from twice the reference step",
+        meaning="change of the converged restitution from a run at twice its step",
+    ),
     "onset_phases": Field("onset phases simulated", "N_φ"),
     "onset_phase": Field("onset phase", "φ"),
     "restitution_sim": Field("simulated restitution (eq 19)", "ζ_sim"),
@@ -120,7 +121,7 @@ FIELDS: dict[str, Field] = {
     "stability_fraction": Field("Δt / stability limit"),
     "rayleigh_time": Field("Rayleigh time (eq 12)", "T_R", "s", "µs"),
     "rayleigh_fraction": Field("Δt / Rayleigh time"),
-    "alpha_sim_exceeds": Field("simulated error there", "", "%"),
+    "alpha_sim_exceeds": Field("simulated error there", "", "%", meaning="simulated error at dt_exceeds, worst phase"),
     "time": Field("time the criterion is based on", "", "s", "µs"),
     "step": Field("step of the criterion", "", "s", "µs"),
     "alpha_sim_max": Field("deprecated name of alpha_sim (renamed in 0.2.0)", "", "%"),
@@ -215,7 +216,7 @@ FIELDS: dict[str, Field] = {
     "alpha_paper": Field("error of the paper's line (CSV)", "α_paper", "%"),
     # compare
     "criterion": Field("time-step criterion"),
-    "formula": Field("its formula"),
+    "formula": Field("its formula", meaning="the criterion's formula"),
     "fraction": Field("the fraction of its time it takes as the step"),
     "source": Field("where it comes from"),
     "dt_fraction_of_time": Field("--dt / the criterion's time"),
