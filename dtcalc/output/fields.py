@@ -160,7 +160,17 @@ FIELDS: dict[str, Field] = {
     "alpha_tangential_verlet": Field("tangential error at this step, velocity Verlet", "α_t", "%"),
     "alpha_judged": Field("judged error max(α, α_t)", "", "%"),
     "alpha_eq20": Field("error of the normal restitution against the given ζ (eq 20)", "", "%"),
-    "alpha": Field("error of the normal restitution against the converged collision's", "α", "%"),
+    "alpha": Field("error of the normal restitution", "α", "%"),
+    "angles.alpha": Field("error of the normal restitution against the converged collision's", "α", "%"),
+    "pairs.alpha": Field(
+        "error of the restitution at the deck's step, worst onset (eq 20; a deck's own law: against its converged "
+        "restitution)",
+        "α",
+        "%",
+    ),
+    "governing.alpha": Field("as pairs.alpha, for the governing pair", "α", "%"),
+    "pairs.alpha_tangential": Field("tangential error at the deck's step, worst over 5–85° and onsets", "α_t", "%"),
+    "governing.alpha_tangential": Field("as pairs.alpha_tangential, for the governing pair", "α_t", "%"),
     "spin_error": Field("spin error |ΔJ_t|/|J_t| (not judged)", "", "%"),
     "spin_error_small_impulse": Field("the tangential impulse is under 10 % of μ·|J_n|"),
     "normal_impulse_ref": Field("normal impulse on a, converged", "J_n", "N·s"),
