@@ -205,7 +205,11 @@ def _oblique(
     if worst > max_steps:
         raise StepBudgetExceeded(worst, max_steps)
     with np.errstate(all="ignore"):
-        state = ObliqueLanes(law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0, wb0)
+        if PairHertzMindlinLanes.fits(law, tangential, pair, contact_end):
+            state = PairHertzMindlinLanes(law, tangential, pair, integrator, lanes, vn0, vt0, dt, phase, mu, wa0, wb0)
+        else:
+            state = ObliqueLanes(law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0,
+                                 wb0)  # fmt: skip
         drive(state, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress,
               stick=law.name if law.cohesive else None)
     for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
@@ -290,131 +294,9 @@ class ObliqueLanes:
         self._index = np.arange(n)  # each running lane's row in the results
         if not self.lammps:
             self.force = self._force_in_the_plane
-        self.scaled = (  # the default law of the paper's Hertz–Mindlin on a pair: in place, accelerations times h
-            not self.lammps and not self.wall and self.power is not None and (self.p, self.q) == (1.5, 0.25)
-            and (self.pt, self.qt) == (0.5, 0.25) and self.coulomb_offset is None and self.cohesion is None
-            and not self.force_end and not self.clamp
-        )  # fmt: skip
-        if self.scaled:
-            self.hm = self.h / self.m  # the kick factor over the mass, and over each inertia (with T's sign)
-            self.ha = -self.inv_ia * self.h
-            self.hb = -self.inv_ib * self.h * np.ones(n)
-            self.FIELDS = (*self.FIELDS, "hm", "ha", "hb")
-            self._buffers(n)
-            self.force = self._force_hertz_in_place
-            self.kick = self._kick_scaled
-
     @property
     def count(self) -> int:
         return self.lanes.size
-
-    def _buffers(self, n):
-        self._buf = {name: np.empty(n) for name in ("r", "t", "u", "inv", "enx", "eny", "vn", "wt", "turn", "delta",
-                                                     "pos", "root", "quarter", "fn", "kt", "gt", "fcrit", "cra",
-                                                     "crb", "wct", "spring", "ft")}  # fmt: skip
-        self._buf["slide"] = np.empty(n, dtype=bool)
-        self._buf["apart"] = np.zeros(n, dtype=bool)
-
-    def _kick_scaled(self):
-        """The velocities and spins kicked by accelerations that :meth:`_force_hertz_in_place` has
-        already multiplied by the kick factor h."""
-        np.add(self.wx, self.ax, out=self.wx)
-        np.add(self.wy, self.ay, out=self.wy)
-        np.add(self.oa, self.aa, out=self.oa)
-        np.add(self.ob, self.ab, out=self.ob)
-
-    def _force_hertz_in_place(self):
-        """:meth:`_force_in_the_plane` for the paper's Hertz–Mindlin on a pair (eqs 13, 14; LIGGGHTS'
-        history with k_t ∝ √δ, γ_t ∝ δ^{1/4}), in place on the lanes' buffers: the same operations,
-        the accelerations left multiplied by h (h/m*, −h/I) for the kick."""
-        b = self._buf
-        t, u = b["t"], b["u"]
-        dx, dy, wx, wy = self.dx, self.dy, self.wx, self.wy
-        r = b["r"]
-        np.multiply(dx, dx, out=r)
-        np.multiply(dy, dy, out=t)
-        np.add(r, t, out=r)
-        np.sqrt(r, out=r)
-        inverse = b["inv"]
-        np.divide(-1.0, r, out=inverse)
-        enx, eny = b["enx"], b["eny"]
-        np.multiply(dx, inverse, out=enx)  # from b to a
-        np.multiply(dy, inverse, out=eny)
-        vn = b["vn"]
-        np.multiply(wx, enx, out=vn)
-        np.multiply(wy, eny, out=t)
-        np.add(vn, t, out=vn)
-        wt = b["wt"]  # w·t, t = (−en_y, en_x)
-        np.multiply(wy, enx, out=wt)
-        np.multiply(wx, eny, out=t)
-        np.subtract(wt, t, out=wt)
-        turn = b["turn"]  # t_old·t = en_old·en
-        np.multiply(enx, self.enx_last, out=turn)
-        np.multiply(eny, self.eny_last, out=t)
-        np.add(turn, t, out=turn)
-        b["enx"], b["eny"], self.enx_last, self.eny_last = self.enx_last, self.eny_last, enx, eny
-        delta, pos, root, quarter = b["delta"], b["pos"], b["root"], b["quarter"]
-        np.subtract(self.radsum, r, out=delta)
-        np.maximum(delta, 0.0, out=pos)
-        np.sqrt(pos, out=root)
-        np.sqrt(root, out=quarter)
-        fn = b["fn"]  # k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
-        np.multiply(pos, root, out=fn)
-        np.multiply(fn, self.k, out=fn)
-        np.multiply(quarter, vn, out=t)
-        np.multiply(t, self.c, out=t)
-        np.subtract(fn, t, out=fn)
-        kt, gt, fcrit = b["kt"], b["gt"], b["fcrit"]
-        np.multiply(self.kt0, root, out=kt)
-        np.multiply(self.ct0, quarter, out=gt)
-        np.abs(fn, out=fcrit)
-        np.multiply(fcrit, self.mu, out=fcrit)
-        cra, crb, wct = b["cra"], b["crb"], b["wct"]
-        np.multiply(delta, 0.5, out=t)
-        np.subtract(self.ra, t, out=cra)
-        np.subtract(self.rb, t, out=crb)
-        np.multiply(cra, self.oa, out=wct)  # w_c·t = w·t − (r_a·ω_a + r_b·ω_b)
-        np.multiply(crb, self.ob, out=t)
-        np.add(wct, t, out=wct)
-        np.subtract(wt, wct, out=wct)
-        st = self.st  # s_t ← s_t·(t_old·t) + (w_c·t)·Δt
-        np.multiply(st, turn, out=st)
-        np.multiply(wct, self.dt, out=t)
-        np.add(st, t, out=st)
-        spring, slide, ft = b["spring"], b["slide"], b["ft"]
-        np.abs(st, out=spring)
-        np.multiply(spring, kt, out=spring)
-        np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
-        np.multiply(gt, wct, out=t)
-        if slide.any():
-            ratio = np.where(slide, fcrit / np.where(slide, spring, 1.0), 1.0)
-            np.multiply(st, ratio, out=st)  # cut back to μ|Fⁿ|/k_t while sliding
-            t[slide] = 0.0  # no damping while sliding
-        np.multiply(kt, st, out=ft)
-        np.add(ft, t, out=ft)
-        np.negative(ft, out=ft)  # F_t = −k_t·s_t − γ_t·w_c,t
-        self._lowest = lowest = delta.min()
-        if not lowest > 0.0:  # no force, and a fresh spring, out of contact (or a NaN: see ended)
-            apart = delta <= 0.0
-            fn[apart] = 0.0
-            ft[apart] = 0.0
-            st[apart] = 0.0
-            self.separated = apart
-        else:
-            self.separated = b["apart"]
-        np.multiply(fn, self.hm, out=fn)  # Fⁿ·h/m*
-        np.multiply(ft, self.hm, out=u)  # F_t·h/m*
-        np.multiply(fn, enx, out=self.ax)  # Fⁿ·en + F_t·t, on body a
-        np.multiply(u, eny, out=t)
-        np.subtract(self.ax, t, out=self.ax)
-        np.multiply(fn, eny, out=self.ay)
-        np.multiply(u, enx, out=t)
-        np.add(self.ay, t, out=self.ay)
-        np.multiply(cra, ft, out=self.aa)  # T = −r·F_t
-        np.multiply(self.aa, self.ha, out=self.aa)
-        np.multiply(crb, ft, out=self.ab)
-        np.multiply(self.ab, self.hb, out=self.ab)
-        self.attractive = None
 
     def kick(self):
         h = self.h
@@ -424,15 +306,8 @@ class ObliqueLanes:
         self.ob += self.ab * h
 
     def drift(self):
-        if self.scaled:
-            t = self._buf["t"]
-            np.multiply(self.wx, self.dt, out=t)
-            np.subtract(self.dx, t, out=self.dx)
-            np.multiply(self.wy, self.dt, out=t)
-            np.subtract(self.dy, t, out=self.dy)
-        else:
-            self.dx -= self.wx * self.dt
-            self.dy -= self.wy * self.dt
+        self.dx -= self.wx * self.dt
+        self.dy -= self.wy * self.dt
         self.separated = None
 
     def force(self):
@@ -624,11 +499,7 @@ class ObliqueLanes:
         return self.radsum - r <= self.end
 
     def ended(self, step):
-        if self.scaled:  # its force saw every overlap: a NaN one is a state that overflowed
-            lowest = self._lowest
-            if lowest != lowest:
-                self.check_finite(step)
-        elif not np.all(np.isfinite(self.wx)):
+        if not np.all(np.isfinite(self.wx)):
             raise NonFiniteState(float(self.dt[~np.isfinite(self.wx)][0]), step)
         ended = self._apart()
         if self.attractive is not None:
@@ -656,8 +527,6 @@ class ObliqueLanes:
             self.separated = self.separated[keep]
         if self.attractive is not None:
             self.attractive = self.attractive[keep]
-        if self.scaled:
-            self._buffers(self.lanes.size)
 
     def check_finite(self, step):
         bad = ~(np.isfinite(self.wx) & np.isfinite(self.dx))
@@ -665,4 +534,205 @@ class ObliqueLanes:
             raise NonFiniteState(float(self.dt[bad][0]), step)
 
 
-__all__ = ["ObliqueCollisions", "ObliqueLanes", "collide_oblique"]
+class PairHertzMindlinLanes:
+    """:meth:`ObliqueLanes._force_in_the_plane` for the default law of every oblique study — the
+    paper's Hertz–Mindlin between two bodies (eqs 13, 14) under LIGGGHTS' ``tangential history``
+    (k_t ∝ √δ, γ_t ∝ δ^{1/4}) — in place on preallocated buffers: the same formulas in fewer passes
+    over the lanes.
+
+    - The state as rows of stacked arrays: d = (d_x, d_y) of shape (2, lanes), (w_x, w_y, ω_a, ω_b)
+      of shape (4, lanes) and their accelerations likewise, so one kick is one numpy call and a pair
+      of components (n = −d/|d|, the lever arms R − δ/2, the products of d, w and en with each other)
+      one call.
+    - The constants folded per lane: forces are kept as accelerations times the kick factor h
+      (k·h/m*, c·h/m*, γ_t·h/m*), the spring as σ = −s_t/Δt, so σ ← σ·(t_old·t) − w_c·t and
+      F_t·h/m* = (k_t·Δt·h/m*)·σ − (γ_t·h/m*)·w_c·t, and the torques times h/I.
+    - δ itself under the roots: a lane out of contact (δ < 0) gets NaN forces, zeroed with its spring
+      at the same step as the other engine zeroes them, so no clamp δ⁺ = max(δ, 0) is needed.
+    - No mask indexing while all lanes are in contact; sliding lanes are cut by a ratio
+      min(μ|Fⁿ|/(k_t|s_t|), 1) and undamped by a multiplication.
+    """
+
+    RESULTS = ObliqueLanes.RESULTS
+
+    @staticmethod
+    def fits(law, tangential, pair, contact_end) -> bool:
+        """Whether these lanes are this law's (else :class:`ObliqueLanes` runs them)."""
+        power = law.power_form
+        return (
+            tangential.sliding == "liggghts" and not pair.is_wall and contact_end == "overlap"
+            and power is not None and (float(power[1]), float(power[3])) == (1.5, 0.25)
+            and (float(tangential.stiffness_exponent), float(tangential.damping_exponent)) == (0.5, 0.25)
+            and not tangential.on_contact_radius and tangential.normal_damping_factor is None
+            and law.coulomb_offset is None and law.cohesion is None and law.end_overlap == 0.0
+        )  # fmt: skip
+
+    def __init__(self, law, tangential, pair, integrator, lanes, vn0, vt0, dt, phase, mu, wa0, wb0):
+        n = lanes.size
+        k, _, c, _ = (float(x) for x in law.power_form)
+        m = float(law.effective_mass)
+        inv_ia, inv_ib = _inertias(pair)
+        self.lanes = lanes
+        self.radsum = pair.a.radius + pair.b.radius
+        self.arms = np.array([[pair.a.radius], [pair.b.radius]])  # the lever arms are R − δ/2
+        self.gains = np.array([[-m * inv_ia], [-m * inv_ib]])  # T·h/I = −r·(F_t·h/m*)·m*/I
+        self.dt = dt[lanes].copy()
+        self.phase = phase[lanes].copy()
+        kick_over_mass = self.dt * (KICK_FRACTION[integrator] / m)  # h/m*
+        stiffness = np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[lanes]
+        damping = np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[lanes]
+        self.per_lane = []  # the names of the coefficients that differ between lanes (the others are floats)
+        self._coefficient("drift_dt", self.dt)
+        self._coefficient("k_h", k * kick_over_mass)
+        self._coefficient("c_h", c * kick_over_mass)
+        self._coefficient("kt_h", stiffness * kick_over_mass * self.dt)
+        self._coefficient("gt_h", damping * kick_over_mass)
+        self._coefficient("mu", mu[lanes])
+        self.d = np.zeros((2, n))
+        self.d[0] = self.radsum + phase[lanes] * vn0[lanes] * self.dt  # the gap φ·v_n·Δt before first touch
+        self.v = np.array([vn0[lanes], vt0[lanes], wa0[lanes], wb0[lanes]])  # w_x, w_y, ω_a, ω_b
+        self.a = np.zeros((4, n))  # their accelerations, times h
+        self.sigma = np.zeros(n)  # −s_t/Δt, s_t the spring along t = ẑ × en (it lies in the plane)
+        self.en_old = np.zeros((2, n))  # the normal of the last force (from b to a; at first touch −x)
+        self.en_old[0] = -1.0
+        self.separated = None  # δ ≤ 0 at the last force, while the positions have not moved since
+        self.results = {name: np.empty(n) for name in self.RESULTS}
+        self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+        self._index = np.arange(n)  # each running lane's row in the results
+        self._buffers(n)
+
+    PER_LANE = ("lanes", "dt", "phase", "sigma")
+    STACKED = ("d", "v", "a", "en_old")
+
+    def _coefficient(self, name, values):
+        """A float where every lane has the same value (a multiplication reads no array), else the array."""
+        values = np.array(values, dtype=float)
+        if values.size and np.all(values == values[0]):
+            setattr(self, name, float(values[0]))
+        else:
+            setattr(self, name, values)
+            self.per_lane.append(name)
+
+    def _buffers(self, n):
+        self._b1, self._b2, self._b3, self._b4, self._b5, self._b6, self._b7 = np.empty((7, n))
+        self._en, self._levers, self._pairs = np.empty((3, 2, n))
+        self._slide = np.empty(n, dtype=bool)
+        self._none_apart = np.zeros(n, dtype=bool)
+
+    @property
+    def count(self) -> int:
+        return self.lanes.size
+
+    def kick(self):
+        np.add(self.v, self.a, out=self.v)
+
+    def drift(self):
+        np.multiply(self.v[:2], self.drift_dt, out=self._pairs)
+        np.subtract(self.d, self._pairs, out=self.d)
+        self.separated = None
+
+    def force(self):
+        # Seven buffers of one lane each, reused as their values die (an operation in place reads and
+        # writes memory once): the names below say what each holds at that point.
+        b1, b2, b3, b4, b5, b6, b7 = self._b1, self._b2, self._b3, self._b4, self._b5, self._b6, self._b7
+        en, levers, pairs, sigma, slide, a = self._en, self._levers, self._pairs, self.sigma, self._slide, self.a
+        wx, wy = self.v[0], self.v[1]
+        np.multiply(self.d, self.d, out=pairs)
+        r = np.add(pairs[0], pairs[1], out=b1)
+        np.sqrt(r, out=r)  # |d|
+        inverse = np.divide(-1.0, r, out=b2)
+        np.multiply(self.d, inverse, out=en)  # from b to a
+        np.multiply(self.v[:2], en, out=pairs)
+        vn = np.add(pairs[0], pairs[1], out=b2)  # w·en
+        wt = np.multiply(wy, en[0], out=b3)  # w·t, t = (−en_y, en_x)
+        t = np.multiply(wx, en[1], out=b4)
+        np.subtract(wt, t, out=wt)
+        np.multiply(en, self.en_old, out=pairs)
+        turn = np.add(pairs[0], pairs[1], out=b4)  # t_old·t = en_old·en
+        self._en, self.en_old = self.en_old, en
+        delta = np.subtract(self.radsum, r, out=b1)
+        self._lowest = lowest = delta.min()
+        apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
+        root = np.sqrt(delta, out=b5)  # NaN out of contact: zeroed below
+        quarter = np.sqrt(root, out=b6)
+        fn = np.multiply(delta, root, out=b7)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h/m*
+        np.multiply(fn, self.k_h, out=fn)
+        np.multiply(vn, quarter, out=vn)
+        np.multiply(vn, self.c_h, out=vn)
+        np.subtract(fn, vn, out=fn)
+        kt = np.multiply(root, self.kt_h, out=root)
+        gt = np.multiply(quarter, self.gt_h, out=quarter)
+        half = np.multiply(delta, 0.5, out=delta)
+        np.subtract(self.arms, half, out=levers)  # r = R − δ/2, to the contact point
+        np.multiply(levers, self.v[2:], out=pairs)
+        wct = np.add(pairs[0], pairs[1], out=b2)
+        np.subtract(wt, wct, out=wct)  # w_c·t = w·t − (r_a·ω_a + r_b·ω_b)
+        np.multiply(sigma, turn, out=sigma)  # s_t ← s_t·(t_old·t) + (w_c·t)·Δt
+        np.subtract(sigma, wct, out=sigma)
+        fcrit = np.abs(fn, out=b1)
+        np.multiply(fcrit, self.mu, out=fcrit)
+        spring = np.abs(sigma, out=b3)
+        np.multiply(spring, kt, out=spring)
+        np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
+        damping = np.multiply(gt, wct, out=gt)
+        if slide.any():
+            np.logical_not(slide, out=slide)
+            np.multiply(damping, slide, out=damping)  # no damping while sliding
+            ratio = np.divide(fcrit, spring, out=spring)
+            np.fmin(ratio, 1.0, out=ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
+            np.multiply(sigma, ratio, out=sigma)  # cut back to μ|Fⁿ|/k_t while sliding
+        ft = np.multiply(kt, sigma, out=kt)
+        np.subtract(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
+        if apart is not None:  # no force, and a fresh spring, out of contact
+            fn[apart] = 0.0
+            ft[apart] = 0.0
+            sigma[apart] = 0.0
+        self.separated = apart if apart is not None else self._none_apart
+        np.multiply(en, fn, out=a[:2])  # Fⁿ·en + F_t·t, on body a
+        t = np.multiply(ft, en[1], out=b1)
+        np.subtract(a[0], t, out=a[0])
+        np.multiply(ft, en[0], out=t)
+        np.add(a[1], t, out=a[1])
+        np.multiply(levers, ft, out=a[2:])  # T = −r·(en × F_t)·ẑ = −r·F_t
+        np.multiply(a[2:], self.gains, out=a[2:])
+
+    def ended(self, step):
+        if self.separated is None:  # moved since the last force (euler, symplectic-euler)
+            np.multiply(self.d, self.d, out=self._pairs)
+            r = np.sqrt(self._pairs[0] + self._pairs[1])
+            self._lowest = self.radsum - float(np.max(r))
+            self.separated = self.radsum - r <= 0.0
+        if not self._lowest > 0.0:
+            if self._lowest != self._lowest:  # a NaN overlap: the state overflowed
+                self.check_finite(step)
+            if self.separated.any():
+                return self.separated
+        return None
+
+    def finish(self, done, step):
+        rows = self._index[done]
+        res = self.results
+        res["normal_after"][rows] = self.v[0, done]
+        res["tangential_after"][rows] = self.v[1, done]
+        res["spin_a"][rows] = self.v[2, done]
+        res["spin_b"][rows] = self.v[3, done]
+        res["steps_in_contact"][rows] = step - 1
+        res["contact_duration"][rows] = (step - self.phase[done]) * self.dt[done]
+        res["separation_x"][rows] = self.d[0, done]
+        res["separation_y"][rows] = self.d[1, done]
+        keep = ~done
+        self._index = self._index[keep]
+        for name in (*self.PER_LANE, *self.per_lane):
+            setattr(self, name, getattr(self, name)[keep])
+        for name in self.STACKED:
+            setattr(self, name, getattr(self, name)[:, keep])
+        if self.separated is not None:
+            self.separated = self.separated[keep]
+        self._buffers(self.lanes.size)
+
+    def check_finite(self, step):
+        bad = ~(np.isfinite(self.v[0]) & np.isfinite(self.d[0]))
+        if bad.any():
+            raise NonFiniteState(float(self.dt[bad][0]), step)
+
+__all__ = ["ObliqueCollisions", "ObliqueLanes", "PairHertzMindlinLanes", "collide_oblique"]
