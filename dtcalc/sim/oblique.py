@@ -210,8 +210,14 @@ def _oblique(
         else:
             state = ObliqueLanes(law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0,
                                  wb0)  # fmt: skip
-        drive(state, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress,
-              stick=law.name if law.cohesive else None)
+        drive(
+            state,
+            integrator,
+            max_steps=max_steps,
+            steps_needed=steps_needed,
+            progress=progress,
+            stick=law.name if law.cohesive else None,
+        )
     for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
                  "separation_x", "separation_y"):  # fmt: skip
         out[name][lanes] = state.results[name]
@@ -294,6 +300,7 @@ class ObliqueLanes:
         self._index = np.arange(n)  # each running lane's row in the results
         if not self.lammps:
             self.force = self._force_in_the_plane
+
     @property
     def count(self) -> int:
         return self.lanes.size
@@ -734,5 +741,6 @@ class PairHertzMindlinLanes:
         bad = ~(np.isfinite(self.v[0]) & np.isfinite(self.d[0]))
         if bad.any():
             raise NonFiniteState(float(self.dt[bad][0]), step)
+
 
 __all__ = ["ObliqueCollisions", "ObliqueLanes", "PairHertzMindlinLanes", "collide_oblique"]
