@@ -621,10 +621,13 @@ class PairHertzMindlinLanes:
             self.per_lane.append(name)
 
     def _buffers(self, n):
-        self._b1, self._b2, self._b3, self._b4, self._b5, self._b6, self._b7 = np.empty((7, n))
-        self._en, self._levers, self._pairs = np.empty((3, 2, n))
+        self._b1, self._b2, self._b3, self._b4, self._b5 = np.empty((5, n))
+        self._en = np.empty((2, n))
+        self._p1, self._p2, self._p3 = np.empty((3, 2, n))  # products of two pairs of components
         self._slide = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
+        v, a = self.v, self.a
+        self._rows = (v[0], v[1], v[:2], v[2:], a[0], a[1], a[:2], a[2:])
 
     @property
     def count(self) -> int:
@@ -634,51 +637,51 @@ class PairHertzMindlinLanes:
         np.add(self.v, self.a, out=self.v)
 
     def drift(self):
-        np.multiply(self.v[:2], self.drift_dt, out=self._pairs)
-        np.subtract(self.d, self._pairs, out=self.d)
+        np.multiply(self._rows[2], self.drift_dt, out=self._p1)
+        np.subtract(self.d, self._p1, out=self.d)
         self.separated = None
 
     def force(self):
-        # Seven buffers of one lane each, reused as their values die (an operation in place reads and
-        # writes memory once): the names below say what each holds at that point.
-        b1, b2, b3, b4, b5, b6, b7 = self._b1, self._b2, self._b3, self._b4, self._b5, self._b6, self._b7
-        en, levers, pairs, sigma, slide, a = self._en, self._levers, self._pairs, self.sigma, self._slide, self.a
-        wx, wy = self.v[0], self.v[1]
-        np.multiply(self.d, self.d, out=pairs)
-        r = np.add(pairs[0], pairs[1], out=b1)
+        # Buffers reused as their values die, and each operation in place where it can be (it reads
+        # and writes memory once): the names say what a buffer holds at that point.
+        b1, b2, b3, b4, b5, p1, p2, p3 = self._b1, self._b2, self._b3, self._b4, self._b5, self._p1, self._p2, self._p3
+        wx, wy, w, spins, ax, ay, a_w, a_spins = self._rows
+        d, sigma, slide, en, en_old = self.d, self.sigma, self._slide, self._en, self.en_old
+        np.multiply(d, d, out=p1)
+        r = np.add(p1[0], p1[1], out=p1[0])
         np.sqrt(r, out=r)  # |d|
-        inverse = np.divide(-1.0, r, out=b2)
-        np.multiply(self.d, inverse, out=en)  # from b to a
-        np.multiply(self.v[:2], en, out=pairs)
-        vn = np.add(pairs[0], pairs[1], out=b2)  # w·en
-        wt = np.multiply(wy, en[0], out=b3)  # w·t, t = (−en_y, en_x)
-        t = np.multiply(wx, en[1], out=b4)
+        inverse = np.divide(-1.0, r, out=b1)
+        np.multiply(d, inverse, out=en)  # from b to a
+        np.multiply(w, en, out=p2)
+        vn = np.add(p2[0], p2[1], out=p2[0])  # w·en
+        wt = np.multiply(wy, en[0], out=b2)  # w·t, t = (−en_y, en_x)
+        t = np.multiply(wx, en[1], out=b3)
         np.subtract(wt, t, out=wt)
-        np.multiply(en, self.en_old, out=pairs)
-        turn = np.add(pairs[0], pairs[1], out=b4)  # t_old·t = en_old·en
-        self._en, self.en_old = self.en_old, en
-        delta = np.subtract(self.radsum, r, out=b1)
+        np.multiply(en_old, en, out=en_old)
+        turn = np.add(en_old[0], en_old[1], out=en_old[0])  # t_old·t = en_old·en
+        self._en, self.en_old = en_old, en
+        delta = np.subtract(self.radsum, r, out=r)
         self._lowest = lowest = delta.min()
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
-        root = np.sqrt(delta, out=b5)  # NaN out of contact: zeroed below
-        quarter = np.sqrt(root, out=b6)
-        fn = np.multiply(delta, root, out=b7)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h/m*
+        root = np.sqrt(delta, out=b4)  # NaN out of contact: zeroed below
+        quarter = np.sqrt(root, out=b5)
+        half = np.multiply(delta, 0.5, out=b3)
+        levers = np.subtract(self.arms, half, out=a_spins)  # r = R − δ/2, to the contact point
+        fn = np.multiply(delta, root, out=delta)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h/m*
         np.multiply(fn, self.k_h, out=fn)
         np.multiply(vn, quarter, out=vn)
         np.multiply(vn, self.c_h, out=vn)
         np.subtract(fn, vn, out=fn)
         kt = np.multiply(root, self.kt_h, out=root)
         gt = np.multiply(quarter, self.gt_h, out=quarter)
-        half = np.multiply(delta, 0.5, out=delta)
-        np.subtract(self.arms, half, out=levers)  # r = R − δ/2, to the contact point
-        np.multiply(levers, self.v[2:], out=pairs)
-        wct = np.add(pairs[0], pairs[1], out=b2)
+        np.multiply(levers, spins, out=p3)
+        wct = np.add(p3[0], p3[1], out=p3[0])
         np.subtract(wt, wct, out=wct)  # w_c·t = w·t − (r_a·ω_a + r_b·ω_b)
         np.multiply(sigma, turn, out=sigma)  # s_t ← s_t·(t_old·t) + (w_c·t)·Δt
         np.subtract(sigma, wct, out=sigma)
         fcrit = np.abs(fn, out=b1)
         np.multiply(fcrit, self.mu, out=fcrit)
-        spring = np.abs(sigma, out=b3)
+        spring = np.abs(sigma, out=b2)
         np.multiply(spring, kt, out=spring)
         np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
         damping = np.multiply(gt, wct, out=gt)
@@ -695,18 +698,18 @@ class PairHertzMindlinLanes:
             ft[apart] = 0.0
             sigma[apart] = 0.0
         self.separated = apart if apart is not None else self._none_apart
-        np.multiply(en, fn, out=a[:2])  # Fⁿ·en + F_t·t, on body a
-        t = np.multiply(ft, en[1], out=b1)
-        np.subtract(a[0], t, out=a[0])
-        np.multiply(ft, en[0], out=t)
-        np.add(a[1], t, out=a[1])
-        np.multiply(levers, ft, out=a[2:])  # T = −r·(en × F_t)·ẑ = −r·F_t
-        np.multiply(a[2:], self.gains, out=a[2:])
+        np.multiply(en, fn, out=a_w)  # Fⁿ·en + F_t·t, on body a
+        t = np.multiply(ft, en[1], out=p2[1])
+        np.subtract(ax, t, out=ax)
+        t = np.multiply(ft, en[0], out=p3[1])
+        np.add(ay, t, out=ay)
+        np.multiply(levers, ft, out=levers)  # T = −r·(en × F_t)·ẑ = −r·F_t
+        np.multiply(levers, self.gains, out=a_spins)
 
     def ended(self, step):
         if self.separated is None:  # moved since the last force (euler, symplectic-euler)
-            np.multiply(self.d, self.d, out=self._pairs)
-            r = np.sqrt(self._pairs[0] + self._pairs[1])
+            np.multiply(self.d, self.d, out=self._p1)
+            r = np.sqrt(self._p1[0] + self._p1[1])
             self._lowest = self.radsum - float(np.max(r))
             self.separated = self.radsum - r <= 0.0
         if not self._lowest > 0.0:
@@ -717,22 +720,25 @@ class PairHertzMindlinLanes:
         return None
 
     def finish(self, done, step):
-        rows = self._index[done]
+        ended = np.flatnonzero(done)  # (indices: one search of the mask for all the arrays)
+        rows = self._index[ended]
         res = self.results
-        res["normal_after"][rows] = self.v[0, done]
-        res["tangential_after"][rows] = self.v[1, done]
-        res["spin_a"][rows] = self.v[2, done]
-        res["spin_b"][rows] = self.v[3, done]
+        v, d = np.take(self.v, ended, axis=1), np.take(self.d, ended, axis=1)
+        for i, name in enumerate(("normal_after", "tangential_after", "spin_a", "spin_b")):
+            res[name][rows] = v[i]
         res["steps_in_contact"][rows] = step - 1
-        res["contact_duration"][rows] = (step - self.phase[done]) * self.dt[done]
-        res["separation_x"][rows] = self.d[0, done]
-        res["separation_y"][rows] = self.d[1, done]
-        keep = ~done
+        res["contact_duration"][rows] = (step - self.phase[ended]) * self.dt[ended]
+        res["separation_x"][rows] = d[0]
+        res["separation_y"][rows] = d[1]
+        if ended.size == done.size:  # the last lanes: nothing left to keep
+            self.lanes = self.lanes[:0]
+            return
+        keep = np.flatnonzero(~done)
         self._index = self._index[keep]
         for name in (*self.PER_LANE, *self.per_lane):
             setattr(self, name, getattr(self, name)[keep])
         for name in self.STACKED:
-            setattr(self, name, getattr(self, name)[:, keep])
+            setattr(self, name, np.take(getattr(self, name), keep, axis=1))
         if self.separated is not None:
             self.separated = self.separated[keep]
         self._buffers(self.lanes.size)
