@@ -199,8 +199,9 @@ def _oblique(
 ):  # fmt: skip
     """The lanes with a tangential force, integrated in the plane (see the module's notes)."""
     check_force_end(law, contact_end)
+    rows = _rows(lanes, vn0.size)
     with np.errstate(all="ignore"):
-        steps_needed = law.duration(vn0[lanes]) / dt[lanes] + 2
+        steps_needed = law.duration(vn0[rows]) / dt[rows] + 2
     worst = float(np.max(steps_needed))
     if worst > max_steps:
         raise StepBudgetExceeded(worst, max_steps)
@@ -220,12 +221,17 @@ def _oblique(
         )
     for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
                  "separation_x", "separation_y"):  # fmt: skip
-        out[name][lanes] = state.results[name]
+        out[name][rows] = state.results[name]
     zeta = np.asarray(np.nan if law.restitution is None else law.restitution, dtype=float)
-    rest = -out["normal_after"][lanes] / vn0[lanes]
-    out["restitution_sim"][lanes] = rest
-    out["alpha"][lanes] = np.abs(zeta - rest) / zeta * 100.0  # eq 20
-    out["tangential_impulse"][lanes] = float(law.effective_mass) * (out["tangential_after"][lanes] - vt0[lanes])
+    rest = -out["normal_after"][rows] / vn0[rows]
+    out["restitution_sim"][rows] = rest
+    out["alpha"][rows] = np.abs(zeta - rest) / zeta * 100.0  # eq 20
+    out["tangential_impulse"][rows] = float(law.effective_mass) * (out["tangential_after"][rows] - vt0[rows])
+
+
+def _rows(lanes, n):
+    """``lanes`` as an index of arrays of ``n`` lanes: a slice where it takes them all (no copy by index)."""
+    return slice(None) if lanes.size == n else lanes
 
 
 def _power(pos, exponent, root, touching):
@@ -250,6 +256,7 @@ class ObliqueLanes:
                "separation_y")  # fmt: skip
 
     def __init__(self, law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0, wb0):
+        rows = _rows(lanes, vn0.size)
         self.law = law
         self.power = law.power_form
         if self.power is not None:
@@ -274,23 +281,23 @@ class ObliqueLanes:
         self.nohistory = tangential.sliding.endswith("nohistory")  # a capped dashpot, no spring
         n = lanes.size
         self.lanes = lanes
-        self.dt = dt[lanes].copy()
+        self.dt = dt[rows].copy()
         self.h = self.dt * KICK_FRACTION[integrator]
-        self.phase = phase[lanes].copy()
-        self.dx = self.radsum + phase[lanes] * vn0[lanes] * self.dt  # the gap φ·v_n·Δt before first touch
+        self.phase = phase[rows].copy()
+        self.dx = self.radsum + phase[rows] * vn0[rows] * self.dt  # the gap φ·v_n·Δt before first touch
         self.dy = np.zeros(n)
-        self.wx = vn0[lanes].copy()
-        self.wy = vt0[lanes].copy()
-        self.oa = wa0[lanes].copy()
-        self.ob = wb0[lanes].copy()
+        self.wx = vn0[rows].copy()
+        self.wy = vt0[rows].copy()
+        self.oa = wa0[rows].copy()
+        self.ob = wb0[rows].copy()
         self.sx = np.zeros(n)
         self.sy = np.zeros(n)
         self.st = np.zeros(n)  # the LIGGGHTS spring along the tangent t = ẑ × en (it lies in the plane)
         self.enx_last = np.full(n, -1.0)  # the normal of the last force (from b to a; at first touch −x)
         self.eny_last = np.zeros(n)
-        self.mu = mu[lanes].copy()
-        self.kt0 = np.array(np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[lanes])
-        self.ct0 = np.array(np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[lanes])
+        self.mu = mu[rows].copy()
+        self.kt0 = np.array(np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[rows])
+        self.ct0 = np.array(np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[rows])
         self.ax, self.ay, self.aa, self.ab = (np.zeros(n) for _ in range(4))
         self.touched = False
         self.separated = None  # ~touching at the last force, while the positions have not moved since
@@ -575,6 +582,7 @@ class PairHertzMindlinLanes:
         )  # fmt: skip
 
     def __init__(self, law, tangential, pair, integrator, lanes, vn0, vt0, dt, phase, mu, wa0, wb0):
+        rows = _rows(lanes, vn0.size)
         n = lanes.size
         k, _, c, _ = (float(x) for x in law.power_form)
         m = float(law.effective_mass)
@@ -583,21 +591,21 @@ class PairHertzMindlinLanes:
         self.radsum = pair.a.radius + pair.b.radius
         self.arms = np.array([[pair.a.radius], [pair.b.radius]])  # the lever arms are R − δ/2
         self.gains = np.array([[-m * inv_ia], [-m * inv_ib]])  # T·h/I = −r·(F_t·h/m*)·m*/I
-        self.dt = dt[lanes].copy()
-        self.phase = phase[lanes].copy()
+        self.dt = dt[rows].copy()
+        self.phase = phase[rows].copy()
         kick_over_mass = self.dt * (KICK_FRACTION[integrator] / m)  # h/m*
-        stiffness = np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[lanes]
-        damping = np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[lanes]
+        stiffness = np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[rows]
+        damping = np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[rows]
         self.per_lane = []  # the names of the coefficients that differ between lanes (the others are floats)
         self._coefficient("drift_dt", self.dt)
         self._coefficient("k_h", k * kick_over_mass)
         self._coefficient("c_h", c * kick_over_mass)
         self._coefficient("kt_h", stiffness * kick_over_mass * self.dt)
         self._coefficient("gt_h", damping * kick_over_mass)
-        self._coefficient("mu", mu[lanes])
+        self._coefficient("mu", mu[rows])
         self.d = np.zeros((2, n))
-        self.d[0] = self.radsum + phase[lanes] * vn0[lanes] * self.dt  # the gap φ·v_n·Δt before first touch
-        self.v = np.array([vn0[lanes], vt0[lanes], wa0[lanes], wb0[lanes]])  # w_x, w_y, ω_a, ω_b
+        self.d[0] = self.radsum + phase[rows] * vn0[rows] * self.dt  # the gap φ·v_n·Δt before first touch
+        self.v = np.array([vn0[rows], vt0[rows], wa0[rows], wb0[rows]])  # w_x, w_y, ω_a, ω_b
         self.a = np.zeros((4, n))  # their accelerations, times h
         self.sigma = np.zeros(n)  # −s_t/Δt, s_t the spring along t = ẑ × en (it lies in the plane)
         self.en_old = np.zeros((2, n))  # the normal of the last force (from b to a; at first touch −x)
