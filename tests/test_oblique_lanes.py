@@ -1,0 +1,79 @@
+"""The in-place lanes of the default oblique law (:class:`PairHertzMindlinLanes`) against the general
+lanes (:class:`ObliqueLanes`), which write the same physics operation by operation as LIGGGHTS
+(their LIGGGHTS cross-checks are in test_oblique.py)."""
+
+import numpy as np
+import pytest
+
+from dtcalc import Body, Pair
+from dtcalc.bodies import FixedBody
+from dtcalc.engine import INTEGRATORS, contact_law
+from dtcalc.oblique import collide_oblique, tangential_law
+from dtcalc.sim.oblique import PairHertzMindlinLanes
+
+PAIRS = {
+    "equal": Pair(Body(radius=0.03)),
+    "unequal": Pair(Body(radius=0.02, density=2500.0), Body(radius=0.035, density=7800.0)),
+    "fixed": Pair(Body(radius=0.03), FixedBody(radius=0.05)),
+}
+FIELDS = ("normal_after", "tangential_after", "spin_a", "spin_b", "separation_x", "separation_y")
+
+
+def _lanes(pair, law):
+    """Lanes that stick, slide and roll: angles 2°–80°, frictions 0.05–0.6, steps and phases per lane."""
+    angle = np.repeat([2.0, 10.0, 25.0, 45.0, 80.0], 4)
+    friction = np.tile([0.05, 0.2, 0.4, 0.6], 5)
+    contact = float(law.duration(0.5))
+    dt = contact / np.linspace(30.0, 120.0, angle.size)
+    phase = np.linspace(0.0, 0.95, angle.size)
+    return angle, friction, dt, phase
+
+
+def _run(pair, integrator, *, spins=(0.0, 0.0), per_lane=True):
+    law = contact_law("hertz", pair, 0.75)
+    angle, friction, dt, phase = _lanes(pair, law)
+    if not per_lane:
+        return law, angle, friction, dt, phase
+    tangential = tangential_law(law, pair, friction)
+    return collide_oblique(law, tangential, pair, 0.5, angle, dt, spin_a=spins[0], spin_b=spins[1],
+                           integrator=integrator, onset_phase=phase)  # fmt: skip
+
+
+def test_the_default_law_between_two_bodies_takes_the_in_place_lanes():
+    pair = PAIRS["equal"]
+    law = contact_law("hertz", pair, 0.75)
+    assert PairHertzMindlinLanes.fits(law, tangential_law(law, pair, 0.3), pair, "overlap")
+    assert not PairHertzMindlinLanes.fits(law, tangential_law(law, pair, 0.3, sliding="lammps"), pair, "overlap")
+    wall = Pair.with_wall(Body(radius=0.03))
+    wall_law = contact_law("hertz", wall, 0.75)
+    assert not PairHertzMindlinLanes.fits(wall_law, tangential_law(wall_law, wall, 0.3), wall, "overlap")
+    linear = contact_law("linear", pair, 0.75, stiffness=2e6)
+    assert not PairHertzMindlinLanes.fits(linear, tangential_law(linear, pair, 0.3), pair, "overlap")
+
+
+@pytest.mark.parametrize("integrator", INTEGRATORS)
+@pytest.mark.parametrize("name", PAIRS)
+@pytest.mark.parametrize("spins", [(0.0, 0.0), (40.0, -25.0)])
+def test_the_in_place_lanes_are_the_general_lanes(monkeypatch, name, integrator, spins):
+    pair = PAIRS[name]
+    fast = _run(pair, integrator, spins=spins)
+    monkeypatch.setattr(PairHertzMindlinLanes, "fits", staticmethod(lambda *args: False))
+    general = _run(pair, integrator, spins=spins)
+    np.testing.assert_array_equal(fast.steps_in_contact, general.steps_in_contact)
+    for field in FIELDS:
+        ours, theirs = getattr(fast, field), getattr(general, field)
+        # δ = R − |d| loses the digits of |d| above δ: one ulp of |d| is ~1e-12 of δ at these overlaps
+        np.testing.assert_allclose(ours, theirs, rtol=1e-10, atol=1e-12 * np.max(np.abs(theirs)), err_msg=field)
+    assert np.ptp(fast.tangential_after) > 0.1  # the lanes do differ: sticking, sliding, rolling
+
+
+def test_a_lane_among_others_is_that_lane_alone():
+    pair = PAIRS["unequal"]
+    law, angle, friction, dt, phase = _run(pair, "verlet", per_lane=False)
+    together = collide_oblique(law, tangential_law(law, pair, friction), pair, 0.5, angle, dt, onset_phase=phase)
+    for i in (0, 7, 13, 19):
+        alone = collide_oblique(law, tangential_law(law, pair, friction[i]), pair, 0.5, angle[i], dt[i],
+                                onset_phase=phase[i])  # fmt: skip
+        for field in FIELDS:
+            assert getattr(alone, field)[0] == pytest.approx(getattr(together, field)[i], rel=1e-13, abs=1e-18)
+        assert alone.steps_in_contact[0] == together.steps_in_contact[i]
