@@ -558,9 +558,11 @@ class PairHertzMindlinLanes:
       of shape (4, lanes) and their accelerations likewise, so one kick is one numpy call and a pair
       of components (n = −d/|d|, the lever arms R − δ/2, the products of d, w and en with each other)
       one call.
-    - The constants folded per lane: forces are kept as accelerations times the kick factor h
-      (k·h/m*, c·h/m*, γ_t·h/m*), the spring as σ = −s_t/Δt, so σ ← σ·(t_old·t) − w_c·t and
-      F_t·h/m* = (k_t·Δt·h/m*)·σ − (γ_t·h/m*)·w_c·t, and the torques times h/I.
+    - The velocities kept as what they move in one step, w·Δt and ω·Δt, so a drift is one
+      subtraction, d ← d − w·Δt, and the constants folded per lane: a force is kept as the change of
+      w·Δt in a kick, F·h·Δt/m* (k·h·Δt/m*, c·h/m* against v_n·Δt, γ_t·h/m* against w_c·t·Δt), the
+      spring as σ = −s_t, so σ ← σ·(t_old·t) − w_c·t·Δt and F_t·h·Δt/m* = (k_t·h·Δt/m*)·σ −
+      (γ_t·h/m*)·w_c·t·Δt, and the torques as F_t's times −r·m*/I.
     - δ itself under the roots: a lane out of contact (δ < 0) gets NaN forces, zeroed with its spring
       at the same step as the other engine zeroes them, so no clamp δ⁺ = max(δ, 0) is needed.
     - No mask indexing while all lanes are in contact; sliding lanes are cut by a ratio
@@ -597,17 +599,16 @@ class PairHertzMindlinLanes:
         stiffness = np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[rows]
         damping = np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[rows]
         self.per_lane = []  # the names of the coefficients that differ between lanes (the others are floats)
-        self._coefficient("drift_dt", self.dt)
-        self._coefficient("k_h", k * kick_over_mass)
+        self._coefficient("k_h", k * kick_over_mass * self.dt)
         self._coefficient("c_h", c * kick_over_mass)
         self._coefficient("kt_h", stiffness * kick_over_mass * self.dt)
         self._coefficient("gt_h", damping * kick_over_mass)
         self._coefficient("mu", mu[rows])
         self.d = np.zeros((2, n))
         self.d[0] = self.radsum + phase[rows] * vn0[rows] * self.dt  # the gap φ·v_n·Δt before first touch
-        self.v = np.array([vn0[rows], vt0[rows], wa0[rows], wb0[rows]])  # w_x, w_y, ω_a, ω_b
-        self.a = np.zeros((4, n))  # their accelerations, times h
-        self.sigma = np.zeros(n)  # −s_t/Δt, s_t the spring along t = ẑ × en (it lies in the plane)
+        self.v = np.array([vn0[rows], vt0[rows], wa0[rows], wb0[rows]]) * self.dt  # (w_x, w_y, ω_a, ω_b)·Δt
+        self.a = np.zeros((4, n))  # their kicks: accelerations times h·Δt
+        self.sigma = np.zeros(n)  # −s_t, s_t the spring along t = ẑ × en (it lies in the plane)
         self.en_old = np.zeros((2, n))  # the normal of the last force (from b to a; at first touch −x)
         self.en_old[0] = -1.0
         self.separated = None  # δ ≤ 0 at the last force, while the positions have not moved since
@@ -645,8 +646,7 @@ class PairHertzMindlinLanes:
         np.add(self.v, self.a, out=self.v)
 
     def drift(self):
-        np.multiply(self._rows[2], self.drift_dt, out=self._p1)
-        np.subtract(self.d, self._p1, out=self.d)
+        np.subtract(self.d, self._rows[2], out=self.d)
         self.separated = None
 
     def force(self):
@@ -661,7 +661,7 @@ class PairHertzMindlinLanes:
         inverse = np.divide(-1.0, r, out=b1)
         np.multiply(d, inverse, out=en)  # from b to a
         np.multiply(w, en, out=p2)
-        vn = np.add(p2[0], p2[1], out=p2[0])  # w·en
+        vn = np.add(p2[0], p2[1], out=p2[0])  # w·en·Δt (and below: w·t·Δt, w_c·t·Δt)
         wt = np.multiply(wy, en[0], out=b2)  # w·t, t = (−en_y, en_x)
         t = np.multiply(wx, en[1], out=b3)
         np.subtract(wt, t, out=wt)
@@ -675,7 +675,7 @@ class PairHertzMindlinLanes:
         quarter = np.sqrt(root, out=b5)
         half = np.multiply(delta, 0.5, out=b3)
         levers = np.subtract(self.arms, half, out=a_spins)  # r = R − δ/2, to the contact point
-        fn = np.multiply(delta, root, out=delta)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h/m*
+        fn = np.multiply(delta, root, out=delta)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h·Δt/m*
         np.multiply(fn, self.k_h, out=fn)
         np.multiply(vn, quarter, out=vn)
         np.multiply(vn, self.c_h, out=vn)
@@ -731,7 +731,7 @@ class PairHertzMindlinLanes:
         ended = np.flatnonzero(done)  # (indices: one search of the mask for all the arrays)
         rows = self._index[ended]
         res = self.results
-        v, d = np.take(self.v, ended, axis=1), np.take(self.d, ended, axis=1)
+        v, d = np.take(self.v, ended, axis=1) / self.dt[ended], np.take(self.d, ended, axis=1)
         for i, name in enumerate(("normal_after", "tangential_after", "spin_a", "spin_b")):
             res[name][rows] = v[i]
         res["steps_in_contact"][rows] = step - 1
