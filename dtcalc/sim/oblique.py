@@ -35,7 +35,10 @@ reset when contact ends. Integrators and the lane driver are the head-on engine'
 (:mod:`dtcalc.sim`); ``verlet`` is LAMMPS/LIGGGHTS ``fix nve/sphere``, which kicks the spins
 with the torques exactly as the velocities with the forces. Lanes without friction, or head-on
 without spin, need no tangential part: they are run by the head-on engine, to the last digit
-and at its cost.
+and at its cost. The default law between two bodies (the paper's Hertz–Mindlin under LIGGGHTS'
+rule, what every oblique study runs) has its own lanes, :class:`PairHertzMindlinLanes`: the same
+formulas in place, in about two thirds of the passes over the lanes of :class:`ObliqueLanes`,
+which runs every other law, rule and wall.
 """
 
 from __future__ import annotations
