@@ -37,8 +37,8 @@ with the torques exactly as the velocities with the forces. Lanes without fricti
 without spin, need no tangential part: they are run by the head-on engine, to the last digit
 and at its cost. The default law between two bodies (the paper's Hertz–Mindlin under LIGGGHTS'
 rule, what every oblique study runs) has its own lanes, :class:`PairHertzMindlinLanes`: the same
-formulas in place, in about two thirds of the passes over the lanes of :class:`ObliqueLanes`,
-which runs every other law, rule and wall.
+formulas in place, at about 60 % of the cost of :class:`ObliqueLanes` (20,000 lanes), which runs
+every other law, rule and wall.
 """
 
 from __future__ import annotations
