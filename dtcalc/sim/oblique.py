@@ -35,7 +35,10 @@ reset when contact ends. Integrators and the lane driver are the head-on engine'
 (:mod:`dtcalc.sim`); ``verlet`` is LAMMPS/LIGGGHTS ``fix nve/sphere``, which kicks the spins
 with the torques exactly as the velocities with the forces. Lanes without friction, or head-on
 without spin, need no tangential part: they are run by the head-on engine, to the last digit
-and at its cost.
+and at its cost. The default law between two bodies (the paper's Hertz–Mindlin under LIGGGHTS'
+rule, what every oblique study runs) has its own lanes, :class:`PairHertzMindlinLanes`: the same
+formulas in place, at about 60 % of the cost of :class:`ObliqueLanes` (20,000 lanes), which runs
+every other law, rule and wall.
 """
 
 from __future__ import annotations
@@ -199,23 +202,39 @@ def _oblique(
 ):  # fmt: skip
     """The lanes with a tangential force, integrated in the plane (see the module's notes)."""
     check_force_end(law, contact_end)
+    rows = _rows(lanes, vn0.size)
     with np.errstate(all="ignore"):
-        steps_needed = law.duration(vn0[lanes]) / dt[lanes] + 2
+        steps_needed = law.duration(vn0[rows]) / dt[rows] + 2
     worst = float(np.max(steps_needed))
     if worst > max_steps:
         raise StepBudgetExceeded(worst, max_steps)
     with np.errstate(all="ignore"):
-        state = ObliqueLanes(law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0, wb0)
-        drive(state, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress,
-              stick=law.name if law.cohesive else None)
+        if PairHertzMindlinLanes.fits(law, tangential, pair, contact_end):
+            state = PairHertzMindlinLanes(law, tangential, pair, integrator, lanes, vn0, vt0, dt, phase, mu, wa0, wb0)
+        else:
+            state = ObliqueLanes(law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0,
+                                 wb0)  # fmt: skip
+        drive(
+            state,
+            integrator,
+            max_steps=max_steps,
+            steps_needed=steps_needed,
+            progress=progress,
+            stick=law.name if law.cohesive else None,
+        )
     for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
                  "separation_x", "separation_y"):  # fmt: skip
-        out[name][lanes] = state.results[name]
+        out[name][rows] = state.results[name]
     zeta = np.asarray(np.nan if law.restitution is None else law.restitution, dtype=float)
-    rest = -out["normal_after"][lanes] / vn0[lanes]
-    out["restitution_sim"][lanes] = rest
-    out["alpha"][lanes] = np.abs(zeta - rest) / zeta * 100.0  # eq 20
-    out["tangential_impulse"][lanes] = float(law.effective_mass) * (out["tangential_after"][lanes] - vt0[lanes])
+    rest = -out["normal_after"][rows] / vn0[rows]
+    out["restitution_sim"][rows] = rest
+    out["alpha"][rows] = np.abs(zeta - rest) / zeta * 100.0  # eq 20
+    out["tangential_impulse"][rows] = float(law.effective_mass) * (out["tangential_after"][rows] - vt0[rows])
+
+
+def _rows(lanes, n):
+    """``lanes`` as an index of arrays of ``n`` lanes: a slice where it takes them all (no copy by index)."""
+    return slice(None) if lanes.size == n else lanes
 
 
 def _power(pos, exponent, root, touching):
@@ -240,6 +259,7 @@ class ObliqueLanes:
                "separation_y")  # fmt: skip
 
     def __init__(self, law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0, wb0):
+        rows = _rows(lanes, vn0.size)
         self.law = law
         self.power = law.power_form
         if self.power is not None:
@@ -264,23 +284,23 @@ class ObliqueLanes:
         self.nohistory = tangential.sliding.endswith("nohistory")  # a capped dashpot, no spring
         n = lanes.size
         self.lanes = lanes
-        self.dt = dt[lanes].copy()
+        self.dt = dt[rows].copy()
         self.h = self.dt * KICK_FRACTION[integrator]
-        self.phase = phase[lanes].copy()
-        self.dx = self.radsum + phase[lanes] * vn0[lanes] * self.dt  # the gap φ·v_n·Δt before first touch
+        self.phase = phase[rows].copy()
+        self.dx = self.radsum + phase[rows] * vn0[rows] * self.dt  # the gap φ·v_n·Δt before first touch
         self.dy = np.zeros(n)
-        self.wx = vn0[lanes].copy()
-        self.wy = vt0[lanes].copy()
-        self.oa = wa0[lanes].copy()
-        self.ob = wb0[lanes].copy()
+        self.wx = vn0[rows].copy()
+        self.wy = vt0[rows].copy()
+        self.oa = wa0[rows].copy()
+        self.ob = wb0[rows].copy()
         self.sx = np.zeros(n)
         self.sy = np.zeros(n)
         self.st = np.zeros(n)  # the LIGGGHTS spring along the tangent t = ẑ × en (it lies in the plane)
         self.enx_last = np.full(n, -1.0)  # the normal of the last force (from b to a; at first touch −x)
         self.eny_last = np.zeros(n)
-        self.mu = mu[lanes].copy()
-        self.kt0 = np.array(np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[lanes])
-        self.ct0 = np.array(np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[lanes])
+        self.mu = mu[rows].copy()
+        self.kt0 = np.array(np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[rows])
+        self.ct0 = np.array(np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[rows])
         self.ax, self.ay, self.aa, self.ab = (np.zeros(n) for _ in range(4))
         self.touched = False
         self.separated = None  # ~touching at the last force, while the positions have not moved since
@@ -290,131 +310,10 @@ class ObliqueLanes:
         self._index = np.arange(n)  # each running lane's row in the results
         if not self.lammps:
             self.force = self._force_in_the_plane
-        self.scaled = (  # the default law of the paper's Hertz–Mindlin on a pair: in place, accelerations times h
-            not self.lammps and not self.wall and self.power is not None and (self.p, self.q) == (1.5, 0.25)
-            and (self.pt, self.qt) == (0.5, 0.25) and self.coulomb_offset is None and self.cohesion is None
-            and not self.force_end and not self.clamp
-        )  # fmt: skip
-        if self.scaled:
-            self.hm = self.h / self.m  # the kick factor over the mass, and over each inertia (with T's sign)
-            self.ha = -self.inv_ia * self.h
-            self.hb = -self.inv_ib * self.h * np.ones(n)
-            self.FIELDS = (*self.FIELDS, "hm", "ha", "hb")
-            self._buffers(n)
-            self.force = self._force_hertz_in_place
-            self.kick = self._kick_scaled
 
     @property
     def count(self) -> int:
         return self.lanes.size
-
-    def _buffers(self, n):
-        self._buf = {name: np.empty(n) for name in ("r", "t", "u", "inv", "enx", "eny", "vn", "wt", "turn", "delta",
-                                                     "pos", "root", "quarter", "fn", "kt", "gt", "fcrit", "cra",
-                                                     "crb", "wct", "spring", "ft")}  # fmt: skip
-        self._buf["slide"] = np.empty(n, dtype=bool)
-        self._buf["apart"] = np.zeros(n, dtype=bool)
-
-    def _kick_scaled(self):
-        """The velocities and spins kicked by accelerations that :meth:`_force_hertz_in_place` has
-        already multiplied by the kick factor h."""
-        np.add(self.wx, self.ax, out=self.wx)
-        np.add(self.wy, self.ay, out=self.wy)
-        np.add(self.oa, self.aa, out=self.oa)
-        np.add(self.ob, self.ab, out=self.ob)
-
-    def _force_hertz_in_place(self):
-        """:meth:`_force_in_the_plane` for the paper's Hertz–Mindlin on a pair (eqs 13, 14; LIGGGHTS'
-        history with k_t ∝ √δ, γ_t ∝ δ^{1/4}), in place on the lanes' buffers: the same operations,
-        the accelerations left multiplied by h (h/m*, −h/I) for the kick."""
-        b = self._buf
-        t, u = b["t"], b["u"]
-        dx, dy, wx, wy = self.dx, self.dy, self.wx, self.wy
-        r = b["r"]
-        np.multiply(dx, dx, out=r)
-        np.multiply(dy, dy, out=t)
-        np.add(r, t, out=r)
-        np.sqrt(r, out=r)
-        inverse = b["inv"]
-        np.divide(-1.0, r, out=inverse)
-        enx, eny = b["enx"], b["eny"]
-        np.multiply(dx, inverse, out=enx)  # from b to a
-        np.multiply(dy, inverse, out=eny)
-        vn = b["vn"]
-        np.multiply(wx, enx, out=vn)
-        np.multiply(wy, eny, out=t)
-        np.add(vn, t, out=vn)
-        wt = b["wt"]  # w·t, t = (−en_y, en_x)
-        np.multiply(wy, enx, out=wt)
-        np.multiply(wx, eny, out=t)
-        np.subtract(wt, t, out=wt)
-        turn = b["turn"]  # t_old·t = en_old·en
-        np.multiply(enx, self.enx_last, out=turn)
-        np.multiply(eny, self.eny_last, out=t)
-        np.add(turn, t, out=turn)
-        b["enx"], b["eny"], self.enx_last, self.eny_last = self.enx_last, self.eny_last, enx, eny
-        delta, pos, root, quarter = b["delta"], b["pos"], b["root"], b["quarter"]
-        np.subtract(self.radsum, r, out=delta)
-        np.maximum(delta, 0.0, out=pos)
-        np.sqrt(pos, out=root)
-        np.sqrt(root, out=quarter)
-        fn = b["fn"]  # k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −vn
-        np.multiply(pos, root, out=fn)
-        np.multiply(fn, self.k, out=fn)
-        np.multiply(quarter, vn, out=t)
-        np.multiply(t, self.c, out=t)
-        np.subtract(fn, t, out=fn)
-        kt, gt, fcrit = b["kt"], b["gt"], b["fcrit"]
-        np.multiply(self.kt0, root, out=kt)
-        np.multiply(self.ct0, quarter, out=gt)
-        np.abs(fn, out=fcrit)
-        np.multiply(fcrit, self.mu, out=fcrit)
-        cra, crb, wct = b["cra"], b["crb"], b["wct"]
-        np.multiply(delta, 0.5, out=t)
-        np.subtract(self.ra, t, out=cra)
-        np.subtract(self.rb, t, out=crb)
-        np.multiply(cra, self.oa, out=wct)  # w_c·t = w·t − (r_a·ω_a + r_b·ω_b)
-        np.multiply(crb, self.ob, out=t)
-        np.add(wct, t, out=wct)
-        np.subtract(wt, wct, out=wct)
-        st = self.st  # s_t ← s_t·(t_old·t) + (w_c·t)·Δt
-        np.multiply(st, turn, out=st)
-        np.multiply(wct, self.dt, out=t)
-        np.add(st, t, out=st)
-        spring, slide, ft = b["spring"], b["slide"], b["ft"]
-        np.abs(st, out=spring)
-        np.multiply(spring, kt, out=spring)
-        np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
-        np.multiply(gt, wct, out=t)
-        if slide.any():
-            ratio = np.where(slide, fcrit / np.where(slide, spring, 1.0), 1.0)
-            np.multiply(st, ratio, out=st)  # cut back to μ|Fⁿ|/k_t while sliding
-            t[slide] = 0.0  # no damping while sliding
-        np.multiply(kt, st, out=ft)
-        np.add(ft, t, out=ft)
-        np.negative(ft, out=ft)  # F_t = −k_t·s_t − γ_t·w_c,t
-        self._lowest = lowest = delta.min()
-        if not lowest > 0.0:  # no force, and a fresh spring, out of contact (or a NaN: see ended)
-            apart = delta <= 0.0
-            fn[apart] = 0.0
-            ft[apart] = 0.0
-            st[apart] = 0.0
-            self.separated = apart
-        else:
-            self.separated = b["apart"]
-        np.multiply(fn, self.hm, out=fn)  # Fⁿ·h/m*
-        np.multiply(ft, self.hm, out=u)  # F_t·h/m*
-        np.multiply(fn, enx, out=self.ax)  # Fⁿ·en + F_t·t, on body a
-        np.multiply(u, eny, out=t)
-        np.subtract(self.ax, t, out=self.ax)
-        np.multiply(fn, eny, out=self.ay)
-        np.multiply(u, enx, out=t)
-        np.add(self.ay, t, out=self.ay)
-        np.multiply(cra, ft, out=self.aa)  # T = −r·F_t
-        np.multiply(self.aa, self.ha, out=self.aa)
-        np.multiply(crb, ft, out=self.ab)
-        np.multiply(self.ab, self.hb, out=self.ab)
-        self.attractive = None
 
     def kick(self):
         h = self.h
@@ -424,15 +323,8 @@ class ObliqueLanes:
         self.ob += self.ab * h
 
     def drift(self):
-        if self.scaled:
-            t = self._buf["t"]
-            np.multiply(self.wx, self.dt, out=t)
-            np.subtract(self.dx, t, out=self.dx)
-            np.multiply(self.wy, self.dt, out=t)
-            np.subtract(self.dy, t, out=self.dy)
-        else:
-            self.dx -= self.wx * self.dt
-            self.dy -= self.wy * self.dt
+        self.dx -= self.wx * self.dt
+        self.dy -= self.wy * self.dt
         self.separated = None
 
     def force(self):
@@ -624,11 +516,7 @@ class ObliqueLanes:
         return self.radsum - r <= self.end
 
     def ended(self, step):
-        if self.scaled:  # its force saw every overlap: a NaN one is a state that overflowed
-            lowest = self._lowest
-            if lowest != lowest:
-                self.check_finite(step)
-        elif not np.all(np.isfinite(self.wx)):
+        if not np.all(np.isfinite(self.wx)):
             raise NonFiniteState(float(self.dt[~np.isfinite(self.wx)][0]), step)
         ended = self._apart()
         if self.attractive is not None:
@@ -656,8 +544,6 @@ class ObliqueLanes:
             self.separated = self.separated[keep]
         if self.attractive is not None:
             self.attractive = self.attractive[keep]
-        if self.scaled:
-            self._buffers(self.lanes.size)
 
     def check_finite(self, step):
         bad = ~(np.isfinite(self.wx) & np.isfinite(self.dx))
@@ -665,4 +551,213 @@ class ObliqueLanes:
             raise NonFiniteState(float(self.dt[bad][0]), step)
 
 
-__all__ = ["ObliqueCollisions", "ObliqueLanes", "collide_oblique"]
+class PairHertzMindlinLanes:
+    """:meth:`ObliqueLanes._force_in_the_plane` for the default law of every oblique study — the
+    paper's Hertz–Mindlin between two bodies (eqs 13, 14) under LIGGGHTS' ``tangential history``
+    (k_t ∝ √δ, γ_t ∝ δ^{1/4}) — in place on preallocated buffers: the same formulas in fewer passes
+    over the lanes.
+
+    - The state as rows of stacked arrays: d = (d_x, d_y) of shape (2, lanes), (w_x, w_y, ω_a, ω_b)
+      of shape (4, lanes) and their accelerations likewise, so one kick is one numpy call and a pair
+      of components (n = −d/|d|, the lever arms R − δ/2, the products of d, w and en with each other)
+      one call.
+    - The velocities kept as what they move in one step, w·Δt and ω·Δt, so a drift is one
+      subtraction, d ← d − w·Δt, and the constants folded per lane: a force is kept as the change of
+      w·Δt in a kick, F·h·Δt/m* (k·h·Δt/m*, c·h/m* against v_n·Δt, γ_t·h/m* against w_c·t·Δt), the
+      spring as σ = −s_t, so σ ← σ·(t_old·t) − w_c·t·Δt and F_t·h·Δt/m* = (k_t·h·Δt/m*)·σ −
+      (γ_t·h/m*)·w_c·t·Δt, and the torques as F_t's times −r·m*/I.
+    - δ itself under the roots: a lane out of contact (δ < 0) gets NaN forces, zeroed with its spring
+      at the same step as the other engine zeroes them, so no clamp δ⁺ = max(δ, 0) is needed.
+    - No mask indexing while all lanes are in contact; sliding lanes are cut by a ratio
+      min(μ|Fⁿ|/(k_t|s_t|), 1) and undamped by a multiplication.
+    """
+
+    RESULTS = ObliqueLanes.RESULTS
+
+    @staticmethod
+    def fits(law, tangential, pair, contact_end) -> bool:
+        """Whether these lanes are this law's (else :class:`ObliqueLanes` runs them)."""
+        power = law.power_form
+        return (
+            tangential.sliding == "liggghts" and not pair.is_wall and contact_end == "overlap"
+            and power is not None and (float(power[1]), float(power[3])) == (1.5, 0.25)
+            and (float(tangential.stiffness_exponent), float(tangential.damping_exponent)) == (0.5, 0.25)
+            and not tangential.on_contact_radius and tangential.normal_damping_factor is None
+            and law.coulomb_offset is None and law.cohesion is None and law.end_overlap == 0.0
+        )  # fmt: skip
+
+    def __init__(self, law, tangential, pair, integrator, lanes, vn0, vt0, dt, phase, mu, wa0, wb0):
+        rows = _rows(lanes, vn0.size)
+        n = lanes.size
+        k, _, c, _ = (float(x) for x in law.power_form)
+        m = float(law.effective_mass)
+        inv_ia, inv_ib = _inertias(pair)
+        self.lanes = lanes
+        self.radsum = pair.a.radius + pair.b.radius
+        self.arms = np.array([[pair.a.radius], [pair.b.radius]])  # the lever arms are R − δ/2
+        self.gains = np.array([[-m * inv_ia], [-m * inv_ib]])  # T·h/I = −r·(F_t·h/m*)·m*/I
+        self.dt = dt[rows].copy()
+        self.phase = phase[rows].copy()
+        kick_over_mass = self.dt * (KICK_FRACTION[integrator] / m)  # h/m*
+        stiffness = np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[rows]
+        damping = np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[rows]
+        self.per_lane = []  # the names of the coefficients that differ between lanes (the others are floats)
+        self._coefficient("k_h", k * kick_over_mass * self.dt)
+        self._coefficient("c_h", c * kick_over_mass)
+        self._coefficient("kt_h", stiffness * kick_over_mass * self.dt)
+        self._coefficient("gt_h", damping * kick_over_mass)
+        self._coefficient("mu", mu[rows])
+        self.d = np.zeros((2, n))
+        self.d[0] = self.radsum + phase[rows] * vn0[rows] * self.dt  # the gap φ·v_n·Δt before first touch
+        self.v = np.array([vn0[rows], vt0[rows], wa0[rows], wb0[rows]]) * self.dt  # (w_x, w_y, ω_a, ω_b)·Δt
+        self.a = np.zeros((4, n))  # their kicks: accelerations times h·Δt
+        self.sigma = np.zeros(n)  # −s_t, s_t the spring along t = ẑ × en (it lies in the plane)
+        self.en_old = np.zeros((2, n))  # the normal of the last force (from b to a; at first touch −x)
+        self.en_old[0] = -1.0
+        self.separated = None  # δ ≤ 0 at the last force, while the positions have not moved since
+        self.results = {name: np.empty(n) for name in self.RESULTS}
+        self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+        self._index = np.arange(n)  # each running lane's row in the results
+        self._buffers(n)
+
+    PER_LANE = ("lanes", "dt", "phase", "sigma")
+    STACKED = ("d", "v", "a", "en_old")
+
+    def _coefficient(self, name, values):
+        """A float where every lane has the same value (a multiplication reads no array), else the array."""
+        values = np.array(values, dtype=float)
+        if values.size and np.all(values == values[0]):
+            setattr(self, name, float(values[0]))
+        else:
+            setattr(self, name, values)
+            self.per_lane.append(name)
+
+    def _buffers(self, n):
+        self._b1, self._b2, self._b3, self._b4, self._b5 = np.empty((5, n))
+        self._en = np.empty((2, n))
+        self._p1, self._p2, self._p3 = np.empty((3, 2, n))  # products of two pairs of components
+        self._slide = np.empty(n, dtype=bool)
+        self._none_apart = np.zeros(n, dtype=bool)
+        v, a = self.v, self.a
+        self._rows = (v[0], v[1], v[:2], v[2:], a[0], a[1], a[:2], a[2:])
+
+    @property
+    def count(self) -> int:
+        return self.lanes.size
+
+    def kick(self):
+        np.add(self.v, self.a, out=self.v)
+
+    def drift(self):
+        np.subtract(self.d, self._rows[2], out=self.d)
+        self.separated = None
+
+    def force(self):
+        # Buffers reused as their values die, and each operation in place where it can be (it reads
+        # and writes memory once): the names say what a buffer holds at that point.
+        b1, b2, b3, b4, b5, p1, p2, p3 = self._b1, self._b2, self._b3, self._b4, self._b5, self._p1, self._p2, self._p3
+        wx, wy, w, spins, ax, ay, a_w, a_spins = self._rows
+        d, sigma, slide, en, en_old = self.d, self.sigma, self._slide, self._en, self.en_old
+        np.multiply(d, d, out=p1)
+        r = np.add(p1[0], p1[1], out=p1[0])
+        np.sqrt(r, out=r)  # |d|
+        inverse = np.divide(-1.0, r, out=b1)
+        np.multiply(d, inverse, out=en)  # from b to a
+        np.multiply(w, en, out=p2)
+        vn = np.add(p2[0], p2[1], out=p2[0])  # w·en·Δt (and below: w·t·Δt, w_c·t·Δt)
+        wt = np.multiply(wy, en[0], out=b2)  # w·t, t = (−en_y, en_x)
+        t = np.multiply(wx, en[1], out=b3)
+        np.subtract(wt, t, out=wt)
+        np.multiply(en_old, en, out=en_old)
+        turn = np.add(en_old[0], en_old[1], out=en_old[0])  # t_old·t = en_old·en
+        self._en, self.en_old = en_old, en
+        delta = np.subtract(self.radsum, r, out=r)
+        self._lowest = lowest = delta.min()
+        apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
+        root = np.sqrt(delta, out=b4)  # NaN out of contact: zeroed below
+        quarter = np.sqrt(root, out=b5)
+        half = np.multiply(delta, 0.5, out=b3)
+        levers = np.subtract(self.arms, half, out=a_spins)  # r = R − δ/2, to the contact point
+        fn = np.multiply(delta, root, out=delta)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h·Δt/m*
+        np.multiply(fn, self.k_h, out=fn)
+        np.multiply(vn, quarter, out=vn)
+        np.multiply(vn, self.c_h, out=vn)
+        np.subtract(fn, vn, out=fn)
+        kt = np.multiply(root, self.kt_h, out=root)
+        gt = np.multiply(quarter, self.gt_h, out=quarter)
+        np.multiply(levers, spins, out=p3)
+        wct = np.add(p3[0], p3[1], out=p3[0])
+        np.subtract(wt, wct, out=wct)  # w_c·t = w·t − (r_a·ω_a + r_b·ω_b)
+        np.multiply(sigma, turn, out=sigma)  # s_t ← s_t·(t_old·t) + (w_c·t)·Δt
+        np.subtract(sigma, wct, out=sigma)
+        fcrit = np.abs(fn, out=b1)
+        np.multiply(fcrit, self.mu, out=fcrit)
+        spring = np.abs(sigma, out=b2)
+        np.multiply(spring, kt, out=spring)
+        np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
+        damping = np.multiply(gt, wct, out=gt)
+        if slide.any():
+            np.logical_not(slide, out=slide)
+            np.multiply(damping, slide, out=damping)  # no damping while sliding
+            ratio = np.divide(fcrit, spring, out=spring)
+            np.fmin(ratio, 1.0, out=ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
+            np.multiply(sigma, ratio, out=sigma)  # cut back to μ|Fⁿ|/k_t while sliding
+        ft = np.multiply(kt, sigma, out=kt)
+        np.subtract(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
+        if apart is not None:  # no force, and a fresh spring, out of contact
+            fn[apart] = 0.0
+            ft[apart] = 0.0
+            sigma[apart] = 0.0
+        self.separated = apart if apart is not None else self._none_apart
+        np.multiply(en, fn, out=a_w)  # Fⁿ·en + F_t·t, on body a
+        t = np.multiply(ft, en[1], out=p2[1])
+        np.subtract(ax, t, out=ax)
+        t = np.multiply(ft, en[0], out=p3[1])
+        np.add(ay, t, out=ay)
+        np.multiply(levers, ft, out=levers)  # T = −r·(en × F_t)·ẑ = −r·F_t
+        np.multiply(levers, self.gains, out=a_spins)
+
+    def ended(self, step):
+        if self.separated is None:  # moved since the last force (euler, symplectic-euler)
+            np.multiply(self.d, self.d, out=self._p1)
+            r = np.sqrt(self._p1[0] + self._p1[1])
+            self._lowest = self.radsum - float(np.max(r))
+            self.separated = self.radsum - r <= 0.0
+        if not self._lowest > 0.0:
+            if self._lowest != self._lowest:  # a NaN overlap: the state overflowed
+                self.check_finite(step)
+            if self.separated.any():
+                return self.separated
+        return None
+
+    def finish(self, done, step):
+        ended = np.flatnonzero(done)  # (indices: one search of the mask for all the arrays)
+        rows = self._index[ended]
+        res = self.results
+        v, d = np.take(self.v, ended, axis=1) / self.dt[ended], np.take(self.d, ended, axis=1)
+        for i, name in enumerate(("normal_after", "tangential_after", "spin_a", "spin_b")):
+            res[name][rows] = v[i]
+        res["steps_in_contact"][rows] = step - 1
+        res["contact_duration"][rows] = (step - self.phase[ended]) * self.dt[ended]
+        res["separation_x"][rows] = d[0]
+        res["separation_y"][rows] = d[1]
+        if ended.size == done.size:  # the last lanes: nothing left to keep
+            self.lanes = self.lanes[:0]
+            return
+        keep = np.flatnonzero(~done)
+        self._index = self._index[keep]
+        for name in (*self.PER_LANE, *self.per_lane):
+            setattr(self, name, getattr(self, name)[keep])
+        for name in self.STACKED:
+            setattr(self, name, np.take(getattr(self, name), keep, axis=1))
+        if self.separated is not None:
+            self.separated = self.separated[keep]
+        self._buffers(self.lanes.size)
+
+    def check_finite(self, step):
+        bad = ~(np.isfinite(self.v[0]) & np.isfinite(self.d[0]))
+        if bad.any():
+            raise NonFiniteState(float(self.dt[bad][0]), step)
+
+
+__all__ = ["ObliqueCollisions", "ObliqueLanes", "PairHertzMindlinLanes", "collide_oblique"]
