@@ -307,7 +307,7 @@ class DeckCheck(Record):
             "a", "b", "model", "radius_a", "radius_b", "rayleigh_time", "rayleigh_fraction", "contact_time",
             "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
             "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
-            "alpha_recommended", "unconverged_angles", "verify_command",
+            "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with",
         )  # fmt: skip
         pairs = [{k: row[k] for k in keys} for row in self.rows]
         return {
@@ -360,7 +360,9 @@ def _significant(x: float) -> float:
     return float(f"{float(x):.9g}")
 
 
-def _tangential_kind(i: int, c: PairCheck, law, tangential, velocity: float, contact_end: str) -> tuple:
+def _tangential_kind(
+    i: int, c: PairCheck, law, tangential, velocity: float, contact_end: str, each_pair: bool = False
+) -> tuple:
     """Everything the pair's oblique collision depends on, made dimensionless: pairs with equal kinds run the
     same collision to a scale, so one simulation (its steps mapped by the contact times) gives each its own
     α_t. For a power-form law Fⁿ = k·δ^p + c·δ^q·δ̇ (the paper's two, and a deck's Hertz or spring without
@@ -369,7 +371,14 @@ def _tangential_kind(i: int, c: PairCheck, law, tangential, velocity: float, con
     and the tangential k_t0·δ_u^{p_t+1}, γ_t0·δ_u^{q_t}·v against the normal force k·δ_u^p, μ and the
     Coulomb rule; the lever arms R − δ/2 and the turning line of centres through δ_u/R_a and δ_u/R_b; the
     spins through m*·R²/I = 2.5·m*/m of each body (solid spheres; 0 for a wall or a fixed body). Any other
-    law (cohesion, an adhesive normal part, a dashpot of the normal part) is its own kind (``i``)."""
+    law (cohesion, an adhesive normal part, a dashpot of the normal part) is its own kind (``i``).
+
+    Without ``each_pair`` the sizes and masses are left out (δ_u/R_a, δ_u/R_b, 2.5·m*/m): pairs of one law
+    and material pair share one collision whatever their sizes. For solid spheres the slip answers the
+    tangential force through 1/m* + R_a²/I_a + R_b²/I_b = 3.5/m* whatever the sizes, so what is left out
+    acts only through δ/R and the spins' shares; measured, it moves α_t by up to 0.38 points (a 2 mm ball on
+    a 40 mm one judged on equal balls' collision: 2.18 against its own 1.80 %). On a deck of many sizes that
+    is one collision per law and material pair instead of nearly one per pair, and check's time with it."""
     power = law.power_form
     if (
         power is None or law.coulomb_offset is not None or tangential.normal_damping_factor is not None
@@ -386,9 +395,14 @@ def _tangential_kind(i: int, c: PairCheck, law, tangential, velocity: float, con
         p, q, damping * overlap**q * velocity / force,
         float(tangential.stiffness) * overlap ** (float(tangential.stiffness_exponent) + 1.0) / force,
         float(tangential.damping) * overlap ** float(tangential.damping_exponent) * velocity / force,
-        float(tangential.friction), overlap / pair.a.radius, overlap / pair.b.radius if not pair.is_wall else 0.0,
+        float(tangential.friction),
+    )  # fmt: skip
+    geometry = (
+        overlap / pair.a.radius, overlap / pair.b.radius if not pair.is_wall else 0.0,
         2.5 * m / pair.a.mass, 2.5 * m / pair.b.mass if free_b else 0.0,
     )  # fmt: skip
+    if each_pair:
+        groups += geometry
     return (
         "power", tangential.sliding, pair.is_wall, pair.b_is_fixed, contact_end, *(_significant(g) for g in groups),
     )  # fmt: skip
@@ -428,10 +442,12 @@ def judge_deck(
     onset_phases: int = CHECK_PHASES,
     rayleigh_limit=DECK_FRACTION,
     progress=None,
+    each_pair: bool = False,
 ) -> DeckCheck:
     """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
     friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
-    friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check."""
+    friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check.
+    With ``each_pair`` every pair's α_t is that of its own collision (see :func:`_tangential_kind`)."""
     from .oblique import tangential_law
     from .oblique_study import AngleJudge
     from .studies import Obliquity, converged_restitution, onset_phase_values, solve
@@ -536,7 +552,7 @@ def judge_deck(
     for i, c in enumerate(checks):
         if judged_t[i]:
             tangentials[i] = tangential_law(laws[i], c.pair, c.friction)
-            key = _tangential_kind(i, c, laws[i], tangentials[i], velocity, c.contact_end)
+            key = _tangential_kind(i, c, laws[i], tangentials[i], velocity, c.contact_end, each_pair)
             kinds.setdefault(key, []).append(i)
             kind_of[i] = key
     work = _Stages(progress, len(kinds) + 2 if kinds else 0)  # the friction solves, then two judgements
@@ -590,6 +606,8 @@ def judge_deck(
         row["alpha_tangential"] = alpha_t[i]
         row["judged"] = max(row["alpha"], worst_t[i] or 0.0)
         row["unconverged_angles"] = unconverged.get(i, [])
+        rep = judges[kind_of[i]][0] if judged_t[i] else i
+        row["tangential_shared_with"] = None if rep == i else f"{checks[rep].a} – {checks[rep].b}"
         row["verify_command"] = verify_command(c, velocity, dt, onset_phases)
         c_dt = c_accuracy[kind_of[i]] if judged_t[i] else normal_c_of(i)
         row["dt_solved"] = None if c_dt is None else float(c_dt * basis[i])

@@ -285,24 +285,41 @@ fix pdd all particledistribution/discrete 99 2 pts1 0.5 pts2 0.5
 """
 
 
-@pytest.mark.slow  # 51 verify runs, each with its own reference
-def test_each_pairs_tangential_error_is_that_of_its_own_collision(dtcalc, monkeypatch, tmp_path):
-    # a 2 mm ball on a 40 mm one beside equal balls of the same steel: before, all three shared one tangential
-    # simulation (the same law, ζ, μ and stiffness ratio), the small ball on the large one off by 0.4 points of α_t
+def _own_alpha_tangential(dtcalc, pair) -> float:
+    """α_t of the pair's own collision: `verify` at every angle of check's, the worst."""
     from dtcalc.check import TANGENTIAL_ANGLES
 
+    angles = [
+        _verify(dtcalc, f"{pair['verify_command']} --friction {pair['friction']!r} --angle {angle!r}")
+        for angle in TANGENTIAL_ANGLES
+    ]
+    return max(run["alpha_tangential"] for run in angles)
+
+
+@pytest.mark.slow  # 51 verify runs, each with its own reference
+@pytest.mark.parametrize("each_pair", [True, False], ids=["each-pair", "shared"])
+def test_each_pairs_tangential_error_is_that_of_its_own_collision(dtcalc, monkeypatch, tmp_path, each_pair):
+    # a 2 mm ball on a 40 mm one beside equal balls of the same steel. With --each-pair each is judged on its own
+    # collision; by default the three share one (the same law and material pair, other sizes), the small ball on
+    # the large one off by 0.38 points of α_t (2.18 against its own 1.80 %) — what the README says
     (tmp_path / "in.sizes").write_text(SIZES_DECK)
     monkeypatch.chdir(tmp_path)
-    data = json.loads(dtcalc("check", "in.sizes", "-f", "json", "-q").stdout)
+    extra = ("--each-pair",) if each_pair else ()
+    data = json.loads(dtcalc("check", "in.sizes", "-f", "json", "-q", *extra).stdout)
     assert [(p["radius_a"], p["radius_b"]) for p in data["pairs"]] == [(0.002, 0.002), (0.002, 0.04), (0.04, 0.04)]
-    # the equal 40 mm balls are the equal 2 mm ones at 20 times the scale: one simulation, each its own step; their
-    # rounding differs (1e-16), and the stick–slip history carries it to ~1e-8 of α_t
-    tolerance = {0: 1e-9, 1: 1e-9, 2: 1e-7}
-    for k, pair in enumerate(data["pairs"]):
-        angles = [
-            _verify(dtcalc, f"{pair['verify_command']} --friction {pair['friction']!r} --angle {angle!r}")
-            for angle in TANGENTIAL_ANGLES
-        ]
-        worst = max(run["alpha_tangential"] for run in angles)
-        assert pair["alpha_tangential"] == pytest.approx(worst, rel=tolerance[k], abs=1e-12), (pair["a"], pair["b"])
-    assert data["pairs"][0]["alpha_tangential"] != pytest.approx(data["pairs"][1]["alpha_tangential"], rel=0.05)
+    own = [_own_alpha_tangential(dtcalc, pair) for pair in data["pairs"]]
+    if each_pair:
+        # the equal 40 mm balls are the equal 2 mm ones at 20 times the scale: one simulation, each its own step;
+        # their rounding differs (1e-16), and the stick–slip history carries it to ~1e-8 of α_t
+        tolerance = {0: 1e-9, 1: 1e-9, 2: 1e-7}
+        for k, pair in enumerate(data["pairs"]):
+            assert pair["alpha_tangential"] == pytest.approx(own[k], rel=tolerance[k], abs=1e-12), pair["b"]
+        assert data["pairs"][0]["alpha_tangential"] != pytest.approx(data["pairs"][1]["alpha_tangential"], rel=0.05)
+        assert [p["tangential_shared_with"] for p in data["pairs"]] == [None, None, "1:2mm – 1:2mm"]
+    else:
+        first = data["pairs"][0]
+        assert first["tangential_shared_with"] is None
+        assert first["alpha_tangential"] == pytest.approx(own[0], rel=1e-9)
+        for k, pair in enumerate(data["pairs"][1:], start=1):
+            assert pair["tangential_shared_with"] == f"{first['a']} – {first['b']}"
+            assert abs(pair["alpha_tangential"] - own[k]) <= 0.4, (pair["a"], pair["b"], own[k])
