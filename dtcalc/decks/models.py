@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 
+from .._record import Record
 from ..models import make_law
 from ..models.tangential import lammps_tangential, tangential_law
 
@@ -70,31 +71,67 @@ def liggghts_hooke_kn(pair, coefficients) -> float:
     return 16.0 / 15.0 * math.sqrt(r) * y * (15.0 * m * v * v / (16.0 * math.sqrt(r) * y)) ** 0.2
 
 
-def tangential_of(contact, law, pair):
-    """The tangential law of ``contact`` with its friction, or None (no friction, no tangential force,
-    or a tangential model dtcalc does not run: :data:`UNJUDGED_TANGENTIAL`)."""
+class TangentialParts(Record):
+    """A tangential part as a deck (or ``dtcalc verify``'s options) names it, before the normal law it goes with.
+
+    ``model`` "history": LIGGGHTS' ``tangential history`` and the defaults of
+    :func:`~dtcalc.models.tangential.tangential_law` (``stiffness``, ``damping`` override its k_t and γ_t
+    coefficients); "linear_history", "mindlin", "linear_nohistory": LAMMPS' parts of
+    :func:`~dtcalc.models.tangential.lammps_tangential` with ``stiffness`` its kt (N/m; Pa for mindlin) and
+    ``damping_ratio`` its xγt (γ_t as a multiple of the normal dashpot); ``sliding`` the Coulomb cut's rule
+    ("liggghts", "lammps", "gran": LAMMPS gran/* styles)."""
+
+    _fields = ("model", "friction", "stiffness", "damping", "damping_ratio", "sliding")
+    __slots__ = _fields
+    _defaults = {"stiffness": None, "damping": None, "damping_ratio": 0.0, "sliding": "liggghts"}  # noqa: RUF012
+
+    def law(self, law, pair):
+        """The :class:`~dtcalc.models.tangential.TangentialLaw` of this part with the normal ``law`` of ``pair``."""
+        if self.model == "history":
+            return tangential_law(law, pair, self.friction, sliding=self.sliding, stiffness=self.stiffness,
+                                  damping=self.damping)  # fmt: skip
+        return lammps_tangential(law, self.friction, model=self.model, kt=self.stiffness or 0.0,
+                                 x_gamma_t=self.damping_ratio, sliding=self.sliding)  # fmt: skip
+
+
+def tangential_parts_of(contact, law, pair) -> TangentialParts | None:
+    """The tangential part of ``contact`` with its friction (``law`` the normal law built for ``pair``), or None
+    (no friction, no tangential force, or a tangential model dtcalc does not run: :data:`UNJUDGED_TANGENTIAL`)."""
     mu = contact.friction or 0.0
     t = contact.tangential
     if mu <= 0.0 or t in (None, "none", "off") or t in UNJUDGED_TANGENTIAL:
         return None
     coeffs = contact.tangential_coefficients or {}
     if (t == "history" and contact.style.startswith("pair_style gran model")) or contact.damping == "restitution":
-        if contact.normal == "hooke/characteristic":  # LIGGGHTS hooke: k_t = kn, γ_t = γn
-            return tangential_law(law, pair, mu, stiffness=law.stiffness, damping=law.damping)
-        return tangential_law(law, pair, mu)
-    if "dampflag" in coeffs:  # LAMMPS gran/*: kt (NULL 2/7 kn), γt (NULL ½γn; dampflag 0: none)
+        if contact.normal == "hooke/characteristic":  # LIGGGHTS hooke: k_t = kn, γ_t = γn (tangential_model_history.h)
+            return TangentialParts("history", mu, float(law.stiffness), float(law.damping))
+        return TangentialParts("history", mu)
+    if "dampflag" in coeffs:  # LAMMPS gran/*: kt (NULL 2/7 kn), γt (NULL ½γn; dampflag 0: none); pair_gran_*.cpp
         kn, gamma_n = contact.normal_coefficients["kn"], contact.damping_coefficient
         kt = 2.0 / 7.0 * kn if coeffs.get("kt") is None else coeffs["kt"]
         gamma_t = (0.5 * gamma_n if coeffs.get("gammat") is None else coeffs["gammat"]) if coeffs["dampflag"] else 0.0
         ratio = gamma_t / gamma_n if gamma_n else 0.0
         model = ("linear_nohistory" if t == "linear_nohistory" else
                  "mindlin" if contact.normal == "hertz/history" else "linear_history")  # fmt: skip
-        return lammps_tangential(law, mu, model=model, kt=kt, x_gamma_t=ratio, sliding="gran")
+        return TangentialParts(model, mu, kt, None, ratio, "gran")
     kt = coeffs.get("kt")
     if t == "mindlin" and kt is None:  # mindlin NULL: 8·G*, G* = E/(4(2 − ν)(1 + ν)); a wall's (E/4)(2 − ν)(1 + ν)
         youngs, nu = contact.normal_coefficients["youngs"], contact.normal_coefficients["poisson"]
         kt = youngs / 4 * (2 - nu) * (1 + nu) if pair.is_wall else 8 * youngs / (4 * (2 - nu) * (1 + nu))
-    return lammps_tangential(law, mu, model=t, kt=kt or 0.0, x_gamma_t=coeffs.get("damping_ratio", 0.0))
+    return TangentialParts(t, mu, kt or 0.0, None, coeffs.get("damping_ratio", 0.0), "lammps")
 
 
-__all__ = ["UNJUDGED_TANGENTIAL", "law_of", "liggghts_hooke_kn", "tangential_of"]
+def tangential_of(contact, law, pair):
+    """The tangential law of ``contact`` with its friction, or None (:func:`tangential_parts_of`)."""
+    parts = tangential_parts_of(contact, law, pair)
+    return None if parts is None else parts.law(law, pair)
+
+
+__all__ = [
+    "UNJUDGED_TANGENTIAL",
+    "TangentialParts",
+    "law_of",
+    "liggghts_hooke_kn",
+    "tangential_of",
+    "tangential_parts_of",
+]
