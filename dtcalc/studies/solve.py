@@ -275,6 +275,7 @@ def solve(
         return _solve_oblique(
             model, pair, law, velocity, paper, obliquity, angles, error, integrator, contact_end, phases, c_min,
             c_max, max_steps, progress, rayleigh_limit, oblique_normal, stiffness, judge, safe_below or SAFE_BELOW,
+            parts,
         )  # fmt: skip
 
     def worst(dts: np.ndarray, report=None) -> np.ndarray:
@@ -360,6 +361,7 @@ def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATC
 def _solve_oblique(
     model, pair, law, speed, paper, obliquity, angles, error, integrator, contact_end, phases, c_min, c_max,
     max_steps, progress, rayleigh_limit, oblique_normal=True, stiffness=None, judge=None, safe_below=SAFE_BELOW,
+    parts=None,
 ):  # fmt: skip
     """solve with friction: the worst max(α, α_t) over onset phases and impact angles.
 
@@ -374,7 +376,7 @@ def _solve_oblique(
 
     angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
     check("angle", angles)
-    tangential = obliquity.law(law, pair)
+    tangential = judge.tangential if judge is not None else obliquity.law(law, pair)  # (a deck's own, in a judge)
     contact_time = paper.contact_time
     cost_per_point = angles.size * OBLIQUE_LANE_COST  # head-on lane steps per (grid point, phase), times C_ΔT
     if judge is None:
@@ -427,7 +429,7 @@ def _solve_oblique(
     normal_only = solve(
         model, pair, error=error, velocity=speed, restitution=law.restitution, integrator=integrator,
         contact_end=contact_end, onset_phases=phases.size, c_min=c_min, c_max=c_max, max_steps=max_steps,
-        stiffness=stiffness,
+        stiffness=stiffness, parts=parts,  # another law's parts: its normal half under that law
         rayleigh_limit=rayleigh_limit, progress=work.stage(normal_cost),
     )  # fmt: skip
     work.done()
