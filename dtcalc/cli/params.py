@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import functools
 import os
+from typing import ClassVar
 
 import click
 
@@ -109,16 +111,36 @@ def law_options(f):
             default=None,
             help="k of sjkr cohesion (J/m³; LIGGGHTS' cohesionEnergyDensity).",
         ),
+        click.option(
+            "--judge-against",
+            type=click.Choice(["restitution", "converged"]),
+            default="restitution",
+            show_default=True,
+            help="What α is judged against: --restitution ζ (the paper's laws), or the restitution of the same "
+            "collision converged in the step (as check judges a law that changes its rebound: another damping, "
+            "cohesion, the force end of LIGGGHTS' limitForce).",
+        ),
     )(f)
 
 
 def parts_from(opts: dict):
-    """The :class:`dtcalc.models.Parts` of the law options (removed from ``opts``)."""
+    """The :class:`dtcalc.models.Parts` of the law options (removed from ``opts``); with ``--judge-against
+    converged`` parts that never make the paper's law, so α is judged against the converged restitution."""
     values = {name: opts.pop(name) for name in LAW_PARTS}
-    if not any(v is not None for v in values.values()):
+    converged = opts.pop("judge_against") == "converged"
+    if not converged and not any(v is not None for v in values.values()):
         return None
     from ..models import Parts
 
+    if converged:
+
+        class ConvergedParts(Parts):
+            __slots__ = ()
+
+            def are_the_papers(self, model, stiffness=None) -> bool:
+                return False
+
+        return ConvergedParts(**values)
     return Parts(**values)
 
 
@@ -351,24 +373,40 @@ def oblique_options(angles: bool = False):
             "--spin-b", type=Quantity("spin"), default=0.0, show_default=True, help="Spin of body b before (rad/s)."
         ),
         click.option(
-            "--sliding",
-            type=click.Choice(["liggghts", "lammps"]),
-            default="liggghts",
+            "--tangential",
+            type=click.Choice(TANGENTIAL_MODELS),
+            default="history",
             show_default=True,
-            help="The tangential law: LIGGGHTS' tangential history (EDEM's no-slip), or LAMMPS' pair granular "
-            "(the damped force cut at μ|Fⁿ|).",
+            help="The tangential part: LIGGGHTS' tangential history (EDEM's no-slip, k_t and γ_t of the normal "
+            "model), or LAMMPS' linear_history, mindlin, linear_nohistory with their kt "
+            "(--tangential-stiffness) and xγt (--tangential-damping-ratio).",
+        ),
+        click.option(
+            "--sliding",
+            type=click.Choice(["liggghts", "lammps", "gran"]),
+            default=None,
+            help="The Coulomb cut: LIGGGHTS' (the spring cut at μ|Fⁿ|; default with --tangential history), "
+            "LAMMPS pair granular's (the damped force cut at μ|Fⁿ|; default with LAMMPS' parts), or LAMMPS "
+            "gran/hooke/history's and gran/hertz/history's (gran).",
         ),
         click.option(
             "--tangential-stiffness",
             type=Quantity("tangential_stiffness"),
             default=None,
-            help="Linear model: k_t (N/m); default (2/7)·Kⁿ. Hertz–Mindlin: 8·G*·√R* is used.",
+            help="history: k_t of a linear model (N/m; default (2/7)·Kⁿ), or k_t/√δ of Hertz–Mindlin "
+            "(default 8·G*·√R*). LAMMPS' parts: kt (N/m; mindlin: Pa, k_t = kt·a).",
         ),
         click.option(
             "--tangential-damping",
             type=Quantity("tangential_damping"),
             default=None,
-            help="Linear model: γ_t (N·s/m); default Cⁿ/2.",
+            help="history: γ_t of a linear model (N·s/m; default Cⁿ/2).",
+        ),
+        click.option(
+            "--tangential-damping-ratio",
+            type=Quantity("tangential_damping"),
+            default=None,
+            help="LAMMPS' parts: xγt, γ_t as a multiple of the normal dashpot (default 0).",
         ),
     )
 
@@ -392,10 +430,12 @@ def parse_angles(text: str | None):
 
 
 def obliquity_from(opts: dict, angle=None):
-    """The :class:`dtcalc.studies.Obliquity` of the oblique options (removed from ``opts``)."""
+    """The :class:`dtcalc.studies.Obliquity` of the oblique options (removed from ``opts``); with one of
+    LAMMPS' tangential parts (``--tangential``), one whose tangential law is that part."""
     from ..studies import Obliquity
 
-    return Obliquity(
+    model, ratio = opts.pop("tangential"), opts.pop("tangential_damping_ratio")
+    values = dict(
         angle=opts.pop("angle", 0.0) if angle is None else angle,
         friction=opts.pop("friction"),
         spin_a=opts.pop("spin_a"),
@@ -404,6 +444,49 @@ def obliquity_from(opts: dict, angle=None):
         stiffness=opts.pop("tangential_stiffness"),
         damping=opts.pop("tangential_damping"),
     )
+    if model == "history":
+        if ratio is not None:
+            raise click.BadParameter(
+                "it is LAMMPS' xγt: give --tangential linear_history, mindlin or linear_nohistory",
+                param_hint="'--tangential-damping-ratio'",
+            )
+        return Obliquity(**{**values, "sliding": values["sliding"] or "liggghts"})
+    if values["sliding"] == "liggghts":
+        raise click.BadParameter(f"LAMMPS' {model} cuts as LAMMPS does: lammps or gran", param_hint="'--sliding'")
+    if values["damping"] is not None:
+        raise click.BadParameter(
+            f"{model} takes its γ_t from --tangential-damping-ratio (xγt)", param_hint="'--tangential-damping'"
+        )
+    if values["stiffness"] is None and model != "linear_nohistory":
+        raise click.BadParameter(f"{model} needs its kt", param_hint="'--tangential-stiffness'")
+    return _lammps_obliquity()(
+        **{**values, "sliding": values["sliding"] or "lammps"}, tangential=model, damping_ratio=ratio or 0.0
+    )
+
+
+TANGENTIAL_MODELS = ("history", "linear_history", "mindlin", "linear_nohistory")
+
+
+@functools.cache
+def _lammps_obliquity():
+    """The Obliquity whose tangential law is one of LAMMPS' parts (built on first use: dtcalc.studies imports
+    numpy, which `dtcalc hertz` never needs)."""
+    from ..decks.models import TangentialParts
+    from ..studies import Obliquity
+
+    class LammpsObliquity(Obliquity):
+        """An :class:`~dtcalc.studies.Obliquity` with LAMMPS' tangential part ``tangential`` and its xγt."""
+
+        _fields = (*Obliquity._fields, "tangential", "damping_ratio")
+        __slots__ = ("damping_ratio", "tangential")
+        _defaults: ClassVar[dict] = {**Obliquity._defaults, "tangential": "history", "damping_ratio": 0.0}
+
+        def law(self, law, pair):
+            parts = TangentialParts(self.tangential, self.friction, self.stiffness, None, self.damping_ratio,
+                                    self.sliding)  # fmt: skip
+            return parts.law(law, pair)
+
+    return LammpsObliquity
 
 
 def simulation_options(default_integrator: str):
