@@ -49,12 +49,13 @@ class PairCheck(Record):
     """One judged pair: labels, the pair, the law as dtcalc runs it (model, restitution, stiffness)."""
 
     _fields = ("a", "b", "pair", "model", "restitution", "stiffness", "friction", "material", "restitution_deck",
-               "law", "contact_end")  # fmt: skip
+               "law", "contact_end", "contact")  # fmt: skip
     __slots__ = _fields
     # material False: the deck gives a spring, no Young's modulus; restitution_deck: the e the deck writes;
     # law: the deck's own law where it is none of the paper's two (dtcalc.decks.models), judged against
-    # its converged restitution, with its contact end
-    _defaults = {"material": True, "restitution_deck": None, "law": None, "contact_end": "overlap"}  # noqa: RUF012
+    # its converged restitution, with its contact end; contact: the deck's ContactDescription (its tangential part)
+    _defaults = {"material": True, "restitution_deck": None, "law": None, "contact_end": "overlap",  # noqa: RUF012
+                 "contact": None}  # fmt: skip
 
 
 def pairs_of(deck: Deck) -> list[PairCheck]:
@@ -68,11 +69,30 @@ def pairs_of(deck: Deck) -> list[PairCheck]:
             if ci.atom_type in fixed and cj.atom_type in fixed:
                 continue  # two fixed particles never collide
             moving, other = (cj, ci) if ci.atom_type in fixed else (ci, cj)  # the fixed one is body b
-            out.append(_pair_check(deck, moving, other, fixed_b=other.atom_type in fixed))
+            out.append(_with_contact(_pair_check(deck, moving, other, fixed_b=other.atom_type in fixed), deck, moving,
+                                     other))  # fmt: skip
         if ci.atom_type not in fixed:  # a fixed particle never meets a wall
             for wall in deck.walls:
-                out.append(_pair_check(deck, ci, wall))
+                out.append(_with_contact(_pair_check(deck, ci, wall), deck, ci, wall))
     return out
+
+
+def _with_contact(c: PairCheck, deck: Deck, ci, other) -> PairCheck:
+    """``c`` carrying the deck's description of its contact (for its tangential part)."""
+    return PairCheck(*(getattr(c, name) for name in PairCheck._fields[:-1]), contact=contact_of(deck, ci, other))
+
+
+def pair_tangential(c: PairCheck, law):
+    """The pair's tangential part (:class:`~dtcalc.decks.models.TangentialParts`) as its deck defines it, for
+    the normal ``law`` it is judged with; None where its friction is not judged (μ = 0, or a tangential model
+    dtcalc does not run)."""
+    from .decks.models import TangentialParts, tangential_parts_of
+
+    if c.friction <= 0:
+        return None
+    if c.contact is None:  # no description of the law: the tangential defaults of its normal part
+        return TangentialParts("history", c.friction)
+    return tangential_parts_of(c.contact, law, c.pair)
 
 
 def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
@@ -179,13 +199,19 @@ def _deck_law_check(deck, ci, other, contact, second, label_b, is_wall) -> PairC
     )  # fmt: skip
 
 
-def verify_command(c: PairCheck, velocity: float, dt: float, onset_phases: int = CHECK_PHASES) -> str | None:
+def verify_command(
+    c: PairCheck, velocity: float, dt: float, onset_phases: int = CHECK_PHASES, tangential=None, angle=None,
+    tangential_defined: bool = True,
+) -> str | None:
     """The ``dtcalc verify`` command line that reproduces the pair's head-on α at ``dt`` (velocity Verlet,
     the check's onset phases), its numbers printed with repr() so they round-trip; in the deck's own
-    units for an lj deck, SI else. None where verify's options cannot express the judgement: a deck law
-    (:func:`~dtcalc.decks.models.law_of`) on the paper's restitution damping without cohesion (a force
-    end on it), which check judges against its converged restitution but verify, for the paper's two
-    laws, against ζ."""
+    units for an lj deck, SI else. A deck law (:func:`~dtcalc.decks.models.law_of`) on the paper's
+    restitution damping (LIGGGHTS limitForce) is judged, as check judges it, against its converged
+    restitution (``--judge-against converged``).
+
+    With the pair's ``tangential`` part (:class:`~dtcalc.decks.models.TangentialParts`, its friction judged)
+    and the ``angle`` where its α_t is worst, the command is that oblique impact with the deck's tangential
+    part: its α_t is the pair's (the same command with ``--angle 0`` gives the head-on α)."""
     pair, law = c.pair, c.law
     a, b = pair.a, pair.b
     words = ["dtcalc", "verify"]
@@ -205,8 +231,8 @@ def verify_command(c: PairCheck, velocity: float, dt: float, onset_phases: int =
     else:
         model = law.normal.name
         damping = law.damping_model
-        if damping == "restitution" and law.cohesion is None:
-            return None
+        if damping == "restitution" and law.cohesion is None:  # the paper's law, judged as a deck law
+            options["judge_against"] = "converged"
         options["restitution"] = law.restitution if damping in ("restitution", "tsuji") else None
         if damping != "restitution":
             options["damping"] = damping
@@ -220,6 +246,15 @@ def verify_command(c: PairCheck, velocity: float, dt: float, onset_phases: int =
     options.update(velocity=velocity, dt=dt, integrator="verlet", onset_phases=onset_phases)
     if c.contact_end != "overlap":
         options["contact_end"] = c.contact_end
+    if tangential is not None and angle is not None and tangential_defined:
+        options.update(friction=tangential.friction, angle=angle)
+        if tangential.model == "history":  # LIGGGHTS' (k_t, γ_t coefficients where the deck sets them)
+            options.update(tangential_stiffness=tangential.stiffness, tangential_damping=tangential.damping)
+        else:  # LAMMPS' parts with their kt and xγt
+            options.update(tangential=tangential.model, tangential_damping_ratio=tangential.damping_ratio,
+                           sliding=tangential.sliding)  # fmt: skip
+            if tangential.model != "linear_nohistory":
+                options["tangential_stiffness"] = tangential.stiffness
     words.insert(2, model)
     for name, value in options.items():
         if value is not None:
@@ -343,6 +378,7 @@ CHECK_SAFE_BELOW = (
 )
 RECHECK_RATIO = 1.005  # the recommended step is lowered by this factor until every pair passes
 RECHECK_MAX = 40  # … at most this many times (18 %)
+REFERENCE_REBUILDS = 3  # a kind's references rebuilt at most this often for the contact time of its governing angle
 
 
 def rayleigh_fraction_of(deck: Deck, rayleigh_limit=DECK_FRACTION):
@@ -355,18 +391,29 @@ def rayleigh_fraction_of(deck: Deck, rayleigh_limit=DECK_FRACTION):
     return DEFAULT_RAYLEIGH_LIMIT if check is None else float(check[0])
 
 
+def _contact_time(c: PairCheck, law, speed: float, error: float) -> float:
+    """The contact time verify takes for the pair at the normal speed ``speed`` (the scale of its references)."""
+    if c.law is not None:
+        return float(law.duration(speed))
+    found = step(c.model, c.pair, error=error, velocity=speed, restitution=c.restitution, stiffness=c.stiffness)
+    return float(found.contact_time)
+
+
 def _tangential_kind(c: PairCheck, law, tangential) -> tuple:
     """What the tangential collision depends on, made dimensionless: the law's form, ζ, μ, the ratio of the
-    tangential to the normal stiffness (6G*/E* for Hertz–Mindlin; 2/7 for the linear spring), and whether b
-    is a wall or held fixed. For solid spheres the slip of the contact point responds to the tangential
-    force through 1/m* + R_a²/I_a + R_b²/I_b = 3.5/m* whatever the masses and radii, so their ratios enter
-    at leading order only through δ/R (the lever arm R − δ/2) and the turning line of centres; measured,
+    tangential to the normal stiffness (6G*/E* for Hertz–Mindlin; 2/7 for the linear spring) and of their
+    dashpots, the tangential part's form (its exponents and sliding rule), and whether b is a wall or held
+    fixed. For solid spheres the slip of the contact point responds to the tangential force through
+    1/m* + R_a²/I_a + R_b²/I_b = 3.5/m* whatever the masses and radii, so their ratios enter at leading order
+    only through δ/R (the lever arm R − δ/2) and the turning line of centres; measured,
     members of a kind differ by up to 0.2 percentage points of α_t (equal balls against a 2 mm ball on a
     40 mm one, 2 m/s). Each member's α_t is simulated on the first member's collision at its own C_ΔT."""
     ratio = float(np.asarray(tangential.stiffness) / np.asarray(law.stiffness))
+    dashpots = float(np.asarray(tangential.damping) / np.asarray(law.damping)) if float(law.damping) else 0.0
+    form = (tangential.sliding, tangential.stiffness_exponent, tangential.damping_exponent)
     return (
-        c.model, round(c.restitution, 12), round(c.friction, 12), round(ratio, 9), c.pair.is_wall,
-        c.pair.b_is_fixed, c.stiffness is None,
+        c.model, round(c.restitution, 12), round(c.friction, 12), round(ratio, 9), round(dashpots, 9), form,
+        c.pair.is_wall, c.pair.b_is_fixed, c.stiffness is None,
     )  # fmt: skip
 
 
@@ -399,7 +446,6 @@ def judge_deck(
     """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
     friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
     friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check."""
-    from .oblique import tangential_law
     from .oblique_study import AngleJudge
     from .studies import Obliquity, converged_restitution, onset_phase_values, solve
 
@@ -474,27 +520,45 @@ def judge_deck(
         return out
 
     # the tangential half: one judge (references) and one friction solve per shared dimensionless collision
-    judged_t = [friction and c.friction > 0 and c.law is None for c in checks]
+    # (a deck law's: its own judge, on its own collision)
+    tangential_parts = [pair_tangential(c, laws[i]) if friction else None for i, c in enumerate(checks)]
+    judged_t = [parts is not None for parts in tangential_parts]
+    tangentials = [None if p is None else p.law(laws[i], checks[i].pair) for i, p in enumerate(tangential_parts)]
     kinds: dict[tuple, list[int]] = {}
+    kind_of = {}
     judges = {}
+    head_on_only = {}  # pair -> the angle verify cannot run it at: its head-on collision at that normal speed sticks
     for i, c in enumerate(checks):
         if judged_t[i]:
-            tangential = tangential_law(laws[i], c.pair, c.friction)
-            kinds.setdefault(_tangential_kind(c, laws[i], tangential), []).append(i)
+            kind_of[i] = ("deck law", i) if c.law is not None else _tangential_kind(c, laws[i], tangentials[i])
+            kinds.setdefault(kind_of[i], []).append(i)
     work = _Stages(progress, len(kinds) + 2 if kinds else 0)  # the friction solves, then two judgements
     c_accuracy = {}
     for key, idx in kinds.items():
         i = idx[0]
         c = checks[i]
-        tangential = tangential_law(laws[i], c.pair, c.friction)
-        judges[key] = (
-            i, AngleJudge(laws[i], tangential, c.pair, velocity, TANGENTIAL_ANGLES, basis[i], normal=False)
-        )  # fmt: skip
+        # the references as verify builds them at the angle that governs at the deck's step (ΔT/1000 … of the
+        # contact time at its normal speed), so that the pair's verify_command gives its α_t to rounding
+        scale = basis[i]
+        for _ in range(REFERENCE_REBUILDS):
+            judge = AngleJudge(laws[i], tangentials[i], c.pair, velocity, TANGENTIAL_ANGLES, scale,
+                               contact_end=c.contact_end, normal=False)  # fmt: skip
+            angle = float(judge.judge(dt, phases)[1][0])
+            own = _contact_time(c, laws[i], velocity * math.cos(math.radians(angle)), error)
+            if own == scale:
+                break
+            scale = own
+        judges[key] = (i, judge)
+        if c.law is not None and laws[i].cohesive:  # verify needs the head-on rebound at that normal speed
+            try:
+                converged_restitution(laws[i], velocity * math.cos(math.radians(angle)), contact_end=c.contact_end)
+            except BodiesStick:
+                head_on_only[i] = angle
         found = solve(
             c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness,
             onset_phases=onset_phases, obliquity=Obliquity(friction=c.friction), angles=TANGENTIAL_ANGLES,
             rayleigh_limit=None, progress=work.stage(), oblique_normal=False, judge=judges[key][1],
-            safe_below=CHECK_SAFE_BELOW,
+            safe_below=CHECK_SAFE_BELOW, contact_end=c.contact_end, parts=None if c.law is None else DeckLaw(c.law),
         )  # fmt: skip
         # the friction-aware accuracy step: α_t over the angles and α head-on, each within the target
         normal_c = found.dt_normal_only and found.dt_normal_only / found.paper.contact_time
@@ -507,31 +571,42 @@ def judge_deck(
                 unconverged[i] = judges[key][1].unconverged_angles
 
     def oblique_judged(step_dt):
-        """Per pair: α_t, worst over 5–85° and onsets, at ``step_dt`` (None where not judged), twice (judged, α_t)."""
+        """Per pair: α_t, worst over 5–85° and onsets, at ``step_dt`` (None where not judged), twice (judged, α_t),
+        and the angle where it is worst."""
         worst = [None] * len(checks)
         alpha_t = [None] * len(checks)
+        angle = {}
         for key, idx in kinds.items():
             rep, judge = judges[key]
             # each pair's step as the same fraction of its contact time, on the kind's own collision
-            by_dt, _angle, _alpha, by_dt_t = judge.judge(step_dt / basis[idx] * basis[rep], phases)
+            by_dt, by_angle, _alpha, by_dt_t = judge.judge(step_dt / basis[idx] * basis[rep], phases)
             for k, i in enumerate(idx):
-                worst[i], alpha_t[i] = float(by_dt[k]), float(by_dt_t[k])
-        return worst, alpha_t
+                worst[i], alpha_t[i], angle[i] = float(by_dt[k]), float(by_dt_t[k]), float(by_angle[k])
+        return worst, alpha_t, angle
+
+    def tangential_converged(i) -> bool:
+        """Whether the pair's α_t is defined: its reference converged at one angle at least."""
+        return judged_t[i] and len(unconverged.get(i, ())) < len(TANGENTIAL_ANGLES)
 
     alpha = normal_alpha(dt)
-    worst_t, alpha_t = oblique_judged(dt)
+    worst_t, alpha_t, governing_t = oblique_judged(dt)
     work.step()
     # the normal half's accuracy step: C_ΔT depends only on the law's form and its restitution, so once per kind
     solved: dict[tuple, float] = {}
     for i, c in enumerate(checks):
         row = rows[i]
         row["alpha"] = float(alpha[i])
-        row["alpha_tangential"] = alpha_t[i]
+        row["alpha_tangential"] = alpha_t[i] if tangential_converged(i) else None  # undefined: no reference
         row["judged"] = max(row["alpha"], worst_t[i] or 0.0)
         row["unconverged_angles"] = unconverged.get(i, [])
-        row["verify_command"] = verify_command(c, velocity, dt, onset_phases)
+        # α_t simulated on its own collision (a kind's first), at an angle verify can run
+        own_t = judged_t[i] and kinds[kind_of[i]][0] == i and i not in head_on_only
+        row["verify_command"] = verify_command(
+            c, velocity, dt, onset_phases, tangential_parts[i] if own_t else None, governing_t.get(i),
+            tangential_converged(i),
+        )  # fmt: skip
         if judged_t[i]:
-            c_dt = c_accuracy[_tangential_kind(c, laws[i], tangential_law(laws[i], c.pair, c.friction))]
+            c_dt = c_accuracy[kind_of[i]]
         elif c.law is not None:  # a deck law: its own scan, against its converged restitution
             found = solve(
                 c.model, c.pair, error=error, velocity=velocity, onset_phases=onset_phases, rayleigh_limit=None,
@@ -569,7 +644,7 @@ def judge_deck(
     if recommended is not None:
         for lowered in range(RECHECK_MAX + 1):
             again = normal_alpha(recommended)
-            again_t, _ = oblique_judged(recommended)
+            again_t, _, _ = oblique_judged(recommended)
             judged = [max(float(again[i]), again_t[i] or 0.0) for i in range(len(checks))]
             if max(judged) <= error or lowered == RECHECK_MAX:
                 break
@@ -584,7 +659,11 @@ def judge_deck(
     work.done()
     return DeckCheck(
         deck, velocity, source, error, rows, governing, friction and any(judged_t), fraction, known, recommended,
-        limit, recheck, skin_warnings(deck, velocity) + overlap_warnings(checks, laws, velocity, deck.units),
+        limit, recheck, skin_warnings(deck, velocity) + overlap_warnings(checks, laws, velocity, deck.units) + tuple(
+            f"{checks[i].a} – {checks[i].b}: its verify_command is the head-on collision: at {angle:g}°, where its α_t "
+            "is worst, verify needs the head-on rebound at the normal speed, and there the bodies stick"
+            for i, angle in head_on_only.items()
+        ),
     )  # fmt: skip
 
 

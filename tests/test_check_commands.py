@@ -89,8 +89,9 @@ def test_limit_damping_is_the_commands_force_end(dtcalc, monkeypatch, tmp_path, 
     assert _assert_reproduced(dtcalc, data) == len(data["pairs"])
 
 
-def test_a_force_end_on_the_papers_damping_has_no_command():
-    # check judges such a deck law against its converged restitution, verify the paper's law against ζ
+def test_a_force_end_on_the_papers_damping_is_judged_against_the_converged_restitution():
+    # check judges such a deck law against its converged restitution; verify judges the paper's law against ζ
+    # unless told otherwise
     from dtcalc.bodies import Body, Pair
     from dtcalc.check import PairCheck, verify_command
     from dtcalc.models import make_law
@@ -98,7 +99,8 @@ def test_a_force_end_on_the_papers_damping_has_no_command():
     pair = Pair(Body(0.002, 2500.0, 63e9, 0.24))
     law = make_law("hertz", pair, restitution=0.9)
     c = PairCheck("1", "1", pair, "hertz", 0.9, None, 0.0, True, 0.9, law, "force")
-    assert verify_command(c, 2.0, 1e-7) is None
+    command = verify_command(c, 2.0, 1e-7)
+    assert "--judge-against converged" in command and "--contact-end force" in command
 
 
 # ---------------------------------------------------------------- the restitutions against LAMMPS itself
@@ -148,9 +150,12 @@ def _types(label: str) -> int:
     return int(label.split(":")[0])
 
 
-def _lammps_run(path: Path, data: dict, pair: dict, steps: int) -> LammpsRun:
+def _lammps_run(path: Path, data: dict, pair: dict, steps: int, angle: float = 0.0) -> LammpsRun:
+    """The two-particle run of ``pair``: the relative speed v at ``angle`` degrees from the line of centres (x),
+    its tangential part along y, no momentum (each body its mass share), or a sphere meeting a wall."""
     pair_lines, wall, units = _lammps_setup(path, pair)
     v, r_a = data["velocity"], pair["radius_a"]
+    vn, vt = (v, 0.0) if angle == 0.0 else (v * math.cos(math.radians(angle)), v * math.sin(math.radians(angle)))
     rho_a, rho_b = _densities(pair["verify_command"])
     ntypes = max(_types(p["a"]) for p in data["pairs"])
     box = 2.0 + 2.0 * r_a + v * steps * data["timestep"]  # room for the run
@@ -158,13 +163,18 @@ def _lammps_run(path: Path, data: dict, pair: dict, steps: int) -> LammpsRun:
         # the sphere touches the plane x = 0 and meets it at v; one ulp away, for LAMMPS' walls count a
         # sphere exactly touching as in contact at δ = 0 and damp it at the setup (docs/contact-laws.md)
         position = (math.nextafter(-r_a, -math.inf), 0.0, 0.0)
-        spheres = (Sphere(r_a, rho_a, position=position, velocity=(v, 0.0, 0.0)),)
+        spheres = (Sphere(r_a, rho_a, position=position, velocity=(vn, vt, 0.0)),)
         return LammpsRun(tuple(pair_lines), spheres, data["timestep"], steps, wall=wall, types=(_types(pair["a"]),),
                          units=units, ntypes=ntypes, box=box)  # fmt: skip
     r_b = pair["radius_b"]
+    if angle == 0.0:  # equal and opposite (the head-on runs: equal masses or not, as the restitution needs)
+        fa = fb = 0.5
+    else:  # no momentum: each body its share of the relative velocity (dtcalc's centre-of-mass frame)
+        ma, mb = (4.0 / 3.0 * math.pi * r**3 * rho for r, rho in ((r_a, rho_a), (r_b, rho_b)))
+        fa, fb = mb / (ma + mb), ma / (ma + mb)
     spheres = (
-        Sphere(r_a, rho_a, position=(-r_a, 0.0, 0.0), velocity=(0.5 * v, 0.0, 0.0)),
-        Sphere(r_b, rho_b, position=(r_b, 0.0, 0.0), velocity=(-0.5 * v, 0.0, 0.0)),
+        Sphere(r_a, rho_a, position=(-r_a, 0.0, 0.0), velocity=(fa * vn, fa * vt, 0.0)),
+        Sphere(r_b, rho_b, position=(r_b, 0.0, 0.0), velocity=(-fb * vn, -fb * vt, 0.0)),
     )
     types = (_types(pair["a"]), _types(pair["b"]))
     return LammpsRun(
@@ -241,3 +251,131 @@ def _passes_through(pair: dict, e_lammps: float) -> str | None:
         return None
     return (f"{pair['a']} – {pair['b']}: the undamped overlap {overlap:.3g} exceeds R_a + R_b = {r_a + r_b:g} at the "
             f"impact speed: the spheres pass through each other (LAMMPS' restitution {e_lammps:.4g})")  # fmt: skip
+
+
+# ---------------------------------------------------------------- the tangential half: α_t and LAMMPS' spins
+
+FRICTION_DECKS = ["pour/in.pour", "pour/in.pour.2d", "granular/in.pour.flatwall"]  # the examples with friction
+
+
+def _checked_with_friction(dtcalc, monkeypatch, where: Path, name: str):
+    monkeypatch.chdir(where)
+    run = dtcalc("check", name, "-f", "json", "-q")
+    if run.exit_code == 2:
+        return None
+    assert run.exit_code in (0, 1), run.stderr
+    return json.loads(run.stdout)
+
+
+def _assert_alpha_t_reproduced(dtcalc, data) -> int:
+    """Every command that carries the pair's friction gives its α_t (and, at --angle 0, its head-on α)."""
+    commands = 0
+    for pair in data["pairs"]:
+        command = pair["verify_command"]
+        if command is None or "--friction" not in command:
+            continue
+        if _passes_through(pair, math.nan):
+            continue  # the spheres pass through each other: no collision of spheres (warned by check)
+        commands += 1
+        got = _verify(dtcalc, command)
+        assert got["alpha_tangential"] == pytest.approx(pair["alpha_tangential"], rel=1e-9), (pair["a"], pair["b"])
+        head_on = _verify(dtcalc, command, "--angle", "--angle", "0")
+        assert head_on["alpha_sim"] == pytest.approx(pair["alpha"], rel=1e-9, abs=1e-12), (pair["a"], pair["b"])
+    return commands
+
+
+@pytest.mark.parametrize("name", ["limitforce.liggghts", "hopper.liggghts", "drop.lammps", "pour.lammps"])
+def test_the_command_of_a_pair_with_friction_gives_its_alpha_t(dtcalc, monkeypatch, name):
+    data = _checked_with_friction(dtcalc, monkeypatch, DECKS, name)
+    assert data is not None and data["friction_judged"]
+    assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+@pytest.mark.parametrize("name", FRICTION_DECKS)
+def test_the_examples_with_friction_name_the_command_of_their_alpha_t(dtcalc, monkeypatch, name):
+    data = _checked_with_friction(dtcalc, monkeypatch, EXAMPLES, name)
+    assert data is not None and data["friction_judged"]
+    assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
+    for pair in data["pairs"]:
+        if pair["friction"] > 0 and pair["alpha_tangential"] is not None and "--friction" not in pair["verify_command"]:
+            # said why: the head-on collision at the normal speed of its worst angle sticks (JKR)
+            assert any(pair["a"] in w and "head-on" in w for w in data["warnings"]), (pair, data["warnings"])
+
+
+def test_a_limit_force_pair_names_its_command(dtcalc, monkeypatch):
+    # limitForce on the paper's Hertz law: verify judges it, as check does, against the converged restitution
+    data = _checked(dtcalc, monkeypatch, DECKS, "limitforce.liggghts")
+    (pair,) = data["pairs"]
+    assert "--judge-against converged" in pair["verify_command"]
+    assert "--contact-end force" in pair["verify_command"]
+    assert _assert_reproduced(dtcalc, data) == 1
+    # judged against ζ instead, the same collision gives another α: the option is what makes it the pair's
+    against_zeta = _verify(dtcalc, pair["verify_command"], "--judge-against", "--judge-against", "restitution")
+    assert against_zeta["alpha_sim"] != pytest.approx(pair["alpha"], rel=1e-3)
+
+
+def _pair_laws(path: Path):
+    """Per pair of the deck as check reads it: (normal law, tangential law or None, contact end)."""
+    from dtcalc import engine
+    from dtcalc.check import pair_tangential, pairs_of
+    from dtcalc.deck import read_deck
+
+    out = []
+    for c in pairs_of(read_deck(path.read_text(), path)):
+        law = c.law if c.law is not None else engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
+        parts = pair_tangential(c, law)
+        out.append((c, law, None if parts is None else parts.law(law, c.pair)))
+    return out
+
+
+TANGENTIAL_ANGLES = (30.0, 70.0)  # a contact that sticks, then slides; one that slides throughout
+
+
+@requires("lammps")
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+@pytest.mark.parametrize("name", FRICTION_DECKS)
+def test_lammps_gives_the_spin_and_tangential_velocity_dtcalc_simulates_for_each_pair_with_friction(
+    dtcalc, monkeypatch, tmp_path, name
+):
+    # an oblique impact at the deck's step with its law, units and step: LAMMPS' velocities and spins after it
+    # against dtcalc's collision of the law check judges the pair with (its tangential part from the deck)
+    from dtcalc.oblique import collide_oblique
+
+    data = _checked(dtcalc, monkeypatch, EXAMPLES, name)
+    laws = _pair_laws(EXAMPLES / name)
+    assert [(c.a, c.b) for c, _, _ in laws] == [(p["a"], p["b"]) for p in data["pairs"]]
+    cases, runs, skipped = [], [], []
+    for pair, (c, law, tangential) in zip(data["pairs"], laws, strict=True):
+        if tangential is None:
+            assert pair["friction"] == 0.0, (pair["a"], pair["b"])  # the deck's own μ = 0 (in.pour.2d's walls)
+            continue
+        through = _passes_through(pair, math.nan)
+        if through:
+            skipped.append(through)
+            continue
+        steps = math.ceil(3.0 * pair["contact_time"] / data["timestep"]) + 20
+        for angle in TANGENTIAL_ANGLES:
+            run = _lammps_run(EXAMPLES / name, data, pair, steps, angle)
+            runs += [run, LammpsRun(**{**run.__dict__, "steps": steps + 20})]
+            cases.append((pair, c, law, tangential, angle))
+    assert cases, "no pair with friction"
+    states = run_lammps_batch(tmp_path, runs)
+    v = data["velocity"]
+    for k, (pair, c, law, tangential, angle) in enumerate(cases):
+        final, later = states[2 * k], states[2 * k + 1]
+        assert [s.velocity for s in final] == [s.velocity for s in later], (pair["a"], pair["b"], "still in contact")
+        r = collide_oblique(law, tangential, c.pair, v, angle, data["timestep"], onset_phase=0.0,
+                            contact_end=c.contact_end)  # fmt: skip
+        wall = pair["radius_b"] is None
+        w_t = final[0].velocity[1] - (0.0 if wall else final[1].velocity[1])  # relative, along t₀ (y)
+        label = (pair["a"], pair["b"], angle)
+        assert float(r.tangential_after[0]) == pytest.approx(w_t, rel=1e-9, abs=1e-9 * v), label
+        spins = [(float(r.spin_a[0]), final[0].omega[2], c.pair.a.radius)]
+        if not wall:
+            spins.append((float(r.spin_b[0]), final[1].omega[2], c.pair.b.radius))
+        for got, lammps, radius in spins:
+            assert got == pytest.approx(lammps, rel=1e-9, abs=1e-9 * v / radius), label
+        assert abs(float(r.tangential_after[0]) - v * math.sin(math.radians(angle))) > 1e-3 * v, label  # friction acted
+    if skipped:
+        pytest.skip("; ".join(skipped))
