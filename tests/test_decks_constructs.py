@@ -388,3 +388,50 @@ def test_liggghts_limit_force_is_read_and_judged_with_the_force_end(dtcalc):
     data = json.loads(dtcalc("check", str(path), "-f", "json", "-q").stdout)
     (pair,) = data["pairs"]
     assert pair["restitution_deck"] == 0.5 and pair["restitution"] > 0.54
+
+
+GRAN_LINE = "pair_coeff * * hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji"
+
+
+@pytest.mark.parametrize(
+    ("style", "coeff", "expected"),
+    [
+        # gran/*: kt NULL = 2/7·kn, γt NULL = ½γn, dampflag 0: no tangential dashpot; LAMMPS' gran cut (pair_gran_*.cpp)
+        ("gran/hooke/history 2000.0 NULL 50.0 NULL 0.5 0", "* *", ("linear_history", 0.5, 2000.0 * 2 / 7, 0.0, "gran")),
+        ("gran/hooke/history 2000.0 500.0 50.0 10.0 0.4 1", "* *", ("linear_history", 0.4, 500.0, 0.2, "gran")),
+        ("gran/hooke/history 2000.0 NULL 50.0 NULL 0.4 1", "* *", ("linear_history", 0.4, 2000.0 * 2 / 7, 0.5, "gran")),
+        ("gran/hertz/history 4000.0 NULL 100.0 NULL 0.5 1", "* *", ("mindlin", 0.5, 4000.0 * 2 / 7, 0.5, "gran")),
+        ("gran/hooke 2000.0 NULL 50.0 NULL 0.5 1", "* *", ("linear_nohistory", 0.5, 2000.0 * 2 / 7, 0.5, "gran")),
+        # granular: kt and xγt as written; mindlin NULL: 8·G with G = E/(4(2 − ν)(1 + ν)) (pair_granular.cpp)
+        ("granular", "* * hooke 1e5 0.3 tangential linear_history 3e4 0.7 0.2", ("linear_history", 0.2, 3e4, 0.7, "lammps")),
+        ("granular", "* * hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji",
+         ("mindlin", 0.4, 8 * 63e9 / (4 * (2 - 0.24) * (1 + 0.24)), 1.0, "lammps")),
+    ],
+)  # fmt: skip
+def test_a_lammps_pairs_tangential_part_is_the_decks(tmp_path, style, coeff, expected):
+    from dtcalc.check import pair_tangential, pairs_of
+
+    text = DROP.replace("pair_style granular", f"pair_style {style}").replace(GRAN_LINE, f"pair_coeff {coeff}")
+    deck = read_deck(text, deck_with(tmp_path, text))
+    pairs = [c for c in pairs_of(deck) if not c.pair.is_wall]
+    assert pairs
+    for c in pairs:
+        parts = pair_tangential(c, c.law)
+        got = (parts.model, parts.friction, parts.stiffness, parts.damping_ratio, parts.sliding)
+        assert got[:2] == expected[:2] and got[4] == expected[4], got
+        assert got[2:4] == pytest.approx(expected[2:4], rel=1e-12), got
+
+
+def test_liggghts_hooke_takes_its_tangential_spring_and_dashpot_from_the_normal_ones(dtcalc):
+    # LIGGGHTS' tangential history with model hooke: k_t = kn and γ_t = γn (normal_model_hooke.h), not the
+    # linear spring's (2/7)·kn of LAMMPS
+    from dtcalc import engine
+    from dtcalc.check import pair_tangential, pairs_of
+
+    path = DECKS / "hopper.liggghts"  # pair_style gran model hooke tangential history
+    deck = read_deck(path.read_text(), path)
+    for c in pairs_of(deck):
+        law = c.law if c.law is not None else engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
+        parts = pair_tangential(c, law)
+        assert parts.model == "history" and parts.sliding == "liggghts"
+        assert (parts.stiffness, parts.damping) == (pytest.approx(float(law.stiffness)), pytest.approx(float(law.damping)))
