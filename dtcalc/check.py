@@ -171,6 +171,8 @@ def contact_of(deck: Deck, ci, other):
 
 def is_papers(contact) -> bool:
     """Whether the contact is one the paper's two laws express exactly (judged as such, as before)."""
+    if contact.style.startswith("fix wall/gran granular") and contact.normal != "hooke":
+        return False  # LAMMPS' granular wall mixes the modulus as E/(2(1 − ν)), not as E*: its own law
     return not_yet_judged(contact) is None and not contact.limit
 
 

@@ -158,7 +158,7 @@ def _lammps_run(path: Path, data: dict, pair: dict, steps: int, angle: float = 0
     vn, vt = (v, 0.0) if angle == 0.0 else (v * math.cos(math.radians(angle)), v * math.sin(math.radians(angle)))
     rho_a, rho_b = _densities(pair["verify_command"])
     ntypes = max(_types(p["a"]) for p in data["pairs"])
-    box = 2.0 + 2.0 * r_a + v * steps * data["timestep"]  # room for the run
+    box = 8.0 * r_a + v * steps * data["timestep"]  # room for the run (a box of the grains' size: LAMMPS sorts by bins)
     if wall is not None:
         # the sphere touches the plane x = 0 and meets it at v; one ulp away, for LAMMPS' walls count a
         # sphere exactly touching as in contact at δ = 0 and damp it at the setup (docs/contact-laws.md)
@@ -332,18 +332,23 @@ def _pair_laws(path: Path):
 TANGENTIAL_ANGLES = (30.0, 70.0)  # a contact that sticks, then slides; one that slides throughout
 
 
+NO_EXAMPLES = pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: not read")
+
+
 @requires("lammps")
-@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
-@pytest.mark.parametrize("name", FRICTION_DECKS)
+@pytest.mark.parametrize(
+    ("where", "name"),
+    [*(pytest.param(EXAMPLES, n, marks=NO_EXAMPLES, id=n) for n in FRICTION_DECKS), (DECKS, "drop.lammps")],
+)
 def test_lammps_gives_the_spin_and_tangential_velocity_dtcalc_simulates_for_each_pair_with_friction(
-    dtcalc, monkeypatch, tmp_path, name
+    dtcalc, monkeypatch, tmp_path, where, name
 ):
     # an oblique impact at the deck's step with its law, units and step: LAMMPS' velocities and spins after it
     # against dtcalc's collision of the law check judges the pair with (its tangential part from the deck)
     from dtcalc.oblique import collide_oblique
 
-    data = _checked(dtcalc, monkeypatch, EXAMPLES, name)
-    laws = _pair_laws(EXAMPLES / name)
+    data = _checked(dtcalc, monkeypatch, where, name)
+    laws = _pair_laws(where / name)
     assert [(c.a, c.b) for c, _, _ in laws] == [(p["a"], p["b"]) for p in data["pairs"]]
     cases, runs, skipped = [], [], []
     for pair, (c, law, tangential) in zip(data["pairs"], laws, strict=True):
@@ -356,7 +361,7 @@ def test_lammps_gives_the_spin_and_tangential_velocity_dtcalc_simulates_for_each
             continue
         steps = math.ceil(3.0 * pair["contact_time"] / data["timestep"]) + 20
         for angle in TANGENTIAL_ANGLES:
-            run = _lammps_run(EXAMPLES / name, data, pair, steps, angle)
+            run = _lammps_run(where / name, data, pair, steps, angle)
             runs += [run, LammpsRun(**{**run.__dict__, "steps": steps + 20})]
             cases.append((pair, c, law, tangential, angle))
     assert cases, "no pair with friction"
