@@ -384,3 +384,41 @@ def test_lammps_gives_the_spin_and_tangential_velocity_dtcalc_simulates_for_each
         assert abs(float(r.tangential_after[0]) - v * math.sin(math.radians(angle))) > 1e-3 * v, label  # friction acted
     if skipped:
         pytest.skip("; ".join(skipped))
+
+
+@pytest.mark.parametrize(
+    ("extra", "option"),
+    [
+        (["--tangential-damping-ratio", "0.5"], "--tangential-damping-ratio"),  # LAMMPS' xγt, without its part
+        (["--tangential", "mindlin", "--tangential-stiffness", "1e9", "--sliding", "liggghts"], "--sliding"),
+        (["--tangential", "linear_history", "--tangential-stiffness", "1e5", "--tangential-damping", "3"],
+         "--tangential-damping"),
+        (["--tangential", "linear_history"], "--tangential-stiffness"),  # kt is the part's own
+    ],
+)  # fmt: skip
+def test_verify_refuses_a_tangential_option_another_part_takes(dtcalc, extra, option):
+    run = dtcalc("verify", "hertz", "--radius", "0.01", "--velocity", "1", "--friction", "0.3", "--angle", "30", *extra)
+    assert run.exit_code == 2 and run.stdout == "" and run.stderr.count("\n") == 1, run.stderr
+    assert f"'{option}'" in run.stderr and "Traceback" not in run.stderr
+
+
+def test_verify_runs_lammps_tangential_parts_as_lammps_tangential_defines_them(dtcalc):
+    # --tangential linear_history kt with xγt: the same collision as the part built directly (kt 1e5 N/m,
+    # γ_t = 0.5 × the normal dashpot, LAMMPS' cut), not LIGGGHTS' history with its defaults
+    from dtcalc import Body, Pair
+    from dtcalc.models import make_law
+    from dtcalc.oblique import collide_oblique, lammps_tangential
+
+    words = ["verify", "linear", "--radius", "0.01", "--stiffness", "1e5", "--damping", "velocity",
+             "--damping-coefficient", "2.0", "--velocity", "1", "--dt", "1e-5", "--onset-phase", "0",
+             "--integrator", "verlet", "--friction", "0.3", "--angle", "30", "-f", "json", "-q"]  # fmt: skip
+    lammps = json.loads(dtcalc(*words, "--tangential", "linear_history", "--tangential-stiffness", "3e4",
+                               "--tangential-damping-ratio", "0.5").stdout)  # fmt: skip
+    history = json.loads(dtcalc(*words).stdout)
+    pair = Pair(Body(0.01), Body(0.01))
+    law = make_law("linear", pair, stiffness=1e5, damping="velocity", damping_coefficient=2.0)
+    r = collide_oblique(law, lammps_tangential(law, 0.3, model="linear_history", kt=3e4, x_gamma_t=0.5), pair, 1.0,
+                        30.0, 1e-5, onset_phase=0.0)  # fmt: skip
+    assert lammps["tangential_impulse"] == pytest.approx(float(r.tangential_impulse[0]), rel=1e-12)
+    assert history["tangential_impulse"] != pytest.approx(lammps["tangential_impulse"], rel=1e-3)
+    assert lammps["sliding"] == "lammps"
