@@ -532,7 +532,10 @@ def judge_deck(
     head_on_only = {}  # pair -> the angle verify cannot run it at: its head-on collision at that normal speed sticks
     for i, c in enumerate(checks):
         if judged_t[i]:
-            kind_of[i] = ("deck law", i) if c.law is not None else _tangential_kind(c, laws[i], tangentials[i])
+            kind_of[i] = (  # a deck law: pairs of the same law, bodies and tangential part share their collision
+                ("deck law", c.law, c.pair, tangentials[i], c.contact_end) if c.law is not None
+                else _tangential_kind(c, laws[i], tangentials[i])
+            )  # fmt: skip
             kinds.setdefault(kind_of[i], []).append(i)
     work = _Stages(progress, len(kinds) + 2 if kinds else 0)  # the friction solves, then two judgements
     c_accuracy = {}
@@ -555,7 +558,7 @@ def judge_deck(
             try:
                 converged_restitution(laws[i], velocity * math.cos(math.radians(angle)), contact_end=c.contact_end)
             except BodiesStick:
-                head_on_only[i] = angle
+                head_on_only.update(dict.fromkeys(idx, angle))
         found = solve(
             c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness,
             onset_phases=onset_phases, obliquity=Obliquity(friction=c.friction), angles=TANGENTIAL_ANGLES,
@@ -601,8 +604,8 @@ def judge_deck(
         row["alpha_tangential"] = alpha_t[i] if tangential_converged(i) else None  # undefined: no reference
         row["judged"] = max(row["alpha"], worst_t[i] or 0.0)
         row["unconverged_angles"] = unconverged.get(i, [])
-        # α_t simulated on its own collision (a kind's first), at an angle verify can run
-        own_t = judged_t[i] and kinds[kind_of[i]][0] == i and i not in head_on_only
+        # α_t simulated on its own collision (a kind's first, or a deck law's same one), at an angle verify can run
+        own_t = judged_t[i] and (c.law is not None or kinds[kind_of[i]][0] == i) and i not in head_on_only
         row["verify_command"] = verify_command(
             c, velocity, dt, onset_phases, tangential_parts[i] if own_t else None, governing_t.get(i),
             tangential_converged(i),
