@@ -380,7 +380,6 @@ CHECK_SAFE_BELOW = (
 )
 RECHECK_RATIO = 1.005  # the recommended step is lowered by this factor until every pair passes
 RECHECK_MAX = 40  # … at most this many times (18 %)
-REFERENCE_REBUILDS = 3  # a kind's references rebuilt at most this often for the contact time of its governing angle
 
 
 def rayleigh_fraction_of(deck: Deck, rayleigh_limit=DECK_FRACTION):
@@ -542,19 +541,14 @@ def judge_deck(
     for key, idx in kinds.items():
         i = idx[0]
         c = checks[i]
-        # the references as verify builds them at the angle that governs at the deck's step (ΔT/1000 … of the
-        # contact time at its normal speed), so that the pair's verify_command gives its α_t to rounding
-        scale = basis[i]
-        for _ in range(REFERENCE_REBUILDS):
-            judge = AngleJudge(laws[i], tangentials[i], c.pair, velocity, TANGENTIAL_ANGLES, scale,
-                               contact_end=c.contact_end, normal=False)  # fmt: skip
-            angle = float(judge.judge(dt, phases)[1][0])
-            own = _contact_time(c, laws[i], velocity * math.cos(math.radians(angle)), error)
-            if own == scale:
-                break
-            scale = own
+        # each angle's references as verify builds them (ΔT/1000 … of the contact time at its normal speed), so
+        # that the pair's verify_command at any angle gives its α_t there to rounding
+        scales = [_contact_time(c, laws[i], velocity * math.cos(math.radians(a)), error) for a in TANGENTIAL_ANGLES]
+        judge = AngleJudge(laws[i], tangentials[i], c.pair, velocity, TANGENTIAL_ANGLES, np.array(scales),
+                           contact_end=c.contact_end, normal=False)  # fmt: skip
         judges[key] = (i, judge)
-        if c.law is not None and laws[i].cohesive:  # verify needs the head-on rebound at that normal speed
+        if c.law is not None and laws[i].cohesive:
+            angle = float(judge.judge(dt, phases)[1][0])  # verify needs the head-on rebound at that normal speed
             try:
                 converged_restitution(laws[i], velocity * math.cos(math.radians(angle)), contact_end=c.contact_end)
             except BodiesStick:

@@ -80,16 +80,17 @@ def normal_impulse(pair: Pair, normal_after, normal_before):
 def reference(law, tangential, pair, impacts: list[Impact], contact_time, *, contact_end="overlap") -> list[Reference]:
     """The converged collision of each impact: ΔT/1000 halved until two extrapolations agree to 1e-9
     of μ·|J_n| (at most down to ΔT/8000), every impact and halving one batch of lanes (velocity
-    Verlet, touching start)."""
+    Verlet, touching start). ``contact_time`` ΔT: one for every impact, or one per impact."""
     levels = REFERENCE_START * 2.0 ** np.arange(REFERENCE_HALVINGS + 1)
     n = len(impacts)
+    times = np.broadcast_to(np.asarray(contact_time, dtype=float), (n,))
     result = collide_oblique(
         law,
         tangential,
         pair,
         np.repeat([i.velocity for i in impacts], levels.size),
         np.repeat([i.angle for i in impacts], levels.size),
-        np.tile(contact_time / levels, n),
+        (times[:, None] / levels).ravel(),
         spin_a=np.repeat([i.spin_a for i in impacts], levels.size),
         spin_b=np.repeat([i.spin_b for i in impacts], levels.size),
         contact_end=contact_end,
@@ -113,7 +114,7 @@ def reference(law, tangential, pair, impacts: list[Impact], contact_time, *, con
         agreement = abs(impulses[last] - impulses[last - 1]) / scale
         lane = {name: runs[name][last + 1 : last + 2] for name in ObliqueCollisions._fields}
         lane.update({name: extrapolated[name][last : last + 1] for name in EXTRAPOLATED})
-        refs.append(Reference(ObliqueCollisions(**lane), float(contact_time / levels[last + 1]), float(agreement)))
+        refs.append(Reference(ObliqueCollisions(**lane), float(times[k] / levels[last + 1]), float(agreement)))
     return refs
 
 
