@@ -49,12 +49,13 @@ class PairCheck(Record):
     """One judged pair: labels, the pair, the law as dtcalc runs it (model, restitution, stiffness)."""
 
     _fields = ("a", "b", "pair", "model", "restitution", "stiffness", "friction", "material", "restitution_deck",
-               "law", "contact_end")  # fmt: skip
+               "law", "contact_end", "contact")  # fmt: skip
     __slots__ = _fields
     # material False: the deck gives a spring, no Young's modulus; restitution_deck: the e the deck writes;
     # law: the deck's own law where it is none of the paper's two (dtcalc.decks.models), judged against
-    # its converged restitution, with its contact end
-    _defaults = {"material": True, "restitution_deck": None, "law": None, "contact_end": "overlap"}  # noqa: RUF012
+    # its converged restitution, with its contact end; contact: the deck's ContactDescription (its tangential part)
+    _defaults = {"material": True, "restitution_deck": None, "law": None, "contact_end": "overlap",  # noqa: RUF012
+                 "contact": None}  # fmt: skip
 
 
 def pairs_of(deck: Deck) -> list[PairCheck]:
@@ -68,11 +69,30 @@ def pairs_of(deck: Deck) -> list[PairCheck]:
             if ci.atom_type in fixed and cj.atom_type in fixed:
                 continue  # two fixed particles never collide
             moving, other = (cj, ci) if ci.atom_type in fixed else (ci, cj)  # the fixed one is body b
-            out.append(_pair_check(deck, moving, other, fixed_b=other.atom_type in fixed))
+            out.append(_with_contact(_pair_check(deck, moving, other, fixed_b=other.atom_type in fixed), deck, moving,
+                                     other))  # fmt: skip
         if ci.atom_type not in fixed:  # a fixed particle never meets a wall
             for wall in deck.walls:
-                out.append(_pair_check(deck, ci, wall))
+                out.append(_with_contact(_pair_check(deck, ci, wall), deck, ci, wall))
     return out
+
+
+def _with_contact(c: PairCheck, deck: Deck, ci, other) -> PairCheck:
+    """``c`` carrying the deck's description of its contact (for its tangential part)."""
+    return PairCheck(*(getattr(c, name) for name in PairCheck._fields[:-1]), contact=contact_of(deck, ci, other))
+
+
+def pair_tangential(c: PairCheck, law):
+    """The pair's tangential part (:class:`~dtcalc.decks.models.TangentialParts`) as its deck defines it, for
+    the normal ``law`` it is judged with; None where its friction is not judged (μ = 0, or a tangential model
+    dtcalc does not run)."""
+    from .decks.models import TangentialParts, tangential_parts_of
+
+    if c.friction <= 0:
+        return None
+    if c.contact is None:  # no description of the law: the tangential defaults of its normal part
+        return TangentialParts("history", c.friction)
+    return tangential_parts_of(c.contact, law, c.pair)
 
 
 def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
@@ -151,6 +171,8 @@ def contact_of(deck: Deck, ci, other):
 
 def is_papers(contact) -> bool:
     """Whether the contact is one the paper's two laws express exactly (judged as such, as before)."""
+    if contact.style.startswith("fix wall/gran granular") and contact.normal != "hooke":
+        return False  # LAMMPS' granular wall mixes the modulus as E/(2(1 − ν)), not as E*: its own law
     return not_yet_judged(contact) is None and not contact.limit
 
 
@@ -179,13 +201,19 @@ def _deck_law_check(deck, ci, other, contact, second, label_b, is_wall) -> PairC
     )  # fmt: skip
 
 
-def verify_command(c: PairCheck, velocity: float, dt: float, onset_phases: int = CHECK_PHASES) -> str | None:
+def verify_command(
+    c: PairCheck, velocity: float, dt: float, onset_phases: int = CHECK_PHASES, tangential=None, angle=None,
+    tangential_defined: bool = True,
+) -> str | None:
     """The ``dtcalc verify`` command line that reproduces the pair's head-on α at ``dt`` (velocity Verlet,
     the check's onset phases), its numbers printed with repr() so they round-trip; in the deck's own
-    units for an lj deck, SI else. None where verify's options cannot express the judgement: a deck law
-    (:func:`~dtcalc.decks.models.law_of`) on the paper's restitution damping without cohesion (a force
-    end on it), which check judges against its converged restitution but verify, for the paper's two
-    laws, against ζ."""
+    units for an lj deck, SI else. A deck law (:func:`~dtcalc.decks.models.law_of`) on the paper's
+    restitution damping (LIGGGHTS limitForce) is judged, as check judges it, against its converged
+    restitution (``--judge-against converged``).
+
+    With the pair's ``tangential`` part (:class:`~dtcalc.decks.models.TangentialParts`, its friction judged)
+    and the ``angle`` where its α_t is worst, the command is that oblique impact with the deck's tangential
+    part: its α_t is the pair's (the same command with ``--angle 0`` gives the head-on α)."""
     pair, law = c.pair, c.law
     a, b = pair.a, pair.b
     words = ["dtcalc", "verify"]
@@ -205,8 +233,8 @@ def verify_command(c: PairCheck, velocity: float, dt: float, onset_phases: int =
     else:
         model = law.normal.name
         damping = law.damping_model
-        if damping == "restitution" and law.cohesion is None:
-            return None
+        if damping == "restitution" and law.cohesion is None:  # the paper's law, judged as a deck law
+            options["judge_against"] = "converged"
         options["restitution"] = law.restitution if damping in ("restitution", "tsuji") else None
         if damping != "restitution":
             options["damping"] = damping
@@ -220,6 +248,15 @@ def verify_command(c: PairCheck, velocity: float, dt: float, onset_phases: int =
     options.update(velocity=velocity, dt=dt, integrator="verlet", onset_phases=onset_phases)
     if c.contact_end != "overlap":
         options["contact_end"] = c.contact_end
+    if tangential is not None and angle is not None and tangential_defined:
+        options.update(friction=tangential.friction, angle=angle)
+        if tangential.model == "history":  # LIGGGHTS' (k_t, γ_t coefficients where the deck sets them)
+            options.update(tangential_stiffness=tangential.stiffness, tangential_damping=tangential.damping)
+        else:  # LAMMPS' parts with their kt and xγt
+            options.update(tangential=tangential.model, tangential_damping_ratio=tangential.damping_ratio,
+                           sliding=tangential.sliding)  # fmt: skip
+            if tangential.model != "linear_nohistory":
+                options["tangential_stiffness"] = tangential.stiffness
     words.insert(2, model)
     for name, value in options.items():
         if value is not None:
@@ -448,7 +485,6 @@ def judge_deck(
     friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
     friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check.
     With ``each_pair`` every pair's α_t is that of its own collision (see :func:`_tangential_kind`)."""
-    from .oblique import tangential_law
     from .oblique_study import AngleJudge
     from .studies import Obliquity, converged_restitution, onset_phase_values, solve
 
@@ -544,14 +580,16 @@ def judge_deck(
         return solved[kind]
 
     # the tangential half: one judge (references) and one friction solve per shared dimensionless collision
-    judged_t = [friction and c.friction > 0 and c.law is None for c in checks]
+    # (a deck law's: its own judge, on its own collision)
+    tangential_parts = [pair_tangential(c, laws[i]) if friction else None for i, c in enumerate(checks)]
+    judged_t = [parts is not None for parts in tangential_parts]
+    tangentials = [None if p is None else p.law(laws[i], checks[i].pair) for i, p in enumerate(tangential_parts)]
     kinds: dict[tuple, list[int]] = {}
     kind_of: dict[int, tuple] = {}
     judges = {}
-    tangentials = {}  # pair index -> its tangential part (the one place a deck's own tangential law enters)
+    head_on_only = {}  # pair -> the angle verify cannot run it at: its head-on collision at that normal speed sticks
     for i, c in enumerate(checks):
         if judged_t[i]:
-            tangentials[i] = tangential_law(laws[i], c.pair, c.friction)
             key = _tangential_kind(i, c, laws[i], tangentials[i], velocity, c.contact_end, each_pair)
             kinds.setdefault(key, []).append(i)
             kind_of[i] = key
@@ -561,13 +599,20 @@ def judge_deck(
         i = idx[0]
         c = checks[i]
         tangential = tangentials[i]
-        # the references' steps from each angle's contact time at its normal speed v·cos θ, as verify's
+        # the references' steps from each angle's contact time at its normal speed v·cos θ, as verify's, so
+        # that the pair's verify_command at any angle gives its α_t there to rounding
         normal_speeds = velocity * np.cos(np.radians(TANGENTIAL_ANGLES))
         times = [contact_time_of(c, laws[i], float(v_n), error) for v_n in normal_speeds]
         judges[key] = (
             i, AngleJudge(laws[i], tangential, c.pair, velocity, TANGENTIAL_ANGLES, times, normal=False,
                           contact_end=c.contact_end, reference_phases=phases)
         )  # fmt: skip
+        if c.law is not None and laws[i].cohesive:
+            angle = float(judges[key][1].judge(dt, phases)[1][0])  # verify needs the head-on rebound there
+            try:
+                converged_restitution(laws[i], velocity * math.cos(math.radians(angle)), contact_end=c.contact_end)
+            except BodiesStick:
+                head_on_only.update(dict.fromkeys(idx, angle))
         found = solve(
             c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness,
             onset_phases=onset_phases, obliquity=Obliquity(friction=c.friction), angles=TANGENTIAL_ANGLES,
@@ -586,29 +631,40 @@ def judge_deck(
                 unconverged[i] = judges[key][1].unconverged_angles
 
     def oblique_judged(step_dt):
-        """Per pair: α_t, worst over 5–85° and onsets, at ``step_dt`` (None where not judged), twice (judged, α_t)."""
+        """Per pair: α_t, worst over 5–85° and onsets, at ``step_dt`` (None where not judged), twice (judged, α_t),
+        and the angle where it is worst."""
         worst = [None] * len(checks)
         alpha_t = [None] * len(checks)
+        angle = {}
         for key, idx in kinds.items():
             rep, judge = judges[key]
             # each pair's step as the same fraction of its contact time, on the kind's own collision
-            by_dt, _angle, _alpha, by_dt_t = judge.judge(step_dt / basis[idx] * basis[rep], phases)
+            by_dt, by_angle, _alpha, by_dt_t = judge.judge(step_dt / basis[idx] * basis[rep], phases)
             for k, i in enumerate(idx):
-                worst[i], alpha_t[i] = float(by_dt[k]), float(by_dt_t[k])
-        return worst, alpha_t
+                worst[i], alpha_t[i], angle[i] = float(by_dt[k]), float(by_dt_t[k]), float(by_angle[k])
+        return worst, alpha_t, angle
+
+    def tangential_converged(i) -> bool:
+        """Whether the pair's α_t is defined: its reference converged at one angle at least."""
+        return judged_t[i] and len(unconverged.get(i, ())) < len(TANGENTIAL_ANGLES)
 
     alpha = normal_alpha(dt)
-    worst_t, alpha_t = oblique_judged(dt)
+    worst_t, alpha_t, governing_t = oblique_judged(dt)
     work.step()
     for i, c in enumerate(checks):
         row = rows[i]
         row["alpha"] = float(alpha[i])
-        row["alpha_tangential"] = alpha_t[i]
+        row["alpha_tangential"] = alpha_t[i] if tangential_converged(i) else None  # undefined: no reference
         row["judged"] = max(row["alpha"], worst_t[i] or 0.0)
         row["unconverged_angles"] = unconverged.get(i, [])
         rep = judges[kind_of[i]][0] if judged_t[i] else i
         row["tangential_shared_with"] = None if rep == i else f"{checks[rep].a} – {checks[rep].b}"
-        row["verify_command"] = verify_command(c, velocity, dt, onset_phases)
+        # α_t simulated on its own collision (its kind's first), at an angle verify can run: the oblique command
+        own_t = judged_t[i] and rep == i and i not in head_on_only
+        row["verify_command"] = verify_command(
+            c, velocity, dt, onset_phases, tangential_parts[i] if own_t else None, governing_t.get(i),
+            tangential_converged(i),
+        )  # fmt: skip
         c_dt = c_accuracy[kind_of[i]] if judged_t[i] else normal_c_of(i)
         row["dt_solved"] = None if c_dt is None else float(c_dt * basis[i])
     candidates = [i for i, row in enumerate(rows) if row["dt_solved"] is not None]
@@ -632,7 +688,7 @@ def judge_deck(
     if recommended is not None:
         for lowered in range(RECHECK_MAX + 1):
             again = normal_alpha(recommended)
-            again_t, _ = oblique_judged(recommended)
+            again_t, _, _ = oblique_judged(recommended)
             judged = [max(float(again[i]), again_t[i] or 0.0) for i in range(len(checks))]
             if max(judged) <= error or lowered == RECHECK_MAX:
                 break
@@ -647,7 +703,11 @@ def judge_deck(
     work.done()
     return DeckCheck(
         deck, velocity, source, error, rows, governing, friction and any(judged_t), fraction, known, recommended,
-        limit, recheck, skin_warnings(deck, velocity) + overlap_warnings(checks, laws, velocity, deck.units),
+        limit, recheck, skin_warnings(deck, velocity) + overlap_warnings(checks, laws, velocity, deck.units) + tuple(
+            f"{checks[i].a} – {checks[i].b}: its verify_command is the head-on collision: at {angle:g}°, where its α_t "
+            "is worst, verify needs the head-on rebound at the normal speed, and there the bodies stick"
+            for i, angle in head_on_only.items()
+        ),
     )  # fmt: skip
 
 

@@ -285,7 +285,7 @@ def solve(
         return _solve_oblique(
             sim.model, sim.pair, sim.law, sim.velocity, paper, sim.obliquity, angles, sim.error, sim.integrator,
             sim.contact_end, sim.phases, c_min, c_max, sim.max_steps, sim.progress, rayleigh_limit, oblique_normal,
-            sim.stiffness, judge, safe_below or SAFE_BELOW, normal_only,
+            sim.stiffness, judge, safe_below or SAFE_BELOW, normal_only, sim.parts,
         )  # fmt: skip
     return _solve_head_on(sim, c_min, c_max, rayleigh_limit)
 
@@ -387,7 +387,7 @@ def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATC
 def _solve_oblique(
     model, pair, law, speed, paper, obliquity, angles, error, integrator, contact_end, phases, c_min, c_max,
     max_steps, progress, rayleigh_limit, oblique_normal=True, stiffness=None, judge=None, safe_below=SAFE_BELOW,
-    normal_only=True,
+    normal_only=True, parts=None,
 ):  # fmt: skip
     """solve with friction: the worst max(α, α_t) over onset phases and impact angles.
 
@@ -402,7 +402,7 @@ def _solve_oblique(
 
     angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
     check("angle", angles)
-    tangential = obliquity.law(law, pair)
+    tangential = judge.tangential if judge is not None else obliquity.law(law, pair)  # (a deck's own, in a judge)
     contact_time = paper.contact_time
     cost_per_point = angles.size * OBLIQUE_LANE_COST  # head-on lane steps per (grid point, phase), times C_ΔT
     if judge is None:
@@ -455,7 +455,7 @@ def _solve_oblique(
     head_on = normal_only and solve(
         model, pair, error=error, velocity=speed, restitution=law.restitution, integrator=integrator,
         contact_end=contact_end, onset_phases=phases.size, c_min=c_min, c_max=c_max, max_steps=max_steps,
-        stiffness=stiffness,
+        stiffness=stiffness, parts=parts,  # another law's parts: its normal half under that law
         rayleigh_limit=rayleigh_limit, progress=work.stage(normal_cost),
     )  # fmt: skip
     work.done()
