@@ -255,16 +255,14 @@ def _passes_through(pair: dict, e_lammps: float) -> str | None:
 
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_in_pour_passes_its_own_check_at_its_recommended_step(dtcalc, monkeypatch, tmp_path):
-    # before, the wall pair's 65° impact ended on one of two branches picked by the onset phase, at every step (α_t
-    # 17.6 % down to ΔT/33000) while its touching-start reference was called converged: the wall's friction solve
-    # found no step, the recommendation ignored it and its re-check failed at 40 × 0.5 % lowered
+    # before, its pairs were judged with LIGGGHTS' tangential history instead of gran/hooke/history's own rule
+    # (dampflag 0, the spring cut at the Coulomb limit): α_t 139 %, a wall pair whose friction solve found no step,
+    # and a re-check that failed at 40 × 0.5 % lowered
     monkeypatch.chdir(EXAMPLES / "pour")
     data = json.loads(dtcalc("check", "in.pour", "-f", "json", "-q").stdout)
     recommended = data["recommended_dt"]
     assert data["recheck"]["passed"] is True and data["recheck"]["lowered"] == 0
     assert all(pair["dt_solved"] is not None for pair in data["pairs"])
-    wall = next(pair for pair in data["pairs"] if pair["radius_b"] is None)
-    assert 65.0 in wall["unconverged_angles"]
     lines = [
         f"timestep {recommended!r}" if line.split()[:1] == ["timestep"] else line
         for line in (EXAMPLES / "pour" / "in.pour").read_text().splitlines()
@@ -275,6 +273,22 @@ def test_in_pour_passes_its_own_check_at_its_recommended_step(dtcalc, monkeypatc
     result = json.loads(again.stdout)
     assert result["timestep"] == pytest.approx(recommended, rel=1e-12)
     assert again.exit_code == 0 and result["passed"] is True, [p["judged"] for p in result["pairs"]]
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+def test_an_angle_whose_onsets_end_on_different_branches_is_unconverged(dtcalc, monkeypatch):
+    # in.pour's wall pair under LIGGGHTS' tangential history (not the deck's own rule): at 65° the finest
+    # reference step ends on one of two tangential outcomes picked by the onset phase (α_t 17.6 % down to
+    # ΔT/33000); the touching start alone called it converged, and the wall's friction solve found no step
+    from dtcalc import check
+    from dtcalc.decks.models import TangentialParts
+
+    monkeypatch.setattr(check, "pair_tangential", lambda c, law: TangentialParts("history", c.friction))
+    monkeypatch.chdir(EXAMPLES / "pour")
+    data = json.loads(dtcalc("check", "in.pour", "-f", "json", "-q").stdout)
+    wall = next(pair for pair in data["pairs"] if pair["radius_b"] is None)
+    assert 65.0 in wall["unconverged_angles"] and wall["dt_solved"] is not None
+    assert data["recheck"]["passed"] is True
 
 
 SIZES_DECK = """units si
