@@ -274,7 +274,6 @@ def solve(
         parts=parts,
     )  # fmt: skip
     sim = _angles_scanned(sim)
-    paper = sim.paper
     check("c_min", c_min)
     check("c_max", c_max)
     if c_max <= c_min:
@@ -283,10 +282,8 @@ def solve(
         check("rayleigh_limit", rayleigh_limit)
     if sim.obliquity is not None and sim.obliquity.friction > 0:
         return _solve_oblique(
-            sim.model, sim.pair, sim.law, sim.velocity, paper, sim.obliquity, angles, sim.error, sim.integrator,
-            sim.contact_end, sim.phases, c_min, c_max, sim.max_steps, sim.progress, rayleigh_limit, oblique_normal,
-            sim.stiffness, judge, safe_below or SAFE_BELOW, normal_only, sim.parts,
-        )  # fmt: skip
+            sim, angles, c_min, c_max, rayleigh_limit, oblique_normal, judge, safe_below or SAFE_BELOW, normal_only
+        )
     return _solve_head_on(sim, c_min, c_max, rayleigh_limit)
 
 
@@ -385,11 +382,11 @@ def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATC
 
 
 def _solve_oblique(
-    model, pair, law, speed, paper, obliquity, angles, error, integrator, contact_end, phases, c_min, c_max,
-    max_steps, progress, rayleigh_limit, oblique_normal=True, stiffness=None, judge=None, safe_below=SAFE_BELOW,
-    normal_only=True, parts=None,
-):  # fmt: skip
-    """solve with friction: the worst max(α, α_t) over onset phases and impact angles.
+    sim: Simulation, angles, c_min: float, c_max: float, rayleigh_limit: float | None, oblique_normal: bool = True,
+    judge=None, safe_below: float = SAFE_BELOW, normal_only: bool = True,
+) -> Solution:
+    """solve with friction: the worst max(α, α_t) over onset phases and impact angles (the obliquity of
+    ``sim``, held at θ = 0, gives the friction and the spins; ``judge`` an :class:`AngleJudge` built already).
 
     A locating pass on a 10 % grid with every 8th onset phase (a subset of the judged ones, so a
     miss there is a miss of the full judgement too) finds the first coarse miss; the 0.5 % grid is
@@ -400,6 +397,8 @@ def _solve_oblique(
     pass only."""
     from ..oblique_study import DEFAULT_ANGLES, AngleJudge
 
+    law, pair, speed, paper, obliquity, phases = sim.law, sim.pair, sim.velocity, sim.paper, sim.obliquity, sim.phases
+    error, integrator, contact_end = sim.error, sim.integrator, sim.contact_end
     angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
     check("angle", angles)
     tangential = judge.tangential if judge is not None else obliquity.law(law, pair)  # (a deck's own, in a judge)
@@ -408,7 +407,7 @@ def _solve_oblique(
     if judge is None:
         judge = AngleJudge(
             law, tangential, pair, speed, angles, contact_time, spin_a=obliquity.spin_a, spin_b=obliquity.spin_b,
-            integrator=integrator, contact_end=contact_end, max_steps=max_steps, normal=oblique_normal,
+            integrator=integrator, contact_end=contact_end, max_steps=sim.max_steps, normal=oblique_normal,
         )  # fmt: skip
     angles = judge.angles
     converged = judge.converged
@@ -420,8 +419,7 @@ def _solve_oblique(
         return by_dt, governing
 
     # the locating pass: 10 % apart, every 8th phase (under a second: no bar of its own)
-    coarse = c_min * LOCATE_RATIO ** np.arange(math.ceil(math.log(c_max / c_min) / math.log(LOCATE_RATIO)) + 1)
-    coarse[-1] = min(coarse[-1], c_max)
+    coarse = solve_grid(c_min, c_max, LOCATE_RATIO)
     few = phases[:: max(1, phases.size // LOCATE_PHASES)]
     fine_all = solve_grid(c_min, c_max)
     located = _scan_upward(lambda k, dts: worst(dts, few), coarse * contact_time, error, batch=coarse.size)
@@ -432,7 +430,7 @@ def _solve_oblique(
     window = fine_all[(fine_all >= start_c * (1 - 1e-12)) & (fine_all <= end_c)]
     normal_cost = float(np.sum(phases.size / fine_all)) if normal_only else 0.0
     work = _Work(
-        progress, float(np.sum((phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / window)) + normal_cost
+        sim.progress, float(np.sum((phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / window)) + normal_cost
     )
     while True:
         start = int(np.searchsorted(fine_all, start_c * (1 - 1e-12)))
@@ -452,12 +450,11 @@ def _solve_oblique(
             start_c = needed
             continue
         break
-    head_on = normal_only and solve(
-        model, pair, error=error, velocity=speed, restitution=law.restitution, integrator=integrator,
-        contact_end=contact_end, onset_phases=phases.size, c_min=c_min, c_max=c_max, max_steps=max_steps,
-        stiffness=stiffness, parts=parts,  # another law's parts: its normal half under that law
-        rayleigh_limit=rayleigh_limit, progress=work.stage(normal_cost),
-    )  # fmt: skip
+    # the normal half head-on, at the whole speed (under another law's parts, that law's)
+    head_on = normal_only and _solve_head_on(
+        sim.replace(obliquity=None, restitution=law.restitution, progress=work.stage(normal_cost)), c_min, c_max,
+        rayleigh_limit,
+    )
     work.done()
     common = dict(
         paper=paper, integrator=integrator, contact_end=contact_end, onset_phases=phases.size, error=error,
