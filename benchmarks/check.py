@@ -9,7 +9,8 @@ and times `dtcalc check` on it, with friction (the default; target: within 10 s)
 simulated in one engine call per model; the tangential half once per dimensionless collision
 (everything it depends on, the mass and radius ratios included: dtcalc.check._tangential_kind),
 which on this deck is nearly one per pair (181 collisions of 270 pairs; 55 of 85 on 10 types),
-each its own engine calls while the oblique engine takes one pair per call.
+each its own engine calls while the oblique engine takes one pair per call; `--share-sizes` (one per
+law and material pair, α_t within about 0.4 points) is timed beside it.
 """
 
 from __future__ import annotations
@@ -75,13 +76,22 @@ def main() -> None:
             path = Path(tmp, f"in.types{types}")
             path.write_text(deck(types))
             walls = 3
-            for extra, label, goal in (((), "with friction", target), (("--no-friction",), "--no-friction", None)):
+            runs = (
+                ((), "with friction", target),
+                (("--share-sizes",), "--share-sizes", target),
+                (("--no-friction",), "--no-friction", None),
+            )
+            for extra, label, goal in runs:
                 data, seconds = run(path, *extra)
                 goal_text = f"   (target <= {goal:g} s)" if goal else ""
                 print(
                     f"dtcalc check {label:14}: {len(data['pairs'])} pairs ({types} classes, {walls} walls) in "
                     f"{seconds:.2f} s{goal_text}"
                 )
+                shared = {p["tangential_shared_with"] for p in data["pairs"] if p["tangential_shared_with"]}
+                own = sum(1 for p in data["pairs"] if p["tangential_shared_with"] is None and p["alpha_tangential"])
+                if data["friction_judged"]:
+                    print(f"  tangential collisions simulated: {own} ({len(shared)} of them shared by other pairs)")
                 g = data["governing"]
                 print(
                     f"  governing: {g['a']} – {g['b']}, accuracy {data['dt_accuracy']:.4g} s, recommended "

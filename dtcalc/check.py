@@ -398,7 +398,7 @@ def _significant(x: float) -> float:
 
 
 def _tangential_kind(
-    i: int, c: PairCheck, law, tangential, velocity: float, contact_end: str, each_pair: bool = False
+    i: int, c: PairCheck, law, tangential, velocity: float, contact_end: str, share_sizes: bool = False
 ) -> tuple:
     """Everything the pair's oblique collision depends on, made dimensionless: pairs with equal kinds run the
     same collision to a scale, so one simulation (its steps mapped by the contact times) gives each its own
@@ -410,7 +410,7 @@ def _tangential_kind(
     spins through m*·R²/I = 2.5·m*/m of each body (solid spheres; 0 for a wall or a fixed body). Any other
     law (cohesion, an adhesive normal part, a dashpot of the normal part) is its own kind (``i``).
 
-    Without ``each_pair`` the sizes and masses are left out (δ_u/R_a, δ_u/R_b, 2.5·m*/m): pairs of one law
+    With ``share_sizes`` the sizes and masses are left out (δ_u/R_a, δ_u/R_b, 2.5·m*/m): pairs of one law
     and material pair share one collision whatever their sizes. For solid spheres the slip answers the
     tangential force through 1/m* + R_a²/I_a + R_b²/I_b = 3.5/m* whatever the sizes, so what is left out
     acts only through δ/R and the spins' shares; measured, it moves α_t by up to 0.38 points (a 2 mm ball on
@@ -438,7 +438,7 @@ def _tangential_kind(
         overlap / pair.a.radius, overlap / pair.b.radius if not pair.is_wall else 0.0,
         2.5 * m / pair.a.mass, 2.5 * m / pair.b.mass if free_b else 0.0,
     )  # fmt: skip
-    if each_pair:
+    if not share_sizes:
         groups += geometry
     return (
         "power", tangential.sliding, pair.is_wall, pair.b_is_fixed, contact_end, *(_significant(g) for g in groups),
@@ -479,12 +479,13 @@ def judge_deck(
     onset_phases: int = CHECK_PHASES,
     rayleigh_limit=DECK_FRACTION,
     progress=None,
-    each_pair: bool = False,
+    share_sizes: bool = False,
 ) -> DeckCheck:
     """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
     friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
     friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check.
-    With ``each_pair`` every pair's α_t is that of its own collision (see :func:`_tangential_kind`)."""
+    With ``share_sizes`` pairs of one law and material pair share one collision whatever their sizes, an
+    approximation (see :func:`_tangential_kind`); without, every pair's α_t is that of its own collision."""
     from .oblique_study import AngleJudge
     from .studies import Obliquity, converged_restitution, onset_phase_values, solve
 
@@ -590,7 +591,7 @@ def judge_deck(
     head_on_only = {}  # pair -> the angle verify cannot run it at: its head-on collision at that normal speed sticks
     for i, c in enumerate(checks):
         if judged_t[i]:
-            key = _tangential_kind(i, c, laws[i], tangentials[i], velocity, c.contact_end, each_pair)
+            key = _tangential_kind(i, c, laws[i], tangentials[i], velocity, c.contact_end, share_sizes)
             kinds.setdefault(key, []).append(i)
             kind_of[i] = key
     work = _Stages(progress, len(kinds) + 2 if kinds else 0)  # the friction solves, then two judgements

@@ -321,18 +321,18 @@ def _own_alpha_tangential(dtcalc, pair) -> float:
 
 
 @pytest.mark.slow  # 51 verify runs, each with its own reference
-@pytest.mark.parametrize("each_pair", [True, False], ids=["each-pair", "shared"])
-def test_each_pairs_tangential_error_is_that_of_its_own_collision(dtcalc, monkeypatch, tmp_path, each_pair):
-    # a 2 mm ball on a 40 mm one beside equal balls of the same steel. With --each-pair each is judged on its own
-    # collision; by default the three share one (the same law and material pair, other sizes), the small ball on
-    # the large one off by 0.38 points of α_t (2.18 against its own 1.80 %) — what the README says
+@pytest.mark.parametrize("share_sizes", [False, True], ids=["own", "share-sizes"])
+def test_each_pairs_tangential_error_is_that_of_its_own_collision(dtcalc, monkeypatch, tmp_path, share_sizes):
+    # a 2 mm ball on a 40 mm one beside equal balls of the same steel. By default each is judged on its own
+    # collision (before, all three shared one); with --share-sizes the three share one (the same law and material
+    # pair, other sizes), the small ball on the large one off by 0.38 points of α_t (2.18 against its own 1.80 %)
     (tmp_path / "in.sizes").write_text(SIZES_DECK)
     monkeypatch.chdir(tmp_path)
-    extra = ("--each-pair",) if each_pair else ()
+    extra = ("--share-sizes",) if share_sizes else ()
     data = json.loads(dtcalc("check", "in.sizes", "-f", "json", "-q", *extra).stdout)
     assert [(p["radius_a"], p["radius_b"]) for p in data["pairs"]] == [(0.002, 0.002), (0.002, 0.04), (0.04, 0.04)]
     own = [_own_alpha_tangential(dtcalc, pair) for pair in data["pairs"]]
-    if each_pair:
+    if not share_sizes:
         # the equal 40 mm balls are the equal 2 mm ones at 20 times the scale: one simulation, each its own step;
         # their rounding differs (1e-16), and the stick–slip history carries it to ~1e-8 of α_t
         tolerance = {0: 1e-9, 1: 1e-9, 2: 1e-7}

@@ -44,10 +44,11 @@ from .simulate import rayleigh_limit_value
     help="Accepted for old scripts and ignored: friction is judged by default.",
 )
 @click.option(
-    "--each-pair",
+    "--share-sizes",
     is_flag=True,
-    help="Simulate every pair's own tangential collision (its sizes and masses too) instead of one per law and "
-    "material pair: α_t exact for each pair, at the cost of a reference and a scan per pair.",
+    help="Pairs of one law and material pair share one tangential collision whatever their sizes and masses: "
+    "on a deck of many sizes much faster, α_t within about 0.4 points of each pair's own (default: pairs share "
+    "only the same collision to a scale).",
 )
 @rayleigh_limit_option("the deck's own check/timestep/gran fraction, else 0.4")
 @click.option(
@@ -72,18 +73,19 @@ from .simulate import rayleigh_limit_value
 )
 @format_option(DeckCheck)
 @quiet_option
-def check(deck, velocity, error, friction, each_pair, rayleigh_limit, exit_zero, variables, strict, fmt):
+def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zero, variables, strict, fmt):
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.
 
     Reads the deck (and its includes): units, variables, the step, materials per type and type pair,
     particle templates, distributions and pours, the pair style and the walls. For every pair: the
     Rayleigh time and the deck's step as its fraction, the contact time of the deck's law and the steps
     per contact, α simulated at the deck's step with velocity Verlet (the worst of 16 contact onsets),
-    with the deck's friction the tangential error α_t over impact angles 5–85° (one collision per law and
-    material pair, whatever the sizes; --each-pair: every pair its own), LIGGGHTS check/timestep/gran's
-    own fractions, and solve's accuracy step for --error (friction-aware); then the pair that governs and
-    the recommended step: the smallest accuracy step, capped at F × the Rayleigh time (--rayleigh-limit), the pairs'
-    stability limit and the neighbour skin test, and checked again — every pair passes at it.
+    with the deck's friction the tangential error α_t over impact angles 5–85° (pairs that are the same
+    collision to a scale share one simulation; --share-sizes: one per law and material pair), LIGGGHTS
+    check/timestep/gran's own fractions, and solve's accuracy step for --error (friction-aware); then the
+    pair that governs and the recommended step: the smallest accuracy step, capped at F × the Rayleigh
+    time (--rayleigh-limit), the pairs' stability limit and the neighbour skin test, and checked again —
+    every pair passes at it.
     Physics that cannot be judged (non-spherical particles, sizes that change) is refused with its
     file and line; a command dtcalc does not know is warned about (--strict: refused). lj decks are
     judged in their own units. Exit 0 when every pair is within --error, 1 when not (0 with
@@ -106,7 +108,7 @@ def check(deck, velocity, error, friction, each_pair, rayleigh_limit, exit_zero,
     parsed = read_deck(text, path, variables=dict(variables), strict=strict)
     with Progress("judging the pairs") as bar:
         result = check_deck(
-            parsed, velocity=velocity, error=error, friction=friction, progress=bar, each_pair=each_pair,
+            parsed, velocity=velocity, error=error, friction=friction, progress=bar, share_sizes=share_sizes,
             rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
         )  # fmt: skip
     warn_all(parsed.notes)

@@ -183,8 +183,8 @@ FIELDS: dict[str, Field] = {
     "references_converged": Field("the converged collision was found at every angle"),
     "unconverged_angles": Field("impact angles where the converged collision was not found", "", "°"),
     "tangential_shared_with": Field(
-        "the pair whose collision α_t was simulated on (one law and material pair, another size), or null: "
-        "its own (check --each-pair: always its own)"
+        "the pair whose collision α_t was simulated on, or null: its own (the same collision to a scale; with "
+        "check --share-sizes, any of one law and material pair)"
     ),
     "tangential_restitution": Field("tangential restitution (contact point)", "e_t"),
     "tangential_restitution_ref": Field("tangential restitution (contact point), converged", "e_t"),
