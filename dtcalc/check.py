@@ -332,6 +332,11 @@ class DeckCheck(Record):
         return self.rows[self.governing]["dt_solved"]
 
     @property
+    def unsolved(self) -> list[str]:
+        """The pairs that no step of the scan keeps within the target (then nothing is recommended)."""
+        return [f"{row['a']} – {row['b']}" for row in self.rows if row["dt_solved"] is None]
+
+    @property
     def passed(self) -> bool:
         return all(row["judged"] <= self.error for row in self.rows)
 
@@ -680,8 +685,8 @@ def judge_deck(
     if skin is not None:
         limits["skin"] = skin[0] / (2.0 * velocity)  # LIGGGHTS' skin test: 2·v·Δt below the skin
     known = {k: v for k, v in limits.items() if v is not None}
-    if limits["accuracy"] is None:  # no pair has a step within the target: nothing to recommend
-        known = {}
+    if any(row["dt_solved"] is None for row in rows):  # a pair with no step within the target at all: no step
+        known = {}  # that every pair meets, so nothing to recommend (the pairs are named: DeckCheck.unsolved)
     limit = min(known, key=lambda k: (known[k], k != "accuracy")) if known else None
     recommended = known[limit] if known else None
     # checked again at the recommended step, every pair must pass: lowered 0.5 % at a time until it does

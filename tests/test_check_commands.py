@@ -392,6 +392,13 @@ def test_the_command_of_a_pair_with_friction_gives_its_alpha_t(dtcalc, monkeypat
 def test_the_examples_with_friction_name_the_command_of_their_alpha_t(dtcalc, monkeypatch, name):
     data = _checked_with_friction(dtcalc, monkeypatch, EXAMPLES, name)
     assert data is not None and data["friction_judged"]
+    # a recommendation passes its own judgement, or there is none: in.pour.flatwall's JKR pairs (α_t 80 % at 70°)
+    # and its 2–2 pair (the spheres pass through each other) have no step within the target, and before, the
+    # walls' step was recommended and failed its re-check at 78 %
+    if any(pair["dt_solved"] is None for pair in data["pairs"]):
+        assert data["recommended_dt"] is None and data["limit"] is None
+    else:
+        assert data["recheck"]["passed"] is True
     assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
     for pair in data["pairs"]:
         if pair["friction"] > 0 and pair["alpha_tangential"] is not None and "--friction" not in pair["verify_command"]:

@@ -124,6 +124,9 @@ def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zer
         warn(f"no step found at which every pair is within {error:g} %: the recommended step is the lowest tried")
     emit(render(result, fmt))
     if result.recommended_dt is None:  # nothing to write into a deck: a script must not go on (--exit-zero too)
-        warn(f"no pair has a step within {result.error:g} %: no timestep to recommend")
+        warn(
+            f"no timestep to recommend: {'; '.join(result.unsolved)} stay above {result.error:g} % at every step "
+            f"scanned (solve found none), so no step keeps every pair within it"
+        )
         return ExitStatus.CHECK_FAILED
     return ExitStatus.SUCCESS if result.passed or exit_zero else ExitStatus.CHECK_FAILED

@@ -87,7 +87,10 @@ def check_view(result) -> Grid:
             )
         )
         if result.recommended_dt is not None
-        else f"no pair has a step within {result.error:g} % (solve found none): no timestep to recommend.",
+        else (
+            f"{'; '.join(result.unsolved)}: no step scanned is within {result.error:g} % (solve found none), so "
+            "no step keeps every pair within it: no timestep to recommend."
+        ),
     ]
     notes.extend(restitution_notes(result.rows))
     if not result.friction_judged:
