@@ -54,9 +54,13 @@ def test_the_lammps_granular_examples_are_judged_or_refused_for_a_law_or_physics
         assert run.exit_code in (0, 1), run.stderr
         data = json.loads(run.stdout)
         assert data["units"] == "lj" and data["pairs"]
-        # a pair whose solve finds no step above the scan's start (C_ΔT 0.001) has none; the deck still gets one
+        # a pair whose solve finds no step above the scan's start (C_ΔT 0.001) has none, and then no step keeps
+        # every pair within the target: nothing is recommended (in.pour.flatwall's JKR pairs)
         assert all((p["dt_solved"] is None or p["dt_solved"] > 0) and p["alpha"] >= 0 for p in data["pairs"])
-        assert data["recommended_dt"] > 0
+        if any(p["dt_solved"] is None for p in data["pairs"]):
+            assert data["recommended_dt"] is None and run.exit_code == 1
+        else:
+            assert data["recommended_dt"] > 0
     else:
         assert run.exit_code == 2 and run.stdout == ""
         assert run.stderr == f"dtcalc check: error: {name}:{expected}" + run.stderr[len(name) + 22 + len(expected) :]
