@@ -95,7 +95,7 @@ def _dtcalc_law(case, pair):
     return normal, lammps_tangential(normal, mu, model=t_model, kt=kt, x_gamma_t=xgt), end
 
 
-def dtcalc_collision(case, integrator: str = "verlet"):
+def dtcalc_collision(case, integrator: str = "verlet", *, unwired: bool = False):
     """dtcalc's run of ``case`` (a :class:`Case` with its step ``dt`` set): each body's (vx, vy, ω_z)
     after the collision, in the frame of the engines' runs (as :func:`reference`), through
     dtcalc's models (:mod:`dtcalc.models`) and engines."""
@@ -103,7 +103,7 @@ def dtcalc_collision(case, integrator: str = "verlet"):
     from dtcalc.engine import collide
     from dtcalc.oblique import collide_oblique
 
-    reason = not_wired(case)
+    reason = None if unwired else not_wired(case)
     if reason:
         pytest.skip(reason)
     law = case.law
@@ -310,6 +310,7 @@ class LammpsGranular:
     jkr_shifted_limit = True  # JKR's Coulomb limit from |F_ne + 2·3πγR*|, not |F_n|
     wall_e_one_minus_nu = True  # a granular wall's E mixed as E/(2(1 − ν))
     wall_kt_null_quirk = True  # a granular wall's mindlin NULL k_t: (E/4)(2 − ν)(1 + ν), not 8·G_eff
+    dmt_intended_limit = False  # DMT's Coulomb limit as its line reads, |F_ne + 2·4πγR*| (γ uninitialised here)
 
     def __init__(self, law: Law, ra: float, rb: float, meff: float, wall: bool, dt: float):
         c = law.coeffs
@@ -395,6 +396,8 @@ class LammpsGranular:
         vtrx, vtry = vtx + W * ny, vty - W * nx
         if self.model == "jkr" and self.jkr_shifted_limit:
             fncrit = abs(fne + 2 * 3 * PI * self.coh * reff)
+        elif self.model == "dmt" and self.dmt_intended_limit:
+            fncrit = abs(fne + 2 * 4 * PI * self.coh * reff)
         elif self.model == "dmt":
             fncrit = abs(fne)  # meant |fne + 8πγR*|, but γ is read uninitialised (mostly 0): XFAIL
         else:
@@ -863,6 +866,24 @@ def test_dtcalc_oblique_is_the_engine(tmp_path_factory, request, case):
         dtcalc_collision(case)
     _, theirs, dt = _run_both(tmp_path_factory, "oblique", name)
     compare(case, dtcalc_collision(replace(case, dt=dt)), theirs, f"dtcalc {name}")
+
+
+DMT_OBLIQUE = [pytest.param(c.values[0], id=c.id) for c in OBLIQUE if c.values[0].law.normal == "dmt"]  # no engine
+
+
+@pytest.mark.parametrize("case", DMT_OBLIQUE)
+def test_dtcalc_dmt_with_friction_is_the_line_lammps_wrote(monkeypatch, case):
+    # LAMMPS 29 Sep 2021 cannot be the reference for DMT with friction (its Coulomb limit reads an uninitialised γ,
+    # and the same deck gives two answers): the scalar reference, with that line as it reads,
+    # F_crit = |F_ne + 2·4πγR*| (pair_granular.cpp; what later LAMMPS versions compute), stands in for the engine
+    monkeypatch.setattr(LammpsGranular, "dmt_intended_limit", True)
+    dt = contact_time(case) / case.steps_per_contact
+    _, n = reference(case, dt)
+    theirs, _ = reference(case, dt, n + 5)
+    compare(case, dtcalc_collision(replace(case, dt=dt), unwired=True), theirs, "dtcalc dmt, the line as written")
+    monkeypatch.setattr(LammpsGranular, "dmt_intended_limit", False)
+    uninitialised_zero, _ = reference(case, dt, n + 5)
+    assert uninitialised_zero != theirs  # the offset matters in these cases
 
 
 # ----------------------------------------------------------------- each peculiarity, flipped, misses the engine

@@ -23,8 +23,9 @@ class DMT(Hertz):
 
     @property
     def coulomb_offset(self):
-        """2·F_pull-off, F_pull-off = 4π·γ·R* (pair_granular.cpp: Fncrit = |Fne + 2·F_pulloff|)."""
-        return 8.0 * math.pi * self.surface_energy * self.effective_radius
+        """What the Coulomb limit adds to the Hertz part k·δ^{3/2}: pair_granular.cpp's Fncrit = |Fne + 2·F_pulloff|,
+        F_pulloff = 4π·γ·R*, with its Fne already less 4π·γ·R*, is |k·δ^{3/2} + 4π·γ·R*|."""
+        return 4.0 * math.pi * self.surface_energy * self.effective_radius
 
     def restitution_damping(self, effective_mass, damping_ratio):
         return None  # the restitution of a cohesive contact is an output
