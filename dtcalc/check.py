@@ -510,12 +510,9 @@ def judge_deck(
         if c.law is not None:
             law = c.law
             references[i] = converged_restitution(law, velocity, contact_end=c.contact_end)[0]
-            paper_contact_time = float(law.duration(velocity))
         else:
             law = engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
-            paper_contact_time = step(
-                c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness
-            ).contact_time  # fmt: skip
+        paper_contact_time = contact_time_of(c, law, velocity, error)
         laws.append(law)
         t_r = float(pair_rayleigh_time(c.pair)) if c.material else None  # a bare spring has no Rayleigh time
         contact = float(engine.estimated_duration(law, velocity))
@@ -613,12 +610,6 @@ def judge_deck(
             i, AngleJudge(laws[i], tangential, c.pair, velocity, TANGENTIAL_ANGLES, times, normal=False,
                           contact_end=c.contact_end, reference_phases=phases)
         )  # fmt: skip
-        if c.law is not None and laws[i].cohesive:
-            angle = float(judges[key][1].judge(dt, phases)[1][0])  # verify needs the head-on rebound there
-            try:
-                converged_restitution(laws[i], velocity * math.cos(math.radians(angle)), contact_end=c.contact_end)
-            except BodiesStick:
-                head_on_only.update(dict.fromkeys(idx, angle))
         found = solve(
             c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness,
             onset_phases=onset_phases, obliquity=Obliquity(friction=c.friction), angles=TANGENTIAL_ANGLES,
@@ -656,6 +647,16 @@ def judge_deck(
 
     alpha = normal_alpha(dt)
     worst_t, alpha_t, governing_t = oblique_judged(dt)
+    for idx in kinds.values():  # a cohesive deck law: verify needs the head-on rebound at its worst angle's speed
+        i = idx[0]
+        if checks[i].law is not None and laws[i].cohesive:
+            angle = governing_t[i]
+            try:
+                converged_restitution(
+                    laws[i], velocity * math.cos(math.radians(angle)), contact_end=checks[i].contact_end
+                )
+            except BodiesStick:
+                head_on_only.update(dict.fromkeys(idx, angle))
     work.step()
     for i, c in enumerate(checks):
         row = rows[i]
