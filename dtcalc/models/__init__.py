@@ -18,21 +18,49 @@ The registry names the parts as the command line and the decks name them:
 
 from __future__ import annotations
 
+import importlib
+from collections.abc import Mapping
+
 from .._record import Record
 from ..contact import damping_ratio
 from ..errors import InvalidInput
 from ..limits import COHESION_MODEL_NAMES, DAMPING_MODEL_NAMES, NORMAL_MODEL_NAMES, check
 from .base import Law, Normal, check_force_end, power_law
 from .damping import DAMPING_MODELS, check_damping_model, power_form, tsuji_eta
-from .dmt import DMT
-from .hertz import Hertz
-from .jkr import JKR
-from .linear import Linear
-from .sjkr import SJKR
 
-NORMAL_MODELS = {"linear": Linear, "hertz": Hertz, "dmt": DMT, "jkr": JKR}
-COHESION_MODELS = {"sjkr": SJKR}
+
+class Registry(Mapping):
+    """Part name -> its class, each imported from its own module of dtcalc.models on first lookup
+    (`dtcalc verify hertz` loads hertz.py alone). Names, ``in`` and ``len`` import nothing."""
+
+    def __init__(self, classes: dict[str, str]):
+        self._where = classes  # name -> "module:Class"
+        self._loaded: dict[str, type] = {}
+
+    def __getitem__(self, name: str) -> type:
+        cls = self._loaded.get(name)
+        if cls is None:
+            module, class_name = self._where[name].split(":")  # KeyError for an unknown name
+            cls = self._loaded[name] = getattr(importlib.import_module(f"{__name__}.{module}"), class_name)
+        return cls
+
+    def __contains__(self, name) -> bool:
+        return name in self._where
+
+    def __iter__(self):
+        return iter(self._where)
+
+    def __len__(self) -> int:
+        return len(self._where)
+
+    def __repr__(self) -> str:
+        return f"Registry({self._where!r})"
+
+
+NORMAL_MODELS = Registry({"linear": "linear:Linear", "hertz": "hertz:Hertz", "dmt": "dmt:DMT", "jkr": "jkr:JKR"})
+COHESION_MODELS = Registry({"sjkr": "sjkr:SJKR"})
 MODELS = tuple(NORMAL_MODELS)
+_CLASSES = {"Linear": "linear", "Hertz": "hertz", "DMT": "dmt", "JKR": "jkr", "SJKR": "sjkr"}
 assert MODELS == NORMAL_MODEL_NAMES and tuple(COHESION_MODELS) == COHESION_MODEL_NAMES
 assert DAMPING_MODELS == DAMPING_MODEL_NAMES
 
@@ -46,22 +74,24 @@ def check_model(model: str) -> str:
 def _normal(model, pair, *, stiffness, contact_time, restitution, effective_mass, surface_energy):
     r = pair.effective_radius
     if model == "linear":
+        linear = NORMAL_MODELS["linear"]
         if stiffness is not None:
-            return Linear(check("stiffness", stiffness), r)
+            return linear(check("stiffness", stiffness), r)
         if contact_time is None or restitution is None:
             raise InvalidInput("stiffness", "missing", "the linear spring needs its stiffness kn (N/m)")
-        return Linear.for_contact_time(effective_mass, contact_time, restitution, r)
+        return linear.for_contact_time(effective_mass, contact_time, restitution, r)
+    hertz = NORMAL_MODELS["hertz"]
     if model == "hertz":
         if stiffness is not None:
-            return Hertz.from_kn(check("stiffness", stiffness), r)
-        return Hertz.from_modulus(pair.effective_modulus, r)
+            return hertz.from_kn(check("stiffness", stiffness), r)
+        return hertz.from_modulus(pair.effective_modulus, r)
     if surface_energy is None:
         raise InvalidInput("surface_energy", "missing", f"the {model} model needs the surface energy γ (J/m²)")
     check("surface_energy", surface_energy)
     kn = 4.0 / 3.0 * pair.effective_modulus if stiffness is None else check("stiffness", stiffness)  # Pa
     if model == "dmt":
-        return DMT(Hertz.from_kn(kn, r).stiffness, r, surface_energy)
-    return JKR(kn, r, surface_energy)
+        return NORMAL_MODELS["dmt"](hertz.from_kn(kn, r).stiffness, r, surface_energy)
+    return NORMAL_MODELS["jkr"](kn, r, surface_energy)
 
 
 class Parts(Record):
@@ -168,9 +198,16 @@ def make_law(
         if cohesion_energy_density is None:
             raise InvalidInput("cohesion_energy_density", "missing", "sjkr cohesion needs its energy density (J/m³)")
         check("cohesion_energy_density", cohesion_energy_density)
-        part = SJKR(cohesion_energy_density, pair.a.radius, None if pair.is_wall else pair.b.radius)
+        part = COHESION_MODELS["sjkr"](cohesion_energy_density, pair.a.radius, None if pair.is_wall else pair.b.radius)
     name = model if cohesion is None else f"{model}+{cohesion}"
     return Law(name, normal, c, q, m, restitution, part, damping, factor)
+
+
+def __getattr__(name: str):
+    """The part classes by their own names (``from dtcalc.models import Hertz``), imported on first use."""
+    if name in _CLASSES:
+        return getattr(importlib.import_module(f"{__name__}.{_CLASSES[name]}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 __all__ = [
