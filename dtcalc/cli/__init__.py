@@ -26,7 +26,7 @@ COMMANDS = {
     "linear": "steps",
     "hertz": "steps",
     "verify": "simulate",
-    "solve": "simulate",
+    "solve": "solve",
     "fit": "studies",
     "compare": "studies",
     "scale": "studies",

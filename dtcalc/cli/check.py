@@ -13,8 +13,7 @@ from ..errors import BadInputFile, ExitStatus
 from ..output import render
 from . import Command
 from .console import Progress, emit, quiet_option, warn, warn_all
-from .params import Quantity, error_option, format_option, rayleigh_limit_option
-from .simulate import rayleigh_limit_value
+from .params import Quantity, error_option, format_option, rayleigh_limit_option, rayleigh_limit_value
 
 
 @click.command(cls=Command)

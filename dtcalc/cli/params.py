@@ -267,6 +267,17 @@ def rayleigh_limit_option(default_text: str):
     )
 
 
+def rayleigh_limit_value(option, deck_fraction=None):
+    """The F of ``--rayleigh-limit``: None for 'none', the deck's own fraction or 0.4 by default."""
+    if option == "none":
+        return None
+    if option is None:
+        from ..studies import DEFAULT_RAYLEIGH_LIMIT
+
+        return DEFAULT_RAYLEIGH_LIMIT if deck_fraction is None else deck_fraction
+    return option
+
+
 def format_option(record_class: type):
     """``--format`` with the formats :mod:`dtcalc.output` can render a ``record_class`` record in."""
     from ..output import formats_of

@@ -5,9 +5,10 @@ record without a table), naming the record's other renderings: its ``value`` (th
 ``--format value`` prints), its ``lammps`` comment, its CSV rows and columns, the aliases of renamed
 JSON keys. :func:`render` finds the entry by the record's class (its base classes too).
 
-The view modules are imported only when a record of theirs is first rendered (in the order of
-:data:`VIEW_MODULES`, until the class is found): `dtcalc hertz` must not import the studies and
-numpy to print one number.
+The view modules are imported only when a record of theirs is first rendered: the one
+:data:`VIEW_OF` names for the module that defines the record's class, else each of
+:data:`VIEW_MODULES` in turn until the class is found. `dtcalc hertz` must not import the studies and
+numpy to print one number, nor `dtcalc verify` the views of solve and hertz.
 """
 
 from __future__ import annotations
@@ -22,7 +23,19 @@ from .text import lammps_text, value_text
 FORMATS = ("table", "json", "csv", "value", "lammps")
 
 # the modules of dtcalc.output that register views, cheapest first
-VIEW_MODULES = ("steps", "simulate", "studies", "check")
+VIEW_MODULES = ("steps", "simulate", "solve", "studies", "check")
+# a module of the core -> the view module that draws its records (the search starts there)
+VIEW_OF = {
+    "dtcalc.relations": "steps",
+    "dtcalc.studies.verify": "simulate",
+    "dtcalc.studies.solve": "solve",
+    "dtcalc.studies.fit": "studies",
+    "dtcalc.studies.compare": "studies",
+    "dtcalc.studies.scale": "studies",
+    "dtcalc.studies.figures": "studies",
+    "dtcalc.oblique_study": "studies",
+    "dtcalc.check": "check",
+}
 
 
 class Renderer(Record):
@@ -59,13 +72,16 @@ def view(record_class: type, **renderings):
 
 def renderer_of(record_class: type) -> Renderer:
     """The entry of ``record_class`` or of its nearest registered base class."""
+    hinted = [VIEW_OF[cls.__module__] for cls in record_class.__mro__ if cls.__module__ in VIEW_OF]
     while True:
         for cls in record_class.__mro__:
             if cls in _RENDERERS:
                 return _RENDERERS[cls]
         if not _unloaded:
             raise TypeError(f"no view is registered for {record_class.__qualname__}")
-        importlib.import_module(f"{__package__}.{_unloaded.pop(0)}")
+        module = next((m for m in hinted if m in _unloaded), _unloaded[0])
+        _unloaded.remove(module)
+        importlib.import_module(f"{__package__}.{module}")
 
 
 def render(record, fmt: str) -> str:
