@@ -37,7 +37,61 @@ COMMANDS = {
 }
 
 
-class LazyGroup(click.Group):
+def _show_help(ctx, param, value):
+    if value and not ctx.resilient_parsing:
+        click.echo(ctx.get_help(), color=ctx.color)
+        ctx.exit()
+
+
+def _short_options_first(parser, ctx) -> None:
+    """Let ``parser`` match a short option (``-r``) as one at once.
+
+    click tries every option as a long one first and catches the NoSuchOption that ``-r`` raises; that
+    exception's "did you mean" imports difflib, on every command line written with short options. A
+    word that is no long option and does not start with ``--`` is what click then matches as short
+    options (click/parser.py, ``_process_opts``): this does that without the exception. A click whose
+    parser lacks these parts parses as it always does."""
+    process = getattr(parser, "_process_opts", None)
+    match_short = getattr(parser, "_match_short_opt", None)
+    long_options = getattr(parser, "_long_opt", None)
+    prefixes = getattr(parser, "_opt_prefixes", None)
+    if None in (process, match_short, long_options, prefixes) or ctx.token_normalize_func is not None:
+        return
+
+    def process_options(arg, state):
+        if arg[:2] not in prefixes and arg.split("=", 1)[0] not in long_options:
+            match_short(arg, state)
+        else:
+            process(arg, state)
+
+    parser._process_opts = process_options
+
+
+class Parsing:
+    """How dtcalc's commands parse: short options without an exception, and a ``--help`` whose text is
+    not looked up in gettext's catalogues (the lookup, 1 ms at every start-up, finds none: click's
+    own messages are English)."""
+
+    _dtcalc_help = None
+
+    def get_help_option(self, ctx):
+        names = self.get_help_option_names(ctx)
+        if not names or not self.add_help_option:
+            return None
+        if self._dtcalc_help is None:  # one object per command: click orders the eager options by identity
+            self._dtcalc_help = click.Option(
+                names, is_flag=True, expose_value=False, is_eager=True, callback=_show_help,
+                help="Show this message and exit.",
+            )  # fmt: skip
+        return self._dtcalc_help
+
+    def make_parser(self, ctx):
+        parser = super().make_parser(ctx)
+        _short_options_first(parser, ctx)
+        return parser
+
+
+class LazyGroup(Parsing, click.Group):
     """A group whose commands are imported from their module on first use."""
 
     def list_commands(self, ctx):
@@ -118,7 +172,7 @@ def _one_line(text: str) -> str:
     return " ".join(part.strip() for part in str(text).splitlines() if part.strip())
 
 
-class Command(click.Command):
+class Command(Parsing, click.Command):
     """A command whose core errors carry its context (the command path, its options) to :func:`main`."""
 
     def invoke(self, ctx):
