@@ -283,7 +283,6 @@ def test_value_format_does_not_import_numpy_or_rich():
     assert proc.stdout.splitlines()[-1] == "[]"
 
 
-
 @pytest.mark.parametrize("given", [None, "4"])
 def test_numpy_starts_with_one_blas_thread_unless_told(given):
     """The command line starts numpy's BLAS with one thread (its import is then cheaper), keeping a user's value."""
@@ -296,6 +295,154 @@ def test_numpy_starts_with_one_blas_thread_unless_told(given):
         env["OPENBLAS_NUM_THREADS"] = given
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False, env=env)
     assert proc.stdout.splitlines()[-1] == f"{given or '1'} 1"
+
+
+# ---------------------------------------------------------------- what a command imports (its start-up cost)
+
+# what `verify hertz` must not load: the other studies, laws and views, solve's command, click's "did you mean"
+NOT_FOR_VERIFY = (
+    "difflib",
+    "rich",
+    "dtcalc.studies.compare",
+    "dtcalc.studies.figures",
+    "dtcalc.studies.fit",
+    "dtcalc.studies.scale",
+    "dtcalc.studies.solve",
+    "dtcalc.models.linear",
+    "dtcalc.models.dmt",
+    "dtcalc.models.jkr",
+    "dtcalc.models.sjkr",
+    "dtcalc.cli.solve",
+    "dtcalc.output.steps",
+    "dtcalc.output.solve",
+    "dtcalc.output.studies",
+    "dtcalc.output.check",
+)
+
+
+def _modules_after(args: list[str], modules) -> tuple[str, list[str]]:
+    """The stdout of ``dtcalc args`` run in a fresh interpreter, and which of ``modules`` it had imported."""
+    code = (
+        "import io, json, sys; from dtcalc.cli import main\n"
+        "out, sys.stdout = sys.stdout, io.StringIO(); main(json.loads(sys.argv[1])); printed = sys.stdout.getvalue()\n"
+        "sys.stdout = out; print(json.dumps([printed, sorted(m for m in json.loads(sys.argv[2]) if m in sys.modules)]))"
+    )
+    proc = subprocess.run(
+        [sys.executable, "-c", code, json.dumps(args), json.dumps(list(modules))],
+        capture_output=True, text=True, check=True,
+    )  # fmt: skip
+    printed, imported = json.loads(proc.stdout.splitlines()[-1])
+    return printed, imported
+
+
+@pytest.mark.parametrize("short", [False, True], ids=["long options", "short options"])
+def test_verify_imports_only_what_it_runs(short):
+    args = (
+        ["-r", "0.03", "-v", "0.5", "-f", "value"]
+        if short
+        else ["--radius", "0.03", "--velocity", "0.5", "--format", "value"]
+    )
+    printed, imported = _modules_after(["verify", "hertz", *args], (*NOT_FOR_VERIFY, "dtcalc.studies.verify", "numpy"))
+    assert float(printed) > 0
+    assert imported == ["dtcalc.studies.verify", "numpy"]  # what it does need, to show the check can see a module
+
+
+def test_solve_and_check_still_find_their_views(dtcalc):
+    """The views verify no longer loads are found when their records are rendered (each in a fresh process)."""
+    printed, imported = _modules_after([*HERTZ, "--format", "json"], ("dtcalc.output.steps", "dtcalc.output.simulate"))
+    assert json.loads(printed)["dt"] == PAPER_HERTZ_DT and imported == ["dtcalc.output.steps"]
+    args = ["solve", "hertz", "-r", "0.03", "-v", "0.5", "--integrator", "verlet", "--onset-phases", "1", "-f", "json"]
+    printed, imported = _modules_after(args, ("dtcalc.output.solve", "dtcalc.studies.solve", "dtcalc.studies.fit"))
+    assert json.loads(printed)["dt"] > 0 and imported == ["dtcalc.output.solve", "dtcalc.studies.solve"]
+
+
+def test_short_options_parse_as_long_ones_without_an_exception():
+    """`-r 0.03` is matched as a short option at once: the same step as `--radius 0.03`, and no difflib (click
+    imports it for the "did you mean" of the NoSuchOption it would otherwise raise and catch)."""
+    long = _modules_after([*HERTZ, "--format", "value"], ["difflib"])
+    for args in (
+        ["-r", "0.03", "-v", "0.5", "-f", "value"],
+        ["-r0.03", "-v0.5", "-fvalue"],
+        ["-qr", "0.03", "-v", "0.5", "-f", "value"],
+    ):
+        printed, imported = _modules_after(["hertz", *args], ["difflib"])
+        assert (float(printed), imported) == (PAPER_HERTZ_DT, [])
+    assert long == (f"{PAPER_HERTZ_DT!r}\n", [])
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["-Z", "3"], "dtcalc hertz: error: No such option '-Z'.\n"),
+        (
+            ["--radiuss", "3"],
+            "dtcalc hertz: error: No such option '--radiuss'. (Did you mean one of: '--radius', '--radius-b'?)\n",
+        ),
+    ],
+)
+def test_unknown_options_are_still_named(dtcalc, args, message):
+    run = dtcalc("hertz", *args)
+    assert (run.exit_code, run.stderr) == (2, message)
+
+
+def test_a_command_line_looks_up_no_translation():
+    """click's --help text is translated through gettext, whose catalogue search (1 ms at every start-up)
+    finds nothing: dtcalc's own --help option is not looked up, and its text is click's."""
+    code = (
+        "import gettext, io, sys\n"
+        "calls = []\n"
+        "real = gettext.dgettext\n"
+        "gettext.dgettext = lambda *a: calls.append(a) or real(*a)\n"
+        "from dtcalc.cli import main\n"
+        "out, sys.stdout = sys.stdout, io.StringIO()\n"
+        "main(['hertz', '-r', '0.03', '-v', '0.5', '-f', 'value'])\n"
+        "main(['verify', 'hertz', '-r', '0.03', '-v', '0.5', '-f', 'value'])\n"
+        "sys.stdout = out; print(len(calls))"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert proc.stdout.splitlines()[-1] == "0"
+
+
+def test_help_option_reads_as_clicks(dtcalc):
+    for args in (["--help"], ["hertz", "-h"], ["verify", "--help"]):
+        assert "  -h, --help" in dtcalc(*args).stdout and "Show this message and exit." in dtcalc(*args).stdout
+
+
+def test_studies_names_stay_the_study_functions():
+    """dtcalc.studies imports its modules on first use; a submodule named as its study (solve.py, solve)
+    imported first does not put the module in the function's place."""
+    code = (
+        "import sys, dtcalc.studies as s\n"
+        "loaded = sorted(m for m in sys.modules if m.startswith('dtcalc.studies.'))\n"
+        "import dtcalc.studies.solve, dtcalc.studies.fit\n"
+        "from dtcalc.studies import solve, fit, verify, settings, Solution\n"
+        "print(loaded, callable(solve), callable(fit), callable(verify), settings.__name__, Solution.__module__)\n"
+        "print(sorted(set(s.__all__) - set(dir(s))), all(getattr(s, n) is not None for n in s.__all__))"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert proc.stdout.splitlines() == [
+        "[] True True True dtcalc.studies.settings dtcalc.studies.solve",
+        "[] True",
+    ]
+
+
+def test_models_registry_imports_a_law_on_first_use():
+    code = (
+        "import sys; from dtcalc.models import NORMAL_MODELS, COHESION_MODELS\n"
+        "names = (list(NORMAL_MODELS), 'jkr' in NORMAL_MODELS, 'hooke' in NORMAL_MODELS, len(COHESION_MODELS))\n"
+        "parts = ('linear', 'hertz', 'dmt', 'jkr', 'sjkr')\n"
+        "laws = lambda: sorted(m for m in sys.modules if m.split('.')[-1] in parts)\n"
+        "before = laws(); cls = NORMAL_MODELS['hertz']\n"
+        "print(names, before, laws(), cls.__name__, NORMAL_MODELS['hertz'] is cls)"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert proc.stdout.splitlines()[-1] == (
+        "(['linear', 'hertz', 'dmt', 'jkr'], True, False, 1) [] ['dtcalc.models.hertz'] Hertz True"
+    )
+    from dtcalc.models import NORMAL_MODELS
+
+    with pytest.raises(KeyError):
+        NORMAL_MODELS["hooke"]
 
 
 # ---------------------------------------------------------------- fuzz
