@@ -5,8 +5,9 @@ against the floor of a bare click command that evaluates eq 23; and of one
     python benchmarks/startup.py [--runs 40]
 
 Runs are paired (floor, value, table, verify, floor, value, ...) and repeated; the
-medians of each and their ratios are printed. Targets: value ≤ 1.15 × floor, table
-(drawn by rich) ≤ 2 × floor, verify ≤ 2 × hertz --format value.
+minimum and the median of each and the ratios of the medians (and of the minima) are printed,
+with the load average before and after: on a loaded machine compare ratios of one run, not times.
+Targets: value ≤ 1.15 × floor, table (drawn by rich) ≤ 2 × floor, verify ≤ 2 × hertz --format value.
 
 verify needs numpy, whose import alone costs about as much as the whole `hertz` command; the
 last line prints that floor, `hertz --format value` plus numpy's import, against which verify's own
@@ -17,6 +18,7 @@ one BLAS thread (OPENBLAS_NUM_THREADS=1 unless set), which is what the floor mea
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import subprocess
 import sys
@@ -84,6 +86,7 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=40)
     args = parser.parse_args()
     compile_package()
+    load_before = _load()
     with tempfile.TemporaryDirectory() as tmp:
         floor = Path(tmp, "floor.py")
         floor.write_text(FLOOR)
@@ -105,14 +108,26 @@ def main() -> None:
             for name, cmd in commands.items():
                 times[name].append(timed(cmd))
     medians = {name: statistics.median(t) for name, t in times.items()}
+    minima = {name: min(t) for name, t in times.items()}
     floor_time = medians["floor (bare click, eq 23)"]
-    print(f"{'command':36} {'median ms':>10} {'ratio':>7}")
+    print(f"load average {load_before} before, {_load()} after; {args.runs} runs of each")
+    print(f"{'command':36} {'min ms':>8} {'median ms':>10} {'ratio':>7}")
     for name, median in medians.items():
-        print(f"{name:36} {median * 1e3:10.1f} {median / floor_time:7.2f}")
-    ratio = medians["dtcalc verify hertz --format value"] / medians["dtcalc hertz --format value"]
-    print(f"verify / hertz --format value: {ratio:.2f}  (target <= 2)")
-    floor_ratio = medians["hertz --format value + numpy import"] / medians["dtcalc hertz --format value"]
-    print(f"(hertz --format value + numpy's import) / hertz --format value: {floor_ratio:.2f}  (verify's floor)")
+        print(f"{name:36} {minima[name] * 1e3:8.1f} {median * 1e3:10.1f} {median / floor_time:7.2f}")
+    verify, hertz = "dtcalc verify hertz --format value", "dtcalc hertz --format value"
+    numpy_floor = "hertz --format value + numpy import"
+    print(
+        f"verify / hertz --format value: {medians[verify] / medians[hertz]:.2f}  (target <= 2; "
+        f"of the minima {minima[verify] / minima[hertz]:.2f})"
+    )
+    print(
+        f"(hertz --format value + numpy's import) / hertz --format value: {medians[numpy_floor] / medians[hertz]:.2f}"
+        f"  (verify's floor; verify's own work above it: {(medians[verify] - medians[numpy_floor]) * 1e3:.1f} ms)"
+    )
+
+
+def _load() -> str:
+    return "/".join(f"{x:.2f}" for x in os.getloadavg())
 
 
 if __name__ == "__main__":
