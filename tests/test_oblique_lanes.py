@@ -77,3 +77,32 @@ def test_a_lane_among_others_is_that_lane_alone():
         for field in FIELDS:
             assert getattr(alone, field)[0] == pytest.approx(getattr(together, field)[i], rel=1e-13, abs=1e-18)
         assert alone.steps_in_contact[0] == together.steps_in_contact[i]
+
+
+def test_jobs_run_as_lanes_of_one_call_are_each_jobs_own_run(monkeypatch):
+    """collide_oblique_many: jobs of different bodies, laws, rules and frictions, pooled into shared lanes,
+    give each job's own run to the last digit (and pool where their lanes are alike)."""
+    import dtcalc.sim.oblique as oblique
+    from dtcalc.sim.oblique import ObliqueJob, collide_oblique_many
+
+    pairs = [*PAIRS.values(), Pair.with_wall(Body(radius=0.03)), Pair.with_wall(Body(radius=0.01, youngs=7e10)),
+             Pair(Body(radius=0.004, youngs=3e9, density=1200.0), Body(radius=0.01))]  # fmt: skip
+    jobs = []
+    for i, pair in enumerate(pairs):
+        for model, sliding in (("hertz", "liggghts"), ("hertz", "lammps"), ("linear", "liggghts")):
+            law = contact_law(model, pair, 0.6 + 0.05 * i, stiffness=2e6 if model == "linear" else None)
+            angles = np.linspace(0.0, 85.0, 18)
+            jobs.append(ObliqueJob(law, tangential_law(law, pair, 0.2 + 0.05 * i, sliding=sliding), pair, 0.5 + 0.1 * i,
+                                   angles, float(law.duration(0.5)) / (20 + 7 * i), spin_a=3.0 * i,
+                                   onset_phase=np.linspace(0.0, 0.9, 18)))  # fmt: skip
+    calls = []
+    drive = oblique._drive
+    monkeypatch.setattr(oblique, "_drive", lambda cls, members, progress: (calls.append(len(members)),
+                                                                            drive(cls, members, progress))[1])
+    pooled = collide_oblique_many(jobs)
+    assert len(calls) < len(jobs) and max(calls) >= 4  # (the default law's pairs: one call)
+    for job, result in zip(jobs, pooled, strict=True):
+        own = collide_oblique(job.law, job.tangential, job.pair, job.velocity, job.angle, job.dt, spin_a=job.spin_a,
+                              onset_phase=job.onset_phase)  # fmt: skip
+        for name in result._fields:
+            np.testing.assert_array_equal(getattr(result, name), getattr(own, name), err_msg=name)

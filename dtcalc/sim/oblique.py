@@ -43,6 +43,8 @@ every other law, rule and wall.
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 import numpy as np
 
 from .._record import Record
@@ -93,6 +95,22 @@ def _inertias(pair: Pair):
     return inv_a, 1.0 / (0.4 * pair.b.mass * pair.b.radius**2)
 
 
+class ObliqueJob(Record):
+    """The arguments of one :func:`collide_oblique` call, for :func:`collide_oblique_many`."""
+
+    _fields = ("law", "tangential", "pair", "velocity", "angle", "dt", "spin_a", "spin_b", "integrator",
+               "onset_phase", "contact_end", "max_steps")  # fmt: skip
+    __slots__ = _fields
+    _defaults: ClassVar[dict] = {
+        "spin_a": 0.0,
+        "spin_b": 0.0,
+        "integrator": "verlet",
+        "onset_phase": 0.0,
+        "contact_end": "overlap",
+        "max_steps": DEFAULT_MAX_STEPS,
+    }
+
+
 def collide_oblique(
     law: Law,
     tangential: TangentialLaw,
@@ -134,102 +152,188 @@ def collide_oblique(
     LIGGGHTS src/tangential_model_history.h and src/surface_model_default.h; LAMMPS
     src/GRANULAR/pair_granular.cpp (tangential mindlin) and src/fix_nve_sphere.cpp.
     """
-    check_integrator(integrator)
-    check_contact_end(contact_end)
-    check_count("max_steps", max_steps)
-    v, theta, dt, phase, mu, wa0, wb0 = (
-        np.array(x, dtype=float).reshape(-1)
-        for x in np.broadcast_arrays(
-            np.asarray(velocity, dtype=float),
-            np.asarray(angle, dtype=float),
-            np.asarray(dt, dtype=float),
-            np.asarray(onset_phase, dtype=float),
-            np.asarray(tangential.friction, dtype=float),
-            np.asarray(spin_a, dtype=float),
-            np.asarray(spin_b, dtype=float),
+    job = ObliqueJob(law, tangential, pair, velocity, angle, dt, spin_a, spin_b, integrator, onset_phase,
+                     contact_end, max_steps)  # fmt: skip
+    return _run([job], progress)[0]
+
+
+def collide_oblique_many(jobs) -> list[ObliqueCollisions]:
+    """:func:`collide_oblique` for each of ``jobs`` (:class:`ObliqueJob`), the same results to the last
+    digit, at the cost of fewer and larger engine calls: the lanes of every job whose law, rule and
+    integrator take the same lanes (a law's coefficients, the bodies' radii, masses and inertias per lane)
+    run together, at most :data:`MAX_LANES` at once."""
+    return _run(list(jobs), None)
+
+
+MAX_LANES = 1 << 16  # lanes of one engine call of collide_oblique_many (the state of a lane is ~0.3 kB)
+
+
+class _Prepared:
+    """A job's lanes broadcast and checked, its results (``out``) filled as its lanes run."""
+
+    def __init__(self, job: ObliqueJob, progress):
+        check_integrator(job.integrator)
+        check_contact_end(job.contact_end)
+        check_count("max_steps", job.max_steps)
+        v, theta, dt, phase, mu, wa0, wb0 = (
+            np.array(x, dtype=float).reshape(-1)
+            for x in np.broadcast_arrays(
+                np.asarray(job.velocity, dtype=float),
+                np.asarray(job.angle, dtype=float),
+                np.asarray(job.dt, dtype=float),
+                np.asarray(job.onset_phase, dtype=float),
+                np.asarray(job.tangential.friction, dtype=float),
+                np.asarray(job.spin_a, dtype=float),
+                np.asarray(job.spin_b, dtype=float),
+            )
         )
-    )
-    check("velocity", v)
-    check("dt", dt)
-    check("onset_phase", phase)
-    check("angle", theta)
-    check("friction", mu)
-    check("spin_a", wa0, "spin")
-    check("spin_b", wb0, "spin")
-    n = v.size
-    rad = np.radians(theta)
-    vn0, vt0 = v * np.cos(rad), v * np.sin(rad)
-    if pair.b_is_fixed:
-        wb0 = np.zeros(n)
-    out = {name: np.empty(n) for name in ObliqueCollisions._fields}
-    out["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+        check("velocity", v)
+        check("dt", dt)
+        check("onset_phase", phase)
+        check("angle", theta)
+        check("friction", mu)
+        check("spin_a", wa0, "spin")
+        check("spin_b", wb0, "spin")
+        self.job = job
+        n = v.size
+        rad = np.radians(theta)
+        vn0, vt0 = v * np.cos(rad), v * np.sin(rad)
+        if job.pair.b_is_fixed:
+            wb0 = np.zeros(n)
+        self.vn0, self.vt0, self.dt, self.phase, self.mu, self.wa0, self.wb0 = vn0, vt0, dt, phase, mu, wa0, wb0
+        out = {name: np.empty(n) for name in ObliqueCollisions._fields}
+        out["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+        self.out = out
+        head_on = (mu == 0.0) | ((theta == 0.0) & (wa0 == 0.0) & (wb0 == 0.0))
+        lanes = np.flatnonzero(head_on)
+        if lanes.size:  # no tangential force: the head-on engine, to the last digit
+            result = collide(
+                job.law,
+                vn0[lanes],
+                dt[lanes],
+                integrator=job.integrator,
+                onset_phase=phase[lanes],
+                contact_end=job.contact_end,
+                max_steps=job.max_steps,
+                progress=progress if head_on.all() else None,
+            )
+            out["normal_after"][lanes] = result.velocity_after
+            out["tangential_after"][lanes] = vt0[lanes]
+            out["spin_a"][lanes] = wa0[lanes]
+            out["spin_b"][lanes] = wb0[lanes]
+            out["restitution_sim"][lanes] = result.restitution_sim
+            out["alpha"][lanes] = result.alpha
+            out["tangential_impulse"][lanes] = 0.0
+            out["steps_in_contact"][lanes] = result.steps_in_contact
+            out["contact_duration"][lanes] = result.contact_duration
+            out["separation_x"][lanes] = np.nan  # the head-on engine integrates the overlap only
+            out["separation_y"][lanes] = np.nan
+        self.lanes = np.flatnonzero(~head_on)
+        self.rows = _rows(self.lanes, n)
+        if self.lanes.size:
+            check_force_end(job.law, job.contact_end)
+            with np.errstate(all="ignore"):
+                self.steps_needed = job.law.duration(vn0[self.rows]) / dt[self.rows] + 2
+            worst = float(np.max(self.steps_needed))
+            if worst > job.max_steps:
+                raise StepBudgetExceeded(worst, job.max_steps)
+            self.kind = _lanes_kind(job)
 
-    head_on = (mu == 0.0) | ((theta == 0.0) & (wa0 == 0.0) & (wb0 == 0.0))
-    lanes = np.flatnonzero(head_on)
-    if lanes.size:  # no tangential force: the head-on engine, to the last digit
-        result = collide(
-            law,
-            vn0[lanes],
-            dt[lanes],
-            integrator=integrator,
-            onset_phase=phase[lanes],
-            contact_end=contact_end,
-            max_steps=max_steps,
-            progress=progress if head_on.all() else None,
-        )
-        out["normal_after"][lanes] = result.velocity_after
-        out["tangential_after"][lanes] = vt0[lanes]
-        out["spin_a"][lanes] = wa0[lanes]
-        out["spin_b"][lanes] = wb0[lanes]
-        out["restitution_sim"][lanes] = result.restitution_sim
-        out["alpha"][lanes] = result.alpha
-        out["tangential_impulse"][lanes] = 0.0
-        out["steps_in_contact"][lanes] = result.steps_in_contact
-        out["contact_duration"][lanes] = result.contact_duration
-        out["separation_x"][lanes] = np.nan  # the head-on engine integrates the overlap only
-        out["separation_y"][lanes] = np.nan
-    lanes = np.flatnonzero(~head_on)
-    if lanes.size:
-        _oblique(
-            law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, integrator, contact_end, max_steps, out,
-            progress,
-        )  # fmt: skip
-    return ObliqueCollisions(**out)
+    def piece(self, name):
+        """This job's oblique lanes of the per-lane array ``name``."""
+        return getattr(self, name)[self.rows]
+
+    def results(self) -> ObliqueCollisions:
+        """The job's results, its oblique lanes' outcome turned into restitution, α and J_t."""
+        out, rows, law = self.out, self.rows, self.job.law
+        if self.lanes.size:
+            zeta = np.asarray(np.nan if law.restitution is None else law.restitution, dtype=float)
+            rest = -out["normal_after"][rows] / self.vn0[rows]
+            out["restitution_sim"][rows] = rest
+            out["alpha"][rows] = np.abs(zeta - rest) / zeta * 100.0  # eq 20
+            out["tangential_impulse"][rows] = float(law.effective_mass) * (
+                out["tangential_after"][rows] - self.vt0[rows]
+            )
+        return ObliqueCollisions(**out)
 
 
-def _oblique(
-    law, tangential, pair, lanes, vn0, vt0, dt, phase, mu, wa0, wb0, integrator, contact_end, max_steps, out, progress
-):  # fmt: skip
-    """The lanes with a tangential force, integrated in the plane (see the module's notes)."""
-    check_force_end(law, contact_end)
-    rows = _rows(lanes, vn0.size)
+def _lanes_kind(job):
+    """(the lanes class, what its lanes must share to run together): a law whose force needs the law
+    object itself (a callback) shares its lanes with no other job."""
+    law, tangential, pair, contact_end = job.law, job.tangential, job.pair, job.contact_end
+    common = (job.integrator, contact_end, job.max_steps)
+    if PairHertzMindlinLanes.fits(law, tangential, pair, contact_end):
+        return PairHertzMindlinLanes, common
+    if ObliqueLanes.poolable(law, tangential, contact_end):
+        power = law.power_form
+        return ObliqueLanes, (*common, float(power[1]), float(power[3]), float(tangential.stiffness_exponent),
+                              float(tangential.damping_exponent), float(law.end_overlap), pair.is_wall,
+                              tangential.sliding)  # fmt: skip
+    return ObliqueLanes, (*common, id(job))
+
+
+def _run(jobs, progress) -> list[ObliqueCollisions]:
+    prepared = [_Prepared(job, progress if len(jobs) == 1 else None) for job in jobs]
+    groups: dict[tuple, list[_Prepared]] = {}
+    for p in prepared:
+        if p.lanes.size:
+            groups.setdefault(p.kind, []).append(p)
+    for (cls, _), members in groups.items():
+        members.sort(key=lambda p: float(np.median(p.steps_needed)))  # lanes of like lengths run together
+        chunk, size = [], 0
+        for p in members:
+            if chunk and size + p.lanes.size > MAX_LANES:
+                _drive(cls, chunk, progress)
+                chunk, size = [], 0
+            chunk.append(p)
+            size += p.lanes.size
+        _drive(cls, chunk, progress)
+    return [p.results() for p in prepared]
+
+
+def _drive(cls, members, progress):
+    """Run the oblique lanes of ``members`` (jobs of one lanes kind) as one engine call."""
+    first = members[0].job
     with np.errstate(all="ignore"):
-        steps_needed = law.duration(vn0[rows]) / dt[rows] + 2
-    worst = float(np.max(steps_needed))
-    if worst > max_steps:
-        raise StepBudgetExceeded(worst, max_steps)
-    with np.errstate(all="ignore"):
-        if PairHertzMindlinLanes.fits(law, tangential, pair, contact_end):
-            state = PairHertzMindlinLanes(law, tangential, pair, integrator, lanes, vn0, vt0, dt, phase, mu, wa0, wb0)
-        else:
-            state = ObliqueLanes(law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0,
-                                 wb0)  # fmt: skip
+        state = cls(members)
         drive(
             state,
-            integrator,
-            max_steps=max_steps,
-            steps_needed=steps_needed,
+            first.integrator,
+            max_steps=first.max_steps,
+            steps_needed=np.concatenate([p.steps_needed for p in members]),
             progress=progress,
-            stick=law.name if law.cohesive else None,
+            stick=first.law.name if first.law.cohesive else None,
         )
-    for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
-                 "separation_x", "separation_y"):  # fmt: skip
-        out[name][rows] = state.results[name]
-    zeta = np.asarray(np.nan if law.restitution is None else law.restitution, dtype=float)
-    rest = -out["normal_after"][rows] / vn0[rows]
-    out["restitution_sim"][rows] = rest
-    out["alpha"][rows] = np.abs(zeta - rest) / zeta * 100.0  # eq 20
-    out["tangential_impulse"][rows] = float(law.effective_mass) * (out["tangential_after"][rows] - vt0[rows])
+    start = 0
+    for p in members:
+        stop = start + p.lanes.size
+        for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
+                     "separation_x", "separation_y"):  # fmt: skip
+            p.out[name][p.rows] = state.results[name][start:stop]
+        start = stop
+
+
+def _per_lane(members, value_of):
+    """The concatenation over ``members`` of ``value_of(job)`` broadcast to each job's lanes (before their
+    selection: a value may be per lane of the job)."""
+    return np.concatenate(
+        [np.broadcast_to(np.asarray(value_of(p.job), dtype=float), p.vn0.shape)[p.rows] for p in members]
+    )
+
+
+def _set_coefficient(lanes, name, values):
+    """``lanes.name``: a float where every lane has the same value (a multiplication reads no array), else
+    the array, named in ``lanes.per_lane`` (compacted with the lanes as they end)."""
+    values = np.asarray(values, dtype=float).reshape(-1)
+    if values.size and np.all(values == values[0]):
+        setattr(lanes, name, float(values[0]))
+    else:
+        setattr(lanes, name, np.array(values))
+        lanes.per_lane.append(name)
+
+
+def _concatenated(members, name):
+    return np.concatenate([p.piece(name) for p in members])
 
 
 def _rows(lanes, n):
@@ -258,20 +362,37 @@ class ObliqueLanes:
     RESULTS = ("normal_after", "tangential_after", "spin_a", "spin_b", "contact_duration", "separation_x",
                "separation_y")  # fmt: skip
 
-    def __init__(self, law, tangential, pair, integrator, contact_end, lanes, vn0, vt0, dt, phase, mu, wa0, wb0):
-        rows = _rows(lanes, vn0.size)
+    @staticmethod
+    def poolable(law, tangential, contact_end) -> bool:
+        """Whether these lanes' forces need nothing of the law but its power form's coefficients, so that
+        jobs of different coefficients, bodies and frictions may run as lanes of one call."""
+        return (
+            law.power_form is not None and not tangential.on_contact_radius
+            and tangential.normal_damping_factor is None and law.coulomb_offset is None and law.cohesion is None
+        )  # fmt: skip
+
+    def __init__(self, members):
+        first = members[0].job
+        law, tangential, pair, integrator, contact_end = (
+            first.law, first.tangential, first.pair, first.integrator, first.contact_end
+        )  # (what the lanes share: see _lanes_kind)
         self.law = law
         self.power = law.power_form
+        self.per_lane = []  # the coefficients that differ between lanes (the others are floats)
         if self.power is not None:
-            self.k, self.p, self.c, self.q = (float(x) for x in self.power)
+            self.p, self.q = float(self.power[1]), float(self.power[3])
+            self._coefficient("k", _per_lane(members, lambda job: job.law.power_form[0]))
+            self._coefficient("c", _per_lane(members, lambda job: job.law.power_form[2]))
         self.pt, self.qt = float(tangential.stiffness_exponent), float(tangential.damping_exponent)
         self.end = law.end_overlap
         self.coulomb_offset = law.coulomb_offset
         self.wall = pair.is_wall
-        self.ra, self.rb = pair.a.radius, (0.0 if self.wall else pair.b.radius)
-        self.radsum = self.ra + self.rb
-        self.m = float(law.effective_mass)
-        self.inv_ia, self.inv_ib = _inertias(pair)
+        self._coefficient("ra", _per_lane(members, lambda job: job.pair.a.radius))
+        self._coefficient("rb", _per_lane(members, lambda job: 0.0 if self.wall else job.pair.b.radius))
+        self._coefficient("radsum", self.ra + self.rb)
+        self._coefficient("m", _per_lane(members, lambda job: job.law.effective_mass))
+        self._coefficient("inv_ia", _per_lane(members, lambda job: _inertias(job.pair)[0]))
+        self._coefficient("inv_ib", _per_lane(members, lambda job: _inertias(job.pair)[1]))
         self.gran = tangential.sliding.startswith("gran")  # LAMMPS gran/*: LAMMPS' cut, LIGGGHTS' projection
         self.lammps = tangential.sliding != "liggghts"
         self.lammps_wall = self.lammps and self.wall
@@ -282,25 +403,26 @@ class ObliqueLanes:
         self.clamp = contact_end == "force" and law.cohesion is not None  # LIGGGHTS' limitForce before cohesion
         self.force_end = contact_end == "force" and not self.clamp
         self.nohistory = tangential.sliding.endswith("nohistory")  # a capped dashpot, no spring
-        n = lanes.size
-        self.lanes = lanes
-        self.dt = dt[rows].copy()
+        vn0, vt0, phase = (_concatenated(members, name) for name in ("vn0", "vt0", "phase"))
+        n = vn0.size
+        self.lanes = np.arange(n)
+        self.dt = _concatenated(members, "dt")
         self.h = self.dt * KICK_FRACTION[integrator]
-        self.phase = phase[rows].copy()
-        self.dx = self.radsum + phase[rows] * vn0[rows] * self.dt  # the gap φ·v_n·Δt before first touch
+        self.phase = phase
+        self.dx = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
         self.dy = np.zeros(n)
-        self.wx = vn0[rows].copy()
-        self.wy = vt0[rows].copy()
-        self.oa = wa0[rows].copy()
-        self.ob = wb0[rows].copy()
+        self.wx = vn0
+        self.wy = vt0
+        self.oa = _concatenated(members, "wa0")
+        self.ob = _concatenated(members, "wb0")
         self.sx = np.zeros(n)
         self.sy = np.zeros(n)
         self.st = np.zeros(n)  # the LIGGGHTS spring along the tangent t = ẑ × en (it lies in the plane)
         self.enx_last = np.full(n, -1.0)  # the normal of the last force (from b to a; at first touch −x)
         self.eny_last = np.zeros(n)
-        self.mu = mu[rows].copy()
-        self.kt0 = np.array(np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[rows])
-        self.ct0 = np.array(np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[rows])
+        self.mu = _concatenated(members, "mu")
+        self.kt0 = _per_lane(members, lambda job: job.tangential.stiffness)
+        self.ct0 = _per_lane(members, lambda job: job.tangential.damping)
         self.ax, self.ay, self.aa, self.ab = (np.zeros(n) for _ in range(4))
         self.touched = False
         self.separated = None  # ~touching at the last force, while the positions have not moved since
@@ -310,6 +432,9 @@ class ObliqueLanes:
         self._index = np.arange(n)  # each running lane's row in the results
         if not self.lammps:
             self.force = self._force_in_the_plane
+
+    def _coefficient(self, name, values):
+        _set_coefficient(self, name, values)
 
     @property
     def count(self) -> int:
@@ -538,7 +663,7 @@ class ObliqueLanes:
         res["separation_y"][rows] = self.dy[done]
         keep = ~done
         self._index = self._index[keep]
-        for name in self.FIELDS:
+        for name in (*self.FIELDS, *self.per_lane):
             setattr(self, name, getattr(self, name)[keep])
         if self.separated is not None:
             self.separated = self.separated[keep]
@@ -586,30 +711,35 @@ class PairHertzMindlinLanes:
             and law.coulomb_offset is None and law.cohesion is None and law.end_overlap == 0.0
         )  # fmt: skip
 
-    def __init__(self, law, tangential, pair, integrator, lanes, vn0, vt0, dt, phase, mu, wa0, wb0):
-        rows = _rows(lanes, vn0.size)
-        n = lanes.size
-        k, _, c, _ = (float(x) for x in law.power_form)
-        m = float(law.effective_mass)
-        inv_ia, inv_ib = _inertias(pair)
-        self.lanes = lanes
-        self.radsum = pair.a.radius + pair.b.radius
-        self.arms = np.array([[pair.a.radius], [pair.b.radius]])  # the lever arms are R − δ/2
-        self.gains = np.array([[-m * inv_ia], [-m * inv_ib]])  # T·h/I = −r·(F_t·h/m*)·m*/I
-        self.dt = dt[rows].copy()
-        self.phase = phase[rows].copy()
-        kick_over_mass = self.dt * (KICK_FRACTION[integrator] / m)  # h/m*
-        stiffness = np.broadcast_to(np.asarray(tangential.stiffness, dtype=float), vn0.shape)[rows]
-        damping = np.broadcast_to(np.asarray(tangential.damping, dtype=float), vn0.shape)[rows]
+    def __init__(self, members):
+        integrator = members[0].job.integrator
+        vn0, vt0, phase, wa0, wb0 = (_concatenated(members, name) for name in ("vn0", "vt0", "phase", "wa0", "wb0"))
+        n = vn0.size
+        m = _per_lane(members, lambda job: job.law.effective_mass)
+        self.lanes = np.arange(n)
         self.per_lane = []  # the names of the coefficients that differ between lanes (the others are floats)
+        self.per_lane_stacked = []  # … and of the (2, lanes) pairs of them
+        ra = _per_lane(members, lambda job: job.pair.a.radius)
+        rb = _per_lane(members, lambda job: job.pair.b.radius)
+        self._coefficient("radsum", ra + rb)
+        self._stacked("arms", ra, rb)  # the lever arms are R − δ/2
+        inv_i = [_per_lane(members, lambda job, body=body: _inertias(job.pair)[body]) for body in (0, 1)]
+        self._stacked("gains", -m * inv_i[0], -m * inv_i[1])  # T·h/I = −r·(F_t·h/m*)·m*/I
+        self.dt = _concatenated(members, "dt")
+        self.phase = phase
+        kick_over_mass = self.dt * (KICK_FRACTION[integrator] / m)  # h/m*
+        k = _per_lane(members, lambda job: job.law.power_form[0])
+        c = _per_lane(members, lambda job: job.law.power_form[2])
+        stiffness = _per_lane(members, lambda job: job.tangential.stiffness)
+        damping = _per_lane(members, lambda job: job.tangential.damping)
         self._coefficient("k_h", k * kick_over_mass * self.dt)
         self._coefficient("c_h", c * kick_over_mass)
         self._coefficient("kt_h", stiffness * kick_over_mass * self.dt)
         self._coefficient("gt_h", damping * kick_over_mass)
-        self._coefficient("mu", mu[rows])
+        self._coefficient("mu", _concatenated(members, "mu"))
         self.d = np.zeros((2, n))
-        self.d[0] = self.radsum + phase[rows] * vn0[rows] * self.dt  # the gap φ·v_n·Δt before first touch
-        self.v = np.array([vn0[rows], vt0[rows], wa0[rows], wb0[rows]]) * self.dt  # (w_x, w_y, ω_a, ω_b)·Δt
+        self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
+        self.v = np.array([vn0, vt0, wa0, wb0]) * self.dt  # (w_x, w_y, ω_a, ω_b)·Δt
         self.a = np.zeros((4, n))  # their kicks: accelerations times h·Δt
         self.sigma = np.zeros(n)  # −s_t, s_t the spring along t = ẑ × en (it lies in the plane)
         self.en_old = np.zeros((2, n))  # the normal of the last force (from b to a; at first touch −x)
@@ -624,13 +754,15 @@ class PairHertzMindlinLanes:
     STACKED = ("d", "v", "a", "en_old")
 
     def _coefficient(self, name, values):
-        """A float where every lane has the same value (a multiplication reads no array), else the array."""
-        values = np.array(values, dtype=float)
-        if values.size and np.all(values == values[0]):
-            setattr(self, name, float(values[0]))
+        _set_coefficient(self, name, values)
+
+    def _stacked(self, name, a, b):
+        """The pair (a, b) of per-lane values as a (2, 1) column where every lane has the same, else (2, lanes)."""
+        if a.size and np.all(a == a[0]) and np.all(b == b[0]):
+            setattr(self, name, np.array([[a[0]], [b[0]]]))
         else:
-            setattr(self, name, values)
-            self.per_lane.append(name)
+            setattr(self, name, np.array([a, b]))
+            self.per_lane_stacked.append(name)
 
     def _buffers(self, n):
         self._b1, self._b2, self._b3, self._b4, self._b5 = np.empty((5, n))
@@ -720,9 +852,9 @@ class PairHertzMindlinLanes:
     def ended(self, step):
         if self.separated is None:  # moved since the last force (euler, symplectic-euler)
             np.multiply(self.d, self.d, out=self._p1)
-            r = np.sqrt(self._p1[0] + self._p1[1])
-            self._lowest = self.radsum - float(np.max(r))
-            self.separated = self.radsum - r <= 0.0
+            gap = self.radsum - np.sqrt(self._p1[0] + self._p1[1])
+            self._lowest = float(gap.min())
+            self.separated = gap <= 0.0
         if not self._lowest > 0.0:
             if self._lowest != self._lowest:  # a NaN overlap: the state overflowed
                 self.check_finite(step)
@@ -748,7 +880,7 @@ class PairHertzMindlinLanes:
         self._index = self._index[keep]
         for name in (*self.PER_LANE, *self.per_lane):
             setattr(self, name, getattr(self, name)[keep])
-        for name in self.STACKED:
+        for name in (*self.STACKED, *self.per_lane_stacked):
             setattr(self, name, np.take(getattr(self, name), keep, axis=1))
         if self.separated is not None:
             self.separated = self.separated[keep]
