@@ -25,6 +25,8 @@ from . import engine
 from ._record import Record
 from .bodies import Impact, Pair
 from .oblique import ObliqueCollisions, collide_oblique
+from .sim.oblique import ObliqueJob
+from .sim.steps import run_steps
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
 REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
@@ -90,6 +92,12 @@ def reference(
     Verlet, touching start; ``contact_time`` ΔT, or one per impact). With onset ``phases`` the finest
     step is run at each of them too, and an impact whose J_t spreads over them by more than 1 % of
     μ·|J_n| is not converged."""
+    return run_steps(reference_steps(law, tangential, pair, impacts, contact_time, contact_end=contact_end,
+                                     phases=phases))  # fmt: skip
+
+
+def reference_steps(law, tangential, pair, impacts, contact_time, *, contact_end="overlap", phases=None):
+    """:func:`reference` as steps (:mod:`dtcalc.sim.steps`): one batch of lanes."""
     levels = REFERENCE_START * 2.0 ** np.arange(REFERENCE_HALVINGS + 1)
     onsets = np.zeros(0) if phases is None else np.asarray(phases, dtype=float).reshape(-1)
     onsets = onsets[onsets != 0.0]  # (the touching start is the finest level's own lane)
@@ -97,19 +105,21 @@ def reference(
     n = len(impacts)
     times = np.broadcast_to(np.asarray(contact_time, dtype=float), (n,))  # ΔT of each impact
     ladder = np.concatenate([levels, np.full(onsets.size, levels[-1])])  # ΔT divided by these
-    result = collide_oblique(
-        law,
-        tangential,
-        pair,
-        np.repeat([i.velocity for i in impacts], per),
-        np.repeat([i.angle for i in impacts], per),
-        (times[:, None] / ladder[None, :]).reshape(-1),
-        spin_a=np.repeat([i.spin_a for i in impacts], per),
-        spin_b=np.repeat([i.spin_b for i in impacts], per),
-        onset_phase=np.tile(np.concatenate([np.zeros(levels.size), onsets]), n),
-        contact_end=contact_end,
-        max_steps=int(levels[-1] * 4) + 1000,
-    )
+    (result,) = yield [
+        ObliqueJob(
+            law,
+            tangential,
+            pair,
+            np.repeat([i.velocity for i in impacts], per),
+            np.repeat([i.angle for i in impacts], per),
+            (times[:, None] / ladder[None, :]).reshape(-1),
+            spin_a=np.repeat([i.spin_a for i in impacts], per),
+            spin_b=np.repeat([i.spin_b for i in impacts], per),
+            onset_phase=np.tile(np.concatenate([np.zeros(levels.size), onsets]), n),
+            contact_end=contact_end,
+            max_steps=int(levels[-1] * 4) + 1000,
+        )
+    ]
     friction = np.broadcast_to(np.asarray(tangential.friction, dtype=float), (n,))
     refs = []
     for k in range(n):
@@ -330,22 +340,33 @@ class AngleJudge:
     end on different branches is unconverged.
 
     ``judge(dts, phases)`` returns per step: the worst max(α, α_t) (α_t alone with ``normal=False``), the
-    angle where it is worst, and the worst α and α_t on their own."""
+    angle where it is worst, and the worst α and α_t on their own. With ``prepared=False`` the references
+    are left to :meth:`prepare`'s steps (:mod:`dtcalc.sim.steps`), and :meth:`judge_steps` is ``judge``
+    as steps."""
 
     def __init__(
         self, law, tangential, pair, speed, angles, contact_time, *, spin_a=0.0, spin_b=0.0, integrator="verlet",
         contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS, normal=True, reference_phases=None,
+        prepared=True,
     ):  # fmt: skip
         self.normal = normal
         self.law, self.tangential, self.pair, self.speed = law, tangential, pair, speed
         self.angles = np.asarray(angles, dtype=float)
         self.spin_a, self.spin_b = spin_a, spin_b
         self.integrator, self.contact_end, self.max_steps = integrator, contact_end, max_steps
-        impacts = [Impact(speed, float(a), spin_a, spin_b) for a in self.angles]
-        self.references = reference(
-            law, tangential, pair, impacts, contact_time, contact_end=contact_end, phases=reference_phases
-        )
+        self._contact_time, self._reference_phases = contact_time, reference_phases
+        if prepared:
+            run_steps(self.prepare())
+
+    def prepare(self):
+        """The references, as steps; returns the judge."""
+        impacts = [Impact(self.speed, float(a), self.spin_a, self.spin_b) for a in self.angles]
+        self.references = yield from reference_steps(
+            self.law, self.tangential, self.pair, impacts, self._contact_time, contact_end=self.contact_end,
+            phases=self._reference_phases,
+        )  # fmt: skip
         refs = self.references
+        pair, speed, tangential = self.pair, self.speed, self.tangential
         self.ref_impulse = np.array([float(r.result.tangential_impulse[0]) for r in refs])
         v_n = speed * np.cos(np.radians(self.angles))
         self.ref_normal = np.array([-float(r.result.normal_after[0]) for r in refs]) / v_n
@@ -355,6 +376,7 @@ class AngleJudge:
         self.coulomb = np.abs(float(tangential.friction) * j_n)  # μ·|J_n(ref)| per angle
         self.converged_by_angle = np.array([r.converged for r in refs])
         self.converged = bool(self.converged_by_angle.all())
+        return self
 
     @property
     def unconverged_angles(self) -> list[float]:
@@ -362,13 +384,18 @@ class AngleJudge:
         return [float(a) for a in self.angles[~self.converged_by_angle]]
 
     def judge(self, dts, phases):
+        return run_steps(self.judge_steps(dts, phases))
+
+    def judge_steps(self, dts, phases):
         dts = np.atleast_1d(np.asarray(dts, dtype=float))
         n_d, n_a, n_p = dts.size, self.angles.size, np.size(phases)
-        result = collide_oblique(
-            self.law, self.tangential, self.pair, self.speed, np.tile(np.repeat(self.angles, n_p), n_d),
-            np.repeat(dts, n_a * n_p), spin_a=self.spin_a, spin_b=self.spin_b, integrator=self.integrator,
-            onset_phase=np.tile(phases, n_d * n_a), contact_end=self.contact_end, max_steps=self.max_steps,
-        )  # fmt: skip
+        (result,) = yield [
+            ObliqueJob(
+                self.law, self.tangential, self.pair, self.speed, np.tile(np.repeat(self.angles, n_p), n_d),
+                np.repeat(dts, n_a * n_p), spin_a=self.spin_a, spin_b=self.spin_b, integrator=self.integrator,
+                onset_phase=np.tile(phases, n_d * n_a), contact_end=self.contact_end, max_steps=self.max_steps,
+            )
+        ]  # fmt: skip
         judged_t = (self.ref_impulse != 0.0)[None, :, None]
         ref_normal = self.ref_normal[None, :, None]
         restitution = result.restitution_sim.reshape(n_d, n_a, n_p)

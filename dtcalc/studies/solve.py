@@ -16,6 +16,7 @@ from ..relations import (
     DEFAULT_ERROR,
     pair_rayleigh_time,
 )
+from ..sim.steps import run_steps
 from .settings import (
     DEFAULT_RAYLEIGH_LIMIT,
     LOCATE_PHASES,
@@ -364,11 +365,22 @@ def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATC
     """Evaluate ``dts`` upward in batches, ``evaluate(points, dts[points]) -> (alphas, extra)``, until the
     first miss (α > error). Returns the alphas evaluated (up to and including the first miss) and its
     index (None when there is none), and the extras of the batches concatenated if any."""
+    return run_steps(_scan_upward_steps(lambda points, dts: _at_once(evaluate(points, dts)), dts, error, batch))
+
+
+def _at_once(value):
+    """A value as steps that need no collision."""
+    return value
+    yield  # (a generator)
+
+
+def _scan_upward_steps(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATCH):
+    """:func:`_scan_upward` as steps (:mod:`dtcalc.sim.steps`): ``evaluate`` returns the steps of a batch."""
     alphas = []
     extras = []
     for start in range(0, dts.size, batch):
         points = slice(start, min(start + batch, dts.size))
-        a, extra = evaluate(points, dts[points])
+        a, extra = yield from evaluate(points, dts[points])
         alphas.append(np.asarray(a))
         if extra is not None:
             extras.append(np.asarray(extra))
@@ -381,10 +393,32 @@ def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATC
     return (out, None) if not extras else (out, None, np.concatenate(extras))
 
 
-def _solve_oblique(
+def _solve_oblique(*args, **kwargs) -> Solution:
+    """solve with friction (:func:`_solve_oblique_steps`, run alone)."""
+    return run_steps(_solve_oblique_steps(*args, **kwargs))
+
+
+LOCATE_DECADE = math.ceil(math.log(10.0) / math.log(LOCATE_RATIO))  # points of the locating grid in a decade
+
+
+def friction_solve_steps(
+    simulation: Simulation, angles, *, judge=None, safe_below: float = SAFE_BELOW, oblique_normal: bool = True,
+    normal_only: bool = True, c_min: float = SOLVE_C_MIN, c_max: float = SOLVE_C_MAX,
+    rayleigh_limit: float | None = None, locate_from: float | None = None,
+):  # fmt: skip
+    """:func:`solve` with friction for ``simulation`` (its obliquity gives the friction) as steps
+    (:mod:`dtcalc.sim.steps`): ``check`` runs the solves of all a deck's collisions together. ``locate_from``
+    starts the locating pass there instead of at ``c_min``, going further down only where it misses at once."""
+    return _solve_oblique_steps(
+        _angles_scanned(simulation), angles, c_min, c_max, rayleigh_limit, oblique_normal, judge, safe_below,
+        normal_only, locate_from,
+    )  # fmt: skip
+
+
+def _solve_oblique_steps(
     sim: Simulation, angles, c_min: float, c_max: float, rayleigh_limit: float | None, oblique_normal: bool = True,
-    judge=None, safe_below: float = SAFE_BELOW, normal_only: bool = True,
-) -> Solution:
+    judge=None, safe_below: float = SAFE_BELOW, normal_only: bool = True, locate_from: float | None = None,
+):  # fmt: skip
     """solve with friction: the worst max(α, α_t) over onset phases and impact angles (the obliquity of
     ``sim``, held at θ = 0, gives the friction and the spins; ``judge`` an :class:`AngleJudge` built already).
 
@@ -405,15 +439,16 @@ def _solve_oblique(
     contact_time = paper.contact_time
     cost_per_point = angles.size * OBLIQUE_LANE_COST  # head-on lane steps per (grid point, phase), times C_ΔT
     if judge is None:
-        judge = AngleJudge(
+        judge = yield from AngleJudge(
             law, tangential, pair, speed, angles, contact_time, spin_a=obliquity.spin_a, spin_b=obliquity.spin_b,
             integrator=integrator, contact_end=contact_end, max_steps=sim.max_steps, normal=oblique_normal,
-        )  # fmt: skip
+            prepared=False,
+        ).prepare()  # fmt: skip
     angles = judge.angles
     converged = judge.converged
 
     def worst(dts, phases, report=None):
-        by_dt, governing, _alpha, _alpha_t = judge.judge(dts, phases)
+        by_dt, governing, _alpha, _alpha_t = yield from judge.judge_steps(dts, phases)
         if report is not None:
             report(1.0)
         return by_dt, governing
@@ -422,8 +457,19 @@ def _solve_oblique(
     coarse = solve_grid(c_min, c_max, LOCATE_RATIO)
     few = phases[:: max(1, phases.size // LOCATE_PHASES)]
     fine_all = solve_grid(c_min, c_max)
-    located = _scan_upward(lambda k, dts: worst(dts, few), coarse * contact_time, error, batch=coarse.size)
-    miss = None if located[1] is None else float(coarse[located[1]])
+    located_points = 0
+    low = 0 if locate_from is None else int(np.searchsorted(coarse, locate_from * (1 - 1e-12)))
+    high = coarse.size
+    while True:  # from locate_from up; a decade further down where the lowest point scanned misses
+        part = coarse[low:high]
+        located = yield from _scan_upward_steps(lambda k, dts: worst(dts, few), part * contact_time, error,
+                                                batch=part.size)  # fmt: skip
+        located_points += located[0].size
+        if located[1] != 0 or low == 0:
+            break
+        high, low = low + 1, max(0, low - LOCATE_DECADE)
+    # (a part below the first one ends at that one's missed point: its miss is there at the latest)
+    miss = float(part[located[1]]) if located[1] is not None else None if high == coarse.size else float(part[-1])
     # the fine scan, every phase, from a factor safe_below below the located miss
     start_c = max(c_min, (c_max if miss is None else miss) / safe_below)
     end_c = c_max if miss is None else miss * LOCATE_RATIO
@@ -436,7 +482,7 @@ def _solve_oblique(
         start = int(np.searchsorted(fine_all, start_c * (1 - 1e-12)))
         fine = fine_all[start:]
         cost = (phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / fine
-        alphas, i, governing = _scan_upward(
+        alphas, i, governing = yield from _scan_upward_steps(
             lambda k, dts, cost=cost: worst(dts, phases, work.stage(float(np.sum(cost[k])))), fine * contact_time, error
         )
         if start == 0:
@@ -461,7 +507,7 @@ def _solve_oblique(
         c_min=c_min, c_max=c_max, law=law, velocity=speed, rayleigh_time=float(pair_rayleigh_time(pair)),
         stability_limit=float(engine.stability_limit(law, speed)), friction=float(obliquity.friction),
         angles=tuple(float(a) for a in angles), dt_normal_only=head_on.dt if head_on else None,
-        grid_points=located[0].size + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
+        grid_points=located_points + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=converged,
         unconverged_angles=tuple(judge.unconverged_angles),
     )  # fmt: skip

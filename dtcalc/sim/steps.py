@@ -1,0 +1,48 @@
+"""Studies written as steps, so that many of them share engine calls.
+
+A study's steps are a generator that yields a list of :class:`~dtcalc.sim.oblique.ObliqueJob` (the
+collisions it needs next), is sent their results (:class:`~dtcalc.sim.oblique.ObliqueCollisions`, one
+per job) and returns its outcome. :func:`run_steps` runs one study; :func:`run_together` runs many in
+lockstep, the jobs of every study still running in one :func:`~dtcalc.sim.oblique.collide_oblique_many`
+call a round, which pools the lanes alike across studies (``check`` judges all the collisions of a deck
+so). The outcomes are those of each study run alone, to the last digit.
+"""
+
+from __future__ import annotations
+
+from .oblique import collide_oblique_many
+
+
+def run_steps(steps):
+    """The outcome of one study's ``steps``."""
+    return run_together([steps])[0]
+
+
+def run_together(studies) -> list:
+    """The outcome of each study of ``studies`` (generators of steps), run in lockstep."""
+    studies = list(studies)
+    outcomes = [None] * len(studies)
+    pending = {}
+    for k, steps in enumerate(studies):
+        _advance(k, steps, None, pending, outcomes)
+    while pending:
+        order = list(pending)
+        results = collide_oblique_many([job for k in order for job in pending[k]])
+        asked, pending = pending, {}
+        start = 0
+        for k in order:
+            stop = start + len(asked[k])
+            _advance(k, studies[k], results[start:stop], pending, outcomes)
+            start = stop
+    return outcomes
+
+
+def _advance(k, steps, results, pending, outcomes):
+    """Send ``results`` to study ``k`` (None: start it) and note what it asks next, or its outcome."""
+    try:
+        jobs = next(steps) if results is None else steps.send(results)
+        while not jobs:  # a round that needs no collision
+            jobs = steps.send([])
+        pending[k] = list(jobs)
+    except StopIteration as done:
+        outcomes[k] = done.value
