@@ -383,6 +383,9 @@ TANGENTIAL_ANGLES = tuple(a for a in range(5, 90, 5))  # α_t at the deck's step
 CHECK_SAFE_BELOW = (
     1.1  # the friction scan's fine window: 10 % below each kind's step (the recommended one is re-checked)
 )
+KIND_LANE_STEPS = 3e6 * 10.0  # the oblique lane steps of one kind's references and solve, ~10 head-on ones each
+CHECK_SCAN_BATCH = 8  # the friction scans of all kinds go 8 grid points a round (a round is one engine call)
+REFERENCE_PHASE_STRIDE = 4  # every 4th judged onset phase is run at the reference's finest step too
 RECHECK_RATIO = 1.005  # the recommended step is lowered by this factor until every pair passes
 RECHECK_MAX = 40  # … at most this many times (18 %)
 
@@ -492,7 +495,9 @@ def judge_deck(
     With ``share_sizes`` pairs of one law and material pair share one collision whatever their sizes, an
     approximation (see :func:`_tangential_kind`); without, every pair's α_t is that of its own collision."""
     from .oblique_study import AngleJudge
-    from .studies import Obliquity, converged_restitution, onset_phase_values, solve
+    from .sim.steps import run_together
+    from .studies import Obliquity, Simulation, converged_restitution, onset_phase_values, solve
+    from .studies.solve import friction_solve_steps
 
     refuse_not_yet_judged(deck)
     if velocity is None:
@@ -596,30 +601,41 @@ def judge_deck(
             key = _tangential_kind(i, c, laws[i], tangentials[i], velocity, c.contact_end, share_sizes)
             kinds.setdefault(key, []).append(i)
             kind_of[i] = key
-    work = _Stages(progress, len(kinds) + 2 if kinds else 0)  # the friction solves, then two judgements
+    work = _Stages(progress, 4 if kinds else 0, len(kinds) * KIND_LANE_STEPS)  # references, solves, two judgements
     c_accuracy = {}
     for key, idx in kinds.items():
         i = idx[0]
         c = checks[i]
-        tangential = tangentials[i]
         # the references' steps from each angle's contact time at its normal speed v·cos θ, as verify's, so
         # that the pair's verify_command at any angle gives its α_t there to rounding
         normal_speeds = velocity * np.cos(np.radians(TANGENTIAL_ANGLES))
         times = [contact_time_of(c, laws[i], float(v_n), error) for v_n in normal_speeds]
         judges[key] = (
-            i, AngleJudge(laws[i], tangential, c.pair, velocity, TANGENTIAL_ANGLES, times, normal=False,
-                          contact_end=c.contact_end, reference_phases=phases)
+            i, AngleJudge(laws[i], tangentials[i], c.pair, velocity, TANGENTIAL_ANGLES, times, normal=False,
+                          contact_end=c.contact_end, reference_phases=phases[::REFERENCE_PHASE_STRIDE],
+                          prepared=False)
         )  # fmt: skip
-        found = solve(
-            c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution, stiffness=c.stiffness,
-            onset_phases=onset_phases, obliquity=Obliquity(friction=c.friction), angles=TANGENTIAL_ANGLES,
-            rayleigh_limit=None, progress=work.stage(), oblique_normal=False, judge=judges[key][1],
-            safe_below=CHECK_SAFE_BELOW, normal_only=False, contact_end=c.contact_end,
-            parts=None if c.law is None else DeckLaw(c.law),
+    # every kind's references, then every kind's friction solve, as lanes of shared engine calls
+    run_together(judge.prepare() for _, judge in judges.values())
+    work.step()
+    solves = []
+    for key, idx in kinds.items():
+        i = idx[0]
+        c = checks[i]
+        simulation = Simulation(
+            model=c.model, pair=c.pair, integrator="verlet", restitution=c.restitution, velocity=velocity,
+            stiffness=c.stiffness, error=error, contact_end=c.contact_end, phases=phases,
+            obliquity=Obliquity(friction=c.friction), parts=None if c.law is None else DeckLaw(c.law),
         )  # fmt: skip
+        solves.append(friction_solve_steps(
+            simulation, TANGENTIAL_ANGLES, judge=judges[key][1], safe_below=CHECK_SAFE_BELOW, oblique_normal=False,
+            normal_only=False, scan_batch=CHECK_SCAN_BATCH,
+        ))  # fmt: skip
+    for key, found in zip(kinds, run_together(solves), strict=True):
         # the friction-aware accuracy step: α_t over the angles and α head-on, each within the target
-        normal_c = normal_c_of(i)
+        normal_c = normal_c_of(kinds[key][0])
         c_accuracy[key] = None if found.c_dt is None or normal_c is None else min(found.c_dt, normal_c)
+    work.step()
 
     unconverged = {}  # pair index -> the angles whose reference did not converge
     for key, idx in kinds.items():
@@ -633,10 +649,13 @@ def judge_deck(
         worst = [None] * len(checks)
         alpha_t = [None] * len(checks)
         angle = {}
-        for key, idx in kinds.items():
-            rep, judge = judges[key]
-            # each pair's step as the same fraction of its contact time, on the kind's own collision
-            by_dt, by_angle, _alpha, by_dt_t = judge.judge(step_dt / basis[idx] * basis[rep], phases)
+        # each pair's step as the same fraction of its contact time, on its kind's own collision; every kind's
+        # lanes in shared engine calls
+        judged = run_together(
+            judge.judge_steps(step_dt / basis[idx] * basis[rep], phases) for idx, (rep, judge) in
+            ((idx, judges[key]) for key, idx in kinds.items())
+        )  # fmt: skip
+        for idx, (by_dt, by_angle, _alpha, by_dt_t) in zip(kinds.values(), judged, strict=True):
             for k, i in enumerate(idx):
                 worst[i], alpha_t[i], angle[i] = float(by_dt[k]), float(by_dt_t[k]), float(by_angle[k])
         return worst, alpha_t, angle
@@ -766,29 +785,24 @@ class DeckLaw:
 
 
 class _Stages:
-    """One progress bar over ``count`` equal stages (the friction solves of a deck's kinds): each stage's
-    own ``progress(fraction, lane_steps)`` is mapped into its share, its estimate counted ``count`` times."""
+    """One progress bar over ``count`` equal stages (the references of every kind of collision, their friction
+    solves, two judgements), of ``lane_steps`` estimated work in all (head-on engine lane steps)."""
 
-    def __init__(self, progress, count: int):
+    def __init__(self, progress, count: int, lane_steps: float = 0.0):
         self.progress = progress
         self.count = max(count, 1)
         self.index = 0
-
-    def stage(self):
-        if self.progress is None:
-            return None
-        k, n = self.index, self.count
-        self.index += 1
-        return lambda fraction, lane_steps: self.progress(min(1.0, (k + fraction) / n), lane_steps * n)
+        if progress is not None and count:
+            progress(0.0, lane_steps)
 
     def step(self):
-        """A stage without a bar of its own (judging every pair at a step) has ended."""
-        if self.progress is not None and self.index:
+        """A stage has ended."""
+        if self.progress is not None:
             self.index += 1
             self.progress(min(1.0, self.index / self.count), 0.0)
 
     def done(self):
-        if self.progress is not None and self.index:
+        if self.progress is not None:
             self.progress(1.0, 0.0)
 
 

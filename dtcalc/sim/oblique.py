@@ -239,10 +239,6 @@ class _Prepared:
                 raise StepBudgetExceeded(worst, job.max_steps)
             self.kind = _lanes_kind(job)
 
-    def piece(self, name):
-        """This job's oblique lanes of the per-lane array ``name``."""
-        return getattr(self, name)[self.rows]
-
     def results(self) -> ObliqueCollisions:
         """The job's results, its oblique lanes' outcome turned into restitution, α and J_t."""
         out, rows, law = self.out, self.rows, self.job.law
@@ -279,20 +275,53 @@ def _run(jobs, progress) -> list[ObliqueCollisions]:
         if p.lanes.size:
             groups.setdefault(p.kind, []).append(p)
     for (cls, _), members in groups.items():
-        members.sort(key=lambda p: float(np.median(p.steps_needed)))  # lanes of like lengths run together
-        chunk, size = [], 0
-        for p in members:
-            if chunk and size + p.lanes.size > MAX_LANES:
-                _drive(cls, chunk, progress)
-                chunk, size = [], 0
-            chunk.append(p)
-            size += p.lanes.size
-        _drive(cls, chunk, progress)
+        if progress is not None:  # one call, so that one bar runs from 0 to 1
+            _drive(cls, [_Slice(p, p.rows, p.steps_needed) for p in members], progress)
+            continue
+        for chunk in _chunks(members):
+            _drive(cls, chunk, None)
     return [p.results() for p in prepared]
 
 
+def _chunks(members):
+    """The lanes of ``members`` in calls of lanes of like lengths: a call per octave of the estimated
+    steps (lanes that end within a factor two of each other, so that few calls drop lanes at many steps),
+    at most :data:`MAX_LANES` lanes a call."""
+    steps = np.concatenate([p.steps_needed for p in members])
+    owner = np.concatenate([np.full(p.lanes.size, k) for k, p in enumerate(members)])
+    local = np.concatenate([np.arange(p.lanes.size) for p in members])
+    octave = np.floor(np.log2(np.maximum(steps, 1.0)))
+    order = np.lexsort((local, owner, octave))
+    bounds = np.flatnonzero(np.diff(octave[order])) + 1
+    for part in np.split(order, bounds):
+        for start in range(0, part.size, MAX_LANES):
+            lanes = part[start : start + MAX_LANES]
+            chunk = []
+            for k in np.unique(owner[lanes]):
+                mine = local[lanes[owner[lanes] == k]]
+                p = members[k]
+                chunk.append(_Slice(p, p.lanes[mine], p.steps_needed[mine]))
+            yield chunk
+
+
+class _Slice:
+    """Some of a prepared job's oblique lanes: ``rows`` their index in the job's arrays."""
+
+    def __init__(self, prepared, rows, steps_needed):
+        self.prepared, self.job, self.rows, self.steps_needed = prepared, prepared.job, rows, steps_needed
+        self.vn0 = prepared.vn0
+
+    def piece(self, name):
+        """These lanes of the job's per-lane array ``name``."""
+        return getattr(self.prepared, name)[self.rows]
+
+    @property
+    def size(self) -> int:
+        return int(np.size(self.vn0[self.rows]))
+
+
 def _drive(cls, members, progress):
-    """Run the oblique lanes of ``members`` (jobs of one lanes kind) as one engine call."""
+    """Run the lanes of ``members`` (:class:`_Slice` of jobs of one lanes kind) as one engine call."""
     first = members[0].job
     with np.errstate(all="ignore"):
         state = cls(members)
@@ -306,10 +335,10 @@ def _drive(cls, members, progress):
         )
     start = 0
     for p in members:
-        stop = start + p.lanes.size
+        stop = start + p.size
         for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
                      "separation_x", "separation_y"):  # fmt: skip
-            p.out[name][p.rows] = state.results[name][start:stop]
+            p.prepared.out[name][p.rows] = state.results[name][start:stop]
         start = stop
 
 

@@ -398,26 +398,25 @@ def _solve_oblique(*args, **kwargs) -> Solution:
     return run_steps(_solve_oblique_steps(*args, **kwargs))
 
 
-LOCATE_DECADE = math.ceil(math.log(10.0) / math.log(LOCATE_RATIO))  # points of the locating grid in a decade
 
 
 def friction_solve_steps(
     simulation: Simulation, angles, *, judge=None, safe_below: float = SAFE_BELOW, oblique_normal: bool = True,
     normal_only: bool = True, c_min: float = SOLVE_C_MIN, c_max: float = SOLVE_C_MAX,
-    rayleigh_limit: float | None = None, locate_from: float | None = None,
+    rayleigh_limit: float | None = None, scan_batch: int = SCAN_BATCH,
 ):  # fmt: skip
     """:func:`solve` with friction for ``simulation`` (its obliquity gives the friction) as steps
-    (:mod:`dtcalc.sim.steps`): ``check`` runs the solves of all a deck's collisions together. ``locate_from``
-    starts the locating pass there instead of at ``c_min``, going further down only where it misses at once."""
+    (:mod:`dtcalc.sim.steps`): ``check`` runs the solves of all a deck's collisions together, the fine scan
+    ``scan_batch`` grid points a round (the answer does not depend on it: the scan stops at its first miss)."""
     return _solve_oblique_steps(
         _angles_scanned(simulation), angles, c_min, c_max, rayleigh_limit, oblique_normal, judge, safe_below,
-        normal_only, locate_from,
+        normal_only, scan_batch,
     )  # fmt: skip
 
 
 def _solve_oblique_steps(
     sim: Simulation, angles, c_min: float, c_max: float, rayleigh_limit: float | None, oblique_normal: bool = True,
-    judge=None, safe_below: float = SAFE_BELOW, normal_only: bool = True, locate_from: float | None = None,
+    judge=None, safe_below: float = SAFE_BELOW, normal_only: bool = True, scan_batch: int = SCAN_BATCH,
 ):  # fmt: skip
     """solve with friction: the worst max(α, α_t) over onset phases and impact angles (the obliquity of
     ``sim``, held at θ = 0, gives the friction and the spins; ``judge`` an :class:`AngleJudge` built already).
@@ -457,19 +456,9 @@ def _solve_oblique_steps(
     coarse = solve_grid(c_min, c_max, LOCATE_RATIO)
     few = phases[:: max(1, phases.size // LOCATE_PHASES)]
     fine_all = solve_grid(c_min, c_max)
-    located_points = 0
-    low = 0 if locate_from is None else int(np.searchsorted(coarse, locate_from * (1 - 1e-12)))
-    high = coarse.size
-    while True:  # from locate_from up; a decade further down where the lowest point scanned misses
-        part = coarse[low:high]
-        located = yield from _scan_upward_steps(lambda k, dts: worst(dts, few), part * contact_time, error,
-                                                batch=part.size)  # fmt: skip
-        located_points += located[0].size
-        if located[1] != 0 or low == 0:
-            break
-        high, low = low + 1, max(0, low - LOCATE_DECADE)
-    # (a part below the first one ends at that one's missed point: its miss is there at the latest)
-    miss = float(part[located[1]]) if located[1] is not None else None if high == coarse.size else float(part[-1])
+    located = yield from _scan_upward_steps(lambda k, dts: worst(dts, few), coarse * contact_time, error,
+                                            batch=coarse.size)  # fmt: skip
+    miss = None if located[1] is None else float(coarse[located[1]])
     # the fine scan, every phase, from a factor safe_below below the located miss
     start_c = max(c_min, (c_max if miss is None else miss) / safe_below)
     end_c = c_max if miss is None else miss * LOCATE_RATIO
@@ -483,7 +472,8 @@ def _solve_oblique_steps(
         fine = fine_all[start:]
         cost = (phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / fine
         alphas, i, governing = yield from _scan_upward_steps(
-            lambda k, dts, cost=cost: worst(dts, phases, work.stage(float(np.sum(cost[k])))), fine * contact_time, error
+            lambda k, dts, cost=cost: worst(dts, phases, work.stage(float(np.sum(cost[k])))), fine * contact_time,
+            error, scan_batch,
         )
         if start == 0:
             break
@@ -507,7 +497,7 @@ def _solve_oblique_steps(
         c_min=c_min, c_max=c_max, law=law, velocity=speed, rayleigh_time=float(pair_rayleigh_time(pair)),
         stability_limit=float(engine.stability_limit(law, speed)), friction=float(obliquity.friction),
         angles=tuple(float(a) for a in angles), dt_normal_only=head_on.dt if head_on else None,
-        grid_points=located_points + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
+        grid_points=located[0].size + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=converged,
         unconverged_angles=tuple(judge.unconverged_angles),
     )  # fmt: skip
