@@ -467,13 +467,24 @@ def _solve_oblique_steps(
     work = _Work(
         sim.progress, float(np.sum((phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / window)) + normal_cost
     )
+    judged = {}  # index in fine_all -> (worst α, its angle) of the points the fine scan has simulated
+
+    def fine_worst(first, points, report):
+        """The fine grid's points ``first + points`` judged, each simulated once however often it is scanned."""
+        index = range(first + points.start, first + points.stop)
+        new = [j for j in index if j not in judged]
+        if new:
+            by_dt, governing = yield from worst(fine_all[new] * contact_time, phases, report)
+            judged.update(zip(new, zip(by_dt, governing, strict=True), strict=True))
+        return np.array([judged[j][0] for j in index]), np.array([judged[j][1] for j in index])
+
     while True:
         start = int(np.searchsorted(fine_all, start_c * (1 - 1e-12)))
         fine = fine_all[start:]
         cost = (phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / fine
         alphas, i, governing = yield from _scan_upward_steps(
-            lambda k, dts, cost=cost: worst(dts, phases, work.stage(float(np.sum(cost[k])))), fine * contact_time,
-            error, scan_batch,
+            lambda k, dts, start=start, cost=cost: fine_worst(start, k, work.stage(float(np.sum(cost[k])))),
+            fine * contact_time, error, scan_batch,
         )
         if start == 0:
             break
