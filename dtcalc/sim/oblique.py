@@ -43,13 +43,14 @@ every other law, rule and wall.
 
 from __future__ import annotations
 
+import os
 from typing import ClassVar
 
 import numpy as np
 
 from .._record import Record
 from ..bodies import Pair
-from ..errors import NonFiniteState, StepBudgetExceeded
+from ..errors import InvalidInput, NonFiniteState, StepBudgetExceeded
 from ..limits import check, check_count
 from ..models import Law, check_force_end
 from ..models.tangential import TangentialLaw
@@ -274,13 +275,66 @@ def _run(jobs, progress) -> list[ObliqueCollisions]:
     for p in prepared:
         if p.lanes.size:
             groups.setdefault(p.kind, []).append(p)
+    calls = []
     for (cls, _), members in groups.items():
         if progress is not None:  # one call, so that one bar runs from 0 to 1
-            _drive(cls, [_Slice(p, p.rows, p.steps_needed) for p in members], progress)
-            continue
-        for chunk in _chunks(members):
-            _drive(cls, chunk, None)
+            calls.append((cls, [_Slice(p, p.rows, p.steps_needed) for p in members]))
+        else:
+            calls.extend((cls, chunk) for chunk in _chunks(members))
+    if progress is None and len(calls) > 1:
+        done = _in_workers(calls)
+    else:
+        done = [None] * len(calls)
+    for (cls, members), results in zip(calls, done, strict=True):
+        _scatter(members, _drive(cls, members, progress) if results is None else results)
     return [p.results() for p in prepared]
+
+
+PARALLEL_FROM = 2e7  # lane steps of a round of calls from which they are shared out among worker processes
+_CALLS = None  # the calls a worker process takes its share of (inherited at the fork)
+
+
+def workers() -> int:
+    """Worker processes for a round of engine calls: ``DTCALC_WORKERS``, else the cores this process may run
+    on (at most 8; 1: none, the calls run in this process)."""
+    value = os.environ.get("DTCALC_WORKERS")
+    if value is not None:
+        try:
+            return max(1, int(value))
+        except ValueError:
+            raise InvalidInput("DTCALC_WORKERS", value, "a whole number of worker processes (1: none)") from None
+    return min(8, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1)
+
+
+def _in_workers(calls) -> list:
+    """The results of ``calls`` run in forked worker processes where the round is large enough to gain by it
+    and this system forks (else, or for a call whose worker failed, None: the caller runs it). The lanes are
+    independent, so the results are those of one process to the last digit."""
+    global _CALLS
+    count = workers()
+    work = [float(sum(np.sum(m.steps_needed) for m in members)) for _, members in calls]
+    if count < 2 or sum(work) < PARALLEL_FROM or not hasattr(os, "fork"):
+        return [None] * len(calls)
+    import multiprocessing
+
+    order = sorted(range(len(calls)), key=lambda k: -work[k])  # the longest first, for an even share
+    _CALLS = calls
+    try:
+        with multiprocessing.get_context("fork").Pool(min(count, len(calls))) as pool:
+            results = dict(zip(order, pool.imap(_run_call, order), strict=True))
+    finally:
+        _CALLS = None
+    return [results[k] for k in range(len(calls))]
+
+
+def _run_call(k):
+    """In a worker: call ``k`` of :data:`_CALLS` run, its lanes' results (None where it failed: the parent
+    runs it again, and raises what it raises)."""
+    cls, members = _CALLS[k]
+    try:
+        return _drive(cls, members, None)
+    except Exception:  # (the parent's own run raises it)
+        return None
 
 
 def _chunks(members):
@@ -320,8 +374,9 @@ class _Slice:
         return int(np.size(self.vn0[self.rows]))
 
 
-def _drive(cls, members, progress):
-    """Run the lanes of ``members`` (:class:`_Slice` of jobs of one lanes kind) as one engine call."""
+def _drive(cls, members, progress) -> dict:
+    """Run the lanes of ``members`` (:class:`_Slice` of jobs of one lanes kind) as one engine call; their
+    results."""
     first = members[0].job
     with np.errstate(all="ignore"):
         state = cls(members)
@@ -333,12 +388,17 @@ def _drive(cls, members, progress):
             progress=progress,
             stick=first.law.name if first.law.cohesive else None,
         )
+    return state.results
+
+
+def _scatter(members, results):
+    """The results of a call, each member's into its job's."""
     start = 0
     for p in members:
         stop = start + p.size
         for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
                      "separation_x", "separation_y"):  # fmt: skip
-            p.prepared.out[name][p.rows] = state.results[name][start:stop]
+            p.prepared.out[name][p.rows] = results[name][start:stop]
         start = stop
 
 
