@@ -106,3 +106,48 @@ def test_jobs_run_as_lanes_of_one_call_are_each_jobs_own_run(monkeypatch):
                               onset_phase=job.onset_phase)  # fmt: skip
         for name in result._fields:
             np.testing.assert_array_equal(getattr(result, name), getattr(own, name), err_msg=name)
+
+
+def _jobs_of_many_lengths():
+    """Jobs whose lanes span several octaves of length (steps from ΔT/8 to ΔT/300), pairs and walls."""
+    from dtcalc.sim.oblique import ObliqueJob
+
+    jobs = []
+    for pair in (PAIRS["unequal"], Pair.with_wall(Body(radius=0.01))):
+        law = contact_law("hertz", pair, 0.7)
+        contact = float(law.duration(0.5))
+        for friction in (0.1, 0.4):
+            angles, dts = np.repeat([10.0, 45.0, 80.0], 6), contact / np.geomspace(8.0, 300.0, 18)
+            jobs.append(ObliqueJob(law, tangential_law(law, pair, friction), pair, 0.5, angles, dts,
+                                   onset_phase=np.tile([0.0, 0.5], 9)))  # fmt: skip
+    return jobs
+
+
+def test_calls_shared_out_among_worker_processes_give_the_same_results(monkeypatch):
+    import dtcalc.sim.oblique as oblique
+    from dtcalc.sim.oblique import collide_oblique_many
+
+    jobs = _jobs_of_many_lengths()
+    monkeypatch.setenv("DTCALC_WORKERS", "1")
+    alone = collide_oblique_many(jobs)
+    monkeypatch.setenv("DTCALC_WORKERS", "2")
+    monkeypatch.setattr(oblique, "PARALLEL_FROM", 0.0)
+    shared = []
+    in_workers = oblique._in_workers
+    monkeypatch.setattr(oblique, "_in_workers", lambda calls: shared.append(in_workers(calls)) or shared[-1])
+    together = collide_oblique_many(jobs)
+    assert len(shared[0]) > 2 and all(results is not None for results in shared[0])  # run by the workers
+    for a, b in zip(alone, together, strict=True):
+        for name in a._fields:
+            np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
+
+
+def test_a_workers_count_that_is_no_whole_number_is_refused(monkeypatch):
+    from dtcalc import InvalidInput
+    from dtcalc.sim.oblique import workers
+
+    monkeypatch.setenv("DTCALC_WORKERS", "two")
+    with pytest.raises(InvalidInput, match="DTCALC_WORKERS must be a whole number"):
+        workers()
+    monkeypatch.setenv("DTCALC_WORKERS", "3")
+    assert workers() == 3

@@ -145,3 +145,29 @@ def test_the_progress_estimate_counts_steps_not_only_lanes():
     lane_steps = 3 * hertz_step(STEEL, velocity=0.5).contact_time / 2.5e-9
     assert calls[0][1] / 5e7 > 1.0 > lane_steps / 5e7
     assert calls[-1][0] == 1.0
+
+
+def test_friction_solves_run_together_are_each_solve_run_alone():
+    """check runs the friction solves of all its collisions in lockstep, their lanes pooled: the answers are
+    solve's own (and with the scans started higher, the same wherever the first miss lies above)."""
+    from dtcalc.bodies import make_pair
+    from dtcalc.sim.steps import run_together
+    from dtcalc.studies import Obliquity, Simulation
+    from dtcalc.studies.solve import friction_solve_steps
+
+    angles = (20.0, 70.0)
+    settings = [(make_pair(0.03), 0.3), (make_pair(0.01, density=2500.0, youngs=7e10, poisson=0.22), 0.45)]
+    alone, simulations = [], []
+    for pair, friction in settings:
+        alone.append(solve("hertz", pair, velocity=1.0, obliquity=Obliquity(friction=friction), angles=angles,
+                           onset_phases=4, rayleigh_limit=None))  # fmt: skip
+        obliquity = Obliquity(friction=friction)
+        simulations.append(Simulation(model="hertz", pair=pair, integrator="verlet", velocity=1.0,
+                                      phases=onset_phase_values(4), obliquity=obliquity))  # fmt: skip
+    together = run_together(friction_solve_steps(s, angles) for s in simulations)
+    higher = run_together(friction_solve_steps(s, angles, scan_from=0.004) for s in simulations)
+    for one, pooled, started_higher in zip(alone, together, higher, strict=True):
+        assert one.dt is not None and one.c_dt > 0.004 * 1.1
+        assert pooled.dt == one.dt and pooled.governing_angle == one.governing_angle
+        assert pooled.dt_exceeds == one.dt_exceeds and pooled.dt_normal_only == one.dt_normal_only
+        assert started_higher.dt == one.dt

@@ -302,7 +302,9 @@ def workers() -> int:
         try:
             return max(1, int(value))
         except ValueError:
-            raise InvalidInput("DTCALC_WORKERS", value, "a whole number of worker processes (1: none)") from None
+            raise InvalidInput(
+                "workers", value, "DTCALC_WORKERS must be a whole number of worker processes (1: none)"
+            ) from None
     return min(8, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1)
 
 
