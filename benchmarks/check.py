@@ -8,13 +8,16 @@ and times `dtcalc check` on it, with friction (the default; target: within 10 s)
 (--no-friction), and on the first 10 types (target with friction: within 3 s). α of every pair is
 simulated in one engine call per model; the tangential half once per dimensionless collision
 (everything it depends on, the mass and radius ratios included: dtcalc.check._tangential_kind),
-which on this deck is nearly one per pair (181 collisions of 270 pairs; 55 of 85 on 10 types),
-each its own engine calls while the oblique engine takes one pair per call; `--share-sizes` (one per
-law and material pair, α_t within about 0.4 points) is timed beside it.
+which on this deck is nearly one per pair (181 collisions of 270 pairs; 55 of 85 on 10 types), all
+of them lanes of shared engine calls, a round of the references, scans and judgements one call
+(shared out among worker processes, DTCALC_WORKERS, by default one per core: timed with them and
+in one process); `--share-sizes` (one per law and material pair, α_t within about 0.4 points) is
+timed beside it.
 """
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import tempfile
@@ -60,11 +63,15 @@ def deck(types: int = 20) -> str:
     return "\n".join(lines) + "\n"
 
 
-def run(path, *extra):
+def run(path, *extra, workers=None):
+    env = dict(os.environ)
+    if workers is not None:
+        env["DTCALC_WORKERS"] = str(workers)
     start = time.perf_counter()
     proc = subprocess.run(
-        [sys.executable, "-m", "dtcalc", "check", str(path), "-f", "json", *extra], capture_output=True, text=True
-    )
+        [sys.executable, "-m", "dtcalc", "check", str(path), "-f", "json", *extra], capture_output=True, text=True,
+        env=env,
+    )  # fmt: skip
     import json
 
     return json.loads(proc.stdout), time.perf_counter() - start
@@ -76,16 +83,18 @@ def main() -> None:
             path = Path(tmp, f"in.types{types}")
             path.write_text(deck(types))
             walls = 3
+            cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
             runs = (
-                ((), "with friction", target),
-                (("--share-sizes",), "--share-sizes", target),
-                (("--no-friction",), "--no-friction", None),
+                ((), f"with friction, {min(8, cores)} workers", target, None),
+                ((), "with friction, 1 process", target, 1),
+                (("--share-sizes",), "--share-sizes", target, None),
+                (("--no-friction",), "--no-friction", None, None),
             )
-            for extra, label, goal in runs:
-                data, seconds = run(path, *extra)
+            for extra, label, goal, workers in runs:
+                data, seconds = run(path, *extra, workers=workers)
                 goal_text = f"   (target <= {goal:g} s)" if goal else ""
                 print(
-                    f"dtcalc check {label:14}: {len(data['pairs'])} pairs ({types} classes, {walls} walls) in "
+                    f"dtcalc check {label:26}: {len(data['pairs'])} pairs ({types} classes, {walls} walls) in "
                     f"{seconds:.2f} s{goal_text}"
                 )
                 shared = {p["tangential_shared_with"] for p in data["pairs"] if p["tangential_shared_with"]}

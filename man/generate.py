@@ -132,6 +132,11 @@ def units_section() -> str:
 
 ENVIRONMENT = [
     ("DTCALC_QUIET", "Set to 1 to silence warnings, as --quiet does (for scripts)."),
+    (
+        "DTCALC_WORKERS",
+        "Worker processes that share out a large round of collisions (check with friction); default one per "
+        "core, at most 8; 1 runs everything in the one process. The numbers do not depend on it.",
+    ),
     ("COLUMNS", "The width tables are drawn at; default: the terminal's, or 80 columns when stdout is not a terminal."),
     ("NO_COLOR", "When set, tables are drawn without colour even on a terminal."),
     (
