@@ -384,8 +384,6 @@ CHECK_SAFE_BELOW = (
     1.1  # the friction scan's fine window: 10 % below each kind's step (the recommended one is re-checked)
 )
 KIND_LANE_STEPS = 3e6 * 10.0  # the oblique lane steps of one kind's references and solve, ~10 head-on ones each
-CHECK_FRICTION_C_MIN = 0.004  # the friction scans start at 250 steps per contact (solve's at 1000): a pair that
-# misses there has no step (its locating pass, which simulates every point below the first miss, costs ~1/C_ΔT)
 CHECK_SCAN_BATCH = 8  # the friction scans of all kinds go 8 grid points a round (a round is one engine call)
 REFERENCE_PHASE_STRIDE = 4  # every 4th judged onset phase is run at the reference's finest step too
 RECHECK_RATIO = 1.005  # the recommended step is lowered by this factor until every pair passes
@@ -631,7 +629,7 @@ def judge_deck(
         )  # fmt: skip
         solves.append(friction_solve_steps(
             simulation, TANGENTIAL_ANGLES, judge=judges[key][1], safe_below=CHECK_SAFE_BELOW, oblique_normal=False,
-            normal_only=False, scan_batch=CHECK_SCAN_BATCH, scan_from=CHECK_FRICTION_C_MIN,
+            normal_only=False, scan_batch=CHECK_SCAN_BATCH,
         ))  # fmt: skip
     for key, found in zip(kinds, run_together(solves), strict=True):
         # the friction-aware accuracy step: α_t over the angles and α head-on, each within the target

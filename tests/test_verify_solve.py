@@ -149,7 +149,7 @@ def test_the_progress_estimate_counts_steps_not_only_lanes():
 
 def test_friction_solves_run_together_are_each_solve_run_alone():
     """check runs the friction solves of all its collisions in lockstep, their lanes pooled: the answers are
-    solve's own (and with the scans started higher, the same wherever the first miss lies above)."""
+    solve's own."""
     from dtcalc.bodies import make_pair
     from dtcalc.sim.steps import run_together
     from dtcalc.studies import Obliquity, Simulation
@@ -165,9 +165,7 @@ def test_friction_solves_run_together_are_each_solve_run_alone():
         simulations.append(Simulation(model="hertz", pair=pair, integrator="verlet", velocity=1.0,
                                       phases=onset_phase_values(4), obliquity=obliquity))  # fmt: skip
     together = run_together(friction_solve_steps(s, angles) for s in simulations)
-    higher = run_together(friction_solve_steps(s, angles, scan_from=0.004) for s in simulations)
-    for one, pooled, started_higher in zip(alone, together, higher, strict=True):
-        assert one.dt is not None and one.c_dt > 0.004 * 1.1
+    for one, pooled in zip(alone, together, strict=True):
+        assert one.dt is not None
         assert pooled.dt == one.dt and pooled.governing_angle == one.governing_angle
         assert pooled.dt_exceeds == one.dt_exceeds and pooled.dt_normal_only == one.dt_normal_only
-        assert started_higher.dt == one.dt

@@ -402,24 +402,20 @@ def _solve_oblique(*args, **kwargs) -> Solution:
 
 def friction_solve_steps(
     simulation: Simulation, angles, *, judge=None, safe_below: float = SAFE_BELOW, oblique_normal: bool = True,
-    normal_only: bool = True, scan_from: float | None = None, rayleigh_limit: float | None = None,
-    scan_batch: int = SCAN_BATCH,
+    normal_only: bool = True, rayleigh_limit: float | None = None, scan_batch: int = SCAN_BATCH,
 ):  # fmt: skip
     """:func:`solve` with friction for ``simulation`` (its obliquity gives the friction) as steps
     (:mod:`dtcalc.sim.steps`): ``check`` runs the solves of all a deck's collisions together, the fine scan
-    ``scan_batch`` grid points a round (the answer does not depend on it: the scan stops at its first miss).
-    ``scan_from`` starts the scans at that C_ΔT instead of solve's (on solve's grids: a scan whose first miss is
-    above it finds the same answer)."""
+    ``scan_batch`` grid points a round (the answer does not depend on it: the scan stops at its first miss)."""
     return _solve_oblique_steps(
         _angles_scanned(simulation), angles, SOLVE_C_MIN, SOLVE_C_MAX, rayleigh_limit, oblique_normal, judge,
-        safe_below, normal_only, scan_batch, scan_from,
+        safe_below, normal_only, scan_batch,
     )  # fmt: skip
 
 
 def _solve_oblique_steps(
     sim: Simulation, angles, c_min: float, c_max: float, rayleigh_limit: float | None, oblique_normal: bool = True,
     judge=None, safe_below: float = SAFE_BELOW, normal_only: bool = True, scan_batch: int = SCAN_BATCH,
-    scan_from: float | None = None,
 ):  # fmt: skip
     """solve with friction: the worst max(α, α_t) over onset phases and impact angles (the obliquity of
     ``sim``, held at θ = 0, gives the friction and the spins; ``judge`` an :class:`AngleJudge` built already).
@@ -456,17 +452,14 @@ def _solve_oblique_steps(
         return by_dt, governing
 
     # the locating pass: 10 % apart, every 8th phase (under a second: no bar of its own)
-    floor = c_min if scan_from is None else scan_from  # where the scans start, on the grids from c_min
     coarse = solve_grid(c_min, c_max, LOCATE_RATIO)
-    coarse = coarse[coarse >= floor * (1 - 1e-12)]
     few = phases[:: max(1, phases.size // LOCATE_PHASES)]
     fine_all = solve_grid(c_min, c_max)
-    fine_all = fine_all[fine_all >= floor * (1 - 1e-12)]
     located = yield from _scan_upward_steps(lambda k, dts: worst(dts, few), coarse * contact_time, error,
                                             batch=coarse.size)  # fmt: skip
     miss = None if located[1] is None else float(coarse[located[1]])
     # the fine scan, every phase, from a factor safe_below below the located miss
-    start_c = max(floor, (c_max if miss is None else miss) / safe_below)
+    start_c = max(c_min, (c_max if miss is None else miss) / safe_below)
     end_c = c_max if miss is None else miss * LOCATE_RATIO
     window = fine_all[(fine_all >= start_c * (1 - 1e-12)) & (fine_all <= end_c)]
     normal_cost = float(np.sum(phases.size / fine_all)) if normal_only else 0.0
@@ -495,10 +488,10 @@ def _solve_oblique_steps(
         if start == 0:
             break
         if i == 0:  # missed at once: begin further down
-            start_c = max(floor, fine[0] / safe_below)
+            start_c = max(c_min, fine[0] / safe_below)
             continue
         answer = fine[alphas.size - 1 if i is None else i - 1]
-        needed = max(floor, answer / safe_below)  # the promise reaches a factor safe_below below the answer
+        needed = max(c_min, answer / safe_below)  # the promise reaches a factor safe_below below the answer
         if int(np.searchsorted(fine_all, needed * (1 - 1e-12))) < start:
             start_c = needed
             continue
