@@ -43,6 +43,7 @@ every other law, rule and wall.
 
 from __future__ import annotations
 
+import math
 import os
 from typing import ClassVar
 
@@ -281,16 +282,14 @@ def _run(jobs, progress) -> list[ObliqueCollisions]:
             calls.append((cls, [_Slice(p, p.rows, p.steps_needed) for p in members]))
         else:
             calls.extend((cls, chunk) for chunk in _chunks(members))
-    if progress is None and len(calls) > 1:
-        done = _in_workers(calls)
-    else:
-        done = [None] * len(calls)
-    for (cls, members), results in zip(calls, done, strict=True):
+    done = _in_workers(calls) if progress is None else [(cls, members, None) for cls, members in calls]
+    for cls, members, results in done:
         _scatter(members, _drive(cls, members, progress) if results is None else results)
     return [p.results() for p in prepared]
 
 
-PARALLEL_FROM = 2e7  # lane steps of a round of calls from which they are shared out among worker processes
+PARALLEL_FROM = 5e6  # lane steps of a round of calls from which they are shared out among worker processes
+MIN_SPLIT_LANES = 1024  # a call split for an even share keeps at least this many lanes
 _CALLS = None  # the calls a worker process takes its share of (inherited at the fork)
 
 
@@ -309,14 +308,19 @@ def workers() -> int:
 
 
 def _in_workers(calls) -> list:
-    """The results of ``calls`` run in forked worker processes where the round is large enough to gain by it
-    and this system forks (else, or for a call whose worker failed, None: the caller runs it). The lanes are
-    independent, so the results are those of one process to the last digit."""
+    """``calls`` as (lanes class, members, results), run in forked worker processes where the round is large
+    enough to gain by it and this system forks (results None where not, or where a worker failed: the caller
+    runs those). A call of more than its share of the round's work is split into calls of fewer lanes first.
+    The lanes are independent, so the results are those of one process to the last digit."""
     global _CALLS
     count = workers()
-    work = [float(sum(np.sum(m.steps_needed) for m in members)) for _, members in calls]
-    if count < 2 or sum(work) < PARALLEL_FROM or not hasattr(os, "fork"):
-        return [None] * len(calls)
+    work = [_work(members) for _, members in calls]
+    total = sum(work)
+    if count < 2 or total < PARALLEL_FROM or not hasattr(os, "fork"):
+        return [(cls, members, None) for cls, members in calls]
+    share = total / (2 * count)  # no call of more than half a worker's share
+    calls = [piece for call, w in zip(calls, work, strict=True) for piece in _split(call, math.ceil(w / share))]
+    work = [_work(members) for _, members in calls]
     import multiprocessing
 
     order = sorted(range(len(calls)), key=lambda k: -work[k])  # the longest first, for an even share
@@ -326,7 +330,32 @@ def _in_workers(calls) -> list:
             results = dict(zip(order, pool.imap(_run_call, order), strict=True))
     finally:
         _CALLS = None
-    return [results[k] for k in range(len(calls))]
+    return [(cls, members, results[k]) for k, (cls, members) in enumerate(calls)]
+
+
+def _work(members) -> float:
+    """The estimated lane steps of a call."""
+    return float(sum(np.sum(m.steps_needed) for m in members))
+
+
+def _split(call, pieces: int) -> list:
+    """``call`` as ``pieces`` calls of consecutive lanes (of at least :data:`MIN_SPLIT_LANES` each)."""
+    cls, members = call
+    lanes = sum(m.size for m in members)
+    pieces = max(1, min(pieces, lanes // MIN_SPLIT_LANES))
+    if pieces == 1:
+        return [call]
+    rows = np.concatenate([np.arange(m.vn0.size)[m.rows] for m in members])
+    owner = np.concatenate([np.full(m.size, k) for k, m in enumerate(members)])
+    steps = np.concatenate([m.steps_needed for m in members])
+    out = []
+    for part in np.array_split(np.arange(lanes), pieces):
+        slices = []
+        for k in np.unique(owner[part]):
+            mine = part[owner[part] == k]
+            slices.append(_Slice(members[k].prepared, rows[mine], steps[mine]))
+        out.append((cls, slices))
+    return out
 
 
 def _run_call(k):
