@@ -152,9 +152,11 @@ def normal_error(restitution_sim, normal_after_ref, normal_before):
     With friction the normal follows the turning line of centres and the tangential force leans on
     it, so even the converged e_n departs from ζ at grazing angles (0.722 against 0.75 at 85° for the
     paper's balls, μ = 0.3): judged against ζ (eq 20) that physics would read as an error of the
-    step. Head-on, e_n,ref = ζ exactly and α_n is eq 20's α."""
+    step. Head-on, e_n,ref = ζ exactly and α_n is eq 20's α. Where the line of centres turns so far
+    during a long grazing contact that the bodies still close along the first normal after it (e_n,ref
+    < 0: in.pour.2d's grains at 85°), the error is taken against |e_n,ref|, so that it is never negative."""
     ref = -normal_after_ref / normal_before
-    return np.abs(np.asarray(restitution_sim) - ref) / ref * 100.0
+    return np.abs(np.asarray(restitution_sim) - ref) / np.abs(ref) * 100.0
 
 
 def tangential_error(impulse, impulse_ref, normal_impulse_ref, friction):
@@ -399,7 +401,7 @@ class AngleJudge:
         judged_t = (self.ref_impulse != 0.0)[None, :, None]
         ref_normal = self.ref_normal[None, :, None]
         restitution = result.restitution_sim.reshape(n_d, n_a, n_p)
-        against_ref = np.abs(restitution - ref_normal) / ref_normal * 100.0
+        against_ref = np.abs(restitution - ref_normal) / np.abs(ref_normal) * 100.0  # (see normal_error)
         alpha = np.where(judged_t, against_ref, result.alpha.reshape(n_d, n_a, n_p))
         impulse = result.tangential_impulse.reshape(n_d, n_a, n_p)
         has_scale = ((self.coulomb > 0) & self.converged_by_angle)[None, :, None]

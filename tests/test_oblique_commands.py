@@ -304,6 +304,20 @@ def test_the_normal_error_of_an_oblique_impact_is_against_the_converged_collisio
     assert run.exit_code == 0 and json.loads(run.stdout)["dt"] > 0
 
 
+def test_the_normal_error_is_never_negative_where_the_bodies_still_close_along_the_first_normal(dtcalc):
+    # in.pour.2d's grains at 85°: over the long, soft contact the line of centres turns so far that the
+    # converged collision still closes along the first normal (e_n,ref < 0); α against it is |Δe|/|e_ref|
+    grains = ["--radius", "0.25", "--density", "1", "--radius-b", "0.25", "--density-b", "1", "--damping",
+              "viscoelastic", "--damping-coefficient", "100", "--stiffness", "4000", "--velocity", "10", "--dt",
+              "0.001", "-i", "verlet", "--onset-phases", "16", "--friction", "0.5", "--angle", "85", "--tangential",
+              "mindlin", "--tangential-damping-ratio", "0", "--sliding", "gran", "--tangential-stiffness", "1142.857"]
+    data = json.loads(dtcalc("verify", "hertz", *grains, "-f", "json").stdout)
+    ref, sim = data["normal_restitution_ref"], data["restitution_sim"]
+    assert ref < 0 and sim < 0
+    assert data["alpha_sim"] == pytest.approx(abs(sim - ref) / abs(ref) * 100.0, rel=1e-9) and data["alpha_sim"] > 0
+    assert data["alpha_sim_mean"] >= 0
+
+
 def _recorder():
     calls = []
     return calls, lambda fraction, lane_steps: calls.append((fraction, lane_steps))
