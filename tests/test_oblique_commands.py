@@ -318,6 +318,22 @@ def test_the_normal_error_is_never_negative_where_the_bodies_still_close_along_t
     assert data["alpha_sim_mean"] >= 0
 
 
+@pytest.mark.slow
+def test_an_oblique_impact_of_a_cohesive_law_is_judged_where_its_head_on_collision_sticks(dtcalc):
+    # in.pour.flatwall's JKR grains at 70°: at the normal speed v·cos θ the head-on collision sticks (no rebound,
+    # no converged restitution), the oblique one separates, and is judged against its own converged collision
+    grains = ["jkr", "--radius", "0.25", "--density", "1", "--youngs", "1000", "--radius-b", "0.25", "--density-b",
+              "1", "--youngs-b", "1000", "--damping", "viscoelastic", "--damping-coefficient", "50", "--stiffness",
+              "732.6007326007326", "--surface-energy", "10", "--dt", "0.001", "-i", "verlet", "--onset-phases", "16",
+              "-q"]  # fmt: skip
+    oblique = dtcalc("verify", *grains, "--velocity", "24.49489742783178", "--friction", "0.5", "--angle", "70",
+                     "--tangential", "mindlin", "--tangential-damping-ratio", "1", "--sliding", "lammps",
+                     "--tangential-stiffness", "800", "-f", "json")  # fmt: skip
+    data = json.loads(oblique.stdout)
+    assert data["restitution_converged"] is None and data["reference_converged"] is True  # (none head-on)
+    assert data["alpha_tangential"] == pytest.approx(80.319, abs=0.001)  # check's α_t of the pair (the worst, 70°)
+
+
 def _recorder():
     calls = []
     return calls, lambda fraction, lane_steps: calls.append((fraction, lane_steps))

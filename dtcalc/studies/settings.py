@@ -12,7 +12,7 @@ import numpy as np
 from .. import engine
 from .._record import Record
 from ..bodies import DEFAULT_RESTITUTION, Impact, Pair
-from ..errors import InvalidInput
+from ..errors import BodiesStick, InvalidInput
 from ..limits import check, check_count
 from ..models import NORMAL_MODELS
 from ..models import check_model as check_law_model
@@ -326,7 +326,14 @@ class Simulation(Record):
             if self.paper_setting:
                 raise InvalidInput("paper_setting", True, "the paper's setting is that of its two laws")
             law = parts.law(model, pair, restitution, stiffness=stiffness)
-            reference, agreement = converged_restitution(law, velocity, contact_end=self.contact_end)
+            try:
+                reference, agreement = converged_restitution(law, velocity, contact_end=self.contact_end)
+            except BodiesStick:
+                if self.obliquity is None or not self.obliquity.judged:
+                    raise
+                # a cohesive law whose head-on collision at the normal speed sticks: an oblique impact (its
+                # tangential motion carries the bodies apart) is judged against its own converged collision
+                reference, agreement = None, None
             duration = float(law.duration(velocity))
             times = LawTimes(law.name, pair, self.error, duration, velocity, reference, restitution, agreement)
             return law, times
