@@ -595,7 +595,6 @@ def judge_deck(
     kinds: dict[tuple, list[int]] = {}
     kind_of: dict[int, tuple] = {}
     judges = {}
-    head_on_only = {}  # pair -> the angle verify cannot run it at: its head-on collision at that normal speed sticks
     for i, c in enumerate(checks):
         if judged_t[i]:
             key = _tangential_kind(i, c, laws[i], tangentials[i], velocity, c.contact_end, share_sizes)
@@ -666,16 +665,6 @@ def judge_deck(
 
     alpha = normal_alpha(dt)
     worst_t, alpha_t, governing_t = oblique_judged(dt)
-    for idx in kinds.values():  # a cohesive deck law: verify needs the head-on rebound at its worst angle's speed
-        i = idx[0]
-        if checks[i].law is not None and laws[i].cohesive:
-            angle = governing_t[i]
-            try:
-                converged_restitution(
-                    laws[i], velocity * math.cos(math.radians(angle)), contact_end=checks[i].contact_end
-                )
-            except BodiesStick:
-                head_on_only.update(dict.fromkeys(idx, angle))
     work.step()
     for i, c in enumerate(checks):
         row = rows[i]
@@ -685,8 +674,8 @@ def judge_deck(
         row["unconverged_angles"] = unconverged.get(i, [])
         rep = judges[kind_of[i]][0] if judged_t[i] else i
         row["tangential_shared_with"] = None if rep == i else f"{checks[rep].a} – {checks[rep].b}"
-        # α_t simulated on its own collision (its kind's first), at an angle verify can run: the oblique command
-        own_t = judged_t[i] and rep == i and i not in head_on_only
+        # α_t simulated on its own collision (its kind's first): the oblique command
+        own_t = judged_t[i] and rep == i
         row["verify_command"] = verify_command(
             c, velocity, dt, onset_phases, tangential_parts[i] if own_t else None, governing_t.get(i),
             tangential_converged(i),
@@ -729,11 +718,7 @@ def judge_deck(
     work.done()
     return DeckCheck(
         deck, velocity, source, error, rows, governing, friction and any(judged_t), fraction, known, recommended,
-        limit, recheck, skin_warnings(deck, velocity) + overlap_warnings(checks, laws, velocity, deck.units) + tuple(
-            f"{checks[i].a} – {checks[i].b}: its verify_command is the head-on collision: at {angle:g}°, where its α_t "
-            "is worst, verify needs the head-on rebound at the normal speed, and there the bodies stick"
-            for i, angle in head_on_only.items()
-        ),
+        limit, recheck, skin_warnings(deck, velocity) + overlap_warnings(checks, laws, velocity, deck.units),
     )  # fmt: skip
 
 

@@ -400,10 +400,10 @@ def test_the_examples_with_friction_name_the_command_of_their_alpha_t(dtcalc, mo
     else:
         assert data["recheck"]["passed"] is True
     assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
-    for pair in data["pairs"]:
-        if pair["friction"] > 0 and pair["alpha_tangential"] is not None and "--friction" not in pair["verify_command"]:
-            # said why: the head-on collision at the normal speed of its worst angle sticks (JKR)
-            assert any(pair["a"] in w and "head-on" in w for w in data["warnings"]), (pair, data["warnings"])
+    for pair in data["pairs"]:  # every pair judged on its own collision carries its oblique command: in.pour.flatwall's
+        # JKR pairs too, whose head-on collision at the normal speed of their worst angle (70°) sticks
+        if pair["friction"] > 0 and pair["alpha_tangential"] is not None and pair["tangential_shared_with"] is None:
+            assert "--friction" in pair["verify_command"], pair
 
 
 def test_a_limit_force_pair_names_its_command(dtcalc, monkeypatch):
