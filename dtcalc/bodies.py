@@ -109,22 +109,39 @@ class FixedBody(Body):
 
 
 class Wall(Record):
-    """A flat wall: infinite radius and mass; rigid unless ``youngs`` (Pa) is given.
+    """A wall: infinite mass; flat (infinite radius) unless ``radius`` is given; rigid unless ``youngs``
+    (Pa) is given.
 
     With ``youngs`` and ``poisson`` the wall deforms, and its K = E/(1−ν²) enters E* (eq 15).
+
+    ``radius`` is a curved wall's radius of curvature at the contact as LAMMPS' region walls pass it
+    into the law (src/GRANULAR/fix_wall_gran.cpp: R* = R·R_w/(R + R_w)), negative for a concave
+    surface (the particle inside it): R* grows above the particle's own R there. It enters R* and
+    nothing else: the wall's lever arm stays zero and the particle's own radius is its lever arm.
+
+    >>> round(Pair.with_wall(Body(0.5), radius=-30.0).effective_radius, 6)
+    0.508475
     """
 
-    __slots__ = ("poisson", "youngs")
-    _fields = ("youngs", "poisson")
-    radius = math.inf
+    __slots__ = ("poisson", "radius", "youngs")
+    _fields = ("youngs", "poisson", "radius")
+    _defaults = {"radius": math.inf}  # noqa: RUF012
     mass = math.inf
 
-    def __init__(self, youngs=math.inf, poisson=DEFAULT_POISSON):
-        self._init(youngs=youngs, poisson=poisson)
+    def __init__(self, youngs=math.inf, poisson=DEFAULT_POISSON, radius=math.inf):
+        self._init(youngs=youngs, poisson=poisson, radius=radius)
         if _is_number(self.youngs) and not self.is_rigid:
             check("youngs_b", self.youngs)
         if _is_number(self.poisson):
             check("poisson_b", self.poisson)
+        if _is_number(self.radius) and not math.isinf(self.radius):
+            check("wall_radius", self.radius)
+            if self.radius == 0:
+                raise InvalidInput("wall_radius", "0 m", "a flat wall has no radius: leave it out")
+
+    @property
+    def is_flat(self) -> bool:
+        return _is_number(self.radius) and math.isinf(self.radius)
 
     @property
     def is_rigid(self) -> bool:
@@ -147,9 +164,12 @@ class Pair(Record):
         self._init(a=a, b=a if b is None else b)
 
     @classmethod
-    def with_wall(cls, a: Body, youngs: float = math.inf, poisson: float = DEFAULT_POISSON) -> Pair:
-        """A sphere against a flat wall (rigid unless ``youngs`` is given)."""
-        return cls(a, Wall(youngs=youngs, poisson=poisson))
+    def with_wall(
+        cls, a: Body, youngs: float = math.inf, poisson: float = DEFAULT_POISSON, radius: float = math.inf
+    ) -> Pair:
+        """A sphere against a wall: flat unless ``radius`` (a curved wall's signed radius of curvature,
+        :class:`Wall`), rigid unless ``youngs`` is given."""
+        return cls(a, Wall(youngs=youngs, poisson=poisson, radius=radius))
 
     @property
     def is_wall(self) -> bool:
@@ -209,6 +229,7 @@ def make_pair(
     poisson_b=None,
     wall: bool = False,
     fixed_b: bool = False,
+    wall_radius=None,
 ) -> Pair:
     """The pair from the quantities of body a and, optionally, body b.
 
@@ -216,7 +237,9 @@ def make_pair(
     spheres). ``wall=True`` makes b a flat wall: rigid unless ``youngs_b`` is given, of
     Poisson's ratio ``poisson_b`` (default: a's); a wall has no radius or density, so
     ``radius_b`` and ``density_b`` are refused with it. ``fixed_b=True`` holds sphere b fixed
-    (:class:`FixedBody`: its own radius and material, infinite mass).
+    (:class:`FixedBody`: its own radius and material, infinite mass). ``wall_radius`` (with ``wall``
+    only) curves the wall: its signed radius of curvature at the contact, negative for a concave
+    surface, as LAMMPS' region walls pass it (:class:`Wall`); its magnitude must exceed ``radius``.
     """
     a = Body(radius, density, youngs, poisson)
     given_b = {"radius_b": radius_b, "density_b": density_b, "youngs_b": youngs_b, "poisson_b": poisson_b}
@@ -225,6 +248,12 @@ def make_pair(
             check(name, value)
     if wall and fixed_b:
         raise InvalidInput("fixed_b", "given with --wall", "a wall is fixed already: give --wall or --fixed-b")
+    if wall_radius is not None:
+        if not wall:
+            raise InvalidInput("wall_radius", as_text(wall_radius), "a sphere's curvature is its radius: give --wall")
+        if _is_number(wall_radius) and _is_number(radius) and wall_radius < 0 and -wall_radius <= radius:
+            raise InvalidInput("wall_radius", as_text(wall_radius), f"a concave wall must be wider than the particle: "
+                               f"|R_w| > R = {as_text(radius)}")  # fmt: skip
     if wall:
         for name in ("radius_b", "density_b"):
             if given_b[name] is not None:
@@ -233,6 +262,7 @@ def make_pair(
             a,
             youngs=math.inf if youngs_b is None else youngs_b,
             poisson=poisson if poisson_b is None else poisson_b,
+            radius=math.inf if wall_radius is None else wall_radius,
         )
     if all(value is None for value in given_b.values()) and not fixed_b:
         return Pair(a)

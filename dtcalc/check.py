@@ -107,7 +107,7 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
         tj = other.atom_type
         a = Body(ci.radius, ci.density, deck.youngs[ti], deck.poisson[ti])
         b = (
-            Wall(deck.youngs[tj], deck.poisson[tj])
+            Wall(deck.youngs[tj], deck.poisson[tj], _wall_radius(other))
             if is_wall
             else second(other.radius, other.density, deck.youngs[tj], deck.poisson[tj])
         )
@@ -133,7 +133,7 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
     if model == "hertz/material":
         a = Body(ci.radius, ci.density, coeffs["youngs"], coeffs["poisson"])
         b = (
-            Wall(coeffs["youngs"], coeffs["poisson"])
+            Wall(coeffs["youngs"], coeffs["poisson"], _wall_radius(other))
             if is_wall
             else second(other.radius, other.density, coeffs["youngs"], coeffs["poisson"])
         )
@@ -144,7 +144,7 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
             restitution_deck=coeffs["restitution"],
         )  # fmt: skip
     a = Body(ci.radius, ci.density)
-    b = Wall() if is_wall else second(other.radius, other.density)
+    b = Wall(radius=_wall_radius(other)) if is_wall else second(other.radius, other.density)
     pair = Pair(a, b)
     kn = coeffs["kn"]
     damping = coeffs["damping"] if "damping" in coeffs else pair.effective_mass * coeffs["gamman"]
@@ -156,6 +156,13 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
             "restitution 0); dtcalc judges collisions that rebound"
         )  # fmt: skip
     return PairCheck(ci.label, label_b, pair, "linear", zeta, kn, coeffs.get("friction", 0.0), material=False)
+
+
+def _wall_radius(wall) -> float:
+    """The signed radius of curvature a wall's surface passes into its law (a LAMMPS region wall's cylinder,
+    sphere, …: :mod:`dtcalc.decks.regions`); infinite for a flat one."""
+    curvature = getattr(wall, "curvature", None)
+    return math.inf if curvature is None else curvature
 
 
 def contact_of(deck: Deck, ci, other):
@@ -171,7 +178,8 @@ def contact_of(deck: Deck, ci, other):
 
 def is_papers(contact) -> bool:
     """Whether the contact is one the paper's two laws express exactly (judged as such, as before)."""
-    if contact.style.startswith("fix wall/gran granular") and contact.normal != "hooke":
+    granular_wall = contact.style.startswith(("fix wall/gran granular", "fix wall/gran/region granular"))
+    if granular_wall and contact.normal != "hooke":
         return False  # LAMMPS' granular wall mixes the modulus as E/(2(1 − ν)), not as E*: its own law
     return not_yet_judged(contact) is None and not contact.limit
 
@@ -193,7 +201,7 @@ def _deck_law_check(deck, ci, other, contact, second, label_b, is_wall) -> PairC
         e = contact.damping_coefficient if contact.damping == "tsuji" else None
         material = "youngs" in c
     a = Body(ci.radius, ci.density, youngs_a, nu_a)
-    b = Wall(youngs_b, nu_b) if is_wall else second(other.radius, other.density, youngs_b, nu_b)
+    b = Wall(youngs_b, nu_b, _wall_radius(other)) if is_wall else second(other.radius, other.density, youngs_b, nu_b)
     pair = Pair(a, b)
     law, end = law_of(contact, pair, restitution=e)
     return PairCheck(
@@ -223,6 +231,8 @@ def verify_command(
         if not b.is_rigid:
             options["youngs_b"] = b.youngs
         options["poisson_b"] = b.poisson
+        if not b.is_flat:  # a curved region wall: R* = R·R_w/(R + R_w)
+            options["wall_radius"] = b.radius
     else:
         if pair.b_is_fixed:
             words.append("--fixed-b")

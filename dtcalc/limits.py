@@ -103,6 +103,7 @@ _POISSON = Limit("number", above=-1, below=0.5)
 LIMITS: dict[str, Limit] = {
     "radius": _LENGTH,
     "radius_b": _LENGTH,
+    "wall_radius": Limit("length"),  # a curved wall's signed radius of curvature: any finite length but 0
     "density": _DENSITY,
     "density_b": _DENSITY,
     "youngs": _MODULUS,

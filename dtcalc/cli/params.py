@@ -206,6 +206,14 @@ body_options = options(
         "--wall", is_flag=True, help="Body b is a flat wall (infinite radius and mass; rigid unless --youngs-b)."
     ),
     click.option(
+        "--wall-radius",
+        type=Quantity("wall_radius"),
+        default=None,
+        help="With --wall: the wall is curved, of this radius of curvature at the contact (m; negative: concave, "
+        "the particle inside it), and R* = R·R_w/(R + R_w). LAMMPS' region walls pass −2r inside a cylinder "
+        "of radius r, +2r outside it, ∓r for a sphere (check's verify commands carry it).",
+    ),
+    click.option(
         "--fixed-b",
         is_flag=True,
         help="Body b is a sphere held fixed: its own radius and material, infinite mass (m* = m of body a).",
@@ -223,6 +231,7 @@ PAIR_OPTIONS = (
     "poisson_b",
     "wall",
     "fixed_b",
+    "wall_radius",
 )
 
 

@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import math
 
+from .laws import CURVATURE_FREE
 from .reader import is_number, keywords
 from .records import ContactDescription, DeckWall, PairLaw
+from .regions import merged, surfaces_of
 
 GRAN_STYLES = ("gran/hooke", "gran/hooke/history", "gran/hertz/history")
 GRAN_USAGE = "KN KT GAMMAN GAMMAT XMU DAMPFLAG"
@@ -23,6 +25,18 @@ ROLLING = {"sds": 3}
 TWISTING = {"marshall": 0, "sds": 3}
 WALL_STYLES = {"xplane": 2, "yplane": 2, "zplane": 2, "zcylinder": 1, "region": 1}
 WALL_KEYWORDS = {"wiggle": 3, "shear": 2, "contacts": 0, "temperature": 1, "heat_flux": 1}
+
+
+def _region_names(regions, name, seen=()) -> set:
+    """The region ``name`` and every sub-region of it."""
+    region = regions.get(name)
+    if region is None or name in seen:
+        return {name}
+    out = {name}
+    if region.style in ("union", "intersect"):
+        for sub in region.args:
+            out |= _region_names(regions, sub, (*seen, name))
+    return out
 
 
 class LammpsCommands:
@@ -237,7 +251,31 @@ class LammpsCommands:
         contact = ContactDescription(**{**{f: getattr(contact, f) for f in ContactDescription._fields},
                                         "style": style_words, "where": where,
                                         "limit": contact.limit or limited})  # fmt: skip
-        self.walls.append(DeckWall(label, None, law, where, contact))
+        if not region or contact.normal in CURVATURE_FREE:
+            self.walls.append(DeckWall(label, None, law, where, contact))
+            return
+        # a Hertzian law sees the region's curvature: one wall per curvature of the surfaces a particle meets
+        try:
+            surfaces = merged(surfaces_of(self.region_shapes, after[1], self.region_length))
+        except ValueError as exc:
+            self.fail(where, f"cannot be judged: {style_words}: {exc}")
+        for surface in surfaces:
+            self.walls.append(DeckWall(f"{fid}(region {surface.words})", None, law, where, contact,
+                                       surface.curvature))  # fmt: skip
+        for name in sorted(n for n in self.region_shapes if self.region_shapes[n].moving):
+            if name in _region_names(self.region_shapes, after[1]):
+                self.notes.append(f"region {name} moves (move/rotate, {self.region_shapes[name].where}): its wall's "
+                                  "speed is not in the impact estimate; give --velocity with it")  # fmt: skip
+
+    def region_length(self, word, what):
+        """A region's length in SI (a number or a variable the preprocessor has substituted)."""
+        if word.startswith("v_"):
+            raise ValueError(f"{what} {word}: a region whose size changes during the run")
+        try:
+            value = float(word)
+        except ValueError:
+            raise ValueError(f"{what} {word}: not a number") from None
+        return self.si(value, "length")
 
     def f_wall_gran_region(self, where, fid, rest):
         self.lammps_wall(where, fid, rest, region=True)

@@ -21,7 +21,8 @@ JUDGED = {
 }
 JUDGED_TANGENTIAL = {"history", "no_history", "off", "linear_nohistory", "linear_history", "mindlin",
                      "mindlin_rescale"}  # fmt: skip
-CURVATURE_FREE = {"hooke"}  # normal models that a region wall's curvature does not change
+CURVATURE_FREE = {"hooke"}  # normal models that a region wall's curvature does not change (one flat wall);
+# the others are judged per surface of the region, each with the curvature LAMMPS passes (dtcalc.decks.regions)
 
 
 def not_yet_judged(contact) -> str | None:
@@ -34,8 +35,6 @@ def not_yet_judged(contact) -> str | None:
         return f"normal {contact.normal} with damping {contact.damping}"
     if contact.tangential not in JUDGED_TANGENTIAL:
         return f"tangential {contact.tangential}"
-    if contact.style.startswith("fix wall/gran/region") and contact.normal not in CURVATURE_FREE:
-        return f"a region wall with normal {contact.normal} (the region's curvature changes R*)"
     return None
 
 
@@ -44,8 +43,6 @@ def not_runnable(contact) -> str | None:
     :mod:`dtcalc.decks.models`)."""
     if contact.cohesion == "sjkr2":
         return "cohesion sjkr2 (a cohesion with range)"
-    if contact.style.startswith("fix wall/gran/region") and contact.normal not in CURVATURE_FREE:
-        return f"a region wall with normal {contact.normal} (the region's curvature changes R*)"
     return None
 
 

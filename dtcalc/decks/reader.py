@@ -9,6 +9,7 @@ from pathlib import Path
 from ..errors import BadInputFile
 from .preprocess import Preprocessor
 from .records import Deck, ParticleClass, Where
+from .regions import read_region
 
 # Commands that do not change materials, sizes, the contact model or the step.
 IGNORED = {
@@ -112,6 +113,7 @@ class DeckReader:
         self.gravity_axis = 2
         self.speeds: list[tuple[float, str, str]] = []  # (speed, where it came from, "particle"|"wall")
         self.regions: dict[str, tuple[list[float], Where]] = {}
+        self.region_shapes: dict = {}  # name → dtcalc.decks.regions.Region, for region walls
         self.box = None
         self.notes: list[str] = []
         self.warnings: list[str] = []
@@ -241,6 +243,11 @@ class DeckReader:
         self.skin = (self.si(self.number(args[0], where, "neighbor skin"), "length"), where)
 
     def region(self, where, args):
+        shape = read_region(args, where)
+        if shape is not None:
+            self.region_shapes[args[0]] = shape
+        elif args[1:2] == ["delete"]:
+            self.region_shapes.pop(args[0], None)
         if len(args) >= 8 and args[1] == "block":
             bounds = []
             for word in args[2:8]:

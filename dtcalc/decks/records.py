@@ -25,11 +25,13 @@ class ParticleClass(Record):
 class DeckWall(Record):
     """A wall of the deck: ``atom_type`` its material's type (LIGGGHTS) or None (LAMMPS: the particle's
     own material and the wall fix's law, ``law``), ``where`` its fix, ``contact`` its
-    :class:`ContactDescription` (LAMMPS walls; LIGGGHTS walls share the pair law's)."""
+    :class:`ContactDescription` (LAMMPS walls; LIGGGHTS walls share the pair law's); ``curvature`` the
+    signed radius of curvature one surface of a LAMMPS region wall passes into its law (None: flat;
+    :mod:`dtcalc.decks.regions`)."""
 
-    _fields = ("label", "atom_type", "law", "where", "contact")
+    _fields = ("label", "atom_type", "law", "where", "contact", "curvature")
     __slots__ = _fields
-    _defaults = {"contact": None}  # noqa: RUF012
+    _defaults = {"contact": None, "curvature": None}  # noqa: RUF012
 
 
 class PairLaw(Record):
