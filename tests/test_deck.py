@@ -32,11 +32,13 @@ if not EXAMPLES.is_dir() and os.environ.get("CI"):
 
 # What each deck gets: judged (exit 0 or 1), or refused (exit 2) for a law or physics reason, named
 REAL_OUTCOMES = {
-    "granular/in.pour.drum": "67: cannot be judged: fix wall/gran/region granular region curved_wall: a region wall",
+    # its walls are read (a cylinder from inside, R_w = −30, and flat faces); its 2–2 JKR pair sticks head on
+    "granular/in.pour.drum": "45: granular: the contact had not ended after",
     "granular/in.pour.flatwall": None,  # lj, jkr and hertz/material pairs, granular walls
     "granregion/in.granregion.box": None,  # lj units, hybrid gran/hooke, a hooke/history region wall
-    "granregion/in.granregion.funnel": "120: cannot be judged: fix wall/gran/region hertz/history region hopreg",
-    "granregion/in.granregion.mixer": "77: cannot be judged: fix wall/gran/region hertz/history region mixer",
+    "granregion/in.granregion.funnel": "120: cannot be judged: fix wall/gran/region hertz/history region hopreg: "
+    "region conereg cone",  # LAMMPS 29 Sep 2021's cone curvature is not reproduced (dtcalc/decks/regions.py)
+    "granregion/in.granregion.mixer": None,  # no units (lj), gran/hertz/history, its drum R_w = −20 and flat faces
     "pour/in.pour": None,  # no units command (lj), gran/hooke/history, a hooke/history wall
     "pour/in.pour.2d": None,  # lj, gran/hertz/history
     "pour/in.pour.2d.molecule": "35: fix rigid/small: rigid bodies (molecules of spheres) are not single spheres",

@@ -341,11 +341,36 @@ def test_a_cohesive_deck_whose_particles_stick_is_refused_saying_so(dtcalc, tmp_
     assert stderr.startswith(f"dtcalc check: error: {path}:13: ") and "stick" in stderr, stderr
 
 
-def test_a_hertzian_region_wall_is_refused_for_its_curvature(dtcalc, tmp_path):
-    text = DROP.replace("fix floor all wall/gran granular hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji zplane 0 NULL", "region cup block -0.1 0.1 -0.1 0.1 0 0.2\nfix floor all wall/gran/region granular hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji region cup")  # fmt: skip
+REGION_FLOOR = "fix floor all wall/gran/region granular hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji region cup"  # fmt: skip
+PLANE_FLOOR = "fix floor all wall/gran granular hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji zplane 0 NULL"  # fmt: skip
+
+
+def test_a_hertzian_region_walls_flat_face_is_the_plane_wall_and_its_curved_side_its_own_pair(dtcalc, tmp_path):
+    # a block's faces are flat (LAMMPS passes R_w = 0 for them): the same pair as the plane wall of the same law;
+    # a cylinder's side is a second pair with R_w = −2r (region_cylinder.cpp), judged with R* = R·R_w/(R + R_w)
+    plane, _ = check(dtcalc, deck_with(tmp_path, DROP, "in.plane"))
+    block = DROP.replace(PLANE_FLOOR, "region cup block -0.1 0.1 -0.1 0.1 0 0.2\n" + REGION_FLOOR)
+    boxed, _ = check(dtcalc, deck_with(tmp_path, block, "in.block"))
+    walls = [p for p in plane["pairs"] if p["radius_b"] is None]
+    faces = [p for p in boxed["pairs"] if p["radius_b"] is None]
+    assert [p["b"] for p in faces] == ["floor(region cup block, flat)"] * len(walls)
+    assert [(p["a"], p["alpha"], p["verify_command"]) for p in faces] == [
+        (p["a"], p["alpha"], p["verify_command"]) for p in walls
+    ]
+    wall = walls[0]
+    cylinder = DROP.replace(PLANE_FLOOR, "region cup cylinder z 0 0 0.1 0 0.2\n" + REGION_FLOOR)
+    cup, _ = check(dtcalc, deck_with(tmp_path, cylinder, "in.cup"))
+    surfaces = {p["b"]: p for p in cup["pairs"] if p["radius_b"] is None and p["a"] == wall["a"]}
+    assert sorted(surfaces) == ["floor(region cup cylinder caps, flat)", "floor(region cup cylinder r=0.1, inside)"]
+    side = surfaces["floor(region cup cylinder r=0.1, inside)"]
+    assert "--wall-radius -0.2" in side["verify_command"] and side["alpha"] != wall["alpha"]
+
+
+def test_a_hertzian_cone_region_wall_is_refused_for_its_curvature(dtcalc, tmp_path):
+    text = DROP.replace(PLANE_FLOOR, "region cup cone z 0 0 0.01 0.1 0 0.2\n" + REGION_FLOOR)
     path = deck_with(tmp_path, text)
     stderr = refused(dtcalc, path)
-    assert stderr.startswith(f"dtcalc check: error: {path}:14: cannot be judged: ") and "curvature" in stderr, stderr
+    assert stderr.startswith(f"dtcalc check: error: {path}:14: cannot be judged: ") and "cone" in stderr, stderr
 
 
 def test_hybrid_with_one_granular_sub_style_is_that_style(dtcalc, tmp_path):

@@ -1,0 +1,156 @@
+"""Curved region walls (``fix wall/gran/region``) against LAMMPS itself: a sphere meets one surface of a region
+head on, along its normal, at the deck's step, and LAMMPS' restitution is the one dtcalc simulates for that
+pair with the curvature dtcalc reads from the region (``verify … --wall --wall-radius R_w``)."""
+
+from __future__ import annotations
+
+import json
+import math
+import shlex
+
+import pytest
+from engines import LMP, _run, requires
+from test_deck import EXAMPLES
+
+from dtcalc.decks.regions import read_region, surfaces_of
+
+HERTZ_HISTORY = "hertz/history 1e5 NULL 100.0 NULL 0.0 1"  # kn kt γn γt μ dampflag (friction off: head on)
+DRUM_LAW = "granular hertz/material 1e5 0.1 0.3 tangential mindlin NULL 1.0 0.5 damping tsuji"  # in.pour.drum's
+
+DECK = """units lj
+atom_style sphere
+boundary f f f
+region box block -30 30 -30 30 -30 30
+create_box 1 box
+pair_style gran/hertz/history 1e5 NULL 100.0 NULL 0.0 1
+pair_coeff * *
+{region}
+region ins block -1 1 -1 1 -1 1
+fix ins all pour 10 1 1 region ins diam one {diameter!r} dens 1.0 1.0 vel 0 0 0 0 -{speed!r}
+fix w all wall/gran/region {law} region wreg
+timestep {dt!r}
+"""
+
+# (region line, where the sphere starts: the surface's point, the outward normal of the contact, R_w expected)
+SURFACES = {
+    "cylinder inside": ("region wreg cylinder z 0 0 15 -5 5 side in", -30.0),
+    "cylinder outside": ("region wreg cylinder z 0 0 15 -5 5 side out", 30.0),
+    "sphere inside": ("region wreg sphere 0 0 0 15 side in", -15.0),
+    "sphere outside": ("region wreg sphere 0 0 0 15 side out", 15.0),
+}
+
+
+def _lammps_restitution(tmp_path, region, law, inside, radius, v, dt, steps, wall_x=15.0, head=()):
+    """A sphere of ``radius`` meets the region's curved surface at x = ``wall_x`` head on along x at ``v`` (from
+    inside or outside), ``steps`` steps of ``dt`` (a number, or the deck's own words); ``head``: lines before
+    the law (a deck's variables)."""
+    x0 = math.nextafter(wall_x - radius, -math.inf) if inside else math.nextafter(wall_x + radius, math.inf)
+    vx = v if inside else -v  # one ulp from touching, moving onto the surface
+    lines = [*head, "units lj", "atom_style sphere", "atom_modify map array", "boundary f f f",
+             "region box block -30 30 -30 30 -30 30", "create_box 1 box", f"create_atoms 1 single {x0!r} 0.0 0.0",
+             f"set atom 1 diameter {2 * radius!r} density 1.0", f"set atom 1 vx {vx!r} vy 0.0 vz 0.0",
+             "pair_style gran/hertz/history 1e5 NULL 100.0 NULL 0.0 1", "pair_coeff * *", region,
+             f"fix w all wall/gran/region {law} region wreg", "comm_modify vel yes", f"neighbor {0.5 * radius!r} bin",
+             "neigh_modify delay 0 every 1 check yes", "fix move all nve/sphere",
+             f"timestep {dt if isinstance(dt, str) else repr(dt)}", "thermo_style custom step", "thermo 0",
+             f"run {steps}", 'print "RESULT $(vx[1]:%.17g)" file result.txt', "run 20",
+             'print "RESULT $(vx[1]:%.17g)" file later.txt']  # fmt: skip
+    _run(LMP, tmp_path, "\n".join(lines) + "\n", "in.region", screen=True)
+    e, later = (-float((tmp_path / f).read_text().split()[1]) / vx for f in ("result.txt", "later.txt"))
+    assert e == later, "still in contact at the end of the run"
+    return e
+
+
+def _checked(dtcalc, monkeypatch, tmp_path, region, law, diameter, speed, dt):
+    (tmp_path / "in.deck").write_text(DECK.format(region=region, law=law, diameter=diameter, speed=speed, dt=dt))
+    monkeypatch.chdir(tmp_path)
+    run = dtcalc("check", "in.deck", "-f", "json", "--no-friction", "--velocity", str(speed))
+    assert run.exit_code in (0, 1), run.stderr
+    return json.loads(run.stdout)
+
+
+def _restitution_of_command(dtcalc, command: str) -> float:
+    words = shlex.split(command)[1:]
+    at = words.index("--onset-phases")
+    words[at : at + 2] = ["--onset-phase", "0"]
+    run = dtcalc(*words, "-f", "json", "-q")
+    assert run.exit_code in (0, 1), run.stderr
+    return json.loads(run.stdout)["restitution_sim"]
+
+
+def test_each_region_passes_the_curvature_lammps_sources_give():
+    # region_cylinder.cpp: ∓2·radius on the side, 0 (flat) on the caps; region_sphere.cpp: ∓radius; a union's
+    # sub-regions each with its own side, flipped under a compound `side out`; open faces are not met
+    regions = {}
+    for line in (
+        "c cylinder z 0 0 10 0 20 side in",
+        "o cylinder z 0 0 2 0 10 side in open 1 open 2",
+        "s sphere 0 0 0 4 side out",
+        "b block 2 18 9 11 0 4 side out",
+        "u union 2 c s",
+        "x intersect 2 c b side out",
+        "k cone z 0 0 2 20 10 50 side in",
+    ):
+        words = line.split()
+        regions[words[0]] = read_region(words, None)
+
+    def length(word, what):
+        return float(word)
+
+    def curvatures(name):
+        return [s.curvature for s in surfaces_of(regions, name, length)]
+
+    assert curvatures("c") == [-20.0, None]
+    assert curvatures("o") == [-4.0]
+    assert curvatures("s") == [4.0]
+    assert curvatures("u") == [-20.0, None, 4.0]
+    assert curvatures("x") == [20.0, None, None]  # side out: the cylinder met from outside, the block from inside
+    with pytest.raises(ValueError, match="cone"):
+        surfaces_of(regions, "k", length)
+
+
+@requires("lammps")
+@pytest.mark.parametrize("surface", sorted(SURFACES))
+@pytest.mark.parametrize("law", [HERTZ_HISTORY, DRUM_LAW], ids=["hertz-history", "drum-hertz-material"])
+def test_lammps_gives_the_restitution_dtcalc_simulates_on_a_curved_region_wall(
+    dtcalc, monkeypatch, tmp_path, surface, law
+):
+    region, expected_radius = SURFACES[surface]
+    diameter, speed, dt = 1.0, 1.0, 0.002
+    data = _checked(dtcalc, monkeypatch, tmp_path, region, law, diameter, speed, dt)
+    (pair,) = [p for p in data["pairs"] if p["radius_b"] is None and "flat" not in p["b"]]  # the caps: flat
+    command = pair["verify_command"]
+    words = shlex.split(command)
+    assert float(words[words.index("--wall-radius") + 1]) == expected_radius, command
+    steps = math.ceil(3.0 * pair["contact_time"] / dt) + 20
+    e_lammps = _lammps_restitution(tmp_path, region, law, "inside" in surface, diameter / 2, speed, dt, steps)
+    e_dtcalc = _restitution_of_command(dtcalc, command)
+    assert e_dtcalc == pytest.approx(e_lammps, rel=1e-10), (surface, e_dtcalc, e_lammps)
+    # the curvature matters: the same wall flat gives another restitution (here 1e-4 apart or more)
+    flat = words[: words.index("--wall-radius")] + words[words.index("--wall-radius") + 2 :]
+    assert _restitution_of_command(dtcalc, shlex.join(flat)) != pytest.approx(e_lammps, rel=1e-5)
+
+
+@requires("lammps")
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+def test_lammps_gives_the_restitution_dtcalc_simulates_for_the_mixers_curved_wall(dtcalc, monkeypatch, tmp_path):
+    # in.granregion.mixer: its hertz/history wall law against its drum (cylinder r = 10, inside: R_w = −20) at the
+    # deck's impact speed; LAMMPS runs the deck's own variable lines, law words and `timestep ${dt}` verbatim
+    from test_check_commands import _deck_lines
+
+    path = EXAMPLES / "granregion" / "in.granregion.mixer"
+    monkeypatch.chdir(path.parent)
+    data = json.loads(dtcalc("check", path.name, "-f", "json", "--no-friction", "-q").stdout)
+    (pair,) = [p for p in data["pairs"] if "cylinder r=10, inside" in p["b"]]
+    words = shlex.split(pair["verify_command"])
+    assert float(words[words.index("--wall-radius") + 1]) == -20.0
+    lines = _deck_lines(path)
+    head = [line for line in lines if line.startswith("variable ")]
+    fix = next(line.split() for line in lines if line.startswith("fix mixwall "))
+    law = " ".join(fix[fix.index("wall/gran/region") + 1 : fix.index("region")])
+    steps = math.ceil(3.0 * pair["contact_time"] / data["timestep"]) + 20
+    region = "region wreg cylinder z 0 0 10 -5 5 side in units box"
+    e_lammps = _lammps_restitution(tmp_path, region, law, True, pair["radius_a"], data["velocity"], "${dt}", steps,
+                                   wall_x=10.0, head=head)  # fmt: skip
+    e_dtcalc = _restitution_of_command(dtcalc, pair["verify_command"])
+    assert e_dtcalc == pytest.approx(e_lammps, rel=1e-10), (e_dtcalc, e_lammps)
