@@ -73,6 +73,12 @@ def pairs_of(deck: Deck) -> list[PairCheck]:
                                      other))  # fmt: skip
         if ci.atom_type not in fixed:  # a fixed particle never meets a wall
             for wall in deck.walls:
+                curvature = getattr(wall, "curvature", None)
+                if curvature is not None and curvature < 0 and -curvature <= ci.radius:
+                    raise BadInputFile(wall.where.file, wall.where.line, f"cannot be judged: {wall.label}: a concave "
+                                       f"surface of radius of curvature {-curvature:g} against particles of radius "
+                                       f"{ci.radius:g}: R* = R·R_w/(R + R_w) is negative, and LAMMPS' force is not a "
+                                       "number there")  # fmt: skip
                 out.append(_with_contact(_pair_check(deck, ci, wall), deck, ci, wall))
     return out
 

@@ -36,8 +36,7 @@ REAL_OUTCOMES = {
     "granular/in.pour.drum": "45: granular: the contact had not ended after",
     "granular/in.pour.flatwall": None,  # lj, jkr and hertz/material pairs, granular walls
     "granregion/in.granregion.box": None,  # lj units, hybrid gran/hooke, a hooke/history region wall
-    "granregion/in.granregion.funnel": "120: cannot be judged: fix wall/gran/region hertz/history region hopreg: "
-    "region conereg cone",  # LAMMPS 29 Sep 2021's cone curvature is not reproduced (dtcalc/decks/regions.py)
+    "granregion/in.granregion.funnel": None,  # si, gran/hertz/history, a cone (both ends) and a cylinder, inside
     "granregion/in.granregion.mixer": None,  # no units (lj), gran/hertz/history, its drum R_w = −20 and flat faces
     "pour/in.pour": None,  # no units command (lj), gran/hooke/history, a hooke/history wall
     "pour/in.pour.2d": None,  # lj, gran/hertz/history
@@ -55,7 +54,7 @@ def test_the_lammps_granular_examples_are_judged_or_refused_for_a_law_or_physics
     if expected is None:
         assert run.exit_code in (0, 1), run.stderr
         data = json.loads(run.stdout)
-        assert data["units"] == "lj" and data["pairs"]
+        assert data["units"] == ("si" if name.endswith("funnel") else "lj") and data["pairs"]
         # a pair whose solve finds no step above the scan's start (C_ΔT 0.001) has none, and then no step keeps
         # every pair within the target: nothing is recommended (in.pour.flatwall's JKR pairs)
         assert all((p["dt_solved"] is None or p["dt_solved"] > 0) and p["alpha"] >= 0 for p in data["pairs"])

@@ -105,8 +105,14 @@ def test_each_region_passes_the_curvature_lammps_sources_give():
     assert curvatures("s") == [4.0]
     assert curvatures("u") == [-20.0, None, 4.0]
     assert curvatures("x") == [20.0, None, None]  # side out: the cylinder met from outside, the block from inside
-    with pytest.raises(ValueError, match="cone"):
-        surfaces_of(regions, "k", length)
+    # a cone: −2·(local radius), judged at its narrowest end (the largest R*), inside and outside alike
+    assert curvatures("k") == [-4.0, -40.0, None]
+    words = "k cone z 0 0 20 2 10 50 side out open 1 open 2".split()
+    regions["k"] = read_region(words, None)
+    assert curvatures("k") == [-4.0, -40.0]
+    regions["p"] = read_region("p prism 0 1 0 1 0 1 0 0 0".split(), None)
+    with pytest.raises(ValueError, match="prism"):
+        surfaces_of(regions, "p", length)
 
 
 @requires("lammps")
@@ -154,3 +160,53 @@ def test_lammps_gives_the_restitution_dtcalc_simulates_for_the_mixers_curved_wal
                                    wall_x=10.0, head=head)  # fmt: skip
     e_dtcalc = _restitution_of_command(dtcalc, pair["verify_command"])
     assert e_dtcalc == pytest.approx(e_lammps, rel=1e-10), (e_dtcalc, e_lammps)
+
+
+def _cone_run(tmp_path, side: str, r_local: float, radius: float, v: float, dt: float, steps: int) -> float:
+    """A sphere meets the side of the cone z 0 0 2 20 −10 30 head on along the side's normal, where the cone's
+    radius is ``r_local``, from inside or outside; the restitution along that normal."""
+    rlo, rhi, lo, hi = 2.0, 20.0, -10.0, 30.0
+    slant = math.hypot(rhi - rlo, hi - lo)
+    nx, nz = (hi - lo) / slant, -(rhi - rlo) / slant  # the side's outward normal in the x–z plane
+    z = lo + (r_local - rlo) * (hi - lo) / (rhi - rlo)
+    s = 1.0 if side == "in" else -1.0
+    x0, z0 = r_local - s * nx * radius * (1 + 1e-15), z - s * nz * radius * (1 + 1e-15)
+    lines = ["units lj", "atom_style sphere", "atom_modify map array", "boundary f f f",
+             "region box block -30 30 -30 30 -30 30", "create_box 1 box", f"create_atoms 1 single {x0!r} 0.0 {z0!r}",
+             f"set atom 1 diameter {2 * radius!r} density 1.0",
+             f"set atom 1 vx {s * v * nx!r} vy 0.0 vz {s * v * nz!r}",
+             "pair_style gran/hertz/history 1e5 NULL 100.0 NULL 0.0 1", "pair_coeff * *",
+             f"region wreg cone z 0 0 {rlo!r} {rhi!r} {lo!r} {hi!r} side {side}",
+             f"fix w all wall/gran/region {HERTZ_HISTORY} region wreg", "comm_modify vel yes",
+             f"neighbor {0.5 * radius!r} bin", "neigh_modify delay 0 every 1 check yes", "fix move all nve/sphere",
+             f"timestep {dt!r}", "thermo_style custom step", "thermo 0", f"run {steps}",
+             'print "RESULT $(vx[1]:%.17g) $(vz[1]:%.17g)" file result.txt']  # fmt: skip
+    _run(LMP, tmp_path, "\n".join(lines) + "\n", "in.cone", screen=True)
+    vx, vz = (float(w) for w in (tmp_path / "result.txt").read_text().split()[1:3])
+    return -(vx * nx + vz * nz) / (s * v)
+
+
+@requires("lammps")
+@pytest.mark.parametrize("side", ["in", "out"])
+@pytest.mark.parametrize("r_local", [11.0, 17.75])
+def test_lammps_passes_a_cones_side_minus_twice_its_local_radius_inside_and_out(
+    dtcalc, monkeypatch, tmp_path, side, r_local
+):
+    # region_cone.cpp: −2·(local radius) from inside and from outside alike (LAMMPS' sign); dtcalc judges the cone's
+    # two ends (R_w = −4 and −40 here); the narrow end's command at R_w = −2·r_local is LAMMPS' run there
+    region = f"region wreg cone z 0 0 2 20 -10 30 side {side}"
+    diameter, speed, dt = 1.0, 1.0, 0.001
+    data = _checked(dtcalc, monkeypatch, tmp_path, region, HERTZ_HISTORY, diameter, speed, dt)
+    narrow, wide = [p for p in data["pairs"] if p["radius_b"] is None and "flat" not in p["b"]]
+    assert "narrow end (lo) r=2" in narrow["b"] and "wide end (hi) r=20" in wide["b"], (narrow["b"], wide["b"])
+    assert "--wall-radius -40.0" in wide["verify_command"]
+    assert narrow["contact_time"] < wide["contact_time"]  # the larger R*: the stiffer spring, the shorter contact
+    pair = narrow
+    words = shlex.split(pair["verify_command"])
+    at = words.index("--wall-radius") + 1
+    assert float(words[at]) == -4.0
+    words[at] = repr(-2.0 * r_local)
+    steps = math.ceil(3.0 * pair["contact_time"] / dt) + 20
+    e_lammps = _cone_run(tmp_path, side, r_local, diameter / 2, speed, dt, steps)
+    e_dtcalc = _restitution_of_command(dtcalc, shlex.join(words))
+    assert e_dtcalc == pytest.approx(e_lammps, rel=1e-10), (side, r_local, e_dtcalc, e_lammps)

@@ -5,10 +5,11 @@ from __future__ import annotations
 
 import math
 
+from ..errors import BadInputFile
 from .laws import CURVATURE_FREE
 from .reader import is_number, keywords
 from .records import ContactDescription, DeckWall, PairLaw
-from .regions import merged, surfaces_of
+from .regions import farthest_from_axis, merged, surfaces_of
 
 GRAN_STYLES = ("gran/hooke", "gran/hooke/history", "gran/hertz/history")
 GRAN_USAGE = "KN KT GAMMAN GAMMAT XMU DAMPFLAG"
@@ -251,6 +252,8 @@ class LammpsCommands:
         contact = ContactDescription(**{**{f: getattr(contact, f) for f in ContactDescription._fields},
                                         "style": style_words, "where": where,
                                         "limit": contact.limit or limited})  # fmt: skip
+        if region:
+            self.region_walls.append((after[1], where))
         if not region or contact.normal in CURVATURE_FREE:
             self.walls.append(DeckWall(label, None, law, where, contact))
             return
@@ -262,10 +265,78 @@ class LammpsCommands:
         for surface in surfaces:
             self.walls.append(DeckWall(f"{fid}(region {surface.words})", None, law, where, contact,
                                        surface.curvature))  # fmt: skip
-        for name in sorted(n for n in self.region_shapes if self.region_shapes[n].moving):
-            if name in _region_names(self.region_shapes, after[1]):
-                self.notes.append(f"region {name} moves (move/rotate, {self.region_shapes[name].where}): its wall's "
-                                  "speed is not in the impact estimate; give --velocity with it")  # fmt: skip
+
+    # -- moving regions: their walls' speeds in the impact estimate
+
+    def motion_rates(self, region, final: bool = False):
+        """Per ``move``/``rotate`` of ``region``: ("rotate", ω, point, axis) or ("move", |v|), the rates of its
+        variables (deck units per deck time) as they are defined now; None for a motion whose rate is not
+        constant (then it is named in a note)."""
+        out = []
+        for words in region.motion:
+            names = [w[2:] for w in words[1:] if w.startswith("v_")]
+            rates = []
+            for name in names:
+                rate = self._rate(name, region.where)
+                if rate is None:
+                    out.append(None)
+                    break
+                rates.append(rate)
+            else:
+                if words[0] == "rotate" and rates:
+                    point = [self.region_number(w) for w in words[2:5]]
+                    axis = [self.region_number(w) for w in words[5:8]]
+                    norm = math.sqrt(sum(a * a for a in axis)) or 1.0
+                    out.append(("rotate", abs(rates[0]), point, [a / norm for a in axis]))
+                elif words[0] == "move":
+                    out.append(("move", math.sqrt(sum(r * r for r in rates))))
+        return out
+
+    def region_number(self, word):
+        try:
+            return float(word)
+        except ValueError:
+            return 0.0
+
+    def _rate(self, name, where):
+        """d(v_name)/dt of an equal-style variable linear in the step (step, elapsed, elaplong, time), or None."""
+        dt = self.timestep
+        if dt is None or name not in self.pre.variables:
+            return None
+        try:
+            values = [self.pre.value(name, where, thermo={"step": float(n), "elapsed": float(n), "elaplong": float(n),
+                                                          "time": n * dt, "dt": dt}) for n in (0, 1, 2)]  # fmt: skip
+        except BadInputFile:
+            return None
+        first, second = values[1] - values[0], values[2] - values[1]
+        if not math.isclose(first, second, rel_tol=1e-9, abs_tol=1e-300):
+            return None
+        return first / dt
+
+    def region_wall_speeds(self):
+        """The fastest point of each moving region a region wall is made of, as a wall speed (met head on, like
+        fix wall/gran's shear): ω × the region's farthest point from its rotation axis, or |v| of ``move``;
+        each definition of the region with its variables as they were then and as the deck leaves them."""
+        scale = self.si(1.0, "length")  # the regions' words are in the deck's units, the box in SI
+        bounds = [b / scale for b in self.box[0]] if self.box is not None else None
+        for name, _where in self.region_walls:
+            for sub in sorted(_region_names(self.region_shapes, name)):
+                for region, rates in self.region_history.get(sub, []):
+                    for rate in [*rates, *self.motion_rates(region)]:
+                        if rate is None:
+                            self.notes.append(f"region {sub} ({region.where}) moves at a rate that is not constant: "
+                                              "its speed is not in the impact estimate; give --velocity")  # fmt: skip
+                            continue
+                        if rate[0] == "move":
+                            speed, how = rate[1], "move"
+                        else:
+                            try:
+                                reach = farthest_from_axis(region, self.region_shapes, rate[2], rate[3], bounds,
+                                                           lambda w, what: float(w))  # fmt: skip
+                            except (ValueError, IndexError):
+                                continue
+                            speed, how = rate[1] * reach, f"rotate, ω·r = {rate[1]:.6g} × {reach:.6g}"
+                        self.speeds.append((self.si(speed, "velocity"), f"region {sub} {how} ({region.where})", "wall"))
 
     def region_length(self, word, what):
         """A region's length in SI (a number or a variable the preprocessor has substituted)."""

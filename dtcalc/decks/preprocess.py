@@ -51,9 +51,10 @@ class Expression:
     COMPARE: ClassVar[dict] = {"<": operator.lt, "<=": operator.le, ">": operator.gt, ">=": operator.ge,
                                "==": operator.eq, "!=": operator.ne}  # fmt: skip
 
-    def __init__(self, text, lookup):
+    def __init__(self, text, lookup, thermo=None):
         self.text = text
         self.lookup = lookup
+        self.thermo = thermo or {}  # thermo keywords given a value (a region's motion at a chosen step)
         self.tokens = []
         pos = 0
         text = text.strip()
@@ -162,6 +163,8 @@ class Expression:
                 return self.lookup(value[2:])
             if value in ("PI", "pi"):
                 return math.pi
+            if value in self.thermo:
+                return self.thermo[value]
             if value in THERMO:
                 raise ValueError(f"{value} is a thermo keyword, known only during a run, in {self.text!r}")
             raise ValueError(f"{value} is not a function or name dtcalc evaluates, in {self.text!r}")
@@ -311,8 +314,8 @@ class Preprocessor:
             )  # fmt: skip
         return variable
 
-    def value(self, name: str, where: Where, depth: int = 0) -> float:
-        """The number ``v_name`` stands for."""
+    def value(self, name: str, where: Where, depth: int = 0, thermo=None) -> float:
+        """The number ``v_name`` stands for (``thermo``: values of thermo keywords such as ``step``)."""
         if depth > MAX_DEPTH:
             raise BadInputFile(where.file, where.line, f"variable {name} is defined through itself")
         variable = self._get(name, where)
@@ -322,7 +325,7 @@ class Preprocessor:
                     return float(variable.text)
                 except ValueError:
                     pass
-            return Expression(variable.text, lambda n: self.value(n, where, depth + 1)).value()
+            return Expression(variable.text, lambda n: self.value(n, where, depth + 1, thermo), thermo).value()
         except BadInputFile:
             raise
         except ValueError as exc:

@@ -114,6 +114,8 @@ class DeckReader:
         self.speeds: list[tuple[float, str, str]] = []  # (speed, where it came from, "particle"|"wall")
         self.regions: dict[str, tuple[list[float], Where]] = {}
         self.region_shapes: dict = {}  # name → dtcalc.decks.regions.Region, for region walls
+        self.region_history: dict = {}  # name → [(Region, its motion's rates when it was defined)]
+        self.region_walls: list = []  # (region name, where) of each fix wall/gran/region
         self.box = None
         self.notes: list[str] = []
         self.warnings: list[str] = []
@@ -246,6 +248,7 @@ class DeckReader:
         shape = read_region(args, where)
         if shape is not None:
             self.region_shapes[args[0]] = shape
+            self.region_history.setdefault(args[0], []).append((shape, self.motion_rates(shape)))
         elif args[1:2] == ["delete"]:
             self.region_shapes.pop(args[0], None)
         if len(args) >= 8 and args[1] == "block":
@@ -473,6 +476,7 @@ class DeckReader:
                           "defines no particles of its own to judge")  # fmt: skip
             self.fail(where, "no particles: no particletemplate/sphere, fix pour, read_data or create_atoms with set")
         self.finish_engine()
+        self.region_wall_speeds()
         particles = [s for s in self.speeds if s[2] == "particle"]
         fastest = max(particles) if particles else None  # the older single insertion speed, (speed, source)
         height = None

@@ -11,10 +11,19 @@ src/region_*.cpp and measured with a sphere against each surface, tests/test_lam
 - ``sphere``: −r from inside, +r from outside;
 - ``union`` and ``intersect``: their sub-regions' own contacts, each sub-region's side flipped where
   the compound region is ``side out`` (region_union.cpp, region_intersect.cpp);
-- ``cone``: refused — its side's curvature in LAMMPS 29 Sep 2021 is not −2r of the local radius (a
-  sphere met head-on where the cone's radius is 11 behaves as R_w = −34.4), and dtcalc has no rule that
-  reproduces it;
+- ``cone``: its side −2r of the local radius r at the contact, from inside *and from outside*
+  (region_cone.cpp writes −2·(radiuslo + (z − lo)·(radiushi − radiuslo)/(hi − lo)) in surface_exterior
+  too, LAMMPS' own sign, matched here); its end caps flat. The radius varies along the side, from
+  radiuslo to radiushi, and the side is judged at both ends, two pairs. At the narrow end R* =
+  R·2r/(2r − R) is largest; a larger R* stiffens the Hertzian spring (k ∝ √R*), so the contact is
+  shortest there (ΔT ∝ R*^(−1/5)) and the accuracy step, which scales with ΔT, is the narrow end's. α
+  at the deck's own step is not monotone in R* (a 0.5 σ sphere at 1 σ/τ, Δt = 0.001 τ: 9.1, 4.2 and
+  5.9 % at R_w = −4, −10, −40), so a radius between the ends may do worse at that step than either;
+  what is judged is the two ends;
 - every other style (prism, ellipsoid, …): refused.
+
+A concave surface narrower than the particle (|R_w| ≤ R: R* < 0, and LAMMPS' √(δ·R*) is not a number)
+is refused by check.
 
 ``open N`` removes a face (cylinder and cone: 1 the lo cap, 2 the hi cap, 3 the side).
 """
@@ -30,10 +39,15 @@ REGION_KEYWORDS = {"side": 1, "units": 1, "move": 3, "rotate": 7, "open": 1}
 
 class Region(Record):
     """One ``region`` command: its style, its arguments (words), ``inside`` (side in), the faces it
-    opens, whether it moves (``move``/``rotate``), and where it was defined."""
+    opens, its motion (the words of ``move v_x v_y v_z`` / ``rotate v_θ Px Py Pz Rx Ry Rz``, or ()), and
+    where it was defined."""
 
-    _fields = ("name", "style", "args", "inside", "open_faces", "moving", "where")
+    _fields = ("name", "style", "args", "inside", "open_faces", "motion", "where")
     __slots__ = _fields
+
+    @property
+    def moving(self) -> bool:
+        return bool(self.motion)
 
 
 class Surface(Record):
@@ -59,7 +73,7 @@ def read_region(args, where) -> Region | None:
     else:
         count = REGION_ARGS.get(style, 0)
         body, rest = tuple(args[2 : 2 + count]), args[2 + count :]
-    inside, faces, moving = True, [], False
+    inside, faces, motion = True, [], []
     i = 0
     while i < len(rest):
         word = rest[i]
@@ -68,9 +82,63 @@ def read_region(args, where) -> Region | None:
         elif word == "open" and i + 1 < len(rest):
             faces.append(rest[i + 1])
         elif word in ("move", "rotate"):
-            moving = True
+            motion.append(tuple(rest[i : i + 1 + REGION_KEYWORDS[word]]))
         i += 1 + REGION_KEYWORDS.get(word, 0)
-    return Region(name, style, body, inside, tuple(faces), moving, where)
+    return Region(name, style, body, inside, tuple(faces), tuple(motion), where)
+
+
+def farthest_from_axis(region: Region, regions: dict, point, axis, box, length) -> float:
+    """The largest distance from the line through ``point`` along ``axis`` (a unit vector) of a point of
+    ``region`` a particle can meet (a bound where the exact one is not simple: a cylinder's or cone's cap
+    circles sampled every degree, a plane's extent is the domain ``box``'s)."""
+    import math
+
+    def distance(q):
+        d = [q[k] - point[k] for k in range(3)]
+        along = sum(d[k] * axis[k] for k in range(3))
+        return math.sqrt(max(sum(x * x for x in d) - along * along, 0.0))
+
+    def corners(bounds):
+        return [(x, y, z) for x in bounds[0:2] for y in bounds[2:4] for z in bounds[4:6]]
+
+    def boxed():
+        if box is None:
+            raise ValueError(f"region {region.name}: a moving {region.style} with no domain box to bound it")
+        return max(distance(q) for q in corners(box))
+
+    style, args = region.style, region.args
+    try:
+        if style == "block":
+            return max(distance(q) for q in corners([length(w, f"region {region.name} block") for w in args]))
+        if style == "sphere":
+            centre = [length(w, f"region {region.name} sphere") for w in args[:3]]
+            return distance(centre) + length(args[3], f"region {region.name} sphere radius")
+        if style in ("cylinder", "cone"):
+            dim = "xyz".index(args[0])
+            c1, c2 = (length(w, f"region {region.name} {style}") for w in args[1:3])
+            words = args[3:5] if style == "cone" else args[3:4] * 2
+            radii = [length(w, f"region {region.name} {style}") for w in words]
+            ends = [length(w, f"region {region.name} {style}") for w in args[-2:]]
+            out = 0.0
+            others = [k for k in range(3) if k != dim]
+            for end, r in zip(ends, radii, strict=True):
+                for degree in range(360):
+                    q = [0.0, 0.0, 0.0]
+                    q[dim] = end
+                    q[others[0]] = c1 + r * math.cos(math.radians(degree))
+                    q[others[1]] = c2 + r * math.sin(math.radians(degree))
+                    out = max(out, distance(q))
+            return out
+    except ValueError as exc:
+        if "INF" in str(exc) or "EDGE" in str(exc) or "not a number" in str(exc):
+            return boxed()
+        raise
+    if style in ("union", "intersect"):
+        reach = [farthest_from_axis(regions[n], regions, point, axis, box, length) for n in args if n in regions]
+        if not reach:
+            return boxed()
+        return max(reach) if style == "union" else min(reach)  # an intersection lies within each of its parts
+    return boxed()  # a plane, or a style dtcalc does not bound: the domain
 
 
 def surfaces_of(regions: dict, name: str, length, flip: bool = False, seen=()) -> list[Surface]:
@@ -111,10 +179,19 @@ def surfaces_of(regions: dict, name: str, length, flip: bool = False, seen=()) -
         radius = length(region.args[3], f"region {name} sphere radius")
         return [Surface(f"{name} sphere r={region.args[3]}, {side}", (-1.0 if inside else 1.0) * radius)]  # ∓r
     if style == "cone":
-        raise ValueError(f"region {name} cone: LAMMPS 29 Sep 2021 passes its side a radius of curvature that is not "
-                         "−2r of the local radius (measured), which dtcalc does not reproduce")  # fmt: skip
-    raise ValueError(f"region {name} {style}: dtcalc reads the curvature of block, plane, cylinder and sphere "
-                     "regions and their unions and intersections")  # fmt: skip
+        if len(region.args) < 7:
+            raise ValueError(f"region {name} cone: DIM C1 C2 RADLO RADHI LO HI expected")
+        radii = [length(w, f"region {name} cone radius") for w in region.args[3:5]]
+        out = []
+        if "3" not in region.open_faces:  # region_cone.cpp: −2·(local radius), inside and outside alike
+            ends = sorted(zip(radii, region.args[3:5], ("lo", "hi"), strict=True))
+            for (radius, words, end), which in zip(ends, ("narrow", "wide"), strict=True):
+                out.append(Surface(f"{name} cone's {which} end ({end}) r={words}, {side}", -2.0 * radius))
+        if not {"1", "2"} <= set(region.open_faces):
+            out.append(Surface(f"{name} cone caps, flat", FLAT))
+        return out
+    raise ValueError(f"region {name} {style}: dtcalc reads the curvature of block, plane, cylinder, sphere and "
+                     "cone regions and their unions and intersections")  # fmt: skip
 
 
 def merged(surfaces: list[Surface]) -> list[Surface]:
@@ -125,4 +202,4 @@ def merged(surfaces: list[Surface]) -> list[Surface]:
     return [Surface("; ".join(dict.fromkeys(words)), curvature) for curvature, words in out.items()]
 
 
-__all__ = ["FLAT", "Region", "Surface", "merged", "read_region", "surfaces_of"]
+__all__ = ["FLAT", "Region", "Surface", "farthest_from_axis", "merged", "read_region", "surfaces_of"]
