@@ -122,11 +122,13 @@ class LammpsRun:
     units: str = "si"  # a deck's own units (lj: the same numbers, LAMMPS' granular forces have no unit constants)
     ntypes: int | None = None  # atom types of the box (default: the largest of ``types``)
     box: float = 2.0  # the box's half width
+    wall_region: str | None = None  # a `region wreg …` line: the wall is `fix wall/gran/region … region wreg`
+    head: tuple = ()  # lines before the run's own (a deck's variables its law's words use)
 
     def deck(self, out: Path) -> str:
         spheres = self.spheres
         types = self.types or [1] * len(spheres)
-        lines = [_LAMMPS_HEAD.format(ntypes=self.ntypes or max(types), units=self.units, box=self.box)]
+        lines = [*self.head, _LAMMPS_HEAD.format(ntypes=self.ntypes or max(types), units=self.units, box=self.box)]
         for k, (s, t) in enumerate(zip(spheres, types, strict=True), start=1):
             x, y, z = s.position
             vx, vy, vz = s.velocity
@@ -136,7 +138,9 @@ class LammpsRun:
             lines.append(f"set atom {k} vx {vx!r} vy {vy!r} vz {vz!r}")
             lines.append(f"set atom {k} omega {wx!r} {wy!r} {wz!r}")
         lines += list(self.pair_lines)
-        if self.wall is not None:
+        if self.wall is not None and self.wall_region is not None:
+            lines += [self.wall_region, f"fix wall all wall/gran/region {self.wall} region wreg"]
+        elif self.wall is not None:
             lines.append(f"fix wall all wall/gran {self.wall} xplane NULL {self.wall_plane!r}")
         skin = 0.5 * min(s.radius for s in spheres)
         lines += [

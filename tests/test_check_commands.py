@@ -14,7 +14,8 @@ import pytest
 from engines import LammpsRun, Sphere, requires, run_lammps_batch
 from test_deck import DECKS, EXAMPLES
 
-EXAMPLE_DECKS = ["granular/in.pour.flatwall", "granregion/in.granregion.box", "pour/in.pour", "pour/in.pour.2d"]
+EXAMPLE_DECKS = ["granular/in.pour.flatwall", "granregion/in.granregion.box", "granregion/in.granregion.funnel",
+                 "granregion/in.granregion.mixer", "pour/in.pour", "pour/in.pour.2d"]  # fmt: skip
 PROJECT_DECKS = sorted(p.name for p in DECKS.iterdir() if p.suffix in (".liggghts", ".lammps"))
 
 
@@ -112,7 +113,28 @@ RUN_NOTES = {
     "words: fix wall/gran/region computes a flat face's contact with fix wall/gran's own force routines",
     "pour/in.pour.2d": "a 2d deck run in 3d: the head-on collision is along x, and `set density` (like fix pour) "
     "gives a sphere's mass 4/3·π·r³·ρ in either dimension",
+    "granregion/in.granregion.funnel": "a curved surface is run as a region of the same curvature met head on at "
+    "x = 0 (a cone's end as the cylinder of the R_w LAMMPS passes there: the law sees R_w alone), the deck's "
+    "variables defined first so that its law's words run verbatim",
+    "granregion/in.granregion.mixer": "its drum is run as a cylinder of the same radius met head on at x = 0; its "
+    "variables are defined first so that its law's words run verbatim",
 }
+
+
+def _curved_region(pair: dict) -> str | None:
+    """A `region wreg` whose surface at x = 0, met along +x, passes the pair's R_w (None: a flat wall)."""
+    words = shlex.split(pair["verify_command"])
+    if "--wall-radius" not in words:
+        return None
+    r_w = float(words[words.index("--wall-radius") + 1])
+    side = "in" if r_w < 0 else "out"
+    if "sphere r=" in pair["b"]:
+        r = abs(r_w)
+        centre = f"{-r if r_w < 0 else r!r} 0.0 0.0"
+        return f"region wreg sphere {centre} {r!r} side {side} units box"
+    r = abs(r_w) / 2.0  # a cylinder's side, or a cone's end: R_w = ∓2r
+    centre = f"{-r if r_w < 0 else r!r} 0.0"
+    return f"region wreg cylinder z {centre} {r!r} -1e6 1e6 side {side} units box"
 
 
 def _deck_lines(path: Path) -> list[str]:
@@ -136,13 +158,13 @@ def _lammps_setup(path: Path, pair: dict):
     pair_lines = [line for line in lines if line.split()[0] in ("pair_style", "pair_coeff")]
     wall = None
     if pair["radius_b"] is None:
-        fid = re.match(r"(.+)\((?:wall|region)\)$", pair["b"]).group(1)
+        fid = re.match(r"(.+?)\((?:wall|region)\b", pair["b"]).group(1)
         words = next(line.split() for line in lines if line.split()[:2] == ["fix", fid])
         start = next(i for i, w in enumerate(words) if w.startswith("wall/gran")) + 1
         end = next(i for i, w in enumerate(words) if w in WALL_STYLES)
         wall = " ".join(words[start:end])
     used = [*pair_lines, wall or ""]
-    assert not any("$" in line or "v_" in line for line in used), f"variables to resolve: {used}"
+    assert not any("v_" in line for line in used), f"variables to resolve: {used}"
     return pair_lines, wall, units
 
 
@@ -165,7 +187,8 @@ def _lammps_run(path: Path, data: dict, pair: dict, steps: int, angle: float = 0
         position = (math.nextafter(-r_a, -math.inf), 0.0, 0.0)
         spheres = (Sphere(r_a, rho_a, position=position, velocity=(vn, vt, 0.0)),)
         return LammpsRun(tuple(pair_lines), spheres, data["timestep"], steps, wall=wall, types=(_types(pair["a"]),),
-                         units=units, ntypes=ntypes, box=box)  # fmt: skip
+                         units=units, ntypes=ntypes, box=box, wall_region=_curved_region(pair),
+                         head=_variables(path))  # fmt: skip
     r_b = pair["radius_b"]
     if angle == 0.0:  # equal and opposite (the head-on runs: equal masses or not, as the restitution needs)
         fa = fb = 0.5
@@ -178,8 +201,16 @@ def _lammps_run(path: Path, data: dict, pair: dict, steps: int, angle: float = 0
     )
     types = (_types(pair["a"]), _types(pair["b"]))
     return LammpsRun(
-        tuple(pair_lines), spheres, data["timestep"], steps, types=types, units=units, ntypes=ntypes, box=box
+        tuple(pair_lines), spheres, data["timestep"], steps, types=types, units=units, ntypes=ntypes, box=box,
+        head=_variables(path),
     )
+
+
+def _variables(path: Path) -> tuple:
+    """The deck's equal-style and other value variables, verbatim (its law's ${…} words use them); none that
+    read the run (step, atoms)."""
+    return tuple(line for line in _deck_lines(path) if line.startswith("variable ") and "step" not in line
+                 and " atom " not in line)  # fmt: skip
 
 
 def _densities(command: str):

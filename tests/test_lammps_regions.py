@@ -210,3 +210,60 @@ def test_lammps_passes_a_cones_side_minus_twice_its_local_radius_inside_and_out(
     e_lammps = _cone_run(tmp_path, side, r_local, diameter / 2, speed, dt, steps)
     e_dtcalc = _restitution_of_command(dtcalc, shlex.join(words))
     assert e_dtcalc == pytest.approx(e_lammps, rel=1e-10), (side, r_local, e_dtcalc, e_lammps)
+
+
+FRICTION_LAW = "hertz/history 1e5 NULL 100.0 NULL 0.5 1"  # μ = 0.5, dampflag 1
+
+
+def _oblique_run(tmp_path, law, radius, vn, vt, tangential_axis, dt, steps):
+    """A sphere meets the inside of the cylinder z 0 0 15 at x = 15 with (vn along x, vt along ``tangential_axis``);
+    its final velocity and spin."""
+    x0 = math.nextafter(15.0 - radius, -math.inf)
+    v = {"x": vn, "y": 0.0, "z": 0.0}
+    v[tangential_axis] = vt
+    lines = ["units lj", "atom_style sphere", "atom_modify map array", "boundary f f f",
+             "region box block -30 30 -30 30 -30 30", "create_box 1 box", f"create_atoms 1 single {x0!r} 0.0 0.0",
+             f"set atom 1 diameter {2 * radius!r} density 1.0",
+             f"set atom 1 vx {v['x']!r} vy {v['y']!r} vz {v['z']!r}",
+             "pair_style gran/hertz/history 1e5 NULL 100.0 NULL 0.0 1", "pair_coeff * *",
+             "region wreg cylinder z 0 0 15 -50 50 side in", f"fix w all wall/gran/region {law} region wreg",
+             "comm_modify vel yes", f"neighbor {0.5 * radius!r} bin", "neigh_modify delay 0 every 1 check yes",
+             "fix move all nve/sphere", f"timestep {dt!r}", "compute om all property/atom omegax omegay omegaz",
+             "variable wx equal c_om[1][1]", "variable wy equal c_om[1][2]", "variable wz equal c_om[1][3]",
+             "fix keep all ave/time 1 1 1 v_wx v_wy v_wz", "thermo_style custom step", "thermo 0", f"run {steps}",
+             'print "RESULT $(vx[1]:%.17g) $(vy[1]:%.17g) $(vz[1]:%.17g) $(f_keep[1]:%.17g) $(f_keep[2]:%.17g) '
+             '$(f_keep[3]:%.17g) $(x[1]:%.17g) $(y[1]:%.17g)" file result.txt']  # fmt: skip
+    _run(LMP, tmp_path, "\n".join(lines) + "\n", "in.oblique", screen=True)
+    return [float(w) for w in (tmp_path / "result.txt").read_text().split()[1:]]
+
+
+def _curved_pair_law(tmp_path, dtcalc, monkeypatch, speed, dt):
+    from dtcalc.check import pair_tangential, pairs_of
+    from dtcalc.deck import read_deck
+
+    region = "region wreg cylinder z 0 0 15 -50 50 side in"
+    path = tmp_path / "in.deck"
+    path.write_text(DECK.format(region=region, law=FRICTION_LAW, diameter=1.0, speed=speed, dt=dt))
+    (c,) = [c for c in pairs_of(read_deck(path.read_text(), path)) if c.pair.is_wall and not c.pair.b.is_flat]
+    assert c.pair.b.radius == -30.0
+    return c, c.law, pair_tangential(c, c.law).law(c.law, c.pair)
+
+
+@requires("lammps")
+@pytest.mark.parametrize("angle", [30.0, 70.0])  # a contact that sticks, then slides; one that slides throughout
+def test_lammps_gives_the_tangential_response_dtcalc_simulates_along_a_cylinders_axis(
+    dtcalc, monkeypatch, tmp_path, angle
+):
+    # sliding along the axis of a cylinder the contact normal does not turn: LAMMPS' collision is dtcalc's planar
+    # one with R* = R·R_w/(R + R_w) in the normal and tangential parts alike (the lever arm the particle's R)
+    from dtcalc.oblique import collide_oblique
+
+    speed, dt = 1.0, 0.002
+    c, law, tangential = _curved_pair_law(tmp_path, dtcalc, monkeypatch, speed, dt)
+    vn, vt = speed * math.cos(math.radians(angle)), speed * math.sin(math.radians(angle))
+    steps = math.ceil(3.0 * float(law.duration(speed)) / dt) + 20
+    vx, vy, vz, wx, wy, wz, x, y = _oblique_run(tmp_path, FRICTION_LAW, 0.5, vn, vt, "z", dt, steps)
+    r = collide_oblique(law, tangential, c.pair, speed, angle, dt, onset_phase=0.0, contact_end=c.contact_end)
+    assert float(r.tangential_after[0]) == pytest.approx(vz, rel=1e-9, abs=1e-12)
+    assert float(r.spin_a[0]) == pytest.approx(-wy, rel=1e-9, abs=1e-12)  # dtcalc's z = n₀ × t₀ = x × z = −y
+    assert abs(vz - vt) > 1e-3 * speed  # friction acted
