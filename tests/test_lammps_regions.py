@@ -262,7 +262,8 @@ def test_lammps_gives_the_tangential_response_dtcalc_simulates_along_a_cylinders
     c, law, tangential = _curved_pair_law(tmp_path, dtcalc, monkeypatch, speed, dt)
     vn, vt = speed * math.cos(math.radians(angle)), speed * math.sin(math.radians(angle))
     steps = math.ceil(3.0 * float(law.duration(speed)) / dt) + 20
-    vx, vy, vz, wx, wy, wz, x, y = _oblique_run(tmp_path, FRICTION_LAW, 0.5, vn, vt, "z", dt, steps)
+    _vx, vy, vz, wx, wy, wz, _x, _y = _oblique_run(tmp_path, FRICTION_LAW, 0.5, vn, vt, "z", dt, steps)
+    assert (vy, wx, wz) == pytest.approx((0.0, 0.0, 0.0), abs=1e-12)  # the collision stayed in the x–z plane
     r = collide_oblique(law, tangential, c.pair, speed, angle, dt, onset_phase=0.0, contact_end=c.contact_end)
     assert float(r.tangential_after[0]) == pytest.approx(vz, rel=1e-9, abs=1e-12)
     assert float(r.spin_a[0]) == pytest.approx(-wy, rel=1e-9, abs=1e-12)  # dtcalc's z = n₀ × t₀ = x × z = −y
