@@ -377,3 +377,83 @@ def test_an_impact_that_would_overlap_past_the_radii_is_warned_about(dtcalc, mon
     data = json.loads(dtcalc("check", "granular/in.pour.flatwall", "--no-friction", "-f", "json").stdout)
     stretched = [w for w in data["warnings"] if "stretched past a collision of spheres" in w]
     assert any(w.startswith("2:0.25σ – 2:0.25σ: ") and "0.655 σ" in w for w in stretched), data["warnings"]
+
+
+# ---------------------------------------------------------------- the examples with curved region walls
+
+
+def _wall_radii(data) -> dict:
+    """Each wall pair's label → the R_w its verify command carries (None: flat)."""
+    out = {}
+    for pair in data["pairs"]:
+        if pair["radius_b"] is None:
+            words = pair["verify_command"].split()
+            out[pair["b"]] = float(words[words.index("--wall-radius") + 1]) if "--wall-radius" in words else None
+    return out
+
+
+def _governs(data):
+    """The governing pair is the one whose accuracy step is the smallest, and the recommendation is at most it."""
+    steps = [p["dt_solved"] for p in data["pairs"]]
+    assert data["governing"]["dt_solved"] == min(steps)
+    assert 0 < data["recommended_dt"] <= min(steps)
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+def test_the_mixer_is_judged_with_its_drums_curvature_and_its_blades_speed(dtcalc, monkeypatch):
+    monkeypatch.chdir(EXAMPLES / "granregion")
+    run = dtcalc("check", "in.granregion.mixer", "-f", "json", "-q")
+    assert run.exit_code in (0, 1), run.stderr
+    data = json.loads(run.stdout)
+    # region mixer intersect 3 cylreg b1 b2: the drum (cylinder r = 10, inside: R_w = −2r), its caps and the two
+    # blades (blocks, side out) flat
+    assert _wall_radii(data) == {"mixwall(region cylreg cylinder r=10, inside)": -20.0,
+                                 "mixwall(region cylreg cylinder caps, flat; b1 block, flat; b2 block, flat)": None}
+    # the blades turn by θ = 2π·step/400000 about (10, 10): their corners (2, 9) are √65 from the axis
+    omega = 2 * math.pi / (400000 * data["timestep"])
+    assert data["velocity"] == pytest.approx(math.sqrt(2 * 1.0 * 20) + omega * math.sqrt(65), rel=1e-12)
+    assert "region b2 rotate" in data["velocity_source"]
+    _governs(data)
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+def test_the_funnel_is_judged_at_both_ends_of_its_cone(dtcalc, monkeypatch):
+    monkeypatch.chdir(EXAMPLES / "granregion")
+    run = dtcalc("check", "in.granregion.funnel", "-f", "json", "-q")
+    assert run.exit_code in (0, 1), run.stderr
+    data = json.loads(run.stdout)
+    radii = _wall_radii(data)
+    # hopreg = union of the cone (r 2 → 20, inside, open both ends) and the cylinder (r = 2, inside, top open):
+    # the cone's narrow end and the cylinder pass the same R_w = −4, the wide end −40, the cylinder's bottom flat;
+    # the second hopper3 (line 154, both cylinder ends open) has no flat face; a label it would share names its line
+    assert sorted(radii.values(), key=lambda r: (r is None, r)) == [-40.0, -40.0, -4.0, -4.0, None]
+    wall_pairs = [p["b"] for p in data["pairs"] if p["radius_b"] is None]
+    assert len(set(wall_pairs)) == len(wall_pairs) == 5
+    assert [label for label in wall_pairs if "line 154" in label] == [
+        "hopper3(region conereg cone's wide end (hi) r=20, inside; line 154)"
+    ]
+    _governs(data)
+    if not data["passed"]:  # the deck's own step is outside the target somewhere: exit 1, said by its pairs
+        assert run.exit_code == 1 and any(p["judged"] > data["error"] for p in data["pairs"])
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+def test_the_drums_walls_are_read_and_its_rotation_is_in_the_impact_speed(dtcalc, tmp_path):
+    # in.pour.drum itself is refused for its 2–2 JKR pair, which sticks head on at the impact speed (REAL_OUTCOMES);
+    # with that pair the deck's other law, its walls are judged: the drum (cylinder r = 15, inside) and flat faces
+    text = (EXAMPLES / "granular" / "in.pour.drum").read_text()
+    jkr = next(line for line in text.splitlines() if line.startswith("pair_coeff") and " jkr " in line)
+    law = "pair_coeff      2 2 hertz/material 1e5 0.1 0.3 tangential mindlin NULL 1.0 0.5 damping tsuji"
+    (tmp_path / "in.drum").write_text(text.replace(jkr, law))
+    run = dtcalc("check", str(tmp_path / "in.drum"), "-f", "json", "-q", "--no-friction")
+    assert run.exit_code in (0, 1), run.stderr
+    data = json.loads(run.stdout)
+    radii = set(_wall_radii(data).items())
+    assert radii == {("3(region curved_wall cylinder r=15, inside)", -30.0),
+                     ("3(region curved_wall cylinder caps, flat)", None), ("4(region bottom_wall plane, flat)", None),
+                     ("5(region top_wall plane, flat)", None)}  # fmt: skip
+    # θ = 2π·elapsed/20000 in the second run: its planes turn about (15, 15) across the 30 × 30 box, corners 15√2
+    # away; the free fall is over the box's 30 along y (gravity turned to −y)
+    omega = 2 * math.pi / (20000 * data["timestep"])
+    assert data["velocity"] == pytest.approx(math.sqrt(2 * 10 * 30) + omega * 15 * math.sqrt(2), rel=1e-12)
+    _governs(data)

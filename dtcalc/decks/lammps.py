@@ -262,9 +262,12 @@ class LammpsCommands:
             surfaces = merged(surfaces_of(self.region_shapes, after[1], self.region_length))
         except ValueError as exc:
             self.fail(where, f"cannot be judged: {style_words}: {exc}")
+        labels = {w.label for w in self.walls}
         for surface in surfaces:
-            self.walls.append(DeckWall(f"{fid}(region {surface.words})", None, law, where, contact,
-                                       surface.curvature))  # fmt: skip
+            label = f"{fid}(region {surface.words})"
+            if label in labels:  # the same fix ID defined again (after an unfix): its line tells them apart
+                label = f"{fid}(region {surface.words}; line {where.line})"
+            self.walls.append(DeckWall(label, None, law, where, contact, surface.curvature))
 
     # -- moving regions: their walls' speeds in the impact estimate
 
