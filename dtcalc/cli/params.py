@@ -211,7 +211,7 @@ body_options = options(
         default=None,
         help="With --wall: the wall is curved, of this radius of curvature at the contact (m; negative: concave, "
         "the particle inside it), and R* = R·R_w/(R + R_w). LAMMPS' region walls pass −2r inside a cylinder "
-        "of radius r, +2r outside it, ∓r for a sphere (check's verify commands carry it).",
+        "of radius r, +2r outside it, −r or +r for a sphere (check's verify commands carry it).",
     ),
     click.option(
         "--fixed-b",
