@@ -366,11 +366,19 @@ def test_a_hertzian_region_walls_flat_face_is_the_plane_wall_and_its_curved_side
     assert "--wall-radius -0.2" in side["verify_command"] and side["alpha"] != wall["alpha"]
 
 
-def test_a_hertzian_cone_region_wall_is_refused_for_its_curvature(dtcalc, tmp_path):
-    text = DROP.replace(PLANE_FLOOR, "region cup cone z 0 0 0.01 0.1 0 0.2\n" + REGION_FLOOR)
+def test_a_hertzian_region_wall_on_a_region_whose_curvature_is_not_read_is_refused(dtcalc, tmp_path):
+    text = DROP.replace(PLANE_FLOOR, "region cup prism 0 1 0 1 0 1 0 0 0\n" + REGION_FLOOR)
     path = deck_with(tmp_path, text)
     stderr = refused(dtcalc, path)
-    assert stderr.startswith(f"dtcalc check: error: {path}:14: cannot be judged: ") and "cone" in stderr, stderr
+    assert stderr.startswith(f"dtcalc check: error: {path}:14: cannot be judged: ") and "prism" in stderr, stderr
+
+
+def test_a_concave_region_narrower_than_the_particles_is_refused(dtcalc, tmp_path):
+    # a cylinder of radius r passes R_w = −2r: 2 × 0.1 mm against spheres of radius 2 mm and 4 mm, where the
+    # effective radius R·R_w/(R + R_w) is negative
+    text = DROP.replace(PLANE_FLOOR, "region cup cylinder z 0 0 1e-4 0 0.2\n" + REGION_FLOOR)
+    stderr = refused(dtcalc, deck_with(tmp_path, text))
+    assert "cannot be judged" in stderr and "R* = R·R_w/(R + R_w) is negative" in stderr, stderr
 
 
 def test_hybrid_with_one_granular_sub_style_is_that_style(dtcalc, tmp_path):
