@@ -133,8 +133,8 @@ def _curved_region(pair: dict) -> str | None:
         centre = f"{-r if r_w < 0 else r!r} 0.0 0.0"
         return f"region wreg sphere {centre} {r!r} side {side} units box"
     r = abs(r_w) / 2.0  # a cylinder's side, or a cone's end: R_w = ∓2r
-    centre = f"{-r if r_w < 0 else r!r} 0.0"
-    return f"region wreg cylinder z {centre} {r!r} -1e6 1e6 side {side} units box"
+    centre = f"{-r if r_w < 0 else r!r} 0.0"  # its axis along y, the oblique runs' tangential direction: sliding
+    return f"region wreg cylinder y {centre} {r!r} -1e6 1e6 side {side} units box"  # along it, the normal stays put
 
 
 def _deck_lines(path: Path) -> list[str]:
@@ -382,7 +382,8 @@ def test_each_pairs_tangential_error_is_that_of_its_own_collision(dtcalc, monkey
 
 # ---------------------------------------------------------------- the tangential half: α_t and LAMMPS' spins
 
-FRICTION_DECKS = ["pour/in.pour", "pour/in.pour.2d", "granular/in.pour.flatwall"]  # the examples with friction
+FRICTION_DECKS = ["pour/in.pour", "pour/in.pour.2d", "granular/in.pour.flatwall", "granregion/in.granregion.funnel",
+                  "granregion/in.granregion.mixer"]  # the examples with friction; fmt: skip
 
 
 def _checked_with_friction(dtcalc, monkeypatch, where: Path, name: str):
@@ -432,6 +433,8 @@ def test_the_examples_with_friction_name_the_command_of_their_alpha_t(dtcalc, mo
         assert data["recheck"]["passed"] is True
     assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
     for pair in data["pairs"]:
+        if pair["tangential_shared_with"] is not None:
+            continue  # its α_t is the collision it shares (in.granregion.funnel's second hopper3): that pair's command
         if pair["friction"] > 0 and pair["alpha_tangential"] is not None and "--friction" not in pair["verify_command"]:
             # said why: the head-on collision at the normal speed of its worst angle sticks (JKR)
             assert any(pair["a"] in w and "head-on" in w for w in data["warnings"]), (pair, data["warnings"])
