@@ -350,11 +350,11 @@ class DeckCheck(Record):
     @property
     def unsolved(self) -> list[str]:
         """The pairs that no step of the scan keeps within the target (then nothing is recommended)."""
-        return [f"{row['a']} – {row['b']}" for row in self.rows if row["dt_solved"] is None]
+        return [f"{row['a']} – {row['b']}" for row in self.rows if row["dt_solved"] is None and not row["sticks"]]
 
     @property
     def passed(self) -> bool:
-        return all(row["judged"] <= self.error for row in self.rows)
+        return all(row["judged"] <= self.error for row in self.rows if row["judged"] is not None)
 
     @property
     def dt(self) -> float:  # for `--format lammps`
@@ -365,7 +365,7 @@ class DeckCheck(Record):
             "a", "b", "model", "radius_a", "radius_b", "rayleigh_time", "rayleigh_fraction", "contact_time",
             "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
             "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
-            "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with",
+            "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with", "sticks",
         )  # fmt: skip
         pairs = [{k: row[k] for k in keys} for row in self.rows]
         return {
@@ -527,10 +527,14 @@ def judge_deck(
     rows = []
     laws = []
     references = {}  # pair index -> the converged restitution of a deck law (what its α is judged against)
+    sticks = set()  # the pairs of a cohesive law whose head-on collision at the impact speed sticks
     for i, c in enumerate(checks):
         if c.law is not None:
             law = c.law
-            references[i] = converged_restitution(law, velocity, contact_end=c.contact_end)[0]
+            try:
+                references[i] = converged_restitution(law, velocity, contact_end=c.contact_end)[0]
+            except BodiesStick:  # no rebound at the impact speed: no error of the step to judge (see below)
+                sticks.add(i)
         else:
             law = engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
         paper_contact_time = contact_time_of(c, law, velocity, error)
@@ -562,6 +566,7 @@ def judge_deck(
     def normal_alpha(step_dt):
         """α (eq 20) of every pair at ``step_dt``, worst onset: every pair × onset one engine call per model."""
         out = np.zeros(len(checks))
+        out[list(sticks)] = np.nan
         for i in references:  # a deck law: its own collision, against its converged restitution
             c = checks[i]
             result = engine.collide(
@@ -588,6 +593,8 @@ def judge_deck(
         """C_ΔT of the pair's normal half head-on: for the paper's two laws it depends only on the law's form
         and its restitution, so one scan per kind; a deck law its own, against its converged restitution."""
         c = checks[i]
+        if i in sticks:
+            return None
         kind = ("own", i) if c.law is not None else (c.model, round(c.restitution, 12), c.stiffness is None)
         if kind not in solved:
             if c.law is not None:
@@ -605,7 +612,9 @@ def judge_deck(
 
     # the tangential half: one judge (references) and one friction solve per shared dimensionless collision
     # (a deck law's: its own judge, on its own collision)
-    tangential_parts = [pair_tangential(c, laws[i]) if friction else None for i, c in enumerate(checks)]
+    tangential_parts = [
+        pair_tangential(c, laws[i]) if friction and i not in sticks else None for i, c in enumerate(checks)
+    ]
     judged_t = [parts is not None for parts in tangential_parts]
     tangentials = [None if p is None else p.law(laws[i], checks[i].pair) for i, p in enumerate(tangential_parts)]
     kinds: dict[tuple, list[int]] = {}
@@ -684,15 +693,16 @@ def judge_deck(
     work.step()
     for i, c in enumerate(checks):
         row = rows[i]
-        row["alpha"] = float(alpha[i])
+        row["sticks"] = i in sticks
+        row["alpha"] = None if i in sticks else float(alpha[i])
         row["alpha_tangential"] = alpha_t[i] if tangential_converged(i) else None  # undefined: no reference
-        row["judged"] = max(row["alpha"], worst_t[i] or 0.0)
+        row["judged"] = None if i in sticks else max(row["alpha"], worst_t[i] or 0.0)
         row["unconverged_angles"] = unconverged.get(i, [])
         rep = judges[kind_of[i]][0] if judged_t[i] else i
         row["tangential_shared_with"] = None if rep == i else f"{checks[rep].a} – {checks[rep].b}"
         # α_t simulated on its own collision (its kind's first): the oblique command
         own_t = judged_t[i] and rep == i
-        row["verify_command"] = verify_command(
+        row["verify_command"] = None if i in sticks else verify_command(
             c, velocity, dt, onset_phases, tangential_parts[i] if own_t else None, governing_t.get(i),
             tangential_converged(i),
         )  # fmt: skip
@@ -710,8 +720,8 @@ def judge_deck(
     if skin is not None:
         limits["skin"] = skin[0] / (2.0 * velocity)  # LIGGGHTS' skin test: 2·v·Δt below the skin
     known = {k: v for k, v in limits.items() if v is not None}
-    if any(row["dt_solved"] is None for row in rows):  # a pair with no step within the target at all: no step
-        known = {}  # that every pair meets, so nothing to recommend (the pairs are named: DeckCheck.unsolved)
+    if any(row["dt_solved"] is None and not row["sticks"] for row in rows):  # a pair with no step within the target:
+        known = {}  # no step that every pair meets, so nothing to recommend (the pairs are named: DeckCheck.unsolved)
     limit = min(known, key=lambda k: (known[k], k != "accuracy")) if known else None
     recommended = known[limit] if known else None
     # checked again at the recommended step, every pair must pass: lowered 0.5 % at a time until it does
@@ -720,13 +730,14 @@ def judge_deck(
         for lowered in range(RECHECK_MAX + 1):
             again = normal_alpha(recommended)
             again_t, _, _ = oblique_judged(recommended)
-            judged = [max(float(again[i]), again_t[i] or 0.0) for i in range(len(checks))]
-            if max(judged) <= error or lowered == RECHECK_MAX:
+            judged = [None if i in sticks else max(float(again[i]), again_t[i] or 0.0) for i in range(len(checks))]
+            worst = max(x for x in judged if x is not None)
+            if worst <= error or lowered == RECHECK_MAX:
                 break
             recommended /= RECHECK_RATIO
         for i, row in enumerate(rows):
             row["alpha_recommended"] = judged[i]
-        recheck = {"dt": recommended, "lowered": lowered, "passed": max(judged) <= error, "worst": max(judged)}
+        recheck = {"dt": recommended, "lowered": lowered, "passed": worst <= error, "worst": worst}
     else:
         for row in rows:
             row["alpha_recommended"] = None
@@ -734,7 +745,11 @@ def judge_deck(
     work.done()
     return DeckCheck(
         deck, velocity, source, error, rows, governing, friction and any(judged_t), fraction, known, recommended,
-        limit, recheck, skin_warnings(deck, velocity) + overlap_warnings(checks, laws, velocity, deck.units),
+        limit, recheck, skin_warnings(deck, velocity) + overlap_warnings(checks, laws, velocity, deck.units) + tuple(
+            f"{checks[i].a} – {checks[i].b}: its {laws[i].name} collision sticks at the impact speed {velocity:.4g} "
+            f"{'σ/τ' if deck.units == 'lj' else 'm/s'}: no rebound, so no error of the step to judge; not judged "
+            "(the recommended step is the other pairs', capped at every pair's stability limit)" for i in sorted(sticks)
+        ),
     )  # fmt: skip
 
 

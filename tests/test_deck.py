@@ -32,8 +32,9 @@ if not EXAMPLES.is_dir() and os.environ.get("CI"):
 
 # What each deck gets: judged (exit 0 or 1), or refused (exit 2) for a law or physics reason, named
 REAL_OUTCOMES = {
-    # its walls are read (a cylinder from inside, R_w = −30, and flat faces); its 2–2 JKR pair sticks head on
-    "granular/in.pour.drum": "45: granular: the contact had not ended after",
+    # lj; hertz/material and jkr pairs, its walls a cylinder from inside (R_w = −30) and flat faces; its 2–2 JKR
+    # pair sticks head on at the impact speed: named, not judged
+    "granular/in.pour.drum": None,
     "granular/in.pour.flatwall": None,  # lj, jkr and hertz/material pairs, granular walls
     "granregion/in.granregion.box": None,  # lj units, hybrid gran/hooke, a hooke/history region wall
     "granregion/in.granregion.funnel": None,  # si, gran/hertz/history, a cone (both ends) and a cylinder, inside
@@ -57,8 +58,9 @@ def test_the_lammps_granular_examples_are_judged_or_refused_for_a_law_or_physics
         assert data["units"] == ("si" if name.endswith("funnel") else "lj") and data["pairs"]
         # a pair whose solve finds no step above the scan's start (C_ΔT 0.001) has none, and then no step keeps
         # every pair within the target: nothing is recommended (in.pour.flatwall's JKR pairs)
-        assert all((p["dt_solved"] is None or p["dt_solved"] > 0) and p["alpha"] >= 0 for p in data["pairs"])
-        if any(p["dt_solved"] is None for p in data["pairs"]):
+        assert all((p["dt_solved"] is None or p["dt_solved"] > 0) and (p["sticks"] or p["alpha"] >= 0)
+                   for p in data["pairs"])  # fmt: skip
+        if any(p["dt_solved"] is None and not p["sticks"] for p in data["pairs"]):
             assert data["recommended_dt"] is None and run.exit_code == 1
         else:
             assert data["recommended_dt"] > 0
@@ -438,9 +440,32 @@ def test_the_funnel_is_judged_at_both_ends_of_its_cone(dtcalc, monkeypatch):
 
 
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+def test_a_pair_that_sticks_at_the_impact_speed_is_named_and_the_rest_of_the_deck_judged(dtcalc, monkeypatch):
+    # in.pour.drum's 2–2 JKR grains (surface energy 50) stick head on at the impact speed: no rebound, so no error of
+    # the step; the deck was refused for them before, now they are named and every other pair is judged
+    monkeypatch.chdir(EXAMPLES)
+    run = dtcalc("check", "granular/in.pour.drum", "-f", "json", "--no-friction", "-q")
+    data = json.loads(run.stdout)
+    sticking = [p for p in data["pairs"] if p["sticks"]]
+    assert [(p["a"], p["b"], p["model"]) for p in sticking] == [("2:0.25σ", "2:0.25σ", "jkr")]
+    (pair,) = sticking
+    assert pair["alpha"] is None and pair["judged"] is None and pair["dt_solved"] is None
+    assert pair["verify_command"] is None and pair["alpha_recommended"] is None
+    others = [p for p in data["pairs"] if not p["sticks"]]
+    assert len(others) == len(data["pairs"]) - 1 and all(p["alpha"] > 0 and p["dt_solved"] > 0 for p in others)
+    # the recommended step is the other pairs', capped at every pair's stability limit (the sticking one's too)
+    assert data["dt_accuracy"] == min(p["dt_solved"] for p in others)
+    assert data["limits"]["stability"] == min(p["stability_limit"] for p in data["pairs"])
+    assert data["recommended_dt"] == min(data["limits"].values()) and data["recheck"]["passed"] is True
+    table = dtcalc("check", "granular/in.pour.drum", "--no-friction")
+    assert "2:0.25σ – 2:0.25σ: its jkr collision sticks at the impact speed" in table.stderr
+    assert "sticks" in table.stdout
+
+
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_the_drums_walls_are_read_and_its_rotation_is_in_the_impact_speed(dtcalc, tmp_path):
-    # in.pour.drum itself is refused for its 2–2 JKR pair, which sticks head on at the impact speed (REAL_OUTCOMES);
-    # with that pair the deck's other law, its walls are judged: the drum (cylinder r = 15, inside) and flat faces
+    # with in.pour.drum's sticking 2–2 JKR pair the deck's other law, every pair is judged, its walls the drum
+    # (cylinder r = 15, inside) and flat faces
     text = (EXAMPLES / "granular" / "in.pour.drum").read_text()
     jkr = next(line for line in text.splitlines() if line.startswith("pair_coeff") and " jkr " in line)
     law = "pair_coeff      2 2 hertz/material 1e5 0.1 0.3 tangential mindlin NULL 1.0 0.5 damping tsuji"

@@ -53,7 +53,7 @@ def check_view(result) -> Grid:
             number_text(r["rayleigh_fraction"], ".3g"),
             time(r["contact_time"]),
             f"{r['steps_per_contact']:.3g}",
-            f"{r['alpha']:.3g}",
+            "sticks" if r["sticks"] else f"{r['alpha']:.3g}",
             number_text(r["alpha_tangential"], ".3g"),
             time(r["dt_solved"]),
         ]

@@ -264,7 +264,11 @@ FIELDS: dict[str, Field] = {
     "alpha_recommended": Field("judged error at the recommended step", "", "%"),
     "liggghts_rayleigh_fraction": Field("Δt / Rayleigh time, as LIGGGHTS' check/timestep/gran reports it"),
     "liggghts_hertz_fraction": Field("Δt / Hertz time, as LIGGGHTS' check/timestep/gran reports it"),
-    "verify_command": Field("the verify command that simulates this pair at the deck's step"),
+    "verify_command": Field("the verify command that simulates this pair at the deck's step (null: it sticks)"),
+    "sticks": Field(
+        "the pair's collision sticks at the impact speed (a cohesive law): no rebound, so α, the judged error "
+        "and the accuracy step are null"
+    ),
     "recheck": Field("every pair checked again at the recommended step"),
     "recheck.dt": Field("the step checked again (the recommended one)", "", "s", "µs"),
     "lowered": Field("times the recommended step was lowered by 0.5 % until every pair passed"),
