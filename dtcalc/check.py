@@ -533,8 +533,10 @@ def judge_deck(
             law = c.law
             try:
                 references[i] = converged_restitution(law, velocity, contact_end=c.contact_end)[0]
-            except BodiesStick:  # no rebound at the impact speed: no error of the step to judge (see below)
+            except BodiesStick as exc:  # no rebound at the impact speed: no error of the step to judge (see below)
                 sticks.add(i)
+                if len(sticks) == len(checks):  # … at all, for any pair: refused, as before
+                    raise exc from None
         else:
             law = engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
         paper_contact_time = contact_time_of(c, law, velocity, error)

@@ -462,6 +462,20 @@ def test_a_pair_that_sticks_at_the_impact_speed_is_named_and_the_rest_of_the_dec
     assert "sticks" in table.stdout
 
 
+@pytest.mark.slow
+@pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
+def test_a_deck_whose_every_pair_sticks_is_refused(dtcalc, tmp_path):
+    # in.pour.drum with its walls taken out and both pair laws its JKR one: nothing rebounds, nothing to judge
+    text = (EXAMPLES / "granular" / "in.pour.drum").read_text()
+    hertz = next(line for line in text.splitlines() if line.startswith("pair_coeff") and " hertz/material " in line)
+    lines = [line for line in text.replace(hertz, "pair_coeff 1 * jkr 1e5 0.1 0.3 50 tangential mindlin NULL 1.0 0.5 damping tsuji").splitlines()
+             if "wall/gran/region" not in line]  # fmt: skip
+    (tmp_path / "in.sticky").write_text("\n".join(lines) + "\n")
+    run = dtcalc("check", str(tmp_path / "in.sticky"), "--no-friction", "-q")
+    assert run.exit_code == 2 and run.stdout == "" and run.stderr.count("\n") == 1
+    assert "in.sticky:45: granular:" in run.stderr and "the bodies stick at this impact speed" in run.stderr
+
+
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_the_drums_walls_are_read_and_its_rotation_is_in_the_impact_speed(dtcalc, tmp_path):
     # with in.pour.drum's sticking 2–2 JKR pair the deck's other law, every pair is judged, its walls the drum
