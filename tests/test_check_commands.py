@@ -14,8 +14,9 @@ import pytest
 from engines import LammpsRun, Sphere, requires, run_lammps_batch
 from test_deck import DECKS, EXAMPLES
 
-EXAMPLE_DECKS = ["granular/in.pour.flatwall", "granregion/in.granregion.box", "granregion/in.granregion.funnel",
-                 "granregion/in.granregion.mixer", "pour/in.pour", "pour/in.pour.2d"]  # fmt: skip
+EXAMPLE_DECKS = ["granular/in.pour.drum", "granular/in.pour.flatwall", "granregion/in.granregion.box",
+                 "granregion/in.granregion.funnel", "granregion/in.granregion.mixer", "pour/in.pour",
+                 "pour/in.pour.2d"]  # fmt: skip
 PROJECT_DECKS = sorted(p.name for p in DECKS.iterdir() if p.suffix in (".liggghts", ".lammps"))
 
 
@@ -66,7 +67,8 @@ def test_every_pair_of_the_project_decks_names_the_verify_command_of_its_alpha(d
 def test_every_pair_of_the_judged_lammps_examples_names_the_verify_command_of_its_alpha(dtcalc, monkeypatch, name):
     data = _checked(dtcalc, monkeypatch, EXAMPLES, name)
     assert data is not None
-    assert _assert_reproduced(dtcalc, data) == len(data["pairs"])  # every pair has one
+    # every pair has one, but one that sticks at the impact speed (in.pour.drum's JKR grains: nothing to reproduce)
+    assert _assert_reproduced(dtcalc, data) == sum(not pair["sticks"] for pair in data["pairs"])
 
 
 @pytest.mark.parametrize(
@@ -230,6 +232,7 @@ def lammps_and_dtcalc(dtcalc, monkeypatch, tmp_path, name):
     """Per pair of the deck: (pair, dtcalc's restitution at phase 0, LAMMPS' restitution)."""
     data = _checked(dtcalc, monkeypatch, EXAMPLES, name)
     runs, out = [], []
+    data = {**data, "pairs": [pair for pair in data["pairs"] if not pair["sticks"]]}  # (no rebound: not judged)
     for pair in data["pairs"]:
         steps = math.ceil(3.0 * pair["contact_time"] / data["timestep"]) + 20  # the bodies are apart long before
         run = _lammps_run(EXAMPLES / name, data, pair, steps)

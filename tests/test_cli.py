@@ -376,7 +376,8 @@ def test_short_options_parse_as_long_ones_without_an_exception():
         (["-Z", "3"], "dtcalc hertz: error: No such option '-Z'.\n"),
         (
             ["--radiuss", "3"],
-            "dtcalc hertz: error: No such option '--radiuss'. (Did you mean one of: '--radius', '--radius-b', '--wall-radius'?)\n",
+            "dtcalc hertz: error: No such option '--radiuss'. (Did you mean one of: '--radius', '--radius-b', "
+            "'--wall-radius'?)\n",
         ),
     ],
 )
