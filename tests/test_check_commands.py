@@ -385,7 +385,8 @@ def test_each_pairs_tangential_error_is_that_of_its_own_collision(dtcalc, monkey
 
 # ---------------------------------------------------------------- the tangential half: α_t and LAMMPS' spins
 
-FRICTION_DECKS = ["pour/in.pour", "pour/in.pour.2d", "granular/in.pour.flatwall", "granregion/in.granregion.funnel",
+FRICTION_DECKS = ["pour/in.pour", "pour/in.pour.2d", "granular/in.pour.drum", "granular/in.pour.flatwall",
+                  "granregion/in.granregion.funnel",
                   "granregion/in.granregion.mixer"]  # the examples with friction; fmt: skip
 
 
@@ -494,6 +495,8 @@ def test_lammps_gives_the_spin_and_tangential_velocity_dtcalc_simulates_for_each
         if tangential is None:
             assert pair["friction"] == 0.0, (pair["a"], pair["b"])  # the deck's own μ = 0 (in.pour.2d's walls)
             continue
+        if pair["sticks"]:
+            continue  # no rebound at the impact speed, not judged (in.pour.drum's JKR grains)
         through = _passes_through(pair, math.nan)
         if through:
             skipped.append(through)
