@@ -132,11 +132,16 @@ def test_calls_shared_out_among_worker_processes_give_the_same_results(monkeypat
     alone = collide_oblique_many(jobs)
     monkeypatch.setenv("DTCALC_WORKERS", "2")
     monkeypatch.setattr(oblique, "PARALLEL_FROM", 0.0)
-    shared = []
-    in_workers = oblique._in_workers
-    monkeypatch.setattr(oblique, "_in_workers", lambda calls: shared.append(in_workers(calls)) or shared[-1])
+    children, collected = [], []
+    fork, collect = oblique._fork, oblique._collect
+    monkeypatch.setattr(oblique, "_fork", lambda calls, mine: children.append(fork(calls, mine)) or children[-1])
+    monkeypatch.setattr(oblique, "_collect", lambda child: collected.append(collect(child)) or collected[-1])
     together = collide_oblique_many(jobs)
-    assert len(shared[0]) > 2 and all(results is not None for results in shared[0])  # run by the workers
+    assert children and all(children) and all(collected)  # a child process ran its share and sent its results
+    monkeypatch.setattr(oblique, "_fork", lambda calls, mine: None)  # no child could start: this process runs all
+    alone_again = collide_oblique_many(jobs)
+    for a, b in zip(alone, alone_again, strict=True):
+        np.testing.assert_array_equal(a.spin_a, b.spin_a)
     for a, b in zip(alone, together, strict=True):
         for name in a._fields:
             np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)

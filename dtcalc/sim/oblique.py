@@ -290,7 +290,6 @@ def _run(jobs, progress) -> list[ObliqueCollisions]:
 
 PARALLEL_FROM = 5e6  # lane steps of a round of calls from which they are shared out among worker processes
 MIN_SPLIT_LANES = 1024  # a call split for an even share keeps at least this many lanes
-_CALLS = None  # the calls a worker process takes its share of (inherited at the fork)
 
 
 def workers() -> int:
@@ -308,11 +307,11 @@ def workers() -> int:
 
 
 def _in_workers(calls) -> list:
-    """``calls`` as (lanes class, members, results), run in forked worker processes where the round is large
-    enough to gain by it and this system forks (results None where not, or where a worker failed: the caller
-    runs those). A call of more than its share of the round's work is split into calls of fewer lanes first.
-    The lanes are independent, so the results are those of one process to the last digit."""
-    global _CALLS
+    """``calls`` as (lanes class, members, results), shared out among forked worker processes where the round
+    is large enough to gain by it and this system forks (results None where not, or where a worker failed:
+    the caller runs those). A call of more than its share of the round's work is split into calls of fewer
+    lanes first. This process runs one share itself. The lanes are independent, so the results are those of
+    one process to the last digit."""
     count = workers()
     work = [_work(members) for _, members in calls]
     total = sum(work)
@@ -321,16 +320,55 @@ def _in_workers(calls) -> list:
     share = total / (2 * count)  # no call of more than half a worker's share
     calls = [piece for call, w in zip(calls, work, strict=True) for piece in _split(call, math.ceil(w / share))]
     work = [_work(members) for _, members in calls]
-    import multiprocessing
+    shares, loads = [[] for _ in range(count)], [0.0] * count
+    for k in sorted(range(len(calls)), key=lambda k: -work[k]):  # the longest first, each to the least loaded
+        j = loads.index(min(loads))
+        shares[j].append(k)
+        loads[j] += work[k]
+    results = {}
+    children = [_fork(calls, mine) for mine in shares[1:] if mine]
+    for k in shares[0]:
+        results[k] = _drive(*calls[k], None)
+    for child in children:
+        results.update(_collect(child))
+    return [(cls, members, results.get(k)) for k, (cls, members) in enumerate(calls)]
 
-    order = sorted(range(len(calls)), key=lambda k: -work[k])  # the longest first, for an even share
-    _CALLS = calls
+
+def _fork(calls, mine):
+    """A child process that runs the calls ``mine`` and writes their results to a pipe (None: it could not
+    be started)."""
+    import pickle
+
     try:
-        with multiprocessing.get_context("fork").Pool(min(count, len(calls))) as pool:
-            results = dict(zip(order, pool.imap(_run_call, order), strict=True))
-    finally:
-        _CALLS = None
-    return [(cls, members, results[k]) for k, (cls, members) in enumerate(calls)]
+        read, write = os.pipe()
+        pid = os.fork()
+    except OSError:
+        return None
+    if pid == 0:  # the child: its results, or nothing (then the parent runs them), and out without clean-up
+        status = 1
+        try:
+            os.close(read)
+            data = pickle.dumps({k: _drive(*calls[k], None) for k in mine}, protocol=pickle.HIGHEST_PROTOCOL)
+            with os.fdopen(write, "wb") as pipe:
+                pipe.write(data)
+            status = 0
+        finally:
+            os._exit(status)
+    os.close(write)
+    return pid, read
+
+
+def _collect(child) -> dict:
+    """The results a child wrote (none where it failed or was not started)."""
+    import pickle
+
+    if child is None:
+        return {}
+    pid, read = child
+    with os.fdopen(read, "rb") as pipe:
+        data = pipe.read()
+    _, status = os.waitpid(pid, 0)
+    return pickle.loads(data) if status == 0 and data else {}
 
 
 def _work(members) -> float:
@@ -356,16 +394,6 @@ def _split(call, pieces: int) -> list:
             slices.append(_Slice(members[k].prepared, rows[mine], steps[mine]))
         out.append((cls, slices))
     return out
-
-
-def _run_call(k):
-    """In a worker: call ``k`` of :data:`_CALLS` run, its lanes' results (None where it failed: the parent
-    runs it again, and raises what it raises)."""
-    cls, members = _CALLS[k]
-    try:
-        return _drive(cls, members, None)
-    except Exception:  # (the parent's own run raises it)
-        return None
 
 
 def _chunks(members):
