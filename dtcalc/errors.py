@@ -140,16 +140,21 @@ class StepBudgetExceeded(SimulationError):
 class BodiesStick(SimulationError):
     """A cohesive contact that does not end: the bodies stick, and there is no rebound to judge."""
 
-    def __init__(self, steps: int, law: str):
+    def __init__(self, steps: int, law: str, turned_back: bool = False):
         self.steps = steps
         self.law = law
+        self.turned_back = turned_back  # (the bodies moved apart and came back together, still in contact)
         super().__init__(str(self))
 
     def __str__(self) -> str:
+        how = (
+            f"the bodies turned back towards each other after {self.steps:,} steps, still in contact"
+            if self.turned_back
+            else f"the contact had not ended after {self.steps:,} steps, many times its estimated duration"
+        )
         return (
-            f"the contact had not ended after {self.steps:,} steps, many times its estimated duration: with the "
-            f"{self.law} law's cohesion the bodies stick at this impact speed, so there is no rebound to judge "
-            "(give a faster impact, or less cohesion)"
+            f"{how}: with the {self.law} law's cohesion the bodies stick at this impact speed, so there is no "
+            "rebound to judge (give a faster impact, or less cohesion)"
         )
 
 

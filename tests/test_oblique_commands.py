@@ -318,6 +318,21 @@ def test_the_normal_error_is_never_negative_where_the_bodies_still_close_along_t
     assert data["alpha_sim_mean"] >= 0
 
 
+def test_a_cohesive_collision_that_turns_back_while_in_contact_is_found_stuck_at_once(dtcalc):
+    # in.pour.flatwall's JKR grains head on at 24.5·cos 70° σ/τ: they move apart, and turn back together still in
+    # contact, so they can never part (the energy only falls, the attraction rises outward up to the neck's end);
+    # found there, not after 50 times the contact's estimated steps (400,000 at the reference's ΔT/8000)
+    grains = ["jkr", "--radius", "0.25", "--density", "1", "--youngs", "1000", "--radius-b", "0.25", "--density-b",
+              "1", "--youngs-b", "1000", "--damping", "viscoelastic", "--damping-coefficient", "50", "--stiffness",
+              "732.6007326007326", "--surface-energy", "10", "--dt", "0.001", "-q"]  # fmt: skip
+    run = dtcalc("verify", *grains, "--velocity", str(24.49489742783178 * math.cos(math.radians(70.0))))
+    assert run.exit_code == 3 and run.stdout == "" and run.stderr.count("\n") == 1  # (no verdict: exit 3)
+    assert "the bodies turned back towards each other after" in run.stderr
+    assert "stick at this impact speed" in run.stderr
+    steps = int(run.stderr.split("after ")[1].split(" steps")[0].replace(",", ""))
+    assert steps < 3 * 8000
+
+
 @pytest.mark.slow
 def test_an_oblique_impact_of_a_cohesive_law_is_judged_where_its_head_on_collision_sticks(dtcalc):
     # in.pour.flatwall's JKR grains at 70°: at the normal speed v·cos θ the head-on collision sticks (no rebound,

@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._record import Record
-from ..errors import InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
+from ..errors import BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from ..limits import check, check_count
 from ..models import Law, check_force_end
 from .integrators import KICK_FRACTION, check_integrator
@@ -156,9 +156,9 @@ def collide(
         clamp = contact_end == "force" and law.cohesion is not None  # LIGGGHTS' limitForce before cohesion
         kernel = _PowerKernel(p, q, k / m, c / m) if power is not None else _LawKernel(law, m, clamp)
         force_end = contact_end == "force" and not clamp
-        lanes = HeadOnLanes(kernel, integrator, force_end, law.end_overlap, v, dt, phase)
-        drive(lanes, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress,
-              stick=law.name if law.cohesive else None)
+        stick = law.name if law.cohesive else None
+        lanes = HeadOnLanes(kernel, integrator, force_end, law.end_overlap, v, dt, phase, stick=stick)
+        drive(lanes, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress, stick=stick)
 
     u_end, end_step = lanes.u_end, lanes.end_step
     if not np.all(np.isfinite(u_end)):
@@ -259,8 +259,14 @@ class _LawKernel:
 class HeadOnLanes:
     """The lanes' overlap δ and its rate u, advanced in place on numpy arrays, and their results."""
 
-    def __init__(self, kernel, integrator, force_end, end_overlap, velocity, dt, phase):
+    def __init__(self, kernel, integrator, force_end, end_overlap, velocity, dt, phase, stick=None):
         n = velocity.size
+        # a cohesive law (named by ``stick``): bodies that moved apart and turn back together while still in
+        # contact have stuck. At the turn u = 0, so the force is the conservative one and attractive; the
+        # energy only falls from there (damping), and the attraction rises outward up to the end of contact:
+        # the bodies can never again reach it.
+        self.stick = stick
+        self.receded = np.zeros(n, dtype=bool) if stick is not None else None
         self.kernel = kernel
         self.force_end = force_end
         self.end_overlap = end_overlap  # contact ends at δ ≤ this (0; JKR: the pull-off distance)
@@ -299,6 +305,10 @@ class HeadOnLanes:
             a[self.attractive] = 0.0
 
     def ended(self, step):
+        if self.stick is not None:
+            np.logical_or(self.receded, self.u < 0.0, out=self.receded)
+            if np.any(self.receded & (self.u > 0.0)):
+                raise BodiesStick(step, self.stick, turned_back=True)
         lowest = self.delta.min()
         if lowest > self.end_overlap:
             return self.attractive
@@ -318,7 +328,7 @@ class HeadOnLanes:
             self.ended_in_contact[idx] = self.delta[ended] > 0
         keep = ~ended
         self.lanes = self.lanes[keep]
-        for name in ("delta", "u", "dt", "_a"):
+        for name in ("delta", "u", "dt", "_a", *(("receded",) if self.stick is not None else ())):
             setattr(self, name, getattr(self, name)[keep])
         self.kernel.keep(keep)
         self._t1 = np.empty(self.delta.size)
