@@ -678,9 +678,9 @@ def judge_deck(
         # each pair's step as the same fraction of its contact time, on its kind's own collision; every kind's
         # lanes in shared engine calls
         judged = run_together(
-            judge.judge_steps(step_dt / basis[idx] * basis[rep], phases) for idx, (rep, judge) in
-            ((idx, judges[key]) for key, idx in kinds.items())
-        )  # fmt: skip
+            judges[key][1].judge_steps(step_dt / basis[idx] * basis[judges[key][0]], phases)
+            for key, idx in kinds.items()
+        )
         for idx, (by_dt, by_angle, _alpha, by_dt_t) in zip(kinds.values(), judged, strict=True):
             for k, i in enumerate(idx):
                 worst[i], alpha_t[i], angle[i] = float(by_dt[k]), float(by_dt_t[k]), float(by_angle[k])

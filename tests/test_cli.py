@@ -356,6 +356,14 @@ def test_solve_and_check_still_find_their_views(dtcalc):
     assert json.loads(printed)["dt"] > 0 and imported == ["dtcalc.output.solve", "dtcalc.studies.solve"]
 
 
+def test_solve_without_friction_loads_no_oblique_engine():
+    # the scan is written as steps (for check, which runs many in lockstep): run alone and head-on it needs no
+    # oblique collision, so not the oblique engine's modules either (17 ms of start-up)
+    args = ["solve", "hertz", "-r", "0.03", "-v", "0.5", "--onset-phases", "1", "-f", "value"]
+    printed, imported = _modules_after(args, ("dtcalc.sim.oblique", "dtcalc.sim.steps", "dtcalc.oblique_study"))
+    assert float(printed) > 0 and imported == ["dtcalc.sim.steps"]
+
+
 def test_short_options_parse_as_long_ones_without_an_exception():
     """`-r 0.03` is matched as a short option at once: the same step as `--radius 0.03`, and no difflib (click
     imports it for the "did you mean" of the NoSuchOption it would otherwise raise and catch)."""

@@ -529,18 +529,18 @@ class ObliqueLanes:
         self.per_lane = []  # the coefficients that differ between lanes (the others are floats)
         if self.power is not None:
             self.p, self.q = float(self.power[1]), float(self.power[3])
-            self._coefficient("k", _per_lane(members, lambda job: job.law.power_form[0]))
-            self._coefficient("c", _per_lane(members, lambda job: job.law.power_form[2]))
+            _set_coefficient(self, "k", _per_lane(members, lambda job: job.law.power_form[0]))
+            _set_coefficient(self, "c", _per_lane(members, lambda job: job.law.power_form[2]))
         self.pt, self.qt = float(tangential.stiffness_exponent), float(tangential.damping_exponent)
         self.end = law.end_overlap
         self.coulomb_offset = law.coulomb_offset
         self.wall = pair.is_wall
-        self._coefficient("ra", _per_lane(members, lambda job: job.pair.a.radius))
-        self._coefficient("rb", _per_lane(members, lambda job: 0.0 if self.wall else job.pair.b.radius))
-        self._coefficient("radsum", self.ra + self.rb)
-        self._coefficient("m", _per_lane(members, lambda job: job.law.effective_mass))
-        self._coefficient("inv_ia", _per_lane(members, lambda job: _inertias(job.pair)[0]))
-        self._coefficient("inv_ib", _per_lane(members, lambda job: _inertias(job.pair)[1]))
+        _set_coefficient(self, "ra", _per_lane(members, lambda job: job.pair.a.radius))
+        _set_coefficient(self, "rb", _per_lane(members, lambda job: 0.0 if self.wall else job.pair.b.radius))
+        _set_coefficient(self, "radsum", self.ra + self.rb)
+        _set_coefficient(self, "m", _per_lane(members, lambda job: job.law.effective_mass))
+        _set_coefficient(self, "inv_ia", _per_lane(members, lambda job: _inertias(job.pair)[0]))
+        _set_coefficient(self, "inv_ib", _per_lane(members, lambda job: _inertias(job.pair)[1]))
         self.gran = tangential.sliding.startswith("gran")  # LAMMPS gran/*: LAMMPS' cut, LIGGGHTS' projection
         self.lammps = tangential.sliding != "liggghts"
         self.lammps_wall = self.lammps and self.wall
@@ -580,9 +580,6 @@ class ObliqueLanes:
         self._index = np.arange(n)  # each running lane's row in the results
         if not self.lammps:
             self.force = self._force_in_the_plane
-
-    def _coefficient(self, name, values):
-        _set_coefficient(self, name, values)
 
     @property
     def count(self) -> int:
@@ -869,7 +866,7 @@ class PairHertzMindlinLanes:
         self.per_lane_stacked = []  # … and of the (2, lanes) pairs of them
         ra = _per_lane(members, lambda job: job.pair.a.radius)
         rb = _per_lane(members, lambda job: job.pair.b.radius)
-        self._coefficient("radsum", ra + rb)
+        _set_coefficient(self, "radsum", ra + rb)
         self._stacked("arms", ra, rb)  # the lever arms are R − δ/2
         inv_i = [_per_lane(members, lambda job, body=body: _inertias(job.pair)[body]) for body in (0, 1)]
         self._stacked("gains", -m * inv_i[0], -m * inv_i[1])  # T·h/I = −r·(F_t·h/m*)·m*/I
@@ -880,11 +877,11 @@ class PairHertzMindlinLanes:
         c = _per_lane(members, lambda job: job.law.power_form[2])
         stiffness = _per_lane(members, lambda job: job.tangential.stiffness)
         damping = _per_lane(members, lambda job: job.tangential.damping)
-        self._coefficient("k_h", k * kick_over_mass * self.dt)
-        self._coefficient("c_h", c * kick_over_mass)
-        self._coefficient("kt_h", stiffness * kick_over_mass * self.dt)
-        self._coefficient("gt_h", damping * kick_over_mass)
-        self._coefficient("mu", _concatenated(members, "mu"))
+        _set_coefficient(self, "k_h", k * kick_over_mass * self.dt)
+        _set_coefficient(self, "c_h", c * kick_over_mass)
+        _set_coefficient(self, "kt_h", stiffness * kick_over_mass * self.dt)
+        _set_coefficient(self, "gt_h", damping * kick_over_mass)
+        _set_coefficient(self, "mu", _concatenated(members, "mu"))
         self.d = np.zeros((2, n))
         self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
         self.v = np.array([vn0, vt0, wa0, wb0]) * self.dt  # (w_x, w_y, ω_a, ω_b)·Δt
@@ -900,9 +897,6 @@ class PairHertzMindlinLanes:
 
     PER_LANE = ("lanes", "dt", "phase", "sigma")
     STACKED = ("d", "v", "a", "en_old")
-
-    def _coefficient(self, name, values):
-        _set_coefficient(self, name, values)
 
     def _stacked(self, name, a, b):
         """The pair (a, b) of per-lane values as a (2, 1) column where every lane has the same, else (2, lanes)."""

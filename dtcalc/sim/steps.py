@@ -10,8 +10,6 @@ so). The outcomes are those of each study run alone, to the last digit.
 
 from __future__ import annotations
 
-from .oblique import collide_oblique_many
-
 
 def run_steps(steps):
     """The outcome of one study's ``steps``."""
@@ -25,6 +23,8 @@ def run_together(studies) -> list:
     pending = {}
     for k, steps in enumerate(studies):
         _advance(k, steps, None, pending, outcomes)
+    if pending:
+        from .oblique import collide_oblique_many  # (only when a study needs a collision: solve head-on does not)
     while pending:
         order = list(pending)
         results = collide_oblique_many([job for k in order for job in pending[k]])
