@@ -1,6 +1,7 @@
-"""The in-place lanes of the default oblique law (:class:`PairHertzMindlinLanes`) against the general
-lanes (:class:`ObliqueLanes`), which write the same physics operation by operation as LIGGGHTS
-(their LIGGGHTS cross-checks are in test_oblique.py)."""
+"""The in-place lanes of the default oblique law (:class:`PairHertzMindlinLanes`, and
+:class:`WallHertzMindlinLanes` against a wall) against the general lanes (:class:`ObliqueLanes`), which
+write the same physics operation by operation as LIGGGHTS (their LIGGGHTS cross-checks are in
+test_oblique.py)."""
 
 import numpy as np
 import pytest
@@ -9,12 +10,14 @@ from dtcalc import Body, Pair
 from dtcalc.bodies import FixedBody
 from dtcalc.engine import INTEGRATORS, contact_law
 from dtcalc.oblique import collide_oblique, tangential_law
-from dtcalc.sim.oblique import PairHertzMindlinLanes
+from dtcalc.sim.oblique import PairHertzMindlinLanes, WallHertzMindlinLanes
 
 PAIRS = {
     "equal": Pair(Body(radius=0.03)),
     "unequal": Pair(Body(radius=0.02, density=2500.0), Body(radius=0.035, density=7800.0)),
     "fixed": Pair(Body(radius=0.03), FixedBody(radius=0.05)),
+    "wall": Pair.with_wall(Body(radius=0.03)),
+    "curved wall": Pair.with_wall(Body(radius=0.02, density=2500.0), youngs=7e10, radius=-0.3),
 }
 FIELDS = ("normal_after", "tangential_after", "spin_a", "spin_b", "separation_x", "separation_y")
 
@@ -47,6 +50,10 @@ def test_the_default_law_between_two_bodies_takes_the_in_place_lanes():
     wall = Pair.with_wall(Body(radius=0.03))
     wall_law = contact_law("hertz", wall, 0.75)
     assert not PairHertzMindlinLanes.fits(wall_law, tangential_law(wall_law, wall, 0.3), wall, "overlap")
+    assert WallHertzMindlinLanes.fits(wall_law, tangential_law(wall_law, wall, 0.3), wall, "overlap")
+    assert not WallHertzMindlinLanes.fits(law, tangential_law(law, pair, 0.3), pair, "overlap")
+    assert not WallHertzMindlinLanes.fits(wall_law, tangential_law(wall_law, wall, 0.3, sliding="lammps"), wall,
+                                          "overlap")  # fmt: skip
     linear = contact_law("linear", pair, 0.75, stiffness=2e6)
     assert not PairHertzMindlinLanes.fits(linear, tangential_law(linear, pair, 0.3), pair, "overlap")
 
@@ -56,8 +63,11 @@ def test_the_default_law_between_two_bodies_takes_the_in_place_lanes():
 @pytest.mark.parametrize("spins", [(0.0, 0.0), (40.0, -25.0)])
 def test_the_in_place_lanes_are_the_general_lanes(monkeypatch, name, integrator, spins):
     pair = PAIRS[name]
+    if pair.b_is_fixed:
+        spins = (spins[0], 0.0)  # (the wall or the fixed body takes none)
     fast = _run(pair, integrator, spins=spins)
-    monkeypatch.setattr(PairHertzMindlinLanes, "fits", staticmethod(lambda *args: False))
+    for lanes in (PairHertzMindlinLanes, WallHertzMindlinLanes):
+        monkeypatch.setattr(lanes, "fits", staticmethod(lambda *args: False))
     general = _run(pair, integrator, spins=spins)
     np.testing.assert_array_equal(fast.steps_in_contact, general.steps_in_contact)
     for field in FIELDS:
@@ -65,6 +75,23 @@ def test_the_in_place_lanes_are_the_general_lanes(monkeypatch, name, integrator,
         # δ = R − |d| loses the digits of |d| above δ: one ulp of |d| is ~1e-12 of δ at these overlaps
         np.testing.assert_allclose(ours, theirs, rtol=1e-10, atol=1e-12 * np.max(np.abs(theirs)), err_msg=field)
     assert np.ptp(fast.tangential_after) > 0.1  # the lanes do differ: sticking, sliding, rolling
+
+
+@pytest.mark.parametrize("name", ["unequal", "wall"])
+def test_ended_lanes_left_to_run_on_change_no_digit(monkeypatch, name):
+    """The in-place lanes drop their ended lanes only once they are an eighth of those held; until then
+    those run on, apart and without force. Dropping them at every step gives the same, to the last digit."""
+    import dtcalc.sim.oblique as oblique
+
+    pair = PAIRS[name]
+    law, angle, friction, dt, phase = _run(pair, "verlet", per_lane=False)
+    tangential = tangential_law(law, pair, friction)
+    later = collide_oblique(law, tangential, pair, 0.5, angle, dt, onset_phase=phase)
+    monkeypatch.setattr(oblique, "COMPACT_FROM", 1)
+    at_once = collide_oblique(law, tangential, pair, 0.5, angle, dt, onset_phase=phase)
+    for field in (*FIELDS, "steps_in_contact", "contact_duration"):
+        np.testing.assert_array_equal(getattr(later, field), getattr(at_once, field), err_msg=field)
+    assert np.unique(later.steps_in_contact).size > 5  # (the lanes do end at different steps)
 
 
 def test_a_lane_among_others_is_that_lane_alone():

@@ -47,8 +47,12 @@ def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None
             continue  # every lane is in contact after the first step (its first overlap (1 − φ)·v·Δt > 0)
         ended = lanes.ended(step)
         if ended is not None:
-            lanes.finish(ended, step)
-            remaining = remaining[~ended]
+            kept = lanes.finish(ended, step)
+            if kept is None:  # the ended lanes dropped
+                remaining = remaining[~ended]
+            else:  # the lanes ``kept`` of those held (ended ones among them run on: see PairHertzMindlinLanes)
+                remaining[ended] = 0.0
+                remaining = remaining[kept]
         if step % CHECK_EVERY == 0:
             lanes.check_finite(step)
             if progress is not None:

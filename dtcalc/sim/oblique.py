@@ -167,6 +167,7 @@ def collide_oblique_many(jobs) -> list[ObliqueCollisions]:
     return _run(list(jobs), None)
 
 
+COMPACT_FROM = 8  # the in-place lanes drop their ended lanes once they are 1/8 of those they hold
 MAX_LANES = 1 << 16  # lanes of one engine call of collide_oblique_many (the state of a lane is ~0.3 kB)
 
 
@@ -262,6 +263,8 @@ def _lanes_kind(job):
     common = (job.integrator, contact_end, job.max_steps)
     if PairHertzMindlinLanes.fits(law, tangential, pair, contact_end):
         return PairHertzMindlinLanes, common
+    if WallHertzMindlinLanes.fits(law, tangential, pair, contact_end):
+        return WallHertzMindlinLanes, common
     if ObliqueLanes.poolable(law, tangential, contact_end):
         power = law.power_form
         return ObliqueLanes, (*common, float(power[1]), float(power[3]), float(tangential.stiffness_exponent),
@@ -893,10 +896,12 @@ class PairHertzMindlinLanes:
         self.results = {name: np.empty(n) for name in self.RESULTS}
         self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
         self._index = np.arange(n)  # each running lane's row in the results
+        self._alive, self._dead = None, 0  # the lanes ended but not yet dropped (see finish)
         self._buffers(n)
 
     PER_LANE = ("lanes", "dt", "phase", "sigma")
     STACKED = ("d", "v", "a", "en_old")
+    MOVED = ("normal_after", "tangential_after", "spin_a", "spin_b")  # the results of v's rows
 
     def _stacked(self, name, a, b):
         """The pair (a, b) of per-lane values as a (2, 1) column where every lane has the same, else (2, lanes)."""
@@ -917,7 +922,7 @@ class PairHertzMindlinLanes:
 
     @property
     def count(self) -> int:
-        return self.lanes.size
+        return self.lanes.size - self._dead
 
     def kick(self):
         np.add(self.v, self.a, out=self.v)
@@ -979,9 +984,9 @@ class PairHertzMindlinLanes:
         ft = np.multiply(kt, sigma, out=kt)
         np.subtract(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         if apart is not None:  # no force, and a fresh spring, out of contact
-            fn[apart] = 0.0
-            ft[apart] = 0.0
-            sigma[apart] = 0.0
+            np.copyto(fn, 0.0, where=apart)
+            np.copyto(ft, 0.0, where=apart)
+            np.copyto(sigma, 0.0, where=apart)
         self.separated = apart if apart is not None else self._none_apart
         np.multiply(en, fn, out=a_w)  # Fⁿ·en + F_t·t, on body a
         t = np.multiply(ft, en[1], out=p2[1])
@@ -1000,8 +1005,9 @@ class PairHertzMindlinLanes:
         if not self._lowest > 0.0:
             if self._lowest != self._lowest:  # a NaN overlap: the state overflowed
                 self.check_finite(step)
-            if self.separated.any():
-                return self.separated
+            ended = self.separated if self._alive is None else self.separated & self._alive
+            if ended.any():
+                return ended
         return None
 
     def finish(self, done, step):
@@ -1009,16 +1015,23 @@ class PairHertzMindlinLanes:
         rows = self._index[ended]
         res = self.results
         v, d = np.take(self.v, ended, axis=1) / self.dt[ended], np.take(self.d, ended, axis=1)
-        for i, name in enumerate(("normal_after", "tangential_after", "spin_a", "spin_b")):
-            res[name][rows] = v[i]
+        for name, row in zip(self.MOVED, v, strict=True):
+            res[name][rows] = row
         res["steps_in_contact"][rows] = step - 1
         res["contact_duration"][rows] = (step - self.phase[ended]) * self.dt[ended]
         res["separation_x"][rows] = d[0]
         res["separation_y"][rows] = d[1]
-        if ended.size == done.size:  # the last lanes: nothing left to keep
-            self.lanes = self.lanes[:0]
-            return
-        keep = np.flatnonzero(~done)
+        self._dead += ended.size
+        if self._dead == done.size:  # the last lanes: nothing left to keep
+            self.lanes, self._alive, self._dead = self.lanes[:0], None, 0
+            return None
+        if self._dead * COMPACT_FROM < done.size:  # few ended: they run on, apart and without force, until more
+            if self._alive is None:
+                self._alive = np.ones(done.size, dtype=bool)
+            self._alive[ended] = False
+            return slice(None)
+        keep = np.flatnonzero(~done if self._alive is None else self._alive & ~done)
+        self._alive, self._dead = None, 0
         self._index = self._index[keep]
         for name in (*self.PER_LANE, *self.per_lane):
             setattr(self, name, getattr(self, name)[keep])
@@ -1027,6 +1040,7 @@ class PairHertzMindlinLanes:
         if self.separated is not None:
             self.separated = self.separated[keep]
         self._buffers(self.lanes.size)
+        return keep
 
     def check_finite(self, step):
         bad = ~(np.isfinite(self.v[0]) & np.isfinite(self.d[0]))
@@ -1034,4 +1048,121 @@ class PairHertzMindlinLanes:
             raise NonFiniteState(float(self.dt[bad][0]), step)
 
 
-__all__ = ["ObliqueCollisions", "ObliqueLanes", "PairHertzMindlinLanes", "collide_oblique"]
+class WallHertzMindlinLanes(PairHertzMindlinLanes):
+    """:class:`PairHertzMindlinLanes` for a sphere against a wall (flat, or curved: its R_w is in the
+    law's coefficients), the wall's lanes of :meth:`ObliqueLanes._force_in_the_plane`: the normal is
+    fixed, en = −x̂ from the wall to a, so t = ẑ × en = −ŷ does not turn (t_old·t = 1), v_n = −w_x,
+    w·t = −w_y, and the wall takes no spin. The state: d = (distance to the wall, tangential position)
+    of shape (2, lanes), (w_x, w_y, ω_a)·Δt of shape (3, lanes), the same folded constants."""
+
+    @staticmethod
+    def fits(law, tangential, pair, contact_end) -> bool:
+        """Whether these lanes are this law's against a wall (else :class:`ObliqueLanes` runs them)."""
+        power = law.power_form
+        return (
+            tangential.sliding == "liggghts" and pair.is_wall and contact_end == "overlap"
+            and power is not None and (float(power[1]), float(power[3])) == (1.5, 0.25)
+            and (float(tangential.stiffness_exponent), float(tangential.damping_exponent)) == (0.5, 0.25)
+            and not tangential.on_contact_radius and tangential.normal_damping_factor is None
+            and law.coulomb_offset is None and law.cohesion is None and law.end_overlap == 0.0
+        )  # fmt: skip
+
+    def __init__(self, members):
+        integrator = members[0].job.integrator
+        vn0, vt0, phase, wa0 = (_concatenated(members, name) for name in ("vn0", "vt0", "phase", "wa0"))
+        n = vn0.size
+        m = _per_lane(members, lambda job: job.law.effective_mass)
+        self.lanes = np.arange(n)
+        self.per_lane = []  # the names of the coefficients that differ between lanes (the others are floats)
+        self.per_lane_stacked = []
+        _set_coefficient(self, "radsum", _per_lane(members, lambda job: job.pair.a.radius))  # (the lever arm too)
+        _set_coefficient(self, "gain", -m * _per_lane(members, lambda job: _inertias(job.pair)[0]))
+        self.dt = _concatenated(members, "dt")
+        self.phase = phase
+        kick_over_mass = self.dt * (KICK_FRACTION[integrator] / m)  # h/m*
+        k = _per_lane(members, lambda job: job.law.power_form[0])
+        c = _per_lane(members, lambda job: job.law.power_form[2])
+        stiffness = _per_lane(members, lambda job: job.tangential.stiffness)
+        damping = _per_lane(members, lambda job: job.tangential.damping)
+        _set_coefficient(self, "k_h", k * kick_over_mass * self.dt)
+        _set_coefficient(self, "c_h", c * kick_over_mass)
+        _set_coefficient(self, "kt_h", stiffness * kick_over_mass * self.dt)
+        _set_coefficient(self, "gt_h", damping * kick_over_mass)
+        _set_coefficient(self, "mu", _concatenated(members, "mu"))
+        self.d = np.zeros((2, n))
+        self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
+        self.v = np.array([vn0, vt0, wa0]) * self.dt  # (w_x, w_y, ω_a)·Δt
+        self.a = np.zeros((3, n))  # their kicks: accelerations times h·Δt
+        self.sigma = np.zeros(n)  # −s_t, s_t the spring along t = −ŷ
+        self.separated = None
+        self.results = {name: np.empty(n) for name in self.RESULTS}
+        self.results["spin_b"][:] = 0.0  # (the wall's)
+        self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+        self._index = np.arange(n)
+        self._alive, self._dead = None, 0
+        self._buffers(n)
+
+    STACKED = ("d", "v", "a")
+    MOVED = ("normal_after", "tangential_after", "spin_a")
+
+    def _buffers(self, n):
+        self._b1, self._b2, self._b3, self._b4, self._b5 = np.empty((5, n))
+        self._slide = np.empty(n, dtype=bool)
+        self._none_apart = np.zeros(n, dtype=bool)
+        self._rows = (self.v[0], self.v[1], self.v[:2], self.v[2], self.a[0], self.a[1], self.a[2])
+
+    def force(self):
+        # as PairHertzMindlinLanes.force, en = (−1, 0): the names say what a buffer holds at that point
+        b1, b2, b3, b4, b5 = self._b1, self._b2, self._b3, self._b4, self._b5
+        wx, wy, _, spin, ax, ay, a_spin = self._rows
+        sigma, slide = self.sigma, self._slide
+        delta = np.subtract(self.radsum, self.d[0], out=b1)
+        self._lowest = lowest = delta.min()
+        apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
+        root = np.sqrt(delta, out=b2)  # NaN out of contact: zeroed below
+        quarter = np.sqrt(root, out=b3)
+        lever = np.multiply(delta, -0.5, out=b4)
+        np.add(lever, self.radsum, out=lever)  # r = R − δ/2, to the contact point
+        fn = np.multiply(delta, root, out=delta)  # eqs 13, 14, times h·Δt/m*: v_n = −w_x
+        np.multiply(fn, self.k_h, out=fn)
+        vn = np.multiply(wx, quarter, out=b5)
+        np.multiply(vn, self.c_h, out=vn)
+        np.add(fn, vn, out=fn)
+        kt = np.multiply(root, self.kt_h, out=root)
+        gt = np.multiply(quarter, self.gt_h, out=quarter)
+        wct = np.multiply(lever, spin, out=b5)
+        np.add(wct, wy, out=wct)  # −w_c·t = w_y + r·ω_a (w·t = −w_y)
+        np.add(sigma, wct, out=sigma)  # σ = −s_t ← σ − (w_c·t)·Δt (t does not turn)
+        fcrit = np.abs(fn, out=ax)
+        np.multiply(fcrit, self.mu, out=fcrit)
+        spring = np.abs(sigma, out=ay)
+        np.multiply(spring, kt, out=spring)
+        np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
+        damping = np.multiply(gt, wct, out=gt)  # −γ_t·w_c·t
+        if slide.any():
+            np.logical_not(slide, out=slide)
+            np.multiply(damping, slide, out=damping)  # no damping while sliding
+            ratio = np.divide(fcrit, spring, out=spring)
+            np.fmin(ratio, 1.0, out=ratio)
+            np.multiply(sigma, ratio, out=sigma)  # cut back to μ|Fⁿ|/k_t while sliding
+        ft = np.multiply(kt, sigma, out=kt)
+        np.add(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
+        if apart is not None:  # no force, and a fresh spring, out of contact
+            np.copyto(fn, 0.0, where=apart)
+            np.copyto(ft, 0.0, where=apart)
+            np.copyto(sigma, 0.0, where=apart)
+        self.separated = apart if apart is not None else self._none_apart
+        np.negative(fn, out=ax)  # Fⁿ·en + F_t·t on body a, en = −x̂, t = −ŷ
+        np.negative(ft, out=ay)
+        np.multiply(lever, ft, out=lever)  # T = −r·F_t
+        np.multiply(lever, self.gain, out=a_spin)
+
+    def ended(self, step):
+        if self.separated is None:  # moved since the last force (euler, symplectic-euler)
+            gap = self.radsum - self.d[0]
+            self._lowest = float(gap.min())
+            self.separated = gap <= 0.0
+        return super().ended(step)
+
+
+__all__ = ["ObliqueCollisions", "ObliqueLanes", "PairHertzMindlinLanes", "WallHertzMindlinLanes", "collide_oblique"]
