@@ -169,3 +169,30 @@ def test_friction_solves_run_together_are_each_solve_run_alone():
         assert one.dt is not None
         assert pooled.dt == one.dt and pooled.governing_angle == one.governing_angle
         assert pooled.dt_exceeds == one.dt_exceeds and pooled.dt_normal_only == one.dt_normal_only
+
+
+@pytest.mark.parametrize(
+    ("where", "answer", "lowest"),
+    [("above the start", 0.05, "start"), ("below the start", 0.0015, 1e-3), ("nowhere", 10.0, "start")],
+)
+def test_the_friction_solves_locating_pass_looks_below_its_start_only_where_the_start_misses(where, answer, lowest):
+    """The locating pass scans the 10 % grid upward from C_ΔT = 0.004; the points below, the dearest, only
+    where 0.004 already misses (α here rises through the 5 % target at C_ΔT = ``answer``)."""
+    from dtcalc.sim.steps import run_steps
+    from dtcalc.studies.settings import LOCATE_RATIO, LOCATE_START
+    from dtcalc.studies.solve import _locate_steps, solve_grid
+
+    coarse = solve_grid(1e-3, 0.5, LOCATE_RATIO)
+    asked = []
+
+    def evaluate(dts):  # (steps that need no collision)
+        asked.extend(dts)
+        return 5.0 * np.asarray(dts) / answer, np.zeros(np.size(dts))
+        yield
+
+    points, miss = run_steps(_locate_steps(evaluate, coarse, 1.0, 5.0))
+    first_over = coarse[coarse > answer]
+    assert miss == (float(first_over[0]) if first_over.size else None), where
+    assert min(asked) == pytest.approx(LOCATE_START if lowest == "start" else lowest, rel=0.1)
+    judged = coarse[(coarse >= min(asked)) & (coarse <= (miss or coarse[-1]))]
+    assert points == judged.size and set(judged) <= set(asked)

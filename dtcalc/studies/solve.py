@@ -21,6 +21,7 @@ from .settings import (
     DEFAULT_RAYLEIGH_LIMIT,
     LOCATE_PHASES,
     LOCATE_RATIO,
+    LOCATE_START,
     OBLIQUE_LANE_COST,
     SAFE_BELOW,
     SCAN_BATCH,
@@ -393,6 +394,30 @@ def _scan_upward_steps(evaluate, dts: np.ndarray, error: float, batch: int = SCA
     return (out, None) if not extras else (out, None, np.concatenate(extras))
 
 
+def _locate_steps(evaluate, coarse: np.ndarray, contact_time: float, error: float):
+    """The friction solve's locating pass as steps: the first miss of ``evaluate(dts)`` (steps, returning
+    the worst α of each step and their angles) upward on the ``coarse`` grid of C_ΔT, from
+    :data:`LOCATE_START` (or the grid's start, if higher); where that start misses already, the points
+    below it are scanned too (the answer lies below). Returns the grid points judged, from the lowest
+    simulated up to the miss, and the C_ΔT of the miss (None: none).
+
+    The points below the start cost the most (about 1/C_ΔT each). Where the start passes they are left
+    out: the pass only places the fine scan, which judges every grid step from a factor ``safe_below``
+    below its answer, wherever that is."""
+
+    def scan(part):
+        alphas, i, *_ = yield from _scan_upward_steps(lambda k, dts: evaluate(dts), part * contact_time, error,
+                                                      batch=part.size)  # fmt: skip
+        return alphas.size, i
+
+    first = min(int(np.searchsorted(coarse, LOCATE_START * (1 - 1e-12))), coarse.size - 1)
+    points, i = yield from scan(coarse[first:])
+    if i != 0 or first == 0:
+        return points, None if i is None else float(coarse[first + i])
+    below, j = yield from scan(coarse[:first])  # the start misses: the answer lies below it
+    return (below + 1, float(coarse[first])) if j is None else (below, float(coarse[j]))
+
+
 def _solve_oblique(*args, **kwargs) -> Solution:
     """solve with friction (:func:`_solve_oblique_steps`, run alone)."""
     return run_steps(_solve_oblique_steps(*args, **kwargs))
@@ -421,7 +446,8 @@ def _solve_oblique_steps(
     ``sim``, held at θ = 0, gives the friction and the spins; ``judge`` an :class:`AngleJudge` built already).
 
     A locating pass on a 10 % grid with every 8th onset phase (a subset of the judged ones, so a
-    miss there is a miss of the full judgement too) finds the first coarse miss; the 0.5 % grid is
+    miss there is a miss of the full judgement too) finds the first coarse miss from C_ΔT = 0.004
+    (below it only where 0.004 misses: :func:`_locate_steps`); the 0.5 % grid is
     then scanned with every phase and angle from a factor :data:`SAFE_BELOW` below that miss
     upward to its first miss, and again from further down until the scan starts at least that
     factor below its answer (or at ``c_min``). The answer and every grid step from the scan's
@@ -455,9 +481,7 @@ def _solve_oblique_steps(
     coarse = solve_grid(c_min, c_max, LOCATE_RATIO)
     few = phases[:: max(1, phases.size // LOCATE_PHASES)]
     fine_all = solve_grid(c_min, c_max)
-    located = yield from _scan_upward_steps(lambda k, dts: worst(dts, few), coarse * contact_time, error,
-                                            batch=coarse.size)  # fmt: skip
-    miss = None if located[1] is None else float(coarse[located[1]])
+    located, miss = yield from _locate_steps(lambda dts: worst(dts, few), coarse, contact_time, error)
     # the fine scan, every phase, from a factor safe_below below the located miss
     start_c = max(c_min, (c_max if miss is None else miss) / safe_below)
     end_c = c_max if miss is None else miss * LOCATE_RATIO
@@ -507,7 +531,7 @@ def _solve_oblique_steps(
         c_min=c_min, c_max=c_max, law=law, velocity=speed, rayleigh_time=float(pair_rayleigh_time(pair)),
         stability_limit=float(engine.stability_limit(law, speed)), friction=float(obliquity.friction),
         angles=tuple(float(a) for a in angles), dt_normal_only=head_on.dt if head_on else None,
-        grid_points=located[0].size + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
+        grid_points=located + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=converged,
         unconverged_angles=tuple(judge.unconverged_angles),
     )  # fmt: skip
