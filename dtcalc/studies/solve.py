@@ -19,6 +19,7 @@ from ..relations import (
 from ..sim.steps import run_steps
 from .settings import (
     DEFAULT_RAYLEIGH_LIMIT,
+    LOCATE_BATCH,
     LOCATE_PHASES,
     LOCATE_RATIO,
     LOCATE_START,
@@ -397,9 +398,9 @@ def _scan_upward_steps(evaluate, dts: np.ndarray, error: float, batch: int = SCA
 def _locate_steps(evaluate, coarse: np.ndarray, contact_time: float, error: float):
     """The friction solve's locating pass as steps: the first miss of ``evaluate(dts)`` (steps, returning
     the worst α of each step and their angles) upward on the ``coarse`` grid of C_ΔT, from
-    :data:`LOCATE_START` (or the grid's start, if higher); where that start misses already, the points
-    below it are scanned too (the answer lies below). Returns the grid points judged, from the lowest
-    simulated up to the miss, and the C_ΔT of the miss (None: none).
+    :data:`LOCATE_START` (or the grid's start, if higher), :data:`LOCATE_BATCH` points a round; where that
+    start misses already, the points below it are scanned too (the answer lies below). Returns the grid
+    points judged, from the lowest simulated up to the miss, and the C_ΔT of the miss (None: none).
 
     The points below the start cost the most (about 1/C_ΔT each). Where the start passes they are left
     out: the pass only places the fine scan, which judges every grid step from a factor ``safe_below``
@@ -407,7 +408,7 @@ def _locate_steps(evaluate, coarse: np.ndarray, contact_time: float, error: floa
 
     def scan(part):
         alphas, i, *_ = yield from _scan_upward_steps(lambda k, dts: evaluate(dts), part * contact_time, error,
-                                                      batch=part.size)  # fmt: skip
+                                                      batch=LOCATE_BATCH)  # fmt: skip
         return alphas.size, i
 
     first = min(int(np.searchsorted(coarse, LOCATE_START * (1 - 1e-12))), coarse.size - 1)
