@@ -38,7 +38,10 @@ without spin, need no tangential part: they are run by the head-on engine, to th
 and at its cost. The default law between two bodies (the paper's Hertz–Mindlin under LIGGGHTS'
 rule, what every oblique study runs) has its own lanes, :class:`PairHertzMindlinLanes`: the same
 formulas in place, at about 60 % of the cost of :class:`ObliqueLanes` (20,000 lanes), which runs
-every other law, rule and wall.
+every other law and rule; against a wall it is :class:`WallHertzMindlinLanes`, the same with the
+normal fixed (less than half the general lanes' cost on a deck's walls). The in-place lanes drop
+their ended lanes only once they are an eighth of those held (:data:`COMPACT_FROM`); until then
+those run on, apart and without force, which changes no digit.
 """
 
 from __future__ import annotations
