@@ -25,7 +25,7 @@ import numpy as np
 
 from . import engine
 from ._record import Record
-from .bodies import DEFAULT_POISSON, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
+from .bodies import DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
 from .criteria import liggghts_hertz_time
 from .decks import Deck, refuse_not_yet_judged
 from .decks.laws import not_yet_judged
@@ -512,8 +512,9 @@ def judge_deck(
     approximation (see :func:`_tangential_kind`); without, every pair's α_t is that of its own collision."""
     from .oblique_study import AngleJudge
     from .sim.steps import run_together
-    from .studies import Obliquity, Simulation, converged_restitution, onset_phase_values, solve
-    from .studies.solve import friction_solve_steps
+    from .studies import Obliquity, Simulation, converged_restitution, onset_phase_values
+    from .studies.settings import SOLVE_INTEGRATOR
+    from .studies.solve import friction_solve_steps, head_on_solve_steps
 
     refuse_not_yet_judged(deck)
     if velocity is None:
@@ -589,28 +590,33 @@ def judge_deck(
             out[idx] = result.alpha.reshape(len(idx), phases.size).max(axis=1)
         return out
 
-    solved: dict[tuple, float | None] = {}
+    def normal_kind(i):
+        """What the pair's normal half head-on depends on: for the paper's two laws only the law's form and its
+        restitution, so one scan per kind; a deck law its own, against its converged restitution."""
+        c = checks[i]
+        return ("own", i) if c.law is not None else (c.model, round(c.restitution, 12), c.stiffness is None)
+
+    def normal_simulation(i) -> Simulation:
+        """The head-on collision of the pair's normal half, as ``solve`` takes it."""
+        c = checks[i]
+        deck_law = c.law is not None
+        return Simulation(
+            model=c.model, pair=c.pair, integrator=SOLVE_INTEGRATOR, velocity=velocity, error=error,
+            phases=phases, restitution=DEFAULT_RESTITUTION if deck_law else c.restitution,
+            stiffness=None if deck_law else c.stiffness, contact_end=c.contact_end if deck_law else "overlap",
+            parts=DeckLaw(c.law) if deck_law else None,
+        )  # fmt: skip
+
+    # C_ΔT of each normal kind's head-on solve, all of them in lockstep (their lanes pooled)
+    firsts = {}
+    for i in range(len(checks)):
+        if i not in sticks:
+            firsts.setdefault(normal_kind(i), i)
+    solutions = run_together(head_on_solve_steps(normal_simulation(i)) for i in firsts.values())
+    solved = {kind: found.c_dt for kind, found in zip(firsts, solutions, strict=True)}
 
     def normal_c_of(i):
-        """C_ΔT of the pair's normal half head-on: for the paper's two laws it depends only on the law's form
-        and its restitution, so one scan per kind; a deck law its own, against its converged restitution."""
-        c = checks[i]
-        if i in sticks:
-            return None
-        kind = ("own", i) if c.law is not None else (c.model, round(c.restitution, 12), c.stiffness is None)
-        if kind not in solved:
-            if c.law is not None:
-                found = solve(
-                    c.model, c.pair, error=error, velocity=velocity, onset_phases=onset_phases, rayleigh_limit=None,
-                    parts=DeckLaw(c.law), contact_end=c.contact_end,
-                )  # fmt: skip
-            else:
-                found = solve(
-                    c.model, c.pair, error=error, velocity=velocity, restitution=c.restitution,
-                    stiffness=c.stiffness, onset_phases=onset_phases, rayleigh_limit=None,
-                )  # fmt: skip
-            solved[kind] = found.c_dt
-        return solved[kind]
+        return None if i in sticks else solved[normal_kind(i)]
 
     # the tangential half: one judge (references) and one friction solve per shared dimensionless collision
     # (a deck law's: its own judge, on its own collision)

@@ -144,6 +144,40 @@ def test_lanes_with_different_steps_equal_single_runs():
         assert together.alpha[i] == collide(law, V, dt, integrator="verlet").alpha[0]
 
 
+def test_jobs_run_as_lanes_of_one_call_are_each_jobs_own_run(monkeypatch):
+    """collide_many: the paper's laws of different bodies and restitutions pool into one call of their
+    integrator; a law of other parts (LIGGGHTS' cohesion) runs alone; each job's results are its own run's,
+    to the last digit."""
+    import dtcalc.sim.headon as headon
+    from dtcalc.models import make_law
+    from dtcalc.sim.headon import HeadOnJob, collide_many
+
+    glass = Pair(Body(radius=0.004, youngs=7e10, poisson=0.22, density=2500.0), Body(radius=0.01))
+    jobs = []
+    for k, (pair, zeta) in enumerate([(STEEL, 0.75), (STEEL, 0.4), (glass, 0.9)]):
+        law = contact_law("hertz", pair, zeta)
+        steps = float(law.duration(V)) / np.array([30.0, 80.0, 200.0])
+        jobs.append(HeadOnJob(law, V + 0.1 * k, np.repeat(steps, 3), onset_phase=np.tile([0.0, 0.3, 0.7], 3)))
+    linear = contact_law("linear", STEEL, 0.6)
+    jobs.append(HeadOnJob(linear, V, float(linear.duration(V)) / 50.0, integrator="euler"))
+    cohesive = make_law("hertz", STEEL, restitution=0.8, cohesion="sjkr", cohesion_energy_density=1e3)
+    jobs.append(HeadOnJob(cohesive, V, float(cohesive.duration(V)) / 100.0))
+    calls = []
+    run = headon._run
+
+    def counted(law, lanes, *rest):
+        calls.append(lanes.v.size)
+        return run(law, lanes, *rest)
+
+    monkeypatch.setattr(headon, "_run", counted)
+    pooled = collide_many(jobs)
+    assert sorted(calls) == [1, 1, 27]  # the paper's Hertz jobs in one call; the linear (euler), the cohesive alone
+    for job, result in zip(jobs, pooled, strict=True):
+        own = collide(job.law, job.velocity, job.dt, onset_phase=job.onset_phase, integrator=job.integrator)
+        for name in result._fields:
+            np.testing.assert_array_equal(getattr(result, name), getattr(own, name), err_msg=name)
+
+
 def test_the_touching_start_is_not_the_worst_onset():
     # at 15 steps per contact the error depends on where in a step the contact begins: the worst of
     # 16 onsets is over three times the touching start's (which is what solve's worst case guards)

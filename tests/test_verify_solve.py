@@ -171,6 +171,28 @@ def test_friction_solves_run_together_are_each_solve_run_alone():
         assert pooled.dt_exceeds == one.dt_exceeds and pooled.dt_normal_only == one.dt_normal_only
 
 
+def test_head_on_solves_run_together_are_each_solve_run_alone():
+    """check runs the head-on solves of all its kinds of collision in lockstep, their lanes pooled: the
+    answers are solve's own."""
+    from dtcalc.bodies import make_pair
+    from dtcalc.sim.steps import run_together
+    from dtcalc.studies import Simulation
+    from dtcalc.studies.solve import head_on_solve_steps
+
+    settings = [("hertz", make_pair(0.03), 0.75), ("hertz", make_pair(0.01, density=2500.0), 0.4),
+                ("linear", make_pair(0.02), 0.6)]  # fmt: skip
+    alone = [solve(model, pair, velocity=1.0, restitution=zeta, onset_phases=4, rayleigh_limit=None)
+             for model, pair, zeta in settings]  # fmt: skip
+    together = run_together(
+        head_on_solve_steps(Simulation(model=model, pair=pair, integrator="verlet", velocity=1.0, restitution=zeta,
+                                       phases=onset_phase_values(4)))
+        for model, pair, zeta in settings
+    )  # fmt: skip
+    for one, pooled in zip(alone, together, strict=True):
+        assert one.dt is not None
+        assert pooled.dt == one.dt and pooled.dt_exceeds == one.dt_exceeds and pooled.c_dt == one.c_dt
+
+
 @pytest.mark.parametrize(
     ("where", "answer", "lowest"),
     [("above the start", 0.05, "start"), ("below the start", 0.0015, 1e-3), ("nowhere", 10.0, "start")],

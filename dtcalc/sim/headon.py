@@ -22,6 +22,8 @@ attractive the contact ends and no force acts any more.
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 import numpy as np
 
 from .._record import Record
@@ -119,38 +121,112 @@ def collide(
     Ghasemi, Mousavi and Banisi, eqs 1–4, 6, 8–10, 13, 14, 19, 20; velocity Verlet as in LAMMPS
     src/fix_nve_sphere.cpp.
     """
-    check_integrator(integrator)
-    check_contact_end(contact_end)
-    check_force_end(law, contact_end)
-    check_count("max_steps", max_steps)
+    job = HeadOnJob(law, velocity, dt, onset_phase, integrator, contact_end, max_steps, target_restitution)
+    return _run(law, _Lanes(job), integrator, contact_end, max_steps, progress)
 
+
+class HeadOnJob(Record):
+    """The arguments of one :func:`collide` call, for :func:`collide_many`."""
+
+    _fields = ("law", "velocity", "dt", "onset_phase", "integrator", "contact_end", "max_steps",
+               "target_restitution", "progress")  # fmt: skip
+    __slots__ = _fields
+    _defaults: ClassVar[dict] = {
+        "onset_phase": 0.0,
+        "integrator": "verlet",
+        "contact_end": "overlap",
+        "max_steps": DEFAULT_MAX_STEPS,
+        "target_restitution": None,
+        "progress": None,  # (reported where the job runs alone)
+    }
+
+
+def collide_many(jobs) -> list[Collisions]:
+    """:func:`collide` for each of ``jobs`` (:class:`HeadOnJob`), the same results to the last digit, at the
+    cost of fewer engine calls: the jobs whose laws are power laws of the same exponents and no other part
+    (the paper's two laws), under the same integrator, contact end and step budget, run as lanes of one
+    call, each lane with its own coefficients."""
+    jobs = list(jobs)
+    prepared = [_Lanes(job) for job in jobs]
+    groups: dict[tuple, list[int]] = {}
+    for k, job in enumerate(jobs):
+        law = job.law
+        pools = law.power_form is not None and law.cohesion is None and not law.cohesive
+        key = (job.integrator, job.contact_end, job.max_steps, float(law.end_overlap), law.name,
+               *(law.power_form[1::2] if pools else (id(job),)))  # fmt: skip
+        groups.setdefault(key, []).append(k)
+    results = [None] * len(jobs)
+    for members in groups.values():
+        first = jobs[members[0]]
+        lanes = _Lanes.together([prepared[k] for k in members])
+        progress = first.progress if len(members) == 1 else None
+        together = _run(first.law, lanes, first.integrator, first.contact_end, first.max_steps, progress)
+        start = 0
+        for k in members:
+            stop = start + prepared[k].v.size
+            results[k] = Collisions(*(getattr(together, name)[start:stop] for name in Collisions._fields))
+            start = stop
+    return results
+
+
+class _Lanes:
+    """A job's lanes broadcast and checked: v, Δt, φ, the power law's k and c, m*, the ζ judged against and
+    the estimated steps of each (several jobs' joined: :meth:`together`)."""
+
+    FIELDS = ("v", "dt", "phase", "k", "c", "m", "zeta", "steps_needed")
+
+    def __init__(self, job: HeadOnJob | None):
+        if job is None:
+            return
+        law = job.law
+        check_integrator(job.integrator)
+        check_contact_end(job.contact_end)
+        check_force_end(law, job.contact_end)
+        check_count("max_steps", job.max_steps)
+        power = law.power_form
+        k, c = (power[0], power[2]) if power is not None else (0.0, 0.0)
+        zeta = law.restitution if job.target_restitution is None else job.target_restitution
+        zeta = np.nan if zeta is None else zeta
+        arrays = np.broadcast_arrays(
+            np.asarray(job.velocity, dtype=float),
+            np.asarray(job.dt, dtype=float),
+            np.asarray(job.onset_phase, dtype=float),
+            np.asarray(k, dtype=float),
+            np.asarray(c, dtype=float),
+            np.asarray(law.effective_mass, dtype=float),
+            np.asarray(zeta, dtype=float),
+        )
+        self.v, self.dt, self.phase, self.k, self.c, self.m, self.zeta = (
+            np.array(a, dtype=float).reshape(-1) for a in arrays
+        )
+        check("velocity", self.v)
+        check("dt", self.dt)
+        check("onset_phase", self.phase)
+        with np.errstate(all="ignore"):
+            duration = law.duration(self.v) * np.ones_like(self.dt)
+            self.steps_needed = duration / self.dt + 2
+        if not np.all(np.isfinite(duration) & (duration > 0)):
+            raise OutOfNumericRange("the estimated contact duration")
+        worst = float(np.max(self.steps_needed))
+        if worst > job.max_steps:
+            raise StepBudgetExceeded(worst, job.max_steps)
+
+    @classmethod
+    def together(cls, parts):
+        if len(parts) == 1:
+            return parts[0]
+        joined = cls(None)
+        for name in cls.FIELDS:
+            setattr(joined, name, np.concatenate([getattr(part, name) for part in parts]))
+        return joined
+
+
+def _run(law, lanes: _Lanes, integrator, contact_end, max_steps, progress) -> Collisions:
+    """The collisions of ``lanes`` under ``law``'s form (its coefficients: the lanes')."""
     power = law.power_form
-    k, p, c, q = power if power is not None else (0.0, None, 0.0, None)
-    zeta = law.restitution if target_restitution is None else target_restitution
-    zeta = np.nan if zeta is None else zeta
-    arrays = np.broadcast_arrays(
-        np.asarray(velocity, dtype=float),
-        np.asarray(dt, dtype=float),
-        np.asarray(onset_phase, dtype=float),
-        np.asarray(k, dtype=float),
-        np.asarray(c, dtype=float),
-        np.asarray(law.effective_mass, dtype=float),
-        np.asarray(zeta, dtype=float),
-    )
-    v, dt, phase, k, c, m, zeta = (np.array(a, dtype=float).reshape(-1) for a in arrays)
-    check("velocity", v)
-    check("dt", dt)
-    check("onset_phase", phase)
-
-    with np.errstate(all="ignore"):
-        duration = law.duration(v) * np.ones_like(dt)
-        steps_needed = duration / dt + 2
-    if not np.all(np.isfinite(duration) & (duration > 0)):
-        raise OutOfNumericRange("the estimated contact duration")
-    worst = float(np.max(steps_needed))
-    if worst > max_steps:
-        raise StepBudgetExceeded(worst, max_steps)
-
+    p, q = (power[1], power[3]) if power is not None else (None, None)
+    v, dt, phase, k, c, m, zeta = lanes.v, lanes.dt, lanes.phase, lanes.k, lanes.c, lanes.m, lanes.zeta
+    steps_needed = lanes.steps_needed
     with np.errstate(all="ignore"):
         # Per-lane coefficients of the acceleration a = -(k·δ^p + c·δ^q·u)/m.
         clamp = contact_end == "force" and law.cohesion is not None  # LIGGGHTS' limitForce before cohesion

@@ -1,11 +1,12 @@
 """Studies written as steps, so that many of them share engine calls.
 
-A study's steps are a generator that yields a list of :class:`~dtcalc.sim.oblique.ObliqueJob` (the
-collisions it needs next), is sent their results (:class:`~dtcalc.sim.oblique.ObliqueCollisions`, one
-per job) and returns its outcome. :func:`run_steps` runs one study; :func:`run_together` runs many in
+A study's steps are a generator that yields a list of :class:`~dtcalc.sim.oblique.ObliqueJob` and
+:class:`~dtcalc.sim.headon.HeadOnJob` (the collisions it needs next), is sent their results
+(:class:`~dtcalc.sim.oblique.ObliqueCollisions`, :class:`~dtcalc.sim.headon.Collisions`, one per job) and
+returns its outcome. :func:`run_steps` runs one study; :func:`run_together` runs many in
 lockstep, the jobs of every study still running in one :func:`~dtcalc.sim.oblique.collide_oblique_many`
-call a round, which pools the lanes alike across studies (``check`` judges all the collisions of a deck
-so). The outcomes are those of each study run alone, to the last digit.
+and one :func:`~dtcalc.sim.headon.collide_many` call a round, which pool the lanes alike across studies
+(``check`` judges all the collisions of a deck so). The outcomes are those of each study run alone, to the last digit.
 """
 
 from __future__ import annotations
@@ -23,11 +24,9 @@ def run_together(studies) -> list:
     pending = {}
     for k, steps in enumerate(studies):
         _advance(k, steps, None, pending, outcomes)
-    if pending:
-        from .oblique import collide_oblique_many  # (only when a study needs a collision: solve head-on does not)
     while pending:
         order = list(pending)
-        results = collide_oblique_many([job for k in order for job in pending[k]])
+        results = _collide([job for k in order for job in pending[k]])
         asked, pending = pending, {}
         start = 0
         for k in order:
@@ -35,6 +34,26 @@ def run_together(studies) -> list:
             _advance(k, studies[k], results[start:stop], pending, outcomes)
             start = stop
     return outcomes
+
+
+def _collide(jobs) -> list:
+    """The results of ``jobs``, head-on (:class:`~dtcalc.sim.headon.HeadOnJob`) and oblique ones
+    (:class:`~dtcalc.sim.oblique.ObliqueJob`), each kind pooled in its engine's calls."""
+    from .headon import HeadOnJob, collide_many
+
+    head_on = [k for k, job in enumerate(jobs) if isinstance(job, HeadOnJob)]
+    oblique = [k for k, job in enumerate(jobs) if not isinstance(job, HeadOnJob)]
+    results = [None] * len(jobs)
+    if head_on:
+        results_of = collide_many([jobs[k] for k in head_on])
+        for k, result in zip(head_on, results_of, strict=True):
+            results[k] = result
+    if oblique:
+        from .oblique import collide_oblique_many  # (only when a study needs an oblique collision)
+
+        for k, result in zip(oblique, collide_oblique_many([jobs[k] for k in oblique]), strict=True):
+            results[k] = result
+    return results
 
 
 def _advance(k, steps, results, pending, outcomes):

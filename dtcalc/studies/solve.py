@@ -299,29 +299,34 @@ def _angles_scanned(sim: Simulation) -> Simulation:
 
 
 def _solve_head_on(sim: Simulation, c_min: float, c_max: float, rayleigh_limit: float | None) -> Solution:
-    """solve without friction: the 0.5 % grid scanned upward to its first miss, worst over the onset phases."""
+    """solve without friction: the 0.5 % grid scanned upward to its first miss, worst over the onset phases
+    (:func:`head_on_solve_steps`, run alone)."""
+    return run_steps(head_on_solve_steps(sim, c_min, c_max, rayleigh_limit))
+
+
+def head_on_solve_steps(sim: Simulation, c_min: float = SOLVE_C_MIN, c_max: float = SOLVE_C_MAX,
+                        rayleigh_limit: float | None = None):  # fmt: skip
+    """:func:`solve` without friction as steps (:mod:`dtcalc.sim.steps`), a batch of grid points a round:
+    ``check`` runs the head-on solves of all a deck's kinds of collision together, their lanes pooled."""
+    from ..sim.headon import HeadOnJob
+
     law, velocity, paper, phases = sim.law, sim.normal_speed, sim.paper, sim.phases
     contact_time = paper.contact_time
     grid = solve_grid(c_min, c_max)
 
-    def worst(dts: np.ndarray, report=None) -> np.ndarray:
-        result = engine.collide(
-            law,
-            velocity,
-            np.repeat(dts, phases.size),
-            integrator=sim.integrator,
-            onset_phase=np.tile(phases, dts.size),
-            contact_end=sim.contact_end,
-            max_steps=sim.max_steps,
-            progress=report,
-            target_restitution=paper.restitution,
-        )
-        return result.alpha.reshape(dts.size, phases.size).max(axis=1)
+    def worst(dts: np.ndarray, report=None):
+        job = HeadOnJob(
+            law, velocity, np.repeat(dts, phases.size), onset_phase=np.tile(phases, dts.size),
+            integrator=sim.integrator, contact_end=sim.contact_end, max_steps=sim.max_steps,
+            target_restitution=paper.restitution, progress=report,
+        )  # fmt: skip
+        (result,) = yield [job]
+        return result.alpha.reshape(dts.size, phases.size).max(axis=1), None
 
     cost = phases.size / grid + STEP_OVERHEAD / grid / SCAN_BATCH  # lane steps of each grid point, overhead shared
     work = _Work(sim.progress, float(np.sum(cost)))
-    alphas, i = _scan_upward(
-        lambda k, dts: (worst(dts, work.stage(float(np.sum(cost[k])))), None), grid * contact_time, sim.error
+    alphas, i = yield from _scan_upward_steps(
+        lambda k, dts: worst(dts, work.stage(float(np.sum(cost[k])))), grid * contact_time, sim.error
     )
     work.done()
     common = dict(
