@@ -296,6 +296,7 @@ def _run(jobs, progress) -> list[ObliqueCollisions]:
 
 PARALLEL_FROM = 5e6  # lane steps of a round of calls from which they are shared out among worker processes
 MIN_SPLIT_LANES = 1024  # a call split for an even share keeps at least this many lanes
+STEP_COST = 3000.0  # an engine step of a call costs about as much as this many lane steps, whatever its lanes
 
 
 def workers() -> int:
@@ -323,8 +324,9 @@ def _in_workers(calls) -> list:
     total = sum(work)
     if count < 2 or total < PARALLEL_FROM or not hasattr(os, "fork"):
         return [(cls, members, None) for cls, members in calls]
-    share = total / (2 * count)  # no call of more than half a worker's share
-    calls = [piece for call, w in zip(calls, work, strict=True) for piece in _split(call, math.ceil(w / share))]
+    share = total / (2 * count)  # no call whose lanes' steps are more than half a worker's share, …
+    calls = [piece for call in calls for piece in _split(call, math.ceil(_work(call[1], steps=False) / share))]
+    # (… its own steps, which every piece pays again, left out: a call that has many steps but few lanes stays whole)
     work = [_work(members) for _, members in calls]
     shares, loads = [[] for _ in range(count)], [0.0] * count
     for k in sorted(range(len(calls)), key=lambda k: -work[k]):  # the longest first, each to the least loaded
@@ -377,9 +379,12 @@ def _collect(child) -> dict:
     return pickle.loads(data) if status == 0 and data else {}
 
 
-def _work(members) -> float:
-    """The estimated lane steps of a call."""
-    return float(sum(np.sum(m.steps_needed) for m in members))
+def _work(members, steps: bool = True) -> float:
+    """The estimated cost of a call in lane steps: its lanes' steps and (``steps``) :data:`STEP_COST` for each
+    of its own."""
+    lanes = [m.steps_needed for m in members]
+    own = STEP_COST * max(float(np.max(s)) for s in lanes) if steps else 0.0
+    return float(sum(np.sum(s) for s in lanes)) + own
 
 
 def _split(call, pieces: int) -> list:
