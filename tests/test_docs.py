@@ -107,6 +107,32 @@ def test_readme_examples_show_real_output():
     assert update["updated"](text) == text, "README.md is stale: run python man/update_readme.py"
 
 
+def test_the_readmes_table_of_oblique_errors_is_what_oblique_prints(dtcalc):
+    """The steel balls' α, α_t and spin error against the angle (README, "α_t"), each cell to its printed digits,
+    at the paper's step and at the normal-only step solve finds."""
+    import json
+
+    text = (ROOT / "README.md").read_text()
+    table = text[text.index("| θ (°) | α, 2.34 µs |") :].split("\n\n")[0].splitlines()[2:]
+    normal_only = dtcalc("solve", "hertz", "--radius", "3cm", "--velocity", "0.5", "-f", "value").stdout.strip()
+    assert normal_only.startswith("3.43")  # (the table's 34.4 µs)
+    args = ("oblique", "hertz", "--radius", "3cm", "--velocity", "0.5", "--friction", "0.3", "-i", "verlet")
+    args = (*args, "-f", "json")
+    papers = json.loads(dtcalc(*args).stdout)["angles"]
+    at_normal_only = json.loads(dtcalc(*args, "--dt", normal_only).stdout)["angles"]
+    assert len(table) == len(papers) == 18
+    for line, a, b in zip(table, papers, at_normal_only, strict=True):
+        cells = [cell.strip() for cell in line.strip("|").split("|")]
+        assert float(cells[0]) == a["angle"] == b["angle"]
+        values = [run[k] for run in (a, b) for k in ("alpha", "alpha_tangential", "spin_error")]
+        for printed, value in zip(cells[1:], values, strict=True):
+            if printed == "—":
+                assert value is None, line
+                continue
+            decimals = len(printed.split(".")[1]) if "." in printed else 0
+            assert abs(value - float(printed)) <= 0.5 * 10.0**-decimals * (1 + 1e-9), (line, printed, value)
+
+
 def test_readme_python_examples():
     failures, tried = doctest.testfile(str(ROOT / "README.md"), module_relative=False, optionflags=doctest.ELLIPSIS)
     assert tried >= 8
