@@ -881,8 +881,22 @@ class PairHertzMindlinLanes:
         self._stacked("arms", ra, rb)  # the lever arms are R − δ/2
         inv_i = [_per_lane(members, lambda job, body=body: _inertias(job.pair)[body]) for body in (0, 1)]
         self._stacked("gains", -m * inv_i[0], -m * inv_i[1])  # T·h/I = −r·(F_t·h/m*)·m*/I
-        self.dt = _concatenated(members, "dt")
         self.phase = phase
+        self._fold(members, m, integrator)
+        self.d = np.zeros((2, n))
+        self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
+        self.v = np.array([vn0, vt0, wa0, wb0]) * self.dt  # (w_x, w_y, ω_a, ω_b)·Δt
+        self.a = np.zeros((4, n))  # their kicks: accelerations times h·Δt
+        self.sigma = np.zeros(n)  # −s_t, s_t the spring along t = ẑ × en (it lies in the plane)
+        self.en_old = np.zeros((2, n))  # the normal of the last force (from b to a; at first touch −x)
+        self.en_old[0] = -1.0
+        self.separated = None  # δ ≤ 0 at the last force, while the positions have not moved since
+        self._start(n)
+
+    def _fold(self, members, m, integrator):
+        """Δt and the constants folded per lane (see the class's notes): k·h·Δt/m*, c·h/m*, k_t·h·Δt/m*,
+        γ_t·h/m*, and μ."""
+        self.dt = _concatenated(members, "dt")
         kick_over_mass = self.dt * (KICK_FRACTION[integrator] / m)  # h/m*
         k = _per_lane(members, lambda job: job.law.power_form[0])
         c = _per_lane(members, lambda job: job.law.power_form[2])
@@ -893,14 +907,9 @@ class PairHertzMindlinLanes:
         _set_coefficient(self, "kt_h", stiffness * kick_over_mass * self.dt)
         _set_coefficient(self, "gt_h", damping * kick_over_mass)
         _set_coefficient(self, "mu", _concatenated(members, "mu"))
-        self.d = np.zeros((2, n))
-        self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
-        self.v = np.array([vn0, vt0, wa0, wb0]) * self.dt  # (w_x, w_y, ω_a, ω_b)·Δt
-        self.a = np.zeros((4, n))  # their kicks: accelerations times h·Δt
-        self.sigma = np.zeros(n)  # −s_t, s_t the spring along t = ẑ × en (it lies in the plane)
-        self.en_old = np.zeros((2, n))  # the normal of the last force (from b to a; at first touch −x)
-        self.en_old[0] = -1.0
-        self.separated = None  # δ ≤ 0 at the last force, while the positions have not moved since
+
+    def _start(self, n):
+        """The results of ``n`` lanes to fill, every lane running, and the scratch buffers."""
         self.results = {name: np.empty(n) for name in self.RESULTS}
         self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
         self._index = np.arange(n)  # each running lane's row in the results
@@ -1085,30 +1094,16 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         self.per_lane_stacked = []
         _set_coefficient(self, "radsum", _per_lane(members, lambda job: job.pair.a.radius))  # (the lever arm too)
         _set_coefficient(self, "gain", -m * _per_lane(members, lambda job: _inertias(job.pair)[0]))
-        self.dt = _concatenated(members, "dt")
         self.phase = phase
-        kick_over_mass = self.dt * (KICK_FRACTION[integrator] / m)  # h/m*
-        k = _per_lane(members, lambda job: job.law.power_form[0])
-        c = _per_lane(members, lambda job: job.law.power_form[2])
-        stiffness = _per_lane(members, lambda job: job.tangential.stiffness)
-        damping = _per_lane(members, lambda job: job.tangential.damping)
-        _set_coefficient(self, "k_h", k * kick_over_mass * self.dt)
-        _set_coefficient(self, "c_h", c * kick_over_mass)
-        _set_coefficient(self, "kt_h", stiffness * kick_over_mass * self.dt)
-        _set_coefficient(self, "gt_h", damping * kick_over_mass)
-        _set_coefficient(self, "mu", _concatenated(members, "mu"))
+        self._fold(members, m, integrator)
         self.d = np.zeros((2, n))
         self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
         self.v = np.array([vn0, vt0, wa0]) * self.dt  # (w_x, w_y, ω_a)·Δt
         self.a = np.zeros((3, n))  # their kicks: accelerations times h·Δt
         self.sigma = np.zeros(n)  # −s_t, s_t the spring along t = −ŷ
         self.separated = None
-        self.results = {name: np.empty(n) for name in self.RESULTS}
+        self._start(n)
         self.results["spin_b"][:] = 0.0  # (the wall's)
-        self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
-        self._index = np.arange(n)
-        self._alive, self._dead = None, 0
-        self._buffers(n)
 
     STACKED = ("d", "v", "a")
     MOVED = ("normal_after", "tangential_after", "spin_a")
