@@ -832,6 +832,30 @@ class ObliqueLanes:
             raise NonFiniteState(float(self.dt[bad][0]), step)
 
 
+def _slide(slide, damping, fcrit, spring, sigma):
+    """LIGGGHTS' Coulomb cut in place, where ``slide`` (the spring force k_t|s_t| over μ|Fⁿ|): no damping, and
+    the spring σ cut back by μ|Fⁿ|/(k_t|s_t|) (``spring`` and ``slide`` are used up)."""
+    if slide.any():
+        np.logical_not(slide, out=slide)
+        np.multiply(damping, slide, out=damping)  # no damping while sliding
+        ratio = np.divide(fcrit, spring, out=spring)
+        np.fmin(ratio, 1.0, out=ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
+        np.multiply(sigma, ratio, out=sigma)  # cut back to μ|Fⁿ|/k_t while sliding
+
+
+def _the_default_law(law, tangential, contact_end) -> bool:
+    """Whether the law is the paper's Hertz–Mindlin (eqs 13, 14) under LIGGGHTS' ``tangential history``
+    (k_t ∝ √δ, γ_t ∝ δ^{1/4}) and nothing else, ending with the overlap: the in-place lanes' law."""
+    power = law.power_form
+    return (
+        tangential.sliding == "liggghts" and contact_end == "overlap"
+        and power is not None and (float(power[1]), float(power[3])) == (1.5, 0.25)
+        and (float(tangential.stiffness_exponent), float(tangential.damping_exponent)) == (0.5, 0.25)
+        and not tangential.on_contact_radius and tangential.normal_damping_factor is None
+        and law.coulomb_offset is None and law.cohesion is None and law.end_overlap == 0.0
+    )  # fmt: skip
+
+
 class PairHertzMindlinLanes:
     """:meth:`ObliqueLanes._force_in_the_plane` for the default law of every oblique study — the
     paper's Hertz–Mindlin between two bodies (eqs 13, 14) under LIGGGHTS' ``tangential history``
@@ -858,14 +882,7 @@ class PairHertzMindlinLanes:
     @staticmethod
     def fits(law, tangential, pair, contact_end) -> bool:
         """Whether these lanes are this law's (else :class:`ObliqueLanes` runs them)."""
-        power = law.power_form
-        return (
-            tangential.sliding == "liggghts" and not pair.is_wall and contact_end == "overlap"
-            and power is not None and (float(power[1]), float(power[3])) == (1.5, 0.25)
-            and (float(tangential.stiffness_exponent), float(tangential.damping_exponent)) == (0.5, 0.25)
-            and not tangential.on_contact_radius and tangential.normal_damping_factor is None
-            and law.coulomb_offset is None and law.cohesion is None and law.end_overlap == 0.0
-        )  # fmt: skip
+        return not pair.is_wall and _the_default_law(law, tangential, contact_end)
 
     def __init__(self, members):
         integrator = members[0].job.integrator
@@ -915,6 +932,14 @@ class PairHertzMindlinLanes:
         self._index = np.arange(n)  # each running lane's row in the results
         self._alive, self._dead = None, 0  # the lanes ended but not yet dropped (see finish)
         self._buffers(n)
+
+    def _out_of_contact(self, apart, fn, ft, sigma):
+        """No force, and a fresh spring, in the lanes ``apart`` (None: none)."""
+        if apart is not None:
+            np.copyto(fn, 0.0, where=apart)
+            np.copyto(ft, 0.0, where=apart)
+            np.copyto(sigma, 0.0, where=apart)
+        self.separated = apart if apart is not None else self._none_apart
 
     PER_LANE = ("lanes", "dt", "phase", "sigma")
     STACKED = ("d", "v", "a", "en_old")
@@ -992,19 +1017,10 @@ class PairHertzMindlinLanes:
         np.multiply(spring, kt, out=spring)
         np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
         damping = np.multiply(gt, wct, out=gt)
-        if slide.any():
-            np.logical_not(slide, out=slide)
-            np.multiply(damping, slide, out=damping)  # no damping while sliding
-            ratio = np.divide(fcrit, spring, out=spring)
-            np.fmin(ratio, 1.0, out=ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
-            np.multiply(sigma, ratio, out=sigma)  # cut back to μ|Fⁿ|/k_t while sliding
+        _slide(slide, damping, fcrit, spring, sigma)
         ft = np.multiply(kt, sigma, out=kt)
         np.subtract(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
-        if apart is not None:  # no force, and a fresh spring, out of contact
-            np.copyto(fn, 0.0, where=apart)
-            np.copyto(ft, 0.0, where=apart)
-            np.copyto(sigma, 0.0, where=apart)
-        self.separated = apart if apart is not None else self._none_apart
+        self._out_of_contact(apart, fn, ft, sigma)
         np.multiply(en, fn, out=a_w)  # Fⁿ·en + F_t·t, on body a
         t = np.multiply(ft, en[1], out=p2[1])
         np.subtract(ax, t, out=ax)
@@ -1075,14 +1091,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
     @staticmethod
     def fits(law, tangential, pair, contact_end) -> bool:
         """Whether these lanes are this law's against a wall (else :class:`ObliqueLanes` runs them)."""
-        power = law.power_form
-        return (
-            tangential.sliding == "liggghts" and pair.is_wall and contact_end == "overlap"
-            and power is not None and (float(power[1]), float(power[3])) == (1.5, 0.25)
-            and (float(tangential.stiffness_exponent), float(tangential.damping_exponent)) == (0.5, 0.25)
-            and not tangential.on_contact_radius and tangential.normal_damping_factor is None
-            and law.coulomb_offset is None and law.cohesion is None and law.end_overlap == 0.0
-        )  # fmt: skip
+        return pair.is_wall and _the_default_law(law, tangential, contact_end)
 
     def __init__(self, members):
         integrator = members[0].job.integrator
@@ -1142,19 +1151,10 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         np.multiply(spring, kt, out=spring)
         np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
         damping = np.multiply(gt, wct, out=gt)  # −γ_t·w_c·t
-        if slide.any():
-            np.logical_not(slide, out=slide)
-            np.multiply(damping, slide, out=damping)  # no damping while sliding
-            ratio = np.divide(fcrit, spring, out=spring)
-            np.fmin(ratio, 1.0, out=ratio)
-            np.multiply(sigma, ratio, out=sigma)  # cut back to μ|Fⁿ|/k_t while sliding
+        _slide(slide, damping, fcrit, spring, sigma)
         ft = np.multiply(kt, sigma, out=kt)
         np.add(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
-        if apart is not None:  # no force, and a fresh spring, out of contact
-            np.copyto(fn, 0.0, where=apart)
-            np.copyto(ft, 0.0, where=apart)
-            np.copyto(sigma, 0.0, where=apart)
-        self.separated = apart if apart is not None else self._none_apart
+        self._out_of_contact(apart, fn, ft, sigma)
         np.negative(fn, out=ax)  # Fⁿ·en + F_t·t on body a, en = −x̂, t = −ŷ
         np.negative(ft, out=ay)
         np.multiply(lever, ft, out=lever)  # T = −r·F_t
