@@ -25,7 +25,7 @@ import numpy as np
 
 from . import engine
 from ._record import Record
-from .bodies import DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
+from .bodies import DEFAULT_POISSON, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
 from .criteria import liggghts_hertz_time
 from .decks import Deck, refuse_not_yet_judged
 from .decks.laws import not_yet_judged
@@ -599,13 +599,10 @@ def judge_deck(
     def normal_simulation(i) -> Simulation:
         """The head-on collision of the pair's normal half, as ``solve`` takes it."""
         c = checks[i]
-        deck_law = c.law is not None
-        return Simulation(
-            model=c.model, pair=c.pair, integrator=SOLVE_INTEGRATOR, velocity=velocity, error=error,
-            phases=phases, restitution=DEFAULT_RESTITUTION if deck_law else c.restitution,
-            stiffness=None if deck_law else c.stiffness, contact_end=c.contact_end if deck_law else "overlap",
-            parts=DeckLaw(c.law) if deck_law else None,
-        )  # fmt: skip
+        own = (dict(parts=DeckLaw(c.law), contact_end=c.contact_end) if c.law is not None
+               else dict(restitution=c.restitution, stiffness=c.stiffness))  # fmt: skip
+        return Simulation(model=c.model, pair=c.pair, integrator=SOLVE_INTEGRATOR, velocity=velocity, error=error,
+                          phases=phases, **own)  # fmt: skip
 
     # C_ΔT of each normal kind's head-on solve, all of them in lockstep (their lanes pooled)
     firsts = {}

@@ -8,9 +8,10 @@ from conftest import STEEL
 
 from dtcalc import InvalidInput
 from dtcalc.models import Parts
+from dtcalc.sim.steps import run_steps
 from dtcalc.studies import Obliquity, Simulation, fit, oblique, onset_phase_values, solve, verify
 from dtcalc.studies import settings as settings_module
-from dtcalc.studies.solve import _scan_upward
+from dtcalc.studies.solve import _scan_upward_steps
 
 
 def test_the_record_resolves_and_validates_its_settings_once():
@@ -122,13 +123,18 @@ def test_the_scan_stops_at_the_first_miss_whatever_its_batches(batch):
     alpha[3] = 4.999  # close below the target: not a miss
     evaluated = []
 
-    def evaluate(points, step):
+    def evaluate(points, step):  # (steps that need no collision)
         evaluated.extend(step.tolist())
         return alpha[points], -alpha[points]
+        yield
 
-    alphas, first_miss, extras = _scan_upward(evaluate, dts, 5.0, batch=batch)
+    def nothing_misses(points, step):
+        return np.zeros(step.size), None
+        yield
+
+    alphas, first_miss, extras = run_steps(_scan_upward_steps(evaluate, dts, 5.0, batch=batch))
     assert first_miss == 7  # dts[7] = 8, the first above the target
     assert alphas.tolist() == alpha[:8].tolist() and extras.tolist() == (-alpha[:8]).tolist()
     assert max(evaluated) == min(20.0, math.ceil(8 / batch) * batch)  # no batch after the one with the miss
-    alphas, first_miss = _scan_upward(lambda points, step: (np.zeros(step.size), None), dts, 5.0, batch=batch)
+    alphas, first_miss = run_steps(_scan_upward_steps(nothing_misses, dts, 5.0, batch=batch))
     assert first_miss is None and alphas.size == dts.size

@@ -122,7 +122,7 @@ def collide(
     src/fix_nve_sphere.cpp.
     """
     job = HeadOnJob(law, velocity, dt, onset_phase, integrator, contact_end, max_steps, target_restitution)
-    return _run(law, _Lanes(job), integrator, contact_end, max_steps, progress)
+    return _run(job, _Lanes(job), progress)
 
 
 class HeadOnJob(Record):
@@ -159,8 +159,7 @@ def collide_many(jobs) -> list[Collisions]:
     for members in groups.values():
         first = jobs[members[0]]
         lanes = _Lanes.together([prepared[k] for k in members])
-        progress = first.progress if len(members) == 1 else None
-        together = _run(first.law, lanes, first.integrator, first.contact_end, first.max_steps, progress)
+        together = _run(first, lanes, first.progress if len(members) == 1 else None)
         start = 0
         for k in members:
             stop = start + prepared[k].v.size
@@ -175,9 +174,7 @@ class _Lanes:
 
     FIELDS = ("v", "dt", "phase", "k", "c", "m", "zeta", "steps_needed")
 
-    def __init__(self, job: HeadOnJob | None):
-        if job is None:
-            return
+    def __init__(self, job: HeadOnJob):
         law = job.law
         check_integrator(job.integrator)
         check_contact_end(job.contact_end)
@@ -215,14 +212,16 @@ class _Lanes:
     def together(cls, parts):
         if len(parts) == 1:
             return parts[0]
-        joined = cls(None)
+        joined = cls.__new__(cls)
         for name in cls.FIELDS:
             setattr(joined, name, np.concatenate([getattr(part, name) for part in parts]))
         return joined
 
 
-def _run(law, lanes: _Lanes, integrator, contact_end, max_steps, progress) -> Collisions:
-    """The collisions of ``lanes`` under ``law``'s form (its coefficients: the lanes')."""
+def _run(job: HeadOnJob, lanes: _Lanes, progress) -> Collisions:
+    """The collisions of ``lanes`` under the form of ``job``'s law (its coefficients: the lanes') and its
+    integrator, contact end and step budget."""
+    law, integrator, contact_end, max_steps = job.law, job.integrator, job.contact_end, job.max_steps
     power = law.power_form
     p, q = (power[1], power[3]) if power is not None else (None, None)
     v, dt, phase, k, c, m, zeta = lanes.v, lanes.dt, lanes.phase, lanes.k, lanes.c, lanes.m, lanes.zeta

@@ -4,7 +4,8 @@ states and progress.
 A state of lanes provides, besides the integrator's operations (:mod:`~dtcalc.sim.integrators`):
 ``count`` (lanes still running), ``ended()`` (the mask of lanes whose contact ended in the last step,
 or None; it raises :class:`~dtcalc.errors.NonFiniteState` for a state that overflowed), ``finish(mask,
-step)`` (record those lanes' results and drop them) and ``check_finite(step)``.
+step)`` (record those lanes' results and drop them: None; or drop some, the ended ones among them or not,
+and return the index of the lanes it keeps) and ``check_finite(step)``.
 """
 
 from __future__ import annotations

@@ -325,7 +325,7 @@ def _in_workers(calls) -> list:
     if count < 2 or total < PARALLEL_FROM or not hasattr(os, "fork"):
         return [(cls, members, None) for cls, members in calls]
     share = total / (2 * count)  # no call whose lanes' steps are more than half a worker's share, …
-    calls = [piece for call in calls for piece in _split(call, math.ceil(_work(call[1], steps=False) / share))]
+    calls = [piece for call in calls for piece in _split(call, math.ceil(_lane_steps(call[1]) / share))]
     # (… its own steps, which every piece pays again, left out: a call that has many steps but few lanes stays whole)
     work = [_work(members) for _, members in calls]
     shares, loads = [[] for _ in range(count)], [0.0] * count
@@ -379,12 +379,14 @@ def _collect(child) -> dict:
     return pickle.loads(data) if status == 0 and data else {}
 
 
-def _work(members, steps: bool = True) -> float:
-    """The estimated cost of a call in lane steps: its lanes' steps and (``steps``) :data:`STEP_COST` for each
-    of its own."""
-    lanes = [m.steps_needed for m in members]
-    own = STEP_COST * max(float(np.max(s)) for s in lanes) if steps else 0.0
-    return float(sum(np.sum(s) for s in lanes)) + own
+def _lane_steps(members) -> float:
+    """The estimated steps of a call's lanes, summed."""
+    return float(sum(np.sum(m.steps_needed) for m in members))
+
+
+def _work(members) -> float:
+    """The estimated cost of a call in lane steps: its lanes' steps and :data:`STEP_COST` for each of its own."""
+    return _lane_steps(members) + STEP_COST * max(float(np.max(m.steps_needed)) for m in members)
 
 
 def _split(call, pieces: int) -> list:
@@ -1029,10 +1031,14 @@ class PairHertzMindlinLanes:
         np.multiply(levers, ft, out=levers)  # T = −r·(en × F_t)·ẑ = −r·F_t
         np.multiply(levers, self.gains, out=a_spins)
 
+    def _gap(self):
+        """δ at the current positions."""
+        np.multiply(self.d, self.d, out=self._p1)
+        return self.radsum - np.sqrt(self._p1[0] + self._p1[1])
+
     def ended(self, step):
         if self.separated is None:  # moved since the last force (euler, symplectic-euler)
-            np.multiply(self.d, self.d, out=self._p1)
-            gap = self.radsum - np.sqrt(self._p1[0] + self._p1[1])
+            gap = self._gap()
             self._lowest = float(gap.min())
             self.separated = gap <= 0.0
         if not self._lowest > 0.0:
@@ -1160,12 +1166,8 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         np.multiply(lever, ft, out=lever)  # T = −r·F_t
         np.multiply(lever, self.gain, out=a_spin)
 
-    def ended(self, step):
-        if self.separated is None:  # moved since the last force (euler, symplectic-euler)
-            gap = self.radsum - self.d[0]
-            self._lowest = float(gap.min())
-            self.separated = gap <= 0.0
-        return super().ended(step)
+    def _gap(self):
+        return self.radsum - self.d[0]
 
 
 __all__ = ["ObliqueCollisions", "ObliqueLanes", "PairHertzMindlinLanes", "WallHertzMindlinLanes", "collide_oblique"]

@@ -45,8 +45,7 @@ def _collide(jobs) -> list:
     oblique = [k for k, job in enumerate(jobs) if not isinstance(job, HeadOnJob)]
     results = [None] * len(jobs)
     if head_on:
-        results_of = collide_many([jobs[k] for k in head_on])
-        for k, result in zip(head_on, results_of, strict=True):
+        for k, result in zip(head_on, collide_many([jobs[k] for k in head_on]), strict=True):
             results[k] = result
     if oblique:
         from .oblique import collide_oblique_many  # (only when a study needs an oblique collision)

@@ -368,21 +368,11 @@ def _solution(dts, alphas, i, governing, common) -> Solution:
     )  # fmt: skip
 
 
-def _scan_upward(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATCH):
-    """Evaluate ``dts`` upward in batches, ``evaluate(points, dts[points]) -> (alphas, extra)``, until the
-    first miss (α > error). Returns the alphas evaluated (up to and including the first miss) and its
-    index (None when there is none), and the extras of the batches concatenated if any."""
-    return run_steps(_scan_upward_steps(lambda points, dts: _at_once(evaluate(points, dts)), dts, error, batch))
-
-
-def _at_once(value):
-    """A value as steps that need no collision."""
-    return value
-    yield  # (a generator)
-
-
 def _scan_upward_steps(evaluate, dts: np.ndarray, error: float, batch: int = SCAN_BATCH):
-    """:func:`_scan_upward` as steps (:mod:`dtcalc.sim.steps`): ``evaluate`` returns the steps of a batch."""
+    """Evaluate ``dts`` upward in batches, as steps (:mod:`dtcalc.sim.steps`): ``evaluate(points, dts[points])``
+    returns the steps of a batch, whose outcome is (alphas, extra), until the first miss (α > error). Returns
+    the alphas evaluated (up to and including the first miss) and its index (None when there is none), and
+    the extras of the batches concatenated if any."""
     alphas = []
     extras = []
     for start in range(0, dts.size, batch):
