@@ -174,6 +174,47 @@ def test_calls_shared_out_among_worker_processes_give_the_same_results(monkeypat
             np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
 
 
+def test_the_calls_of_one_kind_a_process_runs_are_merged_into_one(monkeypatch):
+    """Lanes of many lengths (octaves apart) of one kind run as one engine call in one process, the longest
+    lanes' steps carrying the shorter ones, and each job's results are its own run's to the last digit."""
+    import dtcalc.sim.oblique as oblique
+    from dtcalc.sim.oblique import collide_oblique_many
+
+    jobs = _jobs_of_many_lengths()  # two kinds (the pair's, the wall's), each of lanes from ΔT/8 to ΔT/300
+    monkeypatch.setenv("DTCALC_WORKERS", "1")
+    calls = []
+    drive = oblique._drive
+    monkeypatch.setattr(oblique, "_drive", lambda cls, members, progress: (calls.append(cls),
+                                                                            drive(cls, members, progress))[1])
+    pooled = collide_oblique_many(jobs)
+    assert sorted(c.__name__ for c in calls) == ["PairHertzMindlinLanes", "WallHertzMindlinLanes"]
+    for job, result in zip(jobs, pooled, strict=True):
+        own = collide_oblique(job.law, job.tangential, job.pair, job.velocity, job.angle, job.dt,
+                              onset_phase=job.onset_phase)  # fmt: skip
+        for name in result._fields:
+            np.testing.assert_array_equal(getattr(result, name), getattr(own, name), err_msg=name)
+
+
+def test_a_round_is_shared_out_so_that_no_process_waits_long_for_another():
+    """The work of a round shared out among two processes: the costliest call to one, and the others, merged
+    by kind, to the other as long as it carries less; every process's calls of a kind are one call."""
+    from dtcalc.sim.oblique import PairHertzMindlinLanes, WallHertzMindlinLanes, _shares, _work
+
+    class Call:
+        def __init__(self, lanes, steps):
+            self.size, self.steps_needed = lanes, np.full(lanes, float(steps))
+
+    pair, wall = (PairHertzMindlinLanes, "verlet"), (WallHertzMindlinLanes, "verlet")
+    calls = [(pair, [Call(3128, 9192)]), (pair, [Call(782, 4597)]), (pair, [Call(782, 2299)]),
+             (pair, [Call(782, 1151)]), (wall, [Call(612, 9192)]), (wall, [Call(153, 4597)])]  # fmt: skip
+    shares = _shares(calls, 2)
+    assert [[(cls.__name__, sum(m.size for m in members)) for cls, members in share] for share in shares] == [
+        [("PairHertzMindlinLanes", 3128)], [("PairHertzMindlinLanes", 2346), ("WallHertzMindlinLanes", 765)]
+    ]
+    loads = [sum(_work(cls, members) for cls, members in share) for share in shares]
+    assert loads[1] < loads[0]  # (the longest call alone sets the round's time)
+
+
 def test_a_workers_count_that_is_no_whole_number_is_refused(monkeypatch):
     from dtcalc import InvalidInput
     from dtcalc.sim.oblique import workers

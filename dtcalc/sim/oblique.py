@@ -171,7 +171,7 @@ def collide_oblique_many(jobs) -> list[ObliqueCollisions]:
 
 
 COMPACT_FROM = 8  # the in-place lanes drop their ended lanes once they are 1/8 of those they hold
-MAX_LANES = 1 << 16  # lanes of one engine call of collide_oblique_many (the state of a lane is ~0.3 kB)
+MAX_LANES = 1 << 14  # lanes of one engine call of collide_oblique_many (more run slower a lane: out of the caches)
 
 
 class _Prepared:
@@ -283,12 +283,12 @@ def _run(jobs, progress) -> list[ObliqueCollisions]:
         if p.lanes.size:
             groups.setdefault(p.kind, []).append(p)
     calls = []
-    for (cls, _), members in groups.items():
+    for kind, members in groups.items():
         if progress is not None:  # one call, so that one bar runs from 0 to 1
-            calls.append((cls, [_Slice(p, p.rows, p.steps_needed) for p in members]))
+            calls.append((kind, [_Slice(p, p.rows, p.steps_needed) for p in members]))
         else:
-            calls.extend((cls, chunk) for chunk in _chunks(members))
-    done = _in_workers(calls) if progress is None else [(cls, members, None) for cls, members in calls]
+            calls.extend((kind, chunk) for chunk in _chunks(members))
+    done = _in_workers(calls) if progress is None else [(kind[0], members, None) for kind, members in calls]
     for cls, members, results in done:
         _scatter(members, _drive(cls, members, progress) if results is None else results)
     return [p.results() for p in prepared]
@@ -296,7 +296,6 @@ def _run(jobs, progress) -> list[ObliqueCollisions]:
 
 PARALLEL_FROM = 5e6  # lane steps of a round of calls from which they are shared out among worker processes
 MIN_SPLIT_LANES = 1024  # a call split for an even share keeps at least this many lanes
-STEP_COST = 3000.0  # an engine step of a call costs about as much as this many lane steps, whatever its lanes
 
 
 def workers() -> int:
@@ -314,32 +313,60 @@ def workers() -> int:
 
 
 def _in_workers(calls) -> list:
-    """``calls`` as (lanes class, members, results), shared out among forked worker processes where the round
-    is large enough to gain by it and this system forks (results None where not, or where a worker failed:
-    the caller runs those). A call of more than its share of the round's work is split into calls of fewer
-    lanes first. This process runs one share itself. The lanes are independent, so the results are those of
-    one process to the last digit."""
+    """``calls`` (lanes kind, members) as (lanes class, members, results), shared out among forked worker
+    processes where the round is large enough to gain by it and this system forks (results None where not,
+    or where a worker failed: the caller runs those). A call of more than its share of the round's work is
+    split into calls of fewer lanes first; the calls of one kind that a process runs are merged into one
+    (:func:`_shares`). This process runs one share itself. The lanes are independent, so the results are
+    those of one process to the last digit."""
     count = workers()
-    work = [_work(members) for _, members in calls]
-    total = sum(work)
+    total = sum(_work(kind[0], members) for kind, members in calls)
     if count < 2 or total < PARALLEL_FROM or not hasattr(os, "fork"):
-        return [(cls, members, None) for cls, members in calls]
-    share = total / (2 * count)  # no call whose lanes' steps are more than half a worker's share, …
-    calls = [piece for call in calls for piece in _split(call, math.ceil(_lane_steps(call[1]) / share))]
+        return [(cls, members, None) for cls, members in _shares(calls, 1)[0]]
+    share = total / (2 * count)  # no call whose lanes' work is more than half a worker's share, …
+    calls = [piece for call in calls for piece in _split(call, math.ceil(_lane_work(*call) / share))]
     # (… its own steps, which every piece pays again, left out: a call that has many steps but few lanes stays whole)
-    work = [_work(members) for _, members in calls]
-    shares, loads = [[] for _ in range(count)], [0.0] * count
-    for k in sorted(range(len(calls)), key=lambda k: -work[k]):  # the longest first, each to the least loaded
-        j = loads.index(min(loads))
-        shares[j].append(k)
-        loads[j] += work[k]
-    results = {}
-    children = [_fork(calls, mine) for mine in shares[1:] if mine]
-    for k in shares[0]:
-        results[k] = _drive(*calls[k], None)
+    shares = _shares(calls, count)
+    merged = [call for mine in shares for call in mine]
+    results, first = {}, len(shares[0])
+    ranges = [range(first, first + len(shares[1]))]
+    for mine in shares[2:]:
+        ranges.append(range(ranges[-1].stop, ranges[-1].stop + len(mine)))
+    children = [_fork(merged, mine) for mine in ranges if mine]
+    for k in range(first):
+        results[k] = _drive(*merged[k], None)
     for child in children:
         results.update(_collect(child))
-    return [(cls, members, results.get(k)) for k, (cls, members) in enumerate(calls)]
+    return [(cls, members, results.get(k)) for k, (cls, members) in enumerate(merged)]
+
+
+def _shares(calls, count: int) -> list:
+    """``calls`` (lanes kind, members) shared out among ``count`` processes as lists of (lanes class, members):
+    the costliest first, each to the process whose work it raises least. A process runs the calls of one
+    kind it is given as one call (up to :data:`MAX_LANES` lanes), the longer one's steps carrying the shorter
+    ones' lanes, so a call of a kind held already adds only its lanes' work and the steps it runs beyond."""
+    loads = [0.0] * count
+    held = [{} for _ in range(count)]  # per process: kind -> the calls it runs, each [lanes, steps, members]
+    for kind, members in sorted(calls, key=lambda call: -_work(call[0][0], call[1])):
+        cls = kind[0]
+        lanes, steps = sum(m.size for m in members), _steps(members)
+        best = None
+        for j in range(count):
+            last = held[j].get(kind, [None])[-1]
+            joins = last is not None and last[0] + lanes <= MAX_LANES
+            beyond = max(0.0, steps - last[1]) if joins else steps
+            added = cls.LANE_COST * (_lane_steps(members) + cls.STEP_COST * beyond)
+            if best is None or loads[j] + added < best[0]:
+                best = (loads[j] + added, j, joins)
+        load, j, joins = best
+        loads[j] = load
+        if joins:
+            last = held[j][kind][-1]
+            last[0], last[1] = last[0] + lanes, max(last[1], steps)
+            last[2].extend(members)
+        else:
+            held[j].setdefault(kind, []).append([lanes, steps, list(members)])
+    return [[(kind[0], call[2]) for kind, mine in share.items() for call in mine] for share in held]
 
 
 def _fork(calls, mine):
@@ -379,19 +406,30 @@ def _collect(child) -> dict:
     return pickle.loads(data) if status == 0 and data else {}
 
 
+def _steps(members) -> float:
+    """The estimated steps of a call: those of its longest lane."""
+    return max(float(np.max(m.steps_needed)) for m in members)
+
+
 def _lane_steps(members) -> float:
     """The estimated steps of a call's lanes, summed."""
     return float(sum(np.sum(m.steps_needed) for m in members))
 
 
-def _work(members) -> float:
-    """The estimated cost of a call in lane steps: its lanes' steps and :data:`STEP_COST` for each of its own."""
-    return _lane_steps(members) + STEP_COST * max(float(np.max(m.steps_needed)) for m in members)
+def _lane_work(kind, members) -> float:
+    """The estimated cost of a call's lane steps, in lane steps of :class:`PairHertzMindlinLanes`."""
+    return kind[0].LANE_COST * _lane_steps(members)
+
+
+def _work(cls, members) -> float:
+    """The estimated cost of a call of ``cls`` lanes, in lane steps of :class:`PairHertzMindlinLanes`: its
+    lanes' steps and, for each step of its own, ``cls.STEP_COST`` lane steps, both weighted by ``cls.LANE_COST``."""
+    return cls.LANE_COST * (_lane_steps(members) + cls.STEP_COST * _steps(members))
 
 
 def _split(call, pieces: int) -> list:
     """``call`` as ``pieces`` calls of consecutive lanes (of at least :data:`MIN_SPLIT_LANES` each)."""
-    cls, members = call
+    kind, members = call
     lanes = sum(m.size for m in members)
     pieces = max(1, min(pieces, lanes // MIN_SPLIT_LANES))
     if pieces == 1:
@@ -405,7 +443,7 @@ def _split(call, pieces: int) -> list:
         for k in np.unique(owner[part]):
             mine = part[owner[part] == k]
             slices.append(_Slice(members[k].prepared, rows[mine], steps[mine]))
-        out.append((cls, slices))
+        out.append((kind, slices))
     return out
 
 
@@ -522,6 +560,8 @@ class ObliqueLanes:
               "phase", "mu", "kt0", "ct0", "ax", "ay", "aa", "ab")  # fmt: skip
     RESULTS = ("normal_after", "tangential_after", "spin_a", "spin_b", "contact_duration", "separation_x",
                "separation_y")  # fmt: skip
+    LANE_COST = 3.0  # a lane step costs about three of PairHertzMindlinLanes' (for sharing out work: _work)
+    STEP_COST = 3000.0  # an engine step costs about as much as this many of its lane steps, whatever its lanes
 
     @staticmethod
     def poolable(law, tangential, contact_end) -> bool:
@@ -834,15 +874,17 @@ class ObliqueLanes:
             raise NonFiniteState(float(self.dt[bad][0]), step)
 
 
-def _slide(slide, damping, fcrit, spring, sigma):
-    """LIGGGHTS' Coulomb cut in place, where ``slide`` (the spring force k_t|s_t| over μ|Fⁿ|): no damping, and
-    the spring σ cut back by μ|Fⁿ|/(k_t|s_t|) (``spring`` and ``slide`` are used up)."""
-    if slide.any():
-        np.logical_not(slide, out=slide)
-        np.multiply(damping, slide, out=damping)  # no damping while sliding
-        ratio = np.divide(fcrit, spring, out=spring)
-        np.fmin(ratio, 1.0, out=ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
-        np.multiply(sigma, ratio, out=sigma)  # cut back to μ|Fⁿ|/k_t while sliding
+def _slide(slide, fcrit, spring, sigma) -> bool:
+    """LIGGGHTS' Coulomb cut in place, where ``slide`` (the spring force k_t|s_t| over μ|Fⁿ|): the spring σ cut
+    back by μ|Fⁿ|/(k_t|s_t|) (``spring`` is used up). Whether any lane slides; if so ``slide`` is turned into
+    the mask of those that stick, to multiply the damping with (no damping while sliding)."""
+    if not np.logical_or.reduce(slide):
+        return False
+    np.logical_not(slide, out=slide)
+    ratio = np.divide(fcrit, spring, out=spring)
+    np.fmin(ratio, 1.0, out=ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
+    np.multiply(sigma, ratio, out=sigma)  # cut back to μ|Fⁿ|/k_t while sliding
+    return True
 
 
 def _the_default_law(law, tangential, contact_end) -> bool:
@@ -880,6 +922,8 @@ class PairHertzMindlinLanes:
     """
 
     RESULTS = ObliqueLanes.RESULTS
+    LANE_COST = 1.0  # the unit of the work shared out among worker processes (_work)
+    STEP_COST = 3000.0  # an engine step costs about as much as this many lane steps, whatever its lanes
 
     @staticmethod
     def fits(law, tangential, pair, contact_end) -> bool:
@@ -893,39 +937,42 @@ class PairHertzMindlinLanes:
         m = _per_lane(members, lambda job: job.law.effective_mass)
         self.lanes = np.arange(n)
         self.per_lane = []  # the names of the coefficients that differ between lanes (the others are floats)
-        self.per_lane_stacked = []  # … and of the (2, lanes) pairs of them
         ra = _per_lane(members, lambda job: job.pair.a.radius)
         rb = _per_lane(members, lambda job: job.pair.b.radius)
         _set_coefficient(self, "radsum", ra + rb)
-        self._stacked("arms", ra, rb)  # the lever arms are R − δ/2
+        self.arms = np.array([ra, rb])  # the lever arms are R − δ/2
         inv_i = [_per_lane(members, lambda job, body=body: _inertias(job.pair)[body]) for body in (0, 1)]
-        self._stacked("gains", -m * inv_i[0], -m * inv_i[1])  # T·h/I = −r·(F_t·h/m*)·m*/I
+        self.gains = np.array([-m * inv_i[0], -m * inv_i[1]])  # T·h/I = −r·(F_t·h/m*)·m*/I
         self.phase = phase
-        self._fold(members, m, integrator)
+        folded = self._fold(members, m, integrator)
+        self.kc = np.array([folded["k_h"], folded["c_h"]])
+        self.ktg = np.array([folded["kt_h"], folded["gt_h"]])
         self.d = np.zeros((2, n))
         self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
         self.v = np.array([vn0, vt0, wa0, wb0]) * self.dt  # (w_x, w_y, ω_a, ω_b)·Δt
         self.a = np.zeros((4, n))  # their kicks: accelerations times h·Δt
-        self.sigma = np.zeros(n)  # −s_t, s_t the spring along t = ẑ × en (it lies in the plane)
+        self.s = np.zeros((3, n))  # (Fⁿ, σ, w_c·t): σ = −s_t, s_t the spring along t = ẑ × en (in the plane)
+        self.k = np.zeros((3, n))  # (μ, k_t, γ_t)
+        self.k[0] = folded["mu"]
         self.en_old = np.zeros((2, n))  # the normal of the last force (from b to a; at first touch −x)
         self.en_old[0] = -1.0
         self.separated = None  # δ ≤ 0 at the last force, while the positions have not moved since
         self._start(n)
 
-    def _fold(self, members, m, integrator):
-        """Δt and the constants folded per lane (see the class's notes): k·h·Δt/m*, c·h/m*, k_t·h·Δt/m*,
-        γ_t·h/m*, and μ."""
+    def _fold(self, members, m, integrator) -> dict:
+        """Δt (``self.dt``) and the constants folded per lane (see the class's notes): k·h·Δt/m*, c·h/m*,
+        k_t·h·Δt/m*, γ_t·h/m*, and μ, by name."""
         self.dt = _concatenated(members, "dt")
         kick_over_mass = self.dt * (KICK_FRACTION[integrator] / m)  # h/m*
         k = _per_lane(members, lambda job: job.law.power_form[0])
         c = _per_lane(members, lambda job: job.law.power_form[2])
         stiffness = _per_lane(members, lambda job: job.tangential.stiffness)
         damping = _per_lane(members, lambda job: job.tangential.damping)
-        _set_coefficient(self, "k_h", k * kick_over_mass * self.dt)
-        _set_coefficient(self, "c_h", c * kick_over_mass)
-        _set_coefficient(self, "kt_h", stiffness * kick_over_mass * self.dt)
-        _set_coefficient(self, "gt_h", damping * kick_over_mass)
-        _set_coefficient(self, "mu", _concatenated(members, "mu"))
+        return {
+            "k_h": k * kick_over_mass * self.dt, "c_h": c * kick_over_mass,
+            "kt_h": stiffness * kick_over_mass * self.dt, "gt_h": damping * kick_over_mass,
+            "mu": _concatenated(members, "mu"),
+        }  # fmt: skip
 
     def _start(self, n):
         """The results of ``n`` lanes to fill, every lane running, and the scratch buffers."""
@@ -943,26 +990,23 @@ class PairHertzMindlinLanes:
             np.copyto(sigma, 0.0, where=apart)
         self.separated = apart if apart is not None else self._none_apart
 
-    PER_LANE = ("lanes", "dt", "phase", "sigma")
-    STACKED = ("d", "v", "a", "en_old")
+    PER_LANE = ("lanes", "dt", "phase")
+    STACKED = ("d", "v", "a", "en_old", "s", "k", "arms", "gains", "kc", "ktg")
     MOVED = ("normal_after", "tangential_after", "spin_a", "spin_b")  # the results of v's rows
 
-    def _stacked(self, name, a, b):
-        """The pair (a, b) of per-lane values as a (2, 1) column where every lane has the same, else (2, lanes)."""
-        if a.size and np.all(a == a[0]) and np.all(b == b[0]):
-            setattr(self, name, np.array([[a[0]], [b[0]]]))
-        else:
-            setattr(self, name, np.array([a, b]))
-            self.per_lane_stacked.append(name)
-
     def _buffers(self, n):
-        self._b1, self._b2, self._b3, self._b4, self._b5 = np.empty((5, n))
+        self._b1, self._b2 = np.empty((2, n))
+        x, rq, p1, p2 = np.empty((4, 2, n))  # pairs of components, or of values one call makes
+        p3, ab, ft = rq, p1, p2  # (each holds the latter once the former's values are used up)
         self._en = np.empty((2, n))
-        self._p1, self._p2, self._p3 = np.empty((3, 2, n))  # products of two pairs of components
         self._slide = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
-        v, a = self.v, self.a
+        v, a, s, k = self.v, self.a, self.s, self.k
         self._rows = (v[0], v[1], v[:2], v[2:], a[0], a[1], a[:2], a[2:])
+        # the rows a step reads, as views made once (a view costs as much as a small operation)
+        self._normals = ((self._en, *self._en), (self.en_old, *self.en_old))  # (the one to fill, the last)
+        self._pairs = (p1, *p1, p2, *p2, p3, *p3, x, *x, rq, *rq)
+        self._coulomb = (s[0], s[1], s[2], s[:2], s[1:], k[1:], k[:2], ab, *ab, ft, *ft)
 
     @property
     def count(self) -> int:
@@ -977,64 +1021,64 @@ class PairHertzMindlinLanes:
 
     def force(self):
         # Buffers reused as their values die, and each operation in place where it can be (it reads
-        # and writes memory once): the names say what a buffer holds at that point.
-        b1, b2, b3, b4, b5, p1, p2, p3 = self._b1, self._b2, self._b3, self._b4, self._b5, self._p1, self._p2, self._p3
+        # and writes memory once), pairs of like operations in one call: the names say what a buffer
+        # holds at that point.
+        b1, b2, d, slide = self._b1, self._b2, self.d, self._slide
         wx, wy, w, spins, ax, ay, a_w, a_spins = self._rows
-        d, sigma, slide, en, en_old = self.d, self.sigma, self._slide, self._en, self.en_old
+        (en, enx, eny), (en_old, eox, eoy) = self._normals
+        p1, p1x, p1y, p2, p2x, p2y, p3, p3a, p3b, x, delta, vn, rq, root, quarter = self._pairs
+        fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
         np.multiply(d, d, out=p1)
-        r = np.add(p1[0], p1[1], out=p1[0])
+        r = np.add(p1x, p1y, out=p1x)
         np.sqrt(r, out=r)  # |d|
         inverse = np.divide(-1.0, r, out=b1)
         np.multiply(d, inverse, out=en)  # from b to a
         np.multiply(w, en, out=p2)
-        vn = np.add(p2[0], p2[1], out=p2[0])  # w·en·Δt (and below: w·t·Δt, w_c·t·Δt)
-        wt = np.multiply(wy, en[0], out=b2)  # w·t, t = (−en_y, en_x)
-        t = np.multiply(wx, en[1], out=b3)
+        np.add(p2x, p2y, out=vn)  # w·en·Δt
+        wt = np.multiply(wy, enx, out=b2)  # w·t, t = (−en_y, en_x)
+        t = np.multiply(wx, eny, out=p2x)
         np.subtract(wt, t, out=wt)
         np.multiply(en_old, en, out=en_old)
-        turn = np.add(en_old[0], en_old[1], out=en_old[0])  # t_old·t = en_old·en
-        self._en, self.en_old = en_old, en
-        delta = np.subtract(self.radsum, r, out=r)
-        self._lowest = lowest = delta.min()
+        turn = np.add(eox, eoy, out=eox)  # t_old·t = en_old·en
+        self._normals, self._en, self.en_old = self._normals[::-1], en_old, en
+        np.subtract(self.radsum, r, out=delta)
+        self._lowest = lowest = np.minimum.reduce(delta)
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
-        root = np.sqrt(delta, out=b4)  # NaN out of contact: zeroed below
-        quarter = np.sqrt(root, out=b5)
-        half = np.multiply(delta, 0.5, out=b3)
+        np.sqrt(delta, out=root)  # NaN out of contact: zeroed below
+        np.sqrt(root, out=quarter)
+        half = np.multiply(delta, 0.5, out=b1)
         levers = np.subtract(self.arms, half, out=a_spins)  # r = R − δ/2, to the contact point
-        fn = np.multiply(delta, root, out=delta)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h·Δt/m*
-        np.multiply(fn, self.k_h, out=fn)
-        np.multiply(vn, quarter, out=vn)
-        np.multiply(vn, self.c_h, out=vn)
-        np.subtract(fn, vn, out=fn)
-        kt = np.multiply(root, self.kt_h, out=root)
-        gt = np.multiply(quarter, self.gt_h, out=quarter)
+        np.multiply(x, rq, out=x)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h·Δt/m*
+        np.multiply(x, self.kc, out=x)
+        np.subtract(delta, vn, out=fn)
+        np.multiply(rq, self.ktg, out=kt_gt)  # k_t ∝ √δ, γ_t ∝ δ^{1/4}, times h·Δt/m* and h/m*
         np.multiply(levers, spins, out=p3)
-        wct = np.add(p3[0], p3[1], out=p3[0])
+        np.add(p3a, p3b, out=wct)
         np.subtract(wt, wct, out=wct)  # w_c·t = w·t − (r_a·ω_a + r_b·ω_b)
         np.multiply(sigma, turn, out=sigma)  # s_t ← s_t·(t_old·t) + (w_c·t)·Δt
         np.subtract(sigma, wct, out=sigma)
-        fcrit = np.abs(fn, out=b1)
-        np.multiply(fcrit, self.mu, out=fcrit)
-        spring = np.abs(sigma, out=b2)
-        np.multiply(spring, kt, out=spring)
+        np.abs(fn_sigma, out=ab)
+        np.multiply(ab, mu_kt, out=ab)  # μ|Fⁿ|, k_t|s_t|
         np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
-        damping = np.multiply(gt, wct, out=gt)
-        _slide(slide, damping, fcrit, spring, sigma)
-        ft = np.multiply(kt, sigma, out=kt)
+        sliding = _slide(slide, fcrit, spring, sigma)
+        np.multiply(kt_gt, sigma_wct, out=ft2)  # k_t·σ, γ_t·w_c·t
+        if sliding:
+            np.multiply(damping, slide, out=damping)  # no damping while sliding
         np.subtract(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         self._out_of_contact(apart, fn, ft, sigma)
         np.multiply(en, fn, out=a_w)  # Fⁿ·en + F_t·t, on body a
-        t = np.multiply(ft, en[1], out=p2[1])
+        t = np.multiply(ft, eny, out=p2y)
         np.subtract(ax, t, out=ax)
-        t = np.multiply(ft, en[0], out=p3[1])
+        t = np.multiply(ft, enx, out=p3b)
         np.add(ay, t, out=ay)
         np.multiply(levers, ft, out=levers)  # T = −r·(en × F_t)·ẑ = −r·F_t
         np.multiply(levers, self.gains, out=a_spins)
 
     def _gap(self):
         """δ at the current positions."""
-        np.multiply(self.d, self.d, out=self._p1)
-        return self.radsum - np.sqrt(self._p1[0] + self._p1[1])
+        p1, p1x, p1y = self._pairs[:3]
+        np.multiply(self.d, self.d, out=p1)
+        return self.radsum - np.sqrt(p1x + p1y)
 
     def ended(self, step):
         if self.separated is None:  # moved since the last force (euler, symplectic-euler)
@@ -1074,7 +1118,7 @@ class PairHertzMindlinLanes:
         self._index = self._index[keep]
         for name in (*self.PER_LANE, *self.per_lane):
             setattr(self, name, getattr(self, name)[keep])
-        for name in (*self.STACKED, *self.per_lane_stacked):
+        for name in self.STACKED:
             setattr(self, name, np.take(getattr(self, name), keep, axis=1))
         if self.separated is not None:
             self.separated = self.separated[keep]
@@ -1106,11 +1150,11 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         m = _per_lane(members, lambda job: job.law.effective_mass)
         self.lanes = np.arange(n)
         self.per_lane = []  # the names of the coefficients that differ between lanes (the others are floats)
-        self.per_lane_stacked = []
         _set_coefficient(self, "radsum", _per_lane(members, lambda job: job.pair.a.radius))  # (the lever arm too)
         _set_coefficient(self, "gain", -m * _per_lane(members, lambda job: _inertias(job.pair)[0]))
         self.phase = phase
-        self._fold(members, m, integrator)
+        for name, values in self._fold(members, m, integrator).items():
+            _set_coefficient(self, name, values)
         self.d = np.zeros((2, n))
         self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
         self.v = np.array([vn0, vt0, wa0]) * self.dt  # (w_x, w_y, ω_a)·Δt
@@ -1120,8 +1164,10 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         self._start(n)
         self.results["spin_b"][:] = 0.0  # (the wall's)
 
+    PER_LANE = ("lanes", "dt", "phase", "sigma")
     STACKED = ("d", "v", "a")
     MOVED = ("normal_after", "tangential_after", "spin_a")
+    LANE_COST = 0.5  # a lane step, and an engine step, cost about half those of the pairs' lanes
 
     def _buffers(self, n):
         self._b1, self._b2, self._b3, self._b4, self._b5 = np.empty((5, n))
@@ -1135,7 +1181,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         wx, wy, _, spin, ax, ay, a_spin = self._rows
         sigma, slide = self.sigma, self._slide
         delta = np.subtract(self.radsum, self.d[0], out=b1)
-        self._lowest = lowest = delta.min()
+        self._lowest = lowest = np.minimum.reduce(delta)
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
         root = np.sqrt(delta, out=b2)  # NaN out of contact: zeroed below
         quarter = np.sqrt(root, out=b3)
@@ -1157,7 +1203,8 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         np.multiply(spring, kt, out=spring)
         np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
         damping = np.multiply(gt, wct, out=gt)  # −γ_t·w_c·t
-        _slide(slide, damping, fcrit, spring, sigma)
+        if _slide(slide, fcrit, spring, sigma):
+            np.multiply(damping, slide, out=damping)  # no damping while sliding
         ft = np.multiply(kt, sigma, out=kt)
         np.add(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         self._out_of_contact(apart, fn, ft, sigma)
