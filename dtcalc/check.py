@@ -511,6 +511,7 @@ def judge_deck(
     With ``share_sizes`` pairs of one law and material pair share one collision whatever their sizes, an
     approximation (see :func:`_tangential_kind`); without, every pair's α_t is that of its own collision."""
     from .oblique_study import AngleJudge
+    from .sim import processes
     from .sim.steps import run_together
     from .studies import Obliquity, Simulation, converged_restitution, onset_phase_values
     from .studies.settings import SOLVE_INTEGRATOR
@@ -609,8 +610,13 @@ def judge_deck(
     for i in range(len(checks)):
         if i not in sticks:
             firsts.setdefault(normal_kind(i), i)
-    solutions = run_together(head_on_solve_steps(normal_simulation(i)) for i in firsts.values())
-    solved = {kind: found.c_dt for kind, found in zip(firsts, solutions, strict=True)}
+
+    def head_on_solves() -> list:
+        """C_ΔT of each normal kind's head-on solve (None: no step meets the target)."""
+        steps = (head_on_solve_steps(normal_simulation(i)) for i in firsts.values())
+        return [found.c_dt for found in run_together(steps)]
+
+    solved = {}
 
     def normal_c_of(i):
         return None if i in sticks else solved[normal_kind(i)]
@@ -644,23 +650,37 @@ def judge_deck(
                           contact_end=c.contact_end, reference_phases=phases[::REFERENCE_PHASE_STRIDE],
                           prepared=False)
         )  # fmt: skip
-    # every kind's references, then every kind's friction solve, as lanes of shared engine calls
-    run_together(judge.prepare() for _, judge in judges.values())
-    work.step()
-    solves = []
-    for key, idx in kinds.items():
-        i = idx[0]
-        c = checks[i]
-        simulation = Simulation(
-            model=c.model, pair=c.pair, integrator="verlet", restitution=c.restitution, velocity=velocity,
-            stiffness=c.stiffness, error=error, contact_end=c.contact_end, phases=phases,
-            obliquity=Obliquity(friction=c.friction), parts=None if c.law is None else DeckLaw(c.law),
-        )  # fmt: skip
-        solves.append(friction_solve_steps(
-            simulation, TANGENTIAL_ANGLES, judge=judges[key][1], safe_below=CHECK_SAFE_BELOW, oblique_normal=False,
-            normal_only=False, scan_batch=CHECK_SCAN_BATCH,
-        ))  # fmt: skip
-    for key, found in zip(kinds, run_together(solves), strict=True):
+    # the head-on solves in a child process beside the tangential half's references and solves, where there
+    # are both and worker processes to share the cores (else, or where the child fails, here: the same numbers)
+    background = processes.start(head_on_solves) if kinds and processes.workers() > 1 else None
+    if background is None:
+        solved.update(zip(firsts, head_on_solves(), strict=True))
+    try:
+        # every kind's references, then every kind's friction solve, as lanes of shared engine calls
+        run_together(judge.prepare() for _, judge in judges.values())
+        work.step()
+        solves = []
+        for key, idx in kinds.items():
+            i = idx[0]
+            c = checks[i]
+            simulation = Simulation(
+                model=c.model, pair=c.pair, integrator="verlet", restitution=c.restitution, velocity=velocity,
+                stiffness=c.stiffness, error=error, contact_end=c.contact_end, phases=phases,
+                obliquity=Obliquity(friction=c.friction), parts=None if c.law is None else DeckLaw(c.law),
+            )  # fmt: skip
+            solves.append(friction_solve_steps(
+                simulation, TANGENTIAL_ANGLES, judge=judges[key][1], safe_below=CHECK_SAFE_BELOW,
+                oblique_normal=False, normal_only=False, scan_batch=CHECK_SCAN_BATCH,
+            ))  # fmt: skip
+        tangential_solutions = run_together(solves)
+    except BaseException as exc:
+        if background is not None and processes.finish(background) is processes.FAILED and isinstance(exc, Exception):
+            head_on_solves()  # its error first, as where the head-on half runs before the tangential one
+        raise
+    if background is not None:
+        c_dts = processes.finish(background)
+        solved.update(zip(firsts, head_on_solves() if c_dts is processes.FAILED else c_dts, strict=True))
+    for key, found in zip(kinds, tangential_solutions, strict=True):
         # the friction-aware accuracy step: α_t over the angles and α head-on, each within the target
         normal_c = normal_c_of(kinds[key][0])
         c_accuracy[key] = None if found.c_dt is None or normal_c is None else min(found.c_dt, normal_c)

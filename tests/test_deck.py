@@ -371,6 +371,31 @@ def test_check_reports_progress_over_its_stages(monkeypatch):
     assert calls[0][1] > 0  # the first call carries the estimate the bar decides on
 
 
+def test_the_head_on_solves_beside_the_tangential_half_give_the_same_check(monkeypatch):
+    """With worker processes check runs its head-on solves in a child beside the tangential half; where the
+    child cannot start, or fails, this process runs them: the same check to the last digit every way."""
+    from dtcalc.sim import processes
+
+    monkeypatch.chdir(DECKS)
+    monkeypatch.setenv("DTCALC_WORKERS", "2")
+    deck = read_deck((DECKS / "pour.lammps").read_text(), "pour.lammps")
+    start, children = processes.start, []
+
+    def head_on_half(replace):  # processes.start, with the head-on half's child replaced
+        return lambda work: replace(work) if work.__name__ == "head_on_solves" else start(work)
+
+    monkeypatch.setattr(processes, "start", head_on_half(lambda work: children.append(start(work)) or children[-1]))
+    beside = check_deck(deck)
+    assert len(children) == 1 and children[0] is not None  # the head-on half ran in a child
+    monkeypatch.setattr(processes, "start", head_on_half(lambda work: None))
+    here = check_deck(deck)
+    monkeypatch.setattr(processes, "start", head_on_half(lambda work: start(lambda: 1 / 0)))  # a child that fails
+    after_a_failure = check_deck(deck)
+    for other in (here, after_a_failure):
+        for field in ("rows", "limits", "dt_recommended", "limit", "recheck", "warnings"):
+            assert json.dumps(getattr(other, field), default=str) == json.dumps(getattr(beside, field), default=str)
+
+
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_an_impact_that_would_overlap_past_the_radii_is_warned_about(dtcalc, monkeypatch):
     # in.pour.flatwall's small hertz beads meet at 24.5 σ/τ: the undamped overlap, 0.655 σ, passes the radius

@@ -217,7 +217,7 @@ def test_a_round_is_shared_out_so_that_no_process_waits_long_for_another():
 
 def test_a_workers_count_that_is_no_whole_number_is_refused(monkeypatch):
     from dtcalc import InvalidInput
-    from dtcalc.sim.oblique import workers
+    from dtcalc.sim.processes import workers
 
     monkeypatch.setenv("DTCALC_WORKERS", "two")
     with pytest.raises(InvalidInput, match="DTCALC_WORKERS must be a whole number"):

@@ -54,13 +54,15 @@ import numpy as np
 
 from .._record import Record
 from ..bodies import Pair
-from ..errors import InvalidInput, NonFiniteState, StepBudgetExceeded
+from ..errors import NonFiniteState, StepBudgetExceeded
 from ..limits import check, check_count
 from ..models import Law, check_force_end
 from ..models.tangential import TangentialLaw
+from . import processes
 from .headon import DEFAULT_MAX_STEPS, check_contact_end, collide
 from .integrators import KICK_FRACTION, check_integrator
 from .lanes import drive
+from .processes import workers
 
 LAMMPS_EPSILON = 1e-10  # pair_granular.cpp: the threshold of its frame update
 
@@ -298,20 +300,6 @@ PARALLEL_FROM = 5e6  # lane steps of a round of calls from which they are shared
 MIN_SPLIT_LANES = 1024  # a call split for an even share keeps at least this many lanes
 
 
-def workers() -> int:
-    """Worker processes for a round of engine calls: ``DTCALC_WORKERS``, else the cores this process may run
-    on (at most 8; 1: none, the calls run in this process)."""
-    value = os.environ.get("DTCALC_WORKERS")
-    if value is not None:
-        try:
-            return max(1, int(value))
-        except ValueError:
-            raise InvalidInput(
-                "workers", value, "DTCALC_WORKERS must be a whole number of worker processes (1: none)"
-            ) from None
-    return min(8, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1)
-
-
 def _in_workers(calls) -> list:
     """``calls`` (lanes kind, members) as (lanes class, members, results), shared out among forked worker
     processes where the round is large enough to gain by it and this system forks (results None where not,
@@ -370,40 +358,14 @@ def _shares(calls, count: int) -> list:
 
 
 def _fork(calls, mine):
-    """A child process that runs the calls ``mine`` and writes their results to a pipe (None: it could not
-    be started)."""
-    import pickle
-
-    try:
-        read, write = os.pipe()
-        pid = os.fork()
-    except OSError:
-        return None
-    if pid == 0:  # the child: its results, or nothing (then the parent runs them), and out without clean-up
-        status = 1
-        try:
-            os.close(read)
-            data = pickle.dumps({k: _drive(*calls[k], None) for k in mine}, protocol=pickle.HIGHEST_PROTOCOL)
-            with os.fdopen(write, "wb") as pipe:
-                pipe.write(data)
-            status = 0
-        finally:
-            os._exit(status)
-    os.close(write)
-    return pid, read
+    """A child process that runs the calls ``mine`` (None: it could not be started)."""
+    return processes.start(lambda: {k: _drive(*calls[k], None) for k in mine})
 
 
 def _collect(child) -> dict:
     """The results a child wrote (none where it failed or was not started)."""
-    import pickle
-
-    if child is None:
-        return {}
-    pid, read = child
-    with os.fdopen(read, "rb") as pipe:
-        data = pipe.read()
-    _, status = os.waitpid(pid, 0)
-    return pickle.loads(data) if status == 0 and data else {}
+    results = processes.finish(child)
+    return {} if results is processes.FAILED else results
 
 
 def _steps(members) -> float:

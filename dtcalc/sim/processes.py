@@ -1,0 +1,72 @@
+"""Work done in forked child processes, its result sent back through a pipe.
+
+A child is only ever a way to run the same work sooner: where none can be started (no ``fork`` on
+this system, ``DTCALC_WORKERS=1``, or ``fork`` failed) or where it fails, the caller runs the work
+itself, so that an error is raised, and a result computed, in this process exactly as without one.
+"""
+
+from __future__ import annotations
+
+import os
+
+from ..errors import InvalidInput
+
+
+def workers() -> int:
+    """Worker processes for a round of engine calls: ``DTCALC_WORKERS``, else the cores this process may run
+    on (at most 8; 1: none, the calls run in this process)."""
+    value = os.environ.get("DTCALC_WORKERS")
+    if value is not None:
+        try:
+            return max(1, int(value))
+        except ValueError:
+            raise InvalidInput(
+                "workers", value, "DTCALC_WORKERS must be a whole number of worker processes (1: none)"
+            ) from None
+    return min(8, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1)
+
+
+def start(work):
+    """A child process that runs ``work()`` and writes its result to a pipe, for :func:`finish` (None: it
+    could not be started)."""
+    import pickle
+
+    if not hasattr(os, "fork"):
+        return None
+    try:
+        read, write = os.pipe()
+        pid = os.fork()
+    except OSError:
+        return None
+    if pid == 0:  # the child: its result, or nothing (then the parent runs the work), and out without clean-up
+        status = 1
+        try:
+            os.close(read)
+            data = pickle.dumps(work(), protocol=pickle.HIGHEST_PROTOCOL)
+            with os.fdopen(write, "wb") as pipe:
+                pipe.write(data)
+            status = 0
+        finally:
+            os._exit(status)
+    os.close(write)
+    return pid, read
+
+
+FAILED = object()  # what finish gives for a child that failed or was not started
+
+
+def finish(child):
+    """The result a child of :func:`start` wrote, once it has ended; :data:`FAILED` where it failed or was not
+    started (``child`` None)."""
+    import pickle
+
+    if child is None:
+        return FAILED
+    pid, read = child
+    with os.fdopen(read, "rb") as pipe:
+        data = pipe.read()
+    _, status = os.waitpid(pid, 0)
+    return pickle.loads(data) if status == 0 and data else FAILED
+
+
+__all__ = ["FAILED", "finish", "start", "workers"]
