@@ -423,9 +423,9 @@ def _chunks(members):
         for start in range(0, part.size, MAX_LANES):
             lanes = part[start : start + MAX_LANES]
             chunk = []
-            for k in np.unique(owner[lanes]):
-                mine = local[lanes[owner[lanes] == k]]
-                p = members[k]
+            for run in np.split(lanes, np.flatnonzero(np.diff(owner[lanes])) + 1):  # (sorted: a run per job)
+                mine = local[run]
+                p = members[owner[run[0]]]
                 chunk.append(_Slice(p, p.lanes[mine], p.steps_needed[mine]))
             yield chunk
 
@@ -436,14 +436,11 @@ class _Slice:
     def __init__(self, prepared, rows, steps_needed):
         self.prepared, self.job, self.rows, self.steps_needed = prepared, prepared.job, rows, steps_needed
         self.vn0 = prepared.vn0
+        self.size = rows.size if isinstance(rows, np.ndarray) else len(range(self.vn0.size)[rows])
 
     def piece(self, name):
         """These lanes of the job's per-lane array ``name``."""
         return getattr(self.prepared, name)[self.rows]
-
-    @property
-    def size(self) -> int:
-        return int(np.size(self.vn0[self.rows]))
 
 
 def _drive(cls, members, progress) -> dict:
@@ -477,9 +474,11 @@ def _scatter(members, results):
 def _per_lane(members, value_of):
     """The concatenation over ``members`` of ``value_of(job)`` broadcast to each job's lanes (before their
     selection: a value may be per lane of the job)."""
-    return np.concatenate(
-        [np.broadcast_to(np.asarray(value_of(p.job), dtype=float), p.vn0.shape)[p.rows] for p in members]
-    )
+    parts = []
+    for p in members:
+        value = np.asarray(value_of(p.job), dtype=float)
+        parts.append(np.full(p.size, float(value)) if value.ndim == 0 else np.broadcast_to(value, p.vn0.shape)[p.rows])
+    return np.concatenate(parts)
 
 
 def _set_coefficient(lanes, name, values):
@@ -1115,59 +1114,66 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         _set_coefficient(self, "radsum", _per_lane(members, lambda job: job.pair.a.radius))  # (the lever arm too)
         _set_coefficient(self, "gain", -m * _per_lane(members, lambda job: _inertias(job.pair)[0]))
         self.phase = phase
-        for name, values in self._fold(members, m, integrator).items():
-            _set_coefficient(self, name, values)
+        folded = self._fold(members, m, integrator)
+        _set_coefficient(self, "k_h", folded["k_h"])
+        _set_coefficient(self, "c_h", folded["c_h"])
+        self.ktg = np.array([folded["kt_h"], folded["gt_h"]])
         self.d = np.zeros((2, n))
         self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
         self.v = np.array([vn0, vt0, wa0]) * self.dt  # (w_x, w_y, ω_a)·Δt
         self.a = np.zeros((3, n))  # their kicks: accelerations times h·Δt
-        self.sigma = np.zeros(n)  # −s_t, s_t the spring along t = −ŷ
+        self.s = np.zeros((3, n))  # (Fⁿ, σ, −w_c·t): σ = −s_t, s_t the spring along t = −ŷ
+        self.k = np.zeros((3, n))  # (μ, k_t, γ_t)
+        self.k[0] = folded["mu"]
         self.separated = None
         self._start(n)
         self.results["spin_b"][:] = 0.0  # (the wall's)
 
-    PER_LANE = ("lanes", "dt", "phase", "sigma")
-    STACKED = ("d", "v", "a")
+    PER_LANE = ("lanes", "dt", "phase")
+    STACKED = ("d", "v", "a", "s", "k", "ktg")
     MOVED = ("normal_after", "tangential_after", "spin_a")
     LANE_COST = 0.5  # a lane step, and an engine step, cost about half those of the pairs' lanes
 
     def _buffers(self, n):
-        self._b1, self._b2, self._b3, self._b4, self._b5 = np.empty((5, n))
+        self._b1, self._b4, self._b5 = np.empty((3, n))
+        rq = np.empty((2, n))
         self._slide = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
-        self._rows = (self.v[0], self.v[1], self.v[:2], self.v[2], self.a[0], self.a[1], self.a[2])
+        v, a, s, k = self.v, self.a, self.s, self.k
+        self._rows = (v[0], v[1], v[:2], v[2], a[0], a[1], a[2])
+        ab, ft = a[:2], rq  # (a's rows are rewritten last; rq's values are used up before ft's are made)
+        self._pairs = (self.d[0], rq, *rq)
+        self._coulomb = (s[0], s[1], s[2], s[:2], s[1:], k[1:], k[:2], ab, *ab, ft, *ft)
 
     def force(self):
         # as PairHertzMindlinLanes.force, en = (−1, 0): the names say what a buffer holds at that point
-        b1, b2, b3, b4, b5 = self._b1, self._b2, self._b3, self._b4, self._b5
+        b1, b4, b5, slide = self._b1, self._b4, self._b5, self._slide
         wx, wy, _, spin, ax, ay, a_spin = self._rows
-        sigma, slide = self.sigma, self._slide
-        delta = np.subtract(self.radsum, self.d[0], out=b1)
+        gap, rq, root, quarter = self._pairs
+        fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
+        delta = np.subtract(self.radsum, gap, out=b1)
         self._lowest = lowest = np.minimum.reduce(delta)
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
-        root = np.sqrt(delta, out=b2)  # NaN out of contact: zeroed below
-        quarter = np.sqrt(root, out=b3)
+        np.sqrt(delta, out=root)  # NaN out of contact: zeroed below
+        np.sqrt(root, out=quarter)
         lever = np.multiply(delta, -0.5, out=b4)
         np.add(lever, self.radsum, out=lever)  # r = R − δ/2, to the contact point
-        fn = np.multiply(delta, root, out=delta)  # eqs 13, 14, times h·Δt/m*: v_n = −w_x
+        np.multiply(delta, root, out=fn)  # eqs 13, 14, times h·Δt/m*: v_n = −w_x
         np.multiply(fn, self.k_h, out=fn)
         vn = np.multiply(wx, quarter, out=b5)
         np.multiply(vn, self.c_h, out=vn)
         np.add(fn, vn, out=fn)
-        kt = np.multiply(root, self.kt_h, out=root)
-        gt = np.multiply(quarter, self.gt_h, out=quarter)
-        wct = np.multiply(lever, spin, out=b5)
+        np.multiply(rq, self.ktg, out=kt_gt)  # k_t ∝ √δ, γ_t ∝ δ^{1/4}, times h·Δt/m* and h/m*
+        np.multiply(lever, spin, out=wct)
         np.add(wct, wy, out=wct)  # −w_c·t = w_y + r·ω_a (w·t = −w_y)
         np.add(sigma, wct, out=sigma)  # σ = −s_t ← σ − (w_c·t)·Δt (t does not turn)
-        fcrit = np.abs(fn, out=ax)
-        np.multiply(fcrit, self.mu, out=fcrit)
-        spring = np.abs(sigma, out=ay)
-        np.multiply(spring, kt, out=spring)
+        np.abs(fn_sigma, out=ab)
+        np.multiply(ab, mu_kt, out=ab)  # μ|Fⁿ|, k_t|s_t|
         np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
-        damping = np.multiply(gt, wct, out=gt)  # −γ_t·w_c·t
-        if _slide(slide, fcrit, spring, sigma):
+        sliding = _slide(slide, fcrit, spring, sigma)
+        np.multiply(kt_gt, sigma_wct, out=ft2)  # k_t·σ, −γ_t·w_c·t
+        if sliding:
             np.multiply(damping, slide, out=damping)  # no damping while sliding
-        ft = np.multiply(kt, sigma, out=kt)
         np.add(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         self._out_of_contact(apart, fn, ft, sigma)
         np.negative(fn, out=ax)  # Fⁿ·en + F_t·t on body a, en = −x̂, t = −ŷ
