@@ -13,6 +13,13 @@ of them lanes of shared engine calls, a round of the references, scans and judge
 (shared out among worker processes, DTCALC_WORKERS, by default one per core: timed with them and
 in one process); `--share-sizes` (one per law and material pair, α_t within about 0.4 points) is
 timed beside it.
+
+    python benchmarks/check.py --against ../old-checkout [--repeat 3]
+
+times another checkout of dtcalc (its folder holding the ``dtcalc`` package) on the same decks, the
+two run in turn, and prints the ratio: the machine's speed drifts by a quarter or more from one
+session to the next, so a ratio in the same runs is what compares two releases (a target set in
+seconds on one machine is a ratio to the release it was set against).
 """
 
 from __future__ import annotations
@@ -63,14 +70,18 @@ def deck(types: int = 20) -> str:
     return "\n".join(lines) + "\n"
 
 
-def run(path, *extra, workers=None):
-    env = dict(os.environ)
+HERE = Path(__file__).resolve().parent.parent  # this checkout
+
+
+def run(path, *extra, workers=None, source=HERE):
+    """``dtcalc check PATH -f json`` with the dtcalc of the checkout ``source``: its JSON and wall time."""
+    env = dict(os.environ, PYTHONPATH=str(source))
     if workers is not None:
         env["DTCALC_WORKERS"] = str(workers)
     start = time.perf_counter()
     proc = subprocess.run(
         [sys.executable, "-m", "dtcalc", "check", str(path), "-f", "json", *extra], capture_output=True, text=True,
-        env=env,
+        env=env, cwd=path.parent,
     )  # fmt: skip
     import json
 
@@ -78,6 +89,12 @@ def run(path, *extra, workers=None):
 
 
 def main() -> None:
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--against", type=Path, help="another checkout of dtcalc, timed in turn with this one")
+    parser.add_argument("--repeat", type=int, default=1, help="runs of each, the fastest counted")
+    args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         for types, target in ((20, 10.0), (10, 3.0)):
             path = Path(tmp, f"in.types{types}")
@@ -91,12 +108,20 @@ def main() -> None:
                 (("--no-friction",), "--no-friction", None, None),
             )
             for extra, label, goal, workers in runs:
-                data, seconds = run(path, *extra, workers=workers)
+                times, theirs = [], []
+                for _ in range(max(1, args.repeat)):  # in turn, so that both see the same load
+                    data, seconds = run(path, *extra, workers=workers)
+                    times.append(seconds)
+                    if args.against is not None:
+                        theirs.append(run(path, *extra, workers=workers, source=args.against.resolve())[1])
+                seconds = min(times)
                 goal_text = f"   (target <= {goal:g} s)" if goal else ""
                 print(
                     f"dtcalc check {label:26}: {len(data['pairs'])} pairs ({types} classes, {walls} walls) in "
                     f"{seconds:.2f} s{goal_text}"
                 )
+                if theirs:
+                    print(f"  {args.against}: {min(theirs):.2f} s, {min(theirs) / seconds:.2f}× this checkout's time")
                 shared = {p["tangential_shared_with"] for p in data["pairs"] if p["tangential_shared_with"]}
                 own = sum(1 for p in data["pairs"] if p["tangential_shared_with"] is None and p["alpha_tangential"])
                 if data["friction_judged"]:

@@ -402,9 +402,8 @@ def _split(call, pieces: int) -> list:
     out = []
     for part in np.array_split(np.arange(lanes), pieces):
         slices = []
-        for k in np.unique(owner[part]):
-            mine = part[owner[part] == k]
-            slices.append(_Slice(members[k].prepared, rows[mine], steps[mine]))
+        for mine in np.split(part, np.flatnonzero(np.diff(owner[part])) + 1):  # (a run of lanes per member)
+            slices.append(_Slice(members[owner[mine[0]]].prepared, rows[mine], steps[mine]))
         out.append((kind, slices))
     return out
 
@@ -835,16 +834,23 @@ class ObliqueLanes:
             raise NonFiniteState(float(self.dt[bad][0]), step)
 
 
+# The in-place lanes' ufuncs, bound once and given their output by position: a step makes some forty calls,
+# and the lookup of ``np.name`` and the keyword ``out=`` cost as much as a small operation's work.
+_add, _subtract, _multiply, _divide, _sqrt, _abs = np.add, np.subtract, np.multiply, np.divide, np.sqrt, np.abs
+_greater, _negative, _logical_not, _fmin = np.greater, np.negative, np.logical_not, np.fmin
+_minimum, _any = np.minimum.reduce, np.logical_or.reduce
+
+
 def _slide(slide, fcrit, spring, sigma) -> bool:
     """LIGGGHTS' Coulomb cut in place, where ``slide`` (the spring force k_t|s_t| over μ|Fⁿ|): the spring σ cut
     back by μ|Fⁿ|/(k_t|s_t|) (``spring`` is used up). Whether any lane slides; if so ``slide`` is turned into
     the mask of those that stick, to multiply the damping with (no damping while sliding)."""
-    if not np.logical_or.reduce(slide):
+    if not _any(slide):
         return False
-    np.logical_not(slide, out=slide)
-    ratio = np.divide(fcrit, spring, out=spring)
-    np.fmin(ratio, 1.0, out=ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
-    np.multiply(sigma, ratio, out=sigma)  # cut back to μ|Fⁿ|/k_t while sliding
+    _logical_not(slide, slide)
+    ratio = _divide(fcrit, spring, spring)
+    _fmin(ratio, 1.0, ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
+    _multiply(sigma, ratio, sigma)  # cut back to μ|Fⁿ|/k_t while sliding
     return True
 
 
@@ -974,10 +980,10 @@ class PairHertzMindlinLanes:
         return self.lanes.size - self._dead
 
     def kick(self):
-        np.add(self.v, self.a, out=self.v)
+        _add(self.v, self.a, self.v)
 
     def drift(self):
-        np.subtract(self.d, self._rows[2], out=self.d)
+        _subtract(self.d, self._rows[2], self.d)
         self.separated = None
 
     def force(self):
@@ -989,56 +995,56 @@ class PairHertzMindlinLanes:
         (en, enx, eny), (en_old, eox, eoy) = self._normals
         p1, p1x, p1y, p2, p2x, p2y, p3, p3a, p3b, x, delta, vn, rq, root, quarter = self._pairs
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
-        np.multiply(d, d, out=p1)
-        r = np.add(p1x, p1y, out=p1x)
-        np.sqrt(r, out=r)  # |d|
-        inverse = np.divide(-1.0, r, out=b1)
-        np.multiply(d, inverse, out=en)  # from b to a
-        np.multiply(w, en, out=p2)
-        np.add(p2x, p2y, out=vn)  # w·en·Δt
-        wt = np.multiply(wy, enx, out=b2)  # w·t, t = (−en_y, en_x)
-        t = np.multiply(wx, eny, out=p2x)
-        np.subtract(wt, t, out=wt)
-        np.multiply(en_old, en, out=en_old)
-        turn = np.add(eox, eoy, out=eox)  # t_old·t = en_old·en
+        _multiply(d, d, p1)
+        r = _add(p1x, p1y, p1x)
+        _sqrt(r, r)  # |d|
+        inverse = _divide(-1.0, r, b1)
+        _multiply(d, inverse, en)  # from b to a
+        _multiply(w, en, p2)
+        _add(p2x, p2y, vn)  # w·en·Δt
+        wt = _multiply(wy, enx, b2)  # w·t, t = (−en_y, en_x)
+        t = _multiply(wx, eny, p2x)
+        _subtract(wt, t, wt)
+        _multiply(en_old, en, en_old)
+        turn = _add(eox, eoy, eox)  # t_old·t = en_old·en
         self._normals, self._en, self.en_old = self._normals[::-1], en_old, en
-        np.subtract(self.radsum, r, out=delta)
-        self._lowest = lowest = np.minimum.reduce(delta)
+        _subtract(self.radsum, r, delta)
+        self._lowest = lowest = _minimum(delta)
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
-        np.sqrt(delta, out=root)  # NaN out of contact: zeroed below
-        np.sqrt(root, out=quarter)
-        half = np.multiply(delta, 0.5, out=b1)
-        levers = np.subtract(self.arms, half, out=a_spins)  # r = R − δ/2, to the contact point
-        np.multiply(x, rq, out=x)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h·Δt/m*
-        np.multiply(x, self.kc, out=x)
-        np.subtract(delta, vn, out=fn)
-        np.multiply(rq, self.ktg, out=kt_gt)  # k_t ∝ √δ, γ_t ∝ δ^{1/4}, times h·Δt/m* and h/m*
-        np.multiply(levers, spins, out=p3)
-        np.add(p3a, p3b, out=wct)
-        np.subtract(wt, wct, out=wct)  # w_c·t = w·t − (r_a·ω_a + r_b·ω_b)
-        np.multiply(sigma, turn, out=sigma)  # s_t ← s_t·(t_old·t) + (w_c·t)·Δt
-        np.subtract(sigma, wct, out=sigma)
-        np.abs(fn_sigma, out=ab)
-        np.multiply(ab, mu_kt, out=ab)  # μ|Fⁿ|, k_t|s_t|
-        np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
+        _sqrt(delta, root)  # NaN out of contact: zeroed below
+        _sqrt(root, quarter)
+        half = _multiply(delta, 0.5, b1)
+        levers = _subtract(self.arms, half, a_spins)  # r = R − δ/2, to the contact point
+        _multiply(x, rq, x)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h·Δt/m*
+        _multiply(x, self.kc, x)
+        _subtract(delta, vn, fn)
+        _multiply(rq, self.ktg, kt_gt)  # k_t ∝ √δ, γ_t ∝ δ^{1/4}, times h·Δt/m* and h/m*
+        _multiply(levers, spins, p3)
+        _add(p3a, p3b, wct)
+        _subtract(wt, wct, wct)  # w_c·t = w·t − (r_a·ω_a + r_b·ω_b)
+        _multiply(sigma, turn, sigma)  # s_t ← s_t·(t_old·t) + (w_c·t)·Δt
+        _subtract(sigma, wct, sigma)
+        _abs(fn_sigma, ab)
+        _multiply(ab, mu_kt, ab)  # μ|Fⁿ|, k_t|s_t|
+        _greater(spring, fcrit, slide)  # Coulomb: the spring force alone against μ|Fⁿ|
         sliding = _slide(slide, fcrit, spring, sigma)
-        np.multiply(kt_gt, sigma_wct, out=ft2)  # k_t·σ, γ_t·w_c·t
+        _multiply(kt_gt, sigma_wct, ft2)  # k_t·σ, γ_t·w_c·t
         if sliding:
-            np.multiply(damping, slide, out=damping)  # no damping while sliding
-        np.subtract(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
+            _multiply(damping, slide, damping)  # no damping while sliding
+        _subtract(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         self._out_of_contact(apart, fn, ft, sigma)
-        np.multiply(en, fn, out=a_w)  # Fⁿ·en + F_t·t, on body a
-        t = np.multiply(ft, eny, out=p2y)
-        np.subtract(ax, t, out=ax)
-        t = np.multiply(ft, enx, out=p3b)
-        np.add(ay, t, out=ay)
-        np.multiply(levers, ft, out=levers)  # T = −r·(en × F_t)·ẑ = −r·F_t
-        np.multiply(levers, self.gains, out=a_spins)
+        _multiply(en, fn, a_w)  # Fⁿ·en + F_t·t, on body a
+        t = _multiply(ft, eny, p2y)
+        _subtract(ax, t, ax)
+        t = _multiply(ft, enx, p3b)
+        _add(ay, t, ay)
+        _multiply(levers, ft, levers)  # T = −r·(en × F_t)·ẑ = −r·F_t
+        _multiply(levers, self.gains, a_spins)
 
     def _gap(self):
         """δ at the current positions."""
         p1, p1x, p1y = self._pairs[:3]
-        np.multiply(self.d, self.d, out=p1)
+        _multiply(self.d, self.d, p1)
         return self.radsum - np.sqrt(p1x + p1y)
 
     def ended(self, step):
@@ -1151,35 +1157,35 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         wx, wy, _, spin, ax, ay, a_spin = self._rows
         gap, rq, root, quarter = self._pairs
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
-        delta = np.subtract(self.radsum, gap, out=b1)
-        self._lowest = lowest = np.minimum.reduce(delta)
+        delta = _subtract(self.radsum, gap, b1)
+        self._lowest = lowest = _minimum(delta)
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
-        np.sqrt(delta, out=root)  # NaN out of contact: zeroed below
-        np.sqrt(root, out=quarter)
-        lever = np.multiply(delta, -0.5, out=b4)
-        np.add(lever, self.radsum, out=lever)  # r = R − δ/2, to the contact point
-        np.multiply(delta, root, out=fn)  # eqs 13, 14, times h·Δt/m*: v_n = −w_x
-        np.multiply(fn, self.k_h, out=fn)
-        vn = np.multiply(wx, quarter, out=b5)
-        np.multiply(vn, self.c_h, out=vn)
-        np.add(fn, vn, out=fn)
-        np.multiply(rq, self.ktg, out=kt_gt)  # k_t ∝ √δ, γ_t ∝ δ^{1/4}, times h·Δt/m* and h/m*
-        np.multiply(lever, spin, out=wct)
-        np.add(wct, wy, out=wct)  # −w_c·t = w_y + r·ω_a (w·t = −w_y)
-        np.add(sigma, wct, out=sigma)  # σ = −s_t ← σ − (w_c·t)·Δt (t does not turn)
-        np.abs(fn_sigma, out=ab)
-        np.multiply(ab, mu_kt, out=ab)  # μ|Fⁿ|, k_t|s_t|
-        np.greater(spring, fcrit, out=slide)  # Coulomb: the spring force alone against μ|Fⁿ|
+        _sqrt(delta, root)  # NaN out of contact: zeroed below
+        _sqrt(root, quarter)
+        lever = _multiply(delta, -0.5, b4)
+        _add(lever, self.radsum, lever)  # r = R − δ/2, to the contact point
+        _multiply(delta, root, fn)  # eqs 13, 14, times h·Δt/m*: v_n = −w_x
+        _multiply(fn, self.k_h, fn)
+        vn = _multiply(wx, quarter, b5)
+        _multiply(vn, self.c_h, vn)
+        _add(fn, vn, fn)
+        _multiply(rq, self.ktg, kt_gt)  # k_t ∝ √δ, γ_t ∝ δ^{1/4}, times h·Δt/m* and h/m*
+        _multiply(lever, spin, wct)
+        _add(wct, wy, wct)  # −w_c·t = w_y + r·ω_a (w·t = −w_y)
+        _add(sigma, wct, sigma)  # σ = −s_t ← σ − (w_c·t)·Δt (t does not turn)
+        _abs(fn_sigma, ab)
+        _multiply(ab, mu_kt, ab)  # μ|Fⁿ|, k_t|s_t|
+        _greater(spring, fcrit, slide)  # Coulomb: the spring force alone against μ|Fⁿ|
         sliding = _slide(slide, fcrit, spring, sigma)
-        np.multiply(kt_gt, sigma_wct, out=ft2)  # k_t·σ, −γ_t·w_c·t
+        _multiply(kt_gt, sigma_wct, ft2)  # k_t·σ, −γ_t·w_c·t
         if sliding:
-            np.multiply(damping, slide, out=damping)  # no damping while sliding
-        np.add(ft, damping, out=ft)  # F_t = −k_t·s_t − γ_t·w_c·t
+            _multiply(damping, slide, damping)  # no damping while sliding
+        _add(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         self._out_of_contact(apart, fn, ft, sigma)
-        np.negative(fn, out=ax)  # Fⁿ·en + F_t·t on body a, en = −x̂, t = −ŷ
-        np.negative(ft, out=ay)
-        np.multiply(lever, ft, out=lever)  # T = −r·F_t
-        np.multiply(lever, self.gain, out=a_spin)
+        _negative(fn, ax)  # Fⁿ·en + F_t·t on body a, en = −x̂, t = −ŷ
+        _negative(ft, ay)
+        _multiply(lever, ft, lever)  # T = −r·F_t
+        _multiply(lever, self.gain, a_spin)
 
     def _gap(self):
         return self.radsum - self.d[0]
