@@ -248,6 +248,12 @@ def _run(job: HeadOnJob, lanes: _Lanes, progress) -> Collisions:
     return Collisions(restitution_sim, alpha, steps_in_contact, contact_duration, u_end, dt, phase)
 
 
+# The hot loop's ufuncs, bound once and given their output by position (the lookup of ``np.name`` and the
+# keyword ``out=`` cost as much as a small operation's work, at every step).
+_add, _multiply, _sqrt, _greater = np.add, np.multiply, np.sqrt, np.greater
+_minimum = np.minimum.reduce
+
+
 class _PowerKernel:
     """a(δ, u)·kick of Fⁿ = k·δ^p + c·δ^q·u, written in place with a few numpy operations; the
     exponents of the paper's laws (1, 0) and (3/2, 1/4) and LAMMPS' (3/2, 1/2), (1, 1/2), (3/2, 0)
@@ -276,22 +282,22 @@ class _PowerKernel:
         """out ← a(δ, u)·kick, zero where δ ≤ 0."""
         t1, t2 = self._t1, self._t2
         p, q = self.p, self.q
-        np.maximum(delta, 0.0, out=t1)
+        np.maximum(delta, 0.0, out=t1)  # (np.maximum takes its output by keyword only)
         if p == 1.5 and q == 0.25:  # the paper's Hertz–Mindlin (eqs 13, 14)
-            np.sqrt(t1, out=t1)  # δ^{1/2}
-            np.sqrt(t1, out=t2)  # δ^{1/4}
-            np.multiply(t1, delta, out=t1)  # δ^{3/2}
-            np.multiply(t1, self._kk, out=t1)
-            np.multiply(t2, u, out=t2)
-            np.multiply(t2, self._ck, out=t2)
-            np.add(t1, t2, out=out)
+            _sqrt(t1, t1)  # δ^{1/2}
+            _sqrt(t1, t2)  # δ^{1/4}
+            _multiply(t1, delta, t1)  # δ^{3/2}
+            _multiply(t1, self._kk, t1)
+            _multiply(t2, u, t2)
+            _multiply(t2, self._ck, t2)
+            _add(t1, t2, out)
             return  # δ^{1/4} = 0 out of contact, so both terms vanish there
         if p == 1.0 and q == 0.0:  # the linear spring–dashpot (eqs 6, 8, 9)
-            np.multiply(t1, self._kk, out=t2)
-            np.multiply(u, self._ck, out=out)
-            np.greater(delta, 0.0, out=self._mask)
-            np.multiply(out, self._mask, out=out)  # the dashpot acts only in contact
-            np.add(out, t2, out=out)
+            _multiply(t1, self._kk, t2)
+            _multiply(u, self._ck, out)
+            _greater(delta, 0.0, self._mask)
+            _multiply(out, self._mask, out)  # the dashpot acts only in contact
+            _add(out, t2, out)
             return
         # δ^q·u into t2, then δ^p·(k/m·kick) into t1
         if q == 0.0:
@@ -364,11 +370,11 @@ class HeadOnLanes:
         return self.lanes.size
 
     def kick(self):
-        np.add(self.u, self._a, out=self.u)
+        _add(self.u, self._a, self.u)
 
     def drift(self):
-        np.multiply(self.u, self.dt, out=self._t1)
-        np.add(self.delta, self._t1, out=self.delta)
+        _multiply(self.u, self.dt, self._t1)
+        _add(self.delta, self._t1, self.delta)
 
     def force(self):
         a = self._a
@@ -384,7 +390,7 @@ class HeadOnLanes:
             np.logical_or(self.receded, self.u < 0.0, out=self.receded)
             if np.any(self.receded & (self.u > 0.0)):
                 raise BodiesStick(step, self.stick, turned_back=True)
-        lowest = self.delta.min()
+        lowest = _minimum(self.delta)
         if lowest > self.end_overlap:
             return self.attractive
         if lowest != lowest:  # NaN: the state overflowed
