@@ -78,15 +78,21 @@ def test_the_in_place_lanes_are_the_general_lanes(monkeypatch, name, integrator,
 
 
 @pytest.mark.parametrize("name", ["unequal", "wall"])
-def test_ended_lanes_left_to_run_on_change_no_digit(monkeypatch, name):
+def test_ended_lanes_kept_frozen_change_no_digit(monkeypatch, name):
     """The in-place lanes drop their ended lanes only once they are an eighth of those held; until then
-    those run on, apart and without force. Dropping them at every step gives the same, to the last digit."""
+    those are kept frozen, at rest in contact with no force. Dropping them at every step gives the same,
+    to the last digit."""
     import dtcalc.sim.oblique as oblique
 
     pair = PAIRS[name]
     law, angle, friction, dt, phase = _run(pair, "verlet", per_lane=False)
     tangential = tangential_law(law, pair, friction)
+    frozen = []
+    freeze = oblique.PairHertzMindlinLanes._freeze
+    monkeypatch.setattr(oblique.PairHertzMindlinLanes, "_freeze", lambda self, lanes: (frozen.append(lanes.size),
+                                                                                      freeze(self, lanes)))
     later = collide_oblique(law, tangential, pair, 0.5, angle, dt, onset_phase=phase)
+    assert frozen  # (ended lanes were kept, frozen, before they were dropped)
     monkeypatch.setattr(oblique, "COMPACT_FROM", 1)
     at_once = collide_oblique(law, tangential, pair, 0.5, angle, dt, onset_phase=phase)
     for field in (*FIELDS, "steps_in_contact", "contact_duration"):

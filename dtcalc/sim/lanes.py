@@ -51,7 +51,7 @@ def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None
             kept = lanes.finish(ended, step)
             if kept is None:  # the ended lanes dropped
                 remaining = remaining[~ended]
-            else:  # the lanes ``kept`` of those held (ended ones among them run on: see PairHertzMindlinLanes)
+            else:  # the lanes ``kept`` of those held (ended ones among them kept, frozen: see PairHertzMindlinLanes)
                 remaining[ended] = 0.0
                 remaining = remaining[kept]
         if step % CHECK_EVERY == 0:

@@ -41,7 +41,7 @@ formulas in place, at about 60 % of the cost of :class:`ObliqueLanes` (20,000 la
 every other law and rule; against a wall it is :class:`WallHertzMindlinLanes`, the same with the
 normal fixed (less than half the general lanes' cost on a deck's walls). The in-place lanes drop
 their ended lanes only once they are an eighth of those held (:data:`COMPACT_FROM`); until then
-those run on, apart and without force, which changes no digit.
+those are kept frozen, at rest in contact with no force, which changes no digit.
 """
 
 from __future__ import annotations
@@ -1055,9 +1055,8 @@ class PairHertzMindlinLanes:
         if not self._lowest > 0.0:
             if self._lowest != self._lowest:  # a NaN overlap: the state overflowed
                 self.check_finite(step)
-            ended = self.separated if self._alive is None else self.separated & self._alive
-            if ended.any():
-                return ended
+            if _any(self.separated):  # (a frozen lane is never apart: see _freeze)
+                return self.separated
         return None
 
     def finish(self, done, step):
@@ -1075,10 +1074,11 @@ class PairHertzMindlinLanes:
         if self._dead == done.size:  # the last lanes: nothing left to keep
             self.lanes, self._alive, self._dead = self.lanes[:0], None, 0
             return None
-        if self._dead * COMPACT_FROM < done.size:  # few ended: they run on, apart and without force, until more
+        if self._dead * COMPACT_FROM < done.size:  # few ended: kept, frozen, until more
             if self._alive is None:
                 self._alive = np.ones(done.size, dtype=bool)
             self._alive[ended] = False
+            self._freeze(ended)
             return slice(None)
         keep = np.flatnonzero(~done if self._alive is None else self._alive & ~done)
         self._alive, self._dead = None, 0
@@ -1091,6 +1091,18 @@ class PairHertzMindlinLanes:
             self.separated = self.separated[keep]
         self._buffers(self.lanes.size)
         return keep
+
+    def _freeze(self, lanes):
+        """The ended ``lanes``, kept until more have ended, frozen: at rest at half the contact distance (δ > 0,
+        never apart, so that no step needs a mask of the lanes out of contact), their spring and their force's
+        coefficients zero, so that every force of theirs is exactly zero and they stay where they are."""
+        self.v[:, lanes] = 0.0
+        self.a[:, lanes] = 0.0
+        self.d[0, lanes] = 0.5 * (self.radsum if np.ndim(self.radsum) == 0 else self.radsum[lanes])
+        self.d[1, lanes] = 0.0
+        self.s[1, lanes] = 0.0
+        self.kc[:, lanes] = 0.0
+        self.ktg[:, lanes] = 0.0
 
     def check_finite(self, step):
         bad = ~(np.isfinite(self.v[0]) & np.isfinite(self.d[0]))
@@ -1121,8 +1133,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         _set_coefficient(self, "gain", -m * _per_lane(members, lambda job: _inertias(job.pair)[0]))
         self.phase = phase
         folded = self._fold(members, m, integrator)
-        _set_coefficient(self, "k_h", folded["k_h"])
-        _set_coefficient(self, "c_h", folded["c_h"])
+        self.kc = np.array([folded["k_h"], folded["c_h"]])
         self.ktg = np.array([folded["kt_h"], folded["gt_h"]])
         self.d = np.zeros((2, n))
         self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
@@ -1136,7 +1147,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         self.results["spin_b"][:] = 0.0  # (the wall's)
 
     PER_LANE = ("lanes", "dt", "phase")
-    STACKED = ("d", "v", "a", "s", "k", "ktg")
+    STACKED = ("d", "v", "a", "s", "k", "kc", "ktg")
     MOVED = ("normal_after", "tangential_after", "spin_a")
     LANE_COST = 0.5  # a lane step, and an engine step, cost about half those of the pairs' lanes
 
@@ -1148,14 +1159,14 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         v, a, s, k = self.v, self.a, self.s, self.k
         self._rows = (v[0], v[1], v[:2], v[2], a[0], a[1], a[2])
         ab, ft = a[:2], rq  # (a's rows are rewritten last; rq's values are used up before ft's are made)
-        self._pairs = (self.d[0], rq, *rq)
+        self._pairs = (self.d[0], rq, *rq, *self.kc)
         self._coulomb = (s[0], s[1], s[2], s[:2], s[1:], k[1:], k[:2], ab, *ab, ft, *ft)
 
     def force(self):
         # as PairHertzMindlinLanes.force, en = (−1, 0): the names say what a buffer holds at that point
         b1, b4, b5, slide = self._b1, self._b4, self._b5, self._slide
         wx, wy, _, spin, ax, ay, a_spin = self._rows
-        gap, rq, root, quarter = self._pairs
+        gap, rq, root, quarter, k_h, c_h = self._pairs
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
         delta = _subtract(self.radsum, gap, b1)
         self._lowest = lowest = _minimum(delta)
@@ -1165,9 +1176,9 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         lever = _multiply(delta, -0.5, b4)
         _add(lever, self.radsum, lever)  # r = R − δ/2, to the contact point
         _multiply(delta, root, fn)  # eqs 13, 14, times h·Δt/m*: v_n = −w_x
-        _multiply(fn, self.k_h, fn)
+        _multiply(fn, k_h, fn)
         vn = _multiply(wx, quarter, b5)
-        _multiply(vn, self.c_h, vn)
+        _multiply(vn, c_h, vn)
         _add(fn, vn, fn)
         _multiply(rq, self.ktg, kt_gt)  # k_t ∝ √δ, γ_t ∝ δ^{1/4}, times h·Δt/m* and h/m*
         _multiply(lever, spin, wct)
