@@ -837,17 +837,17 @@ class ObliqueLanes:
 # The in-place lanes' ufuncs, bound once and given their output by position: a step makes some forty calls,
 # and the lookup of ``np.name`` and the keyword ``out=`` cost as much as a small operation's work.
 _add, _subtract, _multiply, _divide, _sqrt, _abs = np.add, np.subtract, np.multiply, np.divide, np.sqrt, np.abs
-_greater, _negative, _logical_not, _fmin = np.greater, np.negative, np.logical_not, np.fmin
-_minimum, _any = np.minimum.reduce, np.logical_or.reduce
+_less_equal, _negative, _fmin = np.less_equal, np.negative, np.fmin
+_minimum, _any, _all = np.minimum.reduce, np.logical_or.reduce, np.logical_and.reduce
 
 
-def _slide(slide, fcrit, spring, sigma) -> bool:
-    """LIGGGHTS' Coulomb cut in place, where ``slide`` (the spring force k_t|s_t| over μ|Fⁿ|): the spring σ cut
-    back by μ|Fⁿ|/(k_t|s_t|) (``spring`` is used up). Whether any lane slides; if so ``slide`` is turned into
-    the mask of those that stick, to multiply the damping with (no damping while sliding)."""
-    if not _any(slide):
+def _slide(stick, fcrit, spring, sigma) -> bool:
+    """LIGGGHTS' Coulomb cut in place, where the lanes do not ``stick`` (the spring force k_t|s_t| within μ|Fⁿ|):
+    the spring σ cut back by μ|Fⁿ|/(k_t|s_t|) (``spring`` is used up). Whether any lane slides (then the
+    damping is to be multiplied with ``stick``: no damping while sliding). A lane out of contact (NaN, zeroed
+    after) counts as sliding, which changes none of the others."""
+    if _all(stick):
         return False
-    _logical_not(slide, slide)
     ratio = _divide(fcrit, spring, spring)
     _fmin(ratio, 1.0, ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
     _multiply(sigma, ratio, sigma)  # cut back to μ|Fⁿ|/k_t while sliding
@@ -966,7 +966,7 @@ class PairHertzMindlinLanes:
         x, rq, p1, p2 = np.empty((4, 2, n))  # pairs of components, or of values one call makes
         p3, ab, ft = rq, p1, p2  # (each holds the latter once the former's values are used up)
         self._en = np.empty((2, n))
-        self._slide = np.empty(n, dtype=bool)
+        self._stick = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
         v, a, s, k = self.v, self.a, self.s, self.k
         self._rows = (v[0], v[1], v[:2], v[2:], a[0], a[1], a[:2], a[2:])
@@ -990,7 +990,7 @@ class PairHertzMindlinLanes:
         # Buffers reused as their values die, and each operation in place where it can be (it reads
         # and writes memory once), pairs of like operations in one call: the names say what a buffer
         # holds at that point.
-        b1, b2, d, slide = self._b1, self._b2, self.d, self._slide
+        b1, b2, d, stick = self._b1, self._b2, self.d, self._stick
         wx, wy, w, spins, ax, ay, a_w, a_spins = self._rows
         (en, enx, eny), (en_old, eox, eoy) = self._normals
         p1, p1x, p1y, p2, p2x, p2y, p3, p3a, p3b, x, delta, vn, rq, root, quarter = self._pairs
@@ -1026,11 +1026,11 @@ class PairHertzMindlinLanes:
         _subtract(sigma, wct, sigma)
         _abs(fn_sigma, ab)
         _multiply(ab, mu_kt, ab)  # μ|Fⁿ|, k_t|s_t|
-        _greater(spring, fcrit, slide)  # Coulomb: the spring force alone against μ|Fⁿ|
-        sliding = _slide(slide, fcrit, spring, sigma)
+        _less_equal(spring, fcrit, stick)  # Coulomb: the spring force alone against μ|Fⁿ|
+        sliding = _slide(stick, fcrit, spring, sigma)
         _multiply(kt_gt, sigma_wct, ft2)  # k_t·σ, γ_t·w_c·t
         if sliding:
-            _multiply(damping, slide, damping)  # no damping while sliding
+            _multiply(damping, stick, damping)  # no damping while sliding
         _subtract(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         self._out_of_contact(apart, fn, ft, sigma)
         _multiply(en, fn, a_w)  # Fⁿ·en + F_t·t, on body a
@@ -1154,7 +1154,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
     def _buffers(self, n):
         self._b1, self._b4, self._b5 = np.empty((3, n))
         rq = np.empty((2, n))
-        self._slide = np.empty(n, dtype=bool)
+        self._stick = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
         v, a, s, k = self.v, self.a, self.s, self.k
         self._rows = (v[0], v[1], v[:2], v[2], a[0], a[1], a[2])
@@ -1164,7 +1164,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
 
     def force(self):
         # as PairHertzMindlinLanes.force, en = (−1, 0): the names say what a buffer holds at that point
-        b1, b4, b5, slide = self._b1, self._b4, self._b5, self._slide
+        b1, b4, b5, stick = self._b1, self._b4, self._b5, self._stick
         wx, wy, _, spin, ax, ay, a_spin = self._rows
         gap, rq, root, quarter, k_h, c_h = self._pairs
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
@@ -1186,11 +1186,11 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         _add(sigma, wct, sigma)  # σ = −s_t ← σ − (w_c·t)·Δt (t does not turn)
         _abs(fn_sigma, ab)
         _multiply(ab, mu_kt, ab)  # μ|Fⁿ|, k_t|s_t|
-        _greater(spring, fcrit, slide)  # Coulomb: the spring force alone against μ|Fⁿ|
-        sliding = _slide(slide, fcrit, spring, sigma)
+        _less_equal(spring, fcrit, stick)  # Coulomb: the spring force alone against μ|Fⁿ|
+        sliding = _slide(stick, fcrit, spring, sigma)
         _multiply(kt_gt, sigma_wct, ft2)  # k_t·σ, −γ_t·w_c·t
         if sliding:
-            _multiply(damping, slide, damping)  # no damping while sliding
+            _multiply(damping, stick, damping)  # no damping while sliding
         _add(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         self._out_of_contact(apart, fn, ft, sigma)
         _negative(fn, ax)  # Fⁿ·en + F_t·t on body a, en = −x̂, t = −ŷ
