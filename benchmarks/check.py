@@ -73,9 +73,20 @@ def deck(types: int = 20) -> str:
 HERE = Path(__file__).resolve().parent.parent  # this checkout
 
 
+PYCACHE = Path(tempfile.mkdtemp(prefix="dtcalc-bench-pycache-"))  # (see compiled)
+
+
+def compiled(source):
+    """The modules of the checkout ``source`` compiled once into :data:`PYCACHE`, as an install compiles them:
+    every run reads them from there, so that no run pays for compiling (where PYTHONDONTWRITEBYTECODE is set,
+    a source checkout would otherwise compile every module it imports at every run)."""
+    env = dict(os.environ, PYTHONPYCACHEPREFIX=str(PYCACHE))
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(Path(source, "dtcalc"))], env=env, check=True)
+
+
 def run(path, *extra, workers=None, source=HERE):
     """``dtcalc check PATH -f json`` with the dtcalc of the checkout ``source``: its JSON and wall time."""
-    env = dict(os.environ, PYTHONPATH=str(source))
+    env = dict(os.environ, PYTHONPATH=str(source), PYTHONPYCACHEPREFIX=str(PYCACHE))
     if workers is not None:
         env["DTCALC_WORKERS"] = str(workers)
     start = time.perf_counter()
@@ -95,6 +106,8 @@ def main() -> None:
     parser.add_argument("--against", type=Path, help="another checkout of dtcalc, timed in turn with this one")
     parser.add_argument("--repeat", type=int, default=1, help="runs of each, the fastest counted")
     args = parser.parse_args()
+    for source in (HERE, *(() if args.against is None else (args.against.resolve(),))):
+        compiled(source)
     with tempfile.TemporaryDirectory() as tmp:
         for types, target in ((20, 10.0), (10, 3.0)):
             path = Path(tmp, f"in.types{types}")
