@@ -396,6 +396,32 @@ def test_the_head_on_solves_beside_the_tangential_half_give_the_same_check(monke
             assert json.dumps(getattr(other, field), default=str) == json.dumps(getattr(beside, field), default=str)
 
 
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_an_error_of_the_head_on_half_is_the_one_raised_with_a_child_or_without(monkeypatch, workers):
+    """Where the head-on solves fail, check stops with their error, whether they ran beside the tangential
+    half in a child (which then fails, and this process runs them again) or before it in this process."""
+    import importlib
+
+    from dtcalc.errors import StepBudgetExceeded
+    from dtcalc.sim import processes
+
+    solve = importlib.import_module("dtcalc.studies.solve")  # (the module, not the package's solve())
+
+    def failing(*args, **kwargs):
+        raise StepBudgetExceeded(2e6, 1_000_000)
+        yield  # (a generator of steps, as the real one)
+
+    monkeypatch.chdir(DECKS)
+    monkeypatch.setenv("DTCALC_WORKERS", workers)
+    monkeypatch.setattr(solve, "head_on_solve_steps", failing)
+    start, started = processes.start, []
+    monkeypatch.setattr(processes, "start", lambda work: started.append(work.__name__) or start(work))
+    deck = read_deck((DECKS / "pour.lammps").read_text(), "pour.lammps")
+    with pytest.raises(BadInputFile, match=r"pour\.lammps:\d+: timestep .*budget of 1,000,000"):
+        check_deck(deck)
+    assert ("head_on_solves" in started) == (workers == "2")  # (beside, in a child, only with workers)
+
+
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_an_impact_that_would_overlap_past_the_radii_is_warned_about(dtcalc, monkeypatch):
     # in.pour.flatwall's small hertz beads meet at 24.5 σ/τ: the undamped overlap, 0.655 σ, passes the radius
