@@ -46,6 +46,7 @@ those are kept frozen, at rest in contact with no force, which changes no digit.
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 from typing import ClassVar
@@ -316,13 +317,10 @@ def _in_workers(calls) -> list:
     # (… its own steps, which every piece pays again, left out: a call that has many steps but few lanes stays whole)
     shares = _shares(calls, count)
     merged = [call for mine in shares for call in mine]
-    results, first = {}, len(shares[0])
-    ranges = [range(first, first + len(shares[1]))]
-    for mine in shares[2:]:
-        ranges.append(range(ranges[-1].stop, ranges[-1].stop + len(mine)))
-    children = [_fork(merged, mine) for mine in ranges if mine]
-    for k in range(first):
-        results[k] = _drive(*merged[k], None)
+    bounds = list(itertools.accumulate((len(mine) for mine in shares), initial=0))
+    ranges = [range(start, stop) for start, stop in itertools.pairwise(bounds)]  # each process's calls in merged
+    children = [_fork(merged, mine) for mine in ranges[1:] if mine]
+    results = {k: _drive(*merged[k], None) for k in ranges[0]}
     for child in children:
         results.update(_collect(child))
     return [(cls, members, results.get(k)) for k, (cls, members) in enumerate(merged)]
