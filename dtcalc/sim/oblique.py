@@ -63,7 +63,6 @@ from . import processes
 from .headon import DEFAULT_MAX_STEPS, check_contact_end, collide
 from .integrators import KICK_FRACTION, check_integrator
 from .lanes import drive
-from .processes import workers
 
 LAMMPS_EPSILON = 1e-10  # pair_granular.cpp: the threshold of its frame update
 
@@ -308,12 +307,13 @@ def _in_workers(calls) -> list:
     split into calls of fewer lanes first; the calls of one kind that a process runs are merged into one
     (:func:`_shares`). This process runs one share itself. The lanes are independent, so the results are
     those of one process to the last digit."""
-    count = workers()
+    count = processes.workers()
     total = sum(_work(kind[0], members) for kind, members in calls)
     if count < 2 or total < PARALLEL_FROM or not hasattr(os, "fork"):
         return [(cls, members, None) for cls, members in _shares(calls, 1)[0]]
     share = total / (2 * count)  # no call whose lanes' work is more than half a worker's share, …
-    calls = [piece for call in calls for piece in _split(call, math.ceil(_lane_work(*call) / share))]
+    pieces = [math.ceil(_work(kind[0], members, own_steps=0.0) / share) for kind, members in calls]
+    calls = [piece for call, n in zip(calls, pieces, strict=True) for piece in _split(call, n)]
     # (… its own steps, which every piece pays again, left out: a call that has many steps but few lanes stays whole)
     shares = _shares(calls, count)
     merged = [call for mine in shares for call in mine]
@@ -334,14 +334,12 @@ def _shares(calls, count: int) -> list:
     loads = [0.0] * count
     held = [{} for _ in range(count)]  # per process: kind -> the calls it runs, each [lanes, steps, members]
     for kind, members in sorted(calls, key=lambda call: -_work(call[0][0], call[1])):
-        cls = kind[0]
         lanes, steps = sum(m.size for m in members), _steps(members)
         best = None
         for j in range(count):
             last = held[j].get(kind, [None])[-1]
             joins = last is not None and last[0] + lanes <= MAX_LANES
-            beyond = max(0.0, steps - last[1]) if joins else steps
-            added = cls.LANE_COST * (_lane_steps(members) + cls.STEP_COST * beyond)
+            added = _work(kind[0], members, own_steps=max(0.0, steps - last[1]) if joins else steps)
             if best is None or loads[j] + added < best[0]:
                 best = (loads[j] + added, j, joins)
         load, j, joins = best
@@ -376,15 +374,12 @@ def _lane_steps(members) -> float:
     return float(sum(np.sum(m.steps_needed) for m in members))
 
 
-def _lane_work(kind, members) -> float:
-    """The estimated cost of a call's lane steps, in lane steps of :class:`PairHertzMindlinLanes`."""
-    return kind[0].LANE_COST * _lane_steps(members)
-
-
-def _work(cls, members) -> float:
+def _work(cls, members, own_steps=None) -> float:
     """The estimated cost of a call of ``cls`` lanes, in lane steps of :class:`PairHertzMindlinLanes`: its
-    lanes' steps and, for each step of its own, ``cls.STEP_COST`` lane steps, both weighted by ``cls.LANE_COST``."""
-    return cls.LANE_COST * (_lane_steps(members) + cls.STEP_COST * _steps(members))
+    lanes' steps and, for each step of its own (``own_steps``, else those of its longest lane),
+    ``cls.STEP_COST`` lane steps, both weighted by ``cls.LANE_COST``."""
+    own = _steps(members) if own_steps is None else own_steps
+    return cls.LANE_COST * (_lane_steps(members) + cls.STEP_COST * own)
 
 
 def _split(call, pieces: int) -> list:
