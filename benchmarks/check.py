@@ -19,7 +19,8 @@ timed beside it.
 times another checkout of dtcalc (its folder holding the ``dtcalc`` package) on the same decks, the
 two run in turn, and prints the ratio: the machine's speed drifts by a quarter or more from one
 session to the next, so a ratio in the same runs is what compares two releases (a target set in
-seconds on one machine is a ratio to the release it was set against).
+seconds on one machine is a ratio to the release it was set against). ``--classes 10`` (or 20) times
+only that deck, ``--friction-only`` only its runs with friction.
 """
 
 from __future__ import annotations
@@ -73,20 +74,25 @@ def deck(types: int = 20) -> str:
 HERE = Path(__file__).resolve().parent.parent  # this checkout
 
 
-PYCACHE = Path(tempfile.mkdtemp(prefix="dtcalc-bench-pycache-"))  # (see compiled)
-
-
 def compiled(source):
-    """The modules of the checkout ``source`` compiled once into :data:`PYCACHE`, as an install compiles them:
-    every run reads them from there, so that no run pays for compiling (where PYTHONDONTWRITEBYTECODE is set,
-    a source checkout would otherwise compile every module it imports at every run)."""
-    env = dict(os.environ, PYTHONPYCACHEPREFIX=str(PYCACHE))
-    subprocess.run([sys.executable, "-m", "compileall", "-q", str(Path(source, "dtcalc"))], env=env, check=True)
+    """The modules of the checkout ``source`` compiled once, beside their sources (its ``__pycache__``, which
+    git ignores), as an install compiles them: every run reads them from there, as it reads numpy's and
+    click's from theirs, so that no run pays for compiling (where PYTHONDONTWRITEBYTECODE is set, a source
+    checkout would otherwise compile every module it imports at every run)."""
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(Path(source, "dtcalc"))], env=_env(), check=True)
+
+
+def _env(**extra):
+    """This environment for a run, without a PYTHONPYCACHEPREFIX: under one, Python reads no module's
+    ``__pycache__``, numpy's neither, and compiles all it imports at every run."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPYCACHEPREFIX"}
+    env.update(extra)
+    return env
 
 
 def run(path, *extra, workers=None, source=HERE):
     """``dtcalc check PATH -f json`` with the dtcalc of the checkout ``source``: its JSON and wall time."""
-    env = dict(os.environ, PYTHONPATH=str(source), PYTHONPYCACHEPREFIX=str(PYCACHE))
+    env = _env(PYTHONPATH=str(source))
     if workers is not None:
         env["DTCALC_WORKERS"] = str(workers)
     start = time.perf_counter()
@@ -105,11 +111,16 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--against", type=Path, help="another checkout of dtcalc, timed in turn with this one")
     parser.add_argument("--repeat", type=int, default=1, help="runs of each, the fastest counted")
+    parser.add_argument("--classes", type=int, choices=(10, 20), action="append",
+                        help="only the deck of this many particle classes (default: both)")  # fmt: skip
+    parser.add_argument("--friction-only", action="store_true", help="only the runs with friction")
     args = parser.parse_args()
     for source in (HERE, *(() if args.against is None else (args.against.resolve(),))):
         compiled(source)
     with tempfile.TemporaryDirectory() as tmp:
         for types, target in ((20, 10.0), (10, 3.0)):
+            if args.classes and types not in args.classes:
+                continue
             path = Path(tmp, f"in.types{types}")
             path.write_text(deck(types))
             walls = 3
@@ -120,7 +131,7 @@ def main() -> None:
                 (("--share-sizes",), "--share-sizes", target, None),
                 (("--no-friction",), "--no-friction", None, None),
             )
-            for extra, label, goal, workers in runs:
+            for extra, label, goal, workers in runs[:2] if args.friction_only else runs:
                 times, theirs = [], []
                 for _ in range(max(1, args.repeat)):  # in turn, so that both see the same load
                     data, seconds = run(path, *extra, workers=workers)

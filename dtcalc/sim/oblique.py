@@ -940,6 +940,8 @@ class PairHertzMindlinLanes:
         self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
         self._index = np.arange(n)  # each running lane's row in the results
         self._alive, self._dead = None, 0  # the lanes ended but not yet dropped (see finish)
+        self._ends = []  # per step in which lanes ended: their rows, w·Δt and ω·Δt, d, and the step (see finish)
+        self._dt0, self._phase0 = self.dt, self.phase  # Δt and φ by row in the results (dt and phase are compacted)
         self._buffers(n)
 
     def _out_of_contact(self, apart, fn, ft, sigma):
@@ -1053,19 +1055,13 @@ class PairHertzMindlinLanes:
         return None
 
     def finish(self, done, step):
+        # the ended lanes' state taken now and written into the results once, when the last lanes end (_record)
         ended = np.flatnonzero(done)  # (indices: one search of the mask for all the arrays)
-        rows = self._index[ended]
-        res = self.results
-        v, d = np.take(self.v, ended, axis=1) / self.dt[ended], np.take(self.d, ended, axis=1)
-        for name, row in zip(self.MOVED, v, strict=True):
-            res[name][rows] = row
-        res["steps_in_contact"][rows] = step - 1
-        res["contact_duration"][rows] = (step - self.phase[ended]) * self.dt[ended]
-        res["separation_x"][rows] = d[0]
-        res["separation_y"][rows] = d[1]
+        self._ends.append((self._index[ended], np.take(self.v, ended, axis=1), np.take(self.d, ended, axis=1), step))
         self._dead += ended.size
         if self._dead == done.size:  # the last lanes: nothing left to keep
             self.lanes, self._alive, self._dead = self.lanes[:0], None, 0
+            self._record()
             return None
         if self._dead * COMPACT_FROM < done.size:  # few ended: kept, frozen, until more
             if self._alive is None:
@@ -1084,6 +1080,22 @@ class PairHertzMindlinLanes:
             self.separated = self.separated[keep]
         self._buffers(self.lanes.size)
         return keep
+
+    def _record(self):
+        """The results of every lane, from the states :meth:`finish` took as they ended: the velocities after
+        (w·Δt and ω·Δt over Δt), the steps in contact, the contact's duration (step − φ)·Δt and the separation."""
+        rows = np.concatenate([end[0] for end in self._ends])
+        v = np.concatenate([end[1] for end in self._ends], axis=1)
+        d = np.concatenate([end[2] for end in self._ends], axis=1)
+        step = np.repeat([end[3] for end in self._ends], [end[0].size for end in self._ends])
+        dt, res = self._dt0[rows], self.results
+        for name, row in zip(self.MOVED, v / dt, strict=True):
+            res[name][rows] = row
+        res["steps_in_contact"][rows] = step - 1
+        res["contact_duration"][rows] = (step - self._phase0[rows]) * dt
+        res["separation_x"][rows] = d[0]
+        res["separation_y"][rows] = d[1]
+        self._ends = []
 
     def _freeze(self, lanes):
         """The ended ``lanes``, kept until more have ended, frozen: at rest at half the contact distance (δ > 0,
