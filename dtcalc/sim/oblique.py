@@ -905,12 +905,11 @@ class PairHertzMindlinLanes:
         self.gains = np.array([-m * inv_i[0], -m * inv_i[1]])  # T·h/I = −r·(F_t·h/m*)·m*/I
         self.phase = phase
         folded = self._fold(members, m, integrator)
-        self.kc = np.array([folded["k_h"], folded["c_h"]])
-        self.ktg = np.array([folded["kt_h"], folded["gt_h"]])
-        self.d = np.zeros((2, n))
+        self.coef = np.array([folded["k_h"], folded["c_h"], folded["kt_h"], folded["gt_h"]])  # (kc, ktg: _views)
+        self.motion = np.zeros((10, n))  # (d, v, a: _views)
+        self._views()
         self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
-        self.v = np.array([vn0, vt0, wa0, wb0]) * self.dt  # (w_x, w_y, ω_a, ω_b)·Δt
-        self.a = np.zeros((4, n))  # their kicks: accelerations times h·Δt
+        self.v[:] = np.array([vn0, vt0, wa0, wb0]) * self.dt  # (w_x, w_y, ω_a, ω_b)·Δt
         self.s = np.zeros((3, n))  # (Fⁿ, σ, w_c·t): σ = −s_t, s_t the spring along t = ẑ × en (in the plane)
         self.k = np.zeros((3, n))  # (μ, k_t, γ_t)
         self.k[0] = folded["mu"]
@@ -942,6 +941,9 @@ class PairHertzMindlinLanes:
         self._alive, self._dead = None, 0  # the lanes ended but not yet dropped (see finish)
         self._ends = []  # per step in which lanes ended: their rows, w·Δt and ω·Δt, d, and the step (see finish)
         self._dt0, self._phase0 = self.dt, self.phase  # Δt and φ by row in the results (dt and phase are compacted)
+        if np.ndim(self.radsum) == 0:  # a frozen lane's motion (see _freeze): d_x = R/2, all else zero
+            self._at_rest = np.zeros((self.motion.shape[0], 1))
+            self._at_rest[0] = 0.5 * self.radsum
         self._buffers(n)
 
     def _out_of_contact(self, apart, fn, ft, sigma):
@@ -953,8 +955,16 @@ class PairHertzMindlinLanes:
         self.separated = apart if apart is not None else self._none_apart
 
     PER_LANE = ("lanes", "dt", "phase")
-    STACKED = ("d", "v", "a", "en_old", "s", "k", "arms", "gains", "kc", "ktg")
+    STACKED = ("motion", "en_old", "s", "k", "arms", "gains", "coef")
     MOVED = ("normal_after", "tangential_after", "spin_a", "spin_b")  # the results of v's rows
+
+    def _views(self):
+        """d = (d_x, d_y), v and a (w·Δt, ω·Δt and their kicks), as the rows of ``motion``, so that one call
+        freezes a lane's motion and one takes the ended lanes' (:meth:`finish`); k·h·Δt/m* and c·h/m*
+        (``kc``) and k_t·h·Δt/m* and γ_t·h/m* (``ktg``) as the rows of ``coef``."""
+        half = (self.motion.shape[0] - 2) // 2
+        self.d, self.v, self.a = self.motion[:2], self.motion[2 : 2 + half], self.motion[2 + half :]
+        self.kc, self.ktg = self.coef[:2], self.coef[2:]
 
     def _buffers(self, n):
         self._b1, self._b2 = np.empty((2, n))
@@ -1057,7 +1067,8 @@ class PairHertzMindlinLanes:
     def finish(self, done, step):
         # the ended lanes' state taken now and written into the results once, when the last lanes end (_record)
         ended = np.flatnonzero(done)  # (indices: one search of the mask for all the arrays)
-        self._ends.append((self._index[ended], np.take(self.v, ended, axis=1), np.take(self.d, ended, axis=1), step))
+        taken = np.take(self.motion[: 2 + self.v.shape[0]], ended, axis=1)  # (d, v)
+        self._ends.append((self._index[ended], taken, step))
         self._dead += ended.size
         if self._dead == done.size:  # the last lanes: nothing left to keep
             self.lanes, self._alive, self._dead = self.lanes[:0], None, 0
@@ -1076,6 +1087,7 @@ class PairHertzMindlinLanes:
             setattr(self, name, getattr(self, name)[keep])
         for name in self.STACKED:
             setattr(self, name, np.take(getattr(self, name), keep, axis=1))
+        self._views()
         if self.separated is not None:
             self.separated = self.separated[keep]
         self._buffers(self.lanes.size)
@@ -1085,9 +1097,9 @@ class PairHertzMindlinLanes:
         """The results of every lane, from the states :meth:`finish` took as they ended: the velocities after
         (w·Δt and ω·Δt over Δt), the steps in contact, the contact's duration (step − φ)·Δt and the separation."""
         rows = np.concatenate([end[0] for end in self._ends])
-        v = np.concatenate([end[1] for end in self._ends], axis=1)
-        d = np.concatenate([end[2] for end in self._ends], axis=1)
-        step = np.repeat([end[3] for end in self._ends], [end[0].size for end in self._ends])
+        taken = np.concatenate([end[1] for end in self._ends], axis=1)
+        d, v = taken[:2], taken[2:]
+        step = np.repeat([end[2] for end in self._ends], [end[0].size for end in self._ends])
         dt, res = self._dt0[rows], self.results
         for name, row in zip(self.MOVED, v / dt, strict=True):
             res[name][rows] = row
@@ -1101,13 +1113,13 @@ class PairHertzMindlinLanes:
         """The ended ``lanes``, kept until more have ended, frozen: at rest at half the contact distance (δ > 0,
         never apart, so that no step needs a mask of the lanes out of contact), their spring and their force's
         coefficients zero, so that every force of theirs is exactly zero and they stay where they are."""
-        self.v[:, lanes] = 0.0
-        self.a[:, lanes] = 0.0
-        self.d[0, lanes] = 0.5 * (self.radsum if np.ndim(self.radsum) == 0 else self.radsum[lanes])
-        self.d[1, lanes] = 0.0
+        if np.ndim(self.radsum) == 0:
+            self.motion[:, lanes] = self._at_rest
+        else:
+            self.motion[:, lanes] = 0.0
+            self.d[0, lanes] = 0.5 * self.radsum[lanes]
         self.s[1, lanes] = 0.0
-        self.kc[:, lanes] = 0.0
-        self.ktg[:, lanes] = 0.0
+        self.coef[:, lanes] = 0.0
 
     def check_finite(self, step):
         bad = ~(np.isfinite(self.v[0]) & np.isfinite(self.d[0]))
@@ -1138,12 +1150,11 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         _set_coefficient(self, "gain", -m * _per_lane(members, lambda job: _inertias(job.pair)[0]))
         self.phase = phase
         folded = self._fold(members, m, integrator)
-        self.kc = np.array([folded["k_h"], folded["c_h"]])
-        self.ktg = np.array([folded["kt_h"], folded["gt_h"]])
-        self.d = np.zeros((2, n))
+        self.coef = np.array([folded["k_h"], folded["c_h"], folded["kt_h"], folded["gt_h"]])  # (kc, ktg: _views)
+        self.motion = np.zeros((8, n))  # (d, v, a: _views)
+        self._views()
         self.d[0] = self.radsum + phase * vn0 * self.dt  # the gap φ·v_n·Δt before first touch
-        self.v = np.array([vn0, vt0, wa0]) * self.dt  # (w_x, w_y, ω_a)·Δt
-        self.a = np.zeros((3, n))  # their kicks: accelerations times h·Δt
+        self.v[:] = np.array([vn0, vt0, wa0]) * self.dt  # (w_x, w_y, ω_a)·Δt
         self.s = np.zeros((3, n))  # (Fⁿ, σ, −w_c·t): σ = −s_t, s_t the spring along t = −ŷ
         self.k = np.zeros((3, n))  # (μ, k_t, γ_t)
         self.k[0] = folded["mu"]
@@ -1152,7 +1163,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         self.results["spin_b"][:] = 0.0  # (the wall's)
 
     PER_LANE = ("lanes", "dt", "phase")
-    STACKED = ("d", "v", "a", "s", "k", "kc", "ktg")
+    STACKED = ("motion", "s", "k", "coef")
     MOVED = ("normal_after", "tangential_after", "spin_a")
     LANE_COST = 0.5  # a lane step, and an engine step, cost about half those of the pairs' lanes
 
