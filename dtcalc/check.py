@@ -512,7 +512,7 @@ def judge_deck(
     approximation (see :func:`_tangential_kind`); without, every pair's α_t is that of its own collision."""
     from .oblique_study import AngleJudge
     from .sim import processes
-    from .sim.steps import run_together
+    from .sim.steps import lockstep, run_together
     from .studies import Obliquity, Simulation, converged_restitution, onset_phase_values
     from .studies.settings import SOLVE_INTEGRATOR
     from .studies.solve import friction_solve_steps, head_on_solve_steps
@@ -650,14 +650,23 @@ def judge_deck(
                           contact_end=c.contact_end, reference_phases=phases[::REFERENCE_PHASE_STRIDE],
                           prepared=False)
         )  # fmt: skip
+    def deck_steps(step_dt, key):
+        """``step_dt`` for each pair of the kind ``key`` as the same fraction of the pair's contact time, on the
+        kind's own collision."""
+        return step_dt / basis[kinds[key]] * basis[judges[key][0]]
+
     # the head-on solves in a child process beside the tangential half's references and solves, where there
     # are both and worker processes to share the cores (else, or where the child fails, here: the same numbers)
     background = processes.start(head_on_solves) if kinds and processes.workers() > 1 else None
     if background is None:
         solved.update(zip(firsts, head_on_solves(), strict=True))
     try:
-        # every kind's references, then every kind's friction solve, as lanes of shared engine calls
-        run_together(judge.prepare() for _, judge in judges.values())
+        # every kind's references, and its judgement at the deck's step (whose lanes need no reference: its
+        # α_t does, once they are known), then every kind's friction solve, as lanes of shared engine calls
+        at_deck_step = run_together(
+            lockstep([judge.prepare(), judge.judge_steps(deck_steps(dt, key), phases)])
+            for key, (_, judge) in judges.items()
+        )
         work.step()
         solves = []
         for key, idx in kinds.items():
@@ -692,18 +701,14 @@ def judge_deck(
             if judges[key][1].unconverged_angles:
                 unconverged[i] = judges[key][1].unconverged_angles
 
-    def oblique_judged(step_dt):
+    def oblique_judged(step_dt, judged=None):
         """Per pair: α_t, worst over 5–85° and onsets, at ``step_dt`` (None where not judged), twice (judged, α_t),
-        and the angle where it is worst."""
+        and the angle where it is worst (from each kind's ``judged`` there where given)."""
         worst = [None] * len(checks)
         alpha_t = [None] * len(checks)
         angle = {}
-        # each pair's step as the same fraction of its contact time, on its kind's own collision; every kind's
-        # lanes in shared engine calls
-        judged = run_together(
-            judges[key][1].judge_steps(step_dt / basis[idx] * basis[judges[key][0]], phases)
-            for key, idx in kinds.items()
-        )
+        if judged is None:  # every kind's lanes in shared engine calls
+            judged = run_together(judges[key][1].judge_steps(deck_steps(step_dt, key), phases) for key in kinds)
         for idx, (by_dt, by_angle, _alpha, by_dt_t) in zip(kinds.values(), judged, strict=True):
             for k, i in enumerate(idx):
                 worst[i], alpha_t[i], angle[i] = float(by_dt[k]), float(by_dt_t[k]), float(by_angle[k])
@@ -714,7 +719,7 @@ def judge_deck(
         return judged_t[i] and len(unconverged.get(i, ())) < len(TANGENTIAL_ANGLES)
 
     alpha = normal_alpha(dt)
-    worst_t, alpha_t, governing_t = oblique_judged(dt)
+    worst_t, alpha_t, governing_t = oblique_judged(dt, [judged for _, judged in at_deck_step])
     work.step()
     for i, c in enumerate(checks):
         row = rows[i]

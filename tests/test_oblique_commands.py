@@ -375,3 +375,35 @@ def test_solve_with_friction_reports_progress():
     )  # fmt: skip
     fractions = [f for f, _ in calls]
     assert fractions[-1] == 1.0 and fractions == sorted(fractions) and len(set(fractions)) > 5
+
+
+def test_a_judgement_run_in_the_round_of_its_references_is_the_judgement_run_after_them():
+    """``lockstep`` sends a round's results in the order given, so a judge's references and a judgement (whose
+    lanes need no reference, whose α_t does) run as one round, as check judges the deck's step."""
+    from dtcalc.oblique_study import AngleJudge
+    from dtcalc.sim.steps import _collide, lockstep, run_steps
+
+    law = contact_law("hertz", STEEL, 0.75)
+    tangential = tangential_law(law, STEEL, 0.3)
+    contact_time = float(law.duration(0.5))
+    dts, phases = [contact_time / 40, contact_time / 25], onset_phase_values(4)
+
+    def judge():
+        return AngleJudge(law, tangential, STEEL, 0.5, [10.0, 40.0], contact_time, prepared=False, normal=False)
+
+    after = judge()
+    run_steps(after.prepare())
+    expected = run_steps(after.judge_steps(dts, phases))
+    together = judge()
+    steps = lockstep([together.prepare(), together.judge_steps(dts, phases)])
+    rounds, jobs = 0, next(steps)
+    with pytest.raises(StopIteration) as done:
+        while True:
+            rounds += 1
+            jobs = steps.send(_collide(jobs))
+    prepared, judged = done.value.value
+    assert rounds == 1
+    assert prepared is together
+    for mine, theirs in zip(judged, expected, strict=True):
+        np.testing.assert_array_equal(mine, theirs)
+    assert float(np.max(expected[0])) > 0.0  # (α_t judged against a reference, not against nothing)

@@ -6,7 +6,8 @@ A study's steps are a generator that yields a list of :class:`~dtcalc.sim.obliqu
 returns its outcome. :func:`run_steps` runs one study; :func:`run_together` runs many in
 lockstep, the jobs of every study still running in one :func:`~dtcalc.sim.oblique.collide_oblique_many`
 and one :func:`~dtcalc.sim.headon.collide_many` call a round, which pool the lanes alike across studies
-(``check`` judges all the collisions of a deck so). The outcomes are those of each study run alone, to the last digit.
+(``check`` judges all the collisions of a deck so); :func:`lockstep` makes many studies the steps of one. The
+outcomes are those of each study run alone, to the last digit.
 """
 
 from __future__ import annotations
@@ -19,6 +20,20 @@ def run_steps(steps):
 
 def run_together(studies) -> list:
     """The outcome of each study of ``studies`` (generators of steps), run in lockstep."""
+    steps = lockstep(studies)
+    try:
+        jobs = next(steps)
+        while True:
+            jobs = steps.send(_collide(jobs))
+    except StopIteration as done:
+        return done.value
+
+
+def lockstep(studies):
+    """``studies`` (generators of steps) as the steps of one study, run in lockstep: each round asks the jobs of
+    every study still running, and the outcome is each one's. A round's results are sent to the studies in the
+    order given, so that a study may use what one before it has set in the same round (``check`` judges a step
+    in the round of the references its judgement reads)."""
     studies = list(studies)
     outcomes = [None] * len(studies)
     pending = {}
@@ -26,7 +41,7 @@ def run_together(studies) -> list:
         _advance(k, steps, None, pending, outcomes)
     while pending:
         order = list(pending)
-        results = _collide([job for k in order for job in pending[k]])
+        results = yield [job for k in order for job in pending[k]]
         asked, pending = pending, {}
         start = 0
         for k in order:
