@@ -409,7 +409,7 @@ def _chunks(members):
     owner = np.concatenate([np.full(p.lanes.size, k) for k, p in enumerate(members)])
     local = np.concatenate([np.arange(p.lanes.size) for p in members])
     octave = np.floor(np.log2(np.maximum(steps, 1.0)))
-    order = np.lexsort((local, owner, octave))
+    order = np.argsort(octave, kind="stable")  # (by octave, then as concatenated: by job, then lane)
     bounds = np.flatnonzero(np.diff(octave[order])) + 1
     for part in np.split(order, bounds):
         for start in range(0, part.size, MAX_LANES):
@@ -974,9 +974,10 @@ class PairHertzMindlinLanes:
         self._stick = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
         v, a, s, k = self.v, self.a, self.s, self.k
-        self._rows = (v[0], v[1], v[:2], v[2:], a[0], a[1], a[:2], a[2:])
+        self._w = v[:2]  # (w_x, w_y)·Δt, what d moves by in a drift
+        self._rows = (v[1::-1], v[:2], v[2:], a[0], a[1], a[:2], a[2:])  # (v[1::-1]: w_y, w_x)
         # the rows a step reads, as views made once (a view costs as much as a small operation)
-        self._normals = ((self._en, *self._en), (self.en_old, *self.en_old))  # (the one to fill, the last)
+        self._normals = tuple((en, *en, en[::-1]) for en in (self._en, self.en_old))  # (the one to fill, the last)
         self._pairs = (p1, *p1, p2, *p2, p3, *p3, x, *x, rq, *rq)
         self._coulomb = (s[0], s[1], s[2], s[:2], s[1:], k[1:], k[:2], ab, *ab, ft, *ft)
 
@@ -988,7 +989,7 @@ class PairHertzMindlinLanes:
         _add(self.v, self.a, self.v)
 
     def drift(self):
-        _subtract(self.d, self._rows[2], self.d)
+        _subtract(self.d, self._w, self.d)
         self.separated = None
 
     def force(self):
@@ -996,8 +997,8 @@ class PairHertzMindlinLanes:
         # and writes memory once), pairs of like operations in one call: the names say what a buffer
         # holds at that point.
         b1, b2, d, stick = self._b1, self._b2, self.d, self._stick
-        wx, wy, w, spins, ax, ay, a_w, a_spins = self._rows
-        (en, enx, eny), (en_old, eox, eoy) = self._normals
+        w_yx, w, spins, ax, ay, a_w, a_spins = self._rows
+        (en, _, _, en_yx), (en_old, eox, eoy, _) = self._normals  # (en_x, en_y: as the last, next step)
         p1, p1x, p1y, p2, p2x, p2y, p3, p3a, p3b, x, delta, vn, rq, root, quarter = self._pairs
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
         _multiply(d, d, p1)
@@ -1007,9 +1008,8 @@ class PairHertzMindlinLanes:
         _multiply(d, inverse, en)  # from b to a
         _multiply(w, en, p2)
         _add(p2x, p2y, vn)  # w·en·Δt
-        wt = _multiply(wy, enx, b2)  # w·t, t = (−en_y, en_x)
-        t = _multiply(wx, eny, p2x)
-        _subtract(wt, t, wt)
+        _multiply(w_yx, en, p2)  # (w_y·en_x, w_x·en_y)
+        wt = _subtract(p2x, p2y, b2)  # w·t, t = (−en_y, en_x)
         _multiply(en_old, en, en_old)
         turn = _add(eox, eoy, eox)  # t_old·t = en_old·en
         self._normals, self._en, self.en_old = self._normals[::-1], en_old, en
@@ -1039,10 +1039,9 @@ class PairHertzMindlinLanes:
         _subtract(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         self._out_of_contact(apart, fn, ft, sigma)
         _multiply(en, fn, a_w)  # Fⁿ·en + F_t·t, on body a
-        t = _multiply(ft, eny, p2y)
-        _subtract(ax, t, ax)
-        t = _multiply(ft, enx, p3b)
-        _add(ay, t, ay)
+        _multiply(ft, en_yx, p3)  # (F_t·en_y, F_t·en_x)
+        _subtract(ax, p3a, ax)
+        _add(ay, p3b, ay)
         _multiply(levers, ft, levers)  # T = −r·(en × F_t)·ẑ = −r·F_t
         _multiply(levers, self.gains, a_spins)
 
@@ -1173,6 +1172,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         self._stick = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
         v, a, s, k = self.v, self.a, self.s, self.k
+        self._w = v[:2]  # (w_x, w_y)·Δt, what d moves by in a drift
         self._rows = (v[0], v[1], v[:2], v[2], a[0], a[1], a[2])
         ab, ft = a[:2], rq  # (a's rows are rewritten last; rq's values are used up before ft's are made)
         self._pairs = (self.d[0], rq, *rq, *self.kc)
