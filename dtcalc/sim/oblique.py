@@ -866,10 +866,12 @@ class PairHertzMindlinLanes:
     (k_t ∝ √δ, γ_t ∝ δ^{1/4}) — in place on preallocated buffers: the same formulas in fewer passes
     over the lanes.
 
-    - The state as rows of stacked arrays: d = (d_x, d_y) of shape (2, lanes), (w_x, w_y, ω_a, ω_b)
-      of shape (4, lanes) and their accelerations likewise, so one kick is one numpy call and a pair
-      of components (n = −d/|d|, the lever arms R − δ/2, the products of d, w and en with each other)
-      one call.
+    - The state as rows of stacked arrays (d, v and a themselves rows of one, ``motion``): d = (d_x, d_y)
+      of shape (2, lanes), (w_x, w_y, ω_a, ω_b) of shape (4, lanes) and their accelerations likewise,
+      so one kick is one numpy call and a pair of components (n = −d/|d|, the lever arms R − δ/2, the
+      products of d, w and en with each other) one call.
+    - The lanes that end are recorded once, when the call's last lane ends: each step in which some end
+      only takes their state.
     - The velocities kept as what they move in one step, w·Δt and ω·Δt, so a drift is one
       subtraction, d ← d − w·Δt, and the constants folded per lane: a force is kept as the change of
       w·Δt in a kick, F·h·Δt/m* (k·h·Δt/m*, c·h/m* against v_n·Δt, γ_t·h/m* against w_c·t·Δt), the
@@ -939,7 +941,7 @@ class PairHertzMindlinLanes:
         self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
         self._index = np.arange(n)  # each running lane's row in the results
         self._alive, self._dead = None, 0  # the lanes ended but not yet dropped (see finish)
-        self._ends = []  # per step in which lanes ended: their rows, w·Δt and ω·Δt, d, and the step (see finish)
+        self._ends = []  # per step in which lanes ended: their rows, their d and v stacked, the step (see finish)
         self._dt0, self._phase0 = self.dt, self.phase  # Δt and φ by row in the results (dt and phase are compacted)
         if np.ndim(self.radsum) == 0:  # a frozen lane's motion (see _freeze): d_x = R/2, all else zero
             self._at_rest = np.zeros((self.motion.shape[0], 1))
