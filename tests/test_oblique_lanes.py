@@ -221,6 +221,24 @@ def test_a_round_is_shared_out_so_that_no_process_waits_long_for_another():
     assert loads[1] < loads[0]  # (the longest call alone sets the round's time)
 
 
+def test_a_childs_result_is_read_without_waiting_for_its_end_and_the_child_reaped_after():
+    import os
+    import time
+
+    from dtcalc.sim import processes
+
+    child = processes.start(lambda: {"spins": [1.0, -2.0]})
+    assert processes.finish(child) == {"spins": [1.0, -2.0]}
+    deadline = time.monotonic() + 10.0
+    while child[0] in processes._unreaped and time.monotonic() < deadline:
+        time.sleep(0.01)
+        processes._reap()
+    assert child[0] not in processes._unreaped
+    with pytest.raises(ChildProcessError):  # (reaped: no longer this process's child)
+        os.waitpid(child[0], os.WNOHANG)
+    assert processes.finish(processes.start(lambda: 1 / 0)) is processes.FAILED  # (it wrote nothing)
+
+
 def test_a_workers_count_that_is_no_whole_number_is_refused(monkeypatch):
     from dtcalc import InvalidInput
     from dtcalc.sim.processes import workers

@@ -53,11 +53,13 @@ def start(work):
 
 
 FAILED = object()  # what finish gives for a child that failed or was not started
+_unreaped: list[int] = []  # children whose result is read, not yet waited for (see finish)
 
 
 def finish(child):
-    """The result a child of :func:`start` wrote, once it has ended; :data:`FAILED` where it failed or was not
-    started (``child`` None)."""
+    """The result a child of :func:`start` wrote; :data:`FAILED` where it failed or was not started (``child``
+    None). A child that wrote its whole result is not waited for: it is reaped later (:func:`_reap`), so that
+    this process goes on while the system tears the child down (some milliseconds for a large process)."""
     import pickle
 
     if child is None:
@@ -65,8 +67,26 @@ def finish(child):
     pid, read = child
     with os.fdopen(read, "rb") as pipe:
         data = pipe.read()
-    _, status = os.waitpid(pid, 0)
-    return pickle.loads(data) if status == 0 and data else FAILED
+    if not data:  # (it failed before writing: nothing to gain by not waiting)
+        os.waitpid(pid, 0)
+        return FAILED
+    _unreaped.append(pid)
+    _reap()
+    try:
+        return pickle.loads(data)  # (a result cut short, by a child killed while writing, does not load)
+    except Exception:
+        return FAILED
+
+
+def _reap():
+    """Wait for the children of :data:`_unreaped` that have ended, without blocking."""
+    for pid in list(_unreaped):
+        try:
+            ended, _ = os.waitpid(pid, os.WNOHANG)
+        except ChildProcessError:  # (reaped already)
+            ended = pid
+        if ended:
+            _unreaped.remove(pid)
 
 
 __all__ = ["FAILED", "finish", "start", "workers"]
