@@ -209,6 +209,7 @@ def test_a_round_is_shared_out_so_that_no_process_waits_long_for_another():
     class Call:
         def __init__(self, lanes, steps):
             self.size, self.steps_needed = lanes, np.full(lanes, float(steps))
+            self.longest, self.lane_steps = float(steps), float(lanes * steps)
 
     pair, wall = (PairHertzMindlinLanes, "verlet"), (WallHertzMindlinLanes, "verlet")
     calls = [(pair, [Call(3128, 9192)]), (pair, [Call(782, 4597)]), (pair, [Call(782, 2299)]),

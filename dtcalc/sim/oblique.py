@@ -366,12 +366,12 @@ def _collect(child) -> dict:
 
 def _steps(members) -> float:
     """The estimated steps of a call: those of its longest lane."""
-    return max(float(np.max(m.steps_needed)) for m in members)
+    return max(m.longest for m in members)
 
 
 def _lane_steps(members) -> float:
     """The estimated steps of a call's lanes, summed."""
-    return float(sum(np.sum(m.steps_needed) for m in members))
+    return sum(m.lane_steps for m in members)
 
 
 def _work(cls, members, own_steps=None) -> float:
@@ -429,6 +429,8 @@ class _Slice:
         self.prepared, self.job, self.rows, self.steps_needed = prepared, prepared.job, rows, steps_needed
         self.vn0 = prepared.vn0
         self.size = rows.size if isinstance(rows, np.ndarray) else len(range(self.vn0.size)[rows])
+        # (the estimated steps of its longest lane, and of all summed, which sharing out a round reads often)
+        self.longest, self.lane_steps = float(np.max(steps_needed)), float(np.sum(steps_needed))
 
     def piece(self, name):
         """These lanes of the job's per-lane array ``name``."""
