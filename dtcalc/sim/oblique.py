@@ -183,27 +183,19 @@ class _Prepared:
         check_integrator(job.integrator)
         check_contact_end(job.contact_end)
         check_count("max_steps", job.max_steps)
+        given = [
+            np.asarray(x, dtype=float)
+            for x in (job.velocity, job.angle, job.dt, job.onset_phase, job.tangential.friction, job.spin_a, job.spin_b)
+        ]
+        shape = np.broadcast_shapes(*(x.shape for x in given))
+        for k, name, limit in ((0, "velocity", None), (2, "dt", None), (3, "onset_phase", None), (1, "angle", None),
+                               (4, "friction", None), (5, "spin_a", "spin"), (6, "spin_b", "spin")):  # fmt: skip
+            check(name, given[k] if given[k].ndim else float(given[k]), limit)  # (a single value checked once)
+        n = math.prod(shape)
         v, theta, dt, phase, mu, wa0, wb0 = (
-            np.array(x, dtype=float).reshape(-1)
-            for x in np.broadcast_arrays(
-                np.asarray(job.velocity, dtype=float),
-                np.asarray(job.angle, dtype=float),
-                np.asarray(job.dt, dtype=float),
-                np.asarray(job.onset_phase, dtype=float),
-                np.asarray(job.tangential.friction, dtype=float),
-                np.asarray(job.spin_a, dtype=float),
-                np.asarray(job.spin_b, dtype=float),
-            )
+            np.full(n, float(x)) if x.ndim == 0 else np.array(np.broadcast_to(x, shape)).reshape(-1) for x in given
         )
-        check("velocity", v)
-        check("dt", dt)
-        check("onset_phase", phase)
-        check("angle", theta)
-        check("friction", mu)
-        check("spin_a", wa0, "spin")
-        check("spin_b", wb0, "spin")
         self.job = job
-        n = v.size
         rad = np.radians(theta)
         vn0, vt0 = v * np.cos(rad), v * np.sin(rad)
         if job.pair.b_is_fixed:
