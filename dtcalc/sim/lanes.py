@@ -49,11 +49,12 @@ def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None
         ended = lanes.ended(step)
         if ended is not None:
             kept = lanes.finish(ended, step)
-            if kept is None:  # the ended lanes dropped
-                remaining = remaining[~ended]
-            else:  # the lanes ``kept`` of those held (ended ones among them kept, frozen: see PairHertzMindlinLanes)
-                remaining[ended] = 0.0
-                remaining = remaining[kept]
+            if progress is not None:  # (the steps still to run: for the progress reports alone)
+                if kept is None:  # the ended lanes dropped
+                    remaining = remaining[~ended]
+                else:  # the lanes ``kept`` of those held (ended ones among them kept, frozen: PairHertzMindlinLanes)
+                    remaining[ended] = 0.0
+                    remaining = remaining[kept]
         if step % CHECK_EVERY == 0:
             lanes.check_finite(step)
             if progress is not None:
