@@ -388,7 +388,7 @@ def _split(call, pieces: int) -> list:
     for part in np.array_split(np.arange(lanes), pieces):
         slices = []
         for mine in np.split(part, np.flatnonzero(np.diff(owner[part])) + 1):  # (a run of lanes per member)
-            slices.append(_Slice(members[owner[mine[0]]].prepared, rows[mine], steps[mine]))
+            slices.append(_Slice(members[owner[mine[0]]].prepared, _contiguous(rows[mine]), steps[mine]))
         out.append((kind, slices))
     return out
 
@@ -410,8 +410,14 @@ def _chunks(members):
             for run in np.split(lanes, np.flatnonzero(np.diff(owner[lanes])) + 1):  # (sorted: a run per job)
                 mine = local[run]
                 p = members[owner[run[0]]]
-                chunk.append(_Slice(p, p.lanes[mine], p.steps_needed[mine]))
+                chunk.append(_Slice(p, _contiguous(p.lanes[mine]), p.steps_needed[mine]))
             yield chunk
+
+
+def _contiguous(rows):
+    """``rows`` (increasing) as a slice where they are consecutive, so that reading and writing them copies a
+    block (no index), else as they are."""
+    return slice(int(rows[0]), int(rows[-1]) + 1) if rows[-1] - rows[0] + 1 == rows.size else rows
 
 
 class _Slice:
