@@ -943,7 +943,8 @@ class PairHertzMindlinLanes:
         self._alive, self._dead = None, 0  # the lanes ended but not yet dropped (see finish)
         self._ends = []  # per step in which lanes ended: their rows, their d and v stacked, the step (see finish)
         self._dt0, self._phase0 = self.dt, self.phase  # Δt and φ by row in the results (dt and phase are compacted)
-        if np.ndim(self.radsum) == 0:  # a frozen lane's motion (see _freeze): d_x = R/2, all else zero
+        self._at_rest = None  # a frozen lane's motion where R is the same in every lane (see _freeze)
+        if np.ndim(self.radsum) == 0:  # (d_x = R/2, all else zero)
             self._at_rest = np.zeros((self.motion.shape[0], 1))
             self._at_rest[0] = 0.5 * self.radsum
         self._buffers(n)
@@ -1114,7 +1115,7 @@ class PairHertzMindlinLanes:
         """The ended ``lanes``, kept until more have ended, frozen: at rest at half the contact distance (δ > 0,
         never apart, so that no step needs a mask of the lanes out of contact), their spring and their force's
         coefficients zero, so that every force of theirs is exactly zero and they stay where they are."""
-        if np.ndim(self.radsum) == 0:
+        if self._at_rest is not None:
             self.motion[:, lanes] = self._at_rest
         else:
             self.motion[:, lanes] = 0.0
