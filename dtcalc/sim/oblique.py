@@ -1176,7 +1176,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         self._none_apart = np.zeros(n, dtype=bool)
         v, a, s, k = self.v, self.a, self.s, self.k
         self._w = v[:2]  # (w_x, w_y)·Δt, what d moves by in a drift
-        self._rows = (v[0], v[1], v[:2], v[2], a[0], a[1], a[2])
+        self._rows = (v[0], v[1], v[2], a[0], a[1], a[2])
         ab, ft = a[:2], rq  # (a's rows are rewritten last; rq's values are used up before ft's are made)
         self._pairs = (self.d[0], rq, *rq, *self.kc)
         self._coulomb = (s[0], s[1], s[2], s[:2], s[1:], k[1:], k[:2], ab, *ab, ft, *ft)
@@ -1184,7 +1184,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
     def force(self):
         # as PairHertzMindlinLanes.force, en = (−1, 0): the names say what a buffer holds at that point
         b1, b4, b5, stick = self._b1, self._b4, self._b5, self._stick
-        wx, wy, _, spin, ax, ay, a_spin = self._rows
+        wx, wy, spin, ax, ay, a_spin = self._rows
         gap, rq, root, quarter, k_h, c_h = self._pairs
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
         delta = _subtract(self.radsum, gap, b1)
