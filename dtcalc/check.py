@@ -31,8 +31,9 @@ from .decks import Deck, refuse_not_yet_judged
 from .decks.laws import not_yet_judged
 from .decks.models import liggghts_hooke_kn
 from .errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
+from .limits import check
 from .models import tsuji_eta  # LAMMPS' damping tsuji η(e)
-from .relations import DEFAULT_ERROR, pair_rayleigh_time, step
+from .relations import DEFAULT_ERROR, hertz_contact_time, pair_rayleigh_time, step
 
 LIGGGHTS_SPRINGS = {"hertz": False, "hooke": True}  # LIGGGHTS' normal models: is it the linear spring?
 CHECK_PHASES = 16  # onset phases of the simulated α (and of solve's step)
@@ -478,6 +479,27 @@ def contact_time_of(c: PairCheck, law, speed: float, error: float = DEFAULT_ERRO
     return found.contact_time
 
 
+def contact_times_of(c: PairCheck, law, speeds, error: float = DEFAULT_ERROR) -> list[float]:
+    """:func:`contact_time_of` at each of ``speeds``, the same numbers: the pair's values checked once (the
+    first speed's step), then at the other speeds eq 17 alone for a Hertz pair (a linear pair's contact time
+    is the same at every speed), the whole step again only where that fails, for its error."""
+    if c.law is not None:
+        return [float(law.duration(speed)) for speed in speeds]
+    first = step(c.model, c.pair, error=error, velocity=speeds[0], restitution=c.restitution, stiffness=c.stiffness)
+    times = [first.contact_time]
+    for speed in speeds[1:]:
+        if first.model != "hertz":
+            times.append(first.contact_time)
+            continue
+        check("velocity", speed)
+        try:
+            duration = hertz_contact_time(c.pair, speed)  # eq 17, as hertz_step takes it
+        except ArithmeticError:
+            duration = math.nan
+        times.append(duration if 0.0 < duration < math.inf else contact_time_of(c, law, speed, error))
+    return times
+
+
 def check_deck(deck: Deck, **options) -> DeckCheck:
     """Judge the deck's step for every pair (:func:`judge_deck`); what the deck's values make impossible
     to judge is refused naming the deck's line (:class:`~dtcalc.errors.BadInputFile`)."""
@@ -644,7 +666,7 @@ def judge_deck(
         # the references' steps from each angle's contact time at its normal speed v·cos θ, as verify's, so
         # that the pair's verify_command at any angle gives its α_t there to rounding
         normal_speeds = velocity * np.cos(np.radians(TANGENTIAL_ANGLES))
-        times = [contact_time_of(c, laws[i], float(v_n), error) for v_n in normal_speeds]
+        times = contact_times_of(c, laws[i], [float(v_n) for v_n in normal_speeds], error)
         judges[key] = (
             i, AngleJudge(laws[i], tangentials[i], c.pair, velocity, TANGENTIAL_ANGLES, times, normal=False,
                           contact_end=c.contact_end, reference_phases=phases[::REFERENCE_PHASE_STRIDE],

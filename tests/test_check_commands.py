@@ -564,3 +564,19 @@ def test_verify_runs_lammps_tangential_parts_as_lammps_tangential_defines_them(d
     assert lammps["tangential_impulse"] == pytest.approx(float(r.tangential_impulse[0]), rel=1e-12)
     assert history["tangential_impulse"] != pytest.approx(lammps["tangential_impulse"], rel=1e-3)
     assert lammps["sliding"] == "lammps"
+
+
+def test_the_contact_times_at_the_angles_normal_speeds_are_each_speeds_own_step():
+    """check's references take ΔT at each angle's normal speed from one checked step and eq 17 alone: the same
+    numbers as the paper's step at each speed, for the paper's two laws and a deck's own."""
+    from dtcalc.check import TANGENTIAL_ANGLES as CHECKED_ANGLES
+    from dtcalc.check import contact_time_of, contact_times_of
+
+    speeds = [0.8 * math.cos(math.radians(angle)) for angle in CHECKED_ANGLES]
+    seen = set()
+    for path in sorted(DECKS.glob("*.l*")):
+        for c, law, _ in _pair_laws(path):
+            times = contact_times_of(c, law, speeds)
+            assert times == [contact_time_of(c, law, v) for v in speeds], (path.name, c.a, c.b)
+            seen.add("own" if c.law is not None else c.model)
+    assert seen == {"hertz", "linear", "own"}
