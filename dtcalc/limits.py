@@ -69,6 +69,9 @@ class Limit(Record):
         and the range."""
         if value is None:
             raise InvalidInput(name, "missing", f"it must be {self.describe()}")
+        if getattr(value, "ndim", 0) and value.size:  # an array within the range where its extremes are (a NaN
+            if self.allows(float(value.min())) and self.allows(float(value.max())):  # is its min and max)
+                return value
         ok = self.allows(value)
         if getattr(ok, "ndim", 0):  # an array: every element, naming the first that is not
             if ok.all():

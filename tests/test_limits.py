@@ -57,6 +57,10 @@ def test_arrays_are_checked_elementwise_naming_the_first_bad_value():
     with pytest.raises(InvalidInput, match="-2 m is not allowed"):
         check("radius", values)
     assert check("radius", values[:2]) is not None
+    for bad, named in ((math.nan, "nan m"), (math.inf, "inf m"), (-math.inf, "-inf m")):
+        with pytest.raises(InvalidInput, match=f"radius: {named} is not allowed"):
+            check("radius", np.array([0.03, bad, 0.05]))
+    assert check("radius", np.array([])).size == 0
 
 
 def test_whole_numbers():
