@@ -15,6 +15,15 @@ class Record:
 
     def __init__(self, *args, **kwargs):
         """Fields by position or name, in the order of ``_fields``; missing ones from ``_defaults``."""
+        fields = self._fields
+        if not args and len(kwargs) == len(fields):  # every field by name (as most records are made): at once
+            try:
+                values = {name: kwargs[name] for name in fields}
+            except KeyError:
+                pass  # (a name that is no field: said below)
+            else:
+                self._init(**values)
+                return
         if len(args) > len(self._fields):
             raise TypeError(f"{type(self).__name__} takes {len(self._fields)} fields, got {len(args)}")
         values = dict(zip(self._fields, args, strict=False))
