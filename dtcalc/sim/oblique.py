@@ -193,16 +193,18 @@ class _Prepared:
             check(name, given[k] if given[k].ndim else float(given[k]), limit)  # (a single value checked once)
         n = math.prod(shape)
         v, theta, dt, phase, mu, wa0, wb0 = (
-            np.full(n, float(x)) if x.ndim == 0 else np.array(np.broadcast_to(x, shape)).reshape(-1) for x in given
-        )
+            np.full(n, float(x)) if x.ndim == 0
+            else x.reshape(-1).copy() if x.shape == shape else np.array(np.broadcast_to(x, shape)).reshape(-1)
+            for x in given
+        )  # fmt: skip
         self.job = job
         rad = np.radians(theta)
         vn0, vt0 = v * np.cos(rad), v * np.sin(rad)
         if job.pair.b_is_fixed:
             wb0 = np.zeros(n)
         self.vn0, self.vt0, self.dt, self.phase, self.mu, self.wa0, self.wb0 = vn0, vt0, dt, phase, mu, wa0, wb0
-        out = {name: np.empty(n) for name in ObliqueCollisions._fields}
-        out["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+        self.rows_out, out = _result_rows(n)  # (the rows a call of lanes fills, as one block: _scatter)
+        out.update((name, np.empty(n)) for name in ("restitution_sim", "alpha", "tangential_impulse"))
         self.out = out
         head_on = (mu == 0.0) | ((theta == 0.0) & (wa0 == 0.0) & (wb0 == 0.0))
         lanes = np.flatnonzero(head_on)
@@ -449,17 +451,37 @@ def _drive(cls, members, progress) -> dict:
             progress=progress,
             stick=first.law.name if first.law.cohesive else None,
         )
-    return state.results
+    return state.block, state.results["steps_in_contact"]
+
+
+RESULT_ROWS = ("normal_after", "tangential_after", "spin_a", "spin_b", "contact_duration", "separation_x",
+               "separation_y")  # fmt: skip  # the results a call of lanes gives, as the rows of one array
+_SEPARATION = slice(RESULT_ROWS.index("separation_x"), RESULT_ROWS.index("separation_y") + 1)
+
+
+def _result_rows(n):
+    """The results of ``n`` lanes to fill: the rows of :data:`RESULT_ROWS` as one array (a call's results are
+    sent back and scattered into its jobs' as one block), and all of them by name, those rows as views."""
+    block = np.empty((len(RESULT_ROWS), n))
+    results = dict(zip(RESULT_ROWS, block, strict=True))
+    results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+    return block, results
 
 
 def _scatter(members, results):
-    """The results of a call, each member's into its job's."""
+    """The results of a call (its block of :data:`RESULT_ROWS` and its steps in contact), each member's into
+    its job's."""
+    block, steps = results
     start = 0
     for p in members:
         stop = start + p.size
-        for name in ("normal_after", "tangential_after", "spin_a", "spin_b", "steps_in_contact", "contact_duration",
-                     "separation_x", "separation_y"):  # fmt: skip
-            p.prepared.out[name][p.rows] = results[name][start:stop]
+        rows, out = p.rows, p.prepared.rows_out
+        if isinstance(rows, slice):  # consecutive rows: one block copied
+            out[:, rows] = block[:, start:stop]
+        else:  # (row by row: an index over two axes costs half as much again)
+            for to, row in zip(out, block, strict=True):
+                to[rows] = row[start:stop]
+        p.prepared.out["steps_in_contact"][rows] = steps[start:stop]
         start = stop
 
 
@@ -511,8 +533,6 @@ class ObliqueLanes:
 
     FIELDS = ("lanes", "dx", "dy", "wx", "wy", "oa", "ob", "sx", "sy", "st", "enx_last", "eny_last", "dt", "h",
               "phase", "mu", "kt0", "ct0", "ax", "ay", "aa", "ab")  # fmt: skip
-    RESULTS = ("normal_after", "tangential_after", "spin_a", "spin_b", "contact_duration", "separation_x",
-               "separation_y")  # fmt: skip
     LANE_COST = 3.0  # a lane step costs about three of PairHertzMindlinLanes' (for sharing out work: _work)
     STEP_COST = 3000.0  # an engine step costs about as much as this many of its lane steps, whatever its lanes
 
@@ -581,8 +601,7 @@ class ObliqueLanes:
         self.touched = False
         self.separated = None  # ~touching at the last force, while the positions have not moved since
         self.attractive = None
-        self.results = {name: np.empty(n) for name in self.RESULTS}
-        self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+        self.block, self.results = _result_rows(n)
         self._index = np.arange(n)  # each running lane's row in the results
         if not self.lammps:
             self.force = self._force_in_the_plane
@@ -883,7 +902,6 @@ class PairHertzMindlinLanes:
       min(μ|Fⁿ|/(k_t|s_t|), 1) and undamped by a multiplication.
     """
 
-    RESULTS = ObliqueLanes.RESULTS
     LANE_COST = 1.0  # the unit of the work shared out among worker processes (_work)
     STEP_COST = 3000.0  # an engine step costs about as much as this many lane steps, whatever its lanes
 
@@ -937,8 +955,7 @@ class PairHertzMindlinLanes:
 
     def _start(self, n):
         """The results of ``n`` lanes to fill, every lane running, and the scratch buffers."""
-        self.results = {name: np.empty(n) for name in self.RESULTS}
-        self.results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
+        self.block, self.results = _result_rows(n)
         self._index = np.arange(n)  # each running lane's row in the results
         self._alive, self._dead = None, 0  # the lanes ended but not yet dropped (see finish)
         self._ends = []  # per step in which lanes ended: their rows, their d and v stacked, the step (see finish)
@@ -1102,13 +1119,11 @@ class PairHertzMindlinLanes:
         taken = np.concatenate([end[1] for end in self._ends], axis=1)
         d, v = taken[:2], taken[2:]
         step = np.repeat([end[2] for end in self._ends], [end[0].size for end in self._ends])
-        dt, res = self._dt0[rows], self.results
-        for name, row in zip(self.MOVED, v / dt, strict=True):
-            res[name][rows] = row
+        dt, res, block = self._dt0[rows], self.results, self.block
+        block[: len(self.MOVED), rows] = v / dt  # (MOVED: RESULT_ROWS' first rows)
         res["steps_in_contact"][rows] = step - 1
         res["contact_duration"][rows] = (step - self._phase0[rows]) * dt
-        res["separation_x"][rows] = d[0]
-        res["separation_y"][rows] = d[1]
+        block[_SEPARATION, rows] = d
         self._ends = []
 
     def _freeze(self, lanes):
