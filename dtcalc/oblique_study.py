@@ -121,25 +121,27 @@ def reference_steps(law, tangential, pair, impacts, contact_time, *, contact_end
         )
     ]
     friction = np.broadcast_to(np.asarray(tangential.friction, dtype=float), (n,))
+    # every impact at once (a row each): its halvings' runs, their extrapolations (first order), and the finest
+    # step at every onset; then, per impact, the first extrapolation that agrees with the one before
+    by_impact = {name: getattr(result, name).reshape(n, per) for name in ObliqueCollisions._fields}
+    runs = {name: lanes[:, : levels.size] for name, lanes in by_impact.items()}
+    finest = by_impact["tangential_impulse"][:, levels.size - 1 :]  # the finest step, every onset
+    extrapolated = {name: 2.0 * runs[name][:, 1:] - runs[name][:, :-1] for name in EXTRAPOLATED}
+    impulses = extrapolated["tangential_impulse"]
+    normal_before = np.array([i.normal for i in impacts])[:, None]
+    coulomb = np.abs(friction[:, None] * normal_impulse(pair, extrapolated["normal_after"], normal_before))
+    scales = np.where(coulomb > 0, coulomb, np.abs(impulses))  # μ·|J_n|; |J_t| without friction
+    agrees = np.abs(impulses[:, 1:] - impulses[:, :-1]) <= REFERENCE_TOLERANCE * scales[:, 1:]
+    lasts = np.where(agrees.any(axis=1), 1 + np.argmax(agrees, axis=1), impulses.shape[1] - 1)
+    spreads = np.ptp(finest, axis=1)
     refs = []
     for k in range(n):
-        first = k * per
-        runs = {name: getattr(result, name)[first : first + levels.size] for name in ObliqueCollisions._fields}
-        finest = result.tangential_impulse[first + levels.size - 1 : first + per]  # the finest step, every onset
-        extrapolated = {name: 2.0 * runs[name][1:] - runs[name][:-1] for name in EXTRAPOLATED}
-        impulses = extrapolated["tangential_impulse"]
-        coulomb = np.abs(friction[k] * normal_impulse(pair, extrapolated["normal_after"], impacts[k].normal))
-        scales = np.where(coulomb > 0, coulomb, np.abs(impulses))  # μ·|J_n|; |J_t| without friction
-        last = impulses.size - 1
-        for j in range(1, impulses.size):  # the first extrapolation that agrees with the one before
-            if abs(impulses[j] - impulses[j - 1]) <= REFERENCE_TOLERANCE * scales[j]:
-                last = j
-                break
-        scale = scales[last] or 1.0
-        agreement = abs(impulses[last] - impulses[last - 1]) / scale
-        spread = float(np.ptp(finest)) / (scales[-1] or 1.0)
-        lane = {name: runs[name][last + 1 : last + 2] for name in ObliqueCollisions._fields}
-        lane.update({name: extrapolated[name][last : last + 1] for name in EXTRAPOLATED})
+        last = int(lasts[k])
+        scale = scales[k, last] or 1.0
+        agreement = abs(impulses[k, last] - impulses[k, last - 1]) / scale
+        spread = float(spreads[k]) / (scales[k, -1] or 1.0)
+        lane = {name: runs[name][k, last + 1 : last + 2] for name in ObliqueCollisions._fields}
+        lane.update({name: extrapolated[name][k, last : last + 1] for name in EXTRAPOLATED})
         refs.append(
             Reference(ObliqueCollisions(**lane), float(times[k] / levels[last + 1]), float(agreement), spread)
         )
