@@ -30,11 +30,10 @@ def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None
     :data:`STICK_AFTER` times its estimate with :class:`~dtcalc.errors.BodiesStick`.
     """
     step_once = stepper(integrator, lanes)
-    remaining = np.array(steps_needed, dtype=float).reshape(-1)
-    patience = STICK_AFTER * float(np.max(remaining)) if stick is not None else math.inf
-    total = float(np.sum(remaining))
-    last_report = 0.0
-    if progress is not None:
+    patience = STICK_AFTER * float(np.max(steps_needed)) if stick is not None else math.inf
+    if progress is not None:  # (the steps still to run, and their sum: read by the progress reports alone)
+        remaining = np.array(steps_needed, dtype=float).reshape(-1)
+        total, last_report = float(np.sum(remaining)), 0.0
         progress(0.0, total)
     step = 0
     while lanes.count:
@@ -49,7 +48,7 @@ def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None
         ended = lanes.ended(step)
         if ended is not None:
             kept = lanes.finish(ended, step)
-            if progress is not None:  # (the steps still to run: for the progress reports alone)
+            if progress is not None:
                 if kept is None:  # the ended lanes dropped
                     remaining = remaining[~ended]
                 else:  # the lanes ``kept`` of those held (ended ones among them kept, frozen: PairHertzMindlinLanes)
