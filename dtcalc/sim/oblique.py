@@ -437,9 +437,9 @@ class _Slice:
         return getattr(self.prepared, name)[self.rows]
 
 
-def _drive(cls, members, progress) -> dict:
+def _drive(cls, members, progress) -> tuple:
     """Run the lanes of ``members`` (:class:`_Slice` of jobs of one lanes kind) as one engine call; their
-    results."""
+    results, for :func:`_scatter`: the block of :data:`RESULT_ROWS` and the steps in contact."""
     first = members[0].job
     with np.errstate(all="ignore"):
         state = cls(members)
