@@ -486,11 +486,10 @@ def contact_times_of(c: PairCheck, law, speeds, error: float = DEFAULT_ERROR) ->
     if c.law is not None:
         return [float(law.duration(speed)) for speed in speeds]
     first = step(c.model, c.pair, error=error, velocity=speeds[0], restitution=c.restitution, stiffness=c.stiffness)
+    if first.model != "hertz":
+        return [first.contact_time] * len(speeds)
     times = [first.contact_time]
     for speed in speeds[1:]:
-        if first.model != "hertz":
-            times.append(first.contact_time)
-            continue
         check("velocity", speed)
         try:
             duration = hertz_contact_time(c.pair, speed)  # eq 17, as hertz_step takes it
