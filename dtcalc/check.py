@@ -657,7 +657,7 @@ def judge_deck(
             key = _tangential_kind(i, c, laws[i], tangentials[i], velocity, c.contact_end, share_sizes)
             kinds.setdefault(key, []).append(i)
             kind_of[i] = key
-    work = _Stages(progress, 4 if kinds else 0, len(kinds) * KIND_LANE_STEPS)  # references, solves, two judgements
+    work = _Stages(progress, 3 if kinds else 0, len(kinds) * KIND_LANE_STEPS)  # references with solves, two judgements
     c_accuracy = {}
     for key, idx in kinds.items():
         i = idx[0]
@@ -682,13 +682,9 @@ def judge_deck(
     if background is None:
         solved.update(zip(firsts, head_on_solves(), strict=True))
     try:
-        # every kind's references, and its judgement at the deck's step (whose lanes need no reference: its
-        # α_t does, once they are known), then every kind's friction solve, as lanes of shared engine calls
-        at_deck_step = run_together(
-            lockstep([judge.prepare(), judge.judge_steps(deck_steps(dt, key), phases)])
-            for key, (_, judge) in judges.items()
-        )
-        work.step()
+        # every kind's references, its judgement at the deck's step and its friction solve, as lanes of shared
+        # engine calls: the judgement's lanes and the solve's first ones need no reference (their α_t does, once
+        # the references are known), so they run in the references' round
         solves = []
         for key, idx in kinds.items():
             i = idx[0]
@@ -702,7 +698,12 @@ def judge_deck(
                 simulation, TANGENTIAL_ANGLES, judge=judges[key][1], safe_below=CHECK_SAFE_BELOW,
                 oblique_normal=False, normal_only=False, scan_batch=CHECK_SCAN_BATCH,
             ))  # fmt: skip
-        tangential_solutions = run_together(solves)
+        outcomes = run_together(
+            lockstep([judge.prepare(), judge.judge_steps(deck_steps(dt, key), phases), solve])
+            for (key, (_, judge)), solve in zip(judges.items(), solves, strict=True)
+        )
+        at_deck_step = [outcome[1] for outcome in outcomes]
+        tangential_solutions = [outcome[2] for outcome in outcomes]
     except BaseException as exc:
         if background is not None and processes.finish(background) is processes.FAILED and isinstance(exc, Exception):
             head_on_solves()  # its error first, as where the head-on half runs before the tangential one
@@ -740,7 +741,7 @@ def judge_deck(
         return judged_t[i] and len(unconverged.get(i, ())) < len(TANGENTIAL_ANGLES)
 
     alpha = normal_alpha(dt)
-    worst_t, alpha_t, governing_t = oblique_judged(dt, [judged for _, judged in at_deck_step])
+    worst_t, alpha_t, governing_t = oblique_judged(dt, at_deck_step)
     work.step()
     for i, c in enumerate(checks):
         row = rows[i]
@@ -852,8 +853,8 @@ class DeckLaw:
 
 
 class _Stages:
-    """One progress bar over ``count`` equal stages (the references of every kind of collision, their friction
-    solves, two judgements), of ``lane_steps`` estimated work in all (head-on engine lane steps)."""
+    """One progress bar over ``count`` equal stages (the references of every kind of collision with their
+    friction solves, two judgements), of ``lane_steps`` estimated work in all (head-on engine lane steps)."""
 
     def __init__(self, progress, count: int, lane_steps: float = 0.0):
         self.progress = progress

@@ -171,6 +171,47 @@ def test_friction_solves_run_together_are_each_solve_run_alone():
         assert pooled.dt_exceeds == one.dt_exceeds and pooled.dt_normal_only == one.dt_normal_only
 
 
+def test_a_friction_solve_run_in_the_round_of_its_references_is_the_solve_run_after_them():
+    """check runs each kind's friction solve in the round of its judge's references (the solve's first lanes
+    need no reference, only their α_t does): the same solution, to the last digit, in one round fewer."""
+    from dtcalc.oblique import tangential_law
+    from dtcalc.oblique_study import AngleJudge
+    from dtcalc.sim.steps import _collide, lockstep
+    from dtcalc.studies import Obliquity, Simulation
+    from dtcalc.studies.solve import friction_solve_steps
+
+    angles = (10.0, 40.0)
+    law = contact_law("hertz", STEEL, 0.75)
+    tangential = tangential_law(law, STEEL, 0.3)
+    simulation = Simulation(model="hertz", pair=STEEL, integrator="verlet", velocity=0.5,
+                            phases=onset_phase_values(4), obliquity=Obliquity(friction=0.3))  # fmt: skip
+
+    def solve_with(judge):
+        return friction_solve_steps(simulation, angles, judge=judge, safe_below=1.1, oblique_normal=False,
+                                    normal_only=False, scan_batch=8)  # fmt: skip
+
+    def rounds_of(steps):
+        count, jobs = 0, next(steps)
+        with pytest.raises(StopIteration) as done:
+            while True:
+                count += 1
+                jobs = steps.send(_collide(jobs))
+        return count, done.value.value
+
+    def judge():
+        return AngleJudge(law, tangential, STEEL, 0.5, angles, float(law.duration(0.5)), normal=False,
+                          prepared=False)  # fmt: skip
+
+    after = judge()
+    prepare_rounds, _ = rounds_of(after.prepare())
+    solve_rounds, expected = rounds_of(solve_with(after))
+    together = judge()
+    rounds, (prepared, found) = rounds_of(lockstep([together.prepare(), solve_with(together)]))
+    assert prepared is together
+    assert expected.dt is not None and found == expected
+    assert rounds == prepare_rounds + solve_rounds - 1
+
+
 def test_head_on_solves_run_together_are_each_solve_run_alone():
     """check runs the head-on solves of all its kinds of collision in lockstep, their lanes pooled: the
     answers are solve's own."""

@@ -464,8 +464,7 @@ def _solve_oblique_steps(
             integrator=integrator, contact_end=contact_end, max_steps=sim.max_steps, normal=oblique_normal,
             prepared=False,
         ).prepare()  # fmt: skip
-    angles = judge.angles
-    converged = judge.converged
+    angles = judge.angles  # (its references may come in the round of this solve's first jobs: read at the end)
 
     def worst(dts, phases, report=None):
         by_dt, governing, _alpha, _alpha_t = yield from judge.judge_steps(dts, phases)
@@ -528,7 +527,7 @@ def _solve_oblique_steps(
         stability_limit=float(engine.stability_limit(law, speed)), friction=float(obliquity.friction),
         angles=tuple(float(a) for a in angles), dt_normal_only=head_on.dt if head_on else None,
         grid_points=located + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
-        scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=converged,
+        scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=judge.converged,
         unconverged_angles=tuple(judge.unconverged_angles),
     )  # fmt: skip
     return _solution(fine * contact_time, alphas, i, governing, common)
