@@ -468,3 +468,66 @@ def test_liggghts_hooke_takes_its_tangential_spring_and_dashpot_from_the_normal_
         parts = pair_tangential(c, law)
         assert parts.model == "history" and parts.sliding == "liggghts"
         assert (parts.stiffness, parts.damping) == (pytest.approx(float(law.stiffness)), pytest.approx(float(law.damping)))
+
+
+# ---------------------------------------------------------------- regions in lattice units
+
+REGION_CUP = "region cup cylinder z 0 0 0.1 0 0.2\n" + REGION_FLOOR
+
+
+def test_a_lammps_region_in_lattice_units_is_scaled_by_the_lattice_spacing(dtcalc, tmp_path):
+    # LAMMPS' regions are in lattice units unless `units box` (region.cpp), under `lattice none 1` by default:
+    # under `lattice sc 0.5` (si: the spacing is the scale) the cylinder's radius 0.1 is 0.05 m (R_w = −0.1) and
+    # the domain 0.1 m high; in box units nothing is scaled
+    lattice = DROP.replace("region box", "lattice sc 0.5\nregion box").replace(PLANE_FLOOR, REGION_CUP)
+    scaled, _ = check(dtcalc, deck_with(tmp_path, lattice, "in.lattice"))
+    assert read_deck(lattice).height[0] == 0.1
+    sides = {p["b"]: p["verify_command"] for p in scaled["pairs"] if "inside" in p["b"]}
+    assert set(sides) == {"floor(region cup cylinder r=0.05, inside)"}
+    assert all("--wall-radius -0.1 " in command for command in sides.values()), sides
+    boxed = lattice.replace("0 0.2\n", "0 0.2 units box\n")
+    assert boxed.count("units box") == 2
+    unscaled, _ = check(dtcalc, deck_with(tmp_path, boxed, "in.boxed"))
+    plain, _ = check(dtcalc, deck_with(tmp_path, DROP.replace(PLANE_FLOOR, REGION_CUP), "in.plain"))
+    assert read_deck(boxed).height[0] == 0.2
+    assert [p["verify_command"] for p in unscaled["pairs"]] == [p["verify_command"] for p in plain["pairs"]]
+
+
+def test_a_region_in_lattice_units_under_a_lattice_whose_spacing_is_not_read_is_refused(dtcalc, tmp_path):
+    # hcp's spacing differs by axis (a, √3·a, √(8/3)·a): refused at the region's line, naming the lattice's
+    text = DROP.replace("region box", "lattice hcp 0.01\nregion box")
+    path = deck_with(tmp_path, text)
+    stderr = refused(dtcalc, path)
+    assert stderr.startswith(f"dtcalc check: error: {path}:6: region box: its lengths are in lattice units"), stderr
+    assert f"`lattice hcp 0.01` ({path}:5)" in stderr and "`units box`" in stderr, stderr
+    oriented = DROP.replace("region box", "lattice sc 0.01 orient x 1 1 0 orient y -1 1 0 orient z 0 0 1\nregion box")
+    assert "whose spacing dtcalc does not read" in refused(dtcalc, deck_with(tmp_path, oriented, "in.oriented"))
+    boxed = text.replace("0 0.2\n", "0 0.2 units box\n")
+    assert read_deck(boxed).height[0] == 0.2
+
+
+def test_liggghts_regions_are_in_box_units_unless_they_say_lattice():
+    # LIGGGHTS' region.cpp: scaleflag = 0 unless `units lattice` (LAMMPS' default is the lattice)
+    bed = (DECKS / "bed_si.liggghts").read_text()
+    line = next(x for x in bed.splitlines() if x.startswith("region ") and x.endswith(" units box"))
+    plain = bed.replace(line, "lattice sc 0.5\n" + line.removesuffix(" units box"))
+    in_lattice = bed.replace(line, "lattice sc 0.5\n" + line.replace(" units box", " units lattice"))
+    assert read_deck(bed).height[0] == read_deck(plain).height[0] == 0.2
+    assert read_deck(in_lattice).height[0] == 0.1
+
+
+def test_a_moving_region_in_lattice_units_turns_its_scaled_lengths_but_moves_in_box_units():
+    # LAMMPS' region.cpp scales a rotation's point with the region's lengths, not a move's displacement
+    # variables (measured with count(all, region) under `lattice none 2.0`): a wall turning at ω = 1 rad/s meets
+    # particles at ω·r of its scaled radius, a moving one at its variables' own rate
+    def wall_speeds(region, lattice=""):
+        text = DROP.replace(PLANE_FLOOR, f"variable d equal 1e-8*step\nvariable t equal 1e-7*step\n{region}\n"
+                                         + REGION_FLOOR)  # fmt: skip
+        text = text.replace("region box", f"{lattice}\nregion box")
+        return [s[0] for s in read_deck(text).speeds if s[2] == "wall"]
+
+    turning = "region cup cylinder z 0 0 0.1 0 0.2 rotate v_t 0 0 0 0 0 1"
+    assert wall_speeds(turning) == [pytest.approx(0.1, rel=1e-9)]
+    assert wall_speeds(turning, "lattice sc 0.5") == [pytest.approx(0.05, rel=1e-9)]
+    moving = "region cup sphere 0 0 0.1 0.05 move v_d NULL NULL"
+    assert wall_speeds(moving) == wall_speeds(moving, "lattice sc 0.5") == [pytest.approx(0.1, rel=1e-9)]

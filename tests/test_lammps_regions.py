@@ -47,7 +47,8 @@ def _lammps_restitution(tmp_path, region, law, inside, radius, v, dt, steps, wal
     x0 = math.nextafter(wall_x - radius, -math.inf) if inside else math.nextafter(wall_x + radius, math.inf)
     vx = v if inside else -v  # one ulp from touching, moving onto the surface
     lines = [*head, "units lj", "atom_style sphere", "atom_modify map array", "boundary f f f",
-             "region box block -30 30 -30 30 -30 30", "create_box 1 box", f"create_atoms 1 single {x0!r} 0.0 0.0",
+             "region box block -30 30 -30 30 -30 30", "create_box 1 box",
+             f"create_atoms 1 single {x0!r} 0.0 0.0 units box",
              f"set atom 1 diameter {2 * radius!r} density 1.0", f"set atom 1 vx {vx!r} vy 0.0 vz 0.0",
              "pair_style gran/hertz/history 1e5 NULL 100.0 NULL 0.0 1", "pair_coeff * *", region,
              f"fix w all wall/gran/region {law} region wreg", "comm_modify vel yes", f"neighbor {0.5 * radius!r} bin",
@@ -268,3 +269,63 @@ def test_lammps_gives_the_tangential_response_dtcalc_simulates_along_a_cylinders
     assert float(r.tangential_after[0]) == pytest.approx(vz, rel=1e-9, abs=1e-12)
     assert float(r.spin_a[0]) == pytest.approx(-wy, rel=1e-9, abs=1e-12)  # dtcalc's z = n₀ × t₀ = x × z = −y
     assert abs(vz - vt) > 1e-3 * speed  # friction acted
+
+
+LATTICES = [("lj", "fcc 0.8"), ("lj", "sc 0.5"), ("lj", "diamond 0.5"), ("lj", "none 2.0"), ("si", "sc 0.01"),
+            ("si", "bcc 0.02 spacing 2 2 2"), ("si", "fcc 0.01 origin 0.5 0.5 0.5")]  # fmt: skip
+
+
+@requires("lammps")
+@pytest.mark.parametrize(("units", "lattice"), LATTICES, ids=[f"{u}-{x.split()[0]}" for u, x in LATTICES])
+def test_lammps_scales_a_region_in_lattice_units_as_dtcalc_reads_it(tmp_path, units, lattice):
+    # the domain a region in lattice units (LAMMPS' default) spans under each lattice: LAMMPS' box against
+    # the height dtcalc reads (lattice.cpp: in lj units the scale is a reduced density)
+    from dtcalc.deck import read_deck
+
+    lines = [f"units {units}", "atom_style sphere", f"lattice {lattice}", "region box block -3 3 -3 3 0 10",
+             "create_box 1 box"]  # fmt: skip
+    proc = _run(LMP, tmp_path, "\n".join(lines) + "\n", "in.lattice", screen=True)
+    created = next(line for line in proc.stdout.splitlines() if "Created orthogonal box" in line)
+    lo, hi = (float(part.strip(" ()").split()[2]) for part in created.split("=")[1].split(" to "))
+    deck = "\n".join([*lines, "pair_style gran/hertz/history 1e5 NULL 100.0 NULL 0.0 1", "pair_coeff * *",
+                      "create_atoms 1 single 0 0 1", "set atom 1 diameter 0.5 density 1.0",
+                      "timestep 0.001"])  # fmt: skip
+    assert read_deck(deck).height[0] == pytest.approx(hi - lo, rel=1e-7)  # (LAMMPS prints 8 digits)
+    assert hi - lo != pytest.approx(10.0, rel=1e-3)  # (every lattice here scales)
+
+
+@requires("lammps")
+def test_lammps_gives_the_restitution_dtcalc_simulates_on_a_region_wall_in_lattice_units(dtcalc, monkeypatch,
+                                                                                         tmp_path):  # fmt: skip
+    # under `lattice none 2.0` the cylinder of radius 7.5 (lattice units, LAMMPS' default) is 15 σ: R_w = −30
+    region = "lattice none 2.0\nregion wreg cylinder z 0 0 7.5 -2.5 2.5 side in"
+    diameter, speed, dt = 1.0, 1.0, 0.002
+    data = _checked(dtcalc, monkeypatch, tmp_path, region, HERTZ_HISTORY, diameter, speed, dt)
+    (pair,) = [p for p in data["pairs"] if p["radius_b"] is None and "flat" not in p["b"]]
+    command = pair["verify_command"]
+    words = shlex.split(command)
+    assert float(words[words.index("--wall-radius") + 1]) == -30.0, command
+    steps = math.ceil(3.0 * pair["contact_time"] / dt) + 20
+    e_lammps = _lammps_restitution(tmp_path, region.splitlines()[1], HERTZ_HISTORY, True, diameter / 2, speed, dt,
+                                   steps, head=("lattice none 2.0",))  # fmt: skip
+    assert _restitution_of_command(dtcalc, command) == pytest.approx(e_lammps, rel=1e-10)
+
+
+@requires("lammps")
+def test_lammps_scales_a_rotations_point_in_lattice_units_but_not_a_moves_displacement(tmp_path):
+    # what dtcalc's impact speed of a moving region wall relies on: under `lattice none 2.0` a sphere of radius
+    # 1 (2 in box units) moved by v_d = step along x holds an atom at x = 3.5 from step 2 to 5 (its centre at d,
+    # not 2d); one of radius 0.5 at (2, 0, 0), turned by π a step about (1, 0, 0), holds the origin at step 1
+    # only (about (2, 0, 0) in box units: its centre at 4 comes to 0)
+    def counts(region, atom):
+        lines = ["units lj", "atom_style sphere", "lattice none 2.0", "region box block -10 10 -10 10 -10 10 units box",
+                 "create_box 1 box", f"create_atoms 1 single {atom} 0 0 units box", "variable d equal 1.0*step",
+                 "variable t equal PI*step", region, "variable c equal count(all,r)", "fix 1 all nve/sphere",
+                 "thermo_style custom step v_c", "thermo 1", "run 5"]  # fmt: skip
+        proc = _run(LMP, tmp_path, "\n".join(lines) + "\n", "in.moving", screen=True)
+        out = proc.stdout.splitlines()
+        start = next(k for k, line in enumerate(out) if line.split()[:2] == ["Step", "v_c"]) + 1
+        return [int(float(line.split()[1])) for line in out[start : start + 6]]
+
+    assert counts("region r sphere 0 0 0 1 move v_d NULL NULL", 3.5) == [0, 0, 1, 1, 1, 1]
+    assert counts("region r sphere 2 0 0 0.5 rotate v_t 1 0 0 0 0 1", 0.0) == [0, 1, 0, 1, 0, 1]

@@ -291,7 +291,7 @@ class LammpsCommands:
                     axis = [self.region_number(w) for w in words[5:8]]
                     norm = math.sqrt(sum(a * a for a in axis)) or 1.0
                     out.append(("rotate", abs(rates[0]), point, [a / norm for a in axis]))
-                elif words[0] == "move":
+                elif words[0] == "move":  # (its displacements in box units, whatever the region's: read_region)
                     out.append(("move", math.sqrt(sum(r * r for r in rates))))
         return out
 

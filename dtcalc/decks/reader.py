@@ -56,6 +56,8 @@ REFUSED_ATOM_STYLES = {"ellipsoid", "body", "sph", "superquadric", "line", "tri"
                        "sph/var", "peri", "concentric"}  # fmt: skip
 
 UNIT_STYLES = ("si", "cgs", "lj")
+# the lattices whose spacing is one length (lattice.cpp): their basis atoms and dimension, for lj units' density
+LATTICE_BASIS = {"sc": (1, 3), "bcc": (2, 3), "fcc": (4, 3), "diamond": (8, 3), "sq": (1, 2), "sq2": (2, 2)}
 # cgs to SI factors
 CGS = {"length": 1e-2, "density": 1e3, "pressure": 0.1, "velocity": 1e-2, "acceleration": 1e-2, "stiffness": 1e-3,
        "mass/time": 1e-3, "1/time": 1.0, "time": 1.0, "1/(time*length)": 1e2, "surface energy": 1e-3,
@@ -116,6 +118,8 @@ class DeckReader:
         self.region_shapes: dict = {}  # name → dtcalc.decks.regions.Region, for region walls
         self.region_history: dict = {}  # name → [(Region, its motion's rates when it was defined)]
         self.region_walls: list = []  # (region name, where) of each fix wall/gran/region
+        self.regions_in_box_units = liggghts  # a region's default units: LIGGGHTS' box, LAMMPS' lattice
+        self.lattice = None  # the last lattice command: (its spacing, or None where it differs by axis; words, where)
         self.box = None
         self.notes: list[str] = []
         self.warnings: list[str] = []
@@ -194,6 +198,8 @@ class DeckReader:
             if name in IGNORED:
                 if name == "region":
                     self.region(where, args)
+                elif name == "lattice":
+                    self.read_lattice(where, args)
                 elif name == "neighbor":
                     self.neighbor(where, args)
                 elif name == "dimension" and args:
@@ -244,8 +250,45 @@ class DeckReader:
         self.need(where, args, 2, "neighbor SKIN STYLE")
         self.skin = (self.si(self.number(args[0], where, "neighbor skin"), "length"), where)
 
+    def read_lattice(self, where, args):
+        """``lattice STYLE SCALE …``: the spacing that scales a region given in lattice units (lattice.cpp): the
+        scale itself for ``none`` and, in si and cgs, for the cubic and square lattices; in lj units the scale is
+        a reduced density, and the spacing (basis atoms / density)^(1/dimension). Lattices whose spacings differ
+        by axis (hex, hcp, custom, ``orient``, unequal ``spacing``) are noted as such: a region in lattice
+        units under one is refused (:meth:`region`)."""
+        self.need(where, args, 2, "lattice STYLE SCALE")
+        style, scale = args[0], self.positive(args[1], where, f"lattice {args[0]} scale")
+        options = keywords(args[2:])
+        if style == "none":
+            spacing = scale
+        elif style in LATTICE_BASIS and set(options) <= {"origin", "spacing"}:
+            basis, dimension = LATTICE_BASIS[style]
+            spacing = scale if self.units not in (None, "lj") else (basis / scale) ** (1.0 / dimension)
+            factors = {self.number(w, where, f"lattice {style} spacing") for w in options.get("spacing", ["1"])[:3]}
+            spacing = spacing * factors.pop() if len(factors) == 1 else None
+        else:
+            spacing = None
+        self.lattice = (spacing, " ".join(args), where)
+
+    def region_scale(self, args, where) -> float:
+        """What the lengths of region ``args`` are multiplied by: the lattice's spacing where the region is in
+        lattice units (``units lattice``, LAMMPS' default; LIGGGHTS' is box), else 1."""
+        rest = args[2:]
+        units = rest[rest.index("units") + 1] if "units" in rest[:-1] else None
+        lattice_units = units == "lattice" or (units is None and not self.regions_in_box_units)
+        if not lattice_units or self.lattice is None:
+            return 1.0
+        spacing, words, lattice_where = self.lattice
+        if spacing is None:
+            self.fail(where, f"region {args[0]}: its lengths are in lattice units, under `lattice {words}` "
+                             f"({lattice_where}), whose spacing dtcalc does not read (it reads none and sc, bcc, fcc, "
+                             "diamond, sq, sq2 with one spacing for every axis, not orient): give the region "
+                             "`units box`")  # fmt: skip
+        return spacing
+
     def region(self, where, args):
-        shape = read_region(args, where)
+        scale = self.region_scale(args, where) if len(args) >= 2 and args[1] != "delete" else 1.0
+        shape = read_region(args, where, scale)
         if shape is not None:
             self.region_shapes[args[0]] = shape
             self.region_history.setdefault(args[0], []).append((shape, self.motion_rates(shape)))
@@ -259,7 +302,7 @@ class DeckReader:
                 except ValueError:  # INF, EDGE, v_name: not a bound dtcalc reads
                     return
             if all(math.isfinite(b) for b in bounds):
-                self.regions[args[0]] = ([self.si(b, "length") for b in bounds], where)
+                self.regions[args[0]] = ([self.si(b * scale, "length") for b in bounds], where)
 
     def type_range(self, text: str, where: Where) -> range:
         if text == "*":

@@ -30,6 +30,8 @@ is refused by check.
 
 from __future__ import annotations
 
+import math
+
 from .._record import Record
 
 FLAT = None  # a surface's curvature: None flat, else the signed radius LAMMPS passes
@@ -40,7 +42,9 @@ REGION_KEYWORDS = {"side": 1, "units": 1, "move": 3, "rotate": 7, "open": 1}
 class Region(Record):
     """One ``region`` command: its style, its arguments (words), ``inside`` (side in), the faces it
     opens, its motion (the words of ``move v_x v_y v_z`` / ``rotate v_θ Px Py Pz Rx Ry Rz``, or ()), and
-    where it was defined."""
+    where it was defined. The lengths among its words are in the deck's units, those given in lattice
+    units multiplied by the spacing (:func:`read_region`); a ``move``'s displacements are in box units
+    whatever the region's (measured in LAMMPS: region.cpp scales a rotation's point, not a move's variables)."""
 
     _fields = ("name", "style", "args", "inside", "open_faces", "motion", "where")
     __slots__ = _fields
@@ -58,9 +62,15 @@ class Surface(Record):
     __slots__ = _fields
 
 
-def read_region(args, where) -> Region | None:
+LENGTHS = {"block": range(6), "plane": range(3), "cylinder": range(1, 6), "sphere": range(4),
+           "cone": range(1, 7)}  # fmt: skip  # which of a style's words are lengths (region_*.cpp scale these)
+
+
+def read_region(args, where, scale: float = 1.0) -> Region | None:
     """The :class:`Region` of a ``region ID STYLE …`` command's words (``args`` after ``region``), or None
-    where it is not one (``region ID delete``)."""
+    where it is not one (``region ID delete``); its lengths given in lattice units of spacing ``scale``
+    (1: box units) multiplied by it, as LAMMPS' region.cpp does (a plane's normal, a rotation's axis and any
+    word that is no number are left as they are)."""
     if len(args) < 2 or args[1] == "delete":
         return None
     name, style = args[0], args[1]
@@ -73,6 +83,8 @@ def read_region(args, where) -> Region | None:
     else:
         count = REGION_ARGS.get(style, 0)
         body, rest = tuple(args[2 : 2 + count]), args[2 + count :]
+        if scale != 1.0:
+            body = tuple(_scaled(w, scale) if k in LENGTHS.get(style, ()) else w for k, w in enumerate(body))
     inside, faces, motion = True, [], []
     i = 0
     while i < len(rest):
@@ -82,16 +94,27 @@ def read_region(args, where) -> Region | None:
         elif word == "open" and i + 1 < len(rest):
             faces.append(rest[i + 1])
         elif word in ("move", "rotate"):
-            motion.append(tuple(rest[i : i + 1 + REGION_KEYWORDS[word]]))
+            words = list(rest[i : i + 1 + REGION_KEYWORDS[word]])
+            if word == "rotate" and scale != 1.0:  # the point about which it turns is a position
+                words[2:5] = [_scaled(w, scale) for w in words[2:5]]
+            motion.append(tuple(words))
         i += 1 + REGION_KEYWORDS.get(word, 0)
     return Region(name, style, body, inside, tuple(faces), tuple(motion), where)
+
+
+def _scaled(word: str, scale: float) -> str:
+    """A length's word in lattice units as the deck's units (a word that is no number as it is)."""
+    try:
+        value = float(word)
+    except ValueError:
+        return word
+    return repr(value * scale) if math.isfinite(value) else word
 
 
 def farthest_from_axis(region: Region, regions: dict, point, axis, box, length) -> float:
     """The largest distance from the line through ``point`` along ``axis`` (a unit vector) of a point of
     ``region`` a particle can meet (a bound where the exact one is not simple: a cylinder's or cone's cap
     circles sampled every degree, a plane's extent is the domain ``box``'s)."""
-    import math
 
     def distance(q):
         d = [q[k] - point[k] for k in range(3)]
