@@ -9,7 +9,7 @@ import math
 import shlex
 
 import pytest
-from engines import LMP, _run, requires
+from engines import LIGGGHTS, LMP, _run, requires
 from test_deck import EXAMPLES
 
 from dtcalc.decks.regions import read_region, surfaces_of
@@ -329,3 +329,18 @@ def test_lammps_scales_a_rotations_point_in_lattice_units_but_not_a_moves_displa
 
     assert counts("region r sphere 0 0 0 1 move v_d NULL NULL", 3.5) == [0, 0, 1, 1, 1, 1]
     assert counts("region r sphere 2 0 0 0.5 rotate v_t 1 0 0 0 0 1", 0.0) == [0, 1, 0, 1, 0, 1]
+
+
+@requires("liggghts")
+def test_liggghts_keeps_a_region_in_box_units_unless_it_says_lattice(tmp_path):
+    # LIGGGHTS' region.cpp: scaleflag = 0 by default (LAMMPS': the lattice), as dtcalc reads a LIGGGHTS deck
+
+    def height(units):
+        lines = ["units si", "atom_style granular", "lattice sc 0.5", f"region b block 0 1 0 1 0 2{units}",
+                 "create_box 1 b"]  # fmt: skip
+        proc = _run(LIGGGHTS, tmp_path, "\n".join(lines) + "\n", "in.box", screen=True)
+        created = next(line for line in proc.stdout.splitlines() if "Created orthogonal box" in line)
+        lo, hi = (float(part.strip(" ()").split()[2]) for part in created.split("=")[1].split(" to "))
+        return hi - lo
+
+    assert height("") == 2.0 and height(" units box") == 2.0 and height(" units lattice") == 1.0
