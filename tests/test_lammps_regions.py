@@ -271,6 +271,13 @@ def test_lammps_gives_the_tangential_response_dtcalc_simulates_along_a_cylinders
     assert abs(vz - vt) > 1e-3 * speed  # friction acted
 
 
+def _created_height(proc) -> float:
+    """The z extent of the domain an engine's ``create_box`` reports ("Created orthogonal box = (…) to (…)")."""
+    created = next(line for line in proc.stdout.splitlines() if "Created orthogonal box" in line)
+    lo, hi = (float(part.strip(" ()").split()[2]) for part in created.split("=")[1].split(" to "))
+    return hi - lo
+
+
 LATTICES = [("lj", "fcc 0.8"), ("lj", "sc 0.5"), ("lj", "diamond 0.5"), ("lj", "none 2.0"), ("si", "sc 0.01"),
             ("si", "bcc 0.02 spacing 2 2 2"), ("si", "fcc 0.01 origin 0.5 0.5 0.5")]  # fmt: skip
 
@@ -284,14 +291,12 @@ def test_lammps_scales_a_region_in_lattice_units_as_dtcalc_reads_it(tmp_path, un
 
     lines = [f"units {units}", "atom_style sphere", f"lattice {lattice}", "region box block -3 3 -3 3 0 10",
              "create_box 1 box"]  # fmt: skip
-    proc = _run(LMP, tmp_path, "\n".join(lines) + "\n", "in.lattice", screen=True)
-    created = next(line for line in proc.stdout.splitlines() if "Created orthogonal box" in line)
-    lo, hi = (float(part.strip(" ()").split()[2]) for part in created.split("=")[1].split(" to "))
+    height = _created_height(_run(LMP, tmp_path, "\n".join(lines) + "\n", "in.lattice", screen=True))
     deck = "\n".join([*lines, "pair_style gran/hertz/history 1e5 NULL 100.0 NULL 0.0 1", "pair_coeff * *",
                       "create_atoms 1 single 0 0 1", "set atom 1 diameter 0.5 density 1.0",
                       "timestep 0.001"])  # fmt: skip
-    assert read_deck(deck).height[0] == pytest.approx(hi - lo, rel=1e-7)  # (LAMMPS prints 8 digits)
-    assert hi - lo != pytest.approx(10.0, rel=1e-3)  # (every lattice here scales)
+    assert read_deck(deck).height[0] == pytest.approx(height, rel=1e-7)  # (LAMMPS prints 8 digits)
+    assert height != pytest.approx(10.0, rel=1e-3)  # (every lattice here scales)
 
 
 @requires("lammps")
@@ -334,13 +339,9 @@ def test_lammps_scales_a_rotations_point_in_lattice_units_but_not_a_moves_displa
 @requires("liggghts")
 def test_liggghts_keeps_a_region_in_box_units_unless_it_says_lattice(tmp_path):
     # LIGGGHTS' region.cpp: scaleflag = 0 by default (LAMMPS': the lattice), as dtcalc reads a LIGGGHTS deck
-
     def height(units):
         lines = ["units si", "atom_style granular", "lattice sc 0.5", f"region b block 0 1 0 1 0 2{units}",
                  "create_box 1 b"]  # fmt: skip
-        proc = _run(LIGGGHTS, tmp_path, "\n".join(lines) + "\n", "in.box", screen=True)
-        created = next(line for line in proc.stdout.splitlines() if "Created orthogonal box" in line)
-        lo, hi = (float(part.strip(" ()").split()[2]) for part in created.split("=")[1].split(" to "))
-        return hi - lo
+        return _created_height(_run(LIGGGHTS, tmp_path, "\n".join(lines) + "\n", "in.box", screen=True))
 
     assert height("") == 2.0 and height(" units box") == 2.0 and height(" units lattice") == 1.0
