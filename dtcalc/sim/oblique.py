@@ -851,17 +851,23 @@ class ObliqueLanes:
 _add, _subtract, _multiply, _divide, _sqrt, _abs = np.add, np.subtract, np.multiply, np.divide, np.sqrt, np.abs
 _less_equal, _negative, _fmin = np.less_equal, np.negative, np.fmin
 _minimum, _any, _all = np.minimum.reduce, np.logical_or.reduce, np.logical_and.reduce
+_count_nonzero = np.count_nonzero
 
 
-def _slide(stick, fcrit, spring, sigma) -> bool:
+def _lane_constants(n, *values):
+    """Each of ``values`` (a float, or an array of one per lane) as an array of ``n`` lanes."""
+    return tuple(np.full(n, value) if np.ndim(value) == 0 else value for value in values)
+
+
+def _slide(stick, fcrit, spring, sigma, ones) -> bool:
     """LIGGGHTS' Coulomb cut in place, where the lanes do not ``stick`` (the spring force k_t|s_t| within μ|Fⁿ|):
     the spring σ cut back by μ|Fⁿ|/(k_t|s_t|) (``spring`` is used up). Whether any lane slides (then the
     damping is to be multiplied with ``stick``: no damping while sliding). A lane out of contact (NaN, zeroed
     after) counts as sliding, which changes none of the others."""
-    if _all(stick):
+    if _count_nonzero(stick) == stick.size:
         return False
     ratio = _divide(fcrit, spring, spring)
-    _fmin(ratio, 1.0, ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
+    _fmin(ratio, ones, ratio)  # μ|Fⁿ|/(k_t|s_t|) where sliding, else 1 (also for 0/0)
     _multiply(sigma, ratio, sigma)  # cut back to μ|Fⁿ|/k_t while sliding
     return True
 
@@ -967,12 +973,11 @@ class PairHertzMindlinLanes:
         self._buffers(n)
 
     def _out_of_contact(self, apart, fn, ft, sigma):
-        """No force, and a fresh spring, in the lanes ``apart`` (None: none)."""
-        if apart is not None:
-            np.copyto(fn, 0.0, where=apart)
-            np.copyto(ft, 0.0, where=apart)
-            np.copyto(sigma, 0.0, where=apart)
-        self.separated = apart if apart is not None else self._none_apart
+        """No force, and a fresh spring, in the lanes ``apart`` (a mask)."""
+        np.copyto(fn, 0.0, where=apart)
+        np.copyto(ft, 0.0, where=apart)
+        np.copyto(sigma, 0.0, where=apart)
+        self.separated = apart
 
     PER_LANE = ("lanes", "dt", "phase")
     STACKED = ("motion", "en_old", "s", "k", "arms", "gains", "coef")
@@ -993,11 +998,13 @@ class PairHertzMindlinLanes:
         self._en = np.empty((2, n))
         self._stick = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
-        v, a, s, k = self.v, self.a, self.s, self.k
+        self._constants = _lane_constants(n, -1.0, 0.5, self.radsum)  # (−1, ½ and R_a + R_b as arrays)
+        self._ones = np.ones(n)
+        d, v, a, s, k = self.d, self.v, self.a, self.s, self.k
         self._w = v[:2]  # (w_x, w_y)·Δt, what d moves by in a drift
-        self._rows = (v[1::-1], v[:2], v[2:], a[0], a[1], a[:2], a[2:])  # (v[1::-1]: w_y, w_x)
+        self._rows = (*d, *v[:2], v[:2], v[2:], a[0], a[1], a[2:], *a[2:], *self.arms)
         # the rows a step reads, as views made once (a view costs as much as a small operation)
-        self._normals = tuple((en, *en, en[::-1]) for en in (self._en, self.en_old))  # (the one to fill, the last)
+        self._normals = tuple((en, *en) for en in (self._en, self.en_old))  # (the one to fill, the last)
         self._pairs = (p1, *p1, p2, *p2, p3, *p3, x, *x, rq, *rq)
         self._coulomb = (s[0], s[1], s[2], s[:2], s[1:], k[1:], k[:2], ab, *ab, ft, *ft)
 
@@ -1015,31 +1022,37 @@ class PairHertzMindlinLanes:
     def force(self):
         # Buffers reused as their values die, and each operation in place where it can be (it reads
         # and writes memory once), pairs of like operations in one call: the names say what a buffer
-        # holds at that point.
+        # holds at that point. Every operand of a call is an array of the call's shape (a float
+        # operand, a broadcast row or a reversed view costs a small operation's work again).
         b1, b2, d, stick = self._b1, self._b2, self.d, self._stick
-        w_yx, w, spins, ax, ay, a_w, a_spins = self._rows
-        (en, _, _, en_yx), (en_old, eox, eoy, _) = self._normals  # (en_x, en_y: as the last, next step)
+        dx, dy, wx, wy, w, spins, ax, ay, a_spins, lever_a, lever_b, arm_a, arm_b = self._rows
+        (en, enx, eny), (en_old, eox, eoy) = self._normals  # (en_x, en_y: as the last, next step)
         p1, p1x, p1y, p2, p2x, p2y, p3, p3a, p3b, x, delta, vn, rq, root, quarter = self._pairs
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
+        minus_one, halves, radsum = self._constants
         _multiply(d, d, p1)
         r = _add(p1x, p1y, p1x)
         _sqrt(r, r)  # |d|
-        inverse = _divide(-1.0, r, b1)
-        _multiply(d, inverse, en)  # from b to a
+        inverse = _divide(minus_one, r, b1)
+        _multiply(dx, inverse, enx)  # from b to a
+        _multiply(dy, inverse, eny)
         _multiply(w, en, p2)
         _add(p2x, p2y, vn)  # w·en·Δt
-        _multiply(w_yx, en, p2)  # (w_y·en_x, w_x·en_y)
+        _multiply(wy, enx, p2x)
+        _multiply(wx, eny, p2y)
         wt = _subtract(p2x, p2y, b2)  # w·t, t = (−en_y, en_x)
         _multiply(en_old, en, en_old)
         turn = _add(eox, eoy, eox)  # t_old·t = en_old·en
         self._normals, self._en, self.en_old = self._normals[::-1], en_old, en
-        _subtract(self.radsum, r, delta)
+        _subtract(radsum, r, delta)
         self._lowest = lowest = _minimum(delta)
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
         _sqrt(delta, root)  # NaN out of contact: zeroed below
         _sqrt(root, quarter)
-        half = _multiply(delta, 0.5, b1)
-        levers = _subtract(self.arms, half, a_spins)  # r = R − δ/2, to the contact point
+        half = _multiply(delta, halves, b1)
+        _subtract(arm_a, half, lever_a)  # r = R − δ/2, to the contact point
+        _subtract(arm_b, half, lever_b)
+        levers = a_spins
         _multiply(x, rq, x)  # eqs 13, 14: k·δ^{3/2} + c·δ^{1/4}·δ̇, δ̇ = −v_n, times h·Δt/m*
         _multiply(x, self.kc, x)
         _subtract(delta, vn, fn)
@@ -1052,17 +1065,23 @@ class PairHertzMindlinLanes:
         _abs(fn_sigma, ab)
         _multiply(ab, mu_kt, ab)  # μ|Fⁿ|, k_t|s_t|
         _less_equal(spring, fcrit, stick)  # Coulomb: the spring force alone against μ|Fⁿ|
-        sliding = _slide(stick, fcrit, spring, sigma)
+        sliding = _slide(stick, fcrit, spring, sigma, self._ones)
         _multiply(kt_gt, sigma_wct, ft2)  # k_t·σ, γ_t·w_c·t
         if sliding:
             _multiply(damping, stick, damping)  # no damping while sliding
         _subtract(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
-        self._out_of_contact(apart, fn, ft, sigma)
-        _multiply(en, fn, a_w)  # Fⁿ·en + F_t·t, on body a
-        _multiply(ft, en_yx, p3)  # (F_t·en_y, F_t·en_x)
+        if apart is not None:
+            self._out_of_contact(apart, fn, ft, sigma)
+        else:
+            self.separated = self._none_apart
+        _multiply(enx, fn, ax)  # Fⁿ·en + F_t·t, on body a
+        _multiply(eny, fn, ay)
+        _multiply(ft, eny, p3a)  # (F_t·en_y, F_t·en_x)
+        _multiply(ft, enx, p3b)
         _subtract(ax, p3a, ax)
         _add(ay, p3b, ay)
-        _multiply(levers, ft, levers)  # T = −r·(en × F_t)·ẑ = −r·F_t
+        _multiply(lever_a, ft, lever_a)  # T = −r·(en × F_t)·ẑ = −r·F_t
+        _multiply(lever_b, ft, lever_b)
         _multiply(levers, self.gains, a_spins)
 
     def _gap(self):
@@ -1189,6 +1208,8 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         rq = np.empty((2, n))
         self._stick = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
+        self._constants = _lane_constants(n, -0.5, self.radsum, self.gain)  # (−½, R and −m*/I as arrays)
+        self._ones = np.ones(n)
         v, a, s, k = self.v, self.a, self.s, self.k
         self._w = v[:2]  # (w_x, w_y)·Δt, what d moves by in a drift
         self._rows = (v[0], v[1], v[2], a[0], a[1], a[2])
@@ -1202,13 +1223,14 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         wx, wy, spin, ax, ay, a_spin = self._rows
         gap, rq, root, quarter, k_h, c_h = self._pairs
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
-        delta = _subtract(self.radsum, gap, b1)
+        minus_half, radsum, gain = self._constants
+        delta = _subtract(radsum, gap, b1)
         self._lowest = lowest = _minimum(delta)
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
         _sqrt(delta, root)  # NaN out of contact: zeroed below
         _sqrt(root, quarter)
-        lever = _multiply(delta, -0.5, b4)
-        _add(lever, self.radsum, lever)  # r = R − δ/2, to the contact point
+        lever = _multiply(delta, minus_half, b4)
+        _add(lever, radsum, lever)  # r = R − δ/2, to the contact point
         _multiply(delta, root, fn)  # eqs 13, 14, times h·Δt/m*: v_n = −w_x
         _multiply(fn, k_h, fn)
         vn = _multiply(wx, quarter, b5)
@@ -1221,16 +1243,19 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         _abs(fn_sigma, ab)
         _multiply(ab, mu_kt, ab)  # μ|Fⁿ|, k_t|s_t|
         _less_equal(spring, fcrit, stick)  # Coulomb: the spring force alone against μ|Fⁿ|
-        sliding = _slide(stick, fcrit, spring, sigma)
+        sliding = _slide(stick, fcrit, spring, sigma, self._ones)
         _multiply(kt_gt, sigma_wct, ft2)  # k_t·σ, −γ_t·w_c·t
         if sliding:
             _multiply(damping, stick, damping)  # no damping while sliding
         _add(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
-        self._out_of_contact(apart, fn, ft, sigma)
+        if apart is not None:
+            self._out_of_contact(apart, fn, ft, sigma)
+        else:
+            self.separated = self._none_apart
         _negative(fn, ax)  # Fⁿ·en + F_t·t on body a, en = −x̂, t = −ŷ
         _negative(ft, ay)
         _multiply(lever, ft, lever)  # T = −r·F_t
-        _multiply(lever, self.gain, a_spin)
+        _multiply(lever, gain, a_spin)
 
     def _gap(self):
         return self.radsum - self.d[0]
