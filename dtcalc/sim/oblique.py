@@ -299,8 +299,10 @@ def _in_workers(calls) -> list:
     processes where the round is large enough to gain by it and this system forks (results None where not,
     or where a worker failed: the caller runs those). A call of more than its share of the round's work is
     split into calls of fewer lanes first; the calls of one kind that a process runs are merged into one
-    (:func:`_shares`). This process runs one share itself. The lanes are independent, so the results are
-    those of one process to the last digit."""
+    (:func:`_shares`). This process runs one share itself; a process that ends its share first takes the
+    calls another has not begun, its cheapest first (:func:`~dtcalc.sim.processes.share_out`: the estimates
+    of the calls' costs miss by a third either way on a busy machine). The lanes are independent, so the
+    results are those of one process to the last digit."""
     count = processes.workers()
     total = sum(_work(kind[0], members) for kind, members in calls)
     if count < 2 or total < PARALLEL_FROM or not hasattr(os, "fork"):
@@ -312,11 +314,10 @@ def _in_workers(calls) -> list:
     shares = _shares(calls, count)
     merged = [call for mine in shares for call in mine]
     bounds = list(itertools.accumulate((len(mine) for mine in shares), initial=0))
-    ranges = [range(start, stop) for start, stop in itertools.pairwise(bounds)]  # each process's calls in merged
-    children = [_fork(merged, mine) for mine in ranges[1:] if mine]
-    results = {k: _drive(*merged[k], None) for k in ranges[0]}
-    for child in children:
-        results.update(_collect(child))
+    cost = [_work(cls, members) for cls, members in merged]
+    queues = [sorted(range(start, stop), key=lambda k: -cost[k]) for start, stop in itertools.pairwise(bounds)]
+    # (each process's calls in merged, costliest first: one that ends early takes the others' last)
+    results = processes.share_out(queues, lambda k: _drive(*merged[k], None))
     return [(cls, members, results.get(k)) for k, (cls, members) in enumerate(merged)]
 
 
@@ -345,17 +346,6 @@ def _shares(calls, count: int) -> list:
         else:
             held[j].setdefault(kind, []).append([lanes, steps, list(members)])
     return [[(kind[0], call[2]) for kind, mine in share.items() for call in mine] for share in held]
-
-
-def _fork(calls, mine):
-    """A child process that runs the calls ``mine`` (None: it could not be started)."""
-    return processes.start(lambda: {k: _drive(*calls[k], None) for k in mine})
-
-
-def _collect(child) -> dict:
-    """The results a child wrote (none where it failed or was not started)."""
-    results = processes.finish(child)
-    return {} if results is processes.FAILED else results
 
 
 def _steps(members) -> float:

@@ -7,6 +7,7 @@ itself, so that an error is raised, and a result computed, in this process exact
 
 from __future__ import annotations
 
+import itertools
 import os
 
 from ..errors import InvalidInput
@@ -52,6 +53,48 @@ def start(work):
     return pid, read
 
 
+def share_out(queues, run) -> dict:
+    """``run(k)`` for every k of ``queues`` (a list of work per process, this process's first, each costliest
+    first), by this process and a child per other queue, as {k: result}. Each process runs the items of its
+    own queue not yet taken, in order, and then takes the last not yet taken of the others' queues, so that
+    none is idle while another has work still queued, whatever the items' costs turn out to be (an item is
+    taken once, under a lock: a byte in a pipe). The items a child took but did not finish (it failed) have
+    no result: the caller runs them."""
+    import mmap
+
+    size = 1 + max((k for queue in queues for k in queue), default=0)
+    taken = mmap.mmap(-1, size)  # (anonymous and shared: what any process has taken)
+    lock, unlock = os.pipe()
+    os.write(unlock, b"\0")
+
+    def take(k) -> bool:
+        os.read(lock, 1)
+        try:
+            free = taken[k] == 0
+            taken[k] = 1
+        finally:
+            os.write(unlock, b"\0")
+        return free
+
+    def work(p) -> dict:
+        others = [queues[(p + j) % len(queues)] for j in range(1, len(queues))]
+        order = itertools.chain(queues[p], *(reversed(queue) for queue in others))
+        return {k: run(k) for k in order if take(k)}
+
+    try:
+        children = [start(lambda p=p: work(p)) for p in range(1, len(queues)) if queues[p]]
+        results = work(0)
+        for child in children:
+            result = finish(child)
+            if result is not FAILED:
+                results.update(result)
+    finally:
+        os.close(lock)
+        os.close(unlock)
+        taken.close()
+    return results
+
+
 FAILED = object()  # what finish gives for a child that failed or was not started
 _unreaped: list[int] = []  # children whose result is read, not yet waited for (see finish)
 
@@ -89,4 +132,4 @@ def _reap():
             _unreaped.remove(pid)
 
 
-__all__ = ["FAILED", "finish", "start", "workers"]
+__all__ = ["FAILED", "finish", "share_out", "start", "workers"]
