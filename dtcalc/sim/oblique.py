@@ -844,8 +844,15 @@ _minimum, _any, _all = np.minimum.reduce, np.logical_or.reduce, np.logical_and.r
 _count_nonzero = np.count_nonzero
 
 
+SCALARS_FROM = 4096  # lanes from which a constant operand stays a float (an array of it is memory a step reads)
+
+
 def _lane_constants(n, *values):
-    """Each of ``values`` (a float, or an array of one per lane) as an array of ``n`` lanes."""
+    """Each of ``values`` (a float, or an array of one per lane) as an array of ``n`` lanes where a call's
+    overhead outweighs its work (under :data:`SCALARS_FROM` lanes: a float operand costs a small operation's
+    work again), else as given."""
+    if n >= SCALARS_FROM:
+        return values
     return tuple(np.full(n, value) if np.ndim(value) == 0 else value for value in values)
 
 
@@ -988,8 +995,8 @@ class PairHertzMindlinLanes:
         self._en = np.empty((2, n))
         self._stick = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
-        self._constants = _lane_constants(n, -1.0, 0.5, self.radsum)  # (−1, ½ and R_a + R_b as arrays)
-        self._ones = np.ones(n)
+        self._constants = _lane_constants(n, -1.0, 0.5, self.radsum)  # (−1, ½ and R_a + R_b)
+        (self._ones,) = _lane_constants(n, 1.0)
         d, v, a, s, k = self.d, self.v, self.a, self.s, self.k
         self._w = v[:2]  # (w_x, w_y)·Δt, what d moves by in a drift
         self._rows = (*d, *v[:2], v[:2], v[2:], a[0], a[1], a[2:], *a[2:], *self.arms)
@@ -1198,8 +1205,8 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         rq = np.empty((2, n))
         self._stick = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
-        self._constants = _lane_constants(n, -0.5, self.radsum, self.gain)  # (−½, R and −m*/I as arrays)
-        self._ones = np.ones(n)
+        self._constants = _lane_constants(n, -0.5, self.radsum, self.gain)  # (−½, R and −m*/I)
+        (self._ones,) = _lane_constants(n, 1.0)
         v, a, s, k = self.v, self.a, self.s, self.k
         self._w = v[:2]  # (w_x, w_y)·Δt, what d moves by in a drift
         self._rows = (v[0], v[1], v[2], a[0], a[1], a[2])
