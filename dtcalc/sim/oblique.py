@@ -836,11 +836,11 @@ class ObliqueLanes:
             raise NonFiniteState(float(self.dt[bad][0]), step)
 
 
-# The in-place lanes' ufuncs, bound once and given their output by position: a step makes some forty calls,
+# The in-place lanes' ufuncs, bound once and given their output by position: a step makes some fifty calls,
 # and the lookup of ``np.name`` and the keyword ``out=`` cost as much as a small operation's work.
 _add, _subtract, _multiply, _divide, _sqrt, _abs = np.add, np.subtract, np.multiply, np.divide, np.sqrt, np.abs
 _less_equal, _negative, _fmin = np.less_equal, np.negative, np.fmin
-_minimum, _any, _all = np.minimum.reduce, np.logical_or.reduce, np.logical_and.reduce
+_minimum, _any = np.minimum.reduce, np.logical_or.reduce
 _count_nonzero = np.count_nonzero
 
 

@@ -64,7 +64,7 @@ def share_out(queues, run) -> dict:
 
     size = 1 + max((k for queue in queues for k in queue), default=0)
     taken = mmap.mmap(-1, size)  # (anonymous and shared: what any process has taken)
-    lock, unlock = os.pipe()
+    lock, unlock = os.pipe()  # (one byte in it: the process that reads it holds the lock until it writes it back)
     os.write(unlock, b"\0")
 
     def take(k) -> bool:
