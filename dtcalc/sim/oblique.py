@@ -970,7 +970,10 @@ class PairHertzMindlinLanes:
         self._buffers(n)
 
     def _out_of_contact(self, apart, fn, ft, sigma):
-        """No force, and a fresh spring, in the lanes ``apart`` (a mask)."""
+        """No force, and a fresh spring, in the lanes ``apart`` (None: none)."""
+        if apart is None:
+            self.separated = self._none_apart
+            return
         np.copyto(fn, 0.0, where=apart)
         np.copyto(ft, 0.0, where=apart)
         np.copyto(sigma, 0.0, where=apart)
@@ -995,8 +998,7 @@ class PairHertzMindlinLanes:
         self._en = np.empty((2, n))
         self._stick = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
-        self._constants = _lane_constants(n, -1.0, 0.5, self.radsum)  # (−1, ½ and R_a + R_b)
-        (self._ones,) = _lane_constants(n, 1.0)
+        self._constants = _lane_constants(n, -1.0, 0.5, self.radsum, 1.0)  # (−1, ½, R_a + R_b and 1)
         d, v, a, s, k = self.d, self.v, self.a, self.s, self.k
         self._w = v[:2]  # (w_x, w_y)·Δt, what d moves by in a drift
         self._rows = (*d, *v[:2], v[:2], v[2:], a[0], a[1], a[2:], *a[2:], *self.arms)
@@ -1026,7 +1028,7 @@ class PairHertzMindlinLanes:
         (en, enx, eny), (en_old, eox, eoy) = self._normals  # (en_x, en_y: as the last, next step)
         p1, p1x, p1y, p2, p2x, p2y, p3, p3a, p3b, x, delta, vn, rq, root, quarter = self._pairs
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
-        minus_one, halves, radsum = self._constants
+        minus_one, halves, radsum, ones = self._constants
         _multiply(d, d, p1)
         r = _add(p1x, p1y, p1x)
         _sqrt(r, r)  # |d|
@@ -1062,15 +1064,12 @@ class PairHertzMindlinLanes:
         _abs(fn_sigma, ab)
         _multiply(ab, mu_kt, ab)  # μ|Fⁿ|, k_t|s_t|
         _less_equal(spring, fcrit, stick)  # Coulomb: the spring force alone against μ|Fⁿ|
-        sliding = _slide(stick, fcrit, spring, sigma, self._ones)
+        sliding = _slide(stick, fcrit, spring, sigma, ones)
         _multiply(kt_gt, sigma_wct, ft2)  # k_t·σ, γ_t·w_c·t
         if sliding:
             _multiply(damping, stick, damping)  # no damping while sliding
         _subtract(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
-        if apart is not None:
-            self._out_of_contact(apart, fn, ft, sigma)
-        else:
-            self.separated = self._none_apart
+        self._out_of_contact(apart, fn, ft, sigma)
         _multiply(enx, fn, ax)  # Fⁿ·en + F_t·t, on body a
         _multiply(eny, fn, ay)
         _multiply(ft, eny, p3a)  # (F_t·en_y, F_t·en_x)
@@ -1205,8 +1204,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         rq = np.empty((2, n))
         self._stick = np.empty(n, dtype=bool)
         self._none_apart = np.zeros(n, dtype=bool)
-        self._constants = _lane_constants(n, -0.5, self.radsum, self.gain)  # (−½, R and −m*/I)
-        (self._ones,) = _lane_constants(n, 1.0)
+        self._constants = _lane_constants(n, -0.5, self.radsum, self.gain, 1.0)  # (−½, R, −m*/I and 1)
         v, a, s, k = self.v, self.a, self.s, self.k
         self._w = v[:2]  # (w_x, w_y)·Δt, what d moves by in a drift
         self._rows = (v[0], v[1], v[2], a[0], a[1], a[2])
@@ -1220,7 +1218,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         wx, wy, spin, ax, ay, a_spin = self._rows
         gap, rq, root, quarter, k_h, c_h = self._pairs
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
-        minus_half, radsum, gain = self._constants
+        minus_half, radsum, gain, ones = self._constants
         delta = _subtract(radsum, gap, b1)
         self._lowest = lowest = _minimum(delta)
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
@@ -1240,15 +1238,12 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         _abs(fn_sigma, ab)
         _multiply(ab, mu_kt, ab)  # μ|Fⁿ|, k_t|s_t|
         _less_equal(spring, fcrit, stick)  # Coulomb: the spring force alone against μ|Fⁿ|
-        sliding = _slide(stick, fcrit, spring, sigma, self._ones)
+        sliding = _slide(stick, fcrit, spring, sigma, ones)
         _multiply(kt_gt, sigma_wct, ft2)  # k_t·σ, −γ_t·w_c·t
         if sliding:
             _multiply(damping, stick, damping)  # no damping while sliding
         _add(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
-        if apart is not None:
-            self._out_of_contact(apart, fn, ft, sigma)
-        else:
-            self.separated = self._none_apart
+        self._out_of_contact(apart, fn, ft, sigma)
         _negative(fn, ax)  # Fⁿ·en + F_t·t on body a, en = −x̂, t = −ŷ
         _negative(ft, ay)
         _multiply(lever, ft, lever)  # T = −r·F_t
