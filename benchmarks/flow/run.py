@@ -92,8 +92,8 @@ def run_restitution(plan: Plan, work: Path, restitution: float) -> dict:
         return path
 
     first = deck(grid[0])
-    recommended = verdict(dtcalc_check(first))["recommended_dt"]
-    no_friction = verdict(dtcalc_check(first, "--no-friction"))["recommended_dt"]
+    judged, normal_only = verdict(dtcalc_check(first)), verdict(dtcalc_check(first, "--no-friction"))
+    recommended, no_friction = judged["recommended_dt"], normal_only["recommended_dt"]
     roles = {dt: "grid" for dt in grid}
     roles.setdefault(recommended, "recommended")
     roles.setdefault(no_friction, "no-friction")
@@ -120,6 +120,7 @@ def run_restitution(plan: Plan, work: Path, restitution: float) -> dict:
         "reference_measures": ref_runs,
         "recommended_dt": recommended,
         "no_friction_dt": no_friction,
+        "no_friction_limit": normal_only["limit"],
         "largest_within_target": ok,
         "steps": rows,
     }
@@ -142,15 +143,18 @@ def table_rows(result: dict) -> list[list[str]]:
 
 def summary(result: dict) -> list[str]:
     t_r = result["rayleigh_time"]
+
+    def step(dt: float | None) -> str:
+        return f"{dt * 1e6:.4g} µs ({dt / t_r:.4g} T_R)" if dt else "none"
+
     lines = []
     for b in result["restitutions"]:
-        ok = b["largest_within_target"]
+        governs = b["steps"][0]["dtcalc"]["limit"]
         lines.append(
-            f"e {b['restitution']:g}: dtcalc recommends {b['recommended_dt'] * 1e6:.4g} µs "
-            f"({b['recommended_dt'] / t_r:.4g} T_R), --no-friction {b['no_friction_dt'] * 1e6:.4g} µs "
-            f"({b['no_friction_dt'] / t_r:.4g} T_R); largest step within {TARGET:g} %: "
-            + (f"{ok * 1e6:.4g} µs ({ok / t_r:.4g} T_R)" if ok else "none")
-            + f"; reference {b['reference_dt'] * 1e6:.4g} µs"
+            f"e {b['restitution']:g}: dtcalc recommends {step(b['recommended_dt'])}, {governs} governing; "
+            f"--no-friction {step(b['no_friction_dt'])}, {b['no_friction_limit']} governing; "
+            f"largest step within {TARGET:g} %: {step(b['largest_within_target'])}; "
+            f"reference {step(b['reference_dt'])}"
         )
     return lines
 
