@@ -24,6 +24,7 @@ import csv
 import json
 import os
 import re
+import resource
 import subprocess
 import sys
 import time
@@ -159,6 +160,12 @@ def summary(result: dict) -> list[str]:
     return lines
 
 
+def _children_cpu() -> float:
+    """CPU seconds (user + system) of the finished child processes: the LIGGGHTS runs and the checks."""
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--reduced", action="store_true", help="the reduced benchmark (fewer grains, seeds, steps)")
@@ -179,7 +186,7 @@ def main(argv: list[str] | None = None) -> int:
     result = {
         "benchmark": plan.name, "grains": asdict(plan.grains), "gas": asdict(plan.gas), "seeds": list(plan.seeds),
         "rayleigh_time": plan.grains.rayleigh_time, "target": TARGET, "measures": list(MEASURES),
-        "wall_seconds": time.perf_counter() - started, "restitutions": blocks,
+        "wall_seconds": time.perf_counter() - started, "cpu_seconds": _children_cpu(), "restitutions": blocks,
     }  # fmt: skip
     (args.out / f"{plan.name}.json").write_text(json.dumps(result, indent=1) + "\n")
     rows = table_rows(result)
@@ -190,7 +197,8 @@ def main(argv: list[str] | None = None) -> int:
         print("  ".join(c.rjust(w) for c, w in zip(r, widths, strict=True)))
     for line in summary(result):
         print(line)
-    print(f"{plan.name}: {result['wall_seconds']:.0f} s wall")
+    wall, cpu = result["wall_seconds"], result["cpu_seconds"]
+    print(f"{plan.name}: {wall:.0f} s wall, {cpu:.0f} s of CPU in LIGGGHTS and dtcalc")
     return 0
 
 
