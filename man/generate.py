@@ -93,7 +93,7 @@ def description() -> str:
             "How the paper is read where it is ambiguous (the fifth root of eq 17, the Hertz base B for unequal "
             "pairs and walls, the paper's Hertz time against the textbook one, eq 12 for an unequal pair, the "
             "stiffness of the simulated linear contact, walls) is written down, with the reasons, in the "
-            f"reading notes, {READING_NOTES} in the source distribution, and in the README."
+            f"reading notes, {READING_NOTES} in the source distribution."
         ),
     ]
     return "\n".join(lines)
@@ -284,7 +284,8 @@ SEE_ALSO = (
 (LAMMPS: pair_style granular, fix nve/sphere); LIGGGHTS, fix check/timestep/gran; EDEM, the Rayleigh time
 step; MercuryDPM, Yade PWaveTimeStep.
 .PP
-The README of dtcalc, and its reading notes (docs/reading\-notes.md in the source distribution).
+The README of dtcalc and, in its source distribution, docs/: one page a command (docs/commands/), the reading
+notes (docs/reading\-notes.md), the validation and the Python API.
 """
 )
 
@@ -478,7 +479,7 @@ def paper_setting_section() -> str:
         esc(
             "--fixed-b holds body b fixed (its own radius and material, infinite mass) in every relation. "
             "benchmarks/paper_sweeps.py in the source studies which sweeps the paper's constants are consistent "
-            "with; the README gives its findings."
+            "with; the reading notes give its findings (docs/reading-notes.md, For which collision do eqs 22 and 23 hold?)."
         )
     )
     return "\n".join(lines)

@@ -13,6 +13,26 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 
+CONTRACT = [
+    "## JSON keys are a contract",
+    "",
+    "A key of a command's JSON, once released, stays. `tests/published_keys.json` holds the keys",
+    "released so far for representative invocations of every command that prints JSON (head-on,",
+    "oblique with friction, a wall, a fixed body b, both deck dialects), and a test fails when one of",
+    "them is missing from today's output. To publish new keys, run `python tests/test_published_keys.py`",
+    "(it adds, never removes). A renamed key is printed under its old name too, with the same value,",
+    "for at least one release after the rename (`ALIASES` in `dtcalc/output/fields.py`). Every key a",
+    "command prints has an entry in that file — what it is, its symbol, its SI unit and the unit tables",
+    "show it in; this page lists them — and `tests/test_output.py` runs",
+    "the commands to check that none is missing. Deprecated now, and printed still:",
+    "",
+    "| command | old key (deprecated) | use | renamed in |",
+    "|---|---|---|---|",
+    "| verify | `alpha_sim_max` | `alpha_sim` (the worst over the onset phases) | 0.2.0 |",
+    "| verify, solve | `alpha_target` | `error` | 0.2.0 |",
+]
+
+
 def reference() -> str:
     from dtcalc.output.fields import FIELDS
 
@@ -24,7 +44,11 @@ def reference() -> str:
         "Every key a command prints in its JSON (`--format json`), in SI units; a table shows some in",
         "another unit (the last column). A key written `parent.key` is the meaning of `key` nested",
         "under `parent`; a map's own keys are names (a model, a quantity), and the keys inside it are",
-        'listed by themselves. Renamed keys stay as aliases (README, "JSON keys are a contract").',
+        'listed by themselves. Renamed keys stay as aliases (below, "JSON keys are a contract").',
+        "",
+        *CONTRACT,
+        "",
+        "## Every key",
         "",
         "| key | meaning | symbol | SI unit | tables show |",
         "|---|---|---|---|---|",

@@ -1,4 +1,5 @@
-"""Docs that cannot drift: the man page is generated, complete, renders, and its examples run."""
+"""Docs that cannot drift: the man page is generated, complete, renders, and its examples run; the README
+and every page under docs/ show what their commands really print."""
 
 import doctest
 import os
@@ -16,6 +17,24 @@ from dtcalc.cli import all_commands
 
 ROOT = Path(__file__).resolve().parent.parent
 MAN = ROOT / "man" / "dtcalc.1"
+README = ROOT / "README.md"
+PAGES = [README, *sorted((ROOT / "docs").rglob("*.md"))]  # every page whose examples are run
+MAN_EXAMPLES = runpy.run_path(str(ROOT / "man" / "generate.py"))["EXAMPLES"]
+
+
+def _name(page: Path) -> str:
+    return str(page.relative_to(ROOT))
+
+
+def _prose(page: Path) -> list[str]:
+    """The page's lines outside its fenced code blocks."""
+    lines, inside = [], False
+    for line in page.read_text().splitlines():
+        if line.startswith("```"):
+            inside = not inside
+        elif not inside:
+            lines.append(line)
+    return lines
 
 
 @pytest.fixture(scope="module")
@@ -85,7 +104,7 @@ def test_man_renders():
     assert "EXIT STATUS" in proc.stdout
 
 
-@pytest.mark.parametrize("index", range(14))
+@pytest.mark.parametrize("index", range(len(MAN_EXAMPLES)), ids=[e[1] for e in MAN_EXAMPLES])
 def test_examples_show_what_their_captions_claim(generator, dtcalc, monkeypatch, index):
     monkeypatch.chdir(ROOT)  # the batch example reads man/example-classes.csv
     caption, command, status, claim = generator["EXAMPLES"][index]
@@ -96,23 +115,96 @@ def test_examples_show_what_their_captions_claim(generator, dtcalc, monkeypatch,
     assert claim in run.stdout, (caption, command)
 
 
-def test_every_example_is_checked(generator):
-    assert len(generator["EXAMPLES"]) == 16
+def test_every_example_of_the_manpage_is_one_that_runs():
+    block = MAN.read_text().split(".SH EXAMPLES", 1)[1].split(".SH", 1)[0]
+    shown = [line.replace("\\-", "-") for line in re.findall(r"^\\fB(dtcalc .*)\\fR$", block, flags=re.M)]
+    assert shown == [command for _caption, command, _status, _claim in MAN_EXAMPLES]
+    assert {"check", "batch"} <= {shlex.split(command)[1] for command in shown}
 
 
-def test_readme_examples_show_real_output():
-    update = runpy.run_path(str(ROOT / "man" / "update_readme.py"))
-    text = (ROOT / "README.md").read_text()
-    assert len(update["BLOCK"].findall(text)) >= 5
-    assert update["updated"](text) == text, "README.md is stale: run python man/update_readme.py"
+@pytest.fixture(scope="module")
+def updater():
+    return runpy.run_path(str(ROOT / "man" / "update_docs.py"))
 
 
-def test_the_readmes_table_of_oblique_errors_is_what_oblique_prints(dtcalc):
-    """The steel balls' α, α_t and spin error against the angle (README, "α_t"), each cell to its printed digits,
-    at the paper's step and at the normal-only step solve finds."""
+@pytest.mark.parametrize("page", PAGES, ids=_name)
+def test_the_examples_of_every_page_show_real_output(updater, page):
+    text = page.read_text()
+    assert updater["updated"](text) == text, f"{_name(page)} is stale: run python man/update_docs.py"
+
+
+@pytest.mark.parametrize("page", PAGES, ids=_name)
+def test_every_shell_example_is_one_that_runs(updater, page):
+    """A `$ dtcalc` line outside a console block of its own would never be run: there is none."""
+    text = page.read_text()
+    shown = re.findall(r"^\$ (dtcalc .*)$", text, flags=re.M)
+    run = [match.group(1) for match in updater["BLOCK"].finditer(text)]
+    assert shown == run
+    for match in updater["BLOCK"].finditer(text):
+        assert "\n$ " not in "\n" + match.group(2), match.group(1)  # one command a block
+
+
+def test_the_readme_shows_five_commands_and_stays_short():
+    text = README.read_text()
+    assert len(text.splitlines()) <= 200
+    commands = {shlex.split(m)[1] for m in re.findall(r"^\$ (dtcalc .*)$", text, flags=re.M)}
+    assert len(commands) >= 5
+
+
+def test_the_readmes_install_commands_are_the_ones_ci_runs():
+    """The README's two blocks (install and run; install the test extra and test) are what .ci/run does."""
+    ci = (ROOT / ".ci" / "run").read_text().splitlines()
+    blocks = re.findall(r"```sh\n(.*?)```", README.read_text().split("## Install", 1)[1], flags=re.S)[:2]
+    assert len(blocks) == 2
+    for block in blocks:
+        for command in block.strip().splitlines():
+            as_ci_runs = command.replace("pip install ", "python -m pip install --quiet ", 1)
+            assert as_ci_runs in ci, command
+
+
+def test_every_command_has_its_page():
+    index = (ROOT / "docs" / "README.md").read_text()
+    for name in all_commands():
+        page = ROOT / "docs" / "commands" / f"{name}.md"
+        assert page.read_text().startswith(f"# dtcalc {name}\n"), name
+        assert f"(commands/{name}.md)" in index, name
+
+
+# written on its own branch; this exception goes once it is merged
+NOT_HERE_YET = {ROOT / "docs" / "flow-benchmark.md"}
+
+
+@pytest.mark.parametrize("page", [*PAGES, ROOT / "benchmarks" / "PERFORMANCE.md"], ids=_name)
+def test_links_lead_somewhere(page):
+    for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", page.read_text()):
+        if "://" in target:
+            continue
+        path = (page.parent / target).resolve()
+        assert path.exists() or path in NOT_HERE_YET, (_name(page), target)
+
+
+def test_every_page_is_reached_from_the_readme_or_the_index():
+    linked = set()
+    for page in (README, ROOT / "docs" / "README.md"):
+        for target in re.findall(r"\]\(([^)#\s]+)", page.read_text()):
+            linked.add((page.parent / target).resolve())
+    for page in PAGES:
+        assert page in linked or page == README, _name(page)
+
+
+@pytest.mark.parametrize("page", [*PAGES, ROOT / "benchmarks" / "PERFORMANCE.md"], ids=_name)
+def test_tables_and_prose_stay_readable(page):
+    """No line outside a code block over 400 characters: a wide table is split, not stretched."""
+    for line in _prose(page):
+        assert len(line) <= 400, (_name(page), line[:80])
+
+
+def test_the_table_of_oblique_errors_is_what_oblique_prints(dtcalc):
+    """The steel balls' α, α_t and spin error against the angle (docs/commands/oblique.md), each cell to its
+    printed digits, at the paper's step and at the normal-only step solve finds."""
     import json
 
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "commands" / "oblique.md").read_text()
     table = text[text.index("| θ (°) | α, 2.34 µs |") :].split("\n\n")[0].splitlines()[2:]
     normal_only = dtcalc("solve", "hertz", "--radius", "3cm", "--velocity", "0.5", "-f", "value").stdout.strip()
     assert normal_only.startswith("3.43")  # (the table's 34.4 µs)
@@ -133,14 +225,17 @@ def test_the_readmes_table_of_oblique_errors_is_what_oblique_prints(dtcalc):
             assert abs(value - float(printed)) <= 0.5 * 10.0**-decimals * (1 + 1e-9), (line, printed, value)
 
 
-def test_readme_python_examples():
-    failures, tried = doctest.testfile(str(ROOT / "README.md"), module_relative=False, optionflags=doctest.ELLIPSIS)
-    assert tried >= 8
-    assert failures == 0
+def test_python_examples_of_the_readme_and_the_docs():
+    tried = {}
+    for page in PAGES:
+        result = doctest.testfile(str(page), module_relative=False, optionflags=doctest.ELLIPSIS)
+        assert result.failed == 0, _name(page)
+        tried[_name(page)] = result.attempted
+    assert tried["docs/python-api.md"] >= 8
 
 
 def test_nothing_cites_a_file_users_do_not_have():
-    for path in [ROOT / "README.md", MAN, *sorted((ROOT / "dtcalc").rglob("*.py")), *sorted((ROOT / "docs").glob("*"))]:
+    for path in [*PAGES, MAN, *sorted((ROOT / "dtcalc").rglob("*.py")), *sorted((ROOT / "benchmarks").glob("*.md"))]:
         assert "SPEC" not in path.read_text(), path
 
 

@@ -1,12 +1,13 @@
-"""Fill the ```console blocks of README.md with the real output of their commands.
+"""Fill the ```console blocks of README.md and docs/ with the real output of their commands.
 
-    python man/update_readme.py          # rewrite README.md
-    python man/update_readme.py --check  # exit 1 if README.md is stale
+    python man/update_docs.py          # rewrite README.md and docs/**/*.md where stale
+    python man/update_docs.py --check  # exit 1 if one of them is stale
 
 Each block is "$ dtcalc ..." followed by what that command prints on stdout
 (a pipe, not a terminal: no colour, 80 columns). The blocks between
 <!-- paper:NAME --> and <!-- /paper --> are filled from dtcalc.paper (the citation,
-the equations), the one place they are written. tests/test_docs.py runs --check's logic.
+the equations), the one place they are written. tests/test_docs.py runs --check's logic
+on every page, and checks that every `$ dtcalc` line is in such a block.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-README = Path(__file__).resolve().parent.parent / "README.md"
+ROOT = Path(__file__).resolve().parent.parent
 BLOCK = re.compile(r"```console\n\$ (dtcalc [^\n]*)\n(.*?)```", re.S)
 PAPER = re.compile(r"<!-- paper:(\w+) -->\n(.*?)<!-- /paper -->", re.S)
 
@@ -65,15 +66,24 @@ def updated(text: str) -> str:
     return PAPER.sub(fill_paper, BLOCK.sub(fill, text))
 
 
+def pages() -> list[Path]:
+    """README.md and every page under docs/, the files whose examples are run."""
+    return [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
+
+
 def main() -> int:
-    text = README.read_text()
-    new = updated(text)
-    if "--check" in sys.argv:
+    stale = []
+    for page in pages():
+        text = page.read_text()
+        new = updated(text)
         if new != text:
-            print("README.md is stale: run python man/update_readme.py", file=sys.stderr)
-            return 1
-        return 0
-    README.write_text(new)
+            stale.append(page.relative_to(ROOT))
+            if "--check" not in sys.argv:
+                page.write_text(new)
+    if "--check" in sys.argv and stale:
+        for name in stale:
+            print(f"{name} is stale: run python man/update_docs.py", file=sys.stderr)
+        return 1
     return 0
 
 
