@@ -2,14 +2,17 @@
 
 A refactor promises "outputs unchanged"; this is how it is shown. ``record DIR`` runs every command
 below (stdout, stderr and the exit status of each) and writes them under DIR; ``compare DIR`` runs
-the commands recorded in DIR again and lists every one whose stdout, stderr or exit status differs.
+the commands recorded in DIR again and lists every one whose stdout, stderr or exit status differs,
+every recorded command this checkout no longer has (missing) and every command it has that DIR did
+not record (new, listed, not compared).
 
     python benchmarks/outputs.py record /tmp/before      # on the old checkout
     python benchmarks/outputs.py compare /tmp/before     # on the new one: exit 1 on any difference
 
 The commands: ``check`` of every deck in tests/decks and of LAMMPS' shipped granular examples (when
-installed) in json, table and value formats, with 1 worker and with 2, and every README and man-page
-console example. Run from the repository's top; COLUMNS is fixed at 80.
+installed) in json, table and value formats, with 1 worker and with 2, and every console example of
+the README, of the pages under docs/ and of the man page. Run from the repository's top; COLUMNS is
+fixed at 80. A traceback's file names are compared without the checkout's folder.
 """
 
 from __future__ import annotations
@@ -38,13 +41,14 @@ def _decks() -> list[str]:
 
 
 def _examples() -> list[str]:
-    """The ``$ dtcalc …`` lines of the README and of the man page's examples."""
+    """The ``$ dtcalc …`` lines of the README and of docs/, and the man page's examples (``\\fBdtcalc …\\fR``)."""
     lines = []
-    for source in (ROOT / "README.md", ROOT / "man" / "dtcalc.1"):
+    sources = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md")), ROOT / "man" / "dtcalc.1"]
+    for source in sources:
         if source.exists():
             for line in source.read_text().splitlines():
                 line = line.replace("\\-", "-").replace("\\(aq", "'")
-                m = re.match(r"^(?:\$|\\\$)\s+(dtcalc\s.*)$", line)
+                m = re.match(r"^(?:\$|\\\$)\s+(dtcalc\s.*)$", line) or re.match(r"^\\fB(dtcalc\s.*)\\fR$", line)
                 if m:
                     lines.append(m.group(1).strip())
     return list(dict.fromkeys(lines))
@@ -92,18 +96,32 @@ def record(folder: Path) -> int:
     return 0
 
 
+def _checkout_free(text: str) -> str:
+    """A traceback's file names without the folder of the checkout that printed them."""
+    return re.sub(r'File "[^"]*?/(dtcalc/[^"]*)"', r'File "\1"', text)
+
+
 def compare(folder: Path) -> int:
     differ = 0
     recorded = sorted(folder.glob("*.json"))
+    ours = {_name(command, env_extra): (command, env_extra) for command, env_extra in commands()}
+    missing = [path for path in recorded if path.name not in ours]
     for path in recorded:
         before = json.loads(path.read_text())
         now = run(before["command"], before["env"])
+        now["stderr"], before["stderr"] = _checkout_free(now["stderr"]), _checkout_free(before["stderr"])
         changed = [k for k in ("status", "stdout", "stderr") if before[k] != now[k]]
         if changed:
             differ += 1
             print(f"DIFFERS ({', '.join(changed)}): {before['command']}  {before['env'] or ''}")
-    print(f"{len(recorded) - differ} of {len(recorded)} outputs identical")
-    return 1 if differ else 0
+    for path in missing:
+        before = json.loads(path.read_text())
+        print(f"MISSING (recorded, not among this checkout's commands): {before['command']}  {before['env'] or ''}")
+    new = [ours[name] for name in sorted(set(ours) - {path.name for path in recorded})]
+    for command, env_extra in new:
+        print(f"NEW (not recorded, not compared): {command}  {env_extra or ''}")
+    print(f"{len(recorded) - differ} of {len(recorded)} outputs identical; {len(missing)} missing, {len(new)} new")
+    return 1 if differ or missing else 0
 
 
 if __name__ == "__main__":
