@@ -2,16 +2,19 @@
 
 A refactor promises "outputs unchanged"; this is how it is shown. ``record DIR`` runs every command
 below (stdout, stderr and the exit status of each) and writes them under DIR; ``compare DIR`` runs
-the commands recorded in DIR again and lists every one whose stdout, stderr or exit status differs.
+the commands recorded in DIR again and lists every one whose stdout, stderr or exit status differs,
+every recorded command this checkout no longer has (missing) and every command it has that DIR did
+not record (new, listed, not compared).
 
     python benchmarks/outputs.py record /tmp/before      # on the old checkout
     python benchmarks/outputs.py compare /tmp/before     # on the new one: exit 1 on any difference
 
 The commands: ``check`` of every deck in tests/decks and of LAMMPS' shipped granular examples (when
-installed) in json, table and value formats, with 1 worker and with 2, and every README and man-page
-console example. Run from the top of the checkout to test (its dtcalc is the one run, by the
-interpreter that runs this script); COLUMNS is fixed at 80. ``compare DIR WORD`` compares only the
-recorded commands that contain WORD.
+installed) in json, table and value formats, with 1 worker and with 2, and every console example of
+the README, of the pages under docs/ and of the man page. Run from the top of the checkout to test (its
+dtcalc is the one run, by the interpreter that runs this script); COLUMNS is fixed at 80. A traceback's
+file names are compared without the checkout's folder. ``compare DIR WORD`` compares only the recorded
+commands that contain WORD.
 """
 
 from __future__ import annotations
@@ -25,7 +28,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-ROOT = Path.cwd()
+ROOT = Path.cwd()  # the checkout under test: the folder this is run from
 EXAMPLES = Path("/usr/share/lammps/examples")
 
 
@@ -40,13 +43,14 @@ def _decks() -> list[str]:
 
 
 def _examples() -> list[str]:
-    """The ``$ dtcalc …`` lines of the README and of the man page's examples."""
+    """The ``$ dtcalc …`` lines of the README and of docs/, and the man page's examples (``\\fBdtcalc …\\fR``)."""
     lines = []
-    for source in (ROOT / "README.md", ROOT / "man" / "dtcalc.1"):
+    sources = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md")), ROOT / "man" / "dtcalc.1"]
+    for source in sources:
         if source.exists():
             for line in source.read_text().splitlines():
                 line = line.replace("\\-", "-").replace("\\(aq", "'")
-                m = re.match(r"^(?:\$|\\\$)\s+(dtcalc\s.*)$", line)
+                m = re.match(r"^(?:\$|\\\$)\s+(dtcalc\s.*)$", line) or re.match(r"^\\fB(dtcalc\s.*)\\fR$", line)
                 if m:
                     lines.append(m.group(1).strip())
     return list(dict.fromkeys(lines))
@@ -94,22 +98,38 @@ def record(folder: Path) -> int:
     return 0
 
 
+def _checkout_free(text: str) -> str:
+    """A traceback's file names without the folder of the checkout that printed them."""
+    return re.sub(r'File "[^"]*?/(dtcalc/[^"]*)"', r'File "\1"', text)
+
+
 def compare(folder: Path, only: str = "") -> int:
     differ = 0
-    recorded = [json.loads(path.read_text()) for path in sorted(folder.glob("*.json"))]
-    recorded = [before for before in recorded if only in before["command"]]
-    for before in recorded:
+    recorded = [p for p in sorted(folder.glob("*.json")) if only in json.loads(p.read_text())["command"]]
+    ours = {_name(command, env_extra): (command, env_extra) for command, env_extra in commands() if only in command}
+    missing = [path for path in recorded if path.name not in ours]
+    for path in recorded:
+        before = json.loads(path.read_text())
         now = run(before["command"], before["env"])
+        now["stderr"], before["stderr"] = _checkout_free(now["stderr"]), _checkout_free(before["stderr"])
         changed = [k for k in ("status", "stdout", "stderr") if before[k] != now[k]]
         if changed:
             differ += 1
             print(f"DIFFERS ({', '.join(changed)}): {before['command']}  {before['env'] or ''}")
-    print(f"{len(recorded) - differ} of {len(recorded)} outputs identical")
-    return 1 if differ else 0
+    for path in missing:
+        before = json.loads(path.read_text())
+        print(f"MISSING (recorded, not among this checkout's commands): {before['command']}  {before['env'] or ''}")
+    new = [ours[name] for name in sorted(set(ours) - {path.name for path in recorded})]
+    for command, env_extra in new:
+        print(f"NEW (not recorded, not compared): {command}  {env_extra or ''}")
+    print(f"{len(recorded) - differ} of {len(recorded)} outputs identical; {len(missing)} missing, {len(new)} new")
+    return 1 if differ or missing else 0
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in {3, 4} or sys.argv[1] not in {"record", "compare"}:
+    if len(sys.argv) not in (3, 4) or sys.argv[1] not in {"record", "compare"} or (
+        sys.argv[1] == "record" and len(sys.argv) == 4
+    ):
         sys.exit("usage: python benchmarks/outputs.py record DIR | compare DIR [WORD]")
     if sys.argv[1] == "record":
         sys.exit(record(Path(sys.argv[2])))
