@@ -201,6 +201,22 @@ class Pair(Record):
         return series(self.a.plane_strain_modulus, self.b.plane_strain_modulus)
 
 
+def _finite_or_none(x):
+    return None if isinstance(x, float) and math.isinf(x) else x
+
+
+def pair_fields(pair: Pair) -> dict:
+    """The input quantities of a pair, keyed as the options are (``None`` for a rigid wall's modulus)."""
+    a, b = pair.a, pair.b
+    fields = {"radius": a.radius, "density": a.density, "youngs": a.youngs, "poisson": a.poisson}
+    if pair.is_wall:
+        fields.update(wall=True, youngs_b=_finite_or_none(b.youngs), poisson_b=b.poisson)
+    else:
+        fields.update(wall=False, radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson)
+        fields["fixed_b"] = pair.b_is_fixed
+    return fields
+
+
 class Impact(Record):
     """An oblique impact: relative speed ``velocity`` (m/s) at ``angle`` (degrees from the normal),
     initial spins ``spin_a``, ``spin_b`` (rad/s, about z = n₀ × t₀)."""

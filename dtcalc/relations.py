@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 
 from ._record import Record
-from .bodies import DEFAULT_RESTITUTION, Body, Pair, shear_modulus
+from .bodies import DEFAULT_RESTITUTION, Body, Pair, pair_fields, shear_modulus
 from .contact import damping_ratio, linear_contact_duration
 from .errors import InvalidInput, OutOfNumericRange
 from .limits import check
@@ -247,9 +247,31 @@ class StepResult(Record):
 
     def as_dict(self) -> dict:
         """Every field, SI units, snake_case keys (``None`` for an infinite wall quantity)."""
-        from .fields import step_fields
-
-        return step_fields(self)
+        pair = self.pair
+        fields = {
+            "model": self.model,
+            **pair_fields(pair),
+            "restitution": self.restitution,
+            "velocity": self.velocity,
+            "error": self.error,
+            "shear_modulus": pair.a.shear_modulus,
+            "mass": pair.a.mass,
+            "effective_mass": pair.effective_mass,
+            "effective_radius": pair.effective_radius,
+            "effective_modulus": pair.effective_modulus,
+            "damping_ratio": self.damping_ratio,
+        }
+        if self.stiffness is not None:
+            fields["stiffness"] = self.stiffness
+        fields.update(
+            contact_time=self.contact_time,
+            contact_time_equation=self.contact_time_equation,
+            c_dt=self.c_dt,
+            steps_per_contact=self.steps_per_contact,
+            dt=self.dt,
+            equation=self.equation,
+        )
+        return fields
 
 
 def _checked(result: StepResult) -> StepResult:

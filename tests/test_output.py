@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from dtcalc.fields import FIELDS
+from dtcalc.output.fields import FIELDS
 
 ROOT = Path(__file__).resolve().parent.parent
 PUBLISHED = json.loads((ROOT / "tests" / "published_keys.json").read_text())["invocations"]
@@ -111,7 +111,7 @@ def test_the_json_keys_page_is_current():
 
 def test_a_record_is_rendered_by_its_class_not_its_name():
     """A class that is only named like a record is not rendered as one (dispatch once went by name)."""
-    from dtcalc.views import render  # the older home, as other code imports it
+    from dtcalc.output import render
 
     class StepResult:  # same name as dtcalc.relations.StepResult
         dt = 1e-6

@@ -2,7 +2,7 @@
 
 tests/published_keys.json holds, per representative invocation of each command (head-on, oblique with
 friction, wall, fixed body b), the keys released so far (nested keys dotted, list items as ``[]``).
-A key that is renamed keeps its old name as an alias (dtcalc/fields.py: ALIASES), so it stays here.
+A key that is renamed keeps its old name as an alias (dtcalc/output/fields.py: ALIASES), so it stays here.
 To publish new keys, run ``python tests/test_published_keys.py``: it adds the keys the commands print
 today and never removes one.
 """
@@ -66,7 +66,7 @@ def test_every_command_with_json_is_pinned():
 
 
 def test_aliases_carry_the_new_keys_value(dtcalc):
-    from dtcalc.fields import ALIASES
+    from dtcalc.output.fields import ALIASES
 
     data = json.loads(dtcalc("verify", "hertz", "-r", "3cm", "-v", "0.5", "-f", "json").stdout)
     assert data["alpha_sim_max"] == data["alpha_sim"] and data["alpha_target"] == data["error"]

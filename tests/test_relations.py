@@ -195,7 +195,7 @@ def test_huge_second_body_tends_to_the_wall(radius, v):
 
 
 def test_result_quantities_name_their_units():
-    from dtcalc.fields import quantities as listed
+    from dtcalc.output.fields import quantities as listed
 
     quantities = {key: (what, unit) for key, what, _value, unit in listed(hertz_step(STEEL, velocity=0.5).as_dict())}
     assert quantities["dt"] == ("time step", "s")

@@ -1,6 +1,6 @@
 """What every output field is: its label (a one-line meaning, which tables print), symbol, SI unit
-and the unit tables show it in; and the records' fields as plain dicts (the serialisation every
-format starts from).
+and the unit tables show it in. (The records' fields as plain dicts are the records' own
+``as_dict``, in the core.)
 
 One home for names and units, used by every output format. Every key any command prints in its
 JSON has an entry here (tests/test_fields.py runs the commands and checks): a top-level key by
@@ -9,8 +9,6 @@ something else. A map whose keys are data (model names, quantities) says so in `
 """
 
 from __future__ import annotations
-
-import math
 
 from .._record import Record
 
@@ -338,51 +336,6 @@ def display(key: str, value, fmt: str = ".6g") -> tuple[str, str]:
     if info.shown_in is None:
         return format(value, fmt), info.unit
     return format(value * info.table_factor, fmt), info.shown_in
-
-
-def _finite_or_none(x):
-    return None if isinstance(x, float) and math.isinf(x) else x
-
-
-def pair_fields(pair) -> dict:
-    """The input quantities of a pair, keyed as the options are (``None`` for a rigid wall's modulus)."""
-    a, b = pair.a, pair.b
-    fields = {"radius": a.radius, "density": a.density, "youngs": a.youngs, "poisson": a.poisson}
-    if pair.is_wall:
-        fields.update(wall=True, youngs_b=_finite_or_none(b.youngs), poisson_b=b.poisson)
-    else:
-        fields.update(wall=False, radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson)
-        fields["fixed_b"] = pair.b_is_fixed
-    return fields
-
-
-def step_fields(result) -> dict:
-    """Every field of a :class:`~dtcalc.relations.StepResult`, SI units."""
-    pair = result.pair
-    fields = {
-        "model": result.model,
-        **pair_fields(pair),
-        "restitution": result.restitution,
-        "velocity": result.velocity,
-        "error": result.error,
-        "shear_modulus": pair.a.shear_modulus,
-        "mass": pair.a.mass,
-        "effective_mass": pair.effective_mass,
-        "effective_radius": pair.effective_radius,
-        "effective_modulus": pair.effective_modulus,
-        "damping_ratio": result.damping_ratio,
-    }
-    if result.stiffness is not None:
-        fields["stiffness"] = result.stiffness
-    fields.update(
-        contact_time=result.contact_time,
-        contact_time_equation=result.contact_time_equation,
-        c_dt=result.c_dt,
-        steps_per_contact=result.steps_per_contact,
-        dt=result.dt,
-        equation=result.equation,
-    )
-    return fields
 
 
 def quantities(data: dict) -> list[tuple[str, str, object, str]]:

@@ -37,7 +37,7 @@ SETTING_TEXT = {False: "as given", True: "the paper's setting"}  # the simulated
 
 class View(Record):
     """A quantity table: ``sections`` is a list of (heading, rows); a row is a key of ``data``
-    (label, symbol and unit from :mod:`dtcalc.fields`) or a (label, symbol, value, unit) tuple."""
+    (label, symbol and unit from :mod:`dtcalc.output.fields`) or a (label, symbol, value, unit) tuple."""
 
     _fields = ("title", "sections", "data", "notes")
     __slots__ = _fields

@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import engine
 from .._record import Record
-from ..bodies import DEFAULT_RESTITUTION, Impact, Pair
+from ..bodies import DEFAULT_RESTITUTION, Impact, Pair, pair_fields
 from ..errors import BodiesStick, InvalidInput
 from ..limits import check, check_count
 from ..models import NORMAL_MODELS
@@ -149,8 +149,6 @@ def paper_setting_law(model: str, pair: Pair, restitution) -> engine.ContactLaw:
 
 
 def _pair_and_law(paper, law, velocity) -> dict:
-    from ..fields import pair_fields
-
     return {
         "model": paper.model,
         **pair_fields(paper.pair),
