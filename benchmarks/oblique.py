@@ -22,7 +22,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from dtcalc import Body, Pair, hertz_step
 from dtcalc.engine import collide, contact_law
-from dtcalc.oblique import collide_oblique, tangential_law
+from dtcalc.models.tangential import tangential_law
+from dtcalc.sim.oblique import collide_oblique
 from dtcalc.studies import onset_phase_values
 
 

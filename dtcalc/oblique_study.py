@@ -24,8 +24,7 @@ import numpy as np
 from . import engine
 from ._record import Record
 from .bodies import Impact, Pair
-from .oblique import ObliqueCollisions, collide_oblique
-from .sim.oblique import ObliqueJob
+from .sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
 from .sim.steps import run_steps
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000

@@ -459,7 +459,7 @@ def _pair_laws(path: Path):
     """Per pair of the deck as check reads it: (normal law, tangential law or None, contact end)."""
     from dtcalc import engine
     from dtcalc.check import pair_tangential, pairs_of
-    from dtcalc.deck import read_deck
+    from dtcalc.decks import read_deck
 
     out = []
     for c in pairs_of(read_deck(path.read_text(), path)):
@@ -485,7 +485,7 @@ def test_lammps_gives_the_spin_and_tangential_velocity_dtcalc_simulates_for_each
 ):
     # an oblique impact at the deck's step with its law, units and step: LAMMPS' velocities and spins after it
     # against dtcalc's collision of the law check judges the pair with (its tangential part from the deck)
-    from dtcalc.oblique import collide_oblique
+    from dtcalc.sim.oblique import collide_oblique
 
     data = _checked(dtcalc, monkeypatch, where, name)
     laws = _pair_laws(where / name)
@@ -549,7 +549,8 @@ def test_verify_runs_lammps_tangential_parts_as_lammps_tangential_defines_them(d
     # γ_t = 0.5 × the normal dashpot, LAMMPS' cut), not LIGGGHTS' history with its defaults
     from dtcalc import Body, Pair
     from dtcalc.models import make_law
-    from dtcalc.oblique import collide_oblique, lammps_tangential
+    from dtcalc.models.tangential import lammps_tangential
+    from dtcalc.sim.oblique import collide_oblique
 
     words = ["verify", "linear", "--radius", "0.01", "--stiffness", "1e5", "--damping", "velocity",
              "--damping-coefficient", "2.0", "--velocity", "1", "--dt", "1e-5", "--onset-phase", "0",

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from dtcalc.check import check_deck
-from dtcalc.deck import _Expression, read_deck
+from dtcalc.decks import Expression, read_deck
 from dtcalc.errors import BadInputFile
 
 DECKS = Path(__file__).resolve().parent / "decks"
@@ -237,13 +237,13 @@ def test_binary_garbage_is_refused(dtcalc, tmp_path):
 
 def test_the_expression_grammar():
     values = {"a": 2.0}
-    assert _Expression("1+2*3", values.get).value() == 7
-    assert _Expression("(1+2)*3^2", values.get).value() == 27
-    assert _Expression("-v_a^2 + PI", values.get).value() == pytest.approx(-4 + math.pi)
-    assert _Expression("sqrt(16)/ln(exp(2))", values.get).value() == 2
+    assert Expression("1+2*3", values.get).value() == 7
+    assert Expression("(1+2)*3^2", values.get).value() == 27
+    assert Expression("-v_a^2 + PI", values.get).value() == pytest.approx(-4 + math.pi)
+    assert Expression("sqrt(16)/ln(exp(2))", values.get).value() == 2
     for bad in ("1+", "(1", "__import__('os')", "1 2", "open(1)"):
         with pytest.raises(ValueError):
-            _Expression(bad, values.get).value()
+            Expression(bad, values.get).value()
 
 
 def test_fixed_particles_are_fixed_bodies(dtcalc, tmp_path):
@@ -360,7 +360,7 @@ def test_an_uncapped_recommendation_above_the_rayleigh_convention_is_warned_abou
 
 def test_check_reports_progress_over_its_stages(monkeypatch):
     from dtcalc.check import check_deck
-    from dtcalc.deck import read_deck
+    from dtcalc.decks import read_deck
 
     monkeypatch.chdir(DECKS)
     calls = []

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from dtcalc.deck import read_deck
+from dtcalc.decks import read_deck
 
 DECKS = Path(__file__).resolve().parent / "decks"
 DROP = (DECKS / "drop.lammps").read_text()

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from dtcalc.deck import read_deck
+from dtcalc.decks import read_deck
 from dtcalc.errors import BadInputFile
 
 DECKS = Path(__file__).resolve().parent / "decks"

@@ -240,7 +240,7 @@ def _oblique_run(tmp_path, law, radius, vn, vt, tangential_axis, dt, steps):
 
 def _curved_pair_law(tmp_path, dtcalc, monkeypatch, speed, dt):
     from dtcalc.check import pair_tangential, pairs_of
-    from dtcalc.deck import read_deck
+    from dtcalc.decks import read_deck
 
     region = "region wreg cylinder z 0 0 15 -50 50 side in"
     path = tmp_path / "in.deck"
@@ -257,7 +257,7 @@ def test_lammps_gives_the_tangential_response_dtcalc_simulates_along_a_cylinders
 ):
     # sliding along the axis of a cylinder the contact normal does not turn: LAMMPS' collision is dtcalc's planar
     # one with R* = R·R_w/(R + R_w) in the normal and tangential parts alike (the lever arm the particle's R)
-    from dtcalc.oblique import collide_oblique
+    from dtcalc.sim.oblique import collide_oblique
 
     speed, dt = 1.0, 0.002
     c, law, tangential = _curved_pair_law(tmp_path, dtcalc, monkeypatch, speed, dt)
@@ -287,7 +287,7 @@ LATTICES = [("lj", "fcc 0.8"), ("lj", "sc 0.5"), ("lj", "diamond 0.5"), ("lj", "
 def test_lammps_scales_a_region_in_lattice_units_as_dtcalc_reads_it(tmp_path, units, lattice):
     # the domain a region in lattice units (LAMMPS' default) spans under each lattice: LAMMPS' box against
     # the height dtcalc reads (lattice.cpp: in lj units the scale is a reduced density)
-    from dtcalc.deck import read_deck
+    from dtcalc.decks import read_deck
 
     lines = [f"units {units}", "atom_style sphere", f"lattice {lattice}", "region box block -3 3 -3 3 0 10",
              "create_box 1 box"]  # fmt: skip

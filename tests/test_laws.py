@@ -47,7 +47,7 @@ def _dtcalc_law(case, pair):
     """(normal law, tangential law or None, contact end) of ``case`` in dtcalc's models, as each engine
     defines it (docs/contact-laws.md)."""
     from dtcalc.models import make_law
-    from dtcalc.oblique import lammps_tangential, tangential_law
+    from dtcalc.models.tangential import lammps_tangential, tangential_law
 
     law = case.law
     end = "force" if law.limit else "overlap"
@@ -101,7 +101,7 @@ def dtcalc_collision(case, integrator: str = "verlet", *, unwired: bool = False)
     dtcalc's models (:mod:`dtcalc.models`) and engines."""
     from dtcalc import Body, Pair, Wall
     from dtcalc.engine import collide
-    from dtcalc.oblique import collide_oblique
+    from dtcalc.sim.oblique import collide_oblique
 
     reason = None if unwired else not_wired(case)
     if reason:

@@ -28,7 +28,8 @@ from dtcalc import Body, Pair, Wall, hertz_step, linear_step, make_pair
 from dtcalc.engine import INTEGRATORS, ContactLaw, collide, contact_law
 from dtcalc.errors import InvalidInput
 from dtcalc.models import tsuji_eta  # LAMMPS' damping tsuji η(e), an input of the comparison
-from dtcalc.oblique import collide_oblique, effective_shear_modulus, tangential_law
+from dtcalc.models.tangential import effective_shear_modulus, tangential_law
+from dtcalc.sim.oblique import collide_oblique
 
 GLASS = Body(0.02, density=2500, youngs=70e9, poisson=0.22)
 

@@ -11,8 +11,9 @@ from conftest import STEEL
 
 from dtcalc import hertz_step
 from dtcalc.engine import contact_law
-from dtcalc.oblique import collide_oblique, tangential_law
+from dtcalc.models.tangential import tangential_law
 from dtcalc.oblique_study import Impact, reference, rigid_limit
+from dtcalc.sim.oblique import collide_oblique
 from dtcalc.studies import Obliquity, onset_phase_values, solve, verify
 
 HERTZ = ["hertz", "-r", "3cm", "-v", "0.5"]

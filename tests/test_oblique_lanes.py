@@ -9,8 +9,8 @@ import pytest
 from dtcalc import Body, Pair
 from dtcalc.bodies import FixedBody
 from dtcalc.engine import INTEGRATORS, contact_law
-from dtcalc.oblique import collide_oblique, tangential_law
-from dtcalc.sim.oblique import PairHertzMindlinLanes, WallHertzMindlinLanes
+from dtcalc.models.tangential import tangential_law
+from dtcalc.sim.oblique import PairHertzMindlinLanes, WallHertzMindlinLanes, collide_oblique
 
 PAIRS = {
     "equal": Pair(Body(radius=0.03)),

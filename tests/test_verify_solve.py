@@ -174,7 +174,7 @@ def test_friction_solves_run_together_are_each_solve_run_alone():
 def test_a_friction_solve_run_in_the_round_of_its_references_is_the_solve_run_after_them():
     """check runs each kind's friction solve in the round of its judge's references (the solve's first lanes
     need no reference, only their α_t does): the same solution, to the last digit, in one round fewer."""
-    from dtcalc.oblique import tangential_law
+    from dtcalc.models.tangential import tangential_law
     from dtcalc.oblique_study import AngleJudge
     from dtcalc.sim.steps import _collide, lockstep
     from dtcalc.studies import Obliquity, Simulation

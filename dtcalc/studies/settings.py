@@ -205,7 +205,7 @@ class Obliquity(Record):
         return Obliquity(angle, self.friction, self.spin_a, self.spin_b, self.sliding, self.stiffness, self.damping)
 
     def law(self, law, pair):
-        from ..oblique import tangential_law
+        from ..models.tangential import tangential_law
 
         return tangential_law(
             law, pair, self.friction, sliding=self.sliding, stiffness=self.stiffness, damping=self.damping
