@@ -4,7 +4,7 @@
 
 20,000 onset phases of one Hertz–Mindlin collision (Table 1, R = 3 cm, v = 0.5 m/s,
 Δt = contact time (eq 17) / 2000, velocity Verlet, overlap end; about 4.7e7 lane-steps),
-run by dtcalc.engine.collide and by a C loop (gcc -O3) that advances all lanes together,
+run by dtcalc.sim.headon.collide and by a C loop (gcc -O3) that advances all lanes together,
 step by step. Both give the same restitutions (checked); the ratio of their best times
 is printed (target: ≤ 3). Also: `verify` at the paper's step against `hertz --format value`
 (target ≤ 2x), and `solve` at its defaults (target: a few seconds).
@@ -25,7 +25,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from dtcalc import Body, Pair, hertz_step
-from dtcalc.engine import collide, contact_law
+from dtcalc.relations import paper_law
+from dtcalc.sim.headon import collide
 
 C_SOURCE = r"""
 #include <math.h>
@@ -104,7 +105,7 @@ def main() -> None:
     pair = Pair(Body(radius=0.03))
     paper = hertz_step(pair, velocity=0.5)
     dt = paper.contact_time / 2000
-    law = contact_law("hertz", pair, 0.75)
+    law = paper_law("hertz", pair, 0.75)
     phases = np.arange(args.lanes) / args.lanes
 
     t_numpy, result = best_of(args.repeat, lambda: collide(law, 0.5, dt, integrator="verlet", onset_phase=phases))

@@ -21,8 +21,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from dtcalc import Body, Pair, hertz_step
-from dtcalc.engine import collide, contact_law
 from dtcalc.models.tangential import tangential_law
+from dtcalc.relations import paper_law
+from dtcalc.sim.headon import collide
 from dtcalc.sim.oblique import collide_oblique
 from dtcalc.studies import onset_phase_values
 
@@ -56,7 +57,7 @@ def main() -> None:
     parser.add_argument("--lanes", type=int, default=20000)
     args = parser.parse_args()
     pair = Pair(Body(radius=0.03))
-    law = contact_law("hertz", pair, 0.75)
+    law = paper_law("hertz", pair, 0.75)
     tangential = tangential_law(law, pair, 0.3)
     dt = hertz_step(pair, velocity=0.5).dt  # the paper's step: 78 steps per contact
     phases = onset_phase_values(args.lanes)

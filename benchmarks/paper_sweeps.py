@@ -26,8 +26,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from dtcalc import Body, Pair
 from dtcalc.contact import hertz_coefficients, linear_damping, linear_stiffness_for_contact_time
-from dtcalc.engine import ContactLaw, collide
+from dtcalc.models import power_law
 from dtcalc.relations import HERTZ_FIT, HERTZ_TIME_FACTOR, LINEAR_FIT, hertz_step, linear_step
+from dtcalc.sim.headon import collide
 from dtcalc.studies import onset_phase_values
 
 ZETA = 0.75
@@ -46,7 +47,7 @@ def laws():
     e, r = PAIR.effective_modulus, PAIR.effective_radius
 
     def linear(k, c, mass):
-        return ContactLaw("linear", k, c, mass, ZETA)
+        return power_law("linear", k, c, mass, ZETA)
 
     k_free = linear_stiffness_for_contact_time(m_star, t_r, ZETA)
     k_full = linear_stiffness_for_contact_time(m, t_r, ZETA)
@@ -68,9 +69,9 @@ def laws():
     yield "linear", "a contact of 0.70·T_R", linear(k_070, linear_damping(k_070, m_star, ZETA), m_star), t_r, 1.0
     yield "linear", "eq 9 with m: Cⁿ = 2ξ√(m·Kⁿ)", linear(k_free, linear_damping(k_free, m, ZETA), m_star), t_r, 1.0
     k, c = hertz_coefficients(e, r, m_star, ZETA)
-    yield "hertz", "free pair (m*)", ContactLaw("hertz", k, c, m_star, ZETA), t_h, 0.5
+    yield "hertz", "free pair (m*)", power_law("hertz", k, c, m_star, ZETA), t_h, 0.5
     k, c = hertz_coefficients(e, r, m, ZETA)
-    yield "hertz", "paper's setting: a fixed ball (m* = m)", ContactLaw("hertz", k, c, m, ZETA), t_h, 0.5
+    yield "hertz", "paper's setting: a fixed ball (m* = m)", power_law("hertz", k, c, m, ZETA), t_h, 0.5
 
 
 def line(law, contact_time, velocity, c_max, points, phases):

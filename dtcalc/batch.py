@@ -25,6 +25,7 @@ from .relations import (
     STUDIED_VELOCITY,
     c_dt_for,
     paper_fit,
+    paper_law,
 )
 from .units import parse_quantity
 
@@ -518,7 +519,7 @@ def body_fields(body: Body) -> tuple:
 
 def _simulated_alpha(classes: Classes, dt, integrator, fixed_b, progress) -> np.ndarray:
     """The simulated α (%) of each row at its step: the contact law per lane, one engine call per model."""
-    from . import engine
+    from .sim.headon import collide
 
     n = len(classes)
     full = {name: np.broadcast_to(value, (n,)) for name, value in classes.values.items()}
@@ -529,7 +530,7 @@ def _simulated_alpha(classes: Classes, dt, integrator, fixed_b, progress) -> np.
             continue
         body = Body(*(full[name][rows] for name in ("radius", "density", "youngs", "poisson")))
         pair = Pair(body, FixedBody(*body_fields(body))) if fixed_b else Pair(body)
-        law = engine.contact_law(model, pair, full["restitution"][rows])
-        result = engine.collide(law, full["velocity"][rows], dt[rows], integrator=integrator, progress=progress)
+        law = paper_law(model, pair, full["restitution"][rows])
+        result = collide(law, full["velocity"][rows], dt[rows], integrator=integrator, progress=progress)
         alpha[rows] = result.alpha
     return alpha

@@ -23,7 +23,6 @@ import math
 
 import numpy as np
 
-from . import engine
 from ._record import Record
 from .bodies import DEFAULT_POISSON, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
 from .criteria import liggghts_hertz_time
@@ -32,8 +31,9 @@ from .decks.laws import not_yet_judged
 from .decks.models import liggghts_hooke_kn
 from .errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from .limits import check
-from .models import tsuji_eta  # LAMMPS' damping tsuji η(e)
-from .relations import DEFAULT_ERROR, hertz_contact_time, pair_rayleigh_time, step
+from .models import power_law, tsuji_eta  # LAMMPS' damping tsuji η(e)
+from .relations import DEFAULT_ERROR, hertz_contact_time, pair_rayleigh_time, paper_law, step
+from .sim.headon import collide
 
 LIGGGHTS_SPRINGS = {"hertz": False, "hooke": True}  # LIGGGHTS' normal models: is it the linear spring?
 CHECK_PHASES = 16  # onset phases of the simulated α (and of solve's step)
@@ -561,11 +561,11 @@ def judge_deck(
                 if len(sticks) == len(checks):  # … at all, for any pair: refused, as before
                     raise exc from None
         else:
-            law = engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
+            law = paper_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
         paper_contact_time = contact_time_of(c, law, velocity, error)
         laws.append(law)
         t_r = float(pair_rayleigh_time(c.pair)) if c.material else None  # a bare spring has no Rayleigh time
-        contact = float(engine.estimated_duration(law, velocity))
+        contact = float(law.duration(velocity))
         rows.append(
             {
                 "a": c.a,
@@ -582,7 +582,7 @@ def judge_deck(
                 "steps_per_contact": contact / dt,
                 "liggghts_rayleigh_fraction": None if t_r is None else dt / t_r,
                 "liggghts_hertz_fraction": dt / float(liggghts_hertz_time(c.pair, velocity)) if c.material else None,
-                "stability_limit": float(engine.stability_limit(law, velocity)),
+                "stability_limit": float(law.stability_limit(velocity)),
                 "_paper_contact_time": paper_contact_time,
             }
         )
@@ -594,7 +594,7 @@ def judge_deck(
         out[list(sticks)] = np.nan
         for i in references:  # a deck law: its own collision, against its converged restitution
             c = checks[i]
-            result = engine.collide(
+            result = collide(
                 laws[i], velocity, step_dt, integrator="verlet", onset_phase=phases, contact_end=c.contact_end,
                 target_restitution=references[i],
             )  # fmt: skip
@@ -605,10 +605,10 @@ def judge_deck(
                 continue
             fields = {name: np.repeat([float(getattr(laws[i], name)) for i in idx], phases.size) for name in
                       ("stiffness", "damping", "effective_mass", "restitution")}  # fmt: skip
-            law = engine.ContactLaw(
+            law = power_law(
                 model, fields["stiffness"], fields["damping"], fields["effective_mass"], fields["restitution"]
             )
-            result = engine.collide(law, velocity, step_dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)))
+            result = collide(law, velocity, step_dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)))
             out[idx] = result.alpha.reshape(len(idx), phases.size).max(axis=1)
         return out
 

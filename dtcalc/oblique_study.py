@@ -21,9 +21,9 @@ from typing import ClassVar
 
 import numpy as np
 
-from . import engine
 from ._record import Record
 from .bodies import Impact, Pair
+from .sim.headon import DEFAULT_MAX_STEPS
 from .sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
 from .sim.steps import run_steps
 
@@ -349,7 +349,7 @@ class AngleJudge:
 
     def __init__(
         self, law, tangential, pair, speed, angles, contact_time, *, spin_a=0.0, spin_b=0.0, integrator="verlet",
-        contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS, normal=True, reference_phases=None,
+        contact_end="overlap", max_steps=DEFAULT_MAX_STEPS, normal=True, reference_phases=None,
         prepared=True,
     ):  # fmt: skip
         self.normal = normal

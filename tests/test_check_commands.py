@@ -457,13 +457,13 @@ def test_a_limit_force_pair_names_its_command(dtcalc, monkeypatch):
 
 def _pair_laws(path: Path):
     """Per pair of the deck as check reads it: (normal law, tangential law or None, contact end)."""
-    from dtcalc import engine
     from dtcalc.check import pair_tangential, pairs_of
     from dtcalc.decks import read_deck
+    from dtcalc.relations import paper_law
 
     out = []
     for c in pairs_of(read_deck(path.read_text(), path)):
-        law = c.law if c.law is not None else engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
+        law = c.law if c.law is not None else paper_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
         parts = pair_tangential(c, law)
         out.append((c, law, None if parts is None else parts.law(law, c.pair)))
     return out

@@ -458,13 +458,13 @@ def test_a_lammps_pairs_tangential_part_is_the_decks(tmp_path, style, coeff, exp
 def test_liggghts_hooke_takes_its_tangential_spring_and_dashpot_from_the_normal_ones(dtcalc):
     # LIGGGHTS' tangential history with model hooke: k_t = kn and γ_t = γn (normal_model_hooke.h), not the
     # linear spring's (2/7)·kn of LAMMPS
-    from dtcalc import engine
     from dtcalc.check import pair_tangential, pairs_of
+    from dtcalc.relations import paper_law
 
     path = DECKS / "hopper.liggghts"  # pair_style gran model hooke tangential history
     deck = read_deck(path.read_text(), path)
     for c in pairs_of(deck):
-        law = c.law if c.law is not None else engine.contact_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
+        law = c.law if c.law is not None else paper_law(c.model, c.pair, c.restitution, stiffness=c.stiffness)
         parts = pair_tangential(c, law)
         assert parts.model == "history" and parts.sliding == "liggghts"
         assert (parts.stiffness, parts.damping) == (pytest.approx(float(law.stiffness)), pytest.approx(float(law.damping)))

@@ -10,8 +10,10 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from dtcalc import Body, NonFiniteState, Pair, StepBudgetExceeded, hertz_step, linear_step
-from dtcalc.engine import INTEGRATORS, body_velocities_after, collide, contact_law
 from dtcalc.errors import InvalidInput
+from dtcalc.relations import paper_law
+from dtcalc.sim.headon import body_velocities_after, collide
+from dtcalc.sim.integrators import INTEGRATORS
 
 V = 0.5
 
@@ -69,13 +71,13 @@ def test_the_papers_steps_miss_their_target_in_explicit_euler(model, alpha):
     own scheme errs by 6.387 % (Hertz–Mindlin) and 3.301 % (linear); the engine gives the same."""
     independent = scalar_euler_collision(model)
     assert round(independent, 3) == alpha
-    engine = collide(contact_law(model, STEEL, 0.75), V, paper_dt(model), integrator="euler")
+    engine = collide(paper_law(model, STEEL, 0.75), V, paper_dt(model), integrator="euler")
     assert float(engine.alpha[0]) == pytest.approx(independent, rel=1e-9)
 
 
 @pytest.mark.parametrize(("model", "integrator", "alpha"), REFERENCE)
 def test_reference_values(model, integrator, alpha):
-    law = contact_law(model, STEEL, 0.75)
+    law = paper_law(model, STEEL, 0.75)
     result = collide(law, V, paper_dt(model), integrator=integrator)
     digits = 3 if alpha > 1 else 4
     assert round(float(result.alpha[0]), digits) == alpha
@@ -84,7 +86,7 @@ def test_reference_values(model, integrator, alpha):
 @pytest.mark.parametrize("model", ["linear", "hertz"])
 @pytest.mark.parametrize("zeta", [0.05, 0.1, 0.3, 0.5, 0.75, 0.9, 0.99])
 def test_small_step_returns_the_restitution(model, zeta):
-    law = contact_law(model, STEEL, zeta)
+    law = paper_law(model, STEEL, zeta)
     result = collide(law, V, contact_time(model) * 1e-4, integrator="verlet")
     assert float(result.alpha[0]) < 0.04
     assert float(result.restitution_sim[0]) == pytest.approx(zeta, abs=0.04 * zeta / 100 + 1e-12)
@@ -92,7 +94,7 @@ def test_small_step_returns_the_restitution(model, zeta):
 
 @pytest.mark.parametrize("model", ["linear", "hertz"])
 def test_explicit_euler_converges_at_first_order(model):
-    law = contact_law(model, STEEL, 0.75)
+    law = paper_law(model, STEEL, 0.75)
     steps = contact_time(model) * np.array([1e-2, 5e-3, 2.5e-3, 1.25e-3])
     alpha = collide(law, V, steps, integrator="euler").alpha
     assert_allclose(alpha[1:] / alpha[:-1], 0.5, atol=0.02)
@@ -100,7 +102,7 @@ def test_explicit_euler_converges_at_first_order(model):
 
 def test_verlet_errors_are_far_below_eulers():
     for model, bound in (("linear", 0.5), ("hertz", 0.05)):
-        law = contact_law(model, STEEL, 0.75)
+        law = paper_law(model, STEEL, 0.75)
         steps = contact_time(model) * np.array([1e-2, 5e-3, 2.5e-3, 1.25e-3])
         verlet = collide(law, V, steps, integrator="verlet").alpha
         euler = collide(law, V, steps, integrator="euler").alpha
@@ -110,14 +112,14 @@ def test_verlet_errors_are_far_below_eulers():
 
 @pytest.mark.parametrize(("zeta", "expected"), [(0.5, 0.5503), (0.3, 0.3971)])
 def test_force_end_of_the_linear_model(zeta, expected):
-    law = contact_law("linear", STEEL, zeta)
+    law = paper_law("linear", STEEL, zeta)
     result = collide(law, V, contact_time("linear") * 2e-5, integrator="verlet", contact_end="force")
     assert float(result.restitution_sim[0]) == pytest.approx(expected, abs=1e-4)
 
 
 def test_force_end_changes_nothing_for_an_undamped_contact():
     for model in ("linear", "hertz"):
-        law = contact_law(model, STEEL, 1.0)
+        law = paper_law(model, STEEL, 1.0)
         a = collide(law, V, contact_time(model) / 500, contact_end="overlap")
         b = collide(law, V, contact_time(model) / 500, contact_end="force")
         assert_allclose(a.restitution_sim, b.restitution_sim, rtol=1e-12)
@@ -126,7 +128,7 @@ def test_force_end_changes_nothing_for_an_undamped_contact():
 @pytest.mark.parametrize("model", ["linear", "hertz"])
 @pytest.mark.parametrize("integrator", INTEGRATORS)
 def test_onset_phase_lanes_equal_single_runs(model, integrator):
-    law = contact_law(model, STEEL, 0.75)
+    law = paper_law(model, STEEL, 0.75)
     n = 8
     phases = np.arange(n) / n
     together = collide(law, V, paper_dt(model), integrator=integrator, onset_phase=phases)
@@ -137,7 +139,7 @@ def test_onset_phase_lanes_equal_single_runs(model, integrator):
 
 
 def test_lanes_with_different_steps_equal_single_runs():
-    law = contact_law("hertz", STEEL, 0.75)
+    law = paper_law("hertz", STEEL, 0.75)
     steps = paper_dt("hertz") * np.array([0.1, 1.0, 3.0, 0.5])
     together = collide(law, V, steps, integrator="verlet")
     for i, dt in enumerate(steps):
@@ -155,10 +157,10 @@ def test_jobs_run_as_lanes_of_one_call_are_each_jobs_own_run(monkeypatch):
     glass = Pair(Body(radius=0.004, youngs=7e10, poisson=0.22, density=2500.0), Body(radius=0.01))
     jobs = []
     for k, (pair, zeta) in enumerate([(STEEL, 0.75), (STEEL, 0.4), (glass, 0.9)]):
-        law = contact_law("hertz", pair, zeta)
+        law = paper_law("hertz", pair, zeta)
         steps = float(law.duration(V)) / np.array([30.0, 80.0, 200.0])
         jobs.append(HeadOnJob(law, V + 0.1 * k, np.repeat(steps, 3), onset_phase=np.tile([0.0, 0.3, 0.7], 3)))
-    linear = contact_law("linear", STEEL, 0.6)
+    linear = paper_law("linear", STEEL, 0.6)
     jobs.append(HeadOnJob(linear, V, float(linear.duration(V)) / 50.0, integrator="euler"))
     cohesive = make_law("hertz", STEEL, restitution=0.8, cohesion="sjkr", cohesion_energy_density=1e3)
     jobs.append(HeadOnJob(cohesive, V, float(cohesive.duration(V)) / 100.0))
@@ -181,7 +183,7 @@ def test_jobs_run_as_lanes_of_one_call_are_each_jobs_own_run(monkeypatch):
 def test_the_touching_start_is_not_the_worst_onset():
     # at 15 steps per contact the error depends on where in a step the contact begins: the worst of
     # 16 onsets is over three times the touching start's (which is what solve's worst case guards)
-    law = contact_law("hertz", STEEL, 0.75)
+    law = paper_law("hertz", STEEL, 0.75)
     result = collide(law, V, paper_dt("hertz") * 5, integrator="verlet", onset_phase=np.arange(16) / 16)
     assert result.alpha.max() > 3 * result.alpha[0]
     assert result.alpha.min() < result.alpha[0] / 10
@@ -192,7 +194,7 @@ def test_the_touching_start_is_not_the_worst_onset():
 def test_momentum_is_conserved_in_every_lane(model, integrator):
     a, b = Body(radius=0.03), Body(radius=0.02, density=2500, youngs=70e9, poisson=0.22)
     pair = Pair(a, b)
-    law = contact_law(model, pair, 0.6)
+    law = paper_law(model, pair, 0.6)
     va, vb = 0.7, -0.3
     dt = (hertz_step(pair, velocity=1.0) if model == "hertz" else linear_step(pair)).dt * np.array([0.5, 1, 2, 4])
     result = collide(law, va - vb, dt, integrator=integrator, onset_phase=np.array([0.0, 0.25, 0.5, 0.75]))
@@ -204,14 +206,14 @@ def test_momentum_is_conserved_in_every_lane(model, integrator):
 
 
 def test_contact_duration_near_the_analytic_one():
-    law = contact_law("linear", STEEL, 0.75)
+    law = paper_law("linear", STEEL, 0.75)
     result = collide(law, V, contact_time("linear") * 1e-4)
     # the stiffness is chosen so that the damped contact lasts exactly the eq 12 time
     assert float(result.contact_duration[0]) == pytest.approx(contact_time("linear"), rel=2e-4)
 
 
 def test_step_budget_is_refused_up_front():
-    law = contact_law("linear", STEEL, 0.75)
+    law = paper_law("linear", STEEL, 0.75)
     with pytest.raises(StepBudgetExceeded) as info:
         collide(law, V, 1e-13)
     assert info.value.steps_needed > 1e6
@@ -222,13 +224,13 @@ def test_step_budget_is_refused_up_front():
 
 def test_step_far_above_stability_stops_cleanly():
     for model in ("linear", "hertz"):
-        law = contact_law(model, STEEL, 0.75)
+        law = paper_law(model, STEEL, 0.75)
         with pytest.raises(NonFiniteState, match="non-finite"):
             collide(law, V, 1e100, integrator="euler")
 
 
 def test_bad_arguments():
-    law = contact_law("hertz", STEEL, 0.75)
+    law = paper_law("hertz", STEEL, 0.75)
     with pytest.raises(InvalidInput):
         collide(law, V, 1e-6, integrator="rk4")
     with pytest.raises(InvalidInput):
@@ -240,11 +242,11 @@ def test_bad_arguments():
     with pytest.raises(InvalidInput):
         collide(law, -V, 1e-6)
     with pytest.raises(InvalidInput):
-        contact_law("hertz", STEEL, 0.75, stiffness=1e6)
+        paper_law("hertz", STEEL, 0.75, stiffness=1e6)
 
 
 def test_given_stiffness_is_used():
-    law = contact_law("linear", STEEL, 0.75, stiffness=1e7)
+    law = paper_law("linear", STEEL, 0.75, stiffness=1e7)
     assert law.stiffness == 1e7
     omega = np.sqrt(1e7 / STEEL.effective_mass)
     xi = -np.log(0.75) / np.sqrt(np.pi**2 + np.log(0.75) ** 2)  # eq 10, written out
@@ -253,7 +255,7 @@ def test_given_stiffness_is_used():
 
 def test_wall_collision_bounces_the_sphere():
     pair = Pair.with_wall(Body(radius=0.03))
-    law = contact_law("hertz", pair, 0.8)
+    law = paper_law("hertz", pair, 0.8)
     result = collide(law, 1.0, hertz_step(pair, velocity=1.0).contact_time * 1e-3)
     ua, ub = body_velocities_after(pair, 1.0, 0.0, result)
     assert float(ua[0]) == pytest.approx(-0.8, abs=1e-3)
@@ -273,11 +275,11 @@ def test_error_depends_only_on_c_dt_and_restitution(radius, velocity, youngs, de
     # α at a fixed C_ΔT must not depend on R, v, E or ρ (a scaling law of the simulation itself).
     reference = {}
     for model in ("linear", "hertz"):
-        law = contact_law(model, STEEL, 0.75)
+        law = paper_law(model, STEEL, 0.75)
         reference[model] = collide(law, V, paper_dt(model), integrator=integrator).alpha[0]
     pair = Pair(Body(radius, density=density, youngs=youngs))
     for model in ("linear", "hertz"):
         step = hertz_step(pair, velocity=velocity) if model == "hertz" else linear_step(pair)
-        law = contact_law(model, pair, 0.75)
+        law = paper_law(model, pair, 0.75)
         alpha = collide(law, velocity, step.dt, integrator=integrator).alpha[0]
         assert alpha == pytest.approx(reference[model], rel=1e-6)

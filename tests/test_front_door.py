@@ -220,12 +220,12 @@ def test_every_error_names_the_command(dtcalc):
 
 
 def test_stability_limit_of_a_linear_spring_by_hand():
-    from dtcalc.engine import contact_law, stability_limit
+    from dtcalc.relations import paper_law
 
-    law = contact_law("linear", STEEL, 0.75)
+    law = paper_law("linear", STEEL, 0.75)
     omega = math.sqrt(law.stiffness / law.effective_mass)
     xi = -math.log(0.75) / math.sqrt(math.pi**2 + math.log(0.75) ** 2)
-    assert float(stability_limit(law, 1.0)) == pytest.approx(2 / omega * (math.sqrt(1 + xi * xi) - xi), rel=1e-14)
+    assert float(law.stability_limit(1.0)) == pytest.approx(2 / omega * (math.sqrt(1 + xi * xi) - xi), rel=1e-14)
 
 
 # ---------------------------------------------------------------- issue 16: the front door, second round

@@ -21,7 +21,9 @@ import pytest
 from engines import LammpsRun, Sphere, needs, run_lammps_batch
 
 from dtcalc import Body, Pair, hertz_step, linear_step
-from dtcalc.engine import ContactLaw, body_velocities_after, collide, contact_law, estimated_duration
+from dtcalc.models import power_law
+from dtcalc.relations import paper_law
+from dtcalc.sim.headon import body_velocities_after, collide
 
 pytestmark = needs("lammps")
 
@@ -49,7 +51,7 @@ def check(tmp_path, model, pair, law, va, vb, base_time, coeff=None, contact_end
     steps = base_time * np.array(FRACTIONS)
     ours = collide(law, v, steps, integrator="verlet", contact_end=contact_end)
     ua, ub = body_velocities_after(pair, va, vb, ours)
-    counts = [int(2.5 * float(np.max(estimated_duration(law, v))) / dt) + 20 for dt in steps]
+    counts = [int(2.5 * float(np.max(law.duration(v))) / dt) + 20 for dt in steps]
     if coeff is None:
         if model == "linear":
             coeff = f"hooke {law.stiffness!r} {law.damping!r} tangential linear_nohistory 0 0 damping velocity"
@@ -70,7 +72,7 @@ def check(tmp_path, model, pair, law, va, vb, base_time, coeff=None, contact_end
 @pytest.mark.parametrize("restitution", [0.75, 0.3])
 def test_linear_spring_dashpot_matches_lammps(tmp_path, name, a, b, va, vb, restitution):
     pair = Pair(a, b)
-    law = contact_law("linear", pair, restitution)
+    law = paper_law("linear", pair, restitution)
     check(tmp_path, "linear", pair, law, va, vb, linear_step(pair).contact_time)
 
 
@@ -78,7 +80,7 @@ def test_linear_spring_dashpot_matches_lammps(tmp_path, name, a, b, va, vb, rest
 def test_force_end_matches_lammps_limit_damping(tmp_path, restitution):
     # --contact-end force: no attractive force, the bodies separate freely (LAMMPS limit_damping)
     pair = Pair(Body(0.03))
-    law = contact_law("linear", pair, restitution)
+    law = paper_law("linear", pair, restitution)
     coeff = f"hooke {law.stiffness!r} {law.damping!r} tangential linear_nohistory 0 0 damping velocity limit_damping"
     check(tmp_path, "linear", pair, law, 0.25, -0.25, linear_step(pair).contact_time, coeff, contact_end="force")
 
@@ -87,13 +89,13 @@ def test_force_end_matches_lammps_limit_damping(tmp_path, restitution):
 def test_undamped_hertz_matches_lammps(tmp_path, name, a, b, va, vb):
     # hertz/material takes one E and ν per type: the pair is of one material.
     pair = Pair(a, b)
-    law = contact_law("hertz", pair, 1.0)
+    law = paper_law("hertz", pair, 1.0)
     check(tmp_path, "hertz", pair, law, va, vb, hertz_step(pair, velocity=va - vb).contact_time)
 
 
 def test_undamped_hertz_unequal_radii_matches_lammps(tmp_path):
     pair = Pair(Body(0.03), Body(0.012))
-    law = contact_law("hertz", pair, 1.0)
+    law = paper_law("hertz", pair, 1.0)
     check(tmp_path, "hertz", pair, law, 0.8, -0.1, hertz_step(pair, velocity=0.9).contact_time)
 
 
@@ -110,7 +112,7 @@ def test_damped_hertz_matches_lammps_tsuji(tmp_path, contact_end, e):
     # damped Hertz dynamics (and its force end, as limit_damping) are checked with that coefficient.
     pair = Pair(Body(0.03))
     k = 4 / 3 * pair.effective_modulus * math.sqrt(pair.effective_radius)
-    law = ContactLaw("hertz", k, tsuji_alpha(e) * math.sqrt(pair.effective_mass * k), pair.effective_mass, e)
+    law = power_law("hertz", k, tsuji_alpha(e) * math.sqrt(pair.effective_mass * k), pair.effective_mass, e)
     coeff = f"hertz/material {pair.a.youngs!r} {e!r} {pair.a.poisson!r} tangential linear_nohistory 0 0 damping tsuji"
     if contact_end == "force":
         coeff += " limit_damping"

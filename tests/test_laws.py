@@ -100,7 +100,7 @@ def dtcalc_collision(case, integrator: str = "verlet", *, unwired: bool = False)
     after the collision, in the frame of the engines' runs (as :func:`reference`), through
     dtcalc's models (:mod:`dtcalc.models`) and engines."""
     from dtcalc import Body, Pair, Wall
-    from dtcalc.engine import collide
+    from dtcalc.sim.headon import collide
     from dtcalc.sim.oblique import collide_oblique
 
     reason = None if unwired else not_wired(case)

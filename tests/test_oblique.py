@@ -25,10 +25,12 @@ from conftest import STEEL
 from engines import LammpsRun, Sphere, liggghts_materials, requires, run_lammps_batch, run_liggghts
 
 from dtcalc import Body, Pair, Wall, hertz_step, linear_step, make_pair
-from dtcalc.engine import INTEGRATORS, ContactLaw, collide, contact_law
 from dtcalc.errors import InvalidInput
-from dtcalc.models import tsuji_eta  # LAMMPS' damping tsuji η(e), an input of the comparison
+from dtcalc.models import power_law, tsuji_eta  # LAMMPS' damping tsuji η(e), an input of the comparison
 from dtcalc.models.tangential import effective_shear_modulus, tangential_law
+from dtcalc.relations import paper_law
+from dtcalc.sim.headon import collide
+from dtcalc.sim.integrators import INTEGRATORS
 from dtcalc.sim.oblique import collide_oblique
 
 GLASS = Body(0.02, density=2500, youngs=70e9, poisson=0.22)
@@ -51,7 +53,7 @@ def relative(va, vb):
 
 
 def test_head_on_is_the_head_on_engine_to_the_last_digit():
-    law = contact_law("hertz", STEEL, 0.75)
+    law = paper_law("hertz", STEEL, 0.75)
     dt = hertz_step(STEEL, velocity=0.5).dt * np.array([1.0, 7.0, 30.0])
     for integrator in INTEGRATORS:
         ours = collide_oblique(law, tangential_law(law, STEEL, 0.3), STEEL, 0.5, 0.0, dt, integrator=integrator)
@@ -63,7 +65,7 @@ def test_head_on_is_the_head_on_engine_to_the_last_digit():
 
 
 def test_without_friction_the_tangential_motion_and_the_spins_are_untouched():
-    law = contact_law("linear", STEEL, 0.75)
+    law = paper_law("linear", STEEL, 0.75)
     result = collide_oblique(
         law, tangential_law(law, STEEL, 0.0), STEEL, 1.0, np.array([10.0, 45.0, 80.0]), 1e-7, spin_a=5.0, spin_b=-1.0
     )
@@ -74,7 +76,7 @@ def test_without_friction_the_tangential_motion_and_the_spins_are_untouched():
 def wall_ratio(restitution, sliding, integrator, multiple):
     """Δw_t/Δw_n of a sliding impact on a rigid wall at 80°, μ = 0.2, with the force end."""
     wall = make_pair(0.03, wall=True)
-    law = contact_law("hertz", wall, restitution)
+    law = paper_law("hertz", wall, restitution)
     dt = multiple * hertz_step(wall, velocity=1.0).dt
     r = collide_oblique(
         law,
@@ -119,7 +121,7 @@ def test_with_damping_each_peer_departs_from_coulomb_at_fine_steps_in_its_own_wa
 @pytest.mark.parametrize("integrator", ["verlet", "symplectic-euler"])
 def test_angular_momentum_of_the_pair_is_conserved(sliding, integrator):
     pair = Pair(Body(0.03), GLASS)
-    law = contact_law("hertz", pair, 0.75)
+    law = paper_law("hertz", pair, 0.75)
     i_a, i_b = 0.4 * pair.a.mass * 0.03**2, 0.4 * pair.b.mass * 0.02**2
     dt = hertz_step(pair, velocity=0.5).dt * np.array([1.0, 5.0, 20.0])
     r = collide_oblique(
@@ -142,7 +144,7 @@ def test_angular_momentum_of_the_pair_is_conserved(sliding, integrator):
 
 
 def test_equal_spheres_end_with_equal_spins():
-    law = contact_law("hertz", STEEL, 0.75)
+    law = paper_law("hertz", STEEL, 0.75)
     r = collide_oblique(law, tangential_law(law, STEEL, 0.3), STEEL, 0.5, np.arange(5.0, 90.0, 5.0), 2e-6)
     assert np.array_equal(r.spin_a, r.spin_b) and np.all(r.spin_a < 0)  # turned by friction
 
@@ -151,7 +153,7 @@ def test_equal_spheres_end_with_equal_spins():
 def test_the_tangential_impulse_converges_and_every_integrator_approaches_it():
     # the stick–slip transitions are resolved to one step: the impulse converges at first order
     # (the differences halve with the step), for every integrator, to the same value
-    law = contact_law("hertz", STEEL, 0.75)
+    law = paper_law("hertz", STEEL, 0.75)
     tangential = tangential_law(law, STEEL, 0.3)
     contact = hertz_step(STEEL, velocity=0.5).contact_time
     fractions = (1000, 2000, 4000, 8000, 16000)
@@ -181,7 +183,7 @@ def test_the_mindlin_shear_modulus():
     [({"angle": 90.0}, "angle"), ({"angle": -1.0}, "angle"), ({"friction": -0.1}, "friction")],
 )
 def test_bad_angles_and_frictions_are_refused(kwargs, name):
-    law = contact_law("hertz", STEEL, 0.75)
+    law = paper_law("hertz", STEEL, 0.75)
     friction = kwargs.pop("friction", 0.3)
     with pytest.raises(InvalidInput) as info:
         collide_oblique(law, tangential_law(law, STEEL, friction), STEEL, 0.5, kwargs.get("angle", 10.0), 1e-6)
@@ -222,7 +224,7 @@ LIGGGHTS_CASES = [
                          ids=[c[0] for c in LIGGGHTS_CASES])  # fmt: skip
 def test_the_default_law_is_liggghts(tmp_path, name, pair, e, mu, va, vb, wa, wb, c):
     speed, angle = relative(va, vb)
-    law = contact_law("hertz", pair, e)
+    law = paper_law("hertz", pair, e)
     dt = c * hertz_step(pair, velocity=speed * math.cos(math.radians(angle))).contact_time
     ours = collide_oblique(law, tangential_law(law, pair, mu), pair, speed, angle, dt, spin_a=wa, spin_b=wb)
     steps = int(ours.steps_in_contact[0]) + 30  # all of the contact and some free flight
@@ -260,7 +262,7 @@ def test_the_lammps_rule_is_lammps(tmp_path, name, model, pair, e, mu, va, vb, w
     x_gammat = 0.5
     if model == "hertz":
         k = 4 / 3 * pair.effective_modulus * math.sqrt(pair.effective_radius)
-        law = ContactLaw("hertz", k, tsuji_eta(e) * math.sqrt(m * k), m, e)
+        law = power_law("hertz", k, tsuji_eta(e) * math.sqrt(m * k), m, e)
         tangential = tangential_law(law, pair, mu, sliding="lammps", damping=x_gammat * law.damping)
         coeff = (
             f"hertz/material {pair.a.youngs!r} {e!r} {pair.a.poisson!r} "
@@ -268,7 +270,7 @@ def test_the_lammps_rule_is_lammps(tmp_path, name, model, pair, e, mu, va, vb, w
         )
         dt = c * hertz_step(pair, velocity=vn).contact_time
     else:
-        law = contact_law("linear", pair, e)
+        law = paper_law("linear", pair, e)
         kt = 2 / 7 * law.stiffness
         tangential = tangential_law(law, pair, mu, sliding="lammps", stiffness=kt, damping=x_gammat * law.damping)
         coeff = (
@@ -294,7 +296,7 @@ def test_the_default_law_on_a_wall_is_liggghts(tmp_path, mu, va):
     # a LIGGGHTS primitive wall of a material of its own (glass) against a steel ball
     wall = Pair(Body(0.03), Wall(youngs=70e9, poisson=0.22))
     speed, angle = relative(va, (0.0, 0.0))
-    law = contact_law("hertz", wall, 0.75)
+    law = paper_law("hertz", wall, 0.75)
     dt = 0.015 * hertz_step(wall, velocity=speed * math.cos(math.radians(angle))).contact_time
     ours = collide_oblique(law, tangential_law(law, wall, mu), wall, speed, angle, dt)
     steps = int(ours.steps_in_contact[0]) + 30
@@ -310,7 +312,7 @@ def test_the_default_law_on_a_wall_is_liggghts(tmp_path, mu, va):
 
 def test_a_fixed_body_neither_moves_nor_turns():
     fixed = make_pair(0.03, fixed_b=True)
-    law = contact_law("hertz", fixed, 0.75)
+    law = paper_law("hertz", fixed, 0.75)
     r = collide_oblique(law, tangential_law(law, fixed, 0.3), fixed, 0.5, 30.0, 2e-6, spin_b=4.0)
     assert r.spin_b[0] == 0.0 and r.spin_a[0] < 0  # b held: its spin is not even the one given
     # the impulse turns a alone: I_a·Δω_a ≈ R·J_t (to 1 %: the lever is R − δ/2 and the normal turns as a rolls)
@@ -328,7 +330,7 @@ def test_the_lammps_rule_on_a_wall_is_lammps(tmp_path, e, mu, v):
     wall = Pair(Body(0.03), Wall(youngs=youngs, poisson=nu))
     k = 4 / 3 * wall.effective_modulus * math.sqrt(wall.effective_radius)
     m = wall.effective_mass
-    law = ContactLaw("hertz", k, tsuji_eta(e) * math.sqrt(m * k), m, e)
+    law = power_law("hertz", k, tsuji_eta(e) * math.sqrt(m * k), m, e)
     tangential = tangential_law(law, wall, mu, sliding="lammps", damping=0.5 * law.damping)
     g_star = youngs / (2 * (1 + nu)) / (2 * (2 - nu))
     coeff = (

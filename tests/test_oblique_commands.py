@@ -10,9 +10,9 @@ import pytest
 from conftest import STEEL
 
 from dtcalc import hertz_step
-from dtcalc.engine import contact_law
 from dtcalc.models.tangential import tangential_law
 from dtcalc.oblique_study import Impact, reference, rigid_limit
+from dtcalc.relations import paper_law
 from dtcalc.sim.oblique import collide_oblique
 from dtcalc.studies import Obliquity, onset_phase_values, solve, verify
 
@@ -141,7 +141,7 @@ def test_the_tangential_error_is_the_spins_error():
 
 def _judge(result, phases):
     """max(α, α_t) at each step of ``dts`` (rows) and angle (columns), as solve judges it, independently."""
-    law = contact_law("hertz", STEEL, 0.75)
+    law = paper_law("hertz", STEEL, 0.75)
     tangential = tangential_law(law, STEEL, 0.3)
     angles = np.array(result.angles)
     contact = hertz_step(STEEL, velocity=0.5).contact_time
@@ -384,7 +384,7 @@ def test_a_judgement_run_in_the_round_of_its_references_is_the_judgement_run_aft
     from dtcalc.oblique_study import AngleJudge
     from dtcalc.sim.steps import _collide, lockstep, run_steps
 
-    law = contact_law("hertz", STEEL, 0.75)
+    law = paper_law("hertz", STEEL, 0.75)
     tangential = tangential_law(law, STEEL, 0.3)
     contact_time = float(law.duration(0.5))
     dts, phases = [contact_time / 40, contact_time / 25], onset_phase_values(4)

@@ -8,8 +8,9 @@ import pytest
 
 from dtcalc import Body, Pair
 from dtcalc.bodies import FixedBody
-from dtcalc.engine import INTEGRATORS, contact_law
 from dtcalc.models.tangential import tangential_law
+from dtcalc.relations import paper_law
+from dtcalc.sim.integrators import INTEGRATORS
 from dtcalc.sim.oblique import PairHertzMindlinLanes, WallHertzMindlinLanes, collide_oblique
 
 PAIRS = {
@@ -33,7 +34,7 @@ def _lanes(pair, law):
 
 
 def _run(pair, integrator, *, spins=(0.0, 0.0), per_lane=True):
-    law = contact_law("hertz", pair, 0.75)
+    law = paper_law("hertz", pair, 0.75)
     angle, friction, dt, phase = _lanes(pair, law)
     if not per_lane:
         return law, angle, friction, dt, phase
@@ -44,17 +45,17 @@ def _run(pair, integrator, *, spins=(0.0, 0.0), per_lane=True):
 
 def test_the_default_law_between_two_bodies_takes_the_in_place_lanes():
     pair = PAIRS["equal"]
-    law = contact_law("hertz", pair, 0.75)
+    law = paper_law("hertz", pair, 0.75)
     assert PairHertzMindlinLanes.fits(law, tangential_law(law, pair, 0.3), pair, "overlap")
     assert not PairHertzMindlinLanes.fits(law, tangential_law(law, pair, 0.3, sliding="lammps"), pair, "overlap")
     wall = Pair.with_wall(Body(radius=0.03))
-    wall_law = contact_law("hertz", wall, 0.75)
+    wall_law = paper_law("hertz", wall, 0.75)
     assert not PairHertzMindlinLanes.fits(wall_law, tangential_law(wall_law, wall, 0.3), wall, "overlap")
     assert WallHertzMindlinLanes.fits(wall_law, tangential_law(wall_law, wall, 0.3), wall, "overlap")
     assert not WallHertzMindlinLanes.fits(law, tangential_law(law, pair, 0.3), pair, "overlap")
     assert not WallHertzMindlinLanes.fits(wall_law, tangential_law(wall_law, wall, 0.3, sliding="lammps"), wall,
                                           "overlap")  # fmt: skip
-    linear = contact_law("linear", pair, 0.75, stiffness=2e6)
+    linear = paper_law("linear", pair, 0.75, stiffness=2e6)
     assert not PairHertzMindlinLanes.fits(linear, tangential_law(linear, pair, 0.3), pair, "overlap")
 
 
@@ -123,7 +124,7 @@ def test_jobs_run_as_lanes_of_one_call_are_each_jobs_own_run(monkeypatch):
     jobs = []
     for i, pair in enumerate(pairs):
         for model, sliding in (("hertz", "liggghts"), ("hertz", "lammps"), ("linear", "liggghts")):
-            law = contact_law(model, pair, 0.6 + 0.05 * i, stiffness=2e6 if model == "linear" else None)
+            law = paper_law(model, pair, 0.6 + 0.05 * i, stiffness=2e6 if model == "linear" else None)
             angles = np.linspace(0.0, 85.0, 18)
             jobs.append(ObliqueJob(law, tangential_law(law, pair, 0.2 + 0.05 * i, sliding=sliding), pair, 0.5 + 0.1 * i,
                                    angles, float(law.duration(0.5)) / (20 + 7 * i), spin_a=3.0 * i,
@@ -147,7 +148,7 @@ def _jobs_of_many_lengths():
 
     jobs = []
     for pair in (PAIRS["unequal"], Pair.with_wall(Body(radius=0.01))):
-        law = contact_law("hertz", pair, 0.7)
+        law = paper_law("hertz", pair, 0.7)
         contact = float(law.duration(0.5))
         for friction in (0.1, 0.4):
             angles, dts = np.repeat([10.0, 45.0, 80.0], 6), contact / np.geomspace(8.0, 300.0, 18)

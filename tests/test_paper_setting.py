@@ -9,7 +9,8 @@ import pytest
 from conftest import STEEL, STEEL_BALL
 
 from dtcalc import Body, FixedBody, InvalidInput, Pair, hertz_step, linear_step, make_pair
-from dtcalc.engine import body_velocities_after, collide, contact_law
+from dtcalc.relations import paper_law
+from dtcalc.sim.headon import body_velocities_after, collide
 from dtcalc.studies import figure, fit, verify
 
 HERTZ = ["-r", "3cm", "-v", "0.5"]
@@ -28,7 +29,7 @@ class TestFixedB:
         fixed = make_pair(0.03, fixed_b=True)
         assert heavy.effective_mass == pytest.approx(fixed.effective_mass, rel=1e-11)
         assert hertz_step(heavy, velocity=0.5).dt == pytest.approx(hertz_step(fixed, velocity=0.5).dt, rel=1e-11)
-        law_heavy, law_fixed = contact_law("hertz", heavy, 0.75), contact_law("hertz", fixed, 0.75)
+        law_heavy, law_fixed = paper_law("hertz", heavy, 0.75), paper_law("hertz", fixed, 0.75)
         dt = hertz_step(fixed, velocity=0.5).dt
         a = collide(law_heavy, 0.5, dt, integrator="verlet").restitution_sim
         b = collide(law_fixed, 0.5, dt, integrator="verlet").restitution_sim
@@ -36,7 +37,7 @@ class TestFixedB:
 
     def test_the_fixed_body_does_not_move(self):
         fixed = make_pair(0.03, fixed_b=True)
-        result = collide(contact_law("linear", fixed, 0.75), 0.5, linear_step(fixed).dt)
+        result = collide(paper_law("linear", fixed, 0.75), 0.5, linear_step(fixed).dt)
         ua, ub = body_velocities_after(fixed, 0.5, 0.0, result)
         assert ub[0] == 0.0 and ua[0] == pytest.approx(-0.75 * 0.5, rel=0.01)
 

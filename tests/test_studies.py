@@ -8,7 +8,8 @@ from conftest import PAPER_HERTZ_DT, PEERS, STEEL
 
 from dtcalc import Body, Pair, hertz_step, linear_step
 from dtcalc.criteria import criteria, edem_linear_stiffness, p_wave_time
-from dtcalc.engine import collide, contact_law
+from dtcalc.relations import paper_law
+from dtcalc.sim.headon import collide
 from dtcalc.studies import FIGURE5_REAL, FIGURE5_SCALED, figure, fit, scale
 
 
@@ -20,7 +21,7 @@ class TestFit:
         # simulate the same points independently, one collision at a time, and fit with numpy
         contact = (linear_step(STEEL) if model == "linear" else hertz_step(STEEL, velocity=0.5)).contact_time
         c = np.linspace(0.001, 0.05, 25)
-        law = contact_law(model, STEEL, 0.75)
+        law = paper_law(model, STEEL, 0.75)
         alpha = np.array([collide(law, 0.5, ci * contact, integrator=integrator).alpha[0] for ci in c])
         slope, intercept = np.polyfit(c, alpha, 1)
         assert result.slope == pytest.approx(slope, rel=1e-9)
@@ -150,7 +151,7 @@ class TestCompare:
     def test_verlet_stays_below_its_stability_limit(self):
         by = {r.criterion: r for r in criteria(STEEL, 0.5)}
         limit = by["stability of the damped linear spring"].time
-        omega = math.sqrt(contact_law("linear", STEEL, 0.75).stiffness / STEEL.effective_mass)
+        omega = math.sqrt(paper_law("linear", STEEL, 0.75).stiffness / STEEL.effective_mass)
         assert limit < 2 / omega
 
 

@@ -7,7 +7,8 @@ import pytest
 from conftest import STEEL
 
 from dtcalc import InvalidInput, hertz_step, linear_step
-from dtcalc.engine import collide, contact_law
+from dtcalc.relations import paper_law
+from dtcalc.sim.headon import collide
 from dtcalc.studies import onset_phase_values, solve, verify
 
 
@@ -72,7 +73,7 @@ def test_verify_rejects_both_phase_options():
 
 
 def worst_alpha(model, dt, integrator="verlet", phases=64):
-    law = contact_law(model, STEEL, 0.75)
+    law = paper_law(model, STEEL, 0.75)
     return float(collide(law, 0.5, dt, integrator=integrator, onset_phase=onset_phase_values(phases)).alpha.max())
 
 
@@ -91,7 +92,7 @@ def test_solve_brackets_the_target(model, integrator, target):
     # every point of the 0.5 % grid below the step stays within the target (no bisection steps above untried ones)
     grid = result.c_min * 1.005 ** np.arange(round(np.log(result.c_dt / result.c_min) / np.log(1.005)) + 1)
     assert grid[-1] * result.paper.contact_time == pytest.approx(result.dt, rel=1e-9)
-    law = contact_law(model, STEEL, 0.75)
+    law = paper_law(model, STEEL, 0.75)
     lanes = collide(
         law,
         0.5,
@@ -181,7 +182,7 @@ def test_a_friction_solve_run_in_the_round_of_its_references_is_the_solve_run_af
     from dtcalc.studies.solve import friction_solve_steps
 
     angles = (10.0, 40.0)
-    law = contact_law("hertz", STEEL, 0.75)
+    law = paper_law("hertz", STEEL, 0.75)
     tangential = tangential_law(law, STEEL, 0.3)
     simulation = Simulation(model="hertz", pair=STEEL, integrator="verlet", velocity=0.5,
                             phases=onset_phase_values(4), obliquity=Obliquity(friction=0.3))  # fmt: skip

@@ -89,7 +89,7 @@ class Progress:
         self._decided = False
 
     def __call__(self, fraction: float, lane_steps: float) -> None:
-        from ..engine import LANE_STEPS_PER_SECOND
+        from ..studies.settings import LANE_STEPS_PER_SECOND
 
         if not self._decided:
             self._decided = True

@@ -333,7 +333,7 @@ INTEGRATOR_HELP = (
 
 def integrator_option(default: str, help_text: str = INTEGRATOR_HELP):
     """``--integrator`` (imports the engine, hence numpy: for the commands that simulate)."""
-    from ..engine import INTEGRATORS
+    from ..sim.integrators import INTEGRATORS
 
     return click.option(
         "--integrator", "-i", type=click.Choice(INTEGRATORS), default=default, show_default=True, help=help_text
@@ -511,8 +511,8 @@ def _lammps_obliquity():
 
 def simulation_options(default_integrator: str):
     """Options shared by the commands that run the collision engine."""
-    from ..engine import CONTACT_ENDS, DEFAULT_MAX_STEPS
     from ..relations import LINEAR_DEFAULT_VELOCITY
+    from ..sim.headon import CONTACT_ENDS, DEFAULT_MAX_STEPS
 
     return options(
         velocity_option(

@@ -6,7 +6,6 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import engine
 from .._record import Record
 from ..bodies import DEFAULT_RESTITUTION, Pair
 from ..errors import InvalidInput
@@ -15,6 +14,7 @@ from ..relations import (
     paper_error,
     paper_fit,
 )
+from ..sim.headon import DEFAULT_MAX_STEPS, collide
 from .settings import (
     FIT_C_MAX,
     FIT_C_MIN,
@@ -134,7 +134,7 @@ def fit(
     points: int = FIT_POINTS,
     onset_phases: int | None = None,
     paper_setting: bool = False,
-    max_steps: int = engine.DEFAULT_MAX_STEPS,
+    max_steps: int = DEFAULT_MAX_STEPS,
     progress=None,
     simulation: Simulation | None = None,
 ) -> Fit:
@@ -162,7 +162,7 @@ def fit(
     check_count("points", points)
     c_dt = np.linspace(c_min, c_max, points)
     phases = sim.phases
-    result = engine.collide(
+    result = collide(
         sim.law,
         sim.normal_speed,
         np.repeat(c_dt * paper.contact_time, phases.size),

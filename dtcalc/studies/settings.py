@@ -9,12 +9,11 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import engine
 from .._record import Record
 from ..bodies import DEFAULT_RESTITUTION, Impact, Pair, pair_fields
 from ..errors import BodiesStick, InvalidInput
 from ..limits import check, check_count
-from ..models import NORMAL_MODELS
+from ..models import NORMAL_MODELS, Law
 from ..models import check_model as check_law_model
 from ..relations import (
     DEFAULT_ERROR,
@@ -22,8 +21,11 @@ from ..relations import (
     LINEAR_DEFAULT_VELOCITY,
     check_model,
     pair_rayleigh_time,
+    paper_law,
     step,
 )
+from ..sim.headon import DEFAULT_MAX_STEPS, check_contact_end, collide
+from ..sim.integrators import check_integrator
 
 DEFAULT_TOLERANCE = 0.5  # percentage points, verify's |α_sim − predicted|
 VERIFY_INTEGRATOR = "euler"  # verify checks the paper, whose scheme this is
@@ -37,6 +39,7 @@ LOCATE_START = 4e-3  # … from this C_ΔT up (the points below it too only wher
 LOCATE_BATCH = 16  # … 16 points at a time (a factor 4.6 in the step), up to the first miss
 SAFE_BELOW = 2.0  # the friction solve's fine scan starts this factor below the located miss
 OBLIQUE_LANE_COST = 10.0  # an oblique lane step costs about ten head-on ones (for progress estimates)
+LANE_STEPS_PER_SECOND = 5e7  # a rough rate of the head-on engine on one core, for work estimates
 STEP_OVERHEAD = 500.0  # one engine step, whatever its lanes, costs about this many head-on lane steps
 DEFAULT_RAYLEIGH_LIMIT = 0.4  # the recommended step's cap, a fraction of the Rayleigh time
 RAYLEIGH_WARNING = 0.4  # an answer above this fraction of T_R is warned about
@@ -115,13 +118,13 @@ REFERENCE_STEPS = 4000  # the converged restitution of a law: its contact in 400
 
 
 def converged_restitution(
-    law, velocity: float, max_steps: int = engine.DEFAULT_MAX_STEPS, contact_end: str = "overlap"
+    law, velocity: float, max_steps: int = DEFAULT_MAX_STEPS, contact_end: str = "overlap"
 ) -> tuple[float, float]:
     """(ζ, agreement): the restitution of the head-on collision converged in the step (velocity Verlet at
     the contact duration over 8000, with the same contact end), and its difference from the same at twice
     the step."""
     time = float(law.duration(velocity))
-    runs = engine.collide(
+    runs = collide(
         law, velocity, np.array([time / REFERENCE_STEPS, time / (2 * REFERENCE_STEPS)]), integrator="verlet",
         max_steps=max(max_steps, 40 * REFERENCE_STEPS), target_restitution=1.0, contact_end=contact_end,
     )  # fmt: skip
@@ -129,7 +132,7 @@ def converged_restitution(
     return fine, abs(fine - coarse)
 
 
-def paper_setting_law(model: str, pair: Pair, restitution) -> engine.ContactLaw:
+def paper_setting_law(model: str, pair: Pair, restitution) -> Law:
     """The collision the paper presumably simulated (reading notes §14): its masses mixed as its printed
     formulas suggest, eq 17 being written with the particle mass m.
 
@@ -241,7 +244,7 @@ class Simulation(Record):
         "error": DEFAULT_ERROR,
         "contact_end": "overlap",
         "phases": (0.0,),
-        "max_steps": engine.DEFAULT_MAX_STEPS,
+        "max_steps": DEFAULT_MAX_STEPS,
         "obliquity": None,
         "parts": None,
         "paper_setting": False,
@@ -253,8 +256,8 @@ class Simulation(Record):
         if values["model"] is None or values["pair"] is None:
             raise TypeError("a simulation needs the model and the pair")
         values["velocity"] = impact_velocity(values["model"], values["velocity"])
-        engine.check_integrator(values["integrator"])
-        engine.check_contact_end(values["contact_end"])
+        check_integrator(values["integrator"])
+        check_contact_end(values["contact_end"])
         phases = np.array(values["phases"], dtype=float).ravel()
         if phases.size == 0:
             raise InvalidInput("onset_phase", "none", "give at least one onset phase")
@@ -291,7 +294,7 @@ class Simulation(Record):
 
     @property
     def law(self):
-        """The contact law of the collision (:class:`dtcalc.engine.ContactLaw` or a composed law)."""
+        """The contact law of the collision (:class:`dtcalc.models.Law`: the paper's or a composed one)."""
         return self._contact_and_paper()[0]
 
     @property
@@ -343,7 +346,7 @@ class Simulation(Record):
                 raise InvalidInput("stiffness", stiffness, "the paper's setting takes its stiffness from eq 12")
             law = paper_setting_law(model, pair, restitution)
         else:
-            law = engine.contact_law(model, pair, restitution, stiffness=stiffness)
+            law = paper_law(model, pair, restitution, stiffness=stiffness)
         return law, step(model, pair, error=self.error, velocity=velocity, restitution=restitution, stiffness=stiffness)
 
 

@@ -7,7 +7,6 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import engine
 from .._record import Record
 from ..bodies import DEFAULT_RESTITUTION, Pair
 from ..errors import InvalidInput
@@ -16,6 +15,7 @@ from ..relations import (
     DEFAULT_ERROR,
     pair_rayleigh_time,
 )
+from ..sim.headon import DEFAULT_MAX_STEPS
 from ..sim.steps import run_steps
 from .settings import (
     DEFAULT_RAYLEIGH_LIMIT,
@@ -204,7 +204,7 @@ def solve(
     c_max: float = SOLVE_C_MAX,
     obliquity: Obliquity | None = None,
     angles=None,
-    max_steps: int = engine.DEFAULT_MAX_STEPS,
+    max_steps: int = DEFAULT_MAX_STEPS,
     progress=None,
     rayleigh_limit: float | None = DEFAULT_RAYLEIGH_LIMIT,
     oblique_normal: bool = True,
@@ -341,7 +341,7 @@ def head_on_solve_steps(sim: Simulation, c_min: float = SOLVE_C_MIN, c_max: floa
         law=law,
         velocity=velocity,
         rayleigh_time=float(pair_rayleigh_time(sim.pair)),
-        stability_limit=float(engine.stability_limit(law, velocity)),
+        stability_limit=float(law.stability_limit(velocity)),
         grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(grid[0] * contact_time),
         rayleigh_limit=rayleigh_limit,
@@ -524,7 +524,7 @@ def _solve_oblique_steps(
     common = dict(
         paper=paper, integrator=integrator, contact_end=contact_end, onset_phases=phases.size, error=error,
         c_min=c_min, c_max=c_max, law=law, velocity=speed, rayleigh_time=float(pair_rayleigh_time(pair)),
-        stability_limit=float(engine.stability_limit(law, speed)), friction=float(obliquity.friction),
+        stability_limit=float(law.stability_limit(speed)), friction=float(obliquity.friction),
         angles=tuple(float(a) for a in angles), dt_normal_only=head_on.dt if head_on else None,
         grid_points=located + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=judge.converged,
@@ -547,7 +547,7 @@ def oblique(
     contact_end: str = "overlap",
     onset_phases: int = 1,
     stiffness: float | None = None,
-    max_steps: int = engine.DEFAULT_MAX_STEPS,
+    max_steps: int = DEFAULT_MAX_STEPS,
     progress=None,
     simulation: Simulation | None = None,
 ):

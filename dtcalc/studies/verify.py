@@ -7,7 +7,6 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import engine
 from .._record import Record
 from ..bodies import DEFAULT_RESTITUTION, Pair
 from ..errors import InvalidInput
@@ -16,6 +15,8 @@ from ..relations import (
     DEFAULT_ERROR,
     paper_error,
 )
+from ..sim.headon import DEFAULT_MAX_STEPS, collide
+from ..sim.integrators import INTEGRATORS
 from .settings import (
     DEFAULT_TOLERANCE,
     OBLIQUE_LANE_COST,
@@ -34,7 +35,7 @@ class Verification(Record):
     """A simulated check of a step: ``alpha_sim`` is the worst over the onset phases (%).
 
     ``stability_limit`` (s) is the largest stable step of the contact
-    (:func:`dtcalc.engine.stability_limit`); above it the simulated collision is numerical
+    (:meth:`dtcalc.models.Law.stability_limit`); above it the simulated collision is numerical
     noise and is reported as unstable, not as a restitution. ``alpha_predicted`` is None
     where the paper's line gives no error (a negative α below its fitted range).
     """
@@ -188,7 +189,7 @@ def verify(
     tolerance: float = DEFAULT_TOLERANCE,
     paper_setting: bool = False,
     obliquity: Obliquity | None = None,
-    max_steps: int = engine.DEFAULT_MAX_STEPS,
+    max_steps: int = DEFAULT_MAX_STEPS,
     progress=None,
     parts=None,
     simulation: Simulation | None = None,
@@ -212,7 +213,7 @@ def verify(
     integrator : {"euler", "symplectic-euler", "verlet"}
         The integrator judged (default: the paper's explicit Euler); all three are simulated.
     contact_end : {"overlap", "force"}
-        See :func:`dtcalc.engine.collide`.
+        See :func:`dtcalc.sim.headon.collide`.
     onset_phase, onset_phases : float or int, optional
         One onset phase φ in [0, 1), or the number N of phases k/N judged by the worst.
     stiffness : float, optional
@@ -272,7 +273,7 @@ def _lane_steps(sim: Simulation, dt: float) -> float:
     """The work of one scheme at ``dt``, in lane steps: the lanes' steps plus each step's own overhead (one
     lane at a fine step costs far more than its lane steps: verify at 0.25 ns runs 700,000 steps of one lane)."""
     with np.errstate(all="ignore"):  # extreme inputs: the engine's own budget check reports them
-        per_lane = float(engine.estimated_duration(sim.law, sim.normal_speed)) / dt
+        per_lane = float(sim.law.duration(sim.normal_speed)) / dt
     if not math.isfinite(per_lane):
         per_lane = 0.0
     return per_lane * (sim.phases.size + STEP_OVERHEAD)
@@ -282,13 +283,13 @@ def _verify_head_on(sim: Simulation, dt, given, predicted, tolerance) -> Verific
     """verify head-on (or oblique without friction): the chosen integrator first, then the other two at the
     same step, one progress bar over all three."""
     law, velocity, paper = sim.law, sim.normal_speed, sim.paper
-    limit = float(engine.stability_limit(law, velocity))
+    limit = float(law.stability_limit(velocity))
     steps = _lane_steps(sim, dt)
-    work = _Work(sim.progress, len(engine.INTEGRATORS) * steps)
+    work = _Work(sim.progress, len(INTEGRATORS) * steps)
     by_integrator = {}
     chosen = None
-    for scheme in (sim.integrator, *[s for s in engine.INTEGRATORS if s != sim.integrator]):
-        result = engine.collide(
+    for scheme in (sim.integrator, *[s for s in INTEGRATORS if s != sim.integrator]):
+        result = collide(
             law,
             velocity,
             dt,
@@ -303,7 +304,7 @@ def _verify_head_on(sim: Simulation, dt, given, predicted, tolerance) -> Verific
         if scheme == sim.integrator:
             chosen = result
     work.done()
-    by_integrator = {s: by_integrator[s] for s in engine.INTEGRATORS}
+    by_integrator = {s: by_integrator[s] for s in INTEGRATORS}
     return Verification(
         paper,
         dt,
@@ -331,19 +332,19 @@ def _verify_oblique(sim: Simulation, dt, given, predicted, tolerance) -> Verific
     from ..oblique_study import reference
 
     law, paper = sim.law, sim.paper
-    limit = float(engine.stability_limit(law, sim.normal_speed))
+    limit = float(law.stability_limit(sim.normal_speed))
     steps = _lane_steps(sim, dt)
     impact = sim.obliquity.impact(sim.velocity)
     # progress in stages: the reference (ΔT/1000 … ΔT/8000), then each integrator (the oblique engine's lane
     # steps counted as OBLIQUE_LANE_COST head-on ones)
     ref_steps = 15000.0 * (4 + STEP_OVERHEAD) * OBLIQUE_LANE_COST
-    work = _Work(sim.progress, ref_steps + len(engine.INTEGRATORS) * steps * OBLIQUE_LANE_COST)
+    work = _Work(sim.progress, ref_steps + len(INTEGRATORS) * steps * OBLIQUE_LANE_COST)
     stage = work.stage(ref_steps)
     (ref,) = reference(law, sim.tangential, sim.pair, [impact], paper.contact_time, contact_end=sim.contact_end)
     if stage is not None:
         stage(1.0)
     checks = {}
-    for scheme in engine.INTEGRATORS:
+    for scheme in INTEGRATORS:
         stage = work.stage(steps * OBLIQUE_LANE_COST)
         checks[scheme] = check_impact(sim.replace(integrator=scheme), impact, dt, ref=ref)
         if stage is not None:
