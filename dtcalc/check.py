@@ -531,12 +531,12 @@ def judge_deck(
     friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check.
     With ``share_sizes`` pairs of one law and material pair share one collision whatever their sizes, an
     approximation (see :func:`_tangential_kind`); without, every pair's α_t is that of its own collision."""
-    from .oblique_study import AngleJudge
     from .sim import processes
     from .sim.steps import lockstep, run_together
     from .studies import Obliquity, Simulation, converged_restitution, onset_phase_values
     from .studies.settings import SOLVE_INTEGRATOR
     from .studies.solve import friction_solve_steps, head_on_solve_steps
+    from .studies.tangential import AngleJudge
 
     refuse_not_yet_judged(deck)
     if velocity is None:

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from conftest import PAPER_HERTZ_DT, options
 
-from dtcalc.batch import BadInputFile, BatchResult, compute, read_classes
+from dtcalc.studies.batch import BadInputFile, BatchResult, compute, read_classes
 
 CLASSES = """radius,velocity,density,youngs,poisson,restitution,model
 0.03,0.5,8000,210e9,0.3,0.75,hertz
@@ -199,7 +199,7 @@ def test_compute_arrays_match_the_api():
 
 
 def test_forked_formatting_writes_the_same_bytes(monkeypatch):
-    import dtcalc.batch as batch
+    import dtcalc.studies.batch as batch
 
     rng = np.random.default_rng(3)
     text = "radius,velocity,model\n" + "".join(

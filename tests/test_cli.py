@@ -360,7 +360,7 @@ def test_solve_without_friction_loads_no_oblique_engine():
     # the scan is written as steps (for check, which runs many in lockstep): run alone and head-on it needs no
     # oblique collision, so not the oblique engine's modules either (17 ms of start-up)
     args = ["solve", "hertz", "-r", "0.03", "-v", "0.5", "--onset-phases", "1", "-f", "value"]
-    printed, imported = _modules_after(args, ("dtcalc.sim.oblique", "dtcalc.sim.steps", "dtcalc.oblique_study"))
+    printed, imported = _modules_after(args, ("dtcalc.sim.oblique", "dtcalc.sim.steps", "dtcalc.studies.tangential"))
     assert float(printed) > 0 and imported == ["dtcalc.sim.steps"]
 
 

@@ -465,7 +465,7 @@ def test_at_80_columns_no_number_or_word_is_broken(dtcalc, monkeypatch, name):
     ],
 )
 def test_batch_line_numbers_with_any_line_ends_and_blank_rows(text):
-    from dtcalc.batch import read_classes
+    from dtcalc.studies.batch import read_classes
 
     classes = read_classes(text)
     assert len(classes) == 2

@@ -1,4 +1,4 @@
-"""verify, solve, oblique and figure with friction: the tangential error of a step (dtcalc/oblique_study.py)."""
+"""verify, solve, oblique and figure with friction: the tangential error of a step (dtcalc/studies/tangential.py)."""
 
 import csv
 import io
@@ -11,10 +11,10 @@ from conftest import STEEL
 
 from dtcalc import hertz_step
 from dtcalc.models.tangential import tangential_law
-from dtcalc.oblique_study import Impact, reference, rigid_limit
 from dtcalc.relations import paper_law
 from dtcalc.sim.oblique import collide_oblique
 from dtcalc.studies import Obliquity, onset_phase_values, solve, verify
+from dtcalc.studies.tangential import Impact, reference, rigid_limit
 
 HERTZ = ["hertz", "-r", "3cm", "-v", "0.5"]
 KEYS = [
@@ -77,7 +77,7 @@ def test_the_tangential_error_is_bounded_head_on_where_the_spin_error_diverges(d
 def test_the_tangential_error_reads_off_the_normalised_recoil():
     # α_t = (2/7)·100·|ΔΨ₂|, Ψ₂ = w_after/(μ(1 + e_n)v_n) (Maw, Barber and Fawcett): for solid spheres the
     # contact point's slip changes by (7/2)·J_t/m*, and μ(1 + e_n)v_n·m* = μ|J_n|
-    from dtcalc.oblique_study import slip_velocity
+    from dtcalc.studies.tangential import slip_velocity
 
     for angle, dt in ((5.0, 5e-6), (20.0, 2.5e-5), (60.0, 1e-5)):
         data = verify(
@@ -381,8 +381,8 @@ def test_solve_with_friction_reports_progress():
 def test_a_judgement_run_in_the_round_of_its_references_is_the_judgement_run_after_them():
     """``lockstep`` sends a round's results in the order given, so a judge's references and a judgement (whose
     lanes need no reference, whose α_t does) run as one round, as check judges the deck's step."""
-    from dtcalc.oblique_study import AngleJudge
     from dtcalc.sim.steps import _collide, lockstep, run_steps
+    from dtcalc.studies.tangential import AngleJudge
 
     law = paper_law("hertz", STEEL, 0.75)
     tangential = tangential_law(law, STEEL, 0.3)

@@ -176,10 +176,10 @@ def test_a_friction_solve_run_in_the_round_of_its_references_is_the_solve_run_af
     """check runs each kind's friction solve in the round of its judge's references (the solve's first lanes
     need no reference, only their α_t does): the same solution, to the last digit, in one round fewer."""
     from dtcalc.models.tangential import tangential_law
-    from dtcalc.oblique_study import AngleJudge
     from dtcalc.sim.steps import _collide, lockstep
     from dtcalc.studies import Obliquity, Simulation
     from dtcalc.studies.solve import friction_solve_steps
+    from dtcalc.studies.tangential import AngleJudge
 
     angles = (10.0, 40.0)
     law = paper_law("hertz", STEEL, 0.75)

@@ -6,15 +6,15 @@ import sys
 
 import click
 
-from ..batch import WALLS, compute, read_classes
 from ..errors import BadInputFile
 from ..files import write_atomically
 from ..relations import MODELS
+from ..studies.batch import WALLS, compute, read_classes
 from . import Command
 from .console import Progress, command_path, emit, quiet_option, warn_all
 from .params import MODEL, OutputPath, error_option, integrator_option
 
-# verify's default, the paper's scheme (dtcalc.studies.VERIFY_INTEGRATOR; batch does not import the studies)
+# verify's default, the paper's scheme (dtcalc.studies.VERIFY_INTEGRATOR; batch does not import the simulation settings)
 BATCH_INTEGRATOR = "euler"
 
 

@@ -6,7 +6,6 @@ import click
 
 from ..bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_YOUNGS, Body
 from ..files import write_atomically
-from ..oblique_study import AngleTable
 from ..output import render
 from ..studies import (
     FIGURE_NUMBERS,
@@ -24,6 +23,7 @@ from ..studies import figure as figure_data
 from ..studies import fit as run_fit
 from ..studies import oblique as run_oblique
 from ..studies import scale as run_scale
+from ..studies.tangential import AngleTable
 from . import Command
 from .console import Progress, emit, quiet_option, warn
 from .params import (

@@ -33,7 +33,7 @@ VIEW_OF = {
     "dtcalc.studies.compare": "studies",
     "dtcalc.studies.scale": "studies",
     "dtcalc.studies.figures": "studies",
-    "dtcalc.oblique_study": "studies",
+    "dtcalc.studies.tangential": "studies",
     "dtcalc.check": "check",
 }
 

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from ..oblique_study import AngleTable
 from ..studies import Comparison, FigureData, Fit, Scaling
+from ..studies.tangential import AngleTable
 from .fields import si_unit, table_unit
 from .registry import register, view
 from .tables import SETTING_TEXT, Grid, View, header, number_text, quantity, step_text

@@ -1,4 +1,6 @@
-"""Studies built on the relations and the engine: verify, solve, fit, compare, scale, figures.
+"""Studies built on the relations and the engine: verify, solve, fit, compare, scale, figures; the
+tangential error α_t of an oblique collision (:mod:`~dtcalc.studies.tangential`, which verify, solve
+and check use) and the steps of a table of particle classes (:mod:`~dtcalc.studies.batch`).
 
 Each takes plain numbers (SI; ``error`` is α in %) and returns a small result record with an
 ``as_dict()`` of SI values under snake_case keys; none prints or reads options. One module per study;

@@ -200,7 +200,7 @@ class Obliquity(Record):
         return self.friction > 0 and (self.angle > 0 or self.spin_a != 0 or self.spin_b != 0)
 
     def impact(self, velocity: float):
-        """The :class:`~dtcalc.oblique_study.Impact` of relative speed ``velocity`` (m/s)."""
+        """The :class:`~dtcalc.bodies.Impact` of relative speed ``velocity`` (m/s)."""
         return Impact(velocity, self.angle, self.spin_a, self.spin_b)
 
     def at_angle(self, angle: float) -> Obliquity:

@@ -449,7 +449,7 @@ def _solve_oblique_steps(
     factor below its answer (or at ``c_min``). The answer and every grid step from the scan's
     start up to it meet the target; below the scan's start the steps were judged on the locating
     pass only."""
-    from ..oblique_study import DEFAULT_ANGLES, AngleJudge
+    from .tangential import DEFAULT_ANGLES, AngleJudge
 
     law, pair, speed, paper, obliquity, phases = sim.law, sim.pair, sim.velocity, sim.paper, sim.obliquity, sim.phases
     error, integrator, contact_end = sim.error, sim.integrator, sim.contact_end
@@ -553,10 +553,10 @@ def oblique(
 ):
     """One step judged over impact angles (default 0, 5, …, 85°): e_n, e_t, rebound angle, spin, α and
     α_t beside the converged collision and the rigid-body Coulomb limit
-    (:func:`dtcalc.oblique_study.angle_table`). ``dt`` defaults to the paper's step for ``error`` at the
+    (:func:`dtcalc.studies.tangential.angle_table`). ``dt`` defaults to the paper's step for ``error`` at the
     relative speed ``velocity``. ``obliquity`` (required) gives the friction, spins and tangential law;
     ``simulation`` may give every setting but ``angles`` and ``dt`` at once, its obliquity included."""
-    from ..oblique_study import DEFAULT_ANGLES, angle_table
+    from .tangential import DEFAULT_ANGLES, angle_table
 
     if simulation is None and obliquity is None:
         raise TypeError("oblique() needs the obliquity (its friction), or simulation=")

@@ -225,7 +225,7 @@ def verify(
     obliquity : Obliquity, optional
         An oblique, frictional impact: the angle, friction, spins and tangential law. ``velocity`` is
         then the relative speed, of which v_n = v·cos θ is the normal part; with friction the verdict
-        is max(α, α_t) (:mod:`dtcalc.oblique_study`).
+        is max(α, α_t) (:mod:`dtcalc.studies.tangential`).
     max_steps : int
         The step budget of one collision.
     parts : dtcalc.models.Parts, optional
@@ -328,8 +328,8 @@ def _verify_head_on(sim: Simulation, dt, given, predicted, tolerance) -> Verific
 def _verify_oblique(sim: Simulation, dt, given, predicted, tolerance) -> Verification:
     """verify for a frictional oblique impact: the chosen integrator and the others at the same step,
     each judged by max(α, α_t), against one converged reference."""
-    from ..oblique_study import check as check_impact
-    from ..oblique_study import reference
+    from .tangential import check as check_impact
+    from .tangential import reference
 
     law, paper = sim.law, sim.paper
     limit = float(law.stability_limit(sim.normal_speed))

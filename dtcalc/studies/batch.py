@@ -15,10 +15,10 @@ import re
 
 import numpy as np
 
-from .bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
-from .errors import BadInputFile, InvalidInput, OutOfNumericRange
-from .limits import LIMITS
-from .relations import (
+from ..bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
+from ..errors import BadInputFile, InvalidInput, OutOfNumericRange
+from ..limits import LIMITS
+from ..relations import (
     DEFAULT_ERROR,
     MODELS,
     STUDIED_RADIUS,
@@ -27,7 +27,7 @@ from .relations import (
     paper_fit,
     paper_law,
 )
-from .units import parse_quantity
+from ..units import parse_quantity
 
 REQUIRED = ("radius", "velocity")
 NUMERIC = ("radius", "velocity", "density", "youngs", "poisson", "restitution")
@@ -519,7 +519,7 @@ def body_fields(body: Body) -> tuple:
 
 def _simulated_alpha(classes: Classes, dt, integrator, fixed_b, progress) -> np.ndarray:
     """The simulated α (%) of each row at its step: the contact law per lane, one engine call per model."""
-    from .sim.headon import collide
+    from ..sim.headon import collide
 
     n = len(classes)
     full = {name: np.broadcast_to(value, (n,)) for name, value in classes.values.items()}

@@ -21,11 +21,11 @@ from typing import ClassVar
 
 import numpy as np
 
-from ._record import Record
-from .bodies import Impact, Pair
-from .sim.headon import DEFAULT_MAX_STEPS
-from .sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
-from .sim.steps import run_steps
+from .._record import Record
+from ..bodies import Impact, Pair
+from ..sim.headon import DEFAULT_MAX_STEPS
+from ..sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
+from ..sim.steps import run_steps
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
 REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
