@@ -135,18 +135,6 @@ def linear_dt(contact_time, error):
     return contact_time * linear_c_dt(error)  # eq 22
 
 
-def linear_error(c_dt):
-    """α (%) that eq 22 predicts at the fraction C_ΔT: 841.25·C_ΔT − 0.3776."""
-    slope, offset = LINEAR_FIT
-    return slope * c_dt - offset
-
-
-def hertz_error(c_dt):
-    """α (%) that eq 23 predicts at the fraction C_ΔT: 142.049·2.9432·C_ΔT − 0.3854."""
-    slope, offset = HERTZ_FIT
-    return slope * HERTZ_TIME_FACTOR * c_dt - offset
-
-
 def paper_error(model: str, c_dt):
     """The α (%) eq 22 (linear) or eq 23 (hertz) predicts at the fraction C_ΔT."""
     return paper_fit(model).error(c_dt)

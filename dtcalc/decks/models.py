@@ -121,17 +121,10 @@ def tangential_parts_of(contact, law, pair) -> TangentialParts | None:
     return TangentialParts(t, mu, kt or 0.0, None, coeffs.get("damping_ratio", 0.0), "lammps")
 
 
-def tangential_of(contact, law, pair):
-    """The tangential law of ``contact`` with its friction, or None (:func:`tangential_parts_of`)."""
-    parts = tangential_parts_of(contact, law, pair)
-    return None if parts is None else parts.law(law, pair)
-
-
 __all__ = [
     "UNJUDGED_TANGENTIAL",
     "TangentialParts",
     "law_of",
     "liggghts_hooke_kn",
-    "tangential_of",
     "tangential_parts_of",
 ]

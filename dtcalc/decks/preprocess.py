@@ -27,8 +27,7 @@ MAX_INCLUDE_DEPTH = 16
 MAX_SUBSTITUTIONS = 1000  # per line: deeper means a variable defined through itself
 MAX_DEPTH = 50  # nested variable references in a formula
 
-# the styles of `variable` whose (first) value is a word, and those skipped until something reads them
-TEXT_STYLES = {"index", "string", "loop", "world", "universe", "uloop", "getenv", "internal", "format"}
+# the styles of `variable` skipped until something reads them
 SKIPPED_STYLES = {"atom", "atomfile", "python", "vector", "file", "timer"}
 # thermo keywords: known only during a run
 THERMO = {"step", "elapsed", "elaplong", "dt", "time", "cpu", "tpcpu", "spcpu", "cpuremain", "part", "timeremain",

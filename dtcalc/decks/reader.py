@@ -95,7 +95,6 @@ class DeckReader:
         self.pre = Preprocessor(variables, quotes_protect=liggghts)
         self.strict = strict
         self.units = None
-        self.units_where = None
         self.engine = None
         self.dimension = 3
         self.timestep = self.timestep_where = None
@@ -220,7 +219,7 @@ class DeckReader:
             self.fail(where, f"units {style}: dtcalc reads si, cgs and lj units only")
         if self.units is not None and self.units != style and (self.timestep or self.classes or self.props):
             self.fail(where, f"units {style}: the units change after values were given in {self.units}")
-        self.units, self.units_where = style, where
+        self.units = style
 
     def c_atom_style(self, where, args):
         self.need(where, args, 1, "atom_style STYLE")
