@@ -166,7 +166,15 @@ def make_law(
         model, pair, stiffness=stiffness, contact_time=contact_time, restitution=restitution, effective_mass=m,
         surface_energy=surface_energy,
     )  # fmt: skip
-    factor = None
+    c, q, factor, restitution = _damping_part(model, normal, m, damping, restitution, damping_coefficient)
+    part = None if cohesion is None else _cohesion_part(cohesion, cohesion_energy_density, pair)
+    name = model if cohesion is None else f"{model}+{cohesion}"
+    return Law(name, normal, c, q, m, restitution, part, damping, factor)
+
+
+def _damping_part(model: str, normal: Normal, m, damping: str, restitution, damping_coefficient):
+    """The damping of the law: (its coefficient c, its exponent q in δ, the factor of a LAMMPS damping or
+    None, the restitution the law keeps: ζ or e, or None when a coefficient sets the damping)."""
     if damping == "restitution":
         if restitution is None:
             raise InvalidInput("restitution", "missing", "the restitution damping needs the restitution ζ")
@@ -178,29 +186,30 @@ def make_law(
                 "damping", damping, f"the {model} model has no restitution damping; name one of LAMMPS' dampings"
             )
         c, q = power
+        return c, q, None, restitution
+    if damping == "tsuji":
+        if restitution is None:
+            raise InvalidInput("restitution", "missing", "tsuji damping takes the restitution e")
+        if damping_coefficient is not None:
+            raise InvalidInput("damping_coefficient", damping_coefficient, "tsuji damping takes e instead")
+        factor = tsuji_eta(restitution)
     else:
-        if damping == "tsuji":
-            if restitution is None:
-                raise InvalidInput("restitution", "missing", "tsuji damping takes the restitution e")
-            if damping_coefficient is not None:
-                raise InvalidInput("damping_coefficient", damping_coefficient, "tsuji damping takes e instead")
-            factor = tsuji_eta(restitution)
-        else:
-            if damping_coefficient is None:
-                raise InvalidInput("damping_coefficient", "missing", f"{damping} damping needs its coefficient")
-            factor = check("damping_coefficient", damping_coefficient)
-            restitution = None
-        c, q = power_form(damping, normal, m, factor) if normal.has_power_form else (None, None)
-    part = None
-    if cohesion is not None:
-        if cohesion not in COHESION_MODELS:
-            raise InvalidInput("cohesion", cohesion, f"it must be one of {', '.join(COHESION_MODELS)}")
-        if cohesion_energy_density is None:
-            raise InvalidInput("cohesion_energy_density", "missing", "sjkr cohesion needs its energy density (J/m³)")
-        check("cohesion_energy_density", cohesion_energy_density)
-        part = COHESION_MODELS["sjkr"](cohesion_energy_density, pair.a.radius, None if pair.is_wall else pair.b.radius)
-    name = model if cohesion is None else f"{model}+{cohesion}"
-    return Law(name, normal, c, q, m, restitution, part, damping, factor)
+        if damping_coefficient is None:
+            raise InvalidInput("damping_coefficient", "missing", f"{damping} damping needs its coefficient")
+        factor = check("damping_coefficient", damping_coefficient)
+        restitution = None
+    c, q = power_form(damping, normal, m, factor) if normal.has_power_form else (None, None)
+    return c, q, factor, restitution
+
+
+def _cohesion_part(cohesion: str, cohesion_energy_density, pair):
+    """The cohesion part named (``"sjkr"``) with its energy density k (J/m³), for ``pair``."""
+    if cohesion not in COHESION_MODELS:
+        raise InvalidInput("cohesion", cohesion, f"it must be one of {', '.join(COHESION_MODELS)}")
+    if cohesion_energy_density is None:
+        raise InvalidInput("cohesion_energy_density", "missing", "sjkr cohesion needs its energy density (J/m³)")
+    check("cohesion_energy_density", cohesion_energy_density)
+    return COHESION_MODELS["sjkr"](cohesion_energy_density, pair.a.radius, None if pair.is_wall else pair.b.radius)
 
 
 def __getattr__(name: str):

@@ -22,8 +22,6 @@ def verify_view(result) -> View:
     integrator = result.integrator
     tag = f" [{integrator}]"
     paper = result.paper
-    source = "given (--dt)" if result.dt_given else f"the paper's {paper.equation} for α = {result.error:g} %"
-    unstable = ("unstable: Δt above the stability limit", "", "—", "")
     if result.stable:
         simulation = [(f"{label(k)}{tag}", symbol(k), *display(k, data[k])) for k in SIMULATION_KEYS]
     else:
@@ -31,77 +29,86 @@ def verify_view(result) -> View:
             (f"simulated collision{tag}", "", "unstable", ""),
             quantity("stability_fraction", result.dt / result.stability_limit, fmt=".4g"),
         ]
+    oblique = oblique_rows(result, data, tag)
+    sections = [
+        ("Inputs", _input_rows(result, data)),
+        ("Contact law", [*CONTACT_LAW_KEYS, ("simulated collision", "", SETTING_TEXT[result.paper_setting], "")]),
+        (f"Simulation, {integrator}", simulation),
+        *oblique,
+        ("All integrators at this step (worst phase)", _integrator_rows(result)),
+        ("Verdict", _verdict_rows(result, tag)),
+    ]
+    title = f"verify {paper.model}: is the error of this step within {result.error:g} %?"
+    return View(title, sections, data, _verify_notes(result, data))
+
+
+CONTACT_LAW_KEYS = (
+    "law",
+    "stiffness",
+    "hertz_stiffness",
+    "damping_model",
+    "damping_coefficient",
+    "damping_exponent",
+    "surface_energy",
+    "cohesion",
+    "cohesion_energy_density",
+    "damping",
+    "restitution_converged",
+    "restitution_agreement",
+    "contact_time",
+    "contact_time_equation",
+    "c_dt",
+    "steps_per_contact",
+    "stability_limit",
+    "contact_end",
+    "onset_phases",
+)
+
+
+def _input_rows(result, data) -> list:
+    paper = result.paper
+    source = "given (--dt)" if result.dt_given else f"the paper's {paper.equation} for α = {result.error:g} %"
+    return [
+        *input_rows(PAIR_INPUTS, paper.pair),
+        *(["angle", "velocity_normal"] if data.get("angle") else []),
+        quantity("dt", result.dt),
+        ("time step from", "", source, ""),
+    ]
+
+
+def _integrator_rows(result) -> list:
+    """The error of every integrator at the step (the tangential ones too), or one row: unstable."""
+    if not result.stable:
+        return [("unstable: Δt above the stability limit", "", "—", "")]
+    return [
+        quantity(f"alpha_{_key(name)}", a, f"simulated error [{name}]", missing="unstable")
+        for name, a in result.alpha_by_integrator.items()
+    ] + [
+        quantity(f"alpha_tangential_{_key(name)}", a, f"tangential error [{name}]")
+        for name, a in (result.alpha_tangential_by_integrator or {}).items()
+        if a is not None
+    ]
+
+
+def _verdict_rows(result, tag: str) -> list:
     predicted = quantity(
         "alpha_predicted",
         result.alpha_predicted,
         missing="does not apply (the line is negative here)"
-        if paper.dt is not None
+        if result.paper.dt is not None
         else "none (the paper fitted no step to this law)",
     )
     confirmed = {None: "—", True: "yes", False: "NO"}[result.confirmed]
-    oblique = oblique_rows(result, data, tag)
-    sections = [
-        (
-            "Inputs",
-            [
-                *input_rows(PAIR_INPUTS, paper.pair),
-                *(["angle", "velocity_normal"] if data.get("angle") else []),
-                quantity("dt", result.dt),
-                ("time step from", "", source, ""),
-            ],
-        ),
-        (
-            "Contact law",
-            [
-                "law",
-                "stiffness",
-                "hertz_stiffness",
-                "damping_model",
-                "damping_coefficient",
-                "damping_exponent",
-                "surface_energy",
-                "cohesion",
-                "cohesion_energy_density",
-                "damping",
-                "restitution_converged",
-                "restitution_agreement",
-                "contact_time",
-                "contact_time_equation",
-                "c_dt",
-                "steps_per_contact",
-                "stability_limit",
-                "contact_end",
-                "onset_phases",
-                ("simulated collision", "", SETTING_TEXT[result.paper_setting], ""),
-            ],
-        ),
-        (f"Simulation, {integrator}", simulation),
-        *oblique,
-        (
-            "All integrators at this step (worst phase)",
-            [
-                quantity(f"alpha_{_key(name)}", a, f"simulated error [{name}]", missing="unstable")
-                for name, a in result.alpha_by_integrator.items()
-            ]
-            + [
-                quantity(f"alpha_tangential_{_key(name)}", a, f"tangential error [{name}]")
-                for name, a in (result.alpha_tangential_by_integrator or {}).items()
-                if a is not None
-            ]
-            if result.stable
-            else [unstable],
-        ),
-        (
-            "Verdict",
-            [
-                quantity("error", result.error, "error target", fmt="g"),
-                *([quantity("alpha_judged", result.alpha_judged, tag=tag)] if result.tangential_judged else []),
-                predicted,
-                (f"α_sim within the target{tag}", "", "yes" if result.passed else "NO", ""),
-                (f"prediction confirmed |α_sim − predicted| ≤ {result.tolerance:g}{tag}", "", confirmed, ""),
-            ],
-        ),
+    return [
+        quantity("error", result.error, "error target", fmt="g"),
+        *([quantity("alpha_judged", result.alpha_judged, tag=tag)] if result.tangential_judged else []),
+        predicted,
+        (f"α_sim within the target{tag}", "", "yes" if result.passed else "NO", ""),
+        (f"prediction confirmed |α_sim − predicted| ≤ {result.tolerance:g}{tag}", "", confirmed, ""),
     ]
+
+
+def _verify_notes(result, data) -> list[str]:
     notes = []
     if not result.tangential_judged:
         notes.append(NOT_JUDGED)
@@ -109,14 +116,14 @@ def verify_view(result) -> View:
         notes.append(REFERENCE_NOT_CONVERGED.format(data["reference_agreement"] * 100))
     elif data.get("spin_error_small_impulse"):
         notes.append(SMALL_IMPULSE_NOTE)
-    if integrator == "euler" and result.stable:
+    if result.integrator == "euler" and result.stable:
         notes.append(
             "The paper's steps were fitted with explicit Euler. Codes that use velocity Verlet "
             "(LAMMPS, LIGGGHTS, MercuryDPM) have errors "
             f"{result.alpha_by_integrator['verlet']:.3g} % here; `dtcalc solve` finds the largest "
             "step for the integrator you run."
         )
-    return View(f"verify {paper.model}: is the error of this step within {result.error:g} %?", sections, data, notes)
+    return notes
 
 
 REFERENCE_NOT_CONVERGED = (
