@@ -1,4 +1,11 @@
-"""solve: the largest step within the target, every step of the scan below it too; the oblique study."""
+"""solve: the largest step within the target, every step of the scan below it too; the oblique study.
+
+α(C_ΔT) is rugged, so no smooth root finder is used: C_ΔT is scanned upward on a geometric grid
+0.5 % apart from ``c_min`` to the first point exceeding the target (in batches of collisions), and
+the answer is the grid point before it. There is no bisection afterwards: a step bisected inside the
+last bracket would be an answer above steps never simulated, and the promise is that the answer and
+every step of the grid below it meet the target.
+"""
 
 from __future__ import annotations
 
@@ -215,26 +222,15 @@ def solve(
     normal_only: bool = True,
 ) -> Solution:
     """The largest Δt whose simulated α, worst over ``onset_phases`` onset phases, is ≤ ``error``,
-    with every step of the scan below it within ``error`` too.
-
-    α(C_ΔT) is rugged, so no smooth root finder is used: C_ΔT is scanned upward on a geometric
-    grid 0.5 % apart from ``c_min`` to the first point exceeding the target (in batches of
-    collisions), and the answer is the grid point before it. There is no bisection afterwards: a
-    step bisected inside the last bracket would be an answer above steps never simulated, and the
-    promise is that the answer and every step of the grid below it meet the target.
+    with every step of the scan below it within ``error`` too (the scan: the module's docstring).
 
     Parameters
     ----------
-    model : {"linear", "hertz", "dmt", "jkr"}
-        The normal part of the contact law (the paper fitted its steps to linear and hertz).
-    pair : Pair
-        The colliding bodies.
-    error : float
-        The error target α, %.
-    velocity : float, optional
-        The relative impact velocity, m/s (required for ``hertz``).
-    restitution : float
-        ζ, in (0, 1].
+    model, pair : {"linear", "hertz", "dmt", "jkr"}, Pair
+        The normal part of the contact law (the paper fitted its steps to linear and hertz) and the
+        colliding bodies.
+    error, velocity, restitution : float
+        The error target α (%), the relative impact velocity (m/s; optional, required for ``hertz``), ζ in (0, 1].
     integrator : {"euler", "symplectic-euler", "verlet"}
         The integrator your code runs (default: velocity Verlet).
     onset_phases : int
@@ -276,6 +272,15 @@ def solve(
         onset_phases=onset_phases, stiffness=stiffness, obliquity=obliquity, max_steps=max_steps, progress=progress,
         parts=parts,
     )  # fmt: skip
+    return _solve_simulation(
+        sim, angles, c_min, c_max, rayleigh_limit, oblique_normal, judge, safe_below or SAFE_BELOW, normal_only
+    )
+
+
+def _solve_simulation(
+    sim: Simulation, angles, c_min, c_max, rayleigh_limit, oblique_normal, judge, safe_below, normal_only
+) -> Solution:
+    """:func:`solve` of the settings ``sim``, the scan's range checked: head-on, or with friction."""
     sim = _angles_scanned(sim)
     check("c_min", c_min)
     check("c_max", c_max)
@@ -284,9 +289,7 @@ def solve(
     if rayleigh_limit is not None:
         check("rayleigh_limit", rayleigh_limit)
     if sim.obliquity is not None and sim.obliquity.friction > 0:
-        return _solve_oblique(
-            sim, angles, c_min, c_max, rayleigh_limit, oblique_normal, judge, safe_below or SAFE_BELOW, normal_only
-        )
+        return _solve_oblique(sim, angles, c_min, c_max, rayleigh_limit, oblique_normal, judge, safe_below, normal_only)
     return _solve_head_on(sim, c_min, c_max, rayleigh_limit)
 
 
@@ -449,34 +452,24 @@ def _solve_oblique_steps(
     factor below its answer (or at ``c_min``). The answer and every grid step from the scan's
     start up to it meet the target; below the scan's start the steps were judged on the locating
     pass only."""
-    from .tangential import DEFAULT_ANGLES, AngleJudge
+    from .tangential import DEFAULT_ANGLES
 
-    law, pair, speed, paper, obliquity, phases = sim.law, sim.pair, sim.velocity, sim.paper, sim.obliquity, sim.phases
-    error, integrator, contact_end = sim.error, sim.integrator, sim.contact_end
+    law, paper, phases = sim.law, sim.paper, sim.phases
+    contact_time = paper.contact_time
     angles = np.array(DEFAULT_ANGLES if angles is None else angles, dtype=float)
     check("angle", angles)
-    tangential = judge.tangential if judge is not None else obliquity.law(law, pair)  # (a deck's own, in a judge)
-    contact_time = paper.contact_time
     cost_per_point = angles.size * OBLIQUE_LANE_COST  # head-on lane steps per (grid point, phase), times C_ΔT
     if judge is None:
-        judge = yield from AngleJudge(
-            law, tangential, pair, speed, angles, contact_time, spin_a=obliquity.spin_a, spin_b=obliquity.spin_b,
-            integrator=integrator, contact_end=contact_end, max_steps=sim.max_steps, normal=oblique_normal,
-            prepared=False,
-        ).prepare()  # fmt: skip
+        judge = yield from _angle_judge(sim, angles, oblique_normal)
     angles = judge.angles  # (its references may come in the round of this solve's first jobs: read at the end)
-
-    def worst(dts, phases, report=None):
-        by_dt, governing, _alpha, _alpha_t = yield from judge.judge_steps(dts, phases)
-        if report is not None:
-            report(1.0)
-        return by_dt, governing
 
     # the locating pass: 10 % apart, every 8th phase (under a second: no bar of its own)
     coarse = solve_grid(c_min, c_max, LOCATE_RATIO)
     few = phases[:: max(1, phases.size // LOCATE_PHASES)]
     fine_all = solve_grid(c_min, c_max)
-    located, miss = yield from _locate_steps(lambda dts: worst(dts, few), coarse, contact_time, error)
+    located, miss = yield from _locate_steps(
+        lambda dts: _judged_worst(judge, dts, few), coarse, contact_time, sim.error
+    )
     # the fine scan, every phase, from a factor safe_below below the located miss
     start_c = max(c_min, (c_max if miss is None else miss) / safe_below)
     end_c = c_max if miss is None else miss * LOCATE_RATIO
@@ -485,6 +478,58 @@ def _solve_oblique_steps(
     work = _Work(
         sim.progress, float(np.sum((phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / window)) + normal_cost
     )
+    fine, alphas, i, governing = yield from _fine_scan_steps(
+        sim, judge, fine_all, start_c, c_min, safe_below, phases.size * cost_per_point, work, scan_batch
+    )
+    # the normal half head-on, at the whole speed (under another law's parts, that law's)
+    head_on = normal_only and _solve_head_on(
+        sim.replace(obliquity=None, restitution=law.restitution, progress=work.stage(normal_cost)), c_min, c_max,
+        rayleigh_limit,
+    )
+    work.done()
+    common = dict(
+        paper=paper, integrator=sim.integrator, contact_end=sim.contact_end, onset_phases=phases.size,
+        error=sim.error, c_min=c_min, c_max=c_max, law=law, velocity=sim.velocity,
+        rayleigh_time=float(pair_rayleigh_time(sim.pair)), stability_limit=float(law.stability_limit(sim.velocity)),
+        friction=float(sim.obliquity.friction), angles=tuple(float(a) for a in angles),
+        dt_normal_only=head_on.dt if head_on else None, grid_points=located + alphas.size,
+        grid_ratio=SOLVE_GRID_RATIO, scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit,
+        references_converged=judge.converged, unconverged_angles=tuple(judge.unconverged_angles),
+    )  # fmt: skip
+    return _solution(fine * contact_time, alphas, i, governing, common)
+
+
+def _angle_judge(sim: Simulation, angles, oblique_normal: bool):
+    """The :class:`~dtcalc.studies.tangential.AngleJudge` of the obliquity of ``sim`` over ``angles``, its
+    references prepared (a generator of their jobs)."""
+    from .tangential import AngleJudge
+
+    law, pair, obliquity = sim.law, sim.pair, sim.obliquity
+    tangential = obliquity.law(law, pair)
+    judge = yield from AngleJudge(
+        law, tangential, pair, sim.velocity, angles, sim.paper.contact_time, spin_a=obliquity.spin_a,
+        spin_b=obliquity.spin_b, integrator=sim.integrator, contact_end=sim.contact_end, max_steps=sim.max_steps,
+        normal=oblique_normal, prepared=False,
+    ).prepare()  # fmt: skip
+    return judge
+
+
+def _judged_worst(judge, dts, phases, report=None):
+    """The worst max(α, α_t) of each step over ``phases`` and the judge's angles, and the angle governing it
+    (a generator of the judge's jobs); ``report(1.0)`` once they are done."""
+    by_dt, governing, _alpha, _alpha_t = yield from judge.judge_steps(dts, phases)
+    if report is not None:
+        report(1.0)
+    return by_dt, governing
+
+
+def _fine_scan_steps(sim: Simulation, judge, fine_all, start_c, c_min, safe_below, point_cost, work, scan_batch):
+    """The fine grid ``fine_all`` scanned with every phase and angle from ``start_c`` upward to its first miss,
+    and begun again further down until the scan starts a factor ``safe_below`` below its answer (or at
+    ``c_min``); each point simulated once however often it is scanned. ``point_cost``: the head-on lane steps
+    of a point (times C_ΔT) for the bar. Returns the grid scanned, its α, the index of its first miss (None:
+    none) and the governing angles (a generator of the judge's jobs)."""
+    phases, contact_time = sim.phases, sim.paper.contact_time
     judged = {}  # index in fine_all -> (worst α, its angle) of the points the fine scan has simulated
 
     def fine_worst(first, points, report):
@@ -492,17 +537,17 @@ def _solve_oblique_steps(
         index = range(first + points.start, first + points.stop)
         new = [j for j in index if j not in judged]
         if new:
-            by_dt, governing = yield from worst(fine_all[new] * contact_time, phases, report)
+            by_dt, governing = yield from _judged_worst(judge, fine_all[new] * contact_time, phases, report)
             judged.update(zip(new, zip(by_dt, governing, strict=True), strict=True))
         return np.array([judged[j][0] for j in index]), np.array([judged[j][1] for j in index])
 
     while True:
         start = int(np.searchsorted(fine_all, start_c * (1 - 1e-12)))
         fine = fine_all[start:]
-        cost = (phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / fine
+        cost = (point_cost + STEP_OVERHEAD / SCAN_BATCH) / fine
         alphas, i, governing = yield from _scan_upward_steps(
             lambda k, dts, start=start, cost=cost: fine_worst(start, k, work.stage(float(np.sum(cost[k])))),
-            fine * contact_time, error, scan_batch,
+            fine * contact_time, sim.error, scan_batch,
         )
         if start == 0:
             break
@@ -515,22 +560,7 @@ def _solve_oblique_steps(
             start_c = needed
             continue
         break
-    # the normal half head-on, at the whole speed (under another law's parts, that law's)
-    head_on = normal_only and _solve_head_on(
-        sim.replace(obliquity=None, restitution=law.restitution, progress=work.stage(normal_cost)), c_min, c_max,
-        rayleigh_limit,
-    )
-    work.done()
-    common = dict(
-        paper=paper, integrator=integrator, contact_end=contact_end, onset_phases=phases.size, error=error,
-        c_min=c_min, c_max=c_max, law=law, velocity=speed, rayleigh_time=float(pair_rayleigh_time(pair)),
-        stability_limit=float(law.stability_limit(speed)), friction=float(obliquity.friction),
-        angles=tuple(float(a) for a in angles), dt_normal_only=head_on.dt if head_on else None,
-        grid_points=located + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
-        scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=judge.converged,
-        unconverged_angles=tuple(judge.unconverged_angles),
-    )  # fmt: skip
-    return _solution(fine * contact_time, alphas, i, governing, common)
+    return fine, alphas, i, governing
 
 
 def oblique(

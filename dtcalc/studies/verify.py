@@ -238,8 +238,7 @@ def verify(
     Returns
     -------
     Verification
-        ``alpha_sim`` (worst phase, %), ``passed``, ``confirmed``, ``stable``,
-        ``alpha_by_integrator``.
+        ``alpha_sim`` (worst phase, %), ``passed``, ``confirmed``, ``stable``, ``alpha_by_integrator``.
 
     References
     ----------
@@ -251,6 +250,11 @@ def verify(
         onset_phase=onset_phase, onset_phases=onset_phases, stiffness=stiffness, paper_setting=paper_setting,
         obliquity=obliquity, max_steps=max_steps, progress=progress, parts=parts,
     )  # fmt: skip
+    return _verify_at(sim, dt, tolerance)
+
+
+def _verify_at(sim: Simulation, dt: float | None, tolerance: float) -> Verification:
+    """:func:`verify` of the settings ``sim`` at ``dt`` (None: the paper's step for the error target)."""
     paper = sim.paper
     check("tolerance", tolerance)
     if dt is None:
