@@ -1,4 +1,4 @@
-"""batch: a CSV of particle classes → steps (dtcalc/batch.py)."""
+"""batch: a CSV of particle classes → steps (dtcalc/studies/batch.py)."""
 
 import csv
 import io

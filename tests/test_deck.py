@@ -1,4 +1,4 @@
-"""Input decks (dtcalc/deck.py) and `dtcalc check` (dtcalc/check.py)."""
+"""Input decks (dtcalc/decks/) and `dtcalc check` (dtcalc/check.py)."""
 
 import json
 import math

@@ -1,4 +1,4 @@
-"""The oblique collision (dtcalc/oblique.py): exact limits, and real LIGGGHTS and LAMMPS runs.
+"""The oblique collision (dtcalc/sim/oblique.py): exact limits, and real LIGGGHTS and LAMMPS runs.
 
 The cross-checks run two spheres in the engines themselves, `fix nve/sphere` (velocity Verlet):
 
