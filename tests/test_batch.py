@@ -293,7 +293,7 @@ def test_a_closed_pipe_is_not_a_failed_run(tmp_path):
     assert "Traceback" not in proc.stderr and "Exception" not in proc.stderr
 
 
-def test_batch_verifies_with_verifys_default_integrator_without_importing_the_studies():
+def test_batch_verifies_with_verifys_default_integrator_without_importing_the_other_studies():
     import subprocess
     import sys
 
@@ -301,6 +301,6 @@ def test_batch_verifies_with_verifys_default_integrator_without_importing_the_st
     from dtcalc.studies import VERIFY_INTEGRATOR
 
     assert BATCH_INTEGRATOR == VERIFY_INTEGRATOR
-    code = "import sys; import dtcalc.cli.batch; print('dtcalc.studies' in sys.modules)"
+    code = "import sys; import dtcalc.cli.batch; print(sorted(m for m in sys.modules if 'dtcalc.studies' in m))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out == "False\n"
+    assert out == "['dtcalc.studies', 'dtcalc.studies.batch']\n"  # batch is a study, but needs no other one
