@@ -21,12 +21,11 @@ from typing import ClassVar
 
 import numpy as np
 
-from . import engine
-from ._record import Record
-from .bodies import Impact, Pair
-from .oblique import ObliqueCollisions, collide_oblique
-from .sim.oblique import ObliqueJob
-from .sim.steps import run_steps
+from .._record import Record
+from ..bodies import Impact, Pair
+from ..sim.headon import DEFAULT_MAX_STEPS
+from ..sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
+from ..sim.steps import run_steps
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
 REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
@@ -350,7 +349,7 @@ class AngleJudge:
 
     def __init__(
         self, law, tangential, pair, speed, angles, contact_time, *, spin_a=0.0, spin_b=0.0, integrator="verlet",
-        contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS, normal=True, reference_phases=None,
+        contact_end="overlap", max_steps=DEFAULT_MAX_STEPS, normal=True, reference_phases=None,
         prepared=True,
     ):  # fmt: skip
         self.normal = normal
