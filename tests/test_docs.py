@@ -170,17 +170,13 @@ def test_every_command_has_its_page():
         assert f"(commands/{name}.md)" in index, name
 
 
-# written on its own branch; this exception goes once it is merged
-NOT_HERE_YET = {ROOT / "docs" / "flow-benchmark.md"}
-
-
 @pytest.mark.parametrize("page", [*PAGES, ROOT / "benchmarks" / "PERFORMANCE.md"], ids=_name)
 def test_links_lead_somewhere(page):
     for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", page.read_text()):
         if "://" in target:
             continue
         path = (page.parent / target).resolve()
-        assert path.exists() or path in NOT_HERE_YET, (_name(page), target)
+        assert path.exists(), (_name(page), target)
 
 
 def test_every_page_is_reached_from_the_readme_or_the_index():
