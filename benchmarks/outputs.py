@@ -9,7 +9,9 @@ the commands recorded in DIR again and lists every one whose stdout, stderr or e
 
 The commands: ``check`` of every deck in tests/decks and of LAMMPS' shipped granular examples (when
 installed) in json, table and value formats, with 1 worker and with 2, and every README and man-page
-console example. Run from the repository's top; COLUMNS is fixed at 80.
+console example. Run from the top of the checkout to test (its dtcalc is the one run, by the
+interpreter that runs this script); COLUMNS is fixed at 80. ``compare DIR WORD`` compares only the
+recorded commands that contain WORD.
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path.cwd()
 EXAMPLES = Path("/usr/share/lammps/examples")
 
 
@@ -92,11 +94,11 @@ def record(folder: Path) -> int:
     return 0
 
 
-def compare(folder: Path) -> int:
+def compare(folder: Path, only: str = "") -> int:
     differ = 0
-    recorded = sorted(folder.glob("*.json"))
-    for path in recorded:
-        before = json.loads(path.read_text())
+    recorded = [json.loads(path.read_text()) for path in sorted(folder.glob("*.json"))]
+    recorded = [before for before in recorded if only in before["command"]]
+    for before in recorded:
         now = run(before["command"], before["env"])
         changed = [k for k in ("status", "stdout", "stderr") if before[k] != now[k]]
         if changed:
@@ -107,6 +109,8 @@ def compare(folder: Path) -> int:
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3 or sys.argv[1] not in {"record", "compare"}:
-        sys.exit("usage: python benchmarks/outputs.py record|compare DIR")
-    sys.exit((record if sys.argv[1] == "record" else compare)(Path(sys.argv[2])))
+    if len(sys.argv) not in {3, 4} or sys.argv[1] not in {"record", "compare"}:
+        sys.exit("usage: python benchmarks/outputs.py record DIR | compare DIR [WORD]")
+    if sys.argv[1] == "record":
+        sys.exit(record(Path(sys.argv[2])))
+    sys.exit(compare(Path(sys.argv[2]), *sys.argv[3:]))
