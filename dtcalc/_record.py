@@ -56,3 +56,20 @@ class Record:
 
     def __hash__(self) -> int:
         return hash((type(self), *(getattr(self, name) for name in self._fields)))
+
+    def __reduce__(self):
+        """For pickle (a worker process is handed records so): the values it holds, set again as made."""
+        state = dict(getattr(self, "__dict__", {}))
+        for cls in type(self).__mro__:
+            for name in getattr(cls, "__slots__", ()):
+                if name not in state and hasattr(self, name):
+                    state[name] = getattr(self, name)
+        return _restored, (type(self), state)
+
+
+def _restored(cls, state: dict):
+    """The record of ``cls`` holding ``state`` (what :meth:`Record.__reduce__` gave)."""
+    record = object.__new__(cls)
+    for name, value in state.items():
+        object.__setattr__(record, name, value)
+    return record

@@ -515,6 +515,15 @@ def check_deck(deck: Deck, **options) -> DeckCheck:
         raise BadInputFile(where.file, where.line, f"the law's values cannot be judged: {exc}") from None
 
 
+def head_on_c_dts(simulations) -> list:
+    """C_ΔT of each simulation's head-on solve (None: no step meets the target), all of them in lockstep
+    (their lanes pooled); a module's function, so that a worker process can be handed it."""
+    from .sim.steps import run_together
+    from .studies.solve import head_on_solve_steps
+
+    return [found.c_dt for found in run_together(head_on_solve_steps(s) for s in simulations)]
+
+
 def judge_deck(
     deck: Deck,
     *,
@@ -536,7 +545,7 @@ def judge_deck(
     from .sim.steps import lockstep, run_together
     from .studies import Obliquity, Simulation, converged_restitution, onset_phase_values
     from .studies.settings import SOLVE_INTEGRATOR
-    from .studies.solve import friction_solve_steps, head_on_solve_steps
+    from .studies.solve import friction_solve_steps
 
     refuse_not_yet_judged(deck)
     if velocity is None:
@@ -634,8 +643,7 @@ def judge_deck(
 
     def head_on_solves() -> list:
         """C_ΔT of each normal kind's head-on solve (None: no step meets the target)."""
-        steps = (head_on_solve_steps(normal_simulation(i)) for i in firsts.values())
-        return [found.c_dt for found in run_together(steps)]
+        return head_on_c_dts([normal_simulation(i) for i in firsts.values()])
 
     solved = {}
 
@@ -676,9 +684,11 @@ def judge_deck(
         kind's own collision."""
         return step_dt / basis[kinds[key]] * basis[judges[key][0]]
 
-    # the head-on solves in a child process beside the tangential half's references and solves, where there
-    # are both and worker processes to share the cores (else, or where the child fails, here: the same numbers)
-    background = processes.start(head_on_solves) if kinds and processes.workers() > 1 else None
+    # the head-on solves in a worker process beside the tangential half's references and solves, where there
+    # are both and worker processes to share the cores (else here: the same numbers)
+    background = None
+    if kinds and processes.workers() > 1:
+        background = processes.Background(head_on_c_dts, [normal_simulation(i) for i in firsts.values()])
     if background is None:
         solved.update(zip(firsts, head_on_solves(), strict=True))
     try:
@@ -704,13 +714,16 @@ def judge_deck(
         )
         at_deck_step = [outcome[1] for outcome in outcomes]
         tangential_solutions = [outcome[2] for outcome in outcomes]
-    except BaseException as exc:
-        if background is not None and processes.finish(background) is processes.FAILED and isinstance(exc, Exception):
-            head_on_solves()  # its error first, as where the head-on half runs before the tangential one
+    except Exception:
+        if background is not None:
+            background.result()  # its error first, as where the head-on half runs before the tangential one
+        raise
+    except BaseException:  # (Ctrl-C: the worker ended, not waited for)
+        if background is not None:
+            background.abandon()
         raise
     if background is not None:
-        c_dts = processes.finish(background)
-        solved.update(zip(firsts, head_on_solves() if c_dts is processes.FAILED else c_dts, strict=True))
+        solved.update(zip(firsts, background.result(), strict=True))
     for key, found in zip(kinds, tangential_solutions, strict=True):
         # the friction-aware accuracy step: α_t over the angles and α head-on, each within the target
         normal_c = normal_c_of(kinds[key][0])

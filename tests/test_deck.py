@@ -372,54 +372,51 @@ def test_check_reports_progress_over_its_stages(monkeypatch):
 
 
 def test_the_head_on_solves_beside_the_tangential_half_give_the_same_check(monkeypatch):
-    """With worker processes check runs its head-on solves in a child beside the tangential half; where the
-    child cannot start, or fails, this process runs them: the same check to the last digit every way."""
+    """With worker processes check runs its head-on solves in a worker beside the tangential half: the same
+    check to the last digit as in this process alone."""
     from dtcalc.sim import processes
 
     monkeypatch.chdir(DECKS)
-    monkeypatch.setenv("DTCALC_WORKERS", "2")
     deck = read_deck((DECKS / "pour.lammps").read_text(), "pour.lammps")
-    start, children = processes.start, []
-
-    def head_on_half(replace):  # processes.start, with the head-on half's child replaced
-        return lambda work: replace(work) if work.__name__ == "head_on_solves" else start(work)
-
-    monkeypatch.setattr(processes, "start", head_on_half(lambda work: children.append(start(work)) or children[-1]))
-    beside = check_deck(deck)
-    assert len(children) == 1 and children[0] is not None  # the head-on half ran in a child
-    monkeypatch.setattr(processes, "start", head_on_half(lambda work: None))
+    monkeypatch.setenv("DTCALC_WORKERS", "1")
     here = check_deck(deck)
-    monkeypatch.setattr(processes, "start", head_on_half(lambda work: start(lambda: 1 / 0)))  # a child that fails
-    after_a_failure = check_deck(deck)
-    for other in (here, after_a_failure):
-        for field in ("rows", "limits", "dt_recommended", "limit", "recheck", "warnings"):
-            assert json.dumps(getattr(other, field), default=str) == json.dumps(getattr(beside, field), default=str)
+    monkeypatch.setenv("DTCALC_WORKERS", "2")
+    handed = []
+    monkeypatch.setattr(processes, "Background", _recorded(processes.Background, handed))
+    beside = check_deck(deck)
+    processes.shutdown()
+    assert [function.__name__ for function in handed] == ["head_on_c_dts"]  # the head-on half ran in a worker
+    for field in ("rows", "limits", "dt_recommended", "limit", "recheck", "warnings"):
+        assert json.dumps(getattr(here, field), default=str) == json.dumps(getattr(beside, field), default=str)
+
+
+def _recorded(background, handed):  # (processes.Background, the functions handed it recorded)
+    return lambda function, *args: handed.append(function) or background(function, *args)
+
+
+def _failing_head_on_c_dts(simulations):  # (a module's function: a worker process imports it by name)
+    from dtcalc.errors import StepBudgetExceeded
+
+    raise StepBudgetExceeded(2e6, 1_000_000)
 
 
 @pytest.mark.parametrize("workers", ["1", "2"])
-def test_an_error_of_the_head_on_half_is_the_one_raised_with_a_child_or_without(monkeypatch, workers):
+def test_an_error_of_the_head_on_half_is_the_one_raised_with_a_worker_or_without(monkeypatch, workers):
     """Where the head-on solves fail, check stops with their error, whether they ran beside the tangential
-    half in a child (which then fails, and this process runs them again) or before it in this process."""
-    import importlib
-
-    from dtcalc.errors import StepBudgetExceeded
+    half in a worker (whose error is raised here) or before it in this process."""
+    import dtcalc.check
     from dtcalc.sim import processes
-
-    solve = importlib.import_module("dtcalc.studies.solve")  # (the module, not the package's solve())
-
-    def failing(*args, **kwargs):
-        raise StepBudgetExceeded(2e6, 1_000_000)
-        yield  # (a generator of steps, as the real one)
 
     monkeypatch.chdir(DECKS)
     monkeypatch.setenv("DTCALC_WORKERS", workers)
-    monkeypatch.setattr(solve, "head_on_solve_steps", failing)
-    start, started = processes.start, []
-    monkeypatch.setattr(processes, "start", lambda work: started.append(work.__name__) or start(work))
+    monkeypatch.setattr(dtcalc.check, "head_on_c_dts", _failing_head_on_c_dts)
+    handed = []
+    monkeypatch.setattr(processes, "Background", _recorded(processes.Background, handed))
     deck = read_deck((DECKS / "pour.lammps").read_text(), "pour.lammps")
     with pytest.raises(BadInputFile, match=r"pour\.lammps:\d+: timestep .*budget of 1,000,000"):
         check_deck(deck)
-    assert ("head_on_solves" in started) == (workers == "2")  # (beside, in a child, only with workers)
+    processes.shutdown()
+    assert bool(handed) == (workers == "2")  # (beside, in a worker, only with workers)
 
 
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")

@@ -166,17 +166,11 @@ def test_calls_shared_out_among_worker_processes_give_the_same_results(monkeypat
     alone = collide_oblique_many(jobs)
     monkeypatch.setenv("DTCALC_WORKERS", "2")
     monkeypatch.setattr(oblique, "PARALLEL_FROM", 0.0)
-    children, collected = [], []
-    start, finish = processes.start, processes.finish
-    monkeypatch.setattr(processes, "start", lambda work: children.append(start(work)) or children[-1])
-    monkeypatch.setattr(processes, "finish", lambda child: collected.append(finish(child)) or collected[-1])
+    shared, share = [], processes.share
+    monkeypatch.setattr(processes, "share", lambda function, items: shared.append(len(items)) or share(function, items))
     together = collide_oblique_many(jobs)
-    assert children and all(children)  # a child process ran
-    assert collected and all(result is not processes.FAILED for result in collected)  # … and sent its results
-    monkeypatch.setattr(processes, "start", lambda work: None)  # no child could start: this process runs all
-    alone_again = collide_oblique_many(jobs)
-    for a, b in zip(alone, alone_again, strict=True):
-        np.testing.assert_array_equal(a.spin_a, b.spin_a)
+    processes.shutdown()
+    assert shared and shared[0] >= 2  # the round's calls went to the workers' share-out
     for a, b in zip(alone, together, strict=True):
         for name in a._fields:
             np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
@@ -222,67 +216,3 @@ def test_a_round_is_shared_out_so_that_no_process_waits_long_for_another():
     ]
     loads = [sum(_work(cls, members) for cls, members in share) for share in shares]
     assert loads[1] < loads[0]  # (the longest call alone sets the round's time)
-
-
-def test_a_childs_result_is_read_without_waiting_for_its_end_and_the_child_reaped_after():
-    import os
-    import time
-
-    from dtcalc.sim import processes
-
-    child = processes.start(lambda: {"spins": [1.0, -2.0]})
-    assert processes.finish(child) == {"spins": [1.0, -2.0]}
-    deadline = time.monotonic() + 10.0
-    while child[0] in processes._unreaped and time.monotonic() < deadline:
-        time.sleep(0.01)
-        processes._reap()
-    assert child[0] not in processes._unreaped
-    with pytest.raises(ChildProcessError):  # (reaped: no longer this process's child)
-        os.waitpid(child[0], os.WNOHANG)
-    assert processes.finish(processes.start(lambda: 1 / 0)) is processes.FAILED  # (it wrote nothing)
-
-
-def test_a_process_that_ends_its_queue_first_takes_the_last_items_another_has_not_begun():
-    """share_out: every item run once; this process, its own item done, takes the child's last two while the
-    child is still on its first (a shared-out round lasts as long as its longest call, not its longest share)."""
-    import os
-    import time
-
-    from dtcalc.sim import processes
-
-    def run(k):
-        if k == 1:
-            time.sleep(0.6)
-        return os.getpid()
-
-    ran = processes.share_out([[0], [1, 2, 3]], run)
-    assert sorted(ran) == [0, 1, 2, 3]
-    assert ran[0] == ran[2] == ran[3] == os.getpid()
-
-
-def test_the_items_a_failed_child_took_have_no_result_so_that_the_caller_runs_them():
-    import os
-    import time
-
-    from dtcalc.sim import processes
-
-    parent = os.getpid()
-
-    def run(k):
-        if os.getpid() != parent:
-            raise RuntimeError("a worker fails")
-        time.sleep(0.5)  # (long enough for the child to take its item first)
-        return k
-
-    assert processes.share_out([[0], [1]], run) == {0: 0}
-
-
-def test_a_workers_count_that_is_no_whole_number_is_refused(monkeypatch):
-    from dtcalc import InvalidInput
-    from dtcalc.sim.processes import workers
-
-    monkeypatch.setenv("DTCALC_WORKERS", "two")
-    with pytest.raises(InvalidInput, match="DTCALC_WORKERS must be a whole number"):
-        workers()
-    monkeypatch.setenv("DTCALC_WORKERS", "3")
-    assert workers() == 3

@@ -239,7 +239,8 @@ def _silence_stdout() -> None:
 def run() -> None:
     """Console-script entry point.
 
-    After flushing its output the process ends at once (os._exit): tearing down numpy and
+    After flushing its output the process ends at once (os._exit; where worker processes ran, once
+    they have ended, by a normal exit that releases what they held): tearing down numpy and
     click costs 10 ms or more, which a shell loop calling dtcalc pays every time. Every file
     dtcalc writes is closed (and renamed into place) before this point.
     """
@@ -250,6 +251,10 @@ def run() -> None:
         except BrokenPipeError:
             if stream is sys.stdout:
                 _silence_stdout()
+    processes = sys.modules.get("dtcalc.sim.processes")
+    if processes is not None and processes.started():  # worker processes ran: ended, and what they held released
+        processes.shutdown()
+        sys.exit(int(code))
     os._exit(int(code))
 
 

@@ -46,9 +46,7 @@ those are kept frozen, at rest in contact with no force, which changes no digit.
 
 from __future__ import annotations
 
-import itertools
 import math
-import os
 from typing import ClassVar
 
 import numpy as np
@@ -295,30 +293,30 @@ MIN_SPLIT_LANES = 1024  # a call split for an even share keeps at least this man
 
 
 def _in_workers(calls) -> list:
-    """``calls`` (lanes kind, members) as (lanes class, members, results), shared out among forked worker
-    processes where the round is large enough to gain by it and this system forks (results None where not,
-    or where a worker failed: the caller runs those). A call of more than its share of the round's work is
-    split into calls of fewer lanes first; the calls of one kind that a process runs are merged into one
-    (:func:`_shares`). This process runs one share itself; a process that ends its share first takes the
-    calls another has not begun, its cheapest first (:func:`~dtcalc.sim.processes.share_out`: the estimates
-    of the calls' costs miss by a third either way on a busy machine). The lanes are independent, so the
-    results are those of one process to the last digit."""
+    """``calls`` (lanes kind, members) as (lanes class, members, results), shared out among worker processes
+    where the round is large enough to gain by it (results None where not: the caller runs those). A call of
+    more than its share of the round's work is split into calls of fewer lanes first; the calls of one kind
+    that a process would run are merged into one (:func:`_shares`). The merged calls go costliest first to
+    :func:`~dtcalc.sim.processes.share`, which has this process take the cheapest while the workers take the
+    costliest, so that a process that ends early takes what is left (the estimates of the calls' costs miss
+    by a third either way on a busy machine). The lanes are independent, so the results are those of one
+    process to the last digit."""
     count = processes.workers()
     total = sum(_work(kind[0], members) for kind, members in calls)
-    if count < 2 or total < PARALLEL_FROM or not hasattr(os, "fork"):
+    if count < 2 or total < PARALLEL_FROM:
         return [(cls, members, None) for cls, members in _shares(calls, 1)[0]]
     share = total / (2 * count)  # no call whose lanes' work is more than half a worker's share, …
     pieces = [math.ceil(_work(kind[0], members, own_steps=0.0) / share) for kind, members in calls]
     calls = [piece for call, n in zip(calls, pieces, strict=True) for piece in _split(call, n)]
     # (… its own steps, which every piece pays again, left out: a call that has many steps but few lanes stays whole)
-    shares = _shares(calls, count)
-    merged = [call for mine in shares for call in mine]
-    bounds = list(itertools.accumulate((len(mine) for mine in shares), initial=0))
-    cost = [_work(cls, members) for cls, members in merged]
-    queues = [sorted(range(start, stop), key=lambda k: -cost[k]) for start, stop in itertools.pairwise(bounds)]
-    # (each process's calls in merged, costliest first: one that ends early takes the others' last)
-    results = processes.share_out(queues, lambda k: _drive(*merged[k], None))
-    return [(cls, members, results.get(k)) for k, (cls, members) in enumerate(merged)]
+    merged = sorted((call for mine in _shares(calls, count) for call in mine), key=lambda call: -_work(*call))
+    results = processes.share(_drive_alone, merged)
+    return [(cls, members, result) for (cls, members), result in zip(merged, results, strict=True)]
+
+
+def _drive_alone(call) -> tuple:
+    """:func:`_drive` of a call (lanes class, members) with no progress bar: what a worker process runs."""
+    return _drive(*call, None)
 
 
 def _shares(calls, count: int) -> list:

@@ -1,16 +1,32 @@
-"""Work done in forked child processes, its result sent back through a pipe.
+"""Work shared out among worker processes: the standard library's pool, kept for the process's life.
 
-A child is only ever a way to run the same work sooner: where none can be started (no ``fork`` on
-this system, ``DTCALC_WORKERS=1``, or ``fork`` failed) or where it fails, the caller runs the work
-itself, so that an error is raised, and a result computed, in this process exactly as without one.
+A worker is only ever a way to run the same work sooner: the results are those of one process to the last
+digit, and a worker's error is raised here as it was raised there. ``DTCALC_WORKERS=1`` runs everything in
+this process; a worker that dies (killed, out of memory) is a :class:`WorkerDied`, never a hang; when this
+process raises (Ctrl-C included) while workers run, they are ended before the error goes on.
+
+The workers are *spawned* (a fresh interpreter each), not forked: this process may be running rich's
+progress thread when they start, and a fork copies a process with its threads' locks in whatever state
+they were (Python 3.12 warns on it). ``forkserver`` would be as safe, but its first call waits for the
+server to import dtcalc (a quarter second here); a spawned worker imports it while this process goes on
+with its own share, and the pool is kept, so each worker pays that once.
 """
 
 from __future__ import annotations
 
-import itertools
+import collections
+import contextlib
 import os
+import sys
+import threading
 
-from ..errors import InvalidInput
+from ..errors import DtcalcError, ExitStatus, InvalidInput
+
+
+class WorkerDied(DtcalcError, RuntimeError):
+    """A worker process ended without sending its result back (killed, out of memory, ``os._exit``)."""
+
+    exit_status = ExitStatus.SIMULATION_FAILED
 
 
 def workers() -> int:
@@ -27,109 +43,245 @@ def workers() -> int:
     return min(8, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1)
 
 
-def start(work):
-    """A child process that runs ``work()`` and writes its result to a pipe, for :func:`finish` (None: it
-    could not be started)."""
-    import pickle
+_POOL: dict = {}  # workers() -> the pool of that many worker processes (one at a time)
+_LOCK = threading.Lock()
 
-    if not hasattr(os, "fork"):
-        return None
+
+def _pool(count: int):
+    """The pool of ``count`` worker processes, started where there is none of that size (its processes start
+    as work needs them)."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    with _LOCK:
+        pool = _POOL.get(count)
+        if pool is None:
+            for old in _POOL.values():
+                old.shutdown(wait=True)
+            _POOL.clear()
+            context = multiprocessing.get_context("spawn")  # (why not fork: the module's docstring)
+            pool = _POOL[count] = ProcessPoolExecutor(count, mp_context=context, initializer=_in_worker)
+        return pool
+
+
+def _submit(pool, function, args):
+    """``function(*args)`` (through :func:`_call`) handed to ``pool``, whose workers start as work is handed
+    to them: they start with the main module unseen, as the work they run never needs it (a script that
+    calls dtcalc with no ``if __name__ == "__main__"`` would otherwise be run again by every worker)."""
+    with _LOCK, _main_unseen():
+        return pool.submit(_call, function, args)
+
+
+@contextlib.contextmanager
+def _main_unseen():
+    main = sys.modules.get("__main__")
+    if main is None:
+        yield
+        return
+    path, spec = main.__dict__.pop("__file__", None), getattr(main, "__spec__", None)
+    main.__spec__ = None
     try:
-        read, write = os.pipe()
-        pid = os.fork()
-    except OSError:
-        return None
-    if pid == 0:  # the child: its result, or nothing (then the parent runs the work), and out without clean-up
-        status = 1
-        try:
-            os.close(read)
-            data = pickle.dumps(work(), protocol=pickle.HIGHEST_PROTOCOL)
-            with os.fdopen(write, "wb") as pipe:
-                pipe.write(data)
-            status = 0
-        finally:
-            os._exit(status)
-    os.close(write)
-    return pid, read
-
-
-def share_out(queues, run) -> dict:
-    """``run(k)`` for every k of ``queues`` (a list of work per process, this process's first, each costliest
-    first), by this process and a child per other queue, as {k: result}. Each process runs the items of its
-    own queue not yet taken, in order, and then takes the last not yet taken of the others' queues, so that
-    none is idle while another has work still queued, whatever the items' costs turn out to be (an item is
-    taken once, under a lock: a byte in a pipe). The items a child took but did not finish (it failed) have
-    no result: the caller runs them."""
-    import mmap
-
-    size = 1 + max((k for queue in queues for k in queue), default=0)
-    taken = mmap.mmap(-1, size)  # (anonymous and shared: what any process has taken)
-    lock, unlock = os.pipe()  # (one byte in it: the process that reads it holds the lock until it writes it back)
-    os.write(unlock, b"\0")
-
-    def take(k) -> bool:
-        os.read(lock, 1)
-        try:
-            free = taken[k] == 0
-            taken[k] = 1
-        finally:
-            os.write(unlock, b"\0")
-        return free
-
-    def work(p) -> dict:
-        others = [queues[(p + j) % len(queues)] for j in range(1, len(queues))]
-        order = itertools.chain(queues[p], *(reversed(queue) for queue in others))
-        return {k: run(k) for k in order if take(k)}
-
-    try:
-        children = [start(lambda p=p: work(p)) for p in range(1, len(queues)) if queues[p]]
-        results = work(0)
-        for child in children:
-            result = finish(child)
-            if result is not FAILED:
-                results.update(result)
+        yield
     finally:
-        os.close(lock)
-        os.close(unlock)
-        taken.close()
-    return results
+        main.__spec__ = spec
+        if path is not None:
+            main.__file__ = path
 
 
-FAILED = object()  # what finish gives for a child that failed or was not started
-_unreaped: list[int] = []  # children whose result is read, not yet waited for (see finish)
+def _in_worker():
+    """A worker's start: Ctrl-C is the parent's to handle (the terminal sends it to the whole group, and the
+    parent ends its workers), a worker starts no workers of its own, and it ends with its parent (killed, or
+    ended by ``os._exit`` as the command line ends) rather than be left waiting for work."""
+    import multiprocessing
+    import signal
+    from multiprocessing.connection import wait
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    os.environ["DTCALC_WORKERS"] = "1"
+    parent = multiprocessing.parent_process()
+    if parent is not None:
+        threading.Thread(target=lambda: wait([parent.sentinel]) and os._exit(0), daemon=True).start()
 
 
-def finish(child):
-    """The result a child of :func:`start` wrote; :data:`FAILED` where it failed or was not started (``child``
-    None). A child that wrote its whole result is not waited for: it is reaped later (:func:`_reap`), so that
-    this process goes on while the system tears the child down (some milliseconds for a large process)."""
-    import pickle
-
-    if child is None:
-        return FAILED
-    pid, read = child
-    with os.fdopen(read, "rb") as pipe:
-        data = pipe.read()
-    if not data:  # (it failed before writing: nothing to gain by not waiting)
-        os.waitpid(pid, 0)
-        return FAILED
-    _unreaped.append(pid)
-    _reap()
-    try:
-        return pickle.loads(data)  # (a result cut short, by a child killed while writing, does not load)
-    except Exception:
-        return FAILED
+def started() -> bool:
+    """Whether worker processes were started (and not ended since)."""
+    return bool(_POOL)
 
 
-def _reap():
-    """Wait for the children of :data:`_unreaped` that have ended, without blocking."""
-    for pid in list(_unreaped):
+def shutdown():
+    """End the worker processes once their work is done (as this process ends: the pool is kept till then)."""
+    with _LOCK:
+        pools = list(_POOL.values())
+        _POOL.clear()
+    for pool in pools:
+        pool.shutdown(wait=True)
+
+
+def end_workers():
+    """End the pool's worker processes at once (none is left alive), whatever they are running."""
+    with _LOCK:
+        pools = list(_POOL.values())
+        _POOL.clear()
+    for pool in pools:
+        children = list((getattr(pool, "_processes", None) or {}).values())  # (the pool's own table: no public one)
+        for child in children:
+            child.terminate()
+        pool.shutdown(wait=False, cancel_futures=True)
+        for child in children:
+            child.join(5.0)
+            if child.is_alive():
+                child.kill()
+                child.join()
+
+
+def _died() -> WorkerDied:
+    """The error of a pool a worker of which died (the pool's other workers ended with it)."""
+    end_workers()
+    return WorkerDied(
+        "a worker process ended without its result (killed, or out of memory?); DTCALC_WORKERS=1 runs the "
+        "work in this process"
+    )
+
+
+class _Failed:
+    """A worker's exception, sent back whole: an exception whose ``__init__`` takes other arguments than its
+    ``args`` (most of dtcalc's) does not survive pickle's own round trip."""
+
+    def __init__(self, exc: BaseException):
+        import traceback
+
+        self.kind, self.args, self.state = type(exc), exc.args, dict(getattr(exc, "__dict__", {}))
+        self.trace = "".join(traceback.format_exception(exc))
+
+    def rebuilt(self) -> BaseException:
         try:
-            ended, _ = os.waitpid(pid, os.WNOHANG)
-        except ChildProcessError:  # (reaped already)
-            ended = pid
-        if ended:
-            _unreaped.remove(pid)
+            exc = self.kind.__new__(self.kind, *self.args)
+            exc.args = self.args
+            exc.__dict__.update(self.state)
+        except Exception:  # (an exception that cannot be rebuilt so: said in a line)
+            exc = WorkerDied(f"a worker process failed: {self.kind.__name__}: {self.args}")
+        exc.__cause__ = _RemoteTraceback(self.trace)
+        return exc
 
 
-__all__ = ["FAILED", "finish", "share_out", "start", "workers"]
+class _RemoteTraceback(Exception):
+    def __str__(self) -> str:
+        return "\n" + self.args[0]
+
+
+def _call(function, args):
+    """``function(*args)`` in a worker: its result, or its exception as a :class:`_Failed`."""
+    try:
+        return False, function(*args)
+    except Exception as exc:
+        return True, _Failed(exc)
+
+
+def _outcome(future):
+    """The result of a future of :func:`_call`, or its worker's exception raised."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    try:
+        failed, value = future.result()
+    except BrokenProcessPool:
+        raise _died() from None
+    if failed:
+        raise value.rebuilt()
+    return value
+
+
+class Background:
+    """``function(*args)`` run in a worker process while this one goes on (``function`` and ``args``
+    picklable: a module's function); :meth:`result` waits for it."""
+
+    def __init__(self, function, *args):
+        self._future = _submit(_pool(workers()), function, args)
+
+    def result(self):
+        """The function's result, or its exception raised here; where this process is interrupted while it
+        waits, the workers are ended first."""
+        try:
+            return _outcome(self._future)
+        except Exception:
+            raise
+        except BaseException:
+            end_workers()
+            raise
+
+    def abandon(self):
+        """Ended, where it still runs: this process raised and will not wait for it."""
+        if not self._future.done():
+            end_workers()
+
+
+def share(function, items) -> list:
+    """``[function(item) for item in items]`` (``items`` costliest first; ``function`` a module's function,
+    it and the items picklable), shared out among this process and ``workers() − 1`` worker processes: the
+    workers take the items from the front, one at a time as each is free, and this process takes them from
+    the back, so that none is idle while another item is left, whatever the items' costs turn out to be.
+    Where an item fails, no further one starts; the error of the first failed item (in ``items``' order) is
+    raised once those running have ended. Where this process is interrupted, the workers are ended first."""
+    count = workers()
+    if count < 2 or len(items) < 2:
+        return [function(item) for item in items]
+    left = collections.deque(enumerate(items))
+    lock = threading.Lock()
+    results, failures = {}, {}
+
+    def take(front: bool):
+        with lock:
+            if not left:
+                return None
+            return left.popleft() if front else left.pop()
+
+    def stop():
+        with lock:
+            left.clear()
+
+    feeder = threading.Thread(
+        target=_feed, args=(_pool(count), function, count - 1, take, stop, results, failures), daemon=True
+    )
+    feeder.start()
+    try:
+        while (item := take(front=False)) is not None:
+            try:
+                results[item[0]] = function(item[1])
+            except Exception as exc:
+                failures[item[0]] = exc
+                stop()
+        feeder.join()
+    except BaseException:
+        stop()
+        end_workers()
+        raise
+    if failures:
+        raise failures[min(failures)]
+    return [results[k] for k in range(len(items))]
+
+
+def _feed(pool, function, slots, take, stop, results, failures):
+    """The workers' side of :func:`share` (a thread of this process): an item to each free worker, until none
+    is left; each result, or failure, filed by the item's place."""
+    from concurrent.futures import FIRST_COMPLETED, wait
+
+    running = {}
+    while True:
+        while len(running) < slots and (item := take(front=True)) is not None:
+            try:
+                running[_submit(pool, function, (item[1],))] = item[0]
+            except RuntimeError:  # (a pool broken already, or ended: a worker died)
+                failures[item[0]] = _died()
+                stop()
+        if not running:
+            return
+        done, _ = wait(running, return_when=FIRST_COMPLETED)
+        for future in done:
+            k = running.pop(future)
+            try:
+                results[k] = _outcome(future)
+            except Exception as exc:
+                failures[k] = exc
+                stop()
+
+
+__all__ = ["Background", "WorkerDied", "end_workers", "share", "shutdown", "started", "workers"]
