@@ -157,7 +157,7 @@ def _jobs_of_many_lengths():
 
 
 def test_calls_shared_out_among_worker_processes_give_the_same_results(monkeypatch):
-    import dtcalc.sim.oblique as oblique
+    import dtcalc.sim.oblique_rounds as rounds
     from dtcalc.sim import processes
     from dtcalc.sim.oblique import collide_oblique_many
 
@@ -165,7 +165,7 @@ def test_calls_shared_out_among_worker_processes_give_the_same_results(monkeypat
     monkeypatch.setenv("DTCALC_WORKERS", "1")
     alone = collide_oblique_many(jobs)
     monkeypatch.setenv("DTCALC_WORKERS", "2")
-    monkeypatch.setattr(oblique, "PARALLEL_FROM", 0.0)
+    monkeypatch.setattr(rounds, "PARALLEL_FROM", 0.0)
     shared, share = [], processes.share
     monkeypatch.setattr(processes, "share", lambda function, items: shared.append(len(items)) or share(function, items))
     together = collide_oblique_many(jobs)
@@ -200,7 +200,8 @@ def test_the_calls_of_one_kind_a_process_runs_are_merged_into_one(monkeypatch):
 def test_a_round_is_shared_out_so_that_no_process_waits_long_for_another():
     """The work of a round shared out among two processes: the costliest call to one, and the others, merged
     by kind, to the other as long as it carries less; every process's calls of a kind are one call."""
-    from dtcalc.sim.oblique import PairHertzMindlinLanes, WallHertzMindlinLanes, _shares, _work
+    from dtcalc.sim.oblique import PairHertzMindlinLanes, WallHertzMindlinLanes
+    from dtcalc.sim.oblique_rounds import _shares, _work
 
     class Call:
         def __init__(self, lanes, steps):
