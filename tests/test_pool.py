@@ -136,3 +136,20 @@ def test_a_workers_count_that_is_no_whole_number_is_refused(monkeypatch):
         processes.workers()
     monkeypatch.setenv("DTCALC_WORKERS", "3")
     assert processes.workers() == 3
+
+
+def test_a_record_handed_to_a_worker_comes_back_equal_and_immutable():
+    import pickle
+
+    from dtcalc.bodies import Body
+
+    body = Body(radius=0.01, density=2500.0)
+    again = pickle.loads(pickle.dumps(body))
+    assert again == body and type(again) is Body
+    with pytest.raises(AttributeError, match="immutable"):
+        again.radius = 1.0
+    assert processes.Background(_radius_of, body).result() == 0.01
+
+
+def _radius_of(body) -> float:
+    return body.radius
