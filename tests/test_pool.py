@@ -11,6 +11,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 import signal
+import sys
 import threading
 import time
 
@@ -153,3 +154,25 @@ def test_a_record_handed_to_a_worker_comes_back_equal_and_immutable():
 
 def _radius_of(body) -> float:
     return body.radius
+
+
+def test_beside_another_thread_the_workers_are_spawned_not_forked_with_the_same_results():
+    stop = threading.Event()
+    other = threading.Thread(target=stop.wait)  # (as rich's progress thread)
+    other.start()
+    try:
+        assert processes._context().get_start_method() == "spawn"
+        pids = processes.share(_pid_after, [0.3, 0.3, 0.3, 0.3])
+        assert pids[0] != os.getpid() and pids[-1] == os.getpid()
+        assert processes.share(_square, list(range(5))) == [0, 1, 4, 9, 16]
+    finally:
+        stop.set()
+        other.join()
+
+
+def test_alone_on_linux_the_workers_are_forked():
+    if not sys.platform.startswith("linux"):
+        assert processes._context().get_start_method() == "spawn"
+    else:
+        assert threading.active_count() == 1
+        assert processes._context().get_start_method() == "fork"

@@ -3,13 +3,16 @@
 A worker is only ever a way to run the same work sooner: the results are those of one process to the last
 digit, and a worker's error is raised here as it was raised there. ``DTCALC_WORKERS=1`` runs everything in
 this process; a worker that dies (killed, out of memory) is a :class:`WorkerDied`, never a hang; when this
-process raises (Ctrl-C included) while workers run, they are ended before the error goes on.
+process is interrupted (Ctrl-C) while workers run, they are ended before the interrupt goes on (after a
+worker's error they are kept, idle, for the next round); and they end with this process.
 
-The workers are *spawned* (a fresh interpreter each), not forked: this process may be running rich's
-progress thread when they start, and a fork copies a process with its threads' locks in whatever state
-they were (Python 3.12 warns on it). ``forkserver`` would be as safe, but its first call waits for the
-server to import dtcalc (a quarter second here); a spawned worker imports it while this process goes on
-with its own share, and the pool is kept, so each worker pays that once.
+The start method (:func:`_context`): *fork* where this process runs no other thread when the pool starts
+(on Linux, where fork is the default: the workers start at once, with nothing to import), else *spawn*
+(a fresh interpreter each). Never a fork beside another thread: rich's progress thread may be running when
+the workers start, and a fork copies a process with its threads' locks in whatever state they were (Python
+3.12 warns on it). A fork pool starts all its workers as it is made, in the calling thread, before its own
+threads start (:func:`_pool`); the pool is then kept for the process's life, so no later fork happens
+beside a thread. ``forkserver`` would be as safe, but its first call waits for its server to import dtcalc.
 """
 
 from __future__ import annotations
@@ -48,9 +51,8 @@ _LOCK = threading.Lock()
 
 
 def _pool(count: int):
-    """The pool of ``count`` worker processes, started where there is none of that size (its processes start
-    as work needs them)."""
-    import multiprocessing
+    """The pool of ``count`` worker processes, started where there is none of that size (spawned workers
+    start as work needs them, forked ones at once)."""
     from concurrent.futures import ProcessPoolExecutor
 
     with _LOCK:
@@ -59,15 +61,25 @@ def _pool(count: int):
             for old in _POOL.values():
                 old.shutdown(wait=True)
             _POOL.clear()
-            context = multiprocessing.get_context("spawn")  # (why not fork: the module's docstring)
+            context = _context()
             pool = _POOL[count] = ProcessPoolExecutor(count, mp_context=context, initializer=_in_worker)
+            if context.get_start_method() == "fork":  # (all its workers forked now, while no other thread runs)
+                pool.submit(int)
         return pool
 
 
+def _context():
+    """The start method of the workers (why: the module's docstring)."""
+    import multiprocessing
+
+    alone = threading.active_count() == 1 and sys.platform.startswith("linux")
+    return multiprocessing.get_context("fork" if alone else "spawn")
+
+
 def _submit(pool, function, args):
-    """``function(*args)`` (through :func:`_call`) handed to ``pool``, whose workers start as work is handed
-    to them: they start with the main module unseen, as the work they run never needs it (a script that
-    calls dtcalc with no ``if __name__ == "__main__"`` would otherwise be run again by every worker)."""
+    """``function(*args)`` (through :func:`_call`) handed to ``pool``, whose spawned workers start as work is
+    handed to them: they start with the main module unseen, as the work they run never needs it (a script
+    that calls dtcalc with no ``if __name__ == "__main__"`` would otherwise be run again by every worker)."""
     with _LOCK, _main_unseen():
         return pool.submit(_call, function, args)
 
@@ -220,7 +232,9 @@ def share(function, items) -> list:
     workers take the items from the front, one at a time as each is free, and this process takes them from
     the back, so that none is idle while another item is left, whatever the items' costs turn out to be.
     Where an item fails, no further one starts; the error of the first failed item (in ``items``' order) is
-    raised once those running have ended. Where this process is interrupted, the workers are ended first."""
+    raised once those running have ended (the workers, then idle, are kept for the next round: a worker of
+    the pool may be running a :class:`Background` beside it). Where this process is interrupted, the workers
+    are ended first."""
     count = workers()
     if count < 2 or len(items) < 2:
         return [function(item) for item in items]
