@@ -6,7 +6,9 @@ For each deck (default: the project's two seven-pair decks, tests/decks/mill.lig
 tests/decks/conveyor.liggghts; ``--classes 10`` adds the ten-class deck of benchmarks/check.py) and each
 of DTCALC_WORKERS=1 and 2, runs both checkouts in turn ``--repeat`` times (the one that goes first
 alternates, so that both see the same load), says whether their JSON is the same to the byte, and prints
-each pair's wall times and their ratio (the other checkout's time over this one's) and the median ratio.
+each pair's wall and CPU times and their ratios (the other checkout's time over this one's) and the median
+ratios (the CPU time counts the workers' only where the run waited for them: the old hand-made scheduler
+did not wait for its last children).
 No target: a ratio in the same runs is what compares two checkouts on a machine whose speed drifts, and
 a loaded machine's single runs swing by a quarter or more.
 """
@@ -15,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -26,16 +29,20 @@ HERE = Path(__file__).resolve().parent.parent  # this checkout
 DECKS = [HERE / "tests" / "decks" / "mill.liggghts", HERE / "tests" / "decks" / "conveyor.liggghts"]
 
 
-def run(deck: Path, source: Path, workers: int) -> tuple[str, float]:
-    """The JSON ``dtcalc check`` prints on ``deck`` with the dtcalc of ``source``, and its wall time."""
+def run(deck: Path, source: Path, workers: int) -> tuple[str, float, float]:
+    """The JSON ``dtcalc check`` prints on ``deck`` with the dtcalc of ``source``, its wall time and the CPU
+    time of it and the workers it waited for (the CPU time is the steadier on a loaded machine)."""
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPYCACHEPREFIX"}
     env.update(PYTHONPATH=str(source), DTCALC_WORKERS=str(workers), DTCALC_QUIET="1")
+    cpu = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     done = subprocess.run(
         [sys.executable, "-m", "dtcalc", "check", str(deck), "--format", "json"],
         capture_output=True, text=True, env=env, cwd=deck.parent,
     )  # fmt: skip
-    return done.stdout, time.perf_counter() - start
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return done.stdout, wall, after.ru_utime + after.ru_stime - cpu.ru_utime - cpu.ru_stime
 
 
 def main() -> None:
@@ -58,17 +65,23 @@ def main() -> None:
             decks[-1].write_text(synthetic(args.classes))
         for deck in decks:
             for workers in (1, 2):
-                ratios, same = [], True
+                ratios, cpu_ratios, same = [], [], True
                 for k in range(max(1, args.repeat)):
                     order = (HERE, other) if k % 2 == 0 else (other, HERE)
                     outcome = {source: run(deck, source, workers) for source in order}
-                    (mine, t_mine), (theirs, t_theirs) = outcome[HERE], outcome[other]
+                    (mine, t_mine, c_mine), (theirs, t_theirs, c_theirs) = outcome[HERE], outcome[other]
                     same = same and mine == theirs and bool(mine)
                     ratios.append(t_theirs / t_mine)
-                    print(f"  {deck.name} DTCALC_WORKERS={workers}: this {t_mine:.2f} s, other {t_theirs:.2f} s, "
-                          f"ratio {ratios[-1]:.2f}")  # fmt: skip
-                print(f"{deck.name} DTCALC_WORKERS={workers}: median ratio (other / this) "
-                      f"{statistics.median(ratios):.2f} over {len(ratios)} pairs; JSON identical: {same}")  # fmt: skip
+                    cpu_ratios.append(c_theirs / c_mine)
+                    print(
+                        f"  {deck.name} DTCALC_WORKERS={workers}: this {t_mine:.2f} s ({c_mine:.2f} s CPU), other "
+                        f"{t_theirs:.2f} s ({c_theirs:.2f} s CPU): ratio {ratios[-1]:.2f} (CPU {cpu_ratios[-1]:.2f})"
+                    )
+                print(
+                    f"{deck.name} DTCALC_WORKERS={workers}: median ratio (other / this) "
+                    f"{statistics.median(ratios):.2f} wall, {statistics.median(cpu_ratios):.2f} CPU, over "
+                    f"{len(ratios)} pairs; JSON identical: {same}"
+                )
 
 
 if __name__ == "__main__":

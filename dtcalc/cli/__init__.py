@@ -239,10 +239,10 @@ def _silence_stdout() -> None:
 def run() -> None:
     """Console-script entry point.
 
-    After flushing its output the process ends at once (os._exit; where worker processes ran, once
-    they have ended, by a normal exit that releases what they held): tearing down numpy and
-    click costs 10 ms or more, which a shell loop calling dtcalc pays every time. Every file
-    dtcalc writes is closed (and renamed into place) before this point.
+    After flushing its output the process ends at once (os._exit): tearing down numpy and click
+    costs 10 ms or more, which a shell loop calling dtcalc pays every time. Every file dtcalc writes
+    is closed (and renamed into place) before this point; worker processes, where any ran, are ended
+    first (and where they were spawned the process exits normally, which releases what they held).
     """
     code = main()
     for stream in (sys.stdout, sys.stderr):
@@ -252,9 +252,8 @@ def run() -> None:
             if stream is sys.stdout:
                 _silence_stdout()
     processes = sys.modules.get("dtcalc.sim.processes")
-    if processes is not None and processes.started():  # worker processes ran: ended, and what they held released
-        processes.shutdown()
-        sys.exit(int(code))
+    if processes is not None and processes.started() and processes.shutdown():  # (spawned workers' semaphores
+        sys.exit(int(code))  # are released by a normal exit only)
     os._exit(int(code))
 
 

@@ -120,13 +120,18 @@ def started() -> bool:
     return bool(_POOL)
 
 
-def shutdown():
-    """End the worker processes once their work is done (as this process ends: the pool is kept till then)."""
+def shutdown() -> bool:
+    """End the worker processes once their work is done (as this process ends: the pool is kept till then).
+    True where they were spawned: their pool's semaphores are then named ones, which only a normal exit of
+    this process releases (else multiprocessing's resource tracker warns of them on stderr)."""
     with _LOCK:
         pools = list(_POOL.values())
         _POOL.clear()
+    spawned = False
     for pool in pools:
+        spawned = spawned or pool._mp_context.get_start_method() != "fork"  # (the context it was given)
         pool.shutdown(wait=True)
+    return spawned
 
 
 def end_workers():
