@@ -3,12 +3,12 @@
     python benchmarks/workers.py --against /tmp/old-checkout [--repeat 3] [--classes 10] [DECK ...]
 
 For each deck (default: the project's two seven-pair decks, tests/decks/mill.liggghts and
-tests/decks/conveyor.liggghts; ``--classes 10`` adds the ten-class deck of benchmarks/check.py) and each
-of DTCALC_WORKERS=1 and 2, runs both checkouts in turn ``--repeat`` times (the one that goes first
-alternates, so that both see the same load), says whether their JSON is the same to the byte, and prints
-each pair's wall and CPU times and their ratios (the other checkout's time over this one's) and the median
-ratios (the CPU time counts the workers' only where the run waited for them: the old hand-made scheduler
-did not wait for its last children).
+tests/decks/conveyor.liggghts; ``--classes 10`` adds the ten-class deck of benchmarks/check.py, alone
+where no deck is named) and each of DTCALC_WORKERS=1 and 2, runs both checkouts in turn ``--repeat``
+times (the one that goes first alternates, so that both see the same load), says whether their JSON is
+the same to the byte, and prints each pair's wall and CPU times and their ratios (the other checkout's
+time over this one's) and the median ratios (the CPU time counts the workers' only where the run waited
+for them: the old hand-made scheduler did not wait for its last children).
 No target: a ratio in the same runs is what compares two checkouts on a machine whose speed drifts, and
 a loaded machine's single runs swing by a quarter or more.
 """
@@ -56,7 +56,7 @@ def main() -> None:
     for source in (HERE, other):  # (compiled once, as an install is: no run pays for it)
         subprocess.run([sys.executable, "-m", "compileall", "-q", str(source / "dtcalc")], check=True)
     with tempfile.TemporaryDirectory() as tmp:
-        decks = [deck.resolve() for deck in args.decks] or list(DECKS)
+        decks = [deck.resolve() for deck in args.decks] or ([] if args.classes else list(DECKS))
         if args.classes:
             sys.path.insert(0, str(HERE / "benchmarks"))
             from check import deck as synthetic
