@@ -48,6 +48,7 @@ def workers() -> int:
 
 _POOL: dict = {}  # workers() -> the pool of that many worker processes (one at a time)
 _LOCK = threading.Lock()
+_WORKERS: set = set()  # every worker process started and not yet ended here (see _remember_workers)
 
 
 def _pool(count: int):
@@ -65,7 +66,14 @@ def _pool(count: int):
             pool = _POOL[count] = ProcessPoolExecutor(count, mp_context=context, initializer=_in_worker)
             if context.get_start_method() == "fork":  # (all its workers forked now, while no other thread runs)
                 pool.submit(int)
+            _remember_workers(pool)
         return pool
+
+
+def _remember_workers(pool):
+    """Keep the pool's worker processes known here: a pool broken by a worker's death forgets its own table
+    before its other workers have ended, and :func:`end_workers` must still end and reap every one."""
+    _WORKERS.update((getattr(pool, "_processes", None) or {}).values())
 
 
 def _context():
@@ -81,7 +89,9 @@ def _submit(pool, function, args):
     handed to them: they start with the main module unseen, as the work they run never needs it (a script
     that calls dtcalc with no ``if __name__ == "__main__"`` would otherwise be run again by every worker)."""
     with _LOCK, _main_unseen():
-        return pool.submit(_call, function, args)
+        future = pool.submit(_call, function, args)
+        _remember_workers(pool)  # (spawned workers start as work is handed to them)
+        return future
 
 
 @contextlib.contextmanager
@@ -131,6 +141,8 @@ def shutdown() -> bool:
     for pool in pools:
         spawned = spawned or pool._mp_context.get_start_method() != "fork"  # (the context it was given)
         pool.shutdown(wait=True)
+    with _LOCK:
+        _WORKERS.clear()  # (joined by their pools' shutdown)
     return spawned
 
 
@@ -139,12 +151,17 @@ def end_workers():
     with _LOCK:
         pools = list(_POOL.values())
         _POOL.clear()
-    for pool in pools:
-        children = list((getattr(pool, "_processes", None) or {}).values())  # (the pool's own table: no public one)
-        for child in children:
+        for pool in pools:
+            _remember_workers(pool)  # (the pool's own table: no public one)
+        children = list(_WORKERS)
+        _WORKERS.clear()
+    for child in children:
+        with contextlib.suppress(ValueError):  # (a process object closed already: ended)
             child.terminate()
+    for pool in pools:
         pool.shutdown(wait=False, cancel_futures=True)
-        for child in children:
+    for child in children:
+        with contextlib.suppress(ValueError):
             child.join(5.0)
             if child.is_alive():
                 child.kill()
