@@ -144,6 +144,12 @@ LIMITS: dict[str, Limit] = {
 }
 
 
+# The fractions of the Rayleigh time T_R a recommended step is held to: its cap F·T_R unless told otherwise,
+# and the fraction above which a step is warned about (in a packed bed, many contacts at once, it may not be safe).
+DEFAULT_RAYLEIGH_LIMIT = 0.4
+RAYLEIGH_WARNING = 0.4
+
+
 # The names of the contact-law parts (dtcalc.models registers one class for each; the CLI offers them
 # without importing the models, and so numpy, at start-up).
 NORMAL_MODEL_NAMES = ("linear", "hertz", "dmt", "jkr")

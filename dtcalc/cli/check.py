@@ -10,6 +10,7 @@ import click
 from ..check import DECK_FRACTION, DeckCheck, check_deck
 from ..decks import read_deck
 from ..errors import BadInputFile, ExitStatus
+from ..limits import RAYLEIGH_WARNING
 from ..output import render
 from . import Command
 from .console import Progress, emit, quiet_option, warn, warn_all
@@ -113,11 +114,11 @@ def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zer
     warn_all(parsed.notes)
     warn_all(parsed.warnings)
     warn_all(result.warnings)
-    rayleigh = [row["rayleigh_time"] for row in result.rows if row["rayleigh_time"]]
-    if result.recommended_dt is not None and rayleigh and result.recommended_dt > 0.4 * min(rayleigh):
+    if result.packed_bed_fraction is not None:
         warn(
-            f"the recommended step {result.recommended_dt:.6g} s is {result.recommended_dt / min(rayleigh):.3g} × the "
-            "smallest Rayleigh time, above 0.4: in a packed bed (many contacts at once) it may not be safe"
+            f"the recommended step {result.recommended_dt:.6g} s is {result.packed_bed_fraction:.3g} × the "
+            f"smallest Rayleigh time, above {RAYLEIGH_WARNING:g}: in a packed bed (many contacts at once) it may not "
+            "be safe"
         )
     if result.recheck["passed"] is False:
         warn(f"no step found at which every pair is within {error:g} %: the recommended step is the lowest tried")

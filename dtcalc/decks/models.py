@@ -1,74 +1,22 @@
-"""A deck's contact laws as dtcalc's models: each :class:`~dtcalc.decks.records.ContactDescription`
-built from the parts of :mod:`dtcalc.models` exactly as its engine defines it (the operations are
-in docs/contact-laws.md; tests/test_laws.py pins every one to a run of its engine):
+"""A deck's tangential parts as dtcalc's (the normal laws are built in :mod:`dtcalc.decks.laws`):
 
-- LIGGGHTS ``model hertz``: the paper's Hertz–Mindlin (eqs 13, 14: LIGGGHTS' damping is eq 14's), its
-  ``tangential history``; ``model hooke``: the linear spring of its characteristic velocity,
-  kn = (16/15)·√R*·E*·(15·m*·V²/(16·√R*·E*))^{1/5}, damped by eq 9, with k_t = kn and γ_t = γn
-  (src/normal_model_hooke.h); ``cohesion sjkr`` its cohesion energy density;
-- LAMMPS ``gran/hooke(/history)``: the spring kn with the dashpot m*·γn; ``gran/hertz/history`` the
-  same times √(δR*) (LAMMPS' viscoelastic form); their spring kt (NULL: 2/7·kn) and dashpot m*·γt
-  (NULL: ½γn; dampflag 0: none), cut as LAMMPS does (``gran``), gran/hooke without a spring;
-- LAMMPS ``granular``: hooke, hertz (kn given), hertz/material, dmt, jkr with its damping; its
-  tangential linear_nohistory, linear_history or mindlin with xγt times the normal dashpot.
+- LIGGGHTS ``tangential history``: the paper's Mindlin part; under ``model hooke`` with k_t = kn and
+  γ_t = γn (src/tangential_model_history.h);
+- LAMMPS ``gran/hooke(/history)``, ``gran/hertz/history``: their spring kt (NULL: 2/7·kn) and dashpot
+  m*·γt (NULL: ½γn; dampflag 0: none), cut as LAMMPS does (``gran``), gran/hooke without a spring;
+- LAMMPS ``granular``: its tangential linear_nohistory, linear_history or mindlin with xγt times the
+  normal dashpot.
 
-A LAMMPS wall of ``fix wall/gran granular`` mixes the particle's modulus as E/(2(1−ν)) and its
-``mindlin NULL`` stiffness as (E/4)(2−ν)(1+ν) (LAMMPS 29 Sep 2021, measured: docs/contact-laws.md).
+A LAMMPS wall of ``fix wall/gran granular`` mixes its ``mindlin NULL`` stiffness as (E/4)(2−ν)(1+ν)
+(LAMMPS 29 Sep 2021, measured: docs/contact-laws.md).
 """
 
 from __future__ import annotations
 
-import math
-
 from .._record import Record
-from ..models import make_law
 from ..models.tangential import lammps_tangential, tangential_law
 
 UNJUDGED_TANGENTIAL = {"mindlin_rescale", "mindlin/force", "mindlin_rescale/force", "no_history"}
-
-
-def _modulus(youngs, poisson, wall: bool):
-    """pair_style granular's E of one material for a pair, E/(2(1 − ν²)); its wall's, E/(2(1 − ν))."""
-    return youngs / (2 * (1 - poisson)) if wall else youngs / (2 * (1 - poisson * poisson))
-
-
-def law_of(contact, pair, restitution=None):
-    """(normal law, contact end) of ``contact`` for ``pair`` (whose bodies carry the deck's materials).
-
-    ``restitution``: LIGGGHTS' coefficient of restitution of the pair (its laws take e from the
-    materials)."""
-    c = contact.normal_coefficients
-    end = "force" if contact.limit else "overlap"  # LAMMPS limit_damping, LIGGGHTS limitForce
-    cohesion = {}
-    if contact.cohesion == "sjkr":
-        cohesion = {"cohesion": "sjkr", "cohesion_energy_density": contact.cohesion_energy_density}
-    if (contact.normal, contact.damping) == ("hertz", "restitution"):  # LIGGGHTS model hertz
-        return make_law("hertz", pair, restitution=restitution, **cohesion), end
-    if contact.normal == "hooke/characteristic":  # LIGGGHTS model hooke
-        return make_law("linear", pair, restitution=restitution, stiffness=liggghts_hooke_kn(pair, c), **cohesion), end
-    if contact.normal == "hertz/history":  # gran/hertz/history: √(δR*)·(kn·δ − m*·γn·v)
-        law = make_law("hertz", pair, stiffness=c["kn"], damping="viscoelastic",
-                       damping_coefficient=contact.damping_coefficient)  # fmt: skip
-        return law, end
-    damping = contact.damping
-    parts = {"restitution": contact.damping_coefficient} if damping == "tsuji" else {
-        "damping_coefficient": contact.damping_coefficient}  # fmt: skip
-    if contact.normal == "hooke":
-        return make_law("linear", pair, stiffness=c["kn"], damping=damping, **parts), end
-    if contact.normal == "hertz/kn":
-        return make_law("hertz", pair, stiffness=c["kn"], damping=damping, **parts), end
-    kn = 4.0 / 3.0 * _modulus(c["youngs"], c["poisson"], pair.is_wall)  # LAMMPS stores (4/3)·E_mix
-    if contact.normal == "hertz/material":
-        return make_law("hertz", pair, stiffness=kn, damping=damping, **parts), end
-    return make_law(contact.normal, pair, stiffness=kn, damping=damping, surface_energy=c["surface_energy"],
-                    **parts), end  # fmt: skip
-
-
-def liggghts_hooke_kn(pair, coefficients) -> float:
-    """LIGGGHTS' hooke kn (N/m) from its characteristic velocity V (src/normal_model_hooke.h)."""
-    v = coefficients["characteristic_velocity"]
-    m, r, y = pair.effective_mass, pair.effective_radius, pair.effective_modulus
-    return 16.0 / 15.0 * math.sqrt(r) * y * (15.0 * m * v * v / (16.0 * math.sqrt(r) * y)) ** 0.2
 
 
 class TangentialParts(Record):
@@ -130,8 +78,6 @@ def tangential_of(contact, law, pair):
 __all__ = [
     "UNJUDGED_TANGENTIAL",
     "TangentialParts",
-    "law_of",
-    "liggghts_hooke_kn",
     "tangential_of",
     "tangential_parts_of",
 ]

@@ -11,7 +11,7 @@ from .tables import Grid, header, number_text, step_text
 
 
 def check_lammps(r) -> str:
-    governing = f"{r.rows[r.governing]['a']} – {r.rows[r.governing]['b']}"
+    governing = r.rows[r.governing].label
     return (
         f"dtcalc check {r.deck.path}: "
         + (
@@ -48,14 +48,14 @@ def check_view(result) -> Grid:
     ]
     rows = [
         [
-            f"{r['a']} – {r['b']}",
-            time(r["rayleigh_time"]),
-            number_text(r["rayleigh_fraction"], ".3g"),
-            time(r["contact_time"]),
-            f"{r['steps_per_contact']:.3g}",
-            "sticks" if r["sticks"] else f"{r['alpha']:.3g}",
-            number_text(r["alpha_tangential"], ".3g"),
-            time(r["dt_solved"]),
+            r.label,
+            time(r.rayleigh_time),
+            number_text(r.rayleigh_fraction, ".3g"),
+            time(r.contact_time),
+            f"{r.steps_per_contact:.3g}",
+            "sticks" if r.sticks else f"{r.alpha:.3g}",
+            number_text(r.alpha_tangential, ".3g"),
+            time(r.dt_solved),
         ]
         for r in result.rows
     ]
@@ -63,43 +63,15 @@ def check_view(result) -> Grid:
         del columns[6]
         for row in rows:
             del row[6]
-    g = result.rows[result.governing]
-    verdict = "within" if result.passed else "NOT within"
-    notes = [
-        f"impact speed {result.velocity:.4g} {v_unit}: {result.velocity_source}.",
-        f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; the deck's step is {verdict} "
-        f"{result.error:g} % for every pair."
-        if result.passed
-        else (
-            f"α: simulated at the deck's step, velocity Verlet, worst of 16 onsets; some pair exceeds "
-            f"{result.error:g} %."
-        ),
-        (
-            f"governing pair (accuracy): {g['a']} – {g['b']}, {time(result.dt_accuracy)} {t_unit}; recommended "
-            f"timestep {result.recommended_dt!r} {'τ' if lj else 's'}, set by "
-            f"{RECOMMENDED_LIMIT.get(result.limit, result.limit)}"
-            + (
-                f", lowered {result.recheck['lowered']} × 0.5 % until every pair passed at it."
-                if result.recheck["lowered"]
-                else "; checked again at it, every pair is within the target."
-                if result.recheck["passed"]
-                else "; NOT every pair is within the target at it."
-            )
-        )
-        if result.recommended_dt is not None
-        else (
-            f"{'; '.join(result.unsolved)}: no step scanned is within {result.error:g} % (solve found none), so "
-            "no step keeps every pair within it: no timestep to recommend."
-        ),
-    ]
+    notes = verdict_notes(result, time, t_unit, v_unit)
     notes.extend(restitution_notes(result.rows))
     if not result.friction_judged:
         notes.append("The tangential response was not judged: the deck gives no friction, or --no-friction was given.")
     for r in result.rows:
-        if r.get("unconverged_angles"):
+        if r.unconverged_angles:
             notes.append(
-                f"{r['a']} – {r['b']}: the converged collision was not found at "
-                f"{', '.join(f'{a:g}' for a in r['unconverged_angles'])}° (the tangential impulse jumps with the "
+                f"{r.label}: the converged collision was not found at "
+                f"{', '.join(f'{a:g}' for a in r.unconverged_angles)}° (the tangential impulse jumps with the "
                 "step there); α_t is undefined there and was not judged."
             )
     if result.deck.not_judged:
@@ -115,14 +87,46 @@ def check_view(result) -> Grid:
     )
 
 
+def verdict_notes(result, time, t_unit: str, v_unit: str) -> list[str]:
+    """The lines under the table: the impact speed, the verdict at the deck's step, the governing pair and the
+    recommended step (or why there is none)."""
+    lj = result.deck.units == "lj"
+    g = result.rows[result.governing]
+    simulated = f"α: simulated at the deck's step, velocity Verlet, worst of {result.onset_phases} onsets"
+    notes = [
+        f"impact speed {result.velocity:.4g} {v_unit}: {result.velocity_source}.",
+        f"{simulated}; the deck's step is within {result.error:g} % for every pair."
+        if result.passed
+        else f"{simulated}; some pair exceeds {result.error:g} %.",
+    ]
+    if result.recommended_dt is None:
+        notes.append(
+            f"{'; '.join(result.unsolved)}: no step scanned is within {result.error:g} % (solve found none), so "
+            "no step keeps every pair within it: no timestep to recommend."
+        )
+        return notes
+    if result.recheck["lowered"]:
+        rechecked = f", lowered {result.recheck['lowered']} × 0.5 % until every pair passed at it."
+    elif result.recheck["passed"]:
+        rechecked = "; checked again at it, every pair is within the target."
+    else:
+        rechecked = "; NOT every pair is within the target at it."
+    notes.append(
+        f"governing pair (accuracy): {g.label}, {time(result.dt_accuracy)} {t_unit}; recommended "
+        f"timestep {result.recommended_dt!r} {'τ' if lj else 's'}, set by "
+        f"{RECOMMENDED_LIMIT.get(result.limit, result.limit)}{rechecked}"
+    )
+    return notes
+
+
 def restitution_notes(rows) -> list[str]:
     """Where the engine's damping law gives another restitution than the deck writes (LAMMPS' damping
     tsuji: e = 0.6 gives 0.699), one line per distinct pair of values, naming the pairs."""
     differ: dict[tuple[float, float], list[str]] = {}
     for r in rows:
-        asked, got = r.get("restitution_deck"), r["restitution"]
+        asked, got = r.restitution_deck, r.restitution
         if asked is not None and not math.isclose(asked, got, rel_tol=1e-9):
-            differ.setdefault((asked, got), []).append(f"{r['a']} – {r['b']}")
+            differ.setdefault((asked, got), []).append(r.label)
     notes = []
     for (asked, got), pairs in differ.items():
         which = "every pair" if len(pairs) == len(rows) else ", ".join(pairs)

@@ -13,7 +13,7 @@ from .. import engine
 from .._record import Record
 from ..bodies import DEFAULT_RESTITUTION, Impact, Pair
 from ..errors import BodiesStick, InvalidInput
-from ..limits import check, check_count
+from ..limits import DEFAULT_RAYLEIGH_LIMIT, RAYLEIGH_WARNING, check, check_count  # noqa: F401 (the studies' names)
 from ..models import NORMAL_MODELS
 from ..models import check_model as check_law_model
 from ..relations import (
@@ -38,8 +38,6 @@ LOCATE_BATCH = 16  # … 16 points at a time (a factor 4.6 in the step), up to t
 SAFE_BELOW = 2.0  # the friction solve's fine scan starts this factor below the located miss
 OBLIQUE_LANE_COST = 10.0  # an oblique lane step costs about ten head-on ones (for progress estimates)
 STEP_OVERHEAD = 500.0  # one engine step, whatever its lanes, costs about this many head-on lane steps
-DEFAULT_RAYLEIGH_LIMIT = 0.4  # the recommended step's cap, a fraction of the Rayleigh time
-RAYLEIGH_WARNING = 0.4  # an answer above this fraction of T_R is warned about
 SOLVE_C_MIN = 1e-3
 SOLVE_C_MAX = 0.5
 FIT_C_MIN, FIT_C_MAX = FITTED_C_DT
@@ -223,9 +221,10 @@ def _normal_speed(velocity, obliquity):
 class Simulation(Record):
     """The settings of a simulated study, validated once: the collision (``model``, ``pair``,
     ``restitution``, relative impact ``velocity`` in m/s, linear ``stiffness`` Kⁿ in N/m, ``parts`` of
-    another law than the paper's, ``paper_setting``), the error target ``error`` (α, %) whose paper's
-    step the study starts from, and how it is simulated (``integrator``, ``contact_end``, onset
-    ``phases``, the step budget ``max_steps`` of one collision, the ``progress`` callback).
+    another law than the paper's or that law already built, ``given_law``, ``paper_setting``), the error
+    target ``error`` (α, %) whose paper's step the study starts from, and how it is simulated
+    (``integrator``, ``contact_end``, onset ``phases``, the step budget ``max_steps`` of one collision,
+    the ``progress`` callback).
 
     ``velocity`` None is resolved here (:func:`impact_velocity`); ``obliquity`` makes the impact
     oblique and frictional, its normal part v·cos θ driving the normal law (solve and the oblique
@@ -234,7 +233,7 @@ class Simulation(Record):
     :attr:`normal_speed`, :attr:`paper`."""
 
     _fields = ("model", "pair", "integrator", "restitution", "velocity", "stiffness", "error", "contact_end",
-               "phases", "max_steps", "obliquity", "parts", "paper_setting", "progress")  # fmt: skip
+               "phases", "max_steps", "obliquity", "parts", "given_law", "paper_setting", "progress")  # fmt: skip
     __slots__ = (*_fields, "_contact", "_tangential")
     _defaults: ClassVar[dict] = {
         "restitution": DEFAULT_RESTITUTION,
@@ -246,6 +245,7 @@ class Simulation(Record):
         "max_steps": engine.DEFAULT_MAX_STEPS,
         "obliquity": None,
         "parts": None,
+        "given_law": None,
         "paper_setting": False,
         "progress": None,
     }
@@ -315,8 +315,8 @@ class Simulation(Record):
         With a linear ``stiffness`` the contact time is that spring's damped half period, for
         the step, C_ΔT, the steps per contact and solve's scan alike. With ``paper_setting`` the
         step and C_ΔT are the free pair's, the collision the paper's presumed one. With ``parts`` that
-        make another law than the paper's (:class:`dtcalc.models.Parts`) the step's place is taken by
-        the law's :class:`LawTimes`."""
+        make another law than the paper's (:class:`dtcalc.models.Parts`), or with that law already built
+        (``given_law``: a deck's), the step's place is taken by the law's :class:`LawTimes`."""
         if self._contact is None:
             object.__setattr__(self, "_contact", self._work_out())
         return self._contact
@@ -324,10 +324,12 @@ class Simulation(Record):
     def _work_out(self):
         model, pair, restitution, stiffness, parts = self.model, self.pair, self.restitution, self.stiffness, self.parts
         velocity = self.normal_speed
-        if parts is not None and not parts.are_the_papers(model, stiffness):
+        law = self.given_law
+        if law is not None or (parts is not None and not parts.are_the_papers(model, stiffness)):
             if self.paper_setting:
                 raise InvalidInput("paper_setting", True, "the paper's setting is that of its two laws")
-            law = parts.law(model, pair, restitution, stiffness=stiffness)
+            if law is None:
+                law = parts.law(model, pair, restitution, stiffness=stiffness)
             try:
                 reference, agreement = converged_restitution(law, velocity, contact_end=self.contact_end)
             except BodiesStick:

@@ -1,0 +1,230 @@
+"""Judging the time step of a LIGGGHTS or LAMMPS input deck (``dtcalc check``), in the order a deck walks
+through it:
+
+1. :mod:`dtcalc.decks.laws`: the deck read into pairs — every pair of particle classes and every
+   class–wall pair, each with its contact law exactly as its engine defines it for the deck;
+2. :mod:`.pairs`: each pair's law built, and what it gives at the impact speed (the deck's own, else
+   :func:`estimate_velocity`): the Rayleigh time, the contact time and the steps per contact, LIGGGHTS
+   ``check/timestep/gran``'s own fractions, the stability limit;
+3. :mod:`.normal`: the normal verdict — α simulated at the deck's step with velocity Verlet (what both
+   engines run), the worst over onset phases, and the head-on step ``solve`` gives for the error;
+4. :mod:`.tangential`: the tangential verdict — α_t with the deck's friction over the impact angles
+   5–85°, and the friction-aware step;
+5. :mod:`.recommend`: the recommended step, the smallest of the pairs' (the governing pair's), capped at
+   F·T_R, the stability limit and the skin test, and checked again at every pair;
+6. :mod:`.report`: each pair's :class:`PairRow`, the judged :class:`DeckCheck`, its warnings.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from ..decks import Deck, refuse_not_yet_judged
+from ..decks.laws import PairCheck, pair_tangential, pairs_of, restitution_for
+from ..errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
+from ..models import tsuji_eta  # LAMMPS' damping tsuji η(e)
+from ..relations import DEFAULT_ERROR
+from .normal import first_of_each_kind, head_on_solves, normal_alpha, normal_kind
+from .pairs import DeckPair, contact_time_of, contact_times_of, deck_pairs, estimate_velocity
+from .recommend import (
+    DECK_FRACTION,
+    governing_limit,
+    governing_pair,
+    rayleigh_fraction_of,
+    recheck,
+    step_limits,
+)
+from .report import (
+    CHECK_PHASES,
+    DeckCheck,
+    PairRow,
+    overlap_warnings,
+    skin_warnings,
+    stick_warnings,
+    verify_command,
+)
+from .tangential import KIND_LANE_STEPS, TANGENTIAL_ANGLES, TangentialHalf
+
+
+def check_deck(deck: Deck, **options) -> DeckCheck:
+    """Judge the deck's step for every pair (:func:`judge_deck`); what the deck's values make impossible
+    to judge is refused naming the deck's line (:class:`~dtcalc.errors.BadInputFile`)."""
+    try:
+        return judge_deck(deck, **options)
+    except BodiesStick as exc:
+        where = deck.law.where
+        raise BadInputFile(where.file, where.line, f"{deck.law.model}: {exc}") from None
+    except (StepBudgetExceeded, NonFiniteState, OutOfNumericRange) as exc:
+        where = deck.timestep_where
+        raise BadInputFile(where.file, where.line, f"timestep {deck.timestep:g}: {exc}") from None
+    except InvalidInput as exc:
+        where = deck.law.where
+        raise BadInputFile(where.file, where.line, f"the law's values cannot be judged: {exc}") from None
+
+
+def judge_deck(
+    deck: Deck,
+    *,
+    velocity: float | None = None,
+    error: float = DEFAULT_ERROR,
+    friction: bool = True,
+    onset_phases: int = CHECK_PHASES,
+    rayleigh_limit=DECK_FRACTION,
+    progress=None,
+    share_sizes: bool = False,
+) -> DeckCheck:
+    """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
+    friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
+    friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check.
+    With ``share_sizes`` pairs of one law and material pair share one collision whatever their sizes, an
+    approximation (see :func:`~.tangential.tangential_kind`); without, every pair's α_t is that of its own
+    collision."""
+    from ..studies import onset_phase_values
+
+    refuse_not_yet_judged(deck)
+    velocity, source = (velocity, "--velocity") if velocity is not None else estimate_velocity(deck)
+    pairs = deck_pairs(deck, velocity, error)
+    phases = onset_phase_values(onset_phases)
+    basis = np.array([p.paper_contact_time for p in pairs])  # what each pair's steps are fractions of
+    tangential = TangentialHalf(pairs, velocity, error, phases, basis, friction, share_sizes)
+    work = _Stages(progress, 3 if tangential.kinds else 0, len(tangential.kinds) * KIND_LANE_STEPS)
+    tangential.build_judges()
+    firsts = first_of_each_kind(pairs)  # normal kind -> its first pair: one head-on solve per kind
+    solve_head_on = functools.partial(head_on_solves, [pairs[i] for i in firsts.values()], velocity, error, phases)
+    c_dts, (at_deck_step, tangential_solutions) = run_beside(
+        solve_head_on, functools.partial(tangential.judge_and_solve, deck.timestep), bool(tangential.kinds)
+    )
+    solved = dict(zip(firsts, c_dts, strict=True))
+
+    def normal_c_of(i):
+        return None if pairs[i].sticks else solved[normal_kind(i, pairs[i])]
+
+    c_accuracy = tangential.accuracy(tangential_solutions, normal_c_of)
+    work.step()
+    alpha = normal_alpha(pairs, velocity, deck.timestep, phases)
+    worst_t, alpha_t, governing_t = tangential.judged_at(deck.timestep, at_deck_step)
+    work.step()
+    rows = [
+        _row(i, p, deck, velocity, onset_phases, alpha, worst_t, alpha_t, governing_t, tangential,
+             c_accuracy[tangential.kind_of[i]] if tangential.judged(i) else normal_c_of(i))
+        for i, p in enumerate(pairs)
+    ]  # fmt: skip
+    governing = governing_pair(rows)
+    known = step_limits(rows, governing, rayleigh_fraction_of(deck, rayleigh_limit), deck, velocity)
+    limit = governing_limit(known)
+    again, judged_again = recheck(known[limit] if known else None, _judge_at(pairs, velocity, phases, tangential),
+                                  error)  # fmt: skip
+    rows = [row.replace(alpha_recommended=None if judged_again is None else judged_again[i])
+            for i, row in enumerate(rows)]  # fmt: skip
+    work.step()
+    work.done()
+    laws = [p.law for p in pairs]
+    friction_judged = friction and any(tangential.judged(i) for i in range(len(pairs)))
+    return DeckCheck(
+        deck, velocity, source, error, rows, governing, friction_judged,
+        rayleigh_fraction_of(deck, rayleigh_limit), known, again["dt"] if known else None, limit, again,
+        skin_warnings(deck, velocity) + overlap_warnings([p.check for p in pairs], laws, velocity, deck.units)
+        + stick_warnings(rows, velocity, deck.units, laws), onset_phases,
+    )  # fmt: skip
+
+
+def run_beside(first, second, parallel: bool):
+    """``(first(), second())``: with ``parallel`` and worker processes to share the cores, ``first`` in a
+    child process beside ``second`` here, else (or where the child fails) here, first: the same numbers.
+    Where ``second`` raises, the child's own error is raised first, as where ``first`` runs before it."""
+    from ..sim import processes
+
+    background = processes.start(first) if parallel and processes.workers() > 1 else None
+    if background is None:
+        return first(), second()
+    try:
+        out = second()
+    except BaseException as exc:
+        if processes.finish(background) is processes.FAILED and isinstance(exc, Exception):
+            first()  # its error first, as where the head-on half runs before the tangential one
+        raise
+    done = processes.finish(background)
+    return (first() if done is processes.FAILED else done), out
+
+
+def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, worst_t, alpha_t, governing_t, tangential, c_dt):
+    """The :class:`PairRow` of the pair ``p`` (index ``i``): its figures, its verdicts at the deck's step and
+    its accuracy step (``c_dt`` times its contact time); its α at the recommended step comes later."""
+    c, dt = p.check, deck.timestep
+    rep = tangential.shared_with(i)
+    own_t = tangential.judged(i) and rep == i  # α_t simulated on its own collision: the oblique command
+    row_alpha = None if p.sticks else float(alpha[i])
+    return PairRow(
+        a=c.a, b=c.b, model=c.model, radius_a=c.pair.a.radius, radius_b=None if c.pair.is_wall else c.pair.b.radius,
+        rayleigh_time=p.rayleigh_time, rayleigh_fraction=None if p.rayleigh_time is None else dt / p.rayleigh_time,
+        contact_time=p.contact_time, steps_per_contact=p.contact_time / dt, alpha=row_alpha,
+        alpha_tangential=alpha_t[i] if tangential.converged(i) else None,  # undefined: no reference
+        dt_solved=None if c_dt is None else float(c_dt * tangential.basis[i]),
+        liggghts_hertz_fraction=None if p.liggghts_hertz_time is None else dt / p.liggghts_hertz_time,
+        restitution=c.restitution if p.reference is None else p.reference, restitution_deck=c.restitution_deck,
+        friction=c.friction, judged=None if p.sticks else max(row_alpha, worst_t[i] or 0.0),
+        stability_limit=p.stability_limit, unconverged_angles=tangential.unconverged(i),
+        verify_command=None if p.sticks else verify_command(
+            c, velocity, dt, onset_phases, tangential.parts[i] if own_t else None, governing_t.get(i),
+            tangential.converged(i),
+        ),
+        tangential_shared_with=None if rep == i else tangential.pairs[rep].check.label,
+        sticks=p.sticks,
+    )  # fmt: skip
+
+
+def _judge_at(pairs: list[DeckPair], velocity, phases, tangential: TangentialHalf):
+    """The judged α of every pair at a step: max(α, α_t), None where the pair sticks."""
+
+    def judged_at(step_dt) -> list:
+        again = normal_alpha(pairs, velocity, step_dt, phases)
+        again_t, _, _ = tangential.judged_at(step_dt)
+        return [None if p.sticks else max(float(again[i]), again_t[i] or 0.0) for i, p in enumerate(pairs)]
+
+    return judged_at
+
+
+class _Stages:
+    """One progress bar over ``count`` equal stages (the references of every kind of collision with their
+    friction solves, two judgements), of ``lane_steps`` estimated work in all (head-on engine lane steps)."""
+
+    def __init__(self, progress, count: int, lane_steps: float = 0.0):
+        self.progress = progress
+        self.count = max(count, 1)
+        self.index = 0
+        if progress is not None and count:
+            progress(0.0, lane_steps)
+
+    def step(self):
+        """A stage has ended."""
+        if self.progress is not None:
+            self.index += 1
+            self.progress(min(1.0, self.index / self.count), 0.0)
+
+    def done(self):
+        if self.progress is not None:
+            self.progress(1.0, 0.0)
+
+
+__all__ = [
+    "CHECK_PHASES",
+    "DECK_FRACTION",
+    "TANGENTIAL_ANGLES",
+    "DeckCheck",
+    "DeckPair",
+    "PairCheck",
+    "PairRow",
+    "check_deck",
+    "contact_time_of",
+    "contact_times_of",
+    "estimate_velocity",
+    "judge_deck",
+    "pair_tangential",
+    "pairs_of",
+    "restitution_for",
+    "run_beside",
+    "tsuji_eta",
+    "verify_command",
+]
