@@ -7,7 +7,7 @@ polymer, so that the restitution and friction matrices hold six distinct values)
 and times `dtcalc check` on it, with friction (the default; target: within 10 s) and without
 (--no-friction), and on the first 10 types (target with friction: within 3 s). α of every pair is
 simulated in one engine call per model; the tangential half once per dimensionless collision
-(everything it depends on, the mass and radius ratios included: dtcalc.check._tangential_kind),
+(everything it depends on, the mass and radius ratios included: dtcalc.check.tangential.tangential_kind),
 which on this deck is nearly one per pair (181 collisions of 270 pairs; 55 of 85 on 10 types), all
 of them lanes of shared engine calls, a round of the references, scans and judgements one call
 (shared out among worker processes, DTCALC_WORKERS, by default one per core: timed with them and

@@ -67,17 +67,22 @@ def criteria(
     ``stiffness`` is the linear Kⁿ (N/m); default: the one whose damped contact lasts the eq 12 time.
     """
     lin = linear_step(pair, error, restitution)
+    t_r = lin.contact_time
+    m = pair.effective_mass
+    k = linear_stiffness_for_contact_time(m, t_r, restitution) if stiffness is None else stiffness
+    return [
+        *_papers_and_edem(pair, velocity, error, restitution, lin),
+        *_rayleigh_fractions(pair, velocity, t_r),
+        *_spring_criteria(pair, velocity, restitution, k),
+    ]
+
+
+def _papers_and_edem(pair: Pair, velocity, error, restitution, lin) -> list[Criterion]:
+    """The paper's two steps, the Rayleigh time, EDEM's criteria and the textbook Hertz contact time."""
     hz = hertz_step(pair, velocity, error, restitution)
     t_r = lin.contact_time
     t_textbook = textbook_hertz_contact_time(pair, velocity)
     m, r, e = pair.effective_mass, pair.effective_radius, pair.effective_modulus
-    k = linear_stiffness_for_contact_time(m, t_r, restitution) if stiffness is None else stiffness
-    t_c = linear_contact_duration(k, m, restitution)
-    k_h = 4.0 / 3.0 * e * math.sqrt(r)
-    t_mfix_hertz = 3.21 * (m / k_h) ** 0.4 * velocity**-0.2
-    bodies = [pair.a] if pair.is_wall or pair.is_equal else [pair.a, pair.b]
-    t_p = min(p_wave_time(b.radius, b.density, b.youngs) for b in bodies)
-    m_particle = min(b.mass for b in bodies)
     edem_hertz = 2.87 * (m**2 / (r * e**2 * velocity)) ** 0.2
     k_edem = edem_linear_stiffness(pair, velocity)
     paper = "Ghasemi et al."
@@ -113,6 +118,12 @@ def criteria(
             None,
             "Hertz theory (the paper's eq 17 is 2^{-1/5} of it)",
         ),
+    ]
+
+
+def _rayleigh_fractions(pair: Pair, velocity, t_r) -> list[Criterion]:
+    """LIGGGHTS check/timestep/gran's two fractions and the codes that take a fraction of T_R."""
+    return [
         Criterion(
             "LIGGGHTS check/timestep/gran, Rayleigh",
             "0.1·T_R per particle",
@@ -130,6 +141,19 @@ def criteria(
         Criterion("Lethe", "0.15·T_R, min over particle types", t_r, 0.15, "Lethe DEM docs"),
         Criterion("MUSEN", "0.1·T_R", t_r, 0.1, "MUSEN docs"),
         Criterion("COMSOL granular", "0.2·T_R", t_r, 0.2, "COMSOL Particle Tracing docs"),
+    ]
+
+
+def _spring_criteria(pair: Pair, velocity, restitution, k) -> list[Criterion]:
+    """The criteria of the codes that take the step from a sphere's wave time or from the spring Kⁿ = ``k``."""
+    m, r, e = pair.effective_mass, pair.effective_radius, pair.effective_modulus
+    t_c = linear_contact_duration(k, m, restitution)
+    k_h = 4.0 / 3.0 * e * math.sqrt(r)
+    t_mfix_hertz = 3.21 * (m / k_h) ** 0.4 * velocity**-0.2
+    bodies = [pair.a] if pair.is_wall or pair.is_equal else [pair.a, pair.b]
+    t_p = min(p_wave_time(b.radius, b.density, b.youngs) for b in bodies)
+    m_particle = min(b.mass for b in bodies)
+    return [
         Criterion("Yade PWaveTimeStep", "min R/√(E/ρ); examples 0.5×", t_p, 0.5, "Yade utils.PWaveTimeStep"),
         Criterion(
             "Yade GlobalStiffnessTimeStepper",

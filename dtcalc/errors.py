@@ -70,6 +70,14 @@ class InvalidInput(ValueError, DtcalcError):
         return self.message()
 
 
+class ConflictingInputs(InvalidInput):
+    """Inputs that do not go together: ``quantity`` names the one refused, ``allowed`` says why (the CLI
+    names its option)."""
+
+    def __init__(self, quantity: str, reason: str):
+        super().__init__(quantity, "given", reason)
+
+
 class BadInputFile(ValueError, DtcalcError):
     """A malformed input file (a CSV of particle classes); ``line`` counts from 1."""
 

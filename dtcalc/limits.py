@@ -155,6 +155,7 @@ RAYLEIGH_WARNING = 0.4
 NORMAL_MODEL_NAMES = ("linear", "hertz", "dmt", "jkr")
 DAMPING_MODEL_NAMES = ("restitution", "velocity", "mass_velocity", "viscoelastic", "tsuji")
 COHESION_MODEL_NAMES = ("sjkr",)
+TANGENTIAL_MODEL_NAMES = ("history", "linear_history", "mindlin", "linear_nohistory")  # dtcalc.decks.models
 
 
 def check(name: str, value, limit: str | None = None):

@@ -314,10 +314,10 @@ def test_an_angle_whose_onsets_end_on_different_branches_is_unconverged(dtcalc, 
     # in.pour's wall pair under LIGGGHTS' tangential history (not the deck's own rule): at 65° the finest
     # reference step ends on one of two tangential outcomes picked by the onset phase (α_t 17.6 % down to
     # ΔT/33000); the touching start alone called it converged, and the wall's friction solve found no step
-    from dtcalc import check
+    from dtcalc.check import tangential
     from dtcalc.decks.models import TangentialParts
 
-    monkeypatch.setattr(check, "pair_tangential", lambda c, law: TangentialParts("history", c.friction))
+    monkeypatch.setattr(tangential, "pair_tangential", lambda c, law: TangentialParts("history", c.friction))
     monkeypatch.chdir(EXAMPLES / "pour")
     data = json.loads(dtcalc("check", "in.pour", "-f", "json", "-q").stdout)
     wall = next(pair for pair in data["pairs"] if pair["radius_b"] is None)

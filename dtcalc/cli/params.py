@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-import functools
 import os
-from typing import ClassVar
 
 import click
 
 from ..bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, make_pair
-from ..errors import InvalidInput
-from ..limits import COHESION_MODEL_NAMES, DAMPING_MODEL_NAMES, LIMITS, NORMAL_MODEL_NAMES
+from ..errors import ConflictingInputs, InvalidInput
+from ..limits import COHESION_MODEL_NAMES, DAMPING_MODEL_NAMES, LIMITS, NORMAL_MODEL_NAMES, TANGENTIAL_MODEL_NAMES
 from ..relations import DEFAULT_ERROR, MODELS
 from ..units import as_text, parse_quantity
 from .console import defer_warning, quiet_option
@@ -394,7 +392,7 @@ def oblique_options(angles: bool = False):
         ),
         click.option(
             "--tangential",
-            type=click.Choice(TANGENTIAL_MODELS),
+            type=click.Choice(TANGENTIAL_MODEL_NAMES),
             default="history",
             show_default=True,
             help="The tangential part: LIGGGHTS' tangential history (EDEM's no-slip, k_t and γ_t of the normal "
@@ -451,8 +449,9 @@ def parse_angles(text: str | None):
 
 def obliquity_from(opts: dict, angle=None):
     """The :class:`dtcalc.studies.Obliquity` of the oblique options (removed from ``opts``); with one of
-    LAMMPS' tangential parts (``--tangential``), one whose tangential law is that part."""
-    from ..studies import Obliquity
+    LAMMPS' tangential parts (``--tangential``), one whose tangential law is that part
+    (:func:`dtcalc.decks.models.obliquity_of`)."""
+    from ..decks.models import obliquity_of
 
     model, ratio = opts.pop("tangential"), opts.pop("tangential_damping_ratio")
     values = dict(
@@ -464,49 +463,10 @@ def obliquity_from(opts: dict, angle=None):
         stiffness=opts.pop("tangential_stiffness"),
         damping=opts.pop("tangential_damping"),
     )
-    if model == "history":
-        if ratio is not None:
-            raise click.BadParameter(
-                "it is LAMMPS' xγt: give --tangential linear_history, mindlin or linear_nohistory",
-                param_hint="'--tangential-damping-ratio'",
-            )
-        return Obliquity(**{**values, "sliding": values["sliding"] or "liggghts"})
-    if values["sliding"] == "liggghts":
-        raise click.BadParameter(f"LAMMPS' {model} cuts as LAMMPS does: lammps or gran", param_hint="'--sliding'")
-    if values["damping"] is not None:
-        raise click.BadParameter(
-            f"{model} takes its γ_t from --tangential-damping-ratio (xγt)", param_hint="'--tangential-damping'"
-        )
-    if values["stiffness"] is None and model != "linear_nohistory":
-        raise click.BadParameter(f"{model} needs its kt", param_hint="'--tangential-stiffness'")
-    return _lammps_obliquity()(
-        **{**values, "sliding": values["sliding"] or "lammps"}, tangential=model, damping_ratio=ratio or 0.0
-    )
-
-
-TANGENTIAL_MODELS = ("history", "linear_history", "mindlin", "linear_nohistory")
-
-
-@functools.cache
-def _lammps_obliquity():
-    """The Obliquity whose tangential law is one of LAMMPS' parts (built on first use: dtcalc.studies imports
-    numpy, which `dtcalc hertz` never needs)."""
-    from ..decks.models import TangentialParts
-    from ..studies import Obliquity
-
-    class LammpsObliquity(Obliquity):
-        """An :class:`~dtcalc.studies.Obliquity` with LAMMPS' tangential part ``tangential`` and its xγt."""
-
-        _fields = (*Obliquity._fields, "tangential", "damping_ratio")
-        __slots__ = ("damping_ratio", "tangential")
-        _defaults: ClassVar[dict] = {**Obliquity._defaults, "tangential": "history", "damping_ratio": 0.0}
-
-        def law(self, law, pair):
-            parts = TangentialParts(self.tangential, self.friction, self.stiffness, None, self.damping_ratio,
-                                    self.sliding)  # fmt: skip
-            return parts.law(law, pair)
-
-    return LammpsObliquity
+    try:
+        return obliquity_of(model, ratio, **values)
+    except ConflictingInputs as exc:
+        raise click.BadParameter(exc.allowed, param_hint=f"'--{exc.quantity.replace('_', '-')}'") from None
 
 
 def simulation_options(default_integrator: str):

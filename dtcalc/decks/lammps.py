@@ -185,18 +185,12 @@ class LammpsCommands:
             tangential_coeffs["kt"] = self.si(tangential_coeffs["kt"], "stiffness" if "linear" in tangential else
                                               "pressure")  # fmt: skip
         friction = tangential_coeffs.get("friction")
-        coeffs = dict(normal)
-        if model == "hertz/material":
-            coeffs["restitution"] = normal["damping"]
-        if damping == "mass_velocity":  # c = m*·γn: check's gran/hooke form
-            coeffs["gamman"] = coeffs.pop("damping")
-        coeffs["friction"] = friction or 0.0
         contact = ContactDescription(
             what, {"hertz": "hertz/kn"}.get(model, model), {k: v for k, v in normal.items() if k != "damping"},
             damping, normal["damping"], tangential, tangential_coeffs, friction,
             model if model in ("dmt", "jkr") else None, None, tuple(not_judged), where, "limit_damping" in words,
         )  # fmt: skip
-        return model, coeffs, contact
+        return model, dict(normal), contact  # (the contact is the law: dtcalc.decks.laws reads it alone)
 
     # -- walls
 

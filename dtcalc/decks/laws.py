@@ -219,37 +219,34 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
             return PairCheck(ci.label, label_b, pair, "hertz", e, None, mu, restitution_deck=e)
         kn = liggghts_hooke_kn(pair, {"characteristic_velocity": deck.characteristic_velocity})  # model hooke
         return PairCheck(ci.label, label_b, pair, "linear", e, kn, mu, restitution_deck=e)
-    # LAMMPS
-    if is_wall:
-        model, coeffs = other.law
-    else:
+    return _lammps_papers(deck, ci, other, contact, second, label_b, is_wall)
+
+
+def _lammps_papers(deck: Deck, ci, other, contact, second, label_b: str, is_wall: bool) -> PairCheck:
+    """A LAMMPS pair under one of the paper's two laws, from its contact (its pair_coeff, its pair style's
+    or its wall's): hertz/material … damping tsuji, or the spring kn with the dashpot η (damping velocity)
+    or m*·γn (mass_velocity, gran/hooke)."""
+    if contact is None:
         key = (min(ci.atom_type, other.atom_type), max(ci.atom_type, other.atom_type))
-        if deck.law.model == "granular":
-            if key not in deck.type_laws:
-                raise InvalidInput("deck", f"types {key[0]} {key[1]}", "no pair_coeff for this pair of types")
-            model, coeffs, _where = deck.type_laws[key]
-        else:
-            model, coeffs = "gran/hooke", deck.law.coefficients
-    if model == "hertz/material":
-        a = Body(ci.radius, ci.density, coeffs["youngs"], coeffs["poisson"])
-        b = (
-            Wall(coeffs["youngs"], coeffs["poisson"], _wall_radius(other))
-            if is_wall
-            else second(other.radius, other.density, coeffs["youngs"], coeffs["poisson"])
-        )
-        pair = Pair(a, b)
+        raise InvalidInput("deck", f"types {key[0]} {key[1]}", "no pair_coeff for this pair of types")
+    c = contact.normal_coefficients
+    friction = contact.friction or 0.0
+    if contact.normal == "hertz/material":
         from ..models import tsuji_eta  # LAMMPS' damping tsuji η(e)
 
-        zeta = restitution_for(tsuji_eta(coeffs["restitution"]) / math.sqrt(5.0))  # eq 14: c = ξ√(5m*k)
-        return PairCheck(
-            ci.label, label_b, pair, "hertz", zeta, None, coeffs.get("friction", 0.0),
-            restitution_deck=coeffs["restitution"],
-        )  # fmt: skip
+        youngs, poisson = c["youngs"], c["poisson"]
+        a = Body(ci.radius, ci.density, youngs, poisson)
+        b = Wall(youngs, poisson, _wall_radius(other)) if is_wall else second(other.radius, other.density, youngs,
+                                                                                 poisson)  # fmt: skip
+        e = contact.damping_coefficient  # damping tsuji's coefficient: the restitution the deck asks
+        zeta = restitution_for(tsuji_eta(e) / math.sqrt(5.0))  # eq 14: c = ξ√(5m*k)
+        return PairCheck(ci.label, label_b, Pair(a, b), "hertz", zeta, None, friction, restitution_deck=e)
     a = Body(ci.radius, ci.density)
     b = Wall(radius=_wall_radius(other)) if is_wall else second(other.radius, other.density)
     pair = Pair(a, b)
-    kn = coeffs["kn"]
-    damping = coeffs["damping"] if "damping" in coeffs else pair.effective_mass * coeffs["gamman"]
+    kn = c["kn"]
+    eta = contact.damping_coefficient
+    damping = eta if contact.damping == "velocity" else pair.effective_mass * eta  # mass_velocity: m*·γn
     zeta = restitution_for(damping / (2.0 * math.sqrt(pair.effective_mass * kn)))  # eq 9
     if zeta <= 0.0:
         where = other.where if is_wall else deck.law.where
@@ -257,7 +254,7 @@ def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
             where.file, where.line, f"{ci.label} – {label_b}: the damping overdamps the spring (no rebound: "
             "restitution 0); dtcalc judges collisions that rebound"
         )  # fmt: skip
-    return PairCheck(ci.label, label_b, pair, "linear", zeta, kn, coeffs.get("friction", 0.0), material=False)
+    return PairCheck(ci.label, label_b, pair, "linear", zeta, kn, friction, material=False)
 
 
 def _wall_radius(wall) -> float:

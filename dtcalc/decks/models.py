@@ -13,7 +13,12 @@ A LAMMPS wall of ``fix wall/gran granular`` mixes its ``mindlin NULL`` stiffness
 
 from __future__ import annotations
 
+import functools
+from typing import ClassVar
+
 from .._record import Record
+from ..errors import ConflictingInputs
+from ..limits import TANGENTIAL_MODEL_NAMES
 from ..models.tangential import lammps_tangential, tangential_law
 
 UNJUDGED_TANGENTIAL = {"mindlin_rescale", "mindlin/force", "mindlin_rescale/force", "no_history"}
@@ -75,9 +80,61 @@ def tangential_of(contact, law, pair):
     return None if parts is None else parts.law(law, pair)
 
 
+TANGENTIAL_MODELS = TANGENTIAL_MODEL_NAMES  # the tangential parts verify and solve run
+
+
+def obliquity_of(tangential: str, damping_ratio, **values):
+    """The :class:`~dtcalc.studies.Obliquity` of an oblique impact (``values``: its angle, friction, spins,
+    ``sliding``, ``stiffness``, ``damping``) under the tangential part ``tangential`` (one of
+    :data:`TANGENTIAL_MODELS`): LIGGGHTS' history, or one of LAMMPS' parts with its kt (``stiffness``) and
+    xγt (``damping_ratio``). What does not go with the part is refused (:class:`~dtcalc.errors.ConflictingInputs`)."""
+    from ..studies import Obliquity
+
+    if tangential == "history":
+        if damping_ratio is not None:
+            raise ConflictingInputs(
+                "tangential_damping_ratio", "it is LAMMPS' xγt: give --tangential linear_history, mindlin or "
+                "linear_nohistory"
+            )  # fmt: skip
+        return Obliquity(**{**values, "sliding": values["sliding"] or "liggghts"})
+    if values["sliding"] == "liggghts":
+        raise ConflictingInputs("sliding", f"LAMMPS' {tangential} cuts as LAMMPS does: lammps or gran")
+    if values["damping"] is not None:
+        raise ConflictingInputs(
+            "tangential_damping", f"{tangential} takes its γ_t from --tangential-damping-ratio (xγt)"
+        )
+    if values["stiffness"] is None and tangential != "linear_nohistory":
+        raise ConflictingInputs("tangential_stiffness", f"{tangential} needs its kt")
+    lammps = {**values, "sliding": values["sliding"] or "lammps"}
+    return _lammps_obliquity()(**lammps, tangential=tangential, damping_ratio=damping_ratio or 0.0)
+
+
+@functools.cache
+def _lammps_obliquity():
+    """The Obliquity whose tangential law is one of LAMMPS' parts (built on first use: dtcalc.studies imports
+    numpy, which `dtcalc hertz` never needs)."""
+    from ..studies import Obliquity
+
+    class LammpsObliquity(Obliquity):
+        """An :class:`~dtcalc.studies.Obliquity` with LAMMPS' tangential part ``tangential`` and its xγt."""
+
+        _fields = (*Obliquity._fields, "tangential", "damping_ratio")
+        __slots__ = ("damping_ratio", "tangential")
+        _defaults: ClassVar[dict] = {**Obliquity._defaults, "tangential": "history", "damping_ratio": 0.0}
+
+        def law(self, law, pair):
+            parts = TangentialParts(self.tangential, self.friction, self.stiffness, None, self.damping_ratio,
+                                    self.sliding)  # fmt: skip
+            return parts.law(law, pair)
+
+    return LammpsObliquity
+
+
 __all__ = [
+    "TANGENTIAL_MODELS",
     "UNJUDGED_TANGENTIAL",
     "TangentialParts",
+    "obliquity_of",
     "tangential_of",
     "tangential_parts_of",
 ]
