@@ -85,8 +85,9 @@ def judge_deck(
 
     refuse_not_yet_judged(deck)
     velocity, source = (velocity, "--velocity") if velocity is not None else estimate_velocity(deck)
-    pairs = deck_pairs(deck, velocity, error)
     phases = onset_phase_values(onset_phases)
+    fraction = rayleigh_fraction_of(deck, rayleigh_limit)
+    pairs = deck_pairs(deck, velocity, error)
     basis = np.array([p.paper_contact_time for p in pairs])  # what each pair's steps are fractions of
     tangential = TangentialHalf(pairs, velocity, error, phases, basis, friction, share_sizes)
     work = _Stages(progress, 3 if tangential.kinds else 0, len(tangential.kinds) * KIND_LANE_STEPS)
@@ -112,7 +113,7 @@ def judge_deck(
         for i, p in enumerate(pairs)
     ]  # fmt: skip
     governing = governing_pair(rows)
-    known = step_limits(rows, governing, rayleigh_fraction_of(deck, rayleigh_limit), deck, velocity)
+    known = step_limits(rows, governing, fraction, deck, velocity)
     limit = governing_limit(known)
     again, judged_again = recheck(known[limit] if known else None, _judge_at(pairs, velocity, phases, tangential),
                                   error)  # fmt: skip
@@ -123,8 +124,7 @@ def judge_deck(
     laws = [p.law for p in pairs]
     friction_judged = friction and any(tangential.judged(i) for i in range(len(pairs)))
     return DeckCheck(
-        deck, velocity, source, error, rows, governing, friction_judged,
-        rayleigh_fraction_of(deck, rayleigh_limit), known, again["dt"] if known else None, limit, again,
+        deck, velocity, source, error, rows, governing, friction_judged, fraction, known, again["dt"], limit, again,
         skin_warnings(deck, velocity) + overlap_warnings([p.check for p in pairs], laws, velocity, deck.units)
         + stick_warnings(rows, velocity, deck.units, laws), onset_phases,
     )  # fmt: skip

@@ -34,7 +34,7 @@ VIEW_OF = {
     "dtcalc.studies.scale": "studies",
     "dtcalc.studies.figures": "studies",
     "dtcalc.oblique_study": "studies",
-    "dtcalc.check": "check",
+    "dtcalc.check.report": "check",
 }
 
 
