@@ -26,7 +26,7 @@ from ..decks.laws import PairCheck, pair_tangential, pairs_of, restitution_for
 from ..errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from ..models import tsuji_eta  # LAMMPS' damping tsuji η(e)
 from ..relations import DEFAULT_ERROR
-from .normal import first_of_each_kind, head_on_solves, normal_alpha, normal_kind
+from .normal import first_of_each_kind, normal_alpha, normal_kind, solve_head_on
 from .pairs import DeckPair, contact_time_of, contact_times_of, deck_pairs, estimate_velocity
 from .recommend import (
     DECK_FRACTION,
@@ -93,9 +93,13 @@ def judge_deck(
     work = _Stages(progress, 3 if tangential.kinds else 0, len(tangential.kinds) * KIND_LANE_STEPS)
     tangential.build_judges()
     firsts = first_of_each_kind(pairs)  # normal kind -> its first pair: one head-on solve per kind
-    solve_head_on = functools.partial(head_on_solves, [pairs[i] for i in firsts.values()], velocity, error, phases)
+
+    def head_on_solves() -> list:
+        """C_ΔT of each normal kind's head-on solve (None: no step meets the target)."""
+        return solve_head_on([pairs[i] for i in firsts.values()], velocity, error, phases)
+
     c_dts, (at_deck_step, tangential_solutions) = run_beside(
-        solve_head_on, functools.partial(tangential.judge_and_solve, deck.timestep), bool(tangential.kinds)
+        head_on_solves, functools.partial(tangential.judge_and_solve, deck.timestep), bool(tangential.kinds)
     )
     solved = dict(zip(firsts, c_dts, strict=True))
 

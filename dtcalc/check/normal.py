@@ -71,7 +71,7 @@ def normal_simulation(pair: DeckPair, velocity: float, error: float, phases):
                       phases=phases, **own)  # fmt: skip
 
 
-def head_on_solves(pairs: list[DeckPair], velocity: float, error: float, phases) -> list:
+def solve_head_on(pairs: list[DeckPair], velocity: float, error: float, phases) -> list:
     """C_ΔT of the head-on solve of each of ``pairs`` (None: no step meets the target), all of them in
     lockstep (their lanes pooled)."""
     from ..sim.steps import run_together

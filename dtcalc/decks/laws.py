@@ -163,8 +163,7 @@ def pairs_of(deck: Deck) -> list[PairCheck]:
             if ci.atom_type in fixed and cj.atom_type in fixed:
                 continue  # two fixed particles never collide
             moving, other = (cj, ci) if ci.atom_type in fixed else (ci, cj)  # the fixed one is body b
-            out.append(_with_contact(_pair_check(deck, moving, other, fixed_b=other.atom_type in fixed), deck, moving,
-                                     other))  # fmt: skip
+            out.append(_pair_check(deck, moving, other, fixed_b=other.atom_type in fixed))
         if ci.atom_type not in fixed:  # a fixed particle never meets a wall
             for wall in deck.walls:
                 curvature = getattr(wall, "curvature", None)
@@ -173,13 +172,8 @@ def pairs_of(deck: Deck) -> list[PairCheck]:
                                        f"surface of radius of curvature {-curvature:g} against particles of radius "
                                        f"{ci.radius:g}: R* = R·R_w/(R + R_w) is negative, and LAMMPS' force is not a "
                                        "number there")  # fmt: skip
-                out.append(_with_contact(_pair_check(deck, ci, wall), deck, ci, wall))
+                out.append(_pair_check(deck, ci, wall))
     return out
-
-
-def _with_contact(c: PairCheck, deck: Deck, ci, other) -> PairCheck:
-    """``c`` carrying the deck's description of its contact (for its tangential part)."""
-    return PairCheck(*(getattr(c, name) for name in PairCheck._fields[:-1]), contact=contact_of(deck, ci, other))
 
 
 def pair_tangential(c: PairCheck, law):
@@ -196,30 +190,40 @@ def pair_tangential(c: PairCheck, law):
 
 
 def _pair_check(deck: Deck, ci, other, fixed_b: bool = False) -> PairCheck:
+    """The class ``ci`` against ``other`` (a class, fixed where ``fixed_b``, or a wall) with its law, carrying the
+    deck's description of its contact (for its tangential part)."""
     is_wall = not hasattr(other, "radius")
     second = FixedBody if fixed_b else Body
     label_b = other.label + (" (fixed)" if fixed_b else "")
     contact = contact_of(deck, ci, other)
     if contact is not None and not is_papers(contact):
-        return _deck_law_check(deck, ci, other, contact, second, label_b, is_wall)
-    if deck.engine == "liggghts":
-        ti = ci.atom_type
-        tj = other.atom_type
-        a = Body(ci.radius, ci.density, deck.youngs[ti], deck.poisson[ti])
-        b = (
-            Wall(deck.youngs[tj], deck.poisson[tj], _wall_radius(other))
-            if is_wall
-            else second(other.radius, other.density, deck.youngs[tj], deck.poisson[tj])
-        )
-        pair = Pair(a, b)
-        e = deck.restitution[(ti, tj)]
-        mu = deck.friction[(ti, tj)] if deck.friction else 0.0
-        hooke = LIGGGHTS_SPRINGS[deck.law.model]  # model hertz: eqs 13, 14 with the deck's E, ν, e
-        if not hooke:
-            return PairCheck(ci.label, label_b, pair, "hertz", e, None, mu, restitution_deck=e)
-        kn = liggghts_hooke_kn(pair, {"characteristic_velocity": deck.characteristic_velocity})  # model hooke
-        return PairCheck(ci.label, label_b, pair, "linear", e, kn, mu, restitution_deck=e)
-    return _lammps_papers(deck, ci, other, contact, second, label_b, is_wall)
+        made = _deck_law_check(deck, ci, other, contact, second, label_b, is_wall)
+    elif deck.engine == "liggghts":
+        made = _liggghts_papers(deck, ci, other, second, label_b, is_wall)
+    else:
+        made = _lammps_papers(deck, ci, other, contact, second, label_b, is_wall)
+    return PairCheck(*(getattr(made, name) for name in PairCheck._fields[:-1]), contact=contact)
+
+
+def _liggghts_papers(deck: Deck, ci, other, second, label_b: str, is_wall: bool) -> PairCheck:
+    """A LIGGGHTS pair under one of the paper's two laws: model hertz (eqs 13, 14 with the deck's E, ν, e) or
+    model hooke (the linear spring of its characteristic velocity)."""
+    ti = ci.atom_type
+    tj = other.atom_type
+    a = Body(ci.radius, ci.density, deck.youngs[ti], deck.poisson[ti])
+    b = (
+        Wall(deck.youngs[tj], deck.poisson[tj], _wall_radius(other))
+        if is_wall
+        else second(other.radius, other.density, deck.youngs[tj], deck.poisson[tj])
+    )
+    pair = Pair(a, b)
+    e = deck.restitution[(ti, tj)]
+    mu = deck.friction[(ti, tj)] if deck.friction else 0.0
+    hooke = LIGGGHTS_SPRINGS[deck.law.model]  # model hertz: eqs 13, 14 with the deck's E, ν, e
+    if not hooke:
+        return PairCheck(ci.label, label_b, pair, "hertz", e, None, mu, restitution_deck=e)
+    kn = liggghts_hooke_kn(pair, {"characteristic_velocity": deck.characteristic_velocity})  # model hooke
+    return PairCheck(ci.label, label_b, pair, "linear", e, kn, mu, restitution_deck=e)
 
 
 def _lammps_papers(deck: Deck, ci, other, contact, second, label_b: str, is_wall: bool) -> PairCheck:
