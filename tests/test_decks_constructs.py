@@ -14,8 +14,11 @@ DECKS = Path(__file__).resolve().parent / "decks"
 DROP = (DECKS / "drop.lammps").read_text()
 
 
-def check(dtcalc, path, *extra):
-    run = dtcalc("check", str(path), "-f", "json", *extra)
+def check(dtcalc, path, *extra, friction=False):
+    """``check``'s JSON and warnings; the normal half alone (--no-friction) unless ``friction``: what these
+    tests assert is read from the deck (units, speeds, warnings, pairs and their laws), and the tangential
+    simulations would only cost time (the si/cgs test below keeps them: its fact is the whole judgement)."""
+    run = dtcalc("check", str(path), "-f", "json", *(() if friction else ("--no-friction",)), *extra)
     assert run.exit_code in (0, 1), run.stderr
     return json.loads(run.stdout), run.stderr
 
@@ -37,8 +40,8 @@ def deck_with(tmp_path, text, name="in.deck"):
 
 
 def test_a_deck_in_si_and_the_same_deck_in_cgs_are_judged_alike(dtcalc):
-    si, _ = check(dtcalc, DECKS / "bed_si.liggghts")
-    cgs, _ = check(dtcalc, DECKS / "bed_cgs.liggghts")
+    si, _ = check(dtcalc, DECKS / "bed_si.liggghts", friction=True)
+    cgs, _ = check(dtcalc, DECKS / "bed_cgs.liggghts", friction=True)
     assert (si["units"], cgs["units"]) == ("si", "cgs")
     assert cgs["velocity"] == pytest.approx(si["velocity"], rel=1e-12)  # insertion 50 cm/s, g 981 cm/s², 20 cm
     for a, b in zip(si["pairs"], cgs["pairs"], strict=True):
@@ -71,9 +74,9 @@ def test_an_lj_deck_is_judged_in_its_own_units(dtcalc, tmp_path):
     assert "σ/τ" in data["velocity_source"] and "20 σ" in data["velocity_source"]
     # E and ν are given, so the Rayleigh time is reported (in τ); the LIGGGHTS 1e9 Pa rule is not applied
     assert data["pairs"][0]["rayleigh_time"] > 0 and data["warnings"] == []
-    table = dtcalc("check", str(DECKS / "lj.liggghts")).stdout.replace("\n", " ")
+    table = dtcalc("check", str(DECKS / "lj.liggghts"), "--no-friction").stdout.replace("\n", " ")
     assert "(liggghts, lj units)" in table and "T_R (τ)" in table and "µs" not in table
-    lammps = dtcalc("check", str(DECKS / "lj.liggghts"), "-f", "lammps").stdout
+    lammps = dtcalc("check", str(DECKS / "lj.liggghts"), "--no-friction", "-f", "lammps").stdout
     assert lammps.startswith("timestep ") and "# τ (lj units);" in lammps
     # one collision in any consistent units: scale σ by 2 and τ by 2 (velocity unchanged); every time doubles
     text = (DECKS / "lj.liggghts").read_text()
@@ -107,7 +110,7 @@ def test_other_models_properties_and_hooks_are_ignored_in_one_summary_line(dtcal
                  "fix heat/gran", "fix couple/cfd", "thermo_log", "fix nve/sphere", "run"):  # fmt: skip
         assert name in data["ignored"], name
     assert data["warnings"] == [] and "warning" not in stderr
-    table = dtcalc("check", str(path)).stdout
+    table = dtcalc("check", str(path), "--no-friction").stdout
     ignored = [line for line in table.replace("\n", " ").split(". ") if line.startswith("ignored")]
     assert len(ignored) == 1 and "thermalConductivity" in ignored[0]
 
@@ -418,7 +421,7 @@ def test_liggghts_limit_force_is_read_and_judged_with_the_force_end(dtcalc):
     # limitForce keeps the normal force ≥ 0: the dashpot no longer pulls, so the rebound is faster than the
     # deck's e (0.5); the pair is judged against that converged restitution, the force end's
     path = DECKS / "limitforce.liggghts"
-    data = json.loads(dtcalc("check", str(path), "-f", "json", "-q").stdout)
+    data = json.loads(dtcalc("check", str(path), "--no-friction", "-f", "json", "-q").stdout)
     (pair,) = data["pairs"]
     assert pair["restitution_deck"] == 0.5 and pair["restitution"] > 0.54
 

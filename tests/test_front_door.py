@@ -400,13 +400,21 @@ class TestAnObliqueImpactEchoesTheVelocityTyped:
 
 class TestCheckSaysWhenTheLawChangesTheRestitution:
     def test_tsuji(self, dtcalc):
-        from dtcalc.check import restitution_for, tsuji_eta
-
-        run = dtcalc("check", str(DECKS / "drop.lammps"), "-q")
-        got = restitution_for(tsuji_eta(0.8) / math.sqrt(5.0))
+        # by hand: LAMMPS' damping tsuji is η = α(e)·√(m*·k_n), α(e) the polynomial LAMMPS fits to Tsuji et al.
+        # (1992)'s chart; it is eq 14's damping for ξ = α/√5, whose restitution is exp(−πξ/√(1 − ξ²)) (eq 10).
+        # drop.lammps asks e = 0.8 (test_lammps: LAMMPS' own collision rebounds at this e)
+        e = 0.8
+        alpha = 1.2728 - 4.2783 * e + 11.087 * e**2 - 22.348 * e**3 + 27.467 * e**4 - 18.022 * e**5 + 4.8218 * e**6
+        xi = alpha / math.sqrt(5.0)
+        gives = math.exp(-math.pi * xi / math.sqrt(1.0 - xi * xi))
+        assert f"{gives:.4g}" == "0.8534"
+        run = dtcalc("check", str(DECKS / "drop.lammps"), "-q", "--no-friction")
         text = " ".join(run.stdout.split())
-        assert "asks e = 0.8" in text and f"gives e = {got:.4g}" in text, run.stdout
-        data = json.loads(dtcalc("check", str(DECKS / "drop.lammps"), "-q", "-f", "json").stdout)
+        assert "asks e = 0.8" in text and "gives e = 0.8534" in text, run.stdout
+        data = json.loads(dtcalc("check", str(DECKS / "drop.lammps"), "-q", "--no-friction", "-f", "json").stdout)
+        beads = [p["restitution"] for p in data["pairs"] if p["radius_b"] is not None]
+        assert beads == [pytest.approx(gives, rel=1e-12)] * 3  # 1–1, 1–2, 2–2
+        assert all(p["restitution"] == pytest.approx(gives, rel=1e-5) for p in data["pairs"])  # the walls' too
         assert {p["restitution_deck"] for p in data["pairs"]} == {0.8}
 
     def test_silent_when_the_law_keeps_it(self, dtcalc):

@@ -15,6 +15,7 @@ where the ``lmp`` binary is missing outside CI.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -125,3 +126,15 @@ def test_damped_hertz_matches_lammps_tsuji(tmp_path, contact_end, e):
         coeff,
         contact_end=contact_end,
     )
+
+
+def test_lammps_tsuji_of_0_8_rebounds_at_the_restitution_check_says_it_gives(tmp_path):
+    # drop.lammps' glass beads under `damping tsuji` with e = 0.8: `dtcalc check` says the law gives e = 0.8534
+    # (test_front_door, by hand); LAMMPS' own head-on collision at a fine step rebounds at it
+    pair = Pair(Body(0.002, density=2500, youngs=63e9, poisson=0.24))
+    coeff = "hertz/material 63e9 0.8 0.24 tangential linear_nohistory 0 0 damping tsuji"
+    contact = hertz_step(pair, velocity=1.0).contact_time
+    dt = contact / 2000
+    (run,) = lammps_runs(pair, coeff, 0.5, -0.5, [(dt, 6000)])
+    ((a, b),) = run_lammps_batch(tmp_path, [replace(run, box=0.05)])  # (a box of the beads' size: LAMMPS' bins)
+    assert (b.velocity[0] - a.velocity[0]) / 1.0 == pytest.approx(0.8534, abs=5e-5)
