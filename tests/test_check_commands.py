@@ -23,9 +23,7 @@ PROJECT_DECKS = sorted(p.name for p in DECKS.iterdir() if p.suffix in (".liggght
 def _checked(dtcalc, monkeypatch, where: Path, name: str):
     monkeypatch.chdir(where)
     run = dtcalc("check", name, "-f", "json", "--no-friction")
-    if run.exit_code == 2:  # refused (a law or a construct not judged): no pairs to reproduce
-        return None
-    assert run.exit_code in (0, 1), run.stderr
+    assert run.exit_code in (0, 1), run.stderr  # judged: every deck these tests read is
     return json.loads(run.stdout)
 
 
@@ -57,16 +55,13 @@ def _assert_reproduced(dtcalc, data):
 @pytest.mark.parametrize("name", PROJECT_DECKS)
 def test_every_pair_of_the_project_decks_names_the_verify_command_of_its_alpha(dtcalc, monkeypatch, name):
     data = _checked(dtcalc, monkeypatch, DECKS, name)
-    if data is None:
-        pytest.skip(f"{name}: refused by check")
-    _assert_reproduced(dtcalc, data)
+    assert _assert_reproduced(dtcalc, data) == sum(not pair["sticks"] for pair in data["pairs"])
 
 
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 @pytest.mark.parametrize("name", EXAMPLE_DECKS)
 def test_every_pair_of_the_judged_lammps_examples_names_the_verify_command_of_its_alpha(dtcalc, monkeypatch, name):
     data = _checked(dtcalc, monkeypatch, EXAMPLES, name)
-    assert data is not None
     # every pair has one, but one that sticks at the impact speed (in.pour.drum's JKR grains: nothing to reproduce)
     assert _assert_reproduced(dtcalc, data) == sum(not pair["sticks"] for pair in data["pairs"])
 
@@ -87,7 +82,6 @@ def test_limit_damping_is_the_commands_force_end(dtcalc, monkeypatch, tmp_path, 
         text = path.read_text()
         (tmp_path / path.name).write_text(text.replace(old, new) if path.name == deck else text)
     data = _checked(dtcalc, monkeypatch, tmp_path, deck)
-    assert data is not None
     assert all("--contact-end force" in pair["verify_command"] for pair in data["pairs"])
     assert _assert_reproduced(dtcalc, data) == len(data["pairs"])
 
@@ -255,18 +249,18 @@ def test_lammps_gives_the_restitution_dtcalc_simulates_for_each_pair_of_the_exam
     dtcalc, monkeypatch, tmp_path, name
 ):
     # RUN_NOTES: where the run differs in form from the deck (the collision is the same)
-    skipped = []
+    through = set()
     for pair, e_dtcalc, e_lammps in lammps_and_dtcalc(dtcalc, monkeypatch, tmp_path, name):
-        through = _passes_through(pair, e_lammps)
-        if through:
-            skipped.append(through)
+        if _passes_through(pair, e_lammps):
+            through.add((pair["a"], pair["b"]))
             continue
         assert e_dtcalc == pytest.approx(e_lammps, rel=1e-9), (pair["a"], pair["b"], e_dtcalc, e_lammps)
-    if skipped:
-        pytest.skip("; ".join(skipped))
+    assert through == PASS_THROUGH.get(name, set())  # not the head-on collision dtcalc simulates: not compared
 
 
 NUMBERS = ("--radius", "--radius-b", "--density", "--density-b", "--stiffness", "--velocity")
+# The pairs of the examples whose spheres pass through each other at the impact speed (see _passes_through)
+PASS_THROUGH = {"granular/in.pour.flatwall": {("2:0.25σ", "2:0.25σ")}}
 
 
 def _passes_through(pair: dict, e_lammps: float) -> str | None:
@@ -393,9 +387,7 @@ FRICTION_DECKS = ["pour/in.pour", "pour/in.pour.2d", "granular/in.pour.drum", "g
 def _checked_with_friction(dtcalc, monkeypatch, where: Path, name: str):
     monkeypatch.chdir(where)
     run = dtcalc("check", name, "-f", "json", "-q")
-    if run.exit_code == 2:
-        return None
-    assert run.exit_code in (0, 1), run.stderr
+    assert run.exit_code in (0, 1), run.stderr  # judged: every deck these tests read is
     return json.loads(run.stdout)
 
 
@@ -419,7 +411,7 @@ def _assert_alpha_t_reproduced(dtcalc, data) -> int:
 @pytest.mark.parametrize("name", ["limitforce.liggghts", "hopper.liggghts", "drop.lammps", "pour.lammps"])
 def test_the_command_of_a_pair_with_friction_gives_its_alpha_t(dtcalc, monkeypatch, name):
     data = _checked_with_friction(dtcalc, monkeypatch, DECKS, name)
-    assert data is not None and data["friction_judged"]
+    assert data["friction_judged"]
     assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
 
 
@@ -427,7 +419,7 @@ def test_the_command_of_a_pair_with_friction_gives_its_alpha_t(dtcalc, monkeypat
 @pytest.mark.parametrize("name", FRICTION_DECKS)
 def test_the_examples_with_friction_name_the_command_of_their_alpha_t(dtcalc, monkeypatch, name):
     data = _checked_with_friction(dtcalc, monkeypatch, EXAMPLES, name)
-    assert data is not None and data["friction_judged"]
+    assert data["friction_judged"]
     # a recommendation passes its own judgement, or there is none: in.pour.flatwall's JKR pairs (α_t 80 % at 70°)
     # and its 2–2 pair (the spheres pass through each other) have no step within the target, and before, the
     # walls' step was recommended and failed its re-check at 78 %
@@ -490,16 +482,15 @@ def test_lammps_gives_the_spin_and_tangential_velocity_dtcalc_simulates_for_each
     data = _checked(dtcalc, monkeypatch, where, name)
     laws = _pair_laws(where / name)
     assert [(c.a, c.b) for c, _, _ in laws] == [(p["a"], p["b"]) for p in data["pairs"]]
-    cases, runs, skipped = [], [], []
+    cases, runs, through = [], [], set()
     for pair, (c, law, tangential) in zip(data["pairs"], laws, strict=True):
         if tangential is None:
             assert pair["friction"] == 0.0, (pair["a"], pair["b"])  # the deck's own μ = 0 (in.pour.2d's walls)
             continue
         if pair["sticks"]:
             continue  # no rebound at the impact speed, not judged (in.pour.drum's JKR grains)
-        through = _passes_through(pair, math.nan)
-        if through:
-            skipped.append(through)
+        if _passes_through(pair, math.nan):
+            through.add((pair["a"], pair["b"]))
             continue
         steps = math.ceil(3.0 * pair["contact_time"] / data["timestep"]) + 20
         for angle in TANGENTIAL_ANGLES:
@@ -524,8 +515,7 @@ def test_lammps_gives_the_spin_and_tangential_velocity_dtcalc_simulates_for_each
         for got, lammps, radius in spins:
             assert got == pytest.approx(lammps, rel=1e-9, abs=1e-9 * v / radius), label
         assert abs(float(r.tangential_after[0]) - v * math.sin(math.radians(angle))) > 1e-3 * v, label  # friction acted
-    if skipped:
-        pytest.skip("; ".join(skipped))
+    assert through == PASS_THROUGH.get(name, set())  # not the collision dtcalc simulates: not compared
 
 
 @pytest.mark.parametrize(

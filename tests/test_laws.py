@@ -10,8 +10,8 @@ to 1e-9 (relative to the impact speed v, and to v/R for spins). Cases: equal pai
 set them); a coarse step (about contact/20) and a fine one (about contact/200).
 
 Part 2: the same collisions through dtcalc's models and engines, behind one adapter,
-:func:`dtcalc_collision`, which builds each law from dtcalc's parts as its engine defines it, and
-skips, saying why, only where dtcalc has no such part or the engine itself gives no reference.
+:func:`dtcalc_collision`, which builds each law from dtcalc's parts as its engine defines it; DMT with
+friction, where the engine itself gives no reference, against the line LAMMPS wrote instead.
 """
 
 from __future__ import annotations
@@ -32,15 +32,6 @@ from engines import (
 )
 
 PI = math.pi
-
-
-def not_wired(case) -> str | None:
-    """Why dtcalc cannot run ``case``'s law (the skip message), or None."""
-    law = case.law
-    oblique = case.angle != 0.0 or case.spins != (0.0, 0.0)
-    if law.normal == "dmt" and oblique:
-        return "LAMMPS 29 Sep 2021 reads an uninitialised variable in DMT's Coulomb limit: no reference"
-    return None
 
 
 def _dtcalc_law(case, pair):
@@ -95,7 +86,7 @@ def _dtcalc_law(case, pair):
     return normal, lammps_tangential(normal, mu, model=t_model, kt=kt, x_gamma_t=xgt), end
 
 
-def dtcalc_collision(case, integrator: str = "verlet", *, unwired: bool = False):
+def dtcalc_collision(case, integrator: str = "verlet"):
     """dtcalc's run of ``case`` (a :class:`Case` with its step ``dt`` set): each body's (vx, vy, ω_z)
     after the collision, in the frame of the engines' runs (as :func:`reference`), through
     dtcalc's models (:mod:`dtcalc.models`) and engines."""
@@ -103,9 +94,6 @@ def dtcalc_collision(case, integrator: str = "verlet", *, unwired: bool = False)
     from dtcalc.engine import collide
     from dtcalc.oblique import collide_oblique
 
-    reason = None if unwired else not_wired(case)
-    if reason:
-        pytest.skip(reason)
     law = case.law
     ra, rhoa = case.a
     if law.engine == "liggghts":
@@ -846,29 +834,28 @@ def test_jkr_without_history_aborts(tmp_path):
 
 
 # =====================================================================================================
-# Part 2 — dtcalc against the engines, through dtcalc_collision (skips where the law is not wired)
+# Part 2 — dtcalc against the engines, through dtcalc_collision
 # =====================================================================================================
 
 
 @pytest.mark.parametrize("case", HEAD_ON)
 def test_dtcalc_head_on_is_the_engine(tmp_path_factory, request, case):
     name = request.node.callspec.id
-    if not_wired(case):  # before any engine runs
-        dtcalc_collision(case)
     _, theirs, dt = _run_both(tmp_path_factory, "head-on", name)
     compare(case, dtcalc_collision(replace(case, dt=dt)), theirs, f"dtcalc {name}")
 
 
-@pytest.mark.parametrize("case", OBLIQUE)
+# LAMMPS 29 Sep 2021 reads an uninitialised variable in DMT's Coulomb limit: no engine reference for DMT with
+# friction (test_dtcalc_dmt_with_friction_is_the_line_lammps_wrote takes the line as written instead)
+DMT_OBLIQUE = [pytest.param(c.values[0], id=c.id) for c in OBLIQUE if c.values[0].law.normal == "dmt"]
+OBLIQUE_WITH_AN_ENGINE = [c for c in OBLIQUE if c.values[0].law.normal != "dmt"]
+
+
+@pytest.mark.parametrize("case", OBLIQUE_WITH_AN_ENGINE)
 def test_dtcalc_oblique_is_the_engine(tmp_path_factory, request, case):
     name = request.node.callspec.id
-    if not_wired(case):
-        dtcalc_collision(case)
     _, theirs, dt = _run_both(tmp_path_factory, "oblique", name)
     compare(case, dtcalc_collision(replace(case, dt=dt)), theirs, f"dtcalc {name}")
-
-
-DMT_OBLIQUE = [pytest.param(c.values[0], id=c.id) for c in OBLIQUE if c.values[0].law.normal == "dmt"]  # no engine
 
 
 @pytest.mark.parametrize("case", DMT_OBLIQUE)
@@ -880,7 +867,7 @@ def test_dtcalc_dmt_with_friction_is_the_line_lammps_wrote(monkeypatch, case):
     dt = contact_time(case) / case.steps_per_contact
     _, n = reference(case, dt)
     theirs, _ = reference(case, dt, n + 5)
-    compare(case, dtcalc_collision(replace(case, dt=dt), unwired=True), theirs, "dtcalc dmt, the line as written")
+    compare(case, dtcalc_collision(replace(case, dt=dt)), theirs, "dtcalc dmt, the line as written")
     monkeypatch.setattr(LammpsGranular, "dmt_intended_limit", False)
     uninitialised_zero, _ = reference(case, dt, n + 5)
     assert uninitialised_zero != theirs  # the offset matters in these cases
