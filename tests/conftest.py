@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import io
 import os
+from contextlib import redirect_stderr, redirect_stdout
 from dataclasses import dataclass
+from pathlib import Path
 
 import pytest
 from hypothesis import settings
@@ -54,3 +57,27 @@ def dtcalc(capsys):
         return Run(int(code), out.out, out.err)
 
     return run
+
+
+_CHECKS: dict[tuple, Run] = {}
+
+
+def check_once(deck, *args: str) -> Run:
+    """What ``dtcalc check deck *args`` prints, run once per working directory and arguments in the session
+    (check is deterministic): for the tests that each read one judgement of the same deck for a fact of their
+    own. Not for a test that patches dtcalc first."""
+    path = Path(deck)
+    text = path.read_bytes() if path.is_file() else None  # (a test may write another deck at the same path)
+    key = (os.getcwd(), text, str(deck), *map(str, args))
+    if key not in _CHECKS:
+        out, err = io.StringIO(), io.StringIO()
+        with redirect_stdout(out), redirect_stderr(err):
+            code = main(["check", *key[2:]])
+        _CHECKS[key] = Run(int(code), out.getvalue(), err.getvalue())
+    return _CHECKS[key]
+
+
+@pytest.fixture(scope="session")
+def checked():
+    """Call as ``checked(deck, "-f", "json", ...)``: :func:`check_once`."""
+    return check_once

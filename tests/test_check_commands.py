@@ -11,6 +11,7 @@ import shlex
 from pathlib import Path
 
 import pytest
+from conftest import check_once
 from engines import LammpsRun, Sphere, requires, run_lammps_batch
 from test_deck import DECKS, EXAMPLES
 
@@ -22,7 +23,7 @@ PROJECT_DECKS = sorted(p.name for p in DECKS.iterdir() if p.suffix in (".liggght
 
 def _checked(dtcalc, monkeypatch, where: Path, name: str):
     monkeypatch.chdir(where)
-    run = dtcalc("check", name, "-f", "json", "--no-friction")
+    run = check_once(name, "-f", "json", "--no-friction")  # (one run a session: test_deck reads it too)
     assert run.exit_code in (0, 1), run.stderr  # judged: every deck these tests read is
     return json.loads(run.stdout)
 
@@ -286,8 +287,8 @@ def test_in_pour_passes_its_own_check_at_its_recommended_step(dtcalc, monkeypatc
     # before, its pairs were judged with LIGGGHTS' tangential history instead of gran/hooke/history's own rule
     # (dampflag 0, the spring cut at the Coulomb limit): α_t 139 %, a wall pair whose friction solve found no step,
     # and a re-check that failed at 40 × 0.5 % lowered
-    monkeypatch.chdir(EXAMPLES / "pour")
-    data = json.loads(dtcalc("check", "in.pour", "-f", "json", "-q").stdout)
+    monkeypatch.chdir(EXAMPLES)
+    data = json.loads(check_once("pour/in.pour", "-f", "json", "-q").stdout)  # (as the friction tests below)
     recommended = data["recommended_dt"]
     assert data["recheck"]["passed"] is True and data["recheck"]["lowered"] == 0
     assert all(pair["dt_solved"] is not None for pair in data["pairs"])
@@ -312,8 +313,8 @@ def test_an_angle_whose_onsets_end_on_different_branches_is_unconverged(dtcalc, 
     from dtcalc.decks.models import TangentialParts
 
     monkeypatch.setattr(check, "pair_tangential", lambda c, law: TangentialParts("history", c.friction))
-    monkeypatch.chdir(EXAMPLES / "pour")
-    data = json.loads(dtcalc("check", "in.pour", "-f", "json", "-q").stdout)
+    monkeypatch.chdir(EXAMPLES)
+    data = json.loads(check_once("pour/in.pour", "-f", "json", "-q").stdout)  # (as the friction tests below)
     wall = next(pair for pair in data["pairs"] if pair["radius_b"] is None)
     assert 65.0 in wall["unconverged_angles"] and wall["dt_solved"] is not None
     assert data["recheck"]["passed"] is True
@@ -386,7 +387,7 @@ FRICTION_DECKS = ["pour/in.pour", "pour/in.pour.2d", "granular/in.pour.drum", "g
 
 def _checked_with_friction(dtcalc, monkeypatch, where: Path, name: str):
     monkeypatch.chdir(where)
-    run = dtcalc("check", name, "-f", "json", "-q")
+    run = check_once(name, "-f", "json", "-q")
     assert run.exit_code in (0, 1), run.stderr  # judged: every deck these tests read is
     return json.loads(run.stdout)
 

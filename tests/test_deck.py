@@ -6,6 +6,7 @@ import os
 from pathlib import Path
 
 import pytest
+from conftest import check_once
 
 from dtcalc.check import check_deck
 from dtcalc.deck import _Expression, read_deck
@@ -50,7 +51,7 @@ REAL = sorted(REAL_OUTCOMES)
 @pytest.mark.parametrize("name", REAL)
 def test_the_lammps_granular_examples_are_judged_or_refused_for_a_law_or_physics_reason(dtcalc, monkeypatch, name):
     monkeypatch.chdir(EXAMPLES)
-    run = dtcalc("check", name, "-f", "json")
+    run = check_once(name, "-f", "json", "--no-friction")  # (one run a session; their friction: test_check_commands)
     expected = REAL_OUTCOMES[name]
     if expected is None:
         assert run.exit_code in (0, 1), run.stderr
@@ -73,7 +74,7 @@ def test_the_lammps_granular_examples_are_judged_or_refused_for_a_law_or_physics
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_the_lj_pour_example_is_judged_in_its_own_units(dtcalc, monkeypatch):
     monkeypatch.chdir(EXAMPLES)
-    run = dtcalc("check", "pour/in.pour", "-f", "json")
+    run = check_once("pour/in.pour", "-f", "json", "--no-friction")
     data = json.loads(run.stdout)
     assert "no units command: lj units, the engines' default" in run.stderr
     bead, wall = data["pairs"]
@@ -82,7 +83,7 @@ def test_the_lj_pour_example_is_judged_in_its_own_units(dtcalc, monkeypatch):
     # kn 2000, γn 50 (lj units), m = π/6 (dens 1, diam 1): the damped half period of the pair's spring
     m = math.pi / 6 / 2
     assert bead["contact_time"] == pytest.approx(math.pi / math.sqrt(2000 / m - 25**2), rel=1e-12)
-    table = dtcalc("check", "pour/in.pour").stdout
+    table = dtcalc("check", "pour/in.pour", "--no-friction").stdout
     assert "timestep 0.001 τ (lammps, lj units)" in table and "T_R" in table and "(τ)" in table and "σ/τ" in table
 
 
@@ -114,7 +115,7 @@ def test_an_include_and_a_continuous_distribution():
 
 def test_the_numbers_equal_the_single_commands(dtcalc, monkeypatch):
     monkeypatch.chdir(DECKS)
-    data = json.loads(dtcalc("check", "mill.liggghts", "--no-friction", "-f", "json").stdout)
+    data = json.loads(check_once("mill.liggghts", "-f", "json", "--no-friction").stdout)
     v = data["velocity"]
     assert v == pytest.approx(math.sqrt(1.0 + 2 * 9.81 * 0.8), rel=1e-15)
     small, wall = data["pairs"][0], data["pairs"][2]
@@ -139,12 +140,12 @@ def test_the_numbers_equal_the_single_commands(dtcalc, monkeypatch):
     rayleigh = 0.4 * min(p["rayleigh_time"] for p in data["pairs"])
     assert data["recommended_dt"] == min(accuracy, rayleigh) and data["limit"] == "rayleigh"
     assert data["governing"] == min(data["pairs"], key=lambda p: p["dt_solved"])
-    assert data["passed"] is True and dtcalc("check", "mill.liggghts", "--no-friction").exit_code == 0
+    assert data["passed"] is True and check_once("mill.liggghts", "-f", "json", "--no-friction").exit_code == 0
 
 
 def test_liggghts_hooke_is_the_linear_spring_of_its_characteristic_velocity(dtcalc, monkeypatch):
     monkeypatch.chdir(DECKS)
-    run = dtcalc("check", "hopper.liggghts", "-f", "json", "-q")
+    run = dtcalc("check", "hopper.liggghts", "--no-friction", "-f", "json", "-q")
     data = json.loads(run.stdout)
     pellet = data["pairs"][0]
     r, rho, e_mod, nu = pellet["radius_a"], 1200.0, 5e6, 0.45
@@ -160,7 +161,7 @@ def test_liggghts_hooke_is_the_linear_spring_of_its_characteristic_velocity(dtca
 
 def test_a_lammps_deck_with_tsuji_damping_and_a_wall(dtcalc, monkeypatch):
     monkeypatch.chdir(DECKS)
-    data = json.loads(dtcalc("check", "drop.lammps", "-f", "json").stdout)
+    data = json.loads(check_once("drop.lammps", "-f", "json", "--no-friction").stdout)
     assert data["engine"] == "lammps" and [p["b"] for p in data["pairs"]] == [
         "1:2mm",
         "2:4mm",
@@ -168,13 +169,8 @@ def test_a_lammps_deck_with_tsuji_damping_and_a_wall(dtcalc, monkeypatch):
         "2:4mm",
         "floor(wall)",
     ]
-    # tsuji's η(0.8)·√(m*k) is eq 14's damping for the ζ whose ξ = η/√5
-    eta = (
-        1.2728 - 4.2783 * 0.8 + 11.087 * 0.64 - 22.348 * 0.512 + 27.467 * 0.4096 - 18.022 * 0.32768 + 4.8218 * 0.262144
-    )
-    xi = eta / math.sqrt(5)
-    assert data["pairs"][0]["restitution"] == pytest.approx(math.exp(-math.pi * xi / math.sqrt(1 - xi * xi)), rel=1e-14)
-    lammps = dtcalc("check", "drop.lammps", "-f", "lammps").stdout
+    # (the restitution tsuji's e = 0.8 gives: test_front_door's test_tsuji)
+    lammps = dtcalc("check", "drop.lammps", "--no-friction", "-f", "lammps").stdout
     # the Rayleigh cap governs here (0.4 T_R below the accuracy step); the comment says so
     assert data["limit"] == "rayleigh"
     assert lammps.startswith(
@@ -188,13 +184,13 @@ def test_stdin_equals_the_file(dtcalc, monkeypatch):
 
     monkeypatch.chdir(DECKS)
     text = (DECKS / "drop.lammps").read_text()
-    from_file = json.loads(dtcalc("check", "drop.lammps", "-f", "json").stdout)
+    from_file = json.loads(check_once("drop.lammps", "-f", "json", "--no-friction").stdout)
 
     class Stdin:
         buffer = io.BytesIO(text.encode())
 
     monkeypatch.setattr(sys, "stdin", Stdin)
-    from_stdin = json.loads(dtcalc("check", "-", "-f", "json").stdout)
+    from_stdin = json.loads(dtcalc("check", "-", "--no-friction", "-f", "json").stdout)
     assert from_stdin["pairs"] == from_file["pairs"] and from_stdin["deck"] == "<stdin>"
 
 
@@ -255,13 +251,13 @@ def test_fixed_particles_are_fixed_bodies(dtcalc, tmp_path):
     )
     path = tmp_path / "in.frozen"
     path.write_text(text)
-    data = json.loads(dtcalc("check", str(path), "-f", "json", "--velocity", "1").stdout)
+    data = json.loads(dtcalc("check", str(path), "--no-friction", "-f", "json", "--velocity", "1").stdout)
     assert [(p["a"], p["b"]) for p in data["pairs"]] == [
         ("1:2mm", "1:2mm"),
         ("1:2mm", "2:4mm (fixed)"),
         ("1:2mm", "floor(wall)"),
     ]
-    free = json.loads(dtcalc("check", str(DECKS / "drop.lammps"), "-f", "json", "--velocity", "1").stdout)
+    free = json.loads(dtcalc("check", str(DECKS / "drop.lammps"), "--no-friction", "-f", "json", "--velocity", "1").stdout)
     assert data["pairs"][1]["contact_time"] > free["pairs"][1]["contact_time"]  # m* grows to m_a
     refused = tmp_path / "in.region"
     refused.write_text(text.replace("group anchors type 2", "group anchors region box"))
@@ -271,7 +267,7 @@ def test_fixed_particles_are_fixed_bodies(dtcalc, tmp_path):
 
 def test_a_cgs_pour_deck_with_a_bare_spring(dtcalc):
     # cgs units, `variable index`, `$k`, gran/hooke/history, a hooke wall, fix pour diam poly … dens …
-    data = json.loads(dtcalc("check", str(DECKS / "pour.lammps"), "-f", "json").stdout)
+    data = json.loads(dtcalc("check", str(DECKS / "pour.lammps"), "--no-friction", "-f", "json").stdout)
     bead, wall = data["pairs"]
     assert bead["radius_a"] == pytest.approx(0.0025) and wall["b"] == "zlower(wall)"  # the smallest of the poly sizes
     assert bead["rayleigh_time"] is None  # a spring without a Young's modulus has no Rayleigh time
@@ -284,29 +280,23 @@ def test_a_cgs_pour_deck_with_a_bare_spring(dtcalc):
     assert bead["contact_time"] == pytest.approx(t_c, rel=1e-12)
 
 
-def test_friction_from_the_deck_is_judged_by_default(dtcalc, monkeypatch):
+def test_friction_from_the_deck_is_judged_by_default_and_the_mill_fails_with_it(dtcalc, monkeypatch):
+    # before, --friction-from-deck found α_t 7.2 % at the mill's 2 µs and recommended 11.2 µs, above the failing step
     monkeypatch.chdir(DECKS)
-    run = dtcalc("check", "drop.lammps", "-f", "json")
+    run = check_once("mill.liggghts", "-f", "json")
     data = json.loads(run.stdout)
     assert data["friction_judged"] is True
     assert all(p["alpha_tangential"] is not None and p["alpha_tangential"] >= 0 for p in data["pairs"])
-    assert data["pairs"][0]["friction"] == 0.4  # mindlin's xmu
-    # the old flag is accepted and changes nothing; --no-friction judges the normal half alone
-    assert json.loads(dtcalc("check", "drop.lammps", "--friction-from-deck", "-f", "json").stdout) == data
-    normal = json.loads(dtcalc("check", "drop.lammps", "--no-friction", "-f", "json").stdout)
-    assert normal["friction_judged"] is False and all(p["alpha_tangential"] is None for p in normal["pairs"])
-    # with friction the accuracy step is never larger
-    assert data["dt_accuracy"] <= normal["dt_accuracy"]
-
-
-def test_the_mill_fails_with_friction_and_its_recommendation_is_below_its_step(dtcalc, monkeypatch):
-    # before, --friction-from-deck found α_t 7.2 % at the mill's 2 µs and recommended 11.2 µs, above the failing step
-    monkeypatch.chdir(DECKS)
-    run = dtcalc("check", "mill.liggghts", "-f", "json")
-    data = json.loads(run.stdout)
+    assert [p["friction"] for p in data["pairs"]][:2] == [0.3, 0.3]  # coefficientFriction 1–1, 1–2
     assert run.exit_code == 1 and data["passed"] is False
     assert data["recommended_dt"] < data["timestep"] and data["limit"] == "accuracy"
     assert data["recheck"]["passed"] is True and data["recheck"]["worst"] <= 5
+    # the old flag is accepted and changes nothing; --no-friction judges the normal half alone
+    assert json.loads(dtcalc("check", "mill.liggghts", "--friction-from-deck", "-f", "json").stdout) == data
+    normal = json.loads(check_once("mill.liggghts", "-f", "json", "--no-friction").stdout)
+    assert normal["friction_judged"] is False and all(p["alpha_tangential"] is None for p in normal["pairs"])
+    # with friction the accuracy step is never larger
+    assert data["dt_accuracy"] <= normal["dt_accuracy"]
 
 
 def _with_timestep(tmp_path, name, dt, extra=""):
@@ -322,15 +312,20 @@ def _with_timestep(tmp_path, name, dt, extra=""):
     return path
 
 
-@pytest.mark.parametrize("name", sorted(p.name for p in DECKS.glob("*.l*")))
-def test_the_recommended_step_passes_its_own_check(dtcalc, monkeypatch, tmp_path, name):
+# The same fact for every deck: the mill's judged whole (with its friction), the others' normal half alone
+RECHECKED = [pytest.param(name, ("--no-friction",) if name != "mill.liggghts" else (), id=name)
+             for name in sorted(p.name for p in DECKS.glob("*.l*"))]  # fmt: skip
+
+
+@pytest.mark.parametrize(("name", "friction"), RECHECKED)
+def test_the_recommended_step_passes_its_own_check(dtcalc, monkeypatch, tmp_path, name, friction):
     monkeypatch.chdir(DECKS)
-    data = json.loads(dtcalc("check", name, "-f", "json", "-q").stdout)
+    data = json.loads(check_once(name, "-f", "json", *friction).stdout)
     recommended = data["recommended_dt"]
     assert recommended <= data["dt_accuracy"] and data["recheck"]["passed"] is True
     assert recommended <= min(p["stability_limit"] for p in data["pairs"])
     monkeypatch.chdir(tmp_path)
-    again = dtcalc("check", str(_with_timestep(tmp_path, name, recommended)), "-f", "json", "-q")
+    again = dtcalc("check", str(_with_timestep(tmp_path, name, recommended)), *friction, "-f", "json", "-q")
     result = json.loads(again.stdout)
     assert result["timestep"] == pytest.approx(recommended, rel=1e-12)
     assert again.exit_code == 0 and result["passed"] is True, [p["judged"] for p in result["pairs"]]
@@ -350,9 +345,9 @@ def test_the_decks_own_rayleigh_fraction_caps_the_recommended_step(dtcalc, tmp_p
 
 def test_an_uncapped_recommendation_above_the_rayleigh_convention_is_warned_about(dtcalc, monkeypatch):
     monkeypatch.chdir(DECKS)
-    capped = dtcalc("check", "drop.lammps", "-f", "json")
+    capped = check_once("drop.lammps", "-f", "json", "--no-friction")
     assert json.loads(capped.stdout)["limit"] == "rayleigh" and "above 0.4" not in capped.stderr
-    run = dtcalc("check", "drop.lammps", "--rayleigh-limit", "none", "-f", "json")
+    run = dtcalc("check", "drop.lammps", "--no-friction", "--rayleigh-limit", "none", "-f", "json")
     data = json.loads(run.stdout)
     assert data["rayleigh_limit"] is None and data["limit"] == "accuracy"
     assert "× the smallest Rayleigh time, above 0.4" in run.stderr
@@ -427,7 +422,7 @@ def test_an_impact_that_would_overlap_past_the_radii_is_warned_about(dtcalc, mon
     # in.pour.flatwall's small hertz beads meet at 24.5 σ/τ: the undamped overlap, 0.655 σ, passes the radius
     # sum (0.5 σ) — in LAMMPS they pass through each other; the step is still judged, and the warning says so
     monkeypatch.chdir(EXAMPLES)
-    data = json.loads(dtcalc("check", "granular/in.pour.flatwall", "--no-friction", "-f", "json").stdout)
+    data = json.loads(check_once("granular/in.pour.flatwall", "-f", "json", "--no-friction").stdout)
     stretched = [w for w in data["warnings"] if "stretched past a collision of spheres" in w]
     assert any(w.startswith("2:0.25σ – 2:0.25σ: ") and "0.655 σ" in w for w in stretched), data["warnings"]
 
@@ -454,8 +449,8 @@ def _governs(data):
 
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_the_mixer_is_judged_with_its_drums_curvature_and_its_blades_speed(dtcalc, monkeypatch):
-    monkeypatch.chdir(EXAMPLES / "granregion")
-    run = dtcalc("check", "in.granregion.mixer", "-f", "json", "-q")
+    monkeypatch.chdir(EXAMPLES)
+    run = check_once("granregion/in.granregion.mixer", "-f", "json", "--no-friction")
     assert run.exit_code in (0, 1), run.stderr
     data = json.loads(run.stdout)
     # region mixer intersect 3 cylreg b1 b2: the drum (cylinder r = 10, inside: R_w = −2r), its caps and the two
@@ -471,8 +466,8 @@ def test_the_mixer_is_judged_with_its_drums_curvature_and_its_blades_speed(dtcal
 
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_the_funnel_is_judged_at_both_ends_of_its_cone(dtcalc, monkeypatch):
-    monkeypatch.chdir(EXAMPLES / "granregion")
-    run = dtcalc("check", "in.granregion.funnel", "-f", "json", "-q")
+    monkeypatch.chdir(EXAMPLES)
+    run = check_once("granregion/in.granregion.funnel", "-f", "json", "--no-friction")
     assert run.exit_code in (0, 1), run.stderr
     data = json.loads(run.stdout)
     radii = _wall_radii(data)
@@ -495,7 +490,7 @@ def test_a_pair_that_sticks_at_the_impact_speed_is_named_and_the_rest_of_the_dec
     # in.pour.drum's 2–2 JKR grains (surface energy 50) stick head on at the impact speed: no rebound, so no error of
     # the step; the deck was refused for them before, now they are named and every other pair is judged
     monkeypatch.chdir(EXAMPLES)
-    run = dtcalc("check", "granular/in.pour.drum", "-f", "json", "--no-friction", "-q")
+    run = check_once("granular/in.pour.drum", "-f", "json", "--no-friction")
     data = json.loads(run.stdout)
     sticking = [p for p in data["pairs"] if p["sticks"]]
     assert [(p["a"], p["b"], p["model"]) for p in sticking] == [("2:0.25σ", "2:0.25σ", "jkr")]
@@ -508,9 +503,8 @@ def test_a_pair_that_sticks_at_the_impact_speed_is_named_and_the_rest_of_the_dec
     assert data["dt_accuracy"] == min(p["dt_solved"] for p in others)
     assert data["limits"]["stability"] == min(p["stability_limit"] for p in data["pairs"])
     assert data["recommended_dt"] == min(data["limits"].values()) and data["recheck"]["passed"] is True
-    table = dtcalc("check", "granular/in.pour.drum", "--no-friction")
-    assert "2:0.25σ – 2:0.25σ: its jkr collision sticks at the impact speed" in table.stderr
-    assert "sticks" in table.stdout
+    assert "2:0.25σ – 2:0.25σ: its jkr collision sticks at the impact speed" in run.stderr
+    assert "sticks" in dtcalc("check", "granular/in.pour.drum", "--no-friction", "-q").stdout
 
 
 @pytest.mark.slow

@@ -7,6 +7,7 @@ import math
 from pathlib import Path
 
 import pytest
+from conftest import check_once
 
 from dtcalc.deck import read_deck
 
@@ -18,7 +19,7 @@ def check(dtcalc, path, *extra, friction=False):
     """``check``'s JSON and warnings; the normal half alone (--no-friction) unless ``friction``: what these
     tests assert is read from the deck (units, speeds, warnings, pairs and their laws), and the tangential
     simulations would only cost time (the si/cgs test below keeps them: its fact is the whole judgement)."""
-    run = dtcalc("check", str(path), "-f", "json", *(() if friction else ("--no-friction",)), *extra)
+    run = check_once(path, "-f", "json", *(() if friction else ("--no-friction",)), *extra)  # (once a session)
     assert run.exit_code in (0, 1), run.stderr
     return json.loads(run.stdout), run.stderr
 

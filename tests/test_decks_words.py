@@ -20,7 +20,7 @@ def deck_with(tmp_path, text, name="in.deck"):
 
 
 def test_quotes_group_words_and_a_hash_inside_them_is_no_comment(dtcalc):
-    run = dtcalc("check", str(QUOTES), "-f", "json")
+    run = dtcalc("check", str(QUOTES), "--no-friction", "-f", "json")
     assert run.exit_code == 0, run.stderr
     data = json.loads(run.stdout)
     assert data["timestep"] == 2e-6  # variable dt equal "1.0e-6*2"
@@ -89,23 +89,23 @@ def test_variable_styles(tmp_path, definition, use, value):
 def test_var_on_the_command_line_defines_and_overrides(dtcalc, tmp_path):
     text = BASE.replace("timestep 1e-7", "variable dt index 1e-7\ntimestep ${dt}")
     path = deck_with(tmp_path, text)
-    plain = json.loads(dtcalc("check", str(path), "-f", "json").stdout)
+    plain = json.loads(dtcalc("check", str(path), "--no-friction", "-f", "json").stdout)
     assert plain["timestep"] == 1e-7
-    run = dtcalc("check", str(path), "--var", "dt", "2e-7", "-f", "json")
+    run = dtcalc("check", str(path), "--var", "dt", "2e-7", "--no-friction", "-f", "json")
     assert json.loads(run.stdout)["timestep"] == 2e-7  # as lmp -var dt 2e-7
     # an undefined variable given on the command line, and an equal variable kept at its --var value
     text = BASE.replace(
         "timestep 1e-7", "variable dt equal 1e-7\ntimestep ${dt}\nfix g2 all gravity ${g} vector 0 0 -1"
     )
     path = deck_with(tmp_path, text, "in.two")
-    run = dtcalc("check", str(path), "--var", "dt", "3e-7", "--var", "g", "9.81", "-f", "json")
+    run = dtcalc("check", str(path), "--var", "dt", "3e-7", "--var", "g", "9.81", "--no-friction", "-f", "json")
     assert run.exit_code == 0, run.stderr
     assert json.loads(run.stdout)["timestep"] == 3e-7
     assert "variable dt: kept at its --var value '3e-7'" in run.stderr
 
 
 def test_atom_and_python_variables_are_skipped_until_a_read_command_uses_one(dtcalc, tmp_path):
-    run = dtcalc("check", str(DECKS / "atomvar.liggghts"), "-f", "json")
+    run = dtcalc("check", str(DECKS / "atomvar.liggghts"), "--no-friction", "-f", "json")
     assert run.exit_code == 0, run.stderr  # `variable zmax atom …` for a dynamic group, a python variable
     text = (DECKS / "atomvar.liggghts").read_text().replace("diameter ${d}", "diameter v_zmax")
     path = deck_with(tmp_path, text)

@@ -307,8 +307,8 @@ class TestCheckForScripts:
         assert dtcalc("check", str(tmp_path / "missing.in"), "--exit-zero").exit_code == 2
 
     def test_value(self, dtcalc):
-        run = dtcalc("check", str(DECKS / "mill.liggghts"), "-q", "-f", "value")
-        data = json.loads(dtcalc("check", str(DECKS / "mill.liggghts"), "-q", "-f", "json").stdout)
+        run = dtcalc("check", str(DECKS / "mill.liggghts"), "--no-friction", "-q", "-f", "value")
+        data = json.loads(dtcalc("check", str(DECKS / "mill.liggghts"), "--no-friction", "-q", "-f", "json").stdout)
         assert run.stdout == f"{data['recommended_dt']!r}\n"
 
 
@@ -418,7 +418,7 @@ class TestCheckSaysWhenTheLawChangesTheRestitution:
         assert {p["restitution_deck"] for p in data["pairs"]} == {0.8}
 
     def test_silent_when_the_law_keeps_it(self, dtcalc):
-        run = dtcalc("check", str(DECKS / "mill.liggghts"), "-q")
+        run = dtcalc("check", str(DECKS / "mill.liggghts"), "--no-friction", "-q")
         assert "asks e =" not in " ".join(run.stdout.split())
 
     def test_tsuji_of_0_6(self):
@@ -427,6 +427,8 @@ class TestCheckSaysWhenTheLawChangesTheRestitution:
         assert restitution_for(tsuji_eta(0.6) / math.sqrt(5.0)) == pytest.approx(0.699, abs=5e-4)
 
 
+DECKS_ALL = sorted(DECKS.glob("*.l*"))
+CHECK_HALF = ((), ("--no-friction",))  # the whole judgement, the normal half
 TABLES = {
     "linear": ["linear", "-r", "3cm"],
     "hertz wall": ["hertz", "-r", "3cm", "-v", "0.5", "--wall", "--youngs-b", "70GPa"],
@@ -439,7 +441,8 @@ TABLES = {
     "compare dt": ["compare", "-r", "3cm", "-v", "0.5", "--dt", "0.3us"],
     "scale": ["scale", "-r", "5cm", "--to-radius", "1m", "--to-youngs", "2.1MPa", "--to-density", "2500"],
     "oblique": ["oblique", "hertz", "-r", "3cm", "-v", "0.5", "--friction", "0.3", "--angles", "10,40"],
-    **{f"check {deck.name}": ["check", str(deck)] for deck in sorted(DECKS.glob("*.l*"))},
+    # the mill's table with its friction columns; the other decks' normal half (the same columns but α_t's)
+    **{f"check {deck.name}": ["check", str(deck), *CHECK_HALF[deck.name != "mill.liggghts"]] for deck in DECKS_ALL},
 }
 
 
@@ -502,9 +505,10 @@ def test_batch_warns_of_a_density_with_a_forgotten_unit(dtcalc, tmp_path, text, 
 
 
 def test_check_with_no_step_to_recommend_fails_even_with_exit_zero(dtcalc):
-    run = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-f", "lammps", "--exit-zero", "-q")
+    mill = ["check", str(DECKS / "mill.liggghts"), "--error", "0.001", "--no-friction", "-q"]
+    run = dtcalc(*mill, "-f", "lammps", "--exit-zero")
     assert run.exit_code == 1 and run.stdout == ""
-    table = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-q").stdout
+    table = dtcalc(*mill).stdout
     assert "None" not in table and "no timestep to recommend" in " ".join(table.split())
 
 
