@@ -313,8 +313,8 @@ def test_an_angle_whose_onsets_end_on_different_branches_is_unconverged(dtcalc, 
     from dtcalc.decks.models import TangentialParts
 
     monkeypatch.setattr(check, "pair_tangential", lambda c, law: TangentialParts("history", c.friction))
-    monkeypatch.chdir(EXAMPLES)
-    data = json.loads(check_once("pour/in.pour", "-f", "json", "-q").stdout)  # (as the friction tests below)
+    monkeypatch.chdir(EXAMPLES / "pour")
+    data = json.loads(dtcalc("check", "in.pour", "-f", "json", "-q").stdout)  # (patched: not check_once's)
     wall = next(pair for pair in data["pairs"] if pair["radius_b"] is None)
     assert 65.0 in wall["unconverged_angles"] and wall["dt_solved"] is not None
     assert data["recheck"]["passed"] is True
