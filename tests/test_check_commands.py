@@ -59,6 +59,7 @@ def test_every_pair_of_the_project_decks_names_the_verify_command_of_its_alpha(d
     assert _assert_reproduced(dtcalc, data) == sum(not pair["sticks"] for pair in data["pairs"])
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 @pytest.mark.parametrize("name", EXAMPLE_DECKS)
 def test_every_pair_of_the_judged_lammps_examples_names_the_verify_command_of_its_alpha(dtcalc, monkeypatch, name):
@@ -67,6 +68,7 @@ def test_every_pair_of_the_judged_lammps_examples_names_the_verify_command_of_it
     assert _assert_reproduced(dtcalc, data) == sum(not pair["sticks"] for pair in data["pairs"])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("deck", "old", "new"),
     [
@@ -282,6 +284,7 @@ def _passes_through(pair: dict, e_lammps: float) -> str | None:
             f"impact speed: the spheres pass through each other (LAMMPS' restitution {e_lammps:.4g})")  # fmt: skip
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_in_pour_passes_its_own_check_at_its_recommended_step(dtcalc, monkeypatch, tmp_path):
     # before, its pairs were judged with LIGGGHTS' tangential history instead of gran/hooke/history's own rule
@@ -304,6 +307,7 @@ def test_in_pour_passes_its_own_check_at_its_recommended_step(dtcalc, monkeypatc
     assert again.exit_code == 0 and result["passed"] is True, [p["judged"] for p in result["pairs"]]
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_an_angle_whose_onsets_end_on_different_branches_is_unconverged(dtcalc, monkeypatch):
     # in.pour's wall pair under LIGGGHTS' tangential history (not the deck's own rule): at 65° the finest
@@ -409,6 +413,7 @@ def _assert_alpha_t_reproduced(dtcalc, data) -> int:
     return commands
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["limitforce.liggghts", "hopper.liggghts", "drop.lammps", "pour.lammps"])
 def test_the_command_of_a_pair_with_friction_gives_its_alpha_t(dtcalc, monkeypatch, name):
     data = _checked_with_friction(dtcalc, monkeypatch, DECKS, name)
@@ -416,6 +421,7 @@ def test_the_command_of_a_pair_with_friction_gives_its_alpha_t(dtcalc, monkeypat
     assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 @pytest.mark.parametrize("name", FRICTION_DECKS)
 def test_the_examples_with_friction_name_the_command_of_their_alpha_t(dtcalc, monkeypatch, name):

@@ -47,6 +47,7 @@ REAL_OUTCOMES = {
 REAL = sorted(REAL_OUTCOMES)
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 @pytest.mark.parametrize("name", REAL)
 def test_the_lammps_granular_examples_are_judged_or_refused_for_a_law_or_physics_reason(dtcalc, monkeypatch, name):
@@ -280,6 +281,7 @@ def test_a_cgs_pour_deck_with_a_bare_spring(dtcalc):
     assert bead["contact_time"] == pytest.approx(t_c, rel=1e-12)
 
 
+@pytest.mark.slow
 def test_friction_from_the_deck_is_judged_by_default_and_the_mill_fails_with_it(dtcalc, monkeypatch):
     # before, --friction-from-deck found α_t 7.2 % at the mill's 2 µs and recommended 11.2 µs, above the failing step
     monkeypatch.chdir(DECKS)
@@ -313,7 +315,9 @@ def _with_timestep(tmp_path, name, dt, extra=""):
 
 
 # The same fact for every deck: the mill's judged whole (with its friction), the others' normal half alone
-RECHECKED = [pytest.param(name, ("--no-friction",) if name != "mill.liggghts" else (), id=name)
+LONG = ("mill.liggghts", "cohesion.liggghts", "drop.lammps")  # the longest (slow: not in the quick round)
+RECHECKED = [pytest.param(name, ("--no-friction",) if name != "mill.liggghts" else (), id=name,
+                          marks=[pytest.mark.slow] if name in LONG else [])
              for name in sorted(p.name for p in DECKS.glob("*.l*"))]  # fmt: skip
 
 
@@ -353,6 +357,7 @@ def test_an_uncapped_recommendation_above_the_rayleigh_convention_is_warned_abou
     assert "× the smallest Rayleigh time, above 0.4" in run.stderr
 
 
+@pytest.mark.slow
 def test_check_reports_progress_over_its_stages(monkeypatch):
     from dtcalc.check import check_deck
     from dtcalc.deck import read_deck
@@ -366,6 +371,7 @@ def test_check_reports_progress_over_its_stages(monkeypatch):
     assert calls[0][1] > 0  # the first call carries the estimate the bar decides on
 
 
+@pytest.mark.slow
 def test_the_head_on_solves_beside_the_tangential_half_give_the_same_check(monkeypatch):
     """With worker processes check runs its head-on solves in a child beside the tangential half; where the
     child cannot start, or fails, this process runs them: the same check to the last digit every way."""
@@ -391,6 +397,7 @@ def test_the_head_on_solves_beside_the_tangential_half_give_the_same_check(monke
             assert json.dumps(getattr(other, field), default=str) == json.dumps(getattr(beside, field), default=str)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("workers", ["1", "2"])
 def test_an_error_of_the_head_on_half_is_the_one_raised_with_a_child_or_without(monkeypatch, workers):
     """Where the head-on solves fail, check stops with their error, whether they ran beside the tangential
@@ -417,6 +424,7 @@ def test_an_error_of_the_head_on_half_is_the_one_raised_with_a_child_or_without(
     assert ("head_on_solves" in started) == (workers == "2")  # (beside, in a child, only with workers)
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_an_impact_that_would_overlap_past_the_radii_is_warned_about(dtcalc, monkeypatch):
     # in.pour.flatwall's small hertz beads meet at 24.5 σ/τ: the undamped overlap, 0.655 σ, passes the radius
@@ -447,6 +455,7 @@ def _governs(data):
     assert 0 < data["recommended_dt"] <= min(steps)
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_the_mixer_is_judged_with_its_drums_curvature_and_its_blades_speed(dtcalc, monkeypatch):
     monkeypatch.chdir(EXAMPLES)
@@ -464,6 +473,7 @@ def test_the_mixer_is_judged_with_its_drums_curvature_and_its_blades_speed(dtcal
     _governs(data)
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_the_funnel_is_judged_at_both_ends_of_its_cone(dtcalc, monkeypatch):
     monkeypatch.chdir(EXAMPLES)
@@ -485,6 +495,7 @@ def test_the_funnel_is_judged_at_both_ends_of_its_cone(dtcalc, monkeypatch):
         assert run.exit_code == 1 and any(p["judged"] > data["error"] for p in data["pairs"])
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_a_pair_that_sticks_at_the_impact_speed_is_named_and_the_rest_of_the_deck_judged(dtcalc, monkeypatch):
     # in.pour.drum's 2–2 JKR grains (surface energy 50) stick head on at the impact speed: no rebound, so no error of
@@ -521,6 +532,7 @@ def test_a_deck_whose_every_pair_sticks_is_refused(dtcalc, tmp_path):
     assert "in.sticky:45: granular:" in run.stderr and "the bodies stick at this impact speed" in run.stderr
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_the_drums_walls_are_read_and_its_rotation_is_in_the_impact_speed(dtcalc, tmp_path):
     # with in.pour.drum's sticking 2–2 JKR pair the deck's other law, every pair is judged, its walls the drum

@@ -326,7 +326,13 @@ LAWS = [
 ]  # fmt: skip
 
 
-@pytest.mark.parametrize(("name", "text", "law"), LAWS, ids=[law[0] for law in LAWS])
+SLOW_LAWS = ("gran/hertz/history", "jkr")  # the longest simulations: not in the quick round
+
+
+@pytest.mark.parametrize(
+    ("name", "text", "law"),
+    [pytest.param(*law, id=law[0], marks=[pytest.mark.slow] if law[0] in SLOW_LAWS else []) for law in LAWS],
+)
 def test_the_laws_the_paper_has_no_fit_for_are_judged(dtcalc, tmp_path, name, text, law):
     path = deck_with(tmp_path, text)
     run = dtcalc("check", str(path), "--no-friction", "-f", "json")
@@ -349,6 +355,7 @@ REGION_FLOOR = "fix floor all wall/gran/region granular hertz/material 63e9 0.8 
 PLANE_FLOOR = "fix floor all wall/gran granular hertz/material 63e9 0.8 0.24 tangential mindlin NULL 1.0 0.4 damping tsuji zplane 0 NULL"  # fmt: skip
 
 
+@pytest.mark.slow
 def test_a_hertzian_region_walls_flat_face_is_the_plane_wall_and_its_curved_side_its_own_pair(dtcalc, tmp_path):
     # a block's faces are flat (LAMMPS passes R_w = 0 for them): the same pair as the plane wall of the same law;
     # a cylinder's side is a second pair with R_w = −2r (region_cylinder.cpp), judged with R* = R·R_w/(R + R_w)
@@ -479,6 +486,7 @@ def test_liggghts_hooke_takes_its_tangential_spring_and_dashpot_from_the_normal_
 REGION_CUP = "region cup cylinder z 0 0 0.1 0 0.2\n" + REGION_FLOOR
 
 
+@pytest.mark.slow
 def test_a_lammps_region_in_lattice_units_is_scaled_by_the_lattice_spacing(dtcalc, tmp_path):
     # LAMMPS' regions are in lattice units unless `units box` (region.cpp), under `lattice none 1` by default:
     # under `lattice sc 0.5` (si: the spacing is the scale) the cylinder's radius 0.1 is 0.05 m (R_w = −0.1) and
