@@ -94,7 +94,7 @@ def test_pinned_mutations(dtcalc, tmp_path, source, old, new):
         shutil.copy(deck, tmp_path / deck.name)
     origin = DECKS / source if (DECKS / source).is_file() else EXAMPLES / source
     if not origin.is_file():
-        pytest.skip(f"{origin} is not installed")
+        pytest.skip(f"LAMMPS-EXAMPLES NOT INSTALLED: {origin} was not read")  # (CI installs them: test_deck)
     text = origin.read_text()
     assert old in text, old
     path = tmp_path / f"mutant.{origin.name}"
