@@ -52,7 +52,6 @@ def test_figure_csv_to_stdout_and_file(dtcalc, tmp_path, number):
 
 
 def test_figure_png(dtcalc, tmp_path):
-    pytest.importorskip("matplotlib")
     path = tmp_path / "fig4.png"
     run = dtcalc("figure", "4", "--png", str(path))
     assert run.exit_code == 0

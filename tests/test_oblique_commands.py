@@ -278,7 +278,6 @@ def test_figure_oblique_csv_and_png(dtcalc, tmp_path):
     small = [r for r in rows if 5 <= float(r["angle"]) <= 20]
     assert min(float(r["spin_error"]) for r in small) > 10 and all(float(r["alpha"]) <= 5 for r in rows)
     assert max(float(r["alpha_tangential"]) for r in small) < 5
-    pytest.importorskip("matplotlib")
     from dtcalc.plotting import draw_figure
     from dtcalc.studies import figure
 

@@ -127,7 +127,6 @@ def test_the_figure_csv_carries_the_three_lines(dtcalc, number):
 
 
 def test_the_png_legend_names_the_three_lines():
-    pytest.importorskip("matplotlib")
     from dtcalc.plotting import draw_figure
 
     (ax,) = draw_figure(figure(4, points=6, paper_setting=True)).axes

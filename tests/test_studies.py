@@ -89,7 +89,6 @@ class TestFigures:
 
     @pytest.mark.parametrize("number", [3, 4, 5, 6, 7])
     def test_png_axes_through_matplotlib(self, number, tmp_path):
-        pytest.importorskip("matplotlib")
         from dtcalc.plotting import draw_figure
 
         data = figure(number)
