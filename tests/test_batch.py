@@ -273,6 +273,7 @@ def test_wall_adds_each_class_against_a_wall(dtcalc, tmp_path, wall):
         assert f"dt = {one['dt']!r} s" in run.stderr  # the wall governs
 
 
+@pytest.mark.slow  # (the longest of the quick round)
 def test_a_closed_pipe_is_not_a_failed_run(tmp_path):
     import subprocess
     import sys

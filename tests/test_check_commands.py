@@ -53,7 +53,10 @@ def _assert_reproduced(dtcalc, data):
     return commands
 
 
-@pytest.mark.parametrize("name", PROJECT_DECKS)
+LONG = ("drop.lammps", "cohesion.liggghts")  # the longest (slow: not in the quick round)
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=[pytest.mark.slow] * (n in LONG)) for n in PROJECT_DECKS])
 def test_every_pair_of_the_project_decks_names_the_verify_command_of_its_alpha(dtcalc, monkeypatch, name):
     data = _checked(dtcalc, monkeypatch, DECKS, name)
     assert _assert_reproduced(dtcalc, data) == sum(not pair["sticks"] for pair in data["pairs"])
@@ -541,6 +544,7 @@ def test_verify_refuses_a_tangential_option_another_part_takes(dtcalc, extra, op
     assert f"'{option}'" in run.stderr and "Traceback" not in run.stderr
 
 
+@pytest.mark.slow  # (the longest of the quick round)
 def test_verify_runs_lammps_tangential_parts_as_lammps_tangential_defines_them(dtcalc):
     # --tangential linear_history kt with xγt: the same collision as the part built directly (kt 1e5 N/m,
     # γ_t = 0.5 × the normal dashpot, LAMMPS' cut), not LIGGGHTS' history with its defaults

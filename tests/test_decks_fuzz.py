@@ -102,6 +102,7 @@ def test_pinned_mutations(dtcalc, tmp_path, source, old, new):
     assert_one_line_or_judged(dtcalc("check", str(path), "--no-friction"), path, tmp_path)
 
 
+@pytest.mark.slow  # (the longest of the quick round)
 def test_mutated_decks_are_judged_or_refused_in_one_line(dtcalc, tmp_path):
     run_mutants(dtcalc, tmp_path, 48, seed=15)
 

@@ -90,6 +90,7 @@ def test_the_tangential_error_reads_off_the_normalised_recoil():
         assert data["alpha_tangential"] == pytest.approx(2 / 7 * 100 * abs(w - w_ref) / scale, rel=1e-3)
 
 
+@pytest.mark.slow  # (the longest of the quick round)
 def test_an_unconverged_reference_is_said_and_gives_no_verdict(dtcalc):
     # LAMMPS' mindlin rule jumps with the step: the reference's halvings disagree by over 1 % of μ·|J_n|
     args = (

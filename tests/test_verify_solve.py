@@ -137,6 +137,7 @@ def test_solve_reports_when_even_the_smallest_step_exceeds():
     assert result.alpha_at_dt_exceeds > 0.01
 
 
+@pytest.mark.slow  # (the longest of the quick round)
 def test_the_progress_estimate_counts_steps_not_only_lanes():
     # one lane at a fine step: 3 × 72,700 engine steps take seconds although they are few lane steps;
     # the estimate the bar decides on (head-on lane steps at 5e7 a second) says so
