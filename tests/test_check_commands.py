@@ -11,6 +11,7 @@ import shlex
 from pathlib import Path
 
 import pytest
+from conftest import check_once
 from engines import LammpsRun, Sphere, requires, run_lammps_batch
 from test_deck import DECKS, EXAMPLES
 
@@ -22,10 +23,8 @@ PROJECT_DECKS = sorted(p.name for p in DECKS.iterdir() if p.suffix in (".liggght
 
 def _checked(dtcalc, monkeypatch, where: Path, name: str):
     monkeypatch.chdir(where)
-    run = dtcalc("check", name, "-f", "json", "--no-friction")
-    if run.exit_code == 2:  # refused (a law or a construct not judged): no pairs to reproduce
-        return None
-    assert run.exit_code in (0, 1), run.stderr
+    run = check_once(name, "-f", "json", "--no-friction")  # (one run a session: test_deck reads it too)
+    assert run.exit_code in (0, 1), run.stderr  # judged: every deck these tests read is
     return json.loads(run.stdout)
 
 
@@ -54,23 +53,25 @@ def _assert_reproduced(dtcalc, data):
     return commands
 
 
-@pytest.mark.parametrize("name", PROJECT_DECKS)
+LONG = ("drop.lammps", "cohesion.liggghts")  # the longest (slow: not in the quick round)
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=[pytest.mark.slow] * (n in LONG)) for n in PROJECT_DECKS])
 def test_every_pair_of_the_project_decks_names_the_verify_command_of_its_alpha(dtcalc, monkeypatch, name):
     data = _checked(dtcalc, monkeypatch, DECKS, name)
-    if data is None:
-        pytest.skip(f"{name}: refused by check")
-    _assert_reproduced(dtcalc, data)
+    assert _assert_reproduced(dtcalc, data) == sum(not pair["sticks"] for pair in data["pairs"])
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 @pytest.mark.parametrize("name", EXAMPLE_DECKS)
 def test_every_pair_of_the_judged_lammps_examples_names_the_verify_command_of_its_alpha(dtcalc, monkeypatch, name):
     data = _checked(dtcalc, monkeypatch, EXAMPLES, name)
-    assert data is not None
     # every pair has one, but one that sticks at the impact speed (in.pour.drum's JKR grains: nothing to reproduce)
     assert _assert_reproduced(dtcalc, data) == sum(not pair["sticks"] for pair in data["pairs"])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("deck", "old", "new"),
     [
@@ -87,7 +88,6 @@ def test_limit_damping_is_the_commands_force_end(dtcalc, monkeypatch, tmp_path, 
         text = path.read_text()
         (tmp_path / path.name).write_text(text.replace(old, new) if path.name == deck else text)
     data = _checked(dtcalc, monkeypatch, tmp_path, deck)
-    assert data is not None
     assert all("--contact-end force" in pair["verify_command"] for pair in data["pairs"])
     assert _assert_reproduced(dtcalc, data) == len(data["pairs"])
 
@@ -255,18 +255,18 @@ def test_lammps_gives_the_restitution_dtcalc_simulates_for_each_pair_of_the_exam
     dtcalc, monkeypatch, tmp_path, name
 ):
     # RUN_NOTES: where the run differs in form from the deck (the collision is the same)
-    skipped = []
+    through = set()
     for pair, e_dtcalc, e_lammps in lammps_and_dtcalc(dtcalc, monkeypatch, tmp_path, name):
-        through = _passes_through(pair, e_lammps)
-        if through:
-            skipped.append(through)
+        if _passes_through(pair, e_lammps):
+            through.add((pair["a"], pair["b"]))
             continue
         assert e_dtcalc == pytest.approx(e_lammps, rel=1e-9), (pair["a"], pair["b"], e_dtcalc, e_lammps)
-    if skipped:
-        pytest.skip("; ".join(skipped))
+    assert through == PASS_THROUGH.get(name, set())  # not the head-on collision dtcalc simulates: not compared
 
 
 NUMBERS = ("--radius", "--radius-b", "--density", "--density-b", "--stiffness", "--velocity")
+# The pairs of the examples whose spheres pass through each other at the impact speed (see _passes_through)
+PASS_THROUGH = {"granular/in.pour.flatwall": {("2:0.25σ", "2:0.25σ")}}
 
 
 def _passes_through(pair: dict, e_lammps: float) -> str | None:
@@ -287,13 +287,14 @@ def _passes_through(pair: dict, e_lammps: float) -> str | None:
             f"impact speed: the spheres pass through each other (LAMMPS' restitution {e_lammps:.4g})")  # fmt: skip
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_in_pour_passes_its_own_check_at_its_recommended_step(dtcalc, monkeypatch, tmp_path):
     # before, its pairs were judged with LIGGGHTS' tangential history instead of gran/hooke/history's own rule
     # (dampflag 0, the spring cut at the Coulomb limit): α_t 139 %, a wall pair whose friction solve found no step,
     # and a re-check that failed at 40 × 0.5 % lowered
-    monkeypatch.chdir(EXAMPLES / "pour")
-    data = json.loads(dtcalc("check", "in.pour", "-f", "json", "-q").stdout)
+    monkeypatch.chdir(EXAMPLES)
+    data = json.loads(check_once("pour/in.pour", "-f", "json", "-q").stdout)  # (as the friction tests below)
     recommended = data["recommended_dt"]
     assert data["recheck"]["passed"] is True and data["recheck"]["lowered"] == 0
     assert all(pair["dt_solved"] is not None for pair in data["pairs"])
@@ -309,6 +310,7 @@ def test_in_pour_passes_its_own_check_at_its_recommended_step(dtcalc, monkeypatc
     assert again.exit_code == 0 and result["passed"] is True, [p["judged"] for p in result["pairs"]]
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 def test_an_angle_whose_onsets_end_on_different_branches_is_unconverged(dtcalc, monkeypatch):
     # in.pour's wall pair under LIGGGHTS' tangential history (not the deck's own rule): at 65° the finest
@@ -319,7 +321,7 @@ def test_an_angle_whose_onsets_end_on_different_branches_is_unconverged(dtcalc, 
 
     monkeypatch.setattr(tangential, "pair_tangential", lambda c, law: TangentialParts("history", c.friction))
     monkeypatch.chdir(EXAMPLES / "pour")
-    data = json.loads(dtcalc("check", "in.pour", "-f", "json", "-q").stdout)
+    data = json.loads(dtcalc("check", "in.pour", "-f", "json", "-q").stdout)  # (patched: not check_once's)
     wall = next(pair for pair in data["pairs"] if pair["radius_b"] is None)
     assert 65.0 in wall["unconverged_angles"] and wall["dt_solved"] is not None
     assert data["recheck"]["passed"] is True
@@ -392,10 +394,8 @@ FRICTION_DECKS = ["pour/in.pour", "pour/in.pour.2d", "granular/in.pour.drum", "g
 
 def _checked_with_friction(dtcalc, monkeypatch, where: Path, name: str):
     monkeypatch.chdir(where)
-    run = dtcalc("check", name, "-f", "json", "-q")
-    if run.exit_code == 2:
-        return None
-    assert run.exit_code in (0, 1), run.stderr
+    run = check_once(name, "-f", "json", "-q")
+    assert run.exit_code in (0, 1), run.stderr  # judged: every deck these tests read is
     return json.loads(run.stdout)
 
 
@@ -416,18 +416,20 @@ def _assert_alpha_t_reproduced(dtcalc, data) -> int:
     return commands
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["limitforce.liggghts", "hopper.liggghts", "drop.lammps", "pour.lammps"])
 def test_the_command_of_a_pair_with_friction_gives_its_alpha_t(dtcalc, monkeypatch, name):
     data = _checked_with_friction(dtcalc, monkeypatch, DECKS, name)
-    assert data is not None and data["friction_judged"]
+    assert data["friction_judged"]
     assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not EXAMPLES.is_dir(), reason="LAMMPS-EXAMPLES NOT INSTALLED: the real decks were not read")
 @pytest.mark.parametrize("name", FRICTION_DECKS)
 def test_the_examples_with_friction_name_the_command_of_their_alpha_t(dtcalc, monkeypatch, name):
     data = _checked_with_friction(dtcalc, monkeypatch, EXAMPLES, name)
-    assert data is not None and data["friction_judged"]
+    assert data["friction_judged"]
     # a recommendation passes its own judgement, or there is none: in.pour.flatwall's JKR pairs (α_t 80 % at 70°)
     # and its 2–2 pair (the spheres pass through each other) have no step within the target, and before, the
     # walls' step was recommended and failed its re-check at 78 %
@@ -490,16 +492,15 @@ def test_lammps_gives_the_spin_and_tangential_velocity_dtcalc_simulates_for_each
     data = _checked(dtcalc, monkeypatch, where, name)
     laws = _pair_laws(where / name)
     assert [(c.a, c.b) for c, _, _ in laws] == [(p["a"], p["b"]) for p in data["pairs"]]
-    cases, runs, skipped = [], [], []
+    cases, runs, through = [], [], set()
     for pair, (c, law, tangential) in zip(data["pairs"], laws, strict=True):
         if tangential is None:
             assert pair["friction"] == 0.0, (pair["a"], pair["b"])  # the deck's own μ = 0 (in.pour.2d's walls)
             continue
         if pair["sticks"]:
             continue  # no rebound at the impact speed, not judged (in.pour.drum's JKR grains)
-        through = _passes_through(pair, math.nan)
-        if through:
-            skipped.append(through)
+        if _passes_through(pair, math.nan):
+            through.add((pair["a"], pair["b"]))
             continue
         steps = math.ceil(3.0 * pair["contact_time"] / data["timestep"]) + 20
         for angle in TANGENTIAL_ANGLES:
@@ -524,8 +525,7 @@ def test_lammps_gives_the_spin_and_tangential_velocity_dtcalc_simulates_for_each
         for got, lammps, radius in spins:
             assert got == pytest.approx(lammps, rel=1e-9, abs=1e-9 * v / radius), label
         assert abs(float(r.tangential_after[0]) - v * math.sin(math.radians(angle))) > 1e-3 * v, label  # friction acted
-    if skipped:
-        pytest.skip("; ".join(skipped))
+    assert through == PASS_THROUGH.get(name, set())  # not the collision dtcalc simulates: not compared
 
 
 @pytest.mark.parametrize(
@@ -544,6 +544,7 @@ def test_verify_refuses_a_tangential_option_another_part_takes(dtcalc, extra, op
     assert f"'{option}'" in run.stderr and "Traceback" not in run.stderr
 
 
+@pytest.mark.slow  # (the longest of the quick round)
 def test_verify_runs_lammps_tangential_parts_as_lammps_tangential_defines_them(dtcalc):
     # --tangential linear_history kt with xγt: the same collision as the part built directly (kt 1e5 N/m,
     # γ_t = 0.5 × the normal dashpot, LAMMPS' cut), not LIGGGHTS' history with its defaults

@@ -307,8 +307,8 @@ class TestCheckForScripts:
         assert dtcalc("check", str(tmp_path / "missing.in"), "--exit-zero").exit_code == 2
 
     def test_value(self, dtcalc):
-        run = dtcalc("check", str(DECKS / "mill.liggghts"), "-q", "-f", "value")
-        data = json.loads(dtcalc("check", str(DECKS / "mill.liggghts"), "-q", "-f", "json").stdout)
+        run = dtcalc("check", str(DECKS / "mill.liggghts"), "--no-friction", "-q", "-f", "value")
+        data = json.loads(dtcalc("check", str(DECKS / "mill.liggghts"), "--no-friction", "-q", "-f", "json").stdout)
         assert run.stdout == f"{data['recommended_dt']!r}\n"
 
 
@@ -400,17 +400,25 @@ class TestAnObliqueImpactEchoesTheVelocityTyped:
 
 class TestCheckSaysWhenTheLawChangesTheRestitution:
     def test_tsuji(self, dtcalc):
-        from dtcalc.check import restitution_for, tsuji_eta
-
-        run = dtcalc("check", str(DECKS / "drop.lammps"), "-q")
-        got = restitution_for(tsuji_eta(0.8) / math.sqrt(5.0))
+        # by hand: LAMMPS' damping tsuji is η = α(e)·√(m*·k_n), α(e) the polynomial LAMMPS fits to Tsuji et al.
+        # (1992)'s chart; it is eq 14's damping for ξ = α/√5, whose restitution is exp(−πξ/√(1 − ξ²)) (eq 10).
+        # drop.lammps asks e = 0.8 (test_lammps: LAMMPS' own collision rebounds at this e)
+        e = 0.8
+        alpha = 1.2728 - 4.2783 * e + 11.087 * e**2 - 22.348 * e**3 + 27.467 * e**4 - 18.022 * e**5 + 4.8218 * e**6
+        xi = alpha / math.sqrt(5.0)
+        gives = math.exp(-math.pi * xi / math.sqrt(1.0 - xi * xi))
+        assert f"{gives:.4g}" == "0.8534"
+        run = dtcalc("check", str(DECKS / "drop.lammps"), "-q", "--no-friction")
         text = " ".join(run.stdout.split())
-        assert "asks e = 0.8" in text and f"gives e = {got:.4g}" in text, run.stdout
-        data = json.loads(dtcalc("check", str(DECKS / "drop.lammps"), "-q", "-f", "json").stdout)
+        assert "asks e = 0.8" in text and "gives e = 0.8534" in text, run.stdout
+        data = json.loads(dtcalc("check", str(DECKS / "drop.lammps"), "-q", "--no-friction", "-f", "json").stdout)
+        beads = [p["restitution"] for p in data["pairs"] if p["radius_b"] is not None]
+        assert beads == [pytest.approx(gives, rel=1e-12)] * 3  # 1–1, 1–2, 2–2
+        assert all(p["restitution"] == pytest.approx(gives, rel=1e-5) for p in data["pairs"])  # the walls' too
         assert {p["restitution_deck"] for p in data["pairs"]} == {0.8}
 
     def test_silent_when_the_law_keeps_it(self, dtcalc):
-        run = dtcalc("check", str(DECKS / "mill.liggghts"), "-q")
+        run = dtcalc("check", str(DECKS / "mill.liggghts"), "--no-friction", "-q")
         assert "asks e =" not in " ".join(run.stdout.split())
 
     def test_tsuji_of_0_6(self):
@@ -419,6 +427,8 @@ class TestCheckSaysWhenTheLawChangesTheRestitution:
         assert restitution_for(tsuji_eta(0.6) / math.sqrt(5.0)) == pytest.approx(0.699, abs=5e-4)
 
 
+DECKS_ALL = sorted(DECKS.glob("*.l*"))
+CHECK_HALF = ((), ("--no-friction",))  # the whole judgement, the normal half
 TABLES = {
     "linear": ["linear", "-r", "3cm"],
     "hertz wall": ["hertz", "-r", "3cm", "-v", "0.5", "--wall", "--youngs-b", "70GPa"],
@@ -431,7 +441,8 @@ TABLES = {
     "compare dt": ["compare", "-r", "3cm", "-v", "0.5", "--dt", "0.3us"],
     "scale": ["scale", "-r", "5cm", "--to-radius", "1m", "--to-youngs", "2.1MPa", "--to-density", "2500"],
     "oblique": ["oblique", "hertz", "-r", "3cm", "-v", "0.5", "--friction", "0.3", "--angles", "10,40"],
-    **{f"check {deck.name}": ["check", str(deck)] for deck in sorted(DECKS.glob("*.l*"))},
+    # the mill's table with its friction columns; the other decks' normal half (the same columns but α_t's)
+    **{f"check {deck.name}": ["check", str(deck), *CHECK_HALF[deck.name != "mill.liggghts"]] for deck in DECKS_ALL},
 }
 
 
@@ -494,9 +505,10 @@ def test_batch_warns_of_a_density_with_a_forgotten_unit(dtcalc, tmp_path, text, 
 
 
 def test_check_with_no_step_to_recommend_fails_even_with_exit_zero(dtcalc):
-    run = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-f", "lammps", "--exit-zero", "-q")
+    mill = ["check", str(DECKS / "mill.liggghts"), "--error", "0.001", "--no-friction", "-q"]
+    run = dtcalc(*mill, "-f", "lammps", "--exit-zero")
     assert run.exit_code == 1 and run.stdout == ""
-    table = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-q").stdout
+    table = dtcalc(*mill).stdout
     assert "None" not in table and "no timestep to recommend" in " ".join(table.split())
 
 

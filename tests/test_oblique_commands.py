@@ -91,6 +91,7 @@ def test_the_tangential_error_reads_off_the_normalised_recoil():
         assert data["alpha_tangential"] == pytest.approx(2 / 7 * 100 * abs(w - w_ref) / scale, rel=1e-3)
 
 
+@pytest.mark.slow  # (the longest of the quick round)
 def test_an_unconverged_reference_is_said_and_gives_no_verdict(dtcalc):
     # LAMMPS' mindlin rule jumps with the step: the reference's halvings disagree by over 1 % of μ·|J_n|
     args = (
@@ -279,7 +280,6 @@ def test_figure_oblique_csv_and_png(dtcalc, tmp_path):
     small = [r for r in rows if 5 <= float(r["angle"]) <= 20]
     assert min(float(r["spin_error"]) for r in small) > 10 and all(float(r["alpha"]) <= 5 for r in rows)
     assert max(float(r["alpha_tangential"]) for r in small) < 5
-    pytest.importorskip("matplotlib")
     from dtcalc.plotting import draw_figure
     from dtcalc.studies import figure
 
