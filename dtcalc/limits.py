@@ -20,6 +20,11 @@ from ._record import Record
 from .errors import InvalidInput
 from .units import SI_UNIT, as_text
 
+# The recommended step (min(accuracy step, F·T_R, stability limit)): F by default, and the fraction of the
+# Rayleigh time above which a step a script is handed is warned about whatever --quiet says.
+DEFAULT_RAYLEIGH_LIMIT = 0.4
+RAYLEIGH_WARNING = 0.4
+
 
 class Limit(Record):
     """The allowed range of one quantity: ``kind`` of :data:`dtcalc.units.UNITS`; bounds

@@ -18,9 +18,16 @@ import math
 
 from ._record import Record
 from .bodies import DEFAULT_RESTITUTION, Body, Pair, shear_modulus
-from .contact import damping_ratio, linear_contact_duration
+from .contact import (
+    critical_step,
+    damped_spring_critical_step,
+    damping_ratio,
+    hertz_coefficients,
+    linear_contact_duration,
+    linear_stiffness_for_contact_time,
+)
 from .errors import InvalidInput, OutOfNumericRange
-from .limits import check
+from .limits import DEFAULT_RAYLEIGH_LIMIT, check
 
 MODELS = ("linear", "hertz")
 DEFAULT_ERROR = 5.0  # %, the error α when none is given
@@ -228,9 +235,43 @@ class StepResult(Record):
         "equation",
         "contact_time_equation",
         "stiffness",
+        "rayleigh_limit",
     )
     __slots__ = _fields
-    _defaults = {"stiffness": None}  # noqa: RUF012
+    _defaults = {"stiffness": None, "rayleigh_limit": DEFAULT_RAYLEIGH_LIMIT}  # noqa: RUF012
+
+    @property
+    def dt_accuracy(self) -> float:
+        """The paper's step for the error (eq 22 or 23), s: what the study answers."""
+        return self.dt
+
+    @property
+    def rayleigh_time(self) -> float:
+        return pair_rayleigh_time(self.pair)
+
+    @property
+    def stability_limit(self) -> float:
+        """The largest stable step of the paper's contact law (s); see :func:`paper_stability_limit`."""
+        return paper_stability_limit(self.model, self.pair, self.restitution, self.velocity, self.stiffness)
+
+    @property
+    def limits(self) -> dict:
+        """The candidates of the recommended step by what sets them (s)."""
+        out = {"accuracy": self.dt, "stability": self.stability_limit}
+        if self.rayleigh_limit is not None:
+            out["rayleigh"] = self.rayleigh_limit * self.rayleigh_time
+        return out
+
+    @property
+    def limit(self) -> str:
+        """What governs the recommended step: "accuracy", "rayleigh" or "stability"."""
+        limits = self.limits
+        return min(limits, key=lambda k: (limits[k], k != "accuracy"))
+
+    @property
+    def dt_recommended(self) -> float:
+        """min(the paper's step, F·T_R, the stability limit), s: the step to run in a packed bed."""
+        return self.limits[self.limit]
 
     @property
     def c_dt(self) -> float:
@@ -250,6 +291,26 @@ class StepResult(Record):
         from .fields import step_fields
 
         return step_fields(self)
+
+
+def paper_stability_limit(model: str, pair: Pair, restitution, velocity=None, stiffness=None) -> float:
+    """The largest stable step (s) of velocity Verlet (and symplectic Euler) for the paper's law of ``model``.
+
+    (2/ω)(√(1 + ξ²) − ξ) with the stiffest the contact gets: for the linear model the spring Kⁿ (``stiffness``,
+    else the one whose damped contact lasts eq 12's time) and ξ of eq 10; for Hertz–Mindlin the tangent
+    stiffness (3/2)·k·√δ_max at the peak overlap of an undamped impact at ``velocity`` and the damping ratio
+    there. The numbers of :func:`dtcalc.engine.stability_limit`, without numpy (``hertz --format value``
+    imports neither it nor the engine).
+    """
+    mass = pair.effective_mass
+    if model == "linear":
+        if stiffness is None:
+            stiffness = linear_stiffness_for_contact_time(mass, pair_rayleigh_time(pair), restitution)
+        return damped_spring_critical_step(stiffness, mass, restitution)
+    k, c = hertz_coefficients(pair.effective_modulus, pair.effective_radius, mass, restitution)
+    peak = hertz_max_overlap(mass, pair.effective_radius, pair.effective_modulus, velocity)
+    tangent = 1.5 * k * peak**0.5
+    return critical_step((tangent / mass) ** 0.5, c * peak**0.25 / (2.0 * (tangent * mass) ** 0.5))
 
 
 def _checked(result: StepResult) -> StepResult:
@@ -282,6 +343,7 @@ def linear_step(
     restitution: float = DEFAULT_RESTITUTION,
     *,
     stiffness: float | None = None,
+    rayleigh_limit: float | None = DEFAULT_RAYLEIGH_LIMIT,
 ) -> StepResult:
     """The linear spring–dashpot step for an accepted error (eq 22).
 
@@ -299,6 +361,8 @@ def linear_step(
         Your effective normal stiffness Kⁿ, N/m (eq 8; LAMMPS ``hooke`` users have their
         own kn). The contact time is then that spring's damped half period
         π/√(Kⁿ/m* − (Cⁿ/2m*)²) instead of eq 12's Rayleigh time.
+    rayleigh_limit : float or None
+        F of the recommended step's cap F·T_R (None: no cap).
 
     Returns
     -------
@@ -320,13 +384,20 @@ def linear_step(
         dt = contact_time * linear_c_dt(error)  # eq 21, 22
     except ArithmeticError:
         raise OutOfNumericRange("the contact time") from None
-    return _checked(
-        StepResult("linear", pair, error, contact_time, dt, restitution, None, "eq 22", source, stiffness=stiffness)
-    )
+    result = StepResult(
+        "linear", pair, error, contact_time, dt, restitution, None, "eq 22", source,
+        stiffness=stiffness, rayleigh_limit=rayleigh_limit,
+    )  # fmt: skip
+    return _checked(result)
 
 
 def hertz_step(
-    pair: Pair, velocity: float, error: float = DEFAULT_ERROR, restitution: float = DEFAULT_RESTITUTION
+    pair: Pair,
+    velocity: float,
+    error: float = DEFAULT_ERROR,
+    restitution: float = DEFAULT_RESTITUTION,
+    *,
+    rayleigh_limit: float | None = DEFAULT_RAYLEIGH_LIMIT,
 ) -> StepResult:
     """The Hertz–Mindlin step for an accepted error (eq 23).
 
@@ -343,6 +414,8 @@ def hertz_step(
         The accepted error α in the coefficient of restitution, %.
     restitution : float
         The coefficient of restitution ζ, in (0, 1].
+    rayleigh_limit : float or None
+        F of the recommended step's cap F·T_R (None: no cap).
 
     Returns
     -------
@@ -363,7 +436,10 @@ def hertz_step(
         contact_time = HERTZ_TIME_FACTOR * base  # eq 17
     except ArithmeticError:
         raise OutOfNumericRange("the Hertz base B") from None
-    return _checked(StepResult("hertz", pair, error, contact_time, dt, restitution, velocity, "eq 23", "eq 17"))
+    result = StepResult(
+        "hertz", pair, error, contact_time, dt, restitution, velocity, "eq 23", "eq 17", rayleigh_limit=rayleigh_limit
+    )
+    return _checked(result)
 
 
 def check_model(model: str) -> str:

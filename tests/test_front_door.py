@@ -528,3 +528,88 @@ def test_batch_refuses_rows_that_all_have_a_field_too_many(dtcalc, tmp_path, tex
     run = dtcalc("batch", str(path))
     assert run.exit_code == 2 and run.stdout == ""
     assert run.stderr == f"dtcalc batch: error: {path}:2: expected 2 fields (radius,velocity), found 3\n"
+
+
+# ---------------------------------------------------------------- a script gets the safe step (issue 30)
+
+GLASS = ["-r", "1mm", "--density", "2500", "--youngs", "70GPa", "--poisson", "0.22", "--restitution", "0.9"]
+
+
+def rayleigh_time_by_hand(radius, density, youngs, poisson):
+    """Eq 12, written out here: T_R = πR√(ρ/G)/(0.1631ν + 0.8766), G = E/(2(1 + ν))."""
+    shear = youngs / (2 * (1 + poisson))
+    return math.pi * radius * math.sqrt(density / shear) / (0.1631 * poisson + 0.8766)
+
+
+GLASS_RAYLEIGH = rayleigh_time_by_hand(1e-3, 2500, 70e9, 0.22)
+
+
+def test_solve_value_and_lammps_print_the_recommended_step_and_step_accuracy_the_study(dtcalc):
+    args = ["solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4"]
+    data = json.loads(dtcalc(*args, "-f", "json", "-q").stdout)
+    assert data["dt"] > GLASS_RAYLEIGH  # velocity Verlet's accuracy step is above T_R here
+    expected = min(data["dt"], 0.4 * GLASS_RAYLEIGH, data["stability_limit"])
+    value = dtcalc(*args, "-f", "value", "-q")
+    assert value.exit_code == 0 and float(value.stdout) == pytest.approx(expected, rel=1e-12)
+    lammps = dtcalc(*args, "-f", "lammps", "-q").stdout
+    assert lammps.startswith(f"timestep {float(value.stdout)!r}  # s;") and "recommended step" in lammps
+    accuracy = dtcalc(*args, "-f", "value", "--step", "accuracy")
+    assert float(accuracy.stdout) == data["dt"]
+    assert data["dt_accuracy"] == data["dt"]  # the table and JSON keep the study's answer
+
+
+def test_hertz_value_is_capped_at_the_rayleigh_fraction(dtcalc):
+    # a slow impact: eq 23's step is long, above 0.4 T_R
+    args = ["hertz", *GLASS, "-v", "1mm/s", "--error", "30"]
+    accuracy = float(dtcalc(*args, "-f", "value", "--step", "accuracy", "-q").stdout)
+    assert accuracy > 0.4 * GLASS_RAYLEIGH
+    run = dtcalc(*args, "-f", "value", "-q")
+    assert float(run.stdout) == pytest.approx(0.4 * GLASS_RAYLEIGH, rel=1e-12) and run.stderr == ""
+    run = dtcalc(*args, "-f", "value", "--rayleigh-limit", "0.2", "-q")
+    assert float(run.stdout) == pytest.approx(0.2 * GLASS_RAYLEIGH, rel=1e-12)
+    data = json.loads(dtcalc(*args, "-f", "json", "-q").stdout)
+    assert data["dt"] == accuracy and data["limit"] == "rayleigh"
+
+
+def test_hertz_stability_limit_is_the_engines(dtcalc):
+    from dtcalc import engine
+    from dtcalc.bodies import Body, Pair
+    from dtcalc.relations import paper_law
+
+    for model, extra in (("hertz", ["-v", "2"]), ("linear", [])):
+        data = json.loads(dtcalc(model, *GLASS, *extra, "-f", "json", "-q").stdout)
+        pair = Pair(Body(radius=1e-3, density=2500, youngs=70e9, poisson=0.22))
+        law = paper_law(model, pair, 0.9)
+        assert data["stability_limit"] == pytest.approx(float(engine.stability_limit(law, 2.0)), rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4", "-f", "value", "--step", "accuracy"],
+        ["solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4", "-f", "lammps", "--rayleigh-limit", "none"],
+        ["hertz", *GLASS, "-v", "1mm/s", "--error", "30", "-f", "value", "--step", "accuracy"],
+    ],
+)
+def test_quiet_never_silences_a_step_printed_above_0_4_rayleigh_times(dtcalc, args):
+    run = dtcalc("-q", *args)
+    assert run.exit_code == 0 and float(run.stdout.split()[1 if args[-1] == "none" else 0]) > 0.4 * GLASS_RAYLEIGH
+    lines = run.stderr.splitlines()
+    assert len(lines) == 1 and "× the Rayleigh time, above 0.4" in lines[0] and "warning" in lines[0]
+
+
+def test_quiet_keeps_the_recommended_step_below_0_4_rayleigh_times_silent(dtcalc):
+    run = dtcalc("-q", "solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4", "-f", "value")
+    assert run.exit_code == 0 and run.stderr == ""
+
+
+def test_check_with_no_step_says_why_even_when_quiet(dtcalc):
+    run = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-f", "value", "-q")
+    assert run.exit_code == 1 and run.stdout == ""
+    lines = run.stderr.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("dtcalc check: warning: no timestep to recommend")
+
+
+def test_quiet_never_silences_a_verdict_that_is_numerical_noise(dtcalc):
+    run = dtcalc("-q", "verify", *HERTZ, "--dt", "1", "-f", "json")
+    assert run.exit_code == 1 and "above the stability limit" in run.stderr

@@ -12,7 +12,7 @@ from ..decks import read_deck
 from ..errors import BadInputFile, ExitStatus
 from ..output import render
 from . import Command
-from .console import Progress, emit, quiet_option, warn, warn_all
+from .console import Progress, alert, emit, quiet_option, warn_all
 from .params import Quantity, error_option, format_option, rayleigh_limit_option, rayleigh_limit_value
 
 
@@ -115,15 +115,21 @@ def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zer
     warn_all(result.warnings)
     rayleigh = [row["rayleigh_time"] for row in result.rows if row["rayleigh_time"]]
     if result.recommended_dt is not None and rayleigh and result.recommended_dt > 0.4 * min(rayleigh):
-        warn(
+        alert(
             f"the recommended step {result.recommended_dt:.6g} s is {result.recommended_dt / min(rayleigh):.3g} × the "
             "smallest Rayleigh time, above 0.4: in a packed bed (many contacts at once) it may not be safe"
         )
     if result.recheck["passed"] is False:
-        warn(f"no step found at which every pair is within {error:g} %: the recommended step is the lowest tried")
+        alert(f"no step found at which every pair is within {error:g} %: the recommended step is the lowest tried")
+    unconverged = [f"{row['a']} – {row['b']}" for row in result.rows if row.get("unconverged_angles")]
+    if unconverged:
+        alert(
+            f"the converged collision was not found at some impact angles of {', '.join(unconverged)}: α_t is "
+            "undefined there and was not judged"
+        )
     emit(render(result, fmt))
     if result.recommended_dt is None:  # nothing to write into a deck: a script must not go on (--exit-zero too)
-        warn(
+        alert(
             f"no timestep to recommend: {'; '.join(result.unsolved)} stay above {result.error:g} % at every step "
             f"scanned (solve found none), so no step keeps every pair within it"
         )

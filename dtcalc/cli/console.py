@@ -1,7 +1,10 @@
 """What the command line writes: results to stdout, warnings to stderr, progress bars.
 
-``--quiet``/``-q`` (or the environment variable ``DTCALC_QUIET=1``) silences warnings;
-errors are never silenced.
+The rule of ``--quiet``/``-q`` (or the environment variable ``DTCALC_QUIET=1``): it silences notes
+(:func:`warn`: inputs outside what the paper studied, a plain number that looks like a forgotten unit,
+a fit that is not a straight line), never what a script must not miss (:func:`alert`: the step handed
+out is above 0.4 × the Rayleigh time, a verdict that did not converge or is numerical noise, no step to
+recommend). Errors are never silenced either.
 """
 
 from __future__ import annotations
@@ -29,7 +32,8 @@ quiet_option = click.option(
     expose_value=False,
     is_eager=True,  # before the other options, so that it silences their warnings too
     callback=_set_quiet,
-    help="Silence warnings (also: environment variable DTCALC_QUIET=1).",
+    help="Silence notes (also: environment variable DTCALC_QUIET=1); a warning a script must not miss (the "
+    "step printed above 0.4 × the Rayleigh time, an unconverged verdict, no step to recommend) is never silenced.",
 )
 
 
@@ -62,9 +66,14 @@ def command_path() -> str:
 
 
 def warn(message: str) -> None:
-    """One line on stderr naming the command, unless quiet."""
+    """A note: one line on stderr naming the command, unless quiet."""
     if not quiet():
-        click.echo(f"{command_path()}: warning: {message}", err=True)
+        alert(message)
+
+
+def alert(message: str) -> None:
+    """A warning a script must not miss: one line on stderr naming the command, quiet or not."""
+    click.echo(f"{command_path()}: warning: {message}", err=True)
 
 
 def warn_all(messages) -> None:

@@ -281,7 +281,7 @@ def rayleigh_limit_value(option, deck_fraction=None):
     if option == "none":
         return None
     if option is None:
-        from ..studies import DEFAULT_RAYLEIGH_LIMIT
+        from ..limits import DEFAULT_RAYLEIGH_LIMIT
 
         return DEFAULT_RAYLEIGH_LIMIT if deck_fraction is None else deck_fraction
     return option

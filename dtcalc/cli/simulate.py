@@ -12,7 +12,7 @@ from ..relations import few_steps_warning, out_of_study_warnings
 from ..studies import DEFAULT_TOLERANCE, VERIFY_INTEGRATOR, Verification
 from ..studies import verify as run_verify
 from . import Command
-from .console import Progress, emit, quiet_option, warn, warn_all
+from .console import Progress, alert, emit, quiet_option, warn_all
 from .params import (
     LAW_MODEL,
     Quantity,
@@ -89,12 +89,12 @@ def verify(model, fmt, restitution, **opts):
     if result.dt_given:
         warn_all([few_steps_warning(result.c_dt)])
     if not result.stable:
-        warn(
+        alert(
             f"Δt = {result.dt:.6g} s is above the stability limit of this contact ({result.stability_limit:.6g} s): "
             "the simulated collision is numerical noise, not a restitution"
         )
     if not result.reference_converged:
-        warn(
+        alert(
             "the converged collision was not found (the tangential reference changes by "
             f"{100 * result.oblique.reference.agreement:.3g} % of μ·|J_n| between its last halvings): α_t is undefined"
         )

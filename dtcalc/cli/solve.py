@@ -7,10 +7,10 @@ import click
 from ..errors import ExitStatus
 from ..output import render
 from ..relations import out_of_study_warnings
-from ..studies import RAYLEIGH_WARNING, SOLVE_C_MAX, SOLVE_C_MIN, SOLVE_INTEGRATOR, SOLVE_PHASES, Solution
+from ..studies import SOLVE_C_MAX, SOLVE_C_MIN, SOLVE_INTEGRATOR, SOLVE_PHASES, Solution
 from ..studies import solve as run_solve
 from . import Command
-from .console import Progress, emit, quiet_option, warn, warn_all
+from .console import Progress, alert, emit, quiet_option, warn, warn_all
 from .params import (
     LAW_MODEL,
     Quantity,
@@ -28,6 +28,7 @@ from .params import (
     rayleigh_limit_value,
     simulation_options,
 )
+from .steps import step_option, warn_rayleigh
 
 
 @click.command(cls=Command)
@@ -48,8 +49,9 @@ from .params import (
 @oblique_options(angles=True)
 @rayleigh_limit_option("0.4")
 @format_option(Solution)
+@step_option
 @quiet_option
-def solve(model, fmt, restitution, angles, rayleigh_limit, **opts):
+def solve(model, fmt, step, restitution, angles, rayleigh_limit, **opts):
     """The largest step whose simulated error stays within --error, for your integrator.
 
     α(C_ΔT) is rugged (one step more or less in contact changes it abruptly), so C_ΔT is scanned
@@ -58,7 +60,8 @@ def solve(model, fmt, restitution, angles, rayleigh_limit, **opts):
     meet the target (no bisection, which would answer a step above steps never simulated). The
     error is the worst over --onset-phases contact onsets. Prints the step (the accuracy step)
     and, beside it, the recommended step min(Δt, F × the Rayleigh time, the stability limit) with
-    F = --rayleigh-limit (default 0.4). Exit 1 when even --c-min exceeds the target.
+    F = --rayleigh-limit (default 0.4): --format value and lammps print the recommended step
+    (--step accuracy: the accuracy step). Exit 1 when even --c-min exceeds the target.
 
     With --friction μ the step must keep the tangential error α_t (the error of the tangential
     impulse on the Coulomb scale μ·|J_n|) within --error too: the worst of max(α, α_t) over the
@@ -79,7 +82,7 @@ def solve(model, fmt, restitution, angles, rayleigh_limit, **opts):
         warn_all(out_of_study_warnings(result.paper, step_checks=False))
     tag = f"[{result.integrator}]"
     if not result.found:
-        warn(
+        alert(
             f"even the smallest step of the scan (C_dt = {result.c_min:g}, {result.dt_exceeds:.6g} s) gives "
             f"α = {result.alpha_at_dt_exceeds:.4g} % {tag} > {result.error:g} %; lower --c-min"
         )
@@ -88,17 +91,14 @@ def solve(model, fmt, restitution, angles, rayleigh_limit, **opts):
             f"no step up to C_dt = {result.c_max:g} exceeded {result.error:g} % {tag}; the step shown is the end of "
             "the scan (raise --c-max to look further)"
         )
-    if result.found and result.rayleigh_time and result.dt > RAYLEIGH_WARNING * result.rayleigh_time:
-        advice = (
-            f"run the recommended step, {result.dt_recommended:.6g} s ({result.limit})"
-            if result.rayleigh_limit is not None
-            else "--rayleigh-limit none leaves it uncapped"
-        )
-        warn(
+    if result.found:
+        warn_rayleigh(
+            result, fmt, step,
             f"the accuracy step {result.dt:.6g} s is {result.rayleigh_fraction:.3g} × the Rayleigh time, above 0.4: "
-            f"in a packed bed (many contacts at once) {advice}"
-        )
+            f"in a packed bed (many contacts at once) run the recommended step, {result.dt_recommended:.6g} s "
+            f"({result.limit})",
+        )  # fmt: skip
     if not result.references_converged:
-        warn("the converged collision was not found at every angle: α_t there is against an unconverged reference")
-    emit(render(result, fmt))
+        alert("the converged collision was not found at every angle: α_t there is against an unconverged reference")
+    emit(render(result, fmt, step))
     return ExitStatus.SUCCESS if result.found else ExitStatus.CHECK_FAILED

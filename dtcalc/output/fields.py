@@ -381,6 +381,12 @@ def step_fields(result) -> dict:
         steps_per_contact=result.steps_per_contact,
         dt=result.dt,
         equation=result.equation,
+        rayleigh_time=result.rayleigh_time,
+        stability_limit=result.stability_limit,
+        dt_accuracy=result.dt_accuracy,
+        dt_recommended=result.dt_recommended,
+        rayleigh_limit=result.rayleigh_limit,
+        limit=result.limit,
     )
     return fields
 

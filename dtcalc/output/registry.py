@@ -2,7 +2,8 @@
 
 A view module registers each record class it draws with :func:`view` (or :func:`register` for a
 record without a table), naming the record's other renderings: its ``value`` (the number
-``--format value`` prints), its ``lammps`` comment, its CSV rows and columns, the aliases of renamed
+``--format value`` prints: the recommended step where the record has one), its ``accuracy`` (the
+accuracy step, for ``--step accuracy``), its ``lammps`` comment, its CSV rows and columns, the aliases of renamed
 JSON keys. :func:`render` finds the entry by the record's class (its base classes too).
 
 The view modules are imported only when a record of theirs is first rendered: the one
@@ -21,6 +22,7 @@ from .fields import with_aliases
 from .text import lammps_text, value_text
 
 FORMATS = ("table", "json", "csv", "value", "lammps")
+STEPS = ("recommended", "accuracy")  # which step --format value and lammps print
 
 # the modules of dtcalc.output that register views, cheapest first
 VIEW_MODULES = ("steps", "simulate", "solve", "studies", "check")
@@ -40,13 +42,18 @@ VIEW_OF = {
 
 class Renderer(Record):
     """How one record class is rendered: ``table`` (record → a View, a Grid or a list of them), ``value``
-    (record → a number or None), ``lammps`` (record → the comment of its timestep line), ``csv``
+    (record → a number or None: the recommended step where there is one), ``accuracy`` (record → the
+    accuracy step, or None where the record has no other), ``lammps`` (record → the comment of its
+    timestep line), ``csv``
     (record → rows; default: its dict as one row), ``csv_columns`` (record → the columns) and
     ``aliases`` ({old JSON key: new key})."""
 
-    _fields = ("table", "value", "lammps", "csv", "csv_columns", "aliases")
+    _fields = ("table", "value", "accuracy", "lammps", "csv", "csv_columns", "aliases")
     __slots__ = _fields
-    _defaults = {"table": None, "value": None, "lammps": None, "csv": None, "csv_columns": None, "aliases": None}  # noqa: RUF012
+    _defaults = {  # noqa: RUF012
+        "table": None, "value": None, "accuracy": None, "lammps": None, "csv": None, "csv_columns": None,
+        "aliases": None,
+    }  # fmt: skip
 
 
 _RENDERERS: dict[type, Renderer] = {}
@@ -84,16 +91,37 @@ def renderer_of(record_class: type) -> Renderer:
         importlib.import_module(f"{__package__}.{module}")
 
 
-def render(record, fmt: str) -> str:
-    """``record`` (a result of the core) as text in ``fmt``, one of :data:`FORMATS`."""
+def step_of(record, step: str = "recommended"):
+    """The step ``--format value`` and ``lammps`` print for ``record``: ``step`` one of :data:`STEPS`
+    (a record with one step only prints it whatever ``step`` says)."""
+    entry = renderer_of(type(record))
+    if step not in STEPS:
+        raise ValueError(f"step must be one of {', '.join(STEPS)}, not {step!r}")
+    if step == "accuracy" and entry.accuracy is not None:
+        return entry.accuracy(record)
+    return entry.value(record)
+
+
+def _lammps_comment(record, entry, step: str) -> str:
+    comment = entry.lammps(record)
+    if entry.accuracy is None:  # one step only: its comment says what it is
+        return comment
+    if step == "accuracy":
+        return f"{comment}; the accuracy step (--step accuracy)"
+    return f"{comment}; the recommended step ({record.limit} governs)"
+
+
+def render(record, fmt: str, step: str = "recommended") -> str:
+    """``record`` (a result of the core) as text in ``fmt``, one of :data:`FORMATS`; ``value`` and ``lammps``
+    print the step :func:`step_of` names."""
     entry = renderer_of(type(record))
     if fmt not in formats_of(type(record)):
         raise ValueError(f"{type(record).__qualname__} cannot be rendered as {fmt}")
     if fmt == "value":
-        return value_text(entry.value(record))
+        return value_text(step_of(record, step))
     if fmt == "lammps":
         lj = getattr(record, "units", None) == "lj"  # a deck judged in lj units: its step in τ
-        return lammps_text(record.dt, entry.lammps(record), "τ (lj units)" if lj else "s")
+        return lammps_text(step_of(record, step), _lammps_comment(record, entry, step), "τ (lj units)" if lj else "s")
     if fmt == "json":
         return json_text(with_aliases(entry.aliases, record.as_dict()))
     if fmt == "csv":

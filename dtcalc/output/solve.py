@@ -18,7 +18,7 @@ def solve_lammps(result) -> str:
     )
 
 
-@view(Solution, value=lambda r: r.dt, lammps=solve_lammps, aliases=SOLVE_ALIASES)
+@view(Solution, value=lambda r: r.dt_recommended, accuracy=lambda r: r.dt, lammps=solve_lammps, aliases=SOLVE_ALIASES)
 def solve_view(result) -> View:
     tag = f" [{result.integrator}]"
     paper = result.paper

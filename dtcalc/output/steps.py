@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from ..relations import StepResult, paper_fit
 from .registry import view
-from .tables import PAIR_INPUTS, View, input_rows
+from .tables import PAIR_INPUTS, View, input_rows, quantity
 
 
 def step_lammps(result) -> str:
@@ -14,7 +14,7 @@ def step_lammps(result) -> str:
     )
 
 
-@view(StepResult, value=lambda r: r.dt, lammps=step_lammps)
+@view(StepResult, value=lambda r: r.dt_recommended, accuracy=lambda r: r.dt, lammps=step_lammps)
 def step_view(result) -> View:
     title = paper_fit(result.model).title
     return View(
@@ -26,6 +26,16 @@ def step_view(result) -> View:
                 ["shear_modulus", "mass", "effective_mass", "effective_radius", "effective_modulus", "damping_ratio"],
             ),
             ("Result", ["contact_time", "contact_time_equation", "c_dt", "steps_per_contact", "dt", "equation"]),
+            (
+                "Recommended step",
+                [
+                    quantity("dt_recommended", result.dt_recommended, "min(Δt, F·T_R, stability limit)"),
+                    ("what governs it", "", result.limit, ""),
+                    quantity("rayleigh_limit", result.rayleigh_limit, fmt="g", missing="none"),
+                    "rayleigh_time",
+                    quantity("stability_limit", result.stability_limit, symbol=""),
+                ],
+            ),
         ],
         result.as_dict(),
         [euler_note(result.model)],

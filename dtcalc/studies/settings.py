@@ -13,7 +13,7 @@ from .. import engine
 from .._record import Record
 from ..bodies import DEFAULT_RESTITUTION, Impact, Pair
 from ..errors import BodiesStick, InvalidInput
-from ..limits import check, check_count
+from ..limits import DEFAULT_RAYLEIGH_LIMIT, RAYLEIGH_WARNING, check, check_count  # noqa: F401  (the cap's, re-exported)
 from ..models import NORMAL_MODELS
 from ..models import check_model as check_law_model
 from ..relations import (
@@ -38,8 +38,6 @@ LOCATE_BATCH = 16  # … 16 points at a time (a factor 4.6 in the step), up to t
 SAFE_BELOW = 2.0  # the friction solve's fine scan starts this factor below the located miss
 OBLIQUE_LANE_COST = 10.0  # an oblique lane step costs about ten head-on ones (for progress estimates)
 STEP_OVERHEAD = 500.0  # one engine step, whatever its lanes, costs about this many head-on lane steps
-DEFAULT_RAYLEIGH_LIMIT = 0.4  # the recommended step's cap, a fraction of the Rayleigh time
-RAYLEIGH_WARNING = 0.4  # an answer above this fraction of T_R is warned about
 SOLVE_C_MIN = 1e-3
 SOLVE_C_MAX = 0.5
 FIT_C_MIN, FIT_C_MAX = FITTED_C_DT
