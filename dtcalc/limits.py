@@ -24,17 +24,24 @@ from .units import SI_UNIT, as_text
 # Rayleigh time above which a step a script is handed is warned about whatever --quiet says.
 DEFAULT_RAYLEIGH_LIMIT = 0.4
 RAYLEIGH_WARNING = 0.4
+# Limits that are physics: the accepted error α (%) and the peak overlap of a Hertz impact as a fraction of R*.
+MAX_ERROR = 50.0
+# Half of R*, not less: the paper's own softest case (E = 2.1 MPa, 3 cm, 0.5 m/s; its ×100) reaches 0.24 R*.
+MAX_OVERLAP_FRACTION = 0.5
 
 
 class Limit(Record):
     """The allowed range of one quantity: ``kind`` of :data:`dtcalc.units.UNITS`; bounds
     ``above`` / ``at_least`` (lower, exclusive / inclusive) and ``below`` / ``at_most`` (upper);
     ``plausible`` the smallest value a plain number is expected to have, ``hint`` what a
-    warning says below it."""
+    warning says below it; ``reason`` why a bound is there where it is physics, not arithmetic
+    (said when a value beyond it is refused)."""
 
-    _fields = ("kind", "above", "at_least", "below", "at_most", "plausible", "hint")
+    _fields = ("kind", "above", "at_least", "below", "at_most", "plausible", "hint", "reason")
     __slots__ = _fields
-    _defaults = {"above": None, "at_least": None, "below": None, "at_most": None, "plausible": None, "hint": ""}  # noqa: RUF012
+    _defaults = {  # noqa: RUF012
+        "above": None, "at_least": None, "below": None, "at_most": None, "plausible": None, "hint": "", "reason": "",
+    }  # fmt: skip
 
     @property
     def unit(self) -> str:
@@ -69,6 +76,10 @@ class Limit(Record):
             return f"{'<' if self.below is not None else '<='} {upper:g}{u}"
         return "finite"
 
+    def allowed(self) -> str:
+        """What a refusal says is allowed: the range, and why where the bound is physics."""
+        return f"it must be {self.describe()}" + (f": {self.reason}" if self.reason else "")
+
     def check(self, name: str, value):
         """``value`` (a float or an array) if it is allowed, else :class:`InvalidInput` naming ``name``
         and the range."""
@@ -84,7 +95,7 @@ class Limit(Record):
             value = float(value[~ok].flat[0])
         elif ok:
             return value
-        raise InvalidInput(name, as_text(value, self.unit), f"it must be {self.describe()}")
+        raise InvalidInput(name, as_text(value, self.unit), self.allowed())
 
     def implausible(self, value) -> bool:
         """A plain number (no unit written) below the plausible range: probably a unit forgotten."""
@@ -123,8 +134,11 @@ LIMITS: dict[str, Limit] = {
     "error": Limit(
         "percent",
         above=0,
+        at_most=MAX_ERROR,
         plausible=0.1,
         hint="an error of {text} % is below 0.1 %; the error is in percent (5 % is written 5)",
+        reason="a restitution off by more than half is no accuracy target, and both fits end below it "
+        "(at C_ΔT = 0.05 eq 22 reaches 41.7 %, eq 23 6.7 %)",
     ),
     "dt": Limit("time", above=0),
     "stiffness": Limit("stiffness", above=0),
@@ -134,6 +148,14 @@ LIMITS: dict[str, Limit] = {
     "c_min": Limit("number", above=0, below=1),
     "c_max": Limit("number", above=0, at_most=2),
     "rayleigh_limit": Limit("number", above=0),  # F of the recommended step's cap F·T_R
+    # δ_max/R* of a Hertz impact (the speed's limit, checked where the pair and the speed meet)
+    "overlap_fraction": Limit(
+        "number",
+        above=0,
+        at_most=MAX_OVERLAP_FRACTION,
+        reason="Hertz' contact is a small overlap beside the radius (its contact circle would be as wide as R* "
+        "here); lower the speed, or check the units of the speed and the modulus",
+    ),
     "angle": Limit("angle", at_least=0, below=90),  # degrees from the normal
     "friction": Limit("number", at_least=0),  # Coulomb's μ
     "tangential_stiffness": Limit("number", above=0),  # N/m (linear) or N/m^{3/2} (Hertz–Mindlin)

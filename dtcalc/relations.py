@@ -27,7 +27,8 @@ from .contact import (
     linear_stiffness_for_contact_time,
 )
 from .errors import InvalidInput, OutOfNumericRange
-from .limits import DEFAULT_RAYLEIGH_LIMIT, check
+from .limits import DEFAULT_RAYLEIGH_LIMIT, LIMITS, check
+from .units import as_text
 
 MODELS = ("linear", "hertz")
 DEFAULT_ERROR = 5.0  # %, the error α when none is given
@@ -106,6 +107,25 @@ def hertz_contact_time(pair: Pair, velocity):
 def hertz_max_overlap(effective_mass, effective_radius, effective_modulus, velocity):
     """δ_max = (15 m* v²/(16 E* √R*))^{2/5}, m: the peak overlap of an undamped Hertz contact."""
     return (15.0 * effective_mass * velocity**2 / (16.0 * effective_modulus * effective_radius**0.5)) ** 0.4
+
+
+def check_overlap(pair: Pair, velocity, name: str = "velocity"):
+    """``velocity`` if the peak overlap of the pair's Hertz impact at that speed, δ_max (above), is within
+    the limit of ``LIMITS["overlap_fraction"]`` of R*; else :class:`InvalidInput` naming ``name``."""
+    limit = LIMITS["overlap_fraction"]
+    try:
+        overlap = hertz_max_overlap(pair.effective_mass, pair.effective_radius, pair.effective_modulus, velocity)
+        fraction = overlap / pair.effective_radius
+    except ArithmeticError:
+        overlap = fraction = math.inf
+    if limit.allows(fraction):
+        return velocity
+    raise InvalidInput(
+        name,
+        as_text(velocity, "m/s"),
+        f"the peak overlap of the impact, δ_max = (15m*v²/(16E*√R*))^(2/5) = {overlap:.3g} m, is {fraction:.3g} × R*; "
+        f"it must be <= {limit.at_most:g} × R*: {limit.reason}",
+    )
 
 
 def textbook_hertz_contact_time(pair: Pair, velocity):
@@ -430,6 +450,7 @@ def hertz_step(
     check("error", error)
     check("restitution", restitution)
     check("velocity", velocity)
+    check_overlap(pair, velocity)
     try:
         base = pair_hertz_base(pair, velocity)
         dt = hertz_dt(base, error)  # eq 23

@@ -17,7 +17,7 @@ from dtcalc.units import parse_quantity
         ("poisson", "in (-1, 0.5)"),
         ("restitution", "in (0, 1]"),
         ("onset_phase", "in [0, 1)"),
-        ("error", "> 0 %"),
+        ("error", "in (0, 50] %"),
         ("tolerance", ">= 0 %"),
         ("onset_phases", "in [1, 100000]"),
     ],
@@ -78,3 +78,45 @@ def test_plain_numbers_below_the_plausible_range_are_flagged_not_refused():
     assert LIMITS["error"].implausible(parse_quantity("0.05", "percent"))
     assert not LIMITS["error"].implausible(parse_quantity("5", "percent"))
     assert "did you forget the unit" in modulus.hint
+
+
+# ---------------------------------------------------------------- limits that are physics
+
+
+def test_an_error_above_50_percent_is_refused_with_the_reason(dtcalc):
+    run = dtcalc("hertz", "-r", "3cm", "-v", "1", "--error", "1000")
+    assert run.exit_code == 2 and run.stdout == "" and run.stderr.count("\n") == 1
+    assert "--error" in run.stderr and "1000" in run.stderr and "(0, 50] %" in run.stderr
+    assert "no accuracy target" in run.stderr
+    assert dtcalc("hertz", "-r", "3cm", "-v", "1", "--error", "50.01", "-f", "value").exit_code == 2
+    assert dtcalc("linear", "-r", "3cm", "--error", "50%", "-f", "value").exit_code == 0
+
+
+def steel_speed_at_half_r_star_by_hand() -> float:
+    """The speed at which two 3 cm steel balls (210 GPa, ν 0.3, 8000 kg/m³) overlap by half of R* at the
+    peak, from δ_max = (15m*v²/(16E*√R*))^(2/5) solved for v."""
+    r_star = 0.03 / 2
+    m_star = 4 / 3 * math.pi * 0.03**3 * 8000 / 2
+    e_star = 210e9 / (2 * (1 - 0.3**2))
+    return math.sqrt((0.5 * r_star) ** 2.5 * 16 * e_star * math.sqrt(r_star) / (15 * m_star))
+
+
+@pytest.mark.parametrize("command", [["hertz"], ["verify", "hertz"], ["solve", "hertz"], ["compare"]])
+def test_a_speed_whose_overlap_passes_half_the_radius_is_refused(dtcalc, command):
+    run = dtcalc(*command, "-r", "3cm", "-v", "1e30", "-f", "json")
+    assert run.exit_code == 2 and run.stdout == "" and run.stderr.count("\n") == 1
+    assert f"dtcalc {command[0]}: error: --velocity: 1e30 is not allowed" in run.stderr
+    assert "× R*" in run.stderr and "Hertz" in run.stderr
+
+
+def test_the_speed_limit_is_half_of_r_star_by_hertz_formula(dtcalc):
+    limit = steel_speed_at_half_r_star_by_hand()
+    assert 100 < limit < 1000  # the paper's speeds (0.5–10 m/s) are far inside it
+    assert dtcalc("hertz", "-r", "3cm", "-v", f"{limit * 0.999:.6g}", "-f", "value", "-q").exit_code == 0
+    run = dtcalc("hertz", "-r", "3cm", "-v", f"{limit * 1.001:.6g}", "-f", "value", "-q")
+    assert run.exit_code == 2 and "is 0.5" in run.stderr and "<= 0.5 × R*" in run.stderr
+
+
+def test_the_papers_softest_case_is_within_the_speed_limit(dtcalc):
+    run = dtcalc("hertz", "-r", "3cm", "-v", "0.5", "--youngs", "2.1MPa", "-f", "value", "-q")
+    assert run.exit_code == 0 and float(run.stdout) > 0

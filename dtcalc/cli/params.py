@@ -36,9 +36,7 @@ class Quantity(click.ParamType):
         except InvalidInput as exc:
             self.fail(f"{exc.value} is not a valid {self.limit.kind}; {exc.allowed}", param, ctx)
         if not self.limit.allows(number):
-            self.fail(
-                f"{as_text(number, self.limit.unit)} is not allowed; it must be {self.limit.describe()}", param, ctx
-            )
+            self.fail(f"{as_text(number, self.limit.unit)} is not allowed; {self.limit.allowed()}", param, ctx)
         if self.limit.implausible(number):
             opt = param.opts[0] if param else self.name
             defer_warning(f"{opt}: " + self.limit.hint.format(text=as_text(number)))
