@@ -111,7 +111,10 @@ def hertz_max_overlap(effective_mass, effective_radius, effective_modulus, veloc
 
 def check_overlap(pair: Pair, velocity, name: str = "velocity"):
     """``velocity`` if the peak overlap of the pair's Hertz impact at that speed, δ_max (above), is within
-    the limit of ``LIMITS["overlap_fraction"]`` of R*; else :class:`InvalidInput` naming ``name``."""
+    the limit of ``LIMITS["overlap_fraction"]`` of R*; else :class:`InvalidInput` naming ``name``.
+
+    The limit of a speed typed for a Hertz impact (the commands check it); the paper's relations and a
+    deck's judging take what they are given."""
     limit = LIMITS["overlap_fraction"]
     try:
         overlap = hertz_max_overlap(pair.effective_mass, pair.effective_radius, pair.effective_modulus, velocity)
@@ -450,7 +453,6 @@ def hertz_step(
     check("error", error)
     check("restitution", restitution)
     check("velocity", velocity)
-    check_overlap(pair, velocity)
     try:
         base = pair_hertz_base(pair, velocity)
         dt = hertz_dt(base, error)  # eq 23

@@ -65,6 +65,34 @@ class Given(float):
         return (float, (float(self),))
 
 
+# The units a value is shown in (help's defaults), the largest that leaves a number of 1 or more; others SI.
+SHOWN_UNITS = {
+    "length": ("um", "mm", "cm", "m"),
+    "pressure": ("Pa", "kPa", "MPa", "GPa"),
+    "time": ("ps", "ns", "us", "ms", "s"),
+    "stiffness": ("N/m", "kN/m", "MN/m", "GN/m"),
+}
+
+
+def quantity_text(value: float, kind: str) -> str:
+    """``value`` (SI) as it may be typed: ``210GPa``, ``8000kg/m3``, ``5%``, ``1m/s``; a plain number for a
+    kind without units. :func:`parse_quantity` reads it back to the same float.
+
+    >>> quantity_text(210e9, "pressure"), quantity_text(8000.0, "density"), quantity_text(0.3, "number")
+    ('210GPa', '8000kg/m3', '0.3')
+    """
+    units = UNITS[kind]
+    if not units:
+        return f"{value:g}"
+    shown = SI_UNIT[kind]
+    for unit in SHOWN_UNITS.get(kind, ()):
+        if abs(value) >= units[unit]:
+            shown = unit
+    number = value / units[shown]
+    text = f"{number:.12g}"
+    return f"{text}{shown}" if float(text) * units[shown] == value else f"{value!r}{SI_UNIT[kind]}"
+
+
 def as_text(value, unit: str = "") -> str:
     """How a value is named in a message: the user's own text, else the number with its unit."""
     text = getattr(value, "text", None)
@@ -106,7 +134,8 @@ def parse_quantity(text: str | float | int, kind: str, name: str | None = None) 
         if factor is None:
             factor = units.get(suffix.replace("³", "3").replace("²", "2").replace("μ", "µ"))
         if factor is None:
-            raise InvalidInput(name, repr(raw), f"unknown unit {suffix!r}; {_expect(kind)}")
+            hint = _did_you_mean(suffix, kind)
+            raise InvalidInput(name, repr(raw), f"unknown unit {suffix!r}{hint}; {_expect(kind)}")
         value = _scaled(number, value, factor)
     return Given(value, raw, bool(suffix))
 
@@ -120,6 +149,17 @@ def _scaled(number: str, value: float, factor: float) -> float:
     from decimal import Decimal
 
     return float(Decimal(number).scaleb(exponent))
+
+
+def _did_you_mean(suffix: str, kind: str) -> str:
+    """`` (did you mean cm?)`` for a suffix near a unit of ``kind`` (its case changed, or a letter off)."""
+    units = [unit for unit in UNITS[kind] if unit != "°"]
+    same = [unit for unit in units if unit.lower() == suffix.lower()]
+    if not same:
+        import difflib  # on an error only: its import costs every start-up
+
+        same = difflib.get_close_matches(suffix, units, n=1, cutoff=0.5)
+    return f" (did you mean {same[0]}?)" if same else ""
 
 
 def _expect(kind: str) -> str:

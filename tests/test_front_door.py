@@ -127,18 +127,23 @@ def test_minus_e_is_not_the_error(dtcalc):
 
 
 @pytest.mark.parametrize(
-    ("args", "warning"),
-    [
-        (["--youngs", "63"], "did you forget the unit? 63 is 63 Pa"),
-        (["--error", "0.05"], "5 % is written 5"),
+    ("command", "args", "warning"),
+    [  # 63 Pa in a Hertz impact is refused (its overlap), so the linear step shows the warning
+        (["linear", "--radius", "3cm"], ["--youngs", "63"], "did you forget the unit? 63 is 63 Pa"),
+        (HERTZ, ["--error", "0.05"], "5 % is written 5"),
     ],
 )
-def test_implausible_bare_numbers_are_warned_about(dtcalc, args, warning):
-    run = dtcalc(*HERTZ, *args, "-f", "value")
+def test_implausible_bare_numbers_are_warned_about(dtcalc, command, args, warning):
+    run = dtcalc(*command, *args, "-f", "value")
     assert run.exit_code == 0
     assert warning in run.stderr
-    assert run.stderr.startswith("dtcalc hertz: warning: ")
-    assert dtcalc(*HERTZ, args[0], args[1] + ("Pa" if args[0] == "--youngs" else "%"), "-f", "value").stderr == ""
+    assert run.stderr.startswith(f"dtcalc {command[0]}: warning: ")
+    assert dtcalc(*command, args[0], args[1] + ("Pa" if args[0] == "--youngs" else "%"), "-f", "value").stderr == ""
+
+
+def test_a_modulus_with_its_unit_forgotten_is_refused_in_a_hertz_impact_naming_the_units(dtcalc):
+    run = dtcalc(*HERTZ, "--youngs", "63", "-f", "value")
+    assert run.exit_code == 2 and run.stderr.count("\n") == 1 and "units of the speed and the modulus" in run.stderr
 
 
 def test_an_input_refused_gets_one_line_not_a_warning_too(dtcalc):
@@ -613,3 +618,13 @@ def test_check_with_no_step_says_why_even_when_quiet(dtcalc):
 def test_quiet_never_silences_a_verdict_that_is_numerical_noise(dtcalc):
     run = dtcalc("-q", "verify", *HERTZ, "--dt", "1", "-f", "json")
     assert run.exit_code == 1 and "above the stability limit" in run.stderr
+
+
+@pytest.mark.parametrize(("command", "metavar"), [("check", "DECK"), ("batch", "FILE")])
+@pytest.mark.parametrize(
+    ("path", "reason"), [("/nowhere/at/all.in", "No such file or directory"), ("/", "Is a directory")]
+)
+def test_a_file_that_cannot_be_read_has_one_wording(dtcalc, command, metavar, path, reason):
+    run = dtcalc(command, path)
+    assert run.exit_code == 2 and run.stdout == ""
+    assert run.stderr == f"dtcalc {command}: error: Invalid value for '{metavar}|-': cannot read {path}: {reason}\n"

@@ -162,14 +162,7 @@ def test_linear_step_goes_as_g_to_minus_half(youngs, s, nu):
     assert linear_step(b).dt == pytest.approx(linear_step(a).dt * s**-0.5, rel=1e-12)
 
 
-# moduli and speeds whose steel impacts stay Hertzian (peak overlap within half of R*; dtcalc refuses beyond)
-@given(
-    st.floats(min_value=1e9, max_value=1e12),
-    st.floats(min_value=0.1, max_value=1e3),
-    st.floats(min_value=1e-2, max_value=1.0),
-    poissons,
-    st.floats(min_value=1e-3, max_value=5.0),
-)
+@given(moduli, scales, scales, poissons, velocities)
 def test_hertz_step_goes_as_g_and_v(youngs, s, t, nu, v):
     a, b = Pair(Body(0.03, youngs=youngs, poisson=nu)), Pair(Body(0.03, youngs=youngs * s, poisson=nu))
     expected = hertz_step(a, velocity=v).dt * s**-0.4 * t**-0.2

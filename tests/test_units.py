@@ -1,9 +1,11 @@
 """Quantities with unit suffixes (dtcalc/units.py)."""
 
+import re
+
 import pytest
 
 from dtcalc.errors import InvalidInput
-from dtcalc.units import Given, as_text, parse_quantity
+from dtcalc.units import Given, as_text, parse_quantity, quantity_text
 
 
 @pytest.mark.parametrize(
@@ -49,3 +51,52 @@ def test_given_remembers_the_text_typed():
     assert as_text(value) == "1e6" and not value.had_unit
     assert parse_quantity("210GPa", "pressure").had_unit
     assert as_text(2.5, "m") == "2.5 m"  # a plain float: the number and its unit
+
+
+@pytest.mark.parametrize(
+    ("value", "kind", "text"),
+    [
+        (210e9, "pressure", "210GPa"),
+        (2.1e6, "pressure", "2.1MPa"),
+        (8000.0, "density", "8000kg/m3"),
+        (0.03, "length", "3cm"),
+        (500e-6, "time", "500us"),
+        (5.0, "percent", "5%"),
+        (1.0, "velocity", "1m/s"),
+        (0.3, "number", "0.3"),
+    ],
+)
+def test_a_default_is_shown_as_it_may_be_typed(value, kind, text):
+    assert quantity_text(value, kind) == text
+    assert parse_quantity(text, kind) == value
+
+
+@pytest.mark.parametrize(
+    ("text", "kind", "meant"),
+    [("3CM", "length", "cm"), ("210GPA", "pressure", "GPa"), ("3cn", "length", "cm"), ("2kg/m^3", "density", "kg/m3")],
+)
+def test_a_unit_near_a_known_one_is_suggested(text, kind, meant):
+    with pytest.raises(InvalidInput, match=rf"\(did you mean {re.escape(meant)}\?\)"):
+        parse_quantity(text, kind)
+
+
+def test_a_unit_far_from_every_known_one_gets_no_suggestion():
+    with pytest.raises(InvalidInput) as caught:
+        parse_quantity("3xyz", "length")
+    assert "did you mean" not in str(caught.value)
+
+
+def test_the_command_line_suggests_the_unit(dtcalc):
+    run = dtcalc("hertz", "-r", "3CM", "-v", "1")
+    assert run.exit_code == 2 and run.stderr.count("\n") == 1 and "did you mean cm?" in run.stderr
+
+
+def test_help_shows_defaults_with_their_units(dtcalc):
+    from dtcalc.cli import all_commands
+
+    hertz = " ".join(dtcalc("hertz", "--help").stdout.split())
+    assert "[default: 210GPa]" in hertz and "[default: 8000kg/m3]" in hertz and "[default: 5%]" in hertz
+    assert "[default: 1m/s]" in " ".join(dtcalc("linear", "--help").stdout.split())
+    for name in all_commands():
+        text = dtcalc(name, "--help").stdout
+        assert "210000000000" not in text and "[default: (" not in " ".join(text.split()), name

@@ -172,8 +172,40 @@ def _one_line(text: str) -> str:
     return " ".join(part.strip() for part in str(text).splitlines() if part.strip())
 
 
+class _DefaultWithUnit(click.Option):
+    """An option of a quantity whose help shows its default as it may be typed (``_shown_default``)."""
+
+    _shown_default = ""
+
+    def get_help_extra(self, ctx):
+        extra = super().get_help_extra(ctx)
+        if "default" in extra:
+            extra["default"] = self._shown_default
+        return extra
+
+
+def _defaults_with_units(params) -> None:
+    """Show each quantity's default with its unit (``210GPa``, not ``210000000000.0``); a click without
+    ``get_help_extra`` shows the number as it is."""
+    from ..units import quantity_text
+
+    for param in params:
+        limit = getattr(param.type, "limit", None)  # a dtcalc.cli.params.Quantity
+        if (
+            limit is not None and type(param) is click.Option and isinstance(param.default, float)
+            and hasattr(click.Option, "get_help_extra")
+        ):  # fmt: skip
+            param.__class__ = _DefaultWithUnit
+            param._shown_default = quantity_text(param.default, limit.kind)
+
+
 class Command(Parsing, click.Command):
-    """A command whose core errors carry its context (the command path, its options) to :func:`main`."""
+    """A command whose core errors carry its context (the command path, its options) to :func:`main`;
+    its help shows defaults with their units."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        _defaults_with_units(self.params)
 
     def invoke(self, ctx):
         try:

@@ -12,14 +12,14 @@ from ..files import write_atomically
 from ..relations import MODELS
 from . import Command
 from .console import Progress, command_path, emit, quiet_option, warn_all
-from .params import MODEL, OutputPath, error_option, integrator_option
+from .params import MODEL, InputPath, OutputPath, cannot_read, error_option, integrator_option
 
 # verify's default, the paper's scheme (dtcalc.studies.VERIFY_INTEGRATOR; batch does not import the studies)
 BATCH_INTEGRATOR = "euler"
 
 
 @click.command(cls=Command)
-@click.argument("file", type=click.Path(allow_dash=True, dir_okay=False), metavar="FILE|-")
+@click.argument("file", type=InputPath(), metavar="FILE|-")
 @click.option(
     "--output",
     "-o",
@@ -74,7 +74,7 @@ def batch(file, output, model, error, wall, fixed_b, verify_rows, integrator):
     except UnicodeDecodeError:
         raise BadInputFile(source, 1, "the file is not UTF-8 text") from None
     except OSError as exc:
-        raise click.BadParameter(f"cannot read {file}: {exc.strerror or exc}", param_hint="FILE") from None
+        raise click.BadParameter(cannot_read(file, exc), param_hint="'FILE|-'") from None
     classes = read_classes(text, model=model, source=source)
     with Progress("simulating the classes") as bar:
         result = compute(

@@ -13,11 +13,19 @@ from ..errors import BadInputFile, ExitStatus
 from ..output import render
 from . import Command
 from .console import Progress, alert, emit, quiet_option, warn_all
-from .params import Quantity, error_option, format_option, rayleigh_limit_option, rayleigh_limit_value
+from .params import (
+    InputPath,
+    Quantity,
+    cannot_read,
+    error_option,
+    format_option,
+    rayleigh_limit_option,
+    rayleigh_limit_value,
+)
 
 
 @click.command(cls=Command)
-@click.argument("deck", type=click.Path(allow_dash=True, dir_okay=False), metavar="DECK|-")
+@click.argument("deck", type=InputPath(), metavar="DECK|-")
 @click.option(
     "--velocity",
     "-v",
@@ -98,7 +106,7 @@ def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zer
         try:
             data = Path(deck).read_bytes()
         except OSError as exc:
-            raise click.BadParameter(f"cannot read {deck}: {exc.strerror or exc}", param_hint="DECK") from None
+            raise click.BadParameter(cannot_read(deck, exc), param_hint="'DECK|-'") from None
         path = deck
     try:
         text = data.decode("utf-8")

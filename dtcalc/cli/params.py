@@ -68,6 +68,28 @@ class OutputPath(click.Path):
         return path
 
 
+class InputPath(click.ParamType):
+    """A file to read, or ``-`` for stdin: one that cannot be opened is refused before anything is computed,
+    in the wording of every file error, ``cannot read PATH: why`` (as ``cannot write PATH: why``)."""
+
+    name = "file"
+
+    def convert(self, value, param, ctx):
+        if value == "-":
+            return value
+        try:
+            with open(value, "rb"):
+                pass
+        except OSError as exc:
+            self.fail(cannot_read(value, exc), param, ctx)
+        return value
+
+
+def cannot_read(path, exc: OSError) -> str:
+    """The one wording of a file that cannot be read."""
+    return f"cannot read {path}: {exc.strerror or exc}"
+
+
 MODEL = click.Choice(MODELS)
 LAW_MODEL = click.Choice(NORMAL_MODEL_NAMES)  # verify and solve run every law; the paper fitted two
 

@@ -11,7 +11,14 @@ import click
 from ..limits import RAYLEIGH_WARNING
 from ..output import render
 from ..output.registry import STEPS, step_of
-from ..relations import LINEAR_DEFAULT_VELOCITY, StepResult, hertz_step, linear_step, out_of_study_warnings
+from ..relations import (
+    LINEAR_DEFAULT_VELOCITY,
+    StepResult,
+    check_overlap,
+    hertz_step,
+    linear_step,
+    out_of_study_warnings,
+)
 from . import Command
 from .console import alert, emit, quiet_option, warn, warn_all
 from .params import (
@@ -34,6 +41,13 @@ step_option = click.option(
     help="The step --format value and lammps print: the recommended one, min(accuracy step, F × the Rayleigh "
     "time, the stability limit), or the accuracy step alone (the study's answer, as the table and JSON show it).",
 )
+
+
+def check_speed(model: str, pair, velocity) -> None:
+    """Refuse a --velocity whose Hertzian impact (every normal model but the linear spring) overlaps past the
+    limit of the table of limits (:func:`dtcalc.relations.check_overlap`)."""
+    if model != "linear" and velocity is not None:
+        check_overlap(pair, velocity)
 
 
 def handed_out(result, fmt: str, step: str):
@@ -114,9 +128,9 @@ def hertz(fmt, step, velocity, error, restitution, rayleigh_limit, **opts):
     The table shows beside it the recommended step min(Δt, F × the Rayleigh time, the stability
     limit), which --format value and lammps print (--step accuracy: eq 23's step).
     """
-    result = hertz_step(
-        pair_from(opts), velocity, error, restitution, rayleigh_limit=rayleigh_limit_value(rayleigh_limit)
-    )
+    pair = pair_from(opts)
+    check_speed("hertz", pair, velocity)
+    result = hertz_step(pair, velocity, error, restitution, rayleigh_limit=rayleigh_limit_value(rayleigh_limit))
     warn_all(out_of_study_warnings(result))
     warn_rayleigh(result, fmt, step)
     emit(render(result, fmt, step))

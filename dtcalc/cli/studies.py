@@ -45,6 +45,7 @@ from .params import (
     stiffness_option,
     velocity_option,
 )
+from .steps import check_speed
 
 PLOT_HINT = (
     "--png needs matplotlib, the plot extra: pip install 'dtcalc[plot]' "
@@ -82,6 +83,7 @@ def fit(model, fmt, restitution, **opts):
     straight line in C_ΔT. `--format csv` prints the simulated points.
     """
     pair = pair_from(opts)
+    check_speed(model, pair, opts.get("velocity"))
     with Progress("simulating the sweep") as bar:
         result = run_fit(model, pair, restitution=restitution, progress=bar, **opts)
     if result.fits_badly:
@@ -170,7 +172,9 @@ def compare(fmt, velocity, error, dt, stiffness, restitution, **opts):
     the stability limit of the damped linear spring. With --dt: that step as a fraction of each
     criterion's time, and its simulated α for each integrator and both models.
     """
-    result = run_compare(pair_from(opts), velocity, error=error, restitution=restitution, stiffness=stiffness, dt=dt)
+    pair = pair_from(opts)
+    check_speed("hertz", pair, velocity)  # compare judges the Hertz–Mindlin step too
+    result = run_compare(pair, velocity, error=error, restitution=restitution, stiffness=stiffness, dt=dt)
     emit(render(result, fmt))
 
 
@@ -235,6 +239,7 @@ def oblique(model, fmt, restitution, angles, **opts):
     from .console import Progress
 
     pair = pair_from(opts)
+    check_speed(model, pair, opts.get("velocity"))
     obliquity = obliquity_from(opts, angle=0.0)
     with Progress("simulating the angles") as bar:
         result = run_oblique(
