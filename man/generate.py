@@ -186,11 +186,12 @@ EXAMPLES = [
         '"restitution_converged": 0.698',
     ),
     (
-        "The largest step within 5 % for a LAMMPS gran/hertz/history law (kn 2e9 Pa, \u03b3n 1e5 1/(m\u00b7s)):",
+        "The step to write for a LAMMPS gran/hertz/history law (kn 2e9 Pa, \u03b3n 1e5 1/(m\u00b7s)): the recommended "
+        "one, 0.4 \u00d7 the Rayleigh time here (--step accuracy: the largest within 5 %, 0.36 ms):",
         "dtcalc solve hertz -r 3cm -v 0.5 --stiffness 2e9 --damping viscoelastic --damping-coefficient 1e5 "
         "--format lammps",
         0,
-        "timestep 0.00036",
+        "timestep 1.28",
     ),
     (
         "The Hertz\u2013Mindlin step for 3 cm steel balls at 0.5 m/s and 5 % error (the paper's 2.3426 \u00b5s):",
@@ -231,7 +232,7 @@ EXAMPLES = [
     (
         "The largest step that keeps velocity Verlet within 5 % (34.4 \u00b5s, 1.07 \u00d7 the Rayleigh time: it warns "
         "and recommends 0.4 T_R beside it):",
-        "dtcalc solve hertz -r 3cm -v 0.5 --error 5 --format value",
+        "dtcalc solve hertz -r 3cm -v 0.5 --error 5 --format value --step accuracy",
         0,
         "3.43",
     ),
@@ -526,8 +527,13 @@ def option_lines(command: click.Command, ctx: click.Context) -> list[str]:
         lines.append(names + metavar)
         text = getattr(param, "help", "") or ""
         if getattr(param, "show_default", False) and param.default is not None and not getattr(param, "is_flag", False):
+            shown = getattr(param, "_shown_default", "")  # a quantity's default with its unit, as help shows it
             text += (
-                f" Default: {param.default:g}." if isinstance(param.default, float) else f" Default: {param.default}."
+                f" Default: {shown}."
+                if shown
+                else f" Default: {param.default:g}."
+                if isinstance(param.default, float)
+                else f" Default: {param.default}."
             )
         if getattr(param, "required", False):
             text += " Required."

@@ -114,7 +114,9 @@ def test_the_readmes_table_of_oblique_errors_is_what_oblique_prints(dtcalc):
 
     text = (ROOT / "README.md").read_text()
     table = text[text.index("| θ (°) | α, 2.34 µs |") :].split("\n\n")[0].splitlines()[2:]
-    normal_only = dtcalc("solve", "hertz", "--radius", "3cm", "--velocity", "0.5", "-f", "value").stdout.strip()
+    normal_only = dtcalc(
+        "solve", "hertz", "--radius", "3cm", "--velocity", "0.5", "-f", "value", "--step", "accuracy"
+    ).stdout.strip()
     assert normal_only.startswith("3.43")  # (the table's 34.4 µs)
     args = ("oblique", "hertz", "--radius", "3cm", "--velocity", "0.5", "--friction", "0.3", "-i", "verlet")
     args = (*args, "-f", "json")
