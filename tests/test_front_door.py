@@ -628,3 +628,34 @@ def test_a_file_that_cannot_be_read_has_one_wording(dtcalc, command, metavar, pa
     run = dtcalc(command, path)
     assert run.exit_code == 2 and run.stdout == ""
     assert run.stderr == f"dtcalc {command}: error: Invalid value for '{metavar}|-': cannot read {path}: {reason}\n"
+
+
+def liggghts_hertz_time_by_hand(radius, density, youngs, poisson, vmax):
+    """fix check/timestep/gran's Hertz time (LIGGGHTS' docs): 2.87·(m²/(r_eff·Y_eff²·v))^0.2, for two equal
+    spheres: m the particle's mass, r_eff = R/2, Y_eff = E/(2(1 − ν²)), v = 2·v_max."""
+    mass = 4 / 3 * math.pi * radius**3 * density
+    return 2.87 * (mass**2 / (radius / 2 * (youngs / (2 * (1 - poisson**2))) ** 2 * 2 * vmax)) ** 0.2
+
+
+def parse_liggghts(text):
+    timestep, fix = text.splitlines()
+    words = fix.split("#")[0].split()
+    assert words[0] == "fix" and words[2:5] == ["all", "check/timestep/gran", "1000"] and words[7] == "vmax", fix
+    return float(timestep.split()[1]), float(words[5]), float(words[6]), float(words[8])
+
+
+def test_liggghts_format_guards_the_recommended_step_with_its_own_fractions(dtcalc):
+    args = ["hertz", *GLASS, "-v", "1", "-q"]
+    text = dtcalc(*args, "-f", "liggghts").stdout
+    assert text.splitlines()[0] + "\n" == dtcalc(*args, "-f", "lammps").stdout
+    dt, fraction_r, fraction_h, vmax = parse_liggghts(text)
+    assert vmax == 0.5  # each of two particles meeting at 1 m/s
+    hertz_time = liggghts_hertz_time_by_hand(1e-3, 2500, 70e9, 0.22, 0.5)
+    for fraction, time in ((fraction_r, GLASS_RAYLEIGH), (fraction_h, hertz_time)):
+        assert dt / time <= fraction < dt / time * 1.01  # rounded up at three digits: the step itself passes
+
+
+def test_liggghts_format_of_solve_is_capped_at_the_rayleigh_fraction(dtcalc):
+    text = dtcalc("solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4", "-f", "liggghts", "-q").stdout
+    dt, fraction_r, _, _ = parse_liggghts(text)
+    assert fraction_r == 0.4 and dt == pytest.approx(0.4 * GLASS_RAYLEIGH, rel=1e-12)

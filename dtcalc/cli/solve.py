@@ -60,7 +60,7 @@ def solve(model, fmt, step, restitution, angles, rayleigh_limit, **opts):
     meet the target (no bisection, which would answer a step above steps never simulated). The
     error is the worst over --onset-phases contact onsets. Prints the step (the accuracy step)
     and, beside it, the recommended step min(Δt, F × the Rayleigh time, the stability limit) with
-    F = --rayleigh-limit (default 0.4): --format value and lammps print the recommended step
+    F = --rayleigh-limit (default 0.4): --format value, lammps and liggghts print the recommended step
     (--step accuracy: the accuracy step). Exit 1 when even --c-min exceeds the target.
 
     With --friction μ the step must keep the tangential error α_t (the error of the tangential

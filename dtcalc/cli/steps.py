@@ -33,13 +33,16 @@ from .params import (
     velocity_option,
 )
 
+STEP_FORMATS = ("value", "lammps", "liggghts")  # the formats that print one step
+
 step_option = click.option(
     "--step",
     type=click.Choice(STEPS),
     default="recommended",
     show_default=True,
-    help="The step --format value and lammps print: the recommended one, min(accuracy step, F × the Rayleigh "
-    "time, the stability limit), or the accuracy step alone (the study's answer, as the table and JSON show it).",
+    help="The step --format value, lammps and liggghts print: the recommended one, min(accuracy step, F × the "
+    "Rayleigh time, the stability limit), or the accuracy step alone (the study's answer, as the table and JSON "
+    "show it).",
 )
 
 
@@ -52,7 +55,7 @@ def check_speed(model: str, pair, velocity) -> None:
 
 def handed_out(result, fmt: str, step: str):
     """The step a reader of ``fmt`` takes away: the one ``value`` and ``lammps`` print, else the recommended."""
-    return step_of(result, step) if fmt in ("value", "lammps") else result.dt_recommended
+    return step_of(result, step) if fmt in STEP_FORMATS else result.dt_recommended
 
 
 def warn_rayleigh(result, fmt: str, step: str, advice: str | None = None) -> None:
@@ -63,7 +66,7 @@ def warn_rayleigh(result, fmt: str, step: str, advice: str | None = None) -> Non
         return
     shown = handed_out(result, fmt, step)
     if shown is not None and shown > RAYLEIGH_WARNING * rayleigh:
-        if step == "accuracy" and fmt in ("value", "lammps"):
+        if step == "accuracy" and fmt in STEP_FORMATS:
             why = "the accuracy step, as --step accuracy asks"
         elif result.rayleigh_limit is None:
             why = "uncapped: --rayleigh-limit none"
@@ -101,14 +104,14 @@ def linear(fmt, step, velocity, error, stiffness, restitution, rayleigh_limit, *
     times C_ΔT = (0.3776 + α)/841.25. For unequal bodies the smaller Rayleigh time governs.
     With --stiffness the contact time is that spring's damped half period instead.
     The table shows beside it the recommended step min(Δt, F × the Rayleigh time, the stability
-    limit), which --format value and lammps print (--step accuracy: eq 22's step).
+    limit), which --format value, lammps and liggghts print (--step accuracy: eq 22's step).
     """
     result = linear_step(
         pair_from(opts), error, restitution, stiffness=stiffness, rayleigh_limit=rayleigh_limit_value(rayleigh_limit)
     )
     warn_all(out_of_study_warnings(result))
     warn_rayleigh(result, fmt, step)
-    emit(render(result, fmt, step))
+    emit(render(result, fmt, step, speed=velocity))
 
 
 @click.command(cls=Command)
@@ -126,7 +129,7 @@ def hertz(fmt, step, velocity, error, restitution, rayleigh_limit, **opts):
     for unequal bodies and walls B = ((225/512)·m*²/(R*·E*²·v))^(1/5). The contact time shown is
     the paper's eq 17, ΔT = 2.9432·B, which is 2^(-1/5) of the textbook Hertz time.
     The table shows beside it the recommended step min(Δt, F × the Rayleigh time, the stability
-    limit), which --format value and lammps print (--step accuracy: eq 23's step).
+    limit), which --format value, lammps and liggghts print (--step accuracy: eq 23's step).
     """
     pair = pair_from(opts)
     check_speed("hertz", pair, velocity)

@@ -19,9 +19,9 @@ import importlib
 from .._record import Record
 from .data import csv_text, json_text
 from .fields import with_aliases
-from .text import lammps_text, value_text
+from .text import lammps_text, liggghts_text, value_text
 
-FORMATS = ("table", "json", "csv", "value", "lammps")
+FORMATS = ("table", "json", "csv", "value", "lammps", "liggghts")
 STEPS = ("recommended", "accuracy")  # which step --format value and lammps print
 
 # the modules of dtcalc.output that register views, cheapest first
@@ -44,15 +44,16 @@ class Renderer(Record):
     """How one record class is rendered: ``table`` (record → a View, a Grid or a list of them), ``value``
     (record → a number or None: the recommended step where there is one), ``accuracy`` (record → the
     accuracy step, or None where the record has no other), ``lammps`` (record → the comment of its
-    timestep line), ``csv``
+    timestep line), ``liggghts`` ((record, speed) → its Rayleigh time, LIGGGHTS' Hertz time and the
+    particle speed v_max they were taken at, for the ``fix check/timestep/gran`` line), ``csv``
     (record → rows; default: its dict as one row), ``csv_columns`` (record → the columns) and
     ``aliases`` ({old JSON key: new key})."""
 
-    _fields = ("table", "value", "accuracy", "lammps", "csv", "csv_columns", "aliases")
+    _fields = ("table", "value", "accuracy", "lammps", "liggghts", "csv", "csv_columns", "aliases")
     __slots__ = _fields
     _defaults = {  # noqa: RUF012
-        "table": None, "value": None, "accuracy": None, "lammps": None, "csv": None, "csv_columns": None,
-        "aliases": None,
+        "table": None, "value": None, "accuracy": None, "lammps": None, "liggghts": None, "csv": None,
+        "csv_columns": None, "aliases": None,
     }  # fmt: skip
 
 
@@ -111,17 +112,21 @@ def _lammps_comment(record, entry, step: str) -> str:
     return f"{comment}; the recommended step ({record.limit} governs)"
 
 
-def render(record, fmt: str, step: str = "recommended") -> str:
-    """``record`` (a result of the core) as text in ``fmt``, one of :data:`FORMATS`; ``value`` and ``lammps``
-    print the step :func:`step_of` names."""
+def render(record, fmt: str, step: str = "recommended", speed=None) -> str:
+    """``record`` (a result of the core) as text in ``fmt``, one of :data:`FORMATS`; ``value``, ``lammps`` and
+    ``liggghts`` print the step :func:`step_of` names; ``speed`` (m/s) is the impact speed of LIGGGHTS' Hertz
+    time where the record keeps none (the linear step)."""
     entry = renderer_of(type(record))
     if fmt not in formats_of(type(record)):
         raise ValueError(f"{type(record).__qualname__} cannot be rendered as {fmt}")
     if fmt == "value":
         return value_text(step_of(record, step))
-    if fmt == "lammps":
+    if fmt in ("lammps", "liggghts"):
         lj = getattr(record, "units", None) == "lj"  # a deck judged in lj units: its step in τ
-        return lammps_text(step_of(record, step), _lammps_comment(record, entry, step), "τ (lj units)" if lj else "s")
+        dt, comment, unit = step_of(record, step), _lammps_comment(record, entry, step), "τ (lj units)" if lj else "s"
+        if fmt == "liggghts":
+            return liggghts_text(dt, comment, unit, *entry.liggghts(record, speed))
+        return lammps_text(dt, comment, unit)
     if fmt == "json":
         return json_text(with_aliases(entry.aliases, record.as_dict()))
     if fmt == "csv":
@@ -141,5 +146,6 @@ def formats_of(record_class: type) -> tuple[str, ...]:
         "csv": entry.csv is not None or hasattr(record_class, "as_dict"),
         "value": entry.value is not None,
         "lammps": entry.lammps is not None,
+        "liggghts": entry.liggghts is not None,
     }
     return tuple(fmt for fmt in FORMATS if has[fmt])

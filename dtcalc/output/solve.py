@@ -6,6 +6,7 @@ from ..studies import Solution
 from .fields import SOLVE_ALIASES, table_unit
 from .registry import view
 from .simulate import NOT_JUDGED
+from .steps import liggghts_times
 from .tables import PAIR_INPUTS, View, input_rows, number_text, quantity, step_text
 
 US = table_unit("dt")  # the unit tables show steps in
@@ -18,7 +19,14 @@ def solve_lammps(result) -> str:
     )
 
 
-@view(Solution, value=lambda r: r.dt_recommended, accuracy=lambda r: r.dt, lammps=solve_lammps, aliases=SOLVE_ALIASES)
+@view(
+    Solution,
+    value=lambda r: r.dt_recommended,
+    accuracy=lambda r: r.dt,
+    lammps=solve_lammps,
+    liggghts=lambda r, speed=None: liggghts_times(r.paper.pair, r.velocity),
+    aliases=SOLVE_ALIASES,
+)
 def solve_view(result) -> View:
     tag = f" [{result.integrator}]"
     paper = result.paper

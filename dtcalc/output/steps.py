@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..relations import StepResult, paper_fit
+from ..relations import LINEAR_DEFAULT_VELOCITY, StepResult, paper_fit
 from .registry import view
 from .tables import PAIR_INPUTS, View, input_rows, quantity
 
@@ -14,7 +14,23 @@ def step_lammps(result) -> str:
     )
 
 
-@view(StepResult, value=lambda r: r.dt_recommended, accuracy=lambda r: r.dt, lammps=step_lammps)
+def liggghts_times(pair, velocity) -> tuple:
+    """(Rayleigh time, LIGGGHTS' Hertz time, v_max) of a pair at the relative speed ``velocity``: a particle
+    meets another at v/2 each way, a wall at v (the fix takes v_max, the fastest particle's speed)."""
+    from ..criteria import liggghts_hertz_time
+    from ..relations import pair_rayleigh_time
+
+    vmax = velocity if pair.is_wall else velocity / 2
+    return pair_rayleigh_time(pair), liggghts_hertz_time(pair, 2 * vmax), vmax
+
+
+@view(
+    StepResult,
+    value=lambda r: r.dt_recommended,
+    accuracy=lambda r: r.dt,
+    lammps=step_lammps,
+    liggghts=lambda r, speed=None: liggghts_times(r.pair, r.velocity or speed or LINEAR_DEFAULT_VELOCITY),
+)
 def step_view(result) -> View:
     title = paper_fit(result.model).title
     return View(
