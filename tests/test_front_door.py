@@ -659,3 +659,19 @@ def test_liggghts_format_of_solve_is_capped_at_the_rayleigh_fraction(dtcalc):
     text = dtcalc("solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4", "-f", "liggghts", "-q").stdout
     dt, fraction_r, _, _ = parse_liggghts(text)
     assert fraction_r == 0.4 and dt == pytest.approx(0.4 * GLASS_RAYLEIGH, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["verify", *HERTZ, "--dt", "1"],  # unstable: no restitution, no verdict on the prediction
+        ["solve", *HERTZ, "--error", "0.001", "--onset-phases", "1"],  # no step within the target
+        ["solve", *HERTZ, "--onset-phases", "1", "--c-max", "0.002"],  # no step above it exceeded
+    ],
+)
+def test_tables_at_80_columns_have_no_filler_lines_of_dashes(dtcalc, monkeypatch, args):
+    monkeypatch.setenv("COLUMNS", "80")
+    table = dtcalc(*args, "-q").stdout
+    rows = [[cell.strip() for cell in line.split("│")[1:-1]] for line in table.splitlines() if line.startswith("│")]
+    assert len(rows) > 10
+    assert not [row for row in rows if "—" in row], table

@@ -68,7 +68,12 @@ def terminal_width() -> int:
     return DEFAULT_WIDTH
 
 
+NO_VALUE = "—"  # what a quantity without a value displays as
+
+
 def _rows_of(entries, data) -> list[tuple[str, str, str, str]]:
+    """The rows of a View's section that have a value: a row of "—" is a line of filler (the quantity does not
+    apply, or the run has none: the notes and warnings say why), so it is left out."""
     rows = []
     for entry in entries:
         if isinstance(entry, str):
@@ -77,7 +82,7 @@ def _rows_of(entries, data) -> list[tuple[str, str, str, str]]:
                 rows.append((label(entry), symbol(entry), text, unit))
         else:
             rows.append(tuple(str(cell) for cell in entry))
-    return rows
+    return [row for row in rows if row[2] != NO_VALUE]
 
 
 def _longest_word(text: str) -> int:
@@ -172,7 +177,7 @@ def table_text(view) -> str:
         details = []
         if isinstance(v, View):
             sections = [(heading, _rows_of(entries, v.data)) for heading, entries in v.sections]
-            sections = [(heading, rows) for heading, rows in sections if rows]
+            sections = [(heading, rows) for heading, rows in sections if rows]  # a section without a value goes
             headers = ("quantity", "symbol", "value", "unit")
             cells = [[h] for h in headers]
             for heading, rows in sections:
