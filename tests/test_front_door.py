@@ -665,7 +665,7 @@ def test_liggghts_format_of_solve_is_capped_at_the_rayleigh_fraction(dtcalc):
     "args",
     [
         ["verify", *HERTZ, "--dt", "1"],  # unstable: no restitution, no verdict on the prediction
-        ["solve", *HERTZ, "--error", "0.001", "--onset-phases", "1"],  # no step within the target
+        ["solve", *HERTZ, "--error", "0.001", "--onset-phases", "4"],  # no step within the target
         ["solve", *HERTZ, "--onset-phases", "1", "--c-max", "0.002"],  # no step above it exceeded
     ],
 )
