@@ -177,7 +177,7 @@ def test_bad_input_is_one_line_exit_2(dtcalc, args, named):
         (["linear", "--radius", "-1"], "> 0 m"),
         (["linear", "--radius", "0.03", "--poisson", "0.7"], "(-1, 0.5)"),
         (["linear", "--radius", "0.03", "--restitution", "2"], "(0, 1]"),
-        (["linear", "--radius", "0.03", "--error", "0"], "> 0 %"),
+        (["linear", "--radius", "0.03", "--error", "0"], "in (0, 50] %"),
         (["hertz", "--radius", "0.03", "--velocity", "0"], "> 0 m/s"),
     ],
 )

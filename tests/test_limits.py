@@ -101,7 +101,7 @@ def steel_speed_at_half_r_star_by_hand() -> float:
     return math.sqrt((0.5 * r_star) ** 2.5 * 16 * e_star * math.sqrt(r_star) / (15 * m_star))
 
 
-@pytest.mark.parametrize("command", [["hertz"], ["verify", "hertz"], ["solve", "hertz"], ["compare"]])
+@pytest.mark.parametrize("command", [["hertz"], ["compare"], ["fit", "hertz"]])
 def test_a_speed_whose_overlap_passes_half_the_radius_is_refused(dtcalc, command):
     run = dtcalc(*command, "-r", "3cm", "-v", "1e30", "-f", "json")
     assert run.exit_code == 2 and run.stdout == "" and run.stderr.count("\n") == 1

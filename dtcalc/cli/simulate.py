@@ -28,7 +28,6 @@ from .params import (
     parts_from,
     simulation_options,
 )
-from .steps import check_speed
 
 
 @click.command(cls=Command)
@@ -79,7 +78,6 @@ def verify(model, fmt, restitution, **opts):
     --format value use max(α, α_t).
     """
     pair = pair_from(opts)
-    check_speed(model, pair, opts.get("velocity"))
     obliquity = obliquity_from(opts)
     parts = parts_from(opts)
     with Progress("simulating") as bar:

@@ -28,7 +28,7 @@ from .params import (
     rayleigh_limit_value,
     simulation_options,
 )
-from .steps import check_speed, step_option, warn_rayleigh
+from .steps import step_option, warn_rayleigh
 
 
 @click.command(cls=Command)
@@ -71,7 +71,6 @@ def solve(model, fmt, step, restitution, angles, rayleigh_limit, **opts):
     every grid step is within the target.
     """
     pair = pair_from(opts)
-    check_speed(model, pair, opts.get("velocity"))
     obliquity = obliquity_from(opts, angle=0.0)
     parts = parts_from(opts)
     with Progress("scanning C_ΔT") as bar:

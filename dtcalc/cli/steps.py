@@ -48,7 +48,9 @@ step_option = click.option(
 
 def check_speed(model: str, pair, velocity) -> None:
     """Refuse a --velocity whose Hertzian impact (every normal model but the linear spring) overlaps past the
-    limit of the table of limits (:func:`dtcalc.relations.check_overlap`)."""
+    limit of the table of limits (:func:`dtcalc.relations.check_overlap`): where the answer is Hertz' small-
+    overlap theory (hertz, compare, fit). A simulation (verify, solve, oblique) runs the law as an engine does
+    wherever it goes, as check hands it a deck's own soft laws and speeds (LAMMPS' pour.drum: 3 R*)."""
     if model != "linear" and velocity is not None:
         check_overlap(pair, velocity)
 

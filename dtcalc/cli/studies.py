@@ -239,7 +239,6 @@ def oblique(model, fmt, restitution, angles, **opts):
     from .console import Progress
 
     pair = pair_from(opts)
-    check_speed(model, pair, opts.get("velocity"))
     obliquity = obliquity_from(opts, angle=0.0)
     with Progress("simulating the angles") as bar:
         result = run_oblique(
