@@ -127,18 +127,23 @@ def test_minus_e_is_not_the_error(dtcalc):
 
 
 @pytest.mark.parametrize(
-    ("args", "warning"),
-    [
-        (["--youngs", "63"], "did you forget the unit? 63 is 63 Pa"),
-        (["--error", "0.05"], "5 % is written 5"),
+    ("command", "args", "warning"),
+    [  # 63 Pa in a Hertz impact is refused (its overlap), so the linear step shows the warning
+        (["linear", "--radius", "3cm"], ["--youngs", "63"], "did you forget the unit? 63 is 63 Pa"),
+        (HERTZ, ["--error", "0.05"], "5 % is written 5"),
     ],
 )
-def test_implausible_bare_numbers_are_warned_about(dtcalc, args, warning):
-    run = dtcalc(*HERTZ, *args, "-f", "value")
+def test_implausible_bare_numbers_are_warned_about(dtcalc, command, args, warning):
+    run = dtcalc(*command, *args, "-f", "value")
     assert run.exit_code == 0
     assert warning in run.stderr
-    assert run.stderr.startswith("dtcalc hertz: warning: ")
-    assert dtcalc(*HERTZ, args[0], args[1] + ("Pa" if args[0] == "--youngs" else "%"), "-f", "value").stderr == ""
+    assert run.stderr.startswith(f"dtcalc {command[0]}: warning: ")
+    assert dtcalc(*command, args[0], args[1] + ("Pa" if args[0] == "--youngs" else "%"), "-f", "value").stderr == ""
+
+
+def test_a_modulus_with_its_unit_forgotten_is_refused_in_a_hertz_impact_naming_the_units(dtcalc):
+    run = dtcalc(*HERTZ, "--youngs", "63", "-f", "value")
+    assert run.exit_code == 2 and run.stderr.count("\n") == 1 and "units of the speed and the modulus" in run.stderr
 
 
 def test_an_input_refused_gets_one_line_not_a_warning_too(dtcalc):
@@ -540,3 +545,145 @@ def test_batch_refuses_rows_that_all_have_a_field_too_many(dtcalc, tmp_path, tex
     run = dtcalc("batch", str(path))
     assert run.exit_code == 2 and run.stdout == ""
     assert run.stderr == f"dtcalc batch: error: {path}:2: expected 2 fields (radius,velocity), found 3\n"
+
+
+# ---------------------------------------------------------------- a script gets the safe step (issue 30)
+
+GLASS = ["-r", "1mm", "--density", "2500", "--youngs", "70GPa", "--poisson", "0.22", "--restitution", "0.9"]
+
+
+def rayleigh_time_by_hand(radius, density, youngs, poisson):
+    """Eq 12, written out here: T_R = πR√(ρ/G)/(0.1631ν + 0.8766), G = E/(2(1 + ν))."""
+    shear = youngs / (2 * (1 + poisson))
+    return math.pi * radius * math.sqrt(density / shear) / (0.1631 * poisson + 0.8766)
+
+
+GLASS_RAYLEIGH = rayleigh_time_by_hand(1e-3, 2500, 70e9, 0.22)
+
+
+def test_solve_value_and_lammps_print_the_recommended_step_and_step_accuracy_the_study(dtcalc):
+    args = ["solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4"]
+    data = json.loads(dtcalc(*args, "-f", "json", "-q").stdout)
+    assert data["dt"] > GLASS_RAYLEIGH  # velocity Verlet's accuracy step is above T_R here
+    expected = min(data["dt"], 0.4 * GLASS_RAYLEIGH, data["stability_limit"])
+    value = dtcalc(*args, "-f", "value", "-q")
+    assert value.exit_code == 0 and float(value.stdout) == pytest.approx(expected, rel=1e-12)
+    lammps = dtcalc(*args, "-f", "lammps", "-q").stdout
+    assert lammps.startswith(f"timestep {float(value.stdout)!r}  # s;") and "recommended step" in lammps
+    accuracy = dtcalc(*args, "-f", "value", "--step", "accuracy")
+    assert float(accuracy.stdout) == data["dt"]
+    assert data["dt_accuracy"] == data["dt"]  # the table and JSON keep the study's answer
+
+
+def test_hertz_value_is_capped_at_the_rayleigh_fraction(dtcalc):
+    # a slow impact: eq 23's step is long, above 0.4 T_R
+    args = ["hertz", *GLASS, "-v", "1mm/s", "--error", "30"]
+    accuracy = float(dtcalc(*args, "-f", "value", "--step", "accuracy", "-q").stdout)
+    assert accuracy > 0.4 * GLASS_RAYLEIGH
+    run = dtcalc(*args, "-f", "value", "-q")
+    assert float(run.stdout) == pytest.approx(0.4 * GLASS_RAYLEIGH, rel=1e-12) and run.stderr == ""
+    run = dtcalc(*args, "-f", "value", "--rayleigh-limit", "0.2", "-q")
+    assert float(run.stdout) == pytest.approx(0.2 * GLASS_RAYLEIGH, rel=1e-12)
+    data = json.loads(dtcalc(*args, "-f", "json", "-q").stdout)
+    assert data["dt"] == accuracy and data["limit"] == "rayleigh"
+
+
+def test_hertz_stability_limit_is_the_engines(dtcalc):
+    from dtcalc import engine
+    from dtcalc.bodies import Body, Pair
+    from dtcalc.relations import paper_law
+
+    for model, extra in (("hertz", ["-v", "2"]), ("linear", [])):
+        data = json.loads(dtcalc(model, *GLASS, *extra, "-f", "json", "-q").stdout)
+        pair = Pair(Body(radius=1e-3, density=2500, youngs=70e9, poisson=0.22))
+        law = paper_law(model, pair, 0.9)
+        assert data["stability_limit"] == pytest.approx(float(engine.stability_limit(law, 2.0)), rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4", "-f", "value", "--step", "accuracy"],
+        ["solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4", "-f", "lammps", "--rayleigh-limit", "none"],
+        ["hertz", *GLASS, "-v", "1mm/s", "--error", "30", "-f", "value", "--step", "accuracy"],
+    ],
+)
+def test_quiet_never_silences_a_step_printed_above_0_4_rayleigh_times(dtcalc, args):
+    run = dtcalc("-q", *args)
+    assert run.exit_code == 0 and float(run.stdout.split()[1 if args[-1] == "none" else 0]) > 0.4 * GLASS_RAYLEIGH
+    lines = run.stderr.splitlines()
+    assert len(lines) == 1 and "× the Rayleigh time, above 0.4" in lines[0] and "warning" in lines[0]
+
+
+def test_quiet_keeps_the_recommended_step_below_0_4_rayleigh_times_silent(dtcalc):
+    run = dtcalc("-q", "solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4", "-f", "value")
+    assert run.exit_code == 0 and run.stderr == ""
+
+
+def test_check_with_no_step_says_why_even_when_quiet(dtcalc):
+    run = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-f", "value", "-q")
+    assert run.exit_code == 1 and run.stdout == ""
+    lines = run.stderr.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("dtcalc check: warning: no timestep to recommend")
+
+
+def test_quiet_never_silences_a_verdict_that_is_numerical_noise(dtcalc):
+    run = dtcalc("-q", "verify", *HERTZ, "--dt", "1", "-f", "json")
+    assert run.exit_code == 1 and "above the stability limit" in run.stderr
+
+
+@pytest.mark.parametrize(("command", "metavar"), [("check", "DECK"), ("batch", "FILE")])
+@pytest.mark.parametrize(
+    ("path", "reason"), [("/nowhere/at/all.in", "No such file or directory"), ("/", "Is a directory")]
+)
+def test_a_file_that_cannot_be_read_has_one_wording(dtcalc, command, metavar, path, reason):
+    run = dtcalc(command, path)
+    assert run.exit_code == 2 and run.stdout == ""
+    assert run.stderr == f"dtcalc {command}: error: Invalid value for '{metavar}|-': cannot read {path}: {reason}\n"
+
+
+def liggghts_hertz_time_by_hand(radius, density, youngs, poisson, vmax):
+    """fix check/timestep/gran's Hertz time (LIGGGHTS' docs): 2.87·(m²/(r_eff·Y_eff²·v))^0.2, for two equal
+    spheres: m the particle's mass, r_eff = R/2, Y_eff = E/(2(1 − ν²)), v = 2·v_max."""
+    mass = 4 / 3 * math.pi * radius**3 * density
+    return 2.87 * (mass**2 / (radius / 2 * (youngs / (2 * (1 - poisson**2))) ** 2 * 2 * vmax)) ** 0.2
+
+
+def parse_liggghts(text):
+    timestep, fix = text.splitlines()
+    words = fix.split("#")[0].split()
+    assert words[0] == "fix" and words[2:5] == ["all", "check/timestep/gran", "1000"] and words[7] == "vmax", fix
+    return float(timestep.split()[1]), float(words[5]), float(words[6]), float(words[8])
+
+
+def test_liggghts_format_guards_the_recommended_step_with_its_own_fractions(dtcalc):
+    args = ["hertz", *GLASS, "-v", "1", "-q"]
+    text = dtcalc(*args, "-f", "liggghts").stdout
+    assert text.splitlines()[0] + "\n" == dtcalc(*args, "-f", "lammps").stdout
+    dt, fraction_r, fraction_h, vmax = parse_liggghts(text)
+    assert vmax == 0.5  # each of two particles meeting at 1 m/s
+    hertz_time = liggghts_hertz_time_by_hand(1e-3, 2500, 70e9, 0.22, 0.5)
+    for fraction, time in ((fraction_r, GLASS_RAYLEIGH), (fraction_h, hertz_time)):
+        assert dt / time <= fraction < dt / time * 1.01  # rounded up at three digits: the step itself passes
+
+
+def test_liggghts_format_of_solve_is_capped_at_the_rayleigh_fraction(dtcalc):
+    text = dtcalc("solve", "hertz", *GLASS, "-v", "1", "--onset-phases", "4", "-f", "liggghts", "-q").stdout
+    dt, fraction_r, _, _ = parse_liggghts(text)
+    assert fraction_r == 0.4 and dt == pytest.approx(0.4 * GLASS_RAYLEIGH, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["verify", *HERTZ, "--dt", "1"],  # unstable: no restitution, no verdict on the prediction
+        ["solve", *HERTZ, "--error", "0.001", "--onset-phases", "4"],  # no step within the target
+        ["solve", *HERTZ, "--onset-phases", "1", "--c-max", "0.002"],  # no step above it exceeded
+    ],
+)
+def test_tables_at_80_columns_have_no_filler_lines_of_dashes(dtcalc, monkeypatch, args):
+    monkeypatch.setenv("COLUMNS", "80")
+    table = dtcalc(*args, "-q").stdout
+    rows = [[cell.strip() for cell in line.split("│")[1:-1]] for line in table.splitlines() if line.startswith("│")]
+    assert len(rows) > 10
+    assert not [row for row in rows if "—" in row], table

@@ -13,12 +13,20 @@ from ..errors import BadInputFile, ExitStatus
 from ..limits import RAYLEIGH_WARNING
 from ..output import render
 from . import Command
-from .console import Progress, emit, quiet_option, warn, warn_all
-from .params import Quantity, error_option, format_option, rayleigh_limit_option, rayleigh_limit_value
+from .console import Progress, alert, emit, quiet_option, warn_all
+from .params import (
+    InputPath,
+    Quantity,
+    cannot_read,
+    error_option,
+    format_option,
+    rayleigh_limit_option,
+    rayleigh_limit_value,
+)
 
 
 @click.command(cls=Command)
-@click.argument("deck", type=click.Path(allow_dash=True, dir_okay=False), metavar="DECK|-")
+@click.argument("deck", type=InputPath(), metavar="DECK|-")
 @click.option(
     "--velocity",
     "-v",
@@ -99,7 +107,7 @@ def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zer
         try:
             data = Path(deck).read_bytes()
         except OSError as exc:
-            raise click.BadParameter(f"cannot read {deck}: {exc.strerror or exc}", param_hint="DECK") from None
+            raise click.BadParameter(cannot_read(deck, exc), param_hint="'DECK|-'") from None
         path = deck
     try:
         text = data.decode("utf-8")
@@ -115,16 +123,22 @@ def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zer
     warn_all(parsed.warnings)
     warn_all(result.warnings)
     if result.packed_bed_fraction is not None:
-        warn(
+        alert(
             f"the recommended step {result.recommended_dt:.6g} s is {result.packed_bed_fraction:.3g} × the "
             f"smallest Rayleigh time, above {RAYLEIGH_WARNING:g}: in a packed bed (many contacts at once) it may not "
             "be safe"
         )
     if result.recheck["passed"] is False:
-        warn(f"no step found at which every pair is within {error:g} %: the recommended step is the lowest tried")
+        alert(f"no step found at which every pair is within {error:g} %: the recommended step is the lowest tried")
+    unconverged = [f"{row['a']} – {row['b']}" for row in result.rows if row.get("unconverged_angles")]
+    if unconverged:
+        alert(
+            f"the converged collision was not found at some impact angles of {', '.join(unconverged)}: α_t is "
+            "undefined there and was not judged"
+        )
     emit(render(result, fmt))
     if result.recommended_dt is None:  # nothing to write into a deck: a script must not go on (--exit-zero too)
-        warn(
+        alert(
             f"no timestep to recommend: {'; '.join(result.unsolved)} stay above {result.error:g} % at every step "
             f"scanned (solve found none), so no step keeps every pair within it"
         )

@@ -34,9 +34,7 @@ class Quantity(click.ParamType):
         except InvalidInput as exc:
             self.fail(f"{exc.value} is not a valid {self.limit.kind}; {exc.allowed}", param, ctx)
         if not self.limit.allows(number):
-            self.fail(
-                f"{as_text(number, self.limit.unit)} is not allowed; it must be {self.limit.describe()}", param, ctx
-            )
+            self.fail(f"{as_text(number, self.limit.unit)} is not allowed; {self.limit.allowed()}", param, ctx)
         if self.limit.implausible(number):
             opt = param.opts[0] if param else self.name
             defer_warning(f"{opt}: " + self.limit.hint.format(text=as_text(number)))
@@ -66,6 +64,28 @@ class OutputPath(click.Path):
         if not os.access(folder, os.W_OK):
             self.fail(f"cannot write {value}: the folder {folder} is not writable", param, ctx)
         return path
+
+
+class InputPath(click.ParamType):
+    """A file to read, or ``-`` for stdin: one that cannot be opened is refused before anything is computed,
+    in the wording of every file error, ``cannot read PATH: why`` (as ``cannot write PATH: why``)."""
+
+    name = "file"
+
+    def convert(self, value, param, ctx):
+        if value == "-":
+            return value
+        try:
+            with open(value, "rb"):
+                pass
+        except OSError as exc:
+            self.fail(cannot_read(value, exc), param, ctx)
+        return value
+
+
+def cannot_read(path, exc: OSError) -> str:
+    """The one wording of a file that cannot be read."""
+    return f"cannot read {path}: {exc.strerror or exc}"
 
 
 MODEL = click.Choice(MODELS)
@@ -279,7 +299,7 @@ def rayleigh_limit_value(option, deck_fraction=None):
     if option == "none":
         return None
     if option is None:
-        from ..studies import DEFAULT_RAYLEIGH_LIMIT
+        from ..limits import DEFAULT_RAYLEIGH_LIMIT
 
         return DEFAULT_RAYLEIGH_LIMIT if deck_fraction is None else deck_fraction
     return option
