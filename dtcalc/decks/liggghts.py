@@ -79,7 +79,12 @@ class LiggghtsCommands:
         cohesion = keys.get("cohesion", "off")
         if cohesion not in COHESION:
             self.fail(where, f"{what} cohesion {cohesion}: dtcalc reads cohesion sjkr (and sjkr2)")
-        tangential = keys.get("tangential", "history")
+        # LIGGGHTS 3.8 without a tangential keyword runs no tangential force: src/contact_models.cpp
+        # Factory::select_model reads `tangential` with the default "off" (the manual: "Default: tangential = 'off'")
+        tangential = keys.setdefault("tangential", "off")
+        if "tangential" not in words:
+            self.notes.append(f"{where}: {what} has no tangential keyword: LIGGGHTS runs it with no tangential "
+                              "force (tangential off), so it is judged without friction")  # fmt: skip
         if tangential not in TANGENTIAL:
             self.fail(where, f"{what} tangential {tangential}: dtcalc reads tangential history and no_history")
         rolling = keys.get("rolling_friction", "off")
@@ -236,7 +241,8 @@ class LiggghtsCommands:
     def f_wall_gran(self, where, fid, rest):
         if rest[:1] != ["model"]:
             return self.lammps_wall(where, fid, rest)
-        self.liggghts_law(where, rest, "wall/gran")
+        law = self.liggghts_law(where, rest, "wall/gran")
+        first = len(self.walls)
         keys = keywords(rest)
         if "primitive" in keys:
             words = keys["primitive"]
@@ -257,6 +263,8 @@ class LiggghtsCommands:
                 self.walls.append(DeckWall(f"{name}(mesh)", self.meshes[name][0], None, where))
         else:
             self.fail(where, "wall/gran: primitive or mesh expected")
+        for index in range(first, len(self.walls)):
+            self.liggghts_wall_laws[index] = (law, where)
         return None
 
     def check_liggghts(self):
@@ -329,6 +337,34 @@ class LiggghtsCommands:
                     () if rolling == "off" else (f"rolling_friction {rolling}",), law.where,
                     bool(law.coefficients.get("limitForce")),
                 )  # fmt: skip
+        self.liggghts_walls_own_laws()
+
+    def liggghts_walls_own_laws(self):
+        """A LIGGGHTS wall runs its own fix's law (fix_wall_gran.cpp selects its model from its own keywords):
+        the pair law of its type pair with the wall's tangential part; another normal model is refused."""
+        law = self.pair_style
+        particle_types = sorted({c.atom_type for c in self.classes})
+        for index, (keys, where) in sorted(self.liggghts_wall_laws.items()):
+            wall = self.walls[index]
+            if keys["model"] != law.model:
+                self.fail(where, f"wall/gran model {keys['model']} under pair_style gran model {law.model}: dtcalc "
+                          "judges a LIGGGHTS wall under the pair style's normal model only")  # fmt: skip
+            tangential = keys["tangential"]
+            if tangential == law.coefficients["tangential"]:
+                continue
+            if wall.atom_type in particle_types and len(particle_types) > 1:
+                self.fail(where, f"wall/gran tangential {tangential}: the wall's type {wall.atom_type} is also a "
+                          "particle type, and dtcalc cannot give it a law of its own")  # fmt: skip
+            for i in particle_types:
+                key = (min(i, wall.atom_type), max(i, wall.atom_type))
+                own = self.contacts[key]
+                own = ContactDescription(**{**{f: getattr(own, f) for f in ContactDescription._fields},
+                                            "style": "fix wall/gran model " + keys["model"],
+                                            "tangential": tangential, "where": where})  # fmt: skip
+                if wall.atom_type in particle_types:
+                    self.walls[index] = DeckWall(wall.label, wall.atom_type, wall.law, wall.where, own, wall.curvature)
+                else:
+                    self.contacts[key] = own
 
 
 __all__ = ["LiggghtsCommands"]

@@ -107,6 +107,7 @@ class DeckReader:
         self.templates: dict[str, tuple[int, float, float, str, Where]] = {}
         self.classes: list[ParticleClass] = []
         self.walls: list = []
+        self.liggghts_wall_laws: dict[int, tuple[dict, Where]] = {}  # index in walls → (its fix's law keys, line)
         self.meshes: dict[str, tuple[int, Where]] = {}
         self.diameters: dict[int, tuple[float, Where]] = {}
         self.densities: dict[int, tuple[float, Where]] = {}
