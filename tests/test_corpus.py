@@ -37,7 +37,7 @@ def rayleigh_time(radius, density, youngs, poisson):
 
 def test_a_liggghts_law_without_tangential_runs_no_friction_and_is_judged_so(dtcalc):
     # pair_style gran model hertz / wall/gran model hertz …: no tangential keyword (contact_models.cpp: off)
-    data, err = check(dtcalc, "kiln_no_tangential.liggghts")
+    data, _ = check(dtcalc, "kiln_no_tangential.liggghts")
     assert data["friction_judged"] is False
     assert [p["alpha_tangential"] for p in data["pairs"]] == [None, None]
     assert all(p["friction"] == 0.5 for p in data["pairs"])  # the deck's μ, which the engine never applies
@@ -58,3 +58,74 @@ def test_a_liggghts_wall_without_tangential_runs_none_though_the_pair_style_has_
     assert particles["alpha_tangential"] is not None and particles["alpha_tangential"] > 5  # friction judged there
     assert data["friction_judged"] is True
     assert "drum_wall_no_tangential.liggghts:30: wall/gran has no tangential keyword" in " ".join(data["notes"])
+
+
+def test_a_lammps_two_sphere_deck_with_thermo_variables_is_read(dtcalc):
+    # variable v1 equal vx[1], c_ke, time, dt*1e6, round(2e-4/dt), lx/2: used in thermo, fix print, print and run
+    data, _ = check(dtcalc, "two_spheres_thermo.lammps")
+    assert data["timestep"] == 1e-7
+    # set atom 1 vx 0.5, set atom 2 vx -0.5: they close at 1 m/s
+    assert data["velocity"] == pytest.approx(1.0, rel=1e-12)
+    assert "set … vx vy vz" in data["velocity_source"]
+    (pair,) = data["pairs"]
+    assert pair["radius_a"] == pytest.approx(0.005, rel=1e-12)
+    # LAMMPS 29 Sep 2021 ran this deck (printing vx[1] every 10 steps): contact from 40 µs to 182–183 µs
+    assert pair["contact_time"] == pytest.approx(142.5e-6, abs=1.5e-6)
+    assert "fix print" in data["ignored"] and "print" in data["ignored"]
+
+
+PER_ATOM = """units si
+atom_style sphere
+atom_modify map array
+region box block -1 1 -1 1 -1 1 units box
+create_box 1 box
+create_atoms 1 single 0 0 0 units box
+variable v1 equal vx[1]
+variable r equal 0.01*(1+v_v1)
+set type 1 diameter ${r}
+set type 1 density 2500
+pair_style gran/hooke 1e5 NULL 10 NULL 0.5 0
+pair_coeff * *
+timestep 1e-6
+run 10
+"""
+
+
+def test_a_value_dtcalc_reads_that_depends_on_a_per_atom_value_is_refused_naming_the_chain(dtcalc, tmp_path):
+    path = tmp_path / "in.peratom"
+    path.write_text(PER_ATOM)
+    run = dtcalc("check", str(path))
+    assert run.exit_code == 2 and run.stderr.count("\n") == 1, run.stderr
+    assert "in.peratom:9: set: v_r → v_v1: vx[1] is a per-atom or vector value" in run.stderr
+    assert "dtcalc reads this command and needs that value" in run.stderr
+
+
+BOX = """units si
+atom_style sphere
+region box block 0 0.2 -0.1 0.1 0 0.4 units box
+create_box 1 box
+variable half equal lx/2
+variable n equal atoms
+create_atoms 1 single $(xlo+v_half) 0 $(zhi-0.1) units box
+variable d equal 0.002*(v_n+1)
+set type 1 diameter ${d} density 2500
+timestep 1e-6
+variable steps equal floor(1e-3/dt)
+run ${steps}
+variable t equal time
+variable rho equal 2500*(1+step/v_steps)
+set type 1 density ${rho}
+pair_style gran/hooke 1e5 NULL 10 NULL 0.5 0
+pair_coeff * *
+"""
+
+
+def test_thermo_keywords_known_before_a_run_are_evaluated(tmp_path):
+    from dtcalc.deck import read_deck
+
+    path = tmp_path / "in.box"
+    path.write_text(BOX)
+    deck = read_deck(BOX, path)
+    (cls,) = deck.classes
+    assert cls.radius == pytest.approx(0.002, rel=1e-12)  # evaluated at the set: atoms = 1, d = 0.004
+    assert cls.density == pytest.approx(5000, rel=1e-12)  # after run 1000 steps: step/v_steps = 1

@@ -71,5 +71,7 @@ def read_data_file(reader, where: Where, name: str, text: str) -> None:
                               "particle"))  # fmt: skip
     if all(b is not None for b in box) and reader.box is None:
         reader.box = ([reader.si(b, "length") for b in box], where)
+        reader.box_thermo()
+    reader.pre.thermo["atoms"] = float(count)
     reader.notes.append(f"{where}: read_data {name}: {count} particles of {len(per_type)} type(s)")
     reader.ignore("read_data (its particles read)")

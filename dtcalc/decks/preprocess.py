@@ -30,10 +30,26 @@ MAX_DEPTH = 50  # nested variable references in a formula
 # the styles of `variable` whose (first) value is a word, and those skipped until something reads them
 TEXT_STYLES = {"index", "string", "loop", "world", "universe", "uloop", "getenv", "internal", "format"}
 SKIPPED_STYLES = {"atom", "atomfile", "python", "vector", "file", "timer"}
-# thermo keywords: known only during a run
+# thermo keywords: those known before a run are given values by the reader (step, dt, time, box, atoms)
 THERMO = {"step", "elapsed", "elaplong", "dt", "time", "cpu", "tpcpu", "spcpu", "cpuremain", "part", "timeremain",
           "atoms", "temp", "press", "pe", "ke", "etotal", "enthalpy", "evdwl", "ecoul", "epair", "vol", "density",
           "lx", "ly", "lz", "xlo", "xhi", "ylo", "yhi", "zlo", "zhi"}  # fmt: skip
+
+
+class NotKnownHere(ValueError):
+    """A value the engine knows only during a run (a per-atom value, a compute, a fix, a group function, a
+    thermo keyword of the run): an expression that needs one is evaluated only when a command dtcalc reads
+    uses it, and refused there (:class:`DeferredValue`)."""
+
+
+class DeferredValue(BadInputFile):
+    """A variable or substitution whose value dtcalc cannot know (``chain``: the variables it goes through,
+    ``reason``: the value at its end); raised where a command needs it."""
+
+    def __init__(self, source, line, chain, reason):
+        self.chain, self.reason = tuple(chain), reason
+        names = " → ".join(f"v_{n}" for n in self.chain)
+        super().__init__(source, line, f"{names + ': ' if names else ''}{reason}")
 
 
 class Expression:
@@ -41,7 +57,7 @@ class Expression:
     PI, v_name and the functions of :data:`FUNCTIONS`: a recursive-descent parser."""
 
     TOKEN = re.compile(
-        r"\s*(?:(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|(v_\w+|PI|pi|[A-Za-z_]\w*)"
+        r"\s*(?:(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|((?:v_\w+|PI|pi|[A-Za-z_]\w*)(?:\[[^\]]*\])*)"
         r"|(\*\*|<=|>=|==|!=|&&|\|\||[-+*/^()<>!,]))"
     )
     FUNCTIONS: ClassVar[dict] = {"sqrt": math.sqrt, "exp": math.exp, "ln": math.log, "log": math.log10,
@@ -159,6 +175,11 @@ class Expression:
                     return float(self.FUNCTIONS[value](argument))
                 except (ValueError, OverflowError):
                     raise ValueError(f"{value}({argument:g}) is not defined, in {self.text!r}") from None
+            if "[" in value:  # vx[1], x[2], c_ID[1], f_ID[2], v_name[3]: per-atom or vector values
+                raise NotKnownHere(f"{value} is a per-atom or vector value, known to the engine only during a run")
+            if value.startswith(("c_", "f_")):
+                kind = "compute" if value[0] == "c" else "fix"
+                raise NotKnownHere(f"{value} is a {kind}'s value, known to the engine only during a run")
             if value.startswith("v_"):
                 return self.lookup(value[2:])
             if value in ("PI", "pi"):
@@ -166,7 +187,9 @@ class Expression:
             if value in self.thermo:
                 return self.thermo[value]
             if value in THERMO:
-                raise ValueError(f"{value} is a thermo keyword, known only during a run, in {self.text!r}")
+                raise NotKnownHere(f"{value} is a thermo keyword known to the engine only during a run")
+            if self._peek() == ("o", "("):  # count(all), mass(g), xcm(g,x), bound(…): LAMMPS' group functions
+                raise NotKnownHere(f"{value}(…) is a group or special function, evaluated by the engine")
             raise ValueError(f"{value} is not a function or name dtcalc evaluates, in {self.text!r}")
         if (kind, value) == ("o", "("):
             inner = self._or()
@@ -258,6 +281,15 @@ class Preprocessor:
             self.variables[name] = Variable("index", value, None)
             self.locked.add(name)
         self.includes: list[str] = []
+        # thermo keywords known before a run (LAMMPS' thermo.cpp evaluates them between runs too): the
+        # reader sets dt, the box and the atom count as the deck gives them, and step and time after runs
+        self.thermo: dict[str, float] = {"step": 0.0, "time": 0.0, "elapsed": 0.0, "elaplong": 0.0}
+        self.deferred: DeferredValue | None = None  # the last line's substitution that waits for a run
+
+    def defer(self, name: str, deferred: DeferredValue, where: Where) -> None:
+        """``variable NAME …`` whose own line needs a value known only during a run: NAME stands for it."""
+        if name not in self.locked:
+            self.variables[name] = Variable("deferred", deferred, where)
 
     # -- variables
 
@@ -305,6 +337,8 @@ class Preprocessor:
         variable = self.variables.get(name)
         if variable is None:
             raise BadInputFile(where.file, where.line, f"variable {name} is not defined")
+        if variable.style == "deferred":
+            raise DeferredValue(where.file, where.line, (name, *variable.text.chain), variable.text.reason)
         if variable.style in SKIPPED_STYLES:
             defined = f" (defined at {variable.where})" if variable.where else ""
             article = "an" if variable.style[0] in "aeiou" else "a"
@@ -319,15 +353,20 @@ class Preprocessor:
         if depth > MAX_DEPTH:
             raise BadInputFile(where.file, where.line, f"variable {name} is defined through itself")
         variable = self._get(name, where)
+        known = {**self.thermo, **(thermo or {})}
         try:
             if variable.style != "equal":
                 try:
                     return float(variable.text)
                 except ValueError:
                     pass
-            return Expression(variable.text, lambda n: self.value(n, where, depth + 1, thermo), thermo).value()
+            return Expression(variable.text, lambda n: self.value(n, where, depth + 1, thermo), known).value()
+        except DeferredValue as exc:  # through another variable: this one heads the chain
+            raise DeferredValue(where.file, where.line, (name, *exc.chain), exc.reason) from None
         except BadInputFile:
             raise
+        except NotKnownHere as exc:
+            raise DeferredValue(where.file, where.line, (name,), str(exc)) from None
         except ValueError as exc:
             raise BadInputFile(where.file, where.line, f"variable {name}: {exc}") from None
 
@@ -340,9 +379,11 @@ class Preprocessor:
 
     def evaluate(self, expression: str, where: Where) -> float:
         try:
-            return Expression(expression, lambda n: self.value(n, where)).value()
+            return Expression(expression, lambda n: self.value(n, where), self.thermo).value()
         except BadInputFile:
             raise
+        except NotKnownHere as exc:
+            raise DeferredValue(where.file, where.line, (), f"$({expression}): {exc}") from None
         except ValueError as exc:
             raise BadInputFile(where.file, where.line, str(exc)) from None
 
@@ -436,7 +477,11 @@ class Preprocessor:
         line = strip_comment(full)
         if not line.strip():
             return
-        line = self.substitute(line, where)
+        self.deferred = None
+        try:
+            line = self.substitute(line, where)
+        except DeferredValue as exc:  # the reader decides: refused where a command it reads needs the value
+            self.deferred = exc
         try:
             words = split_words(line)
         except ValueError as exc:
@@ -444,6 +489,8 @@ class Preprocessor:
         if not words:
             return
         if words[0] == "include":
+            if self.deferred is not None:
+                raise self.deferred
             if len(words) != 2:
                 raise BadInputFile(where.file, where.line, "include: one file name expected")
             if depth >= MAX_INCLUDE_DEPTH:
@@ -468,4 +515,12 @@ class Preprocessor:
         yield where, words
 
 
-__all__ = ["Expression", "Preprocessor", "format_number", "split_words", "strip_comment"]
+__all__ = [
+    "DeferredValue",
+    "Expression",
+    "NotKnownHere",
+    "Preprocessor",
+    "format_number",
+    "split_words",
+    "strip_comment",
+]

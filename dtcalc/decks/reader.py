@@ -23,6 +23,8 @@ IGNORED = {
     "delete_bonds", "mass", "timer", "write_mesh", "reset_atom_ids", "kspace_style", "kspace_modify",
     "group2ndx", "plugin", "python", "quit", "neigh_settings", "create_bonds", "replicate",
 }  # fmt: skip
+# … of which these are read all the same (a region's shape, the lattice, the skin, the dimension)
+READ_IGNORED = {"region", "lattice", "neighbor", "dimension"}
 # Fix styles that do not either (integration, output, checks, forcing other than gravity, heat, CFD hooks).
 IGNORED_FIXES = {
     "nve/sphere", "nve", "nve/asphere", "nve/limit", "nvt", "nvt/sphere", "nph/sphere", "langevin", "viscous",
@@ -61,7 +63,7 @@ LATTICE_BASIS = {"sc": (1, 3), "bcc": (2, 3), "fcc": (4, 3), "diamond": (8, 3), 
 # cgs to SI factors
 CGS = {"length": 1e-2, "density": 1e3, "pressure": 0.1, "velocity": 1e-2, "acceleration": 1e-2, "stiffness": 1e-3,
        "mass/time": 1e-3, "1/time": 1.0, "time": 1.0, "1/(time*length)": 1e2, "surface energy": 1e-3,
-       "energy density": 0.1, "mass": 1e-3}  # fmt: skip
+       "energy density": 0.1, "mass": 1e-3, "areal density": 10.0}  # fmt: skip
 UNIT_NAMES = {"si": {"time": "s", "length": "m", "velocity": "m/s", "acceleration": "m/s²"},
               "cgs": {"time": "s", "length": "m", "velocity": "m/s", "acceleration": "m/s²"},
               "lj": {"time": "τ", "length": "σ", "velocity": "σ/τ", "acceleration": "σ/τ²"}}  # fmt: skip
@@ -110,7 +112,8 @@ class DeckReader:
         self.liggghts_wall_laws: dict[int, tuple[dict, Where]] = {}  # index in walls → (its fix's law keys, line)
         self.meshes: dict[str, tuple[int, Where]] = {}
         self.diameters: dict[int, tuple[float, Where]] = {}
-        self.densities: dict[int, tuple[float, Where]] = {}
+        self.densities: dict[int, tuple] = {}  # type → (density, where) or (mass | areal density, where, keyword)
+        self.set_velocities: dict[tuple[str, str], list] = {}  # (set style, ID) → [vx, vy, vz, where]
         self.created_types: set[int] = set()
         self.gravity = None
         self.gravity_axis = 2
@@ -135,6 +138,7 @@ class DeckReader:
         self.timestep_check = None  # fix check/timestep/gran: (Rayleigh fraction, Hertz fraction, where)
         self.hard_particles = False
         self.soft_particles = False
+        self.inserting = False  # an insertion fix: the atom count changes during runs
 
     # -- errors and values
 
@@ -187,7 +191,14 @@ class DeckReader:
 
     def command(self, where: Where, words: list[str]):
         name, args = words[0], words[1:]
+        deferred, self.pre.deferred = self.pre.deferred, None
+        if deferred is not None:
+            return self.deferred_command(where, name, args, deferred)
         try:
+            if name == "run":
+                self.after_run(args)
+            elif name == "reset_timestep" and args and is_number(args[0]):
+                self.pre.thermo["step"] = float(args[0])
             if name == "variable":
                 note = self.pre.define(where, args)
                 if note:
@@ -213,6 +224,53 @@ class DeckReader:
         except (IndexError, KeyError, ValueError, TypeError, OverflowError) as exc:  # a safety net, never a traceback
             self.fail(where, f"{name}: its arguments are short or malformed ({type(exc).__name__}: {exc})")
         return None
+
+    def deferred_command(self, where: Where, name: str, args: list[str], deferred):
+        """A line whose substitution needs a value known only during a run (``deferred``): a variable defined by
+        it stands for that value; a command whose arguments dtcalc does not read is ignored, as it would be;
+        any other is refused, naming the chain of variables to the value."""
+        if name == "variable" and args:
+            self.pre.defer(args[0], deferred, where)
+            return None
+        style = args[2] if name == "fix" and len(args) >= 3 else None
+        if name == "run":  # the run's length is not known: step and time after it neither
+            self.pre.thermo.pop("step", None)
+            self.pre.thermo.pop("time", None)
+        unread = (name in IGNORED and name not in READ_IGNORED) or name in ("if", "label", "jump", "next")
+        unread = unread or (style is not None and (style in IGNORED_FIXES or style.startswith(("ave/", "print"))))
+        if unread:
+            self.ignore(name if style is None else f"fix {style}")
+            return None
+        self.fail(where, f"{name}: {deferred.message}; dtcalc reads this command and needs that value")
+
+    def after_run(self, args):
+        """``run N``: step and time move on as the engine's do (``upto``: to step N)."""
+        thermo = self.pre.thermo
+        try:
+            n = float(args[0])
+        except (IndexError, ValueError):
+            return
+        if "step" in thermo:
+            start = thermo["step"]
+            thermo["step"] = n if "upto" in args[1:] else start + n
+            if "time" in thermo and "dt" in thermo:
+                thermo["time"] += (thermo["step"] - start) * thermo["dt"]
+        if self.inserting:
+            thermo.pop("atoms", None)
+
+    def deck_units(self, value: float, kind: str) -> float:
+        """An SI value back in the deck's units (cgs; si and lj as they are)."""
+        return value / CGS[kind] if self.units == "cgs" else value
+
+    def box_thermo(self):
+        """xlo … zhi and lx, ly, lz of the box (in the deck's units), as thermo keywords."""
+        if self.box is None:
+            return
+        bounds = [self.deck_units(b, "length") for b in self.box[0]]
+        for k, axis in enumerate("xyz"):
+            lo, hi = bounds[2 * k], bounds[2 * k + 1]
+            self.pre.thermo.update({f"{axis}lo": lo, f"{axis}hi": hi, f"l{axis}": hi - lo})
+        self.pre.thermo["vol"] = math.prod(bounds[2 * k + 1] - bounds[2 * k] for k in range(self.dimension))
 
     def c_units(self, where, args):
         self.need(where, args, 1, "units STYLE")
@@ -246,6 +304,7 @@ class DeckReader:
         if value <= 0:
             self.fail(where, f"timestep {args[0]}: it must be > 0")
         self.timestep, self.timestep_where = self.si(value, "time"), where
+        self.pre.thermo["dt"] = value
 
     def neighbor(self, where, args):
         self.need(where, args, 2, "neighbor SKIN STYLE")
@@ -321,6 +380,7 @@ class DeckReader:
         self.need(where, args, 3, "fix ID GROUP STYLE")
         fid, style, rest = args[0], args[2], args[3:]
         self.group_of_fix = args[1]
+        self.inserting = self.inserting or style.startswith(("insert/", "pour", "deposit"))
         if style in REFUSED_FIXES:
             self.fail(where, f"fix {style}: {REFUSED_FIXES[style]}, which dtcalc cannot judge")
         handler = getattr(self, "f_" + style.replace("/", "_"), None)
@@ -358,6 +418,8 @@ class DeckReader:
             self.fail(where, f"create_box {args[0]}: a number of atom types from 1 to 10,000 expected")
         if args[1] in self.regions:
             self.box = self.regions[args[1]]
+            self.box_thermo()
+        self.pre.thermo["atoms"] = 0.0
 
     def c_group(self, where, args):
         self.need(where, args, 2, "group ID STYLE …")
@@ -425,15 +487,24 @@ class DeckReader:
         if args[0] == "0":  # a molecule template
             self.fail(where, "create_atoms 0 … mol: molecules of spheres are not single spheres")
         self.created_types.update(self.type_range(args[0], where))
+        if args[1] == "single" and "atoms" in self.pre.thermo:
+            self.pre.thermo["atoms"] += 1
+        else:
+            self.pre.thermo.pop("atoms", None)
 
     def c_set(self, where, args):
+        """``set type|atom|group|region ID KEYWORD VALUE …``: diameter, density, density/disc (2-D: an areal
+        density, LAMMPS' mass π r² ρ), mass (set.cpp: the mass itself, kept when the diameter changes), and
+        vx, vy, vz (an atom's velocity: impact speeds)."""
         self.need(where, args, 4, "set STYLE ID KEYWORD VALUE")
         target, ident, rest = args[0], args[1], args[2:]
         if target not in ("type", "atom", "group", "region", "mol"):
             self.fail(where, f"set {target}: set type|atom|group|region expected")
         keys = dict(zip(rest[0::2], rest[1::2], strict=False))
-        types = self.type_range(ident, where) if target == "type" else None
-        for key, store, kind in (("diameter", self.diameters, "length"), ("density", self.densities, "density")):
+        types = self.type_range(ident, where) if target == "type" else [0]
+        sizes = (("diameter", self.diameters, "length"), ("density", self.densities, "density"),
+                 ("density/disc", self.densities, "areal density"), ("mass", self.densities, "mass"))  # fmt: skip
+        for key, store, kind in sizes:
             if key in keys:
                 word = keys[key]
                 if word.startswith("v_"):
@@ -441,10 +512,44 @@ class DeckReader:
                 value = self.si(self.positive(word, where, key), kind)
                 if key == "diameter":
                     value /= 2
-                for t in types if types is not None else [0]:
-                    store[t] = (value, where)
-        if "mass" in keys and "density" not in keys:
-            self.notes.append(f"{where}: set … mass: dtcalc reads the density of a sphere, not its mass")
+                for t in types:
+                    store[t] = (value, where) if key in ("diameter", "density") else (value, where, key)
+        velocity = {axis: keys[f"v{axis}"] for axis in "xyz" if f"v{axis}" in keys}
+        if velocity:
+            vector = self.set_velocities.setdefault((target, ident), [0.0, 0.0, 0.0, where])
+            for k, axis in enumerate("xyz"):
+                if axis in velocity:
+                    vector[k] = self.si(self.number(velocity[axis], where, f"set v{axis}"), "velocity")
+            vector[3] = where
+
+    def density_of(self, t: int, radius: float):
+        """The density of type ``t``'s spheres of ``radius``, and where it was set (None: not set): from
+        ``set … density``, or a mass or a disc's areal density turned into the density of a sphere of that mass."""
+        entry = self.densities.get(t) or self.densities.get(0)
+        if entry is None or len(entry) == 2:
+            return entry
+        value, where, key = entry
+        volume = 4.0 / 3.0 * math.pi * radius**3
+        mass = value if key == "mass" else value * math.pi * radius * radius
+        self.notes.append(f"{where}: set … {key}: judged as spheres of radius {radius:g} and mass {mass:g} "
+                          f"(density {mass / volume:g})")  # fmt: skip
+        return mass / volume, where
+
+    def set_speed(self):
+        """The largest speed of the atoms' ``set … vx vy vz`` velocities relative to each other or to a body at
+        rest (a wall, a particle given no velocity)."""
+        vectors = list(self.set_velocities.values())
+        if not vectors:
+            return
+        best, where = 0.0, vectors[0][3]
+        for i, a in enumerate(vectors):
+            for b in [[0.0, 0.0, 0.0, a[3]], *vectors[i + 1 :]]:
+                speed = math.sqrt(sum((a[k] - b[k]) ** 2 for k in range(3)))
+                if speed > best:
+                    best, where = speed, a[3]
+        if best > 0:
+            source = "set … vx vy vz velocities, the largest relative speed"
+            self.speeds.append((best, f"{source} ({where})", "particle"))
 
     def c_velocity(self, where, args):
         self.need(where, args, 2, "velocity GROUP STYLE …")
@@ -510,10 +615,14 @@ class DeckReader:
             self.fail(where, "no pair_style: the contact model is not set")
         for t in sorted(self.created_types):  # LAMMPS sizes from create_atoms and set
             d = self.diameters.get(t) or self.diameters.get(0)
-            rho = self.densities.get(t) or self.densities.get(0)
-            if d is None or rho is None:
-                self.fail(where, f"type {t}: create_atoms without a set … diameter and density")
+            if d is None:
+                self.fail(where, f"type {t}: create_atoms without a set … diameter (LAMMPS' default diameter 1 "
+                          "is not read as a particle size)")  # fmt: skip
+            rho = self.density_of(t, d[0])
+            if rho is None:
+                self.fail(d[1], f"type {t}: its diameter is set here, but no set … density, density/disc or mass")
             self.add_class(t, d[0], rho[0], d[1])
+        self.set_speed()
         if not self.classes:
             if self.restart is not None:
                 self.fail(self.restart, "read_restart: the restart's particles are binary and not read, and the deck "
