@@ -129,3 +129,49 @@ def test_thermo_keywords_known_before_a_run_are_evaluated(tmp_path):
     (cls,) = deck.classes
     assert cls.radius == pytest.approx(0.002, rel=1e-12)  # evaluated at the set: atoms = 1, d = 0.004
     assert cls.density == pytest.approx(5000, rel=1e-12)  # after run 1000 steps: step/v_steps = 1
+
+
+def test_set_density_disc_and_mass_give_the_particles_their_mass(dtcalc):
+    data, _ = check(dtcalc, "disc_drop_2d.lammps")
+    pairs = {(p["a"], p["b"]): p for p in data["pairs"]}
+    small, large = ("1:2mm", "1:2mm"), ("2:4mm", "2:4mm")
+    assert set(pairs) == {small, ("1:2mm", "2:4mm"), ("1:2mm", "floor(wall)"), large, ("2:4mm", "floor(wall)")}
+    # gran/hooke/history kn = 2000 N/m, γn = 50 1/s: a damped spring of m* = m/2, half a period
+    for key, mass in ((small, 2.5 * math.pi * 0.002**2), (large, 1.0e-4)):  # density/disc 2.5 kg/m²; mass 1e-4 kg
+        m_eff = mass / 2
+        expected = math.pi / math.sqrt(2000 / m_eff - (50 / 2) ** 2)
+        assert pairs[key]["contact_time"] == pytest.approx(expected, rel=1e-3)
+    notes = " ".join(data["notes"])
+    assert "set … density/disc" in notes and "set … mass" in notes
+    assert data["velocity_source"].startswith("set … vx vy vz velocities, the largest relative speed 2 m/s")
+
+
+def test_a_diameter_without_a_density_says_what_is_missing(dtcalc, tmp_path):
+    text = (CORPUS / "disc_drop_2d.lammps").read_text().replace("set\t\ttype 2 mass 1.0e-4\n", "")
+    path = tmp_path / "in.nomass"
+    path.write_text(text)
+    run = dtcalc("check", str(path))
+    assert run.exit_code == 2 and run.stderr.count("\n") == 1, run.stderr
+    assert "in.nomass:15: type 2: its diameter is set here, but no set … density, density/disc or mass" in run.stderr
+
+
+def test_latin1_bytes_in_comments_are_comments(dtcalc):
+    raw = (CORPUS / "latin1_comments.liggghts").read_bytes()
+    assert b"\xe9" in raw and b"\xe9" in raw.split(b"#")[-1]  # the deck's é, inside comments
+    data, _ = check(dtcalc, "latin1_comments.liggghts")
+    assert data["timestep"] == 5e-6
+    for pair in data["pairs"]:
+        assert pair["rayleigh_time"] == pytest.approx(rayleigh_time(0.001, 2500, 1e7, 0.3), rel=1e-3)
+
+
+def test_a_byte_that_is_not_utf8_outside_a_comment_is_refused_naming_the_line(dtcalc, tmp_path):
+    raw = (CORPUS / "latin1_comments.liggghts").read_bytes().replace(b"region ins ", b"region ins\xe9 ")
+    path = tmp_path / "in.bad"
+    path.write_bytes(raw)
+    run = dtcalc("check", str(path))
+    assert run.exit_code == 2 and run.stderr.count("\n") == 1, run.stderr
+    assert "in.bad:24: the byte 0xe9 is not UTF-8 text, outside a comment" in run.stderr
+    include = tmp_path / "in.main"
+    include.write_text("units si\ninclude in.bad\n")
+    run = dtcalc("check", str(include))
+    assert run.exit_code == 2 and "in.bad:24: the byte 0xe9" in run.stderr

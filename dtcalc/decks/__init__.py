@@ -22,7 +22,7 @@ from pathlib import Path
 from .lammps import LammpsCommands
 from .laws import not_yet_judged, refuse_not_yet_judged
 from .liggghts import LiggghtsCommands
-from .preprocess import Expression, split_words
+from .preprocess import Expression, deck_text, split_words
 from .reader import DeckReader
 from .records import ContactDescription, Deck, DeckWall, PairLaw, ParticleClass, Where
 
@@ -81,6 +81,7 @@ __all__ = [
     "PairLaw",
     "ParticleClass",
     "Where",
+    "deck_text",
     "not_yet_judged",
     "read_deck",
     "refuse_not_yet_judged",

@@ -258,6 +258,31 @@ def split_words(line: str) -> list[str]:
     return words
 
 
+def deck_text(data: bytes, name: str) -> str:
+    """The text of a deck read as bytes, as the engines read it: a byte that is not UTF-8 inside a comment is
+    part of the comment (replaced); outside one it is refused, naming the file and the line."""
+    if b"\x00" in data:
+        return data.decode("utf-8", errors="replace")  # refused as binary by the reader, naming it so
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        pass
+    lines = []
+    for number, raw in enumerate(data.split(b"\n"), 1):
+        try:
+            lines.append(raw.decode("utf-8"))
+            continue
+        except UnicodeDecodeError as exc:
+            bad = exc.start
+        head = raw[:bad].decode("utf-8")  # the valid text before the first bad byte
+        code = strip_comment(head)
+        if len(code) == len(head):  # no comment has started before the byte
+            raise BadInputFile(name, number, f"the byte 0x{raw[bad]:02x} is not UTF-8 text, outside a comment: "
+                               "not an input deck dtcalc can read (save the file as UTF-8)")  # fmt: skip
+        lines.append(code + raw[len(code.encode("utf-8")) :].decode("utf-8", errors="replace"))
+    return "\n".join(lines)
+
+
 class Variable:
     """One ``variable``: its style, its (first) value or formula, where it was defined."""
 
@@ -503,10 +528,7 @@ class Preprocessor:
                 raise BadInputFile(
                     where.file, where.line, f"include: cannot read {words[1]}: {exc.strerror or exc}"
                 ) from None
-            try:
-                included = data.decode("utf-8")
-            except UnicodeDecodeError:
-                raise BadInputFile(where.file, where.line, f"include {words[1]}: not a text file") from None
+            included = deck_text(data, str(target))
             if "\x00" in included:
                 raise BadInputFile(where.file, where.line, f"include {words[1]}: the file is binary, not a deck")
             self.includes.append(str(target))
@@ -520,6 +542,7 @@ __all__ = [
     "Expression",
     "NotKnownHere",
     "Preprocessor",
+    "deck_text",
     "format_number",
     "split_words",
     "strip_comment",
