@@ -8,8 +8,8 @@ from pathlib import Path
 import click
 
 from ..check import DECK_FRACTION, DeckCheck, check_deck
-from ..decks import read_deck
-from ..errors import BadInputFile, ExitStatus
+from ..decks import deck_text, read_deck
+from ..errors import ExitStatus
 from ..output import render
 from . import Command
 from .console import Progress, emit, quiet_option, warn, warn_all
@@ -100,10 +100,7 @@ def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zer
         except OSError as exc:
             raise click.BadParameter(f"cannot read {deck}: {exc.strerror or exc}", param_hint="DECK") from None
         path = deck
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise BadInputFile(path or "<stdin>", 1, "the file is not UTF-8 text: not an input deck") from None
+    text = deck_text(data, path or "<stdin>")  # a non-UTF-8 byte in a comment is a comment, elsewhere refused
     parsed = read_deck(text, path, variables=dict(variables), strict=strict)
     with Progress("judging the pairs") as bar:
         result = check_deck(
