@@ -175,3 +175,22 @@ def test_a_byte_that_is_not_utf8_outside_a_comment_is_refused_naming_the_line(dt
     include.write_text("units si\ninclude in.bad\n")
     run = dtcalc("check", str(include))
     assert run.exit_code == 2 and "in.bad:24: the byte 0xe9" in run.stderr
+
+
+def test_a_servo_mesh_is_a_wall_and_a_zero_cohesion_energy_is_cohesionless(dtcalc):
+    data, _ = check(dtcalc, "uniaxial_servo.liggghts")
+    walls = [p["b"] for p in data["pairs"] if p["radius_b"] is None]
+    assert walls == ["bottom(zplane)", "plate(mesh)"]  # fix plate … mesh/surface/stress/servo, meshes plate
+    assert "mesh/surface/stress/servo vel_max 0.05 m/s" in data["velocity_source"]
+    assert "cohesionEnergyDensity 0 for types 1–1, 1–2, 2–2" in " ".join(data["notes"])
+    t_r = rayleigh_time(0.002, 2500, 5e6, 0.25)
+    for pair in data["pairs"]:
+        assert pair["model"] == "hertz" and pair["sticks"] in (False, None)
+        assert pair["rayleigh_time"] == pytest.approx(t_r, rel=1e-3)
+
+
+def test_coarse_graining_judges_the_grains_the_engine_simulates(dtcalc):
+    data, _ = check(dtcalc, "hopper_coarse_grained.liggghts")
+    assert {p["radius_a"] for p in data["pairs"]} == {pytest.approx(0.003, rel=1e-12)}  # 2 × the template's 1.5 mm
+    assert data["pairs"][0]["rayleigh_time"] == pytest.approx(rayleigh_time(0.003, 2500, 1e7, 0.3), rel=1e-3)
+    assert "coarsegraining 2: LIGGGHTS-PFM simulates grains of 2·r" in " ".join(data["notes"])

@@ -53,7 +53,7 @@ class _Reader(LiggghtsCommands, LammpsCommands, DeckReader):
 # commands only LIGGGHTS has: a deck with one of them is read with LIGGGHTS' rules for quotes
 LIGGGHTS_HINT = re.compile(
     r"^\s*(?:fix\s+\S+\s+\S+\s+(?:property/global|particletemplate/|particledistribution/|mesh/surface|insert/)"
-    r"|pair_style\s+gran(?:\s|$)|hard_particles\s)",
+    r"|pair_style\s+gran(?:\s|$)|hard_particles\s|coarsegraining\s)",
     re.M,
 )
 

@@ -109,6 +109,26 @@ class LiggghtsCommands:
         self.pair_style = PairLaw("liggghts", keys["model"], keys, where)
         return None
 
+    def c_coarsegraining(self, where, args):
+        """LIGGGHTS-PFM ``coarsegraining F [model_check error|warn]``: the engine simulates grains of F·r for the
+        templates' r (force->cg() in its contact models), with the same density; those grains are judged."""
+        self.need(where, args, 1, "coarsegraining FACTOR")
+        factor = self.positive(args[0], where, "coarsegraining")
+        if factor < 1:
+            self.fail(where, f"coarsegraining {args[0]}: a factor ≥ 1 expected")
+        self.coarse_graining = (factor, where)
+
+    def coarse_grained(self):
+        """The classes as the engine simulates them under ``coarsegraining F``: radii F·r, said so."""
+        if self.coarse_graining is None:
+            return
+        factor, where = self.coarse_graining
+        classes, self.classes = self.classes, []
+        for c in classes:
+            self.add_class(c.atom_type, c.radius * factor, c.density, c.where, c.note)
+        self.notes.append(f"{where}: coarsegraining {factor:g}: LIGGGHTS-PFM simulates grains of {factor:g}·r; "
+                          "judged at those radii")  # fmt: skip
+
     def f_property_global(self, where, fid, rest):
         self.need(where, rest, 2, "fix property/global NAME STYLE VALUES")
         name, style, values = rest[0], rest[1], rest[2:]
@@ -207,8 +227,10 @@ class LiggghtsCommands:
             self.need(where, keys["surface_vel"], 3, "surface_vel VX VY VZ")
             v = [self.si(self.number(w, where, "surface_vel"), "velocity") for w in keys["surface_vel"][:3]]
             self.speeds.append((math.sqrt(sum(x * x for x in v)), f"mesh surface_vel ({where})", "wall"))
-
-    f_mesh_surface_stress = f_mesh_surface_planar = f_mesh_surface_stress_deform = f_mesh_surface
+        if "vel_max" in keys:  # mesh/surface/stress/servo: the servo moves the wall at up to vel_max
+            self.need(where, keys["vel_max"], 1, "vel_max V")
+            v = abs(self.si(self.number(keys["vel_max"][0], where, "vel_max"), "velocity"))
+            self.speeds.append((v, f"mesh/surface/stress/servo vel_max ({where})", "wall"))
 
     def f_move_mesh(self, where, fid, rest):
         self.need(where, rest, 3, "fix move/mesh mesh NAME STYLE …")
@@ -321,6 +343,7 @@ class LiggghtsCommands:
         mat = lambda name, i, j: self.props[name][1][(i - 1) * n + (j - 1)] if name in self.props else None  # noqa: E731
         cohesion = keys.get("cohesion", "off")
         rolling = keys.get("rolling_friction", "off")
+        cohesionless = []
         for i in sorted(types):
             for j in sorted(types):
                 if j < i:
@@ -329,14 +352,22 @@ class LiggghtsCommands:
                           "restitution": mat("coefficientRestitution", i, j)}  # fmt: skip
                 if law.model == "hooke":
                     normal["characteristic_velocity"] = self._scalar("characteristicVelocity")
+                pair_cohesion = cohesion
+                if cohesion == "sjkr" and mat("cohesionEnergyDensity", i, j) == 0:  # no cohesive force at all
+                    pair_cohesion = "off"
+                    cohesionless.append(f"{i}–{j}")
                 self.contacts[(i, j)] = ContactDescription(
                     f"pair_style gran model {law.model}", NORMAL_MODELS[law.model], normal, "restitution",
                     normal["restitution"], keys.get("tangential", "history"), {}, mat("coefficientFriction", i, j),
-                    None if cohesion == "off" else cohesion,
-                    None if cohesion == "off" else mat("cohesionEnergyDensity", i, j),
+                    None if pair_cohesion == "off" else cohesion,
+                    None if pair_cohesion == "off" else mat("cohesionEnergyDensity", i, j),
                     () if rolling == "off" else (f"rolling_friction {rolling}",), law.where,
                     bool(law.coefficients.get("limitForce")),
                 )  # fmt: skip
+        if cohesionless:
+            self.notes.append(f"{self.props['cohesionEnergyDensity'][2]}: cohesionEnergyDensity 0 for types "
+                              f"{', '.join(cohesionless)}: cohesion sjkr adds no force there (cohesion_model_sjkr.h: "
+                              "F = k·A), judged as cohesionless contacts")  # fmt: skip
         self.liggghts_walls_own_laws()
 
     def liggghts_walls_own_laws(self):

@@ -35,7 +35,7 @@ IGNORED_FIXES = {
     "couple/cfd", "couple/cfd/force", "couple/cfd/force/implicit", "couple/cfd/convection",
     "couple/cfd/parcels", "couple/cfd/dissolve", "massflow/mesh", "massflow/mesh/sieve", "wear/ms",
     "wear/finnie", "deform/check", "recenter", "dt/reset", "temp/rescale", "ttm", "external", "halt",
-    "mesh/surface/stress/servo", "contactproperty/atom", "contactproperty/atom/wall", "sph/density/continuity",
+    "contactproperty/atom", "contactproperty/atom/wall", "sph/density/continuity",
     "nve/sphere/omp", "buoyancy", "drag", "lineforce", "planeforce", "orient", "wall/reflect", "bond/break",
     "bond/create", "remove", "continuum/weighted", "property/atom/lammps", "pair/tracker", "ave/grid",
 }  # fmt: skip
@@ -139,6 +139,7 @@ class DeckReader:
         self.hard_particles = False
         self.soft_particles = False
         self.inserting = False  # an insertion fix: the atom count changes during runs
+        self.coarse_graining = None  # LIGGGHTS-PFM coarsegraining: (factor, where)
 
     # -- errors and values
 
@@ -384,6 +385,8 @@ class DeckReader:
         if style in REFUSED_FIXES:
             self.fail(where, f"fix {style}: {REFUSED_FIXES[style]}, which dtcalc cannot judge")
         handler = getattr(self, "f_" + style.replace("/", "_"), None)
+        if handler is None and style.startswith("mesh/surface"):  # every variant (stress, servo, deform, …) is a mesh
+            handler = self.f_mesh_surface
         if handler is not None:
             return handler(where, fid, rest)
         if style in IGNORED_FIXES or style.startswith(("ave/", "couple/cfd", "heat/", "wear/")):
@@ -628,6 +631,7 @@ class DeckReader:
                 self.fail(self.restart, "read_restart: the restart's particles are binary and not read, and the deck "
                           "defines no particles of its own to judge")  # fmt: skip
             self.fail(where, "no particles: no particletemplate/sphere, fix pour, read_data or create_atoms with set")
+        self.coarse_grained()
         self.finish_engine()
         self.region_wall_speeds()
         particles = [s for s in self.speeds if s[2] == "particle"]
