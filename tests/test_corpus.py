@@ -191,6 +191,7 @@ def test_a_servo_mesh_is_a_wall_and_a_zero_cohesion_energy_is_cohesionless(dtcal
 
 def test_coarse_graining_judges_the_grains_the_engine_simulates(dtcalc):
     data, _ = check(dtcalc, "hopper_coarse_grained.liggghts")
-    assert {p["radius_a"] for p in data["pairs"]} == {pytest.approx(0.003, rel=1e-12)}  # 2 × the template's 1.5 mm
+    for pair in data["pairs"]:
+        assert pair["radius_a"] == pytest.approx(0.003, rel=1e-12)  # 2 × the template's 1.5 mm
     assert data["pairs"][0]["rayleigh_time"] == pytest.approx(rayleigh_time(0.003, 2500, 1e7, 0.3), rel=1e-3)
     assert "coarsegraining 2: LIGGGHTS-PFM simulates grains of 2·r" in " ".join(data["notes"])
