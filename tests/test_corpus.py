@@ -195,3 +195,25 @@ def test_coarse_graining_judges_the_grains_the_engine_simulates(dtcalc):
         assert pair["radius_a"] == pytest.approx(0.003, rel=1e-12)  # 2 × the template's 1.5 mm
     assert data["pairs"][0]["rayleigh_time"] == pytest.approx(rayleigh_time(0.003, 2500, 1e7, 0.3), rel=1e-3)
     assert "coarsegraining 2: LIGGGHTS-PFM simulates grains of 2·r" in " ".join(data["notes"])
+
+
+def test_the_free_fall_ends_at_the_first_wall_below_the_insertion_region(dtcalc):
+    data, _ = check(dtcalc, "settling_bed_tall_box.liggghts")  # a 455 m box; the beads fall from z = 0.04 m
+    assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.04), rel=1e-12)
+    assert "free fall from the top of the insertion region ins to the wall floor(zplane) below it, 0.04 m" in (
+        data["velocity_source"]
+    )
+    assert not any("free-fall estimate" in w for w in data["warnings"])
+
+
+def test_an_estimated_speed_above_30_m_s_is_warned_about_and_a_given_one_is_not(dtcalc, tmp_path):
+    text = (CORPUS / "settling_bed_tall_box.liggghts").read_text()
+    text = text.replace("0.018 0.002 0.04 units box", "0.018 400 450 units box")  # inserted 450 m up
+    path = tmp_path / "in.tall"
+    path.write_text(text)
+    run = dtcalc("check", str(path), "-f", "json")
+    data = json.loads(run.stdout)
+    assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 450), rel=1e-12)
+    assert any("comes from a free-fall estimate and is above 30 m/s" in w for w in data["warnings"])
+    run = dtcalc("check", str(path), "-f", "json", "--velocity", "40")
+    assert not any("free-fall estimate" in w for w in json.loads(run.stdout)["warnings"])

@@ -117,6 +117,9 @@ class DeckReader:
         self.created_types: set[int] = set()
         self.gravity = None
         self.gravity_axis = 2
+        self.gravity_down = True  # gravity towards lower coordinates along its axis
+        self.insertion_regions: list[tuple[str, Where]] = []  # the regions particles are inserted in
+        self.planes: list[tuple[int, float, str]] = []  # (axis, position, label) of each plane wall
         self.speeds: list[tuple[float, str, str]] = []  # (speed, where it came from, "particle"|"wall")
         self.regions: dict[str, tuple[list[float], Where]] = {}
         self.region_shapes: dict = {}  # name → dtcalc.decks.regions.Region, for region walls
@@ -382,6 +385,10 @@ class DeckReader:
         fid, style, rest = args[0], args[2], args[3:]
         self.group_of_fix = args[1]
         self.inserting = self.inserting or style.startswith(("insert/", "pour", "deposit"))
+        if style.startswith(("insert/", "pour", "deposit")) and "region" in rest[:-1]:
+            self.insertion_regions.append((rest[rest.index("region") + 1], where))
+        if style.startswith("wall/gran"):
+            self.wall_planes(fid, rest)
         if style in REFUSED_FIXES:
             self.fail(where, f"fix {style}: {REFUSED_FIXES[style]}, which dtcalc cannot judge")
         handler = getattr(self, "f_" + style.replace("/", "_"), None)
@@ -396,6 +403,42 @@ class DeckReader:
             return self.insertion(where, rest)
         self.unknown(where, f"fix {style}")
         return None
+
+    def wall_planes(self, fid, rest):
+        """The positions of a plane wall (LIGGGHTS ``primitive type T zplane Z``, LAMMPS ``zplane LO HI``), for
+        the free fall to the first wall below the insertion region."""
+        for axis, name in enumerate(("xplane", "yplane", "zplane")):
+            if name in rest:
+                for word in rest[rest.index(name) + 1 : rest.index(name) + 3]:
+                    if is_number(word):
+                        self.planes.append((axis, self.si(float(word), "length"), f"{fid}({name})"))
+
+    def fall_height(self):
+        """(height, where, what) of the free fall: from the top of the insertion region to the first plane wall
+        below it, else to the domain floor; over the domain height where no insertion region is read."""
+        box = self.box or next(iter(self.regions.values()), None)
+        axis, down = self.gravity_axis, self.gravity_down
+        regions = [(self.regions[name], name) for name, _ in self.insertion_regions if name in self.regions]
+        if not regions:
+            if box is None:
+                return None
+            bounds, bwhere = box
+            return abs(bounds[2 * axis + 1] - bounds[2 * axis]), bwhere
+        sign = 1.0 if down else -1.0  # heights measured against gravity
+        (bounds, rwhere), name = max(regions, key=lambda r: sign * r[0][0][2 * axis + (1 if down else 0)])
+        top = sign * bounds[2 * axis + (1 if down else 0)]
+        bottom = sign * bounds[2 * axis + (0 if down else 1)]
+        below = [(sign * p, label) for a, p, label in self.planes if a == axis and sign * p <= bottom]
+        if below:
+            stop, label = max(below)
+            what = f"from the top of the insertion region {name} to the wall {label} below it,"
+        elif box is not None:
+            stop = sign * box[0][2 * axis + (0 if down else 1)]
+            meshes = "; the meshes' heights are not read" if self.meshes else ""
+            what = f"from the top of the insertion region {name} to the domain floor (no plane wall below it{meshes}),"
+        else:
+            return None
+        return top - stop, rwhere, what
 
     def f_check_timestep_gran(self, where, fid, rest):
         """fix ID group check/timestep/gran nevery fraction_rayleigh fraction_hertz: the deck's own limits."""
@@ -465,6 +508,7 @@ class DeckReader:
             direction = [0.0, 1.0, 0.0]
         if direction is not None and any(abs(d) > 0 for d in direction):
             self.gravity_axis = max(range(3), key=lambda k: abs(direction[k]))
+            self.gravity_down = direction[self.gravity_axis] < 0
         self.gravity = (g, where)
 
     def insertion(self, where, rest):
@@ -636,12 +680,7 @@ class DeckReader:
         self.region_wall_speeds()
         particles = [s for s in self.speeds if s[2] == "particle"]
         fastest = max(particles) if particles else None  # the older single insertion speed, (speed, source)
-        height = None
-        box = self.box or next(iter(self.regions.values()), None)
-        if box is not None:
-            bounds, bwhere = box
-            axis = self.gravity_axis
-            height = (abs(bounds[2 * axis + 1] - bounds[2 * axis]), bwhere)
+        height = self.fall_height()
         return Deck(
             self.name, self.pair_style.engine, self.units, self.timestep, self.timestep_where, tuple(self.classes),
             tuple(self.walls), self.pair_style, dict(self.granular_coeffs), self._per_type("youngsModulus"),
