@@ -296,9 +296,10 @@ def estimate_velocity(deck: Deck) -> tuple[float, str]:
         parts.append(f"{source.split(' (')[0]} {v:g} {speed} ({source.split(' (', 1)[1]}")
     if deck.gravity is not None and deck.height is not None:
         g, gwhere = deck.gravity
-        h, hwhere = deck.height
+        h, hwhere, *what = deck.height  # (what: the fall's ends, where the deck reads them)
         v2 += 2.0 * g * h
-        parts.append(f"free fall over the domain height {h:g} {length} (g = {g:g} {accel}, {gwhere}; {hwhere})")
+        what = what[0] if what else "over the domain height"
+        parts.append(f"free fall {what} {h:g} {length} (g = {g:g} {accel}, {gwhere}; {hwhere})")
     v = math.sqrt(v2)
     if walls:
         w, source, _ = max(walls)
@@ -797,7 +798,8 @@ def judge_deck(
     work.done()
     return DeckCheck(
         deck, velocity, source, error, rows, governing, friction and any(judged_t), fraction, known, recommended,
-        limit, recheck, skin_warnings(deck, velocity) + overlap_warnings(checks, laws, velocity, deck.units) + tuple(
+        limit, recheck, skin_warnings(deck, velocity) + estimate_warnings(deck, velocity, source)
+        + overlap_warnings(checks, laws, velocity, deck.units) + tuple(
             f"{checks[i].a} – {checks[i].b}: its {laws[i].name} collision sticks at the impact speed {velocity:.4g} "
             f"{'σ/τ' if deck.units == 'lj' else 'm/s'}: no rebound, so no error of the step to judge; not judged "
             "(the recommended step is the other pairs', capped at every pair's stability limit)" for i in sorted(sticks)
@@ -822,6 +824,20 @@ def overlap_warnings(checks, laws, velocity, units) -> tuple[str, ...]:
                 f"half the smaller radius ({smaller:g} {length}): the law is stretched past a collision of spheres"
             )
     return tuple(out)
+
+
+ESTIMATE_WARNING = 30.0  # m/s: an impact speed estimated from a free fall above this is warned about
+
+
+def estimate_warnings(deck: Deck, velocity: float, source: str) -> tuple[str, ...]:
+    """An impact speed above 30 m/s that comes from a free-fall estimate (not --velocity, not the deck's own
+    velocities alone): most likely a fall over a tall box the grains never make; said so."""
+    if deck.units == "lj" or "free fall" not in source or not velocity > ESTIMATE_WARNING:
+        return ()
+    return (
+        f"the impact speed {velocity:.4g} m/s comes from a free-fall estimate and is above {ESTIMATE_WARNING:g} m/s: "
+        "implausible for most granular flows (is the fall that long?); give --velocity",
+    )
 
 
 def skin_warnings(deck: Deck, velocity: float) -> tuple[str, ...]:
