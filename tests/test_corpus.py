@@ -217,3 +217,16 @@ def test_an_estimated_speed_above_30_m_s_is_warned_about_and_a_given_one_is_not(
     assert any("comes from a free-fall estimate and is above 30 m/s" in w for w in data["warnings"])
     run = dtcalc("check", str(path), "-f", "json", "--velocity", "40")
     assert not any("free-fall estimate" in w for w in json.loads(run.stdout)["warnings"])
+
+
+def test_a_verify_command_carries_only_what_the_deck_gives(dtcalc):
+    # gran/hertz/history and gran/hooke/history give springs, no Young's modulus or Poisson's ratio
+    for name in ("two_spheres_thermo.lammps", "disc_drop_2d.lammps"):
+        data, _ = check(dtcalc, name)
+        for pair in data["pairs"]:
+            words = pair["verify_command"].split()
+            assert "--youngs" not in words and "--poisson" not in words and "--youngs-b" not in words
+            assert "--stiffness" in words
+    data, _ = check(dtcalc, "latin1_comments.liggghts")  # LIGGGHTS hertz: E and ν are the deck's
+    words = data["pairs"][0]["verify_command"].split()
+    assert words[words.index("--youngs") + 1] == "10000000.0"
