@@ -244,6 +244,9 @@ def verify_command(
         if pair.b_is_fixed:
             words.append("--fixed-b")
         options.update(radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson)
+    if not c.material:  # a spring the deck gives, no material: only what the deck gives (no steel defaults)
+        for name in ("youngs", "poisson", "youngs_b", "poisson_b"):
+            options.pop(name, None)
     if law is None:  # one of the paper's two laws: ζ and, for a spring, its kn
         model = c.model
         options.update(restitution=c.restitution, stiffness=c.stiffness)
