@@ -230,3 +230,18 @@ def test_a_verify_command_carries_only_what_the_deck_gives(dtcalc):
     data, _ = check(dtcalc, "latin1_comments.liggghts")  # LIGGGHTS hertz: E and ν are the deck's
     words = data["pairs"][0]["verify_command"].split()
     assert words[words.index("--youngs") + 1] == "10000000.0"
+
+
+def test_liggghts_hooke_stiffness_is_the_spring_and_dashpot_the_deck_gives(dtcalc):
+    data, _ = check(dtcalc, "chute_hooke_stiffness.liggghts")
+    mass = 2500 * 4 / 3 * math.pi * 0.002**3
+    for pair, m_eff in zip(data["pairs"], (mass / 2, mass), strict=True):  # bead–bead, bead–base
+        # normal_model_hooke_stiffness.h: F = kn·δ − m*·gamman·v_n, kn = 2e5 N/m, gamman = 500 1/s
+        omega = math.sqrt(2.0e5 / m_eff - (500 / 2) ** 2)
+        assert pair["contact_time"] == pytest.approx(math.pi / omega, rel=1e-3)
+        assert pair["restitution"] == pytest.approx(math.exp(-250 * math.pi / omega), rel=1e-3)
+        assert pair["rayleigh_time"] is None  # no Young's modulus in the deck
+        words = pair["verify_command"].split()
+        assert float(words[words.index("--tangential-stiffness") + 1]) == pytest.approx(2.0 / 7.0 * 2.0e5)
+        assert float(words[words.index("--tangential-damping") + 1]) == pytest.approx(250 * m_eff, rel=1e-12)
+    assert data["friction_judged"] is True

@@ -11,18 +11,21 @@ from .records import ContactDescription, DeckWall, PairLaw
 # material properties the laws dtcalc reads use
 READ_PROPERTIES = {"youngsModulus", "poissonsRatio", "coefficientRestitution", "coefficientFriction",
                    "characteristicVelocity", "cohesionEnergyDensity", "coefficientRollingFriction",
-                   "coefficientRollingViscousDamping", "coefficientRollingStiffness"}  # fmt: skip
+                   "coefficientRollingViscousDamping", "coefficientRollingStiffness",
+                   "kn", "kt", "gamman", "gammat", "gamman_abs", "gammat_abs"}  # fmt: skip
+# model hooke/stiffness's own properties (normal_model_hooke_stiffness.h); ignored under the other models
+STIFFNESS_PROPERTIES = ("kn", "kt", "gamman", "gammat", "gamman_abs", "gammat_abs")
 # material properties of models that do not set the step: ignored
 OTHER_PROPERTIES = {
     "thermalConductivity", "thermalCapacity", "k_finnie", "coefficientMaxElasticStiffness",
     "coefficientAdhesionStiffness", "coefficientPlasticityDepth", "coefficientUnloadingStiffness", "liquidDensity",
     "surfaceTension", "contactAngle", "fluidViscosity", "minSeparationDistanceRatio", "maxSeparationDistanceRatio",
-    "coefficientRestitutionLiquid", "coefficientFrictionLiquid", "kn", "kt", "gamman", "gammat", "gamman_abs",
-    "gammat_abs", "youngsModulusOriginal", "coefficientRollingFrictionWall", "cohesionEnergyDensityWall",
+    "coefficientRestitutionLiquid", "coefficientFrictionLiquid",
+    "youngsModulusOriginal", "coefficientRollingFrictionWall", "cohesionEnergyDensityWall",
     "wearCoefficient", "hardness", "thermalExpansion", "heatTransferCoefficient", "emissivity",
     "coefficientBondStiffness", "coefficientCoulombFriction", "initialLiquidContent",
 }  # fmt: skip
-NORMAL_MODELS = {"hertz": "hertz", "hooke": "hooke/characteristic"}
+NORMAL_MODELS = {"hertz": "hertz", "hooke": "hooke/characteristic", "hooke/stiffness": "hooke"}
 REFUSED_MODELS = {"hooke/hysteresis": "a hysteretic (plastic) contact", "hertz/break": "breaking contacts",
                   "hooke/break": "breaking contacts", "edinburgh": "an elasto-plastic adhesive contact",
                   "luding": "an elasto-plastic adhesive contact", "thornton": "an elasto-plastic contact",
@@ -57,9 +60,9 @@ class LiggghtsCommands:
                 continue
             if word in ("primitive", "mesh", "n_meshes", "meshes", "type"):
                 break
-            if word == "limitForce":  # the normal force kept ≥ 0 (normal_model_hertz.h / hooke.h)
-                self.need(where, words[i + 1 :], 1, f"{what} limitForce on|off")
-                keys["limitForce"] = words[i + 1] == "on"
+            if word in ("limitForce", "absolute_damping", "tangential_damping"):  # normal_model_*.h settings
+                self.need(where, words[i + 1 :], 1, f"{what} {word} on|off")  # limitForce: the normal force ≥ 0
+                keys[word] = words[i + 1] == "on"
                 i += 2
                 continue
             keys.setdefault("options", []).append(word)
@@ -70,7 +73,7 @@ class LiggghtsCommands:
         if model in REFUSED_MODELS:
             self.fail(where, f"{what} model {model}: {REFUSED_MODELS[model]}, which dtcalc cannot judge")
         if model not in NORMAL_MODELS:
-            self.fail(where, f"{what} model {model}: dtcalc reads the hertz and hooke models")
+            self.fail(where, f"{what} model {model}: dtcalc reads the hertz, hooke and hooke/stiffness models")
         surface = keys.get("surface", "default")
         if surface in REFUSED_SURFACES:
             self.fail(where, f"{what} surface {surface}: {REFUSED_SURFACES[surface]}, which dtcalc cannot judge")
@@ -159,7 +162,8 @@ class LiggghtsCommands:
         else:
             self.fail(where, f"fix property/global {name} {style}: peratomtype, peratomtypepair or scalar expected")
         kind = {"youngsModulus": "pressure", "characteristicVelocity": "velocity",
-                "cohesionEnergyDensity": "energy density"}.get(name)  # fmt: skip
+                "cohesionEnergyDensity": "energy density", "kn": "stiffness", "kt": "stiffness",
+                "gamman_abs": "mass/time", "gammat_abs": "mass/time"}.get(name)  # fmt: skip
         if kind:
             numbers = [self.si(v, kind) for v in numbers]
         checks = {"youngsModulus": (0, math.inf), "poissonsRatio": (-1, 0.5), "coefficientRestitution": (0, 1),
@@ -291,6 +295,11 @@ class LiggghtsCommands:
 
     def check_liggghts(self):
         law = self.pair_style
+        if law.model == "hooke/stiffness":
+            return self.check_hooke_stiffness()
+        for name in STIFFNESS_PROPERTIES:
+            if name in self.props:
+                self.ignore(f"property {name} (model {law.model})")
         for name in ("youngsModulus", "poissonsRatio", "coefficientRestitution"):
             if name not in self.props:
                 self.fail(law.where, f"pair_style gran needs fix … property/global {name}")
@@ -332,6 +341,41 @@ class LiggghtsCommands:
                 "with 'youngsModulus >= 5e6 required'; judged as written"
             )
         self.describe_liggghts(types)
+
+    def check_hooke_stiffness(self):
+        """``model hooke/stiffness`` (normal_model_hooke_stiffness.h): F = kn·δ − γn·v_n with kn, kt, γn, γt per
+        type pair; γ = m*·gamman (``absolute_damping on``: gamman_abs itself); γt 0 with ``tangential_damping
+        off``. No Young's modulus: the pairs have no Rayleigh time."""
+        law = self.pair_style
+        keys = law.coefficients
+        absolute = bool(keys.get("absolute_damping"))
+        names = ("kn", "kt", "gamman_abs", "gammat_abs") if absolute else ("kn", "kt", "gamman", "gammat")
+        for name in names:
+            if name not in self.props:
+                self.fail(law.where, f"model hooke/stiffness needs fix … property/global {name} peratomtypepair")
+        n = math.isqrt(len(self.props["kn"][1]))
+        types = {c.atom_type for c in self.classes} | {w.atom_type for w in self.walls}
+        for t in types:
+            if not 1 <= t <= n:
+                self.fail(self.props["kn"][2], f"type {t} has no kn (the matrix has {n} types)")
+        mat = lambda name, i, j: self.props[name][1][(i - 1) * n + (j - 1)] if name in self.props else None  # noqa: E731
+        rolling = keys.get("rolling_friction", "off")
+        damping = "velocity" if absolute else "mass_velocity"
+        for i in sorted(types):
+            for j in sorted(types):
+                if j < i:
+                    continue
+                gamma_n, gamma_t = mat(names[2], i, j), mat(names[3], i, j)
+                if keys.get("tangential_damping") is False:
+                    gamma_t = 0.0
+                tangential = {"kt": mat("kt", i, j), "gammat": gamma_t, "absolute": absolute}
+                self.contacts[(i, j)] = ContactDescription(
+                    "pair_style gran model hooke/stiffness", "hooke", {"kn": mat("kn", i, j)}, damping, gamma_n,
+                    keys["tangential"], tangential, mat("coefficientFriction", i, j), None, None,
+                    () if rolling == "off" else (f"rolling_friction {rolling}",), law.where,
+                    bool(keys.get("limitForce")),
+                )  # fmt: skip
+        self.liggghts_walls_own_laws()
 
     def describe_liggghts(self, types):
         """One :class:`ContactDescription` per pair of types the deck's classes and walls meet."""
