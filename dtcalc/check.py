@@ -188,6 +188,8 @@ def is_papers(contact) -> bool:
     granular_wall = contact.style.startswith(("fix wall/gran granular", "fix wall/gran/region granular"))
     if granular_wall and contact.normal != "hooke":
         return False  # LAMMPS' granular wall mixes the modulus as E/(2(1 − ν)), not as E*: its own law
+    if contact.style.endswith("model hooke/stiffness"):
+        return False  # LIGGGHTS hooke/stiffness: kn, γn per type pair, no material: its own law
     return not_yet_judged(contact) is None and not contact.limit
 
 
@@ -196,7 +198,7 @@ def _deck_law_check(deck, ci, other, contact, second, label_b, is_wall) -> PairC
     from .decks.models import law_of
 
     c = contact.normal_coefficients
-    if deck.engine == "liggghts":
+    if deck.engine == "liggghts" and deck.youngs is not None:  # (hooke/stiffness has no material)
         ti, tj = ci.atom_type, other.atom_type
         youngs_a, nu_a, youngs_b, nu_b = deck.youngs[ti], deck.poisson[ti], deck.youngs[tj], deck.poisson[tj]
         e = deck.restitution[(min(ti, tj), max(ti, tj))] if (min(ti, tj), max(ti, tj)) in deck.restitution else (
