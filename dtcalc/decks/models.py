@@ -102,6 +102,9 @@ def tangential_parts_of(contact, law, pair) -> TangentialParts | None:
     if mu <= 0.0 or t in (None, "none", "off") or t in UNJUDGED_TANGENTIAL:
         return None
     coeffs = contact.tangential_coefficients or {}
+    if t == "history" and "gammat" in coeffs:  # LIGGGHTS hooke/stiffness: kt, γt = m*·gammat (or gammat_abs)
+        gamma_t = coeffs["gammat"] * (1.0 if coeffs.get("absolute") else float(pair.effective_mass))
+        return TangentialParts("history", mu, coeffs["kt"], gamma_t)
     if (t == "history" and contact.style.startswith("pair_style gran model")) or contact.damping == "restitution":
         if contact.normal == "hooke/characteristic":  # LIGGGHTS hooke: k_t = kn, γ_t = γn (tangential_model_history.h)
             return TangentialParts("history", mu, float(law.stiffness), float(law.damping))
