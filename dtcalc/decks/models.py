@@ -46,6 +46,13 @@ def law_of(contact, pair, restitution=None):
         return make_law("hertz", pair, restitution=restitution, **cohesion), end
     if contact.normal == "hooke/characteristic":  # LIGGGHTS model hooke
         return make_law("linear", pair, restitution=restitution, stiffness=liggghts_hooke_kn(pair, c), **cohesion), end
+    if contact.damping == "coeff_restitution":  # LAMMPS 2023+ (gran_sub_mod_damping.cpp): −damp·√(m*·Fn/δ)·v_n,
+        # damp = −2 ln e/√(π² + ln²e) (hooke), −√5 ln e/√(π² + ln²e) (else): the paper's eqs 9 and 14 exactly, with
+        # LAMMPS' E_mix = 1/((1 − ν₁²)/E₁ + (1 − ν₂²)/E₂), the paper's E*
+        e = contact.damping_coefficient
+        if contact.normal == "hooke":
+            return make_law("linear", pair, restitution=e, stiffness=c["kn"]), end
+        return make_law("hertz", pair, restitution=e), end
     if contact.normal == "hertz/history":  # gran/hertz/history: √(δR*)·(kn·δ − m*·γn·v)
         law = make_law("hertz", pair, stiffness=c["kn"], damping="viscoelastic",
                        damping_coefficient=contact.damping_coefficient)  # fmt: skip
@@ -102,7 +109,7 @@ def tangential_parts_of(contact, law, pair) -> TangentialParts | None:
     if mu <= 0.0 or t in (None, "none", "off") or t in UNJUDGED_TANGENTIAL:
         return None
     coeffs = contact.tangential_coefficients or {}
-    if t == "history" and "gammat" in coeffs:  # LIGGGHTS hooke/stiffness: kt, γt = m*·gammat (or gammat_abs)
+    if t == "history" and contact.style.endswith("hooke/stiffness"):  # LIGGGHTS: kt, γt = m*·gammat (or gammat_abs)
         gamma_t = coeffs["gammat"] * (1.0 if coeffs.get("absolute") else float(pair.effective_mass))
         return TangentialParts("history", mu, coeffs["kt"], gamma_t)
     if (t == "history" and contact.style.startswith("pair_style gran model")) or contact.damping == "restitution":
