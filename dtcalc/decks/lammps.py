@@ -17,7 +17,9 @@ GRAN_USAGE = "KN KT GAMMAN GAMMAT XMU DAMPFLAG"
 NORMAL = {"hooke": ("kn", "damping"), "hertz": ("kn", "damping"), "hertz/material": ("youngs", "damping", "poisson"),
           "dmt": ("youngs", "damping", "poisson", "surface_energy"),
           "jkr": ("youngs", "damping", "poisson", "surface_energy")}  # fmt: skip
-DAMPING = {"velocity": "mass/time", "mass_velocity": "1/time", "viscoelastic": "1/(time*length)", "tsuji": None}
+DAMPING = {"velocity": "mass/time", "mass_velocity": "1/time", "viscoelastic": "1/(time*length)", "tsuji": None,
+           "coeff_restitution": None}  # (LAMMPS 2023+: the damping giving a restitution, gran_sub_mod_damping.cpp)
+HEAT = {"none": 0, "area": 1, "radius": 1}  # LAMMPS 2023+ pair granular `heat` models: their coefficients
 TANGENTIAL = {"linear_nohistory": ("damping_ratio", "friction"), "linear_history": ("kt", "damping_ratio", "friction"),
               "mindlin": ("kt", "damping_ratio", "friction"), "mindlin_rescale": ("kt", "damping_ratio", "friction"),
               "mindlin/force": ("kt", "damping_ratio", "friction"),
@@ -165,6 +167,13 @@ class LammpsCommands:
                 not_judged.append(f"{word} {sub}")
                 self.not_judged.setdefault(f"{word} {sub}", None)
                 i += 2 + table[sub]
+            elif word == "heat":  # heat transfer (gran_sub_mod_heat.cpp): not judged, as no heat is
+                self.need(where, words[i + 1 :], 1, "heat none|area|radius …")
+                if words[i + 1] not in HEAT:
+                    self.fail(where, f"{what}: heat {words[i + 1]}: LAMMPS' {', '.join(HEAT)}")
+                self.need(where, words[i + 2 :], HEAT[words[i + 1]], f"heat {words[i + 1]} coefficients")
+                self.ignore("heat transfer (pair granular heat)")
+                i += 2 + HEAT[words[i + 1]]
             elif word == "limit_damping":
                 i += 1
             else:
@@ -181,6 +190,11 @@ class LammpsCommands:
             self.fail(where, f"{what}: Poisson's ratio {normal['poisson']:g} out of (−1, 0.5]")
         if damping == "tsuji" and not 0 <= normal["damping"] <= 1:
             self.fail(where, f"{what}: damping tsuji: its coefficient is a restitution in [0, 1]")
+        if damping == "coeff_restitution" and not 0 < normal["damping"] <= 1:
+            self.fail(where, f"{what}: damping coeff_restitution: its coefficient is a restitution in (0, 1]")
+        if damping == "coeff_restitution" and model not in ("hooke", "hertz/material"):
+            self.fail(where, f"{what}: damping coeff_restitution with {model}: dtcalc reads it with hooke and "
+                      "hertz/material")  # fmt: skip
         if tangential_coeffs.get("kt") is not None:
             tangential_coeffs["kt"] = self.si(tangential_coeffs["kt"], "stiffness" if "linear" in tangential else
                                               "pressure")  # fmt: skip
