@@ -143,7 +143,7 @@ def test_set_density_disc_and_mass_give_the_particles_their_mass(dtcalc):
         assert pairs[key]["contact_time"] == pytest.approx(expected, rel=1e-3)
     notes = " ".join(data["notes"])
     assert "set … density/disc" in notes and "set … mass" in notes
-    assert data["velocity_source"].startswith("set … vx vy vz velocities, the largest relative speed 2 m/s")
+    assert data["velocity_source"].startswith("set … vx vy vz 2 m/s")  # set atom 2 vy -2.0
 
 
 def test_a_diameter_without_a_density_says_what_is_missing(dtcalc, tmp_path):
@@ -245,3 +245,17 @@ def test_liggghts_hooke_stiffness_is_the_spring_and_dashpot_the_deck_gives(dtcal
         assert float(words[words.index("--tangential-stiffness") + 1]) == pytest.approx(2.0 / 7.0 * 2.0e5)
         assert float(words[words.index("--tangential-damping") + 1]) == pytest.approx(250 * m_eff, rel=1e-12)
     assert data["friction_judged"] is True
+
+
+def test_lammps_2025_coeff_restitution_damping_and_heat_keywords(dtcalc):
+    # pair_coeff * * hertz/material 1e6 0.8 0.4 … damping coeff_restitution heat area 5.0
+    data, _ = check(dtcalc, "restitution_2025.lammps")
+    (pair,) = data["pairs"]
+    assert data["velocity"] == pytest.approx(2.0, rel=1e-12)  # velocity a1 set 0 0 1.0, a2 set 0 0 -1.0
+    # gran_sub_mod_damping.cpp: the damping that gives e = 0.8 for Hertz (−√5·ln e/√(π² + ln²e)·√(m*·Fn/δ))
+    assert pair["restitution"] == pytest.approx(0.8, rel=1e-5)
+    assert "heat transfer (pair granular heat)" in data["ignored"] and "fix heat/flow" in data["ignored"]
+    e_star = 1e6 / (2 * (1 - 0.4**2))  # LAMMPS' E_mix of two equal materials, the paper's E*
+    m_eff, r_eff = 2500 * 4 / 3 * math.pi * 0.002**3 / 2, 0.001
+    t_hertz = 2.8683 * (m_eff**2 / (r_eff * e_star**2 * 2.0)) ** 0.2  # undamped Hertz contact time at 2 m/s
+    assert pair["contact_time"] == pytest.approx(t_hertz, rel=0.05)  # damped at e = 0.8: a few % longer

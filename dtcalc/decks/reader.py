@@ -563,7 +563,7 @@ class DeckReader:
                     store[t] = (value, where) if key in ("diameter", "density") else (value, where, key)
         velocity = {axis: keys[f"v{axis}"] for axis in "xyz" if f"v{axis}" in keys}
         if velocity:
-            vector = self.set_velocities.setdefault((target, ident), [0.0, 0.0, 0.0, where])
+            vector = self.set_velocities.setdefault((target, ident), [0.0, 0.0, 0.0, where, "set … vx vy vz"])
             for k, axis in enumerate("xyz"):
                 if axis in velocity:
                     vector[k] = self.si(self.number(velocity[axis], where, f"set v{axis}"), "velocity")
@@ -583,8 +583,8 @@ class DeckReader:
         return mass / volume, where
 
     def set_speed(self):
-        """The largest speed of the atoms' ``set … vx vy vz`` velocities relative to each other or to a body at
-        rest (a wall, a particle given no velocity)."""
+        """The largest speed of the velocities given by ``set … vx vy vz`` and ``velocity GROUP set`` relative to
+        each other or to a body at rest (a wall, a particle given no velocity)."""
         vectors = list(self.set_velocities.values())
         if not vectors:
             return
@@ -595,7 +595,8 @@ class DeckReader:
                 if speed > best:
                     best, where = speed, a[3]
         if best > 0:
-            source = "set … vx vy vz velocities, the largest relative speed"
+            kinds = " and ".join(dict.fromkeys(v[4] for v in vectors))
+            source = kinds if len(vectors) == 1 else f"{kinds} velocities, the largest relative speed"
             self.speeds.append((best, f"{source} ({where})", "particle"))
 
     def c_velocity(self, where, args):
@@ -603,7 +604,7 @@ class DeckReader:
         if args[1] == "set":
             self.need(where, args, 5, "velocity GROUP set VX VY VZ")
             v = [0.0 if w == "NULL" else self.si(self.number(w, where, "velocity"), "velocity") for w in args[2:5]]
-            self.speeds.append((math.sqrt(sum(x * x for x in v)), f"velocity set ({where})", "particle"))
+            self.set_velocities[("velocity", args[0])] = [*v, where, "velocity set"]
         elif args[1] == "create":
             self.notes.append(f"{where}: velocity … create: a thermal speed, not read; give --velocity if it is "
                               "faster than the deck's other speeds")  # fmt: skip
