@@ -71,7 +71,7 @@ class Body(Record):
     youngs : float
         Young's modulus E, Pa (Table 1: 210e9).
     poisson : float
-        Poisson's ratio ν, in (−1, 0.5) (Table 1: 0.3).
+        Poisson's ratio ν, in (−1, 0.5] (Table 1: 0.3; 0.5 an incompressible solid).
     """
 
     __slots__ = ("density", "poisson", "radius", "youngs")

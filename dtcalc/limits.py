@@ -5,7 +5,7 @@ The command line's parameter types, :class:`~dtcalc.bodies.Body` and
 this table, so a range is written in one place and described the same way everywhere:
 
 >>> LIMITS["poisson"].describe()
-'in (-1, 0.5)'
+'in (-1, 0.5]'
 >>> check("radius", -1.0)
 Traceback (most recent call last):
 ...
@@ -101,7 +101,7 @@ _MODULUS = Limit(
     hint="a Young's modulus below 100 kPa is unusual for a DEM material; did you forget the unit? "
     "{text} is {text} Pa, write e.g. {text}GPa",
 )
-_POISSON = Limit("number", above=-1, below=0.5)
+_POISSON = Limit("number", above=-1, at_most=0.5)  # 0.5: incompressible (hydrogels)
 
 LIMITS: dict[str, Limit] = {
     "radius": _LENGTH,

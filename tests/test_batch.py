@@ -110,7 +110,7 @@ BAD = [
     ("radius,velocity\n0.03,abc\n", 2, "velocity: 'abc'"),
     ("radius,velocity\n0.03,nan\n", 2, "velocity"),
     ("radius,velocity\n3furlong,0.5\n", 2, "unknown unit 'furlong'"),
-    ("radius,velocity,poisson\n0.03,0.5,0.5\n", 2, "poisson: 0.5 is not allowed; it must be in (-1, 0.5)"),
+    ("radius,velocity,poisson\n0.03,0.5,0.6\n", 2, "poisson: 0.6 is not allowed; it must be in (-1, 0.5]"),
     ("radius,velocity,restitution\n0.03,0.5,0\n", 2, "restitution"),
     ("radius,velocity,model\n0.03,0.5,dem\n", 2, "model: 'dem'"),
     ("", 1, "empty"),

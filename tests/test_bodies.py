@@ -41,7 +41,7 @@ def test_elastic_wall_enters_effective_modulus():
 
 @pytest.mark.parametrize(
     ("field", "value"),
-    [("radius", 0.0), ("radius", -1.0), ("density", 0.0), ("youngs", -5.0), ("poisson", 0.5), ("poisson", -1.0)],
+    [("radius", 0.0), ("radius", -1.0), ("density", 0.0), ("youngs", -5.0), ("poisson", 0.51), ("poisson", -1.0)],
 )
 def test_body_rejects(field, value):
     kwargs = {"radius": 0.03, field: value}

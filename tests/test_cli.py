@@ -137,7 +137,7 @@ BAD_INPUTS = [
     (["linear", "--radius", "0.03", "--youngs", "-1GPa"], "--youngs"),
     (["hertz", "--radius", "0.03", "--velocity", "0"], "--velocity"),
     (["hertz", "--radius", "0.03", "--velocity", "-1m/s"], "--velocity"),
-    (["linear", "--radius", "0.03", "--poisson", "0.5"], "--poisson"),
+    (["linear", "--radius", "0.03", "--poisson", "0.51"], "--poisson"),
     (["linear", "--radius", "0.03", "--poisson", "-1"], "--poisson"),
     (["linear", "--radius", "0.03", "--restitution", "0"], "--restitution"),
     (["linear", "--radius", "0.03", "--restitution", "1.01"], "--restitution"),
@@ -175,7 +175,7 @@ def test_bad_input_is_one_line_exit_2(dtcalc, args, named):
     ("args", "allowed"),
     [
         (["linear", "--radius", "-1"], "> 0 m"),
-        (["linear", "--radius", "0.03", "--poisson", "0.7"], "(-1, 0.5)"),
+        (["linear", "--radius", "0.03", "--poisson", "0.7"], "(-1, 0.5]"),
         (["linear", "--radius", "0.03", "--restitution", "2"], "(0, 1]"),
         (["linear", "--radius", "0.03", "--error", "0"], "> 0 %"),
         (["hertz", "--radius", "0.03", "--velocity", "0"], "> 0 m/s"),

@@ -14,7 +14,7 @@ from dtcalc.units import parse_quantity
     ("name", "words"),
     [
         ("radius", "> 0 m"),
-        ("poisson", "in (-1, 0.5)"),
+        ("poisson", "in (-1, 0.5]"),
         ("restitution", "in (0, 1]"),
         ("onset_phase", "in [0, 1)"),
         ("error", "> 0 %"),
@@ -30,7 +30,7 @@ def test_ranges_describe_themselves(name, words):
     ("name", "bad", "good"),
     [
         ("radius", [0.0, -1.0, math.nan, math.inf], [1e-9, 3.0]),
-        ("poisson", [0.5, -1.0], [-0.99, 0.0, 0.49]),
+        ("poisson", [0.51, -1.0], [-0.99, 0.0, 0.49, 0.5]),
         ("restitution", [0.0, 1.01], [1e-9, 1.0]),
         ("onset_phase", [1.0, -1e-12], [0.0, 0.999]),
         ("tolerance", [-0.1], [0.0]),
