@@ -200,8 +200,9 @@ def test_coarse_graining_judges_the_grains_the_engine_simulates(dtcalc):
 def test_the_free_fall_ends_at_the_first_wall_below_the_insertion_region(dtcalc):
     data, _ = check(dtcalc, "settling_bed_tall_box.liggghts")  # a 455 m box; the beads fall from z = 0.04 m
     assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.04), rel=1e-12)
-    assert "free fall from the top of the insertion region ins to the wall floor(zplane) below it, 0.04 m" in (
-        data["velocity_source"]
+    assert (
+        "free fall from the top of the insertion region ins to the wall floor(zplane) below it, 0.04 m"
+        in (data["velocity_source"])
     )
     assert not any("free-fall estimate" in w for w in data["warnings"])
 
@@ -259,3 +260,12 @@ def test_lammps_2025_coeff_restitution_damping_and_heat_keywords(dtcalc):
     m_eff, r_eff = 2500 * 4 / 3 * math.pi * 0.002**3 / 2, 0.001
     t_hertz = 2.8683 * (m_eff**2 / (r_eff * e_star**2 * 2.0)) ** 0.2  # undamped Hertz contact time at 2 m/s
     assert pair["contact_time"] == pytest.approx(t_hertz, rel=0.05)  # damped at e = 0.8: a few % longer
+
+
+def test_a_poisson_ratio_of_one_half_is_read_and_its_rayleigh_time_is_finite(dtcalc):
+    data, _ = check(dtcalc, "hydrogel_nu_half.liggghts")
+    t_r = math.pi * 0.004 * math.sqrt(3 * 1050 / 1e5) / (0.1631 * 0.5 + 0.8766)  # G = E/3
+    assert rayleigh_time(0.004, 1050, 1e5, 0.5) == pytest.approx(t_r, rel=1e-12)
+    for pair in data["pairs"]:
+        assert pair["rayleigh_time"] == pytest.approx(t_r, rel=1e-3)
+    assert "Poisson's ratio 0.5 (incompressible)" in " ".join(data["notes"])

@@ -17,8 +17,9 @@ GRAN_USAGE = "KN KT GAMMAN GAMMAT XMU DAMPFLAG"
 NORMAL = {"hooke": ("kn", "damping"), "hertz": ("kn", "damping"), "hertz/material": ("youngs", "damping", "poisson"),
           "dmt": ("youngs", "damping", "poisson", "surface_energy"),
           "jkr": ("youngs", "damping", "poisson", "surface_energy")}  # fmt: skip
+# (coeff_restitution: LAMMPS 2023+, the damping giving a restitution, gran_sub_mod_damping.cpp)
 DAMPING = {"velocity": "mass/time", "mass_velocity": "1/time", "viscoelastic": "1/(time*length)", "tsuji": None,
-           "coeff_restitution": None}  # (LAMMPS 2023+: the damping giving a restitution, gran_sub_mod_damping.cpp)
+           "coeff_restitution": None}  # fmt: skip
 HEAT = {"none": 0, "area": 1, "radius": 1}  # LAMMPS 2023+ pair granular `heat` models: their coefficients
 TANGENTIAL = {"linear_nohistory": ("damping_ratio", "friction"), "linear_history": ("kt", "damping_ratio", "friction"),
               "mindlin": ("kt", "damping_ratio", "friction"), "mindlin_rescale": ("kt", "damping_ratio", "friction"),

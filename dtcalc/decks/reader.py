@@ -569,6 +569,16 @@ class DeckReader:
                     vector[k] = self.si(self.number(velocity[axis], where, f"set v{axis}"), "velocity")
             vector[3] = where
 
+    def incompressible_note(self):
+        """ν = 0.5 (an incompressible solid, LIGGGHTS' hydrogel tutorial): E* = E/(1 − ν²) and G = E/3 stay finite,
+        and so does the Rayleigh time; said so."""
+        nus = set(self.props.get("poissonsRatio", (None, []))[1])
+        nus |= {c.normal_coefficients.get("poisson") for c in self.contacts.values()}
+        if 0.5 in nus:
+            self.notes.append(f"{self.name}: Poisson's ratio 0.5 (incompressible): each body's E/(1 − ν²) = 4E/3 "
+                              "and G = E/3 stay finite, and so does the Rayleigh time, T_R = πR√(ρ/G)/(0.1631ν + "
+                              "0.8766) = πR√(3ρ/E)/0.9582")  # fmt: skip
+
     def density_of(self, t: int, radius: float):
         """The density of type ``t``'s spheres of ``radius``, and where it was set (None: not set): from
         ``set … density``, or a mass or a disc's areal density turned into the density of a sphere of that mass."""
@@ -678,6 +688,7 @@ class DeckReader:
             self.fail(where, "no particles: no particletemplate/sphere, fix pour, read_data or create_atoms with set")
         self.coarse_grained()
         self.finish_engine()
+        self.incompressible_note()
         self.region_wall_speeds()
         particles = [s for s in self.speeds if s[2] == "particle"]
         fastest = max(particles) if particles else None  # the older single insertion speed, (speed, source)
