@@ -168,13 +168,8 @@ class LammpsCommands:
                 not_judged.append(f"{word} {sub}")
                 self.not_judged.setdefault(f"{word} {sub}", None)
                 i += 2 + table[sub]
-            elif word == "heat":  # heat transfer (gran_sub_mod_heat.cpp): not judged, as no heat is
-                self.need(where, words[i + 1 :], 1, "heat none|area|radius …")
-                if words[i + 1] not in HEAT:
-                    self.fail(where, f"{what}: heat {words[i + 1]}: LAMMPS' {', '.join(HEAT)}")
-                self.need(where, words[i + 2 :], HEAT[words[i + 1]], f"heat {words[i + 1]} coefficients")
-                self.ignore("heat transfer (pair granular heat)")
-                i += 2 + HEAT[words[i + 1]]
+            elif word == "heat":
+                i = self.granular_heat(where, words, i, what)
             elif word == "limit_damping":
                 i += 1
             else:
@@ -189,13 +184,7 @@ class LammpsCommands:
             self.fail(where, f"{what}: the stiffness must be > 0 and the damping ≥ 0")
         if "poisson" in normal and not -1 < normal["poisson"] <= 0.5:
             self.fail(where, f"{what}: Poisson's ratio {normal['poisson']:g} out of (−1, 0.5]")
-        if damping == "tsuji" and not 0 <= normal["damping"] <= 1:
-            self.fail(where, f"{what}: damping tsuji: its coefficient is a restitution in [0, 1]")
-        if damping == "coeff_restitution" and not 0 < normal["damping"] <= 1:
-            self.fail(where, f"{what}: damping coeff_restitution: its coefficient is a restitution in (0, 1]")
-        if damping == "coeff_restitution" and model not in ("hooke", "hertz/material"):
-            self.fail(where, f"{what}: damping coeff_restitution with {model}: dtcalc reads it with hooke and "
-                      "hertz/material")  # fmt: skip
+        self.restitution_damping(where, what, model, damping, normal["damping"])
         if tangential_coeffs.get("kt") is not None:
             tangential_coeffs["kt"] = self.si(tangential_coeffs["kt"], "stiffness" if "linear" in tangential else
                                               "pressure")  # fmt: skip
@@ -212,6 +201,27 @@ class LammpsCommands:
             model if model in ("dmt", "jkr") else None, None, tuple(not_judged), where, "limit_damping" in words,
         )  # fmt: skip
         return model, coeffs, contact
+
+    def granular_heat(self, where, words, i, what) -> int:
+        """``heat none|area K|radius K`` (LAMMPS 2023+, gran_sub_mod_heat.cpp): heat transfer, read and ignored as
+        heat is; the index after it."""
+        self.need(where, words[i + 1 :], 1, "heat none|area|radius …")
+        if words[i + 1] not in HEAT:
+            self.fail(where, f"{what}: heat {words[i + 1]}: LAMMPS' {', '.join(HEAT)}")
+        self.need(where, words[i + 2 :], HEAT[words[i + 1]], f"heat {words[i + 1]} coefficients")
+        self.ignore("heat transfer (pair granular heat)")
+        return i + 2 + HEAT[words[i + 1]]
+
+    def restitution_damping(self, where, what, model, damping, value):
+        """The dampings whose coefficient is a restitution: tsuji in [0, 1]; coeff_restitution in (0, 1], with
+        the hooke and hertz/material normal models (dtcalc.decks.models builds those two)."""
+        if damping == "tsuji" and not 0 <= value <= 1:
+            self.fail(where, f"{what}: damping tsuji: its coefficient is a restitution in [0, 1]")
+        if damping == "coeff_restitution" and not 0 < value <= 1:
+            self.fail(where, f"{what}: damping coeff_restitution: its coefficient is a restitution in (0, 1]")
+        if damping == "coeff_restitution" and model not in ("hooke", "hertz/material"):
+            self.fail(where, f"{what}: damping coeff_restitution with {model}: dtcalc reads it with hooke and "
+                      "hertz/material")  # fmt: skip
 
     # -- walls
 

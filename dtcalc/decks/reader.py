@@ -10,6 +10,7 @@ from ..errors import BadInputFile
 from .preprocess import Preprocessor
 from .records import Deck, ParticleClass, Where
 from .regions import read_region
+from .state import EngineState
 
 # Commands that do not change materials, sizes, the contact model or the step.
 IGNORED = {
@@ -86,7 +87,7 @@ def keywords(words: list[str]) -> dict[str, list[str]]:
     return out
 
 
-class DeckReader:
+class DeckReader(EngineState):
     """The reader's state and the commands both engines share; the engines' own commands are mixed in
     (:mod:`.liggghts`, :mod:`.lammps`)."""
 
@@ -247,34 +248,9 @@ class DeckReader:
             return None
         self.fail(where, f"{name}: {deferred.message}; dtcalc reads this command and needs that value")
 
-    def after_run(self, args):
-        """``run N``: step and time move on as the engine's do (``upto``: to step N)."""
-        thermo = self.pre.thermo
-        try:
-            n = float(args[0])
-        except (IndexError, ValueError):
-            return
-        if "step" in thermo:
-            start = thermo["step"]
-            thermo["step"] = n if "upto" in args[1:] else start + n
-            if "time" in thermo and "dt" in thermo:
-                thermo["time"] += (thermo["step"] - start) * thermo["dt"]
-        if self.inserting:
-            thermo.pop("atoms", None)
-
     def deck_units(self, value: float, kind: str) -> float:
         """An SI value back in the deck's units (cgs; si and lj as they are)."""
         return value / CGS[kind] if self.units == "cgs" else value
-
-    def box_thermo(self):
-        """xlo … zhi and lx, ly, lz of the box (in the deck's units), as thermo keywords."""
-        if self.box is None:
-            return
-        bounds = [self.deck_units(b, "length") for b in self.box[0]]
-        for k, axis in enumerate("xyz"):
-            lo, hi = bounds[2 * k], bounds[2 * k + 1]
-            self.pre.thermo.update({f"{axis}lo": lo, f"{axis}hi": hi, f"l{axis}": hi - lo})
-        self.pre.thermo["vol"] = math.prod(bounds[2 * k + 1] - bounds[2 * k] for k in range(self.dimension))
 
     def c_units(self, where, args):
         self.need(where, args, 1, "units STYLE")
@@ -412,33 +388,6 @@ class DeckReader:
                 for word in rest[rest.index(name) + 1 : rest.index(name) + 3]:
                     if is_number(word):
                         self.planes.append((axis, self.si(float(word), "length"), f"{fid}({name})"))
-
-    def fall_height(self):
-        """(height, where, what) of the free fall: from the top of the insertion region to the first plane wall
-        below it, else to the domain floor; over the domain height where no insertion region is read."""
-        box = self.box or next(iter(self.regions.values()), None)
-        axis, down = self.gravity_axis, self.gravity_down
-        regions = [(self.regions[name], name) for name, _ in self.insertion_regions if name in self.regions]
-        if not regions:
-            if box is None:
-                return None
-            bounds, bwhere = box
-            return abs(bounds[2 * axis + 1] - bounds[2 * axis]), bwhere
-        sign = 1.0 if down else -1.0  # heights measured against gravity
-        (bounds, rwhere), name = max(regions, key=lambda r: sign * r[0][0][2 * axis + (1 if down else 0)])
-        top = sign * bounds[2 * axis + (1 if down else 0)]
-        bottom = sign * bounds[2 * axis + (0 if down else 1)]
-        below = [(sign * p, label) for a, p, label in self.planes if a == axis and sign * p <= bottom]
-        if below:
-            stop, label = max(below)
-            what = f"from the top of the insertion region {name} to the wall {label} below it,"
-        elif box is not None:
-            stop = sign * box[0][2 * axis + (0 if down else 1)]
-            meshes = "; the meshes' heights are not read" if self.meshes else ""
-            what = f"from the top of the insertion region {name} to the domain floor (no plane wall below it{meshes}),"
-        else:
-            return None
-        return top - stop, rwhere, what
 
     def f_check_timestep_gran(self, where, fid, rest):
         """fix ID group check/timestep/gran nevery fraction_rayleigh fraction_hertz: the deck's own limits."""
@@ -578,36 +527,6 @@ class DeckReader:
             self.notes.append(f"{self.name}: Poisson's ratio 0.5 (incompressible): each body's E/(1 − ν²) = 4E/3 "
                               "and G = E/3 stay finite, and so does the Rayleigh time, T_R = πR√(ρ/G)/(0.1631ν + "
                               "0.8766) = πR√(3ρ/E)/0.9582")  # fmt: skip
-
-    def density_of(self, t: int, radius: float):
-        """The density of type ``t``'s spheres of ``radius``, and where it was set (None: not set): from
-        ``set … density``, or a mass or a disc's areal density turned into the density of a sphere of that mass."""
-        entry = self.densities.get(t) or self.densities.get(0)
-        if entry is None or len(entry) == 2:
-            return entry
-        value, where, key = entry
-        volume = 4.0 / 3.0 * math.pi * radius**3
-        mass = value if key == "mass" else value * math.pi * radius * radius
-        self.notes.append(f"{where}: set … {key}: judged as spheres of radius {radius:g} and mass {mass:g} "
-                          f"(density {mass / volume:g})")  # fmt: skip
-        return mass / volume, where
-
-    def set_speed(self):
-        """The largest speed of the velocities given by ``set … vx vy vz`` and ``velocity GROUP set`` relative to
-        each other or to a body at rest (a wall, a particle given no velocity)."""
-        vectors = list(self.set_velocities.values())
-        if not vectors:
-            return
-        best, where = 0.0, vectors[0][3]
-        for i, a in enumerate(vectors):
-            for b in [[0.0, 0.0, 0.0, a[3]], *vectors[i + 1 :]]:
-                speed = math.sqrt(sum((a[k] - b[k]) ** 2 for k in range(3)))
-                if speed > best:
-                    best, where = speed, a[3]
-        if best > 0:
-            kinds = " and ".join(dict.fromkeys(v[4] for v in vectors))
-            source = kinds if len(vectors) == 1 else f"{kinds} velocities, the largest relative speed"
-            self.speeds.append((best, f"{source} ({where})", "particle"))
 
     def c_velocity(self, where, args):
         self.need(where, args, 2, "velocity GROUP STYLE …")
