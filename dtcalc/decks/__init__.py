@@ -7,6 +7,7 @@ each value with the file and line it came from. The package reads in layers:
 - :mod:`.preprocess`: lines, ``&`` continuation, comments, words as the engines split them (quotes),
   ``include``, variables and their substitution, expressions (a grammar of its own, never ``eval``);
 - :mod:`.reader`: the commands both engines share, and the lists of what is ignored and refused;
+  :mod:`.state`: what the engine knows between commands (thermo keywords before a run, set speeds, the fall);
 - :mod:`.liggghts` and :mod:`.lammps`: each engine's own commands; :mod:`.datafile`: ``read_data``;
 - :mod:`.laws`: which laws ``check`` can judge today.
 
