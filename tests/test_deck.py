@@ -78,7 +78,8 @@ def test_the_lj_pour_example_is_judged_in_its_own_units(dtcalc, monkeypatch):
     assert "no units command: lj units, the engines' default" in run.stderr
     bead, wall = data["pairs"]
     assert (bead["a"], bead["radius_a"], wall["b"]) == ("1:0.5σ", 0.5, "zlower(wall)")  # fix pour's diam one 1.0
-    assert data["velocity"] == pytest.approx(math.sqrt(2 * 1.0 * 16.5), rel=1e-12)  # g 1.0, box z −0.5 … 16
+    # g 1.0; the fall from the top of fix pour's region slab (z 15) to the wall zlower (zplane 0.0)
+    assert data["velocity"] == pytest.approx(math.sqrt(2 * 1.0 * 15.0), rel=1e-12)
     # kn 2000, γn 50 (lj units), m = π/6 (dens 1, diam 1): the damped half period of the pair's spring
     m = math.pi / 6 / 2
     assert bead["contact_time"] == pytest.approx(math.pi / math.sqrt(2000 / m - 25**2), rel=1e-12)

@@ -457,7 +457,9 @@ class DeckReader(EngineState):
             direction = [0.0, 1.0, 0.0]
         if direction is not None and any(abs(d) > 0 for d in direction):
             self.gravity_axis = max(range(3), key=lambda k: abs(direction[k]))
-            self.gravity_down = direction[self.gravity_axis] < 0
+            # the direction's sign where the deck gives one (vector, spherical); chute: down (fix_gravity.cpp
+            # points it at (sin θ, 0, −cos θ))
+            self.gravity_down = direction[self.gravity_axis] < 0 if rest[1:2] in (["vector"], ["spherical"]) else True
         self.gravity = (g, where)
 
     def insertion(self, where, rest):
