@@ -276,7 +276,8 @@ def test_a_cgs_pour_deck_with_a_bare_spring(dtcalc):
     bead, wall = data["pairs"]
     assert bead["radius_a"] == pytest.approx(0.0025) and wall["b"] == "zlower(wall)"  # the smallest of the poly sizes
     assert bead["rayleigh_time"] is None  # a spring without a Young's modulus has no Rayleigh time
-    assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.165), rel=1e-12)  # g 981 cm/s², H 16.5 cm
+    # g 981 cm/s²; the fall from the top of fix pour's region slab (15 cm) to the wall zlower (zplane 0.0)
+    assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.15), rel=1e-12)
     # kn = 2e6 g/s² = 2000 N/m, γn = 50 /s: eq 9's restitution for ξ = m*γn/(2√(m*·kn))
     m = 4 / 3 * math.pi * 0.0025**3 * 2500 / 2
     xi = m * 50.0 / (2 * math.sqrt(m * 2000.0))
