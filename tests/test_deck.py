@@ -80,7 +80,8 @@ def test_the_lj_pour_example_is_judged_in_its_own_units(dtcalc, monkeypatch):
     assert "no units command: lj units, the engines' default" in run.stderr
     bead, wall = data["pairs"]
     assert (bead["a"], bead["radius_a"], wall["b"]) == ("1:0.5σ", 0.5, "zlower(wall)")  # fix pour's diam one 1.0
-    assert data["velocity"] == pytest.approx(math.sqrt(2 * 1.0 * 16.5), rel=1e-12)  # g 1.0, box z −0.5 … 16
+    # g 1.0; the fall from the top of fix pour's region slab (z 15) to the wall zlower (zplane 0.0)
+    assert data["velocity"] == pytest.approx(math.sqrt(2 * 1.0 * 15.0), rel=1e-12)
     # kn 2000, γn 50 (lj units), m = π/6 (dens 1, diam 1): the damped half period of the pair's spring
     m = math.pi / 6 / 2
     assert bead["contact_time"] == pytest.approx(math.pi / math.sqrt(2000 / m - 25**2), rel=1e-12)
@@ -272,7 +273,8 @@ def test_a_cgs_pour_deck_with_a_bare_spring(dtcalc):
     bead, wall = data["pairs"]
     assert bead["radius_a"] == pytest.approx(0.0025) and wall["b"] == "zlower(wall)"  # the smallest of the poly sizes
     assert bead["rayleigh_time"] is None  # a spring without a Young's modulus has no Rayleigh time
-    assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.165), rel=1e-12)  # g 981 cm/s², H 16.5 cm
+    # g 981 cm/s²; the fall from the top of fix pour's region slab (15 cm) to the wall zlower (zplane 0.0)
+    assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.15), rel=1e-12)
     # kn = 2e6 g/s² = 2000 N/m, γn = 50 /s: eq 9's restitution for ξ = m*γn/(2√(m*·kn))
     m = 4 / 3 * math.pi * 0.0025**3 * 2500 / 2
     xi = m * 50.0 / (2 * math.sqrt(m * 2000.0))

@@ -40,6 +40,7 @@ from .report import (
     CHECK_PHASES,
     DeckCheck,
     PairRow,
+    estimate_warnings,
     overlap_warnings,
     skin_warnings,
     stick_warnings,
@@ -126,7 +127,8 @@ def judge_deck(
     friction_judged = friction and any(tangential.judged(i) for i in range(len(pairs)))
     return DeckCheck(
         deck, velocity, source, error, rows, governing, friction_judged, fraction, known, again["dt"], limit, again,
-        skin_warnings(deck, velocity) + overlap_warnings([p.check for p in pairs], laws, velocity, deck.units)
+        skin_warnings(deck, velocity) + estimate_warnings(deck, velocity, source)
+        + overlap_warnings([p.check for p in pairs], laws, velocity, deck.units)
         + stick_warnings(rows, velocity, deck.units, laws), onset_phases,
     )  # fmt: skip
 

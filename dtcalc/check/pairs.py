@@ -110,9 +110,10 @@ def estimate_velocity(deck: Deck) -> tuple[float, str]:
         parts.append(f"{source.split(' (')[0]} {v:g} {speed} ({source.split(' (', 1)[1]}")
     if deck.gravity is not None and deck.height is not None:
         g, gwhere = deck.gravity
-        h, hwhere = deck.height
+        h, hwhere, *what = deck.height  # (what: the fall's ends, where the deck reads them)
         v2 += 2.0 * g * h
-        parts.append(f"free fall over the domain height {h:g} {length} (g = {g:g} {accel}, {gwhere}; {hwhere})")
+        what = what[0] if what else "over the domain height"
+        parts.append(f"free fall {what} {h:g} {length} (g = {g:g} {accel}, {gwhere}; {hwhere})")
     v = math.sqrt(v2)
     if walls:
         w, source, _ = max(walls)

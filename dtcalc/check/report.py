@@ -191,6 +191,9 @@ def verify_command(
         if pair.b_is_fixed:
             words.append("--fixed-b")
         options.update(radius_b=b.radius, density_b=b.density, youngs_b=b.youngs, poisson_b=b.poisson)
+    if not c.material:  # a spring the deck gives, no material: only what the deck gives (no steel defaults)
+        for name in ("youngs", "poisson", "youngs_b", "poisson_b"):
+            options.pop(name, None)
     if law is None:  # one of the paper's two laws: ζ and, for a spring, its kn
         model = c.model
         options.update(restitution=c.restitution, stiffness=c.stiffness)
@@ -246,6 +249,20 @@ def overlap_warnings(checks, laws, velocity, units) -> tuple[str, ...]:
                 f"half the smaller radius ({smaller:g} {length}): the law is stretched past a collision of spheres"
             )
     return tuple(out)
+
+
+ESTIMATE_WARNING = 30.0  # m/s: an impact speed estimated from a free fall above this is warned about
+
+
+def estimate_warnings(deck: Deck, velocity: float, source: str) -> tuple[str, ...]:
+    """An impact speed above 30 m/s that comes from a free-fall estimate (not --velocity, not the deck's own
+    velocities alone): most likely a fall over a tall box the grains never make; said so."""
+    if deck.units == "lj" or "free fall" not in source or not velocity > ESTIMATE_WARNING:
+        return ()
+    return (
+        f"the impact speed {velocity:.4g} m/s comes from a free-fall estimate and is above {ESTIMATE_WARNING:g} m/s: "
+        "implausible for most granular flows (is the fall that long?); give --velocity",
+    )
 
 
 def skin_warnings(deck: Deck, velocity: float) -> tuple[str, ...]:

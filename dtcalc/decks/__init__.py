@@ -7,6 +7,7 @@ each value with the file and line it came from. The package reads in layers:
 - :mod:`.preprocess`: lines, ``&`` continuation, comments, words as the engines split them (quotes),
   ``include``, variables and their substitution, expressions (a grammar of its own, never ``eval``);
 - :mod:`.reader`: the commands both engines share, and the lists of what is ignored and refused;
+  :mod:`.state`: what the engine knows between commands (thermo keywords before a run, set speeds, the fall);
 - :mod:`.liggghts` and :mod:`.lammps`: each engine's own commands; :mod:`.datafile`: ``read_data``;
 - :mod:`.laws`: which laws ``check`` can judge today.
 
@@ -22,7 +23,7 @@ from pathlib import Path
 from .lammps import LammpsCommands
 from .laws import not_yet_judged, refuse_not_yet_judged
 from .liggghts import LiggghtsCommands
-from .preprocess import Expression, split_words
+from .preprocess import Expression, deck_text, split_words
 from .reader import DeckReader
 from .records import ContactDescription, Deck, DeckWall, PairLaw, ParticleClass, Where
 
@@ -53,7 +54,7 @@ class _Reader(LiggghtsCommands, LammpsCommands, DeckReader):
 # commands only LIGGGHTS has: a deck with one of them is read with LIGGGHTS' rules for quotes
 LIGGGHTS_HINT = re.compile(
     r"^\s*(?:fix\s+\S+\s+\S+\s+(?:property/global|particletemplate/|particledistribution/|mesh/surface|insert/)"
-    r"|pair_style\s+gran(?:\s|$)|hard_particles\s)",
+    r"|pair_style\s+gran(?:\s|$)|hard_particles\s|coarsegraining\s)",
     re.M,
 )
 
@@ -81,6 +82,7 @@ __all__ = [
     "PairLaw",
     "ParticleClass",
     "Where",
+    "deck_text",
     "not_yet_judged",
     "read_deck",
     "refuse_not_yet_judged",

@@ -99,6 +99,13 @@ def law_of(contact, pair, restitution=None):
         return make_law("hertz", pair, restitution=restitution, **cohesion), end
     if contact.normal == "hooke/characteristic":  # LIGGGHTS model hooke
         return make_law("linear", pair, restitution=restitution, stiffness=liggghts_hooke_kn(pair, c), **cohesion), end
+    if contact.damping == "coeff_restitution":  # LAMMPS 2023+ (gran_sub_mod_damping.cpp): −damp·√(m*·Fn/δ)·v_n,
+        # damp = −2 ln e/√(π² + ln²e) (hooke), −√5 ln e/√(π² + ln²e) (else): the paper's eqs 9 and 14 exactly, with
+        # LAMMPS' E_mix = 1/((1 − ν₁²)/E₁ + (1 − ν₂²)/E₂), the paper's E*
+        e = contact.damping_coefficient
+        if contact.normal == "hooke":
+            return make_law("linear", pair, restitution=e, stiffness=c["kn"]), end
+        return make_law("hertz", pair, restitution=e), end
     if contact.normal == "hertz/history":  # gran/hertz/history: √(δR*)·(kn·δ − m*·γn·v)
         law = make_law("hertz", pair, stiffness=c["kn"], damping="viscoelastic",
                        damping_coefficient=contact.damping_coefficient)  # fmt: skip
@@ -284,13 +291,15 @@ def is_papers(contact) -> bool:
     granular_wall = contact.style.startswith(("fix wall/gran granular", "fix wall/gran/region granular"))
     if granular_wall and contact.normal != "hooke":
         return False  # LAMMPS' granular wall mixes the modulus as E/(2(1 − ν)), not as E*: its own law
+    if contact.style.endswith("model hooke/stiffness"):
+        return False  # LIGGGHTS hooke/stiffness: kn, γn per type pair, no material: its own law
     return not_yet_judged(contact) is None and not contact.limit
 
 
 def _deck_law_check(deck, ci, other, contact, second, label_b, is_wall) -> PairCheck:
     """A pair under a law the paper's two do not express (:func:`law_of`): bodies of the deck's materials."""
     c = contact.normal_coefficients
-    if deck.engine == "liggghts":
+    if deck.engine == "liggghts" and deck.youngs is not None:  # (hooke/stiffness has no material)
         ti, tj = ci.atom_type, other.atom_type
         youngs_a, nu_a, youngs_b, nu_b = deck.youngs[ti], deck.poisson[ti], deck.youngs[tj], deck.poisson[tj]
         e = deck.restitution[(min(ti, tj), max(ti, tj))] if (min(ti, tj), max(ti, tj)) in deck.restitution else (

@@ -11,18 +11,21 @@ from .records import ContactDescription, DeckWall, PairLaw
 # material properties the laws dtcalc reads use
 READ_PROPERTIES = {"youngsModulus", "poissonsRatio", "coefficientRestitution", "coefficientFriction",
                    "characteristicVelocity", "cohesionEnergyDensity", "coefficientRollingFriction",
-                   "coefficientRollingViscousDamping", "coefficientRollingStiffness"}  # fmt: skip
+                   "coefficientRollingViscousDamping", "coefficientRollingStiffness",
+                   "kn", "kt", "gamman", "gammat", "gamman_abs", "gammat_abs"}  # fmt: skip
+# model hooke/stiffness's own properties (normal_model_hooke_stiffness.h); ignored under the other models
+STIFFNESS_PROPERTIES = ("kn", "kt", "gamman", "gammat", "gamman_abs", "gammat_abs")
 # material properties of models that do not set the step: ignored
 OTHER_PROPERTIES = {
     "thermalConductivity", "thermalCapacity", "k_finnie", "coefficientMaxElasticStiffness",
     "coefficientAdhesionStiffness", "coefficientPlasticityDepth", "coefficientUnloadingStiffness", "liquidDensity",
     "surfaceTension", "contactAngle", "fluidViscosity", "minSeparationDistanceRatio", "maxSeparationDistanceRatio",
-    "coefficientRestitutionLiquid", "coefficientFrictionLiquid", "kn", "kt", "gamman", "gammat", "gamman_abs",
-    "gammat_abs", "youngsModulusOriginal", "coefficientRollingFrictionWall", "cohesionEnergyDensityWall",
+    "coefficientRestitutionLiquid", "coefficientFrictionLiquid",
+    "youngsModulusOriginal", "coefficientRollingFrictionWall", "cohesionEnergyDensityWall",
     "wearCoefficient", "hardness", "thermalExpansion", "heatTransferCoefficient", "emissivity",
     "coefficientBondStiffness", "coefficientCoulombFriction", "initialLiquidContent",
 }  # fmt: skip
-NORMAL_MODELS = {"hertz": "hertz", "hooke": "hooke/characteristic"}
+NORMAL_MODELS = {"hertz": "hertz", "hooke": "hooke/characteristic", "hooke/stiffness": "hooke"}
 REFUSED_MODELS = {"hooke/hysteresis": "a hysteretic (plastic) contact", "hertz/break": "breaking contacts",
                   "hooke/break": "breaking contacts", "edinburgh": "an elasto-plastic adhesive contact",
                   "luding": "an elasto-plastic adhesive contact", "thornton": "an elasto-plastic contact",
@@ -57,9 +60,9 @@ class LiggghtsCommands:
                 continue
             if word in ("primitive", "mesh", "n_meshes", "meshes", "type"):
                 break
-            if word == "limitForce":  # the normal force kept ≥ 0 (normal_model_hertz.h / hooke.h)
-                self.need(where, words[i + 1 :], 1, f"{what} limitForce on|off")
-                keys["limitForce"] = words[i + 1] == "on"
+            if word in ("limitForce", "absolute_damping", "tangential_damping"):  # normal_model_*.h settings
+                self.need(where, words[i + 1 :], 1, f"{what} {word} on|off")  # limitForce: the normal force ≥ 0
+                keys[word] = words[i + 1] == "on"
                 i += 2
                 continue
             keys.setdefault("options", []).append(word)
@@ -70,7 +73,7 @@ class LiggghtsCommands:
         if model in REFUSED_MODELS:
             self.fail(where, f"{what} model {model}: {REFUSED_MODELS[model]}, which dtcalc cannot judge")
         if model not in NORMAL_MODELS:
-            self.fail(where, f"{what} model {model}: dtcalc reads the hertz and hooke models")
+            self.fail(where, f"{what} model {model}: dtcalc reads the hertz, hooke and hooke/stiffness models")
         surface = keys.get("surface", "default")
         if surface in REFUSED_SURFACES:
             self.fail(where, f"{what} surface {surface}: {REFUSED_SURFACES[surface]}, which dtcalc cannot judge")
@@ -79,7 +82,12 @@ class LiggghtsCommands:
         cohesion = keys.get("cohesion", "off")
         if cohesion not in COHESION:
             self.fail(where, f"{what} cohesion {cohesion}: dtcalc reads cohesion sjkr (and sjkr2)")
-        tangential = keys.get("tangential", "history")
+        # LIGGGHTS 3.8 without a tangential keyword runs no tangential force: src/contact_models.cpp
+        # Factory::select_model reads `tangential` with the default "off" (the manual: "Default: tangential = 'off'")
+        tangential = keys.setdefault("tangential", "off")
+        if "tangential" not in words:
+            self.notes.append(f"{where}: {what} has no tangential keyword: LIGGGHTS runs it with no tangential "
+                              "force (tangential off), so it is judged without friction")  # fmt: skip
         if tangential not in TANGENTIAL:
             self.fail(where, f"{what} tangential {tangential}: dtcalc reads tangential history and no_history")
         rolling = keys.get("rolling_friction", "off")
@@ -103,6 +111,26 @@ class LiggghtsCommands:
         keys = self.liggghts_law(where, words, f"pair_style {args[0]}")
         self.pair_style = PairLaw("liggghts", keys["model"], keys, where)
         return None
+
+    def c_coarsegraining(self, where, args):
+        """LIGGGHTS-PFM ``coarsegraining F [model_check error|warn]``: the engine simulates grains of F·r for the
+        templates' r (force->cg() in its contact models), with the same density; those grains are judged."""
+        self.need(where, args, 1, "coarsegraining FACTOR")
+        factor = self.positive(args[0], where, "coarsegraining")
+        if factor < 1:
+            self.fail(where, f"coarsegraining {args[0]}: a factor ≥ 1 expected")
+        self.coarse_graining = (factor, where)
+
+    def coarse_grained(self):
+        """The classes as the engine simulates them under ``coarsegraining F``: radii F·r, said so."""
+        if self.coarse_graining is None:
+            return
+        factor, where = self.coarse_graining
+        classes, self.classes = self.classes, []
+        for c in classes:
+            self.add_class(c.atom_type, c.radius * factor, c.density, c.where, c.note)
+        self.notes.append(f"{where}: coarsegraining {factor:g}: LIGGGHTS-PFM simulates grains of {factor:g}·r; "
+                          "judged at those radii")  # fmt: skip
 
     def f_property_global(self, where, fid, rest):
         self.need(where, rest, 2, "fix property/global NAME STYLE VALUES")
@@ -134,7 +162,8 @@ class LiggghtsCommands:
         else:
             self.fail(where, f"fix property/global {name} {style}: peratomtype, peratomtypepair or scalar expected")
         kind = {"youngsModulus": "pressure", "characteristicVelocity": "velocity",
-                "cohesionEnergyDensity": "energy density"}.get(name)  # fmt: skip
+                "cohesionEnergyDensity": "energy density", "kn": "stiffness", "kt": "stiffness",
+                "gamman_abs": "mass/time", "gammat_abs": "mass/time"}.get(name)  # fmt: skip
         if kind:
             numbers = [self.si(v, kind) for v in numbers]
         checks = {"youngsModulus": (0, math.inf), "poissonsRatio": (-1, 0.5), "coefficientRestitution": (0, 1),
@@ -202,8 +231,10 @@ class LiggghtsCommands:
             self.need(where, keys["surface_vel"], 3, "surface_vel VX VY VZ")
             v = [self.si(self.number(w, where, "surface_vel"), "velocity") for w in keys["surface_vel"][:3]]
             self.speeds.append((math.sqrt(sum(x * x for x in v)), f"mesh surface_vel ({where})", "wall"))
-
-    f_mesh_surface_stress = f_mesh_surface_planar = f_mesh_surface_stress_deform = f_mesh_surface
+        if "vel_max" in keys:  # mesh/surface/stress/servo: the servo moves the wall at up to vel_max
+            self.need(where, keys["vel_max"], 1, "vel_max V")
+            v = abs(self.si(self.number(keys["vel_max"][0], where, "vel_max"), "velocity"))
+            self.speeds.append((v, f"mesh/surface/stress/servo vel_max ({where})", "wall"))
 
     def f_move_mesh(self, where, fid, rest):
         self.need(where, rest, 3, "fix move/mesh mesh NAME STYLE …")
@@ -236,7 +267,8 @@ class LiggghtsCommands:
     def f_wall_gran(self, where, fid, rest):
         if rest[:1] != ["model"]:
             return self.lammps_wall(where, fid, rest)
-        self.liggghts_law(where, rest, "wall/gran")
+        law = self.liggghts_law(where, rest, "wall/gran")
+        first = len(self.walls)
         keys = keywords(rest)
         if "primitive" in keys:
             words = keys["primitive"]
@@ -257,10 +289,17 @@ class LiggghtsCommands:
                 self.walls.append(DeckWall(f"{name}(mesh)", self.meshes[name][0], None, where))
         else:
             self.fail(where, "wall/gran: primitive or mesh expected")
+        for index in range(first, len(self.walls)):
+            self.liggghts_wall_laws[index] = (law, where)
         return None
 
     def check_liggghts(self):
         law = self.pair_style
+        if law.model == "hooke/stiffness":
+            return self.check_hooke_stiffness()
+        for name in STIFFNESS_PROPERTIES:
+            if name in self.props:
+                self.ignore(f"property {name} (model {law.model})")
         for name in ("youngsModulus", "poissonsRatio", "coefficientRestitution"):
             if name not in self.props:
                 self.fail(law.where, f"pair_style gran needs fix … property/global {name}")
@@ -303,6 +342,41 @@ class LiggghtsCommands:
             )
         self.describe_liggghts(types)
 
+    def check_hooke_stiffness(self):
+        """``model hooke/stiffness`` (normal_model_hooke_stiffness.h): F = kn·δ − γn·v_n with kn, kt, γn, γt per
+        type pair; γ = m*·gamman (``absolute_damping on``: gamman_abs itself); γt 0 with ``tangential_damping
+        off``. No Young's modulus: the pairs have no Rayleigh time."""
+        law = self.pair_style
+        keys = law.coefficients
+        absolute = bool(keys.get("absolute_damping"))
+        names = ("kn", "kt", "gamman_abs", "gammat_abs") if absolute else ("kn", "kt", "gamman", "gammat")
+        for name in names:
+            if name not in self.props:
+                self.fail(law.where, f"model hooke/stiffness needs fix … property/global {name} peratomtypepair")
+        n = math.isqrt(len(self.props["kn"][1]))
+        types = {c.atom_type for c in self.classes} | {w.atom_type for w in self.walls}
+        for t in types:
+            if not 1 <= t <= n:
+                self.fail(self.props["kn"][2], f"type {t} has no kn (the matrix has {n} types)")
+        mat = lambda name, i, j: self.props[name][1][(i - 1) * n + (j - 1)] if name in self.props else None  # noqa: E731
+        rolling = keys.get("rolling_friction", "off")
+        damping = "velocity" if absolute else "mass_velocity"
+        for i in sorted(types):
+            for j in sorted(types):
+                if j < i:
+                    continue
+                gamma_n, gamma_t = mat(names[2], i, j), mat(names[3], i, j)
+                if keys.get("tangential_damping") is False:
+                    gamma_t = 0.0
+                tangential = {"kt": mat("kt", i, j), "gammat": gamma_t, "absolute": absolute}
+                self.contacts[(i, j)] = ContactDescription(
+                    "pair_style gran model hooke/stiffness", "hooke", {"kn": mat("kn", i, j)}, damping, gamma_n,
+                    keys["tangential"], tangential, mat("coefficientFriction", i, j), None, None,
+                    () if rolling == "off" else (f"rolling_friction {rolling}",), law.where,
+                    bool(keys.get("limitForce")),
+                )  # fmt: skip
+        self.liggghts_walls_own_laws()
+
     def describe_liggghts(self, types):
         """One :class:`ContactDescription` per pair of types the deck's classes and walls meet."""
         law = self.pair_style
@@ -313,6 +387,7 @@ class LiggghtsCommands:
         mat = lambda name, i, j: self.props[name][1][(i - 1) * n + (j - 1)] if name in self.props else None  # noqa: E731
         cohesion = keys.get("cohesion", "off")
         rolling = keys.get("rolling_friction", "off")
+        cohesionless = []
         for i in sorted(types):
             for j in sorted(types):
                 if j < i:
@@ -321,14 +396,50 @@ class LiggghtsCommands:
                           "restitution": mat("coefficientRestitution", i, j)}  # fmt: skip
                 if law.model == "hooke":
                     normal["characteristic_velocity"] = self._scalar("characteristicVelocity")
+                pair_cohesion = cohesion
+                if cohesion == "sjkr" and mat("cohesionEnergyDensity", i, j) == 0:  # no cohesive force at all
+                    pair_cohesion = "off"
+                    cohesionless.append(f"{i}–{j}")
                 self.contacts[(i, j)] = ContactDescription(
                     f"pair_style gran model {law.model}", NORMAL_MODELS[law.model], normal, "restitution",
                     normal["restitution"], keys.get("tangential", "history"), {}, mat("coefficientFriction", i, j),
-                    None if cohesion == "off" else cohesion,
-                    None if cohesion == "off" else mat("cohesionEnergyDensity", i, j),
+                    None if pair_cohesion == "off" else cohesion,
+                    None if pair_cohesion == "off" else mat("cohesionEnergyDensity", i, j),
                     () if rolling == "off" else (f"rolling_friction {rolling}",), law.where,
                     bool(law.coefficients.get("limitForce")),
                 )  # fmt: skip
+        if cohesionless:
+            self.notes.append(f"{self.props['cohesionEnergyDensity'][2]}: cohesionEnergyDensity 0 for types "
+                              f"{', '.join(cohesionless)}: cohesion sjkr adds no force there (cohesion_model_sjkr.h: "
+                              "F = k·A), judged as cohesionless contacts")  # fmt: skip
+        self.liggghts_walls_own_laws()
+
+    def liggghts_walls_own_laws(self):
+        """A LIGGGHTS wall runs its own fix's law (fix_wall_gran.cpp selects its model from its own keywords):
+        the pair law of its type pair with the wall's tangential part; another normal model is refused."""
+        law = self.pair_style
+        particle_types = sorted({c.atom_type for c in self.classes})
+        for index, (keys, where) in sorted(self.liggghts_wall_laws.items()):
+            wall = self.walls[index]
+            if keys["model"] != law.model:
+                self.fail(where, f"wall/gran model {keys['model']} under pair_style gran model {law.model}: dtcalc "
+                          "judges a LIGGGHTS wall under the pair style's normal model only")  # fmt: skip
+            tangential = keys["tangential"]
+            if tangential == law.coefficients["tangential"]:
+                continue
+            if wall.atom_type in particle_types and len(particle_types) > 1:
+                self.fail(where, f"wall/gran tangential {tangential}: the wall's type {wall.atom_type} is also a "
+                          "particle type, and dtcalc cannot give it a law of its own")  # fmt: skip
+            for i in particle_types:
+                key = (min(i, wall.atom_type), max(i, wall.atom_type))
+                own = self.contacts[key]
+                own = ContactDescription(**{**{f: getattr(own, f) for f in ContactDescription._fields},
+                                            "style": "fix wall/gran model " + keys["model"],
+                                            "tangential": tangential, "where": where})  # fmt: skip
+                if wall.atom_type in particle_types:
+                    self.walls[index] = DeckWall(wall.label, wall.atom_type, wall.law, wall.where, own, wall.curvature)
+                else:
+                    self.contacts[key] = own
 
 
 __all__ = ["LiggghtsCommands"]

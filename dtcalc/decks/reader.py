@@ -10,6 +10,7 @@ from ..errors import BadInputFile
 from .preprocess import Preprocessor
 from .records import Deck, ParticleClass, Where
 from .regions import read_region
+from .state import EngineState
 
 # Commands that do not change materials, sizes, the contact model or the step.
 IGNORED = {
@@ -23,6 +24,8 @@ IGNORED = {
     "delete_bonds", "mass", "timer", "write_mesh", "reset_atom_ids", "kspace_style", "kspace_modify",
     "group2ndx", "plugin", "python", "quit", "neigh_settings", "create_bonds", "replicate",
 }  # fmt: skip
+# … of which these are read all the same (a region's shape, the lattice, the skin, the dimension)
+READ_IGNORED = {"region", "lattice", "neighbor", "dimension"}
 # Fix styles that do not either (integration, output, checks, forcing other than gravity, heat, CFD hooks).
 IGNORED_FIXES = {
     "nve/sphere", "nve", "nve/asphere", "nve/limit", "nvt", "nvt/sphere", "nph/sphere", "langevin", "viscous",
@@ -33,7 +36,7 @@ IGNORED_FIXES = {
     "couple/cfd", "couple/cfd/force", "couple/cfd/force/implicit", "couple/cfd/convection",
     "couple/cfd/parcels", "couple/cfd/dissolve", "massflow/mesh", "massflow/mesh/sieve", "wear/ms",
     "wear/finnie", "deform/check", "recenter", "dt/reset", "temp/rescale", "ttm", "external", "halt",
-    "mesh/surface/stress/servo", "contactproperty/atom", "contactproperty/atom/wall", "sph/density/continuity",
+    "contactproperty/atom", "contactproperty/atom/wall", "sph/density/continuity",
     "nve/sphere/omp", "buoyancy", "drag", "lineforce", "planeforce", "orient", "wall/reflect", "bond/break",
     "bond/create", "remove", "continuum/weighted", "property/atom/lammps", "pair/tracker", "ave/grid",
 }  # fmt: skip
@@ -61,7 +64,7 @@ LATTICE_BASIS = {"sc": (1, 3), "bcc": (2, 3), "fcc": (4, 3), "diamond": (8, 3), 
 # cgs to SI factors
 CGS = {"length": 1e-2, "density": 1e3, "pressure": 0.1, "velocity": 1e-2, "acceleration": 1e-2, "stiffness": 1e-3,
        "mass/time": 1e-3, "1/time": 1.0, "time": 1.0, "1/(time*length)": 1e2, "surface energy": 1e-3,
-       "energy density": 0.1, "mass": 1e-3}  # fmt: skip
+       "energy density": 0.1, "mass": 1e-3, "areal density": 10.0}  # fmt: skip
 UNIT_NAMES = {"si": {"time": "s", "length": "m", "velocity": "m/s", "acceleration": "m/s²"},
               "cgs": {"time": "s", "length": "m", "velocity": "m/s", "acceleration": "m/s²"},
               "lj": {"time": "τ", "length": "σ", "velocity": "σ/τ", "acceleration": "σ/τ²"}}  # fmt: skip
@@ -84,7 +87,7 @@ def keywords(words: list[str]) -> dict[str, list[str]]:
     return out
 
 
-class DeckReader:
+class DeckReader(EngineState):
     """The reader's state and the commands both engines share; the engines' own commands are mixed in
     (:mod:`.liggghts`, :mod:`.lammps`)."""
 
@@ -106,12 +109,17 @@ class DeckReader:
         self.templates: dict[str, tuple[int, float, float, str, Where]] = {}
         self.classes: list[ParticleClass] = []
         self.walls: list = []
+        self.liggghts_wall_laws: dict[int, tuple[dict, Where]] = {}  # index in walls → (its fix's law keys, line)
         self.meshes: dict[str, tuple[int, Where]] = {}
         self.diameters: dict[int, tuple[float, Where]] = {}
-        self.densities: dict[int, tuple[float, Where]] = {}
+        self.densities: dict[int, tuple] = {}  # type → (density, where) or (mass | areal density, where, keyword)
+        self.set_velocities: dict[tuple[str, str], list] = {}  # (set style, ID) → [vx, vy, vz, where]
         self.created_types: set[int] = set()
         self.gravity = None
         self.gravity_axis = 2
+        self.gravity_down = True  # gravity towards lower coordinates along its axis
+        self.insertion_regions: list[tuple[str, Where]] = []  # the regions particles are inserted in
+        self.planes: list[tuple[int, float, str]] = []  # (axis, position, label) of each plane wall
         self.speeds: list[tuple[float, str, str]] = []  # (speed, where it came from, "particle"|"wall")
         self.regions: dict[str, tuple[list[float], Where]] = {}
         self.region_shapes: dict = {}  # name → dtcalc.decks.regions.Region, for region walls
@@ -133,6 +141,8 @@ class DeckReader:
         self.timestep_check = None  # fix check/timestep/gran: (Rayleigh fraction, Hertz fraction, where)
         self.hard_particles = False
         self.soft_particles = False
+        self.inserting = False  # an insertion fix: the atom count changes during runs
+        self.coarse_graining = None  # LIGGGHTS-PFM coarsegraining: (factor, where)
 
     # -- errors and values
 
@@ -185,7 +195,14 @@ class DeckReader:
 
     def command(self, where: Where, words: list[str]):
         name, args = words[0], words[1:]
+        deferred, self.pre.deferred = self.pre.deferred, None
+        if deferred is not None:
+            return self.deferred_command(where, name, args, deferred)
         try:
+            if name == "run":
+                self.after_run(args)
+            elif name == "reset_timestep" and args and is_number(args[0]):
+                self.pre.thermo["step"] = float(args[0])
             if name == "variable":
                 note = self.pre.define(where, args)
                 if note:
@@ -211,6 +228,28 @@ class DeckReader:
         except (IndexError, KeyError, ValueError, TypeError, OverflowError) as exc:  # a safety net, never a traceback
             self.fail(where, f"{name}: its arguments are short or malformed ({type(exc).__name__}: {exc})")
         return None
+
+    def deferred_command(self, where: Where, name: str, args: list[str], deferred):
+        """A line whose substitution needs a value known only during a run (``deferred``): a variable defined by
+        it stands for that value; a command whose arguments dtcalc does not read is ignored, as it would be;
+        any other is refused, naming the chain of variables to the value."""
+        if name == "variable" and args:
+            self.pre.defer(args[0], deferred, where)
+            return None
+        style = args[2] if name == "fix" and len(args) >= 3 else None
+        if name == "run":  # the run's length is not known: step and time after it neither
+            self.pre.thermo.pop("step", None)
+            self.pre.thermo.pop("time", None)
+        unread = (name in IGNORED and name not in READ_IGNORED) or name in ("if", "label", "jump", "next")
+        unread = unread or (style is not None and (style in IGNORED_FIXES or style.startswith(("ave/", "print"))))
+        if unread:
+            self.ignore(name if style is None else f"fix {style}")
+            return None
+        self.fail(where, f"{name}: {deferred.message}; dtcalc reads this command and needs that value")
+
+    def deck_units(self, value: float, kind: str) -> float:
+        """An SI value back in the deck's units (cgs; si and lj as they are)."""
+        return value / CGS[kind] if self.units == "cgs" else value
 
     def c_units(self, where, args):
         self.need(where, args, 1, "units STYLE")
@@ -244,6 +283,7 @@ class DeckReader:
         if value <= 0:
             self.fail(where, f"timestep {args[0]}: it must be > 0")
         self.timestep, self.timestep_where = self.si(value, "time"), where
+        self.pre.thermo["dt"] = value
 
     def neighbor(self, where, args):
         self.need(where, args, 2, "neighbor SKIN STYLE")
@@ -319,9 +359,16 @@ class DeckReader:
         self.need(where, args, 3, "fix ID GROUP STYLE")
         fid, style, rest = args[0], args[2], args[3:]
         self.group_of_fix = args[1]
+        self.inserting = self.inserting or style.startswith(("insert/", "pour", "deposit"))
+        if style.startswith(("insert/", "pour", "deposit")) and "region" in rest[:-1]:
+            self.insertion_regions.append((rest[rest.index("region") + 1], where))
+        if style.startswith("wall/gran"):
+            self.wall_planes(fid, rest)
         if style in REFUSED_FIXES:
             self.fail(where, f"fix {style}: {REFUSED_FIXES[style]}, which dtcalc cannot judge")
         handler = getattr(self, "f_" + style.replace("/", "_"), None)
+        if handler is None and style.startswith("mesh/surface"):  # every variant (stress, servo, deform, …) is a mesh
+            handler = self.f_mesh_surface
         if handler is not None:
             return handler(where, fid, rest)
         if style in IGNORED_FIXES or style.startswith(("ave/", "couple/cfd", "heat/", "wear/")):
@@ -331,6 +378,15 @@ class DeckReader:
             return self.insertion(where, rest)
         self.unknown(where, f"fix {style}")
         return None
+
+    def wall_planes(self, fid, rest):
+        """The positions of a plane wall (LIGGGHTS ``primitive type T zplane Z``, LAMMPS ``zplane LO HI``), for
+        the free fall to the first wall below the insertion region."""
+        for axis, name in enumerate(("xplane", "yplane", "zplane")):
+            if name in rest:
+                for word in rest[rest.index(name) + 1 : rest.index(name) + 3]:
+                    if is_number(word):
+                        self.planes.append((axis, self.si(float(word), "length"), f"{fid}({name})"))
 
     def f_check_timestep_gran(self, where, fid, rest):
         """fix ID group check/timestep/gran nevery fraction_rayleigh fraction_hertz: the deck's own limits."""
@@ -356,6 +412,8 @@ class DeckReader:
             self.fail(where, f"create_box {args[0]}: a number of atom types from 1 to 10,000 expected")
         if args[1] in self.regions:
             self.box = self.regions[args[1]]
+            self.box_thermo()
+        self.pre.thermo["atoms"] = 0.0
 
     def c_group(self, where, args):
         self.need(where, args, 2, "group ID STYLE …")
@@ -398,6 +456,9 @@ class DeckReader:
             direction = [0.0, 1.0, 0.0]
         if direction is not None and any(abs(d) > 0 for d in direction):
             self.gravity_axis = max(range(3), key=lambda k: abs(direction[k]))
+            # the direction's sign where the deck gives one (vector, spherical); chute: down (fix_gravity.cpp
+            # points it at (sin θ, 0, −cos θ))
+            self.gravity_down = direction[self.gravity_axis] < 0 if rest[1:2] in (["vector"], ["spherical"]) else True
         self.gravity = (g, where)
 
     def insertion(self, where, rest):
@@ -423,15 +484,24 @@ class DeckReader:
         if args[0] == "0":  # a molecule template
             self.fail(where, "create_atoms 0 … mol: molecules of spheres are not single spheres")
         self.created_types.update(self.type_range(args[0], where))
+        if args[1] == "single" and "atoms" in self.pre.thermo:
+            self.pre.thermo["atoms"] += 1
+        else:
+            self.pre.thermo.pop("atoms", None)
 
     def c_set(self, where, args):
+        """``set type|atom|group|region ID KEYWORD VALUE …``: diameter, density, density/disc (2-D: an areal
+        density, LAMMPS' mass π r² ρ), mass (set.cpp: the mass itself, kept when the diameter changes), and
+        vx, vy, vz (an atom's velocity: impact speeds)."""
         self.need(where, args, 4, "set STYLE ID KEYWORD VALUE")
         target, ident, rest = args[0], args[1], args[2:]
         if target not in ("type", "atom", "group", "region", "mol"):
             self.fail(where, f"set {target}: set type|atom|group|region expected")
         keys = dict(zip(rest[0::2], rest[1::2], strict=False))
-        types = self.type_range(ident, where) if target == "type" else None
-        for key, store, kind in (("diameter", self.diameters, "length"), ("density", self.densities, "density")):
+        types = self.type_range(ident, where) if target == "type" else [0]
+        sizes = (("diameter", self.diameters, "length"), ("density", self.densities, "density"),
+                 ("density/disc", self.densities, "areal density"), ("mass", self.densities, "mass"))  # fmt: skip
+        for key, store, kind in sizes:
             if key in keys:
                 word = keys[key]
                 if word.startswith("v_"):
@@ -439,17 +509,32 @@ class DeckReader:
                 value = self.si(self.positive(word, where, key), kind)
                 if key == "diameter":
                     value /= 2
-                for t in types if types is not None else [0]:
-                    store[t] = (value, where)
-        if "mass" in keys and "density" not in keys:
-            self.notes.append(f"{where}: set … mass: dtcalc reads the density of a sphere, not its mass")
+                for t in types:
+                    store[t] = (value, where) if key in ("diameter", "density") else (value, where, key)
+        velocity = {axis: keys[f"v{axis}"] for axis in "xyz" if f"v{axis}" in keys}
+        if velocity:
+            vector = self.set_velocities.setdefault((target, ident), [0.0, 0.0, 0.0, where, "set … vx vy vz"])
+            for k, axis in enumerate("xyz"):
+                if axis in velocity:
+                    vector[k] = self.si(self.number(velocity[axis], where, f"set v{axis}"), "velocity")
+            vector[3] = where
+
+    def incompressible_note(self):
+        """ν = 0.5 (an incompressible solid, LIGGGHTS' hydrogel tutorial): E* = E/(1 − ν²) and G = E/3 stay finite,
+        and so does the Rayleigh time; said so."""
+        nus = set(self.props.get("poissonsRatio", (None, []))[1])
+        nus |= {c.normal_coefficients.get("poisson") for c in self.contacts.values()}
+        if 0.5 in nus:
+            self.notes.append(f"{self.name}: Poisson's ratio 0.5 (incompressible): each body's E/(1 − ν²) = 4E/3 "
+                              "and G = E/3 stay finite, and so does the Rayleigh time, T_R = πR√(ρ/G)/(0.1631ν + "
+                              "0.8766) = πR√(3ρ/E)/0.9582")  # fmt: skip
 
     def c_velocity(self, where, args):
         self.need(where, args, 2, "velocity GROUP STYLE …")
         if args[1] == "set":
             self.need(where, args, 5, "velocity GROUP set VX VY VZ")
             v = [0.0 if w == "NULL" else self.si(self.number(w, where, "velocity"), "velocity") for w in args[2:5]]
-            self.speeds.append((math.sqrt(sum(x * x for x in v)), f"velocity set ({where})", "particle"))
+            self.set_velocities[("velocity", args[0])] = [*v, where, "velocity set"]
         elif args[1] == "create":
             self.notes.append(f"{where}: velocity … create: a thermal speed, not read; give --velocity if it is "
                               "faster than the deck's other speeds")  # fmt: skip
@@ -508,25 +593,26 @@ class DeckReader:
             self.fail(where, "no pair_style: the contact model is not set")
         for t in sorted(self.created_types):  # LAMMPS sizes from create_atoms and set
             d = self.diameters.get(t) or self.diameters.get(0)
-            rho = self.densities.get(t) or self.densities.get(0)
-            if d is None or rho is None:
-                self.fail(where, f"type {t}: create_atoms without a set … diameter and density")
+            if d is None:
+                self.fail(where, f"type {t}: create_atoms without a set … diameter (LAMMPS' default diameter 1 "
+                          "is not read as a particle size)")  # fmt: skip
+            rho = self.density_of(t, d[0])
+            if rho is None:
+                self.fail(d[1], f"type {t}: its diameter is set here, but no set … density, density/disc or mass")
             self.add_class(t, d[0], rho[0], d[1])
+        self.set_speed()
         if not self.classes:
             if self.restart is not None:
                 self.fail(self.restart, "read_restart: the restart's particles are binary and not read, and the deck "
                           "defines no particles of its own to judge")  # fmt: skip
             self.fail(where, "no particles: no particletemplate/sphere, fix pour, read_data or create_atoms with set")
+        self.coarse_grained()
         self.finish_engine()
+        self.incompressible_note()
         self.region_wall_speeds()
         particles = [s for s in self.speeds if s[2] == "particle"]
         fastest = max(particles) if particles else None  # the older single insertion speed, (speed, source)
-        height = None
-        box = self.box or next(iter(self.regions.values()), None)
-        if box is not None:
-            bounds, bwhere = box
-            axis = self.gravity_axis
-            height = (abs(bounds[2 * axis + 1] - bounds[2 * axis]), bwhere)
+        height = self.fall_height()
         return Deck(
             self.name, self.pair_style.engine, self.units, self.timestep, self.timestep_where, tuple(self.classes),
             tuple(self.walls), self.pair_style, dict(self.granular_coeffs), self._per_type("youngsModulus"),
