@@ -218,7 +218,7 @@ def _deck_law_check(deck, ci, other, contact, second, label_b, is_wall) -> PairC
 
 def verify_command(
     c: PairCheck, velocity: float, dt: float, onset_phases: int = CHECK_PHASES, tangential=None, angle=None,
-    tangential_defined: bool = True,
+    tangential_defined: bool = True, criterion: str = "rebound",
 ) -> str | None:
     """The ``dtcalc verify`` command line that reproduces the pair's head-on α at ``dt`` (velocity Verlet,
     the check's onset phases), its numbers printed with repr() so they round-trip; in the deck's own
@@ -228,7 +228,8 @@ def verify_command(
 
     With the pair's ``tangential`` part (:class:`~dtcalc.decks.models.TangentialParts`, its friction judged)
     and the ``angle`` where its α_t is worst, the command is that oblique impact with the deck's tangential
-    part: its α_t is the pair's (the same command with ``--angle 0`` gives the head-on α)."""
+    part: its ε and α_t are the pair's (the same command with ``--angle 0`` gives the head-on α); with the
+    Coulomb ``criterion`` it says so."""
     pair, law = c.pair, c.law
     a, b = pair.a, pair.b
     words = ["dtcalc", "verify"]
@@ -267,6 +268,8 @@ def verify_command(
         options["contact_end"] = c.contact_end
     if tangential is not None and angle is not None and tangential_defined:
         options.update(friction=tangential.friction, angle=angle)
+        if criterion != "rebound":
+            options["tangential_criterion"] = criterion
         if tangential.model == "history":  # LIGGGHTS' (k_t, γ_t coefficients where the deck sets them)
             options.update(tangential_stiffness=tangential.stiffness, tangential_damping=tangential.damping)
         else:  # LAMMPS' parts with their kt and xγt
@@ -367,6 +370,7 @@ class DeckCheck(Record):
             "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
             "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
             "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with", "sticks",
+            "rebound_error", "tangential_criterion", "governing_measure",
         )  # fmt: skip
         pairs = [{k: row[k] for k in keys} for row in self.rows]
         return {
@@ -525,6 +529,7 @@ def judge_deck(
     rayleigh_limit=DECK_FRACTION,
     progress=None,
     share_sizes: bool = False,
+    tangential_criterion: str = "rebound",
 ) -> DeckCheck:
     """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
     friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
@@ -669,7 +674,7 @@ def judge_deck(
         judges[key] = (
             i, AngleJudge(laws[i], tangentials[i], c.pair, velocity, TANGENTIAL_ANGLES, times, normal=False,
                           contact_end=c.contact_end, reference_phases=phases[::REFERENCE_PHASE_STRIDE],
-                          prepared=False)
+                          prepared=False, criterion=tangential_criterion)
         )  # fmt: skip
     def deck_steps(step_dt, key):
         """``step_dt`` for each pair of the kind ``key`` as the same fraction of the pair's contact time, on the
@@ -692,7 +697,7 @@ def judge_deck(
             simulation = Simulation(
                 model=c.model, pair=c.pair, integrator="verlet", restitution=c.restitution, velocity=velocity,
                 stiffness=c.stiffness, error=error, contact_end=c.contact_end, phases=phases,
-                obliquity=Obliquity(friction=c.friction), parts=None if c.law is None else DeckLaw(c.law),
+                obliquity=Obliquity(friction=c.friction, criterion=tangential_criterion), parts=None if c.law is None else DeckLaw(c.law),
             )  # fmt: skip
             solves.append(friction_solve_steps(
                 simulation, TANGENTIAL_ANGLES, judge=judges[key][1], safe_below=CHECK_SAFE_BELOW,
@@ -724,31 +729,39 @@ def judge_deck(
                 unconverged[i] = judges[key][1].unconverged_angles
 
     def oblique_judged(step_dt, judged=None):
-        """Per pair: α_t, worst over 5–85° and onsets, at ``step_dt`` (None where not judged), twice (judged, α_t),
-        and the angle where it is worst (from each kind's ``judged`` there where given)."""
+        """Per pair at ``step_dt`` (None where not judged): the judged measure (ε, or α_t with the Coulomb
+        criterion) worst over 5–85° and onsets, α_t and ε on their own, and the angle where the judged one is
+        worst (from each kind's ``judged`` there where given)."""
         worst = [None] * len(checks)
         alpha_t = [None] * len(checks)
+        epsilon = [None] * len(checks)
         angle = {}
         if judged is None:  # every kind's lanes in shared engine calls
             judged = run_together(judges[key][1].judge_steps(deck_steps(step_dt, key), phases) for key in kinds)
-        for idx, (by_dt, by_angle, _alpha, by_dt_t) in zip(kinds.values(), judged, strict=True):
+        for idx, judgement in zip(kinds.values(), judged, strict=True):
             for k, i in enumerate(idx):
-                worst[i], alpha_t[i], angle[i] = float(by_dt[k]), float(by_dt_t[k]), float(by_angle[k])
-        return worst, alpha_t, angle
+                worst[i], angle[i] = float(judgement.worst[k]), float(judgement.angle[k])
+                alpha_t[i], epsilon[i] = float(judgement.alpha_tangential[k]), float(judgement.rebound_error[k])
+        return worst, alpha_t, epsilon, angle
 
     def tangential_converged(i) -> bool:
         """Whether the pair's α_t is defined: its reference converged at one angle at least."""
         return judged_t[i] and len(unconverged.get(i, ())) < len(TANGENTIAL_ANGLES)
 
     alpha = normal_alpha(dt)
-    worst_t, alpha_t, governing_t = oblique_judged(dt, at_deck_step)
+    worst_t, alpha_t, epsilon, governing_t = oblique_judged(dt, at_deck_step)
     work.step()
     for i, c in enumerate(checks):
         row = rows[i]
         row["sticks"] = i in sticks
         row["alpha"] = None if i in sticks else float(alpha[i])
         row["alpha_tangential"] = alpha_t[i] if tangential_converged(i) else None  # undefined: no reference
+        row["rebound_error"] = epsilon[i] if tangential_converged(i) else None
+        row["tangential_criterion"] = tangential_criterion if judged_t[i] else None
         row["judged"] = None if i in sticks else max(row["alpha"], worst_t[i] or 0.0)
+        row["governing_measure"] = None if i in sticks else (
+            tangential_criterion if (worst_t[i] or 0.0) > row["alpha"] else "normal"
+        )  # fmt: skip
         row["unconverged_angles"] = unconverged.get(i, [])
         rep = judges[kind_of[i]][0] if judged_t[i] else i
         row["tangential_shared_with"] = None if rep == i else f"{checks[rep].a} – {checks[rep].b}"
@@ -756,7 +769,7 @@ def judge_deck(
         own_t = judged_t[i] and rep == i
         row["verify_command"] = None if i in sticks else verify_command(
             c, velocity, dt, onset_phases, tangential_parts[i] if own_t else None, governing_t.get(i),
-            tangential_converged(i),
+            tangential_converged(i), tangential_criterion,
         )  # fmt: skip
         c_dt = c_accuracy[kind_of[i]] if judged_t[i] else normal_c_of(i)
         row["dt_solved"] = None if c_dt is None else float(c_dt * basis[i])
@@ -781,7 +794,7 @@ def judge_deck(
     if recommended is not None:
         for lowered in range(RECHECK_MAX + 1):
             again = normal_alpha(recommended)
-            again_t, _, _ = oblique_judged(recommended)
+            again_t, _, _, _ = oblique_judged(recommended)
             judged = [None if i in sticks else max(float(again[i]), again_t[i] or 0.0) for i in range(len(checks))]
             worst = max(x for x in judged if x is not None)
             if worst <= error or lowered == RECHECK_MAX:

@@ -1,6 +1,13 @@
-"""Judging a step by the whole contact: the tangential error α_t of an oblique collision.
+"""Judging a step by the whole contact: the rebound error ε and the tangential error α_t of an oblique collision.
 
-The normal error α is eq 20's. The tangential error compares the tangential impulse of the
+The normal error α is eq 20's. The judged measure is the rebound error, the error of what the collision hands
+back to the flow: the relative velocity of the centres after it, along n₀ and t₀, against the same collision
+converged in the step,
+
+    ε = |v′(Δt) − v′(ref)| / |v′(ref)| × 100
+
+(head-on it is eq 20's α exactly: the paper's criterion is its θ = 0 case). ``criterion="coulomb"`` judges
+the Coulomb-scaled α_t below instead (the tangential impulse of grazing hits, where wear is the question). The tangential error compares the tangential impulse of the
 collision on body a along t₀, J_t = m*·Δw_t (the same relative error as that of the spin each
 body leaves with and of the change of the tangential velocity), with the same collision
 converged in the step:
@@ -17,7 +24,7 @@ combinations is reported with the reference (reading notes §15).
 from __future__ import annotations
 
 import math
-from typing import ClassVar
+from typing import ClassVar, NamedTuple
 
 import numpy as np
 
@@ -63,15 +70,31 @@ class Reference(Record):
     of J_t between the last two extrapolations as a fraction of μ·|J_n| (of |J_t| without friction),
     ``converged`` when it is ≤ 1 % (:data:`REFERENCE_ACCEPTED`); ``onset_spread`` the spread of J_t over
     onset phases at the finest step, as the same fraction (0 where only the touching start was run), which
-    must be ≤ 1 % too."""
+    must be ≤ 1 % too. ``rebound_agreement`` and ``rebound_spread`` are the same two for the rebound
+    velocity v′, as fractions of |v′(ref)|: ε's reference is converged when both are ≤ 1 %."""
 
-    _fields = ("result", "dt", "agreement", "onset_spread")
+    _fields = ("result", "dt", "agreement", "onset_spread", "rebound_agreement", "rebound_spread")
     __slots__ = _fields
-    _defaults: ClassVar[dict] = {"onset_spread": 0.0}
+    _defaults: ClassVar[dict] = {"onset_spread": 0.0, "rebound_agreement": 0.0, "rebound_spread": 0.0}
 
     @property
     def converged(self) -> bool:
+        """Whether J_t(ref) is converged: α_t (and the spin error) are defined."""
         return self.agreement <= REFERENCE_ACCEPTED and self.onset_spread <= REFERENCE_ACCEPTED
+
+    @property
+    def rebound_converged(self) -> bool:
+        """Whether v′(ref) is converged: ε is defined."""
+        return self.rebound_agreement <= REFERENCE_ACCEPTED and self.rebound_spread <= REFERENCE_ACCEPTED
+
+    def converged_for(self, criterion: str) -> bool:
+        """Whether the measure the ``criterion`` judges is defined."""
+        return self.rebound_converged if criterion == "rebound" else self.converged
+
+    @property
+    def rebound(self) -> tuple[float, float]:
+        """v′(ref): the relative velocity of the centres after the collision, along n₀ and t₀ (m/s)."""
+        return float(self.result.normal_after[0]), float(self.result.tangential_after[0])
 
     def normal_impulse(self, pair: Pair, impact: Impact) -> float:
         """J_n(ref), the normal impulse on body a along n₀ (N·s; negative: it pushes a back)."""
@@ -126,6 +149,9 @@ def reference_steps(law, tangential, pair, impacts, contact_time, *, contact_end
     by_impact = {name: getattr(result, name).reshape(n, per) for name in ObliqueCollisions._fields}
     runs = {name: lanes[:, : levels.size] for name, lanes in by_impact.items()}
     finest = by_impact["tangential_impulse"][:, levels.size - 1 :]  # the finest step, every onset
+    finest_n = by_impact["normal_after"][:, levels.size - 1 :]
+    finest_t = by_impact["tangential_after"][:, levels.size - 1 :]
+    rebound_spreads = np.hypot(np.ptp(finest_n, axis=1), np.ptp(finest_t, axis=1))
     extrapolated = {name: 2.0 * runs[name][:, 1:] - runs[name][:, :-1] for name in EXTRAPOLATED}
     impulses = extrapolated["tangential_impulse"]
     normal_before = np.array([i.normal for i in impacts])[:, None]
@@ -142,9 +168,14 @@ def reference_steps(law, tangential, pair, impacts, contact_time, *, contact_end
         spread = float(spreads[k]) / (scales[k, -1] or 1.0)
         lane = {name: runs[name][k, last + 1 : last + 2] for name in ObliqueCollisions._fields}
         lane.update({name: extrapolated[name][k, last : last + 1] for name in EXTRAPOLATED})
+        rebound = np.hypot(extrapolated["normal_after"][k], extrapolated["tangential_after"][k])  # |v′| per level
+        change = np.hypot(*(extrapolated[name][k, last] - extrapolated[name][k, last - 1]
+                            for name in ("normal_after", "tangential_after")))  # fmt: skip
+        size = float(rebound[last]) or 1.0
         refs.append(
-            Reference(ObliqueCollisions(**lane), float(times[k] / levels[last + 1]), float(agreement), spread)
-        )
+            Reference(ObliqueCollisions(**lane), float(times[k] / levels[last + 1]), float(agreement), spread,
+                      float(change) / size, float(rebound_spreads[k]) / size)
+        )  # fmt: skip
     return refs
 
 
@@ -169,6 +200,15 @@ def tangential_error(impulse, impulse_ref, normal_impulse_ref, friction):
     return np.abs(np.asarray(impulse) - impulse_ref) / scale * 100.0
 
 
+def rebound_error(normal_after, tangential_after, rebound_ref):
+    """ε (%) of each lane: |v′ − v′(ref)|/|v′(ref)|, v′ the relative velocity of the centres after the
+    collision (components along n₀ and t₀, m/s), ``rebound_ref`` v′(ref) as (normal, tangential)."""
+    n_ref, t_ref = rebound_ref
+    size = math.hypot(n_ref, t_ref)
+    change = np.hypot(np.asarray(normal_after) - n_ref, np.asarray(tangential_after) - t_ref)
+    return change / (size or 1.0) * 100.0
+
+
 def spin_error(impulse, impulse_ref):
     """The relative error of the tangential impulse, and so of the spin each body leaves with (%),
     |J_t − J_t(ref)|/|J_t(ref)|; None where J_t(ref) = 0. Reported, not judged."""
@@ -178,8 +218,9 @@ def spin_error(impulse, impulse_ref):
 
 
 class ObliqueCheck(Record):
-    """One impact at one step, over onset phases: the normal α and the tangential α_t (worst and
-    mean), and at the worst phase the motion after the collision beside its reference."""
+    """One impact at one step, over onset phases: the normal α, the rebound error ε and the tangential α_t
+    (worst and mean), and at the worst phase of the judged measure the motion after the collision beside its
+    reference. ``criterion`` says which measure is judged beside α: ``rebound`` (ε) or ``coulomb`` (α_t)."""
 
     _fields = (
         "pair",
@@ -191,13 +232,16 @@ class ObliqueCheck(Record):
         "sliding",
         "alpha_normal_by_lane",
         "spin_error_by_lane",
+        "rebound_error_by_lane",
+        "criterion",
     )
     __slots__ = _fields
-    _defaults: ClassVar[dict] = {"spin_error_by_lane": None}
+    _defaults: ClassVar[dict] = {"spin_error_by_lane": None, "rebound_error_by_lane": None, "criterion": "rebound"}
 
     @property
     def reference_converged(self) -> bool:
-        return self.reference.converged
+        """Whether the reference of the judged measure converged (ε's: v′; α_t's: J_t)."""
+        return self.reference.converged_for(self.criterion)
 
     @property
     def normal_impulse_ref(self) -> float:
@@ -220,11 +264,38 @@ class ObliqueCheck(Record):
         return int(np.argmax(self.judged))
 
     @property
+    def measure(self) -> np.ndarray | None:
+        """The judged measure beside α of each lane (%): ε or α_t by the criterion; None where it is undefined
+        or its reference did not converge."""
+        a = self.rebound_error_by_lane if self.criterion == "rebound" else self.alpha_tangential_by_lane
+        return None if a is None or not self.reference_converged else np.asarray(a)
+
+    @property
     def judged(self) -> np.ndarray:
-        """max(α_n, α_t) of each lane (%) (α_n alone where α_t is undefined or its reference did not converge)."""
-        if self.alpha_tangential_by_lane is None or not self.reference_converged:
+        """max(α_n, ε) of each lane (%) (max(α_n, α_t) with the Coulomb criterion; α_n alone where the measure
+        is undefined or its reference did not converge)."""
+        if self.measure is None:
             return np.asarray(self.alpha_normal_by_lane)
-        return np.maximum(self.alpha_normal_by_lane, self.alpha_tangential_by_lane)
+        return np.maximum(self.alpha_normal_by_lane, self.measure)
+
+    @property
+    def governing_measure(self) -> str:
+        """Which error is the judged one at the worst phase: ``normal`` (α), ``rebound`` (ε) or ``coulomb`` (α_t)."""
+        w = self.worst
+        if self.measure is None or self.alpha_normal_by_lane[w] >= self.measure[w]:
+            return "normal"
+        return self.criterion
+
+    @property
+    def rebound_error(self) -> float | None:
+        """ε, worst phase (%); None where v′(ref) did not converge."""
+        a = self.rebound_error_by_lane
+        return None if a is None or not self.reference.rebound_converged else float(np.max(a))
+
+    @property
+    def rebound_error_mean(self) -> float | None:
+        a = self.rebound_error_by_lane
+        return None if a is None or not self.reference.rebound_converged else float(np.mean(a))
 
     @property
     def alpha(self) -> float:
@@ -244,14 +315,14 @@ class ObliqueCheck(Record):
 
     @property
     def alpha_tangential(self) -> float | None:
-        """α_t, worst phase (%); None where undefined (μ = 0, J_n(ref) = 0) or the reference did not converge."""
+        """α_t, worst phase (%); None where undefined (μ = 0, J_n(ref) = 0) or J_t(ref) did not converge."""
         a = self.alpha_tangential_by_lane
-        return None if a is None or not self.reference_converged else float(np.max(a))
+        return None if a is None or not self.reference.converged else float(np.max(a))
 
     @property
     def alpha_tangential_mean(self) -> float | None:
         a = self.alpha_tangential_by_lane
-        return None if a is None or not self.reference_converged else float(np.mean(a))
+        return None if a is None or not self.reference.converged else float(np.mean(a))
 
     @property
     def alpha_judged(self) -> float:
@@ -273,6 +344,10 @@ class ObliqueCheck(Record):
             "spin_b_before": self.impact.spin_b,
             "alpha_tangential": self.alpha_tangential,
             "alpha_tangential_mean": self.alpha_tangential_mean,
+            "rebound_error": self.rebound_error,
+            "rebound_error_mean": self.rebound_error_mean,
+            "tangential_criterion": self.criterion,
+            "governing_measure": self.governing_measure,
             "alpha_eq20": self.alpha_eq20,
             "normal_restitution_ref": float(-ref.normal_after[0] / self.impact.normal),
             "spin_error": self.spin_error,
@@ -283,6 +358,7 @@ class ObliqueCheck(Record):
             "reference_dt": self.reference.dt,
             "reference_agreement": self.reference.agreement,
             "reference_converged": self.reference_converged,
+            "reference_rebound_agreement": self.reference.rebound_agreement,
             "tangential_restitution": None if before == 0 else float(-after / before),
             "rebound_angle": float(math.degrees(math.atan2(r.tangential_after[w], -r.normal_after[w]))),
         }
@@ -324,36 +400,42 @@ def check(simulation, impact: Impact, dt: float, *, ref: Reference | None = None
     mu = float(tangential.friction)
     alpha_t = tangential_error(result.tangential_impulse, impulse_ref, ref.normal_impulse(pair, impact), mu)
     spin = spin_error(result.tangential_impulse, impulse_ref)
-    if impulse_ref == 0.0:  # nothing tangential (head-on without spin): eq 20's α, the head-on engine's own
+    if impulse_ref == 0.0:  # nothing tangential (head-on without spin): eq 20's α, the head-on engine's own, and ε = α
         alpha_n = np.asarray(result.alpha)
+        epsilon = alpha_n
     else:
         alpha_n = normal_error(result.restitution_sim, float(ref.result.normal_after[0]), impact.normal)
-    return ObliqueCheck(pair, impact, result, ref, alpha_t, mu, tangential.sliding, alpha_n, spin)
+        epsilon = rebound_error(result.normal_after, result.tangential_after, ref.rebound)
+    criterion = simulation.obliquity.criterion if simulation.obliquity is not None else "rebound"
+    return ObliqueCheck(pair, impact, result, ref, alpha_t, mu, tangential.sliding, alpha_n, spin, epsilon, criterion)
 
 
 class AngleJudge:
-    """max(α, α_t) of one collision over impact angles and onset phases, at many steps at once, as
+    """max(α, ε) of one collision over impact angles and onset phases, at many steps at once, as
     ``solve --friction`` and ``check`` judge a step: the normal error against the converged e_n where
-    something tangential happens (eq 20's head-on), α_t on the Coulomb scale; one batch of references.
+    something tangential happens (eq 20's head-on), the rebound error ε against the converged v′ (with
+    ``criterion="coulomb"``: α_t on the Coulomb scale); one batch of references.
 
     Where an angle's reference does not converge (LAMMPS' mindlin rule; a contact at the edge between
-    sticking and sliding, whose tangential impulse jumps with any perturbation), α_t is undefined there
-    and not judged (:attr:`unconverged_angles` says where). ``contact_time`` is ΔT of the references'
+    sticking and sliding, whose tangential impulse jumps with any perturbation), the judged measure is
+    undefined there and not judged (:attr:`unconverged_angles` says where); α_t is reported where J_t(ref)
+    converged. ``contact_time`` is ΔT of the references'
     steps, or one per angle (``verify``'s: the contact time at each angle's normal speed). With
     ``reference_phases`` the finest reference step is run at those onsets too, and an angle where they
     end on different branches is unconverged.
 
-    ``judge(dts, phases)`` returns per step: the worst max(α, α_t) (α_t alone with ``normal=False``), the
-    angle where it is worst, and the worst α and α_t on their own. With ``prepared=False`` the references
+    ``judge(dts, phases)`` returns per step (a :class:`Judgement`): the worst max(α, ε) (ε alone with
+    ``normal=False``; α_t for ``ε`` with the Coulomb criterion), the angle where it is worst, the worst α,
+    α_t and ε on their own, and which measure governs. With ``prepared=False`` the references
     are left to :meth:`prepare`'s steps (:mod:`dtcalc.sim.steps`), and :meth:`judge_steps` is ``judge``
     as steps."""
 
     def __init__(
         self, law, tangential, pair, speed, angles, contact_time, *, spin_a=0.0, spin_b=0.0, integrator="verlet",
         contact_end="overlap", max_steps=engine.DEFAULT_MAX_STEPS, normal=True, reference_phases=None,
-        prepared=True,
+        prepared=True, criterion="rebound",
     ):  # fmt: skip
-        self.normal = normal
+        self.normal, self.criterion = normal, criterion
         self.law, self.tangential, self.pair, self.speed = law, tangential, pair, speed
         self.angles = np.asarray(angles, dtype=float)
         self.spin_a, self.spin_b = spin_a, spin_b
@@ -378,13 +460,15 @@ class AngleJudge:
             [float(normal_impulse(pair, r.result.normal_after[0], v)) for r, v in zip(refs, v_n, strict=True)]
         )
         self.coulomb = np.abs(float(tangential.friction) * j_n)  # μ·|J_n(ref)| per angle
-        self.converged_by_angle = np.array([r.converged for r in refs])
+        self.rebound_ref = np.array([r.rebound for r in refs]).reshape(-1, 2)  # v′(ref) per angle
+        self.impulse_converged = np.array([r.converged for r in refs])  # α_t defined
+        self.converged_by_angle = np.array([r.converged_for(self.criterion) for r in refs])  # the judged measure
         self.converged = bool(self.converged_by_angle.all())
         return self
 
     @property
     def unconverged_angles(self) -> list[float]:
-        """The angles whose reference did not converge: α_t is undefined there and not judged."""
+        """The angles whose reference did not converge: the judged measure is undefined there and not judged."""
         return [float(a) for a in self.angles[~self.converged_by_angle]]
 
     def judge(self, dts, phases):
@@ -406,16 +490,40 @@ class AngleJudge:
         against_ref = np.abs(restitution - ref_normal) / np.abs(ref_normal) * 100.0  # (see normal_error)
         alpha = np.where(judged_t, against_ref, result.alpha.reshape(n_d, n_a, n_p))
         impulse = result.tangential_impulse.reshape(n_d, n_a, n_p)
-        has_scale = ((self.coulomb > 0) & self.converged_by_angle)[None, :, None]
+        has_scale = ((self.coulomb > 0) & self.impulse_converged)[None, :, None]
         safe = np.where(self.coulomb > 0, self.coulomb, 1.0)[None, :, None]
         alpha_t = np.where(has_scale, np.abs(impulse - self.ref_impulse[None, :, None]) / safe * 100.0, 0.0)
-        by_angle = (np.maximum(alpha, alpha_t) if self.normal else alpha_t).max(axis=2)
-        return (
+        ref_n, ref_t = (self.rebound_ref[None, :, k, None] for k in (0, 1))
+        change = np.hypot(result.normal_after.reshape(n_d, n_a, n_p) - ref_n,
+                          result.tangential_after.reshape(n_d, n_a, n_p) - ref_t)  # fmt: skip
+        size = np.hypot(ref_n, ref_t)
+        epsilon = np.where(judged_t, change / np.where(size > 0, size, 1.0) * 100.0, alpha)  # head-on: ε = α
+        epsilon = np.where(self.converged_by_angle[None, :, None] | (self.criterion != "rebound"), epsilon, 0.0)
+        measure = epsilon if self.criterion == "rebound" else alpha_t
+        by_angle = (np.maximum(alpha, measure) if self.normal else measure).max(axis=2)
+        worst_angle = np.argmax(by_angle, axis=1)
+        rows = np.arange(n_d)
+        normal_governs = alpha.max(axis=2)[rows, worst_angle] >= measure.max(axis=2)[rows, worst_angle]
+        return Judgement(
             by_angle.max(axis=1),
-            self.angles[np.argmax(by_angle, axis=1)],
+            self.angles[worst_angle],
             alpha.max(axis=(1, 2)),
             alpha_t.max(axis=(1, 2)),
+            epsilon.max(axis=(1, 2)),
+            np.where(normal_governs & self.normal, "normal", self.criterion),
         )
+
+
+class Judgement(NamedTuple):
+    """Per step of an :class:`AngleJudge`: the worst judged error, the angle where it is worst, the worst
+    α, α_t and ε on their own (%), and which measure governs (``normal``, ``rebound`` or ``coulomb``)."""
+
+    worst: np.ndarray
+    angle: np.ndarray
+    alpha: np.ndarray
+    alpha_tangential: np.ndarray
+    rebound_error: np.ndarray
+    measure: np.ndarray
 
 
 def rigid_limit(pair: Pair, impact: Impact, restitution: float, friction: float) -> dict:
@@ -532,12 +640,14 @@ __all__ = [
     "AngleJudge",
     "AngleTable",
     "Impact",
+    "Judgement",
     "ObliqueCheck",
     "Reference",
     "angle_table",
     "body_motion",
     "check",
     "normal_impulse",
+    "rebound_error",
     "reference",
     "rigid_limit",
     "slip_velocity",

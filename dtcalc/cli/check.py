@@ -13,7 +13,14 @@ from ..errors import BadInputFile, ExitStatus
 from ..output import render
 from . import Command
 from .console import Progress, emit, quiet_option, warn, warn_all
-from .params import Quantity, error_option, format_option, rayleigh_limit_option, rayleigh_limit_value
+from .params import (
+    Quantity,
+    error_option,
+    format_option,
+    rayleigh_limit_option,
+    rayleigh_limit_value,
+    tangential_criterion_option,
+)
 
 
 @click.command(cls=Command)
@@ -35,6 +42,7 @@ from .params import Quantity, error_option, format_option, rayleigh_limit_option
     help="Judge the tangential error α_t with the deck's friction, over impact angles 5–85°, wherever the deck "
     "gives a friction coefficient (--no-friction: the normal half alone).",
 )
+@tangential_criterion_option()
 @click.option(
     "--friction-from-deck",
     is_flag=True,
@@ -72,7 +80,10 @@ from .params import Quantity, error_option, format_option, rayleigh_limit_option
 )
 @format_option(DeckCheck)
 @quiet_option
-def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zero, variables, strict, fmt):
+def check(
+    deck, velocity, error, friction, tangential_criterion, share_sizes, rayleigh_limit, exit_zero, variables, strict,
+    fmt,
+):  # fmt: skip
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.
 
     Reads the deck (and its includes): units, variables, the step, materials per type and type pair,
@@ -108,7 +119,7 @@ def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zer
     with Progress("judging the pairs") as bar:
         result = check_deck(
             parsed, velocity=velocity, error=error, friction=friction, progress=bar, share_sizes=share_sizes,
-            rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
+            tangential_criterion=tangential_criterion, rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
         )  # fmt: skip
     warn_all(parsed.notes)
     warn_all(parsed.warnings)

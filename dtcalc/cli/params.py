@@ -428,6 +428,20 @@ def oblique_options(angles: bool = False):
             default=None,
             help="LAMMPS' parts: xγt, γ_t as a multiple of the normal dashpot (default 0).",
         ),
+        tangential_criterion_option(),
+    )
+
+
+def tangential_criterion_option():
+    """--tangential-criterion: what judges the tangential response beside α."""
+    return click.option(
+        "--tangential-criterion",
+        type=click.Choice(["rebound", "coulomb"]),
+        default="rebound",
+        show_default=True,
+        help="With friction, judge the rebound error ε = |Δv′|/|v′| (the velocity a collision hands back to the "
+        "flow), or coulomb: the tangential impulse's error on the Coulomb scale, α_t = |ΔJ_t|/(μ|J_n|), for "
+        "grazing hits where wear is the question.",
     )
 
 
@@ -463,6 +477,7 @@ def obliquity_from(opts: dict, angle=None):
         sliding=opts.pop("sliding"),
         stiffness=opts.pop("tangential_stiffness"),
         damping=opts.pop("tangential_damping"),
+        criterion=opts.pop("tangential_criterion"),
     )
     if model == "history":
         if ratio is not None:
@@ -552,6 +567,7 @@ __all__ = [
     "law_options",
     "oblique_options",
     "obliquity_from",
+    "tangential_criterion_option",
     "onset_phases_option",
     "options",
     "pair_from",

@@ -34,6 +34,8 @@ RECOMMENDED_LIMIT = {
 @view(DeckCheck, value=lambda r: r.recommended_dt, lammps=check_lammps, csv=lambda r: r.as_dict()["pairs"])
 def check_view(result) -> Grid:
     lj = result.deck.units == "lj"  # an lj deck is judged in its own units: times in τ
+    coulomb = any(r.get("tangential_criterion") == "coulomb" for r in result.rows)  # the column of the judged measure
+    judged_key = "alpha_tangential" if coulomb else "rebound_error"
     t_unit, v_unit = (LJ_UNITS["s"], LJ_UNITS["m/s"]) if lj else (table_unit("dt"), table_unit("velocity"))
     time = (lambda t: number_text(t, ".4g")) if lj else step_text
     columns = [
@@ -43,7 +45,7 @@ def check_view(result) -> Grid:
         (header("contact_time", "contact", lj=lj), "right"),
         ("steps", "right"),
         (header("alpha", "α"), "right"),
-        (header("alpha_tangential", "α_t"), "right"),
+        (header(judged_key, "α_t" if coulomb else "ε"), "right"),
         (header("dt_solved", "solved Δt", lj=lj), "right"),
     ]
     rows = [
@@ -54,7 +56,7 @@ def check_view(result) -> Grid:
             time(r["contact_time"]),
             f"{r['steps_per_contact']:.3g}",
             "sticks" if r["sticks"] else f"{r['alpha']:.3g}",
-            number_text(r["alpha_tangential"], ".3g"),
+            number_text(r[judged_key], ".3g"),
             time(r["dt_solved"]),
         ]
         for r in result.rows
@@ -95,12 +97,18 @@ def check_view(result) -> Grid:
     notes.extend(restitution_notes(result.rows))
     if not result.friction_judged:
         notes.append("The tangential response was not judged: the deck gives no friction, or --no-friction was given.")
+    elif coulomb:
+        notes.append("α_t: the tangential impulse's error on the Coulomb scale μ·|J_n|, worst over 5–85° and onsets "
+                     "(--tangential-criterion coulomb).")  # fmt: skip
+    else:
+        notes.append("ε: the rebound error |Δv′|/|v′| of the velocity after the collision, worst over 5–85° and "
+                     "onsets; α_t, the Coulomb-scaled error, is in the JSON (--tangential-criterion coulomb judges it).")  # fmt: skip
     for r in result.rows:
         if r.get("unconverged_angles"):
             notes.append(
                 f"{r['a']} – {r['b']}: the converged collision was not found at "
                 f"{', '.join(f'{a:g}' for a in r['unconverged_angles'])}° (the tangential impulse jumps with the "
-                "step there); α_t is undefined there and was not judged."
+                f"step there); {'α_t' if coulomb else 'ε'} is undefined there and was not judged."
             )
     if result.deck.not_judged:
         notes.append(f"read, not judged: {', '.join(result.deck.not_judged)}.")

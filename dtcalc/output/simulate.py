@@ -12,7 +12,8 @@ from .tables import PAIR_INPUTS, SETTING_TEXT, View, input_rows, quantity
 
 
 def verify_value(result):
-    """α_sim (max(α, α_t) when the tangential response is judged), %; inf when the step is unstable."""
+    """α_sim (max(α, ε) when the tangential response is judged; max(α, α_t) by the Coulomb criterion), %; inf
+    when the step is unstable."""
     return result.alpha_judged if result.stable else math.inf
 
 
@@ -95,7 +96,11 @@ def verify_view(result) -> View:
             "Verdict",
             [
                 quantity("error", result.error, "error target", fmt="g"),
-                *([quantity("alpha_judged", result.alpha_judged, tag=tag)] if result.tangential_judged else []),
+                *(
+                    [quantity("alpha_judged", result.alpha_judged, JUDGED_LABELS[data["tangential_criterion"]], tag=tag)]
+                    if result.tangential_judged
+                    else []
+                ),
                 predicted,
                 (f"α_sim within the target{tag}", "", "yes" if result.passed else "NO", ""),
                 (f"prediction confirmed |α_sim − predicted| ≤ {result.tolerance:g}{tag}", "", confirmed, ""),
@@ -105,6 +110,8 @@ def verify_view(result) -> View:
     notes = []
     if not result.tangential_judged:
         notes.append(NOT_JUDGED)
+    elif not result.reference_converged and data["tangential_criterion"] == "rebound":
+        notes.append(REBOUND_NOT_CONVERGED.format(data["reference_rebound_agreement"] * 100))
     elif not result.reference_converged:
         notes.append(REFERENCE_NOT_CONVERGED.format(data["reference_agreement"] * 100))
     elif data.get("spin_error_small_impulse"):
@@ -119,6 +126,11 @@ def verify_view(result) -> View:
     return View(f"verify {paper.model}: is the error of this step within {result.error:g} %?", sections, data, notes)
 
 
+JUDGED_LABELS = {"rebound": "judged error max(α, ε)", "coulomb": "judged error max(α, α_t)"}
+REBOUND_NOT_CONVERGED = (
+    "The converged collision was not found: its last two halvings (or its onset phases) differ by {:.3g} % of "
+    "|v′| (over 1 %), so ε is undefined (null) and the verdict could not be given (exit 3)."
+)
 REFERENCE_NOT_CONVERGED = (
     "The converged collision was not found: its last two halvings differ by {:.3g} % of μ·|J_n| (over 1 %), so "
     "α_t is undefined (null) and the verdict could not be given (exit 3)."
@@ -155,8 +167,11 @@ def oblique_rows(result, data: dict, tag: str) -> list:
                 quantity("sliding", data["sliding"]),
                 *(
                     quantity(key, data[key], tag=tag)
-                    for key in ("alpha_tangential", "alpha_tangential_mean", "spin_error")
-                ),
+                    for key in ("rebound_error", "rebound_error_mean", "alpha_tangential", "alpha_tangential_mean",
+                                "spin_error")
+                ),  # fmt: skip
+                quantity("tangential_criterion", data["tangential_criterion"]),
+                quantity("governing_measure", data["governing_measure"]),
                 quantity("normal_impulse_ref", data["normal_impulse_ref"]),
                 quantity("tangential_restitution", e_t, tag=tag),
                 quantity("rebound_angle", data["rebound_angle"], tag=tag),

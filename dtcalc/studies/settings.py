@@ -168,13 +168,17 @@ def _pair_and_law(paper, law, velocity) -> dict:
     }
 
 
+TANGENTIAL_CRITERIA = ("rebound", "coulomb")  # what judges the tangential response: ε (the default), or α_t
+
+
 class Obliquity(Record):
     """How a collision is oblique and frictional: ``angle`` θ (degrees from the normal), ``friction`` μ,
-    initial spins (rad/s), the tangential law's ``sliding`` rule and optional ``stiffness``/``damping``.
-    The impact speed is split into v_n = v·cos θ (which every Hertz–Mindlin quantity uses) and
+    initial spins (rad/s), the tangential law's ``sliding`` rule and optional ``stiffness``/``damping``, and
+    the ``criterion`` the tangential response is judged by: ``rebound`` (ε, the rebound error; the default)
+    or ``coulomb`` (α_t, the Coulomb-scaled error of the tangential impulse). The impact speed is split into v_n = v·cos θ (which every Hertz–Mindlin quantity uses) and
     v_t = v·sin θ; without friction only v_n matters and nothing tangential is judged."""
 
-    _fields = ("angle", "friction", "spin_a", "spin_b", "sliding", "stiffness", "damping")
+    _fields = ("angle", "friction", "spin_a", "spin_b", "sliding", "stiffness", "damping", "criterion")
     __slots__ = _fields
     _defaults: ClassVar[dict] = {
         "angle": 0.0,
@@ -184,10 +188,13 @@ class Obliquity(Record):
         "sliding": "liggghts",
         "stiffness": None,
         "damping": None,
+        "criterion": "rebound",
     }
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
+        if self.criterion not in TANGENTIAL_CRITERIA:
+            raise InvalidInput("tangential_criterion", self.criterion, f"one of {', '.join(TANGENTIAL_CRITERIA)}")
         check("angle", self.angle)
         check("friction", self.friction)
         check("spin_a", self.spin_a, "spin")
@@ -204,7 +211,8 @@ class Obliquity(Record):
 
     def at_angle(self, angle: float) -> Obliquity:
         """The same friction, spins and tangential law at the impact angle ``angle`` (degrees)."""
-        return Obliquity(angle, self.friction, self.spin_a, self.spin_b, self.sliding, self.stiffness, self.damping)
+        return Obliquity(angle, self.friction, self.spin_a, self.spin_b, self.sliding, self.stiffness, self.damping,
+                         self.criterion)  # fmt: skip
 
     def law(self, law, pair):
         from ..oblique import tangential_law

@@ -74,6 +74,8 @@ class Solution(Record):
         "rayleigh_limit",
         "references_converged",
         "unconverged_angles",
+        "governing_measure",
+        "tangential_criterion",
     )
     __slots__ = _fields
     _defaults: ClassVar[dict] = {
@@ -86,6 +88,8 @@ class Solution(Record):
         "rayleigh_limit": DEFAULT_RAYLEIGH_LIMIT,
         "references_converged": True,
         "unconverged_angles": (),
+        "governing_measure": None,
+        "tangential_criterion": None,
     }
 
     @property
@@ -179,6 +183,8 @@ class Solution(Record):
                 {
                     "angles": list(self.angles),
                     "governing_angle": self.governing_angle,
+                    "governing_measure": self.governing_measure,
+                    "tangential_criterion": self.tangential_criterion,
                     "dt_normal_only": self.dt_normal_only,
                     "references_converged": self.references_converged,
                     "unconverged_angles": list(self.unconverged_angles),
@@ -462,15 +468,18 @@ def _solve_oblique_steps(
         judge = yield from AngleJudge(
             law, tangential, pair, speed, angles, contact_time, spin_a=obliquity.spin_a, spin_b=obliquity.spin_b,
             integrator=integrator, contact_end=contact_end, max_steps=sim.max_steps, normal=oblique_normal,
-            prepared=False,
+            prepared=False, criterion=obliquity.criterion,
         ).prepare()  # fmt: skip
     angles = judge.angles  # (its references may come in the round of this solve's first jobs: read at the end)
 
+    measures = {}  # a step judged with every phase (s) -> the measure that governs there
+
     def worst(dts, phases, report=None):
-        by_dt, governing, _alpha, _alpha_t = yield from judge.judge_steps(dts, phases)
+        judgement = yield from judge.judge_steps(dts, phases)
         if report is not None:
             report(1.0)
-        return by_dt, governing
+        measures.update(zip(np.asarray(dts, dtype=float).tolist(), judgement.measure.tolist(), strict=True))
+        return judgement.worst, judgement.angle
 
     # the locating pass: 10 % apart, every 8th phase (under a second: no bar of its own)
     coarse = solve_grid(c_min, c_max, LOCATE_RATIO)
@@ -528,8 +537,10 @@ def _solve_oblique_steps(
         angles=tuple(float(a) for a in angles), dt_normal_only=head_on.dt if head_on else None,
         grid_points=located + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=judge.converged,
-        unconverged_angles=tuple(judge.unconverged_angles),
+        unconverged_angles=tuple(judge.unconverged_angles), tangential_criterion=judge.criterion,
     )  # fmt: skip
+    answer_at = 0 if i == 0 else (alphas.size - 1 if i is None else i - 1)  # the answer's grid point (the miss's)
+    common["governing_measure"] = measures.get(float(fine[answer_at] * contact_time))
     return _solution(fine * contact_time, alphas, i, governing, common)
 
 
