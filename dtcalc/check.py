@@ -217,8 +217,14 @@ def _deck_law_check(deck, ci, other, contact, second, label_b, is_wall) -> PairC
 
 
 def verify_command(
-    c: PairCheck, velocity: float, dt: float, onset_phases: int = CHECK_PHASES, tangential=None, angle=None,
-    tangential_defined: bool = True, criterion: str = "rebound",
+    c: PairCheck,
+    velocity: float,
+    dt: float,
+    onset_phases: int = CHECK_PHASES,
+    tangential=None,
+    angle=None,
+    tangential_defined: bool = True,
+    criterion: str = "rebound",
 ) -> str | None:
     """The ``dtcalc verify`` command line that reproduces the pair's head-on α at ``dt`` (velocity Verlet,
     the check's onset phases), its numbers printed with repr() so they round-trip; in the deck's own
@@ -676,6 +682,7 @@ def judge_deck(
                           contact_end=c.contact_end, reference_phases=phases[::REFERENCE_PHASE_STRIDE],
                           prepared=False, criterion=tangential_criterion)
         )  # fmt: skip
+
     def deck_steps(step_dt, key):
         """``step_dt`` for each pair of the kind ``key`` as the same fraction of the pair's contact time, on the
         kind's own collision."""
@@ -697,7 +704,8 @@ def judge_deck(
             simulation = Simulation(
                 model=c.model, pair=c.pair, integrator="verlet", restitution=c.restitution, velocity=velocity,
                 stiffness=c.stiffness, error=error, contact_end=c.contact_end, phases=phases,
-                obliquity=Obliquity(friction=c.friction, criterion=tangential_criterion), parts=None if c.law is None else DeckLaw(c.law),
+                obliquity=Obliquity(friction=c.friction, criterion=tangential_criterion),
+                parts=None if c.law is None else DeckLaw(c.law),
             )  # fmt: skip
             solves.append(friction_solve_steps(
                 simulation, TANGENTIAL_ANGLES, judge=judges[key][1], safe_below=CHECK_SAFE_BELOW,

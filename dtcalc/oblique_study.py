@@ -7,7 +7,9 @@ converged in the step,
     ε = |v′(Δt) − v′(ref)| / |v′(ref)| × 100
 
 (head-on it is eq 20's α exactly: the paper's criterion is its θ = 0 case). ``criterion="coulomb"`` judges
-the Coulomb-scaled α_t below instead (the tangential impulse of grazing hits, where wear is the question). The tangential error compares the tangential impulse of the
+the Coulomb-scaled α_t below instead (the tangential impulse of grazing hits, where wear is the question).
+
+The tangential error compares the tangential impulse of the
 collision on body a along t₀, J_t = m*·Δw_t (the same relative error as that of the spin each
 body leaves with and of the change of the tangential velocity), with the same collision
 converged in the step:

@@ -119,7 +119,8 @@ def check(
     with Progress("judging the pairs") as bar:
         result = check_deck(
             parsed, velocity=velocity, error=error, friction=friction, progress=bar, share_sizes=share_sizes,
-            tangential_criterion=tangential_criterion, rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
+            tangential_criterion=tangential_criterion,
+            rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
         )  # fmt: skip
     warn_all(parsed.notes)
     warn_all(parsed.warnings)

@@ -567,7 +567,6 @@ __all__ = [
     "law_options",
     "oblique_options",
     "obliquity_from",
-    "tangential_criterion_option",
     "onset_phases_option",
     "options",
     "pair_from",
@@ -577,5 +576,6 @@ __all__ = [
     "quiet_option",
     "simulation_options",
     "stiffness_option",
+    "tangential_criterion_option",
     "velocity_option",
 ]

@@ -98,11 +98,15 @@ def check_view(result) -> Grid:
     if not result.friction_judged:
         notes.append("The tangential response was not judged: the deck gives no friction, or --no-friction was given.")
     elif coulomb:
-        notes.append("α_t: the tangential impulse's error on the Coulomb scale μ·|J_n|, worst over 5–85° and onsets "
-                     "(--tangential-criterion coulomb).")  # fmt: skip
+        notes.append(
+            "α_t: the tangential impulse's error on the Coulomb scale μ·|J_n|, worst over 5–85° and onsets "
+            "(--tangential-criterion coulomb)."
+        )
     else:
-        notes.append("ε: the rebound error |Δv′|/|v′| of the velocity after the collision, worst over 5–85° and "
-                     "onsets; α_t, the Coulomb-scaled error, is in the JSON (--tangential-criterion coulomb judges it).")  # fmt: skip
+        notes.append(
+            "ε: the rebound error |Δv′|/|v′| of the velocity after the collision, worst over 5–85° and onsets; "
+            "α_t, the Coulomb-scaled error, is in the JSON (--tangential-criterion coulomb judges it)."
+        )
     for r in result.rows:
         if r.get("unconverged_angles"):
             notes.append(

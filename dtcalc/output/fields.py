@@ -266,8 +266,9 @@ FIELDS: dict[str, Field] = {
     "b": Field("body b of the pair: its class or wall"),
     "radius_a": Field("radius of body a", "R_a", "m", "mm"),
     "restitution_deck": Field("coefficient of restitution the deck gives"),
-    "judged": Field("judged error max(α, ε) at the deck's step (α_t for ε with --tangential-criterion coulomb)", "",
-                    "%"),
+    "judged": Field(
+        "judged error max(α, ε) at the deck's step (α_t for ε with --tangential-criterion coulomb)", "", "%"
+    ),
     "dt_solved": Field("the pair's accuracy step (solved)", "", "s", "µs"),
     "alpha_recommended": Field("judged error at the recommended step", "", "%"),
     "liggghts_rayleigh_fraction": Field("Δt / Rayleigh time, as LIGGGHTS' check/timestep/gran reports it"),

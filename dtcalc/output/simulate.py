@@ -96,11 +96,7 @@ def verify_view(result) -> View:
             "Verdict",
             [
                 quantity("error", result.error, "error target", fmt="g"),
-                *(
-                    [quantity("alpha_judged", result.alpha_judged, JUDGED_LABELS[data["tangential_criterion"]], tag=tag)]
-                    if result.tangential_judged
-                    else []
-                ),
+                *([judged_row(result, data, tag)] if result.tangential_judged else []),
                 predicted,
                 (f"α_sim within the target{tag}", "", "yes" if result.passed else "NO", ""),
                 (f"prediction confirmed |α_sim − predicted| ≤ {result.tolerance:g}{tag}", "", confirmed, ""),
@@ -124,6 +120,11 @@ def verify_view(result) -> View:
             "step for the integrator you run."
         )
     return View(f"verify {paper.model}: is the error of this step within {result.error:g} %?", sections, data, notes)
+
+
+def judged_row(result, data: dict, tag: str):
+    """The verdict's number, named by the tangential criterion."""
+    return quantity("alpha_judged", result.alpha_judged, JUDGED_LABELS[data["tangential_criterion"]], tag=tag)
 
 
 JUDGED_LABELS = {"rebound": "judged error max(α, ε)", "coulomb": "judged error max(α, α_t)"}
@@ -165,11 +166,7 @@ def oblique_rows(result, data: dict, tag: str) -> list:
                 quantity("angle", data["angle"], fmt="g"),
                 quantity("friction", data["friction"], fmt="g"),
                 quantity("sliding", data["sliding"]),
-                *(
-                    quantity(key, data[key], tag=tag)
-                    for key in ("rebound_error", "rebound_error_mean", "alpha_tangential", "alpha_tangential_mean",
-                                "spin_error")
-                ),  # fmt: skip
+                *(quantity(key, data[key], tag=tag) for key in TANGENTIAL_KEYS),
                 quantity("tangential_criterion", data["tangential_criterion"]),
                 quantity("governing_measure", data["governing_measure"]),
                 quantity("normal_impulse_ref", data["normal_impulse_ref"]),
@@ -181,6 +178,8 @@ def oblique_rows(result, data: dict, tag: str) -> list:
     ]
 
 
+# the errors of an oblique collision's tangential response, the judged one first
+TANGENTIAL_KEYS = ("rebound_error", "rebound_error_mean", "alpha_tangential", "alpha_tangential_mean", "spin_error")
 # the motion after an oblique collision, each beside its converged value (key_ref)
 MOTION_KEYS = (
     "tangential_impulse",

@@ -175,7 +175,8 @@ class Obliquity(Record):
     """How a collision is oblique and frictional: ``angle`` θ (degrees from the normal), ``friction`` μ,
     initial spins (rad/s), the tangential law's ``sliding`` rule and optional ``stiffness``/``damping``, and
     the ``criterion`` the tangential response is judged by: ``rebound`` (ε, the rebound error; the default)
-    or ``coulomb`` (α_t, the Coulomb-scaled error of the tangential impulse). The impact speed is split into v_n = v·cos θ (which every Hertz–Mindlin quantity uses) and
+    or ``coulomb`` (α_t, the Coulomb-scaled error of the tangential impulse).
+    The impact speed is split into v_n = v·cos θ (which every Hertz–Mindlin quantity uses) and
     v_t = v·sin θ; without friction only v_n matters and nothing tangential is judged."""
 
     _fields = ("angle", "friction", "spin_a", "spin_b", "sliding", "stiffness", "damping", "criterion")

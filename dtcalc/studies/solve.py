@@ -425,8 +425,6 @@ def _solve_oblique(*args, **kwargs) -> Solution:
     return run_steps(_solve_oblique_steps(*args, **kwargs))
 
 
-
-
 def friction_solve_steps(
     simulation: Simulation, angles, *, judge=None, safe_below: float = SAFE_BELOW, oblique_normal: bool = True,
     normal_only: bool = True, rayleigh_limit: float | None = None, scan_batch: int = SCAN_BATCH,
@@ -511,7 +509,9 @@ def _solve_oblique_steps(
         cost = (phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / fine
         alphas, i, governing = yield from _scan_upward_steps(
             lambda k, dts, start=start, cost=cost: fine_worst(start, k, work.stage(float(np.sum(cost[k])))),
-            fine * contact_time, error, scan_batch,
+            fine * contact_time,
+            error,
+            scan_batch,
         )
         if start == 0:
             break
@@ -526,7 +526,9 @@ def _solve_oblique_steps(
         break
     # the normal half head-on, at the whole speed (under another law's parts, that law's)
     head_on = normal_only and _solve_head_on(
-        sim.replace(obliquity=None, restitution=law.restitution, progress=work.stage(normal_cost)), c_min, c_max,
+        sim.replace(obliquity=None, restitution=law.restitution, progress=work.stage(normal_cost)),
+        c_min,
+        c_max,
         rayleigh_limit,
     )
     work.done()
