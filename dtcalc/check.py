@@ -217,15 +217,9 @@ def _deck_law_check(deck, ci, other, contact, second, label_b, is_wall) -> PairC
 
 
 def verify_command(
-    c: PairCheck,
-    velocity: float,
-    dt: float,
-    onset_phases: int = CHECK_PHASES,
-    tangential=None,
-    angle=None,
-    tangential_defined: bool = True,
-    criterion: str = "rebound",
-) -> str | None:
+    c: PairCheck, velocity: float, dt: float, onset_phases: int = CHECK_PHASES, tangential=None, angle=None,
+    tangential_defined: bool = True, criterion: str = "rebound",
+) -> str | None:  # fmt: skip
     """The ``dtcalc verify`` command line that reproduces the pair's head-on α at ``dt`` (velocity Verlet,
     the check's onset phases), its numbers printed with repr() so they round-trip; in the deck's own
     units for an lj deck, SI else. A deck law (:func:`~dtcalc.decks.models.law_of`) on the paper's

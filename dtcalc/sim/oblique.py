@@ -538,11 +538,7 @@ class ObliqueLanes:
     def __init__(self, members):
         first = members[0].job
         law, tangential, pair, integrator, contact_end = (
-            first.law,
-            first.tangential,
-            first.pair,
-            first.integrator,
-            first.contact_end,
+            first.law, first.tangential, first.pair, first.integrator, first.contact_end
         )  # (what the lanes share: see _lanes_kind)
         self.law = law
         self.power = law.power_form

@@ -509,10 +509,8 @@ def _solve_oblique_steps(
         cost = (phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / fine
         alphas, i, governing = yield from _scan_upward_steps(
             lambda k, dts, start=start, cost=cost: fine_worst(start, k, work.stage(float(np.sum(cost[k])))),
-            fine * contact_time,
-            error,
-            scan_batch,
-        )
+            fine * contact_time, error, scan_batch,
+        )  # fmt: skip
         if start == 0:
             break
         if i == 0:  # missed at once: begin further down
@@ -526,11 +524,9 @@ def _solve_oblique_steps(
         break
     # the normal half head-on, at the whole speed (under another law's parts, that law's)
     head_on = normal_only and _solve_head_on(
-        sim.replace(obliquity=None, restitution=law.restitution, progress=work.stage(normal_cost)),
-        c_min,
-        c_max,
+        sim.replace(obliquity=None, restitution=law.restitution, progress=work.stage(normal_cost)), c_min, c_max,
         rayleigh_limit,
-    )
+    )  # fmt: skip
     work.done()
     common = dict(
         paper=paper, integrator=integrator, contact_end=contact_end, onset_phases=phases.size, error=error,
