@@ -18,7 +18,8 @@ from dtcalc.studies import Obliquity, onset_phase_values, solve, verify
 HERTZ = ["hertz", "-r", "3cm", "-v", "0.5"]
 KEYS = [
     "angle", "friction", "alpha_tangential", "alpha_tangential_mean", "tangential_impulse", "tangential_impulse_ref",
-    "tangential_restitution", "rebound_angle", "spin_error", "normal_impulse_ref",
+    "tangential_restitution", "rebound_angle", "spin_error", "normal_impulse_ref", "rebound_error",
+    "rebound_error_mean", "tangential_criterion", "governing_measure",
     *(f"{b}_{q}{r}" for b in "ab" for q in ("velocity_normal", "velocity_tangential", "spin") for r in ("", "_ref")),
 ]  # fmt: skip
 
@@ -41,7 +42,7 @@ def test_verify_reports_the_tangential_error_beside_its_reference(dtcalc):
     assert 1.6 < data["spin_error"] < 4.1  # at the paper's own step the spin is a few % off
     assert data["alpha_tangential"] < 0.2  # a small fraction of what friction can do
     assert data["alpha_sim"] < 0.2  # and the normal error is 0.15 %
-    assert data["alpha_judged"] == max(data["alpha_sim"], data["alpha_tangential"])
+    assert data["alpha_judged"] == max(data["alpha_sim"], data["rebound_error"])  # (ε: tests/test_rebound.py)
     assert data["a_spin"] == data["b_spin"] and data["a_spin"] < 0  # equal balls, turned alike
     assert data["reference_agreement"] < 1e-4
     # the bodies' momenta: equal and opposite in the centre-of-mass frame
@@ -52,10 +53,11 @@ def test_verify_reports_the_tangential_error_beside_its_reference(dtcalc):
 
 
 def test_the_verdict_is_the_worse_of_the_two(dtcalc):
-    # at the normal-only 5 % step a 20° impact's tangential impulse is 5.5 % of μ·|J_n| off (the spin 39 %): exit 1
+    # at the normal-only 5 % step a 20° impact's tangential impulse is 5.5 % of μ·|J_n| off (the spin 39 %): by the
+    # Coulomb criterion, exit 1
     run = dtcalc(
         "verify", *HERTZ, "--dt", "34.4us", "--angle", "20", "--friction", "0.3", "-i", "verlet", "--onset-phases",
-        "64", "-f", "json",
+        "64", "--tangential-criterion", "coulomb", "-f", "json",
     )  # fmt: skip
     data = json.loads(run.stdout)
     assert data["alpha_sim"] < 5 < data["alpha_tangential"] < data["spin_error"]
@@ -91,21 +93,12 @@ def test_the_tangential_error_reads_off_the_normalised_recoil():
 
 
 def test_an_unconverged_reference_is_said_and_gives_no_verdict(dtcalc):
-    # LAMMPS' mindlin rule jumps with the step: the reference's halvings disagree by over 1 % of μ·|J_n|
+    # LAMMPS' mindlin rule jumps with the step: the reference's halvings disagree by over 1 % of μ·|J_n|, so α_t
+    # (the Coulomb criterion) has no verdict; the rebound's halvings agree to 0.84 % of |v′|, within 1 %
     args = (
-        "verify",
-        *HERTZ,
-        "--sliding",
-        "lammps",
-        "--angle",
-        "25",
-        "--dt",
-        "20ns",
-        "--friction",
-        "0.3",
-        "-i",
-        "verlet",
-    )
+        "verify", *HERTZ, "--sliding", "lammps", "--angle", "25", "--dt", "20ns", "--friction", "0.3", "-i", "verlet",
+        "--tangential-criterion", "coulomb",
+    )  # fmt: skip
     run = dtcalc(*args, "-f", "json")
     data = json.loads(run.stdout)
     assert run.exit_code == 3
@@ -114,6 +107,9 @@ def test_an_unconverged_reference_is_said_and_gives_no_verdict(dtcalc):
     assert "converged collision was not found" in run.stderr and run.stderr.count("was not found") == 1
     table = dtcalc(*args).stdout
     assert "NOT converged" in table and "(converged)" not in table
+    by_rebound = json.loads(dtcalc(*args[:-2], "-f", "json").stdout)
+    assert 0.005 < by_rebound["reference_rebound_agreement"] < 0.01 and by_rebound["reference_converged"] is True
+    assert by_rebound["alpha_tangential"] is None and by_rebound["alpha_judged"] == by_rebound["rebound_error"]
 
 
 def test_without_friction_nothing_tangential_is_judged_and_it_is_said(dtcalc, monkeypatch):
@@ -138,8 +134,9 @@ def test_the_tangential_error_is_the_spins_error():
     assert spin_error == pytest.approx(data["spin_error"], rel=1e-2)
 
 
-def _judge(result, phases):
-    """max(α, α_t) at each step of ``dts`` (rows) and angle (columns), as solve judges it, independently."""
+def _judge(result, phases, criterion="rebound"):
+    """max(α, ε) (``criterion`` coulomb: max(α, α_t)) at each step of ``dts`` (rows) and angle (columns), as solve
+    judges it, independently."""
     law = contact_law("hertz", STEEL, 0.75)
     tangential = tangential_law(law, STEEL, 0.3)
     angles = np.array(result.angles)
@@ -167,17 +164,25 @@ def _judge(result, phases):
         )
         impulse = r.tangential_impulse.reshape(n_d, n_a, phases)
         alpha_t = np.abs(impulse - ref_impulse[None, :, None]) / coulomb[None, :, None] * 100
-        return np.maximum(alpha, alpha_t).max(axis=2)
+        # ε: the relative velocity after, along n₀ and t₀, against the converged one's (head-on: eq 20's α)
+        after = np.stack([r.normal_after, r.tangential_after]).reshape(2, n_d, n_a, phases)
+        after_ref = np.array([[float(x.result.normal_after[0]), float(x.result.tangential_after[0])] for x in refs]).T
+        change = np.linalg.norm(after - after_ref[:, None, :, None], axis=0)
+        epsilon = change / np.linalg.norm(after_ref, axis=0)[None, :, None] * 100
+        epsilon = np.where((ref_impulse != 0)[None, :, None], epsilon, alpha)
+        return np.maximum(alpha, alpha_t if criterion == "coulomb" else epsilon).max(axis=2)
 
     return judged
 
 
 @pytest.mark.slow
-def test_solve_with_friction_meets_the_target_at_every_grid_step_below():
+@pytest.mark.parametrize("criterion", ["rebound", "coulomb"])
+def test_solve_with_friction_meets_the_target_at_every_grid_step_below(criterion):
     phases = 8
-    result = solve("hertz", STEEL, velocity=0.5, onset_phases=phases, obliquity=Obliquity(friction=0.3))
+    obliquity = Obliquity(friction=0.3, criterion=criterion)
+    result = solve("hertz", STEEL, velocity=0.5, onset_phases=phases, obliquity=obliquity)
     assert result.found and result.dt < result.dt_normal_only
-    judged = _judge(result, phases)
+    judged = _judge(result, phases, criterion)
     (above,) = judged(result.dt_exceeds)
     assert result.dt_exceeds / result.dt == pytest.approx(1.005, rel=1e-9)  # the next step of the 0.5 % grid
     assert above.max() > 5.0  # exceeds it somewhere: at the governing angle
@@ -208,7 +213,7 @@ def test_solve_with_friction_from_the_command_line(dtcalc):
     data = json.loads(run.stdout)
     assert run.exit_code == 0
     assert data["angles"] == [0.0, 10.0, 30.0] and data["governing_angle"] in data["angles"]
-    assert data["dt"] < data["dt_normal_only"]
+    assert data["dt"] <= data["dt_normal_only"] and data["tangential_criterion"] == "rebound"
     assert data["tangential_judged"] is True
 
 

@@ -1,0 +1,111 @@
+"""The rebound error ε = |v′(Δt) − v′(ref)|/|v′(ref)|: the judged measure of an oblique, frictional collision
+(dtcalc/oblique_study.py), α_t reported beside it and judged with the Coulomb criterion."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+from conftest import STEEL
+
+from dtcalc.engine import contact_law
+from dtcalc.oblique import tangential_law
+from dtcalc.oblique_study import AngleJudge
+from dtcalc.studies import Obliquity, onset_phase_values, solve, verify
+
+HERTZ = ["hertz", "-r", "3cm", "-v", "0.5"]
+
+
+def _relative(data, suffix=""):
+    """v′ along n₀ and t₀ from the bodies' velocities in the centre-of-mass frame (a's minus b's)."""
+    return tuple(data[f"a_velocity_{q}{suffix}"] - data[f"b_velocity_{q}{suffix}"] for q in ("normal", "tangential"))
+
+
+@pytest.mark.parametrize("angle", [20.0, 60.0, 85.0])
+def test_the_rebound_error_is_the_relative_error_of_the_velocity_after(angle):
+    # read off the bodies' velocities after the collision and after the converged one, as a user would
+    data = verify(
+        "hertz", STEEL, velocity=0.5, integrator="verlet", dt=2e-5, obliquity=Obliquity(angle=angle, friction=0.3)
+    ).as_dict()
+    (n, t), (n_ref, t_ref) = _relative(data), _relative(data, "_ref")
+    expected = math.hypot(n - n_ref, t - t_ref) / math.hypot(n_ref, t_ref) * 100
+    assert data["rebound_error"] == pytest.approx(expected, rel=1e-9)
+    assert data["tangential_criterion"] == "rebound"
+    assert data["alpha_judged"] == max(data["alpha_sim"], data["rebound_error"])
+    assert data["governing_measure"] == ("rebound" if data["rebound_error"] > data["alpha_sim"] else "normal")
+
+
+def test_head_on_the_rebound_error_is_eq_20s_alpha_exactly():
+    # θ = 0 without spin: nothing tangential happens, v′ = −e·v_n, and ε is the paper's α to the last digit
+    law = contact_law("hertz", STEEL, 0.75)
+    tangential = tangential_law(law, STEEL, 0.3)
+    phases = onset_phase_values(4)
+    dts = np.array([5e-6, 2e-5, 3.4e-5])
+    judged = AngleJudge(law, tangential, STEEL, 0.5, [0.0], float(law.duration(0.5))).judge(dts, phases)
+    np.testing.assert_array_equal(judged.rebound_error, judged.alpha)
+    np.testing.assert_array_equal(judged.worst, judged.alpha)
+    head_on = [
+        verify("hertz", STEEL, velocity=0.5, integrator="verlet", dt=float(dt), onset_phases=4).alpha_sim for dt in dts
+    ]
+    assert judged.alpha.tolist() == head_on  # the head-on engine's eq 20 α, to the last digit
+
+
+def test_the_rebound_error_converges_with_the_step():
+    # ε is ragged in Δt (the tangential phase at separation moves with the step) but converges at first order
+    # at least: below a bound that falls with Δt, and 32× finer gives an error over 8× smaller
+    steps = [3.2e-5 / 2**k for k in range(6)]
+    errors = [
+        verify(
+            "hertz", STEEL, velocity=0.5, integrator="verlet", dt=dt, obliquity=Obliquity(angle=45.0, friction=0.3)
+        ).as_dict()["rebound_error"]
+        for dt in steps
+    ]
+    assert all(e <= 2 * errors[0] * dt / steps[0] for e, dt in zip(errors, steps, strict=True)), errors
+    assert errors[-1] < errors[0] / 8, errors
+
+
+def test_the_coulomb_criterion_judges_alpha_t_and_says_so(dtcalc):
+    args = (
+        "verify", *HERTZ, "--dt", "34.4us", "--angle", "20", "--friction", "0.3", "-i", "verlet", "--onset-phases",
+        "64", "-f", "json",
+    )  # fmt: skip
+    rebound = json.loads(dtcalc(*args).stdout)
+    coulomb = json.loads(dtcalc(*args, "--tangential-criterion", "coulomb").stdout)
+    assert coulomb["tangential_criterion"] == "coulomb" and rebound["tangential_criterion"] == "rebound"
+    assert coulomb["alpha_judged"] == max(coulomb["alpha_sim"], coulomb["alpha_tangential"])
+    assert rebound["alpha_judged"] == max(rebound["alpha_sim"], rebound["rebound_error"])
+    # the same collision: only the verdict differs
+    for key in ("alpha_sim", "alpha_tangential", "rebound_error", "spin_error", "tangential_impulse"):
+        assert coulomb[key] == rebound[key], key
+    # at the normal-only 5 % step a 20° impact's α_t is 5.5 % (a fail), while its rebound is within 5 %
+    assert coulomb["alpha_tangential"] > 5 > rebound["rebound_error"]
+    assert coulomb["passed"] is False and rebound["passed"] is True
+    table = dtcalc(*args[:-2], "--tangential-criterion", "coulomb").stdout
+    assert "max(α, α_t)" in table and "max(α, ε)" in dtcalc(*args[:-2]).stdout
+
+
+def test_a_criterion_that_is_none_is_refused_naming_the_option(dtcalc):
+    run = dtcalc("verify", *HERTZ, "--angle", "20", "--friction", "0.3", "--tangential-criterion", "wear")
+    assert run.exit_code == 2
+    assert "--tangential-criterion" in run.stderr and "rebound" in run.stderr and "Traceback" not in run.stderr
+
+
+def test_solve_by_the_rebound_gives_a_step_no_smaller_than_by_alpha_t_and_names_what_governs():
+    # the friction-aware step: by ε it lies between the Coulomb criterion's and the normal-only one
+    common = dict(velocity=0.5, integrator="verlet", angles=[10.0, 20.0, 40.0, 70.0])
+    by_rebound = solve("hertz", STEEL, obliquity=Obliquity(friction=0.3), **common)
+    by_coulomb = solve("hertz", STEEL, obliquity=Obliquity(friction=0.3, criterion="coulomb"), **common)
+    assert by_coulomb.dt < by_rebound.dt <= by_rebound.dt_normal_only
+    assert by_rebound.governing_measure in ("normal", "rebound") and by_coulomb.governing_measure in (
+        "normal",
+        "coulomb",
+    )
+    data = by_rebound.as_dict()
+    assert data["tangential_criterion"] == "rebound" and data["governing_angle"] in common["angles"]
+    # its promise: the step itself is within the target at every angle judged, by ε
+    for angle in common["angles"]:
+        checked = verify(
+            "hertz", STEEL, velocity=0.5, integrator="verlet", dt=by_rebound.dt, onset_phases=64,
+            obliquity=Obliquity(angle=angle, friction=0.3),
+        )  # fmt: skip
+        assert checked.alpha_judged <= 5.0, angle
