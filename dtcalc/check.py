@@ -783,6 +783,9 @@ def judge_deck(
     if fraction is not None and rayleigh:
         limits["rayleigh"] = fraction * min(rayleigh)
     limits["stability"] = min(row["stability_limit"] for row in rows)
+    springs = [float(tangentials[i].stability_limit(laws[i], velocity)) for i in range(len(checks)) if judged_t[i]]
+    if springs:
+        limits["tangential_stability"] = min(springs)
     skin = getattr(deck, "skin", None)
     if skin is not None:
         limits["skin"] = skin[0] / (2.0 * velocity)  # LIGGGHTS' skin test: 2·v·Δt below the skin

@@ -109,3 +109,26 @@ def test_solve_by_the_rebound_gives_a_step_no_smaller_than_by_alpha_t_and_names_
             obliquity=Obliquity(angle=angle, friction=0.3),
         )  # fmt: skip
         assert checked.alpha_judged <= 5.0, angle
+
+
+def test_the_tangential_springs_stability_limit_is_a_limit_of_the_recommended_step():
+    # Hertz–Mindlin, solid steel spheres: k_t = 8·G*·√(R*·δ) on (2/7)·m*, at the undamped peak overlap
+    # δ = (15·m*·v²/(16·E*·√R*))^(2/5) of the head-on impact; 2/ω_t is velocity Verlet's limit for it
+    e, nu, radius, density, v = 210e9, 0.3, 0.03, 8000.0, 0.5
+    m_star = 4 / 3 * math.pi * radius**3 * density / 2
+    r_star = radius / 2
+    e_star = e / (2 * (1 - nu**2))
+    g_star = e / (2 * (1 + nu)) / (2 * (2 - nu))
+    peak = (15 * m_star * v**2 / (16 * e_star * math.sqrt(r_star))) ** 0.4
+    expected = 2 / math.sqrt(8 * g_star * math.sqrt(r_star * peak) / (2 / 7 * m_star))
+    result = solve("hertz", STEEL, velocity=v, obliquity=Obliquity(friction=0.3), angles=[0.0, 30.0], onset_phases=2)
+    assert result.tangential_stability_limit == pytest.approx(expected, rel=1e-12)
+    assert result.limits["tangential_stability"] == result.tangential_stability_limit
+    # it governs where the others allow more: with the Rayleigh cap off and a loose target (50 %: an accuracy
+    # step of 82.7 µs, the normal spring's limit 95.4 µs), solve's recommended step is the spring's and says so
+    loose = solve(
+        "hertz", STEEL, velocity=v, obliquity=Obliquity(friction=0.3), angles=[0.0, 30.0], onset_phases=2,
+        error=50.0, rayleigh_limit=None,
+    )  # fmt: skip
+    assert loose.dt > loose.stability_limit * 0.8 > expected
+    assert loose.limit == "tangential_stability" and loose.dt_recommended == pytest.approx(expected, rel=1e-12)

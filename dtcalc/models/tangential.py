@@ -63,6 +63,19 @@ class TangentialLaw(Record):
         if self.damping_exponent is None:
             object.__setattr__(self, "damping_exponent", 0.5 * law_exponent)
 
+    def stability_limit(self, law, velocity):
+        """The tangential spring's own stability limit (s): 2/ω_t of velocity Verlet, undamped, with
+        ω_t² = k_t/((2/7)·m*) (with rotation a tangential spring between solid spheres, or against a wall,
+        acts on (2/7) of the effective mass) and k_t at the peak overlap of an undamped impact at the normal
+        ``velocity``, where it is stiffest."""
+        m = law.effective_mass
+        peak = law.normal.peak_overlap(m, velocity)
+        if self.on_contact_radius:  # LAMMPS' mindlin on a JKR contact: k_t = kt·a
+            k_t = self.stiffness * law.normal.contact_radius(peak)
+        else:
+            k_t = self.stiffness * peak**self.stiffness_exponent
+        return 2.0 / math.sqrt(k_t / (2.0 / 7.0 * m))
+
 
 def tangential_law(law, pair: Pair, friction, *, sliding: str = "liggghts", stiffness=None, damping=None,
                    stiffness_exponent=None) -> TangentialLaw:  # fmt: skip

@@ -27,6 +27,7 @@ RECOMMENDED_LIMIT = {
     "accuracy": "the governing pair's accuracy step",
     "rayleigh": "the Rayleigh cap F·T_R",
     "stability": "the stability limit",
+    "tangential_stability": "the tangential spring's stability limit 2/ω_t",
     "skin": "the neighbour skin test (2·v·Δt < skin)",
 }
 

@@ -67,6 +67,8 @@ def solve_view(result) -> View:
                 [
                     quantity("angles", label="impact angles judged", text=", ".join(f"{a:g}" for a in result.angles)),
                     quantity("governing_angle", result.governing_angle, fmt="g", tag=tag),
+                    quantity("governing_measure", result.governing_measure, tag=tag),
+                    quantity("tangential_stability_limit", result.tangential_stability_limit),
                     quantity("dt_normal_only", result.dt_normal_only, tag=tag),
                     (
                         f"Δt / normal-only step{tag}",

@@ -76,6 +76,7 @@ class Solution(Record):
         "unconverged_angles",
         "governing_measure",
         "tangential_criterion",
+        "tangential_stability_limit",
     )
     __slots__ = _fields
     _defaults: ClassVar[dict] = {
@@ -90,6 +91,7 @@ class Solution(Record):
         "unconverged_angles": (),
         "governing_measure": None,
         "tangential_criterion": None,
+        "tangential_stability_limit": None,
     }
 
     @property
@@ -101,13 +103,16 @@ class Solution(Record):
     def limits(self) -> dict:
         """The candidates of the recommended step by what sets them (s)."""
         out = {"accuracy": self.dt, "stability": self.stability_limit}
+        if self.tangential_stability_limit is not None:
+            out["tangential_stability"] = self.tangential_stability_limit
         if self.rayleigh_limit is not None and self.rayleigh_time:
             out["rayleigh"] = self.rayleigh_limit * self.rayleigh_time
         return out
 
     @property
     def limit(self):
-        """What governs the recommended step: "accuracy", "rayleigh" or "stability"."""
+        """What governs the recommended step: "accuracy", "rayleigh", "stability" or (with friction)
+        "tangential_stability"."""
         if self.dt is None:
             return None
         limits = self.limits
@@ -185,6 +190,7 @@ class Solution(Record):
                     "governing_angle": self.governing_angle,
                     "governing_measure": self.governing_measure,
                     "tangential_criterion": self.tangential_criterion,
+                    "tangential_stability_limit": self.tangential_stability_limit,
                     "dt_normal_only": self.dt_normal_only,
                     "references_converged": self.references_converged,
                     "unconverged_angles": list(self.unconverged_angles),
@@ -536,6 +542,7 @@ def _solve_oblique_steps(
         grid_points=located + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=judge.converged,
         unconverged_angles=tuple(judge.unconverged_angles), tangential_criterion=judge.criterion,
+        tangential_stability_limit=float(tangential.stability_limit(law, speed)),
     )  # fmt: skip
     answer_at = 0 if i == 0 else (alphas.size - 1 if i is None else i - 1)  # the answer's grid point (the miss's)
     common["governing_measure"] = measures.get(float(fine[answer_at] * contact_time))
