@@ -334,9 +334,10 @@ class DeckCheck(Record):
         "limit",
         "recheck",
         "warnings",
+        "angles",
     )
     __slots__ = _fields
-    _defaults = {"warnings": ()}  # noqa: RUF012
+    _defaults = {"warnings": (), "angles": ()}  # noqa: RUF012
 
     @property
     def units(self) -> str:
@@ -370,7 +371,7 @@ class DeckCheck(Record):
             "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
             "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
             "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with", "sticks",
-            "rebound_error", "tangential_criterion", "governing_measure",
+            "rebound_error", "tangential_criterion", "governing_measure", "governing_angle",
         )  # fmt: skip
         pairs = [{k: row[k] for k in keys} for row in self.rows]
         return {
@@ -381,6 +382,7 @@ class DeckCheck(Record):
             "velocity_source": self.velocity_source,
             "error": self.error,
             "friction_judged": self.friction_judged,
+            "angles": [float(a) for a in self.angles] if self.friction_judged else [],
             "pairs": pairs,
             "governing": pairs[self.governing],
             "recommended_dt": self.recommended_dt,
@@ -530,6 +532,7 @@ def judge_deck(
     progress=None,
     share_sizes: bool = False,
     tangential_criterion: str = "rebound",
+    angles=TANGENTIAL_ANGLES,
 ) -> DeckCheck:
     """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
     friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
@@ -669,10 +672,10 @@ def judge_deck(
         c = checks[i]
         # the references' steps from each angle's contact time at its normal speed v·cos θ, as verify's, so
         # that the pair's verify_command at any angle gives its α_t there to rounding
-        normal_speeds = velocity * np.cos(np.radians(TANGENTIAL_ANGLES))
+        normal_speeds = velocity * np.cos(np.radians(angles))
         times = contact_times_of(c, laws[i], [float(v_n) for v_n in normal_speeds], error)
         judges[key] = (
-            i, AngleJudge(laws[i], tangentials[i], c.pair, velocity, TANGENTIAL_ANGLES, times, normal=False,
+            i, AngleJudge(laws[i], tangentials[i], c.pair, velocity, angles, times, normal=False,
                           contact_end=c.contact_end, reference_phases=phases[::REFERENCE_PHASE_STRIDE],
                           prepared=False, criterion=tangential_criterion)
         )  # fmt: skip
@@ -702,7 +705,7 @@ def judge_deck(
                 parts=None if c.law is None else DeckLaw(c.law),
             )  # fmt: skip
             solves.append(friction_solve_steps(
-                simulation, TANGENTIAL_ANGLES, judge=judges[key][1], safe_below=CHECK_SAFE_BELOW,
+                simulation, angles, judge=judges[key][1], safe_below=CHECK_SAFE_BELOW,
                 oblique_normal=False, normal_only=False, scan_batch=CHECK_SCAN_BATCH,
             ))  # fmt: skip
         outcomes = run_together(
@@ -732,7 +735,7 @@ def judge_deck(
 
     def oblique_judged(step_dt, judged=None):
         """Per pair at ``step_dt`` (None where not judged): the judged measure (ε, or α_t with the Coulomb
-        criterion) worst over 5–85° and onsets, α_t and ε on their own, and the angle where the judged one is
+        criterion) worst over the angles and onsets, α_t and ε on their own, and the angle where the judged one is
         worst (from each kind's ``judged`` there where given)."""
         worst = [None] * len(checks)
         alpha_t = [None] * len(checks)
@@ -748,7 +751,7 @@ def judge_deck(
 
     def tangential_converged(i) -> bool:
         """Whether the pair's α_t is defined: its reference converged at one angle at least."""
-        return judged_t[i] and len(unconverged.get(i, ())) < len(TANGENTIAL_ANGLES)
+        return judged_t[i] and len(unconverged.get(i, ())) < len(angles)
 
     alpha = normal_alpha(dt)
     worst_t, alpha_t, epsilon, governing_t = oblique_judged(dt, at_deck_step)
@@ -761,6 +764,7 @@ def judge_deck(
         row["rebound_error"] = epsilon[i] if tangential_converged(i) else None
         row["tangential_criterion"] = tangential_criterion if judged_t[i] else None
         row["judged"] = None if i in sticks else max(row["alpha"], worst_t[i] or 0.0)
+        row["governing_angle"] = governing_t.get(i) if tangential_converged(i) else None
         row["governing_measure"] = None if i in sticks else (
             tangential_criterion if (worst_t[i] or 0.0) > row["alpha"] else "normal"
         )  # fmt: skip
@@ -820,6 +824,7 @@ def judge_deck(
             f"{'σ/τ' if deck.units == 'lj' else 'm/s'}: no rebound, so no error of the step to judge; not judged "
             "(the recommended step is the other pairs', capped at every pair's stability limit)" for i in sorted(sticks)
         ),
+        angles=tuple(float(a) for a in angles),
     )  # fmt: skip
 
 

@@ -400,7 +400,8 @@ def _checked_with_friction(dtcalc, monkeypatch, where: Path, name: str):
 
 
 def _assert_alpha_t_reproduced(dtcalc, data) -> int:
-    """Every command that carries the pair's friction gives its α_t (and, at --angle 0, its head-on α)."""
+    """Every command that carries the pair's friction gives its judged tangential error at the angle where it is
+    worst (ε; α_t with the Coulomb criterion), and, at --angle 0, its head-on α."""
     commands = 0
     for pair in data["pairs"]:
         command = pair["verify_command"]
@@ -410,7 +411,9 @@ def _assert_alpha_t_reproduced(dtcalc, data) -> int:
             continue  # the spheres pass through each other: no collision of spheres (warned by check)
         commands += 1
         got = _verify(dtcalc, command)
-        assert got["alpha_tangential"] == pytest.approx(pair["alpha_tangential"], rel=1e-9), (pair["a"], pair["b"])
+        judged = "alpha_tangential" if pair["tangential_criterion"] == "coulomb" else "rebound_error"
+        assert got["angle"] == pair["governing_angle"]
+        assert got[judged] == pytest.approx(pair[judged], rel=1e-9), (pair["a"], pair["b"])
         head_on = _verify(dtcalc, command, "--angle", "--angle", "0")
         assert head_on["alpha_sim"] == pytest.approx(pair["alpha"], rel=1e-9, abs=1e-12), (pair["a"], pair["b"])
     return commands
@@ -420,6 +423,16 @@ def _assert_alpha_t_reproduced(dtcalc, data) -> int:
 def test_the_command_of_a_pair_with_friction_gives_its_alpha_t(dtcalc, monkeypatch, name):
     data = _checked_with_friction(dtcalc, monkeypatch, DECKS, name)
     assert data is not None and data["friction_judged"]
+    assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
+
+
+def test_by_the_coulomb_criterion_the_command_of_a_pair_gives_its_alpha_t(dtcalc, monkeypatch):
+    monkeypatch.setenv("DTCALC_WORKERS", "1")
+    run = dtcalc("check", str(DECKS / "hopper.liggghts"), "--tangential-criterion", "coulomb", "-f", "json", "-q")
+    assert run.exit_code in (0, 1), run.stderr
+    data = json.loads(run.stdout)
+    assert all(p["tangential_criterion"] == "coulomb" for p in data["pairs"] if p["friction"])
+    assert all("--tangential-criterion coulomb" in p["verify_command"] for p in data["pairs"] if p["governing_angle"])
     assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
 
 

@@ -17,6 +17,7 @@ from .params import (
     Quantity,
     error_option,
     format_option,
+    parse_angles,
     rayleigh_limit_option,
     rayleigh_limit_value,
     tangential_criterion_option,
@@ -43,6 +44,12 @@ from .params import (
     "gives a friction coefficient (--no-friction: the normal half alone).",
 )
 @tangential_criterion_option()
+@click.option(
+    "--angles",
+    default=None,
+    metavar="LIST",
+    help="Impact angles (degrees from the normal) at which friction is judged, comma-separated; default 5,10,…,85.",
+)
 @click.option(
     "--friction-from-deck",
     is_flag=True,
@@ -81,8 +88,8 @@ from .params import (
 @format_option(DeckCheck)
 @quiet_option
 def check(
-    deck, velocity, error, friction, tangential_criterion, share_sizes, rayleigh_limit, exit_zero, variables, strict,
-    fmt,
+    deck, velocity, error, friction, tangential_criterion, angles, share_sizes, rayleigh_limit, exit_zero, variables,
+    strict, fmt,
 ):  # fmt: skip
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.
 
@@ -120,6 +127,7 @@ def check(
         result = check_deck(
             parsed, velocity=velocity, error=error, friction=friction, progress=bar, share_sizes=share_sizes,
             tangential_criterion=tangential_criterion,
+            **({} if angles is None else {"angles": tuple(parse_angles(angles))}),
             rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
         )  # fmt: skip
     warn_all(parsed.notes)

@@ -37,6 +37,7 @@ def check_view(result) -> Grid:
     lj = result.deck.units == "lj"  # an lj deck is judged in its own units: times in τ
     coulomb = any(r.get("tangential_criterion") == "coulomb" for r in result.rows)  # the column of the judged measure
     judged_key = "alpha_tangential" if coulomb else "rebound_error"
+    angles = angles_text(result.angles)
     t_unit, v_unit = (LJ_UNITS["s"], LJ_UNITS["m/s"]) if lj else (table_unit("dt"), table_unit("velocity"))
     time = (lambda t: number_text(t, ".4g")) if lj else step_text
     columns = [
@@ -100,12 +101,12 @@ def check_view(result) -> Grid:
         notes.append("The tangential response was not judged: the deck gives no friction, or --no-friction was given.")
     elif coulomb:
         notes.append(
-            "α_t: the tangential impulse's error on the Coulomb scale μ·|J_n|, worst over 5–85° and onsets "
+            f"α_t: the tangential impulse's error on the Coulomb scale μ·|J_n|, worst over {angles} and onsets "
             "(--tangential-criterion coulomb)."
         )
     else:
         notes.append(
-            "ε: the rebound error |Δv′|/|v′| of the velocity after the collision, worst over 5–85° and onsets; "
+            f"ε: the rebound error |Δv′|/|v′| of the velocity after the collision, worst over {angles} and onsets; "
             "α_t, the Coulomb-scaled error, is in the JSON (--tangential-criterion coulomb judges it)."
         )
     for r in result.rows:
@@ -126,6 +127,13 @@ def check_view(result) -> Grid:
         rows,
         notes,
     )
+
+
+def angles_text(angles) -> str:
+    """The impact angles judged, as a reader writes them: 5–85° for an even grid, else listed."""
+    a = [float(x) for x in angles]
+    even = len(a) > 2 and len({round(b - c, 9) for b, c in zip(a[1:], a, strict=False)}) == 1
+    return f"{a[0]:g}–{a[-1]:g}°" if even else ", ".join(f"{x:g}" for x in a) + "°"
 
 
 def restitution_notes(rows) -> list[str]:
