@@ -315,6 +315,15 @@ def estimate_velocity(deck: Deck) -> tuple[float, str]:
     return v, " + ".join(parts)
 
 
+def _missed_text(missed_at) -> str:
+    """Where a pair's friction scan missed at its smallest step: the angle and the measure."""
+    if not missed_at or missed_at[0] is None:
+        return " (head-on α)"
+    angle, measure = missed_at
+    name = {"rebound": "ε", "coulomb": "α_t", "normal": "α"}.get(measure, measure or "the judged error")
+    return f" (at {angle:g}°, by {name})"
+
+
 class DeckCheck(Record):
     """The judged deck: per pair the figures of :func:`check_deck`; the governing pair, the accuracy step
     (the smallest of the pairs' own), the recommended step (capped at F·T_R, the stability limit and
@@ -355,7 +364,11 @@ class DeckCheck(Record):
     @property
     def unsolved(self) -> list[str]:
         """The pairs that no step of the scan keeps within the target (then nothing is recommended)."""
-        return [f"{row['a']} – {row['b']}" for row in self.rows if row["dt_solved"] is None and not row["sticks"]]
+        return [
+            f"{row['a']} – {row['b']}" + _missed_text(row.get("missed_at"))
+            for row in self.rows
+            if row["dt_solved"] is None and not row["sticks"]
+        ]
 
     @property
     def passed(self) -> bool:
@@ -721,10 +734,13 @@ def judge_deck(
     if background is not None:
         c_dts = processes.finish(background)
         solved.update(zip(firsts, head_on_solves() if c_dts is processes.FAILED else c_dts, strict=True))
+    missed_at = {}  # kind -> (angle, measure) where the friction scan's first step missed: what allows no step
     for key, found in zip(kinds, tangential_solutions, strict=True):
-        # the friction-aware accuracy step: α_t over the angles and α head-on, each within the target
+        # the friction-aware accuracy step: ε (or α_t) over the angles and α head-on, each within the target
         normal_c = normal_c_of(kinds[key][0])
         c_accuracy[key] = None if found.c_dt is None or normal_c is None else min(found.c_dt, normal_c)
+        if found.c_dt is None:
+            missed_at[key] = (found.governing_angle, found.governing_measure)
     work.step()
 
     unconverged = {}  # pair index -> the angles whose reference did not converge
@@ -779,6 +795,7 @@ def judge_deck(
         )  # fmt: skip
         c_dt = c_accuracy[kind_of[i]] if judged_t[i] else normal_c_of(i)
         row["dt_solved"] = None if c_dt is None else float(c_dt * basis[i])
+        row["missed_at"] = missed_at.get(kind_of.get(i)) if c_dt is None else None
     candidates = [i for i, row in enumerate(rows) if row["dt_solved"] is not None]
     governing = min(candidates, key=lambda i: rows[i]["dt_solved"]) if candidates else 0
     # the recommended step: the accuracy step, capped

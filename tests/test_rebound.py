@@ -132,3 +132,17 @@ def test_the_tangential_springs_stability_limit_is_a_limit_of_the_recommended_st
     )  # fmt: skip
     assert loose.dt > loose.stability_limit * 0.8 > expected
     assert loose.limit == "tangential_stability" and loose.dt_recommended == pytest.approx(expected, rel=1e-12)
+
+
+def test_where_the_scans_first_step_misses_it_goes_down_to_1e_4_of_the_contact_time():
+    # a 0.001 % target misses at C_ΔT = 1e-3 already: the scan goes on from 1e-4, and its answer is one
+    # the head-on engine bears out (within at it, not at the next grid step)
+    found = solve("hertz", STEEL, velocity=0.5, error=1e-3, onset_phases=8)
+    contact = found.paper.contact_time
+    assert 1e-4 < found.dt / contact < 1e-3 and found.scan_start == pytest.approx(1e-4 * contact, rel=1e-12)
+    at = verify("hertz", STEEL, velocity=0.5, integrator="verlet", dt=found.dt, onset_phases=8)
+    above = verify("hertz", STEEL, velocity=0.5, integrator="verlet", dt=found.dt_exceeds, onset_phases=8)
+    assert at.alpha_sim <= 1e-3 < above.alpha_sim
+    # below what even 1e-4 meets, no step, and it says where the scan stopped
+    none = solve("hertz", STEEL, velocity=0.5, error=1e-5, onset_phases=8)
+    assert none.dt is None and none.dt_exceeds == pytest.approx(1e-4 * contact, rel=1e-12)

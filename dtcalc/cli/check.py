@@ -145,7 +145,7 @@ def check(
     if result.recommended_dt is None:  # nothing to write into a deck: a script must not go on (--exit-zero too)
         warn(
             f"no timestep to recommend: {'; '.join(result.unsolved)} stay above {result.error:g} % at every step "
-            f"scanned (solve found none), so no step keeps every pair within it"
+            f"scanned, down to 1e-4 of the contact time (solve found none), so no step keeps every pair within it"
         )
         return ExitStatus.CHECK_FAILED
     return ExitStatus.SUCCESS if result.passed or exit_zero else ExitStatus.CHECK_FAILED

@@ -41,6 +41,7 @@ STEP_OVERHEAD = 500.0  # one engine step, whatever its lanes, costs about this m
 DEFAULT_RAYLEIGH_LIMIT = 0.4  # the recommended step's cap, a fraction of the Rayleigh time
 RAYLEIGH_WARNING = 0.4  # an answer above this fraction of T_R is warned about
 SOLVE_C_MIN = 1e-3
+SOLVE_C_FLOOR = 1e-4  # where the scan's first step misses already, it is scanned again from here up to it
 SOLVE_C_MAX = 0.5
 FIT_C_MIN, FIT_C_MAX = FITTED_C_DT
 FIT_POINTS = 25

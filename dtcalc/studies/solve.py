@@ -26,6 +26,7 @@ from .settings import (
     OBLIQUE_LANE_COST,
     SAFE_BELOW,
     SCAN_BATCH,
+    SOLVE_C_FLOOR,
     SOLVE_C_MAX,
     SOLVE_C_MIN,
     SOLVE_GRID_RATIO,
@@ -341,6 +342,8 @@ def head_on_solve_steps(sim: Simulation, c_min: float = SOLVE_C_MIN, c_max: floa
         lambda k, dts: worst(dts, work.stage(float(np.sum(cost[k])))), grid * contact_time, sim.error
     )
     work.done()
+    if i == 0 and c_min > SOLVE_C_FLOOR * (1 + 1e-12):  # missed at once: down to the floor before saying none
+        return (yield from head_on_solve_steps(sim, SOLVE_C_FLOOR, c_min, rayleigh_limit))
     common = dict(
         paper=paper,
         integrator=sim.integrator,
@@ -544,6 +547,11 @@ def _solve_oblique_steps(
         unconverged_angles=tuple(judge.unconverged_angles), tangential_criterion=judge.criterion,
         tangential_stability_limit=float(tangential.stability_limit(law, speed)),
     )  # fmt: skip
+    if i == 0 and start == 0 and c_min > SOLVE_C_FLOOR * (1 + 1e-12):  # missed at once: down to the floor
+        return (yield from _solve_oblique_steps(
+            sim, angles, SOLVE_C_FLOOR, c_min, rayleigh_limit, oblique_normal, judge, safe_below, normal_only,
+            scan_batch,
+        ))  # fmt: skip
     answer_at = 0 if i == 0 else (alphas.size - 1 if i is None else i - 1)  # the answer's grid point (the miss's)
     common["governing_measure"] = measures.get(float(fine[answer_at] * contact_time))
     return _solution(fine * contact_time, alphas, i, governing, common)
