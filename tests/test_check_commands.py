@@ -444,7 +444,7 @@ def test_the_examples_with_friction_name_the_command_of_their_alpha_t(dtcalc, mo
     # a recommendation passes its own judgement, or there is none: in.pour.flatwall's JKR pairs (α_t 80 % at 70°)
     # and its 2–2 pair (the spheres pass through each other) have no step within the target, and before, the
     # walls' step was recommended and failed its re-check at 78 %
-    if any(pair["dt_solved"] is None for pair in data["pairs"]):
+    if any(pair["dt_solved"] is None and not pair["sticks"] for pair in data["pairs"]):
         assert data["recommended_dt"] is None and data["limit"] is None
     else:
         assert data["recheck"]["passed"] is True
