@@ -805,7 +805,7 @@ def judge_deck(
         limits["rayleigh"] = fraction * min(rayleigh)
     limits["stability"] = min(row["stability_limit"] for row in rows)
     springs = [float(tangentials[i].stability_limit(laws[i], velocity)) for i in range(len(checks)) if judged_t[i]]
-    if springs:
+    if springs and math.isfinite(min(springs)):  # (a contact without a tangential spring has no such limit)
         limits["tangential_stability"] = min(springs)
     skin = getattr(deck, "skin", None)
     if skin is not None:

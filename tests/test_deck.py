@@ -299,14 +299,18 @@ def test_friction_from_the_deck_is_judged_by_default(dtcalc, monkeypatch):
     assert data["dt_accuracy"] <= normal["dt_accuracy"]
 
 
-def test_the_mill_fails_with_friction_and_its_recommendation_is_below_its_step(dtcalc, monkeypatch):
-    # before, --friction-from-deck found α_t 7.2 % at the mill's 2 µs and recommended 11.2 µs, above the failing step
+def test_the_mill_fails_by_the_coulomb_criterion_and_its_recommendation_is_below_its_step(dtcalc, monkeypatch):
+    # before, --friction-from-deck found α_t 7.2 % at the mill's 2 µs and recommended 11.2 µs, above the failing step;
+    # α_t at the worst angle fails the mill's 2 µs, while the rebound it hands back is within 1 %
     monkeypatch.chdir(DECKS)
-    run = dtcalc("check", "mill.liggghts", "-f", "json")
+    run = dtcalc("check", "mill.liggghts", "--tangential-criterion", "coulomb", "-f", "json")
     data = json.loads(run.stdout)
     assert run.exit_code == 1 and data["passed"] is False
     assert data["recommended_dt"] < data["timestep"] and data["limit"] == "accuracy"
     assert data["recheck"]["passed"] is True and data["recheck"]["worst"] <= 5
+    by_rebound = json.loads(dtcalc("check", "mill.liggghts", "-f", "json").stdout)
+    assert by_rebound["passed"] is True and max(p["rebound_error"] for p in by_rebound["pairs"]) < 1.5
+    assert by_rebound["recommended_dt"] > data["timestep"] > data["recommended_dt"]
 
 
 def _with_timestep(tmp_path, name, dt, extra=""):

@@ -67,13 +67,15 @@ class TangentialLaw(Record):
         """The tangential spring's own stability limit (s): 2/ω_t of velocity Verlet, undamped, with
         ω_t² = k_t/((2/7)·m*) (with rotation a tangential spring between solid spheres, or against a wall,
         acts on (2/7) of the effective mass) and k_t at the peak overlap of an undamped impact at the normal
-        ``velocity``, where it is stiffest."""
+        ``velocity``, where it is stiffest; infinite for a contact with no tangential spring (k_t = 0)."""
         m = law.effective_mass
         peak = law.normal.peak_overlap(m, velocity)
         if self.on_contact_radius:  # LAMMPS' mindlin on a JKR contact: k_t = kt·a
             k_t = self.stiffness * law.normal.contact_radius(peak)
         else:
             k_t = self.stiffness * peak**self.stiffness_exponent
+        if not k_t > 0:
+            return math.inf
         return 2.0 / math.sqrt(k_t / (2.0 / 7.0 * m))
 
 

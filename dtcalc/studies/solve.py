@@ -364,6 +364,11 @@ def head_on_solve_steps(sim: Simulation, c_min: float = SOLVE_C_MIN, c_max: floa
     return _solution(grid * contact_time, alphas, i, None, common)
 
 
+def _finite(value: float) -> float | None:
+    """``value``, or None where it is infinite (a limit that does not apply)."""
+    return value if math.isfinite(value) else None
+
+
 def _solution(dts, alphas, i, governing, common) -> Solution:
     """The Solution of an upward scan: ``i`` the index of its first miss (None: no miss up to the end)."""
     pick = (lambda j: None) if governing is None else (lambda j: float(governing[j]))
@@ -545,7 +550,7 @@ def _solve_oblique_steps(
         grid_points=located + alphas.size, grid_ratio=SOLVE_GRID_RATIO,
         scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit, references_converged=judge.converged,
         unconverged_angles=tuple(judge.unconverged_angles), tangential_criterion=judge.criterion,
-        tangential_stability_limit=float(tangential.stability_limit(law, speed)),
+        tangential_stability_limit=_finite(float(tangential.stability_limit(law, speed))),
     )  # fmt: skip
     if i == 0 and start == 0 and c_min > SOLVE_C_FLOOR * (1 + 1e-12):  # missed at once: down to the floor
         return (yield from _solve_oblique_steps(
