@@ -292,8 +292,11 @@ def test_friction_from_the_deck_is_judged_by_default_and_the_mill_fails_with_it(
     assert data["friction_judged"] is True
     assert all(p["alpha_tangential"] is not None and p["alpha_tangential"] >= 0 for p in data["pairs"])
     assert [p["friction"] for p in data["pairs"]][:2] == [0.3, 0.3]  # coefficientFriction 1–1, 1–2
-    assert run.exit_code == 1 and data["passed"] is False
-    assert data["recommended_dt"] < data["timestep"] and data["limit"] == "accuracy"
+    # judged by the rebound it hands back, the mill's 2 µs is within 1.5 % (α_t, the Coulomb-scaled error at the
+    # worst angle, fails it: below); the recommended step is above the deck's
+    assert run.exit_code == 0 and data["passed"] is True
+    assert max(p["rebound_error"] for p in data["pairs"]) < 1.5
+    assert data["recommended_dt"] > data["timestep"]
     assert data["recheck"]["passed"] is True and data["recheck"]["worst"] <= 5
     # the old flag is accepted and changes nothing; --no-friction judges the normal half alone
     assert json.loads(dtcalc("check", "mill.liggghts", "--friction-from-deck", "-f", "json").stdout) == data
@@ -301,6 +304,17 @@ def test_friction_from_the_deck_is_judged_by_default_and_the_mill_fails_with_it(
     assert normal["friction_judged"] is False and all(p["alpha_tangential"] is None for p in normal["pairs"])
     # with friction the accuracy step is never larger
     assert data["dt_accuracy"] <= normal["dt_accuracy"]
+
+
+@pytest.mark.slow
+def test_the_mill_fails_by_the_coulomb_criterion_and_its_recommendation_is_below_its_step(dtcalc, monkeypatch):
+    # before, --friction-from-deck found α_t 7.2 % at the mill's 2 µs and recommended 11.2 µs, above the failing step
+    monkeypatch.chdir(DECKS)
+    run = dtcalc("check", "mill.liggghts", "--tangential-criterion", "coulomb", "-f", "json")
+    data = json.loads(run.stdout)
+    assert run.exit_code == 1 and data["passed"] is False
+    assert data["recommended_dt"] < data["timestep"] and data["limit"] == "accuracy"
+    assert data["recheck"]["passed"] is True and data["recheck"]["worst"] <= 5
 
 
 def _with_timestep(tmp_path, name, dt, extra=""):

@@ -75,6 +75,8 @@ def judge_deck(
     rayleigh_limit=DECK_FRACTION,
     progress=None,
     share_sizes: bool = False,
+    tangential_criterion: str = "rebound",
+    angles=TANGENTIAL_ANGLES,
 ) -> DeckCheck:
     """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
     friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
@@ -90,7 +92,9 @@ def judge_deck(
     fraction = rayleigh_fraction_of(deck, rayleigh_limit)
     pairs = deck_pairs(deck, velocity, error)
     basis = np.array([p.paper_contact_time for p in pairs])  # what each pair's steps are fractions of
-    tangential = TangentialHalf(pairs, velocity, error, phases, basis, friction, share_sizes)
+    tangential = TangentialHalf(
+        pairs, velocity, error, phases, basis, friction, share_sizes, tangential_criterion, angles
+    )
     work = _Stages(progress, 3 if tangential.kinds else 0, len(tangential.kinds) * KIND_LANE_STEPS)
     tangential.build_judges()
     firsts = first_of_each_kind(pairs)  # normal kind -> its first pair: one head-on solve per kind
@@ -107,15 +111,15 @@ def judge_deck(
     c_accuracy = tangential.accuracy(tangential_solutions, normal_c_of)
     work.step()
     alpha = normal_alpha(pairs, velocity, deck.timestep, phases)
-    worst_t, alpha_t, governing_t = tangential.judged_at(deck.timestep, at_deck_step)
+    at_step = tangential.judged_at(deck.timestep, at_deck_step)  # (judged, α_t, ε, governing angle) per pair
     work.step()
     rows = [
-        _row(i, p, deck, velocity, onset_phases, alpha, worst_t, alpha_t, governing_t, tangential,
+        _row(i, p, deck, velocity, onset_phases, alpha, at_step, tangential,
              c_accuracy[tangential.kind_of[i]] if tangential.judged(i) else normal_c_of(i))
         for i, p in enumerate(pairs)
     ]  # fmt: skip
     governing = governing_pair(rows)
-    known = step_limits(rows, governing, fraction, deck, velocity)
+    known = step_limits(rows, governing, fraction, deck, velocity, tangential.spring_limits())
     limit = governing_limit(known)
     again, judged_again = recheck(known[limit] if known else None, _judge_at(pairs, velocity, phases, tangential),
                                   error)  # fmt: skip
@@ -129,7 +133,7 @@ def judge_deck(
         deck, velocity, source, error, rows, governing, friction_judged, fraction, known, again["dt"], limit, again,
         skin_warnings(deck, velocity) + estimate_warnings(deck, velocity, source)
         + overlap_warnings([p.check for p in pairs], laws, velocity, deck.units)
-        + stick_warnings(rows, velocity, deck.units, laws), onset_phases,
+        + stick_warnings(rows, velocity, deck.units, laws), onset_phases, tangential.angles,
     )  # fmt: skip
 
 
@@ -154,29 +158,37 @@ def run_beside(function, argument, second, parallel: bool):
     return background.result(), out
 
 
-def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, worst_t, alpha_t, governing_t, tangential, c_dt):
+def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangential, c_dt):
     """The :class:`PairRow` of the pair ``p`` (index ``i``): its figures, its verdicts at the deck's step and
     its accuracy step (``c_dt`` times its contact time); its α at the recommended step comes later."""
     c, dt = p.check, deck.timestep
+    worst_t, alpha_t, epsilon, governing_t = at_step
     rep = tangential.shared_with(i)
+    defined = tangential.converged(i)
+    judged = None if p.sticks else max(float(alpha[i]), worst_t[i] or 0.0)
     own_t = tangential.judged(i) and rep == i  # α_t simulated on its own collision: the oblique command
     row_alpha = None if p.sticks else float(alpha[i])
     return PairRow(
         a=c.a, b=c.b, model=c.model, radius_a=c.pair.a.radius, radius_b=None if c.pair.is_wall else c.pair.b.radius,
         rayleigh_time=p.rayleigh_time, rayleigh_fraction=None if p.rayleigh_time is None else dt / p.rayleigh_time,
         contact_time=p.contact_time, steps_per_contact=p.contact_time / dt, alpha=row_alpha,
-        alpha_tangential=alpha_t[i] if tangential.converged(i) else None,  # undefined: no reference
+        alpha_tangential=alpha_t[i] if defined else None,  # undefined: no reference
         dt_solved=None if c_dt is None else float(c_dt * tangential.basis[i]),
         liggghts_hertz_fraction=None if p.liggghts_hertz_time is None else dt / p.liggghts_hertz_time,
         restitution=c.restitution if p.reference is None else p.reference, restitution_deck=c.restitution_deck,
-        friction=c.friction, judged=None if p.sticks else max(row_alpha, worst_t[i] or 0.0),
+        friction=c.friction, judged=judged,
         stability_limit=p.stability_limit, unconverged_angles=tangential.unconverged(i),
         verify_command=None if p.sticks else verify_command(
-            c, velocity, dt, onset_phases, tangential.parts[i] if own_t else None, governing_t.get(i),
-            tangential.converged(i),
+            c, velocity, dt, onset_phases, tangential.parts[i] if own_t else None, governing_t.get(i), defined,
+            tangential.criterion,
         ),
         tangential_shared_with=None if rep == i else tangential.pairs[rep].check.label,
         sticks=p.sticks,
+        rebound_error=epsilon[i] if defined else None,
+        tangential_criterion=tangential.criterion if tangential.judged(i) else None,
+        governing_measure=None if p.sticks else (tangential.criterion if (worst_t[i] or 0.0) > alpha[i] else "normal"),
+        governing_angle=governing_t.get(i) if defined else None,
+        missed_at=tangential.missed_at.get(tangential.kind_of.get(i)) if c_dt is None else None,
     )  # fmt: skip
 
 
@@ -185,7 +197,7 @@ def _judge_at(pairs: list[DeckPair], velocity, phases, tangential: TangentialHal
 
     def judged_at(step_dt) -> list:
         again = normal_alpha(pairs, velocity, step_dt, phases)
-        again_t, _, _ = tangential.judged_at(step_dt)
+        again_t, *_ = tangential.judged_at(step_dt)
         return [None if p.sticks else max(float(again[i]), again_t[i] or 0.0) for i, p in enumerate(pairs)]
 
     return judged_at

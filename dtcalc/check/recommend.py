@@ -4,6 +4,8 @@ lowered 0.5 % at a time until every pair passes."""
 
 from __future__ import annotations
 
+import math
+
 DECK_FRACTION = "deck"  # --rayleigh-limit's default: the deck's own check/timestep/gran fraction, else 0.4
 RECHECK_RATIO = 1.005  # the recommended step is lowered by this factor until every pair passes
 RECHECK_MAX = 40  # … at most this many times (18 %)
@@ -25,14 +27,18 @@ def governing_pair(rows) -> int:
     return min(candidates, key=lambda i: rows[i].dt_solved) if candidates else 0
 
 
-def step_limits(rows, governing: int, fraction, deck, velocity: float) -> dict:
-    """The limits the recommended step meets, by name (accuracy, rayleigh, stability, skin), those known: none
-    where a pair has no step within the target (no step every pair meets: nothing to recommend)."""
+def step_limits(rows, governing: int, fraction, deck, velocity: float, springs=()) -> dict:
+    """The limits the recommended step meets, by name (accuracy, rayleigh, stability, tangential_stability,
+    skin), those known: none where a pair has no step within the target (no step every pair meets: nothing to
+    recommend). ``springs``: the tangential springs' stability limits of the pairs whose friction is judged."""
     limits = {"accuracy": rows[governing].dt_solved}
     rayleigh = [row.rayleigh_time for row in rows if row.rayleigh_time]
     if fraction is not None and rayleigh:
         limits["rayleigh"] = fraction * min(rayleigh)
     limits["stability"] = min(row.stability_limit for row in rows)
+    springs = [s for s in springs if math.isfinite(s)]  # (a contact without a tangential spring has no such limit)
+    if springs:
+        limits["tangential_stability"] = min(springs)
     skin = getattr(deck, "skin", None)
     if skin is not None:
         limits["skin"] = skin[0] / (2.0 * velocity)  # LIGGGHTS' skin test: 2·v·Δt below the skin

@@ -36,13 +36,18 @@ class PairRow:
     restitution: float  # the restitution the collision gives (a deck law's converged one)
     restitution_deck: float | None  # the e the deck writes
     friction: float
-    judged: float | None  # max(α, α_t) at the deck's step
+    judged: float | None  # max(α, ε) at the deck's step (max(α, α_t) by the Coulomb criterion)
     stability_limit: float
     unconverged_angles: list
     verify_command: str | None
     tangential_shared_with: str | None  # the pair whose collision gives its α_t, where not its own
     sticks: bool
-    alpha_recommended: float | None = None  # max(α, α_t) at the recommended step
+    alpha_recommended: float | None = None  # the judged error at the recommended step
+    rebound_error: float | None = None  # ε at the deck's step, worst over the angles and onsets (None: not judged)
+    tangential_criterion: str | None = None  # what judges its friction: rebound (ε) or coulomb (α_t)
+    governing_measure: str | None = None  # the error that governs at the deck's step: normal, rebound or coulomb
+    governing_angle: float | None = None  # the angle where its judged tangential error is worst
+    missed_at: tuple | None = None  # (angle, measure) where its friction scan's smallest step missed: not JSON
 
     @property
     def liggghts_rayleigh_fraction(self) -> float | None:
@@ -65,7 +70,17 @@ PAIR_KEYS = (
     "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
     "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
     "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with", "sticks",
+    "rebound_error", "tangential_criterion", "governing_measure", "governing_angle",
 )  # fmt: skip  # the JSON keys of a pair, in their order
+
+
+def _missed_text(missed_at) -> str:
+    """Where a pair's friction scan missed at its smallest step: the angle and the measure."""
+    if not missed_at or missed_at[0] is None:
+        return " (head-on α)"
+    angle, measure = missed_at
+    name = {"rebound": "ε", "coulomb": "α_t", "normal": "α"}.get(measure, measure or "the judged error")
+    return f" (at {angle:g}°, by {name})"
 
 
 class DeckCheck(Record):
@@ -89,9 +104,10 @@ class DeckCheck(Record):
         "recheck",
         "warnings",
         "onset_phases",
+        "angles",
     )
     __slots__ = _fields
-    _defaults = {"warnings": (), "onset_phases": CHECK_PHASES}  # noqa: RUF012
+    _defaults = {"warnings": (), "onset_phases": CHECK_PHASES, "angles": ()}  # noqa: RUF012
 
     @property
     def units(self) -> str:
@@ -109,7 +125,9 @@ class DeckCheck(Record):
     @property
     def unsolved(self) -> list[str]:
         """The pairs that no step of the scan keeps within the target (then nothing is recommended)."""
-        return [row.label for row in self.rows if row.dt_solved is None and not row.sticks]
+        return [
+            row.label + _missed_text(row.missed_at) for row in self.rows if row.dt_solved is None and not row.sticks
+        ]
 
     @property
     def passed(self) -> bool:
@@ -145,6 +163,7 @@ class DeckCheck(Record):
             "velocity_source": self.velocity_source,
             "error": self.error,
             "friction_judged": self.friction_judged,
+            "angles": [float(a) for a in self.angles] if self.friction_judged else [],
             "pairs": pairs,
             "governing": pairs[self.governing],
             "recommended_dt": self.recommended_dt,
@@ -165,7 +184,7 @@ class DeckCheck(Record):
 
 def verify_command(
     c: PairCheck, velocity: float, dt: float, onset_phases: int = CHECK_PHASES, tangential=None, angle=None,
-    tangential_defined: bool = True,
+    tangential_defined: bool = True, criterion: str = "rebound",
 ) -> str | None:
     """The ``dtcalc verify`` command line that reproduces the pair's head-on α at ``dt`` (velocity Verlet,
     the check's onset phases), its numbers printed with repr() so they round-trip; in the deck's own
@@ -217,6 +236,8 @@ def verify_command(
         options["contact_end"] = c.contact_end
     if tangential is not None and angle is not None and tangential_defined:
         options.update(friction=tangential.friction, angle=angle)
+        if criterion != "rebound":
+            options["tangential_criterion"] = criterion
         if tangential.model == "history":  # LIGGGHTS' (k_t, γ_t coefficients where the deck sets them)
             options.update(tangential_stiffness=tangential.stiffness, tangential_damping=tangential.damping)
         else:  # LAMMPS' parts with their kt and xγt

@@ -1,5 +1,6 @@
-"""The third stage of ``check``: the tangential verdict. α_t of every pair with the deck's friction over
-the impact angles 5–85° at a step, and each pair's friction-aware accuracy step, one simulation (its
+"""The third stage of ``check``: the tangential verdict. The rebound error ε (with the Coulomb criterion:
+α_t) of every pair with the deck's friction over the impact angles (5–85°, or ``--angles``) at a step,
+and each pair's friction-aware accuracy step, one simulation (its
 references, its judgement and its friction solve) per shared dimensionless collision (a kind)."""
 
 from __future__ import annotations
@@ -9,7 +10,7 @@ import numpy as np
 from ..decks.laws import PairCheck, pair_tangential
 from .pairs import DeckPair, contact_times_of
 
-TANGENTIAL_ANGLES = tuple(a for a in range(5, 90, 5))  # α_t at the deck's step: 5, 10, …, 85°
+TANGENTIAL_ANGLES = tuple(a for a in range(5, 90, 5))  # friction judged at the deck's step: 5, 10, …, 85°
 CHECK_SAFE_BELOW = (
     1.1  # the friction scan's fine window: 10 % below each kind's step (the recommended one is re-checked)
 )
@@ -77,8 +78,13 @@ class TangentialHalf:
     sticks), the kinds of collision they share (:func:`tangential_kind`) and, once :meth:`build_judges` has
     run, one :class:`~dtcalc.studies.tangential.AngleJudge` per kind."""
 
-    def __init__(self, pairs: list[DeckPair], velocity, error, phases, basis, friction: bool, share_sizes: bool):
+    def __init__(
+        self, pairs: list[DeckPair], velocity, error, phases, basis, friction: bool, share_sizes: bool,
+        criterion: str = "rebound", angles=TANGENTIAL_ANGLES,
+    ):  # fmt: skip
         self.pairs, self.velocity, self.error, self.phases, self.basis = pairs, velocity, error, phases, basis
+        self.criterion, self.angles = criterion, tuple(float(a) for a in angles)
+        self.missed_at: dict[tuple, tuple] = {}  # kind -> (angle, measure) where its scan's first step missed
         self.parts = [pair_tangential(p.check, p.law) if friction and not p.sticks else None for p in pairs]
         self.laws = [None if t is None else t.law(p.law, p.check.pair) for p, t in zip(pairs, self.parts, strict=True)]
         self.kinds: dict[tuple, list[int]] = {}
@@ -100,16 +106,16 @@ class TangentialHalf:
         its α_t there to rounding."""
         from ..studies.tangential import AngleJudge
 
-        normal_speeds = self.velocity * np.cos(np.radians(TANGENTIAL_ANGLES))
+        normal_speeds = self.velocity * np.cos(np.radians(self.angles))
         for key, idx in self.kinds.items():
             i = idx[0]
             p = self.pairs[i]
             c = p.check
             times = contact_times_of(c, p.law, [float(v_n) for v_n in normal_speeds], self.error)
             self.judges[key] = (
-                i, AngleJudge(p.law, self.laws[i], c.pair, self.velocity, TANGENTIAL_ANGLES, times, normal=False,
+                i, AngleJudge(p.law, self.laws[i], c.pair, self.velocity, self.angles, times, normal=False,
                               contact_end=c.contact_end, reference_phases=self.phases[::REFERENCE_PHASE_STRIDE],
-                              prepared=False)
+                              prepared=False, criterion=self.criterion)
             )  # fmt: skip
 
     def deck_steps(self, step_dt, key):
@@ -132,10 +138,10 @@ class TangentialHalf:
             simulation = Simulation(
                 model=c.model, pair=c.pair, integrator="verlet", restitution=c.restitution, velocity=self.velocity,
                 stiffness=c.stiffness, error=self.error, contact_end=c.contact_end, phases=self.phases,
-                obliquity=Obliquity(friction=c.friction), given_law=c.law,
+                obliquity=Obliquity(friction=c.friction, criterion=self.criterion), given_law=c.law,
             )  # fmt: skip
             solves.append(friction_solve_steps(
-                simulation, TANGENTIAL_ANGLES, judge=self.judges[key][1],
+                simulation, self.angles, judge=self.judges[key][1],
                 safe_below=CHECK_SAFE_BELOW, oblique_normal=False, normal_only=False, scan_batch=CHECK_SCAN_BATCH,
             ))  # fmt: skip
         outcomes = run_together(
@@ -145,13 +151,21 @@ class TangentialHalf:
         return [outcome[1] for outcome in outcomes], [outcome[2] for outcome in outcomes]
 
     def accuracy(self, solutions, normal_c_of) -> dict:
-        """kind -> the friction-aware accuracy C_ΔT: α_t over the angles and α head-on, each within the target
-        (None where either has no step)."""
+        """kind -> the friction-aware accuracy C_ΔT: ε (or α_t) over the angles and α head-on, each within the
+        target (None where either has no step: where the friction scan has none, :attr:`missed_at` says at which
+        angle and by which measure its smallest step missed)."""
         c_accuracy = {}
         for key, found in zip(self.kinds, solutions, strict=True):
             normal_c = normal_c_of(self.kinds[key][0])
             c_accuracy[key] = None if found.c_dt is None or normal_c is None else min(found.c_dt, normal_c)
+            if found.c_dt is None:
+                self.missed_at[key] = (found.governing_angle, found.governing_measure)
         return c_accuracy
+
+    def spring_limits(self) -> list[float]:
+        """The tangential spring's stability limit 2/ω_t of every pair whose friction is judged (s)."""
+        pairs = enumerate(self.pairs)
+        return [float(self.laws[i].stability_limit(p.law, self.velocity)) for i, p in pairs if self.judged(i)]
 
     def unconverged(self, i: int) -> list:
         """The angles where the pair's reference did not converge."""
@@ -160,27 +174,30 @@ class TangentialHalf:
         return self.judges[self.kind_of[i]][1].unconverged_angles or []
 
     def converged(self, i: int) -> bool:
-        """Whether the pair's α_t is defined: its reference converged at one angle at least."""
-        return self.judged(i) and len(self.unconverged(i)) < len(TANGENTIAL_ANGLES)
+        """Whether the pair's judged tangential error is defined: its reference converged at one angle at least."""
+        return self.judged(i) and len(self.unconverged(i)) < len(self.angles)
 
     def shared_with(self, i: int) -> int:
         """The index of the pair whose collision gives the pair's α_t (its kind's first; itself if none)."""
         return self.judges[self.kind_of[i]][0] if self.judged(i) else i
 
     def judged_at(self, step_dt, judged=None):
-        """Per pair: α_t, worst over 5–85° and onsets, at ``step_dt`` (None where not judged), twice (judged, α_t),
-        and the angle where it is worst (from each kind's ``judged`` there where given)."""
+        """Per pair at ``step_dt`` (None where not judged): the judged measure (ε, or α_t by the Coulomb
+        criterion) worst over the angles and onsets, α_t and ε on their own, and the angle where the judged one
+        is worst (from each kind's ``judged`` there where given)."""
         from ..sim.steps import run_together
 
         worst = [None] * len(self.pairs)
         alpha_t = [None] * len(self.pairs)
+        epsilon = [None] * len(self.pairs)
         angle = {}
         if judged is None:  # every kind's lanes in shared engine calls
             judged = run_together(
                 self.judges[key][1].judge_steps(self.deck_steps(step_dt, key), self.phases) for key in self.kinds
             )
-        for idx, (by_dt, by_angle, _alpha, by_dt_t) in zip(self.kinds.values(), judged, strict=True):
+        for idx, judgement in zip(self.kinds.values(), judged, strict=True):
             for k, i in enumerate(idx):
-                worst[i], alpha_t[i], angle[i] = float(by_dt[k]), float(by_dt_t[k]), float(by_angle[k])
-        return worst, alpha_t, angle
+                worst[i], angle[i] = float(judgement.worst[k]), float(judgement.angle[k])
+                alpha_t[i], epsilon[i] = float(judgement.alpha_tangential[k]), float(judgement.rebound_error[k])
+        return worst, alpha_t, epsilon, angle
 

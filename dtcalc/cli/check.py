@@ -20,8 +20,10 @@ from .params import (
     cannot_read,
     error_option,
     format_option,
+    parse_angles,
     rayleigh_limit_option,
     rayleigh_limit_value,
+    tangential_criterion_option,
 )
 
 
@@ -43,6 +45,13 @@ from .params import (
     show_default=True,
     help="Judge the tangential error α_t with the deck's friction, over impact angles 5–85°, wherever the deck "
     "gives a friction coefficient (--no-friction: the normal half alone).",
+)
+@tangential_criterion_option()
+@click.option(
+    "--angles",
+    default=None,
+    metavar="LIST",
+    help="Impact angles (degrees from the normal) at which friction is judged, comma-separated; default 5,10,…,85.",
 )
 @click.option(
     "--friction-from-deck",
@@ -81,7 +90,10 @@ from .params import (
 )
 @format_option(DeckCheck)
 @quiet_option
-def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zero, variables, strict, fmt):
+def check(
+    deck, velocity, error, friction, tangential_criterion, angles, share_sizes, rayleigh_limit, exit_zero, variables,
+    strict, fmt,
+):  # fmt: skip
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.
 
     Reads the deck (and its includes): units, variables, the step, materials per type and type pair,
@@ -114,6 +126,8 @@ def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zer
     with Progress("judging the pairs") as bar:
         result = check_deck(
             parsed, velocity=velocity, error=error, friction=friction, progress=bar, share_sizes=share_sizes,
+            tangential_criterion=tangential_criterion,
+            **({} if angles is None else {"angles": tuple(parse_angles(angles))}),
             rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
         )  # fmt: skip
     warn_all(parsed.notes)
@@ -127,17 +141,17 @@ def check(deck, velocity, error, friction, share_sizes, rayleigh_limit, exit_zer
         )
     if result.recheck["passed"] is False:
         alert(f"no step found at which every pair is within {error:g} %: the recommended step is the lowest tried")
-    unconverged = [f"{row['a']} – {row['b']}" for row in result.rows if row.get("unconverged_angles")]
+    unconverged = [row.label for row in result.rows if row.unconverged_angles]
     if unconverged:
         alert(
-            f"the converged collision was not found at some impact angles of {', '.join(unconverged)}: α_t is "
-            "undefined there and was not judged"
+            f"the converged collision was not found at some impact angles of {', '.join(unconverged)}: the judged "
+            "error is undefined there and was not judged"
         )
     emit(render(result, fmt))
     if result.recommended_dt is None:  # nothing to write into a deck: a script must not go on (--exit-zero too)
         alert(
             f"no timestep to recommend: {'; '.join(result.unsolved)} stay above {result.error:g} % at every step "
-            f"scanned (solve found none), so no step keeps every pair within it"
+            f"scanned, down to 1e-4 of the contact time (solve found none), so no step keeps every pair within it"
         )
         return ExitStatus.CHECK_FAILED
     return ExitStatus.SUCCESS if result.passed or exit_zero else ExitStatus.CHECK_FAILED

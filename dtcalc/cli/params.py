@@ -446,6 +446,20 @@ def oblique_options(angles: bool = False):
             default=None,
             help="LAMMPS' parts: xγt, γ_t as a multiple of the normal dashpot (default 0).",
         ),
+        tangential_criterion_option(),
+    )
+
+
+def tangential_criterion_option():
+    """--tangential-criterion: what judges the tangential response beside α."""
+    return click.option(
+        "--tangential-criterion",
+        type=click.Choice(["rebound", "coulomb"]),
+        default="rebound",
+        show_default=True,
+        help="With friction, judge the rebound error ε = |Δv′|/|v′| (the velocity a collision hands back to the "
+        "flow), or coulomb: the tangential impulse's error on the Coulomb scale, α_t = |ΔJ_t|/(μ|J_n|), for "
+        "grazing hits where wear is the question.",
     )
 
 
@@ -482,6 +496,7 @@ def obliquity_from(opts: dict, angle=None):
         sliding=opts.pop("sliding"),
         stiffness=opts.pop("tangential_stiffness"),
         damping=opts.pop("tangential_damping"),
+        criterion=opts.pop("tangential_criterion"),
     )
     try:
         return obliquity_of(model, ratio, **values)
@@ -541,5 +556,6 @@ __all__ = [
     "quiet_option",
     "simulation_options",
     "stiffness_option",
+    "tangential_criterion_option",
     "velocity_option",
 ]

@@ -27,6 +27,7 @@ RECOMMENDED_LIMIT = {
     "accuracy": "the governing pair's accuracy step",
     "rayleigh": "the Rayleigh cap F·T_R",
     "stability": "the stability limit",
+    "tangential_stability": "the tangential spring's stability limit 2/ω_t",
     "skin": "the neighbour skin test (2·v·Δt < skin)",
 }
 
@@ -34,6 +35,9 @@ RECOMMENDED_LIMIT = {
 @view(DeckCheck, value=lambda r: r.recommended_dt, lammps=check_lammps, csv=lambda r: r.as_dict()["pairs"])
 def check_view(result) -> Grid:
     lj = result.deck.units == "lj"  # an lj deck is judged in its own units: times in τ
+    coulomb = any(r.tangential_criterion == "coulomb" for r in result.rows)  # the column of the judged measure
+    judged_key = "alpha_tangential" if coulomb else "rebound_error"
+    angles = angles_text(result.angles)
     t_unit, v_unit = (LJ_UNITS["s"], LJ_UNITS["m/s"]) if lj else (table_unit("dt"), table_unit("velocity"))
     time = (lambda t: number_text(t, ".4g")) if lj else step_text
     columns = [
@@ -43,7 +47,7 @@ def check_view(result) -> Grid:
         (header("contact_time", "contact", lj=lj), "right"),
         ("steps", "right"),
         (header("alpha", "α"), "right"),
-        (header("alpha_tangential", "α_t"), "right"),
+        (header(judged_key, "α_t" if coulomb else "ε"), "right"),
         (header("dt_solved", "solved Δt", lj=lj), "right"),
     ]
     rows = [
@@ -54,7 +58,7 @@ def check_view(result) -> Grid:
             time(r.contact_time),
             f"{r.steps_per_contact:.3g}",
             "sticks" if r.sticks else f"{r.alpha:.3g}",
-            number_text(r.alpha_tangential, ".3g"),
+            number_text(getattr(r, judged_key), ".3g"),
             time(r.dt_solved),
         ]
         for r in result.rows
@@ -67,12 +71,22 @@ def check_view(result) -> Grid:
     notes.extend(restitution_notes(result.rows))
     if not result.friction_judged:
         notes.append("The tangential response was not judged: the deck gives no friction, or --no-friction was given.")
+    elif coulomb:
+        notes.append(
+            f"α_t: the tangential impulse's error on the Coulomb scale μ·|J_n|, worst over {angles} and onsets "
+            "(--tangential-criterion coulomb)."
+        )
+    else:
+        notes.append(
+            f"ε: the rebound error |Δv′|/|v′| of the velocity after the collision, worst over {angles} and onsets; "
+            "α_t, the Coulomb-scaled error, is in the JSON (--tangential-criterion coulomb judges it)."
+        )
     for r in result.rows:
         if r.unconverged_angles:
             notes.append(
                 f"{r.label}: the converged collision was not found at "
                 f"{', '.join(f'{a:g}' for a in r.unconverged_angles)}° (the tangential impulse jumps with the "
-                "step there); α_t is undefined there and was not judged."
+                f"step there); {'α_t' if coulomb else 'ε'} is undefined there and was not judged."
             )
     if result.deck.not_judged:
         notes.append(f"read, not judged: {', '.join(result.deck.not_judged)}.")
@@ -117,6 +131,13 @@ def verdict_notes(result, time, t_unit: str, v_unit: str) -> list[str]:
         f"{RECOMMENDED_LIMIT.get(result.limit, result.limit)}{rechecked}"
     )
     return notes
+
+
+def angles_text(angles) -> str:
+    """The impact angles judged, as a reader writes them: 5–85° for an even grid, else listed."""
+    a = [float(x) for x in angles]
+    even = len(a) > 2 and len({round(b - c, 9) for b, c in zip(a[1:], a, strict=False)}) == 1
+    return f"{a[0]:g}–{a[-1]:g}°" if even else ", ".join(f"{x:g}" for x in a) + "°"
 
 
 def restitution_notes(rows) -> list[str]:

@@ -42,6 +42,7 @@ OBLIQUE_LANE_COST = 10.0  # an oblique lane step costs about ten head-on ones (f
 LANE_STEPS_PER_SECOND = 5e7  # a rough rate of the head-on engine on one core, for work estimates
 STEP_OVERHEAD = 500.0  # one engine step, whatever its lanes, costs about this many head-on lane steps
 SOLVE_C_MIN = 1e-3
+SOLVE_C_FLOOR = 1e-4  # where the scan's first step misses already, it is scanned again from here up to it
 SOLVE_C_MAX = 0.5
 FIT_C_MIN, FIT_C_MAX = FITTED_C_DT
 FIT_POINTS = 25
@@ -167,13 +168,18 @@ def _pair_and_law(paper, law, velocity) -> dict:
     }
 
 
+TANGENTIAL_CRITERIA = ("rebound", "coulomb")  # what judges the tangential response: ε (the default), or α_t
+
+
 class Obliquity(Record):
     """How a collision is oblique and frictional: ``angle`` θ (degrees from the normal), ``friction`` μ,
-    initial spins (rad/s), the tangential law's ``sliding`` rule and optional ``stiffness``/``damping``.
+    initial spins (rad/s), the tangential law's ``sliding`` rule and optional ``stiffness``/``damping``, and
+    the ``criterion`` the tangential response is judged by: ``rebound`` (ε, the rebound error; the default)
+    or ``coulomb`` (α_t, the Coulomb-scaled error of the tangential impulse).
     The impact speed is split into v_n = v·cos θ (which every Hertz–Mindlin quantity uses) and
     v_t = v·sin θ; without friction only v_n matters and nothing tangential is judged."""
 
-    _fields = ("angle", "friction", "spin_a", "spin_b", "sliding", "stiffness", "damping")
+    _fields = ("angle", "friction", "spin_a", "spin_b", "sliding", "stiffness", "damping", "criterion")
     __slots__ = _fields
     _defaults: ClassVar[dict] = {
         "angle": 0.0,
@@ -183,10 +189,13 @@ class Obliquity(Record):
         "sliding": "liggghts",
         "stiffness": None,
         "damping": None,
+        "criterion": "rebound",
     }
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
+        if self.criterion not in TANGENTIAL_CRITERIA:
+            raise InvalidInput("tangential_criterion", self.criterion, f"one of {', '.join(TANGENTIAL_CRITERIA)}")
         check("angle", self.angle)
         check("friction", self.friction)
         check("spin_a", self.spin_a, "spin")
@@ -203,7 +212,8 @@ class Obliquity(Record):
 
     def at_angle(self, angle: float) -> Obliquity:
         """The same friction, spins and tangential law at the impact angle ``angle`` (degrees)."""
-        return Obliquity(angle, self.friction, self.spin_a, self.spin_b, self.sliding, self.stiffness, self.damping)
+        return Obliquity(angle, self.friction, self.spin_a, self.spin_b, self.sliding, self.stiffness, self.damping,
+                         self.criterion)  # fmt: skip
 
     def law(self, law, pair):
         from ..models.tangential import tangential_law

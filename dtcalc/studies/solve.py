@@ -33,6 +33,7 @@ from .settings import (
     OBLIQUE_LANE_COST,
     SAFE_BELOW,
     SCAN_BATCH,
+    SOLVE_C_FLOOR,
     SOLVE_C_MAX,
     SOLVE_C_MIN,
     SOLVE_GRID_RATIO,
@@ -81,6 +82,9 @@ class Solution(Record):
         "rayleigh_limit",
         "references_converged",
         "unconverged_angles",
+        "governing_measure",
+        "tangential_criterion",
+        "tangential_stability_limit",
     )
     __slots__ = _fields
     _defaults: ClassVar[dict] = {
@@ -93,6 +97,9 @@ class Solution(Record):
         "rayleigh_limit": DEFAULT_RAYLEIGH_LIMIT,
         "references_converged": True,
         "unconverged_angles": (),
+        "governing_measure": None,
+        "tangential_criterion": None,
+        "tangential_stability_limit": None,
     }
 
     @property
@@ -104,13 +111,16 @@ class Solution(Record):
     def limits(self) -> dict:
         """The candidates of the recommended step by what sets them (s)."""
         out = {"accuracy": self.dt, "stability": self.stability_limit}
+        if self.tangential_stability_limit is not None:
+            out["tangential_stability"] = self.tangential_stability_limit
         if self.rayleigh_limit is not None and self.rayleigh_time:
             out["rayleigh"] = self.rayleigh_limit * self.rayleigh_time
         return out
 
     @property
     def limit(self):
-        """What governs the recommended step: "accuracy", "rayleigh" or "stability"."""
+        """What governs the recommended step: "accuracy", "rayleigh", "stability" or (with friction)
+        "tangential_stability"."""
         if self.dt is None:
             return None
         limits = self.limits
@@ -186,6 +196,9 @@ class Solution(Record):
                 {
                     "angles": list(self.angles),
                     "governing_angle": self.governing_angle,
+                    "governing_measure": self.governing_measure,
+                    "tangential_criterion": self.tangential_criterion,
+                    "tangential_stability_limit": self.tangential_stability_limit,
                     "dt_normal_only": self.dt_normal_only,
                     "references_converged": self.references_converged,
                     "unconverged_angles": list(self.unconverged_angles),
@@ -332,6 +345,8 @@ def head_on_solve_steps(sim: Simulation, c_min: float = SOLVE_C_MIN, c_max: floa
         lambda k, dts: worst(dts, work.stage(float(np.sum(cost[k])))), grid * contact_time, sim.error
     )
     work.done()
+    if i == 0 and c_min > SOLVE_C_FLOOR * (1 + 1e-12):  # missed at once: down to the floor before saying none
+        return (yield from head_on_solve_steps(sim, SOLVE_C_FLOOR, c_min, rayleigh_limit))
     common = dict(
         paper=paper,
         integrator=sim.integrator,
@@ -350,6 +365,11 @@ def head_on_solve_steps(sim: Simulation, c_min: float = SOLVE_C_MIN, c_max: floa
         rayleigh_limit=rayleigh_limit,
     )
     return _solution(grid * contact_time, alphas, i, None, common)
+
+
+def _finite(value: float) -> float | None:
+    """``value``, or None where it is infinite (a limit that does not apply)."""
+    return value if math.isfinite(value) else None
 
 
 def _solution(dts, alphas, i, governing, common) -> Solution:
@@ -478,9 +498,16 @@ def _solve_oblique_steps(
     work = _Work(
         sim.progress, float(np.sum((phases.size * cost_per_point + STEP_OVERHEAD / SCAN_BATCH) / window)) + normal_cost
     )
+    measures = {}  # a step judged with every phase (s) -> the measure that governs there
     fine, alphas, i, governing = yield from _fine_scan_steps(
-        sim, judge, fine_all, start_c, c_min, safe_below, phases.size * cost_per_point, work, scan_batch
+        sim, judge, fine_all, start_c, c_min, safe_below, phases.size * cost_per_point, work, scan_batch, measures
     )
+    if i == 0 and fine[0] <= c_min * (1 + 1e-12) and c_min > SOLVE_C_FLOOR * (1 + 1e-12):  # missed at once:
+        work.done()  # … down to the floor before saying there is none
+        return (yield from _solve_oblique_steps(
+            sim, angles, SOLVE_C_FLOOR, c_min, rayleigh_limit, oblique_normal, judge, safe_below, normal_only,
+            scan_batch,
+        ))  # fmt: skip
     # the normal half head-on, at the whole speed (under another law's parts, that law's)
     head_on = normal_only and _solve_head_on(
         sim.replace(obliquity=None, restitution=law.restitution, progress=work.stage(normal_cost)), c_min, c_max,
@@ -495,7 +522,11 @@ def _solve_oblique_steps(
         dt_normal_only=head_on.dt if head_on else None, grid_points=located + alphas.size,
         grid_ratio=SOLVE_GRID_RATIO, scan_start=float(fine[0] * contact_time), rayleigh_limit=rayleigh_limit,
         references_converged=judge.converged, unconverged_angles=tuple(judge.unconverged_angles),
+        tangential_criterion=judge.criterion,
+        tangential_stability_limit=_finite(float(judge.tangential.stability_limit(law, sim.velocity))),
     )  # fmt: skip
+    answer_at = 0 if i == 0 else (alphas.size - 1 if i is None else i - 1)  # the answer's grid point (the miss's)
+    common["governing_measure"] = measures.get(float(fine[answer_at] * contact_time))
     return _solution(fine * contact_time, alphas, i, governing, common)
 
 
@@ -509,21 +540,26 @@ def _angle_judge(sim: Simulation, angles, oblique_normal: bool):
     judge = yield from AngleJudge(
         law, tangential, pair, sim.velocity, angles, sim.paper.contact_time, spin_a=obliquity.spin_a,
         spin_b=obliquity.spin_b, integrator=sim.integrator, contact_end=sim.contact_end, max_steps=sim.max_steps,
-        normal=oblique_normal, prepared=False,
+        normal=oblique_normal, prepared=False, criterion=obliquity.criterion,
     ).prepare()  # fmt: skip
     return judge
 
 
-def _judged_worst(judge, dts, phases, report=None):
-    """The worst max(α, α_t) of each step over ``phases`` and the judge's angles, and the angle governing it
-    (a generator of the judge's jobs); ``report(1.0)`` once they are done."""
-    by_dt, governing, _alpha, _alpha_t = yield from judge.judge_steps(dts, phases)
+def _judged_worst(judge, dts, phases, report=None, measures=None):
+    """The worst max(α, ε) (by the Coulomb criterion max(α, α_t)) of each step over ``phases`` and the judge's
+    angles, and the angle governing it (a generator of the judge's jobs); ``report(1.0)`` once they are done.
+    ``measures`` (a dict), where given, is told the measure that governs at each step (s)."""
+    judgement = yield from judge.judge_steps(dts, phases)
     if report is not None:
         report(1.0)
-    return by_dt, governing
+    if measures is not None:
+        measures.update(zip(np.asarray(dts, dtype=float).tolist(), judgement.measure.tolist(), strict=True))
+    return judgement.worst, judgement.angle
 
 
-def _fine_scan_steps(sim: Simulation, judge, fine_all, start_c, c_min, safe_below, point_cost, work, scan_batch):
+def _fine_scan_steps(
+    sim: Simulation, judge, fine_all, start_c, c_min, safe_below, point_cost, work, scan_batch, measures=None
+):  # fmt: skip
     """The fine grid ``fine_all`` scanned with every phase and angle from ``start_c`` upward to its first miss,
     and begun again further down until the scan starts a factor ``safe_below`` below its answer (or at
     ``c_min``); each point simulated once however often it is scanned. ``point_cost``: the head-on lane steps
@@ -537,7 +573,9 @@ def _fine_scan_steps(sim: Simulation, judge, fine_all, start_c, c_min, safe_belo
         index = range(first + points.start, first + points.stop)
         new = [j for j in index if j not in judged]
         if new:
-            by_dt, governing = yield from _judged_worst(judge, fine_all[new] * contact_time, phases, report)
+            by_dt, governing = yield from _judged_worst(
+                judge, fine_all[new] * contact_time, phases, report, measures
+            )
             judged.update(zip(new, zip(by_dt, governing, strict=True), strict=True))
         return np.array([judged[j][0] for j in index]), np.array([judged[j][1] for j in index])
 
