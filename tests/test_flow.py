@@ -89,12 +89,9 @@ def test_the_flow_is_within_the_target_at_the_recommended_step(flow):
             assert abs(mean) + band <= TARGET, (block["restitution"], name, mean, band)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the friction verdict judges α_t at the worst angle (80–85°) and recommends 0.006–0.01 T_R where "
-    "the flow allows 0.1–0.4 T_R; issue: the rebound error verdict",
-)
 def test_the_recommended_step_is_within_4x_of_the_largest_step_the_flow_allows(flow):
+    # (judged by α_t at the worst angle, 80–85°, check recommended 0.006–0.01 T_R where the flow allows 0.1–0.4 T_R;
+    # judged by the rebound error ε it recommends 0.08 and 0.16 T_R)
     for block in flow["restitutions"]:
         allowed, dt = largest_step_within(block), block["recommended_dt"]
         assert allowed / WITHIN_FACTOR <= dt <= WITHIN_FACTOR * allowed, (block["restitution"], dt, allowed)

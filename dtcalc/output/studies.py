@@ -118,13 +118,16 @@ def compare_view(result) -> list:
 
 
 def oblique_value(result):
-    """The worst judged error max(α, α_t) over the angles (%): what a script tests against its target."""
-    return max(max(r["alpha"], r["alpha_tangential"] or 0.0) for r in result.rows())
+    """The worst judged error max(α, ε) (max(α, α_t) by the Coulomb criterion) over the angles (%): what a script
+    tests against its target."""
+    key = result.judged_key
+    return max(max(r["alpha"], r[key] or 0.0) for r in result.rows())
 
 
 @view(AngleTable, value=oblique_value, csv=lambda r: r.rows())
 def oblique_view(result) -> Grid:
     tag = f"[{result.integrator}]"
+    key, coulomb = result.judged_key, result.criterion == "coulomb"
     columns = [
         (header("angle", "θ"), "right"),
         ("run", "left"),
@@ -133,7 +136,7 @@ def oblique_view(result) -> Grid:
         (header("rebound_angle", "rebound"), "right"),
         (header("a_spin", "ω_a"), "right"),
         (header("alpha", "α"), "right"),
-        (header("alpha_tangential", "α_t"), "right"),
+        (header(key, "α_t" if coulomb else "ε"), "right"),
     ]
     rows = []
     for r in result.rows():
@@ -146,7 +149,7 @@ def oblique_view(result) -> Grid:
                 f"{r['rebound_angle']:.3f}",
                 f"{r['a_spin']:.4g}",
                 f"{r['alpha']:.3g}",
-                number_text(r["alpha_tangential"], ".3g"),
+                number_text(r[key], ".3g"),
             ]
         )
         rows.append(
@@ -170,9 +173,15 @@ def oblique_view(result) -> Grid:
         rows,
         [
             "Δt: simulated at the step; conv.: the same collision converged in the step; rigid: the rigid-body "
-            "Coulomb impact of solid spheres. α_t is the error of the tangential impulse as a fraction of μ·|J_n| "
-            "(what friction can do in the collision); the relative error of the spin each body leaves with is in "
-            "the JSON as spin_error."
+            "Coulomb impact of solid spheres. "
+            + (
+                "α_t is the error of the tangential impulse as a fraction of μ·|J_n| (what friction can do in the "
+                "collision; --tangential-criterion coulomb)"
+                if coulomb
+                else "ε is the rebound error |Δv′|/|v′| of the relative velocity after the collision; α_t, the "
+                "error of the tangential impulse as a fraction of μ·|J_n|, is in the JSON"
+            )
+            + "; the relative error of the spin each body leaves with is in the JSON as spin_error."
         ],
     )
 

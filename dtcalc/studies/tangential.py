@@ -552,6 +552,16 @@ class AngleTable(Record):
     _fields = ("paper", "dt", "integrator", "restitution", "friction", "sliding", "checks", "rigid")
     __slots__ = _fields
 
+    @property
+    def criterion(self) -> str:
+        """What judges the tangential response: ``rebound`` (ε) or ``coulomb`` (α_t)."""
+        return self.checks[0].criterion if self.checks else "rebound"
+
+    @property
+    def judged_key(self) -> str:
+        """The row key of the judged tangential error."""
+        return "alpha_tangential" if self.criterion == "coulomb" else "rebound_error"
+
     def rows(self) -> list[dict]:
         """Per angle: the normal and tangential restitution, rebound angle, spin after, α and α_t, each
         beside the converged collision and the rigid-body limit; the normalised incidence and recoil
@@ -586,6 +596,7 @@ class AngleTable(Record):
                     "alpha": c.alpha,
                     "alpha_eq20": c.alpha_eq20,
                     "alpha_tangential": c.alpha_tangential,
+                    "rebound_error": c.rebound_error,
                     "spin_error": c.spin_error,
                     "normal_impulse_ref": c.normal_impulse_ref,
                     "psi1": psi1,
@@ -605,6 +616,7 @@ class AngleTable(Record):
             "friction": self.friction,
             "sliding": self.sliding,
             "restitution": self.restitution,
+            "tangential_criterion": self.criterion,
             "angles": self.rows(),
         }
 
