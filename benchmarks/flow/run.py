@@ -11,7 +11,7 @@ and at the step it recommends with ``--no-friction``, each on the same seeds (th
 states), and at a reference step half the smallest of them. The bulk measures (measures.py) of every
 run give the error of each step against the reference, paired by seed, with the seeds' spread as the
 noise band. Beside each step: what ``dtcalc check DECK --format json`` says of that deck (the deck's
-own α and worst-angle α_t, the recommended step and what governs).
+own α, rebound error ε and worst-angle α_t, the recommended step and what governs).
 
 Writes the decks and data files under benchmarks/_build/flow[-reduced]/ (``--work``), and the table
 as JSON and CSV under benchmarks/flow/results/ (``--out``); prints the table.
@@ -74,6 +74,8 @@ def verdict(report: dict) -> dict:
         "passed": report["passed"],
         "alpha": pair["alpha"],
         "alpha_tangential": pair.get("alpha_tangential"),
+        "rebound_error": pair.get("rebound_error"),
+        "governing_measure": pair.get("governing_measure"),
         "worst_angle": float(angle.group(1)) if angle else None,
         "unconverged_angles": pair.get("unconverged_angles", []),
         "steps_per_contact": pair["steps_per_contact"],
@@ -128,7 +130,7 @@ def run_restitution(plan: Plan, work: Path, restitution: float) -> dict:
 
 
 def table_rows(result: dict) -> list[list[str]]:
-    head = ["e", "dt (µs)", "dt/T_R", "step", *MEASURES, "worst", "dtcalc α", "α_t", "angle", "dtcalc"]
+    head = ["e", "dt (µs)", "dt/T_R", "step", *MEASURES, "worst", "dtcalc α", "ε", "α_t", "angle", "dtcalc"]
     out = [head]
     for block in result["restitutions"]:
         for r in block["steps"]:
@@ -136,10 +138,15 @@ def table_rows(result: dict) -> list[list[str]]:
             cells = [f"{r['errors'][m]['mean']:+.2f}±{r['errors'][m]['band']:.2f}" for m in MEASURES]
             out.append([
                 f"{block['restitution']:g}", f"{r['dt'] * 1e6:.4g}", f"{r['fraction']:.4g}", r["role"], *cells,
-                f"{r['worst']:.2f}", f"{v['alpha']:.3g}", f"{v['alpha_tangential']:.3g}",
+                f"{r['worst']:.2f}", f"{v['alpha']:.3g}", _number(v.get("rebound_error")),
+                f"{v['alpha_tangential']:.3g}",
                 f"{v['worst_angle']:g}" if v["worst_angle"] is not None else "-", "pass" if v["passed"] else "FAIL",
             ])  # fmt: skip
     return out
+
+
+def _number(x) -> str:
+    return "-" if x is None else f"{x:.3g}"
 
 
 def summary(result: dict) -> list[str]:

@@ -1,6 +1,6 @@
 """The oblique collision: the whole Hertz–Mindlin contact, with friction, rotation and spin.
 
-The engine of :mod:`dtcalc.engine` judges the normal half of a contact, head-on. Real
+The head-on engine (:mod:`dtcalc.sim.headon`) judges the normal half of a contact, head-on. Real
 collisions are oblique: the tangential spring of two solid spheres acts on (2/7)·m* once
 rotation is counted and oscillates about 1.7 times faster than the normal one. This module
 integrates the collision in the plane of impact, vectorised over lanes like the head-on
@@ -13,7 +13,7 @@ relative tangential velocity; spins ω are about z = n₀ × t₀. An impact of 
 from the normal has w = v·(cos θ, sin θ). The normal follows the line of centres at every step
 (for a wall it is the wall's). Solid spheres, I = (2/5)·m·R²; a wall or a fixed body neither
 moves nor turns. The relative motion is integrated with the effective mass m*, the bodies'
-velocities after follow from momentum, as in :func:`dtcalc.engine.body_velocities_after`.
+velocities after follow from momentum, as in :func:`dtcalc.sim.headon.body_velocities_after`.
 
 The tangential law, matched operation for operation (signs as in the sources: ``en`` points
 from b to a, the "j to i" of the pair styles):
