@@ -322,6 +322,12 @@ class StepResult(Record):
             steps_per_contact=self.steps_per_contact,
             dt=self.dt,
             equation=self.equation,
+            rayleigh_time=self.rayleigh_time,
+            stability_limit=self.stability_limit,
+            dt_accuracy=self.dt_accuracy,
+            dt_recommended=self.dt_recommended,
+            rayleigh_limit=self.rayleigh_limit,
+            limit=self.limit,
         )
         return fields
 

@@ -265,11 +265,11 @@ EXAMPLES = [
         '"spin_error": 2.70',
     ),
     (
-        "Judge the step of a LIGGGHTS deck for every pair of classes and walls (with the deck's friction its 2 µs "
-        "step misses 5 %; the recommended step passes):",
+        "Judge the step of a LIGGGHTS deck for every pair of classes and walls (with the deck's friction, judged by "
+        "the rebound of each collision, its 2 µs step is within 5 %):",
         "dtcalc check tests/decks/mill.liggghts --format json",
-        1,
-        '"passed": false',
+        0,
+        '"passed": true',
     ),
     (
         "Steps for a table of particle classes (the smallest step governs):",

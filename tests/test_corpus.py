@@ -121,7 +121,7 @@ pair_coeff * *
 
 
 def test_thermo_keywords_known_before_a_run_are_evaluated(tmp_path):
-    from dtcalc.deck import read_deck
+    from dtcalc.decks import read_deck
 
     path = tmp_path / "in.box"
     path.write_text(BOX)

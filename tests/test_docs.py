@@ -153,7 +153,7 @@ def test_the_readme_shows_five_commands_and_stays_short():
 
 def test_the_readmes_install_commands_are_the_ones_ci_runs():
     """The README's two blocks (install and run; install the test extra and test) are what .ci/run does."""
-    ci = (ROOT / ".ci" / "run").read_text().splitlines()
+    ci = [line.strip() for line in (ROOT / ".ci" / "run").read_text().splitlines()]
     blocks = re.findall(r"```sh\n(.*?)```", README.read_text().split("## Install", 1)[1], flags=re.S)[:2]
     assert len(blocks) == 2
     for block in blocks:

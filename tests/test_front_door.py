@@ -589,7 +589,6 @@ def test_hertz_value_is_capped_at_the_rayleigh_fraction(dtcalc):
 
 
 def test_hertz_stability_limit_is_the_engines(dtcalc):
-    from dtcalc import engine
     from dtcalc.bodies import Body, Pair
     from dtcalc.relations import paper_law
 
@@ -597,7 +596,7 @@ def test_hertz_stability_limit_is_the_engines(dtcalc):
         data = json.loads(dtcalc(model, *GLASS, *extra, "-f", "json", "-q").stdout)
         pair = Pair(Body(radius=1e-3, density=2500, youngs=70e9, poisson=0.22))
         law = paper_law(model, pair, 0.9)
-        assert data["stability_limit"] == pytest.approx(float(engine.stability_limit(law, 2.0)), rel=1e-12)
+        assert data["stability_limit"] == pytest.approx(float(law.stability_limit(2.0)), rel=1e-12)
 
 
 @pytest.mark.parametrize(

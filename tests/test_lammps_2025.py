@@ -1,7 +1,7 @@
 """Cross-checks against the current LAMMPS release (pip's ``lammps[mpi]``, 22 Jul 2025, GRANULAR package):
 the laws that exist only there (``damping coeff_restitution``), run in that engine on a deck of the corpus.
 
-The binary: ``DTCALC_LAMMPS_2025`` (the path of its ``lmp``), else /work/lmp25/bin/lmp; its venv's lib/ on
+The binary: ``DTCALC_LAMMPS_2025`` (the path of its ``lmp``; .ci/run installs it); its venv's lib/ on
 ``LD_LIBRARY_PATH`` for MPICH's libmpi. Where it is missing the test is skipped, loudly."""
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 CORPUS = Path(__file__).resolve().parent / "corpus"
-LMP_2025 = Path(os.environ.get("DTCALC_LAMMPS_2025", "/work/lmp25/bin/lmp"))
+LMP_2025 = Path(os.environ.get("DTCALC_LAMMPS_2025", "/nonexistent/lmp"))
 
 pytestmark = [
     pytest.mark.lammps,

@@ -129,6 +129,7 @@ def test_jobs_run_as_lanes_of_one_call_are_each_jobs_own_run(monkeypatch):
             jobs.append(ObliqueJob(law, tangential_law(law, pair, 0.2 + 0.05 * i, sliding=sliding), pair, 0.5 + 0.1 * i,
                                    angles, float(law.duration(0.5)) / (20 + 7 * i), spin_a=3.0 * i,
                                    onset_phase=np.linspace(0.0, 0.9, 18)))  # fmt: skip
+    monkeypatch.setenv("DTCALC_WORKERS", "1")  # (the calls of this process: none shared out to workers)
     calls = []
     drive = oblique._drive
     monkeypatch.setattr(oblique, "_drive", lambda cls, members, progress: (calls.append(len(members)),

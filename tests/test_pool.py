@@ -56,12 +56,21 @@ def _sleeps_in_a_worker_and_is_interrupted_here(k: int) -> int:
     raise KeyboardInterrupt
 
 
+def _children_left(timeout: float = 10.0) -> list:
+    """The child processes still alive ``timeout`` s from now at the latest (a worker ended a moment ago may still
+    be on its way out under a loaded machine: ended, not yet reaped)."""
+    deadline = time.monotonic() + timeout
+    while (children := multiprocessing.active_children()) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return children
+
+
 @pytest.fixture(autouse=True)
 def _two_workers(monkeypatch):
     monkeypatch.setenv("DTCALC_WORKERS", "2")
     yield
     processes.shutdown()
-    assert multiprocessing.active_children() == []
+    assert _children_left() == []
 
 
 def test_share_gives_every_items_result_in_order_the_first_from_a_worker_the_last_from_here():
@@ -105,7 +114,7 @@ def test_a_workers_death_is_a_clear_error_with_no_hang_and_the_next_round_runs(h
     with pytest.raises(processes.WorkerDied, match="a worker process ended without its result"):
         processes.Background(_dies_in_a_worker, how).result()
     assert time.monotonic() - started < 60.0
-    assert multiprocessing.active_children() == []
+    assert _children_left() == []
     assert processes.share(_square, [3, 4, 5]) == [9, 16, 25]  # (a new pool)
 
 
@@ -114,7 +123,7 @@ def test_an_interrupt_here_while_a_worker_runs_ends_the_worker_and_goes_on():
     with pytest.raises(KeyboardInterrupt):
         processes.share(_sleeps_in_a_worker_and_is_interrupted_here, [0, 1])
     assert time.monotonic() - started < 30.0  # (the worker's minute not waited for)
-    assert multiprocessing.active_children() == []
+    assert _children_left() == []
 
 
 def test_ctrl_c_while_waiting_for_a_background_worker_ends_it_and_goes_on():
@@ -128,7 +137,7 @@ def test_ctrl_c_while_waiting_for_a_background_worker_ends_it_and_goes_on():
     finally:
         timer.cancel()
     assert time.monotonic() - started < 30.0
-    assert multiprocessing.active_children() == []
+    assert _children_left() == []
 
 
 def test_a_workers_count_that_is_no_whole_number_is_refused(monkeypatch):
