@@ -211,10 +211,19 @@ def _call(function, args):
         return True, _Failed(exc)
 
 
+WAKE_EVERY = 0.2  # s: a wait for a worker wakes this often, so that a Ctrl-C reaches this process at once
+
+
 def _outcome(future):
-    """The result of a future of :func:`_call`, or its worker's exception raised."""
+    """The result of a future of :func:`_call`, or its worker's exception raised. The wait wakes every
+    :data:`WAKE_EVERY` s: a signal the system hands to another thread of this process (Ctrl-C sent to the
+    process, not to its main thread) is then handled by the main thread within that time, not once the
+    worker is done."""
+    from concurrent.futures import wait
     from concurrent.futures.process import BrokenProcessPool
 
+    while not wait([future], timeout=WAKE_EVERY).done:
+        pass
     try:
         failed, value = future.result()
     except BrokenProcessPool:
@@ -285,7 +294,8 @@ def share(function, items) -> list:
             except Exception as exc:
                 failures[item[0]] = exc
                 stop()
-        feeder.join()
+        while feeder.is_alive():  # (woken every WAKE_EVERY s: see _outcome)
+            feeder.join(WAKE_EVERY)
     except BaseException:
         stop()
         end_workers()
