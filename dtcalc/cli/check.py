@@ -43,8 +43,9 @@ from .params import (
     "friction",
     default=True,
     show_default=True,
-    help="Judge the tangential error α_t with the deck's friction, over impact angles 5–85°, wherever the deck "
-    "gives a friction coefficient (--no-friction: the normal half alone).",
+    help="Judge the tangential response with the deck's friction (the rebound error ε; --tangential-criterion), "
+    "over impact angles 5–85° (--angles), wherever the deck gives a friction coefficient (--no-friction: the "
+    "normal half alone).",
 )
 @tangential_criterion_option()
 @click.option(
@@ -100,11 +101,13 @@ def check(
     particle templates, distributions and pours, the pair style and the walls. For every pair: the
     Rayleigh time and the deck's step as its fraction, the contact time of the deck's law and the steps
     per contact, α simulated at the deck's step with velocity Verlet (the worst of 16 contact onsets),
-    with the deck's friction the tangential error α_t over impact angles 5–85° (pairs that are the same
-    collision to a scale share one simulation; --share-sizes: one per law and material pair), LIGGGHTS
+    with the deck's friction the rebound error ε of the velocity after the collision over impact angles
+    5–85° (α_t with --tangential-criterion coulomb; pairs that are the same collision to a scale share one
+    simulation; --share-sizes: one per law and material pair), LIGGGHTS
     check/timestep/gran's own fractions, and solve's accuracy step for --error (friction-aware); then the
     pair that governs and the recommended step: the smallest accuracy step, capped at F × the Rayleigh
-    time (--rayleigh-limit), the pairs' stability limit and the neighbour skin test, and checked again —
+    time (--rayleigh-limit), the pairs' stability limits (normal and tangential spring) and the neighbour
+    skin test, and checked again —
     every pair passes at it.
     Physics that cannot be judged (non-spherical particles, sizes that change) is refused with its
     file and line; a command dtcalc does not know is warned about (--strict: refused). lj decks are

@@ -73,9 +73,10 @@ def verify(model, fmt, restitution, **opts):
     not. `--format value` prints α_sim (%) alone (inf when unstable).
 
     With --friction μ and an oblique impact (--angle θ, or a spin) the whole Hertz–Mindlin contact is
-    simulated — friction, rotation, spin — and the tangential error α_t of the impulse (the spin each
-    body leaves with) is judged against the same collision converged in the step; the verdict and
-    --format value use max(α, α_t).
+    simulated — friction, rotation, spin — and the rebound error ε of the velocity the bodies leave with
+    is judged against the same collision converged in the step; the verdict and --format value use
+    max(α, ε) (--tangential-criterion coulomb: max(α, α_t), α_t the tangential impulse's error on the
+    Coulomb scale μ·|J_n|, also reported).
     """
     pair = pair_from(opts)
     obliquity = obliquity_from(opts)
@@ -94,10 +95,14 @@ def verify(model, fmt, restitution, **opts):
             "the simulated collision is numerical noise, not a restitution"
         )
     if not result.reference_converged:
+        rebound = result.oblique.criterion == "rebound"
+        reference = result.oblique.reference
         alert(
-            "the converged collision was not found (the tangential reference changes by "
-            f"{100 * result.oblique.reference.agreement:.3g} % of μ·|J_n| between its last halvings): α_t is undefined"
-        )
+            "the converged collision was not found (the reference changes by "
+            + (f"{100 * reference.rebound_agreement:.3g} % of |v′|" if rebound
+               else f"{100 * reference.agreement:.3g} % of μ·|J_n|")
+            + f" between its last halvings or onsets): {'ε' if rebound else 'α_t'} is undefined"
+        )  # fmt: skip
     emit(render(result, fmt))
     if not result.reference_converged:
         return ExitStatus.SIMULATION_FAILED

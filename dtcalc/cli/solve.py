@@ -63,10 +63,11 @@ def solve(model, fmt, step, restitution, angles, rayleigh_limit, **opts):
     F = --rayleigh-limit (default 0.4): --format value, lammps and liggghts print the recommended step
     (--step accuracy: the accuracy step). Exit 1 when even --c-min exceeds the target.
 
-    With --friction μ the step must keep the tangential error α_t (the error of the tangential
-    impulse on the Coulomb scale μ·|J_n|) within --error too: the worst of max(α, α_t) over the
-    onset phases and the impact angles (--angles, default 0,5,…,85) is judged; the governing
-    angle and the normal-only step are reported beside it. A locating pass on a 10 % grid finds
+    With --friction μ the step must keep the rebound error ε of the velocity after the collision within
+    --error too (--tangential-criterion coulomb: α_t, the tangential impulse's error on the Coulomb scale
+    μ·|J_n|): the worst of max(α, ε) over the onset phases and the impact angles (--angles, default
+    0,5,…,85) is judged; the governing angle and measure, the normal-only step and the tangential
+    spring's stability limit are reported beside it. A locating pass on a 10 % grid finds
     the region; the 0.5 % grid is scanned from a factor 2 below it, and the table says from where
     every grid step is within the target.
     """
@@ -99,6 +100,9 @@ def solve(model, fmt, step, restitution, angles, rayleigh_limit, **opts):
             f"({result.limit})",
         )  # fmt: skip
     if not result.references_converged:
-        alert("the converged collision was not found at every angle: α_t there is against an unconverged reference")
+        alert(
+            "the converged collision was not found at every angle: the judged error is undefined there and was "
+            "not judged (unconverged_angles)"
+        )
     emit(render(result, fmt, step))
     return ExitStatus.SUCCESS if result.found else ExitStatus.CHECK_FAILED
