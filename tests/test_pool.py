@@ -128,6 +128,7 @@ def test_an_interrupt_here_while_a_worker_runs_ends_the_worker_and_goes_on():
 
 def test_ctrl_c_while_waiting_for_a_background_worker_ends_it_and_goes_on():
     background = processes.Background(_pid_after, 60.0)
+    assert processes.Background(_pid_after, 0.0).result() != os.getpid()  # (the pool is up and its workers busy)
     timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))  # (Ctrl-C, to this process alone)
     timer.start()
     started = time.monotonic()

@@ -22,6 +22,7 @@ import contextlib
 import os
 import sys
 import threading
+import time
 
 from ..errors import DtcalcError, ExitStatus, InvalidInput
 
@@ -114,15 +115,18 @@ def _in_worker():
     """A worker's start: Ctrl-C is the parent's to handle (the terminal sends it to the whole group, and the
     parent ends its workers), a worker starts no workers of its own, and it ends with its parent (killed, or
     ended by ``os._exit`` as the command line ends) rather than be left waiting for work."""
-    import multiprocessing
     import signal
-    from multiprocessing.connection import wait
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     os.environ["DTCALC_WORKERS"] = "1"
-    parent = multiprocessing.parent_process()
-    if parent is not None:
-        threading.Thread(target=lambda: wait([parent.sentinel]) and os._exit(0), daemon=True).start()
+    parent = os.getppid()
+
+    def watch():  # (by the parent's pid, not its sentinel pipe: a pipe's fd, closed and reused, would end a worker)
+        while os.getppid() == parent:
+            time.sleep(PARENT_POLL)
+        os._exit(0)
+
+    threading.Thread(target=watch, daemon=True).start()
 
 
 def started() -> bool:
@@ -211,6 +215,7 @@ def _call(function, args):
         return True, _Failed(exc)
 
 
+PARENT_POLL = 0.5  # s: a worker looks this often whether its parent is still there
 WAKE_EVERY = 0.2  # s: a wait for a worker wakes this often, so that a Ctrl-C reaches this process at once
 
 
