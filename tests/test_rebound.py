@@ -7,7 +7,9 @@ import math
 import numpy as np
 import pytest
 from conftest import STEEL
+from engines import requires
 
+from dtcalc import hertz_step
 from dtcalc.models.tangential import tangential_law
 from dtcalc.relations import paper_law
 from dtcalc.studies import Obliquity, onset_phase_values, solve, verify
@@ -146,3 +148,31 @@ def test_where_the_scans_first_step_misses_it_goes_down_to_1e_4_of_the_contact_t
     # below what even 1e-4 meets, no step, and it says where the scan stopped
     none = solve("hertz", STEEL, velocity=0.5, error=1e-5, onset_phases=8)
     assert none.dt is None and none.dt_exceeds == pytest.approx(1e-4 * contact, rel=1e-12)
+
+
+@requires("liggghts")
+def test_the_rebound_error_is_the_one_two_liggghts_runs_give(tmp_path):
+    # a 22° steel impact in LIGGGHTS (model hertz tangential history) at a coarse step and at the finest step
+    # of dtcalc's reference: ε read off the two runs' velocities after is dtcalc's ε (its reference is the
+    # extrapolation of its finest runs, which differs from LIGGGHTS' finest run by far less than ε)
+    from engines import liggghts_materials, run_liggghts
+    from test_oblique import LIGGGHTS_MODEL, after, relative, spheres_of
+
+    va, vb, mu = (0.25, 0.0), (-0.25, -0.2), 0.3
+    speed, angle = relative(va, vb)
+    normal = speed * math.cos(math.radians(angle))
+    contact = hertz_step(STEEL, velocity=normal).contact_time
+    data = verify(
+        "hertz", STEEL, velocity=speed, integrator="verlet", dt=0.05 * contact,
+        obliquity=Obliquity(angle=angle, friction=mu),
+    ).as_dict()  # fmt: skip
+    materials = liggghts_materials((STEEL.a.youngs,) * 2, (STEEL.a.poisson,) * 2, 0.75, mu)
+    rebound = []
+    for dt in (0.05 * contact, data["reference_dt"]):
+        steps = int(1.3 * contact / dt) + 30  # all of the contact and some free flight
+        a, b, _, _ = after(run_liggghts(tmp_path, LIGGGHTS_MODEL, materials, spheres_of(STEEL, va, vb), dt, steps))
+        rebound.append(a - b)  # v′ along x (n₀) and y (t₀ up to its sign)
+    at_dt, finest = rebound
+    epsilon = float(np.linalg.norm(at_dt - finest) / np.linalg.norm(finest) * 100)
+    assert 0.05 < data["rebound_error"] < 5  # a real error of the step, not the reference's noise
+    assert data["rebound_error"] == pytest.approx(epsilon, rel=2e-3)

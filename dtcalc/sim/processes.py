@@ -17,6 +17,7 @@ beside a thread. ``forkserver`` would be as safe, but its first call waits for i
 
 from __future__ import annotations
 
+import atexit
 import collections
 import contextlib
 import os
@@ -49,6 +50,7 @@ def workers() -> int:
 
 _POOL: dict = {}  # workers() -> the pool of that many worker processes (one at a time)
 _LOCK = threading.Lock()
+_POOL_EVER: list = []  # [True] once a pool was made here (its shutdown then registered with atexit)
 _WORKERS: set = set()  # every worker process started and not yet ended here (see _remember_workers)
 
 
@@ -64,6 +66,9 @@ def _pool(count: int):
                 old.shutdown(wait=True)
             _POOL.clear()
             context = _context()
+            if not _POOL_EVER:  # (ended before the interpreter tears its modules down: no noise at exit)
+                atexit.register(shutdown)
+                _POOL_EVER.append(True)
             pool = _POOL[count] = ProcessPoolExecutor(count, mp_context=context, initializer=_in_worker)
             if context.get_start_method() == "fork":  # (all its workers forked now, while no other thread runs)
                 pool.submit(int)
