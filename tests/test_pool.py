@@ -126,6 +126,16 @@ def test_an_interrupt_here_while_a_worker_runs_ends_the_worker_and_goes_on():
     assert _children_left() == []
 
 
+@pytest.fixture
+def _ctrl_c_raises():
+    """Python's own Ctrl-C handler for the test (a run a shell started in the background inherits SIGINT
+    ignored, and Python then installs none), the one before restored after."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
+@pytest.mark.usefixtures("_ctrl_c_raises")
 def test_ctrl_c_while_waiting_for_a_background_worker_ends_it_and_goes_on():
     background = processes.Background(_pid_after, 60.0)
     assert processes.Background(_pid_after, 0.0).result() != os.getpid()  # (the pool is up and its workers busy)
