@@ -218,6 +218,12 @@ def spin_error(impulse, impulse_ref):
     return np.abs(np.asarray(impulse) - impulse_ref) / abs(impulse_ref) * 100.0
 
 
+def _over_phases(by_lane, converged: bool, reduce) -> float | None:
+    """An error of each onset phase reduced over them (worst: ``np.max``, mean: ``np.mean``); None where it is
+    undefined (``by_lane`` None) or its reference did not converge."""
+    return None if by_lane is None or not converged else float(reduce(by_lane))
+
+
 class ObliqueCheck(Record):
     """One impact at one step, over onset phases: the normal α, the rebound error ε and the tangential α_t
     (worst and mean), and at the worst phase of the judged measure the motion after the collision beside its
@@ -290,13 +296,11 @@ class ObliqueCheck(Record):
     @property
     def rebound_error(self) -> float | None:
         """ε, worst phase (%); None where v′(ref) did not converge."""
-        a = self.rebound_error_by_lane
-        return None if a is None or not self.reference.rebound_converged else float(np.max(a))
+        return _over_phases(self.rebound_error_by_lane, self.reference.rebound_converged, np.max)
 
     @property
     def rebound_error_mean(self) -> float | None:
-        a = self.rebound_error_by_lane
-        return None if a is None or not self.reference.rebound_converged else float(np.mean(a))
+        return _over_phases(self.rebound_error_by_lane, self.reference.rebound_converged, np.mean)
 
     @property
     def alpha(self) -> float:
@@ -317,13 +321,11 @@ class ObliqueCheck(Record):
     @property
     def alpha_tangential(self) -> float | None:
         """α_t, worst phase (%); None where undefined (μ = 0, J_n(ref) = 0) or J_t(ref) did not converge."""
-        a = self.alpha_tangential_by_lane
-        return None if a is None or not self.reference.converged else float(np.max(a))
+        return _over_phases(self.alpha_tangential_by_lane, self.reference.converged, np.max)
 
     @property
     def alpha_tangential_mean(self) -> float | None:
-        a = self.alpha_tangential_by_lane
-        return None if a is None or not self.reference.converged else float(np.mean(a))
+        return _over_phases(self.alpha_tangential_by_lane, self.reference.converged, np.mean)
 
     @property
     def alpha_judged(self) -> float:
