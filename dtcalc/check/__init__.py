@@ -26,6 +26,7 @@ from ..decks.laws import PairCheck, pair_tangential, pairs_of, restitution_for
 from ..errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from ..models import tsuji_eta  # LAMMPS' damping tsuji η(e)
 from ..relations import DEFAULT_ERROR
+from .breakdown import NoSuchPair, pair_angles, pair_index
 from .normal import first_of_each_kind, head_on_c_dts, normal_alpha, normal_kind, normal_simulation
 from .pairs import DeckPair, contact_time_of, contact_times_of, deck_pairs, estimate_velocity
 from .recommend import (
@@ -54,6 +55,8 @@ def check_deck(deck: Deck, **options) -> DeckCheck:
     to judge is refused naming the deck's line (:class:`~dtcalc.errors.BadInputFile`)."""
     try:
         return judge_deck(deck, **options)
+    except NoSuchPair:
+        raise
     except BodiesStick as exc:
         where = deck.law.where
         raise BadInputFile(where.file, where.line, f"{deck.law.model}: {exc}") from None
@@ -77,13 +80,14 @@ def judge_deck(
     share_sizes: bool = False,
     tangential_criterion: str = "rebound",
     angles=TANGENTIAL_ANGLES,
+    pair: str | None = None,
 ) -> DeckCheck:
     """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
     friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
     friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check.
     With ``share_sizes`` pairs of one law and material pair share one collision whatever their sizes, an
     approximation (see :func:`~.tangential.tangential_kind`); without, every pair's α_t is that of its own
-    collision."""
+    collision. ``pair`` (a label, ``A-B``) adds that pair's verdict angle by angle (:mod:`.breakdown`)."""
     from ..studies import onset_phase_values
 
     refuse_not_yet_judged(deck)
@@ -91,6 +95,7 @@ def judge_deck(
     phases = onset_phase_values(onset_phases)
     fraction = rayleigh_fraction_of(deck, rayleigh_limit)
     pairs = deck_pairs(deck, velocity, error)
+    chosen = None if pair is None else pair_index(pairs, pair)
     basis = np.array([p.paper_contact_time for p in pairs])  # what each pair's steps are fractions of
     tangential = TangentialHalf(
         pairs, velocity, error, phases, basis, friction, share_sizes, tangential_criterion, angles
@@ -125,6 +130,8 @@ def judge_deck(
                                   error)  # fmt: skip
     rows = [row.replace(alpha_recommended=None if judged_again is None else judged_again[i])
             for i, row in enumerate(rows)]  # fmt: skip
+    breakdown = None if chosen is None else pair_angles(chosen, pairs, tangential, velocity, phases, deck.timestep,
+                                                        again["dt"])  # fmt: skip
     work.step()
     work.done()
     laws = [p.law for p in pairs]
@@ -133,7 +140,7 @@ def judge_deck(
         deck, velocity, source, error, rows, governing, friction_judged, fraction, known, again["dt"], limit, again,
         skin_warnings(deck, velocity) + estimate_warnings(deck, velocity, source)
         + overlap_warnings([p.check for p in pairs], laws, velocity, deck.units)
-        + stick_warnings(rows, velocity, deck.units, laws), onset_phases, tangential.angles,
+        + stick_warnings(rows, velocity, deck.units, laws), onset_phases, tangential.angles, breakdown,
     )  # fmt: skip
 
 

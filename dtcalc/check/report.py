@@ -86,8 +86,8 @@ def _missed_text(missed_at) -> str:
 class DeckCheck(Record):
     """The judged deck: per pair its :class:`PairRow`; the governing pair, the accuracy step (the smallest
     of the pairs' own), the recommended step (capped at F·T_R, the stability limit and the skin test) and
-    what governs it, the re-check of every pair at the recommended step, and the number of onset phases
-    α was simulated at."""
+    what governs it, the re-check of every pair at the recommended step, the number of onset phases α was
+    simulated at, and with ``check --pair`` that pair's verdict angle by angle (``pair_angles``)."""
 
     _fields = (
         "deck",
@@ -105,9 +105,10 @@ class DeckCheck(Record):
         "warnings",
         "onset_phases",
         "angles",
+        "pair_angles",
     )
     __slots__ = _fields
-    _defaults = {"warnings": (), "onset_phases": CHECK_PHASES, "angles": ()}  # noqa: RUF012
+    _defaults = {"warnings": (), "onset_phases": CHECK_PHASES, "angles": (), "pair_angles": None}  # noqa: RUF012
 
     @property
     def units(self) -> str:
@@ -179,6 +180,7 @@ class DeckCheck(Record):
             "ignored": list(self.deck.ignored),
             "warnings": [*self.deck.warnings, *self.warnings],
             "not_judged": list(self.deck.not_judged),
+            "pair_angles": self.pair_angles,
         }
 
 

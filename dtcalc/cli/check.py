@@ -55,6 +55,13 @@ from .params import (
     help="Impact angles (degrees from the normal) at which friction is judged, comma-separated; default 5,10,…,85.",
 )
 @click.option(
+    "--pair",
+    default=None,
+    metavar="A-B",
+    help="Also list this pair's verdict angle by angle (its label as the table prints it, e.g. 1-2 or 1-wall): "
+    "head-on α, then ε, α_t and α at each impact angle, at the deck's step and at the recommended one.",
+)
+@click.option(
     "--friction-from-deck",
     is_flag=True,
     hidden=True,
@@ -92,8 +99,8 @@ from .params import (
 @format_option(DeckCheck)
 @quiet_option
 def check(
-    deck, velocity, error, friction, tangential_criterion, angles, share_sizes, rayleigh_limit, exit_zero, variables,
-    strict, fmt,
+    deck, velocity, error, friction, tangential_criterion, angles, pair, share_sizes, rayleigh_limit, exit_zero,
+    variables, strict, fmt,
 ):  # fmt: skip
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.
 
@@ -129,7 +136,7 @@ def check(
     with Progress("judging the pairs") as bar:
         result = check_deck(
             parsed, velocity=velocity, error=error, friction=friction, progress=bar, share_sizes=share_sizes,
-            tangential_criterion=tangential_criterion,
+            tangential_criterion=tangential_criterion, pair=pair,
             **({} if angles is None else {"angles": tuple(parse_angles(angles))}),
             rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
         )  # fmt: skip

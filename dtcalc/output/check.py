@@ -93,12 +93,48 @@ def check_view(result) -> Grid:
     if result.deck.ignored:
         notes.append(f"ignored (they do not change the contact or the step): {', '.join(result.deck.ignored)}.")
     units = "lj units" if lj else result.deck.units
-    return Grid(
+    grid = Grid(
         f"check {result.deck.path}: timestep {time(result.deck.timestep)} {t_unit} ({result.deck.engine}, {units})",
         columns,
         rows,
         notes,
     )
+    return grid if result.pair_angles is None else [grid, pair_angles_grid(result.pair_angles, time, t_unit)]
+
+
+def pair_angles_grid(breakdown: dict, time, t_unit: str) -> Grid:
+    """``check --pair``: the pair's errors angle by angle, at the deck's step and at the recommended one."""
+    coulomb = breakdown["tangential_criterion"] == "coulomb"
+    judged_name, other_key, other_name = ("α_t", "rebound_error", "ε") if coulomb else ("ε", "alpha_tangential", "α_t")
+    recommended = breakdown["dt_recommended"] is not None
+    columns = [("angle", "right"), ("judged %", "right"), ("α %", "right"), (f"{other_name} %", "right")]
+    if recommended:
+        columns.append(("judged % at rec.", "right"))
+    rows = []
+    for r in breakdown["angles"]:
+        row = [f"{r['angle']:g}°", number_text(r["judged"], ".3g"), number_text(r["alpha"], ".3g"),
+               number_text(r[other_key], ".3g")]  # fmt: skip
+        if recommended:
+            row.append(number_text(r["judged_recommended"], ".3g"))
+        rows.append(row)
+    steps = f"the columns at the deck's step {time(breakdown['dt'])} {t_unit}"
+    if recommended:
+        steps += f"; \"at rec.\": at the recommended step {time(breakdown['dt_recommended'])} {t_unit}"
+    notes = [
+        steps + ".",
+        f"judged: head on α, at each angle {judged_name} (worst of the onsets); the pair's judged error is the "
+        "largest of the column.",
+        f"α at an angle: the normal restitution's error there (reported, not judged); {other_name}: reported.",
+    ]
+    if breakdown["sticks"]:
+        notes.append("the pair's collision sticks at the impact speed: no rebound, nothing to judge.")
+    elif not breakdown["friction_judged"]:
+        notes.append(
+            "its friction is not judged (no friction coefficient, --no-friction, or a part not run): head on only."
+        )
+    if any(not r["converged"] for r in breakdown["angles"]):
+        notes.append("—: the converged collision was not found at that angle; not judged there.")
+    return Grid(f"{breakdown['pair']}, by impact angle", columns, rows, notes)
 
 
 def verdict_notes(result, time, t_unit: str, v_unit: str) -> list[str]:

@@ -287,6 +287,16 @@ FIELDS: dict[str, Field] = {
     "ignored": Field("commands ignored: they do not change the contact or the step"),
     "warnings": Field("warnings about the deck"),
     "not_judged": Field("commands read but not judged"),
+    "pair_angles": Field(
+        "check --pair: that pair's errors angle by angle (head on, then each impact angle), at the deck's step "
+        "and at the recommended one (null without --pair)"
+    ),
+    "pair_angles.pair": Field("the pair broken down"),
+    "pair_angles.angles": Field("one row per angle: 0° (head on, the normal verdict), then each impact angle"),
+    "converged": Field("the converged collision was found at this angle (else not judged there)"),
+    "judged_recommended": Field("judged error at the recommended step", "", "%"),
+    "rebound_error_recommended": Field("rebound error at the recommended step", "ε", "%"),
+    "alpha_tangential_recommended": Field("Coulomb-scaled tangential error at the recommended step", "α_t", "%"),
 }
 
 

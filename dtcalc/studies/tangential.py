@@ -514,12 +514,17 @@ class AngleJudge:
             alpha_t.max(axis=(1, 2)),
             epsilon.max(axis=(1, 2)),
             np.where(normal_governs & self.normal, "normal", self.criterion),
+            by_angle,
+            alpha.max(axis=2),
+            alpha_t.max(axis=2),
+            epsilon.max(axis=2),
         )
 
 
 class Judgement(NamedTuple):
     """Per step of an :class:`AngleJudge`: the worst judged error, the angle where it is worst, the worst
-    α, α_t and ε on their own (%), and which measure governs (``normal``, ``rebound`` or ``coulomb``)."""
+    α, α_t and ε on their own (%), and which measure governs (``normal``, ``rebound`` or ``coulomb``); then
+    per step and angle (worst over the onsets): the judged error, α, α_t and ε (``check --pair``'s rows)."""
 
     worst: np.ndarray
     angle: np.ndarray
@@ -527,6 +532,10 @@ class Judgement(NamedTuple):
     alpha_tangential: np.ndarray
     rebound_error: np.ndarray
     measure: np.ndarray
+    judged_by_angle: np.ndarray | None = None
+    alpha_by_angle: np.ndarray | None = None
+    alpha_tangential_by_angle: np.ndarray | None = None
+    rebound_error_by_angle: np.ndarray | None = None
 
 
 def rigid_limit(pair: Pair, impact: Impact, restitution: float, friction: float) -> dict:
