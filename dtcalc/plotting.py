@@ -21,13 +21,15 @@ def _line(slope: float, intercept: float, digits: int) -> str:
 
 
 def draw_oblique(data: FigureData) -> Figure:
-    """α and α_t against the impact angle; Ψ₂ against Ψ₁ (simulated, converged, rigid)."""
+    """The judged errors α and ε, and the reported α_t and spin error, against the impact angle; Ψ₂ against Ψ₁
+    (simulated, converged, rigid)."""
     fig = Figure(figsize=(10.0, 4.4), layout="constrained")
     left, right = fig.subplots(1, 2)
     angle = data.column("angle")
-    left.plot(angle, data.column("alpha"), "o-", color="C0", label="normal error α")
-    left.plot(angle, data.column("alpha_tangential"), "s-", color="C3", label="tangential error α_t (of μ·|J_n|)")
-    left.plot(angle, data.column("spin_error"), "^:", color="C2", label="spin error |ΔJ_t|/|J_t| (not judged)")
+    left.plot(angle, data.column("alpha"), "o-", color="C0", label="normal error α (judged)")
+    left.plot(angle, data.column("rebound_error"), "D-", color="k", label="rebound error ε = |Δv′|/|v′| (judged)")
+    left.plot(angle, data.column("alpha_tangential"), "s--", color="C3", label="α_t, of μ·|J_n| (reported)")
+    left.plot(angle, data.column("spin_error"), "^:", color="C2", label="spin error |ΔJ_t|/|J_t| (reported)")
     left.set_xlabel("impact angle from the normal θ (°)")
     left.set_ylabel("error of the step (%)")
     left.legend(fontsize=8)

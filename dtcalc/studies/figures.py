@@ -38,7 +38,9 @@ FIGURE_COLUMNS = {
     5: ("radius", "dt"),
     6: ("velocity", "radius", "dt"),
     7: ("velocity", "ratio"),
-    "oblique": ("angle", "alpha", "alpha_tangential", "spin_error", "psi1", "psi2", "psi2_ref", "psi2_rigid"),
+    # (rebound_error, the judged measure, last: the columns before it keep their places)
+    "oblique": ("angle", "alpha", "alpha_tangential", "spin_error", "psi1", "psi2", "psi2_ref", "psi2_rigid",
+                "rebound_error"),
 }
 FIGURE_TITLES = {
     3: "Fig. 3: error against the contact time fraction, linear model",
