@@ -81,3 +81,38 @@ def test_the_table_prints_the_breakdown_below_the_deck_and_json_has_null_without
     assert "the columns at the deck's step 50 µs" in run.stdout
     assert "│   50° │" in run.stdout
     assert _breakdown()["pair_angles"] is None
+
+
+CONVEYOR = str(Path(__file__).parent / "decks" / "conveyor.liggghts")  # soft grains: ε at 65° sets the step
+
+
+def _verify_at(dtcalc, command: str, angle: float, dt: float) -> dict:
+    words = shlex.split(command)[1:]
+    words[words.index("--angle") + 1] = repr(angle)
+    words[words.index("--dt") + 1] = repr(dt)
+    run = dtcalc(*words, "-f", "json", "-q")
+    assert run.exit_code in (0, 1), run.stderr
+    return json.loads(run.stdout)
+
+
+def test_the_angle_and_measure_named_as_setting_the_accuracy_step_pass_at_it_and_miss_just_above(dtcalc):
+    """The scan answers the last grid step before its first miss, 0.5 % above: verify, with its own references,
+    finds the named measure at the named angle within the target at the step and above it 0.5 % higher."""
+    data = json.loads(check_once(CONVEYOR, "-f", "json").stdout)
+    g = data["governing"]
+    assert (g["accuracy_governing_measure"], g["accuracy_governing_angle"]) == ("rebound", 65.0)
+    assert g["tangential_shared_with"] is None  # simulated on its own collision: its verify command is exact
+    assert "(by ε at 65°)" in check_once(CONVEYOR).stdout
+    at = _verify_at(dtcalc, g["verify_command"], 65.0, g["dt_solved"])
+    above = _verify_at(dtcalc, g["verify_command"], 65.0, g["dt_solved"] * 1.005)
+    assert at["rebound_error"] <= data["error"] < above["rebound_error"]
+
+
+def test_a_step_set_head_on_is_named_so_and_alpha_misses_just_above_it(dtcalc):
+    data = _breakdown()
+    g = data["governing"]
+    assert (g["accuracy_governing_measure"], g["accuracy_governing_angle"]) == ("normal", 0.0)
+    assert "(head-on α)" in check_once(HOPPER, *ANGLES).stdout
+    at = _verify_at(dtcalc, g["verify_command"], 0.0, g["dt_solved"])
+    above = _verify_at(dtcalc, g["verify_command"], 0.0, g["dt_solved"] * 1.005)
+    assert at["alpha_sim"] <= data["error"] < above["alpha_sim"]

@@ -196,7 +196,16 @@ def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangentia
         governing_measure=None if p.sticks else (tangential.criterion if (worst_t[i] or 0.0) > alpha[i] else "normal"),
         governing_angle=governing_t.get(i) if defined else None,
         missed_at=tangential.missed_at.get(tangential.kind_of.get(i)) if c_dt is None else None,
+        **_accuracy_governed_by(i, p, tangential, c_dt),
     )  # fmt: skip
+
+
+def _accuracy_governed_by(i: int, p: DeckPair, tangential: TangentialHalf, c_dt) -> dict:
+    """The angle and the measure that set the pair's accuracy step: head-on α where its friction is not judged."""
+    if c_dt is None or p.sticks:
+        return {}
+    angle, measure = tangential.governed_by.get(tangential.kind_of.get(i), (0.0, "normal"))
+    return {"accuracy_governing_angle": angle, "accuracy_governing_measure": measure}
 
 
 def _judge_at(pairs: list[DeckPair], velocity, phases, tangential: TangentialHalf):

@@ -48,6 +48,8 @@ class PairRow:
     governing_measure: str | None = None  # the error that governs at the deck's step: normal, rebound or coulomb
     governing_angle: float | None = None  # the angle where its judged tangential error is worst
     missed_at: tuple | None = None  # (angle, measure) where its friction scan's smallest step missed: not JSON
+    accuracy_governing_angle: float | None = None  # the angle that set its accuracy step (0: head on)
+    accuracy_governing_measure: str | None = None  # the measure that set it: normal (α), rebound (ε) or coulomb (α_t)
 
     @property
     def liggghts_rayleigh_fraction(self) -> float | None:
@@ -70,7 +72,8 @@ PAIR_KEYS = (
     "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
     "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
     "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with", "sticks",
-    "rebound_error", "tangential_criterion", "governing_measure", "governing_angle",
+    "rebound_error", "tangential_criterion", "governing_measure", "governing_angle", "accuracy_governing_angle",
+    "accuracy_governing_measure",
 )  # fmt: skip  # the JSON keys of a pair, in their order
 
 

@@ -85,6 +85,7 @@ class TangentialHalf:
         self.pairs, self.velocity, self.error, self.phases, self.basis = pairs, velocity, error, phases, basis
         self.criterion, self.angles = criterion, tuple(float(a) for a in angles)
         self.missed_at: dict[tuple, tuple] = {}  # kind -> (angle, measure) where its scan's first step missed
+        self.governed_by: dict[tuple, tuple] = {}  # kind -> (angle, measure) that set its accuracy step
         self.parts = [pair_tangential(p.check, p.law) if friction and not p.sticks else None for p in pairs]
         self.laws = [None if t is None else t.law(p.law, p.check.pair) for p, t in zip(pairs, self.parts, strict=True)]
         self.kinds: dict[tuple, list[int]] = {}
@@ -153,13 +154,16 @@ class TangentialHalf:
     def accuracy(self, solutions, normal_c_of) -> dict:
         """kind -> the friction-aware accuracy C_ΔT: ε (or α_t) over the angles and α head-on, each within the
         target (None where either has no step: where the friction scan has none, :attr:`missed_at` says at which
-        angle and by which measure its smallest step missed)."""
+        angle and by which measure its smallest step missed; else :attr:`governed_by` says which set the step)."""
         c_accuracy = {}
         for key, found in zip(self.kinds, solutions, strict=True):
             normal_c = normal_c_of(self.kinds[key][0])
             c_accuracy[key] = None if found.c_dt is None or normal_c is None else min(found.c_dt, normal_c)
             if found.c_dt is None:
                 self.missed_at[key] = (found.governing_angle, found.governing_measure)
+            elif normal_c is not None:  # the smaller step sets it: the head-on α's, or the angle where the scan stopped
+                head_on = normal_c <= found.c_dt
+                self.governed_by[key] = (0.0, "normal") if head_on else (found.governing_angle, found.governing_measure)
         return c_accuracy
 
     def spring_limits(self) -> list[float]:

@@ -161,8 +161,12 @@ def verdict_notes(result, time, t_unit: str, v_unit: str) -> list[str]:
         rechecked = "; checked again at it, every pair is within the target."
     else:
         rechecked = "; NOT every pair is within the target at it."
+    by = ""
+    if g.accuracy_governing_measure is not None:
+        name = {"rebound": "ε", "coulomb": "α_t"}.get(g.accuracy_governing_measure)
+        by = " (head-on α)" if name is None else f" (by {name} at {g.accuracy_governing_angle:g}°)"
     notes.append(
-        f"governing pair (accuracy): {g.label}, {time(result.dt_accuracy)} {t_unit}; recommended "
+        f"governing pair (accuracy): {g.label}, {time(result.dt_accuracy)} {t_unit}{by}; recommended "
         f"timestep {result.recommended_dt!r} {'τ' if lj else 's'}, set by "
         f"{RECOMMENDED_LIMIT.get(result.limit, result.limit)}{rechecked}"
     )

@@ -271,6 +271,10 @@ FIELDS: dict[str, Field] = {
     ),
     "dt_solved": Field("the pair's accuracy step (solved)", "", "s", "µs"),
     "alpha_recommended": Field("judged error at the recommended step", "", "%"),
+    "accuracy_governing_angle": Field("the impact angle that sets the pair's accuracy step (0: head on)", "", "°"),
+    "accuracy_governing_measure": Field(
+        "the error that sets the pair's accuracy step: normal (α head on), rebound (ε) or coulomb (α_t)"
+    ),
     "liggghts_rayleigh_fraction": Field("Δt / Rayleigh time, as LIGGGHTS' check/timestep/gran reports it"),
     "liggghts_hertz_fraction": Field("Δt / Hertz time, as LIGGGHTS' check/timestep/gran reports it"),
     "verify_command": Field("the verify command that simulates this pair at the deck's step (null: it sticks)"),
