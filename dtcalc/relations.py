@@ -530,18 +530,19 @@ def few_steps_warning(c_dt: float) -> str | None:
     return None
 
 
-def out_of_study_warnings(result: StepResult, *, step_checks: bool = True, impact=None) -> list[str]:
+def out_of_study_warnings(result: StepResult, *, step_checks: bool = True, impact=None, si: bool = True) -> list[str]:
     """Warnings for inputs outside what the paper studied; ``step_checks`` adds those about the
     error (C_ΔT outside the fitted range, C_ΔT ≥ 0.2). With an oblique ``impact`` (its ``velocity``
-    and ``angle``), the step's velocity is the normal part of the speed given, and is named so."""
+    and ``angle``), the step's velocity is the normal part of the speed given, and is named so. Not ``si``
+    (a deck's lj units): the paper's radii and speeds, in SI, are no range to compare with."""
     warnings = []
     r = result.pair.a.radius
     lo, hi = STUDIED_RADIUS
-    if not lo <= r <= hi:
+    if si and not lo <= r <= hi:
         warnings.append(f"radius {r:g} m is outside the range the paper studied ({lo:g}–{hi:g} m)")
     v = result.velocity
     lo, hi = STUDIED_VELOCITY
-    if v is not None and not lo <= v <= hi:
+    if si and v is not None and not lo <= v <= hi:
         what = f"velocity {v:g} m/s"
         if impact is not None and impact.angle:
             what = f"normal velocity v·cos θ = {v:g} m/s ({impact.velocity:g} m/s at {impact.angle:g}°)"

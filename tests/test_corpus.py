@@ -8,9 +8,13 @@ from __future__ import annotations
 
 import json
 import math
+import re
+import shlex
 from pathlib import Path
 
 import pytest
+from conftest import check_once
+from test_deck import EXAMPLES
 
 CORPUS = Path(__file__).resolve().parent / "corpus"
 
@@ -269,3 +273,47 @@ def test_a_poisson_ratio_of_one_half_is_read_and_its_rayleigh_time_is_finite(dtc
     for pair in data["pairs"]:
         assert pair["rayleigh_time"] == pytest.approx(t_r, rel=1e-3)
     assert "Poisson's ratio 0.5 (incompressible)" in " ".join(data["notes"])
+
+
+# lj decks (no units command is lj too): the project's, and Debian's granular and pour examples
+LJ_DECKS = [
+    ("decks/lj.liggghts", ()),  # friction judged: the commands are oblique impacts
+    ("pour/in.pour", ()),
+    ("pour/in.pour.2d", ()),
+    ("granular/in.pour.flatwall", ("--no-friction",)),  # jkr and hertz/material, lj
+    ("granregion/in.granregion.box", ("--no-friction",)),
+]
+# what verify says of an SI number it finds implausible, or out of the paper's (SI) range: false in lj units
+SI_NOTES = re.compile(r"unusual|forget the unit|the paper studied|\bm/s\b|kg/m|\bPa\b|\d m\b|µs|\bms\b")
+
+
+@pytest.mark.parametrize(
+    ("name", "extra"), [pytest.param(*d, marks=[pytest.mark.slow] * (d[0] != "decks/lj.liggghts")) for d in LJ_DECKS]
+)
+def test_the_verify_command_of_an_lj_deck_says_its_units_and_reproduces_its_numbers(dtcalc, monkeypatch, name, extra):
+    where = Path(__file__).resolve().parent if name.startswith("decks/") else EXAMPLES
+    if not (where / name).is_file():
+        pytest.fail(f"{where / name} is missing: the lj decks must be judged")  # CI installs lammps-examples
+    monkeypatch.chdir((where / name).parent)
+    run = check_once(Path(name).name, "-f", "json", "-q", *extra)
+    assert run.exit_code in (0, 1), run.stderr
+    data = json.loads(run.stdout)
+    assert data["units"] == "lj"
+    commands = [p for p in data["pairs"] if p["verify_command"] is not None]
+    assert commands
+    for pair in commands:
+        words = shlex.split(pair["verify_command"])
+        assert words[:2] == ["dtcalc", "verify"] and words[words.index("--units") + 1] == "lj"
+        assert "--youngs" not in words or pair["rayleigh_time"] is not None  # a modulus only where the deck gives one
+        got = dtcalc(*words[1:], "-f", "json")
+        assert got.exit_code in (0, 1), got.stderr  # the verdict at the deck's step, not an error
+        assert not SI_NOTES.search(got.stderr), (pair["verify_command"], got.stderr)
+        sim = json.loads(got.stdout)
+        if "--angle" in words:  # the oblique impact where the pair's ε is worst
+            assert sim["rebound_error"] == pytest.approx(pair["rebound_error"], rel=1e-9)
+            at = words.index("--angle")
+            words[at + 1] = "0"
+            sim = json.loads(dtcalc(*words[1:], "-f", "json").stdout)
+        assert sim["alpha_sim"] == pytest.approx(pair["alpha"], rel=1e-9, abs=1e-12)
+    table = dtcalc(*shlex.split(commands[0]["verify_command"])[1:])
+    assert "lj units: every number above is in the deck's own units" in table.stdout

@@ -180,7 +180,7 @@ def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangentia
         stability_limit=p.stability_limit, unconverged_angles=tangential.unconverged(i),
         verify_command=None if p.sticks else verify_command(
             c, velocity, dt, onset_phases, tangential.parts[i] if own_t else None, governing_t.get(i), defined,
-            tangential.criterion,
+            tangential.criterion, deck.units,
         ),
         tangential_shared_with=None if rep == i else tangential.pairs[rep].check.label,
         sticks=p.sticks,

@@ -184,7 +184,7 @@ class DeckCheck(Record):
 
 def verify_command(
     c: PairCheck, velocity: float, dt: float, onset_phases: int = CHECK_PHASES, tangential=None, angle=None,
-    tangential_defined: bool = True, criterion: str = "rebound",
+    tangential_defined: bool = True, criterion: str = "rebound", units: str = "si",
 ) -> str | None:
     """The ``dtcalc verify`` command line that reproduces the pair's head-on α at ``dt`` (velocity Verlet,
     the check's onset phases), its numbers printed with repr() so they round-trip; in the deck's own
@@ -194,7 +194,8 @@ def verify_command(
 
     With the pair's ``tangential`` part (:class:`~dtcalc.decks.models.TangentialParts`, its friction judged)
     and the ``angle`` where its α_t is worst, the command is that oblique impact with the deck's tangential
-    part: its α_t is the pair's (the same command with ``--angle 0`` gives the head-on α)."""
+    part: its α_t is the pair's (the same command with ``--angle 0`` gives the head-on α). An lj deck's command
+    says ``--units lj``, so that verify judges its numbers without SI's plausible ranges."""
     pair, law = c.pair, c.law
     a, b = pair.a, pair.b
     words = ["dtcalc", "verify"]
@@ -246,6 +247,8 @@ def verify_command(
             if tangential.model != "linear_nohistory":
                 options["tangential_stiffness"] = tangential.stiffness
     words.insert(2, model)
+    if units == "lj":
+        options["units"] = "lj"
     for name, value in options.items():
         if value is not None:
             text = str(value) if isinstance(value, (str, int)) else repr(float(value))

@@ -17,6 +17,7 @@ import click
 PROG = "dtcalc"
 _quiet = False
 _deferred: list[str] = []  # warnings about options, printed once the command has succeeded
+_lj = False  # --units lj: the numbers are a deck's own lj units, SI's plausible ranges do not apply
 
 
 def _set_quiet(ctx, param, value):
@@ -37,14 +38,38 @@ quiet_option = click.option(
 )
 
 
+def _set_units(ctx, param, value):
+    global _lj
+    _lj = value == "lj"
+    return value
+
+
+units_option = click.option(
+    "--units",
+    type=click.Choice(["si", "lj"]),
+    default="si",
+    show_default=True,
+    is_eager=True,  # before the quantities, so that their plausibility notes know the units
+    callback=_set_units,
+    help="The units of the numbers: si, or lj (a deck's own dimensionless units, as check's verify commands of an "
+    "lj deck carry: the same collision in any consistent units; no SI plausibility notes, the table's SI unit "
+    "names do not apply).",
+)
+
+
+def lj_units() -> bool:
+    return _lj
+
+
 def quiet() -> bool:
     return _quiet or os.environ.get("DTCALC_QUIET", "") not in ("", "0")
 
 
 def reset() -> None:
     """Forget ``--quiet`` and deferred warnings (each in-process call of :func:`dtcalc.cli.main` starts afresh)."""
-    global _quiet
+    global _quiet, _lj
     _quiet = False
+    _lj = False
     _deferred.clear()
 
 

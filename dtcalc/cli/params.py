@@ -11,7 +11,7 @@ from ..errors import ConflictingInputs, InvalidInput
 from ..limits import COHESION_MODEL_NAMES, DAMPING_MODEL_NAMES, LIMITS, NORMAL_MODEL_NAMES, TANGENTIAL_MODEL_NAMES
 from ..relations import DEFAULT_ERROR, MODELS
 from ..units import as_text, parse_quantity
-from .console import defer_warning, quiet_option
+from .console import defer_warning, lj_units, quiet_option
 
 
 class Quantity(click.ParamType):
@@ -35,7 +35,7 @@ class Quantity(click.ParamType):
             self.fail(f"{exc.value} is not a valid {self.limit.kind}; {exc.allowed}", param, ctx)
         if not self.limit.allows(number):
             self.fail(f"{as_text(number, self.limit.unit)} is not allowed; {self.limit.allowed()}", param, ctx)
-        if self.limit.implausible(number):
+        if self.limit.implausible(number) and not (lj_units() and self.limit.kind != "percent"):
             opt = param.opts[0] if param else self.name
             defer_warning(f"{opt}: " + self.limit.hint.format(text=as_text(number)))
         return number

@@ -12,7 +12,7 @@ from ..relations import few_steps_warning, out_of_study_warnings
 from ..studies import DEFAULT_TOLERANCE, VERIFY_INTEGRATOR, Verification
 from ..studies import verify as run_verify
 from . import Command
-from .console import Progress, alert, emit, quiet_option, warn_all
+from .console import Progress, alert, emit, quiet_option, units_option, warn_all
 from .params import (
     LAW_MODEL,
     Quantity,
@@ -61,8 +61,9 @@ from .params import (
 @paper_setting_option
 @oblique_options()
 @format_option(Verification)
+@units_option
 @quiet_option
-def verify(model, fmt, restitution, **opts):
+def verify(model, fmt, restitution, units, **opts):
     """Simulate the collision and check the error of a step.
 
     Without --dt the step of eq 22/23 for --error is checked against its predicted error; with
@@ -86,12 +87,15 @@ def verify(model, fmt, restitution, **opts):
             model, pair, restitution=restitution, obliquity=obliquity, progress=bar, parts=parts, **opts
         )
     if result.paper.dt is not None:
-        warn_all(out_of_study_warnings(result.paper, step_checks=not result.dt_given, impact=result.impact))
+        warn_all(out_of_study_warnings(result.paper, step_checks=not result.dt_given, impact=result.impact,
+                                       si=units == "si"))
     if result.dt_given:
         warn_all([few_steps_warning(result.c_dt)])
     if not result.stable:
+        time = "τ" if units == "lj" else "s"
         alert(
-            f"Δt = {result.dt:.6g} s is above the stability limit of this contact ({result.stability_limit:.6g} s): "
+            f"Δt = {result.dt:.6g} {time} is above the stability limit of this contact ({result.stability_limit:.6g} "
+            f"{time}): "
             "the simulated collision is numerical noise, not a restitution"
         )
     if not result.reference_converged:
@@ -104,6 +108,9 @@ def verify(model, fmt, restitution, **opts):
             + f" between its last halvings or onsets): {'ε' if rebound else 'α_t'} is undefined"
         )  # fmt: skip
     emit(render(result, fmt))
+    if units == "lj" and fmt == "table":
+        emit("lj units: every number above is in the deck's own units (lengths σ, times τ, speeds σ/τ); the SI unit "
+             "names of the table do not apply.\n")
     if not result.reference_converged:
         return ExitStatus.SIMULATION_FAILED
     return ExitStatus.SUCCESS if result.passed else ExitStatus.CHECK_FAILED
