@@ -10,10 +10,13 @@ import json
 import math
 import re
 import shlex
+import shutil
+import subprocess
 from pathlib import Path
 
 import pytest
 from conftest import check_once
+from engines import ENGINE_ENV, LIGGGHTS, requires
 from test_deck import EXAMPLES
 
 CORPUS = Path(__file__).resolve().parent / "corpus"
@@ -317,3 +320,62 @@ def test_the_verify_command_of_an_lj_deck_says_its_units_and_reproduces_its_numb
         assert sim["alpha_sim"] == pytest.approx(pair["alpha"], rel=1e-9, abs=1e-12)
     table = dtcalc(*shlex.split(commands[0]["verify_command"])[1:])
     assert "lj units: every number above is in the deck's own units" in table.stdout
+
+
+STL_DECKS = {  # deck: (its mesh's top under the insertion region, the region's top, the insertion speed)
+    # bin_mm.stl: a 100 mm bin, its base at z = 0 mm; `scale 0.001 move 0. 0. 0.2`: the base at 0.2 m (its walls,
+    # up to 0.3 m, stand beside the insertion region, not under it)
+    "bin_fill_stl.liggghts": (0.2, 0.6, 0.0),
+    # plate_upright_binary.stl: a binary STL, a plate in the x-z plane; `rotate axis 1. 0. 0. angle 90.` lays it
+    # flat at z = 0 (z' = y·sin φ + z·cos φ, 1e-10 off 0 with LIGGGHTS' π = 3.14159265), `move 0. 0. 0.05`
+    # lifts it, `scale 2.0` doubles every coordinate: z = 0.1 m
+    "chute_plate_binary_stl.liggghts": (0.1, 0.4, 0.5),
+}
+
+
+@pytest.mark.parametrize("name", sorted(STL_DECKS))
+def test_the_free_fall_ends_at_the_first_mesh_under_the_insertion_region(dtcalc, name):
+    floor, top, inserted = STL_DECKS[name]
+    data, _ = check(dtcalc, name, "--no-friction")
+    assert data["velocity"] == pytest.approx(math.sqrt(inserted**2 + 2 * 9.81 * (top - floor)), rel=1e-8)
+    mesh = "bin" if name.startswith("bin") else "plate"
+    assert f"to the mesh {mesh} (its highest point under the region) below it, {top - floor:g} m" in (
+        data["velocity_source"]
+    )
+
+
+@requires("liggghts")
+@pytest.mark.parametrize("name", sorted(STL_DECKS))
+def test_liggghts_places_the_mesh_where_the_free_fall_ends(tmp_path, name):
+    # LIGGGHTS 3.8 itself reads the STL (binary too) and applies scale, move and rotate: its own dump of the mesh
+    floor, *_ = STL_DECKS[name]
+    deck = (CORPUS / name).read_text().replace("run\t\t1000", "dump\t\tdm all mesh/stl 1 placed_*.stl\nrun\t\t1")
+    shutil.copytree(CORPUS / "meshes", tmp_path / "meshes")
+    (tmp_path / "in.deck").write_text(deck)
+    # (its screen on: LIGGGHTS 3.8's mesh fixes print to it unchecked, and crash with -screen none)
+    proc = subprocess.run([LIGGGHTS, "-in", "in.deck", "-log", "none"], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=120, env=ENGINE_ENV)  # fmt: skip
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    z = [float(line.split()[3]) for line in (tmp_path / "placed_0.stl").read_text().splitlines()
+         if line.strip().startswith("vertex")]  # fmt: skip
+    # the facets under the insertion region are the lowest ones: the bin's base, the plate
+    assert min(z) == pytest.approx(floor, abs=1e-6)
+
+
+def test_a_mesh_whose_placement_is_not_read_says_why_and_the_fall_ends_at_the_floor(dtcalc, tmp_path):
+    text = (CORPUS / "bin_fill_stl.liggghts").read_text()
+    shutil.copytree(CORPUS / "meshes", tmp_path / "meshes")
+    for change, why in [
+        ("scale 0.001", "scale 0.001 rotate axis 0. 0. 2. angle 45."),  # LIGGGHTS would stretch it too
+        ("type 2 scale", "region feed type 2 scale"),
+    ]:
+        path = tmp_path / "in.bin"
+        path.write_text(text.replace(change, why))
+        run = dtcalc("check", str(path), "-f", "json", "--no-friction")
+        data = json.loads(run.stdout)
+        assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.6), rel=1e-12)  # to the floor, z = 0
+        assert "to the wall floor(zplane) below it, 0.6 m" in data["velocity_source"]
+    path.write_text(text.replace("primitive type 2 zplane 0.0", "primitive type 2 xplane -0.1").replace(
+        "scale 0.001", "scale 0.001 rotate axis 0. 0. 2. angle 45."))  # fmt: skip
+    source = json.loads(dtcalc("check", str(path), "-f", "json", "--no-friction").stdout)["velocity_source"]
+    assert "to the domain floor (no plane wall below it; mesh bin: rotate axis 0. 0. 2. is not a unit vector" in source

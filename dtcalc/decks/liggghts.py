@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+from .meshes import MeshNotPlaced, mesh_vertices
 from .reader import is_number, keywords
 from .records import ContactDescription, DeckWall, PairLaw
 
@@ -227,6 +228,7 @@ class LiggghtsCommands:
             self.meshes[fid] = (self.integer(keys["type"][0], where, "type"), where)
         else:
             self.fail(where, "mesh/surface: type T expected")
+        self.mesh_points[fid] = self.placed_mesh(where, rest)
         if "surface_vel" in keys:  # a conveyor belt: the surface moves, the mesh stays
             self.need(where, keys["surface_vel"], 3, "surface_vel VX VY VZ")
             v = [self.si(self.number(w, where, "surface_vel"), "velocity") for w in keys["surface_vel"][:3]]
@@ -235,6 +237,16 @@ class LiggghtsCommands:
             self.need(where, keys["vel_max"], 1, "vel_max V")
             v = abs(self.si(self.number(keys["vel_max"][0], where, "vel_max"), "velocity"))
             self.speeds.append((v, f"mesh/surface/stress/servo vel_max ({where})", "wall"))
+
+    def placed_mesh(self, where, rest):
+        """The vertices of a mesh/surface fix's file as LIGGGHTS places them (SI), or why they are not known."""
+        try:
+            points = mesh_vertices(self.name, rest, lambda word, what: self.number(word, where, what))
+        except FileNotFoundError:
+            return None  # (the engine would not run; dtcalc judges the deck without the mesh's height)
+        except (MeshNotPlaced, IndexError) as exc:
+            return str(exc) or "its move, rotate or scale keyword is short of numbers"
+        return points * self.si(1.0, "length")
 
     def f_move_mesh(self, where, fid, rest):
         self.need(where, rest, 3, "fix move/mesh mesh NAME STYLE …")

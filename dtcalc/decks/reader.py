@@ -111,6 +111,7 @@ class DeckReader(EngineState):
         self.walls: list = []
         self.liggghts_wall_laws: dict[int, tuple[dict, Where]] = {}  # index in walls → (its fix's law keys, line)
         self.meshes: dict[str, tuple[int, Where]] = {}
+        self.mesh_points: dict = {}  # mesh fix ID → its placed vertices (N×3, SI) or why they are not known
         self.diameters: dict[int, tuple[float, Where]] = {}
         self.densities: dict[int, tuple] = {}  # type → (density, where) or (mass | areal density, where, keyword)
         self.set_velocities: dict[tuple[str, str], list] = {}  # (set style, ID) → [vx, vy, vz, where]

@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 
 class EngineState:
     """Mixed into :class:`~dtcalc.decks.reader.DeckReader`: it reads the attributes the reader sets."""
@@ -50,17 +52,40 @@ class EngineState:
         (bounds, rwhere), name = max(regions, key=lambda r: sign * r[0][0][2 * axis + (1 if down else 0)])
         top = sign * bounds[2 * axis + (1 if down else 0)]
         bottom = sign * bounds[2 * axis + (0 if down else 1)]
-        below = [(sign * p, label) for a, p, label in self.planes if a == axis and sign * p <= bottom]
-        if below:
-            stop, label = max(below)
-            what = f"from the top of the insertion region {name} to the wall {label} below it,"
+        below = [(sign * p, f"the wall {label}") for a, p, label in self.planes if a == axis and sign * p <= bottom]
+        meshes, unread = self.meshes_below(axis, sign, bounds)
+        if below or meshes:
+            stop, label = max(below + meshes)
+            what = f"from the top of the insertion region {name} to {label} below it,"
         elif box is not None:
             stop = sign * box[0][2 * axis + (0 if down else 1)]
-            meshes = "; the meshes' heights are not read" if self.meshes else ""
-            what = f"from the top of the insertion region {name} to the domain floor (no plane wall below it{meshes}),"
+            why = "".join(f"; {u}" for u in unread)
+            what = f"from the top of the insertion region {name} to the domain floor (no plane wall below it{why}),"
         else:
             return None
         return top - stop, rwhere, what
+
+    def meshes_below(self, axis, sign, bounds):
+        """[(height, label)] of each mesh a wall/gran uses: the highest vertex below the region ``bounds`` of its
+        facets under the region (their extent across gravity overlaps the region's; heights measured against
+        gravity), and why the other meshes' heights are not known."""
+        bottom = sign * bounds[2 * axis + (0 if sign > 0 else 1)]
+        found, unread = [], []
+        for fid in dict.fromkeys(w.label[: -len("(mesh)")] for w in self.walls if w.label.endswith("(mesh)")):
+            points = self.mesh_points.get(fid)
+            if points is None or isinstance(points, str):
+                unread.append(f"mesh {fid}: {points}" if points else "the meshes' heights are not read")
+                continue
+            facets = points.reshape(-1, 3, 3)
+            under = np.ones(len(facets), dtype=bool)
+            for k in {0, 1, 2} - {axis}:
+                lo, hi = facets[:, :, k].min(axis=1), facets[:, :, k].max(axis=1)
+                under &= (lo <= bounds[2 * k + 1]) & (hi >= bounds[2 * k])
+            heights = sign * facets[under][:, :, axis].ravel()
+            heights = heights[heights <= bottom]
+            if heights.size:
+                found.append((float(heights.max()), f"the mesh {fid} (its highest point under the region)"))
+        return found, list(dict.fromkeys(unread))
 
     def density_of(self, t: int, radius: float):
         """The density of type ``t``'s spheres of ``radius``, and where it was set (None: not set): from
