@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import os
+import shlex
 import subprocess
 from pathlib import Path
 
@@ -47,3 +48,23 @@ def test_coeff_restitution_rebound_matches_lammps_2025(dtcalc, tmp_path):
     assert run.exit_code == 0, run.stderr
     (pair,) = json.loads(run.stdout)["pairs"]
     assert pair["restitution"] == pytest.approx(e_lammps, rel=1e-5)  # dtcalc's law, converged, is the engine's
+
+
+def test_coeff_restitution_on_a_wall_rebounds_as_verify_simulates_it(dtcalc, tmp_path):
+    # fix wall/gran granular hertz/material … damping coeff_restitution zplane: a bead shot at the plate touching it
+    deck = CORPUS / "wall_restitution_2025.lammps"
+    out = run_lammps_2025(deck, tmp_path)
+    rows = [line.split() for line in out.splitlines() if len(line.split()) == 2 and line.split()[0].isdigit()]
+    step, vz = (float(w) for w in rows[-1])  # thermo: step c_vz (%.17g), long after the bead left the plate
+    assert step == 2000 and vz > 0
+    e_lammps = vz / 1.0  # shot at 1 m/s
+    data = json.loads(dtcalc("check", str(deck), "-f", "json").stdout)
+    (wall,) = [p for p in data["pairs"] if p["b"] == "plate(wall)"]
+    words = shlex.split(wall["verify_command"])
+    assert "--wall" in words and words[words.index("--dt") + 1] == "1e-06"
+    at = words.index("--onset-phases")
+    words[at : at + 2] = ["--onset-phase", "0"]  # touching at the start, as in the deck
+    sim = json.loads(dtcalc(*words[1:], "-f", "json", "-q").stdout)
+    # the same steps of the same law: LAMMPS' gran_sub_mod_damping.cpp coeff_restitution on the wall's contact
+    assert sim["restitution_sim"] == pytest.approx(e_lammps, rel=1e-9)
+    assert wall["restitution"] == pytest.approx(0.8, rel=1e-5)  # converged in the step: the restitution asked for
