@@ -204,6 +204,36 @@ def test_coarse_graining_judges_the_grains_the_engine_simulates(dtcalc):
     assert "coarsegraining 2: LIGGGHTS-PFM simulates grains of 2·r" in " ".join(data["notes"])
 
 
+def test_coarse_graining_scales_hooke_stiffness_and_the_skin_as_liggghts_pfm_does(dtcalc, tmp_path):
+    # LIGGGHTS-PFM global_properties.cpp: kn → F·kn (createKn), gamman → gamman/F (createGamman); the grains F·r
+    text = (CORPUS / "chute_hooke_stiffness.liggghts").read_text()
+    path = tmp_path / "in.cg"
+    path.write_text(text.replace("units\t\tsi\n", "units\t\tsi\ncoarsegraining\t2.0 model_check warn\n", 1))
+    data = json.loads(dtcalc("check", str(path), "-f", "json", "--no-friction").stdout)
+    mass = 2500 * 4 / 3 * math.pi * 0.004**3  # radius 2 × 2 mm
+    for pair, m_eff in zip(data["pairs"], (mass / 2, mass), strict=True):
+        kn, gamman = 2 * 2.0e5, 500 / 2  # F = kn·δ − m*·gamman·v_n
+        omega = math.sqrt(kn / m_eff - (gamman / 2) ** 2)
+        assert pair["contact_time"] == pytest.approx(math.pi / omega, rel=1e-3)
+        assert pair["restitution"] == pytest.approx(math.exp(-gamman / 2 * math.pi / omega), rel=1e-3)
+    assert "kn·F, gamman/F" in " ".join(data["notes"])
+    # neighbor → F·skin: a skin of 30 µm under 2·v·Δt (about 52 µm here) is warned about, 60 µm is not
+    text = (CORPUS / "hopper_coarse_grained.liggghts").read_text().replace("neighbor\t0.004 bin", "neighbor\t3e-5 bin")
+    for cg, warned in (("coarsegraining\t2.0", False), ("#", True)):
+        path.write_text(text.replace("coarsegraining\t2.0", cg))
+        data = json.loads(dtcalc("check", str(path), "-f", "json", "--no-friction").stdout)
+        assert any("neighbour skin" in w for w in data["warnings"]) is warned, data["warnings"]
+
+
+def test_coarse_graining_with_cohesion_is_warned_about_as_liggghts_pfm_does(dtcalc, tmp_path):
+    text = (CORPUS / "uniaxial_servo.liggghts").read_text()  # cohesion sjkr (its energy density 0)
+    path = tmp_path / "in.cg"
+    path.write_text(text.replace("units\t\tsi\n", "units\t\tsi\ncoarsegraining\t2.0 model_check warn\n", 1))
+    data = json.loads(dtcalc("check", str(path), "-f", "json", "--no-friction").stdout)
+    assert any("coarsegraining with cohesion sjkr: LIGGGHTS-PFM calls these models inconsistent" in w
+               for w in data["warnings"])  # fmt: skip
+
+
 def test_the_free_fall_ends_at_the_first_wall_below_the_insertion_region(dtcalc):
     data, _ = check(dtcalc, "settling_bed_tall_box.liggghts")  # a 455 m box; the beads fall from z = 0.04 m
     assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.04), rel=1e-12)

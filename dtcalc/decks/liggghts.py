@@ -123,15 +123,37 @@ class LiggghtsCommands:
         self.coarse_graining = (factor, where)
 
     def coarse_grained(self):
-        """The classes as the engine simulates them under ``coarsegraining F``: radii F·r, said so."""
+        """The deck as LIGGGHTS-PFM runs it under ``coarsegraining F`` (its doc/coarsegraining.txt table, and the
+        sources named below): grains of F·r (fix_template_sphere.cpp: ``radius constant R`` → R·cg; ``set
+        diameter`` alike; the density as given), the neighbour skin F·skin; Hertz and hooke need nothing more
+        (normal_model_hertz.h reads no cg), and hooke/stiffness's kn → F·kn, gamman → gamman/F, gamman_abs →
+        F²·gamman_abs (global_properties.cpp createKn, createGamman, createGammanAbs; kt, gammat as given).
+        Cohesion and rolling friction LIGGGHTS-PFM calls inconsistent with coarse graining (cohesion_model_sjkr.h:
+        error->cg, an error under ``model_check error``): judged as written, and warned about."""
         if self.coarse_graining is None:
             return
         factor, where = self.coarse_graining
         classes, self.classes = self.classes, []
         for c in classes:
             self.add_class(c.atom_type, c.radius * factor, c.density, c.where, c.note)
+        if self.skin is not None:
+            self.skin = (self.skin[0] * factor, self.skin[1])
+        law = self.pair_style
+        if law is not None and law.engine == "liggghts" and law.model == "hooke/stiffness":
+            for name, power in (("kn", 1), ("gamman", -1), ("gamman_abs", 2)):
+                if name in self.props:
+                    style, values, pwhere = self.props[name]
+                    self.props[name] = (style, [v * factor**power for v in values], pwhere)
+        scaled = "; kn·F, gamman/F, gamman_abs·F² (hooke/stiffness)" if law is not None and law.model == (
+            "hooke/stiffness") else ""  # fmt: skip
         self.notes.append(f"{where}: coarsegraining {factor:g}: LIGGGHTS-PFM simulates grains of {factor:g}·r; "
-                          "judged at those radii")  # fmt: skip
+                          f"judged at those radii{scaled}")  # fmt: skip
+        keys = law.coefficients if law is not None and law.engine == "liggghts" else {}
+        parts = [f"{k} {keys[k]}" for k in ("cohesion", "rolling_friction") if keys.get(k, "off") != "off"]
+        if parts:
+            self.warnings.append(f"{where}: coarsegraining with {' and '.join(parts)}: LIGGGHTS-PFM calls these models "
+                                 "inconsistent with coarse graining (it stops under model_check error); judged as "
+                                 "written, at the grains of F·r")  # fmt: skip
 
     def f_property_global(self, where, fid, rest):
         self.need(where, rest, 2, "fix property/global NAME STYLE VALUES")
