@@ -225,6 +225,16 @@ def test_coarse_graining_scales_hooke_stiffness_and_the_skin_as_liggghts_pfm_doe
         assert any("neighbour skin" in w for w in data["warnings"]) is warned, data["warnings"]
 
 
+def test_coarse_graining_leaves_read_data_diameters_as_written(dtcalc, tmp_path):
+    # LIGGGHTS-PFM atom_vec_sphere.cpp data_atom: radius = 0.5·diameter, no cg (only templates and set scale)
+    decks = Path(__file__).resolve().parent / "decks"
+    shutil.copy(decks / "beads.data", tmp_path / "beads.data")
+    text = (decks / "data.liggghts").read_text().replace("units si\n", "units si\ncoarsegraining 2.0\n", 1)
+    (tmp_path / "in.data").write_text(text)
+    data = json.loads(dtcalc("check", str(tmp_path / "in.data"), "-f", "json", "--no-friction").stdout)
+    assert [p["radius_a"] for p in data["pairs"]] == [0.0015]  # beads.data: diameters 3 mm
+
+
 def test_coarse_graining_with_cohesion_is_warned_about_as_liggghts_pfm_does(dtcalc, tmp_path):
     text = (CORPUS / "uniaxial_servo.liggghts").read_text()  # cohesion sjkr (its energy density 0)
     path = tmp_path / "in.cg"

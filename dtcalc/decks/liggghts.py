@@ -125,17 +125,19 @@ class LiggghtsCommands:
     def coarse_grained(self):
         """The deck as LIGGGHTS-PFM runs it under ``coarsegraining F`` (its doc/coarsegraining.txt table, and the
         sources named below): grains of F·r (fix_template_sphere.cpp: ``radius constant R`` → R·cg; ``set
-        diameter`` alike; the density as given), the neighbour skin F·skin; Hertz and hooke need nothing more
-        (normal_model_hertz.h reads no cg), and hooke/stiffness's kn → F·kn, gamman → gamman/F, gamman_abs →
-        F²·gamman_abs (global_properties.cpp createKn, createGamman, createGammanAbs; kt, gammat as given).
-        Cohesion and rolling friction LIGGGHTS-PFM calls inconsistent with coarse graining (cohesion_model_sjkr.h:
-        error->cg, an error under ``model_check error``): judged as written, and warned about."""
+        diameter`` alike; the density as given; read_data's diameters as written, atom_vec_sphere.cpp), the
+        neighbour skin F·skin; Hertz and hooke need nothing more (normal_model_hertz.h reads no cg), and
+        hooke/stiffness's kn → F·kn, gamman → gamman/F, gamman_abs → F²·gamman_abs (global_properties.cpp
+        createKn, createGamman, createGammanAbs; kt, gammat as given). Cohesion and rolling friction LIGGGHTS-PFM
+        calls inconsistent with coarse graining (cohesion_model_sjkr.h: error->cg, an error under ``model_check
+        error``): judged as written, and warned about."""
         if self.coarse_graining is None:
             return
         factor, where = self.coarse_graining
         classes, self.classes = self.classes, []
-        for c in classes:
-            self.add_class(c.atom_type, c.radius * factor, c.density, c.where, c.note)
+        for c in classes:  # (atom_vec_sphere.cpp data_atom: radius 0.5·d, no cg)
+            scale = 1.0 if c.where in self.read_data_lines else factor
+            self.add_class(c.atom_type, c.radius * scale, c.density, c.where, c.note)
         if self.skin is not None:
             self.skin = (self.skin[0] * factor, self.skin[1])
         law = self.pair_style

@@ -111,6 +111,7 @@ class DeckReader(EngineState):
         self.walls: list = []
         self.liggghts_wall_laws: dict[int, tuple[dict, Where]] = {}  # index in walls → (its fix's law keys, line)
         self.meshes: dict[str, tuple[int, Where]] = {}
+        self.read_data_lines: set = set()
         self.mesh_points: dict = {}  # mesh fix ID → its placed vertices (N×3, SI) or why they are not known
         self.diameters: dict[int, tuple[float, Where]] = {}
         self.densities: dict[int, tuple] = {}  # type → (density, where) or (mass | areal density, where, keyword)
@@ -557,6 +558,7 @@ class DeckReader(EngineState):
 
     def c_read_data(self, where, args):
         self.need(where, args, 1, "read_data FILE")
+        self.read_data_lines.add(where)  # (LIGGGHTS-PFM: its diameters are not coarse grained)
         base = Path(self.name).parent if self.name != "<stdin>" else Path(".")
         path = base / args[0] if (base / args[0]).is_file() else Path(args[0])
         try:
