@@ -34,7 +34,15 @@ def stl_vertices(data: bytes) -> np.ndarray:
     if len(data) < 84 + 50 * count:
         raise MeshNotPlaced(f"a binary STL file of {count} facets, but only {len(data)} bytes long")
     facets = np.frombuffer(data, BINARY_FACET, count, 84)
-    return facets["vertices"].reshape(-1, 3).astype(float)
+    return _finite(facets["vertices"].reshape(-1, 3).astype(float))
+
+
+def _finite(points: np.ndarray) -> np.ndarray:
+    if not points.size:
+        raise MeshNotPlaced("the STL file has no vertices")
+    if not np.isfinite(points).all():
+        raise MeshNotPlaced("the STL file has a vertex that is not a finite number")
+    return points
 
 
 def _ascii_vertices(data: bytes) -> np.ndarray:
@@ -48,9 +56,7 @@ def _ascii_vertices(data: bytes) -> np.ndarray:
                 raise MeshNotPlaced(f"line {n} of the STL file: 'vertex X Y Z' expected") from None
             if len(out[-1]) != 3:
                 raise MeshNotPlaced(f"line {n} of the STL file: 'vertex X Y Z' expected")
-    if not out:
-        raise MeshNotPlaced("the STL file has no vertices")
-    return np.array(out, dtype=float)
+    return _finite(np.array(out, dtype=float))
 
 
 def _rotated(points: np.ndarray, axis, degrees: float) -> np.ndarray:
@@ -105,6 +111,9 @@ def mesh_vertices(deck_file: str, words: list[str], number) -> np.ndarray:
     path = base / name if (base / name).is_file() else Path(name)
     try:
         data = path.read_bytes()
-    except OSError:
+    except (OSError, ValueError):  # (ValueError: a NUL in the name)
         raise FileNotFoundError(name) from None
-    return place(stl_vertices(data), words[2:], number)
+    points = place(stl_vertices(data), words[2:], number)
+    if len(points) % 3:
+        raise MeshNotPlaced("the STL file's vertices are not triangles")
+    return _finite(points)
