@@ -8,9 +8,16 @@ from __future__ import annotations
 
 import json
 import math
+import re
+import shlex
+import shutil
+import subprocess
 from pathlib import Path
 
 import pytest
+from conftest import check_once
+from engines import ENGINE_ENV, LIGGGHTS, requires
+from test_deck import EXAMPLES
 
 CORPUS = Path(__file__).resolve().parent / "corpus"
 
@@ -197,6 +204,46 @@ def test_coarse_graining_judges_the_grains_the_engine_simulates(dtcalc):
     assert "coarsegraining 2: LIGGGHTS-PFM simulates grains of 2·r" in " ".join(data["notes"])
 
 
+def test_coarse_graining_scales_hooke_stiffness_and_the_skin_as_liggghts_pfm_does(dtcalc, tmp_path):
+    # LIGGGHTS-PFM global_properties.cpp: kn → F·kn (createKn), gamman → gamman/F (createGamman); the grains F·r
+    text = (CORPUS / "chute_hooke_stiffness.liggghts").read_text()
+    path = tmp_path / "in.cg"
+    path.write_text(text.replace("units\t\tsi\n", "units\t\tsi\ncoarsegraining\t2.0 model_check warn\n", 1))
+    data = json.loads(dtcalc("check", str(path), "-f", "json", "--no-friction").stdout)
+    mass = 2500 * 4 / 3 * math.pi * 0.004**3  # radius 2 × 2 mm
+    for pair, m_eff in zip(data["pairs"], (mass / 2, mass), strict=True):
+        kn, gamman = 2 * 2.0e5, 500 / 2  # F = kn·δ − m*·gamman·v_n
+        omega = math.sqrt(kn / m_eff - (gamman / 2) ** 2)
+        assert pair["contact_time"] == pytest.approx(math.pi / omega, rel=1e-3)
+        assert pair["restitution"] == pytest.approx(math.exp(-gamman / 2 * math.pi / omega), rel=1e-3)
+    assert "kn·F, gamman/F" in " ".join(data["notes"])
+    # neighbor → F·skin: a skin of 30 µm under 2·v·Δt (about 52 µm here) is warned about, 60 µm is not
+    text = (CORPUS / "hopper_coarse_grained.liggghts").read_text().replace("neighbor\t0.004 bin", "neighbor\t3e-5 bin")
+    for cg, warned in (("coarsegraining\t2.0", False), ("#", True)):
+        path.write_text(text.replace("coarsegraining\t2.0", cg))
+        data = json.loads(dtcalc("check", str(path), "-f", "json", "--no-friction").stdout)
+        assert any("neighbour skin" in w for w in data["warnings"]) is warned, data["warnings"]
+
+
+def test_coarse_graining_leaves_read_data_diameters_as_written(dtcalc, tmp_path):
+    # LIGGGHTS-PFM atom_vec_sphere.cpp data_atom: radius = 0.5·diameter, no cg (only templates and set scale)
+    decks = Path(__file__).resolve().parent / "decks"
+    shutil.copy(decks / "beads.data", tmp_path / "beads.data")
+    text = (decks / "data.liggghts").read_text().replace("units si\n", "units si\ncoarsegraining 2.0\n", 1)
+    (tmp_path / "in.data").write_text(text)
+    data = json.loads(dtcalc("check", str(tmp_path / "in.data"), "-f", "json", "--no-friction").stdout)
+    assert [p["radius_a"] for p in data["pairs"]] == [0.0015]  # beads.data: diameters 3 mm
+
+
+def test_coarse_graining_with_cohesion_is_warned_about_as_liggghts_pfm_does(dtcalc, tmp_path):
+    text = (CORPUS / "uniaxial_servo.liggghts").read_text()  # cohesion sjkr (its energy density 0)
+    path = tmp_path / "in.cg"
+    path.write_text(text.replace("units\t\tsi\n", "units\t\tsi\ncoarsegraining\t2.0 model_check warn\n", 1))
+    data = json.loads(dtcalc("check", str(path), "-f", "json", "--no-friction").stdout)
+    assert any("coarsegraining with cohesion sjkr: LIGGGHTS-PFM calls these models inconsistent" in w
+               for w in data["warnings"])  # fmt: skip
+
+
 def test_the_free_fall_ends_at_the_first_wall_below_the_insertion_region(dtcalc):
     data, _ = check(dtcalc, "settling_bed_tall_box.liggghts")  # a 455 m box; the beads fall from z = 0.04 m
     assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.04), rel=1e-12)
@@ -269,3 +316,106 @@ def test_a_poisson_ratio_of_one_half_is_read_and_its_rayleigh_time_is_finite(dtc
     for pair in data["pairs"]:
         assert pair["rayleigh_time"] == pytest.approx(t_r, rel=1e-3)
     assert "Poisson's ratio 0.5 (incompressible)" in " ".join(data["notes"])
+
+
+# lj decks (no units command is lj too): the project's, and Debian's granular and pour examples
+LJ_DECKS = [
+    ("decks/lj.liggghts", ()),  # friction judged: the commands are oblique impacts
+    ("pour/in.pour", ()),
+    ("pour/in.pour.2d", ()),
+    ("granular/in.pour.flatwall", ("--no-friction",)),  # jkr and hertz/material, lj
+    ("granregion/in.granregion.box", ("--no-friction",)),
+]
+# what verify says of an SI number it finds implausible, or out of the paper's (SI) range: false in lj units
+SI_NOTES = re.compile(r"unusual|forget the unit|the paper studied|\bm/s\b|kg/m|\bPa\b|\d m\b|µs|\bms\b")
+
+
+@pytest.mark.parametrize(
+    ("name", "extra"), [pytest.param(*d, marks=[pytest.mark.slow] * (d[0] != "decks/lj.liggghts")) for d in LJ_DECKS]
+)
+def test_the_verify_command_of_an_lj_deck_says_its_units_and_reproduces_its_numbers(dtcalc, monkeypatch, name, extra):
+    where = Path(__file__).resolve().parent if name.startswith("decks/") else EXAMPLES
+    if not (where / name).is_file():
+        pytest.fail(f"{where / name} is missing: the lj decks must be judged")  # CI installs lammps-examples
+    monkeypatch.chdir((where / name).parent)
+    run = check_once(Path(name).name, "-f", "json", "-q", *extra)
+    assert run.exit_code in (0, 1), run.stderr
+    data = json.loads(run.stdout)
+    assert data["units"] == "lj"
+    commands = [p for p in data["pairs"] if p["verify_command"] is not None]
+    assert commands
+    for pair in commands:
+        words = shlex.split(pair["verify_command"])
+        assert words[:2] == ["dtcalc", "verify"] and words[words.index("--units") + 1] == "lj"
+        assert "--youngs" not in words or pair["rayleigh_time"] is not None  # a modulus only where the deck gives one
+        got = dtcalc(*words[1:], "-f", "json")
+        assert got.exit_code in (0, 1), got.stderr  # the verdict at the deck's step, not an error
+        assert not SI_NOTES.search(got.stderr), (pair["verify_command"], got.stderr)
+        sim = json.loads(got.stdout)
+        if "--angle" in words:  # the oblique impact where the pair's ε is worst
+            assert sim["rebound_error"] == pytest.approx(pair["rebound_error"], rel=1e-9)
+            at = words.index("--angle")
+            words[at + 1] = "0"
+            sim = json.loads(dtcalc(*words[1:], "-f", "json").stdout)
+        assert sim["alpha_sim"] == pytest.approx(pair["alpha"], rel=1e-9, abs=1e-12)
+    table = dtcalc(*shlex.split(commands[0]["verify_command"])[1:])
+    assert "lj units: every number above is in the deck's own units" in table.stdout
+
+
+STL_DECKS = {  # deck: (its mesh's top under the insertion region, the region's top, the insertion speed)
+    # bin_mm.stl: a 100 mm bin, its base at z = 0 mm; `scale 0.001 move 0. 0. 0.2`: the base at 0.2 m (its walls,
+    # up to 0.3 m, stand beside the insertion region, not under it)
+    "bin_fill_stl.liggghts": (0.2, 0.6, 0.0),
+    # plate_upright_binary.stl: a binary STL, a plate in the x-z plane; `rotate axis 1. 0. 0. angle 90.` lays it
+    # flat at z = 0 (z' = y·sin φ + z·cos φ, 1e-10 off 0 with LIGGGHTS' π = 3.14159265), `move 0. 0. 0.05`
+    # lifts it, `scale 2.0` doubles every coordinate: z = 0.1 m
+    "chute_plate_binary_stl.liggghts": (0.1, 0.4, 0.5),
+}
+
+
+@pytest.mark.parametrize("name", sorted(STL_DECKS))
+def test_the_free_fall_ends_at_the_first_mesh_under_the_insertion_region(dtcalc, name):
+    floor, top, inserted = STL_DECKS[name]
+    data, _ = check(dtcalc, name, "--no-friction")
+    assert data["velocity"] == pytest.approx(math.sqrt(inserted**2 + 2 * 9.81 * (top - floor)), rel=1e-8)
+    mesh = "bin" if name.startswith("bin") else "plate"
+    assert f"to the mesh {mesh} (its highest point under the region) below it, {top - floor:g} m" in (
+        data["velocity_source"]
+    )
+
+
+@requires("liggghts")
+@pytest.mark.parametrize("name", sorted(STL_DECKS))
+def test_liggghts_places_the_mesh_where_the_free_fall_ends(tmp_path, name):
+    # LIGGGHTS 3.8 itself reads the STL (binary too) and applies scale, move and rotate: its own dump of the mesh
+    floor, *_ = STL_DECKS[name]
+    deck = (CORPUS / name).read_text().replace("run\t\t1000", "dump\t\tdm all mesh/stl 1 placed_*.stl\nrun\t\t1")
+    shutil.copytree(CORPUS / "meshes", tmp_path / "meshes")
+    (tmp_path / "in.deck").write_text(deck)
+    # (its screen on: LIGGGHTS 3.8's mesh fixes print to it unchecked, and crash with -screen none)
+    proc = subprocess.run([LIGGGHTS, "-in", "in.deck", "-log", "none"], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=120, env=ENGINE_ENV)  # fmt: skip
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    z = [float(line.split()[3]) for line in (tmp_path / "placed_0.stl").read_text().splitlines()
+         if line.strip().startswith("vertex")]  # fmt: skip
+    # the facets under the insertion region are the lowest ones: the bin's base, the plate
+    assert min(z) == pytest.approx(floor, abs=1e-6)
+
+
+def test_a_mesh_whose_placement_is_not_read_says_why_and_the_fall_ends_at_the_floor(dtcalc, tmp_path):
+    text = (CORPUS / "bin_fill_stl.liggghts").read_text()
+    shutil.copytree(CORPUS / "meshes", tmp_path / "meshes")
+    for change, why in [
+        ("scale 0.001", "scale 0.001 rotate axis 0. 0. 2. angle 45."),  # LIGGGHTS would stretch it too
+        ("type 2 scale", "region feed type 2 scale"),
+    ]:
+        path = tmp_path / "in.bin"
+        path.write_text(text.replace(change, why))
+        run = dtcalc("check", str(path), "-f", "json", "--no-friction")
+        data = json.loads(run.stdout)
+        assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.6), rel=1e-12)  # to the floor, z = 0
+        assert "to the wall floor(zplane) below it, 0.6 m" in data["velocity_source"]
+    path.write_text(text.replace("primitive type 2 zplane 0.0", "primitive type 2 xplane -0.1").replace(
+        "scale 0.001", "scale 0.001 rotate axis 0. 0. 2. angle 45."))  # fmt: skip
+    source = json.loads(dtcalc("check", str(path), "-f", "json", "--no-friction").stdout)["velocity_source"]
+    assert "to the domain floor (no plane wall below it; mesh bin: rotate axis 0. 0. 2. is not a unit vector" in source

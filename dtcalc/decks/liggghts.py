@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+from .meshes import MeshNotPlaced, mesh_vertices
 from .reader import is_number, keywords
 from .records import ContactDescription, DeckWall, PairLaw
 
@@ -122,15 +123,39 @@ class LiggghtsCommands:
         self.coarse_graining = (factor, where)
 
     def coarse_grained(self):
-        """The classes as the engine simulates them under ``coarsegraining F``: radii F·r, said so."""
+        """The deck as LIGGGHTS-PFM runs it under ``coarsegraining F`` (its doc/coarsegraining.txt table, and the
+        sources named below): grains of F·r (fix_template_sphere.cpp: ``radius constant R`` → R·cg; ``set
+        diameter`` alike; the density as given; read_data's diameters as written, atom_vec_sphere.cpp), the
+        neighbour skin F·skin; Hertz and hooke need nothing more (normal_model_hertz.h reads no cg), and
+        hooke/stiffness's kn → F·kn, gamman → gamman/F, gamman_abs → F²·gamman_abs (global_properties.cpp
+        createKn, createGamman, createGammanAbs; kt, gammat as given). Cohesion and rolling friction LIGGGHTS-PFM
+        calls inconsistent with coarse graining (cohesion_model_sjkr.h: error->cg, an error under ``model_check
+        error``): judged as written, and warned about."""
         if self.coarse_graining is None:
             return
         factor, where = self.coarse_graining
         classes, self.classes = self.classes, []
-        for c in classes:
-            self.add_class(c.atom_type, c.radius * factor, c.density, c.where, c.note)
+        for c in classes:  # (atom_vec_sphere.cpp data_atom: radius 0.5·d, no cg)
+            scale = 1.0 if c.where in self.read_data_lines else factor
+            self.add_class(c.atom_type, c.radius * scale, c.density, c.where, c.note)
+        if self.skin is not None:
+            self.skin = (self.skin[0] * factor, self.skin[1])
+        law = self.pair_style
+        if law is not None and law.engine == "liggghts" and law.model == "hooke/stiffness":
+            for name, power in (("kn", 1), ("gamman", -1), ("gamman_abs", 2)):
+                if name in self.props:
+                    style, values, pwhere = self.props[name]
+                    self.props[name] = (style, [v * factor**power for v in values], pwhere)
+        scaled = "; kn·F, gamman/F, gamman_abs·F² (hooke/stiffness)" if law is not None and law.model == (
+            "hooke/stiffness") else ""  # fmt: skip
         self.notes.append(f"{where}: coarsegraining {factor:g}: LIGGGHTS-PFM simulates grains of {factor:g}·r; "
-                          "judged at those radii")  # fmt: skip
+                          f"judged at those radii{scaled}")  # fmt: skip
+        keys = law.coefficients if law is not None and law.engine == "liggghts" else {}
+        parts = [f"{k} {keys[k]}" for k in ("cohesion", "rolling_friction") if keys.get(k, "off") != "off"]
+        if parts:
+            self.warnings.append(f"{where}: coarsegraining with {' and '.join(parts)}: LIGGGHTS-PFM calls these models "
+                                 "inconsistent with coarse graining (it stops under model_check error); judged as "
+                                 "written, at the grains of F·r")  # fmt: skip
 
     def f_property_global(self, where, fid, rest):
         self.need(where, rest, 2, "fix property/global NAME STYLE VALUES")
@@ -227,6 +252,7 @@ class LiggghtsCommands:
             self.meshes[fid] = (self.integer(keys["type"][0], where, "type"), where)
         else:
             self.fail(where, "mesh/surface: type T expected")
+        self.mesh_points[fid] = self.placed_mesh(where, rest)
         if "surface_vel" in keys:  # a conveyor belt: the surface moves, the mesh stays
             self.need(where, keys["surface_vel"], 3, "surface_vel VX VY VZ")
             v = [self.si(self.number(w, where, "surface_vel"), "velocity") for w in keys["surface_vel"][:3]]
@@ -235,6 +261,16 @@ class LiggghtsCommands:
             self.need(where, keys["vel_max"], 1, "vel_max V")
             v = abs(self.si(self.number(keys["vel_max"][0], where, "vel_max"), "velocity"))
             self.speeds.append((v, f"mesh/surface/stress/servo vel_max ({where})", "wall"))
+
+    def placed_mesh(self, where, rest):
+        """The vertices of a mesh/surface fix's file as LIGGGHTS places them (SI), or why they are not known."""
+        try:
+            points = mesh_vertices(self.name, rest, lambda word, what: self.number(word, where, what))
+        except FileNotFoundError:
+            return None  # (the engine would not run; dtcalc judges the deck without the mesh's height)
+        except (MeshNotPlaced, IndexError) as exc:
+            return str(exc) or "its move, rotate or scale keyword is short of numbers"
+        return points * self.si(1.0, "length")
 
     def f_move_mesh(self, where, fid, rest):
         self.need(where, rest, 3, "fix move/mesh mesh NAME STYLE …")
