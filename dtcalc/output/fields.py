@@ -287,6 +287,15 @@ FIELDS: dict[str, Field] = {
     "ignored": Field("commands ignored: they do not change the contact or the step"),
     "warnings": Field("warnings about the deck"),
     "not_judged": Field("commands read but not judged"),
+    # batch (one object per class)
+    "line": Field("the class's line in the input file"),
+    "against_wall": Field("each class also against a wall: rigid, or same (of the class's own material)"),
+    "contact_time_wall": Field("contact time against the wall", "ΔT", "s", "µs"),
+    "dt_paper_wall": Field("the paper's step against the wall (eq 22/23)", "", "s", "µs"),
+    "dt_wall": Field("the accuracy step against the wall", "", "s", "µs"),
+    "dt_recommended_wall": Field("recommended step against the wall", "", "s", "µs"),
+    "limit_wall": Field("what governs the recommended step against the wall"),
+    "alpha_verified": Field("simulated error of the class's own collision at Δt, worst phase (--verify)", "", "%"),
 }
 
 

@@ -1,4 +1,8 @@
-"""Batch mode: a CSV of particle classes → the step of each class, and the governing one.
+"""Batch mode: a CSV of particle classes → the steps of each class, and the governing one.
+
+Each class gets the paper's step (eq 22 or 23), its accuracy step for the integrator the user runs, solved
+as ``solve`` solves it (one solve per model and restitution, shared: :mod:`dtcalc.studies.batch_steps`),
+and the recommended step with the Rayleigh cap.
 
 Columns ``radius,velocity`` are required; ``density,youngs,poisson,restitution,model``
 optional (Table 1 defaults; ``model`` is ``hertz`` or ``linear``). Header names are
@@ -15,19 +19,13 @@ import re
 
 import numpy as np
 
-from ..bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Body, FixedBody, Pair, Wall
+from ..bodies import DEFAULT_DENSITY, DEFAULT_POISSON, DEFAULT_RESTITUTION, DEFAULT_YOUNGS, Pair
 from ..errors import BadInputFile, InvalidInput, OutOfNumericRange
-from ..limits import LIMITS
-from ..relations import (
-    DEFAULT_ERROR,
-    MODELS,
-    STUDIED_RADIUS,
-    STUDIED_VELOCITY,
-    c_dt_for,
-    paper_fit,
-    paper_law,
-)
+from ..limits import DEFAULT_RAYLEIGH_LIMIT, LIMITS, check, check_count
+from ..relations import DEFAULT_ERROR, MODELS, STUDIED_RADIUS, STUDIED_VELOCITY, paper_fit
+from ..sim.headon import DEFAULT_MAX_STEPS
 from ..units import parse_quantity
+from .settings import SOLVE_INTEGRATOR, SOLVE_PHASES
 
 REQUIRED = ("radius", "velocity")
 NUMERIC = ("radius", "velocity", "density", "youngs", "poisson", "restitution")
@@ -39,9 +37,6 @@ DEFAULTS = {
     "poisson": DEFAULT_POISSON,
     "restitution": DEFAULT_RESTITUTION,
 }
-OUTPUT_COLUMNS = ("contact_time", "dt", "c_dt")
-WALL_COLUMNS = ("contact_time_wall", "dt_wall")
-WALLS = ("rigid", "same")  # a rigid wall, or a wall of each class's own material
 
 
 class Classes:
@@ -268,49 +263,66 @@ def _check_column(name: str, values: np.ndarray, cell_of, source: str, line_of) 
 
 
 class BatchResult:
-    """Steps for every class (arrays, SI) and the governing (smallest-step) row.
+    """Steps for every class (arrays, SI), the governing row (the smallest recommended step), and the
+    settings they were solved with (``settings``: integrator, contact_end, onset_phases, max_steps, error,
+    fixed_b, rayleigh_limit).
 
-    With a wall, ``contact_time_wall`` and ``dt_wall`` are each class against it, and the
-    governing row is the smallest step of either.
+    ``data`` holds a column per output quantity: the paper's step (``dt_paper``, eq 22 or 23), the accuracy
+    step for the integrator (``dt``, solved), the recommended step (``dt_recommended``) and what governs it
+    (``limit``); with a wall the same against it (``…_wall``), and the governing row is the smallest
+    recommended step of either. A class without a step (even the scan's smallest exceeds the error) has NaN.
     """
 
-    def __init__(
-        self,
-        classes: Classes,
-        error,
-        contact_time,
-        dt,
-        c_dt,
-        alpha_sim=None,
-        integrator=None,
-        wall=None,
-        wall_steps=None,
-    ):
+    def __init__(self, classes: Classes, settings: dict, data: dict, wall=None):
         self.classes = classes
-        self.error = error
-        self.contact_time = contact_time
-        self.dt = dt
-        self.c_dt = c_dt
-        self.alpha_sim = alpha_sim
-        self.integrator = integrator
+        self.settings = settings
+        self.data = data
         self.wall = wall
-        self.contact_time_wall, self.dt_wall = wall_steps if wall_steps is not None else (None, None)
-        smallest = dt if self.dt_wall is None else np.minimum(dt, self.dt_wall)
-        self.governing = int(np.argmin(smallest))
-        self.governing_dt = float(smallest[self.governing])
-        self.governed_by_wall = self.dt_wall is not None and self.dt_wall[self.governing] < dt[self.governing]
+        smallest = data["dt_recommended"]
+        if wall is not None:
+            smallest = np.fmin(smallest, data["dt_recommended_wall"])
+        self.found = bool(np.isfinite(data["dt"]).all() and (wall is None or np.isfinite(data["dt_wall"]).all()))
+        self.governing = None if np.isnan(smallest).all() else int(np.nanargmin(smallest))
+        g = self.governing
+        self.governing_dt = None if g is None else float(smallest[g])
+        self.governed_by_wall = (
+            g is not None and wall is not None and bool(data["dt_recommended_wall"][g] < data["dt_recommended"][g])
+        )
+
+    def __getattr__(self, name):
+        try:
+            return self.__dict__["data"][name]
+        except KeyError:
+            raise AttributeError(name) from None
 
     @property
-    def governing_line(self) -> int:
-        return int(self.classes.lines[self.governing])
+    def error(self) -> float:
+        return self.settings["error"]
+
+    @property
+    def integrator(self) -> str:
+        return self.settings["integrator"]
+
+    @property
+    def governing_line(self) -> int | None:
+        return None if self.governing is None else int(self.classes.lines[self.governing])
+
+    def output_columns(self) -> list[str]:
+        """The columns batch adds to the input ones, in the order of its CSV."""
+        extra = list(OUTPUT_COLUMNS)
+        if self.wall is not None:
+            extra += WALL_COLUMNS
+        if "alpha_verified" in self.data:
+            extra.append("alpha_verified")
+        return extra
 
     def columns(self) -> list[str]:
-        extra = list(OUTPUT_COLUMNS)
-        if self.dt_wall is not None:
-            extra += WALL_COLUMNS
-        if self.alpha_sim is not None:
-            extra.append("alpha_sim")
-        return list(self.classes.header) + extra
+        return list(self.classes.header) + self.output_columns()
+
+    def rows_where(self, mask) -> tuple[int, int]:
+        """(how many rows ``mask`` holds, the input line of the first; 0 when none)."""
+        rows = np.flatnonzero(mask)
+        return int(rows.size), (int(self.classes.lines[rows[0]]) if rows.size else 0)
 
     def warnings(self) -> list[str]:
         """The single commands' warnings about inputs outside what the paper studied, one per quantity."""
@@ -318,12 +330,12 @@ class BatchResult:
         v = self.classes.values
         for name, (lo, hi), unit in (("radius", STUDIED_RADIUS, "m"), ("velocity", STUDIED_VELOCITY, "m/s")):
             values = np.broadcast_to(v[name], (len(self.classes),))
-            outside = np.flatnonzero((values < lo) | (values > hi))
-            if outside.size:
-                rows = "row" if outside.size == 1 else "rows"
+            count, line = self.rows_where((values < lo) | (values > hi))
+            if count:
+                rows = "row" if count == 1 else "rows"
                 out.append(
-                    f"{name} is outside the range the paper studied ({lo:g}–{hi:g} {unit}) in {outside.size:,} {rows} "
-                    f"(first at line {int(self.classes.lines[outside[0]])})"
+                    f"{name} is outside the range the paper studied ({lo:g}–{hi:g} {unit}) in {count:,} {rows} "
+                    f"(first at line {line})"
                 )
         out.extend(self._forgotten_units())
         return out
@@ -351,9 +363,9 @@ class BatchResult:
         return out
 
     def write_csv(self, handle, chunk: int = 131072) -> None:
-        """Write every input column plus contact_time, dt, c_dt (and the wall's, and alpha_sim), full
-        precision, as UTF-8 to the binary file ``handle``. Input numbers written with a unit are
-        written in SI."""
+        """Write every input column plus :data:`OUTPUT_COLUMNS` (and the wall's, and alpha_verified), full
+        precision, as UTF-8 to the binary file ``handle``; a step that does not exist is an empty cell. Input
+        numbers written with a unit are written in SI."""
         handle.write((",".join(self.columns()) + "\n").encode())
         n = len(self.classes)
         ranges = [(start, min(start + chunk, n)) for start in range(0, n, chunk)]
@@ -375,33 +387,72 @@ class BatchResult:
         return list(map(repr, self.classes.values[name][start:stop].tolist()))
 
     def _cells(self, start, stop) -> list[list[str]]:
-        cells = [
-            list(map(repr, self.contact_time[start:stop].tolist())),
-            list(map(repr, self.dt[start:stop].tolist())),
-            self._c_dt_text(start, stop),
-        ]
-        if self.dt_wall is not None:
-            cells.append(list(map(repr, self.contact_time_wall[start:stop].tolist())))
-            cells.append(list(map(repr, self.dt_wall[start:stop].tolist())))
-        if self.alpha_sim is not None:
-            cells.append(list(map(repr, self.alpha_sim[start:stop].tolist())))
-        return cells
+        return [_texts(self.data[name][start:stop]) for name in self.output_columns()]
 
     def chunk_bytes(self, start, stop) -> bytes:
         """Output lines ``start`` … ``stop − 1``, UTF-8."""
         lines = map(",".join, zip(self.classes.rows_text[start:stop], *self._cells(start, stop), strict=True))
         return ("\n".join(lines) + "\n").encode()
 
-    def _c_dt_text(self, start, stop) -> list[str]:
-        # C_ΔT is one constant per model (eqs 22, 23): format each distinct value once
-        values = self.c_dt[start:stop].tolist()
-        text = {v: repr(v) for v in set(values)}
-        return [text[v] for v in values]
-
     def csv_text(self) -> str:
         buf = io.BytesIO()
         self.write_csv(buf)
         return buf.getvalue().decode()
+
+    def row(self, i: int) -> dict:
+        """Row ``i`` as a record: its inputs (SI), its input line, the settings, and every output quantity,
+        keyed as solve's JSON keys where they mean the same (None where there is no step)."""
+        values = {name: float(column_of(self.classes, name)[i]) for name in NUMERIC}
+        out = {"line": int(self.classes.lines[i]), "model": MODELS[int(self.classes.models[i])], **values}
+        s = self.settings
+        out.update(
+            fixed_b=s["fixed_b"], integrator=s["integrator"], contact_end=s["contact_end"],
+            onset_phases=s["onset_phases"], error=s["error"], rayleigh_limit=s["rayleigh_limit"],
+        )  # fmt: skip
+        out.update({name: _value(self.data[name][i]) for name in RECORD_KEYS})
+        out["equation"] = PAPER_EQUATIONS[out["model"]]
+        if self.wall is not None:
+            out["against_wall"] = self.wall
+            out.update({name: _value(self.data[name][i]) for name in WALL_COLUMNS})
+        if "alpha_verified" in self.data:
+            out["alpha_verified"] = _value(self.data["alpha_verified"][i])
+        return out
+
+    def rows(self) -> list[dict]:
+        return [self.row(i) for i in range(len(self.classes))]
+
+
+# the columns batch adds to the input's (CSV), the steps a wall adds, and the further keys of a row's record
+OUTPUT_COLUMNS = ("contact_time", "dt", "c_dt", "dt_paper", "alpha_sim", "rayleigh_time", "stability_limit",
+                  "dt_recommended", "limit")  # fmt: skip
+WALL_COLUMNS = ("contact_time_wall", "dt_wall", "dt_paper_wall", "dt_recommended_wall", "limit_wall")
+RECORD_KEYS = ("contact_time", "dt_paper", "dt", "dt_accuracy", "dt_exceeds", "c_dt", "steps_per_contact",
+               "alpha_sim", "alpha_sim_exceeds", "ratio_to_paper", "rayleigh_time", "rayleigh_fraction",
+               "stability_limit", "stability_fraction", "dt_recommended", "limit")  # fmt: skip
+PAPER_EQUATIONS = {"linear": "eq 22", "hertz": "eq 23"}
+WALLS = ("rigid", "same")  # a rigid wall, or a wall of each class's own material
+
+
+def column_of(classes: Classes, name: str) -> np.ndarray:
+    return np.broadcast_to(classes.values[name], (len(classes),))
+
+
+def _texts(values: np.ndarray) -> list[str]:
+    """The cells of a column: floats in full precision (repr), NaN (no step) empty, words as they are."""
+    if values.dtype == object:
+        return list(values.tolist())
+    texts = list(map(repr, values.tolist()))
+    if "nan" in texts:
+        texts = ["" if t == "nan" else t for t in texts]
+    return texts
+
+
+def _value(x):
+    """A JSON value: a float (None for NaN), or a word (None for none)."""
+    if isinstance(x, str):
+        return x or None
+    x = float(x)
+    return None if x != x else x
 
 
 PARALLEL_ROWS = 300_000  # below this, one process is quicker than starting workers
@@ -446,22 +497,37 @@ def compute(
     classes: Classes,
     *,
     error: float = DEFAULT_ERROR,
+    integrator: str = SOLVE_INTEGRATOR,
+    onset_phases: int = SOLVE_PHASES,
+    contact_end: str = "overlap",
+    max_steps: int = DEFAULT_MAX_STEPS,
+    rayleigh_limit: float | None = DEFAULT_RAYLEIGH_LIMIT,
     verify: bool = False,
-    integrator: str = "euler",
     wall: str | None = None,
     fixed_b: bool = False,
     progress=None,
 ) -> BatchResult:
-    """Eq 22 (linear rows) or eq 23 (Hertz rows) for every class, as one array computation.
+    """Every class's paper's step (eq 22 or 23), its accuracy step for ``integrator`` solved as :func:`solve`
+    solves it (the worst of ``onset_phases`` onsets within ``error``; one solve per model and restitution:
+    :mod:`dtcalc.studies.batch_steps`) and its recommended step min(accuracy step, stability limit,
+    ``rayleigh_limit``·T_R) (None: no Rayleigh cap).
 
-    ``wall`` ("rigid" or "same") adds each class against a flat wall, rigid or of the class's
-    own material; ``fixed_b`` makes each class's pair one ball against a fixed equal ball (m* = m);
-    ``verify`` adds the simulated α of each row at its (pair) step, one batch of collisions per model.
+    ``wall`` ("rigid" or "same") adds each class against a flat wall, rigid or of the class's own material;
+    ``fixed_b`` makes each class's pair one ball against a fixed equal ball (m* = m); ``verify`` adds
+    ``alpha_verified``, each row's own collision simulated at its step, worst over the onset phases.
     """
     if wall is not None and wall not in WALLS:
         raise InvalidInput("wall", wall, "it must be 'rigid' or 'same'")
+    check("error", error)
+    check_count("onset_phases", onset_phases)
+    if rayleigh_limit is not None:
+        check("rayleigh_limit", rayleigh_limit)
+    settings = dict(
+        integrator=integrator, contact_end=contact_end, onset_phases=int(onset_phases), max_steps=max_steps,
+        error=float(error), fixed_b=bool(fixed_b), rayleigh_limit=rayleigh_limit,
+    )  # fmt: skip
     with np.errstate(all="ignore"):  # extreme rows are found below, by their non-finite steps
-        return _compute(classes, error, verify, integrator, wall, fixed_b, progress)
+        return _compute(classes, settings, verify, wall, progress)
 
 
 def _steps(pair: Pair, classes: Classes, error):
@@ -471,7 +537,7 @@ def _steps(pair: Pair, classes: Classes, error):
     present = np.unique(classes.models)
     if present.size == 1:  # most tables are of one model: compute only that one
         times = paper_fit(MODELS[present[0]]).times(pair, classes.values["velocity"], error)
-        return tuple(np.broadcast_to(t, (n,)) for t in times)
+        return tuple(np.asarray(np.broadcast_to(t, (n,)), dtype=float) for t in times)
     contact_time, dt = np.empty(n), np.empty(n)
     for code in present:
         times = paper_fit(MODELS[code]).times(pair, classes.values["velocity"], error)
@@ -481,56 +547,50 @@ def _steps(pair: Pair, classes: Classes, error):
     return contact_time, dt
 
 
-def _compute(classes: Classes, error, verify, integrator, wall, fixed_b, progress) -> BatchResult:
-    v = classes.values
-    body = Body(v["radius"], v["density"], v["youngs"], v["poisson"])
-    pair = Pair(body, FixedBody(*body_fields(body))) if fixed_b else Pair(body)
-    contact_time, dt = _steps(pair, classes, error)
-    c_dt = np.array([c_dt_for(model, error) for model in MODELS])[classes.models]  # eq 21
-    wall_steps = None
+def _check_finite(classes: Classes, times, steps) -> None:
+    """Refuse the first row whose contact time or paper's step is not a positive finite number."""
+    bad = ~((steps > 0) & np.isfinite(steps) & (times > 0) & np.isfinite(times))
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise BadInputFile(
+            classes.source, int(classes.lines[i]), str(OutOfNumericRange(f"the time step ({float(steps[i])!r} s)"))
+        )
+
+
+def _compute(classes: Classes, settings: dict, verify: bool, wall, progress) -> BatchResult:
+    from . import batch_steps as bs
+
+    error, fixed_b = settings["error"], settings["fixed_b"]
+    limit = settings["rayleigh_limit"]
+    pair = bs.pair_of(classes, np.arange(len(classes)), fixed_b=fixed_b)
+    contact_time, dt_paper = _steps(pair, classes, error)
+    _check_finite(classes, contact_time, dt_paper)
+    against = None
     if wall is not None:
-        against = Wall() if wall == "rigid" else Wall(youngs=v["youngs"], poisson=v["poisson"])
-        wall_steps = _steps(Pair(body, against), classes, error)
-    alpha = _simulated_alpha(classes, dt, integrator, fixed_b, progress) if verify else None
-    for times, steps in ((contact_time, dt), wall_steps or (contact_time, dt)):
-        with np.errstate(invalid="ignore"):
-            bad = ~((steps > 0) & np.isfinite(steps) & (times > 0) & np.isfinite(times))
-        if bad.any():
-            i = int(np.flatnonzero(bad)[0])
-            raise BadInputFile(
-                classes.source, int(classes.lines[i]), str(OutOfNumericRange(f"the time step ({float(steps[i])!r} s)"))
-            )
-    return BatchResult(
-        classes,
-        error,
-        np.asarray(contact_time),
-        np.asarray(dt),
-        c_dt,
-        alpha,
-        integrator if verify else None,
-        wall,
-        None if wall_steps is None else tuple(np.asarray(x) for x in wall_steps),
+        against = _steps(bs.pair_of(classes, np.arange(len(classes)), wall=wall), classes, error)
+        _check_finite(classes, *against)
+    groups = bs.Groups(classes)
+    shared = bs.shared_columns(groups, bs.solve_groups(classes, groups, settings, limit, progress))
+    data = {"contact_time": contact_time, "dt_paper": dt_paper}
+    data.update(
+        bs.accuracy_and_recommended(
+            classes, shared, contact_time, lambda rows: bs.pair_of(classes, rows, fixed_b=fixed_b), limit
+        )
     )
-
-
-def body_fields(body: Body) -> tuple:
-    return body.radius, body.density, body.youngs, body.poisson
-
-
-def _simulated_alpha(classes: Classes, dt, integrator, fixed_b, progress) -> np.ndarray:
-    """The simulated α (%) of each row at its step: the contact law per lane, one engine call per model."""
-    from ..sim.headon import collide
-
-    n = len(classes)
-    full = {name: np.broadcast_to(value, (n,)) for name, value in classes.values.items()}
-    alpha = np.empty(n)
-    for code, model in enumerate(MODELS):
-        rows = np.flatnonzero(classes.models == code)
-        if not rows.size:
-            continue
-        body = Body(*(full[name][rows] for name in ("radius", "density", "youngs", "poisson")))
-        pair = Pair(body, FixedBody(*body_fields(body))) if fixed_b else Pair(body)
-        law = paper_law(model, pair, full["restitution"][rows])
-        result = collide(law, full["velocity"][rows], dt[rows], integrator=integrator, progress=progress)
-        alpha[rows] = result.alpha
-    return alpha
+    dt = data["dt"]
+    data.update(
+        dt_accuracy=dt, c_dt=dt / contact_time, steps_per_contact=contact_time / dt, ratio_to_paper=dt / dt_paper,
+        rayleigh_fraction=dt / data["rayleigh_time"], stability_fraction=dt / data["stability_limit"],
+        alpha_sim=shared["alpha_sim"], alpha_sim_exceeds=shared["alpha_sim_exceeds"],
+    )  # fmt: skip
+    if wall is not None:
+        walled = bs.accuracy_and_recommended(
+            classes, shared, against[0], lambda rows: bs.pair_of(classes, rows, wall=wall), limit
+        )
+        data.update(
+            contact_time_wall=against[0], dt_paper_wall=against[1], dt_wall=walled["dt"],
+            dt_recommended_wall=walled["dt_recommended"], limit_wall=walled["limit"],
+        )  # fmt: skip
+    if verify:
+        data["alpha_verified"] = bs.verified_alpha(classes, dt, settings)
+    return BatchResult(classes, settings, data, wall)
