@@ -19,85 +19,239 @@ CLASSES = """radius,velocity,density,youngs,poisson,restitution,model
 
 
 MATERIAL = ("radius", "velocity", "density", "youngs", "poisson", "restitution")
+STEPS = ["contact_time", "dt", "c_dt", "dt_paper", "alpha_sim", "rayleigh_time", "stability_limit",
+         "dt_recommended", "limit"]  # fmt: skip
+# The paper's case (Table 1, R = 3 cm): its Rayleigh time (eq 12, 32.048 µs) and velocity Verlet's 5 % step
+# (34.4 µs, 1.07 T_R), which the paper's headline numbers and the solve study record
+PAPER_RAYLEIGH_TIME = 32.048e-6
+PAPER_VERLET_DT = 34.4e-6
 
 
-def single(dtcalc, command, row):
+def single(dtcalc, command, row, *extra):
     """The single command's JSON for one row of the table."""
-    run = dtcalc(*command, row["model"], *options(**{k: row[k] for k in MATERIAL}, format="json"))
+    run = dtcalc(*command, row["model"], *options(**{k: row[k] for k in MATERIAL}), *extra, "--format", "json")
     assert run.exit_code in ((0, 1) if command == ["verify"] else (0,)), run.stderr  # verify: 1 is a verdict
     return json.loads(run.stdout)
 
 
-def test_every_row_equals_the_single_command(dtcalc, tmp_path):
+def batch_rows(dtcalc, *args):
+    run = dtcalc("batch", *args)
+    assert run.exit_code == 0, run.stderr
+    return list(csv.DictReader(io.StringIO(run.stdout)))
+
+
+def test_every_row_equals_the_single_commands(dtcalc, tmp_path):
+    """The paper's step is hertz's/linear's; the accuracy step, its C_ΔT, α and the recommended step are
+    solve's for the same row, to the digit: row 4 shares row 1's solve (same model and restitution)."""
     path = tmp_path / "classes.csv"
     path.write_text(CLASSES)
     run = dtcalc("batch", str(path))
     assert run.exit_code == 0
     rows = list(csv.DictReader(io.StringIO(run.stdout)))
-    assert list(rows[0]) == [
-        "radius",
-        "velocity",
-        "density",
-        "youngs",
-        "poisson",
-        "restitution",
-        "model",
-        "contact_time",
-        "dt",
-        "c_dt",
-    ]
-    singles = []
+    assert list(rows[0]) == [*MATERIAL, "model", *STEPS]
+    recommended = []
     for row in rows:
-        one = single(dtcalc, [], row)
-        assert float(row["dt"]) == one["dt"]
-        assert float(row["contact_time"]) == one["contact_time"]
-        assert float(row["c_dt"]) == one["c_dt"]
-        singles.append(one["dt"])
-    # the minimum equals the smallest single-command result, and the summary names its line
-    smallest = min(singles)
-    line = singles.index(smallest) + 2
-    assert f"line {line}: " in run.stderr
-    assert f"dt = {smallest!r} s" in run.stderr
+        paper = single(dtcalc, [], row)
+        assert float(row["dt_paper"]) == paper["dt"]
+        assert float(row["contact_time"]) == paper["contact_time"]
+        solved = single(dtcalc, ["solve"], row, "--integrator", "verlet")
+        for key in ("dt", "c_dt", "rayleigh_time", "dt_recommended"):
+            assert float(row[key]) == solved[key], key
+        assert row["limit"] == solved["limit"]
+        # α is the shared solve's: the same dimensionless collision, to its rounding
+        assert float(row["alpha_sim"]) == pytest.approx(solved["alpha_sim"], rel=1e-12)
+        assert float(row["stability_limit"]) == pytest.approx(solved["stability_limit"], rel=1e-13)
+        recommended.append(solved["dt_recommended"])
+    # the governing row is the smallest recommended step, and the summary names its line
+    smallest = min(recommended)
+    line = recommended.index(smallest) + 2
+    assert f"at line {line}: " in run.stderr
+    assert f"dt_recommended = {smallest!r} s" in run.stderr
     # input numbers are written in SI, whatever unit the input used
     assert rows[0]["radius"] == "0.03" and rows[1]["radius"] == "0.05" and rows[1]["density"] == "7800.0"
     assert rows[1]["youngs"] == "200000000000.0" and rows[3]["velocity"] == "10.0"
 
 
+@pytest.mark.parametrize(("integrator", "phases"), [("verlet", "3"), ("euler", "2"), ("symplectic-euler", "1")])
+def test_the_step_is_solves_for_every_integrator(dtcalc, tmp_path, integrator, phases):
+    path = tmp_path / "classes.csv"
+    path.write_text(CLASSES)
+    rows = batch_rows(dtcalc, str(path), "--integrator", integrator, "--onset-phases", phases, "--wall", "rigid")
+    for row in rows:
+        args = ["--integrator", integrator, "--onset-phases", phases]
+        solved = single(dtcalc, ["solve"], row, *args)
+        assert float(row["dt"]) == solved["dt"]
+        against = single(dtcalc, ["solve"], row, *args, "--wall")
+        assert float(row["dt_wall"]) == against["dt"]
+        assert float(row["dt_recommended_wall"]) == pytest.approx(against["dt_recommended"], rel=1e-13)
+        assert row["limit_wall"] == against["limit"]
+
+
+def test_the_papers_case_for_verlet_and_for_euler(dtcalc, tmp_path):
+    path = tmp_path / "steel.csv"
+    path.write_text("radius,velocity\n0.03,0.5\n")
+    (verlet,) = batch_rows(dtcalc, str(path))  # the default integrator: velocity Verlet, as solve's
+    assert round(float(verlet["dt"]), 7) == PAPER_VERLET_DT
+    assert float(verlet["dt_paper"]) == PAPER_HERTZ_DT
+    # explicit Euler errs 6.4 % at the paper's own 5 % step: its 5 % step lies below the paper's
+    (euler,) = batch_rows(dtcalc, str(path), "-i", "euler")
+    assert 0.5 * PAPER_HERTZ_DT < float(euler["dt"]) < PAPER_HERTZ_DT
+
+
+def test_an_accuracy_step_above_the_rayleigh_cap_is_capped(dtcalc, tmp_path):
+    path = tmp_path / "steel.csv"
+    path.write_text("radius,velocity,model\n0.03,0.5,hertz\n0.03,0.5,linear\n")
+    run = dtcalc("batch", str(path), "-f", "json")
+    hertz, linear = json.loads(run.stdout)
+    assert float(hertz["dt"]) > 0.4 * PAPER_RAYLEIGH_TIME  # Verlet's 5 % step: 1.07 T_R
+    assert hertz["dt_recommended"] == pytest.approx(0.4 * PAPER_RAYLEIGH_TIME, rel=2e-5)
+    assert hertz["limit"] == "rayleigh"
+    assert linear["dt"] < 0.4 * PAPER_RAYLEIGH_TIME and linear["dt_recommended"] == linear["dt"]
+    assert linear["limit"] == "accuracy"
+    assert "the accuracy step of 1 row (first at line 2) is above 0.4 × the Rayleigh time" in run.stderr
+    capped = json.loads(dtcalc("batch", str(path), "-f", "json", "--rayleigh-limit", "0.2").stdout)[0]
+    assert capped["dt_recommended"] == pytest.approx(0.2 * PAPER_RAYLEIGH_TIME, rel=2e-5)
+    assert capped["rayleigh_limit"] == 0.2
+
+
+def test_no_rayleigh_cap_is_a_warning_quiet_does_not_silence(dtcalc, tmp_path):
+    path = tmp_path / "steel.csv"
+    path.write_text("radius,velocity\n0.03,0.5\n")
+    run = dtcalc("batch", str(path), "-f", "json", "--rayleigh-limit", "none", "-q")
+    (row,) = json.loads(run.stdout)
+    assert row["dt_recommended"] == row["dt"] and row["limit"] == "accuracy" and row["rayleigh_limit"] is None
+    assert "--rayleigh-limit none" in run.stderr and "above 0.4 × the Rayleigh time" in run.stderr
+
+
+def test_json_is_one_object_per_class_with_solves_keys(dtcalc, tmp_path):
+    path = tmp_path / "classes.csv"
+    path.write_text(CLASSES)
+    data = json.loads(dtcalc("batch", str(path), "-f", "json", "--onset-phases", "2").stdout)
+    rows = batch_rows(dtcalc, str(path), "--onset-phases", "2")
+    assert [d["line"] for d in data] == [2, 3, 4, 5]
+    assert [d["model"] for d in data] == ["hertz", "linear", "hertz", "hertz"]
+    for d, row in zip(data, rows, strict=True):
+        assert d["onset_phases"] == 2 and d["integrator"] == "verlet" and d["error"] == 5.0
+        assert d["equation"] == ("eq 22" if d["model"] == "linear" else "eq 23")
+        for key in STEPS:
+            assert str(d[key]) == row[key] if key == "limit" else d[key] == float(row[key])
+        assert d["ratio_to_paper"] == pytest.approx(d["dt"] / d["dt_paper"], rel=1e-15)
+        assert d["dt_exceeds"] > d["dt"] and d["alpha_sim_exceeds"] > 5.0 >= d["alpha_sim"]
+
+
+def test_the_table_shows_every_class(dtcalc, tmp_path):
+    path = tmp_path / "classes.csv"
+    path.write_text(CLASSES)
+    run = dtcalc("batch", str(path), "-f", "table", "--onset-phases", "1")
+    assert run.exit_code == 0
+    assert "for verlet" in run.stdout and "Δt [verlet]" in run.stdout
+    assert sum(line.startswith("│") for line in run.stdout.splitlines()) == 4
+    assert "rayleigh" in run.stdout and "accuracy" in run.stdout
+    assert max(len(line) for line in run.stdout.splitlines()) <= 80
+
+
+@pytest.mark.parametrize("fmt", ["json", "table"])
+def test_other_formats_are_written_whole_to_output(dtcalc, tmp_path, fmt):
+    path = tmp_path / "classes.csv"
+    path.write_text(CLASSES)
+    out = tmp_path / f"steps.{fmt}"
+    run = dtcalc("batch", str(path), "-f", fmt, "-o", str(out), "--onset-phases", "1")
+    assert run.exit_code == 0 and run.stdout == ""
+    shown = dtcalc("batch", str(path), "-f", fmt, "--onset-phases", "1").stdout
+    assert out.read_text() == shown
+
+
 def test_defaults_and_model_option(dtcalc, tmp_path):
     path = tmp_path / "c.csv"
     path.write_text("radius,velocity\n0.03,0.5\n")
-    hertz = next(csv.DictReader(io.StringIO(dtcalc("batch", str(path)).stdout)))
-    assert float(hertz["dt"]) == PAPER_HERTZ_DT
-    linear = next(csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--model", "linear").stdout)))
-    assert float(linear["dt"]) == pytest.approx(0.20486e-6, abs=5e-12)
+    (hertz,) = batch_rows(dtcalc, str(path), "--onset-phases", "1")
+    assert float(hertz["dt_paper"]) == PAPER_HERTZ_DT
+    (linear,) = batch_rows(dtcalc, str(path), "--model", "linear", "--onset-phases", "1")
+    assert float(linear["dt_paper"]) == pytest.approx(0.20486e-6, abs=5e-12)
 
 
 def test_stdin(dtcalc, monkeypatch):
     monkeypatch.setattr("sys.stdin", io.StringIO("radius,velocity\n0.03,0.5\n0.06,0.5\n"))
-    run = dtcalc("batch", "-")
+    run = dtcalc("batch", "-", "--onset-phases", "1")
     assert run.exit_code == 0
     rows = list(csv.DictReader(io.StringIO(run.stdout)))
-    assert float(rows[1]["dt"]) == pytest.approx(2 * float(rows[0]["dt"]), rel=1e-12)
+    for key in ("dt_paper", "dt", "dt_recommended"):  # Δt ∝ R at a fixed material and speed, both steps
+        assert float(rows[1][key]) == pytest.approx(2 * float(rows[0][key]), rel=1e-12)
     assert "line 2" in run.stderr
 
 
 def test_quoted_fields(dtcalc, tmp_path):
     path = tmp_path / "q.csv"
     path.write_text('radius,velocity\n"3cm","0.5"\n')
-    rows = list(csv.DictReader(io.StringIO(dtcalc("batch", str(path)).stdout)))
-    assert float(rows[0]["dt"]) == PAPER_HERTZ_DT
+    (row,) = batch_rows(dtcalc, str(path), "--onset-phases", "1")
+    assert float(row["dt_paper"]) == PAPER_HERTZ_DT
 
 
-def test_verify_adds_the_simulated_error(dtcalc, tmp_path):
+NOTED = "radius,velocity,density\n1mm,20,7.8\n0.03,0.5,8000\n"  # a radius, a speed, a density to warn of
+
+
+def test_stdout_holds_the_result_alone_and_stderr_comes_after(dtcalc, tmp_path):
+    """The notes (outside the paper's range, a forgotten unit, the Rayleigh cap) and the summary go to stderr,
+    after stdout is complete: with click's runner, which records both streams as they interleave, what a
+    terminal shows is the CSV first, then stderr."""
+    from click.testing import CliRunner
+
+    from dtcalc.cli import cli
+    from dtcalc.cli.console import reset
+
+    path = tmp_path / "noted.csv"
+    path.write_text(NOTED)
+    for fmt in ("csv", "json", "table"):
+        reset()
+        result = CliRunner().invoke(cli, ["batch", str(path), "-f", fmt, "--onset-phases", "1"])
+        assert result.exit_code == 0, result.output
+        assert "warning" not in result.stdout and "dtcalc batch:" not in result.stdout
+        assert result.stderr.count("warning:") >= 3 and "the smallest recommended step" in result.stderr
+        assert result.output == result.stdout + result.stderr  # not interleaved
+        if fmt == "csv":
+            assert len(list(csv.DictReader(io.StringIO(result.stdout)))) == 2
+        elif fmt == "json":
+            assert len(json.loads(result.stdout)) == 2
+
+
+def test_a_script_reading_csv_gets_only_csv(tmp_path):
+    import subprocess
+    import sys
+
+    path = tmp_path / "noted.csv"
+    path.write_text(NOTED)
+    command = [sys.executable, "-m", "dtcalc", "batch", str(path), "--onset-phases", "1"]
+    apart = subprocess.run(command, capture_output=True, text=True, check=False)
+    assert apart.returncode == 0, apart.stderr
+    rows = list(csv.DictReader(io.StringIO(apart.stdout)))
+    assert len(rows) == 2 and all(set(row.values()) - {None} for row in rows)
+    assert "warning" not in apart.stdout and apart.stderr.count("dtcalc batch: warning:") >= 3
+    together = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, check=False)
+    assert together.stdout == apart.stdout + apart.stderr  # one pipe: the CSV whole, then stderr
+
+
+def test_verify_simulates_each_rows_own_collision(dtcalc, tmp_path):
+    """alpha_verified, each row's own collision at its step, is the shared solve's α (the sharing holds), and
+    verify's for that row and step."""
     path = tmp_path / "v.csv"
     path.write_text(CLASSES)
-    rows = list(csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--verify").stdout)))
-    assert round(float(rows[0]["alpha_sim"]), 3) == 6.387  # the paper's case, explicit Euler
+    rows = batch_rows(dtcalc, str(path), "--verify", "--onset-phases", "4")
     for row in rows:
-        one = single(dtcalc, ["verify"], row)
-        assert float(row["alpha_sim"]) == pytest.approx(one["alpha_sim"], rel=1e-9)
-    verlet = list(csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--verify", "-i", "verlet").stdout)))
-    assert round(float(verlet[0]["alpha_sim"]), 4) == 0.1492
+        assert float(row["alpha_verified"]) == pytest.approx(float(row["alpha_sim"]), rel=1e-9)
+        assert float(row["alpha_verified"]) <= 5.0
+    one = single(dtcalc, ["verify"], rows[3], "--dt", rows[3]["dt"], "--onset-phases", "4", "-i", "verlet")
+    assert float(rows[3]["alpha_verified"]) == pytest.approx(one["alpha_sim"], rel=1e-9)
+
+
+def test_a_class_without_a_step_is_empty_and_exit_1(dtcalc, tmp_path):
+    path = tmp_path / "strict.csv"
+    path.write_text("radius,velocity\n0.03,0.5\n")
+    run = dtcalc("batch", str(path), "--error", "0.001", "-i", "euler", "--onset-phases", "1", "-q")
+    assert run.exit_code == 1
+    (row,) = csv.DictReader(io.StringIO(run.stdout))
+    assert row["dt"] == "" and row["dt_recommended"] == "" and row["limit"] == ""
+    assert float(row["dt_paper"]) > 0
+    assert "no step for 1 row (first at line 2)" in run.stderr
 
 
 BAD = [
@@ -192,10 +346,10 @@ def test_compute_arrays_match_the_api():
     from dtcalc import Body, Pair, hertz_step, linear_step
 
     classes = read_classes(CLASSES)
-    result = compute(classes)
-    assert result.dt[0] == hertz_step(Pair(Body(0.03)), velocity=0.5).dt
-    assert result.dt[1] == linear_step(Pair(Body(0.05, 7800, 200e9, 0.29)), restitution=0.6).dt
-    assert result.governing == int(np.argmin(result.dt))
+    result = compute(classes, onset_phases=1)
+    assert result.dt_paper[0] == hertz_step(Pair(Body(0.03)), velocity=0.5).dt
+    assert result.dt_paper[1] == linear_step(Pair(Body(0.05, 7800, 200e9, 0.29)), restitution=0.6).dt
+    assert result.governing == int(np.argmin(result.dt_recommended))
 
 
 def test_forked_formatting_writes_the_same_bytes(monkeypatch):
@@ -211,7 +365,7 @@ def test_forked_formatting_writes_the_same_bytes(monkeypatch):
             strict=True,
         )
     )
-    result = compute(read_classes(text), verify=False)
+    result = compute(read_classes(text), onset_phases=1)
     serial = io.BytesIO()
     result.write_csv(serial, chunk=700)
     monkeypatch.setattr(batch, "PARALLEL_ROWS", 10)
@@ -224,11 +378,11 @@ def test_forked_formatting_writes_the_same_bytes(monkeypatch):
 def test_byte_order_mark_case_and_blank_lines(dtcalc, tmp_path):
     path = tmp_path / "excel.csv"
     path.write_bytes("\ufeffRadius, Velocity ,MODEL\r\n\r\n0.03,0.5,Hertz\r\n\r\n0.06,0.5,hertz\r\n".encode())
-    run = dtcalc("batch", str(path))
+    run = dtcalc("batch", str(path), "--onset-phases", "1")
     assert run.exit_code == 0, run.stderr
     rows = list(csv.DictReader(io.StringIO(run.stdout)))
     assert list(rows[0])[:3] == ["radius", "velocity", "model"]
-    assert float(rows[0]["dt"]) == PAPER_HERTZ_DT
+    assert float(rows[0]["dt_paper"]) == PAPER_HERTZ_DT
     assert len(rows) == 2
     assert "at line 3: " in run.stderr  # line numbers count the blank lines: the governing row is line 3
 
@@ -253,24 +407,19 @@ def test_wall_adds_each_class_against_a_wall(dtcalc, tmp_path, wall):
     # glass beads: against a rigid steel-like wall the step is 13 % below the pair's
     path = tmp_path / "glass.csv"
     path.write_text("radius,velocity,density,youngs,poisson\n0.03,0.5,2500,70GPa,0.22\n")
-    run = dtcalc("batch", str(path), "--wall", wall)
+    run = dtcalc("batch", str(path), "--wall", wall, "--rayleigh-limit", "none", "--onset-phases", "2", "-q")
     (row,) = csv.DictReader(io.StringIO(run.stdout))
     flags = ["--wall"] if wall == "rigid" else ["--wall", "--youngs-b", "70GPa", "--poisson-b", "0.22"]
-    one = json.loads(
-        dtcalc(
-            "hertz",
-            *options(radius=0.03, velocity=0.5, density=2500, youngs="70GPa", poisson=0.22),
-            *flags,
-            "-f",
-            "json",
-        ).stdout
-    )
-    assert float(row["dt_wall"]) == one["dt"]
-    assert float(row["contact_time_wall"]) == one["contact_time"]
+    glass = options(radius=0.03, velocity=0.5, density=2500, youngs="70GPa", poisson=0.22)
+    paper = json.loads(dtcalc("hertz", *glass, *flags, "-f", "json").stdout)
+    assert float(row["dt_paper_wall"]) == paper["dt"]
+    assert float(row["contact_time_wall"]) == paper["contact_time"]
+    solved = json.loads(dtcalc("solve", "hertz", *glass, *flags, "--onset-phases", "2", "-f", "json").stdout)
+    assert float(row["dt_wall"]) == solved["dt"]
     if wall == "rigid":
         assert float(row["dt_wall"]) / float(row["dt"]) == pytest.approx(0.87, abs=0.005)
-        assert "against the wall" in run.stderr
-        assert f"dt = {one['dt']!r} s" in run.stderr  # the wall governs
+        assert "against the wall" in run.stderr  # uncapped, the wall's smaller step governs
+        assert f"dt_recommended = {float(row['dt_recommended_wall'])!r} s" in run.stderr
 
 
 @pytest.mark.slow  # (the longest of the quick round)
@@ -294,14 +443,9 @@ def test_a_closed_pipe_is_not_a_failed_run(tmp_path):
     assert "Traceback" not in proc.stderr and "Exception" not in proc.stderr
 
 
-def test_batch_verifies_with_verifys_default_integrator_without_importing_the_other_studies():
-    import subprocess
-    import sys
-
+def test_batch_solves_for_solves_default_integrator(dtcalc):
     from dtcalc.cli.batch import BATCH_INTEGRATOR
-    from dtcalc.studies import VERIFY_INTEGRATOR
+    from dtcalc.studies import SOLVE_INTEGRATOR
 
-    assert BATCH_INTEGRATOR == VERIFY_INTEGRATOR
-    code = "import sys; import dtcalc.cli.batch; print(sorted(m for m in sys.modules if 'dtcalc.studies' in m))"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out == "['dtcalc.studies', 'dtcalc.studies.batch']\n"  # batch is a study, but needs no other one
+    assert BATCH_INTEGRATOR == SOLVE_INTEGRATOR == "verlet"
+    assert "[default: verlet]" in dtcalc("batch", "--help").stdout
