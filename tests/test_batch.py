@@ -439,7 +439,7 @@ def test_a_closed_pipe_is_not_a_failed_run(tmp_path):
     )
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.startswith("radius,velocity,contact_time,dt,c_dt")
-    assert "dtcalc batch: 300,000 classes; the smallest step is" in proc.stderr  # the summary is not lost
+    assert "dtcalc batch: 300,000 classes; the smallest recommended step is" in proc.stderr  # the summary is not lost
     assert "Traceback" not in proc.stderr and "Exception" not in proc.stderr
 
 
