@@ -74,9 +74,11 @@ class TestFixedB:
 def test_batch_fixed_b_equals_the_single_command(dtcalc, tmp_path):
     path = tmp_path / "c.csv"
     path.write_text("radius,velocity\n0.03,0.5\n")
-    (row,) = csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--fixed-b").stdout))
+    (row,) = csv.DictReader(io.StringIO(dtcalc("batch", str(path), "--fixed-b", "--onset-phases", "2").stdout))
     one = json.loads(dtcalc("hertz", *HERTZ, "--fixed-b", "-f", "json").stdout)
-    assert float(row["dt"]) == one["dt"]
+    assert float(row["dt_paper"]) == one["dt"]
+    solved = json.loads(dtcalc("solve", "hertz", *HERTZ, "--fixed-b", "--onset-phases", "2", "-f", "json").stdout)
+    assert float(row["dt"]) == solved["dt"]
 
 
 class TestThePapersSetting:
