@@ -272,7 +272,8 @@ EXAMPLES = [
         '"passed": true',
     ),
     (
-        "Steps for a table of particle classes (the smallest step governs):",
+        "Steps for a table of particle classes: the paper's, the accuracy step for velocity Verlet (solved) and the "
+        "recommended one, capped at 0.4 × the Rayleigh time (the smallest recommended step governs):",
         "dtcalc batch man/example-classes.csv",
         0,
         "contact_time,dt,c_dt",
