@@ -3,10 +3,11 @@
     python benchmarks/batch.py [--rows 1000000] [--repeat 3]
 
 The loop reads the CSV with the csv module, evaluates eq 23 per row with math and
-writes the same columns (every input column, contact_time, dt, c_dt) with csv.writer.
+writes every input column, contact_time, dt, c_dt with csv.writer; dtcalc writes more (the step solved
+for velocity Verlet, the recommended one and what governs: one shared solve, and more columns to write).
 Both run as commands, start-up included, alternately; the best times and their ratio
 are printed (target: dtcalc at least 2x faster). The two outputs' dt columns are
-compared too.
+compared too (the loop's dt with dtcalc's dt_paper).
 """
 
 from __future__ import annotations
@@ -67,7 +68,8 @@ def main() -> None:
         for _ in range(args.repeat):
             t_loop.append(timed([sys.executable, str(loop), str(classes), str(theirs)]))
             t_ours.append(timed([sys.executable, "-m", "dtcalc", "batch", str(classes), "--output", str(ours)]))
-        a = np.loadtxt(ours, delimiter=",", skiprows=1, usecols=3)
+        paper = ours.read_text().split("\n", 1)[0].split(",").index("dt_paper")  # batch's dt is the solved step
+        a = np.loadtxt(ours, delimiter=",", skiprows=1, usecols=paper)
         b = np.loadtxt(theirs, delimiter=",", skiprows=1, usecols=3)
         worst = float(np.max(np.abs(a - b) / b))
     print(f"batch over {args.rows:,} classes (Hertz–Mindlin, eq 23), best of {args.repeat}")

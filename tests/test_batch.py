@@ -19,8 +19,7 @@ CLASSES = """radius,velocity,density,youngs,poisson,restitution,model
 
 
 MATERIAL = ("radius", "velocity", "density", "youngs", "poisson", "restitution")
-STEPS = ["contact_time", "dt", "c_dt", "dt_paper", "alpha_sim", "rayleigh_time", "stability_limit",
-         "dt_recommended", "limit"]  # fmt: skip
+STEPS = ["contact_time", "dt", "c_dt", "dt_paper", "alpha_sim", "dt_recommended", "limit"]
 # The paper's case (Table 1, R = 3 cm): its Rayleigh time (eq 12, 32.048 µs) and velocity Verlet's 5 % step
 # (34.4 µs, 1.07 T_R), which the paper's headline numbers and the solve study record
 PAPER_RAYLEIGH_TIME = 32.048e-6
@@ -49,18 +48,23 @@ def test_every_row_equals_the_single_commands(dtcalc, tmp_path):
     assert run.exit_code == 0
     rows = list(csv.DictReader(io.StringIO(run.stdout)))
     assert list(rows[0]) == [*MATERIAL, "model", *STEPS]
+    records = json.loads(dtcalc("batch", str(path), "-f", "json").stdout)
     recommended = []
-    for row in rows:
+    for row, record in zip(rows, records, strict=True):
         paper = single(dtcalc, [], row)
         assert float(row["dt_paper"]) == paper["dt"]
         assert float(row["contact_time"]) == paper["contact_time"]
         solved = single(dtcalc, ["solve"], row, "--integrator", "verlet")
-        for key in ("dt", "c_dt", "rayleigh_time", "dt_recommended"):
+        for key in ("dt", "c_dt", "dt_recommended"):
             assert float(row[key]) == solved[key], key
         assert row["limit"] == solved["limit"]
-        # α is the shared solve's: the same dimensionless collision, to its rounding
-        assert float(row["alpha_sim"]) == pytest.approx(solved["alpha_sim"], rel=1e-12)
-        assert float(row["stability_limit"]) == pytest.approx(solved["stability_limit"], rel=1e-13)
+        for key in ("dt", "dt_exceeds", "c_dt", "steps_per_contact", "ratio_to_paper", "rayleigh_time",
+                    "rayleigh_fraction", "dt_recommended", "limit", "rayleigh_limit", "onset_phases"):  # fmt: skip
+            assert record[key] == solved[key], key
+        # α is the shared solve's (the same dimensionless collision, to its rounding), and the stability limit
+        # is computed for all rows at once (numpy's arrays round a last digit apart from its scalars)
+        for key in ("alpha_sim", "alpha_sim_exceeds", "stability_limit", "stability_fraction"):
+            assert record[key] == pytest.approx(solved[key], rel=1e-12), key
         recommended.append(solved["dt_recommended"])
     # the governing row is the smallest recommended step, and the summary names its line
     smallest = min(recommended)

@@ -117,7 +117,7 @@ def batch(file, output, fmt, model, error, integrator, onset_phases, contact_end
     and restitution share one solve: C_ΔT does not depend on the rest), and the recommended step
     dt_recommended = min(dt, F × the Rayleigh time, the stability limit) with F = --rayleigh-limit, and
     limit, what governs it. The CSV has every input column (in SI) plus
-    contact_time,dt,c_dt,dt_paper,alpha_sim,rayleigh_time,stability_limit,dt_recommended,limit. After the
+    contact_time,dt,c_dt,dt_paper,alpha_sim,dt_recommended,limit (JSON: the Rayleigh time and more). After the
     output, stderr names the governing row (the smallest recommended step). A malformed row or an
     unknown column fails the whole run with its file and line number, and nothing is written. Exit 1
     when a class has no step.

@@ -387,7 +387,7 @@ class BatchResult:
         return list(map(repr, self.classes.values[name][start:stop].tolist()))
 
     def _cells(self, start, stop) -> list[list[str]]:
-        return [_texts(self.data[name][start:stop]) for name in self.output_columns()]
+        return [_texts(self.data[name][start:stop], name in SHARED_COLUMNS) for name in self.output_columns()]
 
     def chunk_bytes(self, start, stop) -> bytes:
         """Output lines ``start`` … ``stop − 1``, UTF-8."""
@@ -423,8 +423,10 @@ class BatchResult:
 
 
 # the columns batch adds to the input's (CSV), the steps a wall adds, and the further keys of a row's record
-OUTPUT_COLUMNS = ("contact_time", "dt", "c_dt", "dt_paper", "alpha_sim", "rayleigh_time", "stability_limit",
-                  "dt_recommended", "limit")  # fmt: skip
+# (the CSV leaves the Rayleigh time and the stability limit to the JSON: formatting floats is most of what a
+# large batch costs)
+OUTPUT_COLUMNS = ("contact_time", "dt", "c_dt", "dt_paper", "alpha_sim", "dt_recommended", "limit")
+SHARED_COLUMNS = frozenset(("c_dt", "alpha_sim"))  # a few distinct values (one per solve): each formatted once
 WALL_COLUMNS = ("contact_time_wall", "dt_wall", "dt_paper_wall", "dt_recommended_wall", "limit_wall")
 RECORD_KEYS = ("contact_time", "dt_paper", "dt", "dt_accuracy", "dt_exceeds", "c_dt", "steps_per_contact",
                "alpha_sim", "alpha_sim_exceeds", "ratio_to_paper", "rayleigh_time", "rayleigh_fraction",
@@ -437,11 +439,17 @@ def column_of(classes: Classes, name: str) -> np.ndarray:
     return np.broadcast_to(classes.values[name], (len(classes),))
 
 
-def _texts(values: np.ndarray) -> list[str]:
-    """The cells of a column: floats in full precision (repr), NaN (no step) empty, words as they are."""
+def _texts(values: np.ndarray, shared: bool = False) -> list[str]:
+    """The cells of a column: floats in full precision (repr), NaN (no step) empty, words as they are; a
+    ``shared`` column (few distinct values) formats each distinct value once."""
     if values.dtype == object:
         return list(values.tolist())
-    texts = list(map(repr, values.tolist()))
+    numbers = values.tolist()
+    if shared:
+        text = {v: repr(v) for v in set(numbers)}
+        texts = [text[v] for v in numbers]
+    else:
+        texts = list(map(repr, numbers))
     if "nan" in texts:
         texts = ["" if t == "nan" else t for t in texts]
     return texts
