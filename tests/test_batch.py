@@ -453,3 +453,35 @@ def test_batch_solves_for_solves_default_integrator(dtcalc):
 
     assert BATCH_INTEGRATOR == SOLVE_INTEGRATOR == "verlet"
     assert "[default: verlet]" in dtcalc("batch", "--help").stdout
+
+
+def test_a_rows_step_does_not_depend_on_which_row_its_group_is_solved_on(dtcalc, tmp_path):
+    lines = CLASSES.splitlines()
+    forward, backward = tmp_path / "forward.csv", tmp_path / "backward.csv"
+    forward.write_text(CLASSES)
+    backward.write_text("\n".join([lines[0], *reversed(lines[1:])]) + "\n")
+    ahead = batch_rows(dtcalc, str(forward), "--onset-phases", "2")
+    behind = batch_rows(dtcalc, str(backward), "--onset-phases", "2")
+    for one, other in zip(ahead, reversed(behind), strict=True):
+        # α is the solved-on row's (the same collision to rounding); the steps are each row's own, exactly
+        assert float(one.pop("alpha_sim")) == pytest.approx(float(other.pop("alpha_sim")), rel=1e-12)
+        assert one == other
+
+
+@pytest.mark.parametrize(
+    ("option", "value", "message"),
+    [
+        ("--rayleigh-limit", "0", "--rayleigh-limit"),
+        ("--rayleigh-limit", "tight", "'tight' is not a number or 'none'"),
+        ("--onset-phases", "0", "--onset-phases"),
+        ("--integrator", "rk4", "--integrator"),
+        ("--format", "xml", "--format"),
+    ],
+)
+def test_bad_options_are_one_line_and_exit_2(dtcalc, tmp_path, option, value, message):
+    path = tmp_path / "c.csv"
+    path.write_text("radius,velocity\n0.03,0.5\n")
+    run = dtcalc("batch", str(path), option, value)
+    assert run.exit_code == 2 and run.stdout == ""
+    assert run.stderr.startswith("dtcalc batch: error: ") and run.stderr.count("\n") == 1
+    assert message in run.stderr
