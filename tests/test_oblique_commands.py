@@ -413,3 +413,27 @@ def test_a_judgement_run_in_the_round_of_its_references_is_the_judgement_run_aft
     for mine, theirs in zip(judged, expected, strict=True):
         np.testing.assert_array_equal(mine, theirs)
     assert float(np.max(expected[0])) > 0.0  # (α_t judged against a reference, not against nothing)
+
+
+def test_pairs_judged_at_one_step_share_its_lanes_and_each_gets_the_judgement_of_its_own():
+    """check judges a kind's pairs at their own steps; pairs at the same step (a class against walls of one law)
+    are simulated once, and each pair's judgement is that of the step judged on its own."""
+    from dtcalc.check.tangential import _judged_once
+    from dtcalc.sim.steps import run_steps
+    from dtcalc.studies.tangential import AngleJudge
+
+    law = paper_law("hertz", STEEL, 0.75)
+    tangential = tangential_law(law, STEEL, 0.3)
+    contact_time = float(law.duration(0.5))
+    judge = AngleJudge(law, tangential, STEEL, 0.5, [10.0, 40.0], contact_time, normal=False)
+    phases = onset_phase_values(4)
+    dts = np.array([contact_time / 25, contact_time / 40, contact_time / 25, contact_time / 40, contact_time / 60])
+    steps = _judged_once(judge, dts, phases)
+    (job,) = next(steps)
+    assert np.unique(job.dt).size == 3 and np.size(job.dt) == 3 * 2 * 4  # three steps, 2 angles, 4 phases
+    shared = run_steps(_judged_once(judge, dts, phases))
+    alone = [judge.judge([dt], phases) for dt in dts]
+    for k, own in enumerate(alone):
+        for mine, theirs in zip(shared, own, strict=True):
+            assert mine[k] == theirs[0]
+    assert shared.worst[0] != shared.worst[1]  # (two steps, two judgements: not one copied to all)

@@ -145,7 +145,7 @@ class TangentialHalf:
                 safe_below=CHECK_SAFE_BELOW, oblique_normal=False, normal_only=False, scan_batch=CHECK_SCAN_BATCH,
             ))  # fmt: skip
         outcomes = run_together(
-            lockstep([judge.prepare(), judge.judge_steps(self.deck_steps(dt, key), self.phases), solve])
+            lockstep([judge.prepare(), _judged_once(judge, self.deck_steps(dt, key), self.phases), solve])
             for (key, (_, judge)), solve in zip(self.judges.items(), solves, strict=True)
         )
         return [outcome[1] for outcome in outcomes], [outcome[2] for outcome in outcomes]
@@ -193,7 +193,7 @@ class TangentialHalf:
         angle = {}
         if judged is None:  # every kind's lanes in shared engine calls
             judged = run_together(
-                self.judges[key][1].judge_steps(self.deck_steps(step_dt, key), self.phases) for key in self.kinds
+                _judged_once(self.judges[key][1], self.deck_steps(step_dt, key), self.phases) for key in self.kinds
             )
         for idx, judgement in zip(self.kinds.values(), judged, strict=True):
             for k, i in enumerate(idx):
@@ -201,3 +201,15 @@ class TangentialHalf:
                 alpha_t[i], epsilon[i] = float(judgement.alpha_tangential[k]), float(judgement.rebound_error[k])
         return worst, alpha_t, epsilon, angle
 
+
+def _judged_once(judge, dts, phases):
+    """``judge.judge_steps(dts, phases)`` with each distinct step simulated once, as steps: pairs of one kind at
+    one scale (a class against walls of one law, classes of one size and material) are judged at the same
+    step. The lanes are independent, so each pair's judgement is the one its own lanes give."""
+    from ..studies.tangential import Judgement
+
+    steps, inverse = np.unique(np.asarray(dts, dtype=float), return_inverse=True)
+    if steps.size == np.size(dts):
+        return (yield from judge.judge_steps(dts, phases))
+    judgement = yield from judge.judge_steps(steps, phases)
+    return Judgement(*(np.asarray(field)[inverse] for field in judgement))
