@@ -13,8 +13,10 @@ with `--no-friction`, in one run of this script, so that the ratios compare runs
   pair's collision depend on its radius ratio only, so its 1,275 particle pairs are 863 distinct collisions
   and its 150 wall pairs one.
 
-Prints each run's wall time and CPU time (the process and its workers; DTCALC_WORKERS as set, by default one
-per core) and the ratios to the `--no-friction` run (target of issue 27: ≤ 5). A run that has not ended
+Prints each run's wall time and CPU time and the ratios to the `--no-friction` run (target of issue 27: ≤ 5).
+``--workers N`` sets DTCALC_WORKERS for every run (default: as the environment has it, else one per core).
+The CPU time is that of the processes the run waited for: its worker processes end with it, unwaited
+(``os._exit``), so only ``--workers 1`` counts all of a run's CPU time. A run that has not ended
 within ``--timeout`` seconds is ended and reported as "> TIMEOUT s". ``--stages`` judges each deck once more
 in this process (one worker) and prints the oblique lane steps (the engine's estimate) of each stage of the
 tangential half: the references, the judgement at the deck's step, the friction solves' locating pass and
@@ -162,7 +164,10 @@ def main() -> None:
     parser.add_argument("--timeout", type=float, default=600.0, help="seconds after which a run is ended")
     parser.add_argument("--deck", choices=("types20", "sizes50"), action="append", help="only this deck")
     parser.add_argument("--stages", action="store_true", help="the lane steps of each stage, judged here")
+    parser.add_argument("--workers", type=int, help="DTCALC_WORKERS of every run")
     args = parser.parse_args()
+    if args.workers is not None:
+        os.environ["DTCALC_WORKERS"] = str(args.workers)
     subprocess.run([sys.executable, "-m", "compileall", "-q", str(HERE / "dtcalc")], check=True)
     with tempfile.TemporaryDirectory() as tmp:
         for name, text in decks().items():
