@@ -37,7 +37,7 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent.parent  # this checkout
-sys.path.insert(0, str(HERE / "benchmarks"))
+sys.path[:0] = [str(HERE), str(HERE / "benchmarks")]  # (this checkout's dtcalc for --stages; check.py's deck)
 
 SIZES = 50
 
