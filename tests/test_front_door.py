@@ -686,3 +686,28 @@ def test_tables_at_80_columns_have_no_filler_lines_of_dashes(dtcalc, monkeypatch
     rows = [[cell.strip() for cell in line.split("│")[1:-1]] for line in table.splitlines() if line.startswith("│")]
     assert len(rows) > 10
     assert not [row for row in rows if "—" in row], table
+
+
+def test_check_liggghts_format_guards_the_recommended_step_at_the_decks_particles_own_fractions(dtcalc):
+    # bed_si.liggghts: one class of glass beads (R 1.5 mm, ρ 2500, E 63 GPa, ν 0.24) on a wall of type 2; LIGGGHTS'
+    # fix takes each particle's own Rayleigh time and its Hertz time against itself, never the wall's
+    args = ["check", str(DECKS / "bed_si.liggghts"), "--no-friction", "--velocity", "1", "-q"]
+    text = dtcalc(*args, "-f", "liggghts").stdout
+    assert text.splitlines()[0] + "\n" == dtcalc(*args, "-f", "lammps").stdout
+    assert "governed by" in text.splitlines()[0] or "limit" in text.splitlines()[0]
+    dt, fraction_r, fraction_h, vmax = parse_liggghts(text)
+    assert dt == float(dtcalc(*args, "-f", "value").stdout)
+    assert vmax == 0.5
+    rayleigh = rayleigh_time_by_hand(1.5e-3, 2500, 63e9, 0.24)
+    hertz_time = liggghts_hertz_time_by_hand(1.5e-3, 2500, 63e9, 0.24, 0.5)
+    for fraction, time in ((fraction_r, rayleigh), (fraction_h, hertz_time)):
+        assert dt / time <= fraction < dt / time * 1.01
+
+
+def test_check_help_gives_an_lj_decks_units_wherever_it_gives_si_ones(dtcalc, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "200")
+    text = " ".join(dtcalc("check", "--help").stdout.split())
+    assert "(m/s; an lj deck's in σ/τ)" in text
+    assert "(in s; an lj deck's in τ)" in text
+    assert "every time and step in τ, lengths in σ" in text
+    assert "seconds" not in text  # every time the help names carries its lj unit beside it

@@ -34,7 +34,7 @@ from .params import (
     "-v",
     type=Quantity("velocity"),
     default=None,
-    help="Impact speed (m/s; an lj deck's own units for it); default: the deck's particle and wall speeds and "
+    help="Impact speed (m/s; an lj deck's in σ/τ); default: the deck's particle and wall speeds and "
     "a free fall over its domain height.",
 )
 @error_option()
@@ -111,9 +111,11 @@ def check(
     every pair passes at it.
     Physics that cannot be judged (non-spherical particles, sizes that change) is refused with its
     file and line; a command dtcalc does not know is warned about (--strict: refused). lj decks are
-    judged in their own units. Exit 0 when every pair is within --error, 1 when not (0 with
-    --exit-zero, unless no pair has a step within --error at all). --format lammps prints the
-    timestep line to use, --format value the recommended step in seconds alone.
+    judged in their own units: every time and step in τ, lengths in σ, speeds in σ/τ. Exit 0 when
+    every pair is within --error, 1 when not (0 with --exit-zero, unless no pair has a step within
+    --error at all). --format lammps prints the timestep line to use, --format liggghts that line
+    and a fix check/timestep/gran line at the recommended step's own fractions, --format value the
+    recommended step alone (in s; an lj deck's in τ).
     """
     if deck == "-":
         data = sys.stdin.buffer.read()

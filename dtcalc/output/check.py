@@ -32,7 +32,23 @@ RECOMMENDED_LIMIT = {
 }
 
 
-@view(DeckCheck, value=lambda r: r.recommended_dt, lammps=check_lammps, csv=lambda r: r.as_dict()["pairs"])
+def check_liggghts(r, speed=None) -> tuple:
+    """(smallest Rayleigh time, smallest Hertz time, v_max) as LIGGGHTS' fix check/timestep/gran takes them
+    (src/fix_check_timestep_gran.cpp, calc_rayleigh_hertz_estims: each particle's own Rayleigh time, and its
+    Hertz time in a collision with itself at 2·v_max, the minimum over the particles): over the deck's pairs of
+    a class with itself, the Hertz time the deck's step over its fraction, at the impact speed = 2·v_max.
+    (None, None, None) where no such pair has a Young's modulus: the timestep line alone."""
+    own = [row for row in r.rows if row.a == row.b and row.rayleigh_time and row.liggghts_hertz_fraction]
+    if not own:
+        return None, None, None
+    dt = r.deck.timestep
+    return min(row.rayleigh_time for row in own), min(dt / row.liggghts_hertz_fraction for row in own), r.velocity / 2
+
+
+@view(
+    DeckCheck, value=lambda r: r.recommended_dt, lammps=check_lammps, liggghts=check_liggghts,
+    csv=lambda r: r.as_dict()["pairs"],
+)  # fmt: skip
 def check_view(result) -> Grid:
     lj = result.deck.units == "lj"  # an lj deck is judged in its own units: times in τ
     coulomb = any(r.tangential_criterion == "coulomb" for r in result.rows)  # the column of the judged measure

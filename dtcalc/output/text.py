@@ -31,9 +31,12 @@ def fraction_above(ratio: float) -> float:
 def liggghts_text(dt, comment: str, unit: str, rayleigh_time, hertz_time, vmax=None) -> str:
     """``timestep`` and a ``fix check/timestep/gran nevery fraction_r fraction_h [vmax v]`` line whose fractions
     are the step's own of the Rayleigh and the Hertz time (rounded up): LIGGGHTS then warns as soon as a run
-    holds particles or speeds the step was not judged for."""
+    holds particles or speeds the step was not judged for. Without the times (a deck of bare springs: no
+    Young's modulus for the fix to read) the timestep line alone."""
     if dt is None:
         return ""
+    if rayleigh_time is None or hertz_time is None:
+        return lammps_text(dt, comment, unit)
     fraction_r = fraction_above(dt / rayleigh_time)
     fraction_h = fraction_above(dt / hertz_time)
     guard = f"fix ts_check all check/timestep/gran {LIGGGHTS_CHECK_EVERY} {fraction_r:.3g} {fraction_h:.3g}"
