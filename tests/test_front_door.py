@@ -711,3 +711,30 @@ def test_check_help_gives_an_lj_decks_units_wherever_it_gives_si_ones(dtcalc, mo
     assert "(in s; an lj deck's in τ)" in text
     assert "every time and step in τ, lengths in σ" in text
     assert "seconds" not in text  # every time the help names carries its lj unit beside it
+
+
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        ("region spare block 0 1 0 1", "region spare block: XLO XHI YLO YHI ZLO ZHI expected (6 values), found 4"),
+        ("region spare block 0 1 0 1 units box", "region spare block: XLO XHI YLO YHI ZLO ZHI expected (6 values), "
+         "found 4: 0 1 0 1"),  # a keyword where the style's numbers should be
+        ("region spare sphere 0 0 0", "region spare sphere: X Y Z RADIUS expected (4 values), found 3: 0 0 0"),
+        ("region spare cylinder z 0 0 0.01", "region spare cylinder: DIM C1 C2 RADIUS LO HI expected (6 values)"),
+        ("region spare cone z 0 0 1 2 0", "region spare cone: DIM C1 C2 RADLO RADHI LO HI expected (7 values)"),
+        ("region spare plane 0 0 0 0 0", "region spare plane: PX PY PZ NX NY NZ expected (6 values)"),
+        ("region spare union 2 a", "region spare union: N REG-ID1 … REG-IDN expected"),
+        ("region spare intersect", "region spare intersect: N REG-ID1 … REG-IDN expected"),
+    ],
+)
+def test_a_region_line_cut_short_is_refused_where_it_stands_as_the_engines_refuse_it(dtcalc, tmp_path, line, message):
+    # LAMMPS: "Illegal region command" (src/region.cpp); LIGGGHTS 3.8 reads past the line's end: no region the deck
+    # defines is a region the engine runs, even one nothing reads later
+    lines = (DECKS / "drop.lammps").read_text().splitlines()
+    at = next(k for k, text in enumerate(lines) if text.startswith("create_box")) + 1
+    deck = tmp_path / "in.cut"
+    deck.write_text("\n".join([*lines[:at], line, *lines[at:]]) + "\n")
+    run = dtcalc("check", str(deck), "--no-friction", "-q")
+    assert run.exit_code == 2 and run.stdout == ""
+    assert run.stderr.startswith(f"dtcalc check: error: {deck}:{at + 1}: ")
+    assert run.stderr.count("\n") == 1 and message in run.stderr, run.stderr

@@ -9,7 +9,7 @@ from pathlib import Path
 from ..errors import BadInputFile
 from .preprocess import Preprocessor
 from .records import Deck, ParticleClass, Where
-from .regions import read_region
+from .regions import cut_short, read_region
 from .state import EngineState
 
 # Commands that do not change materials, sizes, the contact model or the step.
@@ -326,6 +326,9 @@ class DeckReader(EngineState):
         return spacing
 
     def region(self, where, args):
+        short = cut_short(args)
+        if short is not None:
+            self.fail(where, short)
         scale = self.region_scale(args, where) if len(args) >= 2 and args[1] != "delete" else 1.0
         shape = read_region(args, where, scale)
         if shape is not None:

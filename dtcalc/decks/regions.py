@@ -37,6 +37,37 @@ from .._record import Record
 FLAT = None  # a surface's curvature: None flat, else the signed radius LAMMPS passes
 REGION_ARGS = {"block": 6, "plane": 6, "cylinder": 6, "sphere": 4, "cone": 7}
 REGION_KEYWORDS = {"side": 1, "units": 1, "move": 3, "rotate": 7, "open": 1}
+REGION_USAGE = {"block": "XLO XHI YLO YHI ZLO ZHI", "plane": "PX PY PZ NX NY NZ", "cylinder": "DIM C1 C2 RADIUS LO HI",
+                "sphere": "X Y Z RADIUS", "cone": "DIM C1 C2 RADLO RADHI LO HI"}  # fmt: skip
+
+
+def cut_short(args) -> str | None:
+    """Why a ``region ID STYLE …`` command's words (``args`` after ``region``) are too few for its style, or
+    None. Both engines refuse such a line where it stands, whatever reads the region later (LAMMPS
+    src/region.cpp and region_union.cpp: "Illegal region command"; LIGGGHTS src/region_block.cpp reads past
+    the words it was given: "Expected floating point parameter"), so it is refused wherever it appears. A
+    keyword among the style's own words (``block 0 1 0 1 units box``) is a line cut short too."""
+    if len(args) < 2 or args[1] == "delete":
+        return None
+    name, style = args[0], args[1]
+    if style in ("union", "intersect"):
+        try:
+            n = int(args[2])
+        except (IndexError, ValueError):
+            n = None
+        if n is None or n < 1 or len(args) < 3 + n:
+            return f"region {name} {style}: N REG-ID1 … REG-IDN expected (N names after the count N), found " + (
+                " ".join(args[2:]) or "nothing"
+            )
+        return None
+    if style not in REGION_USAGE:
+        return None
+    body = args[2 : 2 + REGION_ARGS[style]]
+    given = next((k for k, w in enumerate(body) if w in REGION_KEYWORDS), len(body))
+    if given < REGION_ARGS[style]:
+        return (f"region {name} {style}: {REGION_USAGE[style]} expected ({REGION_ARGS[style]} values), found "
+                f"{given}{': ' + ' '.join(body[:given]) if given else ''}")  # fmt: skip
+    return None
 
 
 class Region(Record):
@@ -225,4 +256,6 @@ def merged(surfaces: list[Surface]) -> list[Surface]:
     return [Surface("; ".join(dict.fromkeys(words)), curvature) for curvature, words in out.items()]
 
 
-__all__ = ["FLAT", "Region", "Surface", "farthest_from_axis", "merged", "read_region", "surfaces_of"]
+__all__ = [
+    "FLAT", "Region", "Surface", "cut_short", "farthest_from_axis", "merged", "read_region", "surfaces_of",
+]  # fmt: skip
