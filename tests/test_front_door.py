@@ -1,5 +1,6 @@
 """The front door: what a new user trips over, each a behaviour (dtcalc/cli)."""
 
+import itertools
 import json
 import math
 import subprocess
@@ -738,3 +739,39 @@ def test_a_region_line_cut_short_is_refused_where_it_stands_as_the_engines_refus
     assert run.exit_code == 2 and run.stdout == ""
     assert run.stderr.startswith(f"dtcalc check: error: {deck}:{at + 1}: ")
     assert run.stderr.count("\n") == 1 and message in run.stderr, run.stderr
+
+
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_a_checks_progress_moves_with_its_rounds_from_an_estimate_of_its_lane_steps(monkeypatch, workers):
+    # bed_si.liggghts: a check of 2–3 s (references, judgement, friction scan, re-check, rounds of engine calls,
+    # with 2 workers some of them run in a worker); the bar once sat at 0 and jumped to 1 at the end
+    from dtcalc.check import check_deck
+    from dtcalc.decks import deck_text, read_deck
+    from dtcalc.studies.settings import LANE_STEPS_PER_SECOND
+
+    monkeypatch.setenv("DTCALC_WORKERS", workers)
+    path = DECKS / "bed_si.liggghts"
+    calls = []
+    check_deck(read_deck(deck_text(path.read_bytes(), str(path)), str(path)),
+               progress=lambda fraction, total: calls.append((fraction, total)))  # fmt: skip
+    fractions = [f for f, _ in calls]
+    assert fractions[0] == 0.0 and fractions[-1] == 1.0
+    assert all(b >= a for a, b in itertools.pairwise(fractions)), fractions
+    assert len({f for f in fractions if 0.0 < f < 1.0}) >= 10, fractions
+    assert max(b - a for a, b in itertools.pairwise(fractions)) <= 0.35, fractions
+    (total,) = {t for _, t in calls}  # one estimate, up front
+    assert total > LANE_STEPS_PER_SECOND  # estimated over a second: the command line shows the bar
+
+
+def test_a_meter_never_goes_back_and_waits_below_one_where_its_estimate_was_short():
+    from dtcalc.sim.steps import Meter
+
+    told = []
+    meter = Meter(lambda fraction, total: told.append((fraction, total)), 100.0)
+    part = meter.part(2.0)  # an engine call of 30 lane steps, each worth 2
+    for fraction in (0.0, 0.5, 0.5, 1.0):
+        part(fraction, 30.0)
+    meter.add(10.0)
+    meter.add(500.0)  # more than estimated
+    meter.finish()
+    assert told == [(0.0, 100.0), (0.3, 100.0), (0.6, 100.0), (0.7, 100.0), (Meter.WAIT_AT, 100.0), (1.0, 100.0)]

@@ -26,6 +26,7 @@ from ..decks.laws import PairCheck, pair_tangential, pairs_of, restitution_for
 from ..errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from ..models import tsuji_eta  # LAMMPS' damping tsuji η(e)
 from ..relations import DEFAULT_ERROR
+from ..sim.steps import Meter
 from .normal import first_of_each_kind, head_on_c_dts, normal_alpha, normal_kind, normal_simulation
 from .pairs import DeckPair, contact_time_of, contact_times_of, deck_pairs, estimate_velocity
 from .recommend import (
@@ -46,7 +47,9 @@ from .report import (
     stick_warnings,
     verify_command,
 )
-from .tangential import KIND_LANE_STEPS, TANGENTIAL_ANGLES, TangentialHalf
+from .tangential import TANGENTIAL_ANGLES, TangentialHalf
+
+HEAD_ON_SOLVE_LANE_STEPS = 6e6  # the head-on solve of one normal kind, about (for the progress bar)
 
 
 def check_deck(deck: Deck, **options) -> DeckCheck:
@@ -95,13 +98,15 @@ def judge_deck(
     tangential = TangentialHalf(
         pairs, velocity, error, phases, basis, friction, share_sizes, tangential_criterion, angles
     )
-    work = _Stages(progress, 3 if tangential.kinds else 0, len(tangential.kinds) * KIND_LANE_STEPS)
     tangential.build_judges()
     firsts = first_of_each_kind(pairs)  # normal kind -> its first pair: one head-on solve per kind
+    work = None if progress is None else estimated_work(pairs, deck.timestep, phases, firsts, tangential)
+    meter = None if progress is None else Meter(progress, work)
 
     head_on = [normal_simulation(pairs[i], velocity, error, phases) for i in firsts.values()]  # one per normal kind
     c_dts, (at_deck_step, tangential_solutions) = run_beside(
-        head_on_c_dts, head_on, functools.partial(tangential.judge_and_solve, deck.timestep), bool(tangential.kinds)
+        head_on_c_dts, head_on, functools.partial(tangential.judge_and_solve, deck.timestep, meter),
+        bool(tangential.kinds), meter, len(firsts) * HEAD_ON_SOLVE_LANE_STEPS,
     )
     solved = dict(zip(firsts, c_dts, strict=True))
 
@@ -109,10 +114,8 @@ def judge_deck(
         return None if pairs[i].sticks else solved[normal_kind(i, pairs[i])]
 
     c_accuracy = tangential.accuracy(tangential_solutions, normal_c_of)
-    work.step()
-    alpha = normal_alpha(pairs, velocity, deck.timestep, phases)
+    alpha = normal_alpha(pairs, velocity, deck.timestep, phases, meter)
     at_step = tangential.judged_at(deck.timestep, at_deck_step)  # (judged, α_t, ε, governing angle) per pair
-    work.step()
     rows = [
         _row(i, p, deck, velocity, onset_phases, alpha, at_step, tangential,
              c_accuracy[tangential.kind_of[i]] if tangential.judged(i) else normal_c_of(i))
@@ -121,12 +124,12 @@ def judge_deck(
     governing = governing_pair(rows)
     known = step_limits(rows, governing, fraction, deck, velocity, tangential.spring_limits())
     limit = governing_limit(known)
-    again, judged_again = recheck(known[limit] if known else None, _judge_at(pairs, velocity, phases, tangential),
-                                  error)  # fmt: skip
+    again, judged_again = recheck(known[limit] if known else None,
+                                  _judge_at(pairs, velocity, phases, tangential, meter), error)  # fmt: skip
     rows = [row.replace(alpha_recommended=None if judged_again is None else judged_again[i])
             for i, row in enumerate(rows)]  # fmt: skip
-    work.step()
-    work.done()
+    if meter is not None:
+        meter.finish()
     laws = [p.law for p in pairs]
     friction_judged = friction and any(tangential.judged(i) for i in range(len(pairs)))
     return DeckCheck(
@@ -137,15 +140,16 @@ def judge_deck(
     )  # fmt: skip
 
 
-def run_beside(function, argument, second, parallel: bool):
-    """``(function(argument), second())``: with ``parallel`` and worker processes to share the cores,
+def run_beside(function, argument, second, parallel: bool, meter=None, work: float = 0.0):
+    """``(function(argument, meter), second())``: with ``parallel`` and worker processes to share the cores,
     ``function`` (a module's function: a worker is handed it) in a worker beside ``second`` here, else here,
     first: the same numbers. Where ``second`` raises, the worker's own error is raised first, as where
-    ``function`` runs before it; where this process is interrupted, the worker is ended."""
+    ``function`` runs before it; where this process is interrupted, the worker is ended. A worker's work
+    (estimated at ``work`` lane steps) is told to ``meter`` when its result is in."""
     from ..sim import processes
 
     if not (parallel and processes.workers() > 1):
-        return function(argument), second()
+        return function(argument, meter), second()
     background = processes.Background(function, argument)
     try:
         out = second()
@@ -155,7 +159,10 @@ def run_beside(function, argument, second, parallel: bool):
     except BaseException:
         background.abandon()
         raise
-    return background.result(), out
+    first = background.result()
+    if meter is not None:
+        meter.add(work)
+    return first, out
 
 
 def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangential, c_dt):
@@ -192,37 +199,26 @@ def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangentia
     )  # fmt: skip
 
 
-def _judge_at(pairs: list[DeckPair], velocity, phases, tangential: TangentialHalf):
+def _judge_at(pairs: list[DeckPair], velocity, phases, tangential: TangentialHalf, meter=None):
     """The judged α of every pair at a step: max(α, α_t), None where the pair sticks."""
 
     def judged_at(step_dt) -> list:
-        again = normal_alpha(pairs, velocity, step_dt, phases)
-        again_t, *_ = tangential.judged_at(step_dt)
+        again = normal_alpha(pairs, velocity, step_dt, phases, meter)
+        again_t, *_ = tangential.judged_at(step_dt, meter=meter)
         return [None if p.sticks else max(float(again[i]), again_t[i] or 0.0) for i, p in enumerate(pairs)]
 
     return judged_at
 
 
-class _Stages:
-    """One progress bar over ``count`` equal stages (the references of every kind of collision with their
-    friction solves, two judgements), of ``lane_steps`` estimated work in all (head-on engine lane steps)."""
-
-    def __init__(self, progress, count: int, lane_steps: float = 0.0):
-        self.progress = progress
-        self.count = max(count, 1)
-        self.index = 0
-        if progress is not None and count:
-            progress(0.0, lane_steps)
-
-    def step(self):
-        """A stage has ended."""
-        if self.progress is not None:
-            self.index += 1
-            self.progress(min(1.0, self.index / self.count), 0.0)
-
-    def done(self):
-        if self.progress is not None:
-            self.progress(1.0, 0.0)
+def estimated_work(pairs: list[DeckPair], dt: float, phases, firsts: dict, tangential: TangentialHalf) -> float:
+    """The whole check's work, estimated up front in head-on engine lane steps (for the progress bar, never a
+    result): every normal kind's head-on solve; α of every pair at the deck's step and again at the recommended
+    one (estimated as the deck's); and every tangential kind's references, its judgement at the deck's step,
+    its friction scan and its re-check (:func:`~.tangential.kind_work`)."""
+    with np.errstate(all="ignore"):
+        steps = [float(p.law.duration(tangential.velocity)) / dt + 2.0 for p in pairs if not p.sticks]
+    normal = len(firsts) * HEAD_ON_SOLVE_LANE_STEPS + 2.0 * phases.size * float(np.nansum(steps))
+    return normal + sum(tangential.kind_work(key, dt) for key in tangential.kinds)
 
 
 __all__ = [

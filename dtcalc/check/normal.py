@@ -16,9 +16,10 @@ def paper_models() -> list[str]:
     return sorted(name for name in NORMAL_MODELS if NORMAL_MODELS[name].paper_fitted)
 
 
-def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases) -> np.ndarray:
+def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases, meter=None) -> np.ndarray:
     """α (eq 20) of every pair at ``step_dt``, worst onset (NaN where it sticks): a deck law on its own
-    collision, against its converged restitution; the paper's pairs × onsets one engine call per model."""
+    collision, against its converged restitution; the paper's pairs × onsets one engine call per model (each
+    call's work told to ``meter``, a :class:`~dtcalc.sim.steps.Meter`)."""
     from ..models import power_law
     from ..sim.headon import collide
 
@@ -28,7 +29,7 @@ def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases)
         if p.reference is not None:  # a deck law: its own collision, against its converged restitution
             result = collide(
                 p.law, velocity, step_dt, integrator="verlet", onset_phase=phases, contact_end=p.check.contact_end,
-                target_restitution=p.reference,
+                target_restitution=p.reference, progress=None if meter is None else meter.part(),
             )  # fmt: skip
             out[i] = float(np.max(result.alpha))
     for model in paper_models():
@@ -38,7 +39,8 @@ def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases)
         fields = {name: np.repeat([float(getattr(pairs[i].law, name)) for i in idx], phases.size) for name in
                   ("stiffness", "damping", "effective_mass", "restitution")}  # fmt: skip
         law = power_law(model, fields["stiffness"], fields["damping"], fields["effective_mass"], fields["restitution"])
-        result = collide(law, velocity, step_dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)))
+        result = collide(law, velocity, step_dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)),
+                         progress=None if meter is None else meter.part())  # fmt: skip
         out[idx] = result.alpha.reshape(len(idx), phases.size).max(axis=1)
     return out
 
@@ -71,10 +73,11 @@ def normal_simulation(pair: DeckPair, velocity: float, error: float, phases):
                       phases=phases, **own)  # fmt: skip
 
 
-def head_on_c_dts(simulations) -> list:
+def head_on_c_dts(simulations, meter=None) -> list:
     """C_ΔT of each simulation's head-on solve (None: no step meets the target), all of them in lockstep
-    (their lanes pooled); a module's function, so that a worker process can be handed it."""
+    (their lanes pooled, their work told to ``meter``); a module's function, so that a worker process can be
+    handed it."""
     from ..sim.steps import run_together
     from ..studies.solve import head_on_solve_steps
 
-    return [found.c_dt for found in run_together(head_on_solve_steps(s) for s in simulations)]
+    return [found.c_dt for found in run_together((head_on_solve_steps(s) for s in simulations), meter)]

@@ -14,7 +14,7 @@ TANGENTIAL_ANGLES = tuple(a for a in range(5, 90, 5))  # friction judged at the 
 CHECK_SAFE_BELOW = (
     1.1  # the friction scan's fine window: 10 % below each kind's step (the recommended one is re-checked)
 )
-KIND_LANE_STEPS = 3e6 * 10.0  # the oblique lane steps of one kind's references and solve, ~10 head-on ones each
+SCAN_ROUNDS = 6  # the rounds of a kind's friction scan, about (for the progress bar's estimate)
 CHECK_SCAN_BATCH = 8  # the friction scans of all kinds go 8 grid points a round (a round is one engine call)
 REFERENCE_PHASE_STRIDE = 4  # every 4th judged onset phase is run at the reference's finest step too
 
@@ -123,7 +123,21 @@ class TangentialHalf:
         kind's own collision."""
         return step_dt / self.basis[self.kinds[key]] * self.basis[self.judges[key][0]]
 
-    def judge_and_solve(self, dt) -> tuple[list, list]:
+    def kind_work(self, key, dt) -> float:
+        """The estimated work of kind ``key`` in head-on lane steps (for the progress bar): its references (ΔT/1000
+        halved to ΔT/8000, and the finest at every 4th onset), its judgement at the deck's step ``dt`` and at the
+        recommended one (estimated as the deck's), its friction scan (:data:`SCAN_ROUNDS` rounds of
+        :data:`CHECK_SCAN_BATCH` steps at about the deck's), every angle, an oblique lane step as ten head-on."""
+        from ..sim.steps import OBLIQUE_LANE_WEIGHT
+        from ..studies.tangential import REFERENCE_HALVINGS, REFERENCE_START
+
+        ladder = REFERENCE_START * (2.0 ** (REFERENCE_HALVINGS + 1) - 1.0)
+        ladder += REFERENCE_START * 2.0**REFERENCE_HALVINGS * self.phases[::REFERENCE_PHASE_STRIDE].size
+        steps = float(self.basis[self.kinds[key][0]]) / dt + 2.0  # (the kind's collision at the deck's step)
+        runs = 2 + SCAN_ROUNDS * CHECK_SCAN_BATCH
+        return OBLIQUE_LANE_WEIGHT * len(self.angles) * (ladder + runs * self.phases.size * steps)
+
+    def judge_and_solve(self, dt, meter=None) -> tuple[list, list]:
         """Every kind's references, its judgement at the deck's step ``dt`` and its friction solve, as lanes of
         shared engine calls: the judgement's lanes and the solve's first ones need no reference (their α_t
         does, once the references are known), so they run in the references' round. Returns the judgements
@@ -145,9 +159,9 @@ class TangentialHalf:
                 safe_below=CHECK_SAFE_BELOW, oblique_normal=False, normal_only=False, scan_batch=CHECK_SCAN_BATCH,
             ))  # fmt: skip
         outcomes = run_together(
-            lockstep([judge.prepare(), judge.judge_steps(self.deck_steps(dt, key), self.phases), solve])
-            for (key, (_, judge)), solve in zip(self.judges.items(), solves, strict=True)
-        )
+            (lockstep([judge.prepare(), judge.judge_steps(self.deck_steps(dt, key), self.phases), solve])
+             for (key, (_, judge)), solve in zip(self.judges.items(), solves, strict=True)), meter,
+        )  # fmt: skip
         return [outcome[1] for outcome in outcomes], [outcome[2] for outcome in outcomes]
 
     def accuracy(self, solutions, normal_c_of) -> dict:
@@ -181,7 +195,7 @@ class TangentialHalf:
         """The index of the pair whose collision gives the pair's α_t (its kind's first; itself if none)."""
         return self.judges[self.kind_of[i]][0] if self.judged(i) else i
 
-    def judged_at(self, step_dt, judged=None):
+    def judged_at(self, step_dt, judged=None, meter=None):
         """Per pair at ``step_dt`` (None where not judged): the judged measure (ε, or α_t by the Coulomb
         criterion) worst over the angles and onsets, α_t and ε on their own, and the angle where the judged one
         is worst (from each kind's ``judged`` there where given)."""
@@ -193,7 +207,8 @@ class TangentialHalf:
         angle = {}
         if judged is None:  # every kind's lanes in shared engine calls
             judged = run_together(
-                self.judges[key][1].judge_steps(self.deck_steps(step_dt, key), self.phases) for key in self.kinds
+                (self.judges[key][1].judge_steps(self.deck_steps(step_dt, key), self.phases) for key in self.kinds),
+                meter,
             )
         for idx, judgement in zip(self.kinds.values(), judged, strict=True):
             for k, i in enumerate(idx):

@@ -141,11 +141,11 @@ class HeadOnJob(Record):
     }
 
 
-def collide_many(jobs) -> list[Collisions]:
+def collide_many(jobs, meter=None) -> list[Collisions]:
     """:func:`collide` for each of ``jobs`` (:class:`HeadOnJob`), the same results to the last digit, at the
     cost of fewer engine calls: the jobs whose laws are power laws of the same exponents and no other part
     (the paper's two laws), under the same integrator, contact end and step budget, run as lanes of one
-    call, each lane with its own coefficients."""
+    call, each lane with its own coefficients; a :class:`~dtcalc.sim.steps.Meter` is told their work as it is done."""
     jobs = list(jobs)
     prepared = [_Lanes(job) for job in jobs]
     groups: dict[tuple, list[int]] = {}
@@ -159,7 +159,8 @@ def collide_many(jobs) -> list[Collisions]:
     for members in groups.values():
         first = jobs[members[0]]
         lanes = _Lanes.together([prepared[k] for k in members])
-        together = _run(first, lanes, first.progress if len(members) == 1 else None)
+        alone = first.progress if len(members) == 1 else None
+        together = _run(first, lanes, alone if alone is not None or meter is None else meter.part())
         start = 0
         for k in members:
             stop = start + prepared[k].v.size

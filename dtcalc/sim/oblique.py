@@ -68,6 +68,7 @@ from .integrators import check_integrator
 from .mindlin_lanes import PairHertzMindlinLanes, WallHertzMindlinLanes
 from .oblique_lanes import COMPACT_FROM, LAMMPS_EPSILON, MAX_LANES, ObliqueLanes, _result_rows, _rows
 from .oblique_rounds import PARALLEL_FROM, _chunks, _drive, _in_workers, _scatter, _Slice
+from .steps import OBLIQUE_LANE_WEIGHT
 
 
 class ObliqueCollisions(Record):
@@ -159,12 +160,13 @@ def collide_oblique(
     return _run([job], progress)[0]
 
 
-def collide_oblique_many(jobs) -> list[ObliqueCollisions]:
+def collide_oblique_many(jobs, meter=None) -> list[ObliqueCollisions]:
     """:func:`collide_oblique` for each of ``jobs`` (:class:`ObliqueJob`), the same results to the last
     digit, at the cost of fewer and larger engine calls: the lanes of every job whose law, rule and
     integrator take the same lanes (a law's coefficients, the bodies' radii, masses and inertias per lane)
-    run together, at most :data:`MAX_LANES` at once."""
-    return _run(list(jobs), None)
+    run together, at most :data:`MAX_LANES` at once; a :class:`~dtcalc.sim.steps.Meter` is told their work as it
+    is done (an oblique lane step as :data:`~dtcalc.sim.steps.OBLIQUE_LANE_WEIGHT` head-on ones)."""
+    return _run(list(jobs), None, meter)
 
 
 class _Prepared:
@@ -263,7 +265,7 @@ def _lanes_kind(job):
     return ObliqueLanes, (*common, id(job))
 
 
-def _run(jobs, progress) -> list[ObliqueCollisions]:
+def _run(jobs, progress, meter=None) -> list[ObliqueCollisions]:
     prepared = [_Prepared(job, progress if len(jobs) == 1 else None) for job in jobs]
     groups: dict[tuple, list[_Prepared]] = {}
     for p in prepared:
@@ -275,9 +277,10 @@ def _run(jobs, progress) -> list[ObliqueCollisions]:
             calls.append((kind, [_Slice(p, p.rows, p.steps_needed) for p in members]))
         else:
             calls.extend((kind, chunk) for chunk in _chunks(members))
-    done = _in_workers(calls) if progress is None else [(kind[0], members, None) for kind, members in calls]
+    done = _in_workers(calls, meter) if progress is None else [(kind[0], members, None) for kind, members in calls]
     for cls, members, results in done:
-        _scatter(members, _drive(cls, members, progress) if results is None else results)
+        here = progress if meter is None else meter.part(OBLIQUE_LANE_WEIGHT)
+        _scatter(members, _drive(cls, members, here) if results is None else results)
     return [p.results() for p in prepared]
 
 

@@ -17,7 +17,7 @@ PARALLEL_FROM = 5e6  # lane steps of a round of calls from which they are shared
 MIN_SPLIT_LANES = 1024  # a call split for an even share keeps at least this many lanes
 
 
-def _in_workers(calls) -> list:
+def _in_workers(calls, meter=None) -> list:
     """``calls`` (lanes kind, members) as (lanes class, members, results), shared out among worker processes
     where the round is large enough to gain by it (results None where not: the caller runs those). A call of
     more than its share of the round's work is split into calls of fewer lanes first; the calls of one kind
@@ -25,7 +25,8 @@ def _in_workers(calls) -> list:
     :func:`~dtcalc.sim.processes.share`, which has this process take the cheapest while the workers take the
     costliest, so that a process that ends early takes what is left (the estimates of the calls' costs miss
     by a third either way on a busy machine). The lanes are independent, so the results are those of one
-    process to the last digit."""
+    process to the last digit. A :class:`~dtcalc.sim.steps.Meter` is told each call's work as its result comes
+    back (those the caller runs, by the caller)."""
     count = processes.workers()
     total = sum(_work(kind[0], members) for kind, members in calls)
     if count < 2 or total < PARALLEL_FROM:
@@ -35,7 +36,14 @@ def _in_workers(calls) -> list:
     calls = [piece for call, n in zip(calls, pieces, strict=True) for piece in _split(call, n)]
     # (… its own steps, which every piece pays again, left out: a call that has many steps but few lanes stays whole)
     merged = sorted((call for mine in _shares(calls, count) for call in mine), key=lambda call: -_work(*call))
-    results = processes.share(_drive_alone, merged)
+    from .steps import OBLIQUE_LANE_WEIGHT
+
+    if meter is None:
+        results = processes.share(_drive_alone, merged)
+    else:  # (a call run here reports as it goes; one a worker ran, its estimated work once its result is in)
+        costs = [OBLIQUE_LANE_WEIGHT * _lane_steps(members) for _, members in merged]
+        results = processes.share(_drive_alone, merged, done=lambda k: meter.add(costs[k]),
+                                  here=lambda call: _drive(*call, meter.part(OBLIQUE_LANE_WEIGHT)))  # fmt: skip
     return [(cls, members, result) for (cls, members), result in zip(merged, results, strict=True)]
 
 

@@ -267,7 +267,7 @@ class Background:
             end_workers()
 
 
-def share(function, items) -> list:
+def share(function, items, done=None, here=None) -> list:
     """``[function(item) for item in items]`` (``items`` costliest first; ``function`` a module's function,
     it and the items picklable), shared out among this process and ``workers() − 1`` worker processes: the
     workers take the items from the front, one at a time as each is free, and this process takes them from
@@ -275,10 +275,13 @@ def share(function, items) -> list:
     Where an item fails, no further one starts; the error of the first failed item (in ``items``' order) is
     raised once those running have ended (the workers, then idle, are kept for the next round: a worker of
     the pool may be running a :class:`Background` beside it). Where this process is interrupted, the workers
-    are ended first."""
+    are ended first. For a progress bar: ``here``, where given, is what this process runs instead of
+    ``function`` (the same result; it may report as it goes), and ``done(k)`` is called in this thread once
+    the result of item ``k`` a worker ran is in, as this thread next looks."""
     count = workers()
+    here = function if here is None else here
     if count < 2 or len(items) < 2:
-        return [function(item) for item in items]
+        return [here(item) for item in items]
     left = collections.deque(enumerate(items))
     lock = threading.Lock()
     results, failures = {}, {}
@@ -297,15 +300,25 @@ def share(function, items) -> list:
         target=_feed, args=(_pool(count), function, count - 1, take, stop, results, failures), daemon=True
     )
     feeder.start()
+    told = set()  # the items run here, and those a worker ran whose result was told to ``done``
+
+    def tell():
+        for k in [k for k in list(results) if k not in told] if done is not None else ():
+            told.add(k)
+            done(k)
+
     try:
         while (item := take(front=False)) is not None:
             try:
-                results[item[0]] = function(item[1])
+                told.add(item[0])
+                results[item[0]] = here(item[1])
             except Exception as exc:
                 failures[item[0]] = exc
                 stop()
+            tell()
         while feeder.is_alive():  # (woken every WAKE_EVERY s: see _outcome)
             feeder.join(WAKE_EVERY)
+            tell()
     except BaseException:
         stop()
         end_workers()
