@@ -141,15 +141,16 @@ def judge_deck(
 
 
 def run_beside(function, argument, second, parallel: bool, meter=None, work: float = 0.0):
-    """``(function(argument, meter), second())``: with ``parallel`` and worker processes to share the cores,
+    """``(function(argument), second())``: with ``parallel`` and worker processes to share the cores,
     ``function`` (a module's function: a worker is handed it) in a worker beside ``second`` here, else here,
     first: the same numbers. Where ``second`` raises, the worker's own error is raised first, as where
-    ``function`` runs before it; where this process is interrupted, the worker is ended. A worker's work
-    (estimated at ``work`` lane steps) is told to ``meter`` when its result is in."""
+    ``function`` runs before it; where this process is interrupted, the worker is ended. With a ``meter``
+    (:class:`~dtcalc.sim.steps.Meter`) ``function`` run here is handed it, and one run in a worker has its work
+    (estimated at ``work`` lane steps) told to it when its result is in."""
     from ..sim import processes
 
     if not (parallel and processes.workers() > 1):
-        return function(argument, meter), second()
+        return (function(argument) if meter is None else function(argument, meter)), second()
     background = processes.Background(function, argument)
     try:
         out = second()
