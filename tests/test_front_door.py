@@ -775,3 +775,45 @@ def test_a_meter_never_goes_back_and_waits_below_one_where_its_estimate_was_shor
     meter.add(500.0)  # more than estimated
     meter.finish()
     assert told == [(0.0, 100.0), (0.3, 100.0), (0.6, 100.0), (0.7, 100.0), (Meter.WAIT_AT, 100.0), (1.0, 100.0)]
+
+
+SOFT_GRAZING = ["oblique", "hertz", "--radius", "1cm", "--youngs", "50MPa", "-v", "3", "--friction", "0.5", "-q"]
+
+
+def test_oblique_says_why_e_n_is_negative_at_grazing_angles_where_the_table_has_one(dtcalc, monkeypatch):
+    # soft 1 cm balls at 3 m/s: a long sliding contact, the line of centres turns; at 80 and 85° the rebound along
+    # the first normal still points inwards (e_n < 0), at 10° it does not
+    monkeypatch.setenv("COLUMNS", "200")
+    args = [*SOFT_GRAZING, "--angles", "10,80,85"]
+    rows = json.loads(dtcalc(*args, "-f", "json").stdout)["angles"]
+    assert [r["normal_restitution"] < 0 for r in rows] == [False, True, True]
+    text = " ".join(dtcalc(*args).stdout.split())
+    assert text.count("e_n < 0") == 1
+    note = text[text.index("e_n < 0 at 80, 85°: no energy gained.") :]
+    assert "line of centres turns" in note
+    assert "e_n < 0" not in dtcalc(*SOFT_GRAZING, "--angles", "10,45").stdout
+
+
+def test_oblique_says_why_onsets_spread_only_where_the_worst_is_over_twice_their_mean(dtcalc, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "200")
+    steel = ["oblique", "hertz", "--radius", "3cm", "--velocity", "0.5", "--friction", "0.3", "--dt", "34.4us", "-q"]
+    many = [*steel, "--angles", "0,20,85", "--onset-phases", "16"]
+    rows = json.loads(dtcalc(*many, "-f", "json").stdout)["angles"]
+    assert len(rows) == 3
+    text = " ".join(dtcalc(*many).stdout.split())
+    # which angles spread, from verify's own worst and mean over the same 16 onsets: the mean of max(α, ε) over the
+    # onsets lies between the larger of their means and their sum
+    spreads = []
+    for angle in (0, 20, 85):
+        v = json.loads(dtcalc("verify", *steel[1:], "--angle", str(angle), "--onset-phases", "16", "-i", "verlet",
+                              "-f", "json").stdout)  # fmt: skip
+        worst = max(v["alpha_sim"], v.get("rebound_error") or 0.0)  # (head on, ε = α: verify gives α alone)
+        means = (v["alpha_sim_mean"], v.get("rebound_error_mean") or 0.0)
+        assert worst > 2 * sum(means) or worst <= 2 * max(means)  # (no angle on the edge)
+        if worst > 2 * sum(means):
+            spreads.append(angle)
+    assert spreads == [0, 85]
+    assert text.count("onsets (the table's)") == 1
+    note = text[text.index("At 0, 85° the worst of the 16 onsets (the table's) is over 2 × their mean: ") :]
+    assert "first touch falls" in note and "tangential spring" in note
+    assert "onsets (the table's)" not in dtcalc(*steel, "--angles", "0,20,85").stdout  # one onset: nothing spreads

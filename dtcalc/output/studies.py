@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from ..studies import Comparison, FigureData, Fit, Scaling
 from ..studies.tangential import AngleTable
 from .fields import si_unit, table_unit
@@ -181,9 +183,44 @@ def oblique_view(result) -> Grid:
                 else "ε is the rebound error |Δv′|/|v′| of the relative velocity after the collision; α_t, the "
                 "error of the tangential impulse as a fraction of μ·|J_n|, is in the JSON"
             )
-            + "; the relative error of the spin each body leaves with is in the JSON as spin_error."
+            + "; the relative error of the spin each body leaves with is in the JSON as spin_error.",
+            *grazing_notes(result),
         ],
     )
+
+
+PHASE_SPREAD = 2.0  # onsets spread where the worst onset's judged error is over twice their mean
+
+
+def grazing_notes(result) -> list[str]:
+    """What the table shows at grazing angles that reads as wrong and is not: a negative e_n, and (with several
+    onset phases) a judged error that spreads widely over them (the worst onset's over :data:`PHASE_SPREAD`
+    times their mean); one note each, only where the table has such an angle."""
+    negative = [c.impact.angle for c in result.checks if float(c.result.restitution_sim[c.worst]) < 0.0]
+    spread = []
+    for c in result.checks:
+        judged = np.asarray(c.judged, dtype=float)
+        if judged.size > 1 and float(np.max(judged)) > PHASE_SPREAD * float(np.mean(judged)):
+            spread.append(c.impact.angle)
+            phases = judged.size
+    notes = []
+    if negative:
+        notes.append(
+            f"e_n < 0 at {_degrees(negative)}: no energy gained. e_n is the rebound read along the first normal n₀; "
+            "during a long sliding contact the line of centres turns, and the bodies part along the turned normal, "
+            "so their velocity along n₀ can still point inwards."
+        )
+    if spread:
+        notes.append(
+            f"At {_degrees(spread)} the worst of the {phases} onsets (the table's) is over {PHASE_SPREAD:g} × their "
+            "mean: where in the step the first touch falls moves the first and last steps of contact, and at "
+            "grazing angles the tangential spring, stretched over the whole contact, carries that into the rebound."
+        )
+    return notes
+
+
+def _degrees(angles) -> str:
+    return ", ".join(f"{a:g}" for a in angles) + "°"
 
 
 @view(Scaling, csv=lambda r: scale_rows(r))
