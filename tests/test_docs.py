@@ -270,3 +270,130 @@ def test_the_suite_collects_without_the_plot_extra(tmp_path):
     )
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     assert "error" not in proc.stdout.lower().splitlines()[-1]
+
+
+def _printed(pattern: str, page: Path = README) -> list[str]:
+    """The numbers the groups of ``pattern`` capture in the page's prose (lines joined), found there once."""
+    prose = " ".join(" ".join(_prose(page)).split())
+    found = re.findall(pattern, prose)
+    assert len(found) == 1, (_name(page), pattern, found)
+    return list(found[0]) if isinstance(found[0], tuple) else [found[0]]
+
+
+def _agrees(printed: str, value: float) -> bool:
+    """Whether ``value`` rounds to ``printed`` at its printed decimals."""
+    decimals = len(printed.split(".")[1]) if "." in printed else 0
+    return abs(value - float(printed)) <= 0.5 * 10.0**-decimals * (1 + 1e-9)
+
+
+README_BALLS = ["--radius", "3cm", "--velocity", "0.5", "--error", "5"]
+
+
+def _json(dtcalc, *args):
+    import json
+
+    return json.loads(dtcalc(*args, "-f", "json", "-q").stdout)
+
+
+def _value(dtcalc, *args) -> float:
+    return float(dtcalc(*args, "-f", "value", "-q").stdout)
+
+
+def test_the_readmes_figures_for_hertz_and_verify_are_what_the_commands_print(dtcalc):
+    (step,) = _printed(r"The step is ([\d.]+) µs\.")
+    assert _agrees(step, _json(dtcalc, "hertz", *README_BALLS)["dt"] * 1e6)
+    (linear,) = _printed(r"\(eq 22, ([\d.]+) µs here\)")
+    assert _agrees(linear, _json(dtcalc, "linear", *README_BALLS)["dt"] * 1e6)
+    euler = {model: _value(dtcalc, "verify", model, *README_BALLS) for model in ("hertz", "linear")}
+    verlet = {model: _value(dtcalc, "verify", model, *README_BALLS, "-i", "verlet") for model in ("hertz", "linear")}
+    (errs,) = _printed(r"explicit Euler errs by ([\d.]+) %")
+    assert _agrees(errs, euler["hertz"])
+    hertz, linear = _printed(r"is ([\d.]+) % for Hertz–Mindlin and ([\d.]+) % for the linear model")
+    assert _agrees(hertz, verlet["hertz"]) and _agrees(linear, verlet["linear"])
+    ratios = _printed(r"\((\d+)× and (\d+)×\)")
+    for printed, model in zip(ratios, ("hertz", "linear"), strict=True):
+        assert _agrees(printed, euler[model] / verlet[model]), (model, euler[model] / verlet[model])
+
+
+def test_the_readmes_figures_for_solve_are_what_it_prints(dtcalc):
+    found = _json(dtcalc, "solve", "hertz", *README_BALLS)
+    largest, times, paper, rayleigh = _printed(
+        r"The largest step within 5 % is ([\d.]+) µs, ([\d.]+) times the paper's ([\d.]+) µs, but ([\d.]+) times the "
+        "Rayleigh time"
+    )
+    assert _agrees(largest, found["dt_accuracy"] * 1e6) and _agrees(paper, found["dt_paper"] * 1e6)
+    assert _agrees(times, found["dt_accuracy"] / found["dt_paper"])
+    assert _agrees(rayleigh, found["dt_accuracy"] / found["rayleigh_time"])
+    (recommended,) = _printed(r"the recommended one, ([\d.]+) µs \(0\.4 T_R\)")
+    assert _agrees(recommended, found["dt_recommended"] * 1e6)
+    assert found["dt_recommended"] == pytest.approx(0.4 * found["rayleigh_time"], rel=1e-12)
+    (accuracy,) = _printed(r"`--step accuracy` gives the ([\d.]+) µs")
+    assert accuracy == largest
+    (friction,) = _printed(r"by the velocity each collision hands back \(([\d.]+) µs\)")
+    assert _agrees(friction, _json(dtcalc, "solve", "hertz", *README_BALLS, "--friction", "0.3")["dt_accuracy"] * 1e6)
+
+
+def test_the_readmes_figures_for_check_are_what_it_prints(monkeypatch):
+    import json
+
+    from conftest import check_once
+
+    monkeypatch.chdir(ROOT)
+    run = check_once("tests/decks/mill.liggghts", "-f", "json")
+    data = json.loads(run.stdout)
+    (runs,) = _printed(r"This ball-mill deck runs ([\d.]+) µs")
+    assert _agrees(runs, data["timestep"] * 1e6) and data["passed"] is True  # "Every pair is within 5 %"
+    (balls,) = _printed(r"1:15mm balls against each other: ([\d.]+) %")
+    (row,) = [p for p in data["pairs"] if p["a"] == p["b"] == "1:15mm"]
+    assert _agrees(balls, row["rebound_error"])
+    (allow,) = _printed(r"accuracy steps allow ([\d.]+) µs")
+    assert _agrees(allow, data["dt_accuracy"] * 1e6)
+    (capped,) = _printed(r"capped at 0\.4 × the Rayleigh time, ([\d.]+) µs")
+    assert _agrees(capped, data["recommended_dt"] * 1e6) and data["limit"] == "rayleigh"
+
+
+@pytest.mark.parametrize("page", ["hertz.md", "linear.md"])
+def test_the_verlet_figures_of_the_step_pages_are_what_verify_and_solve_print(dtcalc, page):
+    path = ROOT / "docs" / "commands" / page
+    printed = _printed(
+        r"Verlet errs by ([\d.]+) % \(linear\) and ([\d.]+) % \(Hertz–Mindlin\), and `solve` gives ([\d.]+) and "
+        r"([\d.]+) times the step \(([\d.]+) µs against ([\d.]+) µs, ([\d.]+) µs against ([\d.]+) µs\)", path
+    )
+    errs = [_value(dtcalc, "verify", model, *README_BALLS, "-i", "verlet") for model in ("linear", "hertz")]
+    found = [_json(dtcalc, "solve", model, *README_BALLS, "--onset-phases", "64") for model in ("linear", "hertz")]
+    values = [*errs, *(f["dt_accuracy"] / f["dt_paper"] for f in found)]
+    values += [t * 1e6 for f in found for t in (f["dt_accuracy"], f["dt_paper"])]
+    for text, value in zip(printed, values, strict=True):
+        assert _agrees(text, value), (page, text, value)
+
+
+def test_the_10_degree_figures_of_the_oblique_page_are_what_verify_prints(dtcalc):
+    spin, impulse, rebound, normal = _printed(
+        r"a 10° impact's spin is ([\d.]+) % off, its tangential impulse ([\d.]+) % of μJ_n off, its rebound "
+        r"([\d.]+) % and its normal error ([\d.]+) %", ROOT / "docs" / "commands" / "oblique.md"
+    )
+    data = _json(dtcalc, "verify", "hertz", "--radius", "3cm", "--velocity", "0.5", "--angle", "10", "--friction",
+                 "0.3", "--integrator", "verlet")  # fmt: skip
+    for text, key in ((spin, "spin_error"), (impulse, "alpha_tangential"), (rebound, "rebound_error"),
+                      (normal, "alpha_sim")):  # fmt: skip
+        assert _agrees(text, data[key]), (key, text, data[key])
+
+
+README_WARNINGS = {  # the README example -> the words of its prose that say why it warns
+    "solve": ("The warning on stderr says so", "× the Rayleigh time, above 0.4"),
+    "batch": ("after a warning that the 1 cm class lies below the radii the paper studied",
+              "radius is outside the range the paper studied"),
+}  # fmt: skip
+
+
+def test_the_readmes_examples_warn_only_where_its_prose_says_why(dtcalc, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    prose = " ".join(" ".join(_prose(README)).split())
+    for command in re.findall(r"^\$ (dtcalc .*)$", README.read_text(), flags=re.M):
+        argv = shlex.split(command)
+        stderr = dtcalc(*argv[1:]).stderr
+        if argv[1] not in README_WARNINGS:
+            assert stderr == "", (command, stderr)
+            continue
+        why, warning = README_WARNINGS[argv[1]]
+        assert why in prose and warning in stderr, (command, stderr)
