@@ -215,7 +215,7 @@ def estimated_work(pairs: list[DeckPair], dt: float, phases, firsts: dict, tange
     """The whole check's work, estimated up front in head-on engine lane steps (for the progress bar, never a
     result): every normal kind's head-on solve; α of every pair at the deck's step and again at the recommended
     one (estimated as the deck's); and every tangential kind's references, its judgement at the deck's step,
-    its friction scan and its re-check (:func:`~.tangential.kind_work`)."""
+    its friction scan and its re-check (:meth:`~.tangential.TangentialHalf.kind_work`)."""
     with np.errstate(all="ignore"):
         steps = [float(p.law.duration(tangential.velocity)) / dt + 2.0 for p in pairs if not p.sticks]
     normal = len(firsts) * HEAD_ON_SOLVE_LANE_STEPS + 2.0 * phases.size * float(np.nansum(steps))
