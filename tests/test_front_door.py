@@ -1,5 +1,6 @@
 """The front door: what a new user trips over, each a behaviour (dtcalc/cli)."""
 
+import itertools
 import json
 import math
 import subprocess
@@ -686,3 +687,133 @@ def test_tables_at_80_columns_have_no_filler_lines_of_dashes(dtcalc, monkeypatch
     rows = [[cell.strip() for cell in line.split("│")[1:-1]] for line in table.splitlines() if line.startswith("│")]
     assert len(rows) > 10
     assert not [row for row in rows if "—" in row], table
+
+
+def test_check_liggghts_format_guards_the_recommended_step_at_the_decks_particles_own_fractions(dtcalc):
+    # bed_si.liggghts: one class of glass beads (R 1.5 mm, ρ 2500, E 63 GPa, ν 0.24) on a wall of type 2; LIGGGHTS'
+    # fix takes each particle's own Rayleigh time and its Hertz time against itself, never the wall's
+    args = ["check", str(DECKS / "bed_si.liggghts"), "--no-friction", "--velocity", "1", "-q"]
+    text = dtcalc(*args, "-f", "liggghts").stdout
+    assert text.splitlines()[0] + "\n" == dtcalc(*args, "-f", "lammps").stdout
+    assert "governed by" in text.splitlines()[0] or "limit" in text.splitlines()[0]
+    dt, fraction_r, fraction_h, vmax = parse_liggghts(text)
+    assert dt == float(dtcalc(*args, "-f", "value").stdout)
+    assert vmax == 0.5
+    rayleigh = rayleigh_time_by_hand(1.5e-3, 2500, 63e9, 0.24)
+    hertz_time = liggghts_hertz_time_by_hand(1.5e-3, 2500, 63e9, 0.24, 0.5)
+    for fraction, time in ((fraction_r, rayleigh), (fraction_h, hertz_time)):
+        assert dt / time <= fraction < dt / time * 1.01
+
+
+def test_check_help_gives_an_lj_decks_units_wherever_it_gives_si_ones(dtcalc, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "200")
+    text = " ".join(dtcalc("check", "--help").stdout.split())
+    assert "(m/s; an lj deck's in σ/τ)" in text
+    assert "(in s; an lj deck's in τ)" in text
+    assert "every time and step in τ, lengths in σ" in text
+    assert "seconds" not in text  # every time the help names carries its lj unit beside it
+
+
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        ("region spare block 0 1 0 1", "region spare block: XLO XHI YLO YHI ZLO ZHI expected (6 values), found 4"),
+        ("region spare block 0 1 0 1 units box", "region spare block: XLO XHI YLO YHI ZLO ZHI expected (6 values), "
+         "found 4: 0 1 0 1"),  # a keyword where the style's numbers should be
+        ("region spare sphere 0 0 0", "region spare sphere: X Y Z RADIUS expected (4 values), found 3: 0 0 0"),
+        ("region spare cylinder z 0 0 0.01", "region spare cylinder: DIM C1 C2 RADIUS LO HI expected (6 values)"),
+        ("region spare cone z 0 0 1 2 0", "region spare cone: DIM C1 C2 RADLO RADHI LO HI expected (7 values)"),
+        ("region spare plane 0 0 0 0 0", "region spare plane: PX PY PZ NX NY NZ expected (6 values)"),
+        ("region spare union 2 a", "region spare union: N REG-ID1 … REG-IDN expected"),
+        ("region spare intersect", "region spare intersect: N REG-ID1 … REG-IDN expected"),
+    ],
+)
+def test_a_region_line_cut_short_is_refused_where_it_stands_as_the_engines_refuse_it(dtcalc, tmp_path, line, message):
+    # LAMMPS: "Illegal region command" (src/region.cpp); LIGGGHTS 3.8 reads past the line's end: no region the deck
+    # defines is a region the engine runs, even one nothing reads later
+    lines = (DECKS / "drop.lammps").read_text().splitlines()
+    at = next(k for k, text in enumerate(lines) if text.startswith("create_box")) + 1
+    deck = tmp_path / "in.cut"
+    deck.write_text("\n".join([*lines[:at], line, *lines[at:]]) + "\n")
+    run = dtcalc("check", str(deck), "--no-friction", "-q")
+    assert run.exit_code == 2 and run.stdout == ""
+    assert run.stderr.startswith(f"dtcalc check: error: {deck}:{at + 1}: ")
+    assert run.stderr.count("\n") == 1 and message in run.stderr, run.stderr
+
+
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_a_checks_progress_moves_with_its_rounds_from_an_estimate_of_its_lane_steps(monkeypatch, workers):
+    # bed_si.liggghts: a check of 2–3 s (references, judgement, friction scan, re-check, rounds of engine calls,
+    # with 2 workers some of them run in a worker); the bar once sat at 0 and jumped to 1 at the end
+    from dtcalc.check import check_deck
+    from dtcalc.decks import deck_text, read_deck
+    from dtcalc.studies.settings import LANE_STEPS_PER_SECOND
+
+    monkeypatch.setenv("DTCALC_WORKERS", workers)
+    path = DECKS / "bed_si.liggghts"
+    calls = []
+    check_deck(read_deck(deck_text(path.read_bytes(), str(path)), str(path)),
+               progress=lambda fraction, total: calls.append((fraction, total)))  # fmt: skip
+    fractions = [f for f, _ in calls]
+    assert fractions[0] == 0.0 and fractions[-1] == 1.0
+    assert all(b >= a for a, b in itertools.pairwise(fractions)), fractions
+    assert len({f for f in fractions if 0.0 < f < 1.0}) >= 10, fractions
+    assert max(b - a for a, b in itertools.pairwise(fractions)) <= 0.35, fractions
+    (total,) = {t for _, t in calls}  # one estimate, up front
+    assert total > LANE_STEPS_PER_SECOND  # estimated over a second: the command line shows the bar
+
+
+def test_a_meter_never_goes_back_and_waits_below_one_where_its_estimate_was_short():
+    from dtcalc.sim.steps import Meter
+
+    told = []
+    meter = Meter(lambda fraction, total: told.append((fraction, total)), 100.0)
+    part = meter.part(2.0)  # an engine call of 30 lane steps, each worth 2
+    for fraction in (0.0, 0.5, 0.5, 1.0):
+        part(fraction, 30.0)
+    meter.add(10.0)
+    meter.add(500.0)  # more than estimated
+    meter.finish()
+    assert told == [(0.0, 100.0), (0.3, 100.0), (0.6, 100.0), (0.7, 100.0), (Meter.WAIT_AT, 100.0), (1.0, 100.0)]
+
+
+SOFT_GRAZING = ["oblique", "hertz", "--radius", "1cm", "--youngs", "50MPa", "-v", "3", "--friction", "0.5", "-q"]
+
+
+def test_oblique_says_why_e_n_is_negative_at_grazing_angles_where_the_table_has_one(dtcalc, monkeypatch):
+    # soft 1 cm balls at 3 m/s: a long sliding contact, the line of centres turns; at 80 and 85° the rebound along
+    # the first normal still points inwards (e_n < 0), at 10° it does not
+    monkeypatch.setenv("COLUMNS", "200")
+    args = [*SOFT_GRAZING, "--angles", "10,80,85"]
+    rows = json.loads(dtcalc(*args, "-f", "json").stdout)["angles"]
+    assert [r["normal_restitution"] < 0 for r in rows] == [False, True, True]
+    text = " ".join(dtcalc(*args).stdout.split())
+    assert text.count("e_n < 0") == 1
+    note = text[text.index("e_n < 0 at 80, 85°: no energy gained.") :]
+    assert "line of centres turns" in note
+    assert "e_n < 0" not in dtcalc(*SOFT_GRAZING, "--angles", "10,45").stdout
+
+
+def test_oblique_says_why_onsets_spread_only_where_the_worst_is_over_twice_their_mean(dtcalc, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "200")
+    steel = ["oblique", "hertz", "--radius", "3cm", "--velocity", "0.5", "--friction", "0.3", "--dt", "34.4us", "-q"]
+    many = [*steel, "--angles", "0,20,85", "--onset-phases", "16"]
+    rows = json.loads(dtcalc(*many, "-f", "json").stdout)["angles"]
+    assert len(rows) == 3
+    text = " ".join(dtcalc(*many).stdout.split())
+    # which angles spread, from verify's own worst and mean over the same 16 onsets: the mean of max(α, ε) over the
+    # onsets lies between the larger of their means and their sum
+    spreads = []
+    for angle in (0, 20, 85):
+        v = json.loads(dtcalc("verify", *steel[1:], "--angle", str(angle), "--onset-phases", "16", "-i", "verlet",
+                              "-f", "json").stdout)  # fmt: skip
+        worst = max(v["alpha_sim"], v.get("rebound_error") or 0.0)  # (head on, ε = α: verify gives α alone)
+        means = (v["alpha_sim_mean"], v.get("rebound_error_mean") or 0.0)
+        assert worst > 2 * sum(means) or worst <= 2 * max(means)  # (no angle on the edge)
+        if worst > 2 * sum(means):
+            spreads.append(angle)
+    assert spreads == [0, 85]
+    assert text.count("onsets (the table's)") == 1
+    note = text[text.index("At 0, 85° the worst of the 16 onsets (the table's) is over 2 × their mean: ") :]
+    assert "first touch falls" in note and "tangential spring" in note
+    assert "onsets (the table's)" not in dtcalc(*steel, "--angles", "0,20,85").stdout  # one onset: nothing spreads
