@@ -111,7 +111,7 @@ def judge_deck(
     c_accuracy = tangential.accuracy(tangential_solutions, normal_c_of)
     work.step()
     alpha = normal_alpha(pairs, velocity, deck.timestep, phases)
-    at_step = tangential.judged_at(deck.timestep, at_deck_step)  # (judged, α_t, ε, governing angle) per pair
+    at_step = tangential.judged_at(deck.timestep, at_deck_step)  # (judged, α_t, ε, governing angle, sticks) per pair
     work.step()
     rows = [
         _row(i, p, deck, velocity, onset_phases, alpha, at_step, tangential,
@@ -162,10 +162,11 @@ def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangentia
     """The :class:`PairRow` of the pair ``p`` (index ``i``): its figures, its verdicts at the deck's step and
     its accuracy step (``c_dt`` times its contact time); its α at the recommended step comes later."""
     c, dt = p.check, deck.timestep
-    worst_t, alpha_t, epsilon, governing_t = at_step
+    worst_t, alpha_t, epsilon, governing_t, sticks_at_step = at_step
     rep = tangential.shared_with(i)
     defined = tangential.converged(i)
-    judged = None if p.sticks else max(float(alpha[i]), worst_t[i] or 0.0)
+    undefined = tangential.undefined(i)  # more than a quarter of its angles left out: no verdict
+    judged = None if p.sticks or undefined else max(float(alpha[i]), worst_t[i] or 0.0)
     own_t = tangential.judged(i) and rep == i  # α_t simulated on its own collision: the oblique command
     row_alpha = None if p.sticks else float(alpha[i])
     return PairRow(
@@ -189,16 +190,20 @@ def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangentia
         governing_measure=None if p.sticks else (tangential.criterion if (worst_t[i] or 0.0) > alpha[i] else "normal"),
         governing_angle=governing_t.get(i) if defined else None,
         missed_at=tangential.missed_at.get(tangential.kind_of.get(i)) if c_dt is None else None,
+        stuck_angles=tangential.stuck_angles(i), stuck_angles_deck_step=sticks_at_step.get(i, []),
+        verdict_undefined=undefined,
     )  # fmt: skip
 
 
 def _judge_at(pairs: list[DeckPair], velocity, phases, tangential: TangentialHalf):
-    """The judged α of every pair at a step: max(α, α_t), None where the pair sticks."""
+    """The judged α of every pair at a step: max(α, ε) (α_t by the Coulomb criterion), None where the pair
+    sticks head-on or its verdict is undefined."""
 
     def judged_at(step_dt) -> list:
         again = normal_alpha(pairs, velocity, step_dt, phases)
         again_t, *_ = tangential.judged_at(step_dt)
-        return [None if p.sticks else max(float(again[i]), again_t[i] or 0.0) for i, p in enumerate(pairs)]
+        return [None if p.sticks or tangential.undefined(i) else max(float(again[i]), again_t[i] or 0.0)
+                for i, p in enumerate(pairs)]  # fmt: skip
 
     return judged_at
 

@@ -5,7 +5,7 @@ warnings of the deck's values (its skin, its overlaps, the pairs that stick)."""
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .._record import Record
 from ..decks import Deck
@@ -48,6 +48,9 @@ class PairRow:
     governing_measure: str | None = None  # the error that governs at the deck's step: normal, rebound or coulomb
     governing_angle: float | None = None  # the angle where its judged tangential error is worst
     missed_at: tuple | None = None  # (angle, measure) where its friction scan's smallest step missed: not JSON
+    stuck_angles: list = field(default_factory=list)  # the angles where its converged collision sticks
+    stuck_angles_deck_step: list = field(default_factory=list)  # … where its collision at the deck's step sticks
+    verdict_undefined: bool = False  # more than a quarter of its angles left out (no converged reference)
 
     @property
     def liggghts_rayleigh_fraction(self) -> float | None:
@@ -70,7 +73,8 @@ PAIR_KEYS = (
     "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
     "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
     "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with", "sticks",
-    "rebound_error", "tangential_criterion", "governing_measure", "governing_angle",
+    "rebound_error", "tangential_criterion", "governing_measure", "governing_angle", "stuck_angles",
+    "stuck_angles_deck_step",
 )  # fmt: skip  # the JSON keys of a pair, in their order
 
 
@@ -128,6 +132,11 @@ class DeckCheck(Record):
         return [
             row.label + _missed_text(row.missed_at) for row in self.rows if row.dt_solved is None and not row.sticks
         ]
+
+    @property
+    def undefined(self) -> list[str]:
+        """The pairs whose verdict is undefined: more than a quarter of their angles left out."""
+        return [row.label for row in self.rows if row.verdict_undefined]
 
     @property
     def passed(self) -> bool:

@@ -17,6 +17,7 @@ CHECK_SAFE_BELOW = (
 KIND_LANE_STEPS = 3e6 * 10.0  # the oblique lane steps of one kind's references and solve, ~10 head-on ones each
 CHECK_SCAN_BATCH = 8  # the friction scans of all kinds go 8 grid points a round (a round is one engine call)
 REFERENCE_PHASE_STRIDE = 4  # every 4th judged onset phase is run at the reference's finest step too
+UNDEFINED_FROM = 4  # more than 1/4 of the angles left out (reference not converged): the pair's verdict is undefined
 
 
 def _significant(x: float) -> float:
@@ -173,9 +174,21 @@ class TangentialHalf:
             return []
         return self.judges[self.kind_of[i]][1].unconverged_angles or []
 
+    def stuck_angles(self, i: int) -> list:
+        """The angles where the pair's converged collision sticks (a cohesive law): outcomes, not left out."""
+        if not self.judged(i):
+            return []
+        return self.judges[self.kind_of[i]][1].stuck_angles
+
     def converged(self, i: int) -> bool:
-        """Whether the pair's judged tangential error is defined: its reference converged at one angle at least."""
-        return self.judged(i) and len(self.unconverged(i)) < len(self.angles)
+        """Whether the pair's judged tangential error is defined: its reference converged at three quarters of
+        the angles at least (an angle left out is not a pass: where more are, the verdict is undefined)."""
+        return self.judged(i) and UNDEFINED_FROM * len(self.unconverged(i)) <= len(self.angles)
+
+    def undefined(self, i: int) -> bool:
+        """Whether the pair's verdict is undefined: its friction judged, but more than a quarter of the angles
+        left out (their reference did not converge)."""
+        return self.judged(i) and not self.converged(i)
 
     def shared_with(self, i: int) -> int:
         """The index of the pair whose collision gives the pair's α_t (its kind's first; itself if none)."""
@@ -183,14 +196,15 @@ class TangentialHalf:
 
     def judged_at(self, step_dt, judged=None):
         """Per pair at ``step_dt`` (None where not judged): the judged measure (ε, or α_t by the Coulomb
-        criterion) worst over the angles and onsets, α_t and ε on their own, and the angle where the judged one
-        is worst (from each kind's ``judged`` there where given)."""
+        criterion) worst over the angles and onsets, α_t and ε on their own, the angle where the judged one
+        is worst (from each kind's ``judged`` there where given) and the angles where the collision at the step
+        sticks at every onset (a cohesive law)."""
         from ..sim.steps import run_together
 
         worst = [None] * len(self.pairs)
         alpha_t = [None] * len(self.pairs)
         epsilon = [None] * len(self.pairs)
-        angle = {}
+        angle, sticks = {}, {}
         if judged is None:  # every kind's lanes in shared engine calls
             judged = run_together(
                 self.judges[key][1].judge_steps(self.deck_steps(step_dt, key), self.phases) for key in self.kinds
@@ -199,5 +213,7 @@ class TangentialHalf:
             for k, i in enumerate(idx):
                 worst[i], angle[i] = float(judgement.worst[k]), float(judgement.angle[k])
                 alpha_t[i], epsilon[i] = float(judgement.alpha_tangential[k]), float(judgement.rebound_error[k])
-        return worst, alpha_t, epsilon, angle
+                if judgement.sticks is not None:
+                    sticks[i] = [a for a, stuck in zip(self.angles, judgement.sticks[k], strict=True) if stuck]
+        return worst, alpha_t, epsilon, angle, sticks
 

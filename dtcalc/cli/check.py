@@ -151,6 +151,12 @@ def check(
             "error is undefined there and was not judged"
         )
     emit(render(result, fmt))
+    if result.undefined:  # an angle left out is not a pass: no verdict (exit 3, --exit-zero too)
+        alert(
+            f"the verdict of {', '.join(result.undefined)} is undefined: the converged collision was not found at "
+            "more than a quarter of its impact angles"
+        )
+        return ExitStatus.SIMULATION_FAILED
     if result.recommended_dt is None:  # nothing to write into a deck: a script must not go on (--exit-zero too)
         alert(
             f"no timestep to recommend: {'; '.join(result.unsolved)} stay above {result.error:g} % at every step "

@@ -58,7 +58,7 @@ def check_view(result) -> Grid:
             time(r.contact_time),
             f"{r.steps_per_contact:.3g}",
             "sticks" if r.sticks else f"{r.alpha:.3g}",
-            number_text(getattr(r, judged_key), ".3g"),
+            "undefined" if r.verdict_undefined else number_text(getattr(r, judged_key), ".3g"),
             time(r.dt_solved),
         ]
         for r in result.rows
@@ -86,8 +86,11 @@ def check_view(result) -> Grid:
             notes.append(
                 f"{r.label}: the converged collision was not found at "
                 f"{', '.join(f'{a:g}' for a in r.unconverged_angles)}° (the tangential impulse jumps with the "
-                f"step there); {'α_t' if coulomb else 'ε'} is undefined there and was not judged."
-            )
+                f"step there); {'α_t' if coulomb else 'ε'} is undefined there and was not judged"
+                + (": more than a quarter of the angles, so the pair's verdict is undefined." if r.verdict_undefined
+                   else ".")
+            )  # fmt: skip
+    notes.extend(stuck_notes(result.rows))
     if result.deck.not_judged:
         notes.append(f"read, not judged: {', '.join(result.deck.not_judged)}.")
     if result.deck.ignored:
@@ -131,6 +134,36 @@ def verdict_notes(result, time, t_unit: str, v_unit: str) -> list[str]:
         f"{RECOMMENDED_LIMIT.get(result.limit, result.limit)}{rechecked}"
     )
     return notes
+
+
+def stuck_notes(rows) -> list[str]:
+    """Where a pair's oblique collision sticks (a cohesive law at a low normal speed): the angles where the
+    converged collision sticks, and whether the deck's step sticks there too (the same outcome, no error) or
+    changes the outcome (counted as ε = 100 %)."""
+    notes = []
+    for r in rows:
+        ref, step = set(r.stuck_angles), set(r.stuck_angles_deck_step)
+        if not ref and not step:
+            continue
+        text = f"{r.label}: "
+        if ref:
+            text += f"the converged collision sticks at {_degrees(ref)}"
+            if step >= ref:
+                text += "; so does the deck's step's"
+            elif ref & step:
+                text += f"; the deck's step's too at {_degrees(ref & step)}"
+        changed = ref ^ step
+        if changed:
+            text += ("; " if ref else "") + (
+                f"the deck's step changes the outcome at {_degrees(changed)} (it sticks where the converged "
+                "collision rebounds, or rebounds where it sticks), counted as ε = 100 %"
+            )
+        notes.append(text + " (a sticking collision hands back no rebound: an outcome, not left out).")
+    return notes
+
+
+def _degrees(angles) -> str:
+    return ", ".join(f"{a:g}" for a in sorted(angles)) + "°"
 
 
 def angles_text(angles) -> str:

@@ -5,7 +5,9 @@ A state of lanes provides, besides the integrator's operations (:mod:`~dtcalc.si
 ``count`` (lanes still running), ``ended()`` (the mask of lanes whose contact ended in the last step,
 or None; it raises :class:`~dtcalc.errors.NonFiniteState` for a state that overflowed), ``finish(mask,
 step)`` (record those lanes' results and drop them: None; or drop some, the ended ones among them or not,
-and return the index of the lanes it keeps) and ``check_finite(step)``.
+and return the index of the lanes it keeps) and ``check_finite(step)``. Lanes that can stick one by one
+(the oblique ones) provide ``stick(mask)`` too: the lanes of ``mask`` are stuck, and the ``finish`` that
+follows records them so.
 """
 
 from __future__ import annotations
@@ -27,10 +29,16 @@ def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None
     ``steps_needed`` is each lane's estimated number of steps (for progress: the work still to do
     counts steps, not lanes); ``progress(done_fraction, lane_steps)`` is called before, now and then,
     and after. ``stick`` (the law's name, for a cohesive law) stops a run that lasts
-    :data:`STICK_AFTER` times its estimate with :class:`~dtcalc.errors.BodiesStick`.
+    :data:`STICK_AFTER` times its estimate with :class:`~dtcalc.errors.BodiesStick`; lanes that can stick
+    one by one (``lanes.stick``) are instead each marked stuck and dropped once they last
+    :data:`STICK_AFTER` times their own estimate, and the others go on.
     """
     step_once = stepper(integrator, lanes)
-    patience = STICK_AFTER * float(np.max(steps_needed)) if stick is not None else math.inf
+    per_lane = stick is not None and hasattr(lanes, "stick")
+    patience = STICK_AFTER * float(np.max(steps_needed)) if stick is not None and not per_lane else math.inf
+    if per_lane:  # each lane's own patience, kept beside the lanes as they are dropped
+        limits = STICK_AFTER * np.array(steps_needed, dtype=float).reshape(-1)
+        first_limit = float(np.min(limits))
     if progress is not None:  # (the steps still to run, and their sum: read by the progress reports alone)
         remaining = np.array(steps_needed, dtype=float).reshape(-1)
         total, last_report = float(np.sum(remaining)), 0.0
@@ -46,8 +54,15 @@ def drive(lanes, integrator: str, *, max_steps: int, steps_needed, progress=None
         if step == 1:
             continue  # every lane is in contact after the first step (its first overlap (1 − φ)·v·Δt > 0)
         ended = lanes.ended(step)
+        if per_lane and step > first_limit:
+            stuck = step > limits
+            lanes.stick(stuck)
+            ended = stuck if ended is None else ended | stuck
         if ended is not None:
             kept = lanes.finish(ended, step)
+            if per_lane:
+                limits = limits[~ended] if kept is None else np.where(ended, math.inf, limits)[kept]
+                first_limit = float(np.min(limits)) if limits.size else math.inf
             if progress is not None:
                 if kept is None:  # the ended lanes dropped
                     remaining = remaining[~ended]

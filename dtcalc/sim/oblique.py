@@ -78,7 +78,9 @@ class ObliqueCollisions(Record):
     ``restitution_sim`` = −w_n,after/w_n,before and ``alpha`` (eq 19, 20); ``tangential_impulse``
     J_t on body a along t₀ (N·s); ``steps_in_contact``; ``contact_duration`` (s);
     ``separation_x``/``separation_y``: d = x_b − x_a when the lane ended (m; for a wall x is the
-    distance to it; NaN for the lanes run by the head-on engine).
+    distance to it; NaN for the lanes run by the head-on engine); ``stuck``: a lane of a cohesive law whose
+    contact had not ended after :data:`~dtcalc.sim.lanes.STICK_AFTER` times its estimated steps (the bodies
+    stick: its relative velocity after is 0, the velocity of bodies that move together).
     """
 
     _fields = (
@@ -93,8 +95,10 @@ class ObliqueCollisions(Record):
         "contact_duration",
         "separation_x",
         "separation_y",
+        "stuck",
     )
     __slots__ = _fields
+    _defaults: ClassVar[dict] = {"stuck": None}
 
 
 class ObliqueJob(Record):
@@ -221,6 +225,7 @@ class _Prepared:
             out["contact_duration"][lanes] = result.contact_duration
             out["separation_x"][lanes] = np.nan  # the head-on engine integrates the overlap only
             out["separation_y"][lanes] = np.nan
+            out["stuck"][lanes] = 0.0  # (the head-on engine stops a whole call that sticks)
         self.lanes = np.flatnonzero(~head_on)
         self.rows = _rows(self.lanes, n)
         if self.lanes.size:
@@ -243,7 +248,7 @@ class _Prepared:
             out["tangential_impulse"][rows] = float(law.effective_mass) * (
                 out["tangential_after"][rows] - self.vt0[rows]
             )
-        return ObliqueCollisions(**out)
+        return ObliqueCollisions(**{**out, "stuck": out["stuck"] != 0.0})
 
 
 def _lanes_kind(job):

@@ -27,7 +27,7 @@ def _inertias(pair: Pair):
 
 
 RESULT_ROWS = ("normal_after", "tangential_after", "spin_a", "spin_b", "contact_duration", "separation_x",
-               "separation_y")  # fmt: skip  # the results a call of lanes gives, as the rows of one array
+               "separation_y", "stuck")  # fmt: skip  # the results a call of lanes gives, as the rows of one array
 _SEPARATION = slice(RESULT_ROWS.index("separation_x"), RESULT_ROWS.index("separation_y") + 1)
 
 
@@ -36,6 +36,7 @@ def _result_rows(n):
     sent back and scattered into its jobs' as one block), and all of them by name, those rows as views."""
     block = np.empty((len(RESULT_ROWS), n))
     results = dict(zip(RESULT_ROWS, block, strict=True))
+    results["stuck"][:] = 0.0  # (1 where a cohesive lane stuck: only ObliqueLanes.finish writes it)
     results["steps_in_contact"] = np.zeros(n, dtype=np.int64)
     return block, results
 
@@ -162,6 +163,10 @@ class ObliqueLanes:
         self.attractive = None
         self.block, self.results = _result_rows(n)
         self._index = np.arange(n)  # each running lane's row in the results
+        self._stuck = None  # the running lanes that stuck (lanes.drive's ``stick``), until finish records them
+        # a cohesive law: a lane whose bodies moved apart and turn back together while still in contact has stuck,
+        # as the head-on engine's (HeadOnLanes); what is left of the lanes stuck, the driver's patience finds
+        self.receded = np.zeros(n, dtype=bool) if law.cohesive else None
         if not self.lammps:
             self.force = self._force_in_the_plane
 
@@ -375,13 +380,36 @@ class ObliqueLanes:
         ended = self._apart()
         if self.attractive is not None:
             ended = ended | self.attractive
+        if self.receded is not None:
+            ended = ended | self._turned_back(ended)
         return ended if ended.any() else None
+
+    def _turned_back(self, ended):
+        """The cohesive lanes still in contact whose bodies moved apart and now close again: stuck (they are
+        marked so for :meth:`finish`)."""
+        rate = self.dx * self.wx if self.wall else self.dx * self.wx + self.dy * self.wy  # ∝ dδ/dt
+        np.logical_or(self.receded, rate < 0.0, out=self.receded)
+        turned = self.receded & (rate > 0.0) & ~ended
+        if turned.any():
+            self.stick(turned)
+        return turned
+
+    def stick(self, mask):
+        """The lanes of ``mask`` have stuck (a cohesive contact on long after its estimate): the next
+        :meth:`finish` records them so, with the relative velocity of bodies that move together, 0."""
+        self._stuck = mask if self._stuck is None else self._stuck | mask
 
     def finish(self, done, step):
         rows = self._index[done]
         res = self.results
         res["normal_after"][rows] = self.wx[done]
         res["tangential_after"][rows] = self.wy[done]
+        if self._stuck is not None:
+            stuck = self._stuck[done]
+            res["stuck"][rows] = stuck
+            res["normal_after"][rows[stuck]] = 0.0
+            res["tangential_after"][rows[stuck]] = 0.0
+            self._stuck = None
         res["spin_a"][rows] = self.oa[done]
         res["spin_b"][rows] = self.ob[done]
         # the steps whose end state was in contact (a force end may stop a lane with δ > 0)
@@ -398,6 +426,8 @@ class ObliqueLanes:
             self.separated = self.separated[keep]
         if self.attractive is not None:
             self.attractive = self.attractive[keep]
+        if self.receded is not None:
+            self.receded = self.receded[keep]
 
     def check_finite(self, step):
         bad = ~(np.isfinite(self.wx) & np.isfinite(self.dx))

@@ -35,6 +35,7 @@ from ..bodies import Impact, Pair
 from ..sim.headon import DEFAULT_MAX_STEPS
 from ..sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
 from ..sim.steps import run_steps
+from .sticking import sticking_errors
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
 REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
@@ -72,11 +73,13 @@ class Reference(Record):
     ``converged`` when it is ≤ 1 % (:data:`REFERENCE_ACCEPTED`); ``onset_spread`` the spread of J_t over
     onset phases at the finest step, as the same fraction (0 where only the touching start was run), which
     must be ≤ 1 % too. ``rebound_agreement`` and ``rebound_spread`` are the same two for the rebound
-    velocity v′, as fractions of |v′(ref)|: ε's reference is converged when both are ≤ 1 %."""
+    velocity v′, as fractions of |v′(ref)|: ε's reference is converged when both are ≤ 1 %. ``stuck``: the
+    converged collision sticks (a cohesive law; every run of the reference stuck): v′(ref) = 0, an outcome,
+    converged."""
 
-    _fields = ("result", "dt", "agreement", "onset_spread", "rebound_agreement", "rebound_spread")
+    _fields = ("result", "dt", "agreement", "onset_spread", "rebound_agreement", "rebound_spread", "stuck")
     __slots__ = _fields
-    _defaults: ClassVar[dict] = {"onset_spread": 0.0, "rebound_agreement": 0.0, "rebound_spread": 0.0}
+    _defaults: ClassVar[dict] = {"onset_spread": 0.0, "rebound_agreement": 0.0, "rebound_spread": 0.0, "stuck": False}
 
     @property
     def converged(self) -> bool:
@@ -141,7 +144,7 @@ def reference_steps(law, tangential, pair, impacts, contact_time, *, contact_end
             spin_b=np.repeat([i.spin_b for i in impacts], per),
             onset_phase=np.tile(np.concatenate([np.zeros(levels.size), onsets]), n),
             contact_end=contact_end,
-            max_steps=int(levels[-1] * 4) + 1000,
+            max_steps=_reference_budget(law, impacts, times, levels[-1]),
         )
     ]
     friction = np.broadcast_to(np.asarray(tangential.friction, dtype=float), (n,))
@@ -175,9 +178,22 @@ def reference_steps(law, tangential, pair, impacts, contact_time, *, contact_end
         size = float(rebound[last]) or 1.0
         refs.append(
             Reference(ObliqueCollisions(**lane), float(times[k] / levels[last + 1]), float(agreement), spread,
-                      float(change) / size, float(rebound_spreads[k]) / size)
+                      float(change) / size, float(rebound_spreads[k]) / size, bool(by_impact["stuck"][k].all()))
         )  # fmt: skip
     return refs
+
+
+def _reference_budget(law, impacts, times, finest) -> int:
+    """The step budget of the references' lanes: four contact times at the finest step; for a cohesive law, as
+    long as a lane may run before it is called stuck (:data:`~dtcalc.sim.lanes.STICK_AFTER` times its estimate)."""
+    budget = int(finest * 4) + 1000
+    if law.cohesive:
+        from ..sim.lanes import STICK_AFTER
+
+        with np.errstate(all="ignore"):
+            estimate = np.asarray(law.duration(np.array([i.normal for i in impacts])), dtype=float) / times * finest
+        budget = max(budget, int(STICK_AFTER * (float(np.nanmax(estimate)) + 2.0)) + 1000)
+    return budget
 
 
 def normal_error(restitution_sim, normal_after_ref, normal_before):
@@ -465,6 +481,7 @@ class AngleJudge:
         self.coulomb = np.abs(float(tangential.friction) * j_n)  # μ·|J_n(ref)| per angle
         self.rebound_ref = np.array([r.rebound for r in refs]).reshape(-1, 2)  # v′(ref) per angle
         self.impulse_converged = np.array([r.converged for r in refs])  # α_t defined
+        self.ref_stuck = np.array([r.stuck for r in refs], dtype=bool)  # the converged collision sticks
         self.converged_by_angle = np.array([r.converged_for(self.criterion) for r in refs])  # the judged measure
         self.converged = bool(self.converged_by_angle.all())
         return self
@@ -473,6 +490,12 @@ class AngleJudge:
     def unconverged_angles(self) -> list[float]:
         """The angles whose reference did not converge: the judged measure is undefined there and not judged."""
         return [float(a) for a in self.angles[~self.converged_by_angle]]
+
+    @property
+    def stuck_angles(self) -> list[float]:
+        """The angles where the converged collision sticks: an outcome there, judged by whether the step under
+        test sticks too (see :func:`sticking_errors`)."""
+        return [float(a) for a in self.angles[self.ref_stuck]]
 
     def judge(self, dts, phases):
         return run_steps(self.judge_steps(dts, phases))
@@ -488,7 +511,7 @@ class AngleJudge:
             )
         ]  # fmt: skip
         judged_t = (self.ref_impulse != 0.0)[None, :, None]
-        ref_normal = self.ref_normal[None, :, None]
+        ref_normal = np.where(self.ref_stuck, 1.0, self.ref_normal)[None, :, None]  # (stuck: set below)
         restitution = result.restitution_sim.reshape(n_d, n_a, n_p)
         against_ref = np.abs(restitution - ref_normal) / np.abs(ref_normal) * 100.0  # (see normal_error)
         alpha = np.where(judged_t, against_ref, result.alpha.reshape(n_d, n_a, n_p))
@@ -502,6 +525,9 @@ class AngleJudge:
         size = np.hypot(ref_n, ref_t)
         epsilon = np.where(judged_t, change / np.where(size > 0, size, 1.0) * 100.0, alpha)  # head-on: ε = α
         epsilon = np.where(self.converged_by_angle[None, :, None] | (self.criterion != "rebound"), epsilon, 0.0)
+        stuck = result.stuck.reshape(n_d, n_a, n_p)
+        if stuck.any() or self.ref_stuck.any():
+            alpha, alpha_t, epsilon = sticking_errors(stuck, self.ref_stuck[None, :, None], alpha, alpha_t, epsilon)
         measure = epsilon if self.criterion == "rebound" else alpha_t
         by_angle = (np.maximum(alpha, measure) if self.normal else measure).max(axis=2)
         worst_angle = np.argmax(by_angle, axis=1)
@@ -514,12 +540,14 @@ class AngleJudge:
             alpha_t.max(axis=(1, 2)),
             epsilon.max(axis=(1, 2)),
             np.where(normal_governs & self.normal, "normal", self.criterion),
+            stuck.all(axis=2),
         )
 
 
 class Judgement(NamedTuple):
     """Per step of an :class:`AngleJudge`: the worst judged error, the angle where it is worst, the worst
-    α, α_t and ε on their own (%), and which measure governs (``normal``, ``rebound`` or ``coulomb``)."""
+    α, α_t and ε on their own (%), which measure governs (``normal``, ``rebound`` or ``coulomb``) and, per
+    angle, whether the collision at the step sticks at every onset (``sticks``; see :func:`sticking_errors`)."""
 
     worst: np.ndarray
     angle: np.ndarray
@@ -527,6 +555,7 @@ class Judgement(NamedTuple):
     alpha_tangential: np.ndarray
     rebound_error: np.ndarray
     measure: np.ndarray
+    sticks: np.ndarray | None = None
 
 
 def rigid_limit(pair: Pair, impact: Impact, restitution: float, friction: float) -> dict:
