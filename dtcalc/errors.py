@@ -36,7 +36,8 @@ class ExitStatus(enum.IntEnum):
     SIMULATION_FAILED = (
         3,
         "The simulation could not finish: the step budget (--max-steps) would be exceeded, or the state became "
-        "non-finite (a step far above the stability limit).",
+        "non-finite (a step far above the stability limit); or check's verdict of a pair is undefined (the "
+        "converged collision not found at more than a quarter of its impact angles).",
     )
     INTERRUPTED = 130, "Interrupted (Ctrl-C; 128 + SIGINT): files being written are removed, never left truncated."
 

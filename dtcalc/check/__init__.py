@@ -26,6 +26,7 @@ from ..decks.laws import PairCheck, pair_tangential, pairs_of, restitution_for
 from ..errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from ..models import tsuji_eta  # LAMMPS' damping tsuji η(e)
 from ..relations import DEFAULT_ERROR
+from ..sim.headon import DEFAULT_MAX_STEPS
 from .normal import first_of_each_kind, head_on_c_dts, normal_alpha, normal_kind, normal_simulation
 from .pairs import DeckPair, contact_time_of, contact_times_of, deck_pairs, estimate_velocity
 from .recommend import (
@@ -77,13 +78,14 @@ def judge_deck(
     share_sizes: bool = False,
     tangential_criterion: str = "rebound",
     angles=TANGENTIAL_ANGLES,
+    max_steps=DEFAULT_MAX_STEPS,
 ) -> DeckCheck:
     """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
     friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
     friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check.
     With ``share_sizes`` pairs of one law and material pair share one collision whatever their sizes, an
     approximation (see :func:`~.tangential.tangential_kind`); without, every pair's α_t is that of its own
-    collision."""
+    collision. ``max_steps`` is the step budget of one collision (the references' own are theirs)."""
     from ..studies import onset_phase_values
 
     refuse_not_yet_judged(deck)
@@ -93,13 +95,14 @@ def judge_deck(
     pairs = deck_pairs(deck, velocity, error)
     basis = np.array([p.paper_contact_time for p in pairs])  # what each pair's steps are fractions of
     tangential = TangentialHalf(
-        pairs, velocity, error, phases, basis, friction, share_sizes, tangential_criterion, angles
+        pairs, velocity, error, phases, basis, friction, share_sizes, tangential_criterion, angles, max_steps
     )
     work = _Stages(progress, 3 if tangential.kinds else 0, len(tangential.kinds) * KIND_LANE_STEPS)
     tangential.build_judges()
     firsts = first_of_each_kind(pairs)  # normal kind -> its first pair: one head-on solve per kind
 
-    head_on = [normal_simulation(pairs[i], velocity, error, phases) for i in firsts.values()]  # one per normal kind
+    # one head-on solve per normal kind
+    head_on = [normal_simulation(pairs[i], velocity, error, phases, max_steps) for i in firsts.values()]
     c_dts, (at_deck_step, tangential_solutions) = run_beside(
         head_on_c_dts, head_on, functools.partial(tangential.judge_and_solve, deck.timestep), bool(tangential.kinds)
     )
@@ -110,7 +113,7 @@ def judge_deck(
 
     c_accuracy = tangential.accuracy(tangential_solutions, normal_c_of)
     work.step()
-    alpha = normal_alpha(pairs, velocity, deck.timestep, phases)
+    alpha = normal_alpha(pairs, velocity, deck.timestep, phases, max_steps)
     at_step = tangential.judged_at(deck.timestep, at_deck_step)  # (judged, α_t, ε, governing angle, sticks) per pair
     work.step()
     rows = [

@@ -16,19 +16,20 @@ def paper_models() -> list[str]:
     return sorted(name for name in NORMAL_MODELS if NORMAL_MODELS[name].paper_fitted)
 
 
-def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases) -> np.ndarray:
+def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases, max_steps=None) -> np.ndarray:
     """α (eq 20) of every pair at ``step_dt``, worst onset (NaN where it sticks): a deck law on its own
     collision, against its converged restitution; the paper's pairs × onsets one engine call per model."""
     from ..models import power_law
     from ..sim.headon import collide
 
+    budget = {} if max_steps is None else {"max_steps": max_steps}  # (check --max-steps)
     out = np.zeros(len(pairs))
     out[[i for i, p in enumerate(pairs) if p.sticks]] = np.nan
     for i, p in enumerate(pairs):
         if p.reference is not None:  # a deck law: its own collision, against its converged restitution
             result = collide(
                 p.law, velocity, step_dt, integrator="verlet", onset_phase=phases, contact_end=p.check.contact_end,
-                target_restitution=p.reference,
+                target_restitution=p.reference, **budget,
             )  # fmt: skip
             out[i] = float(np.max(result.alpha))
     for model in paper_models():
@@ -38,7 +39,7 @@ def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases)
         fields = {name: np.repeat([float(getattr(pairs[i].law, name)) for i in idx], phases.size) for name in
                   ("stiffness", "damping", "effective_mass", "restitution")}  # fmt: skip
         law = power_law(model, fields["stiffness"], fields["damping"], fields["effective_mass"], fields["restitution"])
-        result = collide(law, velocity, step_dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)))
+        result = collide(law, velocity, step_dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)), **budget)
         out[idx] = result.alpha.reshape(len(idx), phases.size).max(axis=1)
     return out
 
@@ -59,7 +60,7 @@ def first_of_each_kind(pairs: list[DeckPair]) -> dict:
     return firsts
 
 
-def normal_simulation(pair: DeckPair, velocity: float, error: float, phases):
+def normal_simulation(pair: DeckPair, velocity: float, error: float, phases, max_steps=None):
     """The head-on collision of the pair's normal half, as ``solve`` takes it."""
     from ..studies import Simulation
     from ..studies.settings import SOLVE_INTEGRATOR
@@ -68,7 +69,7 @@ def normal_simulation(pair: DeckPair, velocity: float, error: float, phases):
     own = (dict(given_law=c.law, contact_end=c.contact_end) if c.law is not None
            else dict(restitution=c.restitution, stiffness=c.stiffness))  # fmt: skip
     return Simulation(model=c.model, pair=c.pair, integrator=SOLVE_INTEGRATOR, velocity=velocity, error=error,
-                      phases=phases, **own)  # fmt: skip
+                      phases=phases, **own, **({} if max_steps is None else {"max_steps": max_steps}))  # fmt: skip
 
 
 def head_on_c_dts(simulations) -> list:

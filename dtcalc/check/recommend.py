@@ -62,7 +62,9 @@ def recheck(recommended: float | None, judged_at, error: float) -> tuple[dict, l
         return {"dt": None, "lowered": 0, "passed": None, "worst": None}, None
     for lowered in range(RECHECK_MAX + 1):
         judged = judged_at(recommended)
-        worst = max(x for x in judged if x is not None)
+        worst = max((x for x in judged if x is not None), default=None)
+        if worst is None:  # no pair has a verdict (each sticks head-on or is undefined): nothing to check again
+            return {"dt": recommended, "lowered": 0, "passed": None, "worst": None}, judged
         if worst <= error or lowered == RECHECK_MAX:
             break
         recommended /= RECHECK_RATIO

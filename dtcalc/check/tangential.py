@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..decks.laws import PairCheck, pair_tangential
+from ..sim.headon import DEFAULT_MAX_STEPS
 from .pairs import DeckPair, contact_times_of
 
 TANGENTIAL_ANGLES = tuple(a for a in range(5, 90, 5))  # friction judged at the deck's step: 5, 10, …, 85°
@@ -81,9 +82,10 @@ class TangentialHalf:
 
     def __init__(
         self, pairs: list[DeckPair], velocity, error, phases, basis, friction: bool, share_sizes: bool,
-        criterion: str = "rebound", angles=TANGENTIAL_ANGLES,
+        criterion: str = "rebound", angles=TANGENTIAL_ANGLES, max_steps=DEFAULT_MAX_STEPS,
     ):  # fmt: skip
         self.pairs, self.velocity, self.error, self.phases, self.basis = pairs, velocity, error, phases, basis
+        self.max_steps = max_steps  # the step budget of one collision (check --max-steps)
         self.criterion, self.angles = criterion, tuple(float(a) for a in angles)
         self.missed_at: dict[tuple, tuple] = {}  # kind -> (angle, measure) where its scan's first step missed
         self.parts = [pair_tangential(p.check, p.law) if friction and not p.sticks else None for p in pairs]
@@ -116,7 +118,7 @@ class TangentialHalf:
             self.judges[key] = (
                 i, AngleJudge(p.law, self.laws[i], c.pair, self.velocity, self.angles, times, normal=False,
                               contact_end=c.contact_end, reference_phases=self.phases[::REFERENCE_PHASE_STRIDE],
-                              prepared=False, criterion=self.criterion)
+                              prepared=False, criterion=self.criterion, max_steps=self.max_steps)
             )  # fmt: skip
 
     def deck_steps(self, step_dt, key):
@@ -140,6 +142,7 @@ class TangentialHalf:
                 model=c.model, pair=c.pair, integrator="verlet", restitution=c.restitution, velocity=self.velocity,
                 stiffness=c.stiffness, error=self.error, contact_end=c.contact_end, phases=self.phases,
                 obliquity=Obliquity(friction=c.friction, criterion=self.criterion), given_law=c.law,
+                max_steps=self.max_steps,
             )  # fmt: skip
             solves.append(friction_solve_steps(
                 simulation, self.angles, judge=self.judges[key][1],

@@ -12,12 +12,14 @@ from ..decks import deck_text, read_deck
 from ..errors import ExitStatus
 from ..limits import RAYLEIGH_WARNING
 from ..output import render
+from ..sim.headon import DEFAULT_MAX_STEPS
 from . import Command
 from .console import Progress, alert, emit, quiet_option, warn_all
 from .params import (
     InputPath,
     Quantity,
     cannot_read,
+    count,
     error_option,
     format_option,
     parse_angles,
@@ -70,6 +72,13 @@ from .params import (
 )
 @rayleigh_limit_option("the deck's own check/timestep/gran fraction, else 0.4")
 @click.option(
+    "--max-steps",
+    type=count("max_steps"),
+    default=DEFAULT_MAX_STEPS,
+    show_default=True,
+    help="Budget of steps per collision; refused up front when the contact would need more.",
+)
+@click.option(
     "--exit-zero",
     is_flag=True,
     help="Exit 0 whenever the deck was judged, within --error or not (bad input still exits 2): "
@@ -92,8 +101,8 @@ from .params import (
 @format_option(DeckCheck)
 @quiet_option
 def check(
-    deck, velocity, error, friction, tangential_criterion, angles, share_sizes, rayleigh_limit, exit_zero, variables,
-    strict, fmt,
+    deck, velocity, error, friction, tangential_criterion, angles, share_sizes, rayleigh_limit, max_steps, exit_zero,
+    variables, strict, fmt,
 ):  # fmt: skip
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.
 
@@ -129,7 +138,7 @@ def check(
     with Progress("judging the pairs") as bar:
         result = check_deck(
             parsed, velocity=velocity, error=error, friction=friction, progress=bar, share_sizes=share_sizes,
-            tangential_criterion=tangential_criterion,
+            tangential_criterion=tangential_criterion, max_steps=max_steps,
             **({} if angles is None else {"angles": tuple(parse_angles(angles))}),
             rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
         )  # fmt: skip

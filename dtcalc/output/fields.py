@@ -187,6 +187,14 @@ FIELDS: dict[str, Field] = {
     "reference_converged": Field("the converged collision was found"),
     "references_converged": Field("the converged collision was found at every angle"),
     "unconverged_angles": Field("impact angles where the converged collision was not found", "", "°"),
+    "stuck_angles": Field(
+        "impact angles where the converged collision sticks (a cohesive law): an outcome, judged by whether the "
+        "step sticks too", "", "°"
+    ),
+    "stuck_angles_deck_step": Field(
+        "impact angles where the collision at the deck's step sticks at every onset (where this and stuck_angles "
+        "differ the step changes the outcome: ε = 100 %)", "", "°"
+    ),
     "tangential_shared_with": Field(
         "the pair whose collision α_t was simulated on, or null: its own (the same collision to a scale; with "
         "check --share-sizes, any of one law and material pair)"
@@ -267,7 +275,9 @@ FIELDS: dict[str, Field] = {
     "radius_a": Field("radius of body a", "R_a", "m", "mm"),
     "restitution_deck": Field("coefficient of restitution the deck gives"),
     "judged": Field(
-        "judged error max(α, ε) at the deck's step (α_t for ε with --tangential-criterion coulomb)", "", "%"
+        "judged error max(α, ε) at the deck's step (α_t for ε with --tangential-criterion coulomb); null where the "
+        "pair sticks head-on or its verdict is undefined (more than a quarter of its angles without a converged "
+        "collision)", "", "%"
     ),
     "dt_solved": Field("the pair's accuracy step (solved)", "", "s", "µs"),
     "alpha_recommended": Field("judged error at the recommended step", "", "%"),
