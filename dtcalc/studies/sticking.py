@@ -22,4 +22,28 @@ def sticking_errors(stuck, ref_stuck, alpha, alpha_t, epsilon):
     return tuple(np.where(changed, 100.0, np.where(both, 0.0, x)) for x in (alpha, alpha_t, epsilon))
 
 
-__all__ = ["sticking_errors"]
+def reference_budget(law, impacts, times, finest) -> int:
+    """The step budget of the references' lanes: four contact times at the finest step; for a cohesive law, as
+    long as a lane may run before it is called stuck (:data:`~dtcalc.sim.lanes.STICK_AFTER` times its estimate)."""
+    budget = int(finest * 4) + 1000
+    if law.cohesive:
+        from ..sim.lanes import STICK_AFTER
+
+        with np.errstate(all="ignore"):
+            estimate = np.asarray(law.duration(np.array([i.normal for i in impacts])), dtype=float) / times * finest
+        budget = max(budget, int(STICK_AFTER * (float(np.nanmax(estimate)) + 2.0)) + 1000)
+    return budget
+
+
+def outcome_errors(stuck, ref_stuck: bool, alpha, alpha_t, epsilon):
+    """α, α_t (None where undefined) and ε of one impact's lanes (``stuck`` per lane, None: none) against a
+    reference that sticks or not, by :func:`sticking_errors`; as given where nothing sticks."""
+    if not ref_stuck and (stuck is None or not np.any(stuck)):
+        return alpha, alpha_t, epsilon
+    stuck = np.zeros(np.shape(alpha), dtype=bool) if stuck is None else np.asarray(stuck)
+    judged_t = np.zeros(np.shape(alpha)) if alpha_t is None else alpha_t
+    alpha, judged_t, epsilon = sticking_errors(stuck, np.bool_(ref_stuck), alpha, judged_t, epsilon)
+    return alpha, None if alpha_t is None else judged_t, epsilon
+
+
+__all__ = ["outcome_errors", "reference_budget", "sticking_errors"]

@@ -35,7 +35,7 @@ from ..bodies import Impact, Pair
 from ..sim.headon import DEFAULT_MAX_STEPS
 from ..sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
 from ..sim.steps import run_steps
-from .sticking import sticking_errors
+from .sticking import outcome_errors, reference_budget, sticking_errors
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
 REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
@@ -73,9 +73,8 @@ class Reference(Record):
     ``converged`` when it is ≤ 1 % (:data:`REFERENCE_ACCEPTED`); ``onset_spread`` the spread of J_t over
     onset phases at the finest step, as the same fraction (0 where only the touching start was run), which
     must be ≤ 1 % too. ``rebound_agreement`` and ``rebound_spread`` are the same two for the rebound
-    velocity v′, as fractions of |v′(ref)|: ε's reference is converged when both are ≤ 1 %. ``stuck``: the
-    converged collision sticks (a cohesive law; every run of the reference stuck): v′(ref) = 0, an outcome,
-    converged."""
+    velocity v′, as fractions of |v′(ref)|: ε's reference is converged when both are ≤ 1 %. ``stuck``: every
+    run of the reference stuck (a cohesive law): v′(ref) = 0, an outcome, converged."""
 
     _fields = ("result", "dt", "agreement", "onset_spread", "rebound_agreement", "rebound_spread", "stuck")
     __slots__ = _fields
@@ -144,7 +143,7 @@ def reference_steps(law, tangential, pair, impacts, contact_time, *, contact_end
             spin_b=np.repeat([i.spin_b for i in impacts], per),
             onset_phase=np.tile(np.concatenate([np.zeros(levels.size), onsets]), n),
             contact_end=contact_end,
-            max_steps=_reference_budget(law, impacts, times, levels[-1]),
+            max_steps=reference_budget(law, impacts, times, levels[-1]),
         )
     ]
     friction = np.broadcast_to(np.asarray(tangential.friction, dtype=float), (n,))
@@ -181,19 +180,6 @@ def reference_steps(law, tangential, pair, impacts, contact_time, *, contact_end
                       float(change) / size, float(rebound_spreads[k]) / size, bool(by_impact["stuck"][k].all()))
         )  # fmt: skip
     return refs
-
-
-def _reference_budget(law, impacts, times, finest) -> int:
-    """The step budget of the references' lanes: four contact times at the finest step; for a cohesive law, as
-    long as a lane may run before it is called stuck (:data:`~dtcalc.sim.lanes.STICK_AFTER` times its estimate)."""
-    budget = int(finest * 4) + 1000
-    if law.cohesive:
-        from ..sim.lanes import STICK_AFTER
-
-        with np.errstate(all="ignore"):
-            estimate = np.asarray(law.duration(np.array([i.normal for i in impacts])), dtype=float) / times * finest
-        budget = max(budget, int(STICK_AFTER * (float(np.nanmax(estimate)) + 2.0)) + 1000)
-    return budget
 
 
 def normal_error(restitution_sim, normal_after_ref, normal_before):
@@ -422,9 +408,12 @@ def check(simulation, impact: Impact, dt: float, *, ref: Reference | None = None
     if impulse_ref == 0.0:  # nothing tangential (head-on without spin): eq 20's α, the head-on engine's own, and ε = α
         alpha_n = np.asarray(result.alpha)
         epsilon = alpha_n
+    elif ref.stuck:  # the converged collision sticks: its outcome against the lanes' (outcome_errors)
+        alpha_n = epsilon = np.zeros(np.shape(result.alpha))
     else:
         alpha_n = normal_error(result.restitution_sim, float(ref.result.normal_after[0]), impact.normal)
         epsilon = rebound_error(result.normal_after, result.tangential_after, ref.rebound)
+    alpha_n, alpha_t, epsilon = outcome_errors(result.stuck, ref.stuck, alpha_n, alpha_t, epsilon)
     criterion = simulation.obliquity.criterion if simulation.obliquity is not None else "rebound"
     return ObliqueCheck(pair, impact, result, ref, alpha_t, mu, tangential.sliding, alpha_n, spin, epsilon, criterion)
 
@@ -441,7 +430,7 @@ class AngleJudge:
     converged. ``contact_time`` is ΔT of the references'
     steps, or one per angle (``verify``'s: the contact time at each angle's normal speed). With
     ``reference_phases`` the finest reference step is run at those onsets too, and an angle where they
-    end on different branches is unconverged.
+    end on different branches is unconverged. An angle whose converged collision sticks is an outcome.
 
     ``judge(dts, phases)`` returns per step (a :class:`Judgement`): the worst max(α, ε) (ε alone with
     ``normal=False``; α_t for ``ε`` with the Coulomb criterion), the angle where it is worst, the worst α,
