@@ -264,3 +264,39 @@ def test_more_than_a_quarter_of_the_angles_left_out_makes_the_verdict_undefined(
     (pair,) = json.loads(half.stdout)["pairs"]
     assert pair["unconverged_angles"] == [20.0, 40.0] and pair["judged"] is None and pair["rebound_error"] is None
     assert "undefined" in half.stderr
+
+
+class _NeverEnding:
+    """Lanes whose contact never ends (the lane driver's protocol): each lane's stuck flag and step recorded."""
+
+    def __init__(self, n):
+        self.index = np.arange(n)
+        self.stuck_at = np.zeros(n, dtype=np.int64)
+        self._stuck = None
+
+    count = property(lambda self: self.index.size)
+    kick = drift = force = lambda self: None
+
+    def ended(self, step):
+        return None
+
+    def stick(self, mask):
+        self._stuck = mask
+
+    def finish(self, done, step):
+        assert self._stuck is not None and np.array_equal(done, self._stuck)  # (only stuck lanes end here)
+        self.stuck_at[self.index[done]] = step
+        self.index = self.index[~done]
+
+    def check_finite(self, step):
+        pass
+
+
+def test_the_lane_driver_drops_each_lane_that_outlasts_its_own_patience_and_runs_the_others_on():
+    from dtcalc.sim.lanes import STICK_AFTER, drive
+
+    lanes = _NeverEnding(3)
+    estimates = np.array([10.0, 40.0, 20.0])
+    drive(lanes, "verlet", max_steps=10**6, steps_needed=estimates, stick="jkr")  # (no exception: each lane sticks)
+    # a lane is stuck at the first step past STICK_AFTER times its own estimate, the others run on
+    assert list(lanes.stuck_at) == [int(STICK_AFTER * e) + 1 for e in estimates]
