@@ -203,7 +203,7 @@ def _judge_at(pairs: list[DeckPair], velocity, phases, tangential: TangentialHal
     sticks head-on or its verdict is undefined."""
 
     def judged_at(step_dt) -> list:
-        again = normal_alpha(pairs, velocity, step_dt, phases)
+        again = normal_alpha(pairs, velocity, step_dt, phases, tangential.max_steps)
         again_t, *_ = tangential.judged_at(step_dt)
         return [None if p.sticks or tangential.undefined(i) else max(float(again[i]), again_t[i] or 0.0)
                 for i, p in enumerate(pairs)]  # fmt: skip
