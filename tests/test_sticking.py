@@ -108,14 +108,15 @@ def test_a_liggghts_sjkr_deck_with_friction_is_judged_and_names_its_stuck_angles
 
 
 def test_a_step_that_changes_the_outcome_fails_at_that_angle(dtcalc, tmp_path):
-    # the DMT beads at a coarse step, a few steps per contact: where the step's collision sticks and the converged
-    # one does not (or the other way round), the step fails there, ε counted 100 %
-    pair, run = _check(dtcalc, tmp_path, LAMMPS_TWO_SPHERES.format(name="dmt", dt="1.2e-4"), "in.coarse")
+    # the DMT beads at a coarse step, about 5 steps per contact: at the edge between sticking and rebounding the
+    # step's collision rebounds where the converged one sticks; the step fails there, ε counted 100 %
+    pair, run = _check(dtcalc, tmp_path, LAMMPS_TWO_SPHERES.format(name="dmt", dt="6e-4"), "in.coarse")
+    assert pair["steps_per_contact"] < 6
     changed = set(pair["stuck_angles"]) ^ set(pair["stuck_angles_deck_step"])
-    if changed:  # (the verdict then is a failure of the step, by its definition)
-        assert pair["judged"] == 100.0 and pair["rebound_error"] == 100.0 and run.exit_code == 1
-    else:  # the same outcome everywhere: no angle is counted 100 %
-        assert pair["rebound_error"] < 100.0
+    assert changed and min(changed) >= min(pair["stuck_angles"]) - 5.0  # (at the edge, not head on)
+    assert pair["judged"] == 100.0 and pair["rebound_error"] == 100.0 and run.exit_code == 1
+    table = " ".join(dtcalc("check", str(tmp_path / "in.coarse"), "-q").stdout.split())
+    assert "changes the outcome at" in table and "counted as ε = 100 %" in table
 
 
 def test_the_check_has_a_step_budget_as_verify_and_solve_have(dtcalc, tmp_path):
