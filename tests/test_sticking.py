@@ -262,8 +262,10 @@ def test_more_than_a_quarter_of_the_angles_left_out_makes_the_verdict_undefined(
     (pair,) = json.loads(quarter.stdout)["pairs"]
     assert pair["unconverged_angles"] == [20.0] and pair["judged"] is not None
     assert half.exit_code == 3, half.stderr
-    (pair,) = json.loads(half.stdout)["pairs"]
+    data = json.loads(half.stdout)
+    (pair,) = data["pairs"]
     assert pair["unconverged_angles"] == [20.0, 40.0] and pair["judged"] is None and pair["rebound_error"] is None
+    assert data["passed"] is None  # (the deck's verdict is undefined with it)
     assert "undefined" in half.stderr
 
 

@@ -139,7 +139,10 @@ class DeckCheck(Record):
         return [row.label for row in self.rows if row.verdict_undefined]
 
     @property
-    def passed(self) -> bool:
+    def passed(self) -> bool | None:
+        """Whether every pair is within the target at the deck's step; None where a pair's verdict is undefined."""
+        if self.undefined:
+            return None
         return all(row.judged <= self.error for row in self.rows if row.judged is not None)
 
     @property

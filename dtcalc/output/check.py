@@ -114,6 +114,8 @@ def verdict_notes(result, time, t_unit: str, v_unit: str) -> list[str]:
         f"impact speed {result.velocity:.4g} {v_unit}: {result.velocity_source}.",
         f"{simulated}; the deck's step is within {result.error:g} % for every pair."
         if result.passed
+        else f"{simulated}; the verdict of {', '.join(result.undefined)} is undefined, so the deck's is too."
+        if result.passed is None
         else f"{simulated}; some pair exceeds {result.error:g} %.",
     ]
     if result.recommended_dt is None:
@@ -126,6 +128,8 @@ def verdict_notes(result, time, t_unit: str, v_unit: str) -> list[str]:
         rechecked = f", lowered {result.recheck['lowered']} × 0.5 % until every pair passed at it."
     elif result.recheck["passed"]:
         rechecked = "; checked again at it, every pair is within the target."
+    elif result.recheck["passed"] is None:
+        rechecked = "; no pair has a verdict to check again at it."
     else:
         rechecked = "; NOT every pair is within the target at it."
     notes.append(
