@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import shlex
 import subprocess
 
 import numpy as np
@@ -77,6 +78,13 @@ def _check(dtcalc, tmp_path, text, name, *extra):
     return pair, run
 
 
+def _verified(dtcalc, pair):
+    """What the pair's verify command prints (JSON): its judged error at the angle where it is worst."""
+    run = dtcalc(*shlex.split(pair["verify_command"])[1:], "-f", "json", "-q")
+    assert run.exit_code in (0, 1), run.stderr
+    return json.loads(run.stdout)
+
+
 def _assert_sticks_at_grazing_angles(pair):
     # head on the collision rebounds (judged), at grazing angles it sticks: the angles that stick are the
     # largest ones (the smallest normal speeds), a run up to 85°, and none of them is left out
@@ -96,6 +104,7 @@ def test_a_lammps_adhesive_two_sphere_deck_with_friction_is_judged_and_names_its
     # at the deck's fine step (over 200 steps per contact) the outcome is the converged one at every angle
     assert pair["steps_per_contact"] > 200 and pair["stuck_angles_deck_step"] == pair["stuck_angles"]
     assert pair["judged"] <= 5.0 and run.exit_code == 0
+    assert _verified(dtcalc, pair)["rebound_error"] == pytest.approx(pair["rebound_error"], rel=1e-9)
     table = dtcalc("check", str(tmp_path / f"in.{name}"), "-q")
     assert "converged collision sticks at" in " ".join(table.stdout.split())
 
@@ -115,6 +124,8 @@ def test_a_step_that_changes_the_outcome_fails_at_that_angle(dtcalc, tmp_path):
     changed = set(pair["stuck_angles"]) ^ set(pair["stuck_angles_deck_step"])
     assert changed and min(changed) >= min(pair["stuck_angles"]) - 5.0  # (at the edge, not head on)
     assert pair["judged"] == 100.0 and pair["rebound_error"] == 100.0 and run.exit_code == 1
+    verified = _verified(dtcalc, pair)  # (at the governing angle: the step's verify judges the outcome alike)
+    assert verified["angle"] == pair["governing_angle"] and verified["rebound_error"] == 100.0
     table = " ".join(dtcalc("check", str(tmp_path / "in.coarse"), "-q").stdout.split())
     assert "changes the outcome at" in table and "counted as ε = 100 %" in table
 
