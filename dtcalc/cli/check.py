@@ -120,8 +120,10 @@ def check(
     every pair passes at it.
     Physics that cannot be judged (non-spherical particles, sizes that change) is refused with its
     file and line; a command dtcalc does not know is warned about (--strict: refused). lj decks are
-    judged in their own units. Exit 0 when every pair is within --error, 1 when not (0 with
-    --exit-zero, unless no pair has a step within --error at all). --format lammps prints the
+    judged in their own units. A cohesive pair whose collision sticks at grazing angles is judged by
+    the outcome there (the step under test must stick too). Exit 0 when every pair is within --error,
+    1 when not (0 with --exit-zero, unless no pair has a step within --error at all), 3 when a pair's
+    verdict is undefined (no converged collision at more than a quarter of its angles). --format lammps prints the
     timestep line to use, --format value the recommended step in seconds alone.
     """
     if deck == "-":
