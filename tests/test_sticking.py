@@ -10,8 +10,10 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import shlex
 import subprocess
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -38,13 +40,22 @@ set             atom 1 vx 0.05
 set             atom 2 vx -0.05
 
 pair_style      granular
-pair_coeff      * * {name} 1e7 0.5 0.3 0.5 tangential mindlin NULL 1.0 0.5 damping tsuji
+pair_coeff      * * {name} {coefficients}
 
 timestep        {dt}
 fix             1 all nve/sphere
 thermo          100
 run             20000
 """
+TSUJI = "1e7 0.5 0.3 0.5 tangential mindlin NULL 1.0 0.5 damping tsuji"
+# LAMMPS 2025 refuses tsuji damping on a cohesive normal model (src/GRANULAR/granular_model.cpp: "Cannot use tsuji
+# model with a cohesive normal model"): its run takes mass_velocity damping, e ≈ 0.34
+MASS_VELOCITY = "1e7 800 0.3 0.5 tangential mindlin NULL 1.0 0.5 damping mass_velocity"
+
+
+def _two_spheres(name, dt="1.0e-6", coefficients=TSUJI):
+    return LAMMPS_TWO_SPHERES.format(name=name, dt=dt, coefficients=coefficients)
+
 
 SJKR_POWDER = """# Cohesive powder, LIGGGHTS cohesion sjkr, with friction
 units si
@@ -99,7 +110,7 @@ def _assert_sticks_at_grazing_angles(pair):
 def test_a_lammps_adhesive_two_sphere_deck_with_friction_is_judged_and_names_its_stuck_angles(
     dtcalc, tmp_path, name
 ):
-    pair, run = _check(dtcalc, tmp_path, LAMMPS_TWO_SPHERES.format(name=name, dt="1.0e-6"), f"in.{name}")
+    pair, run = _check(dtcalc, tmp_path, _two_spheres(name), f"in.{name}")
     _assert_sticks_at_grazing_angles(pair)
     # at the deck's fine step (over 200 steps per contact) the outcome is the converged one at every angle
     assert pair["steps_per_contact"] > 200 and pair["stuck_angles_deck_step"] == pair["stuck_angles"]
@@ -119,7 +130,7 @@ def test_a_liggghts_sjkr_deck_with_friction_is_judged_and_names_its_stuck_angles
 def test_a_step_that_changes_the_outcome_fails_at_that_angle(dtcalc, tmp_path):
     # the DMT beads at a coarse step, about 5 steps per contact: at the edge between sticking and rebounding the
     # step's collision rebounds where the converged one sticks; the step fails there, ε counted 100 %
-    pair, run = _check(dtcalc, tmp_path, LAMMPS_TWO_SPHERES.format(name="dmt", dt="6e-4"), "in.coarse")
+    pair, run = _check(dtcalc, tmp_path, _two_spheres("dmt", dt="6e-4"), "in.coarse")
     assert pair["steps_per_contact"] < 6
     changed = set(pair["stuck_angles"]) ^ set(pair["stuck_angles_deck_step"])
     assert changed and min(changed) >= min(pair["stuck_angles"]) - 5.0  # (at the edge, not head on)
@@ -163,10 +174,16 @@ def _oblique_spheres(speed, angle, radius, gap=1e-9):
     return [((-radius - gap, 0.0), v), ((radius + gap, 0.0), (-v[0], -v[1]))]
 
 
+LMP_2025 = Path(os.environ.get("DTCALC_LAMMPS_2025", "/nonexistent/lmp"))  # (as tests/test_lammps_2025.py)
+
+
 def _engine_gap(binary, tmp_path, deck, name):
     """Run ``deck`` in the engine; the surfaces' gap it printed at the end (m; < 0: still in contact)."""
     (tmp_path / name).write_text(deck)
-    subprocess.run([binary, "-in", name, "-log", "none", "-screen", "none"], cwd=tmp_path, env=ENGINE_ENV,
+    env = ENGINE_ENV
+    if Path(binary) == LMP_2025:  # (its venv's lib/ for MPICH's libmpi)
+        env = {**ENGINE_ENV, "LD_LIBRARY_PATH": f"{LMP_2025.parent.parent / 'lib'}:{env.get('LD_LIBRARY_PATH', '')}"}
+    subprocess.run([str(binary), "-in", name, "-log", "none", "-screen", "none"], cwd=tmp_path, env=env,
                    check=True, timeout=300)  # fmt: skip
     return float((tmp_path / f"{name}.gap").read_text().split()[-1])
 
@@ -221,14 +238,28 @@ def _stuck_and_rebounding(pair):
 def test_lammps_keeps_in_contact_where_dtcalc_says_it_sticks_and_parts_where_it_rebounds(
     dtcalc, tmp_path, name
 ):
-    pair, _ = _check(dtcalc, tmp_path, LAMMPS_TWO_SPHERES.format(name=name, dt="1.0e-6"), f"in.{name}")
+    _assert_lammps_agrees(dtcalc, tmp_path, name, LMP, TSUJI)
+
+
+@pytest.mark.lammps
+@pytest.mark.slow
+@pytest.mark.skipif(not LMP_2025.is_file(), reason=f"LAMMPS 2025 NOT INSTALLED ({LMP_2025}): no cross-check")
+@pytest.mark.parametrize("name", ["dmt", "jkr"])
+def test_lammps_2025_keeps_in_contact_where_dtcalc_says_it_sticks_and_parts_where_it_rebounds(
+    dtcalc, tmp_path, name
+):
+    _assert_lammps_agrees(dtcalc, tmp_path, name, LMP_2025, MASS_VELOCITY)
+
+
+def _assert_lammps_agrees(dtcalc, tmp_path, name, binary, coefficients):
+    pair, _ = _check(dtcalc, tmp_path, _two_spheres(name, coefficients=coefficients), f"in.{name}")
     sticks, rebounds = _stuck_and_rebounding(pair)
     dt = pair["contact_time"] / 400
     steps = int(LONG_AFTER * pair["contact_time"] / dt)
-    law = f"{name} 1e7 0.5 0.3 0.5 tangential mindlin NULL 1.0 0.5 damping tsuji"
+    law = f"{name} {coefficients}"
     for angle, stays in ((sticks, True), (rebounds, False), (5.0, False)):
         deck = _lammps_deck(law, 0.005, 2500.0, 0.1, angle, dt, steps, f"in.{angle:g}")
-        gap = _engine_gap(LMP, tmp_path, deck, f"in.{angle:g}")
+        gap = _engine_gap(binary, tmp_path, deck, f"in.{angle:g}")
         assert (gap < 0) is stays, (angle, gap)
 
 
