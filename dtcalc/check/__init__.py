@@ -26,6 +26,7 @@ from ..decks.laws import PairCheck, pair_tangential, pairs_of, restitution_for
 from ..errors import BadInputFile, BodiesStick, InvalidInput, NonFiniteState, OutOfNumericRange, StepBudgetExceeded
 from ..models import tsuji_eta  # LAMMPS' damping tsuji η(e)
 from ..relations import DEFAULT_ERROR
+from ..sim.headon import DEFAULT_MAX_STEPS
 from ..sim.steps import Meter
 from .breakdown import NoSuchPair, pair_angles, pair_index
 from .normal import first_of_each_kind, head_on_c_dts, normal_alpha, normal_kind, normal_simulation
@@ -84,13 +85,15 @@ def judge_deck(
     tangential_criterion: str = "rebound",
     angles=TANGENTIAL_ANGLES,
     pair: str | None = None,
+    max_steps=DEFAULT_MAX_STEPS,
 ) -> DeckCheck:
     """Judge the deck's step for every pair: α (one vectorised engine call per model), α_t with the deck's
     friction (one batch per shared dimensionless collision), the accuracy step of each pair (``solve``,
     friction-aware), the recommended step min(accuracy, F·T_R, stability limit, skin test) and its re-check.
     With ``share_sizes`` pairs of one law and material pair share one collision whatever their sizes, an
     approximation (see :func:`~.tangential.tangential_kind`); without, every pair's α_t is that of its own
-    collision. ``pair`` (a label, ``A-B``) adds that pair's verdict angle by angle (:mod:`.breakdown`)."""
+    collision. ``pair`` (a label, ``A-B``) adds that pair's verdict angle by angle (:mod:`.breakdown`);
+    ``max_steps`` is the step budget of one collision (the references' own are theirs)."""
     from ..studies import onset_phase_values
 
     refuse_not_yet_judged(deck)
@@ -101,14 +104,15 @@ def judge_deck(
     chosen = None if pair is None else pair_index(pairs, pair)
     basis = np.array([p.paper_contact_time for p in pairs])  # what each pair's steps are fractions of
     tangential = TangentialHalf(
-        pairs, velocity, error, phases, basis, friction, share_sizes, tangential_criterion, angles
+        pairs, velocity, error, phases, basis, friction, share_sizes, tangential_criterion, angles, max_steps
     )
     tangential.build_judges()
     firsts = first_of_each_kind(pairs)  # normal kind -> its first pair: one head-on solve per kind
     work = None if progress is None else estimated_work(pairs, deck.timestep, phases, firsts, tangential)
     meter = None if progress is None else Meter(progress, work)
 
-    head_on = [normal_simulation(pairs[i], velocity, error, phases) for i in firsts.values()]  # one per normal kind
+    # one head-on solve per normal kind
+    head_on = [normal_simulation(pairs[i], velocity, error, phases, max_steps) for i in firsts.values()]
     c_dts, (at_deck_step, tangential_solutions) = run_beside(
         head_on_c_dts, head_on, functools.partial(tangential.judge_and_solve, deck.timestep, meter),
         bool(tangential.kinds), meter, len(firsts) * HEAD_ON_SOLVE_LANE_STEPS,
@@ -119,8 +123,8 @@ def judge_deck(
         return None if pairs[i].sticks else solved[normal_kind(i, pairs[i])]
 
     c_accuracy = tangential.accuracy(tangential_solutions, normal_c_of)
-    alpha = normal_alpha(pairs, velocity, deck.timestep, phases, meter)
-    at_step = tangential.judged_at(deck.timestep, at_deck_step)  # (judged, α_t, ε, governing angle) per pair
+    alpha = normal_alpha(pairs, velocity, deck.timestep, phases, max_steps, meter)
+    at_step = tangential.judged_at(deck.timestep, at_deck_step)  # (judged, α_t, ε, governing angle, sticks) per pair
     rows = [
         _row(i, p, deck, velocity, onset_phases, alpha, at_step, tangential,
              c_accuracy[tangential.kind_of[i]] if tangential.judged(i) else normal_c_of(i))
@@ -177,10 +181,11 @@ def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangentia
     """The :class:`PairRow` of the pair ``p`` (index ``i``): its figures, its verdicts at the deck's step and
     its accuracy step (``c_dt`` times its contact time); its α at the recommended step comes later."""
     c, dt = p.check, deck.timestep
-    worst_t, alpha_t, epsilon, governing_t = at_step
+    worst_t, alpha_t, epsilon, governing_t, sticks_at_step = at_step
     rep = tangential.shared_with(i)
     defined = tangential.converged(i)
-    judged = None if p.sticks else max(float(alpha[i]), worst_t[i] or 0.0)
+    undefined = tangential.undefined(i)  # more than a quarter of its angles left out: no verdict
+    judged = None if p.sticks or undefined else max(float(alpha[i]), worst_t[i] or 0.0)
     own_t = tangential.judged(i) and rep == i  # α_t simulated on its own collision: the oblique command
     row_alpha = None if p.sticks else float(alpha[i])
     return PairRow(
@@ -204,7 +209,8 @@ def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangentia
         governing_measure=None if p.sticks else (tangential.criterion if (worst_t[i] or 0.0) > alpha[i] else "normal"),
         governing_angle=governing_t.get(i) if defined else None,
         missed_at=tangential.missed_at.get(tangential.kind_of.get(i)) if c_dt is None else None,
-        **_accuracy_governed_by(i, p, tangential, c_dt),
+        stuck_angles=tangential.stuck_angles(i), stuck_angles_deck_step=sticks_at_step.get(i, []),
+        verdict_undefined=undefined, **_accuracy_governed_by(i, p, tangential, c_dt),
     )  # fmt: skip
 
 
@@ -217,12 +223,14 @@ def _accuracy_governed_by(i: int, p: DeckPair, tangential: TangentialHalf, c_dt)
 
 
 def _judge_at(pairs: list[DeckPair], velocity, phases, tangential: TangentialHalf, meter=None):
-    """The judged α of every pair at a step: max(α, α_t), None where the pair sticks."""
+    """The judged α of every pair at a step: max(α, ε) (α_t by the Coulomb criterion), None where the pair
+    sticks head-on or its verdict is undefined."""
 
     def judged_at(step_dt) -> list:
-        again = normal_alpha(pairs, velocity, step_dt, phases, meter)
+        again = normal_alpha(pairs, velocity, step_dt, phases, tangential.max_steps, meter)
         again_t, *_ = tangential.judged_at(step_dt, meter=meter)
-        return [None if p.sticks else max(float(again[i]), again_t[i] or 0.0) for i, p in enumerate(pairs)]
+        return [None if p.sticks or tangential.undefined(i) else max(float(again[i]), again_t[i] or 0.0)
+                for i, p in enumerate(pairs)]  # fmt: skip
 
     return judged_at
 

@@ -72,7 +72,7 @@ def pair_angles(i: int, pairs, tangential, velocity, phases, dt: float, dt_recom
     from .normal import normal_alpha
 
     steps = [dt] if dt_recommended is None else [dt, dt_recommended]
-    head_on = [float(normal_alpha([pairs[i]], velocity, s, phases)[0]) for s in steps]
+    head_on = [float(normal_alpha([pairs[i]], velocity, s, phases, tangential.max_steps)[0]) for s in steps]
     sticks = pairs[i].sticks
     rows = [] if sticks else [_row(0.0, True, _head_on(head_on[0]), _head_on(head_on[1]) if len(steps) > 1 else None)]
     if tangential.judged(i) and not sticks:

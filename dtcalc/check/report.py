@@ -5,7 +5,7 @@ warnings of the deck's values (its skin, its overlaps, the pairs that stick)."""
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .._record import Record
 from ..decks import Deck
@@ -48,6 +48,9 @@ class PairRow:
     governing_measure: str | None = None  # the error that governs at the deck's step: normal, rebound or coulomb
     governing_angle: float | None = None  # the angle where its judged tangential error is worst
     missed_at: tuple | None = None  # (angle, measure) where its friction scan's smallest step missed: not JSON
+    stuck_angles: list = field(default_factory=list)  # the angles where its converged collision sticks
+    stuck_angles_deck_step: list = field(default_factory=list)  # … where its collision at the deck's step sticks
+    verdict_undefined: bool = False  # more than a quarter of its angles left out (no converged reference)
     accuracy_governing_angle: float | None = None  # the angle that set its accuracy step (0: head on)
     accuracy_governing_measure: str | None = None  # the measure that set it: normal (α), rebound (ε) or coulomb (α_t)
 
@@ -72,8 +75,8 @@ PAIR_KEYS = (
     "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
     "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
     "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with", "sticks",
-    "rebound_error", "tangential_criterion", "governing_measure", "governing_angle", "accuracy_governing_angle",
-    "accuracy_governing_measure",
+    "rebound_error", "tangential_criterion", "governing_measure", "governing_angle", "stuck_angles",
+    "stuck_angles_deck_step", "accuracy_governing_angle", "accuracy_governing_measure",
 )  # fmt: skip  # the JSON keys of a pair, in their order
 
 
@@ -134,7 +137,15 @@ class DeckCheck(Record):
         ]
 
     @property
-    def passed(self) -> bool:
+    def undefined(self) -> list[str]:
+        """The pairs whose verdict is undefined: more than a quarter of their angles left out."""
+        return [row.label for row in self.rows if row.verdict_undefined]
+
+    @property
+    def passed(self) -> bool | None:
+        """Whether every pair is within the target at the deck's step; None where a pair's verdict is undefined."""
+        if self.undefined:
+            return None
         return all(row.judged <= self.error for row in self.rows if row.judged is not None)
 
     @property

@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..decks.laws import PairCheck, pair_tangential
+from ..sim.headon import DEFAULT_MAX_STEPS
 from .pairs import DeckPair, contact_times_of
 
 TANGENTIAL_ANGLES = tuple(a for a in range(5, 90, 5))  # friction judged at the deck's step: 5, 10, …, 85°
@@ -17,6 +18,7 @@ CHECK_SAFE_BELOW = (
 SCAN_ROUNDS = 6  # the rounds of a kind's friction scan, about (for the progress bar's estimate)
 CHECK_SCAN_BATCH = 8  # the friction scans of all kinds go 8 grid points a round (a round is one engine call)
 REFERENCE_PHASE_STRIDE = 4  # every 4th judged onset phase is run at the reference's finest step too
+UNDEFINED_FROM = 4  # more than 1/4 of the angles left out (reference not converged): the pair's verdict is undefined
 
 
 def _significant(x: float) -> float:
@@ -80,9 +82,10 @@ class TangentialHalf:
 
     def __init__(
         self, pairs: list[DeckPair], velocity, error, phases, basis, friction: bool, share_sizes: bool,
-        criterion: str = "rebound", angles=TANGENTIAL_ANGLES,
+        criterion: str = "rebound", angles=TANGENTIAL_ANGLES, max_steps=DEFAULT_MAX_STEPS,
     ):  # fmt: skip
         self.pairs, self.velocity, self.error, self.phases, self.basis = pairs, velocity, error, phases, basis
+        self.max_steps = max_steps  # the step budget of one collision (check --max-steps)
         self.criterion, self.angles = criterion, tuple(float(a) for a in angles)
         self.missed_at: dict[tuple, tuple] = {}  # kind -> (angle, measure) where its scan's first step missed
         self.governed_by: dict[tuple, tuple] = {}  # kind -> (angle, measure) that set its accuracy step
@@ -116,7 +119,7 @@ class TangentialHalf:
             self.judges[key] = (
                 i, AngleJudge(p.law, self.laws[i], c.pair, self.velocity, self.angles, times, normal=False,
                               contact_end=c.contact_end, reference_phases=self.phases[::REFERENCE_PHASE_STRIDE],
-                              prepared=False, criterion=self.criterion)
+                              prepared=False, criterion=self.criterion, max_steps=self.max_steps)
             )  # fmt: skip
 
     def deck_steps(self, step_dt, key):
@@ -154,6 +157,7 @@ class TangentialHalf:
                 model=c.model, pair=c.pair, integrator="verlet", restitution=c.restitution, velocity=self.velocity,
                 stiffness=c.stiffness, error=self.error, contact_end=c.contact_end, phases=self.phases,
                 obliquity=Obliquity(friction=c.friction, criterion=self.criterion), given_law=c.law,
+                max_steps=self.max_steps,
             )  # fmt: skip
             solves.append(friction_solve_steps(
                 simulation, self.angles, judge=self.judges[key][1],
@@ -191,9 +195,21 @@ class TangentialHalf:
             return []
         return self.judges[self.kind_of[i]][1].unconverged_angles or []
 
+    def stuck_angles(self, i: int) -> list:
+        """The angles where the pair's converged collision sticks (a cohesive law): outcomes, not left out."""
+        if not self.judged(i):
+            return []
+        return self.judges[self.kind_of[i]][1].stuck_angles
+
     def converged(self, i: int) -> bool:
-        """Whether the pair's judged tangential error is defined: its reference converged at one angle at least."""
-        return self.judged(i) and len(self.unconverged(i)) < len(self.angles)
+        """Whether the pair's judged tangential error is defined: its reference converged at three quarters of
+        the angles at least (an angle left out is not a pass: where more are, the verdict is undefined)."""
+        return self.judged(i) and UNDEFINED_FROM * len(self.unconverged(i)) <= len(self.angles)
+
+    def undefined(self, i: int) -> bool:
+        """Whether the pair's verdict is undefined: its friction judged, but more than a quarter of the angles
+        left out (their reference did not converge)."""
+        return self.judged(i) and not self.converged(i)
 
     def shared_with(self, i: int) -> int:
         """The index of the pair whose collision gives the pair's α_t (its kind's first; itself if none)."""
@@ -201,14 +217,15 @@ class TangentialHalf:
 
     def judged_at(self, step_dt, judged=None, meter=None):
         """Per pair at ``step_dt`` (None where not judged): the judged measure (ε, or α_t by the Coulomb
-        criterion) worst over the angles and onsets, α_t and ε on their own, and the angle where the judged one
-        is worst (from each kind's ``judged`` there where given)."""
+        criterion) worst over the angles and onsets, α_t and ε on their own, the angle where the judged one
+        is worst (from each kind's ``judged`` there where given) and the angles where the collision at the step
+        sticks at every onset (a cohesive law)."""
         from ..sim.steps import run_together
 
         worst = [None] * len(self.pairs)
         alpha_t = [None] * len(self.pairs)
         epsilon = [None] * len(self.pairs)
-        angle = {}
+        angle, sticks = {}, {}
         if judged is None:  # every kind's lanes in shared engine calls
             judged = run_together(
                 (_judged_once(self.judges[key][1], self.deck_steps(step_dt, key), self.phases) for key in self.kinds),
@@ -218,7 +235,9 @@ class TangentialHalf:
             for k, i in enumerate(idx):
                 worst[i], angle[i] = float(judgement.worst[k]), float(judgement.angle[k])
                 alpha_t[i], epsilon[i] = float(judgement.alpha_tangential[k]), float(judgement.rebound_error[k])
-        return worst, alpha_t, epsilon, angle
+                if judgement.sticks is not None:
+                    sticks[i] = [a for a, stuck in zip(self.angles, judgement.sticks[k], strict=True) if stuck]
+        return worst, alpha_t, epsilon, angle, sticks
 
 
 def _judged_once(judge, dts, phases):

@@ -12,12 +12,14 @@ from ..decks import deck_text, read_deck
 from ..errors import ExitStatus
 from ..limits import RAYLEIGH_WARNING
 from ..output import render
+from ..sim.headon import DEFAULT_MAX_STEPS
 from . import Command
 from .console import Progress, alert, emit, quiet_option, warn_all
 from .params import (
     InputPath,
     Quantity,
     cannot_read,
+    count,
     error_option,
     format_option,
     parse_angles,
@@ -77,6 +79,13 @@ from .params import (
 )
 @rayleigh_limit_option("the deck's own check/timestep/gran fraction, else 0.4")
 @click.option(
+    "--max-steps",
+    type=count("max_steps"),
+    default=DEFAULT_MAX_STEPS,
+    show_default=True,
+    help="Budget of steps per collision; refused up front when the contact would need more.",
+)
+@click.option(
     "--exit-zero",
     is_flag=True,
     help="Exit 0 whenever the deck was judged, within --error or not (bad input still exits 2): "
@@ -99,8 +108,8 @@ from .params import (
 @format_option(DeckCheck)
 @quiet_option
 def check(
-    deck, velocity, error, friction, tangential_criterion, angles, pair, share_sizes, rayleigh_limit, exit_zero,
-    variables, strict, fmt,
+    deck, velocity, error, friction, tangential_criterion, angles, pair, share_sizes, rayleigh_limit, max_steps,
+    exit_zero, variables, strict, fmt,
 ):  # fmt: skip
     """Judge the time step of a LIGGGHTS or LAMMPS input deck, for every pair of particle classes and walls.
 
@@ -118,11 +127,13 @@ def check(
     every pair passes at it.
     Physics that cannot be judged (non-spherical particles, sizes that change) is refused with its
     file and line; a command dtcalc does not know is warned about (--strict: refused). lj decks are
-    judged in their own units: every time and step in τ, lengths in σ, speeds in σ/τ. Exit 0 when
-    every pair is within --error, 1 when not (0 with --exit-zero, unless no pair has a step within
-    --error at all). --format lammps prints the timestep line to use, --format liggghts that line
-    and a fix check/timestep/gran line at the recommended step's own fractions, --format value the
-    recommended step alone (in s; an lj deck's in τ).
+    judged in their own units: every time and step in τ, lengths in σ, speeds in σ/τ. A cohesive
+    pair whose collision sticks at grazing angles is judged by the outcome there (the step under test
+    must stick too). Exit 0 when every pair is within --error, 1 when not (0 with --exit-zero, unless
+    no pair has a step within --error at all), 3 when a pair's verdict is undefined (no converged
+    collision at more than a quarter of its angles). --format lammps prints the timestep line to use,
+    --format liggghts that line and a fix check/timestep/gran line at the recommended step's own
+    fractions, --format value the recommended step alone (in s; an lj deck's in τ).
     """
     if deck == "-":
         data = sys.stdin.buffer.read()
@@ -138,7 +149,7 @@ def check(
     with Progress("judging the pairs") as bar:
         result = check_deck(
             parsed, velocity=velocity, error=error, friction=friction, progress=bar, share_sizes=share_sizes,
-            tangential_criterion=tangential_criterion, pair=pair,
+            tangential_criterion=tangential_criterion, pair=pair, max_steps=max_steps,
             **({} if angles is None else {"angles": tuple(parse_angles(angles))}),
             rayleigh_limit=DECK_FRACTION if rayleigh_limit is None else rayleigh_limit_value(rayleigh_limit),
         )  # fmt: skip
@@ -160,6 +171,12 @@ def check(
             "error is undefined there and was not judged"
         )
     emit(render(result, fmt))
+    if result.undefined:  # an angle left out is not a pass: no verdict (exit 3, --exit-zero too)
+        alert(
+            f"the verdict of {', '.join(result.undefined)} is undefined: the converged collision was not found at "
+            "more than a quarter of its impact angles"
+        )
+        return ExitStatus.SIMULATION_FAILED
     if result.recommended_dt is None:  # nothing to write into a deck: a script must not go on (--exit-zero too)
         alert(
             f"no timestep to recommend: {'; '.join(result.unsolved)} stay above {result.error:g} % at every step "

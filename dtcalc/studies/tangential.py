@@ -35,6 +35,7 @@ from ..bodies import Impact, Pair
 from ..sim.headon import DEFAULT_MAX_STEPS
 from ..sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
 from ..sim.steps import run_steps
+from .sticking import outcome_errors, reference_budget, sticking_errors
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
 REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
@@ -72,11 +73,12 @@ class Reference(Record):
     ``converged`` when it is ≤ 1 % (:data:`REFERENCE_ACCEPTED`); ``onset_spread`` the spread of J_t over
     onset phases at the finest step, as the same fraction (0 where only the touching start was run), which
     must be ≤ 1 % too. ``rebound_agreement`` and ``rebound_spread`` are the same two for the rebound
-    velocity v′, as fractions of |v′(ref)|: ε's reference is converged when both are ≤ 1 %."""
+    velocity v′, as fractions of |v′(ref)|: ε's reference is converged when both are ≤ 1 %. ``stuck``: every
+    run of the reference stuck (a cohesive law): v′(ref) = 0, an outcome, converged."""
 
-    _fields = ("result", "dt", "agreement", "onset_spread", "rebound_agreement", "rebound_spread")
+    _fields = ("result", "dt", "agreement", "onset_spread", "rebound_agreement", "rebound_spread", "stuck")
     __slots__ = _fields
-    _defaults: ClassVar[dict] = {"onset_spread": 0.0, "rebound_agreement": 0.0, "rebound_spread": 0.0}
+    _defaults: ClassVar[dict] = {"onset_spread": 0.0, "rebound_agreement": 0.0, "rebound_spread": 0.0, "stuck": False}
 
     @property
     def converged(self) -> bool:
@@ -141,7 +143,7 @@ def reference_steps(law, tangential, pair, impacts, contact_time, *, contact_end
             spin_b=np.repeat([i.spin_b for i in impacts], per),
             onset_phase=np.tile(np.concatenate([np.zeros(levels.size), onsets]), n),
             contact_end=contact_end,
-            max_steps=int(levels[-1] * 4) + 1000,
+            max_steps=reference_budget(law, impacts, times, levels[-1]),
         )
     ]
     friction = np.broadcast_to(np.asarray(tangential.friction, dtype=float), (n,))
@@ -175,7 +177,7 @@ def reference_steps(law, tangential, pair, impacts, contact_time, *, contact_end
         size = float(rebound[last]) or 1.0
         refs.append(
             Reference(ObliqueCollisions(**lane), float(times[k] / levels[last + 1]), float(agreement), spread,
-                      float(change) / size, float(rebound_spreads[k]) / size)
+                      float(change) / size, float(rebound_spreads[k]) / size, bool(by_impact["stuck"][k].all()))
         )  # fmt: skip
     return refs
 
@@ -406,9 +408,12 @@ def check(simulation, impact: Impact, dt: float, *, ref: Reference | None = None
     if impulse_ref == 0.0:  # nothing tangential (head-on without spin): eq 20's α, the head-on engine's own, and ε = α
         alpha_n = np.asarray(result.alpha)
         epsilon = alpha_n
+    elif ref.stuck:  # the converged collision sticks: its outcome against the lanes' (outcome_errors)
+        alpha_n = epsilon = np.zeros(np.shape(result.alpha))
     else:
         alpha_n = normal_error(result.restitution_sim, float(ref.result.normal_after[0]), impact.normal)
         epsilon = rebound_error(result.normal_after, result.tangential_after, ref.rebound)
+    alpha_n, alpha_t, epsilon = outcome_errors(result.stuck, ref.stuck, alpha_n, alpha_t, epsilon)
     criterion = simulation.obliquity.criterion if simulation.obliquity is not None else "rebound"
     return ObliqueCheck(pair, impact, result, ref, alpha_t, mu, tangential.sliding, alpha_n, spin, epsilon, criterion)
 
@@ -425,7 +430,7 @@ class AngleJudge:
     converged. ``contact_time`` is ΔT of the references'
     steps, or one per angle (``verify``'s: the contact time at each angle's normal speed). With
     ``reference_phases`` the finest reference step is run at those onsets too, and an angle where they
-    end on different branches is unconverged.
+    end on different branches is unconverged. An angle whose converged collision sticks is an outcome.
 
     ``judge(dts, phases)`` returns per step (a :class:`Judgement`): the worst max(α, ε) (ε alone with
     ``normal=False``; α_t for ``ε`` with the Coulomb criterion), the angle where it is worst, the worst α,
@@ -465,6 +470,7 @@ class AngleJudge:
         self.coulomb = np.abs(float(tangential.friction) * j_n)  # μ·|J_n(ref)| per angle
         self.rebound_ref = np.array([r.rebound for r in refs]).reshape(-1, 2)  # v′(ref) per angle
         self.impulse_converged = np.array([r.converged for r in refs])  # α_t defined
+        self.ref_stuck = np.array([r.stuck for r in refs], dtype=bool)  # the converged collision sticks
         self.converged_by_angle = np.array([r.converged_for(self.criterion) for r in refs])  # the judged measure
         self.converged = bool(self.converged_by_angle.all())
         return self
@@ -473,6 +479,12 @@ class AngleJudge:
     def unconverged_angles(self) -> list[float]:
         """The angles whose reference did not converge: the judged measure is undefined there and not judged."""
         return [float(a) for a in self.angles[~self.converged_by_angle]]
+
+    @property
+    def stuck_angles(self) -> list[float]:
+        """The angles where the converged collision sticks: an outcome there, judged by whether the step under
+        test sticks too (see :func:`sticking_errors`)."""
+        return [float(a) for a in self.angles[self.ref_stuck]]
 
     def judge(self, dts, phases):
         return run_steps(self.judge_steps(dts, phases))
@@ -488,7 +500,7 @@ class AngleJudge:
             )
         ]  # fmt: skip
         judged_t = (self.ref_impulse != 0.0)[None, :, None]
-        ref_normal = self.ref_normal[None, :, None]
+        ref_normal = np.where(self.ref_stuck, 1.0, self.ref_normal)[None, :, None]  # (stuck: set below)
         restitution = result.restitution_sim.reshape(n_d, n_a, n_p)
         against_ref = np.abs(restitution - ref_normal) / np.abs(ref_normal) * 100.0  # (see normal_error)
         alpha = np.where(judged_t, against_ref, result.alpha.reshape(n_d, n_a, n_p))
@@ -502,6 +514,9 @@ class AngleJudge:
         size = np.hypot(ref_n, ref_t)
         epsilon = np.where(judged_t, change / np.where(size > 0, size, 1.0) * 100.0, alpha)  # head-on: ε = α
         epsilon = np.where(self.converged_by_angle[None, :, None] | (self.criterion != "rebound"), epsilon, 0.0)
+        stuck = result.stuck.reshape(n_d, n_a, n_p)
+        if stuck.any() or self.ref_stuck.any():
+            alpha, alpha_t, epsilon = sticking_errors(stuck, self.ref_stuck[None, :, None], alpha, alpha_t, epsilon)
         measure = epsilon if self.criterion == "rebound" else alpha_t
         by_angle = (np.maximum(alpha, measure) if self.normal else measure).max(axis=2)
         worst_angle = np.argmax(by_angle, axis=1)
@@ -514,6 +529,7 @@ class AngleJudge:
             alpha_t.max(axis=(1, 2)),
             epsilon.max(axis=(1, 2)),
             np.where(normal_governs & self.normal, "normal", self.criterion),
+            stuck.all(axis=2),
             by_angle,
             alpha.max(axis=2),
             alpha_t.max(axis=2),
@@ -523,8 +539,9 @@ class AngleJudge:
 
 class Judgement(NamedTuple):
     """Per step of an :class:`AngleJudge`: the worst judged error, the angle where it is worst, the worst
-    α, α_t and ε on their own (%), and which measure governs (``normal``, ``rebound`` or ``coulomb``); then
-    per step and angle (worst over the onsets): the judged error, α, α_t and ε (``check --pair``'s rows)."""
+    α, α_t and ε on their own (%), which measure governs (``normal``, ``rebound`` or ``coulomb``) and, per
+    angle, whether the collision at the step sticks at every onset (``sticks``; see :func:`sticking_errors`);
+    then per step and angle (worst over the onsets): the judged error, α, α_t and ε (``check --pair``'s rows)."""
 
     worst: np.ndarray
     angle: np.ndarray
@@ -532,6 +549,7 @@ class Judgement(NamedTuple):
     alpha_tangential: np.ndarray
     rebound_error: np.ndarray
     measure: np.ndarray
+    sticks: np.ndarray | None = None
     judged_by_angle: np.ndarray | None = None
     alpha_by_angle: np.ndarray | None = None
     alpha_tangential_by_angle: np.ndarray | None = None
