@@ -41,6 +41,7 @@ class Field(Record):
 # (SI unit, the unit a table shows) -> the factor from the one to the other
 TABLE_UNITS = {
     ("m", "mm"): 1e3,
+    ("m", "µm"): 1e6,
     ("s", "µs"): 1e6,
     ("Pa", "GPa"): 1e-9,
     ("kg/m3", "kg/m³"): 1.0,
@@ -107,6 +108,9 @@ FIELDS: dict[str, Field] = {
     "alpha_predicted": Field("error the paper predicts at this step", "", "%"),
     "steps_in_contact": Field("steps in contact"),
     "contact_duration": Field("simulated contact duration", "", "s", "µs"),
+    "peak_overlap": Field("peak overlap, largest over phases", "δ_max", "m", "µm"),
+    "peak_overlap_fraction": Field("peak overlap over the effective radius", "δ/R*"),
+    "peak_normal_force": Field("peak normal force, largest over phases", "F_max", "N"),
     "tolerance": Field("tolerance on the prediction", "T", "%"),
     "passed": Field("α_sim within the target"),
     "confirmed": Field("prediction confirmed |α_sim − predicted| ≤ T"),

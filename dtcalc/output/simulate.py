@@ -198,7 +198,8 @@ MOTION_KEYS = (
     "b_velocity_tangential",
     "b_spin",
 )
-SIMULATION_KEYS = ("restitution_sim", "alpha_sim", "alpha_sim_mean", "steps_in_contact", "contact_duration")
+SIMULATION_KEYS = ("restitution_sim", "alpha_sim", "alpha_sim_mean", "steps_in_contact", "contact_duration",
+                   "peak_overlap", "peak_overlap_fraction", "peak_normal_force")  # fmt: skip
 
 
 def _key(integrator: str) -> str:

@@ -49,7 +49,9 @@ class Collisions(Record):
     ``restitution_sim`` ζ_sim = −u_end/v (eq 19); ``alpha`` α = |ζ − ζ_sim|/ζ·100 (eq 20, %);
     ``steps_in_contact``: steps whose end state was in contact (δ > 0 and force not ended);
     ``contact_duration``: from the moment the surfaces meet (φ·Δt) to the end of the
-    step at which contact ended, s; ``velocity_after``: u_end (m/s, negative = separating).
+    step at which contact ended, s; ``velocity_after``: u_end (m/s, negative = separating);
+    ``peak_overlap``: the largest δ at the end of a step (m); ``peak_normal_force``: the largest normal
+    force the engine applied, spring and dashpot (N; 0 if it only pulled).
     """
 
     _fields = (
@@ -60,6 +62,8 @@ class Collisions(Record):
         "velocity_after",
         "dt",
         "onset_phase",
+        "peak_overlap",
+        "peak_normal_force",
     )
     __slots__ = _fields
 
@@ -245,12 +249,16 @@ def _run(job: HeadOnJob, lanes: _Lanes, progress) -> Collisions:
     # stopped it with δ > 0.
     steps_in_contact = end_step - 1 + lanes.ended_in_contact
     contact_duration = (end_step - phase) * dt
-    return Collisions(restitution_sim, alpha, steps_in_contact, contact_duration, u_end, dt, phase)
+    # the largest force: the lanes' most negative a·kick, a = −Fⁿ/m*, kick = the integrator's fraction of Δt
+    peak_force = -lanes.peak_kick * m / (KICK_FRACTION[integrator] * dt)
+    return Collisions(restitution_sim, alpha, steps_in_contact, contact_duration, u_end, dt, phase,
+                      lanes.peak_overlap, peak_force)  # fmt: skip
 
 
 # The hot loop's ufuncs, bound once and given their output by position (the lookup of ``np.name`` and the
 # keyword ``out=`` cost as much as a small operation's work, at every step).
 _add, _multiply, _sqrt, _greater = np.add, np.multiply, np.sqrt, np.greater
+_fmax, _fmin = np.fmax, np.fmin
 _minimum = np.minimum.reduce
 
 
@@ -364,6 +372,10 @@ class HeadOnLanes:
         self.end_step = np.zeros(n, dtype=np.int64)
         self.u_end = np.zeros(n)
         self.ended_in_contact = np.zeros(n, dtype=np.int64)  # 1 where the force end stopped a lane with δ > 0
+        self._peak = self.delta.copy()  # the running largest δ and most negative a·kick of each lane running
+        self._peak_kick = np.zeros(n)
+        self.peak_overlap = np.zeros(n)  # … of each lane, recorded as it ends
+        self.peak_kick = np.zeros(n)
 
     @property
     def count(self) -> int:
@@ -375,6 +387,7 @@ class HeadOnLanes:
     def drift(self):
         _multiply(self.u, self.dt, self._t1)
         _add(self.delta, self._t1, self.delta)
+        _fmax(self._peak, self.delta, self._peak)
 
     def force(self):
         a = self._a
@@ -384,6 +397,7 @@ class HeadOnLanes:
         if self.force_end and a.max() > 0.0:  # a > 0 pulls the bodies together: Fⁿ < 0
             self.attractive = a > 0.0
             a[self.attractive] = 0.0
+        _fmin(self._peak_kick, a, self._peak_kick)
 
     def ended(self, step):
         if self.stick is not None:
@@ -405,11 +419,14 @@ class HeadOnLanes:
         idx = self.lanes[ended]
         self.end_step[idx] = step
         self.u_end[idx] = self.u[ended]
+        self.peak_overlap[idx] = self._peak[ended]
+        self.peak_kick[idx] = self._peak_kick[ended]
         if self.force_end:
             self.ended_in_contact[idx] = self.delta[ended] > 0
         keep = ~ended
         self.lanes = self.lanes[keep]
-        for name in ("delta", "u", "dt", "_a", *(("receded",) if self.stick is not None else ())):
+        kept = ("delta", "u", "dt", "_a", "_peak", "_peak_kick")
+        for name in (*kept, *(("receded",) if self.stick is not None else ())):
             setattr(self, name, getattr(self, name)[keep])
         self.kernel.keep(keep)
         self._t1 = np.empty(self.delta.size)

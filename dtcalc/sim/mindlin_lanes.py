@@ -20,6 +20,7 @@ from .oblique_lanes import (
     _any,
     _concatenated,
     _divide,
+    _fmax,
     _inertias,
     _lane_constants,
     _less_equal,
@@ -100,6 +101,7 @@ class PairHertzMindlinLanes:
         k_t·h·Δt/m*, γ_t·h/m*, and μ, by name."""
         self.dt = _concatenated(members, "dt")
         kick_over_mass = self.dt * (KICK_FRACTION[integrator] / m)  # h/m*
+        self._newtons = 1.0 / (kick_over_mass * self.dt)  # N per unit of a kept force F·h·Δt/m*, by row
         k = _per_lane(members, lambda job: job.law.power_form[0])
         c = _per_lane(members, lambda job: job.law.power_form[2])
         stiffness = _per_lane(members, lambda job: job.tangential.stiffness)
@@ -117,6 +119,7 @@ class PairHertzMindlinLanes:
         self._alive, self._dead = None, 0  # the lanes ended but not yet dropped (see finish)
         self._ends = []  # per step in which lanes ended: their rows, their d and v stacked, the step (see finish)
         self._dt0, self._phase0 = self.dt, self.phase  # Δt and φ by row in the results (dt and phase are compacted)
+        self._peak, self._peak_fn = np.zeros(n), np.zeros(n)  # the running largest δ and F·h·Δt/m* of each lane
         self._at_rest = None  # a frozen lane's motion where R is the same in every lane (see _freeze)
         if np.ndim(self.radsum) == 0:  # (d_x = R/2, all else zero)
             self._at_rest = np.zeros((self.motion.shape[0], 1))
@@ -133,7 +136,7 @@ class PairHertzMindlinLanes:
         np.copyto(sigma, 0.0, where=apart)
         self.separated = apart
 
-    PER_LANE = ("lanes", "dt", "phase")
+    PER_LANE = ("lanes", "dt", "phase", "_peak", "_peak_fn")
     STACKED = ("motion", "en_old", "s", "k", "arms", "gains", "coef")
     MOVED = ("normal_after", "tangential_after", "spin_a", "spin_b")  # the results of v's rows
 
@@ -198,6 +201,7 @@ class PairHertzMindlinLanes:
         turn = _add(eox, eoy, eox)  # t_old·t = en_old·en
         self._normals, self._en, self.en_old = self._normals[::-1], en_old, en
         _subtract(radsum, r, delta)
+        _fmax(self._peak, delta, self._peak)
         self._lowest = lowest = _minimum(delta)
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
         _sqrt(delta, root)  # NaN out of contact: zeroed below
@@ -224,6 +228,7 @@ class PairHertzMindlinLanes:
             _multiply(damping, stick, damping)  # no damping while sliding
         _subtract(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         self._out_of_contact(apart, fn, ft, sigma)
+        _fmax(self._peak_fn, fn, self._peak_fn)
         _multiply(enx, fn, ax)  # Fⁿ·en + F_t·t, on body a
         _multiply(eny, fn, ay)
         _multiply(ft, eny, p3a)  # (F_t·en_y, F_t·en_x)
@@ -256,7 +261,7 @@ class PairHertzMindlinLanes:
         # the ended lanes' state taken now and written into the results once, when the last lanes end (_record)
         ended = np.flatnonzero(done)  # (indices: one search of the mask for all the arrays)
         taken = np.take(self.motion[: 2 + self.v.shape[0]], ended, axis=1)  # (d, v)
-        self._ends.append((self._index[ended], taken, step))
+        self._ends.append((self._index[ended], taken, step, self._peak[ended], self._peak_fn[ended]))
         self._dead += ended.size
         if self._dead == done.size:  # the last lanes: nothing left to keep
             self.lanes, self._alive, self._dead = self.lanes[:0], None, 0
@@ -293,6 +298,8 @@ class PairHertzMindlinLanes:
         res["steps_in_contact"][rows] = step - 1
         res["contact_duration"][rows] = (step - self._phase0[rows]) * dt
         block[_SEPARATION, rows] = d
+        res["peak_overlap"][rows] = np.concatenate([end[3] for end in self._ends])
+        res["peak_normal_force"][rows] = np.concatenate([end[4] for end in self._ends]) * self._newtons[rows]
         self._ends = []
 
     def _freeze(self, lanes):
@@ -348,7 +355,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         self._start(n)
         self.results["spin_b"][:] = 0.0  # (the wall's)
 
-    PER_LANE = ("lanes", "dt", "phase")
+    PER_LANE = ("lanes", "dt", "phase", "_peak", "_peak_fn")
     STACKED = ("motion", "s", "k", "coef")
     MOVED = ("normal_after", "tangential_after", "spin_a")
     LANE_COST = 0.5  # a lane step, and an engine step, cost about half those of the pairs' lanes
@@ -374,6 +381,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
         fn, sigma, wct, fn_sigma, sigma_wct, kt_gt, mu_kt, ab, fcrit, spring, ft2, ft, damping = self._coulomb
         minus_half, radsum, gain, ones = self._constants
         delta = _subtract(radsum, gap, b1)
+        _fmax(self._peak, delta, self._peak)
         self._lowest = lowest = _minimum(delta)
         apart = delta <= 0.0 if not lowest > 0.0 else None  # (or a NaN: see ended)
         _sqrt(delta, root)  # NaN out of contact: zeroed below
@@ -398,6 +406,7 @@ class WallHertzMindlinLanes(PairHertzMindlinLanes):
             _multiply(damping, stick, damping)  # no damping while sliding
         _add(ft, damping, ft)  # F_t = −k_t·s_t − γ_t·w_c·t
         self._out_of_contact(apart, fn, ft, sigma)
+        _fmax(self._peak_fn, fn, self._peak_fn)
         _negative(fn, ax)  # Fⁿ·en + F_t·t on body a, en = −x̂, t = −ŷ
         _negative(ft, ay)
         _multiply(lever, ft, lever)  # T = −r·F_t

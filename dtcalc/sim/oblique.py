@@ -78,7 +78,8 @@ class ObliqueCollisions(Record):
     ``restitution_sim`` = −w_n,after/w_n,before and ``alpha`` (eq 19, 20); ``tangential_impulse``
     J_t on body a along t₀ (N·s); ``steps_in_contact``; ``contact_duration`` (s);
     ``separation_x``/``separation_y``: d = x_b − x_a when the lane ended (m; for a wall x is the
-    distance to it; NaN for the lanes run by the head-on engine).
+    distance to it; NaN for the lanes run by the head-on engine); ``peak_overlap`` (m) and
+    ``peak_normal_force`` (N): the largest overlap and normal force of the collision, as the head-on engine's.
     """
 
     _fields = (
@@ -93,6 +94,8 @@ class ObliqueCollisions(Record):
         "contact_duration",
         "separation_x",
         "separation_y",
+        "peak_overlap",
+        "peak_normal_force",
     )
     __slots__ = _fields
 
@@ -221,6 +224,8 @@ class _Prepared:
             out["contact_duration"][lanes] = result.contact_duration
             out["separation_x"][lanes] = np.nan  # the head-on engine integrates the overlap only
             out["separation_y"][lanes] = np.nan
+            out["peak_overlap"][lanes] = result.peak_overlap
+            out["peak_normal_force"][lanes] = result.peak_normal_force
         self.lanes = np.flatnonzero(~head_on)
         self.rows = _rows(self.lanes, n)
         if self.lanes.size:

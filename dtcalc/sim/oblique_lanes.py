@@ -26,8 +26,9 @@ def _inertias(pair: Pair):
     return inv_a, 1.0 / (0.4 * pair.b.mass * pair.b.radius**2)
 
 
+# the results a call of lanes gives, as the rows of one array
 RESULT_ROWS = ("normal_after", "tangential_after", "spin_a", "spin_b", "contact_duration", "separation_x",
-               "separation_y")  # fmt: skip  # the results a call of lanes gives, as the rows of one array
+               "separation_y", "peak_overlap", "peak_normal_force")  # fmt: skip
 _SEPARATION = slice(RESULT_ROWS.index("separation_x"), RESULT_ROWS.index("separation_y") + 1)
 
 
@@ -87,7 +88,7 @@ class ObliqueLanes:
     normal law and of the tangential part (see the module's notes)."""
 
     FIELDS = ("lanes", "dx", "dy", "wx", "wy", "oa", "ob", "sx", "sy", "st", "enx_last", "eny_last", "dt", "h",
-              "phase", "mu", "kt0", "ct0", "ax", "ay", "aa", "ab")  # fmt: skip
+              "phase", "mu", "kt0", "ct0", "ax", "ay", "aa", "ab", "peak_delta", "peak_fn")  # fmt: skip
     LANE_COST = 3.0  # a lane step costs about three of PairHertzMindlinLanes' (for sharing out work: _work)
     STEP_COST = 3000.0  # an engine step costs about as much as this many of its lane steps, whatever its lanes
 
@@ -157,6 +158,7 @@ class ObliqueLanes:
         self.kt0 = _per_lane(members, lambda job: job.tangential.stiffness)
         self.ct0 = _per_lane(members, lambda job: job.tangential.damping)
         self.ax, self.ay, self.aa, self.ab = (np.zeros(n) for _ in range(4))
+        self.peak_delta, self.peak_fn = np.zeros(n), np.zeros(n)  # the running largest δ and Fⁿ (m, N)
         self.touched = False
         self.separated = None  # ~touching at the last force, while the positions have not moved since
         self.attractive = None
@@ -242,6 +244,7 @@ class ObliqueLanes:
             fn = fn * on
             ftx, fty = ftx * on, fty * on
             sx, sy = sx * on, sy * on
+        self._peaks(delta, fn)
         self.sx, self.sy = sx, sy
         m = self.m
         self.ax = (fn * enx + ftx) / m  # on body a
@@ -252,6 +255,11 @@ class ObliqueLanes:
         self.ab = -(self.rb if self.full_lever else crb) * tor * self.inv_ib
         self.separated = ~touching
         self.attractive = attractive
+
+    def _peaks(self, delta, fn):
+        """The running largest overlap δ and normal force Fⁿ (after the end of contact has zeroed it)."""
+        np.maximum(self.peak_delta, delta, out=self.peak_delta)
+        np.maximum(self.peak_fn, fn, out=self.peak_fn)
 
     def _normal_force(self, delta, vn):
         """(Fⁿ, √δ or None, touching) of the normal law at the overlap δ and the normal velocity vn."""
@@ -353,6 +361,7 @@ class ObliqueLanes:
             if ended.any():  # no force, and a fresh spring, out of contact (and after the force end)
                 on = ~ended
                 fn, ft, st = fn * on, ft * on, st * on
+        self._peaks(delta, fn)
         self.st = st
         fn_m, ft_m = fn / self.m, ft / self.m
         self.ax = fn_m * enx - ft_m * eny  # on body a: Fⁿ·en + F_t·t
@@ -390,6 +399,8 @@ class ObliqueLanes:
         res["contact_duration"][rows] = (step - self.phase[done]) * self.dt[done]
         res["separation_x"][rows] = self.dx[done]
         res["separation_y"][rows] = self.dy[done]
+        res["peak_overlap"][rows] = self.peak_delta[done]
+        res["peak_normal_force"][rows] = self.peak_fn[done]
         keep = ~done
         self._index = self._index[keep]
         for name in (*self.FIELDS, *self.per_lane):
@@ -409,7 +420,7 @@ class ObliqueLanes:
 # and the lookup of ``np.name`` and the keyword ``out=`` cost as much as a small operation's work.
 _add, _subtract, _multiply, _divide, _sqrt, _abs = np.add, np.subtract, np.multiply, np.divide, np.sqrt, np.abs
 _less_equal, _negative, _fmin = np.less_equal, np.negative, np.fmin
-_minimum, _any = np.minimum.reduce, np.logical_or.reduce
+_minimum, _any, _fmax = np.minimum.reduce, np.logical_or.reduce, np.fmax
 _count_nonzero = np.count_nonzero
 
 

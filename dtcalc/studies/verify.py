@@ -115,6 +115,17 @@ class Verification(Record):
         return self.stable and self.reference_converged and self.alpha_judged <= self.error
 
     @property
+    def peak_overlap(self) -> float | None:
+        """The largest overlap of the simulated collision at the step, largest over the onset phases (m);
+        None where the step is unstable."""
+        return float(np.max(self.collisions.peak_overlap)) if self.stable else None
+
+    @property
+    def peak_normal_force(self) -> float | None:
+        """The largest normal force of the simulated collision at the step, over the onset phases (N)."""
+        return float(np.max(self.collisions.peak_normal_force)) if self.stable else None
+
+    @property
     def confirmed(self) -> bool | None:
         if self.alpha_predicted is None or not self.stable:
             return None
@@ -151,6 +162,7 @@ class Verification(Record):
             "tolerance": self.tolerance,
             "steps_in_contact": int(c.steps_in_contact[w]),
             "contact_duration": float(c.contact_duration[w]),
+            **peak_fields(self.peak_overlap, self.peak_normal_force, self.paper.pair.effective_radius),
             "passed": self.passed,
             "confirmed": self.confirmed,
             **{f"alpha_{name.replace('-', '_')}": a for name, a in self.alpha_by_integrator.items()},
@@ -171,6 +183,16 @@ class Verification(Record):
         for name, a in self.alpha_tangential_by_integrator.items():
             out[f"alpha_tangential_{name.replace('-', '_')}"] = a
         return out
+
+
+def peak_fields(overlap, force, effective_radius) -> dict:
+    """The keys of a collision's peak: its overlap δ_max (m), δ_max/R* and its normal force F_max (N); None
+    where there is none (an unstable step)."""
+    return {
+        "peak_overlap": overlap,
+        "peak_overlap_fraction": None if overlap is None else overlap / effective_radius,
+        "peak_normal_force": force,
+    }
 
 
 def verify(
