@@ -110,12 +110,14 @@ def judge_deck(
 
     c_accuracy = tangential.accuracy(tangential_solutions, normal_c_of)
     work.step()
-    alpha = normal_alpha(pairs, velocity, deck.timestep, phases)
+    peaks = {}  # the peak overlap and normal force of each pair's head-on collision at the deck's step
+    alpha = normal_alpha(pairs, velocity, deck.timestep, phases, peaks)
     at_step = tangential.judged_at(deck.timestep, at_deck_step)  # (judged, α_t, ε, governing angle) per pair
     work.step()
     rows = [
         _row(i, p, deck, velocity, onset_phases, alpha, at_step, tangential,
-             c_accuracy[tangential.kind_of[i]] if tangential.judged(i) else normal_c_of(i))
+             c_accuracy[tangential.kind_of[i]] if tangential.judged(i) else normal_c_of(i)).replace(
+            **_peak_of(p, deck.timestep, peaks["overlap"][i], peaks["force"][i]))
         for i, p in enumerate(pairs)
     ]  # fmt: skip
     governing = governing_pair(rows)
@@ -190,6 +192,14 @@ def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangentia
         governing_angle=governing_t.get(i) if defined else None,
         missed_at=tangential.missed_at.get(tangential.kind_of.get(i)) if c_dt is None else None,
     )  # fmt: skip
+
+
+def _peak_of(p: DeckPair, dt: float, overlap: float, force: float) -> dict:
+    """The pair's peak fields: none where it sticks or the step is above its stability limit."""
+    if p.sticks or not dt <= p.stability_limit or not np.isfinite(overlap):
+        return {}
+    fraction = float(overlap) / p.check.pair.effective_radius
+    return {"peak_overlap": float(overlap), "peak_overlap_fraction": fraction, "peak_normal_force": float(force)}
 
 
 def _judge_at(pairs: list[DeckPair], velocity, phases, tangential: TangentialHalf):

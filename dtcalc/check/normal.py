@@ -16,14 +16,17 @@ def paper_models() -> list[str]:
     return sorted(name for name in NORMAL_MODELS if NORMAL_MODELS[name].paper_fitted)
 
 
-def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases) -> np.ndarray:
+def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases, peaks=None) -> np.ndarray:
     """α (eq 20) of every pair at ``step_dt``, worst onset (NaN where it sticks): a deck law on its own
-    collision, against its converged restitution; the paper's pairs × onsets one engine call per model."""
+    collision, against its converged restitution; the paper's pairs × onsets one engine call per model.
+    A dict ``peaks`` is given the same collisions' peak overlap and peak normal force, largest over the onsets
+    (arrays by pair, NaN where it sticks), as ``overlap`` and ``force``."""
     from ..models import power_law
     from ..sim.headon import collide
 
     out = np.zeros(len(pairs))
     out[[i for i, p in enumerate(pairs) if p.sticks]] = np.nan
+    overlap, force = np.full(len(pairs), np.nan), np.full(len(pairs), np.nan)
     for i, p in enumerate(pairs):
         if p.reference is not None:  # a deck law: its own collision, against its converged restitution
             result = collide(
@@ -31,6 +34,7 @@ def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases)
                 target_restitution=p.reference,
             )  # fmt: skip
             out[i] = float(np.max(result.alpha))
+            overlap[i], force[i] = np.max(result.peak_overlap), np.max(result.peak_normal_force)
     for model in paper_models():
         idx = [i for i, p in enumerate(pairs) if p.check.model == model and p.reference is None]
         if not idx:
@@ -40,6 +44,10 @@ def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases)
         law = power_law(model, fields["stiffness"], fields["damping"], fields["effective_mass"], fields["restitution"])
         result = collide(law, velocity, step_dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)))
         out[idx] = result.alpha.reshape(len(idx), phases.size).max(axis=1)
+        overlap[idx] = result.peak_overlap.reshape(len(idx), phases.size).max(axis=1)
+        force[idx] = result.peak_normal_force.reshape(len(idx), phases.size).max(axis=1)
+    if peaks is not None:
+        peaks.update(overlap=overlap, force=force)
     return out
 
 

@@ -48,6 +48,9 @@ class PairRow:
     governing_measure: str | None = None  # the error that governs at the deck's step: normal, rebound or coulomb
     governing_angle: float | None = None  # the angle where its judged tangential error is worst
     missed_at: tuple | None = None  # (angle, measure) where its friction scan's smallest step missed: not JSON
+    peak_overlap: float | None = None  # head-on at the impact speed and the deck's step, largest over the onsets
+    peak_overlap_fraction: float | None = None  # … over R*
+    peak_normal_force: float | None = None  # … N (an lj deck's own units)
 
     @property
     def liggghts_rayleigh_fraction(self) -> float | None:
@@ -70,7 +73,8 @@ PAIR_KEYS = (
     "steps_per_contact", "alpha", "alpha_tangential", "dt_solved", "liggghts_rayleigh_fraction",
     "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
     "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with", "sticks",
-    "rebound_error", "tangential_criterion", "governing_measure", "governing_angle",
+    "rebound_error", "tangential_criterion", "governing_measure", "governing_angle", "peak_overlap",
+    "peak_overlap_fraction", "peak_normal_force",
 )  # fmt: skip  # the JSON keys of a pair, in their order
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from ..check import DeckCheck
-from .fields import LJ_UNITS, table_unit
+from .fields import LJ_UNITS, display, si_unit, table_unit
 from .registry import view
 from .tables import Grid, header, number_text, step_text
 
@@ -69,6 +69,7 @@ def check_view(result) -> Grid:
             del row[6]
     notes = verdict_notes(result, time, t_unit, v_unit)
     notes.extend(restitution_notes(result.rows))
+    notes.extend(peak_notes(result.rows, lj))
     if not result.friction_judged:
         notes.append("The tangential response was not judged: the deck gives no friction, or --no-friction was given.")
     elif coulomb:
@@ -131,6 +132,24 @@ def verdict_notes(result, time, t_unit: str, v_unit: str) -> list[str]:
         f"{RECOMMENDED_LIMIT.get(result.limit, result.limit)}{rechecked}"
     )
     return notes
+
+
+def peak_notes(rows, lj: bool) -> list[str]:
+    """The pair whose head-on collision at the deck's step overlaps most (as a fraction of R*): its peak overlap
+    and peak normal force, in µm and N (an lj deck: σ and ε/σ); every pair's in the JSON."""
+    known = [r for r in rows if r.peak_overlap_fraction is not None]
+    if not known:
+        return []
+    r = max(known, key=lambda row: row.peak_overlap_fraction)
+    overlap, unit = (format(r.peak_overlap, ".4g"), LJ_UNITS["m"]) if lj else display("peak_overlap", r.peak_overlap,
+                                                                                        ".4g")  # fmt: skip
+    force = f"{r.peak_normal_force:.4g} {LJ_UNITS['N'] if lj else si_unit('peak_normal_force')}"
+    which = "" if len(rows) == 1 else f"largest of the pairs ({r.label}): "
+    return [
+        "peak overlap, head-on at the impact speed and the deck's step, largest over the onsets: "
+        f"{which}δ_max = {overlap} {unit} ({r.peak_overlap_fraction:.3g} R*), F_max = {force}"
+        + ("; every pair's in the JSON." if len(rows) > 1 else ".")
+    ]
 
 
 def angles_text(angles) -> str:

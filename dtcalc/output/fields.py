@@ -50,7 +50,7 @@ TABLE_UNITS = {
 }
 
 # the unit an lj deck (judged in its own units) shows in place of the SI one
-LJ_UNITS = {"s": "τ", "m/s": "σ/τ"}
+LJ_UNITS = {"s": "τ", "m/s": "σ/τ", "m": "σ", "N": "ε/σ"}
 
 FIELDS: dict[str, Field] = {
     "model": Field("contact model"),
@@ -108,9 +108,30 @@ FIELDS: dict[str, Field] = {
     "alpha_predicted": Field("error the paper predicts at this step", "", "%"),
     "steps_in_contact": Field("steps in contact"),
     "contact_duration": Field("simulated contact duration", "", "s", "µs"),
-    "peak_overlap": Field("peak overlap, largest over phases", "δ_max", "m", "µm"),
-    "peak_overlap_fraction": Field("peak overlap over the effective radius", "δ/R*"),
-    "peak_normal_force": Field("peak normal force, largest over phases", "F_max", "N"),
+    "peak_overlap": Field(
+        "peak overlap, largest over phases", "δ_max", "m", "µm",
+        meaning="peak overlap of the collision simulated at the step, the largest over the onset phases (oblique: "
+        "and over the angles); null where the step is unstable",
+    ),
+    "peak_overlap_fraction": Field("peak overlap over the effective radius", "δ/R*",
+                                   meaning="peak_overlap as a fraction of the effective radius R*"),
+    "peak_normal_force": Field(
+        "peak normal force, largest over phases", "F_max", "N",
+        meaning="largest normal force (spring and dashpot) of the collision simulated at the step, over the onset "
+        "phases (oblique: and over the angles); null where the step is unstable",
+    ),
+    "peak_angle": Field("the impact angle of the largest peak overlap (the most nearly head-on)", "", "°"),
+    "angles.peak_overlap": Field("peak overlap at this angle, largest over the onset phases", "δ_max", "m", "µm"),
+    "angles.peak_normal_force": Field("peak normal force at this angle, largest over the onset phases", "F_max", "N"),
+    "pairs.peak_overlap": Field(
+        "peak overlap of the pair's head-on collision at the impact speed and the deck's step, largest over the "
+        "onsets (an lj deck: σ); null where it sticks or the step is unstable", "δ_max", "m", "µm",
+    ),
+    "pairs.peak_normal_force": Field(
+        "peak normal force of that collision, spring and dashpot (an lj deck: ε/σ)", "F_max", "N"
+    ),
+    "governing.peak_overlap": Field("as pairs.peak_overlap, for the governing pair", "δ_max", "m", "µm"),
+    "governing.peak_normal_force": Field("as pairs.peak_normal_force, for the governing pair", "F_max", "N"),
     "tolerance": Field("tolerance on the prediction", "T", "%"),
     "passed": Field("α_sim within the target"),
     "confirmed": Field("prediction confirmed |α_sim − predicted| ≤ T"),

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from ..studies import Comparison, FigureData, Fit, Scaling
 from ..studies.tangential import AngleTable
-from .fields import si_unit, table_unit
+from .fields import display, si_unit, table_unit
 from .registry import register, view
 from .tables import SETTING_TEXT, Grid, View, header, number_text, quantity, step_text
 
@@ -181,9 +181,24 @@ def oblique_view(result) -> Grid:
                 else "ε is the rebound error |Δv′|/|v′| of the relative velocity after the collision; α_t, the "
                 "error of the tangential impulse as a fraction of μ·|J_n|, is in the JSON"
             )
-            + "; the relative error of the spin each body leaves with is in the JSON as spin_error."
+            + "; the relative error of the spin each body leaves with is in the JSON as spin_error.",
+            *peak_note(result.peak(result.rows())),
         ],
     )
+
+
+def peak_note(peak: dict) -> list[str]:
+    """The line of the collision's peak: its overlap and normal force at the step, the largest over the angles
+    (the most nearly head-on) and onsets; each angle's in the JSON."""
+    if not peak:
+        return []
+    overlap, unit = display("peak_overlap", peak["peak_overlap"], ".4g")
+    force, force_unit = display("peak_normal_force", peak["peak_normal_force"], ".4g")
+    return [
+        f"Peak overlap δ_max = {overlap} {unit} ({peak['peak_overlap_fraction']:.3g} R*) and peak normal force "
+        f"F_max = {force} {force_unit} at the step, the largest over the angles (θ = {peak['peak_angle']:g}°) "
+        "and onsets; each angle's is in the JSON."
+    ]
 
 
 @view(Scaling, csv=lambda r: scale_rows(r))

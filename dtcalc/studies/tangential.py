@@ -35,6 +35,7 @@ from ..bodies import Impact, Pair
 from ..sim.headon import DEFAULT_MAX_STEPS
 from ..sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
 from ..sim.steps import run_steps
+from .verify import peak_fields
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
 REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
@@ -605,11 +606,23 @@ class AngleTable(Record):
                     "psi2": None if psi1 is None else float(after / scale),
                     "psi2_ref": None if psi1 is None else float(after_ref / scale),
                     "psi2_rigid": None if psi1 is None else float(max(psi1 - 3.5, 0.0)),
+                    **peak_fields(float(np.max(r.peak_overlap)), float(np.max(r.peak_normal_force)),
+                                  c.pair.effective_radius),
                 }
             )
         return rows
 
+    def peak(self, rows) -> dict:
+        """The largest peak overlap of ``rows`` (those of :meth:`rows`), its fraction of R*, the largest peak
+        normal force, and the angle of the largest overlap (the most nearly head-on)."""
+        if not rows:
+            return {}
+        keys = ("peak_overlap", "peak_overlap_fraction", "peak_normal_force")
+        top = max(rows, key=lambda row: row["peak_overlap"])
+        return {**{key: max(row[key] for row in rows) for key in keys}, "peak_angle": top["angle"]}
+
     def as_dict(self) -> dict:
+        rows = self.rows()
         return {
             "model": self.paper.model,
             "dt": self.dt,
@@ -619,7 +632,8 @@ class AngleTable(Record):
             "sliding": self.sliding,
             "restitution": self.restitution,
             "tangential_criterion": self.criterion,
-            "angles": self.rows(),
+            **self.peak(rows),
+            "angles": rows,
         }
 
 
