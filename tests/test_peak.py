@@ -211,9 +211,9 @@ def test_check_reports_each_pairs_head_on_peak(checked):
 
 def test_check_peak_is_that_of_the_verify_command_it_prints(checked, dtcalc):
     data = json.loads(checked("tests/decks/mill.liggghts", "--format", "json").stdout)
-    for pair in data["pairs"]:
-        if pair["verify_command"] is None or "--angle" in pair["verify_command"]:
-            continue
+    head_on = [pair for pair in data["pairs"] if "--angle" not in pair["verify_command"]]  # (the others: oblique)
+    assert len(head_on) >= 2
+    for pair in head_on:
         words = pair["verify_command"].split()[1:]
         again = json.loads(dtcalc(*words, "--format", "json").stdout)
         assert again["peak_overlap"] == pytest.approx(pair["peak_overlap"], rel=1e-12)
