@@ -35,7 +35,7 @@ from ..bodies import Impact, Pair
 from ..sim.headon import DEFAULT_MAX_STEPS
 from ..sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
 from ..sim.steps import run_steps
-from .verify import peak_fields
+from .peak import largest_peak, peak_fields
 
 REFERENCE_START = 1000  # the reference's first step: ΔT/1000
 REFERENCE_HALVINGS = 3  # … halved down to ΔT/8000
@@ -613,13 +613,8 @@ class AngleTable(Record):
         return rows
 
     def peak(self, rows) -> dict:
-        """The largest peak overlap of ``rows`` (those of :meth:`rows`), its fraction of R*, the largest peak
-        normal force, and the angle of the largest overlap (the most nearly head-on)."""
-        if not rows:
-            return {}
-        keys = ("peak_overlap", "peak_overlap_fraction", "peak_normal_force")
-        top = max(rows, key=lambda row: row["peak_overlap"])
-        return {**{key: max(row[key] for row in rows) for key in keys}, "peak_angle": top["angle"]}
+        """The largest peak of ``rows`` (those of :meth:`rows`; the most nearly head-on): :func:`largest_peak`."""
+        return largest_peak(rows)
 
     def as_dict(self) -> dict:
         rows = self.rows()

@@ -17,6 +17,7 @@ from ..relations import (
 )
 from ..sim.headon import DEFAULT_MAX_STEPS, collide
 from ..sim.integrators import INTEGRATORS
+from .peak import peak_fields
 from .settings import (
     DEFAULT_TOLERANCE,
     OBLIQUE_LANE_COST,
@@ -183,16 +184,6 @@ class Verification(Record):
         for name, a in self.alpha_tangential_by_integrator.items():
             out[f"alpha_tangential_{name.replace('-', '_')}"] = a
         return out
-
-
-def peak_fields(overlap, force, effective_radius) -> dict:
-    """The keys of a collision's peak: its overlap δ_max (m), δ_max/R* and its normal force F_max (N); None
-    where there is none (an unstable step)."""
-    return {
-        "peak_overlap": overlap,
-        "peak_overlap_fraction": None if overlap is None else overlap / effective_radius,
-        "peak_normal_force": force,
-    }
 
 
 def verify(
