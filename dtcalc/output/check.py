@@ -5,9 +5,9 @@ from __future__ import annotations
 import math
 
 from ..check import DeckCheck
-from .fields import LJ_UNITS, display, si_unit, table_unit
+from .fields import LJ_UNITS, si_unit, table_unit
 from .registry import view
-from .tables import Grid, header, number_text, step_text
+from .tables import Grid, header, number_text, overlap_text, step_text
 
 
 def check_lammps(r) -> str:
@@ -141,13 +141,12 @@ def peak_notes(rows, lj: bool) -> list[str]:
     if not known:
         return []
     r = max(known, key=lambda row: row.peak_overlap_fraction)
-    overlap, unit = (format(r.peak_overlap, ".4g"), LJ_UNITS["m"]) if lj else display("peak_overlap", r.peak_overlap,
-                                                                                        ".4g")  # fmt: skip
+    overlap = f"{r.peak_overlap:.4g} {LJ_UNITS['m']}" if lj else overlap_text(r.peak_overlap)
     force = f"{r.peak_normal_force:.4g} {LJ_UNITS['N'] if lj else si_unit('peak_normal_force')}"
     which = "" if len(rows) == 1 else f"largest of the pairs ({r.label}): "
     return [
         "peak overlap, head-on at the impact speed and the deck's step, largest over the onsets: "
-        f"{which}δ_max = {overlap} {unit} ({r.peak_overlap_fraction:.3g} R*), F_max = {force}"
+        f"{which}δ_max = {overlap} ({r.peak_overlap_fraction:.3g} R*), F_max = {force}"
         + ("; every pair's in the JSON." if len(rows) > 1 else ".")
     ]
 

@@ -6,7 +6,7 @@ from ..studies import Comparison, FigureData, Fit, Scaling
 from ..studies.tangential import AngleTable
 from .fields import display, si_unit, table_unit
 from .registry import register, view
-from .tables import SETTING_TEXT, Grid, View, header, number_text, quantity, step_text
+from .tables import SETTING_TEXT, Grid, View, header, number_text, overlap_text, quantity, step_text
 
 US = table_unit("dt")  # the unit tables show steps in
 
@@ -192,10 +192,10 @@ def peak_note(peak: dict) -> list[str]:
     (the most nearly head-on) and onsets; each angle's in the JSON."""
     if not peak:
         return []
-    overlap, unit = display("peak_overlap", peak["peak_overlap"], ".4g")
     force, force_unit = display("peak_normal_force", peak["peak_normal_force"], ".4g")
+    overlap = overlap_text(peak["peak_overlap"])
     return [
-        f"Peak overlap δ_max = {overlap} {unit} ({peak['peak_overlap_fraction']:.3g} R*) and peak normal force "
+        f"Peak overlap δ_max = {overlap} ({peak['peak_overlap_fraction']:.3g} R*) and peak normal force "
         f"F_max = {force} {force_unit} at the step, the largest over the angles (θ = {peak['peak_angle']:g}°) "
         "and onsets; each angle's is in the JSON."
     ]

@@ -228,6 +228,11 @@ def step_text(x) -> str:
     return display("dt", x)[0]
 
 
+def overlap_text(x) -> str:
+    """An overlap (m) as a note writes it, with its unit: in µm, in mm from 1 mm."""
+    return f"{x * 1e6:.4g} µm" if abs(x) < 1e-3 else f"{x * 1e3:.4g} mm"
+
+
 def number_text(x, fmt=".6g") -> str:
     return "—" if x is None else format(x, fmt)
 
