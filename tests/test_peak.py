@@ -73,7 +73,7 @@ def test_the_undamped_hertz_peak_is_hertz_theorys(case, fraction, integrator):
     c = fraction  # Δt / contact duration
     tolerance = 5.0 * c if integrator == "euler" else (math.pi * c) ** 2
     result = collide(paper_law("hertz", pair, 1.0), v, c * duration(overlap, v), integrator=integrator,
-                     onset_phase=PHASES)  # fmt: skip
+                     onset_phase=PHASES, peaks=True)  # fmt: skip
     np.testing.assert_allclose(result.peak_overlap, overlap, rtol=tolerance)
     np.testing.assert_allclose(result.peak_normal_force, force, rtol=1.5 * tolerance)  # F ∝ δ^{3/2}
 
@@ -83,7 +83,7 @@ def test_the_linear_springs_undamped_peak_is_v_times_root_m_over_k():
     omega = math.sqrt(k / m_star)
     for c in (1e-2, 1e-3, 1e-4):  # Δt as a fraction of the half period π/ω
         dt = c * math.pi / omega
-        result = collide(power_law("linear", k, 0.0, m_star, 1.0), v, dt, onset_phase=PHASES)
+        result = collide(power_law("linear", k, 0.0, m_star, 1.0), v, dt, onset_phase=PHASES, peaks=True)
         sampled = (omega * dt) ** 2 / 8.0  # 1 − cos(ω·Δt/2): the peak lies within Δt/2 of a step
         np.testing.assert_allclose(result.peak_overlap, v * math.sqrt(m_star / k), rtol=2.0 * sampled)
         np.testing.assert_allclose(result.peak_normal_force, v * math.sqrt(m_star * k), rtol=2.0 * sampled)
@@ -94,17 +94,25 @@ def test_the_linear_springs_undamped_peak_is_v_times_root_m_over_k():
 def test_with_damping_the_peak_is_below_the_undamped_one(case, restitution):
     pair, v, m_star, e_star, r_star = CASES[case]
     overlap, force = hertz_peak(m_star, e_star, r_star, v)
-    result = collide(paper_law("hertz", pair, restitution), v, 1e-3 * duration(overlap, v), onset_phase=PHASES)
+    result = collide(paper_law("hertz", pair, restitution), v, 1e-3 * duration(overlap, v), onset_phase=PHASES,
+                     peaks=True)  # fmt: skip
     assert np.all(result.peak_overlap < overlap * (1.0 - 0.01 * (1.0 - restitution)))
     assert np.all(result.peak_normal_force < force)
     assert np.all(result.peak_overlap > 0.5 * overlap)  # (and a collision still)
 
 
+def test_the_peak_is_kept_where_asked_for():
+    law = paper_law("hertz", TEST_1[0], 0.6)
+    plain, kept = (collide(law, 20.0, 1e-8, onset_phase=PHASES, peaks=p) for p in (False, True))
+    assert np.all(np.isnan(plain.peak_overlap)) and np.all(np.isnan(plain.peak_normal_force))
+    np.testing.assert_array_equal(plain.velocity_after, kept.velocity_after)  # (the collision itself the same)
+
+
 def test_many_jobs_in_one_call_give_each_its_own_peak():
     law = paper_law("hertz", TEST_1[0], 0.6)
-    jobs = [HeadOnJob(law, v, dt, onset_phase=PHASES) for v, dt in ((20.0, 1e-8), (3.0, 4e-8), (0.5, 2e-7))]
+    jobs = [HeadOnJob(law, v, dt, onset_phase=PHASES, peaks=True) for v, dt in ((20.0, 1e-8), (3.0, 4e-8), (0.5, 2e-7))]
     for job, together in zip(jobs, collide_many(jobs), strict=True):
-        alone = collide(job.law, job.velocity, job.dt, onset_phase=job.onset_phase)
+        alone = collide(job.law, job.velocity, job.dt, onset_phase=job.onset_phase, peaks=True)
         np.testing.assert_array_equal(together.peak_overlap, alone.peak_overlap)
         np.testing.assert_array_equal(together.peak_normal_force, alone.peak_normal_force)
 
@@ -132,7 +140,7 @@ def test_oblique_without_friction_peaks_as_head_on_at_the_normal_speed():
     law = paper_law("hertz", pair, 0.75)
     angles = np.array([0.0, 20.0, 50.0])
     result = collide_oblique(law, tangential_law(law, pair, 0.0), pair, v, angles, 2e-8)
-    head_on = collide(law, v * np.cos(np.radians(angles)), 2e-8)
+    head_on = collide(law, v * np.cos(np.radians(angles)), 2e-8, peaks=True)
     np.testing.assert_array_equal(result.peak_overlap, head_on.peak_overlap)
     np.testing.assert_array_equal(result.peak_normal_force, head_on.peak_normal_force)
 
@@ -263,7 +271,7 @@ def test_lammps_peaks_at_the_same_overlap_head_on(tmp_path):
     runs, ours = [], []
     for e, damping, law in cases:
         for dt in (4e-7, 1e-7, 2e-8):
-            result = collide(law, 20.0, dt)
+            result = collide(law, 20.0, dt, peaks=True)
             ours.append(float(result.peak_overlap[0]))
             second = 0.0 if e == 1.0 else e  # damping velocity: η = 0; damping tsuji: e
             coeff = f"hertz/material {E!r} {second!r} {NU!r} tangential linear_nohistory 0 0 {damping}"

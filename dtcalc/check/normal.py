@@ -31,7 +31,7 @@ def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases,
         if p.reference is not None:  # a deck law: its own collision, against its converged restitution
             result = collide(
                 p.law, velocity, step_dt, integrator="verlet", onset_phase=phases, contact_end=p.check.contact_end,
-                target_restitution=p.reference,
+                target_restitution=p.reference, peaks=peaks is not None,
             )  # fmt: skip
             out[i] = float(np.max(result.alpha))
             overlap[i], force[i] = np.max(result.peak_overlap), np.max(result.peak_normal_force)
@@ -42,7 +42,8 @@ def normal_alpha(pairs: list[DeckPair], velocity: float, step_dt: float, phases,
         fields = {name: np.repeat([float(getattr(pairs[i].law, name)) for i in idx], phases.size) for name in
                   ("stiffness", "damping", "effective_mass", "restitution")}  # fmt: skip
         law = power_law(model, fields["stiffness"], fields["damping"], fields["effective_mass"], fields["restitution"])
-        result = collide(law, velocity, step_dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)))
+        result = collide(law, velocity, step_dt, integrator="verlet", onset_phase=np.tile(phases, len(idx)),
+                         peaks=peaks is not None)  # fmt: skip
         out[idx] = result.alpha.reshape(len(idx), phases.size).max(axis=1)
         overlap[idx] = result.peak_overlap.reshape(len(idx), phases.size).max(axis=1)
         force[idx] = result.peak_normal_force.reshape(len(idx), phases.size).max(axis=1)

@@ -79,6 +79,7 @@ def collide(
     max_steps: int = DEFAULT_MAX_STEPS,
     progress=None,
     target_restitution=None,
+    peaks: bool = False,
 ) -> Collisions:
     """Run one collision per lane.
 
@@ -104,6 +105,8 @@ def collide(
     target_restitution : float, optional
         The ζ that α is judged against (eq 20); default the law's own. A law whose restitution is an
         output of its coefficients is judged against its converged collision's.
+    peaks : bool
+        Keep each lane's peak overlap and peak normal force (two more operations a step: NaN without).
 
     ``velocity``, ``dt``, ``onset_phase`` and the law's fields broadcast to a common lane count.
 
@@ -125,7 +128,8 @@ def collide(
     Ghasemi, Mousavi and Banisi, eqs 1–4, 6, 8–10, 13, 14, 19, 20; velocity Verlet as in LAMMPS
     src/fix_nve_sphere.cpp.
     """
-    job = HeadOnJob(law, velocity, dt, onset_phase, integrator, contact_end, max_steps, target_restitution)
+    job = HeadOnJob(law, velocity, dt, onset_phase, integrator, contact_end, max_steps, target_restitution,
+                    peaks=peaks)  # fmt: skip
     return _run(job, _Lanes(job), progress)
 
 
@@ -133,7 +137,7 @@ class HeadOnJob(Record):
     """The arguments of one :func:`collide` call, for :func:`collide_many`."""
 
     _fields = ("law", "velocity", "dt", "onset_phase", "integrator", "contact_end", "max_steps",
-               "target_restitution", "progress")  # fmt: skip
+               "target_restitution", "progress", "peaks")  # fmt: skip
     __slots__ = _fields
     _defaults: ClassVar[dict] = {
         "onset_phase": 0.0,
@@ -142,6 +146,7 @@ class HeadOnJob(Record):
         "max_steps": DEFAULT_MAX_STEPS,
         "target_restitution": None,
         "progress": None,  # (reported where the job runs alone)
+        "peaks": False,
     }
 
 
@@ -156,7 +161,7 @@ def collide_many(jobs) -> list[Collisions]:
     for k, job in enumerate(jobs):
         law = job.law
         pools = law.power_form is not None and law.cohesion is None and not law.cohesive
-        key = (job.integrator, job.contact_end, job.max_steps, float(law.end_overlap), law.name,
+        key = (job.integrator, job.contact_end, job.max_steps, float(law.end_overlap), law.name, job.peaks,
                *(law.power_form[1::2] if pools else (id(job),)))  # fmt: skip
         groups.setdefault(key, []).append(k)
     results = [None] * len(jobs)
@@ -236,7 +241,7 @@ def _run(job: HeadOnJob, lanes: _Lanes, progress) -> Collisions:
         kernel = _PowerKernel(p, q, k / m, c / m) if power is not None else _LawKernel(law, m, clamp)
         force_end = contact_end == "force" and not clamp
         stick = law.name if law.cohesive else None
-        lanes = HeadOnLanes(kernel, integrator, force_end, law.end_overlap, v, dt, phase, stick=stick)
+        lanes = HeadOnLanes(kernel, integrator, force_end, law.end_overlap, v, dt, phase, stick=stick, peaks=job.peaks)
         drive(lanes, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress, stick=stick)
 
     u_end, end_step = lanes.u_end, lanes.end_step
@@ -348,7 +353,7 @@ class _LawKernel:
 class HeadOnLanes:
     """The lanes' overlap δ and its rate u, advanced in place on numpy arrays, and their results."""
 
-    def __init__(self, kernel, integrator, force_end, end_overlap, velocity, dt, phase, stick=None):
+    def __init__(self, kernel, integrator, force_end, end_overlap, velocity, dt, phase, stick=None, peaks=False):
         n = velocity.size
         # a cohesive law (named by ``stick``): bodies that moved apart and turn back together while still in
         # contact have stuck. At the turn u = 0, so the force is the conservative one and attractive; the
@@ -374,8 +379,11 @@ class HeadOnLanes:
         self.ended_in_contact = np.zeros(n, dtype=np.int64)  # 1 where the force end stopped a lane with δ > 0
         self._peak = self.delta.copy()  # the running largest δ and most negative a·kick of each lane running
         self._peak_kick = np.zeros(n)
-        self.peak_overlap = np.zeros(n)  # … of each lane, recorded as it ends
-        self.peak_kick = np.zeros(n)
+        self.peak_overlap = np.full(n, np.nan)  # … of each lane, recorded as it ends (NaN: not kept)
+        self.peak_kick = np.full(n, np.nan)
+        self.keeps_peaks = peaks
+        if peaks:  # (the operations that keep them, in the step only where asked for)
+            self.drift, self.force = self._drift_and_peak, self._force_and_peak
 
     @property
     def count(self) -> int:
@@ -387,7 +395,14 @@ class HeadOnLanes:
     def drift(self):
         _multiply(self.u, self.dt, self._t1)
         _add(self.delta, self._t1, self.delta)
+
+    def _drift_and_peak(self):
+        HeadOnLanes.drift(self)
         _fmax(self._peak, self.delta, self._peak)
+
+    def _force_and_peak(self):
+        HeadOnLanes.force(self)
+        _fmin(self._peak_kick, self._a, self._peak_kick)
 
     def force(self):
         a = self._a
@@ -397,7 +412,6 @@ class HeadOnLanes:
         if self.force_end and a.max() > 0.0:  # a > 0 pulls the bodies together: Fⁿ < 0
             self.attractive = a > 0.0
             a[self.attractive] = 0.0
-        _fmin(self._peak_kick, a, self._peak_kick)
 
     def ended(self, step):
         if self.stick is not None:
@@ -419,8 +433,9 @@ class HeadOnLanes:
         idx = self.lanes[ended]
         self.end_step[idx] = step
         self.u_end[idx] = self.u[ended]
-        self.peak_overlap[idx] = self._peak[ended]
-        self.peak_kick[idx] = self._peak_kick[ended]
+        if self.keeps_peaks:
+            self.peak_overlap[idx] = self._peak[ended]
+            self.peak_kick[idx] = self._peak_kick[ended]
         if self.force_end:
             self.ended_in_contact[idx] = self.delta[ended] > 0
         keep = ~ended

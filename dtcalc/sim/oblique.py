@@ -212,6 +212,7 @@ class _Prepared:
                 contact_end=job.contact_end,
                 max_steps=job.max_steps,
                 progress=progress if head_on.all() else None,
+                peaks=True,
             )
             out["normal_after"][lanes] = result.velocity_after
             out["tangential_after"][lanes] = vt0[lanes]

@@ -316,6 +316,7 @@ def _verify_head_on(sim: Simulation, dt, given, predicted, tolerance) -> Verific
             max_steps=sim.max_steps,
             progress=work.stage(steps),
             target_restitution=paper.restitution,
+            peaks=True,
         )
         by_integrator[scheme] = float(np.max(result.alpha)) if dt <= limit else None
         if scheme == sim.integrator:
