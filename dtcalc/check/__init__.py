@@ -123,11 +123,13 @@ def judge_deck(
         return None if pairs[i].sticks else solved[normal_kind(i, pairs[i])]
 
     c_accuracy = tangential.accuracy(tangential_solutions, normal_c_of)
-    alpha = normal_alpha(pairs, velocity, deck.timestep, phases, max_steps, meter)
+    peaks = {}  # the peak overlap and normal force of each pair's head-on collision at the deck's step
+    alpha = normal_alpha(pairs, velocity, deck.timestep, phases, max_steps, meter, peaks)
     at_step = tangential.judged_at(deck.timestep, at_deck_step)  # (judged, α_t, ε, governing angle, sticks) per pair
     rows = [
         _row(i, p, deck, velocity, onset_phases, alpha, at_step, tangential,
-             c_accuracy[tangential.kind_of[i]] if tangential.judged(i) else normal_c_of(i))
+             c_accuracy[tangential.kind_of[i]] if tangential.judged(i) else normal_c_of(i)).replace(
+            **_peak_of(p, deck.timestep, peaks["overlap"][i], peaks["force"][i]))
         for i, p in enumerate(pairs)
     ]  # fmt: skip
     governing = governing_pair(rows)
@@ -212,6 +214,14 @@ def _row(i, p: DeckPair, deck, velocity, onset_phases, alpha, at_step, tangentia
         stuck_angles=tangential.stuck_angles(i), stuck_angles_deck_step=sticks_at_step.get(i, []),
         verdict_undefined=undefined, **_accuracy_governed_by(i, p, tangential, c_dt),
     )  # fmt: skip
+
+
+def _peak_of(p: DeckPair, dt: float, overlap: float, force: float) -> dict:
+    """The pair's peak fields: none where it sticks or the step is above its stability limit."""
+    if p.sticks or not dt <= p.stability_limit or not np.isfinite(overlap):
+        return {}
+    fraction = float(overlap) / p.check.pair.effective_radius
+    return {"peak_overlap": float(overlap), "peak_overlap_fraction": fraction, "peak_normal_force": float(force)}
 
 
 def _accuracy_governed_by(i: int, p: DeckPair, tangential: TangentialHalf, c_dt) -> dict:

@@ -53,6 +53,9 @@ class PairRow:
     verdict_undefined: bool = False  # more than a quarter of its angles left out (no converged reference)
     accuracy_governing_angle: float | None = None  # the angle that set its accuracy step (0: head on)
     accuracy_governing_measure: str | None = None  # the measure that set it: normal (α), rebound (ε) or coulomb (α_t)
+    peak_overlap: float | None = None  # head-on at the impact speed and the deck's step, largest over the onsets
+    peak_overlap_fraction: float | None = None  # … over R*
+    peak_normal_force: float | None = None  # … N (an lj deck's own units)
 
     @property
     def liggghts_rayleigh_fraction(self) -> float | None:
@@ -76,7 +79,8 @@ PAIR_KEYS = (
     "liggghts_hertz_fraction", "restitution", "restitution_deck", "friction", "judged", "stability_limit",
     "alpha_recommended", "unconverged_angles", "verify_command", "tangential_shared_with", "sticks",
     "rebound_error", "tangential_criterion", "governing_measure", "governing_angle", "stuck_angles",
-    "stuck_angles_deck_step", "accuracy_governing_angle", "accuracy_governing_measure",
+    "stuck_angles_deck_step", "accuracy_governing_angle", "accuracy_governing_measure", "peak_overlap",
+    "peak_overlap_fraction", "peak_normal_force",
 )  # fmt: skip  # the JSON keys of a pair, in their order
 
 

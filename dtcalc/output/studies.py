@@ -6,9 +6,9 @@ import numpy as np
 
 from ..studies import Comparison, FigureData, Fit, Scaling
 from ..studies.tangential import AngleTable
-from .fields import si_unit, table_unit
+from .fields import display, si_unit, table_unit
 from .registry import register, view
-from .tables import SETTING_TEXT, Grid, View, header, number_text, quantity, step_text
+from .tables import SETTING_TEXT, Grid, View, header, number_text, overlap_text, quantity, step_text
 
 US = table_unit("dt")  # the unit tables show steps in
 
@@ -185,6 +185,7 @@ def oblique_view(result) -> Grid:
             )
             + "; the relative error of the spin each body leaves with is in the JSON as spin_error.",
             *grazing_notes(result),
+            *peak_note(result.peak(result.rows())),
         ],
     )
 
@@ -221,6 +222,20 @@ def grazing_notes(result) -> list[str]:
 
 def _degrees(angles) -> str:
     return ", ".join(f"{a:g}" for a in angles) + "°"
+
+
+def peak_note(peak: dict) -> list[str]:
+    """The line of the collision's peak: its overlap and normal force at the step, the largest over the angles
+    (the most nearly head-on) and onsets; each angle's in the JSON."""
+    if not peak:
+        return []
+    force, force_unit = display("peak_normal_force", peak["peak_normal_force"], ".4g")
+    overlap = overlap_text(peak["peak_overlap"])
+    return [
+        f"Peak overlap δ_max = {overlap} ({peak['peak_overlap_fraction']:.3g} R*) and peak normal force "
+        f"F_max = {force} {force_unit} at the step, the largest over the angles (θ = {peak['peak_angle']:g}°) "
+        "and onsets; each angle's is in the JSON."
+    ]
 
 
 @view(Scaling, csv=lambda r: scale_rows(r))

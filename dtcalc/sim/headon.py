@@ -49,7 +49,9 @@ class Collisions(Record):
     ``restitution_sim`` ζ_sim = −u_end/v (eq 19); ``alpha`` α = |ζ − ζ_sim|/ζ·100 (eq 20, %);
     ``steps_in_contact``: steps whose end state was in contact (δ > 0 and force not ended);
     ``contact_duration``: from the moment the surfaces meet (φ·Δt) to the end of the
-    step at which contact ended, s; ``velocity_after``: u_end (m/s, negative = separating).
+    step at which contact ended, s; ``velocity_after``: u_end (m/s, negative = separating);
+    ``peak_overlap``: the largest δ at the end of a step (m); ``peak_normal_force``: the largest normal
+    force the engine applied, spring and dashpot (N; 0 if it only pulled).
     """
 
     _fields = (
@@ -60,6 +62,8 @@ class Collisions(Record):
         "velocity_after",
         "dt",
         "onset_phase",
+        "peak_overlap",
+        "peak_normal_force",
     )
     __slots__ = _fields
 
@@ -75,6 +79,7 @@ def collide(
     max_steps: int = DEFAULT_MAX_STEPS,
     progress=None,
     target_restitution=None,
+    peaks: bool = False,
 ) -> Collisions:
     """Run one collision per lane.
 
@@ -100,6 +105,8 @@ def collide(
     target_restitution : float, optional
         The ζ that α is judged against (eq 20); default the law's own. A law whose restitution is an
         output of its coefficients is judged against its converged collision's.
+    peaks : bool
+        Keep each lane's peak overlap and peak normal force (two more operations a step: NaN without).
 
     ``velocity``, ``dt``, ``onset_phase`` and the law's fields broadcast to a common lane count.
 
@@ -121,7 +128,8 @@ def collide(
     Ghasemi, Mousavi and Banisi, eqs 1–4, 6, 8–10, 13, 14, 19, 20; velocity Verlet as in LAMMPS
     src/fix_nve_sphere.cpp.
     """
-    job = HeadOnJob(law, velocity, dt, onset_phase, integrator, contact_end, max_steps, target_restitution)
+    job = HeadOnJob(law, velocity, dt, onset_phase, integrator, contact_end, max_steps, target_restitution,
+                    peaks=peaks)  # fmt: skip
     return _run(job, _Lanes(job), progress)
 
 
@@ -129,7 +137,7 @@ class HeadOnJob(Record):
     """The arguments of one :func:`collide` call, for :func:`collide_many`."""
 
     _fields = ("law", "velocity", "dt", "onset_phase", "integrator", "contact_end", "max_steps",
-               "target_restitution", "progress")  # fmt: skip
+               "target_restitution", "progress", "peaks")  # fmt: skip
     __slots__ = _fields
     _defaults: ClassVar[dict] = {
         "onset_phase": 0.0,
@@ -138,6 +146,7 @@ class HeadOnJob(Record):
         "max_steps": DEFAULT_MAX_STEPS,
         "target_restitution": None,
         "progress": None,  # (reported where the job runs alone)
+        "peaks": False,
     }
 
 
@@ -152,7 +161,7 @@ def collide_many(jobs, meter=None) -> list[Collisions]:
     for k, job in enumerate(jobs):
         law = job.law
         pools = law.power_form is not None and law.cohesion is None and not law.cohesive
-        key = (job.integrator, job.contact_end, job.max_steps, float(law.end_overlap), law.name,
+        key = (job.integrator, job.contact_end, job.max_steps, float(law.end_overlap), law.name, job.peaks,
                *(law.power_form[1::2] if pools else (id(job),)))  # fmt: skip
         groups.setdefault(key, []).append(k)
     results = [None] * len(jobs)
@@ -233,7 +242,7 @@ def _run(job: HeadOnJob, lanes: _Lanes, progress) -> Collisions:
         kernel = _PowerKernel(p, q, k / m, c / m) if power is not None else _LawKernel(law, m, clamp)
         force_end = contact_end == "force" and not clamp
         stick = law.name if law.cohesive else None
-        lanes = HeadOnLanes(kernel, integrator, force_end, law.end_overlap, v, dt, phase, stick=stick)
+        lanes = HeadOnLanes(kernel, integrator, force_end, law.end_overlap, v, dt, phase, stick=stick, peaks=job.peaks)
         drive(lanes, integrator, max_steps=max_steps, steps_needed=steps_needed, progress=progress, stick=stick)
 
     u_end, end_step = lanes.u_end, lanes.end_step
@@ -246,12 +255,16 @@ def _run(job: HeadOnJob, lanes: _Lanes, progress) -> Collisions:
     # stopped it with δ > 0.
     steps_in_contact = end_step - 1 + lanes.ended_in_contact
     contact_duration = (end_step - phase) * dt
-    return Collisions(restitution_sim, alpha, steps_in_contact, contact_duration, u_end, dt, phase)
+    # the largest force: the lanes' most negative a·kick, a = −Fⁿ/m*, kick = the integrator's fraction of Δt
+    peak_force = -lanes.peak_kick * m / (KICK_FRACTION[integrator] * dt)
+    return Collisions(restitution_sim, alpha, steps_in_contact, contact_duration, u_end, dt, phase,
+                      lanes.peak_overlap, peak_force)  # fmt: skip
 
 
 # The hot loop's ufuncs, bound once and given their output by position (the lookup of ``np.name`` and the
 # keyword ``out=`` cost as much as a small operation's work, at every step).
 _add, _multiply, _sqrt, _greater = np.add, np.multiply, np.sqrt, np.greater
+_fmax, _fmin = np.fmax, np.fmin
 _minimum = np.minimum.reduce
 
 
@@ -341,7 +354,7 @@ class _LawKernel:
 class HeadOnLanes:
     """The lanes' overlap δ and its rate u, advanced in place on numpy arrays, and their results."""
 
-    def __init__(self, kernel, integrator, force_end, end_overlap, velocity, dt, phase, stick=None):
+    def __init__(self, kernel, integrator, force_end, end_overlap, velocity, dt, phase, stick=None, peaks=False):
         n = velocity.size
         # a cohesive law (named by ``stick``): bodies that moved apart and turn back together while still in
         # contact have stuck. At the turn u = 0, so the force is the conservative one and attractive; the
@@ -365,6 +378,13 @@ class HeadOnLanes:
         self.end_step = np.zeros(n, dtype=np.int64)
         self.u_end = np.zeros(n)
         self.ended_in_contact = np.zeros(n, dtype=np.int64)  # 1 where the force end stopped a lane with δ > 0
+        self._peak = self.delta.copy()  # the running largest δ and most negative a·kick of each lane running
+        self._peak_kick = np.zeros(n)
+        self.peak_overlap = np.full(n, np.nan)  # … of each lane, recorded as it ends (NaN: not kept)
+        self.peak_kick = np.full(n, np.nan)
+        self.keeps_peaks = peaks
+        if peaks:  # (the operations that keep them, in the step only where asked for)
+            self.drift, self.force = self._drift_and_peak, self._force_and_peak
 
     @property
     def count(self) -> int:
@@ -376,6 +396,14 @@ class HeadOnLanes:
     def drift(self):
         _multiply(self.u, self.dt, self._t1)
         _add(self.delta, self._t1, self.delta)
+
+    def _drift_and_peak(self):
+        HeadOnLanes.drift(self)
+        _fmax(self._peak, self.delta, self._peak)
+
+    def _force_and_peak(self):
+        HeadOnLanes.force(self)
+        _fmin(self._peak_kick, self._a, self._peak_kick)
 
     def force(self):
         a = self._a
@@ -406,11 +434,15 @@ class HeadOnLanes:
         idx = self.lanes[ended]
         self.end_step[idx] = step
         self.u_end[idx] = self.u[ended]
+        if self.keeps_peaks:
+            self.peak_overlap[idx] = self._peak[ended]
+            self.peak_kick[idx] = self._peak_kick[ended]
         if self.force_end:
             self.ended_in_contact[idx] = self.delta[ended] > 0
         keep = ~ended
         self.lanes = self.lanes[keep]
-        for name in ("delta", "u", "dt", "_a", *(("receded",) if self.stick is not None else ())):
+        kept = ("delta", "u", "dt", "_a", "_peak", "_peak_kick")
+        for name in (*kept, *(("receded",) if self.stick is not None else ())):
             setattr(self, name, getattr(self, name)[keep])
         self.kernel.keep(keep)
         self._t1 = np.empty(self.delta.size)

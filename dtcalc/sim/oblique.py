@@ -82,6 +82,8 @@ class ObliqueCollisions(Record):
     distance to it; NaN for the lanes run by the head-on engine); ``stuck``: a lane of a cohesive law whose
     contact had not ended after :data:`~dtcalc.sim.lanes.STICK_AFTER` times its estimated steps (the bodies
     stick: its relative velocity after is 0, the velocity of bodies that move together).
+    ``peak_overlap`` (m) and
+    ``peak_normal_force`` (N): the largest overlap and normal force of the collision, as the head-on engine's.
     """
 
     _fields = (
@@ -97,6 +99,8 @@ class ObliqueCollisions(Record):
         "separation_x",
         "separation_y",
         "stuck",
+        "peak_overlap",
+        "peak_normal_force",
     )
     __slots__ = _fields
     _defaults: ClassVar[dict] = {"stuck": None}
@@ -215,6 +219,7 @@ class _Prepared:
                 contact_end=job.contact_end,
                 max_steps=job.max_steps,
                 progress=progress if head_on.all() else None,
+                peaks=True,
             )
             out["normal_after"][lanes] = result.velocity_after
             out["tangential_after"][lanes] = vt0[lanes]
@@ -228,6 +233,8 @@ class _Prepared:
             out["separation_x"][lanes] = np.nan  # the head-on engine integrates the overlap only
             out["separation_y"][lanes] = np.nan
             out["stuck"][lanes] = 0.0  # (the head-on engine stops a whole call that sticks)
+            out["peak_overlap"][lanes] = result.peak_overlap
+            out["peak_normal_force"][lanes] = result.peak_normal_force
         self.lanes = np.flatnonzero(~head_on)
         self.rows = _rows(self.lanes, n)
         if self.lanes.size:

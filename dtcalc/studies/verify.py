@@ -17,6 +17,7 @@ from ..relations import (
 )
 from ..sim.headon import DEFAULT_MAX_STEPS, collide
 from ..sim.integrators import INTEGRATORS
+from .peak import peak_fields
 from .settings import (
     DEFAULT_TOLERANCE,
     OBLIQUE_LANE_COST,
@@ -115,6 +116,17 @@ class Verification(Record):
         return self.stable and self.reference_converged and self.alpha_judged <= self.error
 
     @property
+    def peak_overlap(self) -> float | None:
+        """The largest overlap of the simulated collision at the step, largest over the onset phases (m);
+        None where the step is unstable."""
+        return float(np.max(self.collisions.peak_overlap)) if self.stable else None
+
+    @property
+    def peak_normal_force(self) -> float | None:
+        """The largest normal force of the simulated collision at the step, over the onset phases (N)."""
+        return float(np.max(self.collisions.peak_normal_force)) if self.stable else None
+
+    @property
     def confirmed(self) -> bool | None:
         if self.alpha_predicted is None or not self.stable:
             return None
@@ -151,6 +163,7 @@ class Verification(Record):
             "tolerance": self.tolerance,
             "steps_in_contact": int(c.steps_in_contact[w]),
             "contact_duration": float(c.contact_duration[w]),
+            **peak_fields(self.peak_overlap, self.peak_normal_force, self.paper.pair.effective_radius),
             "passed": self.passed,
             "confirmed": self.confirmed,
             **{f"alpha_{name.replace('-', '_')}": a for name, a in self.alpha_by_integrator.items()},
@@ -303,6 +316,7 @@ def _verify_head_on(sim: Simulation, dt, given, predicted, tolerance) -> Verific
             max_steps=sim.max_steps,
             progress=work.stage(steps),
             target_restitution=paper.restitution,
+            peaks=True,
         )
         by_integrator[scheme] = float(np.max(result.alpha)) if dt <= limit else None
         if scheme == sim.integrator:
