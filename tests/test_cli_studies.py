@@ -51,22 +51,6 @@ def test_figure_csv_to_stdout_and_file(dtcalc, tmp_path, number):
     assert path.read_text() == run.stdout
 
 
-def test_the_oblique_figure_carries_the_judged_rebound_error_equal_to_alpha_head_on(dtcalc, tmp_path):
-    run = dtcalc("figure", "oblique")
-    assert run.exit_code == 0, run.stderr
-    rows = list(csv.DictReader(io.StringIO(run.stdout)))
-    assert list(rows[0])[-1] == "rebound_error"  # appended: the columns before it keep their places
-    assert list(rows[0])[:3] == ["angle", "alpha", "alpha_tangential"]
-    head_on = rows[0]
-    assert float(head_on["angle"]) == 0.0
-    assert float(head_on["rebound_error"]) == float(head_on["alpha"])  # head on ε is eq 20's α, exactly
-    grazing = [r for r in rows if float(r["angle"]) >= 45.0]
-    assert all(float(r["rebound_error"]) != float(r["alpha"]) for r in grazing)  # oblique: its own measure
-    path = tmp_path / "oblique.png"
-    assert dtcalc("figure", "oblique", "--png", str(path)).exit_code == 0
-    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-
-
 def test_figure_png(dtcalc, tmp_path):
     path = tmp_path / "fig4.png"
     run = dtcalc("figure", "4", "--png", str(path))

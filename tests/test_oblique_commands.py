@@ -279,7 +279,10 @@ def test_figure_oblique_csv_and_png(dtcalc, tmp_path):
         "psi2",
         "psi2_ref",
         "psi2_rigid",
+        "rebound_error",  # the judged measure, appended: the columns before it keep their places
     ]
+    assert float(rows[0]["angle"]) == 0.0 and float(rows[0]["rebound_error"]) == float(rows[0]["alpha"])  # eq 20's α
+    assert all(float(r["rebound_error"]) != float(r["alpha"]) for r in rows if float(r["angle"]) >= 45)
     # at solve's normal-only step the spin of a 5–20° impact is over 10 % off, the normal error ≤ 5 %; on the
     # Coulomb scale the tangential impulse is 0.4–3.4 % off (touching start)
     small = [r for r in rows if 5 <= float(r["angle"]) <= 20]
@@ -434,6 +437,6 @@ def test_pairs_judged_at_one_step_share_its_lanes_and_each_gets_the_judgement_of
     shared = run_steps(_judged_once(judge, dts, phases))
     alone = [judge.judge([dt], phases) for dt in dts]
     for k, own in enumerate(alone):
-        for mine, theirs in zip(shared, own, strict=True):
-            assert mine[k] == theirs[0]
+        for mine, theirs in zip(shared, own, strict=True):  # (per step; the per-angle fields per step and angle)
+            assert np.array_equal(mine[k], theirs[0])
     assert shared.worst[0] != shared.worst[1]  # (two steps, two judgements: not one copied to all)
