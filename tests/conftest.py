@@ -26,6 +26,22 @@ settings.register_profile("ci", derandomize=True, print_blob=True)
 if os.environ.get("CI"):
     settings.load_profile("ci")
 
+# Under pytest-xdist (-n) the tests are what is shared out over the cores: each test's simulations run in its
+# own process (DTCALC_WORKERS=1) unless the environment says otherwise; the worker pool's tests set their own.
+if os.environ.get("PYTEST_XDIST_WORKER") and "DTCALC_WORKERS" not in os.environ:
+    os.environ["DTCALC_WORKERS"] = "1"
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_xdist_make_scheduler(config, log):
+    """Under pytest-xdist: the tests handed out one by one, except those of one ``xdist_group``, which go to one
+    worker together (a module's expensive fixture computed once: tests/test_flow.py); another --dist is kept."""
+    if config.getoption("dist") != "load":
+        return None
+    from xdist.scheduler import LoadGroupScheduling
+
+    return LoadGroupScheduling(config, log)
+
 
 # The peer codes compare must show, every one of them (README: compare).
 PEERS = ("EDEM", "LIGGGHTS", "Lethe", "MUSEN", "COMSOL", "Yade", "MercuryDPM", "MFiX", "Kratos", "PyGran")
@@ -68,13 +84,27 @@ def check_once(deck, *args: str) -> Run:
     own. Not for a test that patches dtcalc first."""
     path = Path(deck)
     text = path.read_bytes() if path.is_file() else None  # (a test may write another deck at the same path)
-    key = (os.getcwd(), text, str(deck), *map(str, args))
+    key = (os.getcwd(), text, "check", str(deck), *map(str, args))
     if key not in _CHECKS:
-        out, err = io.StringIO(), io.StringIO()
-        with redirect_stdout(out), redirect_stderr(err):
-            code = main(["check", *key[2:]])
-        _CHECKS[key] = Run(int(code), out.getvalue(), err.getvalue())
+        _CHECKS[key] = _run_here(key[2:])
     return _CHECKS[key]
+
+
+def dtcalc_once(*args: str) -> Run:
+    """What ``dtcalc *args`` prints, run once per working directory and arguments in the session (every command
+    is deterministic): for the tests that each read one output of the same command for a fact of their own. A
+    command that reads a file only if no test writes it (else :func:`check_once`)."""
+    key = (os.getcwd(), None, *map(str, args))
+    if key not in _CHECKS:
+        _CHECKS[key] = _run_here(key[2:])
+    return _CHECKS[key]
+
+
+def _run_here(argv) -> Run:
+    out, err = io.StringIO(), io.StringIO()
+    with redirect_stdout(out), redirect_stderr(err):
+        code = main(list(argv))
+    return Run(int(code), out.getvalue(), err.getvalue())
 
 
 @pytest.fixture(scope="session")

@@ -427,6 +427,7 @@ def test_the_command_of_a_pair_with_friction_gives_its_alpha_t(dtcalc, monkeypat
     assert _assert_alpha_t_reproduced(dtcalc, data) >= 1
 
 
+@pytest.mark.slow  # (a check with friction and a verify for each pair)
 def test_by_the_coulomb_criterion_the_command_of_a_pair_gives_its_alpha_t(dtcalc, monkeypatch):
     monkeypatch.setenv("DTCALC_WORKERS", "1")
     run = dtcalc("check", str(DECKS / "hopper.liggghts"), "--tangential-criterion", "coulomb", "-f", "json", "-q")

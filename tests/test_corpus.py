@@ -62,7 +62,7 @@ def test_a_liggghts_wall_without_tangential_runs_none_though_the_pair_style_has_
 
 def test_a_lammps_two_sphere_deck_with_thermo_variables_is_read(dtcalc):
     # variable v1 equal vx[1], c_ke, time, dt*1e6, round(2e-4/dt), lx/2: used in thermo, fix print, print and run
-    data, _ = check(dtcalc, "two_spheres_thermo.lammps")
+    data, _ = check(dtcalc, "two_spheres_thermo.lammps", "--no-friction")  # (what is read; friction: below)
     assert data["timestep"] == 1e-7
     # set atom 1 vx 0.5, set atom 2 vx -0.5: they close at 1 m/s
     assert data["velocity"] == pytest.approx(1.0, rel=1e-12)
@@ -132,7 +132,7 @@ def test_thermo_keywords_known_before_a_run_are_evaluated(tmp_path):
 
 
 def test_set_density_disc_and_mass_give_the_particles_their_mass(dtcalc):
-    data, _ = check(dtcalc, "disc_drop_2d.lammps")
+    data, _ = check(dtcalc, "disc_drop_2d.lammps", "--no-friction")  # (what is read; friction: below)
     pairs = {(p["a"], p["b"]): p for p in data["pairs"]}
     small, large = ("1:2mm", "1:2mm"), ("2:4mm", "2:4mm")
     assert set(pairs) == {small, ("1:2mm", "2:4mm"), ("1:2mm", "floor(wall)"), large, ("2:4mm", "floor(wall)")}
@@ -212,11 +212,11 @@ def test_an_estimated_speed_above_30_m_s_is_warned_about_and_a_given_one_is_not(
     text = text.replace("0.018 0.002 0.04 units box", "0.018 400 450 units box")  # inserted 450 m up
     path = tmp_path / "in.tall"
     path.write_text(text)
-    run = dtcalc("check", str(path), "-f", "json")
+    run = dtcalc("check", str(path), "-f", "json", "--no-friction")  # (the speed and its warning: no α_t needed)
     data = json.loads(run.stdout)
     assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 450), rel=1e-12)
     assert any("comes from a free-fall estimate and is above 30 m/s" in w for w in data["warnings"])
-    run = dtcalc("check", str(path), "-f", "json", "--velocity", "40")
+    run = dtcalc("check", str(path), "-f", "json", "--velocity", "40", "--no-friction")
     assert not any("free-fall estimate" in w for w in json.loads(run.stdout)["warnings"])
 
 

@@ -162,6 +162,12 @@ def test_the_readmes_install_commands_are_the_ones_ci_runs():
             assert as_ci_runs in ci, command
 
 
+def test_the_readmes_quick_round_is_the_one_ci_runs():
+    quick = re.findall(r"the quick round[^`]*`(python -m pytest [^`]+)`", README.read_text().replace("\n", " "))
+    assert len(quick) == 1 and "not slow" in quick[0]
+    assert quick[0] in (ROOT / ".ci" / "run").read_text().splitlines()
+
+
 def test_every_command_has_its_page():
     index = (ROOT / "docs" / "README.md").read_text()
     for name in all_commands():
@@ -255,6 +261,7 @@ def test_the_paper_is_cited_one_way():
     assert "Effect of the time step on the accuracy of DEM simulations" not in readme  # the old, second title
 
 
+@pytest.mark.slow  # (a second pytest that imports every test module)
 def test_the_suite_collects_without_the_plot_extra(tmp_path):
     # a matplotlib that cannot be imported, first on the path: collection must not need it
     fake = tmp_path / "matplotlib"

@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parent.parent
 TARGET = 5.0  # % (check's default --error)
 WITHIN_FACTOR = 4.0  # the recommended step must be within 4× of the largest step the flow allows
 
-pytestmark = [pytest.mark.slow, *needs("liggghts")]
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("flow"), *needs("liggghts")]  # (one worker: one run)
 
 
 @pytest.fixture(scope="module")

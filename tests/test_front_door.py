@@ -620,7 +620,8 @@ def test_quiet_keeps_the_recommended_step_below_0_4_rayleigh_times_silent(dtcalc
 
 
 def test_check_with_no_step_says_why_even_when_quiet(dtcalc):
-    run = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-f", "value", "-q")
+    # (the normal half alone: at 0.001 % no pair has a head-on step, and the friction half would only cost time)
+    run = dtcalc("check", str(DECKS / "mill.liggghts"), "--error", "0.001", "-f", "value", "-q", "--no-friction")
     assert run.exit_code == 1 and run.stdout == ""
     lines = run.stderr.splitlines()
     assert len(lines) == 1 and lines[0].startswith("dtcalc check: warning: no timestep to recommend")

@@ -94,7 +94,8 @@ def wall_ratio(restitution, sliding, integrator, multiple):
 
 @pytest.mark.parametrize("sliding", ["liggghts", "lammps"])
 @pytest.mark.parametrize("integrator", INTEGRATORS)
-@pytest.mark.parametrize("multiple", [0.01, 0.5, 3.0, 15.0])
+# (0.01 of the paper's step: ~10⁴ steps a contact, a second each; the coarser steps make the quick round's case)
+@pytest.mark.parametrize("multiple", [pytest.param(0.01, marks=pytest.mark.slow), 0.5, 3.0, 15.0])
 def test_gross_sliding_changes_the_tangential_velocity_by_mu_times_the_normal(sliding, integrator, multiple):
     # an undamped contact that slides at every step on a wall (whose normal does not turn), Fⁿ ≥ 0:
     # |F_t| = μ·Fⁿ at every force evaluation, so Δw_t = μ·Δw_n to rounding, at any step

@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import dtcalc_once
 
 from dtcalc.output.fields import FIELDS
 
@@ -60,10 +61,11 @@ def undeclared(data, parent=None, path="") -> list[str]:
     return missing
 
 
+@pytest.mark.xdist_group("invocations")  # (test_published_keys reads the same JSON: one worker, one run)
 @pytest.mark.parametrize("name", sorted(INVOCATIONS))
-def test_every_json_key_is_declared_in_fields(dtcalc, monkeypatch, name):
+def test_every_json_key_is_declared_in_fields(monkeypatch, name):
     monkeypatch.chdir(ROOT)
-    run = dtcalc(*INVOCATIONS[name], "--format", "json", "-q")
+    run = dtcalc_once(*INVOCATIONS[name], "--format", "json", "-q")
     assert run.exit_code in (0, 1), run.stderr
     data = json.loads(run.stdout)
     assert data, "no JSON"

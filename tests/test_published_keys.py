@@ -13,6 +13,7 @@ import json
 from pathlib import Path
 
 import pytest
+from conftest import dtcalc_once
 
 PUBLISHED = Path(__file__).resolve().parent / "published_keys.json"
 ROOT = PUBLISHED.parent.parent
@@ -42,11 +43,12 @@ def published() -> dict:
 CASES = published()["invocations"]
 
 
+@pytest.mark.xdist_group("invocations")  # (test_output reads the same JSON: one worker, one run)
 @pytest.mark.parametrize("name", sorted(CASES))
-def test_no_published_key_disappears(dtcalc, monkeypatch, name):
+def test_no_published_key_disappears(monkeypatch, name):
     monkeypatch.chdir(ROOT)
     case = CASES[name]
-    run = dtcalc(*case["args"], "--format", "json", "-q")
+    run = dtcalc_once(*case["args"], "--format", "json", "-q")
     assert run.exit_code in (0, 1), run.stderr
     have = key_paths(json.loads(run.stdout))
     gone = sorted(set(case["keys"]) - have)
