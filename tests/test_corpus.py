@@ -220,6 +220,7 @@ def test_an_estimated_speed_above_30_m_s_is_warned_about_and_a_given_one_is_not(
     assert not any("free-fall estimate" in w for w in json.loads(run.stdout)["warnings"])
 
 
+@pytest.mark.slow  # (three decks judged with friction)
 def test_a_verify_command_carries_only_what_the_deck_gives(dtcalc):
     # gran/hertz/history and gran/hooke/history give springs, no Young's modulus or Poisson's ratio
     for name in ("two_spheres_thermo.lammps", "disc_drop_2d.lammps"):
@@ -248,6 +249,7 @@ def test_liggghts_hooke_stiffness_is_the_spring_and_dashpot_the_deck_gives(dtcal
     assert data["friction_judged"] is True
 
 
+@pytest.mark.slow  # (judged with friction: the deck's one check)
 def test_lammps_2025_coeff_restitution_damping_and_heat_keywords(dtcalc):
     # pair_coeff * * hertz/material 1e6 0.8 0.4 … damping coeff_restitution heat area 5.0
     data, _ = check(dtcalc, "restitution_2025.lammps")

@@ -106,6 +106,7 @@ def test_gross_sliding_changes_the_tangential_velocity_by_mu_times_the_normal(sl
     assert slowed == pytest.approx(0.2 * (1 + r.restitution_sim[0]) * math.cos(math.radians(80.0)), rel=1e-12)
 
 
+@pytest.mark.slow  # (0.01 of the paper's step)
 def test_with_damping_each_peer_departs_from_coulomb_at_fine_steps_in_its_own_way():
     # LIGGGHTS compares the spring force alone with μ|Fⁿ| and adds damping below it: the damped force
     # exceeds μ|Fⁿ| while the spring loads (ratio > μ). LAMMPS cuts the damped force, but the spring it

@@ -52,6 +52,7 @@ def test_head_on_the_rebound_error_is_eq_20s_alpha_exactly():
     assert judged.alpha.tolist() == head_on  # the head-on engine's eq 20 α, to the last digit
 
 
+@pytest.mark.slow  # (six oblique verifies down to 1 µs)
 def test_the_rebound_error_converges_with_the_step():
     # ε is ragged in Δt (the tangential phase at separation moves with the step) but converges at first order
     # at least: below a bound that falls with Δt, and 32× finer gives an error over 8× smaller
@@ -92,6 +93,7 @@ def test_a_criterion_that_is_none_is_refused_naming_the_option(dtcalc):
     assert "--tangential-criterion" in run.stderr and "rebound" in run.stderr and "Traceback" not in run.stderr
 
 
+@pytest.mark.slow  # (two friction solves and four verifies)
 def test_solve_by_the_rebound_gives_a_step_no_smaller_than_by_alpha_t_and_names_what_governs():
     # the friction-aware step: by ε it lies between the Coulomb criterion's and the normal-only one
     common = dict(velocity=0.5, integrator="verlet", angles=[10.0, 20.0, 40.0, 70.0])
