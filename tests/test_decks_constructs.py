@@ -238,26 +238,36 @@ def test_the_skin_test_of_check_timestep_gran(dtcalc):
 # ---------------------------------------------------------------- impact speeds
 
 
+def speed_of(path) -> tuple[float, str]:
+    """The impact speed check takes from the deck, and where it came from: the deck read, no simulation."""
+    from dtcalc.check.pairs import estimate_velocity
+
+    return estimate_velocity(read_deck(Path(path).read_text(), Path(path)))
+
+
 def test_speeds_of_moving_walls_and_where_each_came_from(dtcalc, tmp_path):
-    data, _ = check(dtcalc, DECKS / "moving.liggghts")
+    velocity, source = speed_of(DECKS / "moving.liggghts")
     wiggle = 2 * math.pi * 0.002 / 0.02
     free = math.sqrt(0.3**2 + 2 * 9.81 * 0.1)
-    assert data["velocity"] == pytest.approx(free + wiggle, rel=1e-12)
-    assert "insertion speed 0.3 m/s" in data["velocity_source"]
-    assert "move/mesh wiggle, 2πA/T 0.628319 m/s (" in data["velocity_source"]
+    assert velocity == pytest.approx(free + wiggle, rel=1e-12)
+    assert "insertion speed 0.3 m/s" in source
+    assert "move/mesh wiggle, 2πA/T 0.628319 m/s (" in source
     text = DROP.replace("zplane 0 NULL", "zplane 0 NULL wiggle z 0.001 0.01")
-    data, _ = check(dtcalc, deck_with(tmp_path, text))
-    assert "wall wiggle, 2πA/T" in data["velocity_source"]
-    assert data["velocity"] == pytest.approx(math.sqrt(2 * 9.81 * 0.2) + 2 * math.pi * 0.1, rel=1e-12)
+    velocity, source = speed_of(deck_with(tmp_path, text))
+    assert "wall wiggle, 2πA/T" in source
+    assert velocity == pytest.approx(math.sqrt(2 * 9.81 * 0.2) + 2 * math.pi * 0.1, rel=1e-12)
     text = DROP.replace("zplane 0 NULL", "zplane 0 NULL shear x 3.0")
+    velocity, source = speed_of(deck_with(tmp_path, text, "in.shear"))
+    assert "wall shear 3 m/s" in source
+    # check reports the speed it judged at and its source: the deck's, or the one given
     data, _ = check(dtcalc, deck_with(tmp_path, text, "in.shear"))
-    assert "wall shear 3 m/s" in data["velocity_source"]
+    assert (data["velocity"], data["velocity_source"]) == (velocity, source)
     data, _ = check(dtcalc, deck_with(tmp_path, text, "in.shear"), "--velocity", "2")
-    assert data["velocity_source"] == "--velocity"
+    assert (data["velocity"], data["velocity_source"]) == (2.0, "--velocity")
     text = DROP.replace("run 1000", "velocity all set 0 0 -3\nrun 1000")
-    data, _ = check(dtcalc, deck_with(tmp_path, text, "in.vset"))
-    assert data["velocity"] == pytest.approx(math.sqrt(9 + 2 * 9.81 * 0.2), rel=1e-12)
-    assert data["velocity_source"].startswith("velocity set 3 m/s (")
+    velocity, source = speed_of(deck_with(tmp_path, text, "in.vset"))
+    assert velocity == pytest.approx(math.sqrt(9 + 2 * 9.81 * 0.2), rel=1e-12)
+    assert source.startswith("velocity set 3 m/s (")
 
 
 def test_an_if_is_not_followed_and_said_so(dtcalc, tmp_path):
