@@ -32,15 +32,20 @@ if os.environ.get("PYTEST_XDIST_WORKER") and "DTCALC_WORKERS" not in os.environ:
     os.environ["DTCALC_WORKERS"] = "1"
 
 
-@pytest.hookimpl(optionalhook=True)
-def pytest_xdist_make_scheduler(config, log):
-    """Under pytest-xdist: the tests handed out one by one, except those of one ``xdist_group``, which go to one
-    worker together (a module's expensive fixture computed once: tests/test_flow.py); another --dist is kept."""
-    if config.getoption("dist") != "load":
-        return None
-    from xdist.scheduler import LoadGroupScheduling
+def pytest_configure(config):
+    """Under pytest-xdist (-n) the tests are handed out one by one (its default, --dist load), except those of one
+    ``xdist_group``, which go to one worker together: --dist loadgroup (a module's expensive fixture computed once,
+    tests/test_flow.py; the published invocations run once for two files). Another --dist is kept."""
+    if getattr(config.option, "dist", "no") == "load":  # the controller
+        config.option.dist = "loadgroup"
+    if getattr(config, "workerinput", {}).get("loadgroup"):  # a worker: its test ids carry their group's name
+        config.option.loadgroup = True
 
-    return LoadGroupScheduling(config, log)
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_configure_node(node):
+    """(A worker reads --dist from its own command line, which says load: it is told loadgroup here.)"""
+    node.workerinput["loadgroup"] = node.config.getvalue("dist") == "loadgroup"
 
 
 # The peer codes compare must show, every one of them (README: compare).

@@ -273,7 +273,8 @@ def test_the_suite_collects_without_the_plot_extra(tmp_path):
         text=True,
         check=False,
         cwd=ROOT,
-        env={**os.environ, "PYTHONPATH": str(tmp_path)},
+        # (a pytest of its own: not one of pytest-xdist's workers, when this test runs in one)
+        env={**{k: v for k, v in os.environ.items() if not k.startswith("PYTEST_XDIST")}, "PYTHONPATH": str(tmp_path)},
     )
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     assert "error" not in proc.stdout.lower().splitlines()[-1]
