@@ -26,6 +26,27 @@ settings.register_profile("ci", derandomize=True, print_blob=True)
 if os.environ.get("CI"):
     settings.load_profile("ci")
 
+# Under pytest-xdist (-n) the tests are what is shared out over the cores: each test's simulations run in its
+# own process (DTCALC_WORKERS=1) unless the environment says otherwise; the worker pool's tests set their own.
+if os.environ.get("PYTEST_XDIST_WORKER") and "DTCALC_WORKERS" not in os.environ:
+    os.environ["DTCALC_WORKERS"] = "1"
+
+
+def pytest_configure(config):
+    """Under pytest-xdist (-n) the tests are handed out one by one (its default, --dist load), except those of one
+    ``xdist_group``, which go to one worker together: --dist loadgroup (a module's expensive fixture computed once,
+    tests/test_flow.py; the published invocations run once for two files). Another --dist is kept."""
+    if getattr(config.option, "dist", "no") == "load":  # the controller
+        config.option.dist = "loadgroup"
+    if getattr(config, "workerinput", {}).get("loadgroup"):  # a worker: its test ids carry their group's name
+        config.option.loadgroup = True
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_configure_node(node):
+    """(A worker reads --dist from its own command line, which says load: it is told loadgroup here.)"""
+    node.workerinput["loadgroup"] = node.config.getvalue("dist") == "loadgroup"
+
 
 # The peer codes compare must show, every one of them (README: compare).
 PEERS = ("EDEM", "LIGGGHTS", "Lethe", "MUSEN", "COMSOL", "Yade", "MercuryDPM", "MFiX", "Kratos", "PyGran")
@@ -68,13 +89,27 @@ def check_once(deck, *args: str) -> Run:
     own. Not for a test that patches dtcalc first."""
     path = Path(deck)
     text = path.read_bytes() if path.is_file() else None  # (a test may write another deck at the same path)
-    key = (os.getcwd(), text, str(deck), *map(str, args))
+    key = (os.getcwd(), text, "check", str(deck), *map(str, args))
     if key not in _CHECKS:
-        out, err = io.StringIO(), io.StringIO()
-        with redirect_stdout(out), redirect_stderr(err):
-            code = main(["check", *key[2:]])
-        _CHECKS[key] = Run(int(code), out.getvalue(), err.getvalue())
+        _CHECKS[key] = _run_here(key[2:])
     return _CHECKS[key]
+
+
+def dtcalc_once(*args: str) -> Run:
+    """What ``dtcalc *args`` prints, run once per working directory and arguments in the session (every command
+    is deterministic): for the tests that each read one output of the same command for a fact of their own. A
+    command that reads a file only if no test writes it (else :func:`check_once`)."""
+    key = (os.getcwd(), None, *map(str, args))
+    if key not in _CHECKS:
+        _CHECKS[key] = _run_here(key[2:])
+    return _CHECKS[key]
+
+
+def _run_here(argv) -> Run:
+    out, err = io.StringIO(), io.StringIO()
+    with redirect_stdout(out), redirect_stderr(err):
+        code = main(list(argv))
+    return Run(int(code), out.getvalue(), err.getvalue())
 
 
 @pytest.fixture(scope="session")
