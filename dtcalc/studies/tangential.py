@@ -34,7 +34,7 @@ from .._record import Record
 from ..bodies import Impact, Pair
 from ..sim.headon import DEFAULT_MAX_STEPS
 from ..sim.oblique import ObliqueCollisions, ObliqueJob, collide_oblique
-from ..sim.steps import run_steps
+from ..sim.steps import OBLIQUE_LANE_WEIGHT, run_steps
 from .measures import normal_error, rebound_error, spin_error, tangential_error
 from .peak import largest_peak, peak_fields
 from .sticking import outcome_errors, reference_budget, sticking_errors
@@ -629,9 +629,11 @@ def angle_table(simulation, angles, dt: float) -> AngleTable:
     sim, progress = simulation, simulation.progress
     law, tangential, pair, paper = sim.law, sim.tangential, sim.pair, sim.paper
     impacts = [Impact(sim.velocity, float(a), sim.obliquity.spin_a, sim.obliquity.spin_b) for a in angles]
-    cost = 10.0  # an oblique lane step against a head-on one, for the estimate
-    per_angle = paper.contact_time / dt * sim.phases.size * cost
-    refs_work = 15000.0 * len(impacts) * cost
+    from .settings import STEP_OVERHEAD
+
+    # the estimate, in head-on lane steps: each engine step costs its lanes' oblique steps and its own overhead
+    per_angle = paper.contact_time / dt * (sim.phases.size * OBLIQUE_LANE_WEIGHT + STEP_OVERHEAD)
+    refs_work = 15000.0 * (len(impacts) * OBLIQUE_LANE_WEIGHT + STEP_OVERHEAD)  # ΔT/1000 … ΔT/8000, every angle
     total = refs_work + per_angle * len(impacts)
     if progress is not None:
         progress(0.0, total)
