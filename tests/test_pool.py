@@ -83,6 +83,7 @@ def test_share_gives_every_items_result_in_order_the_first_from_a_worker_the_las
 
 
 def test_with_one_worker_everything_runs_in_this_process(monkeypatch):
+    processes.shutdown()  # (a pool an earlier test of this process left to the interpreter's end: -n's workers)
     monkeypatch.setenv("DTCALC_WORKERS", "1")
     assert processes.share(_pid_after, [0.0, 0.0, 0.0]) == [os.getpid()] * 3
     assert not processes.started()
