@@ -39,6 +39,7 @@ def batch_rows(dtcalc, *args):
     return list(csv.DictReader(io.StringIO(run.stdout)))
 
 
+@pytest.mark.slow
 def test_every_row_equals_the_single_commands(dtcalc, tmp_path):
     """The paper's step is hertz's/linear's; the accuracy step, its C_ΔT, α and the recommended step are
     solve's for the same row, to the digit: row 4 shares row 1's solve (same model and restitution)."""

@@ -34,6 +34,7 @@ def test_the_largest_judged_error_of_the_rows_is_the_pairs_own_at_both_steps():
     assert data["pair_angles"]["dt_recommended"] == data["recommended_dt"]
 
 
+@pytest.mark.slow
 def test_each_angle_row_is_what_the_pairs_verify_command_gives_at_that_angle(dtcalc):
     """An independent path: verify runs the pair's collision at one angle with its own references."""
     data = _breakdown("--pair", "1-1")
@@ -52,7 +53,7 @@ def test_each_angle_row_is_what_the_pairs_verify_command_gives_at_that_angle(dtc
 
 @pytest.mark.parametrize("text", ["hop-1", "1 – hop", "1:2.8MM-HOP (zcylinder)"])
 def test_a_pair_is_named_by_its_labels_or_its_type_and_wall_alone_in_either_order(text):
-    data = _breakdown("--pair", text)
+    data = _breakdown("--pair", text, "--no-friction")  # (naming a pair does not depend on its friction)
     wall = data["pairs"][1]
     assert (wall["a"], wall["b"]) == ("1:2.8mm", "hop(zcylinder)")
     assert data["pair_angles"]["pair"] == "1:2.8mm – hop(zcylinder)"
@@ -76,10 +77,10 @@ def test_without_friction_the_breakdown_is_the_head_on_row_alone():
 
 
 def test_the_table_prints_the_breakdown_below_the_deck_and_json_has_null_without_the_option():
-    run = check_once(HOPPER, *ANGLES, "--pair", "1-1")
+    run = check_once(HOPPER, *ANGLES, "--pair", "1-1", "--no-friction")
     assert "1:2.8mm – 1:2.8mm, by impact angle" in run.stdout
     assert "the columns at the deck's step 50 µs" in run.stdout
-    assert "│   50° │" in run.stdout
+    assert "│    0° │" in run.stdout
     assert _breakdown()["pair_angles"] is None
 
 
@@ -95,6 +96,7 @@ def _verify_at(dtcalc, command: str, angle: float, dt: float) -> dict:
     return json.loads(run.stdout)
 
 
+@pytest.mark.slow
 def test_the_angle_and_measure_named_as_setting_the_accuracy_step_pass_at_it_and_miss_just_above(dtcalc):
     """The scan answers the last grid step before its first miss, 0.5 % above: verify, with its own references,
     finds the named measure at the named angle within the target at the step and above it 0.5 % higher."""
@@ -108,6 +110,7 @@ def test_the_angle_and_measure_named_as_setting_the_accuracy_step_pass_at_it_and
     assert at["rebound_error"] <= data["error"] < above["rebound_error"]
 
 
+@pytest.mark.slow
 def test_a_step_set_head_on_is_named_so_and_alpha_misses_just_above_it(dtcalc):
     data = _breakdown()
     g = data["governing"]

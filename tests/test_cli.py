@@ -596,6 +596,7 @@ magnitudes = st.sampled_from(["1e-320", "1e-300", "1e-150", "1e-20", "1", "1e20"
     magnitudes,
     magnitudes,
 )
+@pytest.mark.slow
 def test_extreme_magnitudes_never_traceback(dtcalc, command, radius, velocity, density, youngs):
     args = [*command, *options(radius=radius, velocity=velocity, density=density, youngs=youngs, format="json")]
     if command[0] == "solve":

@@ -281,6 +281,7 @@ def test_a_verify_command_carries_only_what_the_deck_gives(dtcalc):
     assert words[words.index("--youngs") + 1] == "10000000.0"
 
 
+@pytest.mark.slow
 def test_liggghts_hooke_stiffness_is_the_spring_and_dashpot_the_deck_gives(dtcalc):
     data, _ = check(dtcalc, "chute_hooke_stiffness.liggghts")
     mass = 2500 * 4 / 3 * math.pi * 0.002**3
@@ -335,6 +336,7 @@ SI_NOTES = re.compile(r"unusual|forget the unit|the paper studied|\bm/s\b|kg/m|\
 @pytest.mark.parametrize(
     ("name", "extra"), [pytest.param(*d, marks=[pytest.mark.slow] * (d[0] != "decks/lj.liggghts")) for d in LJ_DECKS]
 )
+@pytest.mark.slow
 def test_the_verify_command_of_an_lj_deck_says_its_units_and_reproduces_its_numbers(dtcalc, monkeypatch, name, extra):
     where = Path(__file__).resolve().parent if name.startswith("decks/") else EXAMPLES
     if not (where / name).is_file():

@@ -40,6 +40,7 @@ def deck_with(tmp_path, text, name="in.deck"):
 # ---------------------------------------------------------------- units
 
 
+@pytest.mark.slow
 def test_a_deck_in_si_and_the_same_deck_in_cgs_are_judged_alike(dtcalc):
     si, _ = check(dtcalc, DECKS / "bed_si.liggghts", friction=True)
     cgs, _ = check(dtcalc, DECKS / "bed_cgs.liggghts", friction=True)
@@ -343,6 +344,7 @@ SLOW_LAWS = ("gran/hertz/history", "jkr")  # the longest simulations: not in the
     ("name", "text", "law"),
     [pytest.param(*law, id=law[0], marks=[pytest.mark.slow] if law[0] in SLOW_LAWS else []) for law in LAWS],
 )
+@pytest.mark.slow
 def test_the_laws_the_paper_has_no_fit_for_are_judged(dtcalc, tmp_path, name, text, law):
     path = deck_with(tmp_path, text)
     run = dtcalc("check", str(path), "--no-friction", "-f", "json")

@@ -86,6 +86,7 @@ def test_variable_styles(tmp_path, definition, use, value):
     assert deck.timestep == pytest.approx(value, rel=1e-12)
 
 
+@pytest.mark.slow
 def test_var_on_the_command_line_defines_and_overrides(dtcalc, tmp_path):
     text = BASE.replace("timestep 1e-7", "variable dt index 1e-7\ntimestep ${dt}")
     path = deck_with(tmp_path, text)

@@ -127,6 +127,7 @@ def updater():
     return runpy.run_path(str(ROOT / "man" / "update_docs.py"))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("page", PAGES, ids=_name)
 def test_the_examples_of_every_page_show_real_output(updater, page):
     text = page.read_text()
@@ -201,6 +202,7 @@ def test_tables_and_prose_stay_readable(page):
         assert len(line) <= 400, (_name(page), line[:80])
 
 
+@pytest.mark.slow
 def test_the_table_of_oblique_errors_is_what_oblique_prints(dtcalc):
     """The steel balls' α, α_t and spin error against the angle (docs/commands/oblique.md), each cell to its
     printed digits, at the paper's step and at the normal-only step solve finds."""
@@ -323,6 +325,7 @@ def test_the_readmes_figures_for_hertz_and_verify_are_what_the_commands_print(dt
         assert _agrees(printed, euler[model] / verlet[model]), (model, euler[model] / verlet[model])
 
 
+@pytest.mark.slow
 def test_the_readmes_figures_for_solve_are_what_it_prints(dtcalc):
     found = _json(dtcalc, "solve", "hertz", *README_BALLS)
     largest, times, paper, rayleigh = _printed(
@@ -341,6 +344,7 @@ def test_the_readmes_figures_for_solve_are_what_it_prints(dtcalc):
     assert _agrees(friction, _json(dtcalc, "solve", "hertz", *README_BALLS, "--friction", "0.3")["dt_accuracy"] * 1e6)
 
 
+@pytest.mark.slow
 def test_the_readmes_figures_for_check_are_what_it_prints(monkeypatch):
     import json
 
@@ -394,6 +398,7 @@ README_WARNINGS = {  # the README example -> the words of its prose that say why
 }  # fmt: skip
 
 
+@pytest.mark.slow
 def test_the_readmes_examples_warn_only_where_its_prose_says_why(dtcalc, monkeypatch):
     monkeypatch.chdir(ROOT)
     prose = " ".join(" ".join(_prose(README)).split())

@@ -458,6 +458,7 @@ def words(text: str) -> list[str]:
     return [word.rstrip(";,:") for word in plain.split()]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(TABLES))
 def test_at_80_columns_no_number_or_word_is_broken(dtcalc, monkeypatch, name):
     monkeypatch.setenv("COLUMNS", "1000")
@@ -781,6 +782,7 @@ def test_a_meter_never_goes_back_and_waits_below_one_where_its_estimate_was_shor
 SOFT_GRAZING = ["oblique", "hertz", "--radius", "1cm", "--youngs", "50MPa", "-v", "3", "--friction", "0.5", "-q"]
 
 
+@pytest.mark.slow
 def test_oblique_says_why_e_n_is_negative_at_grazing_angles_where_the_table_has_one(dtcalc, monkeypatch):
     # soft 1 cm balls at 3 m/s: a long sliding contact, the line of centres turns; at 80 and 85° the rebound along
     # the first normal still points inwards (e_n < 0), at 10° it does not
@@ -795,6 +797,7 @@ def test_oblique_says_why_e_n_is_negative_at_grazing_angles_where_the_table_has_
     assert "e_n < 0" not in dtcalc(*SOFT_GRAZING, "--angles", "10,45").stdout
 
 
+@pytest.mark.slow
 def test_oblique_says_why_onsets_spread_only_where_the_worst_is_over_twice_their_mean(dtcalc, monkeypatch):
     monkeypatch.setenv("COLUMNS", "200")
     steel = ["oblique", "hertz", "--radius", "3cm", "--velocity", "0.5", "--friction", "0.3", "--dt", "34.4us", "-q"]

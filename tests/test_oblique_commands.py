@@ -267,6 +267,7 @@ def test_rigid_limit_sticks_below_and_slides_above_the_critical_angle():
     )
 
 
+@pytest.mark.slow
 def test_figure_oblique_csv_and_png(dtcalc, tmp_path):
     run = dtcalc("figure", "oblique")
     rows = list(csv.DictReader(io.StringIO(run.stdout)))

@@ -61,6 +61,7 @@ def undeclared(data, parent=None, path="") -> list[str]:
     return missing
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("invocations")  # (test_published_keys reads the same JSON: one worker, one run)
 @pytest.mark.parametrize("name", sorted(INVOCATIONS))
 def test_every_json_key_is_declared_in_fields(monkeypatch, name):

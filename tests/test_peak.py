@@ -190,6 +190,7 @@ def test_verify_oblique_reports_the_frictional_collisions_peak(dtcalc):
     assert data["peak_overlap"] != pytest.approx(overlap, rel=1e-6)  # (the frictional engine's own, not head-on)
 
 
+@pytest.mark.slow
 def test_oblique_reports_each_angles_peak_and_the_largest(dtcalc):
     _, v, m_star, e_star, r_star = TEST_1
     args = ("oblique", "hertz", *GLASS_OPTIONS, "--restitution", "1", "-v", "20", "--friction", "0.3",
@@ -207,6 +208,7 @@ def test_oblique_reports_each_angles_peak_and_the_largest(dtcalc):
     assert f"Peak overlap δ_max = {max(by_angle) * 1e6:.4g} µm" in table
 
 
+@pytest.mark.slow
 def test_check_reports_each_pairs_head_on_peak(checked):
     data = json.loads(checked("tests/decks/restart.liggghts", "--format", "json").stdout)
     (pair,) = data["pairs"]

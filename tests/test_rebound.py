@@ -67,6 +67,7 @@ def test_the_rebound_error_converges_with_the_step():
     assert errors[-1] < errors[0] / 8, errors
 
 
+@pytest.mark.slow
 def test_the_coulomb_criterion_judges_alpha_t_and_says_so(dtcalc):
     args = (
         "verify", *HERTZ, "--dt", "34.4us", "--angle", "20", "--friction", "0.3", "-i", "verlet", "--onset-phases",
@@ -115,6 +116,7 @@ def test_solve_by_the_rebound_gives_a_step_no_smaller_than_by_alpha_t_and_names_
         assert checked.alpha_judged <= 5.0, angle
 
 
+@pytest.mark.slow
 def test_the_tangential_springs_stability_limit_is_a_limit_of_the_recommended_step():
     # Hertz–Mindlin, solid steel spheres: k_t = 8·G*·√(R*·δ) on (2/7)·m*, at the undamped peak overlap
     # δ = (15·m*·v²/(16·E*·√R*))^(2/5) of the head-on impact; 2/ω_t is velocity Verlet's limit for it

@@ -106,6 +106,7 @@ def _assert_sticks_at_grazing_angles(pair):
     assert pair["dt_solved"] is not None and pair["verify_command"] is not None
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["dmt", "jkr"])
 def test_a_lammps_adhesive_two_sphere_deck_with_friction_is_judged_and_names_its_stuck_angles(
     dtcalc, tmp_path, name
@@ -120,6 +121,7 @@ def test_a_lammps_adhesive_two_sphere_deck_with_friction_is_judged_and_names_its
     assert "converged collision sticks at" in " ".join(table.stdout.split())
 
 
+@pytest.mark.slow
 def test_a_liggghts_sjkr_deck_with_friction_is_judged_and_names_its_stuck_angles(dtcalc, tmp_path):
     # (the deck ended with "the collision did not end within 33,000 steps", an option check had not)
     pair, _ = _check(dtcalc, tmp_path, SJKR_POWDER, "in.sjkr")
@@ -127,6 +129,7 @@ def test_a_liggghts_sjkr_deck_with_friction_is_judged_and_names_its_stuck_angles
     assert pair["model"] == "hertz+sjkr"
 
 
+@pytest.mark.slow
 def test_a_step_that_changes_the_outcome_fails_at_that_angle(dtcalc, tmp_path):
     # the DMT beads at a coarse step, about 5 steps per contact: at the edge between sticking and rebounding the
     # step's collision rebounds where the converged one sticks; the step fails there, ε counted 100 %
@@ -277,6 +280,7 @@ def test_liggghts_keeps_in_contact_where_dtcalc_says_it_sticks_and_parts_where_i
         assert (gap < 0) is stays, (angle, gap)
 
 
+@pytest.mark.slow
 def test_more_than_a_quarter_of_the_angles_left_out_makes_the_verdict_undefined(dtcalc, monkeypatch):
     # an angle left out is not a pass: a pair whose converged collision is found at fewer than three quarters of
     # its angles has no verdict (null, said, exit 3); up to a quarter left out it is judged at the others

@@ -149,6 +149,7 @@ def test_the_progress_estimate_counts_steps_not_only_lanes():
     assert calls[-1][0] == 1.0
 
 
+@pytest.mark.slow
 def test_friction_solves_run_together_are_each_solve_run_alone():
     """check runs the friction solves of all its collisions in lockstep, their lanes pooled: the answers are
     solve's own."""
