@@ -48,6 +48,7 @@ REFERENCE_ACCEPTED = 1e-2  # agreement (a fraction of μ·|J_n|) beyond which th
 # outcome is a branch the onset picks (stick or slip at an edge), at every step, and no step converges to one value
 SMALL_IMPULSE = 0.1  # |J_t| under this fraction of μ·|J_n|: the spin error is that of a small quantity
 DEFAULT_ANGLES = tuple(float(a) for a in range(0, 90, 5))  # 0, 5, …, 85 degrees
+OBLIQUE_STEP_OVERHEAD = 1200.0  # one oblique engine step's own cost, in head-on lane steps (measured: 27–37 µs)
 
 
 def slip_velocity(pair: Pair, w_t, spin_a, spin_b):
@@ -629,11 +630,9 @@ def angle_table(simulation, angles, dt: float) -> AngleTable:
     sim, progress = simulation, simulation.progress
     law, tangential, pair, paper = sim.law, sim.tangential, sim.pair, sim.paper
     impacts = [Impact(sim.velocity, float(a), sim.obliquity.spin_a, sim.obliquity.spin_b) for a in angles]
-    from .settings import STEP_OVERHEAD
-
     # the estimate, in head-on lane steps: each engine step costs its lanes' oblique steps and its own overhead
-    per_angle = paper.contact_time / dt * (sim.phases.size * OBLIQUE_LANE_WEIGHT + STEP_OVERHEAD)
-    refs_work = 15000.0 * (len(impacts) * OBLIQUE_LANE_WEIGHT + STEP_OVERHEAD)  # ΔT/1000 … ΔT/8000, every angle
+    per_angle = paper.contact_time / dt * (sim.phases.size * OBLIQUE_LANE_WEIGHT + OBLIQUE_STEP_OVERHEAD)
+    refs_work = 15000.0 * (len(impacts) * OBLIQUE_LANE_WEIGHT + OBLIQUE_STEP_OVERHEAD)  # ΔT/1000 … ΔT/8000
     total = refs_work + per_angle * len(impacts)
     if progress is not None:
         progress(0.0, total)
