@@ -14,7 +14,6 @@ import click
 from ..errors import BadInputFile, ExitStatus
 from ..files import write_atomically
 from ..output.batch import BATCH_FORMATS, batch_notes, render_batch, summary
-from ..sim.headon import CONTACT_ENDS, DEFAULT_MAX_STEPS
 from ..studies.batch import WALLS, compute, read_classes
 from ..studies.settings import SOLVE_INTEGRATOR, SOLVE_PHASES
 from . import Command
@@ -24,9 +23,10 @@ from .params import (
     InputPath,
     OutputPath,
     cannot_read,
-    count,
+    contact_end_option,
     error_option,
     integrator_option,
+    max_steps_option,
     onset_phases_option,
     rayleigh_limit_option,
     rayleigh_limit_value,
@@ -69,21 +69,8 @@ BATCH_INTEGRATOR = SOLVE_INTEGRATOR  # the step is solved for the codes people r
 @onset_phases_option(
     SOLVE_PHASES, "Onset phases φ = k/N whose worst error must stay within the target (1: touching start only)."
 )
-@click.option(
-    "--contact-end",
-    type=click.Choice(CONTACT_ENDS),
-    default="overlap",
-    show_default=True,
-    help="End of contact: when the overlap returns to 0 (the paper), or as soon as the normal "
-    "force would be attractive (LIGGGHTS limitForce).",
-)
-@click.option(
-    "--max-steps",
-    type=count("max_steps"),
-    default=DEFAULT_MAX_STEPS,
-    show_default=True,
-    help="Budget of steps per collision; refused up front when the contact would need more.",
-)
+@contact_end_option()
+@max_steps_option()
 @rayleigh_limit_option("0.4")
 @click.option(
     "--wall",

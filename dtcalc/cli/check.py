@@ -12,16 +12,15 @@ from ..decks import deck_text, read_deck
 from ..errors import ExitStatus
 from ..limits import RAYLEIGH_WARNING
 from ..output import render
-from ..sim.headon import DEFAULT_MAX_STEPS
 from . import Command
 from .console import Progress, alert, emit, quiet_option, warn_all
 from .params import (
     InputPath,
     Quantity,
     cannot_read,
-    count,
     error_option,
     format_option,
+    max_steps_option,
     parse_angles,
     rayleigh_limit_option,
     rayleigh_limit_value,
@@ -78,13 +77,7 @@ from .params import (
     "only the same collision to a scale).",
 )
 @rayleigh_limit_option("the deck's own check/timestep/gran fraction, else 0.4")
-@click.option(
-    "--max-steps",
-    type=count("max_steps"),
-    default=DEFAULT_MAX_STEPS,
-    show_default=True,
-    help="Budget of steps per collision; refused up front when the contact would need more.",
-)
+@max_steps_option()
 @click.option(
     "--exit-zero",
     is_flag=True,

@@ -507,7 +507,6 @@ def obliquity_from(opts: dict, angle=None):
 def simulation_options(default_integrator: str):
     """Options shared by the commands that run the collision engine."""
     from ..relations import LINEAR_DEFAULT_VELOCITY
-    from ..sim.headon import CONTACT_ENDS, DEFAULT_MAX_STEPS
 
     return options(
         velocity_option(
@@ -515,22 +514,36 @@ def simulation_options(default_integrator: str):
             "for linear (whose error does not depend on it)."
         ),
         integrator_option(default_integrator),
-        click.option(
-            "--contact-end",
-            type=click.Choice(CONTACT_ENDS),
-            default="overlap",
-            show_default=True,
-            help="End of contact: when the overlap returns to 0 (the paper), or as soon as the normal "
-            "force would be attractive (LIGGGHTS limitForce).",
-        ),
+        contact_end_option(),
         stiffness_option,
-        click.option(
-            "--max-steps",
-            type=count("max_steps"),
-            default=DEFAULT_MAX_STEPS,
-            show_default=True,
-            help="Budget of steps per collision; refused up front when the contact would need more.",
-        ),
+        max_steps_option(),
+    )
+
+
+def contact_end_option():
+    """``--contact-end``: when a contact ends (the overlap's zero, or LIGGGHTS' limitForce)."""
+    from ..sim.headon import CONTACT_ENDS
+
+    return click.option(
+        "--contact-end",
+        type=click.Choice(CONTACT_ENDS),
+        default="overlap",
+        show_default=True,
+        help="End of contact: when the overlap returns to 0 (the paper), or as soon as the normal "
+        "force would be attractive (LIGGGHTS limitForce).",
+    )
+
+
+def max_steps_option():
+    """``--max-steps``: the step budget of one collision."""
+    from ..sim.headon import DEFAULT_MAX_STEPS
+
+    return click.option(
+        "--max-steps",
+        type=count("max_steps"),
+        default=DEFAULT_MAX_STEPS,
+        show_default=True,
+        help="Budget of steps per collision; refused up front when the contact would need more.",
     )
 
 
@@ -540,11 +553,13 @@ __all__ = [
     "OutputPath",
     "Quantity",
     "body_options",
+    "contact_end_option",
     "count",
     "error_option",
     "format_option",
     "integrator_option",
     "law_options",
+    "max_steps_option",
     "oblique_options",
     "obliquity_from",
     "onset_phases_option",

@@ -41,6 +41,14 @@ REGION_USAGE = {"block": "XLO XHI YLO YHI ZLO ZHI", "plane": "PX PY PZ NX NY NZ"
                 "sphere": "X Y Z RADIUS", "cone": "DIM C1 C2 RADLO RADHI LO HI"}  # fmt: skip
 
 
+def _member_count(args) -> int | None:
+    """The count N of a ``region ID union|intersect N …`` command's regions, or None where it is no number."""
+    try:
+        return int(args[2])
+    except (IndexError, ValueError):
+        return None
+
+
 def cut_short(args) -> str | None:
     """Why a ``region ID STYLE …`` command's words (``args`` after ``region``) are too few for its style, or
     None. Both engines refuse such a line where it stands, whatever reads the region later (LAMMPS
@@ -51,10 +59,7 @@ def cut_short(args) -> str | None:
         return None
     name, style = args[0], args[1]
     if style in ("union", "intersect"):
-        try:
-            n = int(args[2])
-        except (IndexError, ValueError):
-            n = None
+        n = _member_count(args)
         if n is None or n < 1 or len(args) < 3 + n:
             return f"region {name} {style}: N REG-ID1 … REG-IDN expected (N names after the count N), found " + (
                 " ".join(args[2:]) or "nothing"
@@ -106,9 +111,8 @@ def read_region(args, where, scale: float = 1.0) -> Region | None:
         return None
     name, style = args[0], args[1]
     if style in ("union", "intersect"):
-        try:
-            n = int(args[2])
-        except (IndexError, ValueError):
+        n = _member_count(args)
+        if n is None:
             return Region(name, style, (), True, (), False, where)
         body, rest = tuple(args[3 : 3 + n]), args[3 + n :]
     else:
